@@ -1,0 +1,394 @@
+"""The symbolic model: T, V, the momentum map Phi, momenta and the first-order equations.
+
+From the energies of :mod:`derive.energy` (every mass element's velocity), with the
+quasi-velocities omega, v of the body frame and the true coordinates delta (gimbal angles),
+theta (cyclic wheel angles) and nu (modal amplitudes):
+
+* Phi = d^2 T / d vbar^2 (seed eqs. 71, 184, 209) and p0 = dT/dvbar at vbar = 0, so that the
+  generalized momenta are pbar = dT/dvbar = Phi vbar + p0 (p0 carries the constant rotor
+  momenta of CMGs, seed eq. 90);
+* Boltzmann-Hamel equations for the quasi-velocities (L independent of attitude and
+  position): d/dt(dL/dv) + omega x dL/dv = f_e, d/dt(dL/domega) + omega x dL/domega
+  + v x dL/dv = g_e, i.e. h_dot = -omega x h - v x p + g_e, p_dot = -omega x p + f_e;
+* Lagrange's equations for the true coordinates: h_ga_dot = dL/ddelta + g_g,
+  h_swa_dot = dL/dtheta + g_w = g_w (theta cyclic), h_nu_dot = dL/dnu;
+* kinematics delta_dot, nu_dot = mu, q_dot = 1/2 G(q) omega.
+
+Device kinds (per device): ``gmw`` keeps both the gimbal and the spin degrees of freedom;
+``mw`` locks the gimbal at the run-time parameter delta_lock (no delta, h_ga states, no g_g);
+``cmg`` holds the rotor rate relative to the gimbal at the run-time parameter omega_swr
+(no h_swa state, no g_w input; the motor torque that holds it does work omega_swr*h_swa_dot).
+
+Energy balance: with E = T + V - sum_cmg omega_swr h_swa (the Jacobi integral, equal to
+T + V when the cluster has no CMG), dE/dt = g_e.omega + f_e.v + g_g.delta_dot + g_w.omega_swr
+(seed eqs. 105-108 extended with V and with the CMG constraint).
+
+Phi is never inverted symbolically: the numeric side solves Phi vbar = pbar - p0.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+
+from . import energy
+from .kinematics import cross, device_axes, quaternion_rate_matrix, vec
+
+AXES = ("x", "y", "z")
+
+
+@dataclass(frozen=True)
+class Var:
+    name: str
+    symbol: sp.Symbol
+    unit: str
+    meaning: str
+    default: float | None = None
+
+
+@dataclass
+class DeviceSymbols:
+    name: str
+    kind: str
+    index: int                    # 1-based
+    a_s0: sp.Matrix
+    a_g: sp.Matrix
+    I_sw: sp.Symbol
+    I_tw: sp.Symbol
+    I_sg: sp.Symbol
+    I_gg: sp.Symbol
+    I_tg: sp.Symbol
+    delta: sp.Expr                # state symbol (gmw, cmg) or parameter delta_lock (mw)
+    delta_dot: sp.Expr            # velocity symbol or 0
+    omega_swr: sp.Expr            # velocity symbol (gmw, mw) or parameter (cmg)
+    a_s: sp.Matrix = None
+    a_t: sp.Matrix = None
+
+    @property
+    def gimballed(self) -> bool:
+        return self.kind in ("gmw", "cmg")
+
+    @property
+    def free_spin(self) -> bool:
+        return self.kind in ("gmw", "mw")
+
+    @property
+    def I_s(self):
+        return self.I_sw + self.I_sg
+
+    @property
+    def I_t(self):
+        return self.I_tw + self.I_tg
+
+    @property
+    def I_g(self):
+        return self.I_gg + self.I_tw
+
+
+@dataclass
+class AppendageSymbols:
+    name: str
+    index: int
+    b: sp.Matrix
+    r0: sp.Matrix
+    n: sp.Matrix
+    rho: sp.Symbol
+    l: sp.Symbol
+    EI: sp.Symbol
+    nu: sp.Matrix
+    mu: sp.Matrix
+    h_nu: sp.Matrix
+
+
+@dataclass
+class Model:
+    spacecraft: object
+    states: list[Var]
+    inputs: list[Var]
+    params: list[Var]
+    velocities: list[Var]
+    devices: list[DeviceSymbols]
+    appendages: list[AppendageSymbols]
+    omega: sp.Matrix
+    v: sp.Matrix
+    h: sp.Matrix
+    p: sp.Matrix
+    q: sp.Matrix
+    T: sp.Expr
+    V: sp.Expr
+    V_appendages: list[sp.Expr]
+    Phi: sp.Matrix
+    p0: sp.Matrix
+    pbar: sp.Matrix
+    Q_delta: sp.Matrix            # dL/ddelta for gimballed devices (at fixed velocities)
+    Q_nu: sp.Matrix               # dL/dnu for every mode
+    xdot: sp.Matrix               # in terms of x, u, p and the velocity symbols vbar
+    power: sp.Expr                # in terms of u and vbar
+    E: sp.Expr                    # balanced energy T + V - sum_cmg omega_swr h_swa
+    h_c: sp.Matrix                # cluster momentum (seed eqs. 212, 217, 218-220 by kind)
+    J: sp.Matrix                  # inertia-like matrix of h = J omega + h_c (eqs. 211, 216, 219)
+    outputs: list[tuple[str, sp.Expr, str, str]] = field(default_factory=list)
+
+    # --- vectors of symbols -------------------------------------------------------
+    @property
+    def x(self) -> sp.Matrix:
+        return sp.Matrix([s.symbol for s in self.states])
+
+    @property
+    def u(self) -> sp.Matrix:
+        return sp.Matrix([s.symbol for s in self.inputs])
+
+    @property
+    def p_sym(self) -> sp.Matrix:
+        return sp.Matrix([s.symbol for s in self.params])
+
+    @property
+    def vbar(self) -> sp.Matrix:
+        return sp.Matrix([s.symbol for s in self.velocities])
+
+    @property
+    def name(self) -> str:
+        return self.spacecraft.name
+
+    def index(self, name: str) -> int:
+        for group in (self.states, self.inputs, self.params, self.velocities):
+            for i, var in enumerate(group):
+                if var.name == name:
+                    return i
+        raise KeyError(name)
+
+    def default_params(self) -> np.ndarray:
+        return np.array([v.default for v in self.params], dtype=float)
+
+    def numeric(self) -> "NumericModel":
+        from .numeric import NumericModel
+
+        return NumericModel(self)
+
+
+def _sym(name: str) -> sp.Symbol:
+    return sp.Symbol(name, real=True)
+
+
+def derive(sc) -> Model:
+    """Build the first-principles model of a spacecraft (:class:`derive.spec.Spacecraft`)."""
+    params: list[Var] = []
+
+    def param(name, unit, meaning, default) -> sp.Symbol:
+        s = _sym(name)
+        params.append(Var(name, s, unit, meaning, float(default)))
+        return s
+
+    def param_vec(prefix, unit, meaning, values) -> sp.Matrix:
+        return sp.Matrix([param(f"{prefix}_{a}", unit, f"{meaning}, {a} component", val)
+                          for a, val in zip(AXES, values)])
+
+    # ---- hub ---------------------------------------------------------------------------
+    hub = sc.hub
+    m_hub = param("m", "kg", "hub mass (devices' masses included, seed eq. 2)", hub.mass)
+    c_hub = param_vec("c", "kg m", "hub first mass moment about the body origin", hub.first_moment)
+    Iv = {}
+    for (i, j) in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)):
+        nm = f"I_{AXES[i]}{AXES[j]}"
+        Iv[(i, j)] = param(nm, "kg m^2", f"hub inertia about the body origin, {AXES[i]}{AXES[j]}",
+                           hub.inertia[i][j])
+    I_hub = sp.Matrix(3, 3, lambda i, j: Iv[(min(i, j), max(i, j))])
+
+    omega = sp.Matrix([_sym(f"omega_{a}") for a in AXES])
+    v = sp.Matrix([_sym(f"v_{a}") for a in AXES])
+    h = sp.Matrix([_sym(f"h_{a}") for a in AXES])
+    pm = sp.Matrix([_sym(f"p_{a}") for a in AXES])
+    q = sp.Matrix([_sym(f"q_{k}") for k in range(4)])
+
+    # ---- devices ------------------------------------------------------------------------
+    devices: list[DeviceSymbols] = []
+    for j, d in enumerate(sc.devices, start=1):
+        a_s0 = param_vec(f"a_s0_{j}", "1", f"spin axis of device {j} at zero gimbal angle", d.spin_axis)
+        a_g = param_vec(f"a_g_{j}", "1", f"gimbal axis of device {j}", d.gimbal_axis)
+        I_sw = param(f"I_sw_{j}", "kg m^2", f"rotor spin-axis inertia, device {j}", d.I_sw)
+        I_tw = param(f"I_tw_{j}", "kg m^2", f"rotor transverse inertia, device {j}", d.I_tw)
+        I_sg = param(f"I_sg_{j}", "kg m^2", f"gimbal-frame spin-axis inertia, device {j}", d.I_sg)
+        I_gg = param(f"I_gg_{j}", "kg m^2", f"gimbal-frame gimbal-axis inertia, device {j}", d.I_gg)
+        I_tg = param(f"I_tg_{j}", "kg m^2", f"gimbal-frame transverse inertia, device {j}", d.I_tg)
+        if d.kind == "mw":
+            delta = param(f"delta_lock_{j}", "rad", f"locked gimbal angle of momentum wheel {j}", d.delta0)
+            delta_dot = sp.Integer(0)
+        else:
+            delta = _sym(f"delta_{j}")
+            delta_dot = _sym(f"delta_dot_{j}")
+        if d.kind == "cmg":
+            omega_swr = param(f"omega_swr_{j}", "rad/s", f"constant rotor rate relative to the gimbal, CMG {j}",
+                              d.omega_swr)
+        else:
+            omega_swr = _sym(f"omega_swr_{j}")
+        ds = DeviceSymbols(d.name, d.kind, j, a_s0, a_g, I_sw, I_tw, I_sg, I_gg, I_tg, delta, delta_dot, omega_swr)
+        ds.a_s, ds.a_t, _ = device_axes(a_s0, a_g, delta)
+        devices.append(ds)
+
+    # ---- appendages ---------------------------------------------------------------------
+    apps: list[AppendageSymbols] = []
+    for a_idx, a in enumerate(sc.appendages, start=1):
+        b = param_vec(f"b_{a_idx}", "m", f"attach point of appendage {a_idx}", a.attach)
+        r0 = param_vec(f"r0_{a_idx}", "m", f"undeformed direction of appendage {a_idx} (|r0| = l)", a.direction)
+        n = param_vec(f"n_{a_idx}", "1", f"flexure-plane normal of appendage {a_idx}", a.normal)
+        rho = param(f"rho_{a_idx}", "kg/m", f"mass per length of appendage {a_idx}", a.rho)
+        ln = param(f"l_{a_idx}", "m", f"length of appendage {a_idx}", a.length)
+        EI = param(f"EI_{a_idx}", "N m^2", f"bending stiffness of appendage {a_idx}", a.EI)
+        nu = sp.Matrix([_sym(f"nu_{a_idx}_{k}") for k in range(1, a.modes + 1)])
+        mu = sp.Matrix([_sym(f"mu_{a_idx}_{k}") for k in range(1, a.modes + 1)])
+        h_nu = sp.Matrix([_sym(f"h_nu_{a_idx}_{k}") for k in range(1, a.modes + 1)])
+        apps.append(AppendageSymbols(a.name, a_idx, b, r0, n, rho, ln, EI, nu, mu, h_nu))
+
+    gim = [d for d in devices if d.gimballed]
+    spin = [d for d in devices if d.free_spin]
+
+    # ---- energies (first principles) and the momentum map ---------------------------------
+    bodies = [energy.hub_body(m_hub, c_hub, I_hub, omega, v)]
+    for d in devices:
+        bodies += energy.device_bodies(d.index, omega, d.a_s, d.a_t, d.a_g, d.delta_dot, d.omega_swr,
+                                       d.I_sw, d.I_tw, d.I_sg, d.I_gg, d.I_tg)
+    V_apps = []
+    for a in apps:
+        bodies.append(energy.beam_body(a.index, omega, v, a.b, a.r0, a.n, a.rho, a.l, a.nu, a.mu))
+        V_apps.append(energy.beam_potential(a.EI, a.l, a.nu))
+    V = sum(V_apps, sp.Integer(0))
+
+    vel_syms = list(omega) + list(v) + [d.delta_dot for d in gim] + [d.omega_swr for d in spin]
+    for a in apps:
+        vel_syms += list(a.mu)
+    vbar = sp.Matrix(vel_syms)
+    nv = len(vel_syms)
+    zero_v = {s: 0 for s in vel_syms}
+    config = [d.delta for d in gim] + [s for a in apps for s in a.nu]
+
+    Phi = sp.zeros(nv, nv)
+    p0 = sp.zeros(nv, 1)
+    T = sp.Integer(0)
+    dT_dconfig = {c: sp.Integer(0) for c in config}
+    for body in bodies:
+        ell = sp.Matrix(body.local)
+        ell_of = sp.Matrix(body.local_of)
+        aux = body.aux or {}
+        H = sp.hessian(body.T, body.local).xreplace(aux)   # independent of ell: T_b is quadratic in ell
+        Y = ell_of.jacobian(vbar)                     # ell = Y vbar + ell_0 (linear in vbar)
+        ell0 = ell_of.xreplace(zero_v)
+        active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
+        Ya = Y[:, active]
+        Phi_a = Ya.T * H * Ya
+        p0_a = Ya.T * H * ell0
+        for ii, i in enumerate(active):
+            p0[i] += p0_a[ii]
+            for kk, k in enumerate(active):
+                Phi[i, k] += Phi_a[ii, kk]
+        # T_b = 1/2 ell^T H ell exactly (quadratic form), so dT_b/dell = H ell.
+        H_ell = H * ell_of
+        T += (ell_of.T * H_ell)[0] / 2
+        for c in config:
+            dH = H.diff(c)                                  # explicit dependence (modal amplitudes)
+            dl = ell_of.diff(c)                             # through the local velocities (gimbal angles)
+            term = sp.Integer(0)
+            if dH != sp.zeros(*dH.shape):
+                term += (ell_of.T * dH * ell_of)[0] / 2
+            if dl != sp.zeros(*dl.shape):
+                term += (H_ell.T * dl)[0]
+            dT_dconfig[c] += term
+
+    h_ga = sp.Matrix([_sym(f"h_ga_{d.index}") for d in gim])
+    h_swa = sp.Matrix([_sym(f"h_swa_{d.index}") for d in spin])
+    pbar_list = list(h) + list(pm) + list(h_ga) + list(h_swa)
+    for a in apps:
+        pbar_list += list(a.h_nu)
+    pbar = sp.Matrix(pbar_list)
+
+    # ---- equations of motion --------------------------------------------------------------
+    g_e = sp.Matrix([_sym(f"g_e_{a}") for a in AXES])
+    f_e = sp.Matrix([_sym(f"f_e_{a}") for a in AXES])
+    g_g = sp.Matrix([_sym(f"g_g_{d.index}") for d in gim])
+    g_w = sp.Matrix([_sym(f"g_w_{d.index}") for d in spin])
+    Q_delta = sp.Matrix([dT_dconfig[d.delta] for d in gim])
+    Q_nu = sp.Matrix([dT_dconfig[s] - V.diff(s) for a in apps for s in a.nu])
+
+    h_dot = -omega.cross(h) - v.cross(pm) + g_e
+    p_dot = -omega.cross(pm) + f_e
+    xdot = list(h_dot) + list(p_dot)
+    xdot += [Q_delta[i] + g_g[i] for i in range(len(gim))]
+    xdot += list(g_w)
+    xdot += [d.delta_dot for d in gim]
+    xdot += list(Q_nu)
+    xdot += [s for a in apps for s in a.mu]
+    xdot += list(quaternion_rate_matrix(q) * omega / 2)
+    xdot = sp.Matrix(xdot)
+
+    power = (g_e.T * omega)[0] + (f_e.T * v)[0]
+    power += sum((g_g[i] * gim[i].delta_dot for i in range(len(gim))), sp.Integer(0))
+    power += sum((g_w[i] * spin[i].omega_swr for i in range(len(spin))), sp.Integer(0))
+
+    E = T + V
+    for d in devices:
+        if d.kind == "cmg":
+            E -= d.omega_swr * d.I_sw * ((d.a_s.T * omega)[0] + d.omega_swr)   # omega_swr * h_swa
+
+    # ---- cluster momentum and J (seed eqs. 210-220) -----------------------------------------
+    J = sp.Matrix(Phi[:3, :3]).xreplace({s: 0 for a in apps for s in a.nu})
+    h_c = sp.zeros(3, 1)
+    for d in devices:
+        h_swa_d = d.I_sw * ((d.a_s.T * omega)[0] + d.omega_swr)
+        h_ga_d = d.I_g * ((d.a_g.T * omega)[0] + d.delta_dot)
+        if d.kind == "gmw":      # eqs. 211-212: J = I + A_t I_t A_t^T + A_s I_sg A_s^T
+            h_c += d.a_s * h_swa_d + d.a_g * h_ga_d
+            J -= d.a_s * d.a_s.T * d.I_sw + d.a_g * d.a_g.T * d.I_g
+        elif d.kind == "mw":     # eqs. 215-217: gimbal inertia lumped into J
+            h_c += d.a_s * h_swa_d
+            J -= d.a_s * d.a_s.T * d.I_sw
+        else:                    # eqs. 218-220: relative momenta
+            h_c += d.a_s * d.I_sw * d.omega_swr + d.a_g * d.I_g * d.delta_dot
+
+    # ---- variables -------------------------------------------------------------------------
+    states: list[Var] = []
+    for a_, s in zip(AXES, h):
+        states.append(Var(s.name, s, "N m s", f"system angular momentum about the body origin, {a_}"))
+    for a_, s in zip(AXES, pm):
+        states.append(Var(s.name, s, "N s", f"system linear momentum, {a_}"))
+    for d, s in zip(gim, h_ga):
+        states.append(Var(s.name, s, "N m s", f"absolute gimbal-axis momentum of device {d.index}"))
+    for d, s in zip(spin, h_swa):
+        states.append(Var(s.name, s, "N m s", f"absolute spin-axis momentum of rotor {d.index}"))
+    for d in gim:
+        states.append(Var(d.delta.name, d.delta, "rad", f"gimbal angle of device {d.index}"))
+    for a in apps:
+        for k, s in enumerate(a.h_nu, start=1):
+            states.append(Var(s.name, s, "kg m^2/s", f"modal momentum, appendage {a.index} mode {k}"))
+    for a in apps:
+        for k, s in enumerate(a.nu, start=1):
+            states.append(Var(s.name, s, "m", f"modal amplitude, appendage {a.index} mode {k}"))
+    for k, s in enumerate(q):
+        states.append(Var(s.name, s, "1", "attitude quaternion, scalar first" if k == 0 else f"attitude quaternion, vector {k}"))
+
+    inputs = [Var(s.name, s, "N m", f"external torque about the body origin, {a_}") for a_, s in zip(AXES, g_e)]
+    inputs += [Var(s.name, s, "N", f"external force, {a_}") for a_, s in zip(AXES, f_e)]
+    inputs += [Var(s.name, s, "N m", f"gimbal motor torque, device {d.index}") for d, s in zip(gim, g_g)]
+    inputs += [Var(s.name, s, "N m", f"rotor spin motor torque, device {d.index}") for d, s in zip(spin, g_w)]
+
+    velocities = [Var(s.name, s, "rad/s", f"body angular velocity, {a_}") for a_, s in zip(AXES, omega)]
+    velocities += [Var(s.name, s, "m/s", f"velocity of the body origin, {a_}") for a_, s in zip(AXES, v)]
+    velocities += [Var(d.delta_dot.name, d.delta_dot, "rad/s", f"gimbal rate, device {d.index}") for d in gim]
+    velocities += [Var(d.omega_swr.name, d.omega_swr, "rad/s", f"rotor rate relative to its gimbal, device {d.index}")
+                   for d in spin]
+    for a in apps:
+        velocities += [Var(s.name, s, "m/s", f"modal rate, appendage {a.index} mode {k}")
+                       for k, s in enumerate(a.mu, start=1)]
+
+    model = Model(sc, states, inputs, params, velocities, devices, apps, omega, v, h, pm, q,
+                  T, V, V_apps, Phi, p0, pbar, Q_delta, Q_nu, xdot, power, E, h_c, J)
+    outs = [(f"omega_{a_}", omega[i], "rad/s", "body angular velocity") for i, a_ in enumerate(AXES)]
+    outs += [(d.delta_dot.name, d.delta_dot, "rad/s", "gimbal rate") for d in gim]
+    outs += [(d.omega_swr.name, d.omega_swr, "rad/s", "rotor rate relative to gimbal") for d in spin]
+    outs += [(s.name, s, "m/s", "modal rate") for a in apps for s in a.mu]
+    outs += [(f"h_c_{a_}", h_c[i], "N m s", "cluster momentum (seed eqs. 212/217/220)") for i, a_ in enumerate(AXES)]
+    outs += [(f"J_{AXES[i]}{AXES[k]}", J[i, k], "kg m^2", "inertia-like matrix of h = J omega + h_c")
+             for i, k in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+    outs += [(f"V_app_{a.index}", V_apps[a.index - 1], "J", "strain energy of the appendage") for a in apps]
+    outs += [("E", E, "J", "balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)")]
+    model.outputs = outs
+    return model

@@ -1,0 +1,436 @@
+"""Spacecraft description files (TOML) -> frozen dataclasses (docs/INTERFACES.md).
+
+The physical model is K. A. Ford's (AFIT 1997): a rigid hub with a cluster of
+momentum-exchange devices (seed Ch. 3, eqs. 1-32) and Euler-Bernoulli beam
+appendages (seed Ch. 4, Fig. 3, eq. 118).  All quantities are SI and expressed in
+the hub body frame F_b.
+
+File format
+-----------
+Top level::
+
+    name        = "pyramid4"   # required; ^[a-z][a-z0-9_]*$, <= 32 chars, not a C99
+                               # keyword (it prefixes the generated C symbols)
+    description = "..."        # optional free text
+
+``[hub]`` (required) -- the rigid body INCLUDING the translational (parallel-axis)
+contribution of the device masses (seed eq. 2)::
+
+    mass         = 100.0                  # m, kg, > 0
+    inertia      = [[Ixx,Ixy,Ixz], ...]   # I, 3x3, kg m^2, about the body origin;
+                                          # symmetric (1e-9 rel), positive definite,
+                                          # principal moments obey I1 + I2 >= I3
+    first_moment = [cx, cy, cz]           # c, kg m (seed eq. 5); [0,0,0] if the
+                                          # origin is the mass centre
+
+``[[devices]]`` (optional, any number) -- one table per device::
+
+    name        = "cmg1"        # C identifier (same rule as the top-level name)
+    kind        = "cmg"         # "gmw" | "mw" | "cmg"  (seed Sec. 3.3 specialisations)
+    spin_axis   = [x, y, z]     # a_s0, unit, spin axis at delta = 0 (seed eq. 25)
+    gimbal_axis = [x, y, z]     # a_g, unit, orthogonal to a_s0 (seed Sec. 3.1);
+                                # for "mw" the gimbal is locked, a_g still fixes the
+                                # transverse directions a_t0 = a_s0 x a_g
+    I_sw = 0.05                 # wheel spin-axis inertia, kg m^2, > 0 (seed eq. 3-4)
+    I_tw = 0.03                 # wheel transverse inertia, kg m^2, >= 0
+    I_sg = 0.0                  # gimbal-frame spin-axis inertia, kg m^2, >= 0
+    I_gg = 0.0                  # gimbal-frame gimbal-axis inertia, kg m^2, >= 0
+    I_tg = 0.01                 # gimbal-frame transverse inertia, kg m^2, >= 0
+    omega_swr = 36.0            # wheel rate relative to the gimbal, rad/s   } exactly
+    h_swr     = 1.8             # or relative momentum, kg m^2/s (seed eq.10)} one
+                                # (h_swr is stored as omega_swr = h_swr / I_sw)
+    delta0_deg = 0.0            # optional initial gimbal angle, degrees (stored in rad)
+
+Gimballed devices ("gmw", "cmg") need I_gg + I_tw > 0 (the gimbal-axis inertia I_g
+is inverted in seed eq. 22).  The rotor-inertia triangle inequality is not required
+(rotors are idealised).
+
+``[cluster]`` (optional, instead of ``[[devices]]``) -- the compact, table-like form
+of the seed's cluster tables: every entry is a list with one element per device and
+all lists must have the same length N = len(kind)::
+
+    kind = [...]; names = [...] (optional, default "<kind><j>", j = 1..N)
+    spin_axes = [[..],..]; gimbal_axes = [[..],..]
+    I_sw = [...]; I_tw = [...]; I_sg = [...]; I_gg = [...]; I_tg = [...]
+    omega_swr = [...] or h_swr = [...]; delta0_deg = [...] (optional)
+
+``[[appendages]]`` (optional, any number) -- clamped-free beams (seed Fig. 3, eq. 118,
+r = b + (x/l) r0 + v n x r0 / l)::
+
+    name      = "beam1"       # C identifier
+    attach    = [x, y, z]     # b, attach point, m
+    direction = [x, y, z]     # r0, undeformed beam axis, m; |r0| = length (1e-9 rel)
+    normal    = [x, y, z]     # n_hat, unit normal of the bending plane, n.r0 = 0
+    rho       = 0.1           # mass per unit length, kg/m, > 0
+    length    = 1.0           # l, m, > 0
+    EI        = 0.0031935     # bending stiffness, N m^2, > 0
+    modes     = 2             # number of assumed modes, integer >= 1
+
+There is no ``[defaults]`` section: unknown fields anywhere are errors.  Integers are
+accepted where floats are expected, booleans never.  Every violation raises
+``SpecError(path, field, rule)``, ``str()`` = ``"<file>: <field>: <rule>"``, where
+``field`` is dotted with 0-based indices in file order, e.g. ``devices[2].gimbal_axis``
+or ``cluster.I_sw``.  Device and appendage names share one namespace and must be
+unique.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+import re
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+__all__ = [
+    "SpecError", "Hub", "Device", "Appendage", "Spacecraft",
+    "load_spacecraft", "validate_file", "spacecraft_from_dict", "DEVICE_KINDS",
+]
+
+Vec3 = tuple[float, float, float]
+DEVICE_KINDS = ("gmw", "mw", "cmg")
+GIMBALLED = ("gmw", "cmg")
+
+NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
+NAME_MAX = 32
+C99_KEYWORDS = frozenset(
+    "auto break case char const continue default do double else enum extern float for "
+    "goto if inline int long register restrict return short signed sizeof static struct "
+    "switch typedef union unsigned void volatile while _Bool _Complex _Imaginary".split()
+)
+
+TOL_UNIT = 1e-9        # | |a| - 1 |, and |a_s0 . a_g|
+TOL_REL = 1e-9         # |r0| vs length, n.r0 (relative to |r0|), hub symmetry
+TOL_TRIANGLE = 1e-12   # hub principal-moment triangle inequality, relative to I3
+
+
+class SpecError(Exception):
+    """A spacecraft file breaks a rule: ``str()`` is ``"<file>: <field>: <rule>"``."""
+
+    def __init__(self, path: Any, field: str, rule: str):
+        self.path, self.field, self.rule = str(path), field, rule
+        super().__init__(f"{self.path}: {field}: {rule}")
+
+
+@dataclass(frozen=True)
+class Hub:
+    mass: float                                   # kg
+    inertia: tuple[Vec3, Vec3, Vec3]              # kg m^2 about the body origin
+    first_moment: Vec3                            # c, kg m
+
+
+@dataclass(frozen=True)
+class Device:
+    name: str
+    kind: str                                     # 'gmw' | 'mw' | 'cmg'
+    spin_axis: Vec3                               # a_s0 (delta = 0)
+    gimbal_axis: Vec3                             # a_g
+    I_sw: float
+    I_tw: float
+    I_sg: float
+    I_gg: float
+    I_tg: float
+    omega_swr: float                              # rad/s, h_swr = I_sw * omega_swr
+    delta0: float                                 # rad
+
+
+@dataclass(frozen=True)
+class Appendage:
+    name: str
+    attach: Vec3                                  # b, m
+    direction: Vec3                               # r0, m
+    normal: Vec3                                  # n_hat
+    rho: float                                    # kg/m
+    length: float                                 # m
+    EI: float                                     # N m^2
+    modes: int
+
+
+@dataclass(frozen=True)
+class Spacecraft:
+    name: str
+    description: str
+    hub: Hub
+    devices: tuple[Device, ...]
+    appendages: tuple[Appendage, ...]
+    source: str
+    sha256: str
+
+    def with_modes(self, n: int) -> "Spacecraft":
+        """Copy with every appendage keeping ``n`` assumed modes."""
+        if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+            raise SpecError(self.source, "modes", f"mode count must be an integer >= 1, got {n!r}")
+        apps = tuple(dataclasses.replace(a, modes=n) for a in self.appendages)
+        return dataclasses.replace(self, appendages=apps)
+
+
+# ----------------------------------------------------------------------------- helpers
+
+_MISSING = object()
+
+
+def _sub(field: str, key: str) -> str:
+    return f"{field}.{key}" if field else key
+
+
+def _check_keys(path, obj, field: str, required, optional=()) -> None:
+    if not isinstance(obj, dict):
+        raise SpecError(path, field or "(top level)", "must be a table")
+    allowed = tuple(required) + tuple(optional)
+    for k in obj:
+        if k not in allowed:
+            raise SpecError(path, _sub(field, k), f"unknown field (allowed: {', '.join(allowed)})")
+    for k in required:
+        if k not in obj:
+            raise SpecError(path, _sub(field, k), "missing required field")
+
+
+def _number(path, field: str, v) -> float:
+    if isinstance(v, bool):
+        raise SpecError(path, field, "must be a number, not a boolean")
+    if not isinstance(v, (int, float)):
+        raise SpecError(path, field, f"must be a number, got {type(v).__name__}")
+    x = float(v)
+    if not math.isfinite(x):
+        raise SpecError(path, field, f"must be finite, got {v!r}")
+    return x
+
+
+def _positive(path, field, v) -> float:
+    x = _number(path, field, v)
+    if not x > 0:
+        raise SpecError(path, field, f"must be positive, got {x!r}")
+    return x
+
+
+def _nonnegative(path, field, v) -> float:
+    x = _number(path, field, v)
+    if x < 0:
+        raise SpecError(path, field, f"must be non-negative, got {x!r}")
+    return x
+
+
+def _vec3(path, field, v) -> Vec3:
+    if not isinstance(v, list) or len(v) != 3:
+        n = len(v) if isinstance(v, list) else type(v).__name__
+        raise SpecError(path, field, f"must be a vector of length 3 (list of 3 numbers), got {n}")
+    return tuple(_number(path, f"{field}[{i}]", x) for i, x in enumerate(v))  # type: ignore[return-value]
+
+
+def _unit(path, field, v) -> Vec3:
+    a = _vec3(path, field, v)
+    norm = math.sqrt(sum(x * x for x in a))
+    if abs(norm - 1.0) > TOL_UNIT:
+        raise SpecError(path, field, f"must be a unit vector (|a| = {norm:.12g}, tolerance {TOL_UNIT:g})")
+    return a
+
+
+def _dot(a: Vec3, b: Vec3) -> float:
+    return sum(x * y for x, y in zip(a, b))
+
+
+def _string(path, field, v) -> str:
+    if not isinstance(v, str):
+        raise SpecError(path, field, f"must be a string, got {type(v).__name__}")
+    return v
+
+
+def _cname(path, field, v) -> str:
+    s = _string(path, field, v)
+    if not NAME_RE.match(s):
+        raise SpecError(path, field, f"{s!r} is not a lower-case C identifier (^[a-z][a-z0-9_]*$)")
+    if len(s) > NAME_MAX:
+        raise SpecError(path, field, f"{s!r} is too long ({len(s)} > {NAME_MAX} characters)")
+    if s in C99_KEYWORDS:
+        raise SpecError(path, field, f"{s!r} is a C99 keyword")
+    return s
+
+
+# ----------------------------------------------------------------------------- sections
+
+def _hub(path, h) -> Hub:
+    _check_keys(path, h, "hub", ("mass", "inertia", "first_moment"))
+    mass = _positive(path, "hub.mass", h["mass"])
+    rows = h["inertia"]
+    if not isinstance(rows, list) or len(rows) != 3:
+        raise SpecError(path, "hub.inertia", "must be a 3x3 matrix (list of 3 rows of length 3)")
+    I = np.array([_vec3(path, f"hub.inertia[{i}]", r) for i, r in enumerate(rows)])
+    scale = float(np.max(np.abs(I)))
+    if float(np.max(np.abs(I - I.T))) > TOL_REL * scale:
+        raise SpecError(path, "hub.inertia", f"must be symmetric (tolerance {TOL_REL:g} relative)")
+    I = 0.5 * (I + I.T)
+    lam = np.linalg.eigvalsh(I)                    # ascending principal moments
+    if not lam[0] > 1e-12 * lam[2]:
+        raise SpecError(path, "hub.inertia", f"must be positive definite (principal moments {lam.tolist()})")
+    if lam[0] + lam[1] < lam[2] * (1.0 - TOL_TRIANGLE):
+        raise SpecError(path, "hub.inertia",
+                        f"principal moments {lam.tolist()} break the triangle inequality I1 + I2 >= I3")
+    c = _vec3(path, "hub.first_moment", h["first_moment"])
+    return Hub(mass, tuple(tuple(float(x) for x in r) for r in I), c)  # type: ignore[arg-type]
+
+
+_DEVICE_REQUIRED = ("name", "kind", "spin_axis", "gimbal_axis", "I_sw", "I_tw", "I_sg", "I_gg", "I_tg")
+_DEVICE_OPTIONAL = ("omega_swr", "h_swr", "delta0_deg")
+# device key -> [cluster] list key
+_CLUSTER_KEY = {"name": "names", "kind": "kind", "spin_axis": "spin_axes", "gimbal_axis": "gimbal_axes",
+                **{k: k for k in ("I_sw", "I_tw", "I_sg", "I_gg", "I_tg", "omega_swr", "h_swr", "delta0_deg")}}
+
+
+def _device(path, d: dict, fname: Callable[[str], str]) -> Device:
+    """One device from a dict with [[devices]] keys; ``fname(key)`` names the field."""
+    kind = _string(path, fname("kind"), d["kind"])
+    if kind not in DEVICE_KINDS:
+        raise SpecError(path, fname("kind"), f"unknown device kind {kind!r} (allowed: {', '.join(DEVICE_KINDS)})")
+    name = _cname(path, fname("name"), d["name"])
+    a_s = _unit(path, fname("spin_axis"), d["spin_axis"])
+    a_g = _unit(path, fname("gimbal_axis"), d["gimbal_axis"])
+    dot = _dot(a_s, a_g)
+    if abs(dot) > TOL_UNIT:
+        raise SpecError(path, fname("gimbal_axis"),
+                        f"must be orthogonal to the spin axis (a_s0 . a_g = {dot:.3g}, tolerance {TOL_UNIT:g})")
+    inert = {k: _nonnegative(path, fname(k), d[k]) for k in ("I_sw", "I_tw", "I_sg", "I_gg", "I_tg")}
+    if not inert["I_sw"] > 0:
+        raise SpecError(path, fname("I_sw"), "wheel spin inertia must be positive (I_sw > 0)")
+    if kind in GIMBALLED and not inert["I_gg"] + inert["I_tw"] > 0:
+        raise SpecError(path, fname("I_gg"),
+                        f"gimballed device ({kind}) needs positive gimbal-axis inertia I_gg + I_tw > 0 (seed eq. 22)")
+    has_w, has_h = d.get("omega_swr", _MISSING) is not _MISSING, d.get("h_swr", _MISSING) is not _MISSING
+    if has_w and has_h:
+        raise SpecError(path, fname("h_swr"), "give exactly one of omega_swr or h_swr, not both")
+    if not (has_w or has_h):
+        raise SpecError(path, fname("omega_swr"),
+                        "missing required field: give exactly one of omega_swr (rad/s) or h_swr (kg m^2/s)")
+    if has_w:
+        omega = _number(path, fname("omega_swr"), d["omega_swr"])
+    else:
+        omega = _number(path, fname("h_swr"), d["h_swr"]) / inert["I_sw"]
+    delta0 = math.radians(_number(path, fname("delta0_deg"), d.get("delta0_deg", 0.0)))
+    return Device(name, kind, a_s, a_g, inert["I_sw"], inert["I_tw"], inert["I_sg"], inert["I_gg"],
+                  inert["I_tg"], omega, delta0)
+
+
+def _devices(path, items) -> list[Device]:
+    if not isinstance(items, list):
+        raise SpecError(path, "devices", "must be an array of tables ([[devices]])")
+    out = []
+    for j, d in enumerate(items):
+        field = f"devices[{j}]"
+        _check_keys(path, d, field, _DEVICE_REQUIRED, _DEVICE_OPTIONAL)
+        out.append(_device(path, d, lambda k, f=field: f"{f}.{k}"))
+    return out
+
+
+def _cluster(path, c) -> list[Device]:
+    req = tuple(_CLUSTER_KEY[k] for k in _DEVICE_REQUIRED if k != "name")
+    opt = ("names",) + tuple(_CLUSTER_KEY[k] for k in _DEVICE_OPTIONAL)
+    _check_keys(path, c, "cluster", req, opt)
+    for k, v in c.items():
+        if not isinstance(v, list):
+            raise SpecError(path, f"cluster.{k}", "must be a list with one entry per device")
+    n = len(c["kind"])
+    if n == 0:
+        raise SpecError(path, "cluster.kind", "must list at least one device")
+    for k, v in c.items():
+        if len(v) != n:
+            raise SpecError(path, f"cluster.{k}",
+                            f"list length {len(v)} does not match the {n} devices of cluster.kind")
+    names = c.get("names") or [f"{k}{j + 1}" if isinstance(k, str) else k for j, k in enumerate(c["kind"])]
+    out = []
+    for j in range(n):
+        d = {dk: (names[j] if ck == "names" else c[ck][j]) for dk, ck in _CLUSTER_KEY.items()
+             if ck == "names" or ck in c}
+        out.append(_device(path, d, lambda k, j=j: f"cluster.{_CLUSTER_KEY[k]}[{j}]"))
+    return out
+
+
+_APPENDAGE_KEYS = ("name", "attach", "direction", "normal", "rho", "length", "EI", "modes")
+
+
+def _appendages(path, items) -> list[Appendage]:
+    if not isinstance(items, list):
+        raise SpecError(path, "appendages", "must be an array of tables ([[appendages]])")
+    out = []
+    for k, a in enumerate(items):
+        f = f"appendages[{k}]"
+        _check_keys(path, a, f, _APPENDAGE_KEYS)
+        name = _cname(path, f"{f}.name", a["name"])
+        b = _vec3(path, f"{f}.attach", a["attach"])
+        r0 = _vec3(path, f"{f}.direction", a["direction"])
+        n = _unit(path, f"{f}.normal", a["normal"])
+        rho = _positive(path, f"{f}.rho", a["rho"])
+        length = _positive(path, f"{f}.length", a["length"])
+        EI = _positive(path, f"{f}.EI", a["EI"])
+        modes = a["modes"]
+        if isinstance(modes, bool) or not isinstance(modes, int):
+            raise SpecError(path, f"{f}.modes", f"must be an integer, got {type(modes).__name__}")
+        if modes < 1:
+            raise SpecError(path, f"{f}.modes", f"must be an integer >= 1, got {modes}")
+        r = math.sqrt(_dot(r0, r0))
+        if abs(r - length) > TOL_REL * length:
+            raise SpecError(path, f"{f}.direction",
+                            f"length |r0| = {r:.12g} must equal length = {length:.12g} (tolerance {TOL_REL:g} relative)")
+        if abs(_dot(n, r0)) > TOL_REL * r:
+            raise SpecError(path, f"{f}.normal",
+                            f"must be orthogonal to direction (n.r0 = {_dot(n, r0):.3g}; seed Sec. 4.1 assumes n.r0 = 0)")
+        out.append(Appendage(name, b, r0, n, rho, length, EI, modes))
+    return out
+
+
+# ----------------------------------------------------------------------------- public API
+
+def spacecraft_from_dict(data: dict, path, *, sha256: str | None = None) -> Spacecraft:
+    """Validate parsed TOML ``data`` (as from ``tomllib``) and build a Spacecraft.
+
+    ``path`` is used in error messages and stored as ``source``.  ``sha256`` defaults
+    to the hash of the canonical JSON of ``data`` (load_spacecraft passes the hash of
+    the file bytes).
+    """
+    _check_keys(path, data, "", ("name", "hub"), ("description", "devices", "cluster", "appendages"))
+    name = _cname(path, "name", data["name"])
+    description = _string(path, "description", data.get("description", ""))
+    hub = _hub(path, data["hub"])
+    if "devices" in data and "cluster" in data:
+        raise SpecError(path, "cluster", "give either [[devices]] or [cluster], not both")
+    devices = _cluster(path, data["cluster"]) if "cluster" in data else _devices(path, data.get("devices", []))
+    appendages = _appendages(path, data.get("appendages", []))
+
+    seen: dict[str, str] = {}
+    fields = ([f"cluster.names[{j}]" if "cluster" in data else f"devices[{j}].name" for j in range(len(devices))]
+              + [f"appendages[{k}].name" for k in range(len(appendages))])
+    for obj, field in zip([*devices, *appendages], fields):
+        if obj.name in seen:
+            raise SpecError(path, field, f"duplicate name {obj.name!r} (also {seen[obj.name]})")
+        seen[obj.name] = field
+
+    if sha256 is None:
+        sha256 = hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
+    return Spacecraft(name, description, hub, tuple(devices), tuple(appendages), str(path), sha256)
+
+
+def load_spacecraft(path, modes_override: int | None = None) -> Spacecraft:
+    """Read and validate a spacecraft TOML file; ``modes_override`` replaces every
+    appendage's mode count."""
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as e:
+        raise SpecError(path, "(file)", f"cannot read file: {e.strerror or e}") from None
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
+        raise SpecError(path, "(toml)", f"invalid TOML: {e}") from None
+    sc = spacecraft_from_dict(data, path, sha256=hashlib.sha256(raw).hexdigest())
+    if modes_override is not None:
+        if isinstance(modes_override, bool) or not isinstance(modes_override, int) or modes_override < 1:
+            raise SpecError(path, "modes_override", f"mode count must be an integer >= 1, got {modes_override!r}")
+        sc = sc.with_modes(modes_override)
+    return sc
+
+
+def validate_file(path) -> Spacecraft:
+    """CLI entry: load and validate ``path`` silently; raises SpecError on any violation."""
+    return load_spacecraft(path)
