@@ -171,6 +171,26 @@ def _sym(name: str) -> sp.Symbol:
     return sp.Symbol(name, real=True)
 
 
+def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
+    """H with T = 1/2 ell^T H ell (the Hessian of T in ell), read off the polynomial's coefficients.
+
+    Raises if T is not a homogeneous quadratic form in ``local`` (a derivation error).
+    """
+    n = len(local)
+    H = sp.zeros(n, n)
+    for monom, coeff in sp.Poly(T, *local).terms():
+        if sum(monom) != 2:
+            raise ValueError(f"kinetic energy term of degree {sum(monom)} in the local velocities")
+        idx = [i for i, k in enumerate(monom) for _ in range(k)]
+        i, k = idx
+        if i == k:
+            H[i, i] += 2 * coeff
+        else:
+            H[i, k] += coeff
+            H[k, i] += coeff
+    return H
+
+
 def derive(sc) -> Model:
     """Build the first-principles model of a spacecraft (:class:`derive.spec.Spacecraft`)."""
     params: list[Var] = []
@@ -270,7 +290,7 @@ def derive(sc) -> Model:
         ell = sp.Matrix(body.local)
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
-        H = sp.hessian(body.T, body.local).xreplace(aux)   # independent of ell: T_b is quadratic in ell
+        H = _quadratic_form_matrix(body.T, body.local).xreplace(aux)
         Y = ell_of.jacobian(vbar)                     # ell = Y vbar + ell_0 (linear in vbar)
         ell0 = ell_of.xreplace(zero_v)
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
