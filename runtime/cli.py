@@ -1,0 +1,190 @@
+"""The ``flexmex`` command line.
+
+    flexmex derive CONFIG [--modes N]                  derive and summarise the symbolic model
+    flexmex check [--json FILE] [--report FILE]        the seed's equations and claims vs the derivation
+    flexmex generate CONFIG... [--out DIR] [--update | --check] [--modes N]
+    flexmex simulate SPACECRAFT --law LAW [--t-final T] [--set name=value ...] [--out DIR]
+    flexmex reproduce [NAME ...] [--out DIR] [--list]
+    flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
+
+Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
+finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter or scenario).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+class UsageError(Exception):
+    """Bad arguments: reported on stderr with exit status 2."""
+
+
+def _load(path: str, modes: int | None = None):
+    from derive.spec import load_spacecraft
+
+    return load_spacecraft(path, modes_override=modes)
+
+
+def cmd_derive(args) -> int:
+    from derive.model import derive
+
+    for path in args.configs:
+        t0 = time.perf_counter()
+        sc = _load(path, args.modes)
+        model = derive(sc)
+        dt = time.perf_counter() - t0
+        kinds = ", ".join(f"{d.name}:{d.kind}" for d in sc.devices) or "none"
+        modes = ", ".join(f"{a.name}:{a.modes}" for a in sc.appendages) or "none"
+        print(f"{sc.name}: devices [{kinds}], appendages [{modes}]")
+        print(f"  states {len(model.states)}, inputs {len(model.inputs)}, parameters {len(model.params)}, "
+              f"velocities {len(model.velocities)}; derived in {dt:.2f} s")
+    return 0
+
+
+def cmd_check(args) -> int:
+    from derive.check import runner
+
+    findings = runner.run(samples=args.samples, seed=args.seed)
+    sys.stdout.write(runner.table(findings))
+    if args.json:
+        _write_atomic(Path(args.json), runner.to_json(findings))
+    if args.report:
+        _write_atomic(Path(args.report), runner.markdown(findings))
+    return 0
+
+
+def cmd_generate(args) -> int:
+    from derive.emit import pipeline
+
+    if args.check:
+        stale = pipeline.check_up_to_date(args.configs, args.out, modes=args.modes)
+        if stale:
+            for f in stale:
+                print(f"stale: {f}")
+            print("generated code is out of date: run 'flexmex generate --update'", file=sys.stderr)
+            return 1
+        print("generated code is up to date")
+        return 0
+    configs = args.configs or sorted(str(p) for p in (REPO / "configs").glob("*.toml"))
+    written = pipeline.generate(configs, args.out, modes=args.modes)
+    for p in written:
+        print(f"wrote {p}")
+    return 0
+
+
+def cmd_simulate(args) -> int:
+    from runtime import scenarios
+
+    overrides = {}
+    for item in args.set or []:
+        if "=" not in item:
+            raise UsageError(f"--set {item!r}: expected name=value")
+        k, v = item.split("=", 1)
+        try:
+            overrides[k.strip()] = float(v)
+        except ValueError:
+            raise UsageError(f"--set {item!r}: value is not a number") from None
+    summary = scenarios.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
+                                 out=Path(args.out), progress=not args.quiet)
+    print(summary)
+    return 0
+
+
+def cmd_reproduce(args) -> int:
+    from runtime import scenarios
+
+    if args.list:
+        for name, sc in scenarios.SCENARIOS.items():
+            print(f"{name:24s} {sc.title}")
+        return 0
+    scenarios.reproduce(args.names or None, out=Path(args.out), progress=not args.quiet)
+    return 0
+
+
+def cmd_run(args) -> int:
+    """The main job: derive and check, generate, fly the default (Hubble) maneuver, write the report."""
+    from runtime import mainjob
+
+    mainjob.run(Path(args.out))
+    return 0
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    import os
+    import tempfile
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    with os.fdopen(fd, "w") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="flexmex", description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("derive", help="derive the symbolic model and print a summary")
+    p.add_argument("configs", nargs="+")
+    p.add_argument("--modes", type=int, default=None, help="assumed modes per appendage (overrides the file)")
+    p.set_defaults(func=cmd_derive)
+
+    p = sub.add_parser("check", help="check the seed's printed equations and claims")
+    p.add_argument("--json", metavar="FILE")
+    p.add_argument("--report", metavar="FILE")
+    p.add_argument("--samples", type=int, default=20)
+    p.add_argument("--seed", type=int, default=1997)
+    p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser("generate", help="emit C, CasADi, manifest and equations into generated/<name>/")
+    p.add_argument("configs", nargs="*")
+    p.add_argument("--out", default=str(REPO / "generated"))
+    p.add_argument("--modes", type=int, default=None)
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--update", action="store_true", help="rewrite the committed outputs (the default action)")
+    g.add_argument("--check", action="store_true", help="regenerate into a temporary folder and diff")
+    p.set_defaults(func=cmd_generate)
+
+    p = sub.add_parser("simulate", help="fly one maneuver")
+    p.add_argument("spacecraft")
+    p.add_argument("--law", required=True)
+    p.add_argument("--t-final", type=float, default=None)
+    p.add_argument("--set", action="append", metavar="NAME=VALUE")
+    p.add_argument("--out", default="reports/simulate")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("reproduce", help="reproduce the seed's examples")
+    p.add_argument("names", nargs="*")
+    p.add_argument("--out", default="reports/reproduce")
+    p.add_argument("--list", action="store_true")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=cmd_reproduce)
+
+    p = sub.add_parser("run", help="the main job")
+    p.add_argument("--out", default="reports")
+    p.set_defaults(func=cmd_run)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    from derive.spec import SpecError
+
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except SpecError as e:
+        print(f"flexmex: error: {e}", file=sys.stderr)
+        return 2
+    except UsageError as e:
+        print(f"flexmex: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
