@@ -151,12 +151,21 @@ class Model:
     def name(self) -> str:
         return self.spacecraft.name
 
-    def index(self, name: str) -> int:
-        for group in (self.states, self.inputs, self.params, self.velocities):
-            for i, var in enumerate(group):
-                if var.name == name:
-                    return i
-        raise KeyError(name)
+    def index(self, name: str, group: str | None = None) -> int:
+        """Position of ``name`` within its group (states, inputs, params, velocities).
+
+        Names are unique within a group; a name found in two groups needs ``group``.
+        """
+        groups = {"states": self.states, "inputs": self.inputs, "params": self.params,
+                  "velocities": self.velocities}
+        if group is not None:
+            groups = {group: groups[group]}
+        hits = [(g, i) for g, vars_ in groups.items() for i, var in enumerate(vars_) if var.name == name]
+        if not hits:
+            raise KeyError(name)
+        if len(hits) > 1:
+            raise KeyError(f"{name} is in several groups {[g for g, _ in hits]}: pass group=")
+        return hits[0][1]
 
     def default_params(self) -> np.ndarray:
         return np.array([v.default for v in self.params], dtype=float)

@@ -43,8 +43,8 @@ class NumericModel:
     def default_params(self) -> np.ndarray:
         return self.model.default_params()
 
-    def index(self, name: str) -> int:
-        return self.model.index(name)
+    def index(self, name: str, group: str | None = None) -> int:
+        return self.model.index(name, group)
 
     # ---- the model's functions -----------------------------------------------------------
     def phi(self, x, p=None) -> np.ndarray:
@@ -112,19 +112,19 @@ class NumericModel:
         nu = np.zeros(n_modes) if nu is None else np.asarray(nu, float)
         mu = np.zeros(n_modes) if mu is None else np.asarray(mu, float)
         for d, val in zip(gim, delta):
-            x[self.index(d.delta.name)] = val
+            x[self.index(d.delta.name, "states")] = val
         k = 0
         for a in m.appendages:
             for s in a.nu:
-                x[self.index(s.name)] = nu[k]
+                x[self.index(s.name, "states")] = nu[k]
                 k += 1
         qn = np.asarray(q, float)
         qn = qn / np.linalg.norm(qn)
         for i in range(4):
-            x[self.index(f"q_{i}")] = qn[i]
+            x[self.index(f"q_{i}", "states")] = qn[i]
         vbar = np.concatenate([np.asarray(omega, float), np.asarray(v, float), np.asarray(delta_dot, float),
                                np.asarray(omega_swr, float), mu])
         pbar = self.momenta_from_velocities(x, vbar, p)
         for var, val in zip(m.pbar, pbar):
-            x[self.index(var.name)] = val
+            x[self.index(var.name, "states")] = val
         return x
