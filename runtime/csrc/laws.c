@@ -1,0 +1,1209 @@
+/*
+ * flexmex runtime -- control-law library.  See laws.h for the API and the notation.
+ *
+ * Seed: K. A. Ford, "Reorientations of Flexible Spacecraft Using Momentum Exchange Devices",
+ * AFIT 1997.  Where a printed equation was found wrong (by derivation here, and by
+ * derive/check/equations_ch5.py against the first-principles model), the corrected form is
+ * implemented and the comment says so:
+ *
+ *  - eq. 245 (gimbal torque): printed "- ((I_t - I_s) A_s^T w - h_swr * (A_t^T w))", in which
+ *    the first term is a momentum, not a torque.  Eq. 87 (h_ga_dot = ((I_t - I_s) A_s^T w -
+ *    h_swr) * (A_t^T w) + g_g) with h_ga = I_g (A_g^T w + delta_dot) gives
+ *        g_g = I_g dd + I_g A_g^T w_dot - ((I_t - I_s) A_s^T w - h_swr) * (A_t^T w),
+ *    the star closing after the bracket.  Implemented (cmg_finish).
+ *  - eq. 308 (d/dt of dF/ddelta): both printed terms have wrong signs.  From F =
+ *    |A_s 1|^2 / 2:  dF/ddelta = -(A_s 1)^T A_t and its Hessian H = A_t^T A_t - diag(A_s^T A_s 1),
+ *    d/dt(dF/ddelta) = delta_dot^T H.  Implemented (fx_spc_F), generalised to unequal rotors.
+ *  - eq. 217: the scan's "A_s 0 g_w" is read A_s0 g_w (a reading, not a correction).
+ *  - eq. 316: "-1/2 J (w + w_f)" is read -1/2 J_dot (w + w_f) (lost overdot; the term of eq. 232).
+ *  - eq. 247: "delta_des" read delta_dot_des (lost overdot).
+ * Everything else used here agrees with the derivation: eqs. 29-30, 213, 220, 232-235,
+ * 238-244, 248-250, 255-257, 262-263, 267-271, 280-282, 302, 305, 309-311, 315, 325,
+ * 331-335, 337, 338.
+ */
+#include "laws.h"
+
+#include <math.h>
+
+#define FX_TOL_GEOM 1e-9
+
+/* ------------------------------------------------------------------ small helpers */
+
+static int finite_n(const double *a, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        if (!isfinite(a[i]))
+            return 0;
+    return 1;
+}
+
+static void zero_n(double *a, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        a[i] = 0.0;
+}
+
+static double dot3(const double *a, const double *b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(const double *a, const double *b, double *c)
+{
+    double c0 = a[1] * b[2] - a[2] * b[1];
+    double c1 = a[2] * b[0] - a[0] * b[2];
+    double c2 = a[0] * b[1] - a[1] * b[0];
+    c[0] = c0;
+    c[1] = c1;
+    c[2] = c2;
+}
+
+static void matvec3(const double *M, const double *x, double *y)
+{
+    double y0 = M[0] * x[0] + M[1] * x[1] + M[2] * x[2];
+    double y1 = M[3] * x[0] + M[4] * x[1] + M[5] * x[2];
+    double y2 = M[6] * x[0] + M[7] * x[1] + M[8] * x[2];
+    y[0] = y0;
+    y[1] = y1;
+    y[2] = y2;
+}
+
+/* Solve M x = b (3x3) by Gaussian elimination with partial pivoting (as LAPACK getrf/getrs).
+ * Returns FX_ESINGULAR if a pivot is zero or below 1e-300 or the solution is non-finite. */
+static int solve3(const double *M, const double *b, double *x)
+{
+    double a[3][4];
+    int i, j, k;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j)
+            a[i][j] = M[3 * i + j];
+        a[i][3] = b[i];
+    }
+    for (k = 0; k < 3; ++k) {
+        int piv = k;
+        double best = fabs(a[k][k]);
+        for (i = k + 1; i < 3; ++i)
+            if (fabs(a[i][k]) > best) {
+                best = fabs(a[i][k]);
+                piv = i;
+            }
+        if (!(best > 1e-300))
+            return FX_ESINGULAR;
+        if (piv != k)
+            for (j = 0; j < 4; ++j) {
+                double t = a[k][j];
+                a[k][j] = a[piv][j];
+                a[piv][j] = t;
+            }
+        for (i = k + 1; i < 3; ++i) {
+            double f = a[i][k] / a[k][k];
+            for (j = k; j < 4; ++j)
+                a[i][j] -= f * a[k][j];
+        }
+    }
+    for (i = 2; i >= 0; --i) {
+        double s = a[i][3];
+        for (j = i + 1; j < 3; ++j)
+            s -= a[i][j] * x[j];
+        x[i] = s / a[i][i];
+    }
+    return finite_n(x, 3) ? FX_OK : FX_ESINGULAR;
+}
+
+static double det3(const double *M)
+{
+    return M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6])
+         + M[2] * (M[3] * M[7] - M[4] * M[6]);
+}
+
+/* G(q)^T v for v in R^4 (G of eq. 62). */
+static void GT_times(const double *qf, const double *v, double *out)
+{
+    const double f0 = qf[0], f1 = qf[1], f2 = qf[2], f3 = qf[3];
+    /* G = [[-f1,-f2,-f3],[f0,-f3,f2],[f3,f0,-f1],[-f2,f1,f0]] */
+    out[0] = -f1 * v[0] + f0 * v[1] + f3 * v[2] - f2 * v[3];
+    out[1] = -f2 * v[0] - f3 * v[1] + f0 * v[2] + f1 * v[3];
+    out[2] = -f3 * v[0] + f2 * v[1] - f1 * v[2] + f0 * v[3];
+}
+
+static double I_s_of(const fx_cluster *cl, int j) { return cl->I_sw[j] + cl->I_sg[j]; }
+static double I_t_of(const fx_cluster *cl, int j) { return cl->I_tw[j] + cl->I_tg[j]; }
+static double I_g_of(const fx_cluster *cl, int j) { return cl->I_gg[j] + cl->I_tw[j]; }
+
+static int cluster_ok(const fx_cluster *cl)
+{
+    return cl != 0 && cl->n >= 1 && cl->n <= FX_NMAX;
+}
+
+static int all_kind(const fx_cluster *cl, int kind)
+{
+    int j;
+    for (j = 0; j < cl->n; ++j)
+        if (cl->kind[j] != kind)
+            return 0;
+    return 1;
+}
+
+static int state_finite(const fx_cluster *cl, const fx_law_state *st)
+{
+    int n = cl->n;
+    return isfinite(st->t) && finite_n(st->omega, 3) && finite_n(st->q, 4) && finite_n(st->h_c, 3)
+        && finite_n(st->J, 9) && finite_n(st->delta, n) && finite_n(st->delta_dot, n)
+        && finite_n(st->h_w, n) && finite_n(st->omega_dot, 3);
+}
+
+static void out_zero(fx_law_out *o)
+{
+    zero_n(o->hc_dot, 3);
+    zero_n(o->l_r, 3);
+    zero_n(o->g_w, FX_NMAX);
+    zero_n(o->g_g, FX_NMAX);
+    zero_n(o->delta_dot_des, FX_NMAX);
+    zero_n(o->delta_ddot, FX_NMAX);
+    zero_n(o->omega_dot, 3);
+    o->alpha = 0.0;
+    zero_n(o->S, 3);
+    zero_n(o->U, 9);
+    o->F = 0.0;
+    o->dF = 0.0;
+    o->k_sm = 0.0;
+    o->k2 = 0.0;
+}
+
+static int fail(fx_law_out *o, int rc)
+{
+    if (o)
+        out_zero(o);
+    return rc;
+}
+
+/* ------------------------------------------------------------------ cluster, axes */
+
+int fx_cluster_finalize(fx_cluster *cl)
+{
+    int j;
+    if (!cluster_ok(cl))
+        return FX_EARG;
+    for (j = 0; j < cl->n; ++j) {
+        const double *s = cl->a_s0[j], *g = cl->a_g[j];
+        if (!finite_n(s, 3) || !finite_n(g, 3))
+            return FX_ENONFINITE;
+        if (fabs(dot3(s, s) - 1.0) > FX_TOL_GEOM || fabs(dot3(g, g) - 1.0) > FX_TOL_GEOM
+            || fabs(dot3(s, g)) > FX_TOL_GEOM)
+            return FX_EGEOM;
+        if (cl->kind[j] != FX_KIND_GMW && cl->kind[j] != FX_KIND_MW && cl->kind[j] != FX_KIND_CMG)
+            return FX_EARG;
+        cross3(s, g, cl->a_t0[j]);
+        if (cl->h_swr[j] == 0.0 && cl->omega_swr[j] != 0.0)
+            cl->h_swr[j] = cl->I_sw[j] * cl->omega_swr[j];
+        else if (cl->omega_swr[j] == 0.0 && cl->h_swr[j] != 0.0 && cl->I_sw[j] > 0.0)
+            cl->omega_swr[j] = cl->h_swr[j] / cl->I_sw[j];
+    }
+    return FX_OK;
+}
+
+/* eqs. 25-26 / 29-30 for one device */
+static void axes_j(const fx_cluster *cl, int j, double delta, double *as, double *at)
+{
+    double c = cos(delta), s = sin(delta);
+    int i;
+    for (i = 0; i < 3; ++i) {
+        as[i] = cl->a_s0[j][i] * c - cl->a_t0[j][i] * s;
+        at[i] = cl->a_t0[j][i] * c + cl->a_s0[j][i] * s;
+    }
+}
+
+void fx_axes(const fx_cluster *cl, const double *delta, double *A_s, double *A_t, double *A_g)
+{
+    int j, i, n = cl->n;
+    for (j = 0; j < n; ++j) {
+        double as[3], at[3];
+        axes_j(cl, j, delta[j], as, at);
+        for (i = 0; i < 3; ++i) {
+            if (A_s)
+                A_s[i * n + j] = as[i];
+            if (A_t)
+                A_t[i * n + j] = at[i];
+            if (A_g)
+                A_g[i * n + j] = cl->a_g[j][i];
+        }
+    }
+}
+
+/* col(M, j) of a 3 x n row-major matrix */
+static void col3(const double *M, int n, int j, double *c)
+{
+    c[0] = M[j];
+    c[1] = M[n + j];
+    c[2] = M[2 * n + j];
+}
+
+static void add_outer(double *J, double w, const double *a, const double *b)
+{
+    int i, k;
+    for (i = 0; i < 3; ++i)
+        for (k = 0; k < 3; ++k)
+            J[3 * i + k] += w * a[i] * b[k];
+}
+
+int fx_state_complete(const fx_cluster *cl, const double I_body[9], fx_law_state *st)
+{
+    int j, i;
+    if (!cluster_ok(cl) || !st || !I_body)
+        return FX_EARG;
+    for (i = 0; i < 9; ++i)
+        st->J[i] = I_body[i];
+    zero_n(st->h_c, 3);
+    for (j = 0; j < cl->n; ++j) {
+        double as[3], at[3];
+        const double *ag = cl->a_g[j];
+        double Is = I_s_of(cl, j), It = I_t_of(cl, j), Ig = I_g_of(cl, j);
+        axes_j(cl, j, st->delta[j], as, at);
+        add_outer(st->J, It, at, at);
+        switch (cl->kind[j]) {
+        case FX_KIND_MW:       /* eq. 216, h_c = A_s h_swa (eq. 217) */
+            add_outer(st->J, cl->I_sg[j], as, as);
+            add_outer(st->J, Ig, ag, ag);
+            for (i = 0; i < 3; ++i)
+                st->h_c[i] += as[i] * st->h_w[j];
+            break;
+        case FX_KIND_CMG:      /* eq. 219, h_c = A_s h_swr + A_g I_g delta_dot (eq. 90) */
+            add_outer(st->J, Is, as, as);
+            add_outer(st->J, Ig, ag, ag);
+            for (i = 0; i < 3; ++i)
+                st->h_c[i] += as[i] * cl->h_swr[j] + ag[i] * Ig * st->delta_dot[j];
+            break;
+        case FX_KIND_GMW: {    /* eq. 211, h_c = A_s h_swa + A_g h_ga (eq. 212) */
+            double hga = Ig * (dot3(ag, st->omega) + st->delta_dot[j]);
+            add_outer(st->J, cl->I_sg[j], as, as);
+            for (i = 0; i < 3; ++i)
+                st->h_c[i] += as[i] * st->h_w[j] + ag[i] * hga;
+            break;
+        }
+        default:
+            return FX_EKIND;
+        }
+    }
+    return FX_OK;
+}
+
+void fx_cluster_Jdot(const fx_cluster *cl, const double *delta, const double *delta_dot, double Jdot[9])
+{
+    int j;
+    zero_n(Jdot, 9);
+    for (j = 0; j < cl->n; ++j) {
+        double as[3], at[3], w;
+        if (cl->kind[j] == FX_KIND_CMG)
+            w = (I_t_of(cl, j) - I_s_of(cl, j)) * delta_dot[j];          /* eq. 240 */
+        else if (cl->kind[j] == FX_KIND_GMW)
+            w = (I_t_of(cl, j) - cl->I_sg[j]) * delta_dot[j];            /* d/dt of eq. 211 */
+        else
+            continue;                                                    /* MW: J_dot = 0 */
+        axes_j(cl, j, delta[j], as, at);
+        add_outer(Jdot, w, as, at);
+        add_outer(Jdot, w, at, as);
+    }
+}
+
+void fx_quat_dcm(const double q[4], double C[9])
+{
+    /* eq. 366: C = (q0^2 - e.e) 1 + 2 e e^T - 2 q0 e^x */
+    const double q0 = q[0], e1 = q[1], e2 = q[2], e3 = q[3];
+    const double s = q0 * q0 - (e1 * e1 + e2 * e2 + e3 * e3);
+    C[0] = s + 2 * e1 * e1;
+    C[1] = 2 * e1 * e2 + 2 * q0 * e3;
+    C[2] = 2 * e1 * e3 - 2 * q0 * e2;
+    C[3] = 2 * e2 * e1 - 2 * q0 * e3;
+    C[4] = s + 2 * e2 * e2;
+    C[5] = 2 * e2 * e3 + 2 * q0 * e1;
+    C[6] = 2 * e3 * e1 + 2 * q0 * e2;
+    C[7] = 2 * e3 * e2 - 2 * q0 * e1;
+    C[8] = s + 2 * e3 * e3;
+}
+
+/* ------------------------------------------------------------------ Jacobi eigen / SVD */
+
+/* the Jacobi rotation t = tan(phi) annihilating the off-diagonal term of a symmetric 2x2
+ * block [[a, g], [g, b]] with the rotation x_p' = c x_p - s x_q, x_q' = s x_p + c x_q */
+static double jacobi_t(double a, double b, double g)
+{
+    double zeta = (b - a) / (2.0 * g);
+    double az = fabs(zeta);
+    double t = (az > 1e150) ? 0.5 / az : 1.0 / (az + sqrt(1.0 + zeta * zeta));
+    return zeta >= 0.0 ? t : -t;
+}
+
+int fx_eig3_sym(const double A[9], double w[3], double V[9])
+{
+    double a[3][3];
+    int i, k, sweep;
+    static const int P[3] = {0, 0, 1}, Q[3] = {1, 2, 2};
+    for (i = 0; i < 3; ++i)
+        for (k = 0; k < 3; ++k) {
+            a[i][k] = 0.5 * (A[3 * i + k] + A[3 * k + i]);
+            V[3 * i + k] = (i == k) ? 1.0 : 0.0;
+        }
+    for (sweep = 0; sweep < 60; ++sweep) {
+        int r, rotated = 0;
+        for (r = 0; r < 3; ++r) {
+            int p = P[r], q = Q[r];
+            double g = a[p][q], t, c, s;
+            if (g == 0.0)
+                continue;
+            if (fabs(a[p][p]) + 1e3 * fabs(g) == fabs(a[p][p])
+                && fabs(a[q][q]) + 1e3 * fabs(g) == fabs(a[q][q])) {
+                a[p][q] = a[q][p] = 0.0;          /* negligible at machine precision */
+                continue;
+            }
+            rotated = 1;
+            t = jacobi_t(a[p][p], a[q][q], g);
+            c = 1.0 / sqrt(1.0 + t * t);
+            s = c * t;
+            for (k = 0; k < 3; ++k) {           /* A J */
+                double akp = a[k][p], akq = a[k][q];
+                a[k][p] = c * akp - s * akq;
+                a[k][q] = s * akp + c * akq;
+            }
+            for (k = 0; k < 3; ++k) {           /* J^T (A J) */
+                double apk = a[p][k], aqk = a[q][k];
+                a[p][k] = c * apk - s * aqk;
+                a[q][k] = s * apk + c * aqk;
+            }
+            a[p][q] = a[q][p] = 0.0;
+            for (k = 0; k < 3; ++k) {           /* V J */
+                double vkp = V[3 * k + p], vkq = V[3 * k + q];
+                V[3 * k + p] = c * vkp - s * vkq;
+                V[3 * k + q] = s * vkp + c * vkq;
+            }
+        }
+        if (!rotated)
+            break;
+    }
+    for (i = 0; i < 3; ++i)
+        w[i] = a[i][i];
+    /* sort descending */
+    for (i = 0; i < 2; ++i) {
+        int m = i;
+        for (k = i + 1; k < 3; ++k)
+            if (w[k] > w[m])
+                m = k;
+        if (m != i) {
+            double t = w[i];
+            w[i] = w[m];
+            w[m] = t;
+            for (k = 0; k < 3; ++k) {
+                t = V[3 * k + i];
+                V[3 * k + i] = V[3 * k + m];
+                V[3 * k + m] = t;
+            }
+        }
+    }
+    return sweep;
+}
+
+int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, double *Bt)
+{
+    double R[3][FX_NMAX];
+    int i, j, k, sweep;
+    static const int P[3] = {0, 0, 1}, Q[3] = {1, 2, 2};
+    if (N < 1 || N > FX_NMAX || !D)
+        return FX_EARG;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < N; ++j)
+            R[i][j] = D[i * N + j];
+        for (k = 0; k < 3; ++k)
+            U[3 * i + k] = (i == k) ? 1.0 : 0.0;
+    }
+    /* One-sided Jacobi: rotate the rows of R = U^T D until they are mutually orthogonal.
+     * Each rotation is the Jacobi rotation of the 2x2 block of the Gram matrix D D^T. */
+    for (sweep = 0; sweep < 60; ++sweep) {
+        int r, rotated = 0;
+        for (r = 0; r < 3; ++r) {
+            int p = P[r], q = Q[r];
+            double a = 0.0, b = 0.0, g = 0.0, t, c, s;
+            for (j = 0; j < N; ++j) {
+                a += R[p][j] * R[p][j];
+                b += R[q][j] * R[q][j];
+                g += R[p][j] * R[q][j];
+            }
+            if (g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b))
+                continue;
+            rotated = 1;
+            t = jacobi_t(a, b, g);
+            c = 1.0 / sqrt(1.0 + t * t);
+            s = c * t;
+            for (j = 0; j < N; ++j) {
+                double rp = R[p][j], rq = R[q][j];
+                R[p][j] = c * rp - s * rq;
+                R[q][j] = s * rp + c * rq;
+            }
+            for (k = 0; k < 3; ++k) {
+                double up = U[3 * k + p], uq = U[3 * k + q];
+                U[3 * k + p] = c * up - s * uq;
+                U[3 * k + q] = s * up + c * uq;
+            }
+        }
+        if (!rotated)
+            break;
+    }
+    for (k = 0; k < 3; ++k) {
+        double s2 = 0.0;
+        for (j = 0; j < N; ++j)
+            s2 += R[k][j] * R[k][j];
+        S[k] = sqrt(s2);
+    }
+    /* sort descending, permuting the rows of R and the columns of U */
+    for (i = 0; i < 2; ++i) {
+        int m = i;
+        for (k = i + 1; k < 3; ++k)
+            if (S[k] > S[m])
+                m = k;
+        if (m != i) {
+            double t = S[i];
+            S[i] = S[m];
+            S[m] = t;
+            for (j = 0; j < N; ++j) {
+                t = R[i][j];
+                R[i][j] = R[m][j];
+                R[m][j] = t;
+            }
+            for (k = 0; k < 3; ++k) {
+                t = U[3 * k + i];
+                U[3 * k + i] = U[3 * k + m];
+                U[3 * k + m] = t;
+            }
+        }
+    }
+    for (j = 0; j < N; ++j)
+        for (k = 0; k < 3; ++k) {
+            if (Bt)
+                Bt[3 * j + k] = R[k][j];
+            if (V_t)
+                V_t[3 * j + k] = (S[k] > 0.0) ? R[k][j] / S[k] : 0.0;
+        }
+    return FX_OK;
+}
+
+/* ------------------------------------------------------------------ Lyapunov law */
+
+double fx_smooth(double tau, double t_r)
+{
+    double s;
+    if (!(t_r > 0.0))
+        return 1.0;
+    if (tau <= 0.0)
+        return 0.0;
+    if (tau >= t_r)
+        return 1.0;
+    s = tau / t_r;
+    return 3.0 * s * s - 2.0 * s * s * s;                   /* eq. 337 */
+}
+
+/* The bracket of eqs. 232 / 243 / 316 (times k_sm).  with_Jdot: include -1/2 J_dot (w + w_f)
+ * (eq. 232; for the CMG split of eq. 236 the term lives in D instead). */
+static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law_state *st,
+                     int with_Jdot, double *v, double *k_sm_out, double *k2_out)
+{
+    double e2[3], K1[9], Jw[3], h[3], gq[3], tmp[3], Jwfd[3];
+    double k_sm, k2 = 0.0;
+    int i;
+    if (!isfinite(pp->k0) || !finite_n(pp->q_f, 4) || !finite_n(pp->omega_f, 3)
+        || !finite_n(pp->omega_f_dot, 3) || !finite_n(pp->K1, 9) || !isfinite(pp->k2)
+        || !isfinite(pp->h_sq) || !isfinite(pp->t_r) || !isfinite(pp->t_start))
+        return FX_ENONFINITE;
+    for (i = 0; i < 3; ++i)
+        e2[i] = st->omega[i] - pp->omega_f[i];                          /* eq. 223 */
+    if (pp->k1_mode == FX_K1_GIVEN) {
+        for (i = 0; i < 9; ++i)
+            K1[i] = pp->K1[i];
+    } else if (pp->k1_mode == FX_K1_CRITICAL) {                        /* eq. 233 */
+        zero_n(K1, 9);
+        for (i = 0; i < 3; ++i) {
+            double a = 2.0 * st->J[4 * i] * pp->k0;
+            if (a < 0.0)
+                return FX_EARG;
+            K1[4 * i] = sqrt(a);
+        }
+    } else {
+        return FX_EARG;
+    }
+    matvec3(K1, e2, v);                                                /* K1 (w - w_f) */
+    GT_times(pp->q_f, st->q, gq);                                      /* G^T(q_f) q */
+    matvec3(st->J, st->omega, Jw);
+    for (i = 0; i < 3; ++i)
+        h[i] = Jw[i] + st->h_c[i];                                     /* h = J w + h_c (eq. 210) */
+    cross3(st->omega, h, tmp);                                         /* w^x (J w + h_c) */
+    matvec3(st->J, pp->omega_f_dot, Jwfd);
+    for (i = 0; i < 3; ++i)
+        v[i] += pp->k0 * gq[i] - Jwfd[i] - tmp[i];
+    if (with_Jdot) {
+        double Jd[9], w2[3], Jdw[3];
+        fx_cluster_Jdot(cl, st->delta, st->delta_dot, Jd);
+        for (i = 0; i < 3; ++i)
+            w2[i] = st->omega[i] + pp->omega_f[i];
+        matvec3(Jd, w2, Jdw);
+        for (i = 0; i < 3; ++i)
+            v[i] -= 0.5 * Jdw[i];                                      /* eq. 232, last term */
+    }
+    if (pp->k2_mode != FX_K2_OFF) {                                    /* eqs. 315, 316, 325 */
+        double hc2 = dot3(st->h_c, st->h_c), hh;
+        if (pp->k2_mode == FX_K2_CONST)
+            k2 = pp->k2;
+        else if (pp->k2_mode == FX_K2_QUAT)
+            k2 = pp->k2 * (1.0 - (pp->q_f[0] * st->q[0] + pp->q_f[1] * st->q[1]
+                                  + pp->q_f[2] * st->q[2] + pp->q_f[3] * st->q[3]));
+        else
+            return FX_EARG;
+        if (k2 < 0.0)
+            return FX_EARG;
+        if (!(hc2 > 0.0))
+            return FX_ESINGULAR;
+        hh = (pp->h_sq > 0.0) ? pp->h_sq : dot3(h, h);
+        for (i = 0; i < 3; ++i)
+            v[i] += k2 * (hh - hc2) * st->h_c[i] / hc2;
+    }
+    k_sm = (pp->t_r > 0.0) ? fx_smooth(st->t - pp->t_start, pp->t_r) : 1.0;   /* eq. 337 */
+    for (i = 0; i < 3; ++i)
+        v[i] *= k_sm;
+    if (k_sm_out)
+        *k_sm_out = k_sm;
+    if (k2_out)
+        *k2_out = k2;
+    return finite_n(v, 3) ? FX_OK : FX_ENONFINITE;
+}
+
+int fx_law_lyapunov(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law_state *st,
+                    double hc_dot[3])
+{
+    int rc;
+    if (!cluster_ok(cl) || !pp || !st || !hc_dot) {
+        if (hc_dot)
+            zero_n(hc_dot, 3);
+        return FX_EARG;
+    }
+    if (!state_finite(cl, st)) {
+        zero_n(hc_dot, 3);
+        return FX_ENONFINITE;
+    }
+    rc = lyap_core(cl, pp, st, 1, hc_dot, 0, 0);
+    if (rc)
+        zero_n(hc_dot, 3);
+    return rc;
+}
+
+/* ------------------------------------------------------------------ MW */
+
+int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const double hc_dot[3],
+                     double *g_w)
+{
+    double A_s[3 * FX_NMAX];
+    int n, i, j, rc;
+    if (!cluster_ok(cl) || !g_w)
+        return FX_EARG;
+    n = cl->n;
+    zero_n(g_w, n);
+    if (!finite_n(hc_dot, 3) || !finite_n(delta, n))
+        return FX_ENONFINITE;
+    fx_axes(cl, delta, A_s, 0, 0);
+    if (dist == FX_DIST_EXACT) {                                        /* eq. 217 */
+        if (n != 3)
+            return FX_EARG;
+        rc = solve3(A_s, hc_dot, g_w);
+        if (rc)
+            zero_n(g_w, n);
+        return rc;
+    }
+    if (dist == FX_DIST_MINNORM) {                                      /* eq. 235 */
+        double M[9], y[3];
+        for (i = 0; i < 3; ++i)
+            for (j = 0; j < 3; ++j) {
+                double s = 0.0;
+                int k;
+                for (k = 0; k < n; ++k)
+                    s += A_s[i * n + k] * A_s[j * n + k];
+                M[3 * i + j] = s;
+            }
+        rc = solve3(M, hc_dot, y);
+        if (rc)
+            return rc;
+        for (j = 0; j < n; ++j)
+            g_w[j] = A_s[j] * y[0] + A_s[n + j] * y[1] + A_s[2 * n + j] * y[2];
+        return FX_OK;
+    }
+    return FX_EARG;
+}
+
+int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st, fx_law_out *out)
+{
+    int rc;
+    if (!out)
+        return FX_EARG;
+    out_zero(out);
+    if (!cluster_ok(cl) || !pp || !st)
+        return FX_EARG;
+    if (!all_kind(cl, FX_KIND_MW))
+        return FX_EKIND;
+    if (!state_finite(cl, st))
+        return FX_ENONFINITE;
+    rc = lyap_core(cl, &pp->lyap, st, 1, out->hc_dot, &out->k_sm, &out->k2);
+    if (rc)
+        return fail(out, rc);
+    rc = fx_mw_distribute(cl, st->delta, pp->dist, out->hc_dot, out->g_w);
+    if (rc)
+        return fail(out, rc);
+    out->l_r[0] = out->hc_dot[0];
+    out->l_r[1] = out->hc_dot[1];
+    out->l_r[2] = out->hc_dot[2];
+    return FX_OK;
+}
+
+/* ------------------------------------------------------------------ CMG steering */
+
+int fx_cmg_BD(const fx_cluster *cl, const double *delta, const double w[3], int d_mode,
+              double *B, double *D)
+{
+    int j, i, n;
+    if (!cluster_ok(cl) || !D)
+        return FX_EARG;
+    if (d_mode != FX_D_FULL && d_mode != FX_D_APPROX)
+        return FX_EARG;
+    n = cl->n;
+    for (j = 0; j < n; ++j) {
+        double as[3], at[3], Ig = I_g_of(cl, j);
+        double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
+        double atw, asw;
+        axes_j(cl, j, delta[j], as, at);
+        atw = dot3(at, w);
+        asw = dot3(as, w);
+        for (i = 0; i < 3; ++i) {
+            if (B)
+                B[i * n + j] = cl->a_g[j][i] * Ig;                        /* eq. 238 */
+            D[i * n + j] = -at[i] * cl->h_swr[j];                        /* eq. 242, 1st term / eq. 272 */
+            if (d_mode == FX_D_FULL)                                     /* eq. 242, 2nd term */
+                D[i * n + j] += f * (as[i] * atw + at[i] * asw);
+        }
+    }
+    return FX_OK;
+}
+
+static double hswr_sq_sum(const fx_cluster *cl)
+{
+    double s = 0.0;
+    int j;
+    for (j = 0; j < cl->n; ++j)
+        s += cl->h_swr[j] * cl->h_swr[j];
+    return s;
+}
+
+double fx_alpha(const fx_cluster *cl, int alpha_mode, double alpha0, double k_sigma, const double *D,
+                int N, const double *S)
+{
+    if (alpha_mode == FX_ALPHA_CONST)
+        return alpha0;
+    if (alpha_mode == FX_ALPHA_DET) {                                   /* eq. 250 */
+        double M[9];
+        int i, j, k;
+        for (i = 0; i < 3; ++i)
+            for (j = 0; j < 3; ++j) {
+                double s = 0.0;
+                for (k = 0; k < N; ++k)
+                    s += D[i * N + k] * D[j * N + k];
+                M[3 * i + j] = s;
+            }
+        return alpha0 * exp(-det3(M));
+    }
+    if (alpha_mode == FX_ALPHA_SIGMA) {                                 /* eqs. 277-282 */
+        double Sl[3], Ul[9], s33, hh = hswr_sq_sum(cl), sig2;
+        if (S) {
+            s33 = S[2];
+        } else {
+            if (fx_svd3n(D, N, Ul, Sl, 0, 0) != FX_OK)
+                return NAN;
+            s33 = Sl[2];
+        }
+        /* sigma33^2 = 3 S33^2 / (h_swr^T h_swr); = (3/N)(S33/h_swr)^2 for equal rotors (eq. 280) */
+        if (!(hh > 0.0))
+            return NAN;
+        sig2 = 3.0 * s33 * s33 / hh;
+        return alpha0 * exp(-k_sigma * sig2);
+    }
+    return NAN;
+}
+
+int fx_cmg_invert(const double *D, int N, int inverse, double alpha, const double l_r[3],
+                  double *delta_dot_des, double S[3], double U[9])
+{
+    double Ul[9], Sl[3], Bt[3 * FX_NMAX];
+    int i, j, k, rc;
+    if (N < 1 || N > FX_NMAX || !delta_dot_des)
+        return FX_EARG;
+    zero_n(delta_dot_des, N);
+    if (!finite_n(D, 3 * N) || !finite_n(l_r, 3) || !isfinite(alpha))
+        return FX_ENONFINITE;
+    rc = fx_svd3n(D, N, Ul, Sl, 0, Bt);
+    if (rc)
+        return rc;
+    if (S)
+        for (i = 0; i < 3; ++i)
+            S[i] = Sl[i];
+    if (U)
+        for (i = 0; i < 9; ++i)
+            U[i] = Ul[i];
+    switch (inverse) {
+    case FX_INV_EXACT:                                                  /* eq. 247 */
+        if (N != 3)
+            return FX_EARG;
+        rc = solve3(D, l_r, delta_dot_des);
+        if (rc)
+            zero_n(delta_dot_des, N);
+        return rc;
+    case FX_INV_PINV:                                                   /* eq. 248 */
+    case FX_INV_SR: {                                                   /* eq. 249 */
+        double M[9], y[3];
+        if (inverse == FX_INV_SR && alpha < 0.0)
+            return FX_EARG;
+        for (i = 0; i < 3; ++i)
+            for (j = 0; j < 3; ++j) {
+                double s = 0.0;
+                for (k = 0; k < N; ++k)
+                    s += D[i * N + k] * D[j * N + k];
+                M[3 * i + j] = s + ((inverse == FX_INV_SR && i == j) ? alpha : 0.0);
+            }
+        rc = solve3(M, l_r, y);
+        if (rc)
+            return rc;
+        for (j = 0; j < N; ++j)
+            delta_dot_des[j] = D[j] * y[0] + D[N + j] * y[1] + D[2 * N + j] * y[2];
+        return FX_OK;
+    }
+    case FX_INV_SDA: {                                                  /* eqs. 262-263 */
+        /* V_t S_SDA^+ U^T l_r = sum_k (D^T u_k) w_k (u_k^T l_r), w = 1/S11^2, 1/S22^2,
+         * (S33/(S33^2 + alpha))/S33 = 1/(S33^2 + alpha): no division by S33. */
+        double wgt[3];
+        if (alpha < 0.0)
+            return FX_EARG;
+        if (!(Sl[1] > 0.0) || !(Sl[1] * Sl[1] > 1e-300))
+            return FX_ESINGULAR;
+        wgt[0] = 1.0 / (Sl[0] * Sl[0]);
+        wgt[1] = 1.0 / (Sl[1] * Sl[1]);
+        if (!(Sl[2] * Sl[2] + alpha > 0.0))
+            return FX_ESINGULAR;
+        wgt[2] = 1.0 / (Sl[2] * Sl[2] + alpha);
+        for (k = 0; k < 3; ++k) {
+            double c = wgt[k] * (Ul[k] * l_r[0] + Ul[3 + k] * l_r[1] + Ul[6 + k] * l_r[2]);
+            for (j = 0; j < N; ++j)
+                delta_dot_des[j] += Bt[3 * j + k] * c;
+        }
+        return finite_n(delta_dot_des, N) ? FX_OK : FX_ESINGULAR;
+    }
+    default:
+        return FX_EARG;
+    }
+}
+
+double fx_spc_F(const fx_cluster *cl, const double *delta, const double *delta_dot, double *grad,
+                double *Hdd)
+{
+    double A_s[3 * FX_NMAX], A_t[3 * FX_NMAX], hs[3] = {0.0, 0.0, 0.0}, href2, m[3] = {0.0, 0.0, 0.0};
+    int n = cl->n, i, j;
+    fx_axes(cl, delta, A_s, A_t, 0);
+    href2 = hswr_sq_sum(cl) / n;
+    for (j = 0; j < n; ++j)
+        for (i = 0; i < 3; ++i)
+            hs[i] += A_s[i * n + j] * cl->h_swr[j];                     /* A_s h_swr (eq. 300) */
+    if (grad)
+        for (j = 0; j < n; ++j) {                                       /* eq. 305 */
+            double atj[3];
+            col3(A_t, n, j, atj);
+            grad[j] = -dot3(hs, atj) * cl->h_swr[j] / href2;
+        }
+    if (Hdd && delta_dot) {                                             /* corrected eq. 308 */
+        for (j = 0; j < n; ++j)
+            for (i = 0; i < 3; ++i)
+                m[i] += A_t[i * n + j] * cl->h_swr[j] * delta_dot[j];   /* sum_j w_j dd_j a_tj */
+        for (j = 0; j < n; ++j) {
+            double atj[3], asj[3];
+            col3(A_t, n, j, atj);
+            col3(A_s, n, j, asj);
+            Hdd[j] = (cl->h_swr[j] * dot3(atj, m) - cl->h_swr[j] * dot3(hs, asj) * delta_dot[j]) / href2;
+        }
+    }
+    return 0.5 * dot3(hs, hs) / href2;                                  /* eq. 302 */
+}
+
+/* delta_ddot (eq. 244 [+ 311]), omega_dot, g_g (corrected eq. 245) from out->delta_dot_des. */
+static int cmg_finish(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
+                      fx_law_out *out)
+{
+    double A_s[3 * FX_NMAX], A_t[3 * FX_NMAX];
+    int n = cl->n, i, j;
+    fx_axes(cl, st->delta, A_s, A_t, 0);
+    for (j = 0; j < n; ++j)                                             /* eq. 244 */
+        out->delta_ddot[j] = sp->K_delta[j] * (out->delta_dot_des[j] - st->delta_dot[j]);
+    if (sp->spc) {                                                      /* eqs. 309-311 */
+        double grad[FX_NMAX], Hdd[FX_NMAX], gg = 0.0, gdd = 0.0, gd = 0.0, dHd = 0.0, r, hh;
+        double Jw[3], h[3];
+        if (!isfinite(sp->zeta) || !isfinite(sp->omega_n) || !isfinite(sp->h_sq))
+            return FX_ENONFINITE;
+        out->F = fx_spc_F(cl, st->delta, st->delta_dot, grad, Hdd);
+        matvec3(st->J, st->omega, Jw);
+        for (i = 0; i < 3; ++i)
+            h[i] = Jw[i] + st->h_c[i];
+        hh = (sp->h_sq > 0.0) ? sp->h_sq : dot3(h, h);
+        out->dF = out->F - 0.5 * hh / (hswr_sq_sum(cl) / n);            /* eq. 309 */
+        for (j = 0; j < n; ++j) {
+            gg += grad[j] * grad[j];
+            gdd += grad[j] * out->delta_ddot[j];
+            gd += grad[j] * st->delta_dot[j];
+            dHd += st->delta_dot[j] * Hdd[j];
+        }
+        /* eq. 311: (dF/dd) dd = -((dFdot/dd) + 2 zeta wn (dF/dd)) delta_dot - wn^2 Delta F,
+         * (dFdot/dd) delta_dot = delta_dot^T H delta_dot.
+         * PROJECT: the servo command is replaced by the nearest delta_ddot satisfying it;
+         * ADD: the minimum-norm solution of eq. 311 is added to the servo command. */
+        r = -(dHd + 2.0 * sp->zeta * sp->omega_n * gd) - sp->omega_n * sp->omega_n * out->dF;
+        if (sp->spc == FX_SPC_ADD)
+            gdd = 0.0;
+        else if (sp->spc != FX_SPC_PROJECT)
+            return FX_EARG;
+        if (gg > 0.0)
+            for (j = 0; j < n; ++j)
+                out->delta_ddot[j] += grad[j] * (r - gdd) / gg;
+    }
+    if (sp->omdot_mode == FX_OMDOT_NEGLECT) {
+        zero_n(out->omega_dot, 3);
+    } else if (sp->omdot_mode == FX_OMDOT_GIVEN) {
+        for (i = 0; i < 3; ++i)
+            out->omega_dot[i] = st->omega_dot[i];
+    } else if (sp->omdot_mode == FX_OMDOT_RIGID) {
+        /* eq. 213: J w_dot = -w^x (J w + h_c) - J_dot w - h_c_dot, with
+         * h_c_dot = -A_t diag(h_swr) delta_dot + A_g I_g delta_ddot (eq. 220). */
+        double Jd[9], Jw[3], h[3], rhs[3], t1[3], Jdw[3];
+        int rc;
+        fx_cluster_Jdot(cl, st->delta, st->delta_dot, Jd);
+        matvec3(st->J, st->omega, Jw);
+        for (i = 0; i < 3; ++i)
+            h[i] = Jw[i] + st->h_c[i];
+        cross3(st->omega, h, t1);
+        matvec3(Jd, st->omega, Jdw);
+        for (i = 0; i < 3; ++i) {
+            double hcd = 0.0;
+            for (j = 0; j < n; ++j)
+                hcd += -A_t[i * n + j] * cl->h_swr[j] * st->delta_dot[j]
+                     + cl->a_g[j][i] * I_g_of(cl, j) * out->delta_ddot[j];
+            rhs[i] = -t1[i] - Jdw[i] - hcd;
+        }
+        rc = solve3(st->J, rhs, out->omega_dot);
+        if (rc)
+            return rc;
+    } else {
+        return FX_EARG;
+    }
+    for (j = 0; j < n; ++j) {                                           /* eq. 245, corrected */
+        double as[3], at[3], Ig = I_g_of(cl, j);
+        col3(A_s, n, j, as);
+        col3(A_t, n, j, at);
+        out->g_g[j] = Ig * out->delta_ddot[j] + Ig * dot3(cl->a_g[j], out->omega_dot)
+                    - ((I_t_of(cl, j) - I_s_of(cl, j)) * dot3(as, st->omega) - cl->h_swr[j])
+                      * dot3(at, st->omega);
+    }
+    return (finite_n(out->g_g, n) && finite_n(out->delta_ddot, n)) ? FX_OK : FX_ENONFINITE;
+}
+
+static int steer_ok(const fx_steer_params *sp, int n)
+{
+    return isfinite(sp->alpha0) && isfinite(sp->k_sigma) && finite_n(sp->K_delta, n);
+}
+
+int fx_cmg_steer(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
+                 const double omega_f[3], const double l_r[3], int d_mode_override, fx_law_out *out)
+{
+    double D[3 * FX_NMAX], w[3];
+    int n, i, rc, d_mode;
+    if (!out)
+        return FX_EARG;
+    if (!cluster_ok(cl) || !sp || !st || !l_r)
+        return fail(out, FX_EARG);
+    if (!all_kind(cl, FX_KIND_CMG))
+        return fail(out, FX_EKIND);
+    n = cl->n;
+    if (!state_finite(cl, st) || !finite_n(l_r, 3) || !steer_ok(sp, n)
+        || (omega_f && !finite_n(omega_f, 3)))
+        return fail(out, FX_ENONFINITE);
+    for (i = 0; i < 3; ++i) {
+        w[i] = st->omega[i] + (omega_f ? omega_f[i] : 0.0);
+        out->l_r[i] = l_r[i];
+    }
+    d_mode = (d_mode_override >= 0) ? d_mode_override : sp->d_mode;
+    rc = fx_cmg_BD(cl, st->delta, w, d_mode, 0, D);
+    if (rc)
+        return fail(out, rc);
+    /* the SVD is needed by alpha (eq. 282) and SDA; computed always for the diagnostics */
+    rc = fx_svd3n(D, n, out->U, out->S, 0, 0);
+    if (rc)
+        return fail(out, rc);
+    out->alpha = fx_alpha(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S);
+    if (!isfinite(out->alpha))
+        return fail(out, FX_EARG);
+    rc = fx_cmg_invert(D, n, sp->inverse, out->alpha, l_r, out->delta_dot_des, 0, 0);
+    if (rc)
+        return fail(out, rc);
+    rc = cmg_finish(cl, sp, st, out);
+    if (rc)
+        return fail(out, rc);
+    return FX_OK;
+}
+
+int fx_law_cmg(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st, fx_law_out *out)
+{
+    double l_r[3], k_sm, k2;
+    int rc;
+    if (!out)
+        return FX_EARG;
+    out_zero(out);
+    if (!cluster_ok(cl) || !pp || !st)
+        return FX_EARG;
+    if (!all_kind(cl, FX_KIND_CMG))
+        return FX_EKIND;
+    if (!state_finite(cl, st))
+        return FX_ENONFINITE;
+    rc = lyap_core(cl, &pp->lyap, st, 0, l_r, &k_sm, &k2);              /* eq. 243 (+315) */
+    if (rc)
+        return fail(out, rc);
+    rc = fx_cmg_steer(cl, &pp->steer, st, pp->lyap.omega_f, l_r, -1, out);
+    if (rc)
+        return rc;
+    out->k_sm = k_sm;
+    out->k2 = k2;
+    return FX_OK;
+}
+
+/* ------------------------------------------------------------------ open loop */
+
+void fx_h_final(const double q0[4], const double qf[4], const double h0[3], double hf[3])
+{
+    double C0[9], Cf[9], hi[3];
+    int i;
+    fx_quat_dcm(q0, C0);
+    fx_quat_dcm(qf, Cf);
+    for (i = 0; i < 3; ++i)                                             /* h_i = C_0^T h_0 */
+        hi[i] = C0[i] * h0[0] + C0[3 + i] * h0[1] + C0[6 + i] * h0[2];
+    matvec3(Cf, hi, hf);                                                /* eq. 331 */
+}
+
+double fx_theta_spm(const double h0[3], const double hf[3])
+{
+    double c = dot3(h0, hf) / (sqrt(dot3(h0, h0)) * sqrt(dot3(hf, hf)));
+    if (c > 1.0)
+        c = 1.0;
+    if (c < -1.0)
+        c = -1.0;
+    return acos(c);                                                     /* eq. 333 */
+}
+
+double fx_ol_profile(double tau, double t_man, double t_r)
+{
+    if (!(t_man > 0.0) || tau < 0.0 || tau >= t_man)
+        return 0.0;
+    if (!(t_r > 0.0))
+        return 1.0;
+    return fx_smooth(tau, t_r) * fx_smooth(t_man - tau, t_r) * t_man / (t_man - t_r);
+}
+
+int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st, fx_law_out *out)
+{
+    double r;
+    int n, i, j, rc;
+    if (!out)
+        return FX_EARG;
+    out_zero(out);
+    if (!cluster_ok(cl) || !pp || !st)
+        return FX_EARG;
+    n = cl->n;
+    if (!state_finite(cl, st) || !isfinite(pp->t_start) || !isfinite(pp->t_man) || !isfinite(pp->t_r))
+        return FX_ENONFINITE;
+    if (!(pp->t_man > 0.0) || (pp->t_r > 0.0 && pp->t_r > 0.5 * pp->t_man))
+        return FX_EARG;
+    r = fx_ol_profile(st->t - pp->t_start, pp->t_man, pp->t_r);
+    out->k_sm = r;
+    switch (pp->kind) {
+    case FX_OL_DIRECT_MW:                                               /* eq. 332 */
+        if (!all_kind(cl, FX_KIND_MW))
+            return FX_EKIND;
+        if (!finite_n(pp->h_0, 3) || !finite_n(pp->h_final, 3))
+            return FX_ENONFINITE;
+        for (i = 0; i < 3; ++i)
+            out->hc_dot[i] = out->l_r[i] = r * (pp->h_final[i] - pp->h_0[i]) / pp->t_man;
+        rc = fx_mw_distribute(cl, st->delta, pp->dist, out->hc_dot, out->g_w);
+        return rc ? fail(out, rc) : FX_OK;
+    case FX_OL_SPM: {                                                   /* eqs. 334-335 */
+        double e[3], ne, hcd[3];
+        if (!finite_n(pp->h_final, 3) || !isfinite(pp->theta_spm))
+            return FX_ENONFINITE;
+        cross3(st->h_c, pp->h_final, e);
+        ne = sqrt(dot3(e, e));
+        if (ne > 0.0 && r != 0.0) {
+            for (i = 0; i < 3; ++i)
+                e[i] /= ne;
+            cross3(e, st->h_c, hcd);
+            for (i = 0; i < 3; ++i)
+                hcd[i] *= r * pp->theta_spm / pp->t_man;
+        } else {
+            /* h_c parallel to h_final: e_spm undefined.  Arrived (same sense): no rate.
+             * Antiparallel while the maneuver runs: the plane of eq. 334 is undefined. */
+            if (r != 0.0 && pp->theta_spm != 0.0 && dot3(st->h_c, pp->h_final) < 0.0)
+                return FX_ESINGULAR;
+            zero_n(hcd, 3);
+        }
+        for (i = 0; i < 3; ++i)
+            out->hc_dot[i] = hcd[i];
+        if (all_kind(cl, FX_KIND_MW)) {
+            rc = fx_mw_distribute(cl, st->delta, pp->dist, hcd, out->g_w);
+            for (i = 0; i < 3; ++i)
+                out->l_r[i] = hcd[i];
+            return rc ? fail(out, rc) : FX_OK;
+        }
+        if (all_kind(cl, FX_KIND_CMG)) {
+            /* h_c_dot = -A_t diag(h_swr) delta_dot + B delta_ddot (eq. 220): the demand is
+             * met through D of eq. 272 (B delta_ddot tolerated, as in Sec. 5.2). */
+            double k_sm = out->k_sm;
+            rc = fx_cmg_steer(cl, &pp->steer, st, 0, hcd, FX_D_APPROX, out);
+            if (rc)
+                return rc;
+            for (i = 0; i < 3; ++i)
+                out->hc_dot[i] = hcd[i];
+            out->k_sm = k_sm;
+            return FX_OK;
+        }
+        return FX_EKIND;
+    }
+    case FX_OL_DIRECT_CMG: {                                            /* eq. 338 */
+        double D[3 * FX_NMAX], w[3];
+        if (!all_kind(cl, FX_KIND_CMG))
+            return FX_EKIND;
+        if (!finite_n(pp->delta_0, n) || !finite_n(pp->delta_final, n) || !steer_ok(&pp->steer, n))
+            return FX_ENONFINITE;
+        for (j = 0; j < n; ++j)
+            out->delta_dot_des[j] = r * (pp->delta_final[j] - pp->delta_0[j]) / pp->t_man;
+        for (i = 0; i < 3; ++i)
+            w[i] = st->omega[i];
+        rc = fx_cmg_BD(cl, st->delta, w, FX_D_APPROX, 0, D);            /* diagnostics only */
+        if (!rc)
+            rc = fx_svd3n(D, n, out->U, out->S, 0, 0);
+        if (!rc)
+            rc = cmg_finish(cl, &pp->steer, st, out);
+        if (rc)
+            return fail(out, rc);
+        for (i = 0; i < 3; ++i) {                                       /* h_c_dot of eq. 220 */
+            double s = 0.0;
+            for (j = 0; j < n; ++j)
+                s += D[i * n + j] * st->delta_dot[j] + cl->a_g[j][i] * I_g_of(cl, j) * out->delta_ddot[j];
+            out->hc_dot[i] = s;
+        }
+        return FX_OK;
+    }
+    default:
+        return FX_EARG;
+    }
+}
+
+/* ------------------------------------------------------------------ closed-loop adapter */
+
+int fx_loop_law(void *ctx, double t, const double *x, double *u)
+{
+    fx_loop *L = (fx_loop *)ctx;
+    const fx_cluster *cl;
+    fx_law_state *st;
+    int rc, j, i, g = 0, s = 0;
+    if (!L || !L->cl || !cluster_ok(L->cl) || !L->velocities || !u || L->nu < 0)
+        return FX_EARG;
+    cl = L->cl;
+    st = &L->st;
+    zero_n(u, L->nu);
+    L->ncalls++;
+    rc = L->velocities(x, L->p, L->vbar, L->vwork);
+    if (rc) {
+        L->rc = FX_EMODEL;
+        return FX_EMODEL;
+    }
+    st->t = t;
+    for (i = 0; i < 3; ++i)
+        st->omega[i] = L->vbar[L->v_omega + i];
+    for (i = 0; i < 4; ++i)
+        st->q[i] = (L->x_q >= 0) ? x[L->x_q + i] : (i == 0 ? 1.0 : 0.0);
+    for (j = 0; j < cl->n; ++j) {
+        int gimballed = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
+        int spin = (cl->kind[j] == FX_KIND_MW || cl->kind[j] == FX_KIND_GMW);
+        if (gimballed) {
+            st->delta[j] = x[L->x_delta + g];
+            st->delta_dot[j] = L->vbar[L->v_ddot + g];
+        } else {
+            st->delta[j] = cl->delta0[j];
+            st->delta_dot[j] = 0.0;
+        }
+        st->h_w[j] = spin ? x[L->x_hswa + s] : 0.0;
+        g += gimballed;
+        s += spin;
+    }
+    if (L->have_prev && t > L->t_prev) {                                /* backward difference */
+        for (i = 0; i < 3; ++i)
+            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / (t - L->t_prev);
+    } else if (!L->have_prev) {
+        zero_n(st->omega_dot, 3);
+    }
+    if (!L->have_prev || t != L->t_prev) {
+        L->t_prev = t;
+        for (i = 0; i < 3; ++i)
+            L->omega_prev[i] = st->omega[i];
+        L->have_prev = 1;
+    }
+    rc = fx_state_complete(cl, L->I_body, st);
+    if (!rc) {
+        switch (L->family) {
+        case FX_FAM_MW:
+            rc = fx_law_mw(cl, (const fx_mw_params *)L->params, st, &L->out);
+            break;
+        case FX_FAM_CMG:
+            rc = fx_law_cmg(cl, (const fx_cmg_params *)L->params, st, &L->out);
+            break;
+        case FX_FAM_OPENLOOP:
+            rc = fx_law_openloop(cl, (const fx_ol_params *)L->params, st, &L->out);
+            break;
+        default:
+            rc = FX_EARG;
+        }
+    }
+    L->rc = rc;
+    if (rc)
+        return rc;
+    g = s = 0;
+    for (j = 0; j < cl->n; ++j) {
+        int gimballed = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
+        int spin = (cl->kind[j] == FX_KIND_MW || cl->kind[j] == FX_KIND_GMW);
+        if (gimballed && L->u_gg >= 0)
+            u[L->u_gg + g] = L->out.g_g[j];
+        if (spin && L->u_gw >= 0)
+            u[L->u_gw + s] = L->out.g_w[j];
+        g += gimballed;
+        s += spin;
+    }
+    return FX_OK;
+}
+
+size_t fx_laws_sizeof(int which)
+{
+    switch (which) {
+    case 0: return sizeof(fx_cluster);
+    case 1: return sizeof(fx_law_state);
+    case 2: return sizeof(fx_lyap_params);
+    case 3: return sizeof(fx_law_out);
+    case 4: return sizeof(fx_mw_params);
+    case 5: return sizeof(fx_steer_params);
+    case 6: return sizeof(fx_cmg_params);
+    case 7: return sizeof(fx_ol_params);
+    case 8: return sizeof(fx_loop);
+    default: return 0;
+    }
+}
