@@ -1,0 +1,225 @@
+"""``equations.md``: the generated equations in readable form (Markdown + LaTeX).
+
+Everything comes from the :class:`derive.model.Model` and is printed with ``sympy.latex``.
+Expressions above ``MAX_OPS`` sympy operations are summarised by their operation count
+instead of printed (the Hubble Phi's rigid block alone has ~4000 operations per entry),
+which keeps the file to a few hundred kilobytes.  The generalized forces are written
+compactly through Phi and p0 -- exact, since T is quadratic in the velocities:
+T = 1/2 vbar^T Phi vbar + p0^T vbar + T0, so dT/dq = 1/2 vbar^T (dPhi/dq) vbar + (dp0/dq)^T vbar
++ dT0/dq (T0 = T at vbar = 0; tests/test_emit_casadi.py checks the identities numerically).
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+
+from .manifest import generator_version
+
+MAX_OPS = 120
+TEMPLATE = "equations.md.j2"
+TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
+
+_GREEK = {"alpha", "beta", "gamma", "delta", "epsilon", "theta", "lambda", "mu", "nu", "xi",
+          "rho", "sigma", "tau", "phi", "psi", "omega"}
+
+
+def tex_name(name: str) -> str:
+    """LaTeX for a flexmex variable name: omega_swr_1 -> \\omega_{\\mathrm{swr},1}, ..."""
+    parts = name.split("_")
+    head, subs = parts[0], [s for s in parts[1:] if s]
+    dot = "dot" in subs
+    if dot:
+        subs.remove("dot")
+    m = re.fullmatch(r"([A-Za-z]+?)(\d+)", head)
+    if m:
+        head, subs = m.group(1), [m.group(2)] + subs
+    h = "\\" + head if head in _GREEK else head
+    if dot:
+        h = f"\\dot{{{h}}}"
+
+    def sub(s: str) -> str:
+        if s in _GREEK:
+            return "\\" + s
+        if s.isdigit() or len(s) == 1 or set(s) <= set("xyz"):
+            return s
+        return f"\\mathrm{{{s}}}"
+
+    return h + ("_{" + ",".join(sub(s) for s in subs) + "}" if subs else "")
+
+
+class _Tex:
+    def __init__(self, model):
+        syms = {}
+        for group in (model.states, model.inputs, model.params, model.velocities):
+            for v in group:
+                syms[v.symbol] = tex_name(v.name)
+        self.names = syms
+
+    def __call__(self, expr) -> str:
+        s = sp.latex(sp.sympify(expr), symbol_names=self.names)
+        return s.replace("|", "\\vert ")
+
+    def sym(self, var) -> str:
+        return self.names[var.symbol]
+
+
+def _dot(t: str) -> str:
+    """\\dot over the head of a subscripted LaTeX name: h_{x} -> \\dot{h}_{x}."""
+    if t.startswith("\\dot{"):
+        return f"\\frac{{d}}{{dt}}{t}"
+    head, sep, rest = t.partition("_{")
+    return f"\\dot{{{head}}}{sep}{rest}"
+
+
+def _ops(expr) -> int:
+    return int(sp.count_ops(expr))
+
+
+def _entry(tex: _Tex, expr) -> dict:
+    n = _ops(expr)
+    return {"ops": n, "tex": tex(expr) if n <= MAX_OPS else None}
+
+
+def context(model, source: str, sha256: str) -> dict:
+    """The template's data (plain dicts/lists/strings)."""
+    tex = _Tex(model)
+    sc = model.spacecraft
+    vel = model.velocities
+    nv = len(vel)
+    vbar = list(model.vbar)
+    zero_v = {s: 0 for s in vbar}
+
+    def var_rows(vars_, with_default=False):
+        return [{"index": i, "name": v.name, "tex": tex.sym(v), "unit": v.unit, "meaning": v.meaning,
+                 "default": repr(float(v.default)) if with_default else None}
+                for i, v in enumerate(vars_)]
+
+    # ---- energy ---------------------------------------------------------------------------
+    T0 = model.T.xreplace(zero_v)
+    energy = {
+        "T_ops": _ops(model.T),
+        "T0": _entry(tex, T0),
+        "V": [{"name": a.name, "index": a.index, **_entry(tex, Va)}
+              for a, Va in zip(model.appendages, model.V_appendages)],
+        "E_ops": _ops(model.E),
+        # the compact generalized forces below omit dT0/dq: say so only when it is true
+        "T0_const": not any(T0.has(c) for c in [d.delta for d in model.devices if d.gimballed]
+                            + [s for a in model.appendages for s in a.nu]),
+    }
+
+    # ---- Phi -----------------------------------------------------------------------------------
+    from .casadi import block_structure
+
+    st = block_structure(model.Phi)
+    pattern = st["pattern"]
+    pat_lines = []
+    for i in range(nv):
+        pat_lines.append("".join("X" if pattern[i][j] else "." for j in range(nv)) + f"  {i:2d} {vel[i].name}")
+    entries = []
+    for i in range(nv):
+        for j in range(i, nv):
+            if pattern[i][j]:
+                entries.append({"i": i, "j": j, "row": tex.sym(vel[i]), "col": tex.sym(vel[j]),
+                                **_entry(tex, model.Phi[i, j])})
+    p0 = [{"i": i, "row": tex.sym(vel[i]), **_entry(tex, model.p0[i])}
+          for i in range(nv) if model.p0[i] != 0]
+    blocks = [{"indices": b, "names": [vel[k].name for k in b]} for b in st["blocks"]]
+    phi = {"pattern": pat_lines, "entries": entries, "p0": p0, "blocks": blocks,
+           "rigid": [vel[k].name for k in st["rigid"]], "nnz": sum(map(sum, pattern)),
+           "ops": sum(e["ops"] for e in entries)}
+
+    # ---- generalized forces --------------------------------------------------------------------
+    def depends(c):
+        return [f"({i},{j})" for i in range(nv) for j in range(i, nv)
+                if pattern[i][j] and model.Phi[i, j].has(c)]
+
+    gim = [d for d in model.devices if d.gimballed]
+    forces = []
+    for d, Q in zip(gim, model.Q_delta):
+        dp0 = [vel[i].name for i in range(nv) if model.p0[i].has(d.delta)]
+        forces.append({"kind": "delta", "name": f"Q_delta_{d.index}", "q": tex_name(d.delta.name),
+                       "ops": _ops(Q), "phi_entries": depends(d.delta), "p0_entries": dp0,
+                       "minus_dV": None})
+    k = 0
+    for a in model.appendages:
+        Va = model.V_appendages[a.index - 1]
+        for s in a.nu:
+            Q = model.Q_nu[k]
+            k += 1
+            forces.append({"kind": "nu", "name": f"Q_{s.name}", "q": tex_name(s.name), "ops": _ops(Q),
+                           "phi_entries": depends(s), "p0_entries": [v.name for i, v in enumerate(vel)
+                                                                   if model.p0[i].has(s)],
+                           "minus_dV": tex(-Va.diff(s))})
+
+    # ---- first-order equations -----------------------------------------------------------------
+    gg = {d.index: s for d, s in zip(gim, [v.symbol for v in model.inputs if v.name.startswith("g_g_")])}
+    q_of_state = {}
+    for i, d in enumerate(gim):
+        q_of_state[f"h_ga_{d.index}"] = (i, "delta", d)
+    k = 0
+    for a in model.appendages:
+        for s in a.h_nu:
+            q_of_state[s.name] = (k, "nu", s)
+            k += 1
+    rows = []
+    for var, expr in zip(model.states, model.xdot):
+        lhs = _dot(tex.sym(var))
+        compact = None
+        if var.name in q_of_state:
+            idx, kind, obj = q_of_state[var.name]
+            if kind == "delta":
+                g = gg[obj.index]
+                if expr - g == model.Q_delta[idx] or sp.expand(expr - g - model.Q_delta[idx]) == 0:
+                    compact = f"Q_{{{tex_name(obj.delta.name)}}} + {tex(g)}"
+            else:
+                if expr == model.Q_nu[idx]:
+                    compact = f"Q_{{{tex_name(obj.name.replace('h_nu', 'nu'))}}}"
+        n = _ops(expr)
+        rows.append({"name": var.name, "lhs": lhs, "compact": compact, "ops": n,
+                     "tex": tex(expr) if (compact is None and n <= MAX_OPS) else None})
+
+    outputs = [{"index": i, "name": o[0], "tex": tex_name(o[0]), "unit": o[2], "meaning": o[3],
+                **_entry(tex, o[1])} for i, o in enumerate(model.outputs)]
+
+    return {
+        "name": model.name,
+        "description": sc.description,
+        "source": source,
+        "sha256": sha256,
+        "version": generator_version(),
+        "max_ops": MAX_OPS,
+        "devices": [{"index": d.index, "name": d.name, "kind": d.kind} for d in model.devices],
+        "appendages": [{"index": a.index, "name": a.name, "modes": len(a.nu)} for a in model.appendages],
+        "states": var_rows(model.states),
+        "inputs": var_rows(model.inputs),
+        "params": var_rows(model.params, with_default=True),
+        "velocities": var_rows(model.velocities),
+        "vbar_tex": ", ".join(tex.sym(v) for v in vel),
+        "energy": energy,
+        "phi": phi,
+        "forces": forces,
+        "rows": rows,
+        "power": _entry(tex, model.power),
+        "outputs": outputs,
+        "has_cmg": any(d.kind == "cmg" for d in model.devices),
+    }
+
+
+def environment(template_dir: Path | None = None) -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir or TEMPLATE_DIR)),
+                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
+                              trim_blocks=True, lstrip_blocks=True, autoescape=False)
+
+
+def render(model, source: str, sha256: str, template_dir: Path | None = None) -> bytes:
+    text = environment(template_dir).get_template(TEMPLATE).render(**context(model, source, sha256))
+    if not text.endswith("\n"):
+        text += "\n"
+    return text.encode("utf-8")
+
+
+def emit(model, source: str, sha256: str) -> dict[str, bytes]:
+    return {"equations.md": render(model, source, sha256)}

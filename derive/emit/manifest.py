@@ -1,0 +1,143 @@
+"""``manifest.json``: what was generated, from what, by what, and the variable layout.
+
+Deterministic: ``json.dumps(sort_keys=True, indent=2)`` plus a trailing newline; no
+timestamps, no absolute paths, no host information.  Floats are written with Python's
+shortest round-trip repr.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+from importlib import metadata
+
+FORMAT = "flexmex-manifest"
+FORMAT_VERSION = 1
+
+DEPENDENCIES = ("casadi", "jinja2", "numpy", "sympy")
+
+# The generated C ABI (docs/INTERFACES.md).
+C_RETURN_CODES = (             # (code, macro suffix: <NAME>_<suffix> in <name>.h, meaning)
+    (0, "OK", "success"),
+    (1, "ERR_NONFINITE", "non-finite input: an element of x, u or p is NaN or +-Inf"),
+    (2, "ERR_NOT_PD", "Phi is not positive definite at this state and these parameters"),
+)
+C_FUNCTIONS = (
+    ("rhs", ("x", "u", "p"), ("xdot",)),
+    ("phi", ("x", "p"), ("Phi",)),
+    ("velocities", ("x", "p"), ("vbar",)),
+    ("energy", ("x", "p"), ("TV",)),
+    ("power", ("x", "u", "p"), ("P",)),
+    ("outputs", ("x", "p"), ("y",)),
+    ("default_params", (), ("p",)),
+)
+
+
+def generator_version() -> str:
+    import derive
+
+    v = getattr(derive, "__version__", None)
+    if v:
+        return str(v)
+    try:
+        return metadata.version("flexmex")
+    except metadata.PackageNotFoundError:       # pragma: no cover - not installed
+        return "unknown"
+
+
+def dependency_versions() -> dict[str, str]:
+    out = {}
+    for name in DEPENDENCIES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:   # pragma: no cover
+            out[name] = "missing"
+    return out
+
+
+def _vars(vars_, with_default=False) -> list[dict]:
+    rows = []
+    for i, v in enumerate(vars_):
+        row = {"index": i, "name": v.name, "unit": v.unit, "meaning": v.meaning}
+        if with_default:
+            row["default"] = float(v.default)
+        rows.append(row)
+    return rows
+
+
+def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None,
+          casadi_functions: dict | None = None) -> dict:
+    """The manifest as a plain dict.
+
+    ``source`` is the spacecraft file's repo-relative path, ``files`` the other generated
+    files (name -> bytes; their SHA-256 are recorded), ``casadi_functions`` name -> Function
+    (their input/output names and shapes are recorded).
+    """
+    sc = model.spacecraft
+    name = model.name
+    devs = [{"index": d.index, "name": d.name, "kind": d.kind,
+             "gimballed": d.gimballed, "free_spin": d.free_spin} for d in model.devices]
+    apps = [{"index": a.index, "name": a.name, "modes": len(a.nu)} for a in model.appendages]
+    outputs = [{"index": i, "name": o[0], "unit": o[2], "meaning": o[3]}
+               for i, o in enumerate(model.outputs)]
+    man = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "generator": {"name": "flexmex", "version": generator_version(),
+                      "dependencies": dependency_versions()},
+        "spacecraft": {"name": name, "description": sc.description, "source": source, "sha256": sha256},
+        "structure": {"devices": devs, "appendages": apps},
+        "dimensions": {"nx": len(model.states), "nu": len(model.inputs), "np": len(model.params),
+                       "nv": len(model.velocities), "ny": len(model.outputs)},
+        "states": _vars(model.states),
+        "inputs": _vars(model.inputs),
+        "parameters": _vars(model.params, with_default=True),
+        "velocities": _vars(model.velocities),
+        # pbar = Phi vbar + p0: the momentum states conjugate to the velocities, in vbar order
+        "momenta": [{"index": i, "name": s.name, "state_index": model.index(s.name),
+                     "velocity": v.name} for i, (s, v) in enumerate(zip(model.pbar, model.velocities))],
+        "outputs": outputs,
+        "c": {
+            "header": f"{name}.h",
+            "source": f"{name}.c",
+            "return_codes": [{"code": c, "macro": f"{name.upper()}_{n}", "meaning": m}
+                             for c, n, m in C_RETURN_CODES],
+            "functions": [{"name": f"{name}_{fn}", "inputs": list(i), "outputs": list(o)}
+                          for fn, i, o in C_FUNCTIONS],
+            "layout": "Phi is written row-major (NV*NV); TV = [T, V]",
+        },
+    }
+    header = (files or {}).get(f"{name}.h")
+    if header is not None:
+        m = re.search(rb"#define\s+" + name.upper().encode() + rb"_NWORK\s+(\d+)", header)
+        if m:
+            man["c"]["nwork"] = int(m.group(1))
+    else:
+        man["c"]["generated"] = False
+    if casadi_functions is not None:
+        from . import casadi as ce
+
+        fns = []
+        for fname, f in casadi_functions.items():
+            fns.append({
+                "name": fname,
+                "inputs": [{"name": f.name_in(i), "shape": list(f.size_in(i))} for i in range(f.n_in())],
+                "outputs": [{"name": f.name_out(i), "shape": list(f.size_out(i))} for i in range(f.n_out())],
+                "stored": fname in ce.SERIALIZED,
+            })
+        man["casadi"] = {
+            "file": f"{name}.casadi",
+            "format": "casadi.StringSerializer encoding of one list of Functions "
+                      "(= casadi.FileSerializer; read with casadi.FileDeserializer(path).unpack() "
+                      "or derive.emit.casadi.load); functions with stored=false are rebuilt by AD "
+                      "from rhs on load",
+            "functions": fns,
+        }
+    if files is not None:
+        man["files"] = {k: {"bytes": len(v), "sha256": hashlib.sha256(v).hexdigest()}
+                        for k, v in sorted(files.items())}
+    return man
+
+
+def render(man: dict) -> bytes:
+    return (json.dumps(man, sort_keys=True, indent=2, ensure_ascii=False) + "\n").encode("utf-8")

@@ -1,0 +1,235 @@
+"""Spacecraft files -> ``<out>/<name>/`` (C, CasADi, manifest, equations), atomically.
+
+``generate`` first renders every spacecraft into a temporary sibling directory
+``<out>/.<name>.tmp-*`` (all of them, before touching any committed output), then swaps each
+into place: on Linux with ``renameat2(RENAME_EXCHANGE)`` -- one atomic step, the old
+directory is never missing -- elsewhere by renaming the old directory aside, renaming the
+new one in and deleting the old one (restored if the second rename fails).  A failed or
+interrupted run therefore leaves the previous files intact (at worst a stray hidden
+``.<name>.tmp-*`` / ``.<name>.old-*`` directory).
+
+``check_up_to_date`` renders into a temporary directory and compares byte for byte.
+
+Output is machine independent: the spacecraft's path is written relative to the repository
+(``configs/hubble.toml``), nothing depends on time, host, hash seed or absolute paths.
+"""
+from __future__ import annotations
+
+import ctypes
+import errno
+import importlib
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+from . import casadi as casadi_emit
+from . import equations_md
+from . import manifest
+
+REPO = Path(__file__).resolve().parents[2]
+CONFIG_DIR = REPO / "configs"
+
+MANIFEST = "manifest.json"
+
+
+class GenerateError(RuntimeError):
+    pass
+
+
+def source_path(path) -> str:
+    """The spacecraft file's path as written into the outputs: relative to the repository
+    (POSIX separators), else relative to the working directory, else the bare file name."""
+    p = Path(path).resolve()
+    for base in (REPO, Path.cwd().resolve()):
+        try:
+            return p.relative_to(base).as_posix()
+        except ValueError:
+            continue
+    return p.name
+
+
+def default_configs() -> list[Path]:
+    return sorted(CONFIG_DIR.glob("*.toml"))
+
+
+def c_emitter():
+    """``derive.emit.c.emit`` or None while the C emitter is not there."""
+    try:
+        c = importlib.import_module(f"{__package__}.c")
+    except ModuleNotFoundError as e:
+        if e.name == f"{__package__}.c":
+            return None
+        raise
+    return getattr(c, "emit", None)
+
+
+# ----------------------------------------------------------------------------- rendering
+
+def render(model, source: str, sha256: str) -> dict[str, bytes]:
+    """All files of one spacecraft: name -> bytes (manifest last, it hashes the others)."""
+    files: dict[str, bytes] = {}
+    cm = casadi_emit.build(model)
+    files[f"{model.name}.casadi"] = casadi_emit.serialize(cm.functions)
+    emit_c = c_emitter()
+    if emit_c is not None:
+        c_files = emit_c(model, source, sha256)
+        expected = {f"{model.name}.h", f"{model.name}.c"}
+        if not isinstance(c_files, dict) or not expected <= set(c_files) or MANIFEST in c_files:
+            raise GenerateError(f"C emitter returned {sorted(c_files) if isinstance(c_files, dict) else c_files!r}, "
+                                f"expected {sorted(expected)}")
+        files.update(c_files)
+    files.update(equations_md.emit(model, source, sha256))
+    for k, v in files.items():
+        if not isinstance(v, bytes):
+            raise GenerateError(f"{k}: emitter returned {type(v).__name__}, expected bytes")
+    man = manifest.build(model, source, sha256, files=files, casadi_functions=cm.functions)
+    files[MANIFEST] = manifest.render(man)
+    return files
+
+
+def render_config(path, modes: int | None = None) -> tuple[str, dict[str, bytes]]:
+    from ..model import derive
+    from ..spec import load_spacecraft
+
+    sc = load_spacecraft(path, modes_override=modes)
+    model = derive(sc)
+    return sc.name, render(model, source_path(path), sc.sha256)
+
+
+# ----------------------------------------------------------------------------- writing
+
+def _fsync_dir(path: Path) -> None:
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def _write_tree(dest: Path, files: dict[str, bytes]) -> None:
+    for name, data in sorted(files.items()):
+        if "/" in name or "\\" in name or name.startswith("."):
+            raise GenerateError(f"bad output file name {name!r}")
+        with open(dest / name, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+    os.chmod(dest, 0o755)
+    _fsync_dir(dest)
+
+
+_RENAME_EXCHANGE = 2
+_AT_FDCWD = -100
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Atomically swap two paths (Linux renameat2); False if unsupported here."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        fn = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    fn.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    fn.restype = ctypes.c_int
+    if fn(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE) == 0:
+        return True
+    err = ctypes.get_errno()
+    if err in (errno.EINVAL, errno.ENOSYS, errno.ENOTSUP, errno.EOPNOTSUPP, errno.EXDEV):
+        return False
+    raise OSError(err, os.strerror(err), str(b))
+
+
+def _swap_in(tmp: Path, dest: Path) -> None:
+    """Make ``tmp`` be ``dest``; the previous ``dest`` (if any) is removed."""
+    if dest.is_symlink() or (dest.exists() and not dest.is_dir()):
+        raise GenerateError(f"{dest} exists and is not a directory")
+    if not dest.exists():
+        os.rename(tmp, dest)
+        return
+    if _exchange(tmp, dest):
+        shutil.rmtree(tmp)              # tmp now holds the previous output
+        return
+    old = Path(tempfile.mkdtemp(prefix=f".{dest.name}.old-", dir=dest.parent))
+    os.rmdir(old)
+    os.rename(dest, old)
+    try:
+        os.rename(tmp, dest)
+    except BaseException:
+        os.rename(old, dest)
+        raise
+    shutil.rmtree(old)
+
+
+def _load_all(config_paths, modes):
+    paths = [Path(p) for p in (config_paths or default_configs())]
+    rendered: list[tuple[str, dict[str, bytes]]] = []
+    seen: dict[str, Path] = {}
+    for p in paths:
+        name, files = render_config(p, modes)
+        if name in seen:
+            raise GenerateError(f"{p}: spacecraft name {name!r} already used by {seen[name]}")
+        seen[name] = p
+        rendered.append((name, files))
+    return rendered
+
+
+def write(rendered, out_dir) -> list[Path]:
+    """Write already rendered outputs (name, files) into ``out_dir`` atomically per spacecraft."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    staged: list[tuple[Path, Path]] = []
+    written: list[Path] = []
+    try:
+        for name, files in rendered:
+            tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-", dir=out))
+            staged.append((tmp, out / name))
+            _write_tree(tmp, files)
+        for tmp, dest in staged:
+            _swap_in(tmp, dest)
+            written += [dest / f for f in sorted(os.listdir(dest))]
+        _fsync_dir(out)
+    finally:
+        for tmp, _ in staged:
+            if tmp.exists():
+                shutil.rmtree(tmp, ignore_errors=True)
+    return written
+
+
+def generate(config_paths, out_dir="generated", modes: int | None = None) -> list[Path]:
+    """Generate ``<out_dir>/<name>/`` for every spacecraft file (all files of the repo's
+    configs/ when ``config_paths`` is empty); returns the files written.
+
+    Every spacecraft is rendered before any output directory is replaced, so an error in
+    one leaves all previous outputs untouched.
+    """
+    return write(_load_all(config_paths, modes), out_dir)
+
+
+def check_up_to_date(config_paths, out_dir="generated", modes: int | None = None) -> list[Path]:
+    """Regenerate into a temporary directory and compare byte for byte with ``out_dir``.
+
+    Returns the stale files as paths under ``out_dir``: differing, missing from
+    ``out_dir``, or present there but no longer generated.  Empty when up to date.
+    """
+    out = Path(out_dir)
+    stale: list[Path] = []
+    with tempfile.TemporaryDirectory(prefix="flexmex-check-") as tmpd:
+        tmp = Path(tmpd)
+        rendered = _load_all(config_paths, modes)
+        write(rendered, tmp)
+        for name, _ in rendered:
+            new_dir, old_dir = tmp / name, out / name
+            new = set(os.listdir(new_dir))
+            old = set(os.listdir(old_dir)) if old_dir.is_dir() else set()
+            for f in sorted(new | old):
+                if f not in new or f not in old:
+                    stale.append(old_dir / f)
+                elif (new_dir / f).read_bytes() != (old_dir / f).read_bytes():
+                    stale.append(old_dir / f)
+    return stale

@@ -1,0 +1,337 @@
+/* hubble.h -- equations of motion of the flexible spacecraft model "hubble" (C99)
+ *
+ * generated -- do not edit
+ * generator:   "flexmex 0.1.0"
+ * template:    model.h.j2
+ * source:      "configs/hubble.toml"
+ * sha256:      "92326f0229a7a62d7066edd97d933b50c7d4ab806c51c419a5980587c9ad4814"
+ * description: "Flexible Hubble Space Telescope model: 4 CMGs on the reaction-wheel spin axes, 2 solar arrays as 6 Euler-Bernoulli beams (Ford 1997, Tables 7 and 8, Sec. 6.2)"
+ *
+ * Model: K. A. Ford (AFIT 1997) derived from first principles by flexmex (derive.model).
+ * Free of allocation and of mutable globals; needs only <math.h>.  All memory is the
+ * caller's: every function takes a scratch array `work` of HUBBLE_NWORK doubles.
+ * The arrays passed to one call must not overlap (the definitions qualify them restrict);
+ * functions are reentrant, so concurrent calls need only separate work and output arrays.
+ *
+ * Return codes (every int function):
+ *   0  ok
+ *   1  non-finite input: an element of x, u or p is NaN or +-Inf (nothing is written)
+ *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
+ *      state and these parameters: a pivot <= 0 or non-finite in its structured
+ *      Cholesky (LDL^T) factorization (the outputs are not written)
+ * hubble_phi does not factor Phi and returns 0 or 1.
+ *
+ * Solve Phi vbar = pbar - p0: Phi = [[R, C], [C^T, D]], R the 6x6 (omega, v) block; D is
+ * block-diagonal (from the sympy zero pattern of Phi):
+ *   delta_dot_1: scalar pivot; C couples it to omega_x, omega_y, omega_z
+ *   delta_dot_2: scalar pivot; C couples it to omega_x, omega_y, omega_z
+ *   delta_dot_3: scalar pivot; C couples it to omega_x, omega_y, omega_z
+ *   delta_dot_4: scalar pivot; C couples it to omega_x, omega_y, omega_z
+ *   appendage 1 (mu_1_1, mu_1_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ *   appendage 2 (mu_2_1, mu_2_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ *   appendage 3 (mu_3_1, mu_3_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ *   appendage 4 (mu_4_1, mu_4_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ *   appendage 5 (mu_5_1, mu_5_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ *   appendage 6 (mu_6_1, mu_6_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
+ * unrolled over the structural nonzeros only (121 stored entries, 0 of them fill-in).
+ *
+ * Operation counts (sympy count_ops of the CSE'd expressions; the solve counts +, *, /):
+ *   stage 1 (Phi, pbar - p0) 2632; solve 1161; xdot 1118; [T, V] 1732; power 19; outputs 2704
+ *   hubble_rhs         4911
+ *   hubble_phi         2632
+ *   hubble_velocities  3793
+ *   hubble_energy      5525
+ *   hubble_power       3812
+ *   hubble_outputs     6497
+ */
+#ifndef HUBBLE_H
+#define HUBBLE_H
+
+#define HUBBLE_NX 42       /* states x */
+#define HUBBLE_NU 10       /* inputs u */
+#define HUBBLE_NP 130       /* parameters p */
+#define HUBBLE_NV 22       /* velocities vbar */
+#define HUBBLE_NY 35       /* outputs y */
+#define HUBBLE_NWORK 143 /* doubles of scratch memory every function needs */
+
+#define HUBBLE_OK 0
+#define HUBBLE_ERR_NONFINITE 1
+#define HUBBLE_ERR_NOT_PD 2
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* xdot = f(x, u, p) */
+int hubble_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
+/* Phi(x, p): HUBBLE_NV x HUBBLE_NV, row-major (symmetric) */
+int hubble_phi(const double *x, const double *p, double *Phi, double *work);
+/* vbar solving Phi vbar = pbar - p0 */
+int hubble_velocities(const double *x, const double *p, double *vbar, double *work);
+/* TV = [T, V]: kinetic and potential (strain) energy */
+int hubble_energy(const double *x, const double *p, double *TV, double *work);
+/* P: power of the external loads and of the motors, dE/dt */
+int hubble_power(const double *x, const double *u, const double *p, double *P, double *work);
+/* y, ordered as hubble_output_names */
+int hubble_outputs(const double *x, const double *p, double *y, double *work);
+/* p = the parameters of the spacecraft file */
+void hubble_default_params(double *p);
+
+extern const char *const hubble_state_names[HUBBLE_NX];
+extern const char *const hubble_input_names[HUBBLE_NU];
+extern const char *const hubble_param_names[HUBBLE_NP];
+extern const char *const hubble_velocity_names[HUBBLE_NV];
+extern const char *const hubble_output_names[HUBBLE_NY];
+
+#ifdef __cplusplus
+}
+#endif
+
+/* States x:
+ *     0  h_x  [N m s]  system angular momentum about the body origin, x
+ *     1  h_y  [N m s]  system angular momentum about the body origin, y
+ *     2  h_z  [N m s]  system angular momentum about the body origin, z
+ *     3  p_x  [N s]  system linear momentum, x
+ *     4  p_y  [N s]  system linear momentum, y
+ *     5  p_z  [N s]  system linear momentum, z
+ *     6  h_ga_1  [N m s]  absolute gimbal-axis momentum of device 1
+ *     7  h_ga_2  [N m s]  absolute gimbal-axis momentum of device 2
+ *     8  h_ga_3  [N m s]  absolute gimbal-axis momentum of device 3
+ *     9  h_ga_4  [N m s]  absolute gimbal-axis momentum of device 4
+ *    10  delta_1  [rad]  gimbal angle of device 1
+ *    11  delta_2  [rad]  gimbal angle of device 2
+ *    12  delta_3  [rad]  gimbal angle of device 3
+ *    13  delta_4  [rad]  gimbal angle of device 4
+ *    14  h_nu_1_1  [kg m^2/s]  modal momentum, appendage 1 mode 1
+ *    15  h_nu_1_2  [kg m^2/s]  modal momentum, appendage 1 mode 2
+ *    16  h_nu_2_1  [kg m^2/s]  modal momentum, appendage 2 mode 1
+ *    17  h_nu_2_2  [kg m^2/s]  modal momentum, appendage 2 mode 2
+ *    18  h_nu_3_1  [kg m^2/s]  modal momentum, appendage 3 mode 1
+ *    19  h_nu_3_2  [kg m^2/s]  modal momentum, appendage 3 mode 2
+ *    20  h_nu_4_1  [kg m^2/s]  modal momentum, appendage 4 mode 1
+ *    21  h_nu_4_2  [kg m^2/s]  modal momentum, appendage 4 mode 2
+ *    22  h_nu_5_1  [kg m^2/s]  modal momentum, appendage 5 mode 1
+ *    23  h_nu_5_2  [kg m^2/s]  modal momentum, appendage 5 mode 2
+ *    24  h_nu_6_1  [kg m^2/s]  modal momentum, appendage 6 mode 1
+ *    25  h_nu_6_2  [kg m^2/s]  modal momentum, appendage 6 mode 2
+ *    26  nu_1_1  [m]  modal amplitude, appendage 1 mode 1
+ *    27  nu_1_2  [m]  modal amplitude, appendage 1 mode 2
+ *    28  nu_2_1  [m]  modal amplitude, appendage 2 mode 1
+ *    29  nu_2_2  [m]  modal amplitude, appendage 2 mode 2
+ *    30  nu_3_1  [m]  modal amplitude, appendage 3 mode 1
+ *    31  nu_3_2  [m]  modal amplitude, appendage 3 mode 2
+ *    32  nu_4_1  [m]  modal amplitude, appendage 4 mode 1
+ *    33  nu_4_2  [m]  modal amplitude, appendage 4 mode 2
+ *    34  nu_5_1  [m]  modal amplitude, appendage 5 mode 1
+ *    35  nu_5_2  [m]  modal amplitude, appendage 5 mode 2
+ *    36  nu_6_1  [m]  modal amplitude, appendage 6 mode 1
+ *    37  nu_6_2  [m]  modal amplitude, appendage 6 mode 2
+ *    38  q_0  [1]  attitude quaternion, scalar first
+ *    39  q_1  [1]  attitude quaternion, vector 1
+ *    40  q_2  [1]  attitude quaternion, vector 2
+ *    41  q_3  [1]  attitude quaternion, vector 3
+ * Inputs u:
+ *     0  g_e_x  [N m]  external torque about the body origin, x
+ *     1  g_e_y  [N m]  external torque about the body origin, y
+ *     2  g_e_z  [N m]  external torque about the body origin, z
+ *     3  f_e_x  [N]  external force, x
+ *     4  f_e_y  [N]  external force, y
+ *     5  f_e_z  [N]  external force, z
+ *     6  g_g_1  [N m]  gimbal motor torque, device 1
+ *     7  g_g_2  [N m]  gimbal motor torque, device 2
+ *     8  g_g_3  [N m]  gimbal motor torque, device 3
+ *     9  g_g_4  [N m]  gimbal motor torque, device 4
+ * Velocities vbar:
+ *     0  omega_x  [rad/s]  body angular velocity, x
+ *     1  omega_y  [rad/s]  body angular velocity, y
+ *     2  omega_z  [rad/s]  body angular velocity, z
+ *     3  v_x  [m/s]  velocity of the body origin, x
+ *     4  v_y  [m/s]  velocity of the body origin, y
+ *     5  v_z  [m/s]  velocity of the body origin, z
+ *     6  delta_dot_1  [rad/s]  gimbal rate, device 1
+ *     7  delta_dot_2  [rad/s]  gimbal rate, device 2
+ *     8  delta_dot_3  [rad/s]  gimbal rate, device 3
+ *     9  delta_dot_4  [rad/s]  gimbal rate, device 4
+ *    10  mu_1_1  [m/s]  modal rate, appendage 1 mode 1
+ *    11  mu_1_2  [m/s]  modal rate, appendage 1 mode 2
+ *    12  mu_2_1  [m/s]  modal rate, appendage 2 mode 1
+ *    13  mu_2_2  [m/s]  modal rate, appendage 2 mode 2
+ *    14  mu_3_1  [m/s]  modal rate, appendage 3 mode 1
+ *    15  mu_3_2  [m/s]  modal rate, appendage 3 mode 2
+ *    16  mu_4_1  [m/s]  modal rate, appendage 4 mode 1
+ *    17  mu_4_2  [m/s]  modal rate, appendage 4 mode 2
+ *    18  mu_5_1  [m/s]  modal rate, appendage 5 mode 1
+ *    19  mu_5_2  [m/s]  modal rate, appendage 5 mode 2
+ *    20  mu_6_1  [m/s]  modal rate, appendage 6 mode 1
+ *    21  mu_6_2  [m/s]  modal rate, appendage 6 mode 2
+ * Outputs y:
+ *     0  omega_x  [rad/s]  body angular velocity
+ *     1  omega_y  [rad/s]  body angular velocity
+ *     2  omega_z  [rad/s]  body angular velocity
+ *     3  delta_dot_1  [rad/s]  gimbal rate
+ *     4  delta_dot_2  [rad/s]  gimbal rate
+ *     5  delta_dot_3  [rad/s]  gimbal rate
+ *     6  delta_dot_4  [rad/s]  gimbal rate
+ *     7  mu_1_1  [m/s]  modal rate
+ *     8  mu_1_2  [m/s]  modal rate
+ *     9  mu_2_1  [m/s]  modal rate
+ *    10  mu_2_2  [m/s]  modal rate
+ *    11  mu_3_1  [m/s]  modal rate
+ *    12  mu_3_2  [m/s]  modal rate
+ *    13  mu_4_1  [m/s]  modal rate
+ *    14  mu_4_2  [m/s]  modal rate
+ *    15  mu_5_1  [m/s]  modal rate
+ *    16  mu_5_2  [m/s]  modal rate
+ *    17  mu_6_1  [m/s]  modal rate
+ *    18  mu_6_2  [m/s]  modal rate
+ *    19  h_c_x  [N m s]  cluster momentum (seed eqs. 212/217/220)
+ *    20  h_c_y  [N m s]  cluster momentum (seed eqs. 212/217/220)
+ *    21  h_c_z  [N m s]  cluster momentum (seed eqs. 212/217/220)
+ *    22  J_xx  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    23  J_xy  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    24  J_xz  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    25  J_yy  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    26  J_yz  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    27  J_zz  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    28  V_app_1  [J]  strain energy of the appendage
+ *    29  V_app_2  [J]  strain energy of the appendage
+ *    30  V_app_3  [J]  strain energy of the appendage
+ *    31  V_app_4  [J]  strain energy of the appendage
+ *    32  V_app_5  [J]  strain energy of the appendage
+ *    33  V_app_6  [J]  strain energy of the appendage
+ *    34  E  [J]  balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)
+ * Parameters p (defaults from the source file):
+ *     0  m = 10788.0  [kg]  hub mass (devices' masses included, seed eq. 2)
+ *     1  c_x = 0.0  [kg m]  hub first mass moment about the body origin, x component
+ *     2  c_y = 0.0  [kg m]  hub first mass moment about the body origin, y component
+ *     3  c_z = 0.0  [kg m]  hub first mass moment about the body origin, z component
+ *     4  I_xx = 68322.26  [kg m^2]  hub inertia about the body origin, xx
+ *     5  I_xy = 37.15  [kg m^2]  hub inertia about the body origin, xy
+ *     6  I_xz = -1283.81  [kg m^2]  hub inertia about the body origin, xz
+ *     7  I_yy = 74130.14  [kg m^2]  hub inertia about the body origin, yy
+ *     8  I_yz = 53.96  [kg m^2]  hub inertia about the body origin, yz
+ *     9  I_zz = 23504.51  [kg m^2]  hub inertia about the body origin, zz
+ *    10  a_s0_1_x = -0.6644630243886747  [1]  spin axis of device 1 at zero gimbal angle, x component
+ *    11  a_s0_1_y = -0.6644630243886747  [1]  spin axis of device 1 at zero gimbal angle, y component
+ *    12  a_s0_1_z = 0.3420201433256688  [1]  spin axis of device 1 at zero gimbal angle, z component
+ *    13  a_g_1_x = 0.2418447626479753  [1]  gimbal axis of device 1, x component
+ *    14  a_g_1_y = 0.2418447626479753  [1]  gimbal axis of device 1, y component
+ *    15  a_g_1_z = 0.9396926207859083  [1]  gimbal axis of device 1, z component
+ *    16  I_sw_1 = 8.62  [kg m^2]  rotor spin-axis inertia, device 1
+ *    17  I_tw_1 = 4.31  [kg m^2]  rotor transverse inertia, device 1
+ *    18  I_sg_1 = 0.0  [kg m^2]  gimbal-frame spin-axis inertia, device 1
+ *    19  I_gg_1 = 0.0  [kg m^2]  gimbal-frame gimbal-axis inertia, device 1
+ *    20  I_tg_1 = 0.0  [kg m^2]  gimbal-frame transverse inertia, device 1
+ *    21  omega_swr_1 = 356.03248259860794  [rad/s]  constant rotor rate relative to the gimbal, CMG 1
+ *    22  a_s0_2_x = -0.6644630243886747  [1]  spin axis of device 2 at zero gimbal angle, x component
+ *    23  a_s0_2_y = -0.6644630243886747  [1]  spin axis of device 2 at zero gimbal angle, y component
+ *    24  a_s0_2_z = -0.3420201433256688  [1]  spin axis of device 2 at zero gimbal angle, z component
+ *    25  a_g_2_x = 0.2418447626479753  [1]  gimbal axis of device 2, x component
+ *    26  a_g_2_y = 0.2418447626479753  [1]  gimbal axis of device 2, y component
+ *    27  a_g_2_z = -0.9396926207859083  [1]  gimbal axis of device 2, z component
+ *    28  I_sw_2 = 8.62  [kg m^2]  rotor spin-axis inertia, device 2
+ *    29  I_tw_2 = 4.31  [kg m^2]  rotor transverse inertia, device 2
+ *    30  I_sg_2 = 0.0  [kg m^2]  gimbal-frame spin-axis inertia, device 2
+ *    31  I_gg_2 = 0.0  [kg m^2]  gimbal-frame gimbal-axis inertia, device 2
+ *    32  I_tg_2 = 0.0  [kg m^2]  gimbal-frame transverse inertia, device 2
+ *    33  omega_swr_2 = 356.03248259860794  [rad/s]  constant rotor rate relative to the gimbal, CMG 2
+ *    34  a_s0_3_x = -0.6644630243886747  [1]  spin axis of device 3 at zero gimbal angle, x component
+ *    35  a_s0_3_y = 0.6644630243886747  [1]  spin axis of device 3 at zero gimbal angle, y component
+ *    36  a_s0_3_z = 0.3420201433256688  [1]  spin axis of device 3 at zero gimbal angle, z component
+ *    37  a_g_3_x = 0.2418447626479753  [1]  gimbal axis of device 3, x component
+ *    38  a_g_3_y = -0.2418447626479753  [1]  gimbal axis of device 3, y component
+ *    39  a_g_3_z = 0.9396926207859083  [1]  gimbal axis of device 3, z component
+ *    40  I_sw_3 = 8.62  [kg m^2]  rotor spin-axis inertia, device 3
+ *    41  I_tw_3 = 4.31  [kg m^2]  rotor transverse inertia, device 3
+ *    42  I_sg_3 = 0.0  [kg m^2]  gimbal-frame spin-axis inertia, device 3
+ *    43  I_gg_3 = 0.0  [kg m^2]  gimbal-frame gimbal-axis inertia, device 3
+ *    44  I_tg_3 = 0.0  [kg m^2]  gimbal-frame transverse inertia, device 3
+ *    45  omega_swr_3 = 356.03248259860794  [rad/s]  constant rotor rate relative to the gimbal, CMG 3
+ *    46  a_s0_4_x = -0.6644630243886747  [1]  spin axis of device 4 at zero gimbal angle, x component
+ *    47  a_s0_4_y = 0.6644630243886747  [1]  spin axis of device 4 at zero gimbal angle, y component
+ *    48  a_s0_4_z = -0.3420201433256688  [1]  spin axis of device 4 at zero gimbal angle, z component
+ *    49  a_g_4_x = 0.2418447626479753  [1]  gimbal axis of device 4, x component
+ *    50  a_g_4_y = -0.2418447626479753  [1]  gimbal axis of device 4, y component
+ *    51  a_g_4_z = -0.9396926207859083  [1]  gimbal axis of device 4, z component
+ *    52  I_sw_4 = 8.62  [kg m^2]  rotor spin-axis inertia, device 4
+ *    53  I_tw_4 = 4.31  [kg m^2]  rotor transverse inertia, device 4
+ *    54  I_sg_4 = 0.0  [kg m^2]  gimbal-frame spin-axis inertia, device 4
+ *    55  I_gg_4 = 0.0  [kg m^2]  gimbal-frame gimbal-axis inertia, device 4
+ *    56  I_tg_4 = 0.0  [kg m^2]  gimbal-frame transverse inertia, device 4
+ *    57  omega_swr_4 = 356.03248259860794  [rad/s]  constant rotor rate relative to the gimbal, CMG 4
+ *    58  b_1_x = 0.0  [m]  attach point of appendage 1, x component
+ *    59  b_1_y = 4.0  [m]  attach point of appendage 1, y component
+ *    60  b_1_z = 1.1  [m]  attach point of appendage 1, z component
+ *    61  r0_1_x = 0.0  [m]  undeformed direction of appendage 1 (|r0| = l), x component
+ *    62  r0_1_y = 0.0  [m]  undeformed direction of appendage 1 (|r0| = l), y component
+ *    63  r0_1_z = 4.0  [m]  undeformed direction of appendage 1 (|r0| = l), z component
+ *    64  n_1_x = 0.0  [1]  flexure-plane normal of appendage 1, x component
+ *    65  n_1_y = 1.0  [1]  flexure-plane normal of appendage 1, y component
+ *    66  n_1_z = 0.0  [1]  flexure-plane normal of appendage 1, z component
+ *    67  rho_1 = 3.0625  [kg/m]  mass per length of appendage 1
+ *    68  l_1 = 4.0  [m]  length of appendage 1
+ *    69  EI_1 = 25.037  [N m^2]  bending stiffness of appendage 1
+ *    70  b_2_x = 0.0  [m]  attach point of appendage 2, x component
+ *    71  b_2_y = 4.0  [m]  attach point of appendage 2, y component
+ *    72  b_2_z = 1.1  [m]  attach point of appendage 2, z component
+ *    73  r0_2_x = 0.0  [m]  undeformed direction of appendage 2 (|r0| = l), x component
+ *    74  r0_2_y = 0.0  [m]  undeformed direction of appendage 2 (|r0| = l), y component
+ *    75  r0_2_z = -4.0  [m]  undeformed direction of appendage 2 (|r0| = l), z component
+ *    76  n_2_x = 0.0  [1]  flexure-plane normal of appendage 2, x component
+ *    77  n_2_y = -1.0  [1]  flexure-plane normal of appendage 2, y component
+ *    78  n_2_z = 0.0  [1]  flexure-plane normal of appendage 2, z component
+ *    79  rho_2 = 3.0625  [kg/m]  mass per length of appendage 2
+ *    80  l_2 = 4.0  [m]  length of appendage 2
+ *    81  EI_2 = 25.037  [N m^2]  bending stiffness of appendage 2
+ *    82  b_3_x = 0.0  [m]  attach point of appendage 3, x component
+ *    83  b_3_y = -4.0  [m]  attach point of appendage 3, y component
+ *    84  b_3_z = 1.1  [m]  attach point of appendage 3, z component
+ *    85  r0_3_x = 0.0  [m]  undeformed direction of appendage 3 (|r0| = l), x component
+ *    86  r0_3_y = 0.0  [m]  undeformed direction of appendage 3 (|r0| = l), y component
+ *    87  r0_3_z = 4.0  [m]  undeformed direction of appendage 3 (|r0| = l), z component
+ *    88  n_3_x = 0.0  [1]  flexure-plane normal of appendage 3, x component
+ *    89  n_3_y = 1.0  [1]  flexure-plane normal of appendage 3, y component
+ *    90  n_3_z = 0.0  [1]  flexure-plane normal of appendage 3, z component
+ *    91  rho_3 = 3.0625  [kg/m]  mass per length of appendage 3
+ *    92  l_3 = 4.0  [m]  length of appendage 3
+ *    93  EI_3 = 25.037  [N m^2]  bending stiffness of appendage 3
+ *    94  b_4_x = 0.0  [m]  attach point of appendage 4, x component
+ *    95  b_4_y = -4.0  [m]  attach point of appendage 4, y component
+ *    96  b_4_z = 1.1  [m]  attach point of appendage 4, z component
+ *    97  r0_4_x = 0.0  [m]  undeformed direction of appendage 4 (|r0| = l), x component
+ *    98  r0_4_y = 0.0  [m]  undeformed direction of appendage 4 (|r0| = l), y component
+ *    99  r0_4_z = -4.0  [m]  undeformed direction of appendage 4 (|r0| = l), z component
+ *   100  n_4_x = 0.0  [1]  flexure-plane normal of appendage 4, x component
+ *   101  n_4_y = -1.0  [1]  flexure-plane normal of appendage 4, y component
+ *   102  n_4_z = 0.0  [1]  flexure-plane normal of appendage 4, z component
+ *   103  rho_4 = 3.0625  [kg/m]  mass per length of appendage 4
+ *   104  l_4 = 4.0  [m]  length of appendage 4
+ *   105  EI_4 = 25.037  [N m^2]  bending stiffness of appendage 4
+ *   106  b_5_x = 0.0  [m]  attach point of appendage 5, x component
+ *   107  b_5_y = 2.0  [m]  attach point of appendage 5, y component
+ *   108  b_5_z = 1.1  [m]  attach point of appendage 5, z component
+ *   109  r0_5_x = 0.0  [m]  undeformed direction of appendage 5 (|r0| = l), x component
+ *   110  r0_5_y = 2.0  [m]  undeformed direction of appendage 5 (|r0| = l), y component
+ *   111  r0_5_z = 0.0  [m]  undeformed direction of appendage 5 (|r0| = l), z component
+ *   112  n_5_x = 1.0  [1]  flexure-plane normal of appendage 5, x component
+ *   113  n_5_y = 0.0  [1]  flexure-plane normal of appendage 5, y component
+ *   114  n_5_z = 0.0  [1]  flexure-plane normal of appendage 5, z component
+ *   115  rho_5 = 6.125  [kg/m]  mass per length of appendage 5
+ *   116  l_5 = 2.0  [m]  length of appendage 5
+ *   117  EI_5 = 50.074  [N m^2]  bending stiffness of appendage 5
+ *   118  b_6_x = 0.0  [m]  attach point of appendage 6, x component
+ *   119  b_6_y = -2.0  [m]  attach point of appendage 6, y component
+ *   120  b_6_z = 1.1  [m]  attach point of appendage 6, z component
+ *   121  r0_6_x = 0.0  [m]  undeformed direction of appendage 6 (|r0| = l), x component
+ *   122  r0_6_y = -2.0  [m]  undeformed direction of appendage 6 (|r0| = l), y component
+ *   123  r0_6_z = 0.0  [m]  undeformed direction of appendage 6 (|r0| = l), z component
+ *   124  n_6_x = -1.0  [1]  flexure-plane normal of appendage 6, x component
+ *   125  n_6_y = 0.0  [1]  flexure-plane normal of appendage 6, y component
+ *   126  n_6_z = 0.0  [1]  flexure-plane normal of appendage 6, z component
+ *   127  rho_6 = 6.125  [kg/m]  mass per length of appendage 6
+ *   128  l_6 = 2.0  [m]  length of appendage 6
+ *   129  EI_6 = 50.074  [N m^2]  bending stiffness of appendage 6
+ */
+
+#endif /* HUBBLE_H */

@@ -1,0 +1,253 @@
+/* smallsat_cmg.h -- equations of motion of the flexible spacecraft model "smallsat_cmg" (C99)
+ *
+ * generated -- do not edit
+ * generator:   "flexmex 0.1.0"
+ * template:    model.h.j2
+ * source:      "configs/smallsat_cmg.toml"
+ * sha256:      "73df8301412d2e16d16280ac9f4afac64d487f2802c18ad9887d6fe1c6d14ace"
+ * description: "Small flexible satellite, 3 orthogonal single-gimbal CMGs, 3 one-metre beams (Ford 1997, Tables 4 and 6, Sec. 6.1.4)"
+ *
+ * Model: K. A. Ford (AFIT 1997) derived from first principles by flexmex (derive.model).
+ * Free of allocation and of mutable globals; needs only <math.h>.  All memory is the
+ * caller's: every function takes a scratch array `work` of SMALLSAT_CMG_NWORK doubles.
+ * The arrays passed to one call must not overlap (the definitions qualify them restrict);
+ * functions are reentrant, so concurrent calls need only separate work and output arrays.
+ *
+ * Return codes (every int function):
+ *   0  ok
+ *   1  non-finite input: an element of x, u or p is NaN or +-Inf (nothing is written)
+ *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
+ *      state and these parameters: a pivot <= 0 or non-finite in its structured
+ *      Cholesky (LDL^T) factorization (the outputs are not written)
+ * smallsat_cmg_phi does not factor Phi and returns 0 or 1.
+ *
+ * Solve Phi vbar = pbar - p0: Phi = [[R, C], [C^T, D]], R the 6x6 (omega, v) block; D is
+ * block-diagonal (from the sympy zero pattern of Phi):
+ *   delta_dot_1: scalar pivot; C couples it to omega_x, omega_y, omega_z
+ *   delta_dot_2: scalar pivot; C couples it to omega_x, omega_y, omega_z
+ *   delta_dot_3: scalar pivot; C couples it to omega_x, omega_y, omega_z
+ *   appendage 1 (mu_1_1, mu_1_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ *   appendage 2 (mu_2_1, mu_2_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ *   appendage 3 (mu_3_1, mu_3_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
+ * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
+ * unrolled over the structural nonzeros only (75 stored entries, 0 of them fill-in).
+ *
+ * Operation counts (sympy count_ops of the CSE'd expressions; the solve counts +, *, /):
+ *   stage 1 (Phi, pbar - p0) 1446; solve 688; xdot 647; [T, V] 961; power 17; outputs 1553
+ *   smallsat_cmg_rhs         2781
+ *   smallsat_cmg_phi         1446
+ *   smallsat_cmg_velocities  2134
+ *   smallsat_cmg_energy      3095
+ *   smallsat_cmg_power       2151
+ *   smallsat_cmg_outputs     3687
+ */
+#ifndef SMALLSAT_CMG_H
+#define SMALLSAT_CMG_H
+
+#define SMALLSAT_CMG_NX 28       /* states x */
+#define SMALLSAT_CMG_NU 9       /* inputs u */
+#define SMALLSAT_CMG_NP 82       /* parameters p */
+#define SMALLSAT_CMG_NV 15       /* velocities vbar */
+#define SMALLSAT_CMG_NY 25       /* outputs y */
+#define SMALLSAT_CMG_NWORK 90 /* doubles of scratch memory every function needs */
+
+#define SMALLSAT_CMG_OK 0
+#define SMALLSAT_CMG_ERR_NONFINITE 1
+#define SMALLSAT_CMG_ERR_NOT_PD 2
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* xdot = f(x, u, p) */
+int smallsat_cmg_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
+/* Phi(x, p): SMALLSAT_CMG_NV x SMALLSAT_CMG_NV, row-major (symmetric) */
+int smallsat_cmg_phi(const double *x, const double *p, double *Phi, double *work);
+/* vbar solving Phi vbar = pbar - p0 */
+int smallsat_cmg_velocities(const double *x, const double *p, double *vbar, double *work);
+/* TV = [T, V]: kinetic and potential (strain) energy */
+int smallsat_cmg_energy(const double *x, const double *p, double *TV, double *work);
+/* P: power of the external loads and of the motors, dE/dt */
+int smallsat_cmg_power(const double *x, const double *u, const double *p, double *P, double *work);
+/* y, ordered as smallsat_cmg_output_names */
+int smallsat_cmg_outputs(const double *x, const double *p, double *y, double *work);
+/* p = the parameters of the spacecraft file */
+void smallsat_cmg_default_params(double *p);
+
+extern const char *const smallsat_cmg_state_names[SMALLSAT_CMG_NX];
+extern const char *const smallsat_cmg_input_names[SMALLSAT_CMG_NU];
+extern const char *const smallsat_cmg_param_names[SMALLSAT_CMG_NP];
+extern const char *const smallsat_cmg_velocity_names[SMALLSAT_CMG_NV];
+extern const char *const smallsat_cmg_output_names[SMALLSAT_CMG_NY];
+
+#ifdef __cplusplus
+}
+#endif
+
+/* States x:
+ *     0  h_x  [N m s]  system angular momentum about the body origin, x
+ *     1  h_y  [N m s]  system angular momentum about the body origin, y
+ *     2  h_z  [N m s]  system angular momentum about the body origin, z
+ *     3  p_x  [N s]  system linear momentum, x
+ *     4  p_y  [N s]  system linear momentum, y
+ *     5  p_z  [N s]  system linear momentum, z
+ *     6  h_ga_1  [N m s]  absolute gimbal-axis momentum of device 1
+ *     7  h_ga_2  [N m s]  absolute gimbal-axis momentum of device 2
+ *     8  h_ga_3  [N m s]  absolute gimbal-axis momentum of device 3
+ *     9  delta_1  [rad]  gimbal angle of device 1
+ *    10  delta_2  [rad]  gimbal angle of device 2
+ *    11  delta_3  [rad]  gimbal angle of device 3
+ *    12  h_nu_1_1  [kg m^2/s]  modal momentum, appendage 1 mode 1
+ *    13  h_nu_1_2  [kg m^2/s]  modal momentum, appendage 1 mode 2
+ *    14  h_nu_2_1  [kg m^2/s]  modal momentum, appendage 2 mode 1
+ *    15  h_nu_2_2  [kg m^2/s]  modal momentum, appendage 2 mode 2
+ *    16  h_nu_3_1  [kg m^2/s]  modal momentum, appendage 3 mode 1
+ *    17  h_nu_3_2  [kg m^2/s]  modal momentum, appendage 3 mode 2
+ *    18  nu_1_1  [m]  modal amplitude, appendage 1 mode 1
+ *    19  nu_1_2  [m]  modal amplitude, appendage 1 mode 2
+ *    20  nu_2_1  [m]  modal amplitude, appendage 2 mode 1
+ *    21  nu_2_2  [m]  modal amplitude, appendage 2 mode 2
+ *    22  nu_3_1  [m]  modal amplitude, appendage 3 mode 1
+ *    23  nu_3_2  [m]  modal amplitude, appendage 3 mode 2
+ *    24  q_0  [1]  attitude quaternion, scalar first
+ *    25  q_1  [1]  attitude quaternion, vector 1
+ *    26  q_2  [1]  attitude quaternion, vector 2
+ *    27  q_3  [1]  attitude quaternion, vector 3
+ * Inputs u:
+ *     0  g_e_x  [N m]  external torque about the body origin, x
+ *     1  g_e_y  [N m]  external torque about the body origin, y
+ *     2  g_e_z  [N m]  external torque about the body origin, z
+ *     3  f_e_x  [N]  external force, x
+ *     4  f_e_y  [N]  external force, y
+ *     5  f_e_z  [N]  external force, z
+ *     6  g_g_1  [N m]  gimbal motor torque, device 1
+ *     7  g_g_2  [N m]  gimbal motor torque, device 2
+ *     8  g_g_3  [N m]  gimbal motor torque, device 3
+ * Velocities vbar:
+ *     0  omega_x  [rad/s]  body angular velocity, x
+ *     1  omega_y  [rad/s]  body angular velocity, y
+ *     2  omega_z  [rad/s]  body angular velocity, z
+ *     3  v_x  [m/s]  velocity of the body origin, x
+ *     4  v_y  [m/s]  velocity of the body origin, y
+ *     5  v_z  [m/s]  velocity of the body origin, z
+ *     6  delta_dot_1  [rad/s]  gimbal rate, device 1
+ *     7  delta_dot_2  [rad/s]  gimbal rate, device 2
+ *     8  delta_dot_3  [rad/s]  gimbal rate, device 3
+ *     9  mu_1_1  [m/s]  modal rate, appendage 1 mode 1
+ *    10  mu_1_2  [m/s]  modal rate, appendage 1 mode 2
+ *    11  mu_2_1  [m/s]  modal rate, appendage 2 mode 1
+ *    12  mu_2_2  [m/s]  modal rate, appendage 2 mode 2
+ *    13  mu_3_1  [m/s]  modal rate, appendage 3 mode 1
+ *    14  mu_3_2  [m/s]  modal rate, appendage 3 mode 2
+ * Outputs y:
+ *     0  omega_x  [rad/s]  body angular velocity
+ *     1  omega_y  [rad/s]  body angular velocity
+ *     2  omega_z  [rad/s]  body angular velocity
+ *     3  delta_dot_1  [rad/s]  gimbal rate
+ *     4  delta_dot_2  [rad/s]  gimbal rate
+ *     5  delta_dot_3  [rad/s]  gimbal rate
+ *     6  mu_1_1  [m/s]  modal rate
+ *     7  mu_1_2  [m/s]  modal rate
+ *     8  mu_2_1  [m/s]  modal rate
+ *     9  mu_2_2  [m/s]  modal rate
+ *    10  mu_3_1  [m/s]  modal rate
+ *    11  mu_3_2  [m/s]  modal rate
+ *    12  h_c_x  [N m s]  cluster momentum (seed eqs. 212/217/220)
+ *    13  h_c_y  [N m s]  cluster momentum (seed eqs. 212/217/220)
+ *    14  h_c_z  [N m s]  cluster momentum (seed eqs. 212/217/220)
+ *    15  J_xx  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    16  J_xy  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    17  J_xz  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    18  J_yy  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    19  J_yz  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    20  J_zz  [kg m^2]  inertia-like matrix of h = J omega + h_c
+ *    21  V_app_1  [J]  strain energy of the appendage
+ *    22  V_app_2  [J]  strain energy of the appendage
+ *    23  V_app_3  [J]  strain energy of the appendage
+ *    24  E  [J]  balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)
+ * Parameters p (defaults from the source file):
+ *     0  m = 100.0  [kg]  hub mass (devices' masses included, seed eq. 2)
+ *     1  c_x = 0.0  [kg m]  hub first mass moment about the body origin, x component
+ *     2  c_y = 0.0  [kg m]  hub first mass moment about the body origin, y component
+ *     3  c_z = 0.0  [kg m]  hub first mass moment about the body origin, z component
+ *     4  I_xx = 86.215  [kg m^2]  hub inertia about the body origin, xx
+ *     5  I_xy = 0.0  [kg m^2]  hub inertia about the body origin, xy
+ *     6  I_xz = 0.0  [kg m^2]  hub inertia about the body origin, xz
+ *     7  I_yy = 85.07  [kg m^2]  hub inertia about the body origin, yy
+ *     8  I_yz = 0.0  [kg m^2]  hub inertia about the body origin, yz
+ *     9  I_zz = 113.565  [kg m^2]  hub inertia about the body origin, zz
+ *    10  a_s0_1_x = 1.0  [1]  spin axis of device 1 at zero gimbal angle, x component
+ *    11  a_s0_1_y = 0.0  [1]  spin axis of device 1 at zero gimbal angle, y component
+ *    12  a_s0_1_z = 0.0  [1]  spin axis of device 1 at zero gimbal angle, z component
+ *    13  a_g_1_x = 0.0  [1]  gimbal axis of device 1, x component
+ *    14  a_g_1_y = 1.0  [1]  gimbal axis of device 1, y component
+ *    15  a_g_1_z = 0.0  [1]  gimbal axis of device 1, z component
+ *    16  I_sw_1 = 0.05  [kg m^2]  rotor spin-axis inertia, device 1
+ *    17  I_tw_1 = 0.03  [kg m^2]  rotor transverse inertia, device 1
+ *    18  I_sg_1 = 0.0  [kg m^2]  gimbal-frame spin-axis inertia, device 1
+ *    19  I_gg_1 = 0.0  [kg m^2]  gimbal-frame gimbal-axis inertia, device 1
+ *    20  I_tg_1 = 0.01  [kg m^2]  gimbal-frame transverse inertia, device 1
+ *    21  omega_swr_1 = 144.0  [rad/s]  constant rotor rate relative to the gimbal, CMG 1
+ *    22  a_s0_2_x = 0.0  [1]  spin axis of device 2 at zero gimbal angle, x component
+ *    23  a_s0_2_y = 1.0  [1]  spin axis of device 2 at zero gimbal angle, y component
+ *    24  a_s0_2_z = 0.0  [1]  spin axis of device 2 at zero gimbal angle, z component
+ *    25  a_g_2_x = 0.0  [1]  gimbal axis of device 2, x component
+ *    26  a_g_2_y = 0.0  [1]  gimbal axis of device 2, y component
+ *    27  a_g_2_z = 1.0  [1]  gimbal axis of device 2, z component
+ *    28  I_sw_2 = 0.05  [kg m^2]  rotor spin-axis inertia, device 2
+ *    29  I_tw_2 = 0.03  [kg m^2]  rotor transverse inertia, device 2
+ *    30  I_sg_2 = 0.0  [kg m^2]  gimbal-frame spin-axis inertia, device 2
+ *    31  I_gg_2 = 0.0  [kg m^2]  gimbal-frame gimbal-axis inertia, device 2
+ *    32  I_tg_2 = 0.01  [kg m^2]  gimbal-frame transverse inertia, device 2
+ *    33  omega_swr_2 = 144.0  [rad/s]  constant rotor rate relative to the gimbal, CMG 2
+ *    34  a_s0_3_x = 0.0  [1]  spin axis of device 3 at zero gimbal angle, x component
+ *    35  a_s0_3_y = 0.0  [1]  spin axis of device 3 at zero gimbal angle, y component
+ *    36  a_s0_3_z = 1.0  [1]  spin axis of device 3 at zero gimbal angle, z component
+ *    37  a_g_3_x = 1.0  [1]  gimbal axis of device 3, x component
+ *    38  a_g_3_y = 0.0  [1]  gimbal axis of device 3, y component
+ *    39  a_g_3_z = 0.0  [1]  gimbal axis of device 3, z component
+ *    40  I_sw_3 = 0.05  [kg m^2]  rotor spin-axis inertia, device 3
+ *    41  I_tw_3 = 0.03  [kg m^2]  rotor transverse inertia, device 3
+ *    42  I_sg_3 = 0.0  [kg m^2]  gimbal-frame spin-axis inertia, device 3
+ *    43  I_gg_3 = 0.0  [kg m^2]  gimbal-frame gimbal-axis inertia, device 3
+ *    44  I_tg_3 = 0.01  [kg m^2]  gimbal-frame transverse inertia, device 3
+ *    45  omega_swr_3 = 144.0  [rad/s]  constant rotor rate relative to the gimbal, CMG 3
+ *    46  b_1_x = 1.0  [m]  attach point of appendage 1, x component
+ *    47  b_1_y = 0.0  [m]  attach point of appendage 1, y component
+ *    48  b_1_z = 0.0  [m]  attach point of appendage 1, z component
+ *    49  r0_1_x = 1.0  [m]  undeformed direction of appendage 1 (|r0| = l), x component
+ *    50  r0_1_y = 0.0  [m]  undeformed direction of appendage 1 (|r0| = l), y component
+ *    51  r0_1_z = 0.0  [m]  undeformed direction of appendage 1 (|r0| = l), z component
+ *    52  n_1_x = 0.0  [1]  flexure-plane normal of appendage 1, x component
+ *    53  n_1_y = 0.0  [1]  flexure-plane normal of appendage 1, y component
+ *    54  n_1_z = 1.0  [1]  flexure-plane normal of appendage 1, z component
+ *    55  rho_1 = 0.1  [kg/m]  mass per length of appendage 1
+ *    56  l_1 = 1.0  [m]  length of appendage 1
+ *    57  EI_1 = 0.0031935  [N m^2]  bending stiffness of appendage 1
+ *    58  b_2_x = 0.0  [m]  attach point of appendage 2, x component
+ *    59  b_2_y = 1.0  [m]  attach point of appendage 2, y component
+ *    60  b_2_z = 0.0  [m]  attach point of appendage 2, z component
+ *    61  r0_2_x = 0.0  [m]  undeformed direction of appendage 2 (|r0| = l), x component
+ *    62  r0_2_y = 1.0  [m]  undeformed direction of appendage 2 (|r0| = l), y component
+ *    63  r0_2_z = 0.0  [m]  undeformed direction of appendage 2 (|r0| = l), z component
+ *    64  n_2_x = 1.0  [1]  flexure-plane normal of appendage 2, x component
+ *    65  n_2_y = 0.0  [1]  flexure-plane normal of appendage 2, y component
+ *    66  n_2_z = 0.0  [1]  flexure-plane normal of appendage 2, z component
+ *    67  rho_2 = 0.1  [kg/m]  mass per length of appendage 2
+ *    68  l_2 = 1.0  [m]  length of appendage 2
+ *    69  EI_2 = 0.0031935  [N m^2]  bending stiffness of appendage 2
+ *    70  b_3_x = 0.0  [m]  attach point of appendage 3, x component
+ *    71  b_3_y = 0.0  [m]  attach point of appendage 3, y component
+ *    72  b_3_z = 1.0  [m]  attach point of appendage 3, z component
+ *    73  r0_3_x = 0.0  [m]  undeformed direction of appendage 3 (|r0| = l), x component
+ *    74  r0_3_y = 0.0  [m]  undeformed direction of appendage 3 (|r0| = l), y component
+ *    75  r0_3_z = 1.0  [m]  undeformed direction of appendage 3 (|r0| = l), z component
+ *    76  n_3_x = 0.0  [1]  flexure-plane normal of appendage 3, x component
+ *    77  n_3_y = 1.0  [1]  flexure-plane normal of appendage 3, y component
+ *    78  n_3_z = 0.0  [1]  flexure-plane normal of appendage 3, z component
+ *    79  rho_3 = 0.1  [kg/m]  mass per length of appendage 3
+ *    80  l_3 = 1.0  [m]  length of appendage 3
+ *    81  EI_3 = 0.0031935  [N m^2]  bending stiffness of appendage 3
+ */
+
+#endif /* SMALLSAT_CMG_H */
