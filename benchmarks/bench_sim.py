@@ -1,0 +1,130 @@
+"""Simulation speed: the compiled inner loop and the seed reproduction.
+
+    python benchmarks/bench_sim.py                  # everything (3 repeats, 1 whole reproduce)
+    python benchmarks/bench_sim.py --quick          # inner loop only (no whole reproduce)
+    python benchmarks/bench_sim.py --repeats 5 --reproduce-repeats 2
+
+Measures (medians over the repeats, printed as Markdown tables):
+
+* the 600 s small-satellite wheel maneuver of Figs. 9-11 (smallsat_mw: 3 wheels, 3 appendages x
+  2 modes; RK4, dt = 0.01 s, 60 000 steps) for the SPM and direct laws, the Lyapunov law of
+  Figs. 12-13, and with no law (rhs alone) -- target < 0.5 s;
+* inner-loop steps/s of the closed-loop Lyapunov/SDA law on smallsat_cmg and hubble;
+* the wall time of each reproduced scenario (simulation, and simulation + plots + files) and
+  of the whole ``reproduce`` -- target < 2 min.
+
+Libraries are compiled (or found in the cache) before timing; compile time is reported apart.
+"""
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+
+from runtime import model as rmodel  # noqa: E402
+from runtime import scenarios, sim  # noqa: E402
+
+TARGET_MW600_S = 0.5
+TARGET_REPRODUCE_S = 120.0
+
+
+def med(xs):
+    return statistics.median(xs)
+
+
+def bench_mw600(repeats: int) -> list[tuple]:
+    m = rmodel.load("smallsat_mw")
+    x0 = m.initial_state(q=scenarios.Q0_EQ336)
+    rows = []
+    cases = [("SPM (eq. 335)", "spm", dict(t_man=500.0)), ("direct (eq. 332)", "direct", dict(t_man=500.0)),
+             ("Lyapunov + SPW (eqs. 234, 315)", "lyapunov", dict(k0=0.05, t_r=20.0, k2_mode="quat", k2=0.1)),
+             ("no law (rhs only)", "none", {})]
+    for label, law, lp in cases:
+        walls, sps = [], []
+        for _ in range(repeats):
+            r = sim.simulate(m, law, lp, x0, 600.0, dt=0.01, t_out=0.5)
+            walls.append(r.stats["wall_s"])
+            sps.append(r.stats["steps_per_s"])
+        rows.append((label, r.stats["steps"], med(walls), med(sps), r.stats["rhs_calls"], r.stats["law_calls"]))
+    return rows
+
+
+def bench_steps(repeats: int) -> list[tuple]:
+    rows = []
+    for name, lp, init in (
+        ("smallsat_cmg", dict(k0=0.35, t_r=20.0, K_delta=10.0, inverse="sda", alpha0=0.5), {}),
+        ("hubble", dict(scenarios._HUB), dict(delta=scenarios._deg([60, 60, 60, 60]))),
+    ):
+        m = rmodel.load(name)
+        x0 = m.initial_state(q=scenarios.Q0_EQ336, **init)
+        sps, walls = [], []
+        for _ in range(repeats):
+            r = sim.simulate(m, "lyapunov", lp, x0, 100.0, dt=0.01, t_out=0.5)
+            sps.append(r.stats["steps_per_s"])
+            walls.append(r.stats["wall_s"])
+        rows.append((name, m.nx, r.stats["steps"], med(walls), med(sps), 1e6 / med(sps)))
+    return rows
+
+
+def bench_reproduce(repeats: int) -> tuple[dict, list[float]]:
+    per: dict[str, list[tuple[float, float]]] = {}
+    totals = []
+    for _ in range(repeats):
+        with tempfile.TemporaryDirectory(prefix="flexmex-bench-") as d:
+            t0 = time.perf_counter()
+            summ = scenarios.reproduce(None, out=Path(d))
+            totals.append(time.perf_counter() - t0)
+        for n, s in summ.items():
+            per.setdefault(n, []).append((s["simulation_wall_s"], s["wall_s"]))
+    return per, totals
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--reproduce-repeats", type=int, default=1)
+    ap.add_argument("--quick", action="store_true", help="skip the whole reproduce")
+    a = ap.parse_args(argv)
+
+    t0 = time.perf_counter()
+    compiled = [n for n in ("pyramid4", "smallsat_mw", "smallsat_cmg", "hubble") if rmodel.load(n).compiled_now]
+    print(f"libraries ready in {time.perf_counter() - t0:.1f} s (compiled now: {', '.join(compiled) or 'none'})\n")
+
+    rows = bench_mw600(a.repeats)
+    print(f"## 600 s small-satellite wheel maneuver (smallsat_mw, RK4 dt = 0.01 s), median of {a.repeats}\n")
+    print("| law | steps | wall (s) | steps/s | rhs calls | law calls | target |")
+    print("|---|---|---|---|---|---|---|")
+    for label, steps, wall, sps, nr, nl in rows:
+        tgt = "" if label.startswith("no law") else (f"< {TARGET_MW600_S} s: {'met' if wall < TARGET_MW600_S else 'MISSED'}")
+        print(f"| {label} | {steps} | {wall:.3f} | {sps:,.0f} | {nr} | {nl} | {tgt} |")
+    print()
+
+    rows = bench_steps(a.repeats)
+    print(f"## Inner loop, closed-loop Lyapunov/SDA (100 s, RK4 dt = 0.01 s), median of {a.repeats}\n")
+    print("| spacecraft | nx | steps | wall (s) | steps/s | us/step |")
+    print("|---|---|---|---|---|---|")
+    for name, nx, steps, wall, sps, us in rows:
+        print(f"| {name} | {nx} | {steps} | {wall:.3f} | {sps:,.0f} | {us:.1f} |")
+    print()
+
+    if not a.quick:
+        per, totals = bench_reproduce(a.reproduce_repeats)
+        print(f"## Reproduce (all scenarios), median of {a.reproduce_repeats}\n")
+        print("| scenario | simulation (s) | total incl. plots and files (s) |")
+        print("|---|---|---|")
+        for n, v in per.items():
+            print(f"| {n} | {med([x[0] for x in v]):.2f} | {med([x[1] for x in v]):.2f} |")
+        tot = med(totals)
+        print(f"| **whole reproduce** | | **{tot:.1f}** (target < {TARGET_REPRODUCE_S:.0f} s: "
+              f"{'met' if tot < TARGET_REPRODUCE_S else 'MISSED'}) |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

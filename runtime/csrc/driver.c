@@ -1,0 +1,824 @@
+/*
+ * flexmex simulation driver: one generated model (FX_NAME) + the control laws (laws.h) + the
+ * integrators (integrate.h), run to the end in one call with the samples stored into
+ * caller-owned arrays.  Compiled by runtime/model.py together with <name>.c, laws.c and
+ * integrate.c, with -DFX_NAME=<name> -DFX_UPPER=<NAME> -DFX_HEADER="<name>.h".
+ *
+ * The integrated state is the model's x with one extra component, the input work
+ * W(t) = int_0^t power(x, u) dt (seed eqs. 105-108: dE/dt = power), integrated by the same
+ * stages as x, so that E(t) - E(0) - W(t) measures the integration error alone.
+ *
+ * The law and its parameters arrive as flat arrays whose slots are the enums below; the
+ * Python side (runtime/sim.py) mirrors them and checks them with fx_drv_layout().
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "integrate.h"
+#include "laws.h"
+#include FX_HEADER
+
+#define FX_CAT_(a, b) a##b
+#define FX_CAT(a, b) FX_CAT_(a, b)
+#define FX_FN(f) FX_CAT(FX_CAT(FX_NAME, _), f)
+#define FX_DIM(d) FX_CAT(FX_CAT(FX_UPPER, _), d)
+
+#define NX FX_DIM(NX)
+#define NU FX_DIM(NU)
+#define NP FX_DIM(NP)
+#define NV FX_DIM(NV)
+#define NY FX_DIM(NY)
+#define NWORK FX_DIM(NWORK)
+#define NXA (NX + 1) /* x and the work integral W */
+
+/* ---------------------------------------------------------------- flat layout */
+enum {
+    IP_FAMILY, IP_K1MODE, IP_K2MODE, IP_DIST, IP_INVERSE, IP_ALPHAMODE, IP_DMODE, IP_OMDOT, IP_SPC,
+    IP_OLKIND, IP_X_HSWA, IP_X_DELTA, IP_X_Q, IP_V_OMEGA, IP_V_DDOT, IP_U_GG, IP_U_GW, IP_HOLD, IP_POWER, IP_FAST, IP_N
+};
+/* ip[IP_N + i], i < NU: the velocity conjugate to input i (power = sum u_i vbar_k), -1: none;
+ * ip[IP_N + NU + i], i < NU: the state whose derivative input i adds to (xdot = f(x) + B u), -1: none;
+ * ip[IP_N + 2 NU + k], k < NV: where velocity k is read from rhs(x, 0): >= 0 the xdot index
+ * (delta_dot = d delta/dt, mu = d nu/dt), -2 omega (from q_dot = 1/2 G(q) omega), -3 omega_swr
+ * (seed eq. 10: omega_swr = h_swa / I_sw - a_s . omega), -1 not recoverable (v). */
+#define VSRC_OMEGA (-2)
+#define VSRC_OMEGA_SWR (-3)
+enum {
+    DP_K0 = 0, DP_K1 = 1, DP_QF = 10, DP_OMF = 14, DP_OMFD = 17, DP_K2 = 20, DP_LHSQ = 21, DP_TR = 22,
+    DP_TSTART = 23, DP_ALPHA0 = 24, DP_KSIGMA = 25, DP_ZETA = 26, DP_OMN = 27, DP_SHSQ = 28, DP_TMAN = 29,
+    DP_OLTR = 30, DP_OLTSTART = 31, DP_H0 = 32, DP_HF = 35, DP_THETA = 38, DP_LR = 39, DP_KDELTA = 42,
+    DP_DELTA0 = 42 + FX_NMAX, DP_DELTAF = 42 + 2 * FX_NMAX, DP_N = 42 + 3 * FX_NMAX
+};
+#define CL_STRIDE 15     /* kind, a_s0[3], a_g[3], I_sw, I_tw, I_sg, I_gg, I_tg, omega_swr, h_swr, delta0 */
+#define AUX_BASE 27      /* l_r[3] hc_dot[3] S[3] U[9] alpha k_sm k2 F dF l_p[3] rc, then dd_des[n] dd[n] */
+
+#define FAM_NONE (-1)
+#define FAM_TORQUE 3     /* constant required torque l_r through the CMG steering (Sec. 5.4.1) */
+
+#define DRV_EABORT (-100)
+#define DRV_ESETUP (-101)
+#define DRV_EALLOC (-102)
+
+typedef int (*fx_progress_fn)(double t, long steps);
+
+typedef struct {
+    fx_cluster cl;
+    fx_mw_params mw;
+    fx_cmg_params cmg;
+    fx_ol_params ol;
+    fx_steer_params steer;
+    double l_r[3];
+    double omega_f[3];
+    int family;
+    int power_conj;                 /* 1: power = u . vbar(conjugate) with the law's vbar */
+    int pmap[NU > 0 ? NU : 1];
+    /* fast path: one rhs per stage.  The law's velocities are read off rhs(x, 0) (the
+     * kinematic rows do not depend on u) and xdot = rhs(x, 0) + B u (the inputs enter the
+     * momentum rows additively, derive/model.py); both are verified at set-up. */
+    int fast;
+    int bmap[NU > 0 ? NU : 1];
+    int vsrc[NV];
+    double xd0[NX];                 /* rhs(vx, 0) */
+    int xd_valid;
+    double as_lock[FX_NMAX][3];     /* a_s of the locked (MW) gimbals, set up once */
+    int swr_slot[FX_NMAX];          /* velocity slot of omega_swr of the s-th free-spin device */
+    fx_loop loop;
+    double vbar[NV];
+    double vx[NX];                  /* the state vbar belongs to */
+    double xl[NX];                  /* the state as the law sees it (q normalised) */
+    int v_valid;
+    double vwork[NWORK > 0 ? NWORK : 1];
+} drv_ctx;
+
+/* the rhs work buffer handed to the integrator: the model's work and a back pointer */
+typedef struct {
+    double mwork[NWORK > 0 ? NWORK : 1];
+    drv_ctx *c;
+} drv_work;
+
+void fx_info(int *dims)
+{
+    dims[0] = NX;
+    dims[1] = NU;
+    dims[2] = NP;
+    dims[3] = NV;
+    dims[4] = NY;
+    dims[5] = NWORK;
+}
+
+void fx_drv_layout(int *v)
+{
+    v[0] = IP_N;
+    v[1] = DP_N;
+    v[2] = CL_STRIDE;
+    v[3] = AUX_BASE;
+    v[4] = FX_NMAX;
+    v[5] = NXA;
+}
+
+/* vbar from xdot0 = rhs(x, 0) (see vsrc); entries that cannot be recovered are set to 0 */
+static void vbar_from_xdot(const drv_ctx *c, const double *x, const double *xd, double *vb)
+{
+    const int xq = c->loop.x_q;
+    const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
+    const double d0 = xd[xq], d1 = xd[xq + 1], d2 = xd[xq + 2], d3 = xd[xq + 3];
+    const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
+    double w[3];
+    int k, i, j, s = 0, g = 0;
+    /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62 */
+    w[0] = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
+    w[1] = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
+    w[2] = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
+    for (k = 0, i = 0; k < NV; ++k) {
+        if (c->vsrc[k] >= 0)
+            vb[k] = xd[c->vsrc[k]];
+        else if (c->vsrc[k] == VSRC_OMEGA)
+            vb[k] = w[i < 3 ? i++ : 2];
+        else
+            vb[k] = 0.0;
+    }
+    /* omega_swr of the free-spin devices, in cluster order (seed eq. 10) */
+    for (j = 0; j < c->cl.n; ++j) {
+        int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
+        int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
+        if (spin) {
+            double as_w = 0.0;
+            int m, seen = 0;
+            if (gim) {
+                double d = x[c->loop.x_delta + g], cs = cos(d), sn = sin(d);
+                for (m = 0; m < 3; ++m)
+                    as_w += (cs * c->cl.a_s0[j][m] - sn * c->cl.a_t0[j][m]) * w[m];
+            } else {
+                for (m = 0; m < 3; ++m)
+                    as_w += c->as_lock[j][m] * w[m];
+            }
+            (void)seen;
+            if (c->swr_slot[s] >= 0)
+                vb[c->swr_slot[s]] = x[c->loop.x_hswa + s] / c->cl.I_sw[j] - as_w;
+            ++s;
+        }
+        g += gim;
+    }
+}
+
+/* the velocities() handed to the law in the fast path: the vbar reconstructed for this x */
+static int fake_velocities(const double *x, const double *p, double *vbar, double *work)
+{
+    const drv_ctx *c = (const drv_ctx *)(const void *)work;
+    (void)x;
+    (void)p;
+    if (vbar != c->vbar)
+        memcpy(vbar, c->vbar, sizeof(double) * NV);
+    return 0;
+}
+
+/* x' = rhs(x, u), W' = power(x, u).  With power_conj the power is u . vbar over the
+ * conjugate pairs (g_e.omega + f_e.v + g_g.delta_dot + g_w.omega_swr, derive/model.py), from
+ * the velocities the law has just computed at the same x (else computed here). */
+static int aug_rhs(const double *x, const double *u, const double *p, double *xdot, double *work)
+{
+    drv_work *w = (drv_work *)work;
+    drv_ctx *c = w->c;
+    double P = 0.0;
+    int rc;
+    if (c && c->fast && c->xd_valid && memcmp(c->vx, x, sizeof(double) * NX) == 0) {
+        int i, ok = 1;
+        for (i = 0; i < NX; ++i)
+            xdot[i] = c->xd0[i];
+        for (i = 0; i < NU; ++i) {
+            if (u[i] == 0.0)
+                continue;
+            if (c->bmap[i] < 0 || !isfinite(u[i]))
+                ok = 0;
+            else
+                xdot[c->bmap[i]] += u[i];
+            if (c->pmap[i] < 0 || c->vsrc[c->pmap[i]] == -1)
+                ok = 0;
+            else
+                P += u[i] * c->vbar[c->pmap[i]];
+        }
+        if (ok) {
+            xdot[NX] = P;
+            return 0;
+        }
+        P = 0.0;                      /* an input the fast path cannot take: the full way */
+    }
+    rc = FX_FN(rhs)(x, u, p, xdot, w->mwork);
+    if (rc)
+        return rc;
+    if (c && c->power_conj) {
+        int i, any = 0;
+        for (i = 0; i < NU; ++i)
+            if (u[i] != 0.0 && c->pmap[i] >= 0)
+                any = 1;
+        if (!any) {                  /* no input does work: skip the velocities */
+            xdot[NX] = 0.0;
+            return 0;
+        }
+        if (!c->v_valid || memcmp(c->vx, x, sizeof(double) * NX) != 0) {
+            rc = FX_FN(velocities)(x, p, c->vbar, c->vwork);
+            if (rc)
+                return rc;
+            memcpy(c->vx, x, sizeof(double) * NX);
+            c->v_valid = 1;
+        }
+        for (i = 0; i < NU; ++i)
+            if (c->pmap[i] >= 0)
+                P += u[i] * c->vbar[c->pmap[i]];
+    } else {
+        rc = FX_FN(power)(x, u, p, &P, w->mwork);
+        if (rc)
+            return rc;
+    }
+    xdot[NX] = P;
+    return 0;
+}
+
+static int setup(drv_ctx *c, const double *p, const double *I_body, const double *clf, const int *ip,
+                 const double *dp)
+{
+    int j, i, n = (int)clf[0];
+    fx_lyap_params ly;
+    fx_steer_params *s = &c->steer;
+    memset(c, 0, sizeof(*c));
+    if (n < 0 || n > FX_NMAX)
+        return FX_EARG;
+    c->family = ip[IP_FAMILY];
+    c->power_conj = ip[IP_POWER] != 0;
+    for (i = 0; i < NU; ++i) {
+        c->pmap[i] = ip[IP_N + i];
+        if (c->pmap[i] < -1 || c->pmap[i] >= NV)
+            return FX_EARG;
+    }
+    c->fast = ip[IP_FAST] != 0;
+    for (i = 0; i < NU; ++i) {
+        c->bmap[i] = ip[IP_N + NU + i];
+        if (c->bmap[i] < -1 || c->bmap[i] >= NX)
+            return FX_EARG;
+    }
+    for (i = 0; i < FX_NMAX; ++i)
+        c->swr_slot[i] = -1;
+    for (i = 0, j = 0; i < NV; ++i) {
+        c->vsrc[i] = ip[IP_N + 2 * NU + i];
+        if (c->vsrc[i] < VSRC_OMEGA_SWR || c->vsrc[i] >= NX)
+            return FX_EARG;
+        if (c->vsrc[i] == VSRC_OMEGA_SWR && j < FX_NMAX)
+            c->swr_slot[j++] = i;
+    }
+    c->cl.n = n;
+    for (j = 0; j < n; ++j) {
+        const double *d = clf + 1 + CL_STRIDE * j;
+        c->cl.kind[j] = (int)d[0];
+        for (i = 0; i < 3; ++i) {
+            c->cl.a_s0[j][i] = d[1 + i];
+            c->cl.a_g[j][i] = d[4 + i];
+        }
+        c->cl.I_sw[j] = d[7];
+        c->cl.I_tw[j] = d[8];
+        c->cl.I_sg[j] = d[9];
+        c->cl.I_gg[j] = d[10];
+        c->cl.I_tg[j] = d[11];
+        c->cl.omega_swr[j] = d[12];
+        c->cl.h_swr[j] = d[13];
+        c->cl.delta0[j] = d[14];
+    }
+    if (n > 0) {
+        int rc = fx_cluster_finalize(&c->cl);
+        if (rc)
+            return rc;
+        for (j = 0; j < n; ++j)
+            for (i = 0; i < 3; ++i)
+                c->as_lock[j][i] = cos(c->cl.delta0[j]) * c->cl.a_s0[j][i] - sin(c->cl.delta0[j]) * c->cl.a_t0[j][i];
+    } else if (c->family != FAM_NONE) {
+        return FX_EKIND;
+    }
+    memset(&ly, 0, sizeof(ly));
+    ly.k0 = dp[DP_K0];
+    ly.k1_mode = ip[IP_K1MODE];
+    for (i = 0; i < 9; ++i)
+        ly.K1[i] = dp[DP_K1 + i];
+    for (i = 0; i < 4; ++i)
+        ly.q_f[i] = dp[DP_QF + i];
+    for (i = 0; i < 3; ++i) {
+        ly.omega_f[i] = dp[DP_OMF + i];
+        ly.omega_f_dot[i] = dp[DP_OMFD + i];
+        c->omega_f[i] = dp[DP_OMF + i];
+    }
+    ly.k2_mode = ip[IP_K2MODE];
+    ly.k2 = dp[DP_K2];
+    ly.h_sq = dp[DP_LHSQ];
+    ly.t_r = dp[DP_TR];
+    ly.t_start = dp[DP_TSTART];
+
+    s->inverse = ip[IP_INVERSE];
+    s->alpha_mode = ip[IP_ALPHAMODE];
+    s->alpha0 = dp[DP_ALPHA0];
+    s->k_sigma = dp[DP_KSIGMA];
+    s->d_mode = ip[IP_DMODE];
+    for (j = 0; j < FX_NMAX; ++j)
+        s->K_delta[j] = dp[DP_KDELTA + j];
+    s->omdot_mode = ip[IP_OMDOT];
+    s->spc = ip[IP_SPC];
+    s->zeta = dp[DP_ZETA];
+    s->omega_n = dp[DP_OMN];
+    s->h_sq = dp[DP_SHSQ];
+
+    c->mw.lyap = ly;
+    c->mw.dist = ip[IP_DIST];
+    c->cmg.lyap = ly;
+    c->cmg.steer = *s;
+    c->ol.kind = ip[IP_OLKIND];
+    c->ol.t_start = dp[DP_OLTSTART];
+    c->ol.t_man = dp[DP_TMAN];
+    c->ol.t_r = dp[DP_OLTR];
+    for (i = 0; i < 3; ++i) {
+        c->ol.h_0[i] = dp[DP_H0 + i];
+        c->ol.h_final[i] = dp[DP_HF + i];
+        c->l_r[i] = dp[DP_LR + i];
+    }
+    c->ol.theta_spm = dp[DP_THETA];
+    for (j = 0; j < FX_NMAX; ++j) {
+        c->ol.delta_0[j] = dp[DP_DELTA0 + j];
+        c->ol.delta_final[j] = dp[DP_DELTAF + j];
+    }
+    c->ol.dist = ip[IP_DIST];
+    c->ol.steer = *s;
+
+    c->loop.cl = &c->cl;
+    switch (c->family) {
+    case FX_FAM_MW:
+        c->loop.params = &c->mw;
+        break;
+    case FX_FAM_CMG:
+        c->loop.params = &c->cmg;
+        break;
+    case FX_FAM_OPENLOOP:
+        c->loop.params = &c->ol;
+        break;
+    case FAM_TORQUE:
+    case FAM_NONE:
+        c->loop.params = 0;
+        break;
+    default:
+        return FX_EARG;
+    }
+    c->loop.family = (c->family >= 0 && c->family <= 2) ? c->family : 0;
+    c->loop.velocities = FX_FN(velocities);
+    c->loop.p = p;
+    c->loop.vwork = c->vwork;
+    c->loop.vbar = c->vbar;
+    c->loop.nu = NU;
+    c->loop.x_hswa = ip[IP_X_HSWA];
+    c->loop.x_delta = ip[IP_X_DELTA];
+    c->loop.x_q = ip[IP_X_Q];
+    c->loop.v_omega = ip[IP_V_OMEGA];
+    c->loop.v_ddot = ip[IP_V_DDOT];
+    c->loop.u_gg = ip[IP_U_GG];
+    c->loop.u_gw = ip[IP_U_GW];
+    for (i = 0; i < 9; ++i)
+        c->loop.I_body[i] = I_body[i];
+    return FX_OK;
+}
+
+/* the law state of (t, x), as fx_loop_law reads it (omega_dot = 0) */
+static int fill_state(drv_ctx *c, double t, const double *x)
+{
+    fx_loop *L = &c->loop;
+    fx_law_state *st = &L->st;
+    const fx_cluster *cl = &c->cl;
+    int j, i, g = 0, s = 0, rc;
+    rc = L->velocities(x, L->p, L->vbar, L->vwork);
+    if (rc)
+        return FX_EMODEL;
+    memset(st, 0, sizeof(*st));
+    st->t = t;
+    for (i = 0; i < 3; ++i)
+        st->omega[i] = L->vbar[L->v_omega + i];
+    for (i = 0; i < 4; ++i)
+        st->q[i] = (L->x_q >= 0) ? x[L->x_q + i] : (i == 0 ? 1.0 : 0.0);
+    for (j = 0; j < cl->n; ++j) {
+        int gim = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
+        int spin = (cl->kind[j] == FX_KIND_MW || cl->kind[j] == FX_KIND_GMW);
+        if (gim) {
+            st->delta[j] = x[L->x_delta + g];
+            st->delta_dot[j] = L->vbar[L->v_ddot + g];
+        } else {
+            st->delta[j] = cl->delta0[j];
+        }
+        st->h_w[j] = spin ? x[L->x_hswa + s] : 0.0;
+        g += gim;
+        s += spin;
+    }
+    return fx_state_complete(cl, L->I_body, st);
+}
+
+static void write_u(drv_ctx *c, double *u)
+{
+    const fx_cluster *cl = &c->cl;
+    int j, g = 0, s = 0;
+    for (j = 0; j < NU; ++j)
+        u[j] = 0.0;
+    for (j = 0; j < cl->n; ++j) {
+        int gim = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
+        int spin = (cl->kind[j] == FX_KIND_MW || cl->kind[j] == FX_KIND_GMW);
+        if (gim && c->loop.u_gg >= 0)
+            u[c->loop.u_gg + g] = c->loop.out.g_g[j];
+        if (spin && c->loop.u_gw >= 0)
+            u[c->loop.u_gw + s] = c->loop.out.g_w[j];
+        g += gim;
+        s += spin;
+    }
+}
+
+/* constant required torque through the CMG steering chain (Sec. 5.4.1, Table 2) */
+static int torque_law(void *ctx, double t, const double *x, double *u)
+{
+    drv_ctx *c = (drv_ctx *)ctx;
+    int rc = fill_state(c, t, x);
+    if (!rc)
+        rc = fx_cmg_steer(&c->cl, &c->steer, &c->loop.st, c->omega_f, c->l_r, -1, &c->loop.out);
+    c->loop.rc = rc;
+    c->loop.ncalls++;
+    if (rc) {
+        int j;
+        for (j = 0; j < NU; ++j)
+            u[j] = 0.0;
+        return rc;
+    }
+    for (rc = 0; rc < 3; ++rc)
+        c->loop.out.l_r[rc] = c->l_r[rc];
+    write_u(c, u);
+    return FX_OK;
+}
+
+static int law_eval(drv_ctx *c, double t, const double *x, double *u)
+{
+    int j;
+    if (c->family == FAM_NONE) {
+        for (j = 0; j < NU; ++j)
+            u[j] = 0.0;
+        return fill_state(c, t, x) == FX_EMODEL ? FX_EMODEL : FX_OK;
+    }
+    if (c->family == FAM_TORQUE)
+        return torque_law(c, t, x, u);
+    return fx_loop_law(&c->loop, t, x, u);
+}
+
+/* law internals of the last evaluation into aux (naux = AUX_BASE + 2 n) */
+static void write_aux(drv_ctx *c, int rc, double *aux, int naux)
+{
+    const fx_law_out *o = &c->loop.out;
+    const fx_law_state *st = &c->loop.st;
+    const fx_cluster *cl = &c->cl;
+    int i, j, n = cl->n, cmg = n > 0;
+    double D[3 * FX_NMAX], w[3];
+    for (i = 0; i < naux; ++i)
+        aux[i] = 0.0;
+    if (naux < AUX_BASE)
+        return;
+    for (i = 0; i < 3; ++i) {
+        aux[i] = o->l_r[i];
+        aux[3 + i] = o->hc_dot[i];
+        aux[6 + i] = o->S[i];
+    }
+    for (i = 0; i < 9; ++i)
+        aux[9 + i] = o->U[i];
+    aux[18] = o->alpha;
+    aux[19] = o->k_sm;
+    aux[20] = o->k2;
+    aux[21] = o->F;
+    aux[22] = o->dF;
+    aux[26] = (double)rc;
+    for (j = 0; j < n; ++j)
+        if (cl->kind[j] != FX_KIND_CMG)
+            cmg = 0;
+    if (cmg) {                                                   /* l_p = D delta_dot (eq. 264) */
+        for (i = 0; i < 3; ++i)
+            w[i] = st->omega[i] + c->omega_f[i];
+        if (fx_cmg_BD(cl, st->delta, w, c->steer.d_mode, 0, D) == FX_OK)
+            for (i = 0; i < 3; ++i) {
+                double s = 0.0;
+                for (j = 0; j < n; ++j)
+                    s += D[i * n + j] * st->delta_dot[j];
+                aux[23 + i] = s;
+            }
+    } else {
+        for (i = 0; i < 3; ++i)
+            aux[23 + i] = o->hc_dot[i];
+    }
+    for (j = 0; j < n && AUX_BASE + n + j < naux; ++j) {
+        aux[AUX_BASE + j] = o->delta_dot_des[j];
+        aux[AUX_BASE + n + j] = o->delta_ddot[j];
+    }
+}
+
+/* The law sees the attitude normalised (|q| = 1: RK4 lets |q| drift by O(dt^4) per step, and
+ * e.g. eq. 325's k2 = k2~(1 - q_f.q) must not turn negative); velocities do not depend on q. */
+static const double *law_x(drv_ctx *c, const double *x)
+{
+    int i, xq = c->loop.x_q;
+    double n2 = 0.0;
+    if (xq < 0)
+        return x;
+    memcpy(c->xl, x, sizeof(double) * NX);
+    for (i = 0; i < 4; ++i)
+        n2 += x[xq + i] * x[xq + i];
+    if (n2 > 0.0) {
+        double s = 1.0 / sqrt(n2);
+        for (i = 0; i < 4; ++i)
+            c->xl[xq + i] *= s;
+    }
+    return c->xl;
+}
+
+static int drv_law_cb(void *ctx, double t, const double *x, double *u)
+{
+    drv_ctx *c = (drv_ctx *)ctx;
+    int rc;
+    if (c->fast) {
+        double u0[NU > 0 ? NU : 1];
+        int i;
+        for (i = 0; i < NU; ++i)
+            u0[i] = 0.0;
+        c->xd_valid = c->v_valid = 0;
+        rc = FX_FN(rhs)(x, u0, c->loop.p, c->xd0, c->vwork);
+        if (rc)
+            return FX_EMODEL;
+        vbar_from_xdot(c, x, c->xd0, c->vbar);
+        memcpy(c->vx, x, sizeof(double) * NX);
+        c->xd_valid = 1;
+    }
+    rc = law_eval(c, t, law_x(c, x), u);
+    if (rc == FX_OK) {               /* the law's velocities belong to this x */
+        memcpy(c->vx, x, sizeof(double) * NX);
+        c->v_valid = 1;
+    } else {
+        c->v_valid = c->xd_valid = 0;
+    }
+    return rc;
+}
+
+/* Check the two structural facts of the fast path at a few states near x0: rhs(x, u) =
+ * rhs(x, 0) + B u, and the velocities read off rhs(x, 0) equal velocities(x).  Returns 1 if
+ * they hold (to 1e-9 relative), else 0 (the driver then uses the general path). */
+static int fast_path_ok(drv_ctx *c, const double *x0, const double *p)
+{
+    double x[NX], xd0[NX], xd1[NX], ut[NU > 0 ? NU : 1], u0[NU > 0 ? NU : 1], vb[NV], vr[NV];
+    int trial, i, k;
+    for (trial = 0; trial < 3; ++trial) {
+        for (i = 0; i < NX; ++i)
+            x[i] = x0[i] + (trial ? 1e-2 * (1.0 + fabs(x0[i])) * sin(1.7 * i + 0.9 * trial) : 0.0);
+        for (i = 0; i < NU; ++i) {
+            u0[i] = 0.0;
+            ut[i] = 0.3 + 0.1 * i;
+        }
+        if (FX_FN(rhs)(x, u0, p, xd0, c->vwork) || FX_FN(rhs)(x, ut, p, xd1, c->vwork)
+            || FX_FN(velocities)(x, p, vb, c->vwork))
+            return 0;
+        for (i = 0; i < NX; ++i) {
+            double b = 0.0;
+            for (k = 0; k < NU; ++k)
+                if (c->bmap[k] == i)
+                    b += ut[k];
+            if (fabs(xd1[i] - xd0[i] - b) > 1e-9 * (1.0 + fabs(xd1[i]) + fabs(b)))
+                return 0;
+        }
+        vbar_from_xdot(c, x, xd0, vr);
+        for (k = 0; k < NV; ++k)
+            if (c->vsrc[k] != -1 && fabs(vr[k] - vb[k]) > 1e-9 * (1e-6 + fabs(vb[k])))
+                return 0;
+    }
+    return 1;
+}
+
+/* One evaluation of the law at (t, x) (x: NX entries): u (NU) and aux (naux).  Returns the
+ * law's code (also stored in aux[26]). */
+int fx_drv_eval_law(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
+                    double t, const double *x, double *u, double *aux, int naux)
+{
+    drv_ctx *c = (drv_ctx *)malloc(sizeof(drv_ctx));
+    int rc;
+    if (!c)
+        return DRV_EALLOC;
+    rc = setup(c, p, I_body, clf, ip, dp);
+    if (rc) {
+        free(c);
+        return DRV_ESETUP;
+    }
+    rc = law_eval(c, t, law_x(c, x), u);
+    if (aux)
+        write_aux(c, rc, aux, naux);
+    free(c);
+    return rc;
+}
+
+static void add_stats(double *acc, const fx_int_stats *s)
+{
+    acc[0] += (double)s->nsteps;
+    acc[1] += (double)s->naccept;
+    acc[2] += (double)s->nreject;
+    acc[3] += (double)s->nrhs;
+    acc[4] += (double)s->nlaw;
+    acc[5] = s->t;
+    if (s->rc_rhs)
+        acc[6] = s->rc_rhs;
+    if (s->rc_law)
+        acc[7] = s->rc_law;
+}
+
+/*
+ * The simulation.  method 0: RK4 with nsteps steps of dt from t0, sampled every 'every' steps
+ * (nsteps a multiple of every; rows = nsteps/every + 1); method 1: DP5 at the nt output times
+ * tout (tout[0] >= t0), dp5o = [rtol, atol, h0, hmax, hmin, max_steps].
+ * Outputs (rows x ...): T (rows), X (NXA: x and W), U (NU), Y (NY), TV (2), AUX (naux).
+ * progress(t, steps) is called every progress_every steps (RK4) or output times (DP5); a
+ * non-zero return aborts (DRV_EABORT).  stats = [nsteps, naccept, nreject, nrhs, nlaw,
+ * t_reached, rc_rhs, rc_law, rows_done, setup_rc, fast_path].
+ */
+int fx_drv_run(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
+               int method, double t0, double dt, long nsteps, long every, const double *dp5o,
+               const double *tout, long nt, const double *x0,
+               double *T, double *X, double *U, double *Y, double *TV, double *AUX, int naux,
+               fx_progress_fn progress, long progress_every, double *stats)
+{
+    drv_ctx *c;
+    fx_system sys;
+    fx_int_stats st;
+    double *work, x[NXA];
+    size_t nwork;
+    long rows = 0, k;
+    int rc = 0, i;
+    for (i = 0; i < 11; ++i)
+        stats[i] = 0.0;
+    c = (drv_ctx *)malloc(sizeof(drv_ctx));
+    if (!c)
+        return DRV_EALLOC;
+    rc = setup(c, p, I_body, clf, ip, dp);
+    if (rc) {
+        stats[9] = rc;
+        free(c);
+        return DRV_ESETUP;
+    }
+    if (c->fast)
+        c->fast = fast_path_ok(c, x0, p);
+    if (c->fast) {
+        c->loop.velocities = fake_velocities;
+        c->loop.vwork = (double *)(void *)c;
+    }
+    stats[10] = c->fast ? 1.0 : 0.0;
+    nwork = fx_rk4_work_size(NXA, NU);
+    if (fx_dp5_work_size(NXA, NU) > nwork)
+        nwork = fx_dp5_work_size(NXA, NU);
+    work = (double *)malloc(nwork * sizeof(double));
+    {
+        /* the model's own work buffer for rhs/power, with the back pointer */
+        drv_work *mwork = (drv_work *)malloc(sizeof(drv_work));
+        if (!work || !mwork) {
+            free(work);
+            free(mwork);
+            free(c);
+            return DRV_EALLOC;
+        }
+        for (i = 0; i < NX; ++i)
+            x[i] = x0[i];
+        x[NX] = 0.0;
+        sys.nx = NXA;
+        sys.nu = NU;
+        sys.rhs = aug_rhs;
+        sys.p = p;
+        mwork->c = c;
+        c->v_valid = 0;
+        sys.rhs_work = (double *)mwork;
+        sys.law = (c->family == FAM_NONE) ? 0 : drv_law_cb;
+        sys.law_ctx = c;
+        sys.u_const = 0;
+
+        if (method == 0) {
+            long chunk, done = 0;
+            if (every <= 0 || nsteps < 0 || nsteps % every != 0) {
+                rc = FX_INT_EARG;
+            } else {
+                chunk = progress_every > 0 ? progress_every : nsteps;
+                if (chunk < every)
+                    chunk = every;
+                chunk = (chunk / every) * every;
+                if (chunk <= 0)
+                    chunk = every;
+                if (nsteps == 0) {
+                    rc = fx_rk4(&sys, ip[IP_HOLD], t0, dt, 0, x, every, T, X, U, work, nwork, &st);
+                    add_stats(stats, &st);
+                    rows = rc ? 0 : 1;
+                }
+                while (done < nsteps) {
+                    long n = nsteps - done < chunk ? nsteps - done : chunk;
+                    long row0 = done / every;
+                    rc = fx_rk4(&sys, ip[IP_HOLD], t0 + (double)done * dt, dt, n, x, every, T + row0,
+                                X + (size_t)row0 * NXA, U + (size_t)row0 * NU, work, nwork, &st);
+                    add_stats(stats, &st);
+                    if (rc) {
+                        long ok = st.nsteps;      /* steps completed in this chunk */
+                        rows = row0 + ok / every + 1;
+                        if (rows > nsteps / every + 1)
+                            rows = nsteps / every + 1;
+                        break;
+                    }
+                    done += n;
+                    rows = done / every + 1;
+                    if (progress && done < nsteps && progress(t0 + (double)done * dt, done)) {
+                        rc = DRV_EABORT;
+                        break;
+                    }
+                }
+            }
+        } else {
+            fx_dp5_opts o;
+            long chunk, k0 = 0;
+            double tcur = t0;
+            fx_dp5_defaults(&o);
+            o.rtol = dp5o[0];
+            o.atol = dp5o[1];
+            o.h0 = dp5o[2];
+            o.hmax = dp5o[3];
+            o.hmin = dp5o[4];
+            o.max_steps = (long)dp5o[5];
+            chunk = progress_every > 0 ? progress_every : nt;
+            while (k0 < nt) {
+                long n = nt - k0 < chunk ? nt - k0 : chunk;
+                long steps_before = (long)stats[0];
+                if (o.max_steps > 0) {
+                    long left = (long)dp5o[5] - steps_before;
+                    if (left <= 0) {
+                        rc = FX_INT_EMAXSTEPS;
+                        break;
+                    }
+                    o.max_steps = left;
+                }
+                rc = fx_dp5(&sys, &o, tcur, x, tout + k0, n, X + (size_t)k0 * NXA, U + (size_t)k0 * NU,
+                            work, nwork, &st);
+                add_stats(stats, &st);
+                if (rc)
+                    break;
+                for (k = k0; k < k0 + n; ++k)
+                    T[k] = tout[k];
+                k0 += n;
+                rows = k0;
+                tcur = tout[k0 - 1];
+                if (st.h_last > 0.0)
+                    o.h0 = st.h_last;
+                if (progress && k0 < nt && progress(tcur, (long)stats[0])) {
+                    rc = DRV_EABORT;
+                    break;
+                }
+            }
+        }
+        free(mwork);
+    }
+    /* outputs, energies and the law internals at the samples (on a copy of the law) */
+    {
+        drv_ctx *cc = (drv_ctx *)malloc(sizeof(drv_ctx));
+        double *ywork = (double *)malloc((NWORK > 0 ? NWORK : 1) * sizeof(double));
+        double u[NU > 0 ? NU : 1];
+        if (cc && ywork) {
+            memcpy(cc, c, sizeof(drv_ctx));
+            cc->fast = 0;
+            cc->loop.velocities = FX_FN(velocities);
+            cc->loop.cl = &cc->cl;
+            cc->loop.vwork = cc->vwork;
+            cc->loop.vbar = cc->vbar;
+            switch (cc->family) {
+            case FX_FAM_MW:
+                cc->loop.params = &cc->mw;
+                break;
+            case FX_FAM_CMG:
+                cc->loop.params = &cc->cmg;
+                break;
+            case FX_FAM_OPENLOOP:
+                cc->loop.params = &cc->ol;
+                break;
+            default:
+                cc->loop.params = 0;
+            }
+            cc->loop.have_prev = 0;
+            for (k = 0; k < rows; ++k) {
+                const double *xk = X + (size_t)k * NXA;
+                int r1 = FX_FN(outputs)(xk, p, Y + (size_t)k * NY, ywork);
+                int r2 = FX_FN(energy)(xk, p, TV + 2 * k, ywork);
+                int r3 = law_eval(cc, T[k], law_x(cc, xk), u);
+                if (r1)
+                    for (i = 0; i < NY; ++i)
+                        Y[(size_t)k * NY + i] = NAN;
+                if (r2)
+                    TV[2 * k] = TV[2 * k + 1] = NAN;
+                if (AUX)
+                    write_aux(cc, r3, AUX + (size_t)k * naux, naux);
+            }
+        }
+        free(cc);
+        free(ywork);
+    }
+    stats[8] = (double)rows;
+    free(work);
+    free(c);
+    return rc;
+}

@@ -1,0 +1,683 @@
+"""Load a generated spacecraft model (``generated/<name>/``) as a compiled shared library.
+
+:func:`load` reads ``manifest.json``, compiles the generated C together with the runtime's C
+(control laws, integrators and the simulation driver, ``runtime/csrc/``) ONCE into a shared
+library cached by the content hash of every C source and the compiler flags, under
+``$FLEXMEX_CACHE`` or ``~/.cache/flexmex``, and binds it with :mod:`ctypes`.  Nothing here
+imports sympy: a simulation only touches numpy, ctypes and the compiled code.
+
+The returned :class:`LoadedModel` exposes the manifest's names, an editable parameter vector
+(validated with the rules of :mod:`derive.spec`), the model functions of the C ABI
+(docs/INTERFACES.md) as numpy calls, and :meth:`LoadedModel.initial_state`, which builds a
+state from physical quantities with the momenta through Phi (seed eq. 209):
+``pbar = Phi vbar + p0``, where ``p0`` is read off the C itself (``velocities`` at zero
+momenta gives ``vbar0 = -Phi^-1 p0``), so no extra generated function is needed.
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import json
+import math
+import os
+import shlex
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+
+from .cli import UsageError
+
+REPO = Path(__file__).resolve().parent.parent
+CSRC = Path(__file__).resolve().parent / "csrc"
+
+#: runtime C sources compiled with every model (those that exist are used)
+RUNTIME_SOURCES = ("laws.c", "integrate.c", "driver.c")
+RUNTIME_HEADERS = ("laws.h", "integrate.h")
+CFLAGS = ("-O2", "-fPIC", "-shared", "-std=gnu11", "-fno-strict-aliasing")
+LDLIBS = ("-lm",)
+
+TOL_UNIT = 1e-9     # derive.spec.TOL_UNIT: |a| = 1 and a_s0 . a_g = 0
+TOL_REL = 1e-9      # derive.spec.TOL_REL: |r0| = l, n . r0 = 0 (relative)
+
+_DP = ctypes.POINTER(ctypes.c_double)
+
+RC_MEANING = {1: "non-finite input", 2: "Phi not positive definite"}
+
+
+class ModelError(RuntimeError):
+    """A compiled model function returned a non-zero code (non-finite input, Phi not PD)."""
+
+
+# --------------------------------------------------------------------------- locating
+
+def generated_root() -> Path:
+    env = os.environ.get("FLEXMEX_GENERATED")
+    return Path(env) if env else REPO / "generated"
+
+
+def available() -> list[str]:
+    root = generated_root()
+    if not root.is_dir():
+        return []
+    return sorted(p.name for p in root.iterdir() if (p / "manifest.json").is_file())
+
+
+def find(name_or_dir) -> Path:
+    """The generated directory of a spacecraft name, a directory holding manifest.json, or a
+    spacecraft file (``configs/<x>.toml``: its generated directory, which must be current)."""
+    p = Path(str(name_or_dir))
+    if p.is_dir() and (p / "manifest.json").is_file():
+        return p.resolve()
+    if p.suffix == ".toml" and p.is_file():
+        from derive.spec import load_spacecraft          # numpy + tomllib only
+
+        sc = load_spacecraft(p)
+        d = generated_root() / sc.name
+        man = d / "manifest.json"
+        if not man.is_file():
+            raise UsageError(f"{p}: no generated code for spacecraft {sc.name!r} under {generated_root()} "
+                             f"(run 'flexmex generate {p}')")
+        try:
+            sha = json.loads(man.read_text()).get("spacecraft", {}).get("sha256")
+        except ValueError:
+            sha = None
+        if sha and sha != sc.sha256:
+            raise UsageError(f"{p}: generated/{sc.name} was generated from a different version of this file "
+                             f"(run 'flexmex generate {p}')")
+        return d.resolve()
+    name = p.stem if p.suffix == ".toml" else p.name
+    d = generated_root() / name
+    if (d / "manifest.json").is_file():
+        return d.resolve()
+    avail = available()
+    hint = f"available: {', '.join(avail)}" if avail else \
+        f"no generated models under {generated_root()} (run 'flexmex generate')"
+    raise UsageError(f"unknown spacecraft {str(name_or_dir)!r}: no {d / 'manifest.json'} ({hint})")
+
+
+def cache_dir() -> Path:
+    env = os.environ.get("FLEXMEX_CACHE")
+    d = Path(env) if env else Path.home() / ".cache" / "flexmex"
+    os.makedirs(d, exist_ok=True)          # race-safe: concurrent creators all succeed
+    return d
+
+
+def _names(items) -> list[str]:
+    out = []
+    for it in items or []:
+        out.append(it["name"] if isinstance(it, Mapping) else str(it))
+    return out
+
+
+# --------------------------------------------------------------------------- compiling
+
+def _compiler() -> list[str]:
+    cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc") or "gcc"
+    return shlex.split(cc)
+
+
+def _compiler_id(cc: list[str]) -> str:
+    try:
+        out = subprocess.run(cc + ["--version"], capture_output=True, text=True, timeout=30)
+        return out.stdout.splitlines()[0] if out.stdout else " ".join(cc)
+    except (OSError, subprocess.SubprocessError):
+        return " ".join(cc)
+
+
+_CC_ID: dict[str, str] = {}
+
+
+def _sources(gen_dir: Path, name: str) -> tuple[list[Path], list[Path]]:
+    c_files = [gen_dir / f"{name}.c"]
+    h_files = [gen_dir / f"{name}.h"]
+    for f in RUNTIME_SOURCES:
+        if (CSRC / f).is_file():
+            c_files.append(CSRC / f)
+    for f in RUNTIME_HEADERS:
+        if (CSRC / f).is_file():
+            h_files.append(CSRC / f)
+    extra = sorted(p for p in gen_dir.glob("*.c") if p.name != f"{name}.c")   # helper files, if any
+    extra_h = sorted(p for p in gen_dir.glob("*.h") if p.name != f"{name}.h")
+    c_files[1:1] = extra
+    h_files += extra_h
+    for p in c_files[:1] + h_files[:1]:
+        if not p.is_file():
+            raise UsageError(f"{gen_dir}: missing generated file {p.name} (run 'flexmex generate')")
+    return c_files, h_files
+
+
+def _defines(name: str) -> list[str]:
+    return [f"-DFX_NAME={name}", f"-DFX_UPPER={name.upper()}", f'-DFX_HEADER="{name}.h"']
+
+
+def build_library(gen_dir: Path, name: str) -> tuple[Path, bool]:
+    """Compile (or reuse) the shared library; returns (path, compiled_now)."""
+    c_files, h_files = _sources(gen_dir, name)
+    cc = _compiler()
+    key = " ".join(cc)
+    if key not in _CC_ID:
+        _CC_ID[key] = _compiler_id(cc)
+    flags = list(CFLAGS) + _defines(name) + [f"-I{gen_dir}", f"-I{CSRC}"]
+    h = hashlib.sha256()
+    h.update(f"flexmex-lib-v1\0{_CC_ID[key]}\0{' '.join(cc)}\0".encode())
+    h.update(" ".join(CFLAGS + tuple(_defines(name)) + LDLIBS).encode())
+    for p in c_files + h_files:
+        h.update(b"\0" + p.name.encode() + b"\0")
+        h.update(p.read_bytes())
+    digest = h.hexdigest()[:20]
+    cdir = cache_dir()
+    lib = cdir / f"{name}-{digest}.so"
+    if lib.is_file():
+        return lib, False
+    fd, tmp = tempfile.mkstemp(dir=cdir, prefix=f".{name}-{digest}.", suffix=".so.tmp")
+    os.close(fd)
+    cmd = cc + flags + [str(p) for p in c_files] + ["-o", tmp] + list(LDLIBS)
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError(f"compiling {name} failed ({' '.join(cmd)}):\n{proc.stderr[-4000:]}")
+        os.replace(tmp, lib)                 # atomic: readers see the old or the complete file
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return lib, True
+
+
+# --------------------------------------------------------------------------- the model
+
+@dataclass(frozen=True)
+class DeviceInfo:
+    index: int          # 1-based device number (as in the parameter names)
+    kind: str           # 'gmw' | 'mw' | 'cmg'
+    name: str = ""
+
+    @property
+    def gimballed(self) -> bool:
+        return self.kind in ("gmw", "cmg")
+
+    @property
+    def free_spin(self) -> bool:
+        return self.kind in ("gmw", "mw")
+
+
+def _momentum_name(vname: str) -> str:
+    """The momentum state conjugate to a velocity (seed eq. 209 ordering, derive.model)."""
+    if vname.startswith("omega_swr_"):
+        return "h_swa_" + vname[len("omega_swr_"):]
+    if vname.startswith("omega_"):
+        return "h_" + vname[len("omega_"):]
+    if vname.startswith("v_"):
+        return "p_" + vname[2:]
+    if vname.startswith("delta_dot_"):
+        return "h_ga_" + vname[len("delta_dot_"):]
+    if vname.startswith("mu_"):
+        return "h_nu_" + vname[3:]
+    raise ValueError(f"no momentum for velocity {vname!r}")
+
+
+class LoadedModel:
+    """A compiled spacecraft model (see module docstring)."""
+
+    def __init__(self, gen_dir: Path):
+        self.dir = Path(gen_dir)
+        man_path = self.dir / "manifest.json"
+        try:
+            self.manifest = json.loads(man_path.read_text())
+        except (OSError, ValueError) as e:
+            raise UsageError(f"{man_path}: cannot read manifest: {e}") from None
+        m = self.manifest
+        sc = m.get("spacecraft") if isinstance(m.get("spacecraft"), Mapping) else {}
+        self.name = str(sc.get("name") or m.get("name") or self.dir.name)
+        self.description = str(sc.get("description", ""))
+        self.source = sc.get("source") or m.get("source")
+        self.states = _names(m.get("states"))
+        self.inputs = _names(m.get("inputs"))
+        self.param_names = _names(m.get("parameters", m.get("params")))
+        self.velocity_names = _names(m.get("velocities"))
+        self.output_names = _names(m.get("outputs"))
+        self.state_names, self.input_names = self.states, self.inputs
+        self.library, self.compiled_now = build_library(self.dir, self.name)
+        self._lib = ctypes.CDLL(str(self.library))
+        self._bind()
+        if self.states and len(self.states) != self.nx:
+            raise RuntimeError(f"{self.name}: manifest lists {len(self.states)} states, C has {self.nx}")
+        self._sidx = {n: i for i, n in enumerate(self.states)}
+        self._iidx = {n: i for i, n in enumerate(self.inputs)}
+        self._pidx = {n: i for i, n in enumerate(self.param_names)}
+        self._vidx = {n: i for i, n in enumerate(self.velocity_names)}
+        self._oidx = {n: i for i, n in enumerate(self.output_names)}
+        mom = m.get("momenta") or m.get("pbar")
+        self.momenta = _names(mom) if mom else [_momentum_name(v) for v in self.velocity_names]
+        self._mom_idx = np.array([self._sidx[n] for n in self.momenta], dtype=int)
+        self.devices = self._device_info()
+        self.n_appendages, self.modes = self._appendage_info()
+        self.default_params = np.zeros(self.np)
+        self._default_params_fn(self.default_params.ctypes.data_as(_DP))
+        self.params = self.default_params.copy()
+        self._work = np.zeros(max(self.nwork, 1))
+        self._spec_defaults = None
+        self._casadi = None
+
+    # ---- binding ---------------------------------------------------------------------
+    def _bind(self):
+        L, n = self._lib, self.name
+        dims = (ctypes.c_int * 6)()
+        info = getattr(L, "fx_info", None)
+        if info is not None:
+            info.argtypes = [ctypes.POINTER(ctypes.c_int)]
+            info.restype = None
+            info(dims)
+            self.nx, self.nu, self.np, self.nv, self.ny, self.nwork = (int(d) for d in dims)
+        else:
+            m = self.manifest.get("dimensions", self.manifest)
+            self.nx, self.nu, self.np, self.nv, self.ny = (int(m[k]) for k in ("nx", "nu", "np", "nv", "ny"))
+            self.nwork = int(m.get("nwork", 1 << 16))
+
+        def fn(suffix, nargs):
+            f = getattr(L, f"{n}_{suffix}")
+            f.argtypes = [_DP] * nargs
+            f.restype = ctypes.c_int
+            return f
+
+        self._rhs = fn("rhs", 5)
+        self._phi = fn("phi", 4)
+        self._vel = fn("velocities", 4)
+        self._energy = fn("energy", 4)
+        self._power = fn("power", 5)
+        self._outputs = fn("outputs", 4)
+        self._default_params_fn = getattr(L, f"{n}_default_params")
+        self._default_params_fn.argtypes = [_DP]
+        self._default_params_fn.restype = None
+
+    def _device_info(self) -> list[DeviceInfo]:
+        devs = []
+        j = 1
+        while f"I_sw_{j}" in self._pidx:
+            if f"omega_swr_{j}" in self._pidx:
+                kind = "cmg"
+            elif f"delta_lock_{j}" in self._pidx:
+                kind = "mw"
+            else:
+                kind = "gmw"
+            devs.append(DeviceInfo(j, kind))
+            j += 1
+        struct = self.manifest.get("structure")
+        named = struct.get("devices") if isinstance(struct, Mapping) else self.manifest.get("devices")
+        if isinstance(named, list) and len(named) == len(devs):
+            out = []
+            for d, e in zip(devs, named):
+                if isinstance(e, Mapping):
+                    kind = str(e.get("kind", d.kind))
+                    if kind != d.kind and not (d.kind == "gmw" and kind not in ("mw", "cmg")):
+                        raise RuntimeError(f"{self.name}: manifest says device {d.index} is {kind!r}, "
+                                           f"its parameters say {d.kind!r}")
+                    out.append(DeviceInfo(d.index, kind, str(e.get("name", ""))))
+                else:
+                    out.append(DeviceInfo(d.index, d.kind, str(e)))
+            devs = out
+        return devs
+
+    @property
+    def appendage_names(self) -> list[str]:
+        struct = self.manifest.get("structure")
+        apps = struct.get("appendages") if isinstance(struct, Mapping) else None
+        if isinstance(apps, list) and len(apps) == self.n_appendages:
+            return [str(a.get("name", f"appendage{k}")) if isinstance(a, Mapping) else str(a)
+                    for k, a in enumerate(apps, 1)]
+        return [f"appendage{k}" for k in range(1, self.n_appendages + 1)]
+
+    def _appendage_info(self) -> tuple[int, list[int]]:
+        modes = []
+        k = 1
+        while f"EI_{k}" in self._pidx:
+            modes.append(sum(1 for s in self.states if s.startswith(f"nu_{k}_")))
+            k += 1
+        return len(modes), modes
+
+    # ---- names ------------------------------------------------------------------------
+    @property
+    def names(self) -> dict[str, list[str]]:
+        """The manifest's names: states, inputs, params, velocities, outputs (and momenta)."""
+        return {"states": list(self.states), "inputs": list(self.inputs), "params": list(self.param_names),
+                "velocities": list(self.velocity_names), "outputs": list(self.output_names),
+                "momenta": list(self.momenta)}
+
+    def state_index(self, name: str) -> int:
+        try:
+            return self._sidx[name]
+        except KeyError:
+            raise UsageError(f"{self.name}: unknown state {name!r}") from None
+
+    def input_index(self, name: str) -> int:
+        try:
+            return self._iidx[name]
+        except KeyError:
+            raise UsageError(f"{self.name}: unknown input {name!r}") from None
+
+    def velocity_index(self, name: str) -> int:
+        try:
+            return self._vidx[name]
+        except KeyError:
+            raise UsageError(f"{self.name}: unknown velocity {name!r}") from None
+
+    def output_index(self, name: str) -> int:
+        try:
+            return self._oidx[name]
+        except KeyError:
+            raise UsageError(f"{self.name}: unknown output {name!r}") from None
+
+    def param_index(self, name: str) -> int:
+        try:
+            return self._pidx[name]
+        except KeyError:
+            raise UsageError(f"{self.name}: unknown parameter {name!r} "
+                             f"(parameters: {', '.join(self.param_names)})") from None
+
+    @property
+    def gimballed(self) -> list[DeviceInfo]:
+        return [d for d in self.devices if d.gimballed]
+
+    @property
+    def free_spin(self) -> list[DeviceInfo]:
+        return [d for d in self.devices if d.free_spin]
+
+    @property
+    def cluster_kind(self) -> str:
+        kinds = sorted({d.kind for d in self.devices})
+        return kinds[0] if len(kinds) == 1 else "mixed" if kinds else "none"
+
+    # ---- parameters ---------------------------------------------------------------------
+    def param(self, name: str) -> float:
+        return float(self.params[self.param_index(name)])
+
+    def vector_param(self, prefix: str, p=None) -> np.ndarray:
+        p = self.params if p is None else p
+        return np.array([p[self.param_index(f"{prefix}_{a}")] for a in "xyz"])
+
+    def set_param(self, name: str, value) -> None:
+        """Set one parameter (or a 3-vector ``prefix`` such as ``a_g_1``), validated."""
+        self.set_params({name: value})
+
+    def set_params(self, values: Mapping[str, object]) -> None:
+        """Set several parameters at once, then validate (all or nothing)."""
+        p = self.params.copy()
+        for name, value in values.items():
+            if name in self._pidx:
+                p[self._pidx[name]] = _scalar(name, value)
+            elif all(f"{name}_{a}" in self._pidx for a in "xyz"):
+                vec = np.asarray(value, dtype=float).reshape(-1) if not isinstance(value, str) else None
+                if vec is None or vec.size != 3:
+                    raise UsageError(f"{self.name}: parameter {name!r} is a 3-vector: give 3 numbers, got {value!r}")
+                for a, v in zip("xyz", vec):
+                    p[self._pidx[f"{name}_{a}"]] = _scalar(f"{name}_{a}", v)
+            else:
+                self.param_index(name)          # raises the UsageError
+        self.validate_params(p)
+        self.params = p
+
+    def reset_params(self) -> None:
+        self.params = self.default_params.copy()
+
+    def validate_params(self, p=None) -> None:
+        """The rules of derive.spec on a parameter vector; raises UsageError naming the rule."""
+        p = self.params if p is None else np.asarray(p, float)
+        nm = self.name
+        bad = [self.param_names[i] for i in np.flatnonzero(~np.isfinite(p))]
+        if bad:
+            raise UsageError(f"{nm}: parameters must be finite: {', '.join(bad)}")
+        g = lambda k: float(p[self._pidx[k]])
+        if "m" in self._pidx and not g("m") > 0:
+            raise UsageError(f"{nm}: m: hub mass must be positive, got {g('m')!r}")
+        if "I_xx" in self._pidx:
+            ax = "xyz"
+            I = np.array([[g(f"I_{ax[min(i, j)]}{ax[max(i, j)]}") for j in range(3)] for i in range(3)])
+            lam = np.linalg.eigvalsh(I)
+            if not lam[0] > 1e-12 * abs(lam[2]):
+                raise UsageError(f"{nm}: I_xx..I_zz: hub inertia must be positive definite "
+                                 f"(principal moments {lam.tolist()})")
+            if lam[0] + lam[1] < lam[2] * (1.0 - 1e-12):
+                raise UsageError(f"{nm}: I_xx..I_zz: principal moments {lam.tolist()} break the "
+                                 f"triangle inequality I1 + I2 >= I3")
+        for d in self.devices:
+            j = d.index
+            a_s = self.vector_param(f"a_s0_{j}", p)
+            a_g = self.vector_param(f"a_g_{j}", p)
+            for label, a in ((f"a_s0_{j}", a_s), (f"a_g_{j}", a_g)):
+                nrm = float(np.linalg.norm(a))
+                if abs(nrm - 1.0) > TOL_UNIT:
+                    raise UsageError(f"{nm}: {label}: must be a unit vector (|a| = {nrm:.12g}, tolerance "
+                                     f"{TOL_UNIT:g}); axes are not re-normalised: set all three components")
+            dot = float(a_s @ a_g)
+            if abs(dot) > TOL_UNIT:
+                raise UsageError(f"{nm}: a_g_{j}: must be orthogonal to the spin axis a_s0_{j} "
+                                 f"(a_s0 . a_g = {dot:.3g}, tolerance {TOL_UNIT:g})")
+            for k in ("I_sw", "I_tw", "I_sg", "I_gg", "I_tg"):
+                if g(f"{k}_{j}") < 0:
+                    raise UsageError(f"{nm}: {k}_{j}: must be non-negative, got {g(f'{k}_{j}')!r}")
+            if not g(f"I_sw_{j}") > 0:
+                raise UsageError(f"{nm}: I_sw_{j}: wheel spin inertia must be positive (I_sw > 0)")
+            if d.gimballed and not g(f"I_gg_{j}") + g(f"I_tw_{j}") > 0:
+                raise UsageError(f"{nm}: I_gg_{j}: gimballed device ({d.kind}) needs positive gimbal-axis "
+                                 f"inertia I_gg + I_tw > 0 (seed eq. 22)")
+        for k in range(1, self.n_appendages + 1):
+            for q in ("rho", "l", "EI"):
+                if not g(f"{q}_{k}") > 0:
+                    raise UsageError(f"{nm}: {q}_{k}: must be positive, got {g(f'{q}_{k}')!r}")
+            n = self.vector_param(f"n_{k}", p)
+            r0 = self.vector_param(f"r0_{k}", p)
+            nrm = float(np.linalg.norm(n))
+            if abs(nrm - 1.0) > TOL_UNIT:
+                raise UsageError(f"{nm}: n_{k}: must be a unit vector (|n| = {nrm:.12g}, tolerance {TOL_UNIT:g}); "
+                                 f"set all three components")
+            r = float(np.linalg.norm(r0))
+            if abs(r - g(f"l_{k}")) > TOL_REL * g(f"l_{k}"):
+                raise UsageError(f"{nm}: r0_{k}: length |r0| = {r:.12g} must equal l_{k} = {g(f'l_{k}'):.12g} "
+                                 f"(tolerance {TOL_REL:g} relative); set r0 and l together")
+            if abs(float(n @ r0)) > TOL_REL * r:
+                raise UsageError(f"{nm}: n_{k}: must be orthogonal to r0_{k} (n.r0 = {float(n @ r0):.3g})")
+
+    # ---- model functions -----------------------------------------------------------------
+    def _vec(self, a, n, what) -> np.ndarray:
+        a = np.ascontiguousarray(a, dtype=float).reshape(-1)
+        if a.size != n:
+            raise UsageError(f"{self.name}: {what} must have {n} entries, got {a.size}")
+        return a
+
+    def _p(self, p) -> np.ndarray:
+        return self.params if p is None else self._vec(p, self.np, "p")
+
+    def _check(self, rc: int, fn: str) -> None:
+        if rc != 0:
+            raise ModelError(f"{self.name}_{fn} returned {rc} ({RC_MEANING.get(rc, 'error')})")
+
+    def rhs(self, x, u=None, p=None) -> np.ndarray:
+        x = self._vec(x, self.nx, "x")
+        u = np.zeros(self.nu) if u is None else self._vec(u, self.nu, "u")
+        out = np.empty(self.nx)
+        self._check(self._rhs(_ptr(x), _ptr(u), _ptr(self._p(p)), _ptr(out), _ptr(self._work)), "rhs")
+        return out
+
+    def phi(self, x, p=None) -> np.ndarray:
+        x = self._vec(x, self.nx, "x")
+        out = np.empty(self.nv * self.nv)
+        self._check(self._phi(_ptr(x), _ptr(self._p(p)), _ptr(out), _ptr(self._work)), "phi")
+        return out.reshape(self.nv, self.nv)
+
+    def velocities(self, x, p=None) -> np.ndarray:
+        x = self._vec(x, self.nx, "x")
+        out = np.empty(self.nv)
+        self._check(self._vel(_ptr(x), _ptr(self._p(p)), _ptr(out), _ptr(self._work)), "velocities")
+        return out
+
+    def energy(self, x, p=None) -> np.ndarray:
+        """[T, V]."""
+        x = self._vec(x, self.nx, "x")
+        out = np.empty(2)
+        self._check(self._energy(_ptr(x), _ptr(self._p(p)), _ptr(out), _ptr(self._work)), "energy")
+        return out
+
+    def power(self, x, u=None, p=None) -> float:
+        x = self._vec(x, self.nx, "x")
+        u = np.zeros(self.nu) if u is None else self._vec(u, self.nu, "u")
+        out = np.empty(1)
+        self._check(self._power(_ptr(x), _ptr(u), _ptr(self._p(p)), _ptr(out), _ptr(self._work)), "power")
+        return float(out[0])
+
+    def outputs(self, x, p=None) -> np.ndarray:
+        x = self._vec(x, self.nx, "x")
+        out = np.empty(self.ny)
+        self._check(self._outputs(_ptr(x), _ptr(self._p(p)), _ptr(out), _ptr(self._work)), "outputs")
+        return out
+
+    def output(self, name: str, x, p=None) -> float:
+        return float(self.outputs(x, p)[self.output_index(name)])
+
+    def p0(self, x, p=None) -> np.ndarray:
+        """Momenta at zero velocities (pbar = Phi vbar + p0), from the C: p0 = -Phi vbar(pbar = 0)."""
+        x0 = self._vec(x, self.nx, "x").copy()
+        x0[self._mom_idx] = 0.0
+        return -self.phi(x0, p) @ self.velocities(x0, p)
+
+    # ---- building a state ------------------------------------------------------------------
+    def _spec(self):
+        """Spacecraft-file defaults for delta0 and omega_swr (derive.spec; no sympy)."""
+        if self._spec_defaults is None:
+            from derive.spec import load_spacecraft
+
+            src = self.source
+            cands = []
+            if src:
+                cands += [Path(src), REPO / src, self.dir / src]
+            cands.append(REPO / "configs" / f"{self.name}.toml")
+            path = next((c for c in cands if c.is_file()), None)
+            if path is None:
+                self._spec_defaults = {"delta0": {}, "omega_swr": {}}
+            else:
+                sc = load_spacecraft(path)
+                self._spec_defaults = {"delta0": {j: d.delta0 for j, d in enumerate(sc.devices, 1)},
+                                       "omega_swr": {j: d.omega_swr for j, d in enumerate(sc.devices, 1)}}
+        return self._spec_defaults
+
+    def default_delta(self) -> np.ndarray:
+        d0 = self._spec()["delta0"]
+        return np.array([d0.get(d.index, 0.0) for d in self.gimballed])
+
+    def default_omega_swr(self) -> np.ndarray:
+        w0 = self._spec()["omega_swr"]
+        return np.array([w0.get(d.index, 0.0) for d in self.free_spin])
+
+    def initial_state(self, q=(1.0, 0.0, 0.0, 0.0), omega=(0.0, 0.0, 0.0), v=(0.0, 0.0, 0.0), delta=None,
+                      delta_dot=None, omega_swr=None, nu=None, mu=None, p=None,
+                      zero_linear_momentum: bool = False) -> np.ndarray:
+        """x from physical quantities; momenta pbar = Phi vbar + p0 (seed eq. 209).
+
+        ``delta`` (gimballed devices, rad) defaults to the spacecraft file's delta0,
+        ``omega_swr`` (free-spin devices, rad/s) to the file's rotor rate; ``nu``, ``mu``
+        (all modes, appendage-major) default to zero.  q is normalised.  With
+        ``zero_linear_momentum`` the origin velocity v is solved for instead so that the
+        system's linear momentum p is zero (the mass centre at rest).
+        """
+        p = self._p(p)
+        ng, ns = len(self.gimballed), len(self.free_spin)
+        nm = sum(self.modes)
+        delta = self.default_delta() if delta is None else self._vec(delta, ng, "delta")
+        delta_dot = np.zeros(ng) if delta_dot is None else self._vec(delta_dot, ng, "delta_dot")
+        omega_swr = self.default_omega_swr() if omega_swr is None else self._vec(omega_swr, ns, "omega_swr")
+        nu = np.zeros(nm) if nu is None else self._vec(nu, nm, "nu")
+        mu = np.zeros(nm) if mu is None else self._vec(mu, nm, "mu")
+        q = self._vec(q, 4, "q")
+        nq = float(np.linalg.norm(q))
+        if not nq > 0 or not math.isfinite(nq):
+            raise UsageError(f"{self.name}: q must be a non-zero finite quaternion, got {q.tolist()}")
+        x = np.zeros(self.nx)
+        for d, val in zip(self.gimballed, delta):
+            x[self._sidx[f"delta_{d.index}"]] = val
+        k = 0
+        for a, nmodes in enumerate(self.modes, start=1):
+            for i in range(1, nmodes + 1):
+                x[self._sidx[f"nu_{a}_{i}"]] = nu[k]
+                k += 1
+        for i in range(4):
+            x[self._sidx[f"q_{i}"]] = q[i] / nq
+        vbar = np.concatenate([self._vec(omega, 3, "omega"), self._vec(v, 3, "v"), delta_dot, omega_swr, mu])
+        x[self._mom_idx] = 0.0
+        vbar0 = self.velocities(x, p)              # = -Phi^-1 p0
+        Phi = self.phi(x, p)
+        if zero_linear_momentum:                   # rows of p (velocity slots 3..5 are v)
+            iv = [self._vidx[f"v_{a}"] for a in "xyz"]
+            rest = [k for k in range(self.nv) if k not in iv]
+            d = vbar - vbar0
+            rhs = -(Phi[np.ix_(iv, rest)] @ d[rest]) + Phi[np.ix_(iv, iv)] @ vbar0[iv]
+            vbar[iv] = np.linalg.solve(Phi[np.ix_(iv, iv)], rhs)
+        x[self._mom_idx] = Phi @ (vbar - vbar0)
+        return x
+
+    # ---- CasADi ---------------------------------------------------------------------------------
+    def casadi_functions(self, jacobians: bool = True) -> dict:
+        """name -> casadi.Function from ``<name>.casadi`` (empty if the file is absent).
+
+        ``rhs_jac_x`` / ``rhs_jac_u`` are not stored in the file (manifest: stored = false);
+        with ``jacobians`` they are rebuilt here by CasADi AD from the loaded ``rhs``, as
+        derive.emit.casadi.load does (that module imports sympy, this one does not)."""
+        if self._casadi is None:
+            path = self.dir / f"{self.name}.casadi"
+            if not path.is_file():
+                self._casadi = {}
+            else:
+                import casadi as ca
+
+                try:
+                    fns = ca.FileDeserializer(str(path)).unpack()
+                except Exception:                     # noqa: BLE001 -- older layout: a string encoding
+                    fns = ca.StringDeserializer(path.read_text()).unpack()
+                if not isinstance(fns, (list, tuple)):
+                    fns = [fns]
+                self._casadi = {f.name(): f for f in fns}
+        if jacobians and "rhs" in self._casadi and "rhs_jac_x" not in self._casadi:
+            import casadi as ca
+
+            rhs = self._casadi["rhs"]
+            x, u, p = rhs.sx_in()
+            xdot = rhs(x, u, p)
+            names = ["x", "u", "p"]
+            self._casadi["rhs_jac_x"] = ca.Function("rhs_jac_x", [x, u, p], [ca.densify(ca.jacobian(xdot, x))],
+                                                    names, ["A"])
+            self._casadi["rhs_jac_u"] = ca.Function("rhs_jac_u", [x, u, p], [ca.densify(ca.jacobian(xdot, u))],
+                                                    names, ["B"])
+        return self._casadi
+
+    def __repr__(self) -> str:
+        return (f"LoadedModel({self.name!r}, nx={self.nx}, nu={self.nu}, np={self.np}, nv={self.nv}, "
+                f"ny={self.ny}, library={self.library.name})")
+
+
+def _scalar(name: str, value) -> float:
+    if isinstance(value, bool):
+        raise UsageError(f"parameter {name!r}: value must be a number, not a boolean")
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise UsageError(f"parameter {name!r}: value {value!r} is not a number") from None
+    if not math.isfinite(v):
+        raise UsageError(f"parameter {name!r}: value must be finite, got {value!r}")
+    return v
+
+
+def _ptr(a: np.ndarray):
+    return a.ctypes.data_as(_DP)
+
+
+def load(name_or_dir) -> LoadedModel:
+    """The compiled model of a spacecraft name (``generated/<name>``) or a generated directory.
+
+    The shared library is compiled at most once per content hash (and cached on disk); a
+    second :func:`load` in the same process returns a new LoadedModel (own parameters) bound
+    to the same library.
+    """
+    d = find(name_or_dir)
+    return LoadedModel(d)

@@ -1,0 +1,807 @@
+"""Closed- and open-loop simulation of a loaded model, in ONE call into compiled code.
+
+:func:`simulate` packs the law and its parameters into the flat slot arrays of
+``runtime/csrc/driver.c`` and calls ``fx_drv_run``, which loops law -> rhs -> integrator
+(``runtime/csrc/integrate.c``, RK4 or Dormand-Prince 5(4) with dense output) and stores the
+samples into numpy arrays owned here.  Python is called back only for progress reports
+(every ``progress_every`` steps), never per step.
+
+Laws (``law=``), all from ``runtime/csrc/laws.h`` (K. A. Ford 1997, Chapters 5-6):
+
+=============  ================================================================================
+``none``       zero inputs (free motion)
+``lyapunov``   Lyapunov feedback, eqs. 232-235 (MW: g_w by eq. 235) / eq. 243 + steering (CMG),
+               optional stationary-platform weighting (eq. 315/325) and smoothing (eq. 337)
+``direct``     open loop: eq. 332 (MW, h_c_dot = (h_final - h_0)/t_man) or eq. 338 (CMG,
+               delta_dot = (delta_final - delta_0)/t_man, through the eq. 244 servo)
+``spm``        open loop stationary-platform maneuver, eq. 335 (MW or CMG steering)
+``torque``     constant required torque l_r through the CMG steering chain (Sec. 5.4.1)
+=============  ================================================================================
+
+Law parameters (``law_params``; CLI ``--set name=value``), with their defaults:
+
+* Lyapunov: ``k0`` (1.0), ``K1`` (None: critical damping, eq. 233; scalar, 3 or 3x3), ``q_f``
+  ([1,0,0,0]), ``omega_f``, ``omega_f_dot`` (0), ``k2_mode`` ('off' | 'const' | 'quat' = eq. 325),
+  ``k2`` (0), ``h_sq`` (<= 0: from the state), ``t_r`` (0: no smoothing), ``t_start`` (0).
+* CMG steering: ``inverse`` ('exact' eq. 247 | 'pinv' 248 | 'sr' 249 | 'sda' 262),
+  ``alpha_mode`` ('const' | 'det' eq. 250 | 'sigma' eq. 282), ``alpha0`` (0.01 h_ref^2),
+  ``k_sigma`` (10), ``d_mode`` ('full' eq. 242 | 'approx' eq. 272), ``K_delta`` (10 1/s, eq. 244),
+  ``omdot`` ('neglect' | 'given' | 'rigid'), ``spc`` (0; 1 = eq. 311), ``zeta`` (1), ``omega_n`` (0),
+  ``spc_h_sq`` (<= 0: from the state).
+* MW distribution: ``dist`` ('exact' eq. 217 | 'minnorm' eq. 235).
+* Open loop: ``t_man`` (required), ``ol_t_r`` (0), ``ol_t_start`` (0), ``h_0`` / ``h_final`` /
+  ``theta_spm`` (default: eqs. 331, 333 from x0 and q_f), ``delta_final`` (CMG direct; default:
+  the gimbal angles with A_s h_swr = h_final, continued along the SPM arc from x0).
+* Torque: ``l_r`` (3).
+* Integration: ``hold`` ('stage': the law at every RK stage | 'step': zero-order hold per step).
+
+Vector parameters can also be set by component: ``q_f_0`` .. ``q_f_3``, ``omega_f_x``, ``l_r_y``,
+``K1_z`` (diagonal), ``K_delta_2`` (device 2), ``h_final_x`` ...  Unknown names and values
+raise :class:`runtime.cli.UsageError`.
+"""
+from __future__ import annotations
+
+import ctypes
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Mapping
+
+import numpy as np
+
+from . import laws_ref as lr
+from .cli import UsageError
+from .model import LoadedModel
+
+# ---------------------------------------------------------------- driver.c slot layout
+IP = {k: i for i, k in enumerate(
+    "FAMILY K1MODE K2MODE DIST INVERSE ALPHAMODE DMODE OMDOT SPC OLKIND X_HSWA X_DELTA X_Q V_OMEGA "
+    "V_DDOT U_GG U_GW HOLD POWER FAST".split())}
+NMAX = lr.NMAX
+DP = {"K0": 0, "K1": 1, "QF": 10, "OMF": 14, "OMFD": 17, "K2": 20, "LHSQ": 21, "TR": 22, "TSTART": 23,
+      "ALPHA0": 24, "KSIGMA": 25, "ZETA": 26, "OMN": 27, "SHSQ": 28, "TMAN": 29, "OLTR": 30, "OLTSTART": 31,
+      "H0": 32, "HF": 35, "THETA": 38, "LR": 39, "KDELTA": 42, "DELTA0": 42 + NMAX, "DELTAF": 42 + 2 * NMAX}
+N_IP, N_DP = len(IP), 42 + 3 * NMAX
+CL_STRIDE = 15
+AUX_BASE = 27
+AUX_NAMES = (["l_r_x", "l_r_y", "l_r_z", "hc_dot_x", "hc_dot_y", "hc_dot_z", "S_1", "S_2", "S_3"]
+             + [f"U_{i}{k}" for i in range(1, 4) for k in range(1, 4)]
+             + ["alpha", "k_sm", "k2", "F", "dF", "l_p_x", "l_p_y", "l_p_z", "law_rc"])
+assert len(AUX_NAMES) == AUX_BASE
+
+FAM_NONE, FAM_MW, FAM_CMG, FAM_OL, FAM_TORQUE = -1, 0, 1, 2, 3
+KIND_CODE = {"gmw": lr.KIND_GMW, "mw": lr.KIND_MW, "cmg": lr.KIND_CMG}
+
+MODES = {
+    "k2_mode": {"off": lr.K2_OFF, "const": lr.K2_CONST, "quat": lr.K2_QUAT},
+    "inverse": {"exact": lr.INV_EXACT, "pinv": lr.INV_PINV, "sr": lr.INV_SR, "sda": lr.INV_SDA},
+    "alpha_mode": {"const": lr.ALPHA_CONST, "det": lr.ALPHA_DET, "sigma": lr.ALPHA_SIGMA},
+    "d_mode": {"full": lr.D_FULL, "approx": lr.D_APPROX},
+    "omdot": {"neglect": lr.OMDOT_NEGLECT, "given": lr.OMDOT_GIVEN, "rigid": lr.OMDOT_RIGID},
+    "dist": {"exact": lr.DIST_EXACT, "minnorm": lr.DIST_MINNORM},
+    "hold": {"stage": 0, "step": 1},
+    "spc": {"off": 0, "on": 1},
+}
+LAWS = ("none", "lyapunov", "direct", "spm", "torque")
+VECTORS = {"q_f": 4, "omega_f": 3, "omega_f_dot": 3, "l_r": 3, "h_0": 3, "h_final": 3}
+SCALARS = ("k0", "k2", "h_sq", "t_r", "t_start", "alpha0", "k_sigma", "zeta", "omega_n", "spc_h_sq",
+           "t_man", "ol_t_r", "ol_t_start", "theta_spm")
+PER_DEVICE = ("K_delta", "delta_final")
+LAW_PARAM_NAMES = tuple(sorted(set(VECTORS) | set(SCALARS) | set(PER_DEVICE) | set(MODES) | {"K1"}))
+
+DRV_ERRORS = {-1: "bad arguments (sizes, tolerances or output times)", -2: "work buffer too small",
+              -3: "maximum number of steps reached", -4: "step size underflow", -5: "the model's rhs failed",
+              -6: "the control law failed", -7: "the state became non-finite", -100: "aborted",
+              -101: "law set-up rejected (cluster geometry or parameters)", -102: "out of memory"}
+LAW_ERRORS = {1: "non-finite input", 2: "bad argument", 3: "singular matrix", 4: "device kind not handled by this law",
+              5: "axes not unit / not orthogonal", 6: "the model's velocities() failed"}
+
+_DP_T = ctypes.POINTER(ctypes.c_double)
+_IP_T = ctypes.POINTER(ctypes.c_int)
+PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_double, ctypes.c_long)
+
+
+class SimulationError(RuntimeError):
+    """The compiled loop stopped early; ``.result`` holds the samples computed so far."""
+
+    def __init__(self, msg, result=None):
+        super().__init__(msg)
+        self.result = result
+
+
+# ---------------------------------------------------------------- results
+@dataclass
+class SimResult:
+    model: str
+    law: str
+    law_params: dict
+    t: np.ndarray                 # (n,)
+    x: np.ndarray                 # (n, nx)
+    u: np.ndarray                 # (n, nu)
+    y: np.ndarray                 # (n, ny) the model's outputs
+    W: np.ndarray                 # (n,) input work int power dt (integrated with x)
+    TV: np.ndarray                # (n, 2) kinetic and potential energy
+    aux: np.ndarray               # (n, naux) law internals (AUX_NAMES + delta_dot_des_j, delta_ddot_j)
+    names: dict                   # states, inputs, outputs, aux
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def outputs(self) -> np.ndarray:
+        return self.y
+
+    def _col(self, group: str, arr: np.ndarray, name: str) -> np.ndarray:
+        try:
+            return arr[:, self.names[group].index(name)]
+        except ValueError:
+            raise UsageError(f"{self.model}: no {group[:-1]} named {name!r}") from None
+
+    def state(self, name):
+        return self._col("states", self.x, name)
+
+    def input(self, name):
+        return self._col("inputs", self.u, name)
+
+    def output(self, name):
+        return self._col("outputs", self.y, name)
+
+    def aux_(self, name):
+        return self._col("aux", self.aux, name)
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """Every recorded channel by name (t, states, inputs, outputs, W, T, V, law internals)."""
+        cols = {"t": self.t}
+        for n, c in zip(self.names["states"], self.x.T):
+            cols[n] = c
+        for n, c in zip(self.names["inputs"], self.u.T):
+            cols[f"u.{n}" if n in cols else n] = c
+        for n, c in zip(self.names["outputs"], self.y.T):
+            cols[f"y.{n}" if n in cols else n] = c
+        cols["W"] = self.W
+        cols["T"], cols["V"] = self.TV[:, 0], self.TV[:, 1]
+        for n, c in zip(self.names["aux"], self.aux.T):
+            cols[f"law.{n}"] = c
+        return cols
+
+
+# ---------------------------------------------------------------- law packing
+def _mode(name, value) -> int:
+    table = MODES[name]
+    if isinstance(value, str):
+        if value not in table:
+            raise UsageError(f"law parameter {name}: unknown value {value!r} (one of {', '.join(table)})")
+        return table[value]
+    if isinstance(value, bool):
+        return int(value) if name == "spc" else _bad(name, value)
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise UsageError(f"law parameter {name}: unknown value {value!r} (one of {', '.join(table)})") from None
+    if v != int(v) or int(v) not in table.values():
+        raise UsageError(f"law parameter {name}: unknown value {value!r} (one of "
+                         f"{', '.join(f'{k}={c}' for k, c in table.items())})")
+    return int(v)
+
+
+def _bad(name, value):
+    raise UsageError(f"law parameter {name}: bad value {value!r}")
+
+
+def _num(name, value) -> float:
+    if isinstance(value, bool) or isinstance(value, str):
+        raise UsageError(f"law parameter {name}: value {value!r} is not a number")
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise UsageError(f"law parameter {name}: value {value!r} is not a number") from None
+    if not math.isfinite(v):
+        raise UsageError(f"law parameter {name}: value must be finite, got {value!r}")
+    return v
+
+
+def _vec(name, value, n) -> np.ndarray:
+    try:
+        a = np.asarray(value, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise UsageError(f"law parameter {name}: expected {n} numbers, got {value!r}") from None
+    if a.size != n or not np.all(np.isfinite(a)):
+        raise UsageError(f"law parameter {name}: expected {n} finite numbers, got {value!r}")
+    return a
+
+
+_COMP = {"x": 0, "y": 1, "z": 2}
+
+
+def normalize_law_params(params: Mapping | None, n_dev: int) -> dict:
+    """Validate names and fold component forms (q_f_0, l_r_x, K_delta_2, K1_z ...) into vectors."""
+    out: dict = {}
+    comps: dict[str, dict[int, float]] = {}
+    for key, val in (params or {}).items():
+        if key in LAW_PARAM_NAMES:
+            out[key] = val
+            continue
+        base, _, suf = key.rpartition("_")
+        if base in VECTORS or base in PER_DEVICE or base == "K1":
+            if base in PER_DEVICE:
+                idx = int(suf) - 1 if suf.isdigit() else -1
+                ok = 0 <= idx < n_dev
+            elif base == "q_f":
+                idx = int(suf) if suf.isdigit() else -1
+                ok = 0 <= idx < 4
+            else:
+                idx = _COMP.get(suf, -1)
+                ok = idx >= 0
+            if ok:
+                comps.setdefault(base, {})[idx] = _num(key, val)
+                continue
+        raise UsageError(f"unknown law parameter {key!r} (known: {', '.join(LAW_PARAM_NAMES)}; vector "
+                         f"components as q_f_0..q_f_3, l_r_x, K_delta_1, ...)")
+    for base, parts in comps.items():
+        if base == "K1":
+            cur = out.get("K1")
+            K = np.zeros(3) if cur is None else np.asarray(cur, float)
+            if K.size == 1:
+                K = np.full(3, float(K.reshape(-1)[0]))
+            if K.size == 9:
+                K = K.reshape(3, 3).copy()
+                for i, v in parts.items():
+                    K[i, i] = v
+            elif K.size == 3:
+                K = K.copy()
+                for i, v in parts.items():
+                    K[i] = v
+            out["K1"] = K
+            continue
+        n = VECTORS.get(base, n_dev)
+        cur = out.get(base)
+        v = np.full(n, np.nan) if cur is None else np.broadcast_to(np.asarray(cur, float), (n,)).copy()
+        for i, x in parts.items():
+            v[i] = x
+        out[base] = v            # missing components are filled from the defaults later
+    return out
+
+
+def _cluster_flat(model: LoadedModel, x0: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, lr.Cluster]:
+    devs = model.devices
+    n = len(devs)
+    flat = np.zeros(1 + CL_STRIDE * NMAX)
+    flat[0] = n
+    if n > NMAX:
+        raise UsageError(f"{model.name}: {n} devices, the law library handles at most {NMAX}")
+    g = lambda k: float(p[model.param_index(k)])   # noqa: E731
+    w0 = model.default_omega_swr()
+    spin_i = {d.index: i for i, d in enumerate(model.free_spin)}
+    rows = []
+    for k, d in enumerate(devs):
+        j = d.index
+        a_s0 = model.vector_param(f"a_s0_{j}", p)
+        a_g = model.vector_param(f"a_g_{j}", p)
+        I = [g(f"I_{s}_{j}") for s in ("sw", "tw", "sg", "gg", "tg")]
+        if d.kind == "cmg":
+            w = g(f"omega_swr_{j}")
+            delta0 = float(x0[model.state_index(f"delta_{j}")])
+        elif d.kind == "mw":
+            w = float(w0[spin_i[j]]) if j in spin_i and len(w0) else 0.0
+            delta0 = g(f"delta_lock_{j}")
+        else:
+            w = float(w0[spin_i[j]]) if j in spin_i and len(w0) else 0.0
+            delta0 = float(x0[model.state_index(f"delta_{j}")])
+        row = [KIND_CODE[d.kind], *a_s0, *a_g, *I, w, I[0] * w, delta0]
+        flat[1 + CL_STRIDE * k: 1 + CL_STRIDE * (k + 1)] = row
+        rows.append(row)
+    R = np.array(rows) if rows else np.zeros((0, CL_STRIDE))
+    cl = lr.Cluster(kind=R[:, 0].astype(int), a_s0=R[:, 1:4], a_g=R[:, 4:7], I_sw=R[:, 7], I_tw=R[:, 8],
+                    I_sg=R[:, 9], I_gg=R[:, 10], I_tg=R[:, 11], omega_swr=R[:, 12], h_swr=R[:, 13],
+                    delta0=R[:, 14])
+    return flat, cl
+
+
+def body_inertia(model: LoadedModel, p=None) -> np.ndarray:
+    """I_body of laws.h: the rigid 3x3 inertia without the device rotational inertias
+    (hub incl. device masses and the undeformed appendages) = Phi_omega,omega at nu = 0 minus
+    sum_j (I_s a_s a_s^T + I_t a_t a_t^T + I_g a_g a_g^T)."""
+    p = model.params if p is None else p
+    x = model.initial_state(p=p)
+    P = model.phi(x, p)[:3, :3]
+    _, cl = _cluster_flat(model, x, p)
+    if cl.n:
+        delta = np.array([x[model.state_index(f"delta_{d.index}")] if d.gimballed else cl.delta0[k]
+                          for k, d in enumerate(model.devices)])
+        A_s, A_t, A_g = lr.axes(cl, delta)
+        P = P - (A_s * cl.I_s) @ A_s.T - (A_t * cl.I_t) @ A_t.T - (A_g * cl.I_g) @ A_g.T
+    return 0.5 * (P + P.T)
+
+
+def _offsets(model: LoadedModel) -> dict:
+    def first(names, prefix):
+        for i, n in enumerate(names):
+            if n.startswith(prefix):
+                return i
+        return -1
+
+    return {"X_HSWA": first(model.states, "h_swa_"), "X_DELTA": first(model.states, "delta_"),
+            "X_Q": model.state_index("q_0"), "V_OMEGA": model.velocity_index("omega_x"),
+            "V_DDOT": first(model.velocity_names, "delta_dot_"), "U_GG": first(model.inputs, "g_g_"),
+            "U_GW": first(model.inputs, "g_w_")}
+
+
+def conjugate_map(model: LoadedModel) -> list[int]:
+    """For each input the velocity it does work on (power = sum u_i vbar_k, derive/model.py):
+    g_e_a -> omega_a, f_e_a -> v_a, g_g_j -> delta_dot_j, g_w_j -> omega_swr_j; -1 if none."""
+    out = []
+    for n in model.inputs:
+        for pre, vpre in (("g_e_", "omega_"), ("f_e_", "v_"), ("g_g_", "delta_dot_"), ("g_w_", "omega_swr_")):
+            if n.startswith(pre):
+                out.append(model._vidx.get(vpre + n[len(pre):], -1))
+                break
+        else:
+            out.append(-1)
+    return out
+
+
+def h_ref_sq(cl: lr.Cluster) -> float:
+    return float(np.mean(cl.h_swr ** 2)) if cl.n else 0.0
+
+
+def solve_delta_final(model: LoadedModel, cl: lr.Cluster, delta0: np.ndarray, h0: np.ndarray,
+                      h_final: np.ndarray, steps: int = 200) -> np.ndarray:
+    """Gimbal angles with A_s(delta) h_swr = h_final (the cluster at rest at the target),
+    continued from delta0 along the stationary-platform arc h0 -> h_final (eq. 335) with a
+    minimum-norm Newton correction at each of ``steps`` points.  Raises UsageError if the
+    arc leaves the reachable set (no converged solution)."""
+    d = np.array(delta0, float)
+    n0, nf = np.linalg.norm(h0), np.linalg.norm(h_final)
+    th = lr.theta_spm(h0, h_final) if n0 > 0 and nf > 0 else 0.0
+    e = np.cross(h0, h_final)
+    ne = np.linalg.norm(e)
+    e = e / ne if ne > 0 else np.zeros(3)
+
+    def target(s):
+        # rotate h0 about e by s*th, scale the norm linearly
+        hv = h0 * math.cos(s * th) + np.cross(e, h0) * math.sin(s * th) + e * (e @ h0) * (1 - math.cos(s * th))
+        return hv * ((1 - s) + s * nf / n0) if n0 > 0 else s * h_final
+
+    for k in range(1, steps + 1):
+        ht = target(k / steps) if k < steps else h_final
+        for _ in range(50):
+            A_s, A_t, _ = lr.axes(cl, d)
+            r = A_s @ cl.h_swr - ht
+            if np.linalg.norm(r) < 1e-12 * max(1.0, np.linalg.norm(ht)):
+                break
+            Jm = -A_t * cl.h_swr                       # d(A_s h_swr)/d delta (eq. 291)
+            d = d - np.linalg.pinv(Jm) @ r
+        else:
+            raise UsageError(f"{model.name}: no gimbal angles give h_c = h_final along the arc "
+                             f"(step {k}/{steps}, residual {np.linalg.norm(r):.3g} N m s): the target "
+                             f"momentum is outside the cluster's reach; give delta_final explicitly")
+    return d
+
+
+@dataclass
+class PackedLaw:
+    ip: np.ndarray
+    dp: np.ndarray
+    cl: np.ndarray
+    I_body: np.ndarray
+    cluster: lr.Cluster
+    resolved: dict                 # the effective parameters (for the record)
+
+
+def input_state_map(model: LoadedModel) -> list[int]:
+    """For each input the momentum state its value adds to (h_dot = ... + g_e, p_dot = ... + f_e,
+    h_ga_dot = ... + g_g, h_swa_dot = g_w; derive/model.py), -1 if none."""
+    out = []
+    for n in model.inputs:
+        for pre, spre in (("g_e_", "h_"), ("f_e_", "p_"), ("g_g_", "h_ga_"), ("g_w_", "h_swa_")):
+            if n.startswith(pre):
+                out.append(model._sidx.get(spre + n[len(pre):], -1))
+                break
+        else:
+            out.append(-1)
+    return out
+
+
+def velocity_sources(model: LoadedModel) -> list[int]:
+    """Where driver.c reads each velocity off rhs(x, 0): the xdot index of delta_j (delta_dot_j)
+    or nu_a_k (mu_a_k), -2 for omega (from q_dot), -3 for omega_swr (seed eq. 10), -1 for v."""
+    out = []
+    for n in model.velocity_names:
+        if n.startswith("omega_swr_"):
+            out.append(-3)
+        elif n.startswith("omega_"):
+            out.append(-2)
+        elif n.startswith("delta_dot_"):
+            out.append(model._sidx.get("delta_" + n[len("delta_dot_"):], -1))
+        elif n.startswith("mu_"):
+            out.append(model._sidx.get("nu_" + n[3:], -1))
+        else:
+            out.append(-1)
+    return out
+
+
+def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.ndarray, p=None,
+             fast: bool = True) -> PackedLaw:
+    """Validate the law and its parameters and fill the driver's slot arrays."""
+    if law not in LAWS:
+        raise UsageError(f"unknown law {law!r} (one of {', '.join(LAWS)})")
+    p = model.params if p is None else np.asarray(p, float)
+    x0 = np.asarray(x0, float)
+    n_dev = len(model.devices)
+    prm = normalize_law_params(law_params, n_dev)
+    clf, cl = _cluster_flat(model, x0, p)
+    kinds = {d.kind for d in model.devices}
+    ip = np.zeros(N_IP + 2 * max(model.nu, 1) + model.nv, dtype=np.int32)
+    dp = np.zeros(N_DP)
+    for k, v in _offsets(model).items():
+        ip[IP[k]] = v
+    href2 = h_ref_sq(cl)
+    res: dict = {}
+
+    def take(name, default):
+        v = prm.get(name, default)
+        res[name] = v
+        return v
+
+    def vec(name, default, n):
+        v = prm.get(name)
+        d = np.asarray(default, float).reshape(-1)
+        if v is None:
+            out = d.copy()
+        else:
+            out = _vec(name, v, n) if not (isinstance(v, np.ndarray) and np.isnan(v).any()) else \
+                np.where(np.isnan(v), d, v)
+            out = _vec(name, out, n)
+        res[name] = out.tolist()
+        return out
+
+    ip[IP["HOLD"]] = _mode("hold", take("hold", "stage"))
+    pmap = conjugate_map(model)
+    ip[N_IP:N_IP + model.nu] = pmap
+    ip[IP["POWER"]] = 1 if all(k >= 0 for k in pmap) else 0
+    ip[N_IP + model.nu:N_IP + 2 * model.nu] = input_state_map(model)
+    ip[N_IP + 2 * model.nu:N_IP + 2 * model.nu + model.nv] = velocity_sources(model)
+    ip[IP["FAST"]] = 1 if (ip[IP["POWER"]] and fast) else 0
+    # ---- Lyapunov
+    k0 = _num("k0", take("k0", 1.0))
+    dp[DP["K0"]] = k0
+    K1 = prm.get("K1")
+    if K1 is None:
+        ip[IP["K1MODE"]] = lr.K1_CRITICAL
+        res["K1"] = "critical (eq. 233)"
+    else:
+        Km = np.asarray(K1, float)
+        if Km.size == 1:
+            Km = np.eye(3) * float(Km.reshape(-1)[0])
+        elif Km.size == 3:
+            Km = np.diag(Km.reshape(-1))
+        elif Km.size == 9:
+            Km = Km.reshape(3, 3)
+        else:
+            raise UsageError(f"law parameter K1: give a scalar, 3 diagonal entries or a 3x3 matrix, got {K1!r}")
+        if not np.all(np.isfinite(Km)) or np.any(np.linalg.eigvalsh(0.5 * (Km + Km.T)) < 0):
+            raise UsageError("law parameter K1 must be finite and positive semi-definite")
+        ip[IP["K1MODE"]] = lr.K1_GIVEN
+        dp[DP["K1"]:DP["K1"] + 9] = Km.reshape(-1)
+        res["K1"] = Km.tolist()
+    qf = vec("q_f", [1.0, 0, 0, 0], 4)
+    nq = np.linalg.norm(qf)
+    if not nq > 0:
+        raise UsageError("law parameter q_f must be a non-zero quaternion")
+    qf = qf / nq
+    dp[DP["QF"]:DP["QF"] + 4] = qf
+    dp[DP["OMF"]:DP["OMF"] + 3] = vec("omega_f", [0, 0, 0], 3)
+    dp[DP["OMFD"]:DP["OMFD"] + 3] = vec("omega_f_dot", [0, 0, 0], 3)
+    ip[IP["K2MODE"]] = _mode("k2_mode", take("k2_mode", "off"))
+    dp[DP["K2"]] = _num("k2", take("k2", 0.0))
+    if dp[DP["K2"]] < 0:
+        raise UsageError("law parameter k2 must be >= 0 (eq. 314)")
+    dp[DP["LHSQ"]] = _num("h_sq", take("h_sq", 0.0))
+    dp[DP["TR"]] = _num("t_r", take("t_r", 0.0))
+    dp[DP["TSTART"]] = _num("t_start", take("t_start", 0.0))
+    # ---- steering
+    ip[IP["INVERSE"]] = _mode("inverse", take("inverse", "sda"))
+    ip[IP["ALPHAMODE"]] = _mode("alpha_mode", take("alpha_mode", "sigma"))
+    dp[DP["ALPHA0"]] = _num("alpha0", take("alpha0", 0.01 * href2))
+    dp[DP["KSIGMA"]] = _num("k_sigma", take("k_sigma", 10.0))
+    ip[IP["DMODE"]] = _mode("d_mode", take("d_mode", "full"))
+    Kd = prm.get("K_delta", 10.0)
+    Kd = np.broadcast_to(np.asarray(Kd, float), (n_dev,)).copy() if np.asarray(Kd).size in (1, n_dev) else None
+    if Kd is None:
+        raise UsageError(f"law parameter K_delta: give one value or {n_dev} (one per device)")
+    Kd = np.where(np.isnan(Kd), 10.0, Kd)
+    if np.any(Kd <= 0) and kinds & {"cmg", "gmw"} and law != "none":
+        raise UsageError("law parameter K_delta must be positive (eq. 244)")
+    res["K_delta"] = Kd.tolist()
+    dp[DP["KDELTA"]:DP["KDELTA"] + n_dev] = Kd
+    ip[IP["OMDOT"]] = _mode("omdot", take("omdot", "neglect"))
+    ip[IP["SPC"]] = _mode("spc", take("spc", 0))
+    dp[DP["ZETA"]] = _num("zeta", take("zeta", 1.0))
+    dp[DP["OMN"]] = _num("omega_n", take("omega_n", 0.0))
+    dp[DP["SHSQ"]] = _num("spc_h_sq", take("spc_h_sq", 0.0))
+    ip[IP["DIST"]] = _mode("dist", take("dist", "exact" if n_dev == 3 else "minnorm"))
+    # ---- per law
+    if law == "none":
+        ip[IP["FAMILY"]] = FAM_NONE
+    elif law == "lyapunov":
+        if kinds == {"mw"}:
+            ip[IP["FAMILY"]] = FAM_MW
+        elif kinds == {"cmg"}:
+            ip[IP["FAMILY"]] = FAM_CMG
+        else:
+            raise UsageError(f"{model.name}: the Lyapunov law needs an all-MW or all-CMG cluster "
+                             f"(devices: {', '.join(sorted(kinds)) or 'none'})")
+    elif law == "torque":
+        if kinds != {"cmg"}:
+            raise UsageError(f"{model.name}: law 'torque' steers a CMG cluster (devices: {', '.join(sorted(kinds)) or 'none'})")
+        ip[IP["FAMILY"]] = FAM_TORQUE
+        dp[DP["LR"]:DP["LR"] + 3] = vec("l_r", [0, 0, 0], 3)
+    else:   # direct / spm
+        if kinds not in ({"mw"}, {"cmg"}):
+            raise UsageError(f"{model.name}: law {law!r} needs an all-MW or all-CMG cluster")
+        ip[IP["FAMILY"]] = FAM_OL
+        if "t_man" not in prm:
+            raise UsageError(f"law {law!r} needs t_man (the maneuver time, eq. 332)")
+        t_man = _num("t_man", take("t_man", None))
+        if not t_man > 0:
+            raise UsageError(f"law parameter t_man must be positive, got {t_man}")
+        dp[DP["TMAN"]] = t_man
+        dp[DP["OLTR"]] = _num("ol_t_r", take("ol_t_r", 0.0))
+        if dp[DP["OLTR"]] > 0.5 * t_man:
+            raise UsageError("law parameter ol_t_r must be at most t_man / 2")
+        dp[DP["OLTSTART"]] = _num("ol_t_start", take("ol_t_start", 0.0))
+        y0 = model.outputs(x0, p)
+        hc0 = np.array([y0[model.output_index(f"h_c_{a}")] for a in "xyz"])
+        hsys = np.array([x0[model.state_index(f"h_{a}")] for a in "xyz"])
+        q0 = np.array([x0[model.state_index(f"q_{i}")] for i in range(4)])
+        h0 = vec("h_0", hc0, 3)
+        hf = vec("h_final", lr.h_final(q0, qf, hsys), 3)         # eq. 331
+        dp[DP["H0"]:DP["H0"] + 3] = h0
+        dp[DP["HF"]:DP["HF"] + 3] = hf
+        dp[DP["THETA"]] = _num("theta_spm", take("theta_spm", lr.theta_spm(h0, hf)))   # eq. 333
+        if law == "spm":
+            ip[IP["OLKIND"]] = lr.OL_SPM
+        elif kinds == {"mw"}:
+            ip[IP["OLKIND"]] = lr.OL_DIRECT_MW
+        else:
+            ip[IP["OLKIND"]] = lr.OL_DIRECT_CMG
+            d0 = np.array([x0[model.state_index(f"delta_{d.index}")] for d in model.devices])
+            dp[DP["DELTA0"]:DP["DELTA0"] + n_dev] = d0
+            dfin = prm.get("delta_final")
+            if dfin is None or np.isnan(np.asarray(dfin, float)).any():
+                dcalc = solve_delta_final(model, cl, d0, hc0, hf)
+                dfin = dcalc if dfin is None else np.where(np.isnan(dfin), dcalc, dfin)
+            dfin = _vec("delta_final", dfin, n_dev)
+            res["delta_final"] = dfin.tolist()
+            dp[DP["DELTAF"]:DP["DELTAF"] + n_dev] = dfin
+    Ib = body_inertia(model, p)
+    return PackedLaw(ip, dp, clf, np.ascontiguousarray(Ib.reshape(-1)), cl, res)
+
+
+def _bind(model: LoadedModel):
+    L = model._lib
+    if getattr(model, "_drv", None) is None:
+        if not hasattr(L, "fx_drv_run"):
+            raise RuntimeError(f"{model.library}: no fx_drv_run (the runtime driver was not compiled in)")
+        lay = (ctypes.c_int * 6)()
+        L.fx_drv_layout.argtypes = [_IP_T]
+        L.fx_drv_layout(lay)
+        if (lay[0], lay[1], lay[2], lay[3], lay[4]) != (N_IP, N_DP, CL_STRIDE, AUX_BASE, NMAX):
+            raise RuntimeError(f"driver layout mismatch: C {list(lay)}, Python "
+                               f"{[N_IP, N_DP, CL_STRIDE, AUX_BASE, NMAX]}")
+        run = L.fx_drv_run
+        run.restype = ctypes.c_int
+        run.argtypes = ([_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, ctypes.c_int, ctypes.c_double, ctypes.c_double,
+                         ctypes.c_long, ctypes.c_long, _DP_T, _DP_T, ctypes.c_long, _DP_T]
+                        + [_DP_T] * 6 + [ctypes.c_int, PROGRESS_FN, ctypes.c_long, _DP_T])
+        ev = L.fx_drv_eval_law
+        ev.restype = ctypes.c_int
+        ev.argtypes = [_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, ctypes.c_double, _DP_T, _DP_T, _DP_T, ctypes.c_int]
+        model._drv = (run, ev)
+    return model._drv
+
+
+def _p(a):
+    return a.ctypes.data_as(_DP_T)
+
+
+def _pi(a):
+    return a.ctypes.data_as(_IP_T)
+
+
+def eval_law(model: LoadedModel, law: str, law_params: Mapping | None, x, t: float = 0.0,
+             packed: PackedLaw | None = None, x0=None) -> tuple[np.ndarray, dict]:
+    """The law's inputs u and internals (AUX names) at one state (t, x), in compiled code."""
+    _, ev = _bind(model)
+    x = np.ascontiguousarray(x, float)
+    pk = packed or pack_law(model, law, law_params, x if x0 is None else x0)
+    n = len(model.devices)
+    u = np.zeros(max(model.nu, 1))
+    aux = np.zeros(AUX_BASE + 2 * n)
+    rc = ev(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), float(t), _p(x), _p(u), _p(aux),
+            aux.size)
+    if rc < 0:
+        raise SimulationError(f"law set-up failed ({DRV_ERRORS.get(rc, rc)})")
+    names = _aux_names(n)
+    return u[:model.nu], {k: float(v) for k, v in zip(names, aux)} | {"rc": rc}
+
+
+def _aux_names(n):
+    return list(AUX_NAMES) + [f"delta_dot_des_{j}" for j in range(1, n + 1)] + \
+        [f"delta_ddot_{j}" for j in range(1, n + 1)]
+
+
+class _Progress:
+    """A one-line progress bar on stderr (or a user callable f(t, t_final))."""
+
+    def __init__(self, progress, t0, t_final, label):
+        self.cb = progress if callable(progress) else None
+        self.bar = bool(progress) and not callable(progress)
+        self.t0, self.t_final, self.label = t0, t_final, label
+        self.start = time.perf_counter()
+        self.last = -1.0
+        self.tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
+        self.error: BaseException | None = None
+
+    def __call__(self, t, steps):
+        try:
+            if self.cb:
+                r = self.cb(t, self.t_final)
+                return 1 if r is False else 0
+            if self.bar and self.tty:
+                now = time.perf_counter()
+                if now - self.last < 0.1:
+                    return 0
+                self.last = now
+                frac = (t - self.t0) / max(self.t_final - self.t0, 1e-300)
+                n = int(30 * min(max(frac, 0.0), 1.0))
+                el = time.perf_counter() - self.start
+                sys.stderr.write(f"\r{self.label} [{'#' * n}{'.' * (30 - n)}] {100 * frac:5.1f}% "
+                                 f"t={t:8.2f} s {el:6.1f} s")
+                sys.stderr.flush()
+            return 0
+        except BaseException as e:           # noqa: BLE001 -- incl. KeyboardInterrupt: abort the C loop
+            self.error = e
+            return 1
+
+    def done(self):
+        if self.bar:
+            el = time.perf_counter() - self.start
+            lead = "\r" if self.tty else ""
+            sys.stderr.write(f"{lead}{self.label} [{'#' * 30}] 100.0% t={self.t_final:8.2f} s {el:6.1f} s\n")
+            sys.stderr.flush()
+
+
+def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_final: float, dt: float | None = None,
+             rtol: float | None = None, atol: float | None = None, method: str = "rk4", t_out=None,
+             progress=None, progress_every: int | None = None, t0: float = 0.0, max_steps: int = 10_000_000,
+             label: str | None = None, fast: bool = True) -> SimResult:
+    """Fly ``law`` from ``x0`` over [t0, t_final] in one call into compiled code.
+
+    ``method='rk4'``: fixed step ``dt`` (default 0.01 s); ``t_out`` is a sample interval
+    (a multiple of dt; default: every step up to 5000 samples) or an array of equally
+    spaced times on the step grid.  ``method='dp54'``: adaptive Dormand-Prince 5(4),
+    ``rtol`` (1e-8) / ``atol`` (1e-10), samples by dense output at ``t_out`` (an array, or a
+    sample interval; default 1000 samples).  ``progress``: True for a bar on stderr, or
+    f(t, t_final) (return False to abort); called every ``progress_every`` steps.
+    """
+    if not isinstance(model, LoadedModel):
+        raise UsageError("simulate: model must be a runtime.model.LoadedModel (runtime.model.load(name))")
+    run, _ = _bind(model)
+    x0 = np.ascontiguousarray(x0, float).reshape(-1)
+    if x0.size != model.nx or not np.all(np.isfinite(x0)):
+        raise UsageError(f"{model.name}: x0 must have {model.nx} finite entries")
+    t_final, t0 = _num("t_final", t_final), _num("t0", t0)
+    if not t_final > t0:
+        raise UsageError(f"t_final must exceed t0 (got t_final={t_final}, t0={t0})")
+    pk = pack_law(model, law, law_params, x0, fast=fast)
+    n_dev = len(model.devices)
+    naux = AUX_BASE + 2 * n_dev
+    method = {"rk4": "rk4", "dp54": "dp54", "dp5": "dp54", "dopri5": "dp54"}.get(str(method).lower())
+    if method is None:
+        raise UsageError("method must be 'rk4' or 'dp54'")
+    dp5o = np.zeros(6)
+    if method == "rk4":
+        if rtol is not None or atol is not None:
+            raise UsageError("rtol/atol are for method='dp54'; RK4 takes dt")
+        dt = 0.01 if dt is None else _num("dt", dt)
+        if not dt > 0:
+            raise UsageError(f"dt must be positive, got {dt}")
+        nsteps = int(round((t_final - t0) / dt))
+        if nsteps < 1 or abs(nsteps * dt - (t_final - t0)) > 1e-9 * max(1.0, t_final - t0):
+            raise UsageError(f"t_final - t0 = {t_final - t0} is not a whole number of steps dt = {dt}")
+        if t_out is None:
+            every = max(1, -(-nsteps // 5000))
+            while nsteps % every:
+                every += 1
+        else:
+            ta = np.atleast_1d(np.asarray(t_out, float))
+            if ta.size == 1:
+                r = float(ta[0]) / dt
+                every = int(round(r))
+                if every < 1 or abs(every - r) > 1e-6:
+                    raise UsageError(f"t_out = {float(ta[0])} is not a positive multiple of dt = {dt}")
+            else:
+                d = np.diff(ta)
+                r = d[0] / dt if d.size else 0
+                every = int(round(r))
+                if (every < 1 or np.any(np.abs(d / dt - every) > 1e-6) or abs(ta[0] - t0) > 1e-9
+                        or abs(ta[-1] - t_final) > 1e-9 * max(1.0, t_final)):
+                    raise UsageError("with RK4, t_out must be equally spaced multiples of dt from t0 to t_final "
+                                     "(or give a sample interval); use method='dp54' for arbitrary times")
+            if nsteps % every:
+                raise UsageError(f"the sample interval ({every} steps) does not divide the {nsteps} steps")
+        rows = nsteps // every + 1
+        tout = np.zeros(1)
+        nt = 0
+        pe = progress_every or max(every, (max(nsteps // 100, 1) // every) * every)
+    else:
+        if dt is not None:
+            raise UsageError("dt is for method='rk4'; DP5 takes rtol/atol")
+        dp5o[:] = [1e-8 if rtol is None else _num("rtol", rtol), 1e-10 if atol is None else _num("atol", atol),
+                   0.0, 0.0, 0.0, float(max_steps)]
+        if not (dp5o[0] > 0 and dp5o[1] > 0):
+            raise UsageError("rtol and atol must be positive")
+        if t_out is None:
+            tout = np.linspace(t0, t_final, 1001)
+        else:
+            ta = np.atleast_1d(np.asarray(t_out, float))
+            if ta.size == 1:
+                if not ta[0] > 0:
+                    raise UsageError("the sample interval t_out must be positive")
+                m = int(round((t_final - t0) / ta[0]))
+                tout = t0 + ta[0] * np.arange(m + 1)
+                if tout[-1] < t_final - 1e-9:
+                    tout = np.append(tout, t_final)
+                tout[-1] = min(tout[-1], t_final)
+            else:
+                tout = ta
+            if np.any(np.diff(tout) < 0) or tout[0] < t0 or not np.all(np.isfinite(tout)):
+                raise UsageError("t_out must be finite, non-decreasing and >= t0")
+        tout = np.ascontiguousarray(tout, float)
+        rows = nt = tout.size
+        nsteps, every = 0, 0
+        dt = 0.0
+        pe = progress_every or max(1, nt // 100)
+    nxa = model.nx + 1
+    T = np.zeros(rows)
+    X = np.zeros((rows, nxa))
+    U = np.zeros((rows, max(model.nu, 1)))
+    Y = np.zeros((rows, max(model.ny, 1)))
+    TV = np.zeros((rows, 2))
+    AUX = np.zeros((rows, naux))
+    stats = np.zeros(12)
+    prog = _Progress(progress, t0, t_final, label or f"{model.name}/{law}")
+    cb = PROGRESS_FN(prog) if progress else PROGRESS_FN()
+    wall = time.perf_counter()
+    rc = run(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), 0 if method == "rk4" else 1,
+             t0, dt, nsteps, every, _p(dp5o), _p(tout), nt, _p(x0), _p(T), _p(X), _p(U), _p(Y), _p(TV), _p(AUX),
+             naux, cb, int(pe), _p(stats))
+    wall = time.perf_counter() - wall
+    if progress and rc == 0:
+        prog.done()
+    elif progress and prog.tty:
+        sys.stderr.write("\n")
+    n = int(stats[8])
+    st = {"method": method, "dt": dt if method == "rk4" else None, "rtol": dp5o[0] if method != "rk4" else None,
+          "atol": dp5o[1] if method != "rk4" else None, "steps": int(stats[0]), "accepted": int(stats[1]),
+          "rejected": int(stats[2]), "rhs_calls": int(stats[3]), "law_calls": int(stats[4]),
+          "t_reached": float(stats[5]), "wall_s": wall, "rc": int(rc),
+          "steps_per_s": float(stats[0]) / wall if wall > 0 else float("nan"), "fast_path": bool(stats[10])}
+    res = SimResult(model.name, law, pk.resolved, T[:n].copy(), X[:n, :model.nx].copy(), U[:n, :model.nu].copy(),
+                    Y[:n, :model.ny].copy(), X[:n, model.nx].copy(), TV[:n].copy(), AUX[:n].copy(),
+                    {"states": list(model.states), "inputs": list(model.inputs), "outputs": list(model.output_names),
+                     "velocities": list(model.velocity_names), "aux": _aux_names(n_dev)}, st)
+    if prog.error is not None:
+        if isinstance(prog.error, KeyboardInterrupt):
+            raise prog.error
+        raise SimulationError(f"progress callback raised {prog.error!r}", res) from prog.error
+    if rc != 0:
+        msg = DRV_ERRORS.get(rc, f"code {rc}")
+        if rc == -6:
+            msg += f" ({LAW_ERRORS.get(int(stats[7]), int(stats[7]))})"
+        if rc == -5:
+            msg += f" (rhs code {int(stats[6])})"
+        if rc == -101:
+            msg += f" (law code {int(stats[9])}: {LAW_ERRORS.get(int(stats[9]), '')})"
+        raise SimulationError(f"{model.name}/{law}: simulation stopped at t = {stats[5]:.6g} s: {msg}", res)
+    return res
