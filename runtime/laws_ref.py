@@ -313,7 +313,8 @@ def lyapunov(cl: Cluster, lp: LyapParams, st: LawState, with_Jdot: bool = True):
         if lp.k2_mode == K2_CONST:
             k2 = lp.k2
         elif lp.k2_mode == K2_QUAT:
-            k2 = lp.k2 * (1.0 - float(np.asarray(lp.q_f) @ st.q))   # eq. 325 generalised
+            # eq. 325 generalised; clamped at 0 (1 - q_f.q < 0 only through |q| drift above 1)
+            k2 = max(0.0, lp.k2 * (1.0 - float(np.asarray(lp.q_f) @ st.q)))
         else:
             raise LawError(EARG, "k2_mode")
         hc2 = float(st.h_c @ st.h_c)

@@ -26,7 +26,7 @@ Law parameters (``law_params``; CLI ``--set name=value``), with their defaults:
 * CMG steering: ``inverse`` ('exact' eq. 247 | 'pinv' 248 | 'sr' 249 | 'sda' 262),
   ``alpha_mode`` ('const' | 'det' eq. 250 | 'sigma' eq. 282), ``alpha0`` (0.01 h_ref^2),
   ``k_sigma`` (10), ``d_mode`` ('full' eq. 242 | 'approx' eq. 272), ``K_delta`` (10 1/s, eq. 244),
-  ``omdot`` ('neglect' | 'given' | 'rigid'), ``spc`` (0; 1 = eq. 311), ``zeta`` (1), ``omega_n`` (0),
+  ``omdot`` ('neglect' | 'given' | 'rigid'), ``spc`` (0 off; 1 = eq. 311 by projection; 2 = eq. 311 correction added to the servo), ``zeta`` (1), ``omega_n`` (0),
   ``spc_h_sq`` (<= 0: from the state).
 * MW distribution: ``dist`` ('exact' eq. 217 | 'minnorm' eq. 235).
 * Open loop: ``t_man`` (required), ``ol_t_r`` (0), ``ol_t_start`` (0), ``h_0`` / ``h_final`` /
@@ -81,7 +81,7 @@ MODES = {
     "omdot": {"neglect": lr.OMDOT_NEGLECT, "given": lr.OMDOT_GIVEN, "rigid": lr.OMDOT_RIGID},
     "dist": {"exact": lr.DIST_EXACT, "minnorm": lr.DIST_MINNORM},
     "hold": {"stage": 0, "step": 1},
-    "spc": {"off": 0, "on": 1},
+    "spc": {"off": 0, "project": 1, "on": 1, "add": 2},
 }
 LAWS = ("none", "lyapunov", "direct", "spm", "torque")
 VECTORS = {"q_f": 4, "omega_f": 3, "omega_f_dot": 3, "l_r": 3, "h_0": 3, "h_final": 3}

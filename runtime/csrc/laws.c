@@ -556,8 +556,11 @@ static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_la
                                   + pp->q_f[2] * st->q[2] + pp->q_f[3] * st->q[3]));
         else
             return FX_EARG;
-        if (k2 < 0.0)
-            return FX_EARG;
+        if (k2 < 0.0) {
+            if (pp->k2_mode == FX_K2_CONST)
+                return FX_EARG;
+            k2 = 0.0;          /* eq. 325: 1 - q_f.q < 0 only by round-off / |q| drift above 1 */
+        }
         if (!(hc2 > 0.0))
             return FX_ESINGULAR;
         hh = (pp->h_sq > 0.0) ? pp->h_sq : dot3(h, h);
