@@ -1,21 +1,11 @@
-"""Kinematics in body-frame components: cross matrices, device axes, quaternion rates.
+"""Kinematics in body-frame components: device axes and quaternion rates.
 
-Seed references: cross notation (eq. 340), gimbal rotation of the spin and transverse
+Seed references: gimbal rotation of the spin and transverse
 axes (eqs. 23-30), quaternion kinematics (eqs. 61-62).
 """
 from __future__ import annotations
 
 import sympy as sp
-
-
-def cross(v: sp.Matrix) -> sp.Matrix:
-    """The cross matrix v^x with (v^x) w = v x w (seed eq. 340)."""
-    return sp.Matrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
-
-
-def vec(prefix: str) -> sp.Matrix:
-    """A 3-vector of real symbols named prefix_x, prefix_y, prefix_z."""
-    return sp.Matrix(sp.symbols(f"{prefix}_x {prefix}_y {prefix}_z", real=True))
 
 
 def device_axes(a_s0: sp.Matrix, a_g: sp.Matrix, delta) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:

@@ -33,7 +33,7 @@ import numpy as np
 import sympy as sp
 
 from . import energy
-from .kinematics import cross, device_axes, quaternion_rate_matrix, vec
+from .kinematics import device_axes, quaternion_rate_matrix
 
 AXES = ("x", "y", "z")
 
@@ -296,7 +296,6 @@ def derive(sc) -> Model:
     T = sp.Integer(0)
     dT_dconfig = {c: sp.Integer(0) for c in config}
     for body in bodies:
-        ell = sp.Matrix(body.local)
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
         H = _quadratic_form_matrix(body.T, body.local).xreplace(aux)

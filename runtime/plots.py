@@ -5,8 +5,7 @@ dotted, 2 dash-dot, 3 dashed, 4 solid).  Every file is written atomically.
 """
 from __future__ import annotations
 
-import os
-import tempfile
+from runtime.fileio import atomic_write
 from pathlib import Path
 
 import matplotlib
@@ -19,17 +18,10 @@ COLORS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:b
 
 
 def _save(fig, path: Path) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "wb") as fh:
-            fig.savefig(fh, format="png", dpi=100)
-        os.replace(tmp, path)
+        atomic_write(Path(path), lambda fh: fig.savefig(fh, format="png", dpi=100))
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return path
 
 

@@ -23,8 +23,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,6 +33,7 @@ import numpy as np
 from . import laws_ref as lr
 from . import sim as simmod
 from .cli import UsageError
+from .fileio import atomic_write
 from .model import LoadedModel, load
 
 Q0_EQ336 = (0.1423, 0.2645, -0.5291, 0.7936)     # seed eq. 336 (scalar first, eq. 363)
@@ -917,17 +916,7 @@ def run_scenario(name: str, progress=None) -> tuple[Scenario, LoadedModel, dict[
 # ---- atomic output ---------------------------------------------------------------------------------
 
 def _atomic(path: Path, write: Callable) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    atomic_write(path, write)
 
 
 def write_text(path: Path, text: str) -> None:
