@@ -26,27 +26,10 @@ def _log(msg: str) -> None:
 
 
 def step_check(out: Path, notes: list[str]) -> None:
-    try:
-        from derive.check import runner
-    except ModuleNotFoundError as e:
-        notes.append(f"check skipped: {e.name} is not available")
-        return
+    from derive.check import runner
+
     t0 = time.perf_counter()
-    try:
-        findings = runner.run()
-    except ModuleNotFoundError as e:
-        if e.name and e.name.startswith("derive.check"):
-            present = []
-            for m in runner.MODULES:
-                try:
-                    __import__(f"derive.check.{m}")
-                    present.append(m)
-                except ModuleNotFoundError:
-                    pass
-            notes.append(f"check module {e.name} is missing; ran {', '.join(present) or 'none'} only")
-            findings = runner.run(modules=tuple(present)) if present else []
-        else:
-            raise
+    findings = runner.run()
     write_text(out / "check.json", runner.to_json(findings))
     write_text(out / "check.md", runner.markdown(findings))
     counts = {}
@@ -60,11 +43,8 @@ def step_check(out: Path, notes: list[str]) -> None:
 def step_generated(notes: list[str], out: Path | None = None) -> Path | None:
     """Verify generated/; returns the generated root the simulation should use (None: the
     repository's generated/)."""
-    try:
-        from derive.emit import pipeline
-    except ModuleNotFoundError as e:
-        notes.append(f"generated/ not verified: {e.name} is not available")
-        return None
+    from derive.emit import pipeline
+
     t0 = time.perf_counter()
     configs = [str(p) for p in pipeline.default_configs()]
     gen = REPO / "generated"

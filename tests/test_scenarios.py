@@ -110,18 +110,6 @@ def test_report_without_results(tmp_path):
     assert "a note" in text and "No scenario" in text
 
 
-def test_mainjob_skips_missing_pieces(tmp_path, monkeypatch):
-    import sys
-
-    notes: list[str] = []
-    monkeypatch.setitem(sys.modules, "derive.check.runner", None)
-    mainjob.step_check(tmp_path, notes)
-    assert "skipped" in notes[-1]
-    monkeypatch.setitem(sys.modules, "derive.emit.pipeline", None)
-    mainjob.step_generated(notes)
-    assert "not verified" in notes[-1]
-
-
 def test_mainjob_run_writes_the_report(tmp_path, monkeypatch):
     monkeypatch.setattr(mainjob, "step_check", lambda out, notes: notes.append("check: stubbed"))
     monkeypatch.setattr(mainjob, "step_generated", lambda notes, out=None: notes.append("generated: stubbed"))
