@@ -253,6 +253,27 @@ def _cname(path, field, v) -> str:
 
 # ----------------------------------------------------------------------------- sections
 
+def mass_centre_inertia_problem(mass: float, inertia, first_moment) -> str | None:
+    """Why (mass, inertia about the origin, first moment) is not a physical body, or None.
+
+    The inertia about the mass centre, I_c = I - (|c|^2 1 - c c^T)/m (parallel-axis theorem),
+    must itself be positive definite and obey the triangle inequality; otherwise Phi is not
+    positive definite at rest.
+    """
+    I = np.asarray(inertia, dtype=float)
+    c = np.asarray(first_moment, dtype=float)
+    Ic = I - (float(c @ c) * np.eye(3) - np.outer(c, c)) / mass
+    lam = np.linalg.eigvalsh(0.5 * (Ic + Ic.T))
+    scale = float(np.max(np.abs(np.linalg.eigvalsh(I))))
+    if not lam[0] > 1e-12 * scale:
+        return (f"with this first moment the inertia about the mass centre, I - (|c|^2 1 - c c^T)/m, "
+                f"is not positive definite (principal moments {lam.tolist()})")
+    if lam[0] + lam[1] < lam[2] * (1.0 - TOL_TRIANGLE):
+        return (f"with this first moment the inertia about the mass centre has principal moments "
+                f"{lam.tolist()} breaking the triangle inequality I1 + I2 >= I3")
+    return None
+
+
 def _hub(path, h) -> Hub:
     _check_keys(path, h, "hub", ("mass", "inertia", "first_moment"))
     mass = _positive(path, "hub.mass", h["mass"])
@@ -271,6 +292,9 @@ def _hub(path, h) -> Hub:
         raise SpecError(path, "hub.inertia",
                         f"principal moments {lam.tolist()} break the triangle inequality I1 + I2 >= I3")
     c = _vec3(path, "hub.first_moment", h["first_moment"])
+    problem = mass_centre_inertia_problem(mass, I, np.array(c))
+    if problem:
+        raise SpecError(path, "hub.first_moment", problem)
     return Hub(mass, tuple(tuple(float(x) for x in r) for r in I), c)  # type: ignore[arg-type]
 
 

@@ -20,8 +20,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 
-class UsageError(Exception):
-    """Bad arguments: reported on stderr with exit status 2."""
+from runtime.errors import UsageError  # noqa: E402  (one class, also under python -m runtime.cli)
 
 
 def _load(path: str, modes: int | None = None):
@@ -88,7 +87,7 @@ def cmd_simulate(args) -> int:
         try:
             overrides[k.strip()] = float(v)
         except ValueError:
-            raise UsageError(f"--set {item!r}: value is not a number") from None
+            overrides[k.strip()] = v.strip()      # a mode name (inverse=sda, k2_mode=quat ...): the law validates it
     summary = scenarios.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
                                  out=Path(args.out), progress=not args.quiet)
     print(summary)
@@ -120,26 +119,37 @@ def _write_atomic(path: Path, text: str) -> None:
     atomic_write_text(path, text)
 
 
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{n} must be >= 1")
+    return n
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="flexmex", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("derive", help="derive the symbolic model and print a summary")
     p.add_argument("configs", nargs="+")
-    p.add_argument("--modes", type=int, default=None, help="assumed modes per appendage (overrides the file)")
+    p.add_argument("--modes", type=_positive_int, default=None,
+                   help="assumed modes per appendage (overrides the file)")
     p.set_defaults(func=cmd_derive)
 
     p = sub.add_parser("check", help="check the seed's printed equations and claims")
     p.add_argument("--json", metavar="FILE")
     p.add_argument("--report", metavar="FILE")
-    p.add_argument("--samples", type=int, default=20)
+    p.add_argument("--samples", type=_positive_int, default=20)
     p.add_argument("--seed", type=int, default=1997)
     p.set_defaults(func=cmd_check)
 
     p = sub.add_parser("generate", help="emit C, CasADi, manifest and equations into generated/<name>/")
     p.add_argument("configs", nargs="*")
     p.add_argument("--out", default=str(REPO / "generated"))
-    p.add_argument("--modes", type=int, default=None)
+    p.add_argument("--modes", type=_positive_int, default=None)
     g = p.add_mutually_exclusive_group()
     g.add_argument("--update", action="store_true", help="rewrite the committed outputs (the default action)")
     g.add_argument("--check", action="store_true", help="regenerate into a temporary folder and diff")
@@ -168,15 +178,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from derive.emit.pipeline import GenerateError
     from derive.spec import SpecError
 
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except SpecError as e:
-        print(f"flexmex: error: {e}", file=sys.stderr)
-        return 2
-    except UsageError as e:
+    except (SpecError, UsageError, GenerateError) as e:
         print(f"flexmex: error: {e}", file=sys.stderr)
         return 2
 

@@ -1,9 +1,9 @@
 """The main job (``flexmex run``, the README's main command; works from a fresh clone).
 
 1. derive and check: :func:`derive.check.runner.run` -> ``out/check.md``, ``out/check.json``
-   (skipped with a note when a check module is missing);
+
 2. ``generated/`` up to date: :func:`derive.emit.pipeline.check_up_to_date` for the shipped
-   spacecraft files (skipped with a note if the pipeline is absent).  The repository is never
+   spacecraft files.  The repository is never
    modified: when ``generated/`` is stale or missing, the current derivation is generated into
    ``out/generated/`` and the simulation flies that (with a note saying so);
 3. fly the Hubble scenario (``fig19_20_hubble_lyapunov_spw``) into ``out/``;

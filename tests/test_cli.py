@@ -36,7 +36,6 @@ def test_bad_spacecraft_file_exit_2(tmp_path, capsys):
 
 
 def test_generate_bad_file_writes_nothing(tmp_path, capsys):
-    pytest.importorskip("derive.emit.pipeline")
     path = _bad_config(tmp_path)
     out = tmp_path / "out"
     assert main(["generate", str(path), "--out", str(out)]) == 2
@@ -56,6 +55,32 @@ def test_missing_file_exit_2(tmp_path, capsys):
 
 
 def test_bad_set_value_exit_2(capsys):
-    pytest.importorskip("runtime.scenarios")
     assert main(["simulate", "smallsat_mw", "--law", "lyapunov", "--set", "k0=abc", "--quiet"]) == 2
-    assert "k0=abc" in capsys.readouterr().err
+    assert "k0" in capsys.readouterr().err
+
+
+def test_generate_duplicate_spacecraft_names_exit_2(tmp_path, capsys):
+    a = tmp_path / "a.toml"
+    b = tmp_path / "b.toml"
+    text = (REPO / "configs" / "pyramid4.toml").read_text()
+    a.write_text(text)
+    b.write_text(text)
+    out = tmp_path / "out"
+    assert main(["generate", str(a), str(b), "--out", str(out)]) == 2
+    assert "already used" in capsys.readouterr().err
+    assert not out.exists() or not any(out.iterdir())
+
+
+@pytest.mark.parametrize("argv", [["check", "--samples", "0"], ["derive", "configs/pyramid4.toml", "--modes", "-1"]])
+def test_nonpositive_counts_exit_2(argv):
+    proc = subprocess.run([sys.executable, "-m", "runtime.cli", *argv], cwd=REPO, capture_output=True, text=True)
+    assert proc.returncode == 2, proc.stderr
+    assert "must be >= 1" in proc.stderr
+
+
+def test_unknown_spacecraft_under_python_m_exit_2():
+    """UsageError raised deep in the runtime is the CLI's class also under ``python -m runtime.cli``."""
+    proc = subprocess.run([sys.executable, "-m", "runtime.cli", "simulate", "nosuch", "--law", "lyapunov", "--quiet"],
+                          cwd=REPO, capture_output=True, text=True)
+    assert proc.returncode == 2, proc.stderr
+    assert "Traceback" not in proc.stderr and "nosuch" in proc.stderr

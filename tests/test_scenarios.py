@@ -65,7 +65,8 @@ def test_reproduce_writes_everything(tmp_path):
     assert {"summary.json", "sr.npz", "sda.npz", "fig4_torques.png"} <= set(names)
     assert not [n for n in names if n.endswith(".tmp")]
     js = json.loads((d / "summary.json").read_text())
-    assert js == json.loads(json.dumps(summ["fig4_sda_vs_sr"], default=float)) or js["scenario"] == "fig4_sda_vs_sr"
+    assert js["scenario"] == "fig4_sda_vs_sr"
+    assert js["runs"].keys() == summ["fig4_sda_vs_sr"]["runs"].keys()
     for lab, r in js["runs"].items():
         assert SUMMARY_KEYS <= set(r["metrics"]), lab
         assert r["metrics"]["energy_balance_residual_rel"] < 1e-9

@@ -277,6 +277,9 @@ CASES = [
     ("vec-len2", "pyramid4", _set(["devices", 0, "spin_axis"], [0.0, 1.0]), "devices[0].spin_axis", "length 3"),
     ("vec-len4", "smallsat_mw", _set(["appendages", 1, "attach"], [0, 1, 0, 0]), "appendages[1].attach", "length 3"),
     ("vec-scalar", "smallsat_mw", _set(["hub", "first_moment"], 0.0), "hub.first_moment", "length 3"),
+    # the inertia about the mass centre (parallel-axis theorem) must be physical too
+    ("first-moment-unphysical", "pyramid4", _set(["hub", "first_moment"], [100.0, 0.0, 0.0]), "hub.first_moment",
+     "mass centre"),
     ("inertia-2x2", "pyramid4", _set(["hub", "inertia"], [[1.0, 0.0], [0.0, 1.0]]), "hub.inertia", "3x3"),
     ("inertia-row", "pyramid4", _set(["hub", "inertia", 2], [0.0, 113.565]), "hub.inertia[2]", "length 3"),
     # unit axes (1e-9)
@@ -358,3 +361,27 @@ def test_validation_rule(base, mutate, field, word):
     assert e.field == field, msg
     assert f": {field}: " in msg
     assert word.lower() in e.rule.lower(), msg
+
+
+def test_first_moment_rule_matches_phi_definiteness():
+    """The mass-centre rule is exactly what keeps Phi positive definite at rest (seed eqs 5-8)."""
+    import numpy as np
+
+    from derive.model import derive
+    from derive.spec import mass_centre_inertia_problem
+
+    data = {"name": "probe", "hub": {"mass": 100.0, "inertia": [[86.215, 0, 0], [0, 85.07, 0], [0, 0, 113.565]],
+                                     "first_moment": [0.0, 0.0, 0.0]}}
+    sc = spacecraft_from_dict(data, "<probe>")
+    num = derive(sc).numeric()
+    p = num.default_params()
+    x = num.state_from()
+    for cx in (50.0, 90.0, 92.0, 95.0, 100.0):
+        p[num.index("c_x", "params")] = cx
+        pd = bool(np.linalg.eigvalsh(num.phi(x, p)).min() > 0)
+        ok = mass_centre_inertia_problem(100.0, [[86.215, 0, 0], [0, 85.07, 0], [0, 0, 113.565]],
+                                         [cx, 0.0, 0.0]) is None
+        if ok:
+            assert pd, cx
+    # the rule is not vacuous: it refuses the largest first moments
+    assert mass_centre_inertia_problem(100.0, np.diag([86.215, 85.07, 113.565]), [100.0, 0, 0]) is not None

@@ -1,0 +1,83 @@
+"""One-way data flow, checked on the import graph (AST, every module of derive/ and runtime/).
+
+* the derivation and the emitters never read the transcription of the print (derive.seed);
+* the transcription never reads the derivation (it is the print, nothing else);
+* nothing reads the check but the CLI, the main job and the tests;
+* the runtime does not import sympy or the derivation (a simulation runs on generated code).
+"""
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def _module_name(path: Path) -> str:
+    rel = path.relative_to(REPO).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _imports(path: Path) -> set[str]:
+    """Absolute names of every module imported anywhere in the file (also inside functions)."""
+    tree = ast.parse(path.read_text(), filename=str(path))
+    pkg = _module_name(path).split(".")
+    if path.name != "__init__.py":
+        pkg = pkg[:-1]
+    out: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg[: len(pkg) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            out.add(mod)
+            out.update(f"{mod}.{a.name}" for a in node.names)
+    return out
+
+
+MODULES = {_module_name(p): p for d in ("derive", "runtime") for p in sorted((REPO / d).rglob("*.py"))}
+
+
+def _hits(module: str, forbidden: str) -> list[str]:
+    return sorted(i for i in _imports(MODULES[module]) if i == forbidden or i.startswith(forbidden + "."))
+
+
+def test_the_graph_is_not_empty():
+    assert "derive.model" in MODULES and "derive.seed.ch3" in MODULES and "runtime.sim" in MODULES
+    assert "derive.modes" in _imports(MODULES["derive.energy"])      # the parser sees relative imports
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if not m.startswith(("derive.seed", "derive.check"))))
+def test_derivation_emitters_runtime_never_read_the_print(module):
+    assert not _hits(module, "derive.seed"), module
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("derive.seed")))
+def test_the_print_reads_nothing_of_flexmex(module):
+    own = [i for i in _imports(MODULES[module]) if i.startswith(("derive", "runtime"))
+           and not i.startswith("derive.seed")]
+    assert not own, (module, own)
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if not m.startswith("derive.check")))
+def test_only_cli_and_mainjob_read_the_check(module):
+    if module in ("runtime.cli", "runtime.mainjob"):
+        return
+    assert not _hits(module, "derive.check"), module
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("runtime")
+                                          and m not in ("runtime.cli", "runtime.mainjob")))
+def test_runtime_needs_no_sympy_nor_the_derivation(module):
+    assert not _hits(module, "sympy"), module
+    for part in ("derive.model", "derive.energy", "derive.numeric", "derive.emit"):
+        assert not _hits(module, part), (module, part)
