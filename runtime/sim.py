@@ -93,7 +93,7 @@ LAW_PARAM_NAMES = tuple(sorted(set(VECTORS) | set(SCALARS) | set(PER_DEVICE) | s
 DRV_ERRORS = {-1: "bad arguments (sizes, tolerances or output times)", -2: "work buffer too small",
               -3: "maximum number of steps reached", -4: "step size underflow", -5: "the model's rhs failed",
               -6: "the control law failed", -7: "the state became non-finite", -100: "aborted",
-              -101: "law set-up rejected (cluster geometry or parameters)", -102: "out of memory"}
+              -101: "law set-up rejected (cluster geometry or parameters)", -102: "work buffer too small (fx_drv_work_size)"}
 LAW_ERRORS = {1: "non-finite input", 2: "bad argument", 3: "singular matrix", 4: "device kind not handled by this law",
               5: "axes not unit / not orthogonal", 6: "the model's velocities() failed"}
 
@@ -592,10 +592,16 @@ def _bind(model: LoadedModel):
         run.restype = ctypes.c_int
         run.argtypes = ([_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, ctypes.c_int, ctypes.c_double, ctypes.c_double,
                          ctypes.c_long, ctypes.c_long, _DP_T, _DP_T, ctypes.c_long, _DP_T]
-                        + [_DP_T] * 6 + [ctypes.c_int, PROGRESS_FN, ctypes.c_long, _DP_T])
+                        + [_DP_T] * 6 + [ctypes.c_int, PROGRESS_FN, ctypes.c_long, _DP_T, _DP_T, ctypes.c_long])
         ev = L.fx_drv_eval_law
         ev.restype = ctypes.c_int
-        ev.argtypes = [_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, ctypes.c_double, _DP_T, _DP_T, _DP_T, ctypes.c_int]
+        ev.argtypes = [_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, ctypes.c_double, _DP_T, _DP_T, _DP_T, ctypes.c_int,
+                       _DP_T, ctypes.c_long]
+        ws = L.fx_drv_work_size
+        ws.restype = ctypes.c_long
+        ws.argtypes = [ctypes.c_int]
+        # the driver allocates nothing: caller-owned work of these many doubles
+        model._drv_work = (int(ws(0)), int(ws(1)))
         model._drv = (run, ev)
     return model._drv
 
@@ -617,8 +623,9 @@ def eval_law(model: LoadedModel, law: str, law_params: Mapping | None, x, t: flo
     n = len(model.devices)
     u = np.zeros(max(model.nu, 1))
     aux = np.zeros(AUX_BASE + 2 * n)
+    work = np.zeros(model._drv_work[0])
     rc = ev(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), float(t), _p(x), _p(u), _p(aux),
-            aux.size)
+            aux.size, _p(work), work.size)
     if rc < 0:
         raise SimulationError(f"law set-up failed ({DRV_ERRORS.get(rc, rc)})")
     names = _aux_names(n)
@@ -772,10 +779,11 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     stats = np.zeros(12)
     prog = _Progress(progress, t0, t_final, label or f"{model.name}/{law}")
     cb = PROGRESS_FN(prog) if progress else PROGRESS_FN()
+    work = np.zeros(model._drv_work[1])
     wall = time.perf_counter()
     rc = run(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), 0 if method == "rk4" else 1,
              t0, dt, nsteps, every, _p(dp5o), _p(tout), nt, _p(x0), _p(T), _p(X), _p(U), _p(Y), _p(TV), _p(AUX),
-             naux, cb, int(pe), _p(stats))
+             naux, cb, int(pe), _p(stats), _p(work), work.size)
     wall = time.perf_counter() - wall
     if progress and rc == 0:
         prog.done()

@@ -174,6 +174,10 @@ def test_manifest_matches_model(name, models):
     assert [(d["name"], d["kind"]) for d in man["structure"]["devices"]] == [(d.name, d.kind) for d in sc.devices]
     assert [(a["name"], a["modes"]) for a in man["structure"]["appendages"]] == \
         [(a.name, a.modes) for a in sc.appendages]
+    # the initial conditions the runtime reads (it never re-reads the spacecraft file)
+    assert man["initial"]["devices"] == [{"index": j, "name": d.name, "kind": d.kind, "delta0": d.delta0,
+                                          "omega_swr": d.omega_swr} for j, d in enumerate(sc.devices, 1)]
+    assert man["initial"]["units"] == {"delta0": "rad", "omega_swr": "rad/s"}
     assert [f["name"] for f in man["casadi"]["functions"]] == list(ce.FUNCTION_NAMES)
     assert [c["code"] for c in man["c"]["return_codes"]] == [0, 1, 2]
     assert [f["name"] for f in man["c"]["functions"]] == [

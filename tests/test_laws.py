@@ -536,6 +536,45 @@ def test_c99_warning_free_and_no_mutable_globals(tmp_path):
         assert set(re.findall(r"#include\s*<([^>]+)>", text)) <= {"stddef.h", "math.h"}, f
 
 
+@pytest.mark.parametrize("name", ["pyramid4", "smallsat_mw"])
+def test_driver_c99_strict_with_a_generated_model(tmp_path, name):
+    """runtime/csrc/driver.c + laws.c + integrate.c + one generated model compile with
+    -std=c99 -Wall -Wextra -Wpedantic -Werror -Wconversion, link into a shared library with no
+    unresolved symbols but libm's, define no writable global data (nm of the objects, built
+    without -fPIC so that const tables are .rodata: no B/C/D/G/S symbols of any binding), and
+    the driver allocates nothing (only <math.h> and <stddef.h>; no malloc/free/mem*)."""
+    gen = ROOT / "generated" / name
+    if not (gen / f"{name}.c").is_file():
+        pytest.skip(f"generated/{name} missing")
+    strict = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wconversion"]
+    defs = [f"-DFX_NAME={name}", f"-DFX_UPPER={name.upper()}", f'-DFX_HEADER="{name}.h"', f"-I{gen}", f"-I{CSRC}"]
+    srcs = [gen / f"{name}.c", CSRC / "laws.c", CSRC / "integrate.c", CSRC / "driver.c"]
+    objs = []
+    for src in srcs:
+        obj = tmp_path / f"{src.stem}.o"
+        r = subprocess.run(["gcc", *strict, "-fno-pic", *defs, "-c", str(src), "-o", str(obj)],
+                           capture_output=True, text=True)
+        assert r.returncode == 0 and r.stderr.strip() == "", f"{src.name}:\n{r.stderr}"
+        objs.append(obj)
+    so = tmp_path / f"{name}.so"
+    r = subprocess.run(["gcc", *strict, "-fPIC", "-shared", *defs, *map(str, srcs), "-o", str(so),
+                        "-Wl,--no-undefined", "-lm"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stderr.strip() == "", r.stderr
+    if shutil.which("nm"):
+        for obj in objs:
+            syms = subprocess.run(["nm", str(obj)], capture_output=True, text=True).stdout
+            writable = [ln for ln in syms.splitlines() if re.match(r"^\S*\s+[BbCDdGgSs]\s", ln)]
+            assert writable == [], (obj.name, writable)
+        syms = subprocess.run(["nm", str(objs[-1])], capture_output=True, text=True).stdout
+        undefined = {ln.split()[-1] for ln in syms.splitlines() if re.match(r"^\s+U\s", ln)}
+        assert not undefined & {"malloc", "calloc", "realloc", "free"}, undefined
+        defined = set(re.findall(r"\sT\s(\w+)", syms))
+        assert {"fx_drv_run", "fx_drv_eval_law", "fx_drv_work_size", "fx_drv_layout"} <= defined
+    text = (CSRC / "driver.c").read_text()
+    assert set(re.findall(r"#include\s*<([^>]+)>", text)) <= {"stddef.h", "math.h"}
+    assert not re.search(r"\b(malloc|calloc|realloc|free|memcpy|memcmp|memset)\s*\(", text)
+
+
 # ============================================================================ geometry, linear algebra
 
 def test_axes_eqs_29_30(lib, pyramid):

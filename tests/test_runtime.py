@@ -6,7 +6,9 @@ the steering laws (Sec. 5.3-5.4).
 """
 from __future__ import annotations
 
+import json
 import math
+import shutil
 import subprocess
 import sys
 import threading
@@ -189,6 +191,38 @@ def test_initial_state_defaults_come_from_the_spacecraft_file(models):
     assert np.allclose(w.default_omega_swr(), 144.0)      # h_swr 7.2 / I_sw 0.05 (Table 5)
     x = w.initial_state()
     assert np.allclose(w.outputs(x)[[w.output_index(f"h_c_{a}") for a in "xyz"]], 7.2)
+
+
+def test_initial_conditions_come_from_the_manifest(tmp_path, monkeypatch):
+    """delta0 / omega_swr are the manifest's "initial" section, written at generation: a bogus
+    configs/ in the cwd (or an edited spacecraft file) changes nothing, and a manifest without
+    the section is refused rather than silently falling back to zeros or to the TOML."""
+    ref = {n: rmodel.load(n) for n in ("pyramid4", "smallsat_mw")}
+    d0, w0 = ref["pyramid4"].default_delta(), ref["smallsat_mw"].default_omega_swr()
+    x0 = ref["pyramid4"].initial_state()
+    bogus = tmp_path / "configs"
+    bogus.mkdir()
+    for n in ("pyramid4", "smallsat_mw"):
+        text = (REPO / "configs" / f"{n}.toml").read_text()
+        bogus.joinpath(f"{n}.toml").write_text(text.replace("delta0_deg", "#delta0_deg")
+                                               .replace("h_swr = ", "h_swr = 9"))
+    monkeypatch.chdir(tmp_path)
+    m, w = rmodel.load("pyramid4"), rmodel.load("smallsat_mw")
+    assert np.array_equal(m.default_delta(), d0) and np.allclose(d0, TABLE2_DELTA0, atol=1e-12)
+    assert np.array_equal(w.default_omega_swr(), w0) and np.allclose(w0, 144.0)
+    assert np.array_equal(m.initial_state(), x0)
+    man = json.loads((m.dir / "manifest.json").read_text())
+    assert [d["delta0"] for d in man["initial"]["devices"]] == d0.tolist()
+    # a copy of the generated directory with an edited "initial" section: the runtime follows it
+    gen = tmp_path / "gen" / "pyramid4"
+    shutil.copytree(m.dir, gen)
+    man["initial"]["devices"][0]["delta0"] = 0.5
+    (gen / "manifest.json").write_text(json.dumps(man))
+    assert rmodel.load(gen).default_delta()[0] == 0.5
+    del man["initial"]
+    (gen / "manifest.json").write_text(json.dumps(man))
+    with pytest.raises(UsageError, match="initial"):
+        rmodel.load(gen).default_delta()
 
 
 # ------------------------------------------------------------------------------ closed loop

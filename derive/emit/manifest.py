@@ -78,6 +78,10 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
     devs = [{"index": d.index, "name": d.name, "kind": d.kind,
              "gimballed": d.gimballed, "free_spin": d.free_spin} for d in model.devices]
     apps = [{"index": a.index, "name": a.name, "modes": len(a.nu)} for a in model.appendages]
+    # initial conditions of the spacecraft file (read by runtime.model.initial_state)
+    initial = {"devices": [{"index": j, "name": d.name, "kind": d.kind, "delta0": float(d.delta0),
+                            "omega_swr": float(d.omega_swr)} for j, d in enumerate(sc.devices, 1)],
+               "units": {"delta0": "rad", "omega_swr": "rad/s"}}
     outputs = [{"index": i, "name": o[0], "unit": o[2], "meaning": o[3]}
                for i, o in enumerate(model.outputs)]
     man = {
@@ -97,6 +101,7 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
         "momenta": [{"index": i, "name": s.name, "state_index": model.index(s.name),
                      "velocity": v.name} for i, (s, v) in enumerate(zip(model.pbar, model.velocities))],
         "outputs": outputs,
+        "initial": initial,
         "c": {
             "header": f"{name}.h",
             "source": f"{name}.c",

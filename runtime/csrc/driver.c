@@ -10,10 +10,12 @@
  *
  * The law and its parameters arrive as flat arrays whose slots are the enums below; the
  * Python side (runtime/sim.py) mirrors them and checks them with fx_drv_layout().
+ *
+ * No allocation: all memory is the caller's.  fx_drv_work_size(run) gives the number of
+ * doubles of the work buffer fx_drv_run (run = 1) or fx_drv_eval_law (run = 0) needs.
  */
 #include <math.h>
-#include <stdlib.h>
-#include <string.h>
+#include <stddef.h>
 
 #include "integrate.h"
 #include "laws.h"
@@ -58,7 +60,7 @@ enum {
 
 #define DRV_EABORT (-100)
 #define DRV_ESETUP (-101)
-#define DRV_EALLOC (-102)
+#define DRV_EALLOC (-102)   /* work buffer too small */
 
 typedef int (*fx_progress_fn)(double t, long steps);
 
@@ -87,7 +89,7 @@ typedef struct {
     double vbar[NV];
     double vx[NX];                  /* the state vbar belongs to */
     double xl[NX];                  /* the state as the law sees it (q normalised) */
-    int v_valid;
+    int v_valid;                    /* vbar = velocities(vx) exactly (not a fast-path reconstruction) */
     double vwork[NWORK > 0 ? NWORK : 1];
 } drv_ctx;
 
@@ -96,6 +98,48 @@ typedef struct {
     double mwork[NWORK > 0 ? NWORK : 1];
     drv_ctx *c;
 } drv_work;
+
+/* doubles needed to hold n bytes */
+#define FX_NDBL(n) ((long)(((n) + sizeof(double) - 1) / sizeof(double)))
+#define CTX_D FX_NDBL(sizeof(drv_ctx))
+#define DWORK_D FX_NDBL(sizeof(drv_work))
+#define YWORK_D ((long)(NWORK > 0 ? NWORK : 1))
+
+static long int_work_size(void)
+{
+    size_t a = fx_rk4_work_size(NXA, NU), b = fx_dp5_work_size(NXA, NU);
+    return (long)(a > b ? a : b);
+}
+
+/* doubles of caller-owned work: fx_drv_run (run != 0) or fx_drv_eval_law (run == 0) */
+long fx_drv_work_size(int run)
+{
+    return run ? 2 * CTX_D + DWORK_D + YWORK_D + int_work_size() : CTX_D;
+}
+
+static void zero_bytes(void *dst, size_t n)
+{
+    unsigned char *d = (unsigned char *)dst;
+    size_t i;
+    for (i = 0; i < n; ++i)
+        d[i] = 0;
+}
+
+static void copy_x(double *dst, const double *src)
+{
+    int i;
+    for (i = 0; i < NX; ++i)
+        dst[i] = src[i];
+}
+
+static int same_x(const double *a, const double *b)
+{
+    int i;
+    for (i = 0; i < NX; ++i)
+        if (!(a[i] == b[i]))
+            return 0;
+    return 1;
+}
 
 void fx_info(int *dims)
 {
@@ -168,8 +212,11 @@ static int fake_velocities(const double *x, const double *p, double *vbar, doubl
     const drv_ctx *c = (const drv_ctx *)(const void *)work;
     (void)x;
     (void)p;
-    if (vbar != c->vbar)
-        memcpy(vbar, c->vbar, sizeof(double) * NV);
+    if (vbar != c->vbar) {
+        int k;
+        for (k = 0; k < NV; ++k)
+            vbar[k] = c->vbar[k];
+    }
     return 0;
 }
 
@@ -182,7 +229,7 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
     drv_ctx *c = w->c;
     double P = 0.0;
     int rc;
-    if (c && c->fast && c->xd_valid && memcmp(c->vx, x, sizeof(double) * NX) == 0) {
+    if (c && c->fast && c->xd_valid && same_x(c->vx, x)) {
         int i, ok = 1;
         for (i = 0; i < NX; ++i)
             xdot[i] = c->xd0[i];
@@ -216,11 +263,11 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
             xdot[NX] = 0.0;
             return 0;
         }
-        if (!c->v_valid || memcmp(c->vx, x, sizeof(double) * NX) != 0) {
+        if (!c->v_valid || !same_x(c->vx, x)) {
             rc = FX_FN(velocities)(x, p, c->vbar, c->vwork);
             if (rc)
                 return rc;
-            memcpy(c->vx, x, sizeof(double) * NX);
+            copy_x(c->vx, x);
             c->v_valid = 1;
         }
         for (i = 0; i < NU; ++i)
@@ -241,7 +288,7 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
     int j, i, n = (int)clf[0];
     fx_lyap_params ly;
     fx_steer_params *s = &c->steer;
-    memset(c, 0, sizeof(*c));
+    zero_bytes(c, sizeof(*c));
     if (n < 0 || n > FX_NMAX)
         return FX_EARG;
     c->family = ip[IP_FAMILY];
@@ -293,7 +340,7 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
     } else if (c->family != FAM_NONE) {
         return FX_EKIND;
     }
-    memset(&ly, 0, sizeof(ly));
+    zero_bytes(&ly, sizeof(ly));
     ly.k0 = dp[DP_K0];
     ly.k1_mode = ip[IP_K1MODE];
     for (i = 0; i < 9; ++i)
@@ -391,7 +438,7 @@ static int fill_state(drv_ctx *c, double t, const double *x)
     rc = L->velocities(x, L->p, L->vbar, L->vwork);
     if (rc)
         return FX_EMODEL;
-    memset(st, 0, sizeof(*st));
+    zero_bytes(st, sizeof(*st));
     st->t = t;
     for (i = 0; i < 3; ++i)
         st->omega[i] = L->vbar[L->v_omega + i];
@@ -521,7 +568,7 @@ static const double *law_x(drv_ctx *c, const double *x)
     double n2 = 0.0;
     if (xq < 0)
         return x;
-    memcpy(c->xl, x, sizeof(double) * NX);
+    copy_x(c->xl, x);
     for (i = 0; i < 4; ++i)
         n2 += x[xq + i] * x[xq + i];
     if (n2 > 0.0) {
@@ -546,13 +593,15 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
         if (rc)
             return FX_EMODEL;
         vbar_from_xdot(c, x, c->xd0, c->vbar);
-        memcpy(c->vx, x, sizeof(double) * NX);
+        copy_x(c->vx, x);
         c->xd_valid = 1;
     }
     rc = law_eval(c, t, law_x(c, x), u);
     if (rc == FX_OK) {               /* the law's velocities belong to this x */
-        memcpy(c->vx, x, sizeof(double) * NX);
-        c->v_valid = 1;
+        copy_x(c->vx, x);
+        /* in the fast path c->vbar is the reconstruction from rhs(x, 0), with the
+         * unrecoverable entries (v) set to 0: not valid for the power f_e . v */
+        c->v_valid = c->fast ? 0 : 1;
     } else {
         c->v_valid = c->xd_valid = 0;
     }
@@ -595,21 +644,18 @@ static int fast_path_ok(drv_ctx *c, const double *x0, const double *p)
 /* One evaluation of the law at (t, x) (x: NX entries): u (NU) and aux (naux).  Returns the
  * law's code (also stored in aux[26]). */
 int fx_drv_eval_law(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
-                    double t, const double *x, double *u, double *aux, int naux)
+                    double t, const double *x, double *u, double *aux, int naux, double *work, long nwork)
 {
-    drv_ctx *c = (drv_ctx *)malloc(sizeof(drv_ctx));
+    drv_ctx *c = (drv_ctx *)(void *)work;
     int rc;
-    if (!c)
+    if (!work || nwork < fx_drv_work_size(0))
         return DRV_EALLOC;
     rc = setup(c, p, I_body, clf, ip, dp);
-    if (rc) {
-        free(c);
+    if (rc)
         return DRV_ESETUP;
-    }
     rc = law_eval(c, t, law_x(c, x), u);
     if (aux)
         write_aux(c, rc, aux, naux);
-    free(c);
     return rc;
 }
 
@@ -622,9 +668,9 @@ static void add_stats(double *acc, const fx_int_stats *s)
     acc[4] += (double)s->nlaw;
     acc[5] = s->t;
     if (s->rc_rhs)
-        acc[6] = s->rc_rhs;
+        acc[6] = (double)s->rc_rhs;
     if (s->rc_law)
-        acc[7] = s->rc_law;
+        acc[7] = (double)s->rc_law;
 }
 
 /*
@@ -634,30 +680,37 @@ static void add_stats(double *acc, const fx_int_stats *s)
  * Outputs (rows x ...): T (rows), X (NXA: x and W), U (NU), Y (NY), TV (2), AUX (naux).
  * progress(t, steps) is called every progress_every steps (RK4) or output times (DP5); a
  * non-zero return aborts (DRV_EABORT).  stats = [nsteps, naccept, nreject, nrhs, nlaw,
- * t_reached, rc_rhs, rc_law, rows_done, setup_rc, fast_path].
+ * t_reached, rc_rhs, rc_law, rows_done, setup_rc, fast_path].  work: nwork >=
+ * fx_drv_work_size(1) doubles (else DRV_EALLOC).
  */
 int fx_drv_run(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
                int method, double t0, double dt, long nsteps, long every, const double *dp5o,
                const double *tout, long nt, const double *x0,
                double *T, double *X, double *U, double *Y, double *TV, double *AUX, int naux,
-               fx_progress_fn progress, long progress_every, double *stats)
+               fx_progress_fn progress, long progress_every, double *stats, double *dwork, long ndwork)
 {
-    drv_ctx *c;
+    drv_ctx *c, *cc;
+    drv_work *mwork;
     fx_system sys;
     fx_int_stats st;
-    double *work, x[NXA];
+    double *work, *ywork, x[NXA];
     size_t nwork;
     long rows = 0, k;
     int rc = 0, i;
     for (i = 0; i < 11; ++i)
         stats[i] = 0.0;
-    c = (drv_ctx *)malloc(sizeof(drv_ctx));
-    if (!c)
+    if (!dwork || ndwork < fx_drv_work_size(1))
         return DRV_EALLOC;
+    /* carve the caller's buffer: ctx, ctx copy, model work, sample work, integrator work */
+    c = (drv_ctx *)(void *)dwork;
+    cc = (drv_ctx *)(void *)(dwork + CTX_D);
+    mwork = (drv_work *)(void *)(dwork + 2 * CTX_D);
+    ywork = dwork + 2 * CTX_D + DWORK_D;
+    work = ywork + YWORK_D;
+    nwork = (size_t)int_work_size();
     rc = setup(c, p, I_body, clf, ip, dp);
     if (rc) {
-        stats[9] = rc;
-        free(c);
+        stats[9] = (double)rc;
         return DRV_ESETUP;
     }
     if (c->fast)
@@ -667,19 +720,8 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         c->loop.vwork = (double *)(void *)c;
     }
     stats[10] = c->fast ? 1.0 : 0.0;
-    nwork = fx_rk4_work_size(NXA, NU);
-    if (fx_dp5_work_size(NXA, NU) > nwork)
-        nwork = fx_dp5_work_size(NXA, NU);
-    work = (double *)malloc(nwork * sizeof(double));
     {
-        /* the model's own work buffer for rhs/power, with the back pointer */
-        drv_work *mwork = (drv_work *)malloc(sizeof(drv_work));
-        if (!work || !mwork) {
-            free(work);
-            free(mwork);
-            free(c);
-            return DRV_EALLOC;
-        }
+        /* mwork: the model's own work buffer for rhs/power, with the back pointer */
         for (i = 0; i < NX; ++i)
             x[i] = x0[i];
         x[NX] = 0.0;
@@ -772,15 +814,12 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
                 }
             }
         }
-        free(mwork);
     }
     /* outputs, energies and the law internals at the samples (on a copy of the law) */
     {
-        drv_ctx *cc = (drv_ctx *)malloc(sizeof(drv_ctx));
-        double *ywork = (double *)malloc((NWORK > 0 ? NWORK : 1) * sizeof(double));
         double u[NU > 0 ? NU : 1];
-        if (cc && ywork) {
-            memcpy(cc, c, sizeof(drv_ctx));
+        {
+            *cc = *c;
             cc->fast = 0;
             cc->loop.velocities = FX_FN(velocities);
             cc->loop.cl = &cc->cl;
@@ -807,18 +846,14 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
                 int r3 = law_eval(cc, T[k], law_x(cc, xk), u);
                 if (r1)
                     for (i = 0; i < NY; ++i)
-                        Y[(size_t)k * NY + i] = NAN;
+                        Y[(size_t)k * NY + (size_t)i] = NAN;
                 if (r2)
                     TV[2 * k] = TV[2 * k + 1] = NAN;
                 if (AUX)
-                    write_aux(cc, r3, AUX + (size_t)k * naux, naux);
+                    write_aux(cc, r3, AUX + (size_t)k * (size_t)naux, naux);
             }
         }
-        free(cc);
-        free(ywork);
     }
     stats[8] = (double)rows;
-    free(work);
-    free(c);
     return rc;
 }
