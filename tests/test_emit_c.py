@@ -34,13 +34,17 @@ GCC = shutil.which("gcc")
 CLANG = shutil.which("clang")
 RTOL = 1e-12
 FUNCS = ("rhs", "phi", "velocities", "energy", "power", "outputs")
+PREPARED = ("prepare", "rhs_prepared", "velocities_prepared")
+ALL = FUNCS + PREPARED
 
 pytestmark = pytest.mark.skipif(GCC is None, reason="gcc not found")
 
-# A test driver: reads "n" then n records (x, u, p) from stdin and prints, per record, one
-# line per function: "<name> <rc> [values...]" (values only when rc == 0).  Every buffer is
-# allocated with its exact size (so AddressSanitizer sees any overrun) and the work array
-# is poisoned with NaN before every call (stage 1 must initialize everything it reads).
+# A test driver: reads "n" then n records (x, u, p, k, v) from stdin and prints, per record,
+# one line per function: "<name> <rc> [values...]" (values only when rc == 0) -- the six
+# (x, u, p) functions, then pd = <name>_prepare(p) ("prepare <rc>"), pd[k] = v when k >= 0
+# (a corrupted pd), and the prepared rhs and velocities.  Every buffer is allocated with its
+# exact size (so AddressSanitizer sees any overrun) and the work array (and pd before
+# prepare) is poisoned with NaN before every call (nothing may read what it did not write).
 DRIVER = r"""
 #include <stdio.h>
 #include <stdlib.h>
@@ -53,6 +57,7 @@ DRIVER = r"""
 #define NV @NAME@_NV
 #define NY @NAME@_NY
 #define NW @NAME@_NWORK
+#define NPD @NAME@_NPD
 
 static void out(const char *tag, int rc, const double *a, int n)
 {
@@ -63,10 +68,10 @@ static void out(const char *tag, int rc, const double *a, int n)
     printf("\n");
 }
 
-static void poison(double *w)
+static void poison(double *w, int n)
 {
     int i;
-    for (i = 0; i < NW; ++i) w[i] = NAN;
+    for (i = 0; i < n; ++i) w[i] = NAN;
 }
 
 static int read_vec(double *a, int n)
@@ -79,13 +84,14 @@ static int read_vec(double *a, int n)
 
 int main(void)
 {
-    int n, k, i, rc;
+    int n, k, i, rc, poke;
     double *x = malloc(sizeof(double) * NX), *u = malloc(sizeof(double) * NU);
     double *p = malloc(sizeof(double) * NP), *xdot = malloc(sizeof(double) * NX);
     double *Phi = malloc(sizeof(double) * NV * NV), *vbar = malloc(sizeof(double) * NV);
     double *TV = malloc(sizeof(double) * 2), *P = malloc(sizeof(double));
     double *y = malloc(sizeof(double) * NY), *w = malloc(sizeof(double) * NW);
-    if (!x || !u || !p || !xdot || !Phi || !vbar || !TV || !P || !y || !w) return 4;
+    double *pd = malloc(sizeof(double) * (NPD > 0 ? NPD : 1)), v;
+    if (!x || !u || !p || !xdot || !Phi || !vbar || !TV || !P || !y || !w || !pd) return 4;
     @name@_default_params(p);
     out("defaults", 0, p, NP);
     printf("names");
@@ -102,14 +108,19 @@ int main(void)
     if (scanf("%d", &n) != 1) return 3;
     for (k = 0; k < n; ++k) {
         if (!read_vec(x, NX) || !read_vec(u, NU) || !read_vec(p, NP)) return 3;
-        poison(w); rc = @name@_rhs(x, u, p, xdot, w); out("rhs", rc, xdot, NX);
-        poison(w); rc = @name@_phi(x, p, Phi, w); out("phi", rc, Phi, NV * NV);
-        poison(w); rc = @name@_velocities(x, p, vbar, w); out("velocities", rc, vbar, NV);
-        poison(w); rc = @name@_energy(x, p, TV, w); out("energy", rc, TV, 2);
-        poison(w); rc = @name@_power(x, u, p, P, w); out("power", rc, P, 1);
-        poison(w); rc = @name@_outputs(x, p, y, w); out("outputs", rc, y, NY);
+        if (scanf("%d %lf", &poke, &v) != 2) return 3;
+        poison(w, NW); rc = @name@_rhs(x, u, p, xdot, w); out("rhs", rc, xdot, NX);
+        poison(w, NW); rc = @name@_phi(x, p, Phi, w); out("phi", rc, Phi, NV * NV);
+        poison(w, NW); rc = @name@_velocities(x, p, vbar, w); out("velocities", rc, vbar, NV);
+        poison(w, NW); rc = @name@_energy(x, p, TV, w); out("energy", rc, TV, 2);
+        poison(w, NW); rc = @name@_power(x, u, p, P, w); out("power", rc, P, 1);
+        poison(w, NW); rc = @name@_outputs(x, p, y, w); out("outputs", rc, y, NY);
+        poison(pd, NPD); rc = @name@_prepare(p, pd); out("prepare", rc, pd, 0);
+        if (poke >= 0 && poke < NPD) pd[poke] = v;
+        poison(w, NW); rc = @name@_rhs_prepared(x, u, pd, xdot, w); out("rhs_prepared", rc, xdot, NX);
+        poison(w, NW); rc = @name@_velocities_prepared(x, pd, vbar, w); out("velocities_prepared", rc, vbar, NV);
     }
-    free(x); free(u); free(p); free(xdot); free(Phi); free(vbar); free(TV); free(P); free(y); free(w);
+    free(x); free(u); free(p); free(xdot); free(Phi); free(vbar); free(TV); free(P); free(y); free(w); free(pd);
     return 0;
 }
 """
@@ -138,10 +149,13 @@ class Built:
         return self.model.name
 
     def run(self, cases, exe=None, env=None):
-        """Run the driver on [(x, u, p), ...]; returns (defaults, names, [{func: (rc, values)}])."""
+        """Run the driver on [(x, u, p) or (x, u, p, k, v), ...] (pd[k] = v after prepare);
+        returns (defaults, names, [{func: (rc, values)}])."""
         text = [str(len(cases))]
-        for x, u, p in cases:
-            text.append(" ".join(repr(float(v)) for v in np.concatenate([x, u, p])))
+        for case in cases:
+            x, u, p = case[:3]
+            k, v = case[3:] if len(case) > 3 else (-1, 0.0)
+            text.append(" ".join(repr(float(a)) for a in np.concatenate([x, u, p])) + f" {int(k)} {float(v)!r}")
         r = subprocess.run([str(exe or self.driver)], input="\n".join(text) + "\n", capture_output=True,
                            text=True, env=env, timeout=600)
         assert r.returncode == 0, f"driver exit {r.returncode}\n{r.stderr}"
@@ -155,10 +169,10 @@ def _parse(stdout, n):
     groups = [g.split() for g in lines[1][len("names"):].split("|")]
     out = []
     body = lines[2:]
-    assert len(body) == len(FUNCS) * n
+    assert len(body) == len(ALL) * n
     for k in range(n):
         rec = {}
-        for line in body[len(FUNCS) * k: len(FUNCS) * (k + 1)]:
+        for line in body[len(ALL) * k: len(ALL) * (k + 1)]:
             tok = line.split()
             rec[tok[0]] = (int(tok[1]), np.array(tok[2:], float))
         out.append(rec)
@@ -168,14 +182,17 @@ def _parse(stdout, n):
 def _generate(cfg, modes, out_dir: Path, sc=None):
     sc = sc or load_spacecraft(ROOT / "configs" / f"{cfg}.toml", modes_override=modes)
     model = derive(sc)
-    files = cemit.emit(model, sc.source if cfg is None else f"configs/{cfg}.toml", sc.sha256)
+    ctx = cemit.build(model, sc.source if cfg is None else f"configs/{cfg}.toml", sc.sha256)
+    files = cemit.render(ctx)
     out_dir.mkdir(parents=True, exist_ok=True)
     for k, v in files.items():
         (out_dir / k).write_bytes(v)
+    _CTX[id(files)] = ctx
     return model, files
 
 
 PARAMS = [(c, 1) for c in CONFIGS] + [("hubble", None)]
+_CTX: dict = {}                  # id(files) -> the emitter's build() context
 
 
 @pytest.fixture(scope="module", params=PARAMS, ids=[f"{c}-{m or 'shipped'}modes" for c, m in PARAMS])
@@ -288,6 +305,10 @@ def test_names_and_defaults(built):
 
 
 def test_matches_numpy_reference(built):
+    """Every function equals the numpy reference to 1e-12; so does the prepared path (pd =
+    prepare(p), then rhs_prepared / velocities_prepared), which also equals rhs to 1e-12 (rhs
+    evaluates the same math from p without hoisting) and velocities bit for bit (velocities
+    is prepare + velocities_prepared)."""
     cases = _random_cases(built)
     (_, _, results), _ = built.run(cases)
     for k, ((x, u, p), got) in enumerate(zip(cases, results)):
@@ -296,19 +317,63 @@ def test_matches_numpy_reference(built):
             rc, val = got[f]
             assert rc == 0, f"case {k}: {f} returned {rc}"
             _assert_close(val, ref[f], f"case {k}: {f}")
+        assert got["prepare"][0] == 0
+        for f, g in (("rhs_prepared", "rhs"), ("velocities_prepared", "velocities")):
+            rc, val = got[f]
+            assert rc == 0, f"case {k}: {f} returned {rc}"
+            _assert_close(val, ref[g], f"case {k}: {f}")
+            _assert_close(val, got[g][1], f"case {k}: {f} vs {g}")
+        assert np.array_equal(got["velocities_prepared"][1], got["velocities"][1])
+
+
+def test_prepared_path_over_many_states(built):
+    """One pd for many states (the integrator's use): equal to numpy and to the unprepared path."""
+    cases = _random_cases(built, n=8, seed=21)
+    p = cases[0][2]
+    cases = [(x, u, p) for x, u, _ in cases]
+    (_, _, results), _ = built.run(cases)
+    for k, ((x, u, _), got) in enumerate(zip(cases, results)):
+        _assert_close(got["rhs_prepared"][1], built.num.rhs(x, u, p), f"state {k}: rhs_prepared")
+        _assert_close(got["velocities_prepared"][1], built.num.velocities(x, p), f"state {k}: velocities_prepared")
+        _assert_close(got["rhs_prepared"][1], got["rhs"][1], f"state {k}: rhs_prepared vs rhs")
 
 
 def test_nonfinite_input_returns_1(built):
     x, u, p = _random_cases(built, n=1, seed=5)[0]
     bad = []
     for val in (math.nan, math.inf, -math.inf):
-        bad += [(_state(built, x, "q_0", val), u, p, FUNCS),
-                (x, np.where(np.arange(u.size) == u.size - 1, val, u), p, ("rhs", "power")),
-                (x, u, np.where(np.arange(p.size) == 0, val, p), FUNCS)]
+        bad += [(_state(built, x, "q_0", val), u, p, FUNCS + ("rhs_prepared", "velocities_prepared")),
+                (x, np.where(np.arange(u.size) == u.size - 1, val, u), p, ("rhs", "power", "rhs_prepared")),
+                (x, u, np.where(np.arange(p.size) == 0, val, p), ALL)]
     (_, _, results), _ = built.run([(a, b_, c_) for a, b_, c_, _ in bad])
     for (_, _, _, expect), got in zip(bad, results):
-        for f in FUNCS:
+        for f in ALL:
             assert got[f][0] == (1 if f in expect else 0), (f, got[f][0])
+
+
+def _npd(b: Built) -> int:
+    h = b.files[f"{b.name}.h"].decode()
+    return int(h.split(f"#define {b.name.upper()}_NPD ")[1].split()[0])
+
+
+def test_nonfinite_pd_returns_1(built):
+    """A NaN or +-Inf written into ANY entry of a valid pd makes both prepared functions
+    return 1 (they scan only the entries they do not read; a non-finite entry they read must
+    surface in a result or a pivot: tested here entry by entry)."""
+    x, u, p = _random_cases(built, n=1, seed=8)[0]
+    npd = _npd(built)
+    assert npd > 0
+    cases = [(x, u, p, k, val) for k in range(npd) for val in (math.nan, math.inf, -math.inf)]
+    (_, _, results), _ = built.run(cases)
+    for (_, _, _, k, val), got in zip(cases, results):
+        assert got["prepare"][0] == 0
+        for f in ("rhs_prepared", "velocities_prepared"):
+            assert got[f][0] == 1, (f, k, val, got[f][0])
+    # and a finite change of an entry is not mistaken for a non-finite one
+    (_, _, ok), _ = built.run([(x, u, p, k, 1.5) for k in range(0, npd, max(1, npd // 16))])
+    for got in ok:
+        for f in ("rhs_prepared", "velocities_prepared"):
+            assert got[f][0] in (0, 2), (f, got[f][0])
 
 
 def _not_pd_params(b: Built):
@@ -333,6 +398,9 @@ def _not_pd_params(b: Built):
 
 
 def test_not_positive_definite_returns_2(built):
+    """2 from every function but phi, on the prepared path too: prepare returns 2 when a
+    parameter-only pivot fails (and fills pd so that the prepared functions return 2), 0 when
+    the failing pivot depends on the state (the prepared functions find it)."""
     x0, u, _ = _random_cases(built, n=1, seed=6)[0]
     cases = []
     for label, p in _not_pd_params(built):
@@ -340,13 +408,19 @@ def test_not_positive_definite_returns_2(built):
         assert np.linalg.eigvalsh(built.num.phi(x, p)).min() < 0, label      # really not PD
         cases.append((x, u, p))
     (_, _, results), _ = built.run(cases)
+    prep_rc = []
     for (label, _), got in zip(_not_pd_params(built), results):
-        for f in FUNCS:
+        for f in FUNCS + ("rhs_prepared", "velocities_prepared"):
             assert got[f][0] == (0 if f == "phi" else 2), (label, f, got[f][0])
+        assert got["prepare"][0] in (0, 2), (label, got["prepare"][0])
+        prep_rc.append(got["prepare"][0])
+    if built.model.appendages or built.model.devices:
+        assert 2 in prep_rc                      # a device or modal pivot is parameter-only
 
 
 def test_sanitizers_clean(built):
-    """Every function under -fsanitize=address,undefined, on valid, non-finite and not-PD inputs."""
+    """Every function, the prepared ones included, under -fsanitize=address,undefined, on
+    valid, non-finite (x, p and pd) and not-PD inputs."""
     if built.modes is None:
         pytest.skip("sanitizer run on the 1-mode models")
     d, name = built.dir, built.name
@@ -354,6 +428,9 @@ def test_sanitizers_clean(built):
     cases = _random_cases(built, n=6, seed=7)
     x, u, p = cases[0]
     cases.append((_state(built, x, "q_1", math.nan), u, p))
+    cases.append((x, u, np.where(np.arange(p.size) == 1, math.inf, p)))
+    npd = _npd(built)
+    cases += [(x, u, p, k, math.nan) for k in (0, npd // 2, npd - 1)]
     cases += [(x, u, pp) for _, pp in _not_pd_params(built)]
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=86",
                UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:exitcode=87")
@@ -361,7 +438,7 @@ def test_sanitizers_clean(built):
     assert stderr.strip() == ""
     (_, _, plain), _ = built.run(cases)
     for a, b_ in zip(asan, plain):
-        for f in FUNCS:
+        for f in ALL:
             assert a[f][0] == b_[f][0]
             if a[f][0] == 0:
                 _assert_close(a[f][1], b_[f][1], f"asan vs plain {f}")
@@ -379,8 +456,17 @@ def test_structure_of_the_solve(built):
         if not vname.startswith("mu_"):
             assert cols == [0, 1, 2], (vname, cols)
     assert n_dev == len(built.model.devices) + sum(1 for d in built.model.devices if d.kind == "gmw")
+    # one check per pivot: the parameter-only pivots in prepare, the others in both state
+    # programs of the prepared functions, and every pivot in rhs's direct program
     c_text = built.files[f"{built.name}.c"].decode()
-    assert c_text.count("if (!(d > 0.0) || !isfinite(d)) return 2;") == len(names)   # one check per pivot
+    checks = [ln for ln in c_text.splitlines() if "> 0.0) || !isfinite(" in ln and ln.endswith("return 2;")]
+    ctx = _CTX[id(built.files)]
+    n_p = ctx["n_p_pivots"]
+    assert n_p + ctx["n_x_pivots"] == len(names)
+    assert len(checks) == n_p + 2 * ctx["n_x_pivots"] + len(names)
+    assert len(ctx["pd_pivots"]) == n_p
+    # D's pivots (devices and modes) depend on the parameters only: factored by prepare
+    assert n_p >= len(names) - 6
 
 
 def test_banner_and_op_counts(built):
@@ -394,8 +480,9 @@ def test_banner_and_op_counts(built):
         assert sc.sha256 in head
         assert cemit.generator_version() in head
     h = built.files[f"{built.name}.h"].decode()
-    for f in FUNCS:
+    for f in ALL:
         assert f" *   {built.name}_{f} " in h
+        assert f"int {built.name}_{f}(" in h
 
 
 def test_compile_time_reported(built):
@@ -549,10 +636,14 @@ def test_embed_example(tmp_path):
 # --------------------------------------------------------------------------------------- generic solve
 
 def test_structured_solve_with_coupled_blocks(tmp_path):
-    """The unrolled LDL^T on a synthetic pattern the shipped models do not have: a 3x3 modal
-    block with an internal zero (fill-in inside D), a dense 2x2 modal block, a device pivot
-    and structural zeros in R (fill-in in S).  Checked against numpy.linalg.solve."""
+    """The symbolic LDL^T (solve_values) on a synthetic pattern the shipped models do not have:
+    a 3x3 modal block with an internal zero (fill-in inside D), a dense 2x2 modal block, a
+    device pivot and structural zeros in R (fill-in in S), with parameter-only and
+    state-dependent entries mixed (a state-dependent D block, state-dependent couplings, a
+    parameter-only R entry).  Its prepare and state programs are compiled and checked against
+    numpy.linalg.solve, and a negative pivot (parameter-only or not) gives 2."""
     import sympy as sp
+    from sympy.core.parameters import distribute
     from types import SimpleNamespace
 
     vel = ([f"omega_{a}" for a in "xyz"] + [f"v_{a}" for a in "xyz"] + ["delta_dot_1"]
@@ -570,8 +661,15 @@ def test_structured_solve_with_coupled_blocks(tmp_path):
     nz[7, 9] = nz[9, 7] = False                           # zero inside the 3x3 block
     nz = nz | nz.T
     np.fill_diagonal(nz, True)
-    syms = {(i, j): sp.Symbol(f"P{min(i, j)}_{max(i, j)}") for i in range(nv) for j in range(nv) if nz[i, j]}
-    Phi = sp.Matrix(nv, nv, lambda i, j: syms.get((i, j), 0))
+    entries = sorted((min(i, j), max(i, j)) for i in range(nv) for j in range(nv) if nz[i, j] and i <= j)
+    syms = {e: sp.Symbol(f"P{e[0]}_{e[1]}") for e in entries}
+    Phi = sp.Matrix(nv, nv, lambda i, j: syms.get((min(i, j), max(i, j)), 0))
+    # state-dependent: omega-omega but (0, 0), the 2x2 modal block, the device coupling to omega_y,
+    # the coupling of mu_1_2 to v_x; everything else parameter-only
+    state = {(0, 1), (0, 2), (1, 1), (1, 2), (2, 2), (10, 10), (10, 11), (11, 11), (1, 6), (3, 8)}
+    params = [syms[e] for e in entries if e not in state]
+    bsyms = [sp.Symbol(f"b{i}") for i in range(nv)]
+    vsyms = [sp.Symbol(f"vb{i}") for i in range(nv)]
     fake = SimpleNamespace(
         Phi=Phi, velocities=[SimpleNamespace(name=n) for n in vel],
         appendages=[SimpleNamespace(index=1, mu=[sp.Symbol(n) for n in vel[7:10]]),
@@ -579,37 +677,59 @@ def test_structured_solve_with_coupled_blocks(tmp_path):
     st = cemit.analyse(fake)
     assert [len(b) for b in st.blocks] == [1, 3, 2]
     assert st.n_fill >= 2                                 # (mu_1_3, mu_1_1) and in S
-    code, tsize = cemit.solve_code(st, vel)
-    body = "\n".join("    " + line for line in code.lines)
+    with distribute(False):
+        H = cemit.Hoister(params)
+        A = {ab: H.norm(Phi[st.order[ab[0]], st.order[ab[1]]]) for ab in st.slot if ab in st.phi_nonzero}
+        sv = cemit.solve_values(st, A, [H.norm(b_) for b_ in bsyms], H, vsyms)
+        xprog = cemit.plan([cemit.Stmt(s_, e, piv) for s_, e, piv in H.xdefs]
+                           + [cemit.Stmt(f"v[{i}]", vsyms[i]) for i in range(nv)], "t")
+        used = sorted({H.placeholders.index(s_) for nd in xprog for s_ in nd.expr.free_symbols
+                       if s_ in H.placeholders})
+        pprog = cemit.plan([cemit.Stmt(s_, e, piv) for s_, e, piv in H.pdefs]
+                           + [cemit.Stmt(f"pd[{k}]", H.coefs[c]) for k, c in enumerate(used)], "a", outputs_last=False)
+    assert 0 < len(sv.p_pivots) < nv                      # both kinds of pivots
+    names = {syms[e]: f"A[{k}]" for k, e in enumerate(entries)}
+    names.update({b_: f"b[{i}]" for i, b_ in enumerate(bsyms)})
+    xnames = {**names, **{H.placeholders[c]: f"pd[{k}]" for k, c in enumerate(used)}}
+    prep = cemit.print_program(pprog, names, "a")
+    core = cemit.print_program(xprog, xnames, "t", output_check="chk")
+    assert "b" not in prep.uses and core.uses <= {"A", "b", "pd"}
+    body_p = "\n".join("    " + line for line in prep.lines)
+    body_x = "\n".join("    " + line for line in core.lines)
+    ne, npd = len(entries), max(len(used), 1)
     src = (f"#include <math.h>\n#include <stdio.h>\n"
-           f"static int solve(double *L, double *v)\n{{\n    double d, r;\n    double t[{tsize}];\n{body}\n"
-           f"    return 0;\n}}\n"
-           f"int main(void)\n{{\n    double L[{len(st.slot)}], v[{nv}];\n    int i, rc;\n"
-           f"    for (i = 0; i < {len(st.slot)}; ++i) if (scanf(\"%lf\", &L[i]) != 1) return 3;\n"
-           f"    for (i = 0; i < {nv}; ++i) if (scanf(\"%lf\", &v[i]) != 1) return 3;\n"
-           f"    rc = solve(L, v);\n    printf(\"%d\", rc);\n"
-           f"    for (i = 0; i < {nv}; ++i) printf(\" %.17g\", v[i]);\n    printf(\"\\n\");\n    return 0;\n}}\n")
+           f"static int prep(const double *A, double *pd)\n{{\n{body_p}\n    return 0;\n}}\n"
+           f"static int core(const double *A, const double *b, const double *pd, double *v, int chk)\n"
+           f"{{\n{body_x}\n    return 0;\n}}\n"
+           f"int main(void)\n{{\n    double A[{ne}], b[{nv}], pd[{npd}], v[{nv}];\n    int i, rc;\n"
+           f"    for (i = 0; i < {ne}; ++i) if (scanf(\"%lf\", &A[i]) != 1) return 3;\n"
+           f"    for (i = 0; i < {nv}; ++i) if (scanf(\"%lf\", &b[i]) != 1) return 3;\n"
+           f"    rc = prep(A, pd);\n    if (rc == 0) rc = core(A, b, pd, v, 1);\n    printf(\"%d\", rc);\n"
+           f"    if (rc == 0) for (i = 0; i < {nv}; ++i) printf(\" %.17g\", v[i]);\n    printf(\"\\n\");\n"
+           f"    return 0;\n}}\n")
     (tmp_path / "s.c").write_text(src)
     _cc([GCC, *STRICT, "-o", "s", "s.c"], cwd=tmp_path)
     rng = np.random.default_rng(3)
-    for trial in range(6):
-        A = np.where(nz, rng.standard_normal((nv, nv)), 0.0)
-        A = (A + A.T) / 2
-        np.fill_diagonal(A, np.abs(A).sum(axis=1) + rng.uniform(0.1, 2, nv))   # SPD
-        if trial == 5:
-            A[9, 9] = -1.0                                # indefinite
+    p_pivot_vel = {st.order[j] for j in sv.p_pivots}
+    for trial in range(8):
+        M = np.where(nz, rng.standard_normal((nv, nv)), 0.0)
+        M = (M + M.T) / 2
+        np.fill_diagonal(M, np.abs(M).sum(axis=1) + rng.uniform(0.1, 2, nv))   # SPD
+        if trial == 6:
+            M[9, 9] = -1.0                                # indefinite at a parameter-only pivot
+            assert 9 in p_pivot_vel
+        if trial == 7:
+            M[10, 10] = -1.0                              # ... at a state-dependent one
+            assert 10 not in p_pivot_vel
         b = rng.standard_normal(nv)
-        packed = np.zeros(len(st.slot))
-        for (a, c_), s in st.slot.items():
-            packed[s] = A[st.order[a], st.order[c_]]
-        r = subprocess.run([str(tmp_path / "s")], input=" ".join(repr(float(v)) for v in [*packed, *b]), capture_output=True,
-                           text=True, check=True)
+        r = subprocess.run([str(tmp_path / "s")], capture_output=True, text=True, check=True,
+                           input=" ".join(repr(float(v)) for v in [*(M[e] for e in entries), *b]))
         tok = r.stdout.split()
-        if trial == 5:
-            assert np.linalg.eigvalsh(A).min() < 0 and tok[0] == "2"
+        if trial >= 6:
+            assert np.linalg.eigvalsh(M).min() < 0 and tok[0] == "2"
             continue
         assert tok[0] == "0"
-        _assert_close(np.array(tok[1:], float), np.linalg.solve(A, b), f"trial {trial}")
+        _assert_close(np.array(tok[1:], float), np.linalg.solve(M, b), f"trial {trial}")
 
 
 def test_printer_is_plain_c99():

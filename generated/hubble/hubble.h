@@ -13,13 +13,25 @@
  * The arrays passed to one call must not overlap (the definitions qualify them restrict);
  * functions are reentrant, so concurrent calls need only separate work and output arrays.
  *
+ * Prepared parameters: the parameters are constant during a simulation, so
+ * hubble_prepare(p, pd) computes once every parameter-only quantity of the equations of
+ * motion into pd (HUBBLE_NPD doubles, caller-owned; contents private to this version of
+ * this file) and hubble_rhs_prepared / hubble_velocities_prepared evaluate from
+ * (x, u, pd) only the state-dependent part.  hubble_rhs(x, u, p, ...) evaluates the same
+ * equations (same factorization, same checks) from p in one pass, with nothing hoisted: the
+ * two agree to rounding (not bit for bit).  hubble_velocities is hubble_prepare into
+ * work followed by hubble_velocities_prepared (bit-identical).
+ *
  * Return codes (every int function):
  *   0  ok
- *   1  non-finite input: an element of x, u or p is NaN or +-Inf (nothing is written)
+ *   1  non-finite input: an element of x, u or p is NaN or +-Inf -- for the prepared
+ *      functions: of x, u or pd (nothing is written)
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- * hubble_phi does not factor Phi and returns 0 or 1.
+ * hubble_phi does not factor Phi and returns 0 or 1.  hubble_prepare returns 1 or 2
+ * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
+ * prepared functions return the same code.
  *
  * Solve Phi vbar = pbar - p0: Phi = [[R, C], [C^T, D]], R the 6x6 (omega, v) block; D is
  * block-diagonal (from the sympy zero pattern of Phi):
@@ -35,15 +47,19 @@
  *   appendage 6 (mu_6_1, mu_6_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (121 stored entries, 0 of them fill-in).
+ * 16 of the 22 pivots depend on the parameters only and are factored by
+ * hubble_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
- * Operation counts (sympy count_ops of the CSE'd expressions; the solve counts +, *, /):
- *   stage 1 (Phi, pbar - p0) 2632; solve 1161; xdot 1118; [T, V] 1732; power 19; outputs 2704
- *   hubble_rhs         4911
- *   hubble_phi         2632
- *   hubble_velocities  3793
- *   hubble_energy      5525
- *   hubble_power       3812
- *   hubble_outputs     6497
+ * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
+ *   hubble_prepare              3884
+ *   hubble_rhs_prepared         2024
+ *   hubble_velocities_prepared  1151
+ *   hubble_rhs                  4687  (from p: nothing hoisted)
+ *   hubble_phi                  2556
+ *   hubble_velocities           5035  (prepare + velocities_prepared)
+ *   hubble_energy               6719
+ *   hubble_power                5054
+ *   hubble_outputs              7697
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H
@@ -53,7 +69,8 @@
 #define HUBBLE_NP 130       /* parameters p */
 #define HUBBLE_NV 22       /* velocities vbar */
 #define HUBBLE_NY 35       /* outputs y */
-#define HUBBLE_NWORK 143 /* doubles of scratch memory every function needs */
+#define HUBBLE_NPD 645     /* prepared parameters pd (hubble_prepare) */
+#define HUBBLE_NWORK 667 /* doubles of scratch memory every function needs */
 
 #define HUBBLE_OK 0
 #define HUBBLE_ERR_NONFINITE 1
@@ -63,6 +80,12 @@
 extern "C" {
 #endif
 
+/* pd = the parameter-only quantities of p (HUBBLE_NPD doubles), for the _prepared functions */
+int hubble_prepare(const double *p, double *pd);
+/* xdot = f(x, u, p), from pd = hubble_prepare(p) */
+int hubble_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* vbar solving Phi vbar = pbar - p0, from pd = hubble_prepare(p) */
+int hubble_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */
 int hubble_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
 /* Phi(x, p): HUBBLE_NV x HUBBLE_NV, row-major (symmetric) */

@@ -13,13 +13,25 @@
  * The arrays passed to one call must not overlap (the definitions qualify them restrict);
  * functions are reentrant, so concurrent calls need only separate work and output arrays.
  *
+ * Prepared parameters: the parameters are constant during a simulation, so
+ * pyramid4_prepare(p, pd) computes once every parameter-only quantity of the equations of
+ * motion into pd (PYRAMID4_NPD doubles, caller-owned; contents private to this version of
+ * this file) and pyramid4_rhs_prepared / pyramid4_velocities_prepared evaluate from
+ * (x, u, pd) only the state-dependent part.  pyramid4_rhs(x, u, p, ...) evaluates the same
+ * equations (same factorization, same checks) from p in one pass, with nothing hoisted: the
+ * two agree to rounding (not bit for bit).  pyramid4_velocities is pyramid4_prepare into
+ * work followed by pyramid4_velocities_prepared (bit-identical).
+ *
  * Return codes (every int function):
  *   0  ok
- *   1  non-finite input: an element of x, u or p is NaN or +-Inf (nothing is written)
+ *   1  non-finite input: an element of x, u or p is NaN or +-Inf -- for the prepared
+ *      functions: of x, u or pd (nothing is written)
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- * pyramid4_phi does not factor Phi and returns 0 or 1.
+ * pyramid4_phi does not factor Phi and returns 0 or 1.  pyramid4_prepare returns 1 or 2
+ * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
+ * prepared functions return the same code.
  *
  * Solve Phi vbar = pbar - p0: Phi = [[R, C], [C^T, D]], R the 6x6 (omega, v) block; D is
  * block-diagonal (from the sympy zero pattern of Phi):
@@ -29,15 +41,19 @@
  *   delta_dot_4: scalar pivot; C couples it to omega_x, omega_y, omega_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (36 stored entries, 5 of them fill-in).
+ * 4 of the 10 pivots depend on the parameters only and are factored by
+ * pyramid4_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
- * Operation counts (sympy count_ops of the CSE'd expressions; the solve counts +, *, /):
- *   stage 1 (Phi, pbar - p0) 535; solve 258; xdot 290; [T, V] 323; power 19; outputs 748
- *   pyramid4_rhs         1083
- *   pyramid4_phi         535
- *   pyramid4_velocities  793
- *   pyramid4_energy      1116
- *   pyramid4_power       812
- *   pyramid4_outputs     1541
+ * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
+ *   pyramid4_prepare              285
+ *   pyramid4_rhs_prepared         629
+ *   pyramid4_velocities_prepared  464
+ *   pyramid4_rhs                  970  (from p: nothing hoisted)
+ *   pyramid4_phi                  507
+ *   pyramid4_velocities           749  (prepare + velocities_prepared)
+ *   pyramid4_energy               1072
+ *   pyramid4_power                768
+ *   pyramid4_outputs              1497
  */
 #ifndef PYRAMID4_H
 #define PYRAMID4_H
@@ -47,7 +63,8 @@
 #define PYRAMID4_NP 58       /* parameters p */
 #define PYRAMID4_NV 10       /* velocities vbar */
 #define PYRAMID4_NY 17       /* outputs y */
-#define PYRAMID4_NWORK 46 /* doubles of scratch memory every function needs */
+#define PYRAMID4_NPD 95     /* prepared parameters pd (pyramid4_prepare) */
+#define PYRAMID4_NWORK 105 /* doubles of scratch memory every function needs */
 
 #define PYRAMID4_OK 0
 #define PYRAMID4_ERR_NONFINITE 1
@@ -57,6 +74,12 @@
 extern "C" {
 #endif
 
+/* pd = the parameter-only quantities of p (PYRAMID4_NPD doubles), for the _prepared functions */
+int pyramid4_prepare(const double *p, double *pd);
+/* xdot = f(x, u, p), from pd = pyramid4_prepare(p) */
+int pyramid4_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* vbar solving Phi vbar = pbar - p0, from pd = pyramid4_prepare(p) */
+int pyramid4_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */
 int pyramid4_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
 /* Phi(x, p): PYRAMID4_NV x PYRAMID4_NV, row-major (symmetric) */

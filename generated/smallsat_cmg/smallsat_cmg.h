@@ -13,13 +13,25 @@
  * The arrays passed to one call must not overlap (the definitions qualify them restrict);
  * functions are reentrant, so concurrent calls need only separate work and output arrays.
  *
+ * Prepared parameters: the parameters are constant during a simulation, so
+ * smallsat_cmg_prepare(p, pd) computes once every parameter-only quantity of the equations of
+ * motion into pd (SMALLSAT_CMG_NPD doubles, caller-owned; contents private to this version of
+ * this file) and smallsat_cmg_rhs_prepared / smallsat_cmg_velocities_prepared evaluate from
+ * (x, u, pd) only the state-dependent part.  smallsat_cmg_rhs(x, u, p, ...) evaluates the same
+ * equations (same factorization, same checks) from p in one pass, with nothing hoisted: the
+ * two agree to rounding (not bit for bit).  smallsat_cmg_velocities is smallsat_cmg_prepare into
+ * work followed by smallsat_cmg_velocities_prepared (bit-identical).
+ *
  * Return codes (every int function):
  *   0  ok
- *   1  non-finite input: an element of x, u or p is NaN or +-Inf (nothing is written)
+ *   1  non-finite input: an element of x, u or p is NaN or +-Inf -- for the prepared
+ *      functions: of x, u or pd (nothing is written)
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- * smallsat_cmg_phi does not factor Phi and returns 0 or 1.
+ * smallsat_cmg_phi does not factor Phi and returns 0 or 1.  smallsat_cmg_prepare returns 1 or 2
+ * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
+ * prepared functions return the same code.
  *
  * Solve Phi vbar = pbar - p0: Phi = [[R, C], [C^T, D]], R the 6x6 (omega, v) block; D is
  * block-diagonal (from the sympy zero pattern of Phi):
@@ -31,15 +43,19 @@
  *   appendage 3 (mu_3_1, mu_3_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (75 stored entries, 0 of them fill-in).
+ * 9 of the 15 pivots depend on the parameters only and are factored by
+ * smallsat_cmg_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
- * Operation counts (sympy count_ops of the CSE'd expressions; the solve counts +, *, /):
- *   stage 1 (Phi, pbar - p0) 1446; solve 688; xdot 647; [T, V] 961; power 17; outputs 1553
- *   smallsat_cmg_rhs         2781
- *   smallsat_cmg_phi         1446
- *   smallsat_cmg_velocities  2134
- *   smallsat_cmg_energy      3095
- *   smallsat_cmg_power       2151
- *   smallsat_cmg_outputs     3687
+ * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
+ *   smallsat_cmg_prepare              2010
+ *   smallsat_cmg_rhs_prepared         1226
+ *   smallsat_cmg_velocities_prepared  733
+ *   smallsat_cmg_rhs                  2646  (from p: nothing hoisted)
+ *   smallsat_cmg_phi                  1401
+ *   smallsat_cmg_velocities           2743  (prepare + velocities_prepared)
+ *   smallsat_cmg_energy               3680
+ *   smallsat_cmg_power                2760
+ *   smallsat_cmg_outputs              4275
  */
 #ifndef SMALLSAT_CMG_H
 #define SMALLSAT_CMG_H
@@ -49,7 +65,8 @@
 #define SMALLSAT_CMG_NP 82       /* parameters p */
 #define SMALLSAT_CMG_NV 15       /* velocities vbar */
 #define SMALLSAT_CMG_NY 25       /* outputs y */
-#define SMALLSAT_CMG_NWORK 90 /* doubles of scratch memory every function needs */
+#define SMALLSAT_CMG_NPD 354     /* prepared parameters pd (smallsat_cmg_prepare) */
+#define SMALLSAT_CMG_NWORK 369 /* doubles of scratch memory every function needs */
 
 #define SMALLSAT_CMG_OK 0
 #define SMALLSAT_CMG_ERR_NONFINITE 1
@@ -59,6 +76,12 @@
 extern "C" {
 #endif
 
+/* pd = the parameter-only quantities of p (SMALLSAT_CMG_NPD doubles), for the _prepared functions */
+int smallsat_cmg_prepare(const double *p, double *pd);
+/* xdot = f(x, u, p), from pd = smallsat_cmg_prepare(p) */
+int smallsat_cmg_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* vbar solving Phi vbar = pbar - p0, from pd = smallsat_cmg_prepare(p) */
+int smallsat_cmg_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */
 int smallsat_cmg_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
 /* Phi(x, p): SMALLSAT_CMG_NV x SMALLSAT_CMG_NV, row-major (symmetric) */

@@ -13,13 +13,25 @@
  * The arrays passed to one call must not overlap (the definitions qualify them restrict);
  * functions are reentrant, so concurrent calls need only separate work and output arrays.
  *
+ * Prepared parameters: the parameters are constant during a simulation, so
+ * smallsat_mw_prepare(p, pd) computes once every parameter-only quantity of the equations of
+ * motion into pd (SMALLSAT_MW_NPD doubles, caller-owned; contents private to this version of
+ * this file) and smallsat_mw_rhs_prepared / smallsat_mw_velocities_prepared evaluate from
+ * (x, u, pd) only the state-dependent part.  smallsat_mw_rhs(x, u, p, ...) evaluates the same
+ * equations (same factorization, same checks) from p in one pass, with nothing hoisted: the
+ * two agree to rounding (not bit for bit).  smallsat_mw_velocities is smallsat_mw_prepare into
+ * work followed by smallsat_mw_velocities_prepared (bit-identical).
+ *
  * Return codes (every int function):
  *   0  ok
- *   1  non-finite input: an element of x, u or p is NaN or +-Inf (nothing is written)
+ *   1  non-finite input: an element of x, u or p is NaN or +-Inf -- for the prepared
+ *      functions: of x, u or pd (nothing is written)
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- * smallsat_mw_phi does not factor Phi and returns 0 or 1.
+ * smallsat_mw_phi does not factor Phi and returns 0 or 1.  smallsat_mw_prepare returns 1 or 2
+ * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
+ * prepared functions return the same code.
  *
  * Solve Phi vbar = pbar - p0: Phi = [[R, C], [C^T, D]], R the 6x6 (omega, v) block; D is
  * block-diagonal (from the sympy zero pattern of Phi):
@@ -31,15 +43,19 @@
  *   appendage 3 (mu_3_1, mu_3_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (75 stored entries, 0 of them fill-in).
+ * 9 of the 15 pivots depend on the parameters only and are factored by
+ * smallsat_mw_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
- * Operation counts (sympy count_ops of the CSE'd expressions; the solve counts +, *, /):
- *   stage 1 (Phi, pbar - p0) 1410; solve 688; xdot 476; [T, V] 958; power 17; outputs 1481
- *   smallsat_mw_rhs         2574
- *   smallsat_mw_phi         1410
- *   smallsat_mw_velocities  2098
- *   smallsat_mw_energy      3056
- *   smallsat_mw_power       2115
- *   smallsat_mw_outputs     3579
+ * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
+ *   smallsat_mw_prepare              2208
+ *   smallsat_mw_rhs_prepared         929
+ *   smallsat_mw_velocities_prepared  535
+ *   smallsat_mw_rhs                  2505  (from p: nothing hoisted)
+ *   smallsat_mw_phi                  1386
+ *   smallsat_mw_velocities           2743  (prepare + velocities_prepared)
+ *   smallsat_mw_energy               3677
+ *   smallsat_mw_power                2760
+ *   smallsat_mw_outputs              4203
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
@@ -49,7 +65,8 @@
 #define SMALLSAT_MW_NP 82       /* parameters p */
 #define SMALLSAT_MW_NV 15       /* velocities vbar */
 #define SMALLSAT_MW_NY 25       /* outputs y */
-#define SMALLSAT_MW_NWORK 90 /* doubles of scratch memory every function needs */
+#define SMALLSAT_MW_NPD 303     /* prepared parameters pd (smallsat_mw_prepare) */
+#define SMALLSAT_MW_NWORK 318 /* doubles of scratch memory every function needs */
 
 #define SMALLSAT_MW_OK 0
 #define SMALLSAT_MW_ERR_NONFINITE 1
@@ -59,6 +76,12 @@
 extern "C" {
 #endif
 
+/* pd = the parameter-only quantities of p (SMALLSAT_MW_NPD doubles), for the _prepared functions */
+int smallsat_mw_prepare(const double *p, double *pd);
+/* xdot = f(x, u, p), from pd = smallsat_mw_prepare(p) */
+int smallsat_mw_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* vbar solving Phi vbar = pbar - p0, from pd = smallsat_mw_prepare(p) */
+int smallsat_mw_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */
 int smallsat_mw_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
 /* Phi(x, p): SMALLSAT_MW_NV x SMALLSAT_MW_NV, row-major (symmetric) */
