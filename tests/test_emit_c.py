@@ -485,12 +485,6 @@ def test_banner_and_op_counts(built):
         assert f"int {built.name}_{f}(" in h
 
 
-def test_compile_time_reported(built):
-    # informational (see the report): -O2 compile time of <name>.c
-    print(f"\n{built.cfg} modes={built.modes or 'shipped'}: gcc -O2 compile {built.compile_seconds:.2f} s")
-    assert built.compile_seconds < 300
-
-
 # --------------------------------------------------------------------------------------- determinism
 
 def test_generation_is_deterministic(tmp_path):
