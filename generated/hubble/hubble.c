@@ -26,8 +26,10 @@
 #define HUBBLE_NSLOT_ 121
 #define HUBBLE_NWORK0_ (HUBBLE_NPD > HUBBLE_NSLOT_ ? HUBBLE_NPD : HUBBLE_NSLOT_)
 /* pd layout: read by both prepared functions [0, HUBBLE_PD_RHS_), only by rhs_prepared
- * [HUBBLE_PD_RHS_, HUBBLE_PD_VEL_), only by velocities_prepared [HUBBLE_PD_VEL_, HUBBLE_NPD) */
+ * [HUBBLE_PD_RHS_, HUBBLE_PD_NONE_), by neither [HUBBLE_PD_NONE_, HUBBLE_PD_VEL_), only by
+ * velocities_prepared [HUBBLE_PD_VEL_, HUBBLE_NPD) */
 #define HUBBLE_PD_RHS_ 357
+#define HUBBLE_PD_NONE_ 645
 #define HUBBLE_PD_VEL_ 645
 
 const char *const hubble_state_names[HUBBLE_NX] = {
@@ -4363,7 +4365,7 @@ int hubble_rhs_prepared(const double *restrict x, const double *restrict u, cons
     int rc;
     (void)work;
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU)) return 1;
-    rc = hubble_check_pd_(pd, HUBBLE_PD_VEL_, HUBBLE_NPD);
+    rc = hubble_check_pd_(pd, HUBBLE_PD_NONE_, HUBBLE_NPD);
     if (rc) return rc;
     rc = hubble_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;

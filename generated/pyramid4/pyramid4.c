@@ -26,8 +26,10 @@
 #define PYRAMID4_NSLOT_ 36
 #define PYRAMID4_NWORK0_ (PYRAMID4_NPD > PYRAMID4_NSLOT_ ? PYRAMID4_NPD : PYRAMID4_NSLOT_)
 /* pd layout: read by both prepared functions [0, PYRAMID4_PD_RHS_), only by rhs_prepared
- * [PYRAMID4_PD_RHS_, PYRAMID4_PD_VEL_), only by velocities_prepared [PYRAMID4_PD_VEL_, PYRAMID4_NPD) */
+ * [PYRAMID4_PD_RHS_, PYRAMID4_PD_NONE_), by neither [PYRAMID4_PD_NONE_, PYRAMID4_PD_VEL_), only by
+ * velocities_prepared [PYRAMID4_PD_VEL_, PYRAMID4_NPD) */
 #define PYRAMID4_PD_RHS_ 83
+#define PYRAMID4_PD_NONE_ 95
 #define PYRAMID4_PD_VEL_ 95
 
 const char *const pyramid4_state_names[PYRAMID4_NX] = {
@@ -1174,7 +1176,7 @@ int pyramid4_rhs_prepared(const double *restrict x, const double *restrict u, co
     int rc;
     (void)work;
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(u, PYRAMID4_NU)) return 1;
-    rc = pyramid4_check_pd_(pd, PYRAMID4_PD_VEL_, PYRAMID4_NPD);
+    rc = pyramid4_check_pd_(pd, PYRAMID4_PD_NONE_, PYRAMID4_NPD);
     if (rc) return rc;
     rc = pyramid4_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;

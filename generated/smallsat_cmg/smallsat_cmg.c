@@ -26,8 +26,10 @@
 #define SMALLSAT_CMG_NSLOT_ 75
 #define SMALLSAT_CMG_NWORK0_ (SMALLSAT_CMG_NPD > SMALLSAT_CMG_NSLOT_ ? SMALLSAT_CMG_NPD : SMALLSAT_CMG_NSLOT_)
 /* pd layout: read by both prepared functions [0, SMALLSAT_CMG_PD_RHS_), only by rhs_prepared
- * [SMALLSAT_CMG_PD_RHS_, SMALLSAT_CMG_PD_VEL_), only by velocities_prepared [SMALLSAT_CMG_PD_VEL_, SMALLSAT_CMG_NPD) */
+ * [SMALLSAT_CMG_PD_RHS_, SMALLSAT_CMG_PD_NONE_), by neither [SMALLSAT_CMG_PD_NONE_, SMALLSAT_CMG_PD_VEL_), only by
+ * velocities_prepared [SMALLSAT_CMG_PD_VEL_, SMALLSAT_CMG_NPD) */
 #define SMALLSAT_CMG_PD_RHS_ 207
+#define SMALLSAT_CMG_PD_NONE_ 354
 #define SMALLSAT_CMG_PD_VEL_ 354
 
 const char *const smallsat_cmg_state_names[SMALLSAT_CMG_NX] = {
@@ -2596,7 +2598,7 @@ int smallsat_cmg_rhs_prepared(const double *restrict x, const double *restrict u
     int rc;
     (void)work;
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(u, SMALLSAT_CMG_NU)) return 1;
-    rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_VEL_, SMALLSAT_CMG_NPD);
+    rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_NONE_, SMALLSAT_CMG_NPD);
     if (rc) return rc;
     rc = smallsat_cmg_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;

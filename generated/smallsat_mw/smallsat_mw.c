@@ -26,8 +26,10 @@
 #define SMALLSAT_MW_NSLOT_ 75
 #define SMALLSAT_MW_NWORK0_ (SMALLSAT_MW_NPD > SMALLSAT_MW_NSLOT_ ? SMALLSAT_MW_NPD : SMALLSAT_MW_NSLOT_)
 /* pd layout: read by both prepared functions [0, SMALLSAT_MW_PD_RHS_), only by rhs_prepared
- * [SMALLSAT_MW_PD_RHS_, SMALLSAT_MW_PD_VEL_), only by velocities_prepared [SMALLSAT_MW_PD_VEL_, SMALLSAT_MW_NPD) */
+ * [SMALLSAT_MW_PD_RHS_, SMALLSAT_MW_PD_NONE_), by neither [SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_PD_VEL_), only by
+ * velocities_prepared [SMALLSAT_MW_PD_VEL_, SMALLSAT_MW_NPD) */
 #define SMALLSAT_MW_PD_RHS_ 162
+#define SMALLSAT_MW_PD_NONE_ 300
 #define SMALLSAT_MW_PD_VEL_ 300
 
 const char *const smallsat_mw_state_names[SMALLSAT_MW_NX] = {
@@ -2494,7 +2496,7 @@ int smallsat_mw_rhs_prepared(const double *restrict x, const double *restrict u,
     int rc;
     (void)work;
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU)) return 1;
-    rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_VEL_, SMALLSAT_MW_NPD);
+    rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_NPD);
     if (rc) return rc;
     rc = smallsat_mw_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;
