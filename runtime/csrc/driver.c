@@ -32,6 +32,7 @@
 #define NV FX_DIM(NV)
 #define NY FX_DIM(NY)
 #define NWORK FX_DIM(NWORK)
+#define NPD FX_DIM(NPD)
 #define NXA (NX + 1) /* x and the work integral W */
 
 /* ---------------------------------------------------------------- flat layout */
@@ -91,6 +92,9 @@ typedef struct {
     double xl[NX];                  /* the state as the law sees it (q normalised) */
     int v_valid;                    /* vbar = velocities(vx) exactly (not a fast-path reconstruction) */
     double vwork[NWORK > 0 ? NWORK : 1];
+    /* the prepared parameters of p (FX_NAME_prepare, once per run): every rhs and velocities
+     * evaluation of the run goes through the _prepared functions (p is constant in a run) */
+    double pd[NPD > 0 ? NPD : 1];
 } drv_ctx;
 
 /* the rhs work buffer handed to the integrator: the model's work and a back pointer */
@@ -229,7 +233,7 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
     drv_ctx *c = w->c;
     double P = 0.0;
     int rc;
-    if (c && c->fast && c->xd_valid && same_x(c->vx, x)) {
+    if (c->fast && c->xd_valid && same_x(c->vx, x)) {
         int i, ok = 1;
         for (i = 0; i < NX; ++i)
             xdot[i] = c->xd0[i];
@@ -251,10 +255,10 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
         }
         P = 0.0;                      /* an input the fast path cannot take: the full way */
     }
-    rc = FX_FN(rhs)(x, u, p, xdot, w->mwork);
+    rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, w->mwork);
     if (rc)
         return rc;
-    if (c && c->power_conj) {
+    if (c->power_conj) {
         int i, any = 0;
         for (i = 0; i < NU; ++i)
             if (u[i] != 0.0 && c->pmap[i] >= 0)
@@ -264,7 +268,7 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
             return 0;
         }
         if (!c->v_valid || !same_x(c->vx, x)) {
-            rc = FX_FN(velocities)(x, p, c->vbar, c->vwork);
+            rc = FX_FN(velocities_prepared)(x, c->pd, c->vbar, c->vwork);
             if (rc)
                 return rc;
             copy_x(c->vx, x);
@@ -411,8 +415,10 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
         return FX_EARG;
     }
     c->loop.family = (c->family >= 0 && c->family <= 2) ? c->family : 0;
-    c->loop.velocities = FX_FN(velocities);
-    c->loop.p = p;
+    if (FX_FN(prepare)(p, c->pd))
+        return FX_EMODEL;
+    c->loop.velocities = FX_FN(velocities_prepared);
+    c->loop.p = c->pd;
     c->loop.vwork = c->vwork;
     c->loop.vbar = c->vbar;
     c->loop.nu = NU;
@@ -589,7 +595,7 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
         for (i = 0; i < NU; ++i)
             u0[i] = 0.0;
         c->xd_valid = c->v_valid = 0;
-        rc = FX_FN(rhs)(x, u0, c->loop.p, c->xd0, c->vwork);
+        rc = FX_FN(rhs_prepared)(x, u0, c->pd, c->xd0, c->vwork);
         if (rc)
             return FX_EMODEL;
         vbar_from_xdot(c, x, c->xd0, c->vbar);
@@ -611,7 +617,7 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
 /* Check the two structural facts of the fast path at a few states near x0: rhs(x, u) =
  * rhs(x, 0) + B u, and the velocities read off rhs(x, 0) equal velocities(x).  Returns 1 if
  * they hold (to 1e-9 relative), else 0 (the driver then uses the general path). */
-static int fast_path_ok(drv_ctx *c, const double *x0, const double *p)
+static int fast_path_ok(drv_ctx *c, const double *x0)
 {
     double x[NX], xd0[NX], xd1[NX], ut[NU > 0 ? NU : 1], u0[NU > 0 ? NU : 1], vb[NV], vr[NV];
     int trial, i, k;
@@ -622,8 +628,8 @@ static int fast_path_ok(drv_ctx *c, const double *x0, const double *p)
             u0[i] = 0.0;
             ut[i] = 0.3 + 0.1 * i;
         }
-        if (FX_FN(rhs)(x, u0, p, xd0, c->vwork) || FX_FN(rhs)(x, ut, p, xd1, c->vwork)
-            || FX_FN(velocities)(x, p, vb, c->vwork))
+        if (FX_FN(rhs_prepared)(x, u0, c->pd, xd0, c->vwork) || FX_FN(rhs_prepared)(x, ut, c->pd, xd1, c->vwork)
+            || FX_FN(velocities_prepared)(x, c->pd, vb, c->vwork))
             return 0;
         for (i = 0; i < NX; ++i) {
             double b = 0.0;
@@ -714,7 +720,7 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         return DRV_ESETUP;
     }
     if (c->fast)
-        c->fast = fast_path_ok(c, x0, p);
+        c->fast = fast_path_ok(c, x0);
     if (c->fast) {
         c->loop.velocities = fake_velocities;
         c->loop.vwork = (double *)(void *)c;
@@ -821,7 +827,8 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         {
             *cc = *c;
             cc->fast = 0;
-            cc->loop.velocities = FX_FN(velocities);
+            cc->loop.velocities = FX_FN(velocities_prepared);
+            cc->loop.p = cc->pd;
             cc->loop.cl = &cc->cl;
             cc->loop.vwork = cc->vwork;
             cc->loop.vbar = cc->vbar;
