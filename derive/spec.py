@@ -87,6 +87,9 @@ from typing import Any, Callable
 
 import numpy as np
 
+from . import rules
+from .rules import GIMBALLED, TOL_REL, TOL_TRIANGLE, TOL_UNIT, mass_centre_inertia_problem  # noqa: F401
+
 __all__ = [
     "SpecError", "Hub", "Device", "Appendage", "Spacecraft",
     "load_spacecraft", "validate_file", "spacecraft_from_dict", "DEVICE_KINDS",
@@ -94,7 +97,6 @@ __all__ = [
 
 Vec3 = tuple[float, float, float]
 DEVICE_KINDS = ("gmw", "mw", "cmg")
-GIMBALLED = ("gmw", "cmg")
 
 NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 NAME_MAX = 32
@@ -104,9 +106,9 @@ C99_KEYWORDS = frozenset(
     "switch typedef union unsigned void volatile while _Bool _Complex _Imaginary".split()
 )
 
-TOL_UNIT = 1e-9        # | |a| - 1 |, and |a_s0 . a_g|
-TOL_REL = 1e-9         # |r0| vs length, n.r0 (relative to |r0|), hub symmetry
-TOL_TRIANGLE = 1e-12   # hub principal-moment triangle inequality, relative to I3
+# The numeric (physical) rules and their tolerances TOL_UNIT, TOL_REL, TOL_TRIANGLE live in
+# derive.rules, shared with the run-time parameter check (runtime.model.validate_params);
+# this module adds the file's own rules (types, fields, names) and the field names.
 
 
 class SpecError(Exception):
@@ -195,23 +197,25 @@ def _number(path, field: str, v) -> float:
         raise SpecError(path, field, "must be a number, not a boolean")
     if not isinstance(v, (int, float)):
         raise SpecError(path, field, f"must be a number, got {type(v).__name__}")
-    x = float(v)
-    if not math.isfinite(x):
-        raise SpecError(path, field, f"must be finite, got {v!r}")
-    return x
+    _rule(path, field, rules.finite_problem(v))
+    return float(v)
+
+
+def _rule(path, field: str, problem: str | None) -> None:
+    """Raise SpecError(path, field, problem) if a derive.rules rule reported a problem."""
+    if problem:
+        raise SpecError(path, field, problem)
 
 
 def _positive(path, field, v) -> float:
     x = _number(path, field, v)
-    if not x > 0:
-        raise SpecError(path, field, f"must be positive, got {x!r}")
+    _rule(path, field, rules.positive_problem(x))
     return x
 
 
 def _nonnegative(path, field, v) -> float:
     x = _number(path, field, v)
-    if x < 0:
-        raise SpecError(path, field, f"must be non-negative, got {x!r}")
+    _rule(path, field, rules.nonnegative_problem(x))
     return x
 
 
@@ -222,16 +226,10 @@ def _vec3(path, field, v) -> Vec3:
     return tuple(_number(path, f"{field}[{i}]", x) for i, x in enumerate(v))  # type: ignore[return-value]
 
 
-def _unit(path, field, v) -> Vec3:
+def _unit(path, field, v, symbol: str = "a") -> Vec3:
     a = _vec3(path, field, v)
-    norm = math.sqrt(sum(x * x for x in a))
-    if abs(norm - 1.0) > TOL_UNIT:
-        raise SpecError(path, field, f"must be a unit vector (|a| = {norm:.12g}, tolerance {TOL_UNIT:g})")
+    _rule(path, field, rules.unit_vector_problem(a, symbol))
     return a
-
-
-def _dot(a: Vec3, b: Vec3) -> float:
-    return sum(x * y for x, y in zip(a, b))
 
 
 def _string(path, field, v) -> str:
@@ -253,48 +251,18 @@ def _cname(path, field, v) -> str:
 
 # ----------------------------------------------------------------------------- sections
 
-def mass_centre_inertia_problem(mass: float, inertia, first_moment) -> str | None:
-    """Why (mass, inertia about the origin, first moment) is not a physical body, or None.
-
-    The inertia about the mass centre, I_c = I - (|c|^2 1 - c c^T)/m (parallel-axis theorem),
-    must itself be positive definite and obey the triangle inequality; otherwise Phi is not
-    positive definite at rest.
-    """
-    I = np.asarray(inertia, dtype=float)
-    c = np.asarray(first_moment, dtype=float)
-    Ic = I - (float(c @ c) * np.eye(3) - np.outer(c, c)) / mass
-    lam = np.linalg.eigvalsh(0.5 * (Ic + Ic.T))
-    scale = float(np.max(np.abs(np.linalg.eigvalsh(I))))
-    if not lam[0] > 1e-12 * scale:
-        return (f"with this first moment the inertia about the mass centre, I - (|c|^2 1 - c c^T)/m, "
-                f"is not positive definite (principal moments {lam.tolist()})")
-    if lam[0] + lam[1] < lam[2] * (1.0 - TOL_TRIANGLE):
-        return (f"with this first moment the inertia about the mass centre has principal moments "
-                f"{lam.tolist()} breaking the triangle inequality I1 + I2 >= I3")
-    return None
-
-
 def _hub(path, h) -> Hub:
     _check_keys(path, h, "hub", ("mass", "inertia", "first_moment"))
-    mass = _positive(path, "hub.mass", h["mass"])
+    mass = _number(path, "hub.mass", h["mass"])
+    _rule(path, "hub.mass", rules.hub_mass_problem(mass))
     rows = h["inertia"]
     if not isinstance(rows, list) or len(rows) != 3:
         raise SpecError(path, "hub.inertia", "must be a 3x3 matrix (list of 3 rows of length 3)")
     I = np.array([_vec3(path, f"hub.inertia[{i}]", r) for i, r in enumerate(rows)])
-    scale = float(np.max(np.abs(I)))
-    if float(np.max(np.abs(I - I.T))) > TOL_REL * scale:
-        raise SpecError(path, "hub.inertia", f"must be symmetric (tolerance {TOL_REL:g} relative)")
+    _rule(path, "hub.inertia", rules.hub_inertia_problem(I))
     I = 0.5 * (I + I.T)
-    lam = np.linalg.eigvalsh(I)                    # ascending principal moments
-    if not lam[0] > 1e-12 * lam[2]:
-        raise SpecError(path, "hub.inertia", f"must be positive definite (principal moments {lam.tolist()})")
-    if lam[0] + lam[1] < lam[2] * (1.0 - TOL_TRIANGLE):
-        raise SpecError(path, "hub.inertia",
-                        f"principal moments {lam.tolist()} break the triangle inequality I1 + I2 >= I3")
     c = _vec3(path, "hub.first_moment", h["first_moment"])
-    problem = mass_centre_inertia_problem(mass, I, np.array(c))
-    if problem:
-        raise SpecError(path, "hub.first_moment", problem)
+    _rule(path, "hub.first_moment", rules.mass_centre_inertia_problem(mass, I, np.array(c)))
     return Hub(mass, tuple(tuple(float(x) for x in r) for r in I), c)  # type: ignore[arg-type]
 
 
@@ -313,16 +281,10 @@ def _device(path, d: dict, fname: Callable[[str], str]) -> Device:
     name = _cname(path, fname("name"), d["name"])
     a_s = _unit(path, fname("spin_axis"), d["spin_axis"])
     a_g = _unit(path, fname("gimbal_axis"), d["gimbal_axis"])
-    dot = _dot(a_s, a_g)
-    if abs(dot) > TOL_UNIT:
-        raise SpecError(path, fname("gimbal_axis"),
-                        f"must be orthogonal to the spin axis (a_s0 . a_g = {dot:.3g}, tolerance {TOL_UNIT:g})")
-    inert = {k: _nonnegative(path, fname(k), d[k]) for k in ("I_sw", "I_tw", "I_sg", "I_gg", "I_tg")}
-    if not inert["I_sw"] > 0:
-        raise SpecError(path, fname("I_sw"), "wheel spin inertia must be positive (I_sw > 0)")
-    if kind in GIMBALLED and not inert["I_gg"] + inert["I_tw"] > 0:
-        raise SpecError(path, fname("I_gg"),
-                        f"gimballed device ({kind}) needs positive gimbal-axis inertia I_gg + I_tw > 0 (seed eq. 22)")
+    _rule(path, fname("gimbal_axis"), rules.spin_gimbal_orthogonal_problem(a_s, a_g))
+    inert = {k: _nonnegative(path, fname(k), d[k]) for k in rules.ROTOR_INERTIAS}
+    _rule(path, fname("I_sw"), rules.spin_inertia_problem(inert["I_sw"]))
+    _rule(path, fname("I_gg"), rules.gimbal_inertia_problem(kind, inert["I_gg"], inert["I_tw"]))
     has_w, has_h = d.get("omega_swr", _MISSING) is not _MISSING, d.get("h_swr", _MISSING) is not _MISSING
     if has_w and has_h:
         raise SpecError(path, fname("h_swr"), "give exactly one of omega_swr or h_swr, not both")
@@ -385,7 +347,7 @@ def _appendages(path, items) -> list[Appendage]:
         name = _cname(path, f"{f}.name", a["name"])
         b = _vec3(path, f"{f}.attach", a["attach"])
         r0 = _vec3(path, f"{f}.direction", a["direction"])
-        n = _unit(path, f"{f}.normal", a["normal"])
+        n = _unit(path, f"{f}.normal", a["normal"], "n")
         rho = _positive(path, f"{f}.rho", a["rho"])
         length = _positive(path, f"{f}.length", a["length"])
         EI = _positive(path, f"{f}.EI", a["EI"])
@@ -394,13 +356,8 @@ def _appendages(path, items) -> list[Appendage]:
             raise SpecError(path, f"{f}.modes", f"must be an integer, got {type(modes).__name__}")
         if modes < 1:
             raise SpecError(path, f"{f}.modes", f"must be an integer >= 1, got {modes}")
-        r = math.sqrt(_dot(r0, r0))
-        if abs(r - length) > TOL_REL * length:
-            raise SpecError(path, f"{f}.direction",
-                            f"length |r0| = {r:.12g} must equal length = {length:.12g} (tolerance {TOL_REL:g} relative)")
-        if abs(_dot(n, r0)) > TOL_REL * r:
-            raise SpecError(path, f"{f}.normal",
-                            f"must be orthogonal to direction (n.r0 = {_dot(n, r0):.3g}; seed Sec. 4.1 assumes n.r0 = 0)")
+        _rule(path, f"{f}.direction", rules.beam_length_problem(r0, length))
+        _rule(path, f"{f}.normal", rules.beam_normal_problem(n, r0))
         out.append(Appendage(name, b, r0, n, rho, length, EI, modes))
     return out
 

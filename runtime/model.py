@@ -7,7 +7,8 @@ library cached by the content hash of every C source and the compiler flags, und
 imports sympy: a simulation only touches numpy, ctypes and the compiled code.
 
 The returned :class:`LoadedModel` exposes the manifest's names, an editable parameter vector
-(validated with the rules of :mod:`derive.spec`), the model functions of the C ABI
+(validated with the rules of :mod:`derive.rules`, the functions :mod:`derive.spec` applies to the
+file), the model functions of the C ABI
 (docs/INTERFACES.md) as numpy calls, and :meth:`LoadedModel.initial_state`, which builds a
 state from physical quantities with the momenta through Phi (seed eq. 209):
 ``pbar = Phi vbar + p0``, where ``p0`` is read off the C itself (``velocities`` at zero
@@ -30,6 +31,9 @@ from typing import Mapping
 
 import numpy as np
 
+from derive import rules           # a leaf module: numpy only (no sympy, no other derive module)
+from derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: the tolerances of the rules)
+
 from .cli import UsageError
 
 REPO = Path(__file__).resolve().parent.parent
@@ -44,8 +48,11 @@ CFLAGS = ("-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-fPIC
           "-fno-strict-aliasing")
 LDLIBS = ("-lm",)
 
-TOL_UNIT = 1e-9     # derive.spec.TOL_UNIT: |a| = 1 and a_s0 . a_g = 0
-TOL_REL = 1e-9      # derive.spec.TOL_REL: |r0| = l, n . r0 = 0 (relative)
+#: parameter validation: the rules (and TOL_UNIT, TOL_REL) are those of derive.rules, shared
+#: with derive.spec; these name the run-time parameters they apply to
+HUB_INERTIA = "I_xx..I_zz"
+HUB_FIRST_MOMENT = "c_x..c_z"
+BEAM_PARAM = {"rho": "rho", "length": "l", "EI": "EI"}     # derive.rules.BEAM_POSITIVE -> parameter
 
 _DP = ctypes.POINTER(ctypes.c_double)
 
@@ -427,62 +434,59 @@ class LoadedModel:
         self.params = self.default_params.copy()
 
     def validate_params(self, p=None) -> None:
-        """The rules of derive.spec on a parameter vector; raises UsageError naming the rule."""
+        """The physical rules of :mod:`derive.rules` (the same functions derive.spec applies to
+        the spacecraft file) on a parameter vector; raises UsageError naming the parameter(s)
+        and the rule.  Includes the mass-centre rule on (m, c, I) when the first moment
+        c_x..c_z is a parameter."""
         p = self.params if p is None else np.asarray(p, float)
         nm = self.name
-        bad = [self.param_names[i] for i in np.flatnonzero(~np.isfinite(p))]
+        bad = [name for name, x in zip(self.param_names, p) if rules.finite_problem(x)]
         if bad:
             raise UsageError(f"{nm}: parameters must be finite: {', '.join(bad)}")
-        g = lambda k: float(p[self._pidx[k]])
-        if "m" in self._pidx and not g("m") > 0:
-            raise UsageError(f"{nm}: m: hub mass must be positive, got {g('m')!r}")
-        if "I_xx" in self._pidx:
-            ax = "xyz"
-            I = np.array([[g(f"I_{ax[min(i, j)]}{ax[max(i, j)]}") for j in range(3)] for i in range(3)])
-            lam = np.linalg.eigvalsh(I)
-            if not lam[0] > 1e-12 * abs(lam[2]):
-                raise UsageError(f"{nm}: I_xx..I_zz: hub inertia must be positive definite "
-                                 f"(principal moments {lam.tolist()})")
-            if lam[0] + lam[1] < lam[2] * (1.0 - 1e-12):
-                raise UsageError(f"{nm}: I_xx..I_zz: principal moments {lam.tolist()} break the "
-                                 f"triangle inequality I1 + I2 >= I3")
+
+        def g(k):
+            return float(p[self._pidx[k]])
+
+        def check(where: str, problem: str | None, hint: str = "") -> None:
+            if problem:
+                raise UsageError(f"{nm}: {where}: {problem}{hint}")
+
+        has = self._pidx.__contains__
+        if has("m"):
+            check("m", rules.hub_mass_problem(g("m")))
+        if has("I_xx"):
+            I = self.hub_inertia(p)
+            check(HUB_INERTIA, rules.hub_inertia_problem(I))
+            if has("m") and all(has(f"c_{a}") for a in "xyz"):
+                check(HUB_FIRST_MOMENT, rules.mass_centre_inertia_problem(g("m"), I, self.vector_param("c", p)),
+                      " (set c, m and I together)")
         for d in self.devices:
             j = d.index
             a_s = self.vector_param(f"a_s0_{j}", p)
             a_g = self.vector_param(f"a_g_{j}", p)
             for label, a in ((f"a_s0_{j}", a_s), (f"a_g_{j}", a_g)):
-                nrm = float(np.linalg.norm(a))
-                if abs(nrm - 1.0) > TOL_UNIT:
-                    raise UsageError(f"{nm}: {label}: must be a unit vector (|a| = {nrm:.12g}, tolerance "
-                                     f"{TOL_UNIT:g}); axes are not re-normalised: set all three components")
-            dot = float(a_s @ a_g)
-            if abs(dot) > TOL_UNIT:
-                raise UsageError(f"{nm}: a_g_{j}: must be orthogonal to the spin axis a_s0_{j} "
-                                 f"(a_s0 . a_g = {dot:.3g}, tolerance {TOL_UNIT:g})")
-            for k in ("I_sw", "I_tw", "I_sg", "I_gg", "I_tg"):
-                if g(f"{k}_{j}") < 0:
-                    raise UsageError(f"{nm}: {k}_{j}: must be non-negative, got {g(f'{k}_{j}')!r}")
-            if not g(f"I_sw_{j}") > 0:
-                raise UsageError(f"{nm}: I_sw_{j}: wheel spin inertia must be positive (I_sw > 0)")
-            if d.gimballed and not g(f"I_gg_{j}") + g(f"I_tw_{j}") > 0:
-                raise UsageError(f"{nm}: I_gg_{j}: gimballed device ({d.kind}) needs positive gimbal-axis "
-                                 f"inertia I_gg + I_tw > 0 (seed eq. 22)")
+                check(label, rules.unit_vector_problem(a),
+                      "; axes are not re-normalised: set all three components")
+            check(f"a_g_{j}, a_s0_{j}", rules.spin_gimbal_orthogonal_problem(a_s, a_g))
+            for k in rules.ROTOR_INERTIAS:
+                check(f"{k}_{j}", rules.nonnegative_problem(g(f"{k}_{j}")))
+            check(f"I_sw_{j}", rules.spin_inertia_problem(g(f"I_sw_{j}")))
+            check(f"I_gg_{j}", rules.gimbal_inertia_problem(d.kind, g(f"I_gg_{j}"), g(f"I_tw_{j}")))
         for k in range(1, self.n_appendages + 1):
-            for q in ("rho", "l", "EI"):
-                if not g(f"{q}_{k}") > 0:
-                    raise UsageError(f"{nm}: {q}_{k}: must be positive, got {g(f'{q}_{k}')!r}")
+            for q in rules.BEAM_POSITIVE:
+                check(f"{BEAM_PARAM[q]}_{k}", rules.positive_problem(g(f"{BEAM_PARAM[q]}_{k}")))
             n = self.vector_param(f"n_{k}", p)
             r0 = self.vector_param(f"r0_{k}", p)
-            nrm = float(np.linalg.norm(n))
-            if abs(nrm - 1.0) > TOL_UNIT:
-                raise UsageError(f"{nm}: n_{k}: must be a unit vector (|n| = {nrm:.12g}, tolerance {TOL_UNIT:g}); "
-                                 f"set all three components")
-            r = float(np.linalg.norm(r0))
-            if abs(r - g(f"l_{k}")) > TOL_REL * g(f"l_{k}"):
-                raise UsageError(f"{nm}: r0_{k}: length |r0| = {r:.12g} must equal l_{k} = {g(f'l_{k}'):.12g} "
-                                 f"(tolerance {TOL_REL:g} relative); set r0 and l together")
-            if abs(float(n @ r0)) > TOL_REL * r:
-                raise UsageError(f"{nm}: n_{k}: must be orthogonal to r0_{k} (n.r0 = {float(n @ r0):.3g})")
+            check(f"n_{k}", rules.unit_vector_problem(n, "n"), "; set all three components")
+            check(f"r0_{k}, l_{k}", rules.beam_length_problem(r0, g(f"l_{k}")), "; set r0 and l together")
+            check(f"n_{k}, r0_{k}", rules.beam_normal_problem(n, r0))
+
+    def hub_inertia(self, p=None) -> np.ndarray:
+        """The hub inertia matrix (symmetric, from I_xx, I_xy, I_xz, I_yy, I_yz, I_zz)."""
+        p = self.params if p is None else p
+        ax = "xyz"
+        return np.array([[float(p[self.param_index(f"I_{ax[min(i, j)]}{ax[max(i, j)]}")]) for j in range(3)]
+                         for i in range(3)])
 
     # ---- model functions -----------------------------------------------------------------
     def _vec(self, a, n, what) -> np.ndarray:
