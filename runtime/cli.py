@@ -3,7 +3,7 @@
     flexmex derive CONFIG [--modes N]                  derive and summarise the symbolic model
     flexmex check [--json FILE] [--report FILE]        the seed's equations and claims vs the derivation
     flexmex generate CONFIG... [--out DIR] [--update | --check] [--modes N]
-    flexmex simulate SPACECRAFT --law LAW [--t-final T] [--set name=value ...] [--out DIR]
+    flexmex simulate SPACECRAFT --law LAW [--t-final T] [--method rk4|dp54|cvodes] [--set name=value ...] [--out DIR]
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
 
@@ -89,7 +89,7 @@ def cmd_simulate(args) -> int:
         except ValueError:
             overrides[k.strip()] = v.strip()      # a mode name (inverse=sda, k2_mode=quat ...): the law validates it
     summary = scenarios.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
-                                 out=Path(args.out), progress=not args.quiet)
+                                 out=Path(args.out), progress=not args.quiet, method=args.method)
     print(summary)
     return 0
 
@@ -160,6 +160,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--law", required=True)
     p.add_argument("--t-final", type=float, default=None)
     p.add_argument("--set", action="append", metavar="NAME=VALUE")
+    p.add_argument("--method", default="rk4", choices=("rk4", "dp54", "cvodes"),
+                   help="integrator: rk4 (fixed step, --set dt=...), dp54 (adaptive, --set rtol=... atol=...), "
+                        "cvodes (CasADi/SUNDIALS, the law sampled every dt and held)")
     p.add_argument("--out", default="reports/simulate")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_simulate)

@@ -1048,17 +1048,19 @@ INITIAL_KEYS = {"q0": 4, "omega0": 3, "delta0": None, "delta_dot0": None, "omega
                 "mu0": None}
 _INIT_ARG = {"q0": "q", "omega0": "omega", "delta0": "delta", "delta_dot0": "delta_dot", "omega_swr0": "omega_swr",
              "nu0": "nu", "mu0": "mu"}
-RUN_KEYS = ("dt", "t_out")
+RUN_KEYS = ("dt", "t_out", "rtol", "atol")
 
 
 def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides: Mapping | None = None,
-             out: Path | str = "reports/simulate", progress=None) -> Summary:
+             out: Path | str = "reports/simulate", progress=None, method: str = "rk4") -> Summary:
     """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
 
     ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
     ``EI_1``), law parameters (:mod:`runtime.sim`, e.g. ``k0``, ``t_man``, ``q_f_0``), initial
     conditions (``q0_0..q0_3``, ``omega0_x``, ``delta0_1`` (rad) ..., default: the attitude
-    of eq. 336 at rest) and ``dt`` / ``t_out``.  Unknown names are errors (UsageError).
+    of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
+    step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
+    sampled every dt and held).  Unknown names are errors (UsageError).
     Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots).
     """
     from . import plots
@@ -1104,10 +1106,18 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     t_final = 200.0 if t_final is None else simmod._num("t_final", t_final)
     if law in ("direct", "spm") and "t_man" not in lparams:
         lparams["t_man"] = 5.0 / 6.0 * t_final
+    method = str(method).lower()
+    if method not in ("rk4", "dp54", "cvodes"):
+        raise UsageError(f"unknown method {method!r} (one of rk4, dp54, cvodes)")
     dt = simmod._num("dt", runkw.get("dt", 0.01))
     t_out = runkw.get("t_out", max(dt, round(t_final / 2000.0 / dt) * dt))
-    r = simmod.simulate(model, law, lparams, x0, t_final, dt=dt, t_out=t_out, progress=progress,
-                        label=f"{model.name}/{law}")
+    tol = {k: runkw[k] for k in ("rtol", "atol") if k in runkw}
+    if method == "rk4" and tol:
+        raise UsageError(f"{', '.join(tol)}: for --method dp54 or cvodes (rk4 takes dt)")
+    if method == "dp54" and "dt" in runkw:
+        raise UsageError("dt: for --method rk4 or cvodes (dp54 takes rtol/atol; t_out sets the samples)")
+    r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
+                        progress=progress, label=f"{model.name}/{law}", method=method, **tol)
     run = Run(law, law, lparams)
     s = series(model, r, run)
     m = metrics(model, r, s)

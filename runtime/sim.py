@@ -4,7 +4,8 @@
 ``runtime/csrc/driver.c`` and calls ``fx_drv_run``, which loops law -> rhs -> integrator
 (``runtime/csrc/integrate.c``, RK4 or Dormand-Prince 5(4) with dense output) and stores the
 samples into numpy arrays owned here.  Python is called back only for progress reports
-(every ``progress_every`` steps), never per step.
+(every ``progress_every`` steps), never per step.  Optionally (``method='cvodes'``) CasADi's
+CVODES integrates the generated CasADi functions, with the compiled law sampled and held.
 
 Laws (``law=``), all from ``runtime/csrc/laws.h`` (K. A. Ford 1997, Chapters 5-6):
 
@@ -93,7 +94,7 @@ LAW_PARAM_NAMES = tuple(sorted(set(VECTORS) | set(SCALARS) | set(PER_DEVICE) | s
 DRV_ERRORS = {-1: "bad arguments (sizes, tolerances or output times)", -2: "work buffer too small",
               -3: "maximum number of steps reached", -4: "step size underflow", -5: "the model's rhs failed",
               -6: "the control law failed", -7: "the state became non-finite", -100: "aborted",
-              -101: "law set-up rejected (cluster geometry or parameters)", -102: "work buffer too small (fx_drv_work_size)"}
+              -8: "CVODES failed", -101: "law set-up rejected (cluster geometry or parameters)", -102: "work buffer too small (fx_drv_work_size)"}
 LAW_ERRORS = {1: "non-finite input", 2: "bad argument", 3: "singular matrix", 4: "device kind not handled by this law",
               5: "axes not unit / not orthogonal", 6: "the model's velocities() failed"}
 
@@ -577,6 +578,22 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
     return PackedLaw(ip, dp, clf, np.ascontiguousarray(Ib.reshape(-1)), cl, res)
 
 
+def check_slot_tables(lib) -> None:
+    """IP and DP above against driver.c's own tables (fx_drv_slots: the slot names in order
+    and the dp offsets, from the one X-macro list that also makes its enums), by name."""
+    f = lib.fx_drv_slots
+    f.restype = ctypes.c_char_p
+    f.argtypes = [ctypes.c_int, _IP_T]
+    ip_names = f(0, None).decode().split()
+    off = (ctypes.c_int * (len(DP) + 1))()
+    dp_names = f(1, off).decode().split()
+    c_ip = {n: i for i, n in enumerate(ip_names)}
+    c_dp = {n: off[i] for i, n in enumerate(dp_names)} if len(dp_names) == len(DP) else {}
+    if c_ip != IP or c_dp != DP or (c_dp and off[len(DP)] != N_DP):
+        raise RuntimeError(f"driver slot tables differ from runtime/sim.py: C ip {c_ip}, dp {c_dp} (n {off[len(DP)]}); "
+                           f"Python ip {IP}, dp {DP} (n {N_DP})")
+
+
 def _bind(model: LoadedModel):
     L = model._lib
     if getattr(model, "_drv", None) is None:
@@ -588,6 +605,7 @@ def _bind(model: LoadedModel):
         if (lay[0], lay[1], lay[2], lay[3], lay[4]) != (N_IP, N_DP, CL_STRIDE, AUX_BASE, NMAX):
             raise RuntimeError(f"driver layout mismatch: C {list(lay)}, Python "
                                f"{[N_IP, N_DP, CL_STRIDE, AUX_BASE, NMAX]}")
+        check_slot_tables(L)
         run = L.fx_drv_run
         run.restype = ctypes.c_int
         run.argtypes = ([_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, ctypes.c_int, ctypes.c_double, ctypes.c_double,
@@ -597,6 +615,11 @@ def _bind(model: LoadedModel):
         ev.restype = ctypes.c_int
         ev.argtypes = [_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, ctypes.c_double, _DP_T, _DP_T, _DP_T, ctypes.c_int,
                        _DP_T, ctypes.c_long]
+        ls, ln = L.fx_drv_law_setup, L.fx_drv_law_next
+        ls.restype = ln.restype = ctypes.c_int
+        ls.argtypes = [_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, _DP_T, ctypes.c_long]
+        ln.argtypes = [ctypes.c_double, _DP_T, _DP_T, _DP_T, ctypes.c_int, _DP_T]
+        model._drv_law = (ls, ln)
         ws = L.fx_drv_work_size
         ws.restype = ctypes.c_long
         ws.argtypes = [ctypes.c_int]
@@ -635,6 +658,124 @@ def eval_law(model: LoadedModel, law: str, law_params: Mapping | None, x, t: flo
 def _aux_names(n):
     return list(AUX_NAMES) + [f"delta_dot_des_{j}" for j in range(1, n + 1)] + \
         [f"delta_ddot_{j}" for j in range(1, n + 1)]
+
+
+def _cvodes_integrator(model: LoadedModel, h: float, grid, rtol: float, atol: float, max_steps: int):
+    """CasADi's CVODES (SUNDIALS, BDF with Newton iterations on the AD Jacobian) on the
+    generated CasADi functions: z = (x, W), z' = (rhs(x, u, p), power(x, u, p)), with (u, p)
+    constant over one call; over [0, h] (grid None) or at the times ``grid`` from 0."""
+    import casadi as ca
+
+    fns = model.casadi_functions(jacobians=False)
+    if "rhs" not in fns or "power" not in fns:
+        raise UsageError(f"{model.name}: method='cvodes' needs {model.name}.casadi with rhs and power "
+                         f"(run 'flexmex generate')")
+    x = ca.SX.sym("x", model.nx)
+    W = ca.SX.sym("W")
+    u = ca.SX.sym("u", model.nu)
+    p = ca.SX.sym("p", model.np)
+    dae = {"x": ca.vertcat(x, W), "p": ca.vertcat(u, p),
+           "ode": ca.vertcat(fns["rhs"](x, u, p), fns["power"](x, u, p))}
+    opts = {"abstol": float(atol), "reltol": float(rtol), "max_num_steps": int(max(1, min(max_steps, 2**31 - 1)))}
+    tf = h if grid is None else [float(g) for g in grid]
+    return ca.integrator(f"{model.name}_cvodes", "cvodes", dae, 0.0, tf, opts)
+
+
+def _run_cvodes(model: LoadedModel, pk: PackedLaw, x0, t0, dt, nsteps, every, dp5o, T, X, U, Y, TV, AUX,
+                prog, pe, stats) -> int:
+    """``method='cvodes'``: a sampled-data loop.  The law (compiled, with its memory kept
+    between calls: fx_drv_law_setup / fx_drv_law_next of driver.c) is evaluated at the control
+    times t0 + k dt and its inputs held over [t_k, t_k + dt] (zero-order hold, as
+    ``hold='step'`` with RK4); CVODES integrates each interval to its tolerances.  Without a
+    law (free motion) one CVODES call covers the whole sample grid.  Return codes as
+    fx_drv_run (-8: CVODES failed).  Python runs once per control interval, not per step."""
+    import casadi as ca
+
+    ls, ln = model._drv_law
+    nx, nu = model.nx, model.nu
+    n_dev = len(model.devices)
+    naux = AUX.shape[1]
+    stats[:] = 0.0
+    lawwork = np.zeros(model._drv_work[0])
+    rc = ls(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), _p(lawwork), lawwork.size)
+    if rc:
+        stats[9] = float(rc)
+        return int(rc)
+    p = np.asarray(model.params, float)
+    rtol, atol, max_steps = float(dp5o[0]), float(dp5o[1]), int(dp5o[5])
+    free = pk.ip[IP["FAMILY"]] == FAM_NONE
+    z = np.append(np.asarray(x0, float), 0.0)
+    u = np.zeros(max(nu, 1))
+    aux = np.zeros(naux)
+    rows = nsteps // every + 1
+    stats[8] = 0
+
+    def law(t, xk) -> int:
+        r = ln(float(t), _p(np.ascontiguousarray(xk)), _p(u), _p(aux), naux, _p(lawwork))
+        stats[4] += 1
+        if r:
+            stats[7] = float(r)
+        return int(r)
+
+    def sample(k, t, zk) -> None:
+        T[k] = t
+        X[k] = zk
+        U[k] = u
+        AUX[k] = aux
+        try:
+            Y[k, :model.ny] = model.outputs(zk[:nx])
+        except Exception:                       # noqa: BLE001 -- as fx_drv_run: NaN where a function fails
+            Y[k] = np.nan
+        try:
+            TV[k] = model.energy(zk[:nx])
+        except Exception:                       # noqa: BLE001
+            TV[k] = np.nan
+        stats[8] = k + 1
+
+    def add(I):
+        st = I.stats()
+        stats[0] += float(st.get("nsteps", 0))
+        stats[1] += float(st.get("nsteps", 0))
+        stats[3] += float(st.get("nfevals", 0))
+
+    if law(t0, z[:nx]):
+        stats[5] = t0
+        return -6
+    sample(0, t0, z)
+    if free:
+        I = _cvodes_integrator(model, dt, dt * every * np.arange(1, rows), rtol, atol, max_steps)
+        try:
+            Z = np.asarray(I(x0=z, p=np.concatenate([u[:nu], p]))["xf"]).T
+        except RuntimeError as e:
+            stats[5] = t0
+            model._cvodes_error = str(e)
+            return -8
+        add(I)
+        for k in range(1, rows):
+            law(t0 + k * every * dt, Z[k - 1, :nx])
+            sample(k, t0 + k * every * dt, Z[k - 1])
+        stats[5] = T[rows - 1]
+        return 0 if np.all(np.isfinite(Z)) else -7
+    I = _cvodes_integrator(model, dt, None, rtol, atol, max_steps)
+    for k in range(1, nsteps + 1):
+        try:
+            z = np.asarray(I(x0=z, p=np.concatenate([u[:nu], p]))["xf"]).reshape(-1)
+        except RuntimeError as e:
+            stats[5] = t0 + (k - 1) * dt
+            model._cvodes_error = str(e)
+            return -8
+        add(I)
+        t = t0 + k * dt
+        stats[5] = t
+        if not np.all(np.isfinite(z)):
+            return -7
+        if law(t, z[:nx]):
+            return -6
+        if k % every == 0:
+            sample(k // every, t, z)
+        if prog is not None and k % pe == 0 and k < nsteps and prog(t, k):
+            return -100
+    return 0
 
 
 class _Progress:
@@ -688,7 +829,13 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     (a multiple of dt; default: every step up to 5000 samples) or an array of equally
     spaced times on the step grid.  ``method='dp54'``: adaptive Dormand-Prince 5(4),
     ``rtol`` (1e-8) / ``atol`` (1e-10), samples by dense output at ``t_out`` (an array, or a
-    sample interval; default 1000 samples).  ``progress``: True for a bar on stderr, or
+    sample interval; default 1000 samples).  ``method='cvodes'``: CasADi's CVODES (SUNDIALS
+    BDF, Newton on the AD Jacobian of the generated CasADi rhs) to ``rtol`` (1e-8) / ``atol``
+    (1e-10), for stiff models (many or high-frequency modes); the law is evaluated every ``dt``
+    (default 0.01 s, compiled, see :func:`_run_cvodes`) and held over the interval (a
+    sampled-data controller; ``hold`` does not apply), ``t_out`` as for RK4.  Python runs once
+    per control interval here (about 1-2 ms each), so this path is the accurate reference,
+    not the fast one.  ``progress``: True for a bar on stderr, or
     f(t, t_final) (return False to abort); called every ``progress_every`` steps.
     """
     if not isinstance(model, LoadedModel):
@@ -703,13 +850,18 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     pk = pack_law(model, law, law_params, x0, fast=fast)
     n_dev = len(model.devices)
     naux = AUX_BASE + 2 * n_dev
-    method = {"rk4": "rk4", "dp54": "dp54", "dp5": "dp54", "dopri5": "dp54"}.get(str(method).lower())
+    method = {"rk4": "rk4", "dp54": "dp54", "dp5": "dp54", "dopri5": "dp54", "cvodes": "cvodes"}.get(str(method).lower())
     if method is None:
-        raise UsageError("method must be 'rk4' or 'dp54'")
+        raise UsageError("method must be 'rk4', 'dp54' or 'cvodes'")
     dp5o = np.zeros(6)
-    if method == "rk4":
-        if rtol is not None or atol is not None:
-            raise UsageError("rtol/atol are for method='dp54'; RK4 takes dt")
+    if method in ("rk4", "cvodes"):
+        if method == "rk4" and (rtol is not None or atol is not None):
+            raise UsageError("rtol/atol are for method='dp54' or 'cvodes'; RK4 takes dt")
+        if method == "cvodes":
+            dp5o[:] = [1e-8 if rtol is None else _num("rtol", rtol), 1e-10 if atol is None else _num("atol", atol),
+                       0.0, 0.0, 0.0, float(max_steps)]
+            if not (dp5o[0] > 0 and dp5o[1] > 0):
+                raise UsageError("rtol and atol must be positive")
         dt = 0.01 if dt is None else _num("dt", dt)
         if not dt > 0:
             raise UsageError(f"dt must be positive, got {dt}")
@@ -779,18 +931,22 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     stats = np.zeros(12)
     prog = _Progress(progress, t0, t_final, label or f"{model.name}/{law}")
     cb = PROGRESS_FN(prog) if progress else PROGRESS_FN()
-    work = np.zeros(model._drv_work[1])
     wall = time.perf_counter()
-    rc = run(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), 0 if method == "rk4" else 1,
-             t0, dt, nsteps, every, _p(dp5o), _p(tout), nt, _p(x0), _p(T), _p(X), _p(U), _p(Y), _p(TV), _p(AUX),
-             naux, cb, int(pe), _p(stats), _p(work), work.size)
+    if method == "cvodes":
+        rc = _run_cvodes(model, pk, x0, t0, dt, nsteps, every, dp5o, T, X, U, Y, TV, AUX, prog if progress else None,
+                         int(pe), stats)
+    else:
+        work = np.zeros(model._drv_work[1])
+        rc = run(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), 0 if method == "rk4" else 1,
+                 t0, dt, nsteps, every, _p(dp5o), _p(tout), nt, _p(x0), _p(T), _p(X), _p(U), _p(Y), _p(TV),
+                 _p(AUX), naux, cb, int(pe), _p(stats), _p(work), work.size)
     wall = time.perf_counter() - wall
     if progress and rc == 0:
         prog.done()
     elif progress and prog.tty:
         sys.stderr.write("\n")
     n = int(stats[8])
-    st = {"method": method, "dt": dt if method == "rk4" else None, "rtol": dp5o[0] if method != "rk4" else None,
+    st = {"method": method, "dt": dt if method != "dp54" else None, "rtol": dp5o[0] if method != "rk4" else None,
           "atol": dp5o[1] if method != "rk4" else None, "steps": int(stats[0]), "accepted": int(stats[1]),
           "rejected": int(stats[2]), "rhs_calls": int(stats[3]), "law_calls": int(stats[4]),
           "t_reached": float(stats[5]), "wall_s": wall, "rc": int(rc),
@@ -811,5 +967,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
             msg += f" (rhs code {int(stats[6])})"
         if rc == -101:
             msg += f" (law code {int(stats[9])}: {LAW_ERRORS.get(int(stats[9]), '')})"
+        if rc == -8:
+            msg += f": {getattr(model, '_cvodes_error', '')[-600:]}"
         raise SimulationError(f"{model.name}/{law}: simulation stopped at t = {stats[5]:.6g} s: {msg}", res)
     return res

@@ -420,6 +420,22 @@ def test_dp54_samples_at_requested_times(models):
     assert np.allclose(r.x, rk.x[k], rtol=1e-6, atol=1e-9)
 
 
+def test_driver_slot_tables_are_checked_by_name(models, monkeypatch):
+    """runtime/sim.py's IP/DP slot tables are compared with driver.c's own (fx_drv_slots) by
+    name and offset, not by count: a shifted or swapped slot is caught."""
+    lib = models["smallsat_mw"]._lib
+    sim.check_slot_tables(lib)
+    monkeypatch.setitem(sim.DP, "QF", sim.DP["QF"] + 1)
+    with pytest.raises(RuntimeError, match="slot tables"):
+        sim.check_slot_tables(lib)
+    monkeypatch.undo()
+    ip = dict(sim.IP)
+    ip["K1MODE"], ip["K2MODE"] = ip["K2MODE"], ip["K1MODE"]
+    monkeypatch.setattr(sim, "IP", ip)
+    with pytest.raises(RuntimeError, match="slot tables"):
+        sim.check_slot_tables(lib)
+
+
 def test_no_sympy_during_a_simulation():
     code = (
         "import sys\n"

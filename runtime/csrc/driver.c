@@ -36,10 +36,13 @@
 #define NXA (NX + 1) /* x and the work integral W */
 
 /* ---------------------------------------------------------------- flat layout */
-enum {
-    IP_FAMILY, IP_K1MODE, IP_K2MODE, IP_DIST, IP_INVERSE, IP_ALPHAMODE, IP_DMODE, IP_OMDOT, IP_SPC,
-    IP_OLKIND, IP_X_HSWA, IP_X_DELTA, IP_X_Q, IP_V_OMEGA, IP_V_DDOT, IP_U_GG, IP_U_GW, IP_HOLD, IP_POWER, IP_FAST, IP_N
-};
+/* The slots are listed once here (X-macros): the enums, and the names and offsets that
+ * fx_drv_slots() hands to runtime/sim.py, which checks its own tables against them by name. */
+#define FX_IP_SLOTS(X)                                                                              \
+    X(FAMILY) X(K1MODE) X(K2MODE) X(DIST) X(INVERSE) X(ALPHAMODE) X(DMODE) X(OMDOT) X(SPC) X(OLKIND) \
+    X(X_HSWA) X(X_DELTA) X(X_Q) X(V_OMEGA) X(V_DDOT) X(U_GG) X(U_GW) X(HOLD) X(POWER) X(FAST)
+#define FX_IP_ENUM(n) IP_##n,
+enum { FX_IP_SLOTS(FX_IP_ENUM) IP_N };
 /* ip[IP_N + i], i < NU: the velocity conjugate to input i (power = sum u_i vbar_k), -1: none;
  * ip[IP_N + NU + i], i < NU: the state whose derivative input i adds to (xdot = f(x) + B u), -1: none;
  * ip[IP_N + 2 NU + k], k < NV: where velocity k is read from rhs(x, 0): >= 0 the xdot index
@@ -47,12 +50,13 @@ enum {
  * (seed eq. 10: omega_swr = h_swa / I_sw - a_s . omega), -1 not recoverable (v). */
 #define VSRC_OMEGA (-2)
 #define VSRC_OMEGA_SWR (-3)
-enum {
-    DP_K0 = 0, DP_K1 = 1, DP_QF = 10, DP_OMF = 14, DP_OMFD = 17, DP_K2 = 20, DP_LHSQ = 21, DP_TR = 22,
-    DP_TSTART = 23, DP_ALPHA0 = 24, DP_KSIGMA = 25, DP_ZETA = 26, DP_OMN = 27, DP_SHSQ = 28, DP_TMAN = 29,
-    DP_OLTR = 30, DP_OLTSTART = 31, DP_H0 = 32, DP_HF = 35, DP_THETA = 38, DP_LR = 39, DP_KDELTA = 42,
-    DP_DELTA0 = 42 + FX_NMAX, DP_DELTAF = 42 + 2 * FX_NMAX, DP_N = 42 + 3 * FX_NMAX
-};
+/* dp: (name, length); each slot starts where the previous one ends */
+#define FX_DP_SLOTS(X)                                                                              \
+    X(K0, 1) X(K1, 9) X(QF, 4) X(OMF, 3) X(OMFD, 3) X(K2, 1) X(LHSQ, 1) X(TR, 1) X(TSTART, 1)         \
+    X(ALPHA0, 1) X(KSIGMA, 1) X(ZETA, 1) X(OMN, 1) X(SHSQ, 1) X(TMAN, 1) X(OLTR, 1) X(OLTSTART, 1)  \
+    X(H0, 3) X(HF, 3) X(THETA, 1) X(LR, 3) X(KDELTA, FX_NMAX) X(DELTA0, FX_NMAX) X(DELTAF, FX_NMAX)
+#define FX_DP_ENUM(n, len) DP_##n, DP_##n##_END_ = DP_##n + (len) - 1,
+enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
 #define CL_STRIDE 15     /* kind, a_s0[3], a_g[3], I_sw, I_tw, I_sg, I_gg, I_tg, omega_swr, h_swr, delta0 */
 #define AUX_BASE 27      /* l_r[3] hc_dot[3] S[3] U[9] alpha k_sm k2 F dF l_p[3] rc, then dd_des[n] dd[n] */
 
@@ -153,6 +157,25 @@ void fx_info(int *dims)
     dims[3] = NV;
     dims[4] = NY;
     dims[5] = NWORK;
+}
+
+#define FX_IP_NAME(n) #n " "
+#define FX_DP_NAME(n, len) #n " "
+#define FX_DP_OFF(n, len) DP_##n,
+static const int dp_offsets[] = {FX_DP_SLOTS(FX_DP_OFF) DP_N};
+
+/* The slot tables: table 0 the ip names in order (offset = position), table 1 the dp names,
+ * whose offsets go to off[] (one per name, then DP_N; off may be 0). */
+const char *fx_drv_slots(int table, int *off)
+{
+    if (table == 0)
+        return FX_IP_SLOTS(FX_IP_NAME);
+    if (off) {
+        size_t i;
+        for (i = 0; i < sizeof dp_offsets / sizeof dp_offsets[0]; ++i)
+            off[i] = dp_offsets[i];
+    }
+    return FX_DP_SLOTS(FX_DP_NAME);
 }
 
 void fx_drv_layout(int *v)
@@ -660,6 +683,31 @@ int fx_drv_eval_law(const double *p, const double *I_body, const double *clf, co
     if (rc)
         return DRV_ESETUP;
     rc = law_eval(c, t, law_x(c, x), u);
+    if (aux)
+        write_aux(c, rc, aux, naux);
+    return rc;
+}
+
+/* The law alone with its memory kept between calls (runtime/sim.py's sampled-data loop around
+ * an external integrator, e.g. CVODES through CasADi): fx_drv_law_setup once into work
+ * (fx_drv_work_size(0) doubles), then fx_drv_law_next at each control time, in increasing t.
+ * The work buffer holds the whole law context (no pointer to the caller's p is kept). */
+int fx_drv_law_setup(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
+                     double *work, long nwork)
+{
+    drv_ctx *c = (drv_ctx *)(void *)work;
+    if (!work || nwork < fx_drv_work_size(0))
+        return DRV_EALLOC;
+    if (setup(c, p, I_body, clf, ip, dp))
+        return DRV_ESETUP;
+    c->fast = 0;
+    return FX_OK;
+}
+
+int fx_drv_law_next(double t, const double *x, double *u, double *aux, int naux, double *work)
+{
+    drv_ctx *c = (drv_ctx *)(void *)work;
+    int rc = law_eval(c, t, law_x(c, x), u);
     if (aux)
         write_aux(c, rc, aux, naux);
     return rc;
