@@ -277,16 +277,17 @@ class LoadedModel:
     def _bind(self):
         L, n = self._lib, self.name
         dims = (ctypes.c_int * 6)()
-        info = getattr(L, "fx_info", None)
-        if info is not None:
-            info.argtypes = [ctypes.POINTER(ctypes.c_int)]
-            info.restype = None
-            info(dims)
-            self.nx, self.nu, self.np, self.nv, self.ny, self.nwork = (int(d) for d in dims)
-        else:
-            m = self.manifest.get("dimensions", self.manifest)
-            self.nx, self.nu, self.np, self.nv, self.ny = (int(m[k]) for k in ("nx", "nu", "np", "nv", "ny"))
-            self.nwork = int(m.get("nwork", 1 << 16))
+        info = L.fx_info                         # runtime/csrc/driver.c, compiled with the model
+        info.argtypes = [ctypes.POINTER(ctypes.c_int)]
+        info.restype = None
+        info(dims)
+        self.nx, self.nu, self.np, self.nv, self.ny, self.nwork = (int(d) for d in dims)
+        m = self.manifest.get("dimensions", {})
+        if any(int(m.get(k, -1)) != v for k, v in (("nx", self.nx), ("nu", self.nu), ("np", self.np),
+                                                    ("nv", self.nv), ("ny", self.ny))):
+            raise ModelError(f"{self.dir / 'manifest.json'}: dimensions {m} differ from the compiled "
+                             f"{self.name}.h (nx {self.nx}, nu {self.nu}, np {self.np}, nv {self.nv}, "
+                             f"ny {self.ny}): run 'flexmex generate'")
 
         def fn(suffix, nargs):
             f = getattr(L, f"{n}_{suffix}")
@@ -632,10 +633,7 @@ class LoadedModel:
             else:
                 import casadi as ca
 
-                try:
-                    fns = ca.FileDeserializer(str(path)).unpack()
-                except Exception:                     # noqa: BLE001 -- older layout: a string encoding
-                    fns = ca.StringDeserializer(path.read_text()).unpack()
+                fns = ca.FileDeserializer(str(path)).unpack()
                 if not isinstance(fns, (list, tuple)):
                     fns = [fns]
                 self._casadi = {f.name(): f for f in fns}

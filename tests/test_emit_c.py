@@ -478,7 +478,7 @@ def test_banner_and_op_counts(built):
         assert f'source:      "configs/{built.cfg}.toml"' in head
         sc = load_spacecraft(ROOT / "configs" / f"{built.cfg}.toml")
         assert sc.sha256 in head
-        assert cemit.generator_version() in head
+        assert f'generator:   "flexmex {cemit.generator_version()}"' in head
     h = built.files[f"{built.name}.h"].decode()
     for f in ALL:
         assert f" *   {built.name}_{f} " in h

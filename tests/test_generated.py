@@ -26,7 +26,6 @@ from derive.spec import load_spacecraft
 REPO = Path(__file__).resolve().parent.parent
 GEN = REPO / "generated"
 CONFIGS = sorted((REPO / "configs").glob("*.toml"))
-C_SUFFIXES = (".c", ".h")
 
 
 @pytest.fixture(scope="module")
@@ -48,13 +47,6 @@ def _tree(d: Path) -> dict[str, bytes]:
     return {f: (d / f).read_bytes() for f in sorted(os.listdir(d))}
 
 
-def _manifest_without_c(data: bytes) -> dict:
-    man = json.loads(data)
-    man.pop("c", None)
-    man["files"] = {k: v for k, v in man.get("files", {}).items() if not k.endswith(C_SUFFIXES)}
-    return man
-
-
 # ----------------------------------------------------------------------------- staleness
 
 def test_generated_dirs_match_configs(models):
@@ -65,23 +57,13 @@ def test_generated_dirs_match_configs(models):
 
 
 def test_committed_outputs_up_to_date(rendered):
-    with_c = pipeline.c_emitter() is not None
     stale = []
     for name, files in rendered.items():
         committed = _tree(GEN / name) if (GEN / name).is_dir() else {}
-        if not with_c:          # C emitter absent: compare everything else
-            committed = {k: v for k, v in committed.items() if not k.endswith(C_SUFFIXES)}
-            if "manifest.json" in committed and "manifest.json" in files:
-                if _manifest_without_c(committed["manifest.json"]) != _manifest_without_c(files["manifest.json"]):
-                    stale.append(f"{name}/manifest.json")
-                committed.pop("manifest.json")
-                files = {k: v for k, v in files.items() if k != "manifest.json"}
         for f in sorted(set(files) | set(committed)):
             if files.get(f) != committed.get(f):
                 stale.append(f"{name}/{f}")
     assert not stale, f"stale generated files (run `flexmex generate --update`): {stale}"
-    if not with_c:
-        pytest.skip("C emitter (derive.emit.c) absent: C files not compared")
 
 
 def test_check_up_to_date_reports_differences(tmp_path, models, rendered, monkeypatch):
@@ -128,8 +110,6 @@ def test_identical_across_hash_seeds(tmp_path):
         trees.append(_tree(out / "smallsat_cmg"))
     assert trees[0] == trees[1]
     committed = _tree(GEN / "smallsat_cmg")
-    if pipeline.c_emitter() is None:
-        committed = {k: v for k, v in committed.items() if not k.endswith(C_SUFFIXES)}
     assert set(trees[0]) == set(committed)
     # a different working directory gives the same (repo-relative) source path
     assert b'"source": "configs/smallsat_cmg.toml"' in trees[0]["manifest.json"]
@@ -159,6 +139,10 @@ def test_manifest_matches_model(name, models):
                                  "source": f"configs/{cfg.name}", "sha256": sc.sha256}
     assert man["generator"]["name"] == "flexmex"
     assert man["generator"]["version"] == manifest.generator_version()
+    # one version: the installed package's metadata (pyproject.toml: dynamic, from derive) is it
+    from importlib.metadata import version
+
+    assert version("flexmex") == manifest.generator_version()
     assert man["generator"]["dependencies"] == manifest.dependency_versions()
     _vars_ok(man["states"], model.states)
     _vars_ok(man["inputs"], model.inputs)

@@ -420,6 +420,32 @@ def test_dp54_samples_at_requested_times(models):
     assert np.allclose(r.x, rk.x[k], rtol=1e-6, atol=1e-9)
 
 
+@pytest.mark.parametrize("name", SPACECRAFT)
+def test_manifest_input_structure_holds_in_the_compiled_code(models, name):
+    """The generation-time facts the fast path uses (manifest: inputs[i].adds_to_state,
+    inputs[i].power_conjugate, velocities[k].from_state_derivative) hold for the compiled
+    functions at random states: rhs(x, u) - rhs(x, 0) = B u, power(x, u) = sum u_i vbar_k,
+    xdot_j(x, 0) = vbar_k."""
+    m = models[name]
+    rng = np.random.default_rng(7)
+    B, conj = sim.input_state_map(m), sim.conjugate_map(m)
+    src = [r["from_state_derivative"] for r in m.manifest["velocities"]]
+    assert all(k >= 0 for k in B) and all(k >= 0 for k in conj)
+    assert sum(j is not None for j in src) == len(m.gimballed) + sum(m.modes)
+    for _ in range(3):
+        x = m.initial_state(q=_rot(rng.normal(size=3), 40.0), omega=0.05 * rng.normal(size=3),
+                            delta_dot=0.1 * rng.normal(size=len(m.gimballed)), nu=1e-2 * rng.normal(size=sum(m.modes)))
+        u = rng.normal(size=m.nu)
+        x0d, x1d, vb = m.rhs(x, np.zeros(m.nu)), m.rhs(x, u), m.velocities(x)
+        Bu = np.zeros(m.nx)
+        np.add.at(Bu, B, u)
+        assert np.allclose(x1d - x0d, Bu, rtol=0, atol=1e-12 * (1 + np.abs(x1d).max()))
+        assert abs(m.power(x, u) - float(u @ vb[conj])) < 1e-12 * (1 + np.abs(u * vb[conj]).sum())
+        for k, j in enumerate(src):
+            if j is not None:
+                assert x0d[j] == pytest.approx(vb[k], rel=1e-12, abs=1e-15)
+
+
 def test_driver_slot_tables_are_checked_by_name(models, monkeypatch):
     """runtime/sim.py's IP/DP slot tables are compared with driver.c's own (fx_drv_slots) by
     name and offset, not by count: a shifted or swapped slot is caught."""

@@ -45,19 +45,12 @@ import jinja2
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
+from .manifest import generator_version
+
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
 HEADER_TEMPLATE = "model.h.j2"
 SOURCE_TEMPLATE = "model.c.j2"
 N_RIGID = 6                      # omega (3), v (3): the R block of Phi
-
-
-def generator_version() -> str:
-    try:
-        from importlib.metadata import version
-
-        return f"flexmex {version('flexmex')}"
-    except Exception:            # pragma: no cover - not installed
-        return "flexmex (unknown version)"
 
 
 # --------------------------------------------------------------------------------------- comments
@@ -900,7 +893,7 @@ def _build(model, source_path, sha256) -> dict:
     return {
         "name": name,
         "NAME": name.upper(),
-        "generator": comment_text(generator_version()),
+        "generator": comment_text(f"flexmex {generator_version()}"),
         "source": comment_text(source_path),
         "sha256": comment_text(sha256),
         "description": comment_text(getattr(sc, "description", "")),

@@ -34,15 +34,11 @@ C_FUNCTIONS = (
 
 
 def generator_version() -> str:
+    """flexmex's version, from its one source ``derive.__version__`` (pyproject.toml reads
+    it too): the manifest's generator.version and, as "flexmex <version>", every banner."""
     import derive
 
-    v = getattr(derive, "__version__", None)
-    if v:
-        return str(v)
-    try:
-        return metadata.version("flexmex")
-    except metadata.PackageNotFoundError:       # pragma: no cover - not installed
-        return "unknown"
+    return str(derive.__version__)
 
 
 def dependency_versions() -> dict[str, str]:
@@ -63,6 +59,41 @@ def _vars(vars_, with_default=False) -> list[dict]:
             row["default"] = float(v.default)
         rows.append(row)
     return rows
+
+
+def input_structure(model) -> list[dict]:
+    """Per input, two structural facts of the equations, read off the symbolic model:
+
+    * ``adds_to_state``: the state k with xdot = f(x, vbar) + e_k u_i (the input enters one
+      momentum row with coefficient 1 and nowhere else; derive/model.py), or None;
+    * ``power_conjugate``: the velocity k with d power / d u_i = vbar_k (power = sum u_i vbar_k,
+      seed eqs. 105-108), or None.
+
+    The runtime's one-rhs-per-stage path (runtime/csrc/driver.c) relies on them."""
+    import sympy as sp
+
+    vel = {v.symbol: k for k, v in enumerate(model.velocities)}
+    out = []
+    for u in model.inputs:
+        col = model.xdot.diff(u.symbol)
+        nz = [k for k in range(col.rows) if col[k] != 0]
+        adds = nz[0] if (len(nz) == 1 and sp.simplify(col[nz[0]] - 1) == 0
+                         and not col.diff(u.symbol).free_symbols and all(col[k] == 0 or k in nz for k in range(col.rows))) else None
+        dP = sp.sympify(model.power).diff(u.symbol)
+        conj = vel.get(dP) if dP in vel and sp.sympify(dP).diff(u.symbol) == 0 else None
+        out.append({"adds_to_state": adds, "power_conjugate": conj})
+    return out
+
+
+def velocity_sources(model) -> list[int | None]:
+    """Per velocity k, the state j with xdot_j = vbar_k exactly (delta_dot_j = d delta_j/dt,
+    mu = d nu/dt), or None (omega enters q_dot through G(q), eq. 62; omega_swr, v: none)."""
+    xs = [sp_ for sp_ in model.xdot]
+    out = []
+    for v in model.velocities:
+        hit = [j for j, e in enumerate(xs) if e == v.symbol]
+        out.append(hit[0] if len(hit) == 1 else None)
+    return out
 
 
 def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None,
@@ -94,9 +125,10 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
         "dimensions": {"nx": len(model.states), "nu": len(model.inputs), "np": len(model.params),
                        "nv": len(model.velocities), "ny": len(model.outputs)},
         "states": _vars(model.states),
-        "inputs": _vars(model.inputs),
+        "inputs": [dict(row, **facts) for row, facts in zip(_vars(model.inputs), input_structure(model))],
         "parameters": _vars(model.params, with_default=True),
-        "velocities": _vars(model.velocities),
+        "velocities": [dict(row, from_state_derivative=j)
+                       for row, j in zip(_vars(model.velocities), velocity_sources(model))],
         # pbar = Phi vbar + p0: the momentum states conjugate to the velocities, in vbar order
         "momenta": [{"index": i, "name": s.name, "state_index": model.index(s.name),
                      "velocity": v.name} for i, (s, v) in enumerate(zip(model.pbar, model.velocities))],

@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import ctypes
 import errno
-import importlib
 import os
 import shutil
 import tempfile
 from pathlib import Path
 
+from . import c as c_emit
 from . import casadi as casadi_emit
 from . import equations_md
 from . import manifest
@@ -53,17 +53,6 @@ def default_configs() -> list[Path]:
     return sorted(CONFIG_DIR.glob("*.toml"))
 
 
-def c_emitter():
-    """``derive.emit.c.emit`` or None while the C emitter is not there."""
-    try:
-        c = importlib.import_module(f"{__package__}.c")
-    except ModuleNotFoundError as e:
-        if e.name == f"{__package__}.c":
-            return None
-        raise
-    return getattr(c, "emit", None)
-
-
 # ----------------------------------------------------------------------------- rendering
 
 def render(model, source: str, sha256: str) -> dict[str, bytes]:
@@ -71,14 +60,12 @@ def render(model, source: str, sha256: str) -> dict[str, bytes]:
     files: dict[str, bytes] = {}
     cm = casadi_emit.build(model)
     files[f"{model.name}.casadi"] = casadi_emit.serialize(cm.functions)
-    emit_c = c_emitter()
-    if emit_c is not None:
-        c_files = emit_c(model, source, sha256)
-        expected = {f"{model.name}.h", f"{model.name}.c"}
-        if not isinstance(c_files, dict) or not expected <= set(c_files) or MANIFEST in c_files:
-            raise GenerateError(f"C emitter returned {sorted(c_files) if isinstance(c_files, dict) else c_files!r}, "
-                                f"expected {sorted(expected)}")
-        files.update(c_files)
+    c_files = c_emit.emit(model, source, sha256)
+    expected = {f"{model.name}.h", f"{model.name}.c"}
+    if not isinstance(c_files, dict) or set(c_files) != expected:
+        raise GenerateError(f"C emitter returned {sorted(c_files) if isinstance(c_files, dict) else c_files!r}, "
+                            f"expected {sorted(expected)}")
+    files.update(c_files)
     files.update(equations_md.emit(model, source, sha256))
     for k, v in files.items():
         if not isinstance(v, bytes):
