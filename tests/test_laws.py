@@ -223,7 +223,8 @@ class CMWP(C.Structure):
 class CSteer(C.Structure):
     _fields_ = [("inverse", C.c_int), ("alpha_mode", C.c_int), ("alpha0", C.c_double),
                 ("k_sigma", C.c_double), ("d_mode", C.c_int), ("K_delta", DN), ("omdot_mode", C.c_int),
-                ("spc", C.c_int), ("zeta", C.c_double), ("omega_n", C.c_double), ("h_sq", C.c_double)]
+                ("spc", C.c_int), ("zeta", C.c_double), ("omega_n", C.c_double), ("h_sq", C.c_double),
+                ("skip_diag", C.c_int)]
 
 
 class CCMGP(C.Structure):
@@ -896,6 +897,150 @@ def test_cmg_law_kind_and_nonfinite(lib, pyramid):
     mw = mw_pyramid4()
     assert lib.fx_law_cmg(ref(c_cluster(lib, mw)), ref(cp), ref(c_state(rand_state(rng, mw, I_hub(sc)), 4)),
                           ref(o)) == R.EKIND
+
+
+# outputs that steer.skip_diag must leave untouched (everything but the diagnostics S, U)
+_NON_DIAG = ("hc_dot", "l_r", "g_w", "g_g", "delta_dot_des", "delta_ddot", "omega_dot", "alpha", "F", "dF",
+             "k_sm", "k2")
+
+
+def _out_all(o: COut, n):
+    d = out_arrays(o, n)
+    d["U"] = np.array(o.U[:9])
+    return d
+
+
+def _assert_same(a: dict, b: dict, keys, what):
+    for k in keys:
+        assert np.array_equal(np.atleast_1d(a[k]), np.atleast_1d(b[k])), (what, k, a[k], b[k])
+
+
+def test_cmg_skip_diag_changes_only_the_diagnostics(lib, pyramid, smallsat_cmg):
+    """steer.skip_diag = 1 drops the SVD of D where the result does not need it (EXACT / PINV /
+    SR with alpha const or eq. 250): every output except S, U is bit-identical to skip_diag = 0
+    (and = numpy to 1e-12); S, U are then 0, and still the SVD of D whenever SDA or eq. 282 needs
+    it.  The comparisons are of non-zero numbers (g_g, delta_dot_des checked non-trivial)."""
+    rng = np.random.default_rng(31)
+    seen = set()
+    for sc, cl in (pyramid, smallsat_cmg):
+        ccl = c_cluster(lib, cl)
+        n = cl.n
+        for inverse in (R.INV_EXACT, R.INV_PINV, R.INV_SR, R.INV_SDA):
+            if inverse == R.INV_EXACT and n != 3:
+                continue
+            for alpha_mode in (R.ALPHA_CONST, R.ALPHA_DET, R.ALPHA_SIGMA):
+                done = 0
+                while done < 12:
+                    st = rand_state(rng, cl, I_hub(sc), w=0.1)
+                    cp = R.CMGParams(lyap=rand_lyap(rng, smooth=0.0),
+                                     steer=rand_steer(rng, n, inverse=inverse, alpha_mode=alpha_mode))
+                    w = st.omega + cp.lyap.omega_f
+                    if inverse == R.INV_SDA and not _D_gap_ok(R.cmg_BD(cl, st.delta, w, cp.steer.d_mode)[1]):
+                        continue
+                    outs = []
+                    for skip in (0, 1):
+                        cs = c_steer(cp.steer)
+                        cs.skip_diag = skip
+                        o = COut()
+                        rc = lib.fx_law_cmg(ref(ccl), ref(CCMGP(lyap=c_lyap(cp.lyap), steer=cs)),
+                                            ref(c_state(st, n)), ref(o))
+                        assert rc == 0
+                        outs.append(_out_all(o, n))
+                    on, off = outs
+                    Dr = R.cmg_BD(cl, st.delta, w, cp.steer.d_mode)[1]
+                    s_np = np.linalg.svd(Dr, compute_uv=False)
+                    if s_np[2] > 1e-2 * s_np[0]:       # = numpy to 1e-12 away from near-singular D
+                        orf = R.law_cmg(cl, cp, st)
+                        assert_out_equal(off, orf, keys=_NON_DIAG, alpha0=cp.steer.alpha0)
+                        assert_out_equal(on, orf, alpha0=cp.steer.alpha0)
+                    _assert_same(on, off, _NON_DIAG, (inverse, alpha_mode))
+                    assert np.linalg.norm(on["g_g"]) > 0 and np.linalg.norm(on["delta_dot_des"]) > 0
+                    assert rel(on["S"], s_np) < 1e-12 and on["S"][0] > 0      # diagnostics on: the SVD
+                    if inverse == R.INV_SDA or alpha_mode == R.ALPHA_SIGMA:
+                        _assert_same(on, off, ("S", "U"), "needed SVD")
+                    else:
+                        assert np.all(off["S"] == 0) and np.all(off["U"] == 0)
+                        seen.add((inverse, alpha_mode))
+                    done += 1
+    assert len(seen) == 6                   # the skipping path was exercised: {EXACT, PINV, SR} x {const, 250}
+
+
+def test_cmg_skip_diag_openloop_and_invert(lib, pyramid):
+    """The same for the open-loop CMG laws (eq. 338's SVD is diagnostics only; SPM through D of
+    eq. 272) and for fx_cmg_invert with S = U = NULL (no SVD) vs S, U requested."""
+    rng = np.random.default_rng(32)
+    sc, cl = pyramid
+    ccl = c_cluster(lib, cl)
+    n = cl.n
+    for kind in (R.OL_DIRECT_CMG, R.OL_SPM):
+        for i in range(20):
+            st = rand_state(rng, cl, I_hub(sc), w=0.05)
+            st.t = float(rng.uniform(5, 90))
+            h0 = st.h_c + rng.normal(size=3)
+            hf = R.h_final(rand_q(rng), np.array([1.0, 0, 0, 0]), h0)
+            op = R.OLParams(kind=kind, t_start=0.0, t_man=100.0, t_r=0.0, h_0=h0, h_final=hf,
+                            theta_spm=R.theta_spm(h0, hf), delta_0=rng.uniform(-1, 1, n),
+                            delta_final=rng.uniform(-1, 1, n), dist=R.DIST_MINNORM,
+                            steer=rand_steer(rng, n, inverse=R.INV_SR if i % 2 else R.INV_PINV,
+                                             alpha_mode=R.ALPHA_DET))
+            outs = []
+            for skip in (0, 1):
+                co = c_ol(op)
+                co.steer.skip_diag = skip
+                o = COut()
+                assert lib.fx_law_openloop(ref(ccl), ref(co), ref(c_state(st, n)), ref(o)) == 0
+                outs.append(_out_all(o, n))
+            on, off = outs
+            assert_out_equal(on, R.law_openloop(cl, op, st), alpha0=op.steer.alpha0)
+            _assert_same(on, off, _NON_DIAG, kind)
+            assert np.linalg.norm(on["g_g"]) > 0 and on["S"][0] > 0
+            assert np.all(off["S"] == 0) and np.all(off["U"] == 0)
+    for _ in range(40):
+        D = np.ascontiguousarray(R.cmg_BD(cl, rng.uniform(-3, 3, n), rng.normal(size=3) * 0.3, R.D_FULL)[1])
+        l_r = rng.normal(size=3)
+        for inv in (R.INV_PINV, R.INV_SR, R.INV_SDA):
+            a, b, S, U = np.zeros(n), np.zeros(n), np.zeros(3), np.zeros(9)
+            assert lib.fx_cmg_invert(ptr(D), n, inv, 0.2, ptr(l_r), ptr(a), None, None) == 0
+            assert lib.fx_cmg_invert(ptr(D), n, inv, 0.2, ptr(l_r), ptr(b), ptr(S), ptr(U)) == 0
+            assert np.array_equal(a, b) and np.linalg.norm(a) > 0
+            assert rel(S, np.linalg.svd(D, compute_uv=False)) < 1e-12
+
+
+def test_loop_law_axes_cache_equals_public_law(lib, model_pyramid):
+    """fx_loop_law computes the gimbal axes once and hands them to state completion and the law:
+    its outputs are bit-identical to the public fx_state_complete + fx_law_cmg (which compute the
+    axes themselves), for every inverse, eq. 311 mode and omega_dot mode (J_dot, eqs. 302-308)."""
+    sc, nm = model_pyramid
+    cl = R.Cluster.from_devices(sc.devices)
+    Ib = I_hub(sc)
+    ccl = c_cluster(lib, cl)
+    p = plant_params(cl, Ib, sc.hub.mass)
+    n = cl.n
+    rng = np.random.default_rng(33)
+    for k in range(36):
+        steer = rand_steer(rng, n, inverse=(R.INV_PINV, R.INV_SR, R.INV_SDA)[k % 3], spc=(k // 3) % 3,
+                           omdot=(k // 9) % 3)
+        cp = CCMGP(lyap=c_lyap(rand_lyap(rng, smooth=0.0)), steer=c_steer(steer))
+        cp.steer.skip_diag = k % 2
+        L = make_loop(lib, ccl, 1, cp, "cmgrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_delta=6 + n,
+                      x_q=6 + 2 * n, v_omega=0, v_ddot=6, u_gg=6)
+        x = np.concatenate([rng.normal(size=6) * 0.5, rng.normal(size=n) * 0.01, rng.uniform(-3, 3, n),
+                            rand_q(rng)])
+        u = np.zeros(6 + n)
+        rc = lib.fx_loop_law(ref(L), 1.5, ptr(x), ptr(u))
+        if rc == R.ESINGULAR:
+            continue
+        assert rc == 0
+        st = CState()
+        C.memmove(C.byref(st), C.byref(L.st), C.sizeof(CState))
+        st.J[:] = [0.0] * 9
+        st.h_c[:] = [0.0] * 3
+        assert lib.fx_state_complete(ref(ccl), ptr(np.ascontiguousarray(Ib).ravel().copy()), ref(st)) == 0
+        assert bytes(st) == bytes(L.st)
+        o = COut()
+        assert lib.fx_law_cmg(ref(ccl), ref(cp), ref(st), ref(o)) == 0
+        assert bytes(o) == bytes(L.out)
+        assert np.array_equal(u[6:], np.array(o.g_g[:n])) and np.linalg.norm(u[6:]) > 0
 
 
 @pytest.mark.parametrize("kind", [R.OL_DIRECT_MW, R.OL_SPM, R.OL_DIRECT_CMG])

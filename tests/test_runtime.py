@@ -446,6 +446,20 @@ def test_manifest_input_structure_holds_in_the_compiled_code(models, name):
                 assert x0d[j] == pytest.approx(vb[k], rel=1e-12, abs=1e-15)
 
 
+def test_sampled_law_diagnostics_are_computed(models):
+    """The integration loop skips the law's diagnostics (the SVD of D: S, U); the samples must
+    still carry them: aux S_1..S_3 at each sample equal a separate evaluation of the law there."""
+    m = models["smallsat_cmg"]
+    x0 = m.initial_state(q=_rot([1, 1, 0], 20.0))
+    lp = dict(k0=1.0, K_delta=10.0, inverse="sr", alpha_mode="det", alpha0=0.5)   # (eq. 250: no SVD needed)
+    r = sim.simulate(m, "lyapunov", lp, x0, 2.0, dt=0.01, t_out=0.5)
+    S = np.column_stack([r.aux_(f"S_{i}") for i in (1, 2, 3)])
+    assert np.all(S[:, 0] > 0.1)
+    for k in range(len(r.t)):
+        _, aux = sim.eval_law(m, "lyapunov", lp, r.x[k], t=r.t[k], x0=x0)
+        assert np.allclose(S[k], [aux[f"S_{i}"] for i in (1, 2, 3)], rtol=1e-12, atol=0)
+
+
 def test_driver_slot_tables_are_checked_by_name(models, monkeypatch):
     """runtime/sim.py's IP/DP slot tables are compared with driver.c's own (fx_drv_slots) by
     name and offset, not by count: a shifted or swapped slot is caught."""

@@ -767,6 +767,8 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         stats[9] = (double)rc;
         return DRV_ESETUP;
     }
+    /* in the integration loop the law's diagnostics (S, U: an SVD) are not needed */
+    c->steer.skip_diag = c->cmg.steer.skip_diag = c->ol.steer.skip_diag = 1;
     if (c->fast)
         c->fast = fast_path_ok(c, x0);
     if (c->fast) {
@@ -875,6 +877,7 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         {
             *cc = *c;
             cc->fast = 0;
+            cc->steer.skip_diag = cc->cmg.steer.skip_diag = cc->ol.steer.skip_diag = 0;  /* samples: S, U for aux */
             cc->loop.velocities = FX_FN(velocities_prepared);
             cc->loop.p = cc->pd;
             cc->loop.cl = &cc->cl;

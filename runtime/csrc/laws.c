@@ -240,6 +240,24 @@ static void col3(const double *M, int n, int j, double *c)
     c[2] = M[2 * n + j];
 }
 
+/* The gimbal-angle trigonometry of one law evaluation: A_s, A_t (3 x n) at st->delta, computed
+ * once (by fx_axes, so bit-identical to a fresh evaluation) and handed to every internal user --
+ * state completion, B/D, the torque distribution, eq. 245, eqs. 302-308, J_dot -- instead of
+ * each re-evaluating cos/sin.  Internal functions taking "const fx_axes_cache *ax" accept NULL
+ * and then compute the axes themselves (the public entry points pass NULL). */
+typedef struct {
+    double A_s[3 * FX_NMAX], A_t[3 * FX_NMAX];
+} fx_axes_cache;
+
+static const fx_axes_cache *axes_get(const fx_cluster *cl, const double *delta, const fx_axes_cache *ax,
+                                     fx_axes_cache *local)
+{
+    if (ax)
+        return ax;
+    fx_axes(cl, delta, local->A_s, local->A_t, 0);
+    return local;
+}
+
 static void add_outer(double *J, double w, const double *a, const double *b)
 {
     int i, k;
@@ -248,11 +266,15 @@ static void add_outer(double *J, double w, const double *a, const double *b)
             J[3 * i + k] += w * a[i] * b[k];
 }
 
-int fx_state_complete(const fx_cluster *cl, const double I_body[9], fx_law_state *st)
+static int state_complete_ax(const fx_cluster *cl, const double I_body[9], fx_law_state *st,
+                             const fx_axes_cache *ax)
 {
-    int j, i;
+    fx_axes_cache axl;
+    int j, i, n;
     if (!cluster_ok(cl) || !st || !I_body)
         return FX_EARG;
+    n = cl->n;
+    ax = axes_get(cl, st->delta, ax, &axl);
     for (i = 0; i < 9; ++i)
         st->J[i] = I_body[i];
     zero_n(st->h_c, 3);
@@ -260,7 +282,8 @@ int fx_state_complete(const fx_cluster *cl, const double I_body[9], fx_law_state
         double as[3], at[3];
         const double *ag = cl->a_g[j];
         double Is = I_s_of(cl, j), It = I_t_of(cl, j), Ig = I_g_of(cl, j);
-        axes_j(cl, j, st->delta[j], as, at);
+        col3(ax->A_s, n, j, as);
+        col3(ax->A_t, n, j, at);
         add_outer(st->J, It, at, at);
         switch (cl->kind[j]) {
         case FX_KIND_MW:       /* eq. 216, h_c = A_s h_swa (eq. 217) */
@@ -289,10 +312,18 @@ int fx_state_complete(const fx_cluster *cl, const double I_body[9], fx_law_state
     return FX_OK;
 }
 
-void fx_cluster_Jdot(const fx_cluster *cl, const double *delta, const double *delta_dot, double Jdot[9])
+int fx_state_complete(const fx_cluster *cl, const double I_body[9], fx_law_state *st)
 {
-    int j;
+    return state_complete_ax(cl, I_body, st, 0);
+}
+
+static void Jdot_ax(const fx_cluster *cl, const double *delta, const fx_axes_cache *ax,
+                    const double *delta_dot, double Jdot[9])
+{
+    fx_axes_cache axl;
+    int j, n = cl->n;
     zero_n(Jdot, 9);
+    ax = axes_get(cl, delta, ax, &axl);
     for (j = 0; j < cl->n; ++j) {
         double as[3], at[3], w;
         if (cl->kind[j] == FX_KIND_CMG)
@@ -301,10 +332,16 @@ void fx_cluster_Jdot(const fx_cluster *cl, const double *delta, const double *de
             w = (I_t_of(cl, j) - cl->I_sg[j]) * delta_dot[j];            /* d/dt of eq. 211 */
         else
             continue;                                                    /* MW: J_dot = 0 */
-        axes_j(cl, j, delta[j], as, at);
+        col3(ax->A_s, n, j, as);
+        col3(ax->A_t, n, j, at);
         add_outer(Jdot, w, as, at);
         add_outer(Jdot, w, at, as);
     }
+}
+
+void fx_cluster_Jdot(const fx_cluster *cl, const double *delta, const double *delta_dot, double Jdot[9])
+{
+    Jdot_ax(cl, delta, 0, delta_dot, Jdot);
 }
 
 void fx_quat_dcm(const double q[4], double C[9])
@@ -504,7 +541,7 @@ double fx_smooth(double tau, double t_r)
 /* The bracket of eqs. 232 / 243 / 316 (times k_sm).  with_Jdot: include -1/2 J_dot (w + w_f)
  * (eq. 232; for the CMG split of eq. 236 the term lives in D instead). */
 static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law_state *st,
-                     int with_Jdot, double *v, double *k_sm_out, double *k2_out)
+                     const fx_axes_cache *ax, int with_Jdot, double *v, double *k_sm_out, double *k2_out)
 {
     double e2[3], K1[9], Jw[3], h[3], gq[3], tmp[3], Jwfd[3];
     double k_sm, k2 = 0.0;
@@ -540,7 +577,7 @@ static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_la
         v[i] += pp->k0 * gq[i] - Jwfd[i] - tmp[i];
     if (with_Jdot) {
         double Jd[9], w2[3], Jdw[3];
-        fx_cluster_Jdot(cl, st->delta, st->delta_dot, Jd);
+        Jdot_ax(cl, st->delta, ax, st->delta_dot, Jd);
         for (i = 0; i < 3; ++i)
             w2[i] = st->omega[i] + pp->omega_f[i];
         matvec3(Jd, w2, Jdw);
@@ -590,7 +627,7 @@ int fx_law_lyapunov(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law
         zero_n(hc_dot, 3);
         return FX_ENONFINITE;
     }
-    rc = lyap_core(cl, pp, st, 1, hc_dot, 0, 0);
+    rc = lyap_core(cl, pp, st, 0, 1, hc_dot, 0, 0);
     if (rc)
         zero_n(hc_dot, 3);
     return rc;
@@ -598,10 +635,11 @@ int fx_law_lyapunov(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law
 
 /* ------------------------------------------------------------------ MW */
 
-int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const double hc_dot[3],
-                     double *g_w)
+static int mw_distribute_ax(const fx_cluster *cl, const double *delta, const fx_axes_cache *ax, int dist,
+                            const double hc_dot[3], double *g_w)
 {
-    double A_s[3 * FX_NMAX];
+    double A_s_l[3 * FX_NMAX];
+    const double *A_s;
     int n, i, j, rc;
     if (!cluster_ok(cl) || !g_w)
         return FX_EARG;
@@ -609,7 +647,12 @@ int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const 
     zero_n(g_w, n);
     if (!finite_n(hc_dot, 3) || !finite_n(delta, n))
         return FX_ENONFINITE;
-    fx_axes(cl, delta, A_s, 0, 0);
+    if (ax) {
+        A_s = ax->A_s;
+    } else {
+        fx_axes(cl, delta, A_s_l, 0, 0);
+        A_s = A_s_l;
+    }
     if (dist == FX_DIST_EXACT) {                                        /* eq. 217 */
         if (n != 3)
             return FX_EARG;
@@ -638,8 +681,16 @@ int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const 
     return FX_EARG;
 }
 
-int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st, fx_law_out *out)
+int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const double hc_dot[3],
+                     double *g_w)
 {
+    return mw_distribute_ax(cl, delta, 0, dist, hc_dot, g_w);
+}
+
+static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st,
+                     const fx_axes_cache *ax, fx_law_out *out)
+{
+    fx_axes_cache axl;
     int rc;
     if (!out)
         return FX_EARG;
@@ -650,10 +701,11 @@ int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *
         return FX_EKIND;
     if (!state_finite(cl, st))
         return FX_ENONFINITE;
-    rc = lyap_core(cl, &pp->lyap, st, 1, out->hc_dot, &out->k_sm, &out->k2);
+    ax = axes_get(cl, st->delta, ax, &axl);
+    rc = lyap_core(cl, &pp->lyap, st, ax, 1, out->hc_dot, &out->k_sm, &out->k2);
     if (rc)
         return fail(out, rc);
-    rc = fx_mw_distribute(cl, st->delta, pp->dist, out->hc_dot, out->g_w);
+    rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w);
     if (rc)
         return fail(out, rc);
     out->l_r[0] = out->hc_dot[0];
@@ -662,22 +714,30 @@ int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *
     return FX_OK;
 }
 
+int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st, fx_law_out *out)
+{
+    return law_mw_ax(cl, pp, st, 0, out);
+}
+
 /* ------------------------------------------------------------------ CMG steering */
 
-int fx_cmg_BD(const fx_cluster *cl, const double *delta, const double w[3], int d_mode,
-              double *B, double *D)
+static int cmg_BD_ax(const fx_cluster *cl, const double *delta, const fx_axes_cache *ax, const double w[3],
+                     int d_mode, double *B, double *D)
 {
+    fx_axes_cache axl;
     int j, i, n;
     if (!cluster_ok(cl) || !D)
         return FX_EARG;
     if (d_mode != FX_D_FULL && d_mode != FX_D_APPROX)
         return FX_EARG;
     n = cl->n;
+    ax = axes_get(cl, delta, ax, &axl);
     for (j = 0; j < n; ++j) {
         double as[3], at[3], Ig = I_g_of(cl, j);
         double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
         double atw, asw;
-        axes_j(cl, j, delta[j], as, at);
+        col3(ax->A_s, n, j, as);
+        col3(ax->A_t, n, j, at);
         atw = dot3(at, w);
         asw = dot3(as, w);
         for (i = 0; i < 3; ++i) {
@@ -691,6 +751,25 @@ int fx_cmg_BD(const fx_cluster *cl, const double *delta, const double w[3], int 
     return FX_OK;
 }
 
+int fx_cmg_BD(const fx_cluster *cl, const double *delta, const double w[3], int d_mode,
+              double *B, double *D)
+{
+    return cmg_BD_ax(cl, delta, 0, w, d_mode, B, D);
+}
+
+/* the Gram matrix M = D D^T (3 x 3) of a 3 x N matrix D */
+static void gram3(const double *D, int N, double M[9])
+{
+    int i, j, k;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            double s = 0.0;
+            for (k = 0; k < N; ++k)
+                s += D[i * N + k] * D[j * N + k];
+            M[3 * i + j] = s;
+        }
+}
+
 static double hswr_sq_sum(const fx_cluster *cl)
 {
     double s = 0.0;
@@ -700,22 +779,19 @@ static double hswr_sq_sum(const fx_cluster *cl)
     return s;
 }
 
-double fx_alpha(const fx_cluster *cl, int alpha_mode, double alpha0, double k_sigma, const double *D,
-                int N, const double *S)
+/* fx_alpha with an optional precomputed Gram matrix M = D D^T (NULL: computed here) */
+static double alpha_core(const fx_cluster *cl, int alpha_mode, double alpha0, double k_sigma, const double *D,
+                         int N, const double *S, const double *Mg)
 {
     if (alpha_mode == FX_ALPHA_CONST)
         return alpha0;
     if (alpha_mode == FX_ALPHA_DET) {                                   /* eq. 250 */
         double M[9];
-        int i, j, k;
-        for (i = 0; i < 3; ++i)
-            for (j = 0; j < 3; ++j) {
-                double s = 0.0;
-                for (k = 0; k < N; ++k)
-                    s += D[i * N + k] * D[j * N + k];
-                M[3 * i + j] = s;
-            }
-        return alpha0 * exp(-det3(M));
+        if (!Mg) {
+            gram3(D, N, M);
+            Mg = M;
+        }
+        return alpha0 * exp(-det3(Mg));
     }
     if (alpha_mode == FX_ALPHA_SIGMA) {                                 /* eqs. 277-282 */
         double Sl[3], Ul[9], s33, hh = hswr_sq_sum(cl), sig2;
@@ -735,25 +811,20 @@ double fx_alpha(const fx_cluster *cl, int alpha_mode, double alpha0, double k_si
     return NAN;
 }
 
-int fx_cmg_invert(const double *D, int N, int inverse, double alpha, const double l_r[3],
-                  double *delta_dot_des, double S[3], double U[9])
+double fx_alpha(const fx_cluster *cl, int alpha_mode, double alpha0, double k_sigma, const double *D,
+                int N, const double *S)
 {
-    double Ul[9], Sl[3], Bt[3 * FX_NMAX];
+    return alpha_core(cl, alpha_mode, alpha0, k_sigma, D, N, S, 0);
+}
+
+/* The inversion proper (fx_cmg_invert after its argument checks).  Mg: D D^T or NULL (then
+ * computed here for PINV / SR).  Sl, Ul, Bt: the SVD of D (fx_svd3n, Bt = D^T U), read by SDA
+ * only (may be NULL otherwise).  PINV and SR are direct 3x3 solves: no SVD needed. */
+static int invert_core(const double *D, int N, int inverse, double alpha, const double l_r[3],
+                       double *delta_dot_des, const double *Mg, const double *Sl, const double *Ul,
+                       const double *Bt)
+{
     int i, j, k, rc;
-    if (N < 1 || N > FX_NMAX || !delta_dot_des)
-        return FX_EARG;
-    zero_n(delta_dot_des, N);
-    if (!finite_n(D, 3 * N) || !finite_n(l_r, 3) || !isfinite(alpha))
-        return FX_ENONFINITE;
-    rc = fx_svd3n(D, N, Ul, Sl, 0, Bt);
-    if (rc)
-        return rc;
-    if (S)
-        for (i = 0; i < 3; ++i)
-            S[i] = Sl[i];
-    if (U)
-        for (i = 0; i < 9; ++i)
-            U[i] = Ul[i];
     switch (inverse) {
     case FX_INV_EXACT:                                                  /* eq. 247 */
         if (N != 3)
@@ -767,13 +838,15 @@ int fx_cmg_invert(const double *D, int N, int inverse, double alpha, const doubl
         double M[9], y[3];
         if (inverse == FX_INV_SR && alpha < 0.0)
             return FX_EARG;
-        for (i = 0; i < 3; ++i)
-            for (j = 0; j < 3; ++j) {
-                double s = 0.0;
-                for (k = 0; k < N; ++k)
-                    s += D[i * N + k] * D[j * N + k];
-                M[3 * i + j] = s + ((inverse == FX_INV_SR && i == j) ? alpha : 0.0);
-            }
+        if (Mg) {
+            for (i = 0; i < 9; ++i)
+                M[i] = Mg[i];
+        } else {
+            gram3(D, N, M);
+        }
+        if (inverse == FX_INV_SR)
+            for (i = 0; i < 3; ++i)
+                M[4 * i] += alpha;
         rc = solve3(M, l_r, y);
         if (rc)
             return rc;
@@ -786,6 +859,8 @@ int fx_cmg_invert(const double *D, int N, int inverse, double alpha, const doubl
          * (S33/(S33^2 + alpha))/S33 = 1/(S33^2 + alpha): no division by S33. */
         double wgt[3];
         if (alpha < 0.0)
+            return FX_EARG;
+        if (!Sl || !Ul || !Bt)
             return FX_EARG;
         if (!(Sl[1] > 0.0) || !(Sl[1] * Sl[1] > 1e-300))
             return FX_ESINGULAR;
@@ -806,12 +881,41 @@ int fx_cmg_invert(const double *D, int N, int inverse, double alpha, const doubl
     }
 }
 
-double fx_spc_F(const fx_cluster *cl, const double *delta, const double *delta_dot, double *grad,
-                double *Hdd)
+int fx_cmg_invert(const double *D, int N, int inverse, double alpha, const double l_r[3],
+                  double *delta_dot_des, double S[3], double U[9])
 {
-    double A_s[3 * FX_NMAX], A_t[3 * FX_NMAX], hs[3] = {0.0, 0.0, 0.0}, href2, m[3] = {0.0, 0.0, 0.0};
+    double Ul[9], Sl[3], Bt[3 * FX_NMAX];
+    int i, rc, sda;
+    if (N < 1 || N > FX_NMAX || !delta_dot_des)
+        return FX_EARG;
+    zero_n(delta_dot_des, N);
+    if (!finite_n(D, 3 * N) || !finite_n(l_r, 3) || !isfinite(alpha))
+        return FX_ENONFINITE;
+    sda = (inverse == FX_INV_SDA);
+    if (sda || S || U) {
+        rc = fx_svd3n(D, N, Ul, Sl, 0, sda ? Bt : 0);
+        if (rc)
+            return rc;
+        if (S)
+            for (i = 0; i < 3; ++i)
+                S[i] = Sl[i];
+        if (U)
+            for (i = 0; i < 9; ++i)
+                U[i] = Ul[i];
+    }
+    return invert_core(D, N, inverse, alpha, l_r, delta_dot_des, 0, sda ? Sl : 0, sda ? Ul : 0, sda ? Bt : 0);
+}
+
+static double spc_F_ax(const fx_cluster *cl, const double *delta, const fx_axes_cache *ax,
+                       const double *delta_dot, double *grad, double *Hdd)
+{
+    fx_axes_cache axl;
+    const double *A_s, *A_t;
+    double hs[3] = {0.0, 0.0, 0.0}, href2, m[3] = {0.0, 0.0, 0.0};
     int n = cl->n, i, j;
-    fx_axes(cl, delta, A_s, A_t, 0);
+    ax = axes_get(cl, delta, ax, &axl);
+    A_s = ax->A_s;
+    A_t = ax->A_t;
     href2 = hswr_sq_sum(cl) / n;
     for (j = 0; j < n; ++j)
         for (i = 0; i < 3; ++i)
@@ -836,13 +940,18 @@ double fx_spc_F(const fx_cluster *cl, const double *delta, const double *delta_d
     return 0.5 * dot3(hs, hs) / href2;                                  /* eq. 302 */
 }
 
+double fx_spc_F(const fx_cluster *cl, const double *delta, const double *delta_dot, double *grad,
+                double *Hdd)
+{
+    return spc_F_ax(cl, delta, 0, delta_dot, grad, Hdd);
+}
+
 /* delta_ddot (eq. 244 [+ 311]), omega_dot, g_g (corrected eq. 245) from out->delta_dot_des. */
 static int cmg_finish(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
-                      fx_law_out *out)
+                      const fx_axes_cache *ax, fx_law_out *out)
 {
-    double A_s[3 * FX_NMAX], A_t[3 * FX_NMAX];
+    const double *A_s = ax->A_s, *A_t = ax->A_t;
     int n = cl->n, i, j;
-    fx_axes(cl, st->delta, A_s, A_t, 0);
     for (j = 0; j < n; ++j)                                             /* eq. 244 */
         out->delta_ddot[j] = sp->K_delta[j] * (out->delta_dot_des[j] - st->delta_dot[j]);
     if (sp->spc) {                                                      /* eqs. 309-311 */
@@ -850,7 +959,7 @@ static int cmg_finish(const fx_cluster *cl, const fx_steer_params *sp, const fx_
         double Jw[3], h[3];
         if (!isfinite(sp->zeta) || !isfinite(sp->omega_n) || !isfinite(sp->h_sq))
             return FX_ENONFINITE;
-        out->F = fx_spc_F(cl, st->delta, st->delta_dot, grad, Hdd);
+        out->F = spc_F_ax(cl, st->delta, ax, st->delta_dot, grad, Hdd);
         matvec3(st->J, st->omega, Jw);
         for (i = 0; i < 3; ++i)
             h[i] = Jw[i] + st->h_c[i];
@@ -885,7 +994,7 @@ static int cmg_finish(const fx_cluster *cl, const fx_steer_params *sp, const fx_
          * h_c_dot = -A_t diag(h_swr) delta_dot + A_g I_g delta_ddot (eq. 220). */
         double Jd[9], Jw[3], h[3], rhs[3], t1[3], Jdw[3];
         int rc;
-        fx_cluster_Jdot(cl, st->delta, st->delta_dot, Jd);
+        Jdot_ax(cl, st->delta, ax, st->delta_dot, Jd);
         matvec3(st->J, st->omega, Jw);
         for (i = 0; i < 3; ++i)
             h[i] = Jw[i] + st->h_c[i];
@@ -920,11 +1029,13 @@ static int steer_ok(const fx_steer_params *sp, int n)
     return isfinite(sp->alpha0) && isfinite(sp->k_sigma) && finite_n(sp->K_delta, n);
 }
 
-int fx_cmg_steer(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
-                 const double omega_f[3], const double l_r[3], int d_mode_override, fx_law_out *out)
+static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
+                        const fx_axes_cache *ax, const double omega_f[3], const double l_r[3],
+                        int d_mode_override, fx_law_out *out)
 {
-    double D[3 * FX_NMAX], w[3];
-    int n, i, rc, d_mode;
+    fx_axes_cache axl;
+    double D[3 * FX_NMAX], w[3], M[9], Bt[3 * FX_NMAX];
+    int n, i, rc, d_mode, sda, need_svd, need_gram;
     if (!out)
         return FX_EARG;
     if (!cluster_ok(cl) || !sp || !st || !l_r)
@@ -940,27 +1051,51 @@ int fx_cmg_steer(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_s
         out->l_r[i] = l_r[i];
     }
     d_mode = (d_mode_override >= 0) ? d_mode_override : sp->d_mode;
-    rc = fx_cmg_BD(cl, st->delta, w, d_mode, 0, D);
+    ax = axes_get(cl, st->delta, ax, &axl);
+    rc = cmg_BD_ax(cl, st->delta, ax, w, d_mode, 0, D);
     if (rc)
         return fail(out, rc);
-    /* the SVD is needed by alpha (eq. 282) and SDA; computed always for the diagnostics */
-    rc = fx_svd3n(D, n, out->U, out->S, 0, 0);
-    if (rc)
-        return fail(out, rc);
-    out->alpha = fx_alpha(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S);
+    /* One SVD of D (S, U, Bt = D^T U), shared by alpha (eq. 282), SDA (eqs. 262-263) and the
+     * diagnostics out->S / out->U; skipped when none of them needs it (sp->skip_diag with
+     * PINV / SR / EXACT and alpha of eq. 250 or constant).  One Gram matrix D D^T, shared by
+     * eq. 250 and PINV / SR. */
+    sda = (sp->inverse == FX_INV_SDA);
+    need_svd = !sp->skip_diag || sda || sp->alpha_mode == FX_ALPHA_SIGMA;
+    need_gram = sp->alpha_mode == FX_ALPHA_DET || sp->inverse == FX_INV_PINV || sp->inverse == FX_INV_SR;
+    if (need_svd) {
+        rc = fx_svd3n(D, n, out->U, out->S, 0, sda ? Bt : 0);
+        if (rc)
+            return fail(out, rc);
+    }
+    if (need_gram)
+        gram3(D, n, M);
+    out->alpha = alpha_core(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, need_svd ? out->S : 0,
+                            need_gram ? M : 0);
     if (!isfinite(out->alpha))
         return fail(out, FX_EARG);
-    rc = fx_cmg_invert(D, n, sp->inverse, out->alpha, l_r, out->delta_dot_des, 0, 0);
+    zero_n(out->delta_dot_des, n);
+    if (!finite_n(D, 3 * n) || !finite_n(l_r, 3))
+        return fail(out, FX_ENONFINITE);
+    rc = invert_core(D, n, sp->inverse, out->alpha, l_r, out->delta_dot_des, need_gram ? M : 0,
+                     sda ? out->S : 0, sda ? out->U : 0, sda ? Bt : 0);
     if (rc)
         return fail(out, rc);
-    rc = cmg_finish(cl, sp, st, out);
+    rc = cmg_finish(cl, sp, st, ax, out);
     if (rc)
         return fail(out, rc);
     return FX_OK;
 }
 
-int fx_law_cmg(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st, fx_law_out *out)
+int fx_cmg_steer(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
+                 const double omega_f[3], const double l_r[3], int d_mode_override, fx_law_out *out)
 {
+    return cmg_steer_ax(cl, sp, st, 0, omega_f, l_r, d_mode_override, out);
+}
+
+static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st,
+                      const fx_axes_cache *ax, fx_law_out *out)
+{
+    fx_axes_cache axl;
     double l_r[3], k_sm, k2;
     int rc;
     if (!out)
@@ -972,15 +1107,21 @@ int fx_law_cmg(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state
         return FX_EKIND;
     if (!state_finite(cl, st))
         return FX_ENONFINITE;
-    rc = lyap_core(cl, &pp->lyap, st, 0, l_r, &k_sm, &k2);              /* eq. 243 (+315) */
+    ax = axes_get(cl, st->delta, ax, &axl);
+    rc = lyap_core(cl, &pp->lyap, st, ax, 0, l_r, &k_sm, &k2);          /* eq. 243 (+315) */
     if (rc)
         return fail(out, rc);
-    rc = fx_cmg_steer(cl, &pp->steer, st, pp->lyap.omega_f, l_r, -1, out);
+    rc = cmg_steer_ax(cl, &pp->steer, st, ax, pp->lyap.omega_f, l_r, -1, out);
     if (rc)
         return rc;
     out->k_sm = k_sm;
     out->k2 = k2;
     return FX_OK;
+}
+
+int fx_law_cmg(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st, fx_law_out *out)
+{
+    return law_cmg_ax(cl, pp, st, 0, out);
 }
 
 /* ------------------------------------------------------------------ open loop */
@@ -1015,8 +1156,10 @@ double fx_ol_profile(double tau, double t_man, double t_r)
     return fx_smooth(tau, t_r) * fx_smooth(t_man - tau, t_r) * t_man / (t_man - t_r);
 }
 
-int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st, fx_law_out *out)
+static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st,
+                           const fx_axes_cache *ax, fx_law_out *out)
 {
+    fx_axes_cache axl;
     double r;
     int n, i, j, rc;
     if (!out)
@@ -1031,6 +1174,7 @@ int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_s
         return FX_EARG;
     r = fx_ol_profile(st->t - pp->t_start, pp->t_man, pp->t_r);
     out->k_sm = r;
+    ax = axes_get(cl, st->delta, ax, &axl);
     switch (pp->kind) {
     case FX_OL_DIRECT_MW:                                               /* eq. 332 */
         if (!all_kind(cl, FX_KIND_MW))
@@ -1039,7 +1183,7 @@ int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_s
             return FX_ENONFINITE;
         for (i = 0; i < 3; ++i)
             out->hc_dot[i] = out->l_r[i] = r * (pp->h_final[i] - pp->h_0[i]) / pp->t_man;
-        rc = fx_mw_distribute(cl, st->delta, pp->dist, out->hc_dot, out->g_w);
+        rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w);
         return rc ? fail(out, rc) : FX_OK;
     case FX_OL_SPM: {                                                   /* eqs. 334-335 */
         double e[3], ne, hcd[3];
@@ -1063,7 +1207,7 @@ int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_s
         for (i = 0; i < 3; ++i)
             out->hc_dot[i] = hcd[i];
         if (all_kind(cl, FX_KIND_MW)) {
-            rc = fx_mw_distribute(cl, st->delta, pp->dist, hcd, out->g_w);
+            rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, hcd, out->g_w);
             for (i = 0; i < 3; ++i)
                 out->l_r[i] = hcd[i];
             return rc ? fail(out, rc) : FX_OK;
@@ -1072,7 +1216,7 @@ int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_s
             /* h_c_dot = -A_t diag(h_swr) delta_dot + B delta_ddot (eq. 220): the demand is
              * met through D of eq. 272 (B delta_ddot tolerated, as in Sec. 5.2). */
             double k_sm = out->k_sm;
-            rc = fx_cmg_steer(cl, &pp->steer, st, 0, hcd, FX_D_APPROX, out);
+            rc = cmg_steer_ax(cl, &pp->steer, st, ax, 0, hcd, FX_D_APPROX, out);
             if (rc)
                 return rc;
             for (i = 0; i < 3; ++i)
@@ -1092,11 +1236,11 @@ int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_s
             out->delta_dot_des[j] = r * (pp->delta_final[j] - pp->delta_0[j]) / pp->t_man;
         for (i = 0; i < 3; ++i)
             w[i] = st->omega[i];
-        rc = fx_cmg_BD(cl, st->delta, w, FX_D_APPROX, 0, D);            /* diagnostics only */
+        rc = cmg_BD_ax(cl, st->delta, ax, w, FX_D_APPROX, 0, D);
+        if (!rc && !pp->steer.skip_diag)
+            rc = fx_svd3n(D, n, out->U, out->S, 0, 0);                  /* diagnostics only */
         if (!rc)
-            rc = fx_svd3n(D, n, out->U, out->S, 0, 0);
-        if (!rc)
-            rc = cmg_finish(cl, &pp->steer, st, out);
+            rc = cmg_finish(cl, &pp->steer, st, ax, out);
         if (rc)
             return fail(out, rc);
         for (i = 0; i < 3; ++i) {                                       /* h_c_dot of eq. 220 */
@@ -1112,6 +1256,11 @@ int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_s
     }
 }
 
+int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st, fx_law_out *out)
+{
+    return law_openloop_ax(cl, pp, st, 0, out);
+}
+
 /* ------------------------------------------------------------------ closed-loop adapter */
 
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
@@ -1119,6 +1268,7 @@ int fx_loop_law(void *ctx, double t, const double *x, double *u)
     fx_loop *L = (fx_loop *)ctx;
     const fx_cluster *cl;
     fx_law_state *st;
+    fx_axes_cache ax;              /* the axes at st->delta: once for state completion and law */
     int rc, j, i, g = 0, s = 0;
     if (!L || !L->cl || !cluster_ok(L->cl) || !L->velocities || !u || L->nu < 0)
         return FX_EARG;
@@ -1162,17 +1312,18 @@ int fx_loop_law(void *ctx, double t, const double *x, double *u)
             L->omega_prev[i] = st->omega[i];
         L->have_prev = 1;
     }
-    rc = fx_state_complete(cl, L->I_body, st);
+    fx_axes(cl, st->delta, ax.A_s, ax.A_t, 0);
+    rc = state_complete_ax(cl, L->I_body, st, &ax);
     if (!rc) {
         switch (L->family) {
         case FX_FAM_MW:
-            rc = fx_law_mw(cl, (const fx_mw_params *)L->params, st, &L->out);
+            rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, &ax, &L->out);
             break;
         case FX_FAM_CMG:
-            rc = fx_law_cmg(cl, (const fx_cmg_params *)L->params, st, &L->out);
+            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, &ax, &L->out);
             break;
         case FX_FAM_OPENLOOP:
-            rc = fx_law_openloop(cl, (const fx_ol_params *)L->params, st, &L->out);
+            rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, &ax, &L->out);
             break;
         default:
             rc = FX_EARG;

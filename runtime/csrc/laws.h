@@ -190,6 +190,12 @@ typedef struct {
     int spc;                        /* FX_SPC_*: stationary-platform correction of eq. 311 */
     double zeta, omega_n;           /* eq. 310 */
     double h_sq;                    /* h^2 of eq. 309; <= 0: from the state, |J omega + h_c|^2 */
+    int skip_diag;                  /* 0 (default, zero-initialised): always compute the SVD of D
+                                       for the diagnostics fx_law_out.S / .U.  Non-zero: compute it
+                                       only where the result needs it (FX_INV_SDA, FX_ALPHA_SIGMA);
+                                       otherwise S, U are left 0.  Every other output (delta_dot_des,
+                                       delta_ddot, g_g, alpha, omega_dot, F, dF, ...) is bit-identical
+                                       either way.  For integration steps whose S / U are not read. */
 } fx_steer_params;
 
 /* The matrices of eq. 237: B = A_g I_g (eq. 238), D of eq. 242 (or 272), 3 x N row-major.
@@ -200,7 +206,8 @@ int fx_cmg_BD(const fx_cluster *cl, const double *delta, const double w[3], int 
 double fx_alpha(const fx_cluster *cl, int alpha_mode, double alpha0, double k_sigma, const double *D,
                 int N, const double *S);
 /* delta_dot_des = (inverse of D) l_r; alpha is used by SR and SDA.  S, U (may be NULL) receive
- * the singular values / vectors of D (computed for PINV, SR, SDA; EXACT leaves them 0). */
+ * the singular values / vectors of D (for every mode).  The SVD is computed only for SDA or when
+ * S or U is non-NULL: EXACT, PINV and SR themselves are direct 3x3 solves. */
 int fx_cmg_invert(const double *D, int N, int inverse, double alpha, const double l_r[3],
                   double *delta_dot_des, double S[3], double U[9]);
 /* Stationary-platform function of eq. 302 generalised to unequal rotors,
