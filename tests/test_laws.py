@@ -1755,3 +1755,20 @@ def test_generated_model_if_present(lib, tmp_path, name):
     err = 2 * math.asin(min(1.0, np.linalg.norm(R.G(np.array(qf, float)).T @ q)))
     print(f"{name}: final attitude error {err:.2e} rad after {T} s, {st.naccept} steps, {st.nrhs} rhs")
     assert err < bound, err
+
+
+def test_numpy_constants_equal_laws_h():
+    """runtime/laws_ref.py's mode and kind codes (used by runtime/sim.py to fill the driver's
+    slots) are laws.h's #defines, name for name: every FX_<NAME> integer macro with a laws_ref
+    twin <NAME> has its value, and every integer code of laws_ref has a macro."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parent.parent / "runtime" / "csrc" / "laws.h").read_text()
+    macros = {m.group(1): int(m.group(2)) for m in re.finditer(r"#define\s+FX_(\w+)\s+(-?\d+)\b", text)}
+    codes = {k: v for k, v in vars(R).items() if re.fullmatch(r"[A-Z][A-Z0-9_]*", k) and type(v) is int}
+    assert len(codes) >= 30
+    missing = sorted(set(codes) - set(macros))
+    assert not missing, f"laws_ref codes without a laws.h macro: {missing}"
+    differ = {k: (codes[k], macros[k]) for k in codes if codes[k] != macros[k]}
+    assert not differ, differ
