@@ -1127,7 +1127,10 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     scen = Scenario(name=f"{model.name}_{law}", title=f"{model.name}: {law} (custom run)", spacecraft=model.name,
                     figures="custom", runs=(run,), t_final=t_final, initial=kw, dt=dt, out_dt=float(t_out))
     files += [p.name for p in plots.plot_scenario(scen, model, {law: RunData(run, r, s, m)}, d)]
+    integ = {k: (float(r.stats[k]) if r.stats[k] is not None and k != "method" else r.stats[k])
+             for k in ("method", "dt", "rtol", "atol")}
+    integ.update(steps=r.stats["steps"], rhs_calls=r.stats["rhs_calls"], law_calls=r.stats["law_calls"])
     summ = Summary(spacecraft=model.name, law=law, t_final_s=t_final, out=str(d), metrics=m,
-                   law_params=r.law_params, model_overrides=mparams, initial=kw, files=files)
+                   law_params=r.law_params, model_overrides=mparams, initial=kw, integrator=integ, files=files)
     write_json(d / "summary.json", dict(summ))
     return summ

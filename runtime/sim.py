@@ -577,14 +577,17 @@ def check_slot_tables(lib) -> None:
     and the dp offsets, from the one X-macro list that also makes its enums), by name."""
     f = lib.fx_drv_slots
     f.restype = ctypes.c_char_p
-    f.argtypes = [ctypes.c_int, _IP_T]
-    ip_names = f(0, None).decode().split()
-    off = (ctypes.c_int * (len(DP) + 1))()
-    dp_names = f(1, off).decode().split()
+    f.argtypes = [ctypes.c_int, _IP_T, ctypes.c_int, _IP_T]
+    count = ctypes.c_int(0)
+    ip_names = f(0, None, 0, ctypes.byref(count)).decode().split()
+    f(1, None, 0, ctypes.byref(count))                  # the number of dp offsets (names + end)
+    off = (ctypes.c_int * max(count.value, 1))()
+    dp_names = f(1, off, count.value, None).decode().split()
     c_ip = {n: i for i, n in enumerate(ip_names)}
-    c_dp = {n: off[i] for i, n in enumerate(dp_names)} if len(dp_names) == len(DP) else {}
-    if c_ip != IP or c_dp != DP or (c_dp and off[len(DP)] != N_DP):
-        raise RuntimeError(f"driver slot tables differ from runtime/sim.py: C ip {c_ip}, dp {c_dp} (n {off[len(DP)]}); "
+    c_dp = {n: off[i] for i, n in enumerate(dp_names)} if count.value == len(dp_names) + 1 else {}
+    c_n = off[count.value - 1] if count.value else -1
+    if c_ip != IP or c_dp != DP or c_n != N_DP:
+        raise RuntimeError(f"driver slot tables differ from runtime/sim.py: C ip {c_ip}, dp {c_dp} (n {c_n}); "
                            f"Python ip {IP}, dp {DP} (n {N_DP})")
 
 
@@ -611,7 +614,7 @@ def _bind(model: LoadedModel):
                        _DP_T, ctypes.c_long]
         ls, ln = L.fx_drv_law_setup, L.fx_drv_law_next
         ls.restype = ln.restype = ctypes.c_int
-        ls.argtypes = [_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, _DP_T, ctypes.c_long]
+        ls.argtypes = [_DP_T, _DP_T, _DP_T, _IP_T, _DP_T, _DP_T, ctypes.c_long, _IP_T]
         ln.argtypes = [ctypes.c_double, _DP_T, _DP_T, _DP_T, ctypes.c_int, _DP_T]
         model._drv_law = (ls, ln)
         ws = L.fx_drv_work_size
@@ -670,28 +673,33 @@ def _cvodes_integrator(model: LoadedModel, h: float, grid, rtol: float, atol: fl
     p = ca.SX.sym("p", model.np)
     dae = {"x": ca.vertcat(x, W), "p": ca.vertcat(u, p),
            "ode": ca.vertcat(fns["rhs"](x, u, p), fns["power"](x, u, p))}
-    opts = {"abstol": float(atol), "reltol": float(rtol), "max_num_steps": int(max(1, min(max_steps, 2**31 - 1)))}
+    opts = {"abstol": float(atol), "reltol": float(rtol)}
+    if max_steps > 0:                        # else CVODES's default (500 per call)
+        opts["max_num_steps"] = int(min(max_steps, 2**31 - 1))
     tf = h if grid is None else [float(g) for g in grid]
     return ca.integrator(f"{model.name}_cvodes", "cvodes", dae, 0.0, tf, opts)
 
 
 def _run_cvodes(model: LoadedModel, pk: PackedLaw, x0, t0, dt, nsteps, every, dp5o, T, X, U, Y, TV, AUX,
-                prog, pe, stats) -> int:
+                prog, pe, stats) -> tuple[int, str]:
     """``method='cvodes'``: a sampled-data loop.  The law (compiled, with its memory kept
     between calls: fx_drv_law_setup / fx_drv_law_next of driver.c) is evaluated at the control
     times t0 + k dt and its inputs held over [t_k, t_k + dt] (zero-order hold, as
     ``hold='step'`` with RK4); CVODES integrates each interval to its tolerances.  Without a
-    law (free motion) one CVODES call covers the whole sample grid.  Return codes as
-    fx_drv_run (-8: CVODES failed).  Python runs once per control interval, not per step."""
+    law (free motion) one CVODES call covers the whole sample grid.  ``max_steps`` (> 0) bounds
+    the CVODES steps of the whole run (and of each call).  Returns (code, CVODES's message):
+    codes as fx_drv_run, -8 CVODES failed.  Python runs once per control interval, not per step."""
     ls, ln = model._drv_law
     nx, nu = model.nx, model.nu
     naux = AUX.shape[1]
     stats[:] = 0.0
     lawwork = np.zeros(model._drv_work[0])
-    rc = ls(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), _p(lawwork), lawwork.size)
+    setup_rc = ctypes.c_int(0)
+    rc = ls(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), _p(lawwork), lawwork.size,
+            ctypes.byref(setup_rc))
     if rc:
-        stats[9] = float(rc)
-        return int(rc)
+        stats[9] = float(setup_rc.value)
+        return int(rc), ""
     p = np.asarray(model.params, float)
     rtol, atol, max_steps = float(dp5o[0]), float(dp5o[1]), int(dp5o[5])
     free = pk.ip[IP["FAMILY"]] == FAM_NONE
@@ -699,7 +707,6 @@ def _run_cvodes(model: LoadedModel, pk: PackedLaw, x0, t0, dt, nsteps, every, dp
     u = np.zeros(max(nu, 1))
     aux = np.zeros(naux)
     rows = nsteps // every + 1
-    stats[8] = 0
 
     def law(t, xk) -> int:
         r = ln(float(t), _p(np.ascontiguousarray(xk)), _p(u), _p(aux), naux, _p(lawwork))
@@ -723,50 +730,55 @@ def _run_cvodes(model: LoadedModel, pk: PackedLaw, x0, t0, dt, nsteps, every, dp
             TV[k] = np.nan
         stats[8] = k + 1
 
-    def add(I):
+    def add(I) -> bool:
+        """Accumulate one call's statistics; False once the step budget is spent."""
         st = I.stats()
         stats[0] += float(st.get("nsteps", 0))
         stats[1] += float(st.get("nsteps", 0))
+        stats[2] += float(st.get("netfails", 0)) + float(st.get("nncfails", 0))
         stats[3] += float(st.get("nfevals", 0))
+        return not (max_steps > 0 and stats[0] > max_steps)
 
+    stats[5] = t0
     if law(t0, z[:nx]):
-        stats[5] = t0
-        return -6
+        return -6, ""
     sample(0, t0, z)
     if free:
         I = _cvodes_integrator(model, dt, dt * every * np.arange(1, rows), rtol, atol, max_steps)
         try:
             Z = np.asarray(I(x0=z, p=np.concatenate([u[:nu], p]))["xf"]).T
         except RuntimeError as e:
-            stats[5] = t0
-            model._cvodes_error = str(e)
-            return -8
-        add(I)
+            return -8, str(e)
+        if not add(I):
+            return -3, ""
         for k in range(1, rows):
-            law(t0 + k * every * dt, Z[k - 1, :nx])
-            sample(k, t0 + k * every * dt, Z[k - 1])
-        stats[5] = T[rows - 1]
-        return 0 if np.all(np.isfinite(Z)) else -7
+            t = t0 + k * every * dt
+            if not np.all(np.isfinite(Z[k - 1])):
+                return -7, ""
+            if law(t, Z[k - 1, :nx]):
+                return -6, ""
+            sample(k, t, Z[k - 1])
+            stats[5] = t
+        return 0, ""
     I = _cvodes_integrator(model, dt, None, rtol, atol, max_steps)
     for k in range(1, nsteps + 1):
         try:
             z = np.asarray(I(x0=z, p=np.concatenate([u[:nu], p]))["xf"]).reshape(-1)
         except RuntimeError as e:
-            stats[5] = t0 + (k - 1) * dt
-            model._cvodes_error = str(e)
-            return -8
-        add(I)
+            return -8, str(e)
+        if not add(I):
+            return -3, ""
+        if not np.all(np.isfinite(z)):
+            return -7, ""
         t = t0 + k * dt
         stats[5] = t
-        if not np.all(np.isfinite(z)):
-            return -7
         if law(t, z[:nx]):
-            return -6
+            return -6, ""
         if k % every == 0:
             sample(k // every, t, z)
         if prog is not None and k % pe == 0 and k < nsteps and prog(t, k):
-            return -100
-    return 0
+            return -100, ""
+    return 0, ""
 
 
 class _Progress:
@@ -848,6 +860,9 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     if method in ("rk4", "cvodes"):
         if method == "rk4" and (rtol is not None or atol is not None):
             raise UsageError("rtol/atol are for method='dp54' or 'cvodes'; RK4 takes dt")
+        if method == "cvodes" and str((law_params or {}).get("hold", "step")) != "step":
+            raise UsageError("hold: with method='cvodes' the law is sampled every dt and held (hold='step'); "
+                             f"hold={(law_params or {})['hold']!r} does not apply")
         if method == "cvodes":
             dp5o[:] = [1e-8 if rtol is None else _num("rtol", rtol), 1e-10 if atol is None else _num("atol", atol),
                        0.0, 0.0, 0.0, float(max_steps)]
@@ -886,7 +901,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
         pe = progress_every or max(every, (max(nsteps // 100, 1) // every) * every)
     else:
         if dt is not None:
-            raise UsageError("dt is for method='rk4'; DP5 takes rtol/atol")
+            raise UsageError("dt is for method='rk4' or 'cvodes'; DP5 takes rtol/atol")
         dp5o[:] = [1e-8 if rtol is None else _num("rtol", rtol), 1e-10 if atol is None else _num("atol", atol),
                    0.0, 0.0, 0.0, float(max_steps)]
         if not (dp5o[0] > 0 and dp5o[1] > 0):
@@ -923,9 +938,10 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     prog = _Progress(progress, t0, t_final, label or f"{model.name}/{law}")
     cb = PROGRESS_FN(prog) if progress else PROGRESS_FN()
     wall = time.perf_counter()
+    cv_msg = ""
     if method == "cvodes":
-        rc = _run_cvodes(model, pk, x0, t0, dt, nsteps, every, dp5o, T, X, U, Y, TV, AUX, prog if progress else None,
-                         int(pe), stats)
+        rc, cv_msg = _run_cvodes(model, pk, x0, t0, dt, nsteps, every, dp5o, T, X, U, Y, TV, AUX,
+                                 prog if progress else None, int(pe), stats)
     else:
         work = np.zeros(model._drv_work[1])
         rc = run(_p(model.params), _p(pk.I_body), _p(pk.cl), _pi(pk.ip), _p(pk.dp), 0 if method == "rk4" else 1,
@@ -959,6 +975,6 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
         if rc == -101:
             msg += f" (law code {int(stats[9])}: {LAW_ERRORS.get(int(stats[9]), '')})"
         if rc == -8:
-            msg += f": {getattr(model, '_cvodes_error', '')[-600:]}"
+            msg += f": {cv_msg[-600:]}"
         raise SimulationError(f"{model.name}/{law}: simulation stopped at t = {stats[5]:.6g} s: {msg}", res)
     return res

@@ -93,6 +93,38 @@ def test_bad_arguments(models):
         sim.simulate(m, "none", {}, x0, 1.0, dt=0.3, method="cvodes")
     with pytest.raises(UsageError, match="method must be"):
         sim.simulate(m, "none", {}, x0, 1.0, method="cvode")
+    with pytest.raises(UsageError, match="hold"):
+        sim.simulate(m, "lyapunov", dict(k0=1.0, hold="stage"), x0, 1.0, method="cvodes")
+
+
+def test_limits_and_setup_errors(models):
+    """max_steps bounds the CVODES steps of the whole run (-3, with the samples so far); a law
+    the cluster cannot fly is refused at set-up with the law's own code, as with RK4."""
+    m = models["smallsat_cmg"]
+    x0 = m.initial_state(q=[np.cos(0.1), np.sin(0.1), 0.0, 0.0])
+    lp = dict(k0=5.0, K_delta=10.0, inverse="sr", alpha0=0.5)
+    with pytest.raises(sim.SimulationError, match="maximum number of steps") as ei:
+        sim.simulate(m, "lyapunov", lp, x0, 3.0, dt=0.01, t_out=0.1, method="cvodes", rtol=1e-10, atol=1e-12,
+                     max_steps=400)
+    part = ei.value.result
+    assert 0.1 <= part.t[-1] < 3.0 and part.stats["steps"] > 400
+    # a slot the driver's set-up rejects (an unknown law family, past runtime/sim.py's checks):
+    # both paths report the set-up's own code (2: bad argument)
+    real = sim.pack_law
+
+    def tampered(*a, **k):
+        pk = real(*a, **k)
+        pk.ip[sim.IP["FAMILY"]] = 7
+        return pk
+
+    msgs = []
+    for meth in ("rk4", "cvodes"):
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(sim, "pack_law", tampered)
+            with pytest.raises(sim.SimulationError, match="law set-up rejected") as ei:
+                sim.simulate(m, "lyapunov", lp, x0, 1.0, method=meth)
+        msgs.append(str(ei.value).split("law set-up rejected", 1)[1])
+    assert msgs[0] == msgs[1] and "law code 2" in msgs[0], msgs
 
 
 def test_cli_method(tmp_path):
@@ -107,6 +139,9 @@ def test_cli_method(tmp_path):
     assert p.returncode == 0, p.stderr
     s = json.loads((tmp_path / "smallsat_mw_lyapunov" / "summary.json").read_text())
     assert s["t_final_s"] == 2.0
+    integ = s["integrator"]
+    assert integ["method"] == "cvodes" and integ["rtol"] == 1e-9 and integ["dt"] == 0.01
+    assert integ["law_calls"] == 201 and integ["rhs_calls"] > integ["steps"] > 0
     p = subprocess.run(base + ["--method", "dp54", "--set", "dt=0.1"], capture_output=True, text=True)
     assert p.returncode == 2 and "dt" in p.stderr
     p = subprocess.run(base + ["--set", "rtol=1e-9"], capture_output=True, text=True)

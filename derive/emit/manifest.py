@@ -73,14 +73,16 @@ def input_structure(model) -> list[dict]:
     import sympy as sp
 
     vel = {v.symbol: k for k, v in enumerate(model.velocities)}
+    power = sp.sympify(model.power)
+    # the driver computes power = sum u_i vbar_k: only if nothing of it is free of u
+    power_is_conjugate_sum = sp.expand(power.subs({u.symbol: 0 for u in model.inputs})) == 0
     out = []
     for u in model.inputs:
         col = model.xdot.diff(u.symbol)
         nz = [k for k in range(col.rows) if col[k] != 0]
-        adds = nz[0] if (len(nz) == 1 and sp.simplify(col[nz[0]] - 1) == 0
-                         and not col.diff(u.symbol).free_symbols and all(col[k] == 0 or k in nz for k in range(col.rows))) else None
-        dP = sp.sympify(model.power).diff(u.symbol)
-        conj = vel.get(dP) if dP in vel and sp.sympify(dP).diff(u.symbol) == 0 else None
+        adds = nz[0] if (len(nz) == 1 and sp.simplify(col[nz[0]] - 1) == 0) else None
+        dP = power.diff(u.symbol)
+        conj = vel.get(dP) if (power_is_conjugate_sum and dP in vel) else None
         out.append({"adds_to_state": adds, "power_conjugate": conj})
     return out
 

@@ -8,11 +8,17 @@
  * W(t) = int_0^t power(x, u) dt (seed eqs. 105-108: dE/dt = power), integrated by the same
  * stages as x, so that E(t) - E(0) - W(t) measures the integration error alone.
  *
- * The law and its parameters arrive as flat arrays whose slots are the enums below; the
- * Python side (runtime/sim.py) mirrors them and checks them with fx_drv_layout().
+ * The parameters are prepared once per run (<name>_prepare) and every stage calls
+ * <name>_rhs_prepared / <name>_velocities_prepared; power (when an input has no conjugate
+ * velocity), outputs and energy at the samples take the raw p.
+ *
+ * The law and its parameters arrive as flat arrays whose slots are the X-macro lists below;
+ * the Python side (runtime/sim.py) mirrors them and checks them by name with fx_drv_slots()
+ * (sizes with fx_drv_layout()).  fx_drv_law_setup / fx_drv_law_next run the law alone with its
+ * memory kept between calls (runtime/sim.py's CVODES loop); fx_drv_eval_law is one fresh call.
  *
  * No allocation: all memory is the caller's.  fx_drv_work_size(run) gives the number of
- * doubles of the work buffer fx_drv_run (run = 1) or fx_drv_eval_law (run = 0) needs.
+ * doubles of the work buffer fx_drv_run (run = 1) or the law alone (run = 0) needs.
  */
 #include <math.h>
 #include <stddef.h>
@@ -165,14 +171,20 @@ void fx_info(int *dims)
 static const int dp_offsets[] = {FX_DP_SLOTS(FX_DP_OFF) DP_N};
 
 /* The slot tables: table 0 the ip names in order (offset = position), table 1 the dp names,
- * whose offsets go to off[] (one per name, then DP_N; off may be 0). */
-const char *fx_drv_slots(int table, int *off)
+ * whose offsets go to off[] (one per name, then DP_N) if off holds noff >= that many ints;
+ * *count (may be 0) receives that number.  Returns 0 for an unknown table. */
+const char *fx_drv_slots(int table, int *off, int noff, int *count)
 {
+    const int n = (int)(sizeof dp_offsets / sizeof dp_offsets[0]);
+    if (count)
+        *count = table == 0 ? IP_N : n;
     if (table == 0)
         return FX_IP_SLOTS(FX_IP_NAME);
-    if (off) {
-        size_t i;
-        for (i = 0; i < sizeof dp_offsets / sizeof dp_offsets[0]; ++i)
+    if (table != 1)
+        return 0;
+    if (off && noff >= n) {
+        int i;
+        for (i = 0; i < n; ++i)
             off[i] = dp_offsets[i];
     }
     return FX_DP_SLOTS(FX_DP_NAME);
@@ -693,13 +705,20 @@ int fx_drv_eval_law(const double *p, const double *I_body, const double *clf, co
  * (fx_drv_work_size(0) doubles), then fx_drv_law_next at each control time, in increasing t.
  * The work buffer holds the whole law context (no pointer to the caller's p is kept). */
 int fx_drv_law_setup(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
-                     double *work, long nwork)
+                     double *work, long nwork, int *setup_rc)
 {
     drv_ctx *c = (drv_ctx *)(void *)work;
+    int rc;
+    if (setup_rc)
+        *setup_rc = 0;
     if (!work || nwork < fx_drv_work_size(0))
         return DRV_EALLOC;
-    if (setup(c, p, I_body, clf, ip, dp))
+    rc = setup(c, p, I_body, clf, ip, dp);
+    if (rc) {
+        if (setup_rc)
+            *setup_rc = rc;            /* the law's / model's own code, as stats[9] of fx_drv_run */
         return DRV_ESETUP;
+    }
     c->fast = 0;
     return FX_OK;
 }

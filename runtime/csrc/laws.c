@@ -1066,6 +1066,9 @@ static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const f
         rc = fx_svd3n(D, n, out->U, out->S, 0, sda ? Bt : 0);
         if (rc)
             return fail(out, rc);
+    } else {
+        zero_n(out->S, 3);                     /* skipped diagnostics read 0, not a stale value */
+        zero_n(out->U, 9);
     }
     if (need_gram)
         gram3(D, n, M);
@@ -1239,6 +1242,10 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
         rc = cmg_BD_ax(cl, st->delta, ax, w, FX_D_APPROX, 0, D);
         if (!rc && !pp->steer.skip_diag)
             rc = fx_svd3n(D, n, out->U, out->S, 0, 0);                  /* diagnostics only */
+        else if (!rc) {
+            zero_n(out->S, 3);
+            zero_n(out->U, 9);
+        }
         if (!rc)
             rc = cmg_finish(cl, &pp->steer, st, ax, out);
         if (rc)
