@@ -44,6 +44,23 @@ def test_every_run_packs(name):
         assert aux["rc"] == 0 and np.all(np.isfinite(u)), (name, run.label, aux["rc"])
 
 
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_every_scenario_conserves_momentum_and_balances_energy(name):
+    """No scenario applies an external load (the laws act through the devices' internal
+    torques): the inertial angular momentum R(q) h stays constant and E(t) - E(0) equals the
+    work of the inputs, int power dt (seed eqs. 105-108), to the integrator's accuracy, in
+    every run of every scenario."""
+    scen, model, data = scenarios.run_scenario(name)
+    assert set(data) == {r.label for r in scen.runs}
+    for label, rd in data.items():
+        ext = [model.input_index(f"{f}_{a}") for f in ("g_e", "f_e") for a in "xyz"]
+        assert np.all(rd.result.u[:, ext] == 0.0), label                   # no external torque or force
+        m = rd.m
+        assert m["inertial_momentum_drift_rel"] < 1e-12, (label, m["inertial_momentum_drift_rel"])
+        assert m["energy_balance_residual_rel"] < 1e-9, (label, m["energy_balance_residual_rel"])
+        assert np.ptp(rd.result.W) > 0.0, label                  # the inputs did work
+
+
 def test_table_values_reach_the_runs():
     s = scenarios.SCENARIOS["fig4_sda_vs_sr"]
     for run in s.runs:
