@@ -200,6 +200,18 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
     return H
 
 
+def _tip_value(i: int) -> sp.Integer:
+    """psi_i(l) of the assumed mode i (seed eq. 326): 2 (-1)^(i+1) exactly (derive.modes.phi_tip,
+    computed there from the shape to double precision)."""
+    from .modes import phi_tip
+
+    v = phi_tip(i)
+    k = int(round(v))
+    if abs(v - k) > 1e-9:                   # pragma: no cover -- the shapes of eq. 326 end at +-2
+        raise ValueError(f"tip value of mode {i} is {v!r}, not an integer")
+    return sp.Integer(k)
+
+
 def derive(sc) -> Model:
     """Build the first-principles model of a spacecraft (:class:`derive.spec.Spacecraft`)."""
     params: list[Var] = []
@@ -417,6 +429,9 @@ def derive(sc) -> Model:
     outs += [(f"J_{AXES[i]}{AXES[k]}", J[i, k], "kg m^2", "inertia-like matrix of h = J omega + h_c")
              for i, k in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
     outs += [(f"V_app_{a.index}", V_apps[a.index - 1], "J", "strain energy of the appendage") for a in apps]
+    outs += [(f"w_tip_{a.index}", sum((_tip_value(k) * nu for k, nu in enumerate(a.nu, start=1)), sp.Integer(0)),
+              "m", "tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)")
+             for a in apps]
     outs += [("E", E, "J", "balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)")]
     model.outputs = outs
     return model

@@ -181,10 +181,7 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
         s["V_total"] = s["V_app"].sum(axis=1)
         s["nu"] = [np.stack([r.state(f"nu_{k}_{i}") for i in range(1, model.modes[k - 1] + 1)], axis=1)
                    for k in range(1, na + 1)]
-        from derive.modes import phi_tip
-
-        tips = [phi_tip(i) for i in range(1, max(model.modes) + 1)]
-        s["tip"] = np.stack([nu @ np.array(tips[:nu.shape[1]]) for nu in s["nu"]], axis=1)
+        s["tip"] = np.stack([r.output(f"w_tip_{k}") for k in range(1, na + 1)], axis=1)   # generated output
         s["nu1"] = np.stack([nu[:, 0] for nu in s["nu"]], axis=1)
     aux = r.aux
     s["l_r"] = aux[:, 0:3]

@@ -113,3 +113,19 @@ def test_seed_typos_are_transcribed_as_printed():
     _, rhs = ch4.eq_124(v, w, b, r0, np.array([0, 0, 1.0]), 0.5, 2.0, lambda x: 0 * x)
     mb, cb, _ = ch4.beam_rigid_moments(b, r0, 0.5, 2.0)
     assert rhs == pytest.approx(mb * v @ np.cross(w, cb))                                   # m_beam factor kept
+
+
+def test_random_spacecraft_are_physical_bodies():
+    """The check's random spacecraft pass every rule of the spacecraft file (derive.rules via
+    derive.spec), incl. the mass-centre rule: a random hub whose first moment made the inertia
+    about its mass centre impossible once stopped the full check (`flexmex run`)."""
+    import numpy as np
+
+    from derive.check.equations_ch34 import STRUCTURES, random_spec
+    from derive.spec import spacecraft_from_dict
+
+    rng = np.random.default_rng(2026)
+    for key, (kinds, modes) in sorted(STRUCTURES.items()):
+        for _ in range(200):
+            sc = spacecraft_from_dict(random_spec(rng, kinds, modes), "<random>")
+            assert sc.hub.mass > 0

@@ -460,6 +460,23 @@ def test_sampled_law_diagnostics_are_computed(models):
         assert np.allclose(S[k], [aux[f"S_{i}"] for i in (1, 2, 3)], rtol=1e-12, atol=0)
 
 
+def test_tip_deflection_output_is_the_mode_shapes_at_the_tip(models):
+    """Output w_tip_k of the generated code = sum_i psi_i(l) nu_k,i with psi_i(l) evaluated from
+    the shapes of eq. 326 (derive.modes.phi at xi = 1: +2, -2, ...), at a random state."""
+    from derive.modes import phi
+
+    m = models["hubble"]
+    rng = np.random.default_rng(3)
+    nu = 0.05 * rng.normal(size=sum(m.modes))
+    x = m.initial_state(nu=nu)
+    y = m.outputs(x)
+    for k, nk in enumerate(m.modes, start=1):
+        nuk = [x[m.state_index(f"nu_{k}_{i}")] for i in range(1, nk + 1)]
+        want = sum(phi(i, 1.0) * v for i, v in enumerate(nuk, start=1))
+        assert abs(want) > 1e-3
+        assert y[m.output_index(f"w_tip_{k}")] == pytest.approx(want, rel=1e-12, abs=1e-15)
+
+
 def test_driver_slot_tables_are_checked_by_name(models, monkeypatch):
     """runtime/sim.py's IP/DP slot tables are compared with driver.c's own (fx_drv_slots) by
     name and offset, not by count: a shifted or swapped slot is caught."""

@@ -90,17 +90,22 @@ def _rotation(rng) -> np.ndarray:
 
 
 def random_spec(rng, kinds, modes) -> dict:
-    """A random spacecraft dict in the spec's TOML format (see derive/spec.py)."""
+    """A random spacecraft dict in the spec's TOML format (see derive/spec.py).
+
+    The hub is a physical body: the random principal moments (triangle inequality) are its
+    inertia about its own mass centre, moved to the body origin by the parallel-axis theorem,
+    I = I_c + (|c|^2 1 - c c^T)/m, so that the file passes derive.rules' mass-centre rule."""
     I1, I2 = rng.uniform(5.0, 60.0, size=2)
     I3 = rng.uniform(abs(I1 - I2) + 0.5, I1 + I2 - 0.5)
     Rm = _rotation(rng)
-    Ihub = Rm @ np.diag([I1, I2, I3]) @ Rm.T
-    Ihub = 0.5 * (Ihub + Ihub.T)
+    Ic = Rm @ np.diag([I1, I2, I3]) @ Rm.T
     mass = float(rng.uniform(20.0, 200.0))
+    c = rng.uniform(-1, 1, size=3) * 0.05 * mass
+    Ihub = Ic + (float(c @ c) * np.eye(3) - np.outer(c, c)) / mass
+    Ihub = 0.5 * (Ihub + Ihub.T)
     d = {
         "name": "rnd",
-        "hub": {"mass": mass, "inertia": Ihub.tolist(),
-                "first_moment": (rng.uniform(-1, 1, size=3) * 0.05 * mass).tolist()},
+        "hub": {"mass": mass, "inertia": Ihub.tolist(), "first_moment": c.tolist()},
     }
     devs = []
     for j, kind in enumerate(kinds, start=1):

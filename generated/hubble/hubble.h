@@ -59,7 +59,7 @@
  *   hubble_velocities           5035  (prepare + velocities_prepared)
  *   hubble_energy               6719
  *   hubble_power                5054
- *   hubble_outputs              7697
+ *   hubble_outputs              7715
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H
@@ -68,7 +68,7 @@
 #define HUBBLE_NU 10       /* inputs u */
 #define HUBBLE_NP 130       /* parameters p */
 #define HUBBLE_NV 22       /* velocities vbar */
-#define HUBBLE_NY 35       /* outputs y */
+#define HUBBLE_NY 41       /* outputs y */
 #define HUBBLE_NPD 645     /* prepared parameters pd (hubble_prepare) */
 #define HUBBLE_NWORK 667 /* doubles of scratch memory every function needs */
 
@@ -223,7 +223,13 @@ extern const char *const hubble_output_names[HUBBLE_NY];
  *    31  V_app_4  [J]  strain energy of the appendage
  *    32  V_app_5  [J]  strain energy of the appendage
  *    33  V_app_6  [J]  strain energy of the appendage
- *    34  E  [J]  balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)
+ *    34  w_tip_1  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    35  w_tip_2  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    36  w_tip_3  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    37  w_tip_4  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    38  w_tip_5  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    39  w_tip_6  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    40  E  [J]  balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)
  * Parameters p (defaults from the source file):
  *     0  m = 10788.0  [kg]  hub mass (devices' masses included, seed eq. 2)
  *     1  c_x = 0.0  [kg m]  hub first mass moment about the body origin, x component

@@ -55,7 +55,7 @@
  *   smallsat_mw_velocities           2743  (prepare + velocities_prepared)
  *   smallsat_mw_energy               3677
  *   smallsat_mw_power                2760
- *   smallsat_mw_outputs              4203
+ *   smallsat_mw_outputs              4212
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
@@ -64,7 +64,7 @@
 #define SMALLSAT_MW_NU 9       /* inputs u */
 #define SMALLSAT_MW_NP 82       /* parameters p */
 #define SMALLSAT_MW_NV 15       /* velocities vbar */
-#define SMALLSAT_MW_NY 25       /* outputs y */
+#define SMALLSAT_MW_NY 28       /* outputs y */
 #define SMALLSAT_MW_NPD 303     /* prepared parameters pd (smallsat_mw_prepare) */
 #define SMALLSAT_MW_NWORK 318 /* doubles of scratch memory every function needs */
 
@@ -184,7 +184,10 @@ extern const char *const smallsat_mw_output_names[SMALLSAT_MW_NY];
  *    21  V_app_1  [J]  strain energy of the appendage
  *    22  V_app_2  [J]  strain energy of the appendage
  *    23  V_app_3  [J]  strain energy of the appendage
- *    24  E  [J]  balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)
+ *    24  w_tip_1  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    25  w_tip_2  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    26  w_tip_3  [m]  tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)
+ *    27  E  [J]  balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)
  * Parameters p (defaults from the source file):
  *     0  m = 100.0  [kg]  hub mass (devices' masses included, seed eq. 2)
  *     1  c_x = 0.0  [kg m]  hub first mass moment about the body origin, x component
