@@ -9,6 +9,14 @@ import numpy as np
 import sympy as sp
 
 
+def _arr(a) -> np.ndarray:
+    """a as a float array, or a complex one: the check differentiates these functions by the
+    complex step (f(x + i h dx) has imaginary part h f'(x) dx to rounding), so complex inputs
+    must pass through (every model expression is analytic: polynomials, sin, cos, solve)."""
+    a = np.asarray(a)
+    return a.astype(complex if np.iscomplexobj(a) else float, copy=False)
+
+
 class NumericModel:
     def __init__(self, model):
         self.model = model
@@ -33,12 +41,15 @@ class NumericModel:
 
     # ---- plumbing ----------------------------------------------------------------------
     def _call(self, f, x, u=None, p=None, vbar=None):
-        x = np.asarray(x, float)
-        u = np.zeros(self.nu) if u is None else np.asarray(u, float)
-        p = self.default_params() if p is None else np.asarray(p, float)
-        vbar = np.zeros(self.nv) if vbar is None else np.asarray(vbar, float)
+        x = _arr(x)
+        u = np.zeros(self.nu) if u is None else _arr(u)
+        p = self.default_params() if p is None else _arr(p)
+        vbar = np.zeros(self.nv) if vbar is None else _arr(vbar)
         out = f(*x, *u, *p, *vbar)
-        return np.array(out, dtype=float).reshape(-1) if not np.isscalar(out) else float(out)
+        cplx = any(np.iscomplexobj(a) for a in (x, u, p, vbar))
+        if np.isscalar(out):
+            return complex(out) if cplx else float(out)
+        return np.array(out, dtype=complex if cplx else float).reshape(-1)
 
     def default_params(self) -> np.ndarray:
         return self.model.default_params()
@@ -59,7 +70,7 @@ class NumericModel:
 
     def momenta_from_velocities(self, x, vbar, p=None) -> np.ndarray:
         """pbar = Phi vbar + p0 (the momentum part of x is ignored)."""
-        return self.phi(x, p) @ np.asarray(vbar, float) + self.p0(x, p)
+        return self.phi(x, p) @ _arr(vbar) + self.p0(x, p)
 
     def rhs(self, x, u=None, p=None) -> np.ndarray:
         vbar = self.velocities(x, p)

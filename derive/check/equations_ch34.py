@@ -492,7 +492,8 @@ def _finding(fid, what, acc: Acc, detail, printed_ids=None, corrected="", kind="
                 det += " (WARNING: corrected form does not reach tolerance)"
     pid = printed_ids if printed_ids is not None else [fid]
     return Finding(id=fid, kind=kind, what=what, status=status, residual=r, detail=det,
-                   corrected=corrected if status == "disagrees" else "", printed=_printed(pid), evidence=ev)
+                   corrected=corrected if status == "disagrees" else "", printed=_printed(pid), evidence=ev,
+                   tolerance=TOL)
 
 
 def _not_checked(fid, what, why, printed_ids=None):
@@ -1042,6 +1043,9 @@ def _with_corrected(f: Finding, tex: str) -> Finding:
     return replace(f, corrected=tex)
 
 
+NU_PROBE = 30.0        # size of the modal probe in _model_a, in beam lengths (T is exactly quadratic in nu)
+
+
 def _model_a(s: Sample, a_idx: int, omega, vel):
     """The model's a-coefficients for appendage a_idx at (omega, v), read off its T:
     dT/dnu at nu = mu = 0 gives a1 m1 + a2 m2; dT/dmu at mu = 0 gives a4 m1 + a5 m2 (least squares on
@@ -1058,8 +1062,10 @@ def _model_a(s: Sample, a_idx: int, omega, vel):
     a12, *_ = np.linalg.lstsq(M, g_nu, rcond=None)
     a45, *_ = np.linalg.lstsq(M, hnu, rcond=None)
     lsr = max(_res(M @ a12, g_nu), _res(M @ a45, hnu))
-    # nu-quadratic part: T(+nu) + T(-nu) - 2 T(0) = 2 a3 nu^T M3 nu, only this appendage deflected, |nu| ~ l
-    nu = np.linspace(1.0, 0.5, ap["modes"]) * ap["l"]
+    # nu-quadratic part: T(+nu) + T(-nu) - 2 T(0) = 2 a3 nu^T M3 nu, only this appendage deflected.  T is
+    # exactly quadratic in nu, so the probe's size is free: |nu| ~ NU_PROBE l makes the quadratic part
+    # dominate T(0) and keeps the cancellation's rounding far below the tolerance
+    nu = np.linspace(1.0, 0.5, ap["modes"]) * ap["l"] * NU_PROBE
 
     def T_at(scale):
         xx = x0.copy()
@@ -1085,7 +1091,10 @@ def _ch4_coefficients(S) -> list[Finding]:
                 lsr = max(lsr, r_ls)
                 pa = ch4.eq_129_133(s.omega, s.vel, ap["b"], ap["r0"], ap["n"])
                 pb = ch4.eq_134_138(s.omega, s.vel, ap["b"], ap["r0"], ap["n"])
-                scale = 1e-10 * (np.linalg.norm(s.omega) ** 2 + np.linalg.norm(s.vel) ** 2) * ap["l"] ** 2
+                # residuals relative to the size of the coefficients' terms, (|omega|^2 + |v|^2) l^2: a_2 is a
+                # small difference of such terms at some samples, and relative to itself its rounding sat
+                # within 100x of the tolerance (the two printed forms 130 and 135 differed by 1e-11)
+                scale = (np.linalg.norm(s.omega) ** 2 + np.linalg.norm(s.vel) ** 2) * ap["l"] ** 2
                 for i in range(5):
                     A[129 + i].add(s, pa[i], am[i], scale=scale)
                     A[134 + i].add(s, pb[i], am[i], scale=scale)
@@ -1337,7 +1346,8 @@ def _ch4_beam_bcs(S) -> list[Finding]:
         r165 = max(r165, float(np.max(np.abs(vals))) / scale)
     F.append(Finding("eq165", "equation", "comparison-function BCs psi(0) = psi'(0) = psi''(l) = psi'''(l) = 0 on derive.modes shapes",
                      "agrees" if r165 <= TOL else "disagrees", r165,
-                     f"modes 1-3, k-th derivative scaled by beta^k and by max|psi|; max {r165:.1e}", printed=_printed(["eq165"])))
+                     f"modes 1-3, k-th derivative scaled by beta^k and by max|psi|; max {r165:.1e}", printed=_printed(["eq165"]),
+                     tolerance=TOL))
     a160 = Acc()
     a162 = Acc()
     a170 = Acc()
@@ -1397,6 +1407,7 @@ def _ch4_symbolic_113() -> list[Finding]:
     return [Finding("eq113", "equation", "hybrid field equation (eq. 113) applied to L_hat (eq. 141) vs sympy's Euler-Lagrange "
                     "operator, and vs eq. 159", "agrees" if ok else "disagrees", 0.0 if ok else 1.0,
                     f"symbolic: eq113 + euler_equations(L_hat) -> {r1}; eq113 - eq159 -> {r2}",
+                    margin_note="symbolic identity (sympy simplify to 0): no rounding, the verdict cannot move",
                     printed=_printed(["eq113"]) or r"\frac{d}{dt} \left( \frac{\partial \hat{L}}{\partial \dot{\mathbf{w}}} \right) - \frac{\partial \hat{L}}{\partial \mathbf{w}} + \frac{\partial}{\partial x} \left( \frac{\partial \hat{L}}{\partial \mathbf{w}'} \right) - \frac{\partial^2}{\partial x^2} \left( \frac{\partial \hat{L}}{\partial \mathbf{w}''} \right) = \hat{\mathbf{f}}")]
 
 
@@ -1418,7 +1429,8 @@ def _claims(S) -> list[Finding]:
     det = "; ".join(f"{n}: printed {a}, model {b} ({k})" for n, k, a, b in rows)
     det += "; worked example 3 GMWs + 3 one-mode appendages = 10 + 9 + 6 = 25 (arithmetic of the verified formula)"
     F.append(Finding("claim-order-ch34", "claim", "orders of the first-order systems (Secs. 3.2.6, 4.3, 4.4)",
-                     "agrees" if ok else "disagrees", 0.0 if ok else 1.0, det))
+                     "agrees" if ok else "disagrees", 0.0 if ok else 1.0, det,
+                     margin_note="integer counts compared exactly: no rounding, the verdict cannot move"))
     return F
 
 

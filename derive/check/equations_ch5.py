@@ -5,10 +5,12 @@ independent computation:
 
 * the first-principles model :mod:`derive.model` (its ``rhs`` and ``velocities``), for the
   equations that describe the dynamics (210-220, 224-245, 283-298, 312-319).  Time
-  derivatives along the model's trajectories are central finite differences of the model's
-  own quantities along ``rhs`` (step ``EPS_T``), never the printed derivative;
-* ``scipy.spatial.transform.Rotation`` and finite differences of it, for the rotation and
-  quaternion formulas (225-228, 331, 340-371);
+  derivatives along the model's trajectories are complex-step derivatives of the model's own
+  quantities along ``rhs`` (:func:`complex_step`: exact to rounding, no subtraction), never
+  the printed derivative;
+* ``scipy.spatial.transform.Rotation`` (its rates by a 4th-order stencil: scipy has no
+  derivatives), for the rotation and quaternion formulas (225-228, 331, 340-371); exact
+  particle kinematics for eqs. 372-383; sympy and mpmath at 50 digits for eqs. 326-328;
 * numpy linear algebra (SVD, lstsq, pinv), numerical gradients and ODE integration, for
   the steering, stationary-platform and envelope formulas.
 
@@ -30,14 +32,13 @@ from typing import Callable
 
 import numpy as np
 
-from .finding import Finding, rel_residual
+from .finding import Finding, rel_residual, verdict
 from ..seed import appendix as SA
 from ..seed import ch5 as S5
 from ..seed import ch6 as S6
 
 TOL_ALG = 1e-9          # algebraic identities (relative)
-TOL_FD = 2e-6           # comparisons through finite differences along the model (relative)
-EPS_T = 1e-5            # time step of the central differences along rhs, s
+TOL_RATE = 1e-9         # rates along the model (complex-step derivatives, exact to rounding; relative)
 
 
 # ============================================================================ configuration
@@ -59,12 +60,12 @@ def _printed(key: str) -> str:
 
 
 def _F(fid, what, res, tol, detail, printed_keys=(), corrected="", evidence=None, kind="equation",
-       status=None) -> Finding:
+       status=None, margin_note="") -> Finding:
     if status is None:
-        status = "agrees" if (res is not None and res <= tol) else "disagrees"
+        status = verdict(res, tol)
     printed = "; ".join(_printed(k) for k in printed_keys if _printed(k))
     return Finding(fid, kind, what, status, None if res is None else float(res), detail, corrected, printed,
-                   evidence or {})
+                   evidence or {}, tolerance=tol, margin_note=margin_note)
 
 
 def _unit(v):
@@ -141,6 +142,22 @@ def _cmg_data():
             for j, (s, g) in enumerate(_pyramid_geometry())]
     return dict(name="check_cmg4", hub=dict(mass=100.0, inertia=[[86.215, 0, 0], [0, 85.070, 0], [0, 0, 113.565]],
                                              first_moment=[0.0, 0.0, 0.0]), devices=devs)
+
+
+CS_H = 1e-100           # complex step
+
+
+def complex_step(fun: Callable, x, dx):
+    """Directional derivative (dfun/dx) dx by the complex step, exact to rounding for the
+    analytic functions used here.  A function that casts its argument to float (and so would
+    drop the imaginary part) raises (ComplexWarning as an error) instead of returning a silent
+    zero; a real result means fun does not depend on x (e.g. the locked-wheel J), derivative 0."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", np.exceptions.ComplexWarning)
+        y = np.asarray(fun(np.asarray(x, float) + 1j * CS_H * np.asarray(dx, float)))
+    return y.imag / CS_H if np.iscomplexobj(y) else np.zeros(y.shape)
 
 
 class _Plant:
@@ -262,9 +279,13 @@ class _Plant:
     def f(self, x, u=None):
         return self.nm.rhs(x, self.u() if u is None else u, self.p)
 
-    def ddt(self, fun: Callable, x, u=None, eps=EPS_T):
-        fx = self.f(x, u)
-        return (np.asarray(fun(x + eps * fx)) - np.asarray(fun(x - eps * fx))) / (2 * eps)
+    def ddt(self, fun: Callable, x, u=None):
+        """d/dt fun(x(t)) along rhs, exact to rounding: the complex step (seed-independent).
+
+        fun(x + i h f(x)) = fun(x) + i h (dfun/dx) f(x) + O(h^2) with no subtraction, so with
+        h = 1e-100 the imaginary part / h is the derivative to the last bit (the check's time
+        derivatives used central differences before, whose noise moved with the machine)."""
+        return complex_step(fun, x, self.f(x, u))
 
     # --- the printed J and h_c of this device kind (eqs. 211-212, 216-217, 218-220) ----------
     def J_print(self, x):
@@ -350,8 +371,8 @@ def _c_210_220(cfg):
             hcd = P.ddt(P.hc_print, x, u)
             res = max(res, rel_residual(S5.eq_213(P.J_print(x), Jd, P.omega(x), P.hc_print(x), hcd), wdot))
     out.append(_F("eq213", "omega_dot = J^-1(-omega x (J omega + h_c) - J_dot omega - h_c_dot) vs the model", res,
-                  TOL_FD, f"{3 * cfg.samples} states x random torques (GMW, MW, CMG); omega_dot, J_dot, h_c_dot "
-                          f"by central differences along rhs (dt = {EPS_T:g} s); tol {TOL_FD:g}", ("eq213",)))
+                  TOL_RATE, f"{3 * cfg.samples} states x random torques (GMW, MW, CMG); omega_dot, J_dot, h_c_dot "
+                          f"by the complex step along rhs (exact to rounding); tol {TOL_RATE:g}", ("eq213",)))
     # eq. 214 (GMW)
     P, rng = plant("gmw"), cfg.rng("eq214")
     res = 0.0
@@ -362,17 +383,17 @@ def _c_210_220(cfg):
         lhs = P.ddt(P.hc_print, x, u)
         res = max(res, rel_residual(S5.eq_214(A_t, A_s, A_g, P.delta_dot(x), P.h_swa(x), fx[P.ihswa], fx[P.ihga]),
                                     lhs))
-    out.append(_F("eq214", "h_c_dot = -A_t diag(delta_dot) h_swa + A_s h_swa_dot + A_g h_ga_dot (GMW)", res, TOL_FD,
+    out.append(_F("eq214", "h_c_dot = -A_t diag(delta_dot) h_swa + A_s h_swa_dot + A_g h_ga_dot (GMW)", res, TOL_RATE,
                   f"{cfg.samples} states x random g_w, g_g; left side = d/dt of eq. 212 along rhs; h_swa_dot, "
-                  f"h_ga_dot from rhs; tol {TOL_FD:g}", ("eq214",)))
+                  f"h_ga_dot from rhs; tol {TOL_RATE:g}", ("eq214",)))
     # eq. 217 (MW)
     P, rng = plant("mw"), cfg.rng("eq217")
     res = 0.0
     for _ in range(cfg.samples):
         x, u = P.state(rng), P.rand_u(rng)
         res = max(res, rel_residual(S5.eq_217(P.a_s0, u[P.igw]), P.ddt(P.hc_print, x, u)))
-    out.append(_F("eq217", "h_c_dot = A_s0 g_w (MW)", res, TOL_FD,
-                  f"{cfg.samples} states x random g_w; reading 'A_s 0 g_w' = A_s0 g_w; tol {TOL_FD:g}", ("eq217",)))
+    out.append(_F("eq217", "h_c_dot = A_s0 g_w (MW)", res, TOL_RATE,
+                  f"{cfg.samples} states x random g_w; reading 'A_s 0 g_w' = A_s0 g_w; tol {TOL_RATE:g}", ("eq217",)))
     # eq. 220 (CMG) both lines
     P, rng = plant("cmg"), cfg.rng("eq220")
     res = 0.0
@@ -385,9 +406,9 @@ def _c_210_220(cfg):
         r1 = rel_residual(S5.eq_220(A_t, P.h_swr, dd, A_g, P.I_g, ddd), lhs)
         r2 = rel_residual(S5.eq_220_line1(A_t, dd, P.h_swr, A_g, P.I_g * ddd), lhs)
         res = max(res, r1, r2)
-    out.append(_F("eq220", "h_c_dot = -A_t diag(h_swr) delta_dot + A_g I_g delta_ddot (CMG)", res, TOL_FD,
+    out.append(_F("eq220", "h_c_dot = -A_t diag(h_swr) delta_dot + A_g I_g delta_ddot (CMG)", res, TOL_RATE,
                   f"{cfg.samples} states x random g_g; delta_ddot and h_c_dot by differences along rhs; "
-                  f"both printed lines; tol {TOL_FD:g}", ("eq220",)))
+                  f"both printed lines; tol {TOL_RATE:g}", ("eq220",)))
     return out
 
 
@@ -403,12 +424,14 @@ def _qf_path(q_f0, qf_dot):
 def _V(P, x, t, k0, qf, wf):
     e1 = P.q(x) - qf(t)
     e2 = P.omega(x) - wf(t)
-    return k0 * float(e1 @ e1) + 0.5 * float(e2 @ P.J_print(x) @ e2)
+    return k0 * (e1 @ e1) + 0.5 * (e2 @ P.J_print(x) @ e2)
 
 
-def _Vdot_fd(P, x, u, k0, qf, wf, eps=EPS_T):
+def _Vdot_fd(P, x, u, k0, qf, wf):
+    """d/dt of eq. 221 along rhs (x and t advance together), by the complex step."""
     fx = P.f(x, u)
-    return (_V(P, x + eps * fx, eps, k0, qf, wf) - _V(P, x - eps * fx, -eps, k0, qf, wf)) / (2 * eps)
+    xa = np.append(np.asarray(x, float), 0.0)
+    return float(complex_step(lambda y: _V(P, y[:-1], y[-1], k0, qf, wf), xa, np.append(fx, 1.0)))
 
 
 def _c_221_235(cfg):
@@ -442,10 +465,10 @@ def _c_221_235(cfg):
                     pr = S5.eq_229(k0, q, q_f0, w, w_f0, J, Jd, wdot, wf_dot)
                     r229 = max(r229, abs(pr - vd) / max(abs(vd), 1e-12))
     det = (f"{2 * cfg.samples} states (GMW, CMG) x random torques, omega_f(t) = omega_f0 + t omega_f_dot; "
-           f"V_dot by central differences of eq. 221 along rhs; tol {TOL_FD:g}")
-    out.append(_F("eq224", "V_dot of the Lyapunov function (eq. 221) vs the printed eq. 224", r224, TOL_FD,
+           f"V_dot by central differences of eq. 221 along rhs; tol {TOL_RATE:g}")
+    out.append(_F("eq224", "V_dot of the Lyapunov function (eq. 221) vs the printed eq. 224", r224, TOL_RATE,
                   det + "; arbitrary unit-norm path q_f(t)", ("eq221", "eq224")))
-    out.append(_F("eq229", "V_dot in the form of eq. 229 (via eqs. 225-228) vs the difference quotient", r229, TOL_FD,
+    out.append(_F("eq229", "V_dot in the form of eq. 229 (via eqs. 225-228) vs the difference quotient", r229, TOL_RATE,
                   det + "; q_f(t) moving by eq. 226", ("eq229",)))
     # eq. 227, 228
     rng = cfg.rng("eq227")
@@ -493,11 +516,11 @@ def _c_221_235(cfg):
                 r232 = r
                 ev = {"plant": kind, "V_dot_fd": vd, "eq231": pr}
     out.append(_F("eq232", "law eq. 232 applied in the model (torques solved) gives V_dot = -e2^T K1 e2 (eq. 231)",
-                  r232, TOL_FD,
+                  r232, TOL_RATE,
                   f"{3 * cfg.samples} states (GMW via spin torques, MW, CMG via gimbal torques), random SPD K1, "
                   f"k0, q_f, omega_f (half rest-to-rest, half moving target with q_f by eq. 226); the torques that "
                   f"realise h_c_dot are solved from the measured affine map u -> d h_c/dt; J_dot measured; "
-                  f"tol {TOL_FD:g}", ("eq230", "eq231", "eq232"), evidence=ev))
+                  f"tol {TOL_RATE:g}", ("eq230", "eq231", "eq232"), evidence=ev))
     out.append(_F("eq234", "eq. 234 = eq. 232 with J_dot = 0, omega_f = 0 (MW)", r234, TOL_ALG,
                   "MW rest-to-rest samples of the eq232 check", ("eq234",)))
     out.append(_F("eq232b", "the unnumbered h_c_dot at omega = omega_f (after eq. 233) = eq. 232 there", r232b, TOL_ALG,
@@ -538,11 +561,11 @@ def _c_233(cfg):
 
     n = len(x0)
     A = np.zeros((n, n))
-    h = 1e-6
-    for k in range(n):
+    h = 1e-3            # 4th-order central stencil: truncation ~h^4, rounding ~1e-16/h (the field
+    for k in range(n):  # already holds a complex step, so a second one cannot nest)
         e = np.zeros(n)
         e[k] = h
-        A[:, k] = (field(x0 + e) - field(x0 - e)) / (2 * h)
+        A[:, k] = (field(x0 - 2 * e) - 8 * field(x0 - e) + 8 * field(x0 + e) - field(x0 + 2 * e)) / (12 * h)
     lam = eig(A, right=False)
     lam = lam[np.abs(lam) > 1e-4]
     pred = np.sort(np.repeat(-np.sqrt(k0 / (2 * np.diag(J))), 2))
@@ -551,8 +574,8 @@ def _c_233(cfg):
     imag = float(np.max(np.abs(lam.imag))) if len(lam) else 0.0
     return _F("eq233", "K1_ii = sqrt(2 J_ii k0) makes the linearised closed loop critically damped", res, 2e-3,
               f"MW plant with principal-axis wheels (J_mw diagonal, max off-diagonal {offdiag:.1e}), law 234 "
-              f"realised in the model, k0 = {k0}; Jacobian of the closed loop at (q_f, omega = 0) by central "
-              f"differences; its 6 non-zero eigenvalues vs the double roots -sqrt(k0/(2 J_ii)) of a critically "
+              f"realised in the model, k0 = {k0}; Jacobian of the closed loop at (q_f, omega = 0) by the "
+              f"4th-order central stencil (h = 1e-3); its 6 non-zero eigenvalues vs the double roots -sqrt(k0/(2 J_ii)) of a critically "
               f"damped axis; max |Im| = {imag:.1e} (double roots split ~sqrt(fd error)); tol 2e-3",
               ("eq233",), evidence={"eigenvalues": [complex(z).real for z in lam], "predicted": pred.tolist()})
 
@@ -581,15 +604,15 @@ def _c_236_246(cfg):
         lhs236 = P.ddt(P.hc_print, x, u) + 0.5 * Jd @ (w + wf)
         r237 = max(r237, rel_residual(S5.eq_238(A_g, P.I_g) @ ddd + D @ dd, lhs236))
     det = f"{cfg.samples} CMG states x random g_g; J_dot, h_c_dot, delta_ddot by differences along rhs"
-    out.append(_F("eq240", "J_dot_cmg (2nd line of eq. 240) vs d/dt of eq. 219 along the model", r240, TOL_FD,
+    out.append(_F("eq240", "J_dot_cmg (2nd line of eq. 240) vs d/dt of eq. 219 along the model", r240, TOL_RATE,
                   det, ("eq240",)))
-    out.append(_F("eq240-line1", "first line of eq. 240 (reading diag I_t_dot = diag(delta_dot) I_t)", r240a, TOL_FD,
+    out.append(_F("eq240-line1", "first line of eq. 240 (reading diag I_t_dot = diag(delta_dot) I_t)", r240a, TOL_RATE,
                   det, ("eq240",)))
     out.append(_F("eq241", "the three members of eq. 241", r241, TOL_ALG, det, ("eq241",)))
     out.append(_F("eq239-242", "D delta_dot (eq. 242) = 1/2 J_dot (omega+omega_f) - A_t diag(h_swr) delta_dot (eq. 239)",
-                  r242, TOL_FD, det + "; random omega_f", ("eq239", "eq242")))
+                  r242, TOL_RATE, det + "; random omega_f", ("eq239", "eq242")))
     out.append(_F("eq236-238", "B delta_ddot + D delta_dot (B = A_g I_g) = h_c_dot + 1/2 J_dot (omega + omega_f)",
-                  r237, TOL_FD, det + "; left side of eq. 236 measured", ("eq236", "eq237", "eq238")))
+                  r237, TOL_RATE, det + "; left side of eq. 236 measured", ("eq236", "eq237", "eq238")))
     # eq. 245: the gimbal torque that produces a given delta_ddot
     rng = cfg.rng("eq245")
     rp = rc = 0.0
@@ -609,7 +632,7 @@ def _c_236_246(cfg):
         if r > rp:
             rp, ev = r, {"g_g_true": g_true.tolist(), "g_g_eq245": g_pr.tolist(), "g_g_corrected": g_co.tolist(),
                          "omega": w.tolist()}
-    out.append(_F("eq245", "gimbal torque g_g for a given delta_ddot (eq. 245) vs the model's input", rp, TOL_FD,
+    out.append(_F("eq245", "gimbal torque g_g for a given delta_ddot (eq. 245) vs the model's input", rp, TOL_RATE,
                   f"{cfg.samples} CMG states, random g_g applied, delta_ddot and omega_dot measured along rhs, "
                   f"g_g recomputed by eq. 245 as printed (star binds h_swr and A_t^T omega only). "
                   f"The corrected bracketing, as in eq. 87, reproduces g_g to {rc:.1e}",
@@ -699,6 +722,8 @@ def _c_247_271(cfg):
                            f"{rel_residual(corr, D4 @ D4.T):.1e}",
                   ("eq258",), corrected=r"\mathbf{D}\mathbf{D}^T = \mathbf{U}\mathbf{S}\mathbf{S}^T\mathbf{U}^T",
                   status=None if conform else "disagrees",
+                  margin_note="" if conform else "the printed product U S^T S U^T is not conformable for N > 3 "
+                                                 "(numpy raises): a shape error, not a residual",
                   evidence={"N": 4, "shape_S": list(S.shape), "shape_StS": [4, 4], "shape_U": [3, 3]}))
     a, b, c = S5.eq_259(U, S)
     dd = float(np.linalg.det(D4 @ D4.T))
@@ -761,7 +786,7 @@ def _c_283_311(cfg):
     out.append(_F("eq283-286", "omega = 0: h = A_s h_swa + A_g h_ga (model's h)", r283, TOL_ALG, det,
                   ("eq283", "eq286")))
     out.append(_F("eq284-285", "torques satisfying eq. 285 keep omega = 0 (omega_dot of the model = 0) and eq. 284 = 0",
-                  max(r284, r285), TOL_FD, det + "; g_g random, g_w from eq. 285 (reading diag(delta_dot)); "
+                  max(r284, r285), TOL_RATE, det + "; g_g random, g_w from eq. 285 (reading diag(delta_dot)); "
                                                  "|omega_dot| relative to omega_dot with g_w = 0", ("eq284", "eq285")))
     # eq. 287-293 algebra against the rotated axes
     rng = cfg.rng("eq287")
@@ -798,7 +823,7 @@ def _c_283_311(cfg):
             x, u = Pk.state(rng, w=0.2), Pk.rand_u(rng)
             hh = Pk.ddt(lambda y: Pk.h(y) @ Pk.h(y), x, u)
             r = max(r, abs(float(hh)) / float(Pk.h(x) @ Pk.h(x)))
-    out.append(_F("eq294", "h^T h constant without external torque (model)", r, TOL_FD,
+    out.append(_F("eq294", "h^T h constant without external torque (model)", r, TOL_RATE,
                   f"{2 * cfg.samples} GMW/CMG states x random internal torques", ("eq294",)))
     # eq. 296-298 (MW)
     Pm, rng = plant("mw"), cfg.rng("eq296")
@@ -811,7 +836,7 @@ def _c_283_311(cfg):
         a, b = S5.eq_297_298(Pm.h_swa(x), Pm.a_s0, u[Pm.igw])
         r = max(r, abs(a - d) / (abs(d) + 1e-12), abs(b - d) / (abs(d) + 1e-12))
     out.append(_F("eq296-298", "MW: h_c^T h_c = h_swa^T A_s0^T A_s0 h_swa and its rate h_swa^T A_s0^T A_s0 g_w", r,
-                  TOL_FD, f"{cfg.samples} MW states x random g_w; rate of |h_c|^2/2 measured along rhs",
+                  TOL_RATE, f"{cfg.samples} MW states x random g_w; rate of |h_c|^2/2 measured along rhs",
                   ("eq296", "eq297", "eq298")))
     # eq. 300-305 (CMG, identical h_swr) on the pyramid
     Pc, rng = plant("cmg"), cfg.rng("eq300")
@@ -922,7 +947,7 @@ def _c_312_319(cfg):
         rc = max(rc, abs(co - vd) / scale)
         if abs(pr - vd) / scale > rp:
             rp, ev = abs(pr - vd) / scale, {"V_h_dot_fd": vd, "eq313": pr, "corrected": co}
-    out.append(_F("eq313", "rate of V_h (eq. 312) along the model vs the printed eq. 313", rp, TOL_FD,
+    out.append(_F("eq313", "rate of V_h (eq. 312) along the model vs the printed eq. 313", rp, TOL_RATE,
                   f"{cfg.samples} MW states (omega != 0) x random g_w; V_h_dot by differences along rhs; the corrected "
                   f"form reproduces it to {rc:.1e}. With the printed first factor V_h_dot would be (h_c^T h_c_dot)^2 "
                   f">= 0 and eq. 314 could not make it negative", ("eq312", "eq313"),
@@ -976,11 +1001,11 @@ def _c_312_319(cfg):
                 r319, ev319 = rr, {"V_dot_fd": vd, "eq319": pr, "corrected": co, "h_c^T h_c": float(hc @ hc)}
     det = (f"{cfg.samples} GMW states, law 316 realised through the model's spin torques (reading J -> J_dot in the "
            f"4th term), random SPD K1, k0, k2, half with moving targets; V_dot by differences along rhs")
-    out.append(_F("eq316-317", "J omega_dot under the weighted law (eq. 317) vs the model", r317, TOL_FD, det,
+    out.append(_F("eq316-317", "J omega_dot under the weighted law (eq. 317) vs the model", r317, TOL_RATE, det,
                   ("eq316", "eq317")))
-    out.append(_F("eq318", "V_dot under the weighted law, the three members of eq. 318, vs the model", r318, TOL_FD, det,
+    out.append(_F("eq318", "V_dot under the weighted law, the three members of eq. 318, vs the model", r318, TOL_RATE, det,
                   ("eq318",)))
-    out.append(_F("eq319", "V_dot for omega_f = 0 as printed in eq. 319 vs the model", r319, TOL_FD,
+    out.append(_F("eq319", "V_dot for omega_f = 0 as printed in eq. 319 vs the model", r319, TOL_RATE,
                   det + "; rest-to-rest samples. The printed form lacks the factor 1/(h_c^T h_c) of eq. 318 "
                         f"(positive, so the sign argument is unaffected); with it the model is reproduced to "
                         f"{r319c:.1e}", ("eq319",),
@@ -1021,36 +1046,44 @@ def _beta_roots(n):
 
 def _c_ch6(cfg):
     out = []
-    # eq. 326-328: mode shapes satisfy the clamped-free boundary conditions (eq. 165)
+    # eq. 326-328: mode shapes satisfy the clamped-free boundary conditions (eq. 165).  The printed
+    # psi (eq. 326) is built as a sympy expression and differentiated exactly; roots of the printed
+    # eq. 328 and c of eq. 327 are taken at 50 digits (mpmath), so the residuals are at the 50-digit
+    # rounding level whatever the machine's libm (the former finite-difference stencils amplified
+    # double rounding by 1/h^3 and sat next to their tolerance).
+    import mpmath
+    import sympy as sp
+
+    X = sp.Symbol("x")
+    L = 1
+    DPS = 50
+    TOL_326 = 1e-30
     r = 0.0
-    for beta in _beta_roots(4):
-        l = 1.0
-        c = S6.eq_327(beta, l)
-        f = lambda x, b=beta, c=c: S6.eq_326(x, b, c)  # noqa: E731
-        hh = 1e-3
-        # one-sided 5-point stencils at the ends
-        x0 = np.array([0, hh, 2 * hh, 3 * hh, 4 * hh])
-        x1 = l - x0
-        d1_0 = (-25 * f(x0[0]) + 48 * f(x0[1]) - 36 * f(x0[2]) + 16 * f(x0[3]) - 3 * f(x0[4])) / (12 * hh)
-        y = f(x1)
-        d2_l = (35 * y[0] - 104 * y[1] + 114 * y[2] - 56 * y[3] + 11 * y[4]) / (12 * hh ** 2)
-        xs = l - np.arange(6) * hh
-        ys = f(xs)
-        d3_l = -(-17 * ys[0] + 71 * ys[1] - 118 * ys[2] + 98 * ys[3] - 41 * ys[4] + 7 * ys[5]) / (4 * hh ** 3)
-        r = max(r, abs(float(f(0.0))), abs(d1_0) / beta, abs(d2_l) / beta ** 2 / 2, abs(d3_l) / beta ** 3 / 2,
-                abs(S6.eq_328(beta)))
+    with mpmath.workdps(DPS):
+        for i in range(4):
+            beta = mpmath.findroot(lambda b: S6.eq_328(b, fn=mpmath), mpmath.mpf(_beta_roots(4)[i]))
+            c = S6.eq_327(beta, L, fn=mpmath)
+            bs, cs = sp.Float(str(beta), DPS), sp.Float(str(c), DPS)
+            psi = S6.eq_326(X, bs, cs, fn=sp)
+            vals = [psi.subs(X, 0), sp.diff(psi, X).subs(X, 0) / bs, sp.diff(psi, X, 2).subs(X, L) / bs ** 2 / 2,
+                    sp.diff(psi, X, 3).subs(X, L) / bs ** 3 / 2]
+            r = max(r, max(abs(float(sp.N(v, DPS))) for v in vals), abs(float(S6.eq_328(beta, fn=mpmath))))
     out.append(_F("eq326-328", "psi_i with c_i (327) and lambda_i l roots of (328) satisfy psi(0)=psi'(0)=psi''(l)="
-                               "psi'''(l)=0", r, 1e-4,
-                  "first 4 roots (brentq); derivatives by one-sided finite-difference stencils, h = 1e-3 l; residuals "
-                  "scaled by beta^k; tol 1e-4 (stencil accuracy)", ("eq326", "eq327", "eq328")))
+                               "psi'''(l)=0", r, TOL_326,
+                  f"first 4 roots of the printed eq. 328 (mpmath.findroot at {DPS} digits); psi of eq. 326 "
+                  f"differentiated exactly (sympy) and evaluated at {DPS} digits; residuals scaled by beta^k; "
+                  f"tol {TOL_326:g} (50-digit rounding ~1e-48)", ("eq326", "eq327", "eq328")))
     # eq. 330 vs finite elements
     r = 0.0
     for EI, rho, l in ((0.0031935, 0.1, 1.0), (25.037, 3.0625, 4.0), (50.074, 6.125, 2.0), (3.0, 1.7, 2.5)):
-        fe = _fe_cantilever(EI, rho, l)
+        # Richardson on 20 and 40 elements (frequency error ~h^4): error ~1e-9, the rounding level of the
+        # FE eigenproblem (a plain 40-element model errs by 1.3e-7; finer meshes lose more to rounding)
+        fe = (16 * _fe_cantilever(EI, rho, l, n_el=40) - _fe_cantilever(EI, rho, l, n_el=20)) / 15
         pr = [S6.eq_330(b, l, EI, rho) for b in _beta_roots(2)]
         r = max(r, rel_residual(pr, fe))
     out.append(_F("eq330", "omega_i = (lambda_i l)^2 / l^2 sqrt(EI/rho) vs a finite-element cantilever", r, 1e-6,
-                  "40 Hermite-cubic elements, first two modes, Table 4 / Table 7 beams and one arbitrary beam",
+                  "Hermite-cubic elements, Richardson-extrapolated from 20 and 40 (error ~(1/n)^4: 1.3e-7 with "
+                  "40 alone), first two modes, Table 4 / Table 7 beams and one arbitrary beam",
                   ("eq330",)))
     # eq. 331 with scipy
     from scipy.spatial.transform import Rotation
@@ -1065,27 +1098,31 @@ def _c_ch6(cfg):
         r = max(r, rel_residual(S6.eq_331(Rf.as_matrix().T, R0.as_matrix().T, h0), hf_true))
     out.append(_F("eq331", "h_final = C_final C_0^T h_0 (inertially fixed h)", r, TOL_ALG,
                   f"{10 * cfg.samples} random attitudes (scipy), C = R^T", ("eq331",)))
-    # eq. 333-335: integrate and check |h_c| constant and h_c(t_man) = h_final
-    from scipy.integrate import solve_ivp
-
+    # eq. 333-335: the rotation of h_0 about e = h_0 x h_final by the angle between them, at the
+    # constant rate theta / t_man, keeps |h_c| and ends at h_final (by construction: the check's
+    # own Rodrigues rotation, not eq. 334).  The printed field eq. 335 must equal that curve's exact
+    # rate (theta / t_man) e x h(t) at every time before t_man (h x h_final = 0 at t_man): then the
+    # curve is the solution of eq. 335 (unique: the field is smooth there), with no integration error.
     rng = cfg.rng("eq335")
     rn = rf = 0.0
+    n335 = 0
     for _ in range(max(3, cfg.samples)):
         h0 = rng.normal(size=3) * 5
         hf = Rotation.random(random_state=rng).as_matrix() @ h0
         th = S6.eq_333(h0, hf)
         if th > 3.1:
             continue
+        n335 += 1
         tm = 100.0
-        sol = solve_ivp(lambda t, y: S6.eq_335(y, hf, th, tm), (0, tm * (1 - 1e-9)), h0, rtol=1e-11, atol=1e-12,
-                        dense_output=True)
-        ts = np.linspace(0, tm * (1 - 1e-9), 21)
-        norms = np.linalg.norm(sol.sol(ts), axis=0)
-        rn = max(rn, float(np.max(np.abs(norms - np.linalg.norm(h0)))) / np.linalg.norm(h0))
-        rf = max(rf, rel_residual(sol.y[:, -1], hf))
-    out.append(_F("eq333-335", "eq. 335 keeps |h_c| and carries h_0 to h_final in t_man", max(rn, rf), 1e-7,
-                  f"{max(3, cfg.samples)} random rotations (angle < 3.1 rad), t_man = 100 s, solve_ivp rtol 1e-11; "
-                  f"max |norm drift| {rn:.1e}, end error {rf:.1e}", ("eq333", "eq334", "eq335")))
+        e = _unit(np.cross(h0, hf))
+        for t in np.linspace(0.0, tm, 21)[:-1]:
+            ht = _rodrigues(e, th * t / tm) @ h0
+            rn = max(rn, rel_residual(S6.eq_335(ht, hf, th, tm), th / tm * np.cross(e, ht)))
+        rf = max(rf, rel_residual(_rodrigues(e, th) @ h0, hf))
+    out.append(_F("eq333-335", "eq. 335 keeps |h_c| and carries h_0 to h_final in t_man", max(rn, rf), TOL_ALG,
+                  f"{n335} random rotations (angle < 3.1 rad), t_man = 100 s: the printed field vs the exact rate of "
+                  f"the rotation of h_0 about h_0 x h_final at theta_spm (eq. 333) / t_man, 20 times in [0, t_man); "
+                  f"field residual {rn:.1e}, end-point residual {rf:.1e}", ("eq333", "eq334", "eq335")))
     return out
 
 
@@ -1124,7 +1161,8 @@ def _c_appA(cfg):
         r366 = max(r366, rel_residual(SA.eq_364(ax, phi), q if q[0] * math.cos(phi / 2) >= 0 else -q),
                    rel_residual(SA.eq_366(q), Rm.T), abs(SA.eq_365(q) - 1))
         q_pr = SA.eq_367_368(Rm.T, sign=1.0 if q[0] > 0 else -1.0)
-        r368 = max(r368, rel_residual(q_pr, q))
+        # eq. 368 divides by 4 q0: its rounding error is ~eps / |q0|, so the residual is weighted by |q0|
+        r368 = max(r368, rel_residual(q_pr, q) * abs(q[0]))
     det = f"{n} random rotations (scipy Rotation), C_bi = R^T for body axes b_j = R e_j"
     out.append(_F("eq340-343", "cross matrix and its identities vs numpy.cross", r340, TOL_ALG, det,
                   ("eq340", "eq341", "eq342")))
@@ -1140,40 +1178,49 @@ def _c_appA(cfg):
     out.append(_F("eq357-358", "phi and a recovered from C", r357, 1e-7, det + " (phi < pi)", ("eq357", "eq358")))
     out.append(_F("eq364-366", "quaternion of (a, phi) and C(q) of eq. 366 vs scipy", r366, TOL_ALG, det,
                   ("eq364", "eq365", "eq366")))
-    out.append(_F("eq367-368", "q from C (eqs. 367-368) vs scipy", r368, 1e-8, det, ("eq367", "eq368")))
-    # kinematics: 354, 225/369-371, 359-362 along scipy rotations R(t) = R0 exp(omega(t) dt)
+    out.append(_F("eq367-368", "q from C (eqs. 367-368) vs scipy", r368, 1e-8,
+                  det + "; residual weighted by |q0| (eq. 368 divides by 4 q0: rounding ~eps/|q0|)",
+                  ("eq367", "eq368")))
+    # kinematics: 354, 225/369-371, 359-362 along scipy rotations R(t) = R0 exp(omega^x t).  scipy's
+    # Rotation has no derivatives, so the rates are differenced with the 4th-order central stencil
+    # (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h, h = 1e-3: truncation ~h^4 |omega|^5 ~ 1e-14 and
+    # rounding ~1e-16 / h ~ 1e-13, both >= 10^4 below the tolerances (the 2nd-order stencil with
+    # h = 1e-5 had rounding 1e-11 and a margin under 100).
     r354 = r369 = r371 = r359 = r362 = r225 = 0.0
-    dt = 1e-5
+    dt = 1e-3
+
+    def d4(fun):
+        return (fun(-2) - 8 * fun(-1) + 8 * fun(1) - fun(2)) / (12 * dt)
+
+    def qof(R, ref):
+        s = R.as_quat()
+        q = np.concatenate([[s[3]], s[:3]])
+        return q if q @ ref >= 0 else -q
+
+    def axang(R):
+        rv = R.as_rotvec()
+        ph = float(np.linalg.norm(rv))
+        return rv / ph, ph
+
     for _ in range(5 * cfg.samples):
         R0 = Rotation.random(random_state=rng)
         w = rng.normal(size=3) * 0.5
-        Rp, Rm_ = R0 * Rotation.from_rotvec(w * dt), R0 * Rotation.from_rotvec(-w * dt)
-        Cd = (Rp.as_matrix().T - Rm_.as_matrix().T) / (2 * dt)
+        Rt = lambda k, R0=R0, w=w: R0 * Rotation.from_rotvec(w * (k * dt))  # noqa: E731
+        Cd = d4(lambda k: Rt(k).as_matrix().T)
         r354 = max(r354, rel_residual(SA.eq_354(w, R0.as_matrix().T), Cd))
-
-        def qof(R, ref):
-            s = R.as_quat()
-            q = np.concatenate([[s[3]], s[:3]])
-            return q if q @ ref >= 0 else -q
-
         q0 = qof(R0, np.array([1.0, 0, 0, 0]))
-        qd = (qof(Rp, q0) - qof(Rm_, q0)) / (2 * dt)
+        qd = d4(lambda k: qof(Rt(k), q0))
         r369 = max(r369, rel_residual(SA.eq_369_370(q0, w), qd))
         r225 = max(r225, rel_residual(S5.eq_225_226(q0, w), qd))
         r371 = max(r371, rel_residual(SA.eq_371(q0, qd[1:]), w))
         # eigenaxis parameters along the same motion
-        def axang(R):
-            rv = R.as_rotvec()
-            ph = float(np.linalg.norm(rv))
-            return rv / ph, ph
         a0, p0 = axang(R0)
-        ap, pp = axang(Rp)
-        am, pm = axang(Rm_)
-        ad, pd = (ap - am) / (2 * dt), (pp - pm) / (2 * dt)
+        ad, pd = d4(lambda k: axang(Rt(k))[0]), d4(lambda k: axang(Rt(k))[1])
         r359 = max(r359, rel_residual(SA.eq_359(a0, ad, p0, pd), w))
         phd, adot = SA.eq_361_362(a0, p0, w)
         r362 = max(r362, abs(phd - pd) / np.linalg.norm(w), rel_residual(adot, ad))
-    det = f"{5 * cfg.samples} random attitudes and rates; R(t +- dt) = R0 exp(+-omega^x dt), dt = {dt:g}"
+    det = (f"{5 * cfg.samples} random attitudes and rates; R(t) = R0 exp(omega^x t), rates by the 4th-order "
+           f"central stencil, h = {dt:g}")
     out.append(_F("eq354", "C_dot = -omega^x C (omega in body components)", r354, 1e-8, det, ("eq354",)))
     out.append(_F("eq225-226", "q_dot = 1/2 G(q) omega (eq. 62 matrix) vs scipy kinematics", r225, 1e-8, det,
                   ("eq225", "eq226")))
@@ -1187,72 +1234,59 @@ def _c_appA(cfg):
 
 
 def _c_appA5(cfg):
-    """Point-mass rigid bodies: eqs. 372-383."""
+    """Point-mass rigid bodies: eqs. 372-383.
+
+    The motion is R(t) = R0 exp(th1(t) k1^x) exp(th2(t) k2^x) (two rotations about fixed,
+    different axes with quadratic angles: omega and omega_dot not parallel) and a quadratic
+    origin path, so every velocity and acceleration is exact (product rule on the two
+    exponentials, no differencing); particle sums give the reference p, h, their rates and T."""
+    from scipy.linalg import expm
     from scipy.spatial.transform import Rotation
 
     out = []
     rng = cfg.rng("appA5")
     r374 = r377 = r380 = r381 = r383 = r380h = 0.0
     ev380 = {}
+    vee = lambda W: np.array([W[2, 1], W[0, 2], W[1, 0]])  # noqa: E731
     for _ in range(5 * cfg.samples):
         K = 6
         m = rng.uniform(0.5, 2, K)
         rho0 = rng.normal(size=(K, 3))              # positions in the body frame, origin O (not the mass centre)
-        w0, wd = rng.normal(size=3) * 0.4, rng.normal(size=3) * 0.2
-        rO0, vO0, aO = rng.normal(size=3), rng.normal(size=3), rng.normal(size=3) * 0.3
-        R0 = Rotation.random(random_state=rng)
-
-        def motion(t):
-            """Inertial positions and velocities at time t (body rate w0 + wd t in body axes)."""
-            R = R0 * Rotation.from_rotvec(w0 * t + 0.5 * wd * t * t)
-            Rm = R.as_matrix()
-            rO = rO0 + vO0 * t + 0.5 * aO * t * t
-            return Rm, rO, vO0 + aO * t
-
-        def state(t, e=1e-5):
-            Rm, rO, vO = motion(t)
-            Rp, rOp, _ = motion(t + e)
-            Rn, rOn, _ = motion(t - e)
-            pos = rO + rho0 @ Rm.T
-            vel = ((rOp + rho0 @ Rp.T) - (rOn + rho0 @ Rn.T)) / (2 * e)
-            return Rm, rO, vO, pos, vel
-
-        t = 0.0
-        Rm, rO, vO, pos, vel = state(t)
+        k1, k2 = _unit(rng.normal(size=3)), _unit(rng.normal(size=3))
+        th = rng.normal(size=2)                     # angles at t = 0
+        thd, thdd = rng.normal(size=2) * 0.4, rng.normal(size=2) * 0.2
+        rO, vO, aO = rng.normal(size=3), rng.normal(size=3), rng.normal(size=3) * 0.3
+        R0 = Rotation.random(random_state=rng).as_matrix()
+        K1, K2 = _skew(k1), _skew(k2)
+        E1, E2 = expm(th[0] * K1), expm(th[1] * K2)
+        # R = R0 E1 E2, E_i' = th_i' K_i E_i, E_i'' = (th_i'' K_i + th_i'^2 K_i^2) E_i
+        E1d, E2d = thd[0] * K1 @ E1, thd[1] * K2 @ E2
+        E1dd, E2dd = (thdd[0] * K1 + thd[0] ** 2 * K1 @ K1) @ E1, (thdd[1] * K2 + thd[1] ** 2 * K2 @ K2) @ E2
+        Rm = R0 @ E1 @ E2
+        Rd = R0 @ (E1d @ E2 + E1 @ E2d)
+        Rdd = R0 @ (E1dd @ E2 + 2 * E1d @ E2d + E1 @ E2dd)
+        w_b = vee(Rm.T @ Rd)                        # body rate: R^T R_dot = omega^x
+        pos, vel, acc = rO + rho0 @ Rm.T, vO + rho0 @ Rd.T, aO + rho0 @ Rdd.T
         c_b, J_b = SA.eq_372_373(m, rho0)
         M = m.sum()
-        # body-frame rate of this motion at t = 0: w0 (the rotvec increment is w0 t + ...)
-        w_b = w0
         p_true = (m[:, None] * vel).sum(0)
         h_true = (m[:, None] * np.cross(pos - rO, vel)).sum(0)
         p_pr, h_pr = SA.eq_374_375(M, Rm.T @ vO, w_b, c_b, J_b)
         r374 = max(r374, rel_residual(p_pr, Rm.T @ p_true), rel_residual(h_pr, Rm.T @ h_true))
-        # forces on each particle f_k = m_k a_k (second differences)
-        e = 1e-4
-        _, _, _, pos_p, vel_p = state(t + e)
-        _, _, _, pos_m, vel_m = state(t - e)
-        acc = (vel_p - vel_m) / (2 * e)
+        # forces on each particle f_k = m_k a_k
         f_tot = (m[:, None] * acc).sum(0)
         g_O = (np.cross(pos - rO, m[:, None] * acc)).sum(0)
-        hO = lambda P_, R_, V_: (m[:, None] * np.cross(P_ - R_, V_)).sum(0)  # noqa: E731
-        _, rOp, _ = motion(t + e)
-        _, rOn, _ = motion(t - e)
-        hdot = (hO(pos_p, rOp, vel_p) - hO(pos_m, rOn, vel_m)) / (2 * e)
+        hdot = (m[:, None] * (np.cross(vel - vO, vel) + np.cross(pos - rO, acc))).sum(0)
         r377 = max(r377, rel_residual(SA.eq_377(vO, p_true, g_O), hdot))
-        # body-frame component rates (381, 382)
-        Rp_, _, _ = motion(t + e)
-        Rn_, _, _ = motion(t - e)
-        pb = lambda R_, V_: R_.T @ (m[:, None] * V_).sum(0)  # noqa: E731
-        pbdot = (pb(Rp_, vel_p) - pb(Rn_, vel_m)) / (2 * e)
-        hbdot = (Rp_.T @ hO(pos_p, rOp, vel_p) - Rn_.T @ hO(pos_m, rOn, vel_m)) / (2 * e)
+        # body-frame component rates (381, 382): d/dt (R^T a) = R_dot^T a + R^T a_dot
+        pbdot = Rd.T @ p_true + Rm.T @ f_tot
+        hbdot = Rd.T @ h_true + Rm.T @ hdot
         r381 = max(r381, rel_residual(SA.eq_381(w_b, Rm.T @ p_true, Rm.T @ f_tot), pbdot),
                    rel_residual(SA.eq_382(w_b, Rm.T @ h_true, Rm.T @ vO, Rm.T @ p_true, Rm.T @ g_O), hbdot))
         # mass centre: d h_c/dt = g_c, while dp/dt = f (eq. 380 prints p_dot = g_c)
         rc = (m[:, None] * pos).sum(0) / M
-        hC = lambda P_, V_, rc_: (m[:, None] * np.cross(P_ - rc_, V_)).sum(0)  # noqa: E731
-        rcp = (m[:, None] * pos_p).sum(0) / M
-        rcm = (m[:, None] * pos_m).sum(0) / M
-        hcdot = (hC(pos_p, vel_p, rcp) - hC(pos_m, vel_m, rcm)) / (2 * e)
+        vc = p_true / M
+        hcdot = (m[:, None] * (np.cross(vel - vc, vel) + np.cross(pos - rc, acc))).sum(0)
         g_c = (np.cross(pos - rc, m[:, None] * acc)).sum(0)
         rr = rel_residual(f_tot, SA.eq_380(g_c))
         r380h = max(r380h, rel_residual(hcdot, g_c))
@@ -1261,10 +1295,11 @@ def _c_appA5(cfg):
         # kinetic energy
         T_true = 0.5 * float((m * (vel ** 2).sum(1)).sum())
         r383 = max(r383, abs(SA.eq_383(w_b, J_b, M, Rm.T @ vO, c_b) - T_true) / T_true)
-    det = f"{5 * cfg.samples} random 6-particle bodies in general motion (origin O not at the mass centre)"
+    det = (f"{5 * cfg.samples} random 6-particle bodies in general motion (origin O not at the mass centre), "
+           f"velocities and accelerations exact")
     out.append(_F("eq372-375", "c, J, p = m v0 + omega x c, h0 = c x v0 + J omega vs particle sums", r374, 1e-8, det,
                   ("eq372", "eq373", "eq374", "eq375")))
-    out.append(_F("eq376-377", "h0_dot = -v0 x p + g0 vs differences of the particle angular momentum", r377, 1e-6, det,
+    out.append(_F("eq376-377", "h0_dot = -v0 x p + g0 vs the rate of the particle angular momentum", r377, 1e-6, det,
                   ("eq376", "eq377")))
     out.append(_F("eq380", "mass-centre form of eq. 377", r380, 1e-6,
                   det + f"; the printed left side p_dot equals f, not g_c; h_c_dot = g_c holds to {r380h:.1e}",
@@ -1300,7 +1335,7 @@ def _c_appBCD(cfg):
         v = rng.normal(size=3)
         m1, m2 = SA.eq_389(hc, v)
         r388 = max(r388, rel_residual(m1, m2), abs(float(m1 @ hc)) / (np.linalg.norm(m1) * np.linalg.norm(hc)))
-    out.append(_F("eq384-390", "eigenaxis rotation: cluster rate needed (387-390)", max(r387, r388), TOL_FD,
+    out.append(_F("eq384-390", "eigenaxis rotation: cluster rate needed (387-390)", max(r387, r388), TOL_RATE,
                   f"eq. 387 on {cfg.samples} MW-model states x random g_w (constant J; omega_dot, h_c_dot measured "
                   f"along rhs); 388-390 by substituting 384-385 for random J, h_c, axis, rates",
                   ("eq386", "eq387", "eq388", "eq389", "eq390")))
@@ -1324,8 +1359,7 @@ def _c_appBCD(cfg):
         dd = SA.eq_395(d1, d2, l)
         dvec = np.array([math.sin(d1), math.cos(d2)])
         r395 = max(r395, rel_residual(dd, np.linalg.pinv(dvec[None, :]) @ [l]))
-        t = 1e-6
-        mdot = (SA.eq_396(d1 + t * dd[0], d2 + t * dd[1]) - SA.eq_396(d1 - t * dd[0], d2 - t * dd[1])) / (2 * t)
+        mdot = float(complex_step(lambda y: SA.eq_396(y[0], y[1]), [d1, d2], dd))   # exact rate along the flow
         r400 = max(r400, abs(SA.eq_399(d1, d2, l) - mdot) / (abs(mdot) + abs(l)),
                    abs(SA.eq_400(d1, d2, l) - mdot) / (abs(mdot) + abs(l)))
     out.append(_F("eq394-395", "minimum-norm rates of the 1 x 2 problem", r395, TOL_ALG, f"{20 * cfg.samples} samples",

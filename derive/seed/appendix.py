@@ -305,7 +305,7 @@ def eq_395(d1, d2, l_r1):
 
 def eq_396(d1, d2):
     r"""Singularity measure m = sin^2 d1 + cos^2 d2  (eq. 396)."""
-    return math.sin(d1) ** 2 + math.cos(d2) ** 2
+    return np.sin(d1) ** 2 + np.cos(d2) ** 2
 
 
 EQ397 = ((0.0, math.pi / 2), (0.0, 3 * math.pi / 2), (math.pi, math.pi / 2), (math.pi, 3 * math.pi / 2))

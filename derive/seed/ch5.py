@@ -24,15 +24,21 @@ import numpy as np
 
 # ----------------------------------------------------------------------------- notation
 
+def _arr(v):
+    """v as a float array -- or a complex one, so that the check's complex-step derivatives pass through."""
+    v = np.asarray(v)
+    return v.astype(np.result_type(v.dtype, float), copy=False)
+
+
 def _x(v):
     """v^x of seed eq. 340 (used by the printed forms below)."""
-    v = np.asarray(v, float)
+    v = _arr(v)
     return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
 
 
 def _G(q):
     """G(q) of seed eq. 62 (used by eqs. 225-234)."""
-    q0, q1, q2, q3 = np.asarray(q, float)
+    q0, q1, q2, q3 = _arr(q)
     return np.array([[-q1, -q2, -q3],
                      [q0, -q3, q2],
                      [q3, q0, -q1],
@@ -41,11 +47,11 @@ def _G(q):
 
 def star(u, v):
     """u * v term by term (seed eq. 60)."""
-    return np.asarray(u, float) * np.asarray(v, float)
+    return _arr(u) * _arr(v)
 
 
 def _d(x):
-    return np.diag(np.asarray(x, float))
+    return np.diag(_arr(x))
 
 
 PRINTED: dict[str, str] = {}
@@ -757,7 +763,7 @@ _p("eq325", r"k_2 = \tilde{k}_2(1 - q_0), \quad \tilde{k}_2 > 0")
 
 def eq_312(h_c, h):
     r"""V_h = 1/4 (h_c^T h_c - h^T h)^2  (eq. 312)."""
-    return 0.25 * float(h_c @ h_c - h @ h) ** 2
+    return 0.25 * (h_c @ h_c - h @ h) ** 2
 
 
 def eq_313(h_c, h_c_dot, h, h_dot):

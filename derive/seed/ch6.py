@@ -32,21 +32,25 @@ PRINTED: dict[str, str] = {
 }
 
 
-def eq_326(x, lam, c):
-    r"""psi_i(x) = cosh(lam x) - cos(lam x) - c (sinh(lam x) - sin(lam x))  (eq. 326)."""
-    x = np.asarray(x, float)
-    return np.cosh(lam * x) - np.cos(lam * x) - c * (np.sinh(lam * x) - np.sin(lam * x))
+def eq_326(x, lam, c, fn=None):
+    r"""psi_i(x) = cosh(lam x) - cos(lam x) - c (sinh(lam x) - sin(lam x))  (eq. 326).
+
+    ``fn``: the module of cosh/cos/sinh/sin (default numpy on float arrays; the check passes
+    sympy, to differentiate the printed form exactly, or mpmath)."""
+    if fn is None:
+        fn, x = np, np.asarray(x, float)
+    return fn.cosh(lam * x) - fn.cos(lam * x) - c * (fn.sinh(lam * x) - fn.sin(lam * x))
 
 
-def eq_327(lam, l):
+def eq_327(lam, l, fn=math):
     r"""c_i = (cosh(lam l) + cos(lam l)) / (sinh(lam l) + sin(lam l))  (eq. 327)."""
     b = lam * l
-    return (math.cosh(b) + math.cos(b)) / (math.sinh(b) + math.sin(b))
+    return (fn.cosh(b) + fn.cos(b)) / (fn.sinh(b) + fn.sin(b))
 
 
-def eq_328(beta):
+def eq_328(beta, fn=math):
     r"""cos(beta) cosh(beta) + 1  (eq. 328, beta = lambda l; printed = 0)."""
-    return math.cos(beta) * math.cosh(beta) + 1.0
+    return fn.cos(beta) * fn.cosh(beta) + 1
 
 
 EQ329 = (1.8751, 4.6941, 7.8548, 10.996)      # eq. 329, lambda_i l as printed
