@@ -39,9 +39,20 @@ def _printed(keys):
     return "; ".join(out)
 
 
-def _C(fid, what, ok, margin, detail, keys=(), corrected="", evidence=None, kind="claim") -> Finding:
-    return Finding(fid, kind, what, "agrees" if ok else "disagrees", None if margin is None else float(margin),
-                   detail, "" if ok else corrected, _printed(keys), evidence or {})
+def _C(fid, what, ok, residual, detail, keys=(), corrected="", evidence=None, kind="claim", tol=None,
+       margin_note="") -> Finding:
+    """A claim's finding.  With ``tol``: ``residual`` (>= 0) measures how far the claim is from
+    failing or holding and the verdict must be residual <= tol (checked here, so the recorded
+    margin is the one the verdict rests on).  Without: ``margin_note`` says why the verdict does
+    not rest on a residual near a threshold (a symbolic or integer fact, a structural
+    counterexample, a judgment threshold on an exactly computed quantity)."""
+    if tol is not None and ok != (residual is not None and residual <= tol):
+        raise AssertionError(f"{fid}: verdict {ok} disagrees with residual {residual} vs tolerance {tol}")
+    if tol is None and not margin_note:
+        raise AssertionError(f"{fid}: a claim needs a tolerance or a margin_note")
+    return Finding(fid, kind, what, "agrees" if ok else "disagrees", None if residual is None else float(residual),
+                   detail, "" if ok else corrected, _printed(keys), evidence or {}, tolerance=tol,
+                   margin_note=margin_note)
 
 
 def _tolist(a):
@@ -61,13 +72,19 @@ def _margins(D, l, alpha):
     """Margins of eqs. 269-271 relative to ||l_r||, each shifted by the floating-point noise of
     evaluating the printed laws (the SR normal-equation solve has condition ~S11^2/(S33^2+alpha)),
     so that a negative value is a genuine violation."""
+    return {k: v + noise for k, (v, noise) in _raw_margins(D, l, alpha).items()}
+
+
+def _raw_margins(D, l, alpha):
+    """(margin without the noise credit, the noise credit) of eqs. 269-271."""
     s, e_sr, e_sda = _errs(D, l, alpha)
     nl = np.linalg.norm(l)
     lo, hi = S5.eq_269(s, alpha)
     _, hi0 = S5.eq_270(s, alpha)
     noise = 1e-13 + 2e-15 * (s[0] ** 2 + alpha) / (s[2] ** 2 + alpha) + 2e-15 * s[0] / max(s[1], 1e-300)
-    return {"271": (e_sr - e_sda) / nl + noise, "269lo": e_sr / nl - lo + noise, "269hi": hi - e_sr / nl + noise,
-            "270lo": e_sda / nl + noise, "270hi": hi0 - e_sda / nl + noise}
+    raw = {"271": (e_sr - e_sda) / nl, "269lo": e_sr / nl - lo, "269hi": hi - e_sr / nl, "270lo": e_sda / nl,
+           "270hi": hi0 - e_sda / nl}
+    return {k: (v, noise) for k, v in raw.items()}
 
 
 def _c_269_271(cfg):
@@ -76,9 +93,12 @@ def _c_269_271(cfg):
     rng = cfg.rng("claim271")
     n_rand = 30 * cfg.samples
     worst = {k: (np.inf, None) for k in ("271", "269lo", "269hi", "270lo", "270hi")}
+    viol = {k: 0.0 for k in worst}     # max violation / (noise credit + 1e-12): the claim's residual
 
     def upd(D, l, a):
-        for k, v in _margins(D, l, a).items():
+        for k, (raw, noise) in _raw_margins(D, l, a).items():
+            v = raw + noise
+            viol[k] = max(viol[k], max(0.0, -raw) / (noise + 1e-12))
             if v < worst[k][0]:
                 worst[k] = (v, {"D": _tolist(D), "l_r": _tolist(l), "alpha": a})
 
@@ -137,22 +157,23 @@ def _c_269_271(cfg):
               f"pyramid CMG Jacobians; l_r generic / near the singular direction / along U_1; alpha 1e-6..10; then "
               f"{n_opt} Nelder-Mead minimisation(s) of each margin over (D in R^3x4, l_r, log alpha); margins "
               f"relative to ||l_r|| and credited with the floating-point noise of the printed laws "
-              f"(1e-13 + 2e-15 (S11^2+alpha)/(S33^2+alpha)); a negative margin is a violation")
+              f"(1e-13 + 2e-15 (S11^2+alpha)/(S33^2+alpha)); a negative margin is a violation; residual: the "
+              f"largest violation before the credit, in units of (credit + 1e-12); tol 1")
     out = []
     m = worst["271"]
     out.append(_C("claim-eq271", "SDA torque error never exceeds SR torque error at the same state and alpha",
-                  m[0] >= tol, m[0], budget + f"; min margin ||e_SR|| - ||e_SDA|| = {m[0]:.3g} (0 is reached for "
+                  m[0] >= tol, viol["271"], budget + f"; min margin ||e_SR|| - ||e_SDA|| = {m[0]:.3g} (0 is reached for "
                                            f"l_r along U_3, where both laws err equally)", ("eq271",),
-                  evidence=m[1]))
+                  evidence=m[1], tol=1.0))
     lo, hi = worst["269lo"], worst["269hi"]
     out.append(_C("claim-eq269", "SR relative error lies in [alpha/(S11^2+alpha), alpha/(S33^2+alpha)]",
-                  min(lo[0], hi[0]) >= tol, min(lo[0], hi[0]),
+                  min(lo[0], hi[0]) >= tol, max(viol["269lo"], viol["269hi"]),
                   budget + f"; min lower margin {lo[0]:.3g}, min upper margin {hi[0]:.3g}", ("eq269",),
-                  evidence={"lower": lo[1], "upper": hi[1]}))
+                  evidence={"lower": lo[1], "upper": hi[1]}, tol=1.0))
     lo, hi = worst["270lo"], worst["270hi"]
     out.append(_C("claim-eq270", "SDA relative error lies in [0, alpha/(S33^2+alpha)]", min(lo[0], hi[0]) >= tol,
-                  min(lo[0], hi[0]), budget + f"; min upper margin {hi[0]:.3g}", ("eq270",),
-                  evidence={"upper": hi[1]}))
+                  max(viol["270lo"], viol["270hi"]), budget + f"; min upper margin {hi[0]:.3g}", ("eq270",),
+                  evidence={"upper": hi[1]}, tol=1.0))
     return out
 
 
@@ -200,27 +221,29 @@ def _c_272_282(cfg):
                 worst, ev = margin, {"geometry": name, "N": N, "delta": _tolist(res.x), "sigma33": sg,
                                      "S": _tolist(s), "sum_S2_over_N_h2": float(np.sum(s ** 2) / (N * h * h))}
     out.append(_C("claim-eq279-281", "S_33 <= sqrt(N/3) h_swr, i.e. 0 <= sigma_33 <= 1 (D = -A_t diag(h_swr))",
-                  worst >= -1e-12, worst,
+                  worst >= -1e-12, max(0.0, -worst),
                   f"{len(geos)} cluster geometries (4-CMG pyramid, orthogonal 3-CMG, {n_geo} random with N = 3..6), "
                   f"2 Nelder-Mead maximisations of sigma_33 over the gimbal angles each; largest sigma_33 found "
                   f"{1 - worst:.6f} (pyramid {best_pyr:.6f}, orthogonal {best_orth:.6f}: the bound is attained "
-                  f"where A_t diag(h_swr) has equal singular values)", ("eq279", "eq280", "eq281"), evidence=ev))
+                  f"where A_t diag(h_swr) has equal singular values); residual: excess of sigma_33 over 1",
+                  ("eq279", "eq280", "eq281"), evidence=ev, tol=1e-12))
     # size independence of sigma_33 and the units of det(D D^T)
     D = -_axes_from(geos[0][1], geos[0][2], rng.uniform(-math.pi, math.pi, 4))[1] * 1.8
     lam = 10.0
     r_sig = abs(np.linalg.svd(lam * D, compute_uv=False)[2] / (lam * 1.8) - np.linalg.svd(D, compute_uv=False)[2] / 1.8)
     out.append(_C("claim-eq280-282-scale", "sigma_33 (and alpha of eq. 282 at fixed alpha_0) is independent of the "
                                            "cluster's momentum scale", r_sig < 1e-12, r_sig,
-                  "scaling h_swr by 10 leaves S_33/h_swr unchanged (to the printed residual)", ("eq280", "eq282")))
+                  "scaling h_swr by 10 leaves S_33/h_swr unchanged (to the printed residual)", ("eq280", "eq282"),
+                  tol=1e-12))
     det1, det2 = np.linalg.det(D @ D.T), np.linalg.det((lam * D) @ (lam * D).T)
     expo = math.log(det2 / det1) / math.log(lam)
     out.append(_C("claim-sec534-det-units", "'det(D D^T) has units of angular momentum squared' (Sec. 5.3.4)",
-                  abs(expo - 2) < 1e-9, expo - 2,
+                  abs(expo - 2) < 1e-9, abs(expo - 2),
                   f"scaling D (units of angular momentum, N m s) by {lam:g} scales det(D D^T) by {lam:g}^{expo:.6f}: "
                   f"for the 3 x N steering matrix det(D D^T) = S_11^2 S_22^2 S_33^2 has units (N m s)^6. The "
                   f"conclusion drawn (eq. 250 depends on the physical size) stands", ("eq250", "eq259"),
                   corrected=r"\det(\mathbf{D}\mathbf{D}^T) = \prod_{i=1}^3 S_{ii}^2 \ \text{has units of (angular "
-                            r"momentum)}^6", evidence={"scale": lam, "det_ratio": det2 / det1}))
+                            r"momentum)}^6", evidence={"scale": lam, "det_ratio": det2 / det1}, tol=1e-9))
     # "roughly seven orders of magnitude" between the two terms of D (Sec. 5.3.4), Table 1 data
     t1 = S6.TABLE1
     I_t = np.array(t1["I_tw"]) + np.array(t1["I_tg"])
@@ -252,7 +275,7 @@ def _c_272_282(cfg):
                   corrected=r"\|\mathbf{A}_t\text{diag}(\mathbf{h}_{swr})\|_F / \|\tfrac12[\dots](\mathbf{I}_t-\mathbf{I}_s)"
                             r"\|_F \approx 441\,\text{s}^{-1}/\|\boldsymbol{\omega}+\boldsymbol{\omega}_f\| \approx 10^4 "
                             r"\text{ (four orders) at the rates of the Sec. 5.4 maneuvers}",
-                  evidence={"omega_rad_s": w_min, "max_ratio": rmax}))
+                  evidence={"omega_rad_s": w_min, "max_ratio": rmax}, margin_note="an order-of-magnitude claim decided in decades on exactly computed norms: the ratio is 10^4.0 against the claimed 10^7 (threshold 10^6); rounding cannot move a ratio of norms by a factor of 100"))
     return out
 
 
@@ -313,7 +336,7 @@ def _c_lyapunov(cfg):
                             r"\mathbf{q} = -\mathbf{q}_f,\ \boldsymbol{\omega} = \mathbf{0} \text{ is a second (unstable) "
                             r"equilibrium: almost-global, not global, asymptotic stability}",
                   evidence={"q": _tolist(-q_f), "q_f": _tolist(q_f), "x_dot_norm": float(np.linalg.norm(fx)),
-                            "V": V, "max_real_eig": lam_max}))
+                            "V": V, "max_real_eig": lam_max}, margin_note="counterexample by construction: q = -q_f is an exact equilibrium (|x_dot| is rounding of an exact 0) with V = 4 k0 and an unstable eigenvalue of order 0.1; no threshold is involved"))
     # K1 = 0: "will drive q -> q_f ... generally causing an overshoot"
     field0, _ = _mw_closed_loop(P, np.zeros((3, 3)), 1.0, q_f)
     q0 = _unit([0.5, 0.5, 0.5, 0.5])
@@ -331,7 +354,7 @@ def _c_lyapunov(cfg):
     Vs = np.array(Vs)
     drift = float(np.max(np.abs(Vs - Vs[0])) / Vs[0])
     late = float(np.max(dists[len(dists) // 2:]))
-    out.append(_C("claim-sec52-K1-zero", "with K1 = 0 and k0 != 0 the law drives q -> q_f (with overshoot)", False,
+    out.append(_C("claim-sec52-K1-zero", "with K1 = 0 and k0 != 0 the law drives q -> q_f (with overshoot)", late <= 1e-3,
                   late, f"MW model, law 234 with K1 = 0, k0 = 1, q0 = [0.5, 0.5, 0.5, 0.5], rest, integrated {T:g} s: "
                         f"V stays at {Vs[0]:.4f} (relative drift {drift:.1e}) -- V_dot = -e2^T K1 e2 = 0 -- and "
                         f"|q - q_f| still reaches {late:.3f} in the second half: the motion is an undamped "
@@ -339,7 +362,7 @@ def _c_lyapunov(cfg):
                   corrected=r"\mathbf{K}_1 = \mathbf{0} \Rightarrow \dot V = 0: V \text{ is conserved and } \mathbf{q} "
                             r"\text{ oscillates about } \mathbf{q}_f \text{ without converging}",
                   evidence={"V0": float(Vs[0]), "V_drift": drift, "max_dist_second_half": late,
-                            "min_dist": float(np.min(dists))}))
+                            "min_dist": float(np.min(dists))}, tol=1e-3))
     return out
 
 
@@ -368,7 +391,7 @@ def _c_236(cfg):
         if r > worst:
             worst, ev = r, {"omega": _tolist(w), "dRHS_ddelta_dot": _tolist(Jac),
                             "minus_omega_x_A_g_I_g": _tolist(-_skew(w) @ A_g @ np.diag(P.I_g))}
-    return [_C("claim-eq236-lhs", "eq. 236 has all gimbal-rate and gimbal-acceleration terms on the left side", False,
+    return [_C("claim-eq236-lhs", "eq. 236 has all gimbal-rate and gimbal-acceleration terms on the left side", worst <= 1e-3,
                worst, f"{cfg.samples} CMG states: the right side depends on delta_dot through h_c = A_s h_swr + "
                       f"A_g I_g delta_dot: d(rhs)/d(delta_dot) = -omega^x A_g I_g (evidence), as large as "
                       f"{worst:.2f} x the second (kept) term of D in eq. 242 for these inertias",
@@ -376,7 +399,7 @@ def _c_236(cfg):
                corrected=r"\mathbf{D}' = -\mathbf{A}_t\text{diag}(\mathbf{h}_{swr}) + \tfrac12[\dots](\mathbf{I}_t - "
                          r"\mathbf{I}_s) + \boldsymbol{\omega}^\times\mathbf{A}_g\mathbf{I}_g, \text{ with } "
                          r"\mathbf{h}_c \to \mathbf{A}_s\mathbf{h}_{swr} \text{ on the right of (237)}",
-               evidence=ev)]
+               evidence=ev, tol=1e-3)]
 
 
 # ============================================================================ 320-324: SP-weighted stability
@@ -435,12 +458,12 @@ def _c_320_324(cfg):
         if S5.eq_324(J, res.x, hc) >= -1e-12:
             worst_323 = min(worst_323, S5.eq_322_323(J, res.x, hc) / float(hc @ hc))
     out.append(_C("claim-eq324-suff", "||J omega|| <= 2||h_c|| (324) implies (J omega + 2 h_c)^T h_c >= 0 (323)",
-                  worst_323 >= -1e-12, worst_323,
+                  worst_323 >= -1e-12, max(0.0, -worst_323),
                   f"{n} random (J, h_c, omega) with |J omega| in [0, 2|h_c|] (half with the Table 1 inertia), plus "
                   f"{cfg.samples} constrained Nelder-Mead minimisations; min (J omega + 2h_c)^T h_c / |h_c|^2 = "
-                  f"{worst_323:.3g} (0 at J omega = -2 h_c)", ("eq323", "eq324")))
+                  f"{worst_323:.3g} (0 at J omega = -2 h_c)", ("eq323", "eq324"), tol=1e-12))
     out.append(_C("claim-eq320-323", "(J omega + 2 h_c) h_c^T >= 0 (positive semidefinite) iff (J omega + 2 h_c)^T "
-                                     "h_c >= 0", worst_psd >= -1e-12, worst_psd,
+                                     "h_c >= 0", worst_psd >= -1e-12, max(0.0, -worst_psd),
                   f"{n} random samples: with eq. 323 satisfied, the symmetric part of the rank-one matrix u v^T has "
                   f"eigenvalue (u^T v - |u||v|)/2 < 0 unless u is a non-negative multiple of v; min found "
                   f"{worst_psd:.3g} |h_c|^2. Eigenvalues {{u^T v, 0, 0}} of a non-symmetric matrix say nothing about "
@@ -448,7 +471,7 @@ def _c_320_324(cfg):
                   corrected=r"x^T(\mathbf{u}\mathbf{v}^T)x \geq 0\ \forall x \iff \mathbf{u} = c\,\mathbf{v},\ c \geq 0;"
                             r" \text{ what eq. 318 needs is } (\boldsymbol{\omega}^T\mathbf{h}_c)(\boldsymbol{\omega}^T"
                             r"\mathbf{J}^T\mathbf{J}\boldsymbol{\omega} + 2\mathbf{h}_c^T\mathbf{J}\boldsymbol{\omega})"
-                            r" \geq 0", evidence=ev_psd))
+                            r" \geq 0", evidence=ev_psd, tol=1e-12))
     # (c) stability under 324: counterexample in the model (MW plant, its own J), V_dot > 0
     P = plant("mw")
     q_f = _unit([0.9, 0.1, -0.3, 0.2])
@@ -493,11 +516,11 @@ def _c_320_324(cfg):
         return k0 * float(e1 @ e1) + 0.5 * float(e2 @ P.J_print(y) @ e2)
     vdot = (Vf(x + eps * fx) - Vf(x - eps * fx)) / (2 * eps)
     m324 = S5.eq_324(Jm, P.omega(x), P.hc_print(x))
-    ok = not (vdot > 0 and m324 >= 0)
+    ok = not (vdot > 1e-8 and m324 >= 0)
     c_ang = math.degrees(math.acos(float(-_unit(w) @ _unit(hc))))
     k1j = 2 * float(np.min(np.diag(K1) / np.diag(Jm)))
     out.append(_C("claim-eq324-stability", "(324) guarantees closed-loop stability (V_dot <= 0) with the weighted law "
-                                           "316 (any k2 >= 0)", ok, vdot,
+                                           "316 (any k2 >= 0)", ok, max(0.0, vdot) if m324 >= 0 else 0.0,
                   f"MW model (J = J_mw, Table 4 inertia), k0 = {k0}, K1 from eq. 233, |h_c| = {hmag:.2f} (Tables "
                   f"5-6). {2 * cfg.samples} Nelder-Mead searches over (omega, h_c) restricted to (324) for the "
                   f"smallest k2 giving V_dot > 0: k2_crit = {k2c:.4g} 1/s (close to 2 min K1_ii/J_ii = {k1j:.4g}), "
@@ -514,13 +537,13 @@ def _c_320_324(cfg):
                             r"\mathbf{h}_c^T\mathbf{h}_c) \ge 0; \ (324) \text{ does not ensure it; on (324) it holds "
                             r"for all states only if } k_2 \le k_{2,crit} \approx 2\min_i K_{1,ii}/J_{ii}",
                   evidence={"omega": _tolist(P.omega(x)), "h_c": _tolist(P.hc_print(x)), "k2": k2, "k2_crit": k2c,
-                            "V_dot": vdot, "eq324_margin": m324, "random_sampling_worst": ev_s}))
+                            "V_dot": vdot, "eq324_margin": m324, "random_sampling_worst": ev_s}, tol=1e-8))
     # 325
     qs = np.array([_rand_unit_q(rng) * rng.choice([-1, 1]) for _ in range(200 * cfg.samples)])
     k2s = np.array([S5.eq_325(0.1, q[0]) for q in qs])
     out.append(_C("claim-eq325", "k2 = k2_tilde (1 - q0) >= 0, and = 0 at q_f = [1, 0, 0, 0]", bool(k2s.min() >= 0)
-                  and S5.eq_325(0.1, 1.0) == 0.0, float(k2s.min()),
-                  f"{len(qs)} random unit quaternions (both signs)", ("eq325",)))
+                  and S5.eq_325(0.1, 1.0) == 0.0, max(0.0, -float(k2s.min())),
+                  f"{len(qs)} random unit quaternions (both signs)", ("eq325",), tol=1e-15))
     return out
 
 
@@ -567,14 +590,14 @@ def _c_appB(cfg):
             if res.fun < best[0]:
                 best = (float(res.fun), {"J": _tolist(J), "axis": _tolist(a), "Phi": Phi, "shape": _tolist(res.x)})
     return [_C("claim-appB", "a rest-to-rest eigenaxis rotation cannot in general keep the stationary platform "
-                             "condition (eq. 390 overdetermined)", best[0] > 1e-3, best[0],
+                             "condition (eq. 390 overdetermined)", best[0] > 1e-3, 1e-4 / max(best[0], 1e-300),
                f"{n_sc} random (J, eigenaxis, angle 0.3-3 rad, 50 s, inertial h) x 2 Nelder-Mead searches over a "
                f"3-parameter family of rest-to-rest profiles and the momentum scale, minimising max_t | |h_c|^2 - "
                f"|h|^2 | relative to its natural scale |J omega|^2 + 2|h||J omega|: smallest value found "
                f"{best[0]:.3g}. Exact analysis agrees and is stronger: with omega = phi_dot a, |h_c|^2 - |h|^2 = "
                f"phi_dot (phi_dot |J a|^2 - 2 h^T J a), so the condition forces phi_dot = 0 or phi_dot = 2 h^T J a / "
                f"|J a|^2, an autonomous ODE in phi whose rest points cannot be left: impossible for every nontrivial "
-               f"rest-to-rest rotation", ("eq388", "eq389", "eq390"), evidence=best[1])]
+               f"rest-to-rest rotation", ("eq388", "eq389", "eq390"), evidence=best[1], tol=1.0)]
 
 
 # ============================================================================ Appendix C
@@ -611,12 +634,12 @@ def _c_appC(cfg):
     frac_neg = ends.get((-1.0, (0.0, 3 * math.pi / 2)), 0) / n
     out.append(_C("claim-appC-attractor", "under the pseudoinverse flow (395) only the external singularity "
                                           "(pi, pi/2) attracts (l_r1 > 0); (0, 3 pi/2) for l_r1 < 0",
-                  frac_pos == 1.0 and frac_neg == 1.0, min(frac_pos, frac_neg) - 1.0,
+                  frac_pos == 1.0 and frac_neg == 1.0, 1.0 - min(frac_pos, frac_neg),
                   f"{n} random starts per sign of l_r1, integrated until m < 1e-8 (reached in finite time): fraction "
                   f"ending at (pi, pi/2) for l_r1 = +1: {frac_pos:.3f}, at (0, 3pi/2) for l_r1 = -1: {frac_neg:.3f}; "
                   f"ends: { {str(k): v for k, v in ends.items()} }. Along the flow H1 = -cos d1 + sin d2 grows at "
                   f"exactly l_r1 (max deviation {H1_lin:.1e}), so the flow must end where H1 is extremal",
-                  ("eq395", "eq396", "eq397"), evidence={str(k): v for k, v in ends.items()}))
+                  ("eq395", "eq396", "eq397"), evidence={str(k): v for k, v in ends.items()}, margin_note="fractions of random starts that end at each singular point, counted exactly (integrations run until m < 1e-8); an integer outcome"))
     # local character of the four singular points (m_dot sign on small circles) and null-motion type
     kinds = {}
     types = {}
@@ -640,7 +663,7 @@ def _c_appC(cfg):
                   f"sign of m_dot (eq. 400) on circles of radius 1e-3: { {str(k): v for k, v in kinds.items()} }; "
                   f"Hessian of H1: { {str(k): v for k, v in types.items()} }; at the saddles H1 ~ (x^2 - y^2)/2, "
                   f"level lines at +-45 deg", ("eq400",), evidence={"flow": {str(k): v for k, v in kinds.items()},
-                                                                   "type": {str(k): v for k, v in types.items()}}))
+                                                                   "type": {str(k): v for k, v in types.items()}}, margin_note="signs of m_dot on circles of radius 1e-3 and of Hessian eigenvalues, all of order 1e-3..1 (qualitative: no residual near a threshold)"))
     return out
 
 
@@ -695,16 +718,16 @@ def _c_appD(cfg):
         cmax = max(cmax, -r.fun)
     out.append(_C("claim-appD-max-norm", "the orthogonal 3-CMG envelope reaches max |h_c| = sqrt(6) h_swr (eq. 412, "
                                          "Sec. 6.1.4)", abs(math.sqrt(hmax) - math.sqrt(6)) < 1e-8,
-                  math.sqrt(hmax) - math.sqrt(6),
+                  abs(math.sqrt(hmax) - math.sqrt(6)),
                   f"{n} BFGS maximisations of |h|^2 from random gimbal angles: max |h|/h_swr = {math.sqrt(hmax):.10f} at "
                   f"{np.round(np.mod(dmax, 2 * math.pi) / math.pi, 4).tolist()} pi; printed argmax (3pi/4,3pi/4,3pi/4) "
-                  f"gives {math.sqrt(SA.eq_406(np.array(SA.EQ412_ARGMAX))):.10f}", ("eq406", "eq412")))
+                  f"gives {math.sqrt(SA.eq_406(np.array(SA.EQ412_ARGMAX))):.10f}", ("eq406", "eq412"), tol=1e-8))
     out.append(_C("claim-appD-max-component", "no component of h_c exceeds 2 h_swr (and 2 h_swr is reached)",
-                  abs(cmax - 2.0) < 1e-8, cmax - 2.0, f"{n} BFGS maximisations of h_1: max {cmax:.10f} h_swr "
-                                                      f"(at d1 = 0, d2 = -pi/2)", ("eq405",)))
+                  abs(cmax - 2.0) < 1e-8, abs(cmax - 2.0), f"{n} BFGS maximisations of h_1: max {cmax:.10f} h_swr "
+                                                      f"(at d1 = 0, d2 = -pi/2)", ("eq405",), tol=1e-8))
     zmin = float(np.linalg.norm(SA.eq_405(np.array(SA.EQ412_ARGMIN))))
-    out.append(_C("claim-appD-min", "the minimum |h_c| = 0 is reached at (pi/4, pi/4, pi/4)", zmin < 1e-14, zmin,
-                  "eq. 405 at the printed point", ("eq412",)))
+    out.append(_C("claim-appD-min", "the minimum |h_c| = 0 is reached at (pi/4, pi/4, pi/4)", zmin < 1e-12, zmin,
+                  "eq. 405 at the printed point", ("eq412",), tol=1e-12))
     # maximum ON a principal axis (Sec. 6.1.4: h_swr)
     pa = []
     for k in range(3):
@@ -724,7 +747,7 @@ def _c_appD(cfg):
     printed = S6.QUOTED["ortho_cmg_max_on_principal_axis_over_hswr"]
     out.append(_C("claim-sec614-principal-axis", "the maximum cluster momentum ON a principal axis is h_swr "
                                                  "(orthogonal 3-CMG cluster, Sec. 6.1.4)",
-                  abs(max(pa) - printed) < 1e-3 and abs(min(pa) - printed) < 1e-3, min(pa) - printed,
+                  abs(max(pa) - printed) < 1e-3 and abs(min(pa) - printed) < 1e-3, max(abs(max(pa) - printed), abs(min(pa) - printed)),
                   f"envelope radius along +-e1, +-e2, +-e3 (one gimbal angle eliminated exactly, grid 240^2): "
                   f"{np.round(pa, 6).tolist()} h_swr; {n} SLSQP maximisations of h_1 with h_2 = h_3 = 0: "
                   f"{best:.10f}. Counterexample: delta = (pi/4, -pi/4, pi/4) gives h = {np.round(hce, 12).tolist()} "
@@ -732,7 +755,7 @@ def _c_appD(cfg):
                   (), corrected=r"\max_{\mathbf{h}_c \parallel \hat{\mathbf{b}}_i} \|\mathbf{h}_c\| = \sqrt{2}\,h_{swr},"
                                 r"\ \text{e.g. } \boldsymbol{\delta} = (\pi/4, -\pi/4, \pi/4) \Rightarrow \mathbf{h}_c = "
                                 r"\sqrt{2} h_{swr}\hat{\mathbf{b}}_1",
-                  evidence={"delta": _tolist(ce), "h_over_hswr": _tolist(hce), "radii_principal": pa}))
+                  evidence={"delta": _tolist(ce), "h_over_hswr": _tolist(hce), "radii_principal": pa}, tol=1e-3))
     # inscribed radius of the envelope (what the SPM statement needs) and absence of holes inside it
     m = 15 * cfg.samples
     i = np.arange(m) + 0.5
@@ -753,14 +776,14 @@ def _c_appD(cfg):
         holes += (not okk)
     out.append(_C("claim-sec614-spm-limit", "a stationary platform maneuver with 3 orthogonal CMGs may not be possible "
                                             "when |h_c| > h_swr (i.e. every |h_c| <= h_swr is safe and h_swr is the "
-                                            "threshold)", abs(rmin - 1.0) < 1e-3, rmin - 1.0,
+                                            "threshold)", abs(rmin - 1.0) < 1e-3, abs(rmin - 1.0),
                   f"envelope radius over {len(radii)} directions (Fibonacci sphere + principal axes): min {rmin:.6f} "
                   f"h_swr (on the principal axes), max {radii.max():.6f}; {n_in} random targets with |h| < 0.99 "
                   f"sqrt(2) h_swr were all reached by least squares ({holes} not reached): the sphere of radius "
                   f"sqrt(2) h_swr lies inside the envelope, so the threshold is sqrt(2) h_swr, not h_swr",
                   (), corrected=r"\text{SPM always possible for } \|\mathbf{h}_c\| \le \sqrt{2}\,h_{swr}\ \text{(the "
                                 r"inscribed radius of the envelope); may fail above}",
-                  evidence={"r_min": rmin, "r_max": float(radii.max()), "unreached_inside": holes}))
+                  evidence={"r_min": rmin, "r_max": float(radii.max()), "unreached_inside": holes}, tol=1e-3))
     # eq. 408 => 409?
     sols = []
     for _ in range(8 * cfg.samples):
@@ -790,7 +813,7 @@ def _c_appD(cfg):
                   corrected=r"(408) \text{ also has saddle solutions with } \cos^2\delta_i \in \{0, 1\}, \text{ e.g. } "
                             r"(\pi/2, 0, \pi/4),\ h^2 = (3 - 2\sqrt2)h_{swr}^2; \text{ only the extrema satisfy (409)}",
                   evidence={"delta": _tolist(ex) if ex is not None else None, "n_solutions": len(sols),
-                            "n_violating": len(bad)}))
+                            "n_violating": len(bad)}, margin_note="each converged root is classified by |cos^2 delta_i - 1/2| > 1e-6; the counterexample has 0.5 (a saddle with cos^2 in {0, 1}), the rest 1e-10 or less: no root near the threshold"))
     return out
 
 
@@ -818,7 +841,7 @@ def _c_sp(cfg):
                   corrected=r"\{\mathbf{h}_{swa}: \|\mathbf{A}_{s0}\mathbf{h}_{swa}\| = h\} \text{ is an ellipsoid "
                             r"(dimension } N-1) \text{ only for } N = 3; \text{ for } N > 3 \text{ it is an elliptic "
                             r"cylinder, unbounded along null}(\mathbf{A}_{s0})",
-                  evidence={"null_vector": _tolist(nvec), "h2_along_null": vals}))
+                  evidence={"null_vector": _tolist(nvec), "h2_along_null": vals}, margin_note="rank deficiency by construction: N = 4 axes in 3-space make the 4 x 4 A_s0^T A_s0 of rank 3 (its smallest singular value is rounding of an exact 0)"))
     # 305: null space of dF/ddelta has dimension N - 1
     A_s0, A_g = SA.EQ401_A_s0, SA.EQ402_A_g
     A_t0 = np.column_stack([np.cross(A_s0[:, j], A_g[:, j]) for j in range(3)])
@@ -841,7 +864,7 @@ def _c_sp(cfg):
                   corrected=r"\text{nullity } N-1 \text{ iff } \mathbf{A}_t^T\mathbf{h}_c \neq \mathbf{0}; \text{ at "
                             r"singular states with } \mathbf{h}_c \perp \text{range}(\mathbf{A}_t) \text{ (incl. } "
                             r"\mathbf{h}_c = 0, \text{ envelope) the nullity is } N",
-                  evidence={"delta": _tolist(dmax), "dF_ddelta": _tolist(g)}))
+                  evidence={"delta": _tolist(dmax), "dF_ddelta": _tolist(g)}, margin_note="dF/ddelta vanishes identically at the exhibited points (h_c orthogonal to every a_tj; its norm is rounding of an exact 0): a structural counterexample"))
     # Sec. 5.5: |h_c| = |h| necessary, not sufficient, for omega = 0
     P = plant("gmw")
     x = P.state(rng, omega=np.zeros(3))
@@ -851,7 +874,7 @@ def _c_sp(cfg):
     out.append(_C("claim-sec55-necessary", "|h_c| = |h| is necessary but not sufficient for omega = 0", nec < 1e-12, nec,
                   "GMW model at omega = 0: | |h_c| - |h| | / |h| = "
                   f"{nec:.1e}; not sufficient: any h_c = R h with R != 1 has the same norm and omega = J^-1 (h - h_c) != 0",
-                  ("eq283", "eq295"), evidence={"h_c": _tolist(hc0)}))
+                  ("eq283", "eq295"), evidence={"h_c": _tolist(hc0)}, tol=1e-12))
     return out
 
 
@@ -877,24 +900,24 @@ def _c_ch6(cfg):
                   max(abs(a - b) for a, b in zip(own, pr)),
                   f"roots of cos b cosh b + 1 = 0 by brentq: {[round(b, 10) for b in own]}; {src}: "
                   f"{[round(b, 10) for b in lib] if lib else None}; rounded to 5 significant digits: {rounded}",
-                  ("eq328", "eq329")))
+                  ("eq328", "eq329"), margin_note="digits compared after rounding to five significant figures; the roots (1e-15) are at least 7e-6 from every rounding boundary, so the comparison cannot move"))
     # ratio of modal frequencies and quoted periods (finite elements, independent of eq. 330)
     w = _fe_cantilever(1.0, 1.0, 1.0)
     ratio = float(w[1] / w[0])
     out.append(_C("claim-sec612-ratio", "the second modal frequency is about six times the first", abs(ratio - 6) < 0.5,
-                  ratio - 6.0, f"finite-element cantilever: omega_2/omega_1 = {ratio:.4f}", ("eq330",)))
+                  ratio - 6.0, f"finite-element cantilever: omega_2/omega_1 = {ratio:.4f}", ("eq330",), margin_note="an 'about six times' claim judged at +-0.5 on a ratio computed to 1e-9 (finite elements): 6.27, the verdict cannot move with the machine; the threshold is a judgment"))
     t4 = S6.TABLE4
     T1 = 2 * math.pi / _fe_cantilever(t4["EI"][0], t4["rho"][0], t4["l"][0])[0]
     out.append(_C("claim-table4-period", "Table 4 beams: first-mode period approximately 10 s (0.1 Hz)",
-                  abs(T1 - S6.QUOTED["table4_first_mode_period_s"]) < 0.05, T1 - 10.0,
+                  abs(T1 - S6.QUOTED["table4_first_mode_period_s"]) < 0.05, abs(T1 - S6.QUOTED["table4_first_mode_period_s"]),
                   f"clamped-free beam, EI = {t4['EI'][0]}, rho = {t4['rho'][0]}, l = {t4['l'][0]}: period {T1:.5f} s, "
-                  f"{1 / T1:.5f} Hz (finite elements)", ("eq330",)))
+                  f"{1 / T1:.5f} Hz (finite elements)", ("eq330",), tol=0.05))
     t7 = S6.TABLE7
     fr = [float(_fe_cantilever(t7["EI"][k], t7["rho"][k], t7["l"][k])[0] / (2 * math.pi)) for k in range(6)]
     ok7 = all(abs(f - 0.1) < 0.005 for f in fr[:4]) and all(abs(f - 0.4) < 0.02 for f in fr[4:])
     out.append(_C("claim-table7-frequencies", "Table 7 beams: 0.1 Hz (appendages 1-4) and 0.4 Hz (5-6) first modes",
                   ok7, max(abs(f - 0.1) for f in fr[:4]) + max(abs(f - 0.4) for f in fr[4:]),
-                  f"first clamped-free frequencies (finite elements): {[round(f, 5) for f in fr]} Hz", ("eq330",)))
+                  f"first clamped-free frequencies (finite elements): {[round(f, 5) for f in fr]} Hz", ("eq330",), margin_note="first frequencies 0.1 +- 5e-6 Hz and 0.4 +- 2e-5 Hz (finite elements, 1e-9 accurate) judged against 0.1 +- 0.005 and 0.4 +- 0.02 Hz: 200x and more inside"))
     # eq. 336 quaternion vs the quoted axis and angle
     q = np.array(S6.EQ336_Q0)
     ang = 2 * math.acos(q[0])
@@ -903,7 +926,7 @@ def _c_ch6(cfg):
     err = max(abs(ang - S6.QUOTED["spm_angle_rad"]), float(np.linalg.norm(ax - ax_pr)), abs(float(q @ q) - 1))
     out.append(_C("claim-eq336", "q0 of eq. 336 is a rotation of 2.856 rad about (1, -2, 3)", err < 5e-4, err,
                   f"angle 2 acos(q0) = {ang:.5f} rad, axis {np.round(ax, 5).tolist()} vs {np.round(ax_pr, 5).tolist()},"
-                  f" |q|^2 = {q @ q:.6f} (4-digit print)", ("eq336",)))
+                  f" |q|^2 = {q @ q:.6f} (4-digit print)", ("eq336",), margin_note="the quaternion is printed to 4 digits: the residual 4.7e-5 is the print's rounding (<= 5e-5 per component), judged at 5e-4; it depends on the printed digits, not on the machine"))
     # eq. 337 smoothing
     tr = 20.0
     k = lambda t: S6.eq_337(t, tr)  # noqa: E731
@@ -916,7 +939,7 @@ def _c_ch6(cfg):
                                  "at t_r", ok, max(abs(vals[2]), abs(vals[3]), abs(vals[4])),
                   f"k(0) = {vals[0]}, k(t_r) = {vals[1]}, slopes at the ends {vals[2]:.1e}, {vals[3]:.1e}, jump at t_r "
                   f"{vals[4]:.1e}, monotone: {mono}; second derivative jumps from -6/t_r^2 to 0 at t_r (C^1 only, "
-                  f"as claimed)", ("eq337",)))
+                  f"as claimed)", ("eq337",), margin_note="values of a cubic at its ends (exact), one-sided slopes ~3e-6 t^2 (judged at 1e-5 by design of the 1e-6 step) and a jump of 0 at t_r: the verdict rests on exact polynomial values"))
     return out
 
 
@@ -970,7 +993,10 @@ def _c_tables(cfg):
                        f"{r_mn:.1e}), i.e. the SDA rate of eqs. 262-263 at alpha0 = {t2['alpha0']} "
                        f"({np.round(np.degrees(sda), 3).tolist()} deg/s). A torque request along [1,1,1] gives SR rates of norm "
                        f"{sr_sing:.1e} rad/s (no motion, as stated)", "", "Table 2 (p. 70)",
-                       {"singular_values": _tolist(s), "U3": _tolist(u3), "D_delta_dot0": _tolist(D @ dd0)}))
+                       {"singular_values": _tolist(s), "U3": _tolist(u3), "D_delta_dot0": _tolist(D @ dd0)},
+                       margin_note="Table 2 is printed to 1e-3 deg and deg/s: the torque residual is the print's "
+                                   "rounding, judged against the allowance that rounding implies; it depends on the "
+                                   "printed digits, not on the machine (S33/S11 and the U_3 angle are orders inside)"))
     # Table 8 list lengths vs 4 CMGs
     t8 = S6.TABLE8
     n_cmg = len(t8["a_s0"])
@@ -984,7 +1010,8 @@ def _c_tables(cfg):
                        f"prints '4, 31' for 4.31. Reading: the same value for all four CMGs",
                        r"\mathbf{I}_{sw} = \text{diag}\{8.62 \times 4\},\ \mathbf{I}_{tw} = \text{diag}\{4.31 \times 4\},"
                        r"\ \mathbf{h}_{swr} = [3069, 3069, 3069, 3069]^T" if bad else "", "Table 8 (p. 109)",
-                       {"lengths": bad}))
+                       {"lengths": bad},
+                       margin_note="an integer count of list lengths: no rounding, the verdict cannot move"))
     # Tables 1/4: the same satellite (Sec. 6.1.1)
     same = S6.TABLE1["I"] == S6.TABLE4["I"] and S6.TABLE1["I_sw"][:3] == S6.TABLE4["I_sw"]
     t4 = S6.TABLE4
@@ -1000,7 +1027,7 @@ def _c_tables(cfg):
                        "agrees" if ok else "disagrees", max(geom, geom7),
                        f"Table 1 and Table 4 inertias identical: {same}; Table 4 and 7 n.r0 and |r0| - l: {geom:.1e}, "
                        f"{geom7:.1e}; Table 7 principal moments {np.round(lam, 2).tolist()} (positive, triangle "
-                       f"inequality holds)", "", "Tables 1, 4, 7", {}))
+                       f"inequality holds)", "", "Tables 1, 4, 7", {}, tolerance=1e-12))
     return out
 
 

@@ -54,6 +54,26 @@ class Finding:
         return out
 
 
+def margin_violations(findings, min_margin: float = MIN_MARGIN) -> list[str]:
+    """Ids of the numeric verdicts within ``min_margin`` of their tolerance (or without a
+    tolerance) that do not document why in ``margin_note``; empty when the rule holds."""
+    bad = []
+    for f in findings:
+        if f.status == "not-checked" or f.margin_note:
+            continue
+        m = f.margin
+        if m is None or m < min_margin:
+            bad.append(f.id)
+    return bad
+
+
+def fmt_margin(f: "Finding") -> str:
+    m = f.margin
+    if m is None:
+        return "note" if f.margin_note else "—"
+    return "exact" if math.isinf(m) else f"{m:.0e}"
+
+
 def verdict(residual: float | None, tolerance: float) -> Status:
     """The one rule: agrees iff residual <= tolerance (a missing residual disagrees)."""
     return "agrees" if (residual is not None and residual <= tolerance) else "disagrees"

@@ -7,7 +7,7 @@ import types
 
 import numpy as np
 
-from .finding import Finding
+from .finding import Finding, fmt_margin
 
 #: check modules, each exposing ``checks(ctx) -> list[Finding]``
 MODULES = ("equations_ch34", "equations_ch5", "claims")
@@ -35,10 +35,10 @@ def _fmt_res(r) -> str:
 
 
 def table(findings: list[Finding]) -> str:
-    """A plain-text table: id, what, status, residual."""
-    rows = [("id", "what", "status", "residual")]
-    rows += [(f.id, f.what[:70], f.status, _fmt_res(f.residual)) for f in findings]
-    widths = [max(len(r[i]) for r in rows) for i in range(4)]
+    """A plain-text table: id, what, status, residual, margin (factor to the tolerance)."""
+    rows = [("id", "what", "status", "residual", "margin")]
+    rows += [(f.id, f.what[:70], f.status, _fmt_res(f.residual), fmt_margin(f)) for f in findings]
+    widths = [max(len(r[i]) for r in rows) for i in range(5)]
     lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))
     counts = {s: sum(f.status == s for f in findings) for s in ("agrees", "disagrees", "not-checked")}
@@ -62,10 +62,15 @@ def _json_default(o):
 def markdown(findings: list[Finding]) -> str:
     """The check report: summary table, then every disagreement with printed and corrected forms."""
     out = ["# flexmex check: the seed's printed equations and claims against the derivation", ""]
-    out.append("| id | kind | what | status | residual |")
-    out.append("|---|---|---|---|---|")
+    out.append("Margin: the factor between a verdict's residual and its tolerance, on the verdict's side "
+               "(every verdict sits at least 100x away, or says why not; *exact*: residual 0; *note*: see the "
+               "notes below).")
+    out.append("")
+    out.append("| id | kind | what | status | residual | tolerance | margin |")
+    out.append("|---|---|---|---|---|---|---|")
     for f in findings:
-        out.append(f"| {f.id} | {f.kind} | {f.what} | **{f.status}** | {_fmt_res(f.residual)} |")
+        out.append(f"| {f.id} | {f.kind} | {f.what} | **{f.status}** | {_fmt_res(f.residual)} | "
+                   f"{_fmt_res(f.tolerance)} | {fmt_margin(f)} |")
     out.append("")
     bad = [f for f in findings if f.status == "disagrees"]
     if bad:
@@ -92,6 +97,13 @@ def markdown(findings: list[Finding]) -> str:
             out.append(json.dumps(f.evidence, indent=2, sort_keys=True, default=_json_default))
             out.append("```")
             out.append("")
+    noted = [f for f in findings if f.margin_note]
+    if noted:
+        out.append("## Verdicts that do not rest on a residual-vs-tolerance margin")
+        out.append("")
+        for f in noted:
+            out.append(f"- **{f.id}** ({f.status}): {f.margin_note}")
+        out.append("")
     nc = [f for f in findings if f.status == "not-checked"]
     if nc:
         out.append("## Not checked")
