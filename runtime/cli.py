@@ -8,7 +8,9 @@
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
 
 Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
-finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter or scenario).
+finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter or scenario;
+a generated model whose .c, .h or .casadi is not the file its manifest describes -- refused by
+every command that loads it, and reported so by ``generate --check``).
 """
 from __future__ import annotations
 
@@ -61,10 +63,14 @@ def cmd_generate(args) -> int:
     from derive.emit import pipeline
 
     if args.check:
-        stale = pipeline.check_up_to_date(args.configs, args.out, modes=args.modes)
+        stale, corrupt = pipeline.check(args.configs, args.out, modes=args.modes)
+        for f in stale:
+            print(f"stale: {f}")
+        if corrupt:        # the loader's verification (derive.integrity): it refuses these models
+            for line in corrupt:
+                print(f"flexmex: error: {line}", file=sys.stderr)
+            return 2
         if stale:
-            for f in stale:
-                print(f"stale: {f}")
             print("generated code is out of date: run 'flexmex generate --update'", file=sys.stderr)
             return 1
         print("generated code is up to date")

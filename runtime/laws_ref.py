@@ -366,6 +366,13 @@ def cmg_BD(cl: Cluster, delta, w, d_mode=D_FULL):
     return B, D
 
 
+def singular_values3(D):
+    """The three singular values S11 >= S22 >= S33 of the 3 x N matrix D (eq. 252); for N < 3
+    the rank is at most N and the 3 - N smallest are 0 (numpy returns only min(3, N))."""
+    s = np.linalg.svd(np.asarray(D, float), compute_uv=False)
+    return np.concatenate([s, np.zeros(3 - s.size)]) if s.size < 3 else s
+
+
 def alpha_of(cl: Cluster, mode, alpha0, k_sigma, D, S=None):
     """alpha: constant, eq. 250, or eq. 282 with sigma33^2 = 3 S33^2 / (h_swr^T h_swr)."""
     if mode == ALPHA_CONST:
@@ -374,7 +381,7 @@ def alpha_of(cl: Cluster, mode, alpha0, k_sigma, D, S=None):
         return alpha0 * np.exp(-np.linalg.det(D @ D.T))
     if mode == ALPHA_SIGMA:
         if S is None:
-            S = np.linalg.svd(D, compute_uv=False)
+            S = singular_values3(D)
         return alpha0 * np.exp(-k_sigma * 3.0 * S[2] ** 2 / float(cl.h_swr @ cl.h_swr))
     raise LawError(EARG, "alpha_mode")
 
@@ -391,8 +398,14 @@ def cmg_invert(D, inverse, alpha, l_r):
         return D.T @ np.linalg.solve(D @ D.T + alpha * np.eye(3), l_r)
     if inverse == INV_SDA:
         U, s, Vt = np.linalg.svd(D)
+        V = Vt.T[:, :3]
+        if s.size < 3:                   # N < 3: S33 (and S22 for N = 1) are 0, V_t has zero columns
+            s = np.concatenate([s, np.zeros(3 - s.size)])
+            V = np.hstack([V, np.zeros((V.shape[0], 3 - V.shape[1]))])
+        if not s[1] > 0:
+            raise LawError(ESINGULAR, "SDA needs S22 > 0")
         S_sda = np.diag([1.0 / s[0], 1.0 / s[1], s[2] / (s[2] ** 2 + alpha)])   # eq. 263
-        return Vt.T[:, :3] @ S_sda @ U.T @ l_r                                   # eq. 262
+        return V @ S_sda @ U.T @ l_r                                             # eq. 262
     raise LawError(EARG, "inverse")
 
 
@@ -454,7 +467,7 @@ def cmg_steer(cl: Cluster, sp: SteerParams, st: LawState, omega_f, l_r, d_mode=N
     out = LawOut(cl.n)
     w = st.omega + (np.zeros(3) if omega_f is None else np.asarray(omega_f, float))
     _, D = cmg_BD(cl, st.delta, w, sp.d_mode if d_mode is None else d_mode)
-    out.S = np.linalg.svd(D, compute_uv=False)
+    out.S = singular_values3(D)
     out.alpha = alpha_of(cl, sp.alpha_mode, sp.alpha0, sp.k_sigma, D, out.S)
     out.l_r = np.asarray(l_r, float).copy()
     out.delta_dot_des = cmg_invert(D, sp.inverse, out.alpha, out.l_r)
@@ -523,7 +536,7 @@ def law_openloop(cl: Cluster, op: OLParams, st: LawState) -> LawOut:
     if op.kind == OL_DIRECT_CMG:                                       # eq. 338
         out.delta_dot_des = r * (np.asarray(op.delta_final)[:n] - np.asarray(op.delta_0)[:n]) / op.t_man
         _, D = cmg_BD(cl, st.delta, st.omega, D_APPROX)
-        out.S = np.linalg.svd(D, compute_uv=False)
+        out.S = singular_values3(D)
         out = cmg_finish(cl, op.steer, st, out)
         _, _, A_g = axes(cl, st.delta)
         out.hc_dot = D @ st.delta_dot + A_g @ (cl.I_g * out.delta_ddot)

@@ -31,6 +31,7 @@ from typing import Mapping
 
 import numpy as np
 
+from derive import integrity       # a leaf module: stdlib only (the check 'generate --check' applies too)
 from derive import rules           # a leaf module: numpy only (no sympy, no other derive module)
 from derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: the tolerances of the rules)
 
@@ -56,11 +57,14 @@ BEAM_PARAM = {"rho": "rho", "length": "l", "EI": "EI"}     # derive.rules.BEAM_P
 
 _DP = ctypes.POINTER(ctypes.c_double)
 
-RC_MEANING = {1: "non-finite input", 2: "Phi not positive definite"}
+#: return codes of the generated C (the manifest's c.return_codes, docs/INTERFACES.md)
+RC_MEANING = {1: "non-finite input", 2: "Phi not positive definite",
+              3: "non-finite result at finite inputs (overflow)"}
 
 
 class ModelError(RuntimeError):
-    """A compiled model function returned a non-zero code (non-finite input, Phi not PD)."""
+    """A compiled model function returned a non-zero code (RC_MEANING: non-finite input, Phi
+    not PD, non-finite result)."""
 
 
 # --------------------------------------------------------------------------- locating
@@ -165,8 +169,21 @@ def _defines(name: str) -> list[str]:
     return [f"-DFX_NAME={name}", f"-DFX_UPPER={name.upper()}", f'-DFX_HEADER="{name}.h"']
 
 
-def build_library(gen_dir: Path, name: str) -> tuple[Path, bool]:
-    """Compile (or reuse) the shared library; returns (path, compiled_now)."""
+def verify(gen_dir: Path, manifest: Mapping | None = None) -> None:
+    """Refuse a model whose ``<name>.c``, ``.h`` or ``.casadi`` is not the file its manifest
+    describes (SHA-256 recorded at generation; :func:`derive.integrity.problems`, the same
+    verification ``flexmex generate --check`` applies): an edited or truncated file is a
+    UsageError naming the file, never a simulation with other numbers."""
+    bad = integrity.problems(gen_dir, None if manifest is None else dict(manifest))
+    if bad:
+        more = f" (and {len(bad) - 1} more: {'; '.join(bad[1:])})" if len(bad) > 1 else ""
+        raise UsageError(bad[0] + more)
+
+
+def build_library(gen_dir: Path, name: str, manifest: Mapping | None = None) -> tuple[Path, bool]:
+    """Compile (or reuse) the shared library of a verified model directory (:func:`verify`;
+    ``manifest``: its parsed manifest.json, read here when None); returns (path, compiled_now)."""
+    verify(gen_dir, manifest)
     c_files, h_files = _sources(gen_dir, name)
     cc = _compiler()
     key = " ".join(cc)
@@ -251,7 +268,7 @@ class LoadedModel:
         self.velocity_names = _names(m.get("velocities"))
         self.output_names = _names(m.get("outputs"))
         self.state_names, self.input_names = self.states, self.inputs
-        self.library, self.compiled_now = build_library(self.dir, self.name)
+        self.library, self.compiled_now = build_library(self.dir, self.name, m)   # verifies the files first
         self._lib = ctypes.CDLL(str(self.library))
         self._bind()
         if self.states and len(self.states) != self.nx:

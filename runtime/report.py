@@ -33,6 +33,7 @@ METRIC_ROWS = (
     ("cluster_norm_deviation_Nms", "cluster-norm deviation (N m s)"),
     ("torque_error_mean_Nm", "mean abs(l_r - l_p) (N m)"),
     ("energy_balance_residual_rel", "energy-balance residual, relative"),
+    ("quaternion_norm_drift", "quaternion norm drift, max abs(abs(q) - 1)"),
     ("inertial_momentum_drift_rel", "inertial angular-momentum drift, relative"),
     ("wall_s", "wall time (s)"),
 )

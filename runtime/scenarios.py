@@ -13,7 +13,8 @@ named scenarios in compiled code (:mod:`runtime.sim`) and writes, under ``out/<s
   sigma33 (eq. 280, from A_t for CMGs, A_s for wheels) and the near-singular intervals
   (sigma33 < 0.2), peak and time integral of the appendage strain energy, peak modal
   deflection per appendage, cluster-norm deviation, energy-balance residual
-  (E(t) - E(0) - int power dt), inertial angular-momentum drift; and each of the seed's
+  (E(t) - E(0) - int power dt), quaternion norm drift (max | |q| - 1 |), inertial
+  angular-momentum drift; and each of the seed's
   statements about the example beside what this run shows (rendered by
   :mod:`runtime.report` into ``out/REPORT.md``).
 
@@ -34,7 +35,7 @@ from . import laws_ref as lr
 from . import sim as simmod
 from .cli import UsageError
 from .fileio import atomic_write
-from .model import LoadedModel, load
+from .model import LoadedModel, ModelError, load
 
 Q0_EQ336 = (0.1423, 0.2645, -0.5291, 0.7936)     # seed eq. 336 (scalar first, eq. 363)
 QF_IDENT = (1.0, 0.0, 0.0, 0.0)                  # seed eq. 336
@@ -128,7 +129,8 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     """Derived time series of one run (degrees for angles and rates)."""
     t = r.t
     q = np.stack([r.state(f"q_{i}") for i in range(4)], axis=1)
-    qn = q / np.linalg.norm(q, axis=1, keepdims=True)
+    q_norm = np.linalg.norm(q, axis=1)             # 1 for the exact solution: the integrator's drift
+    qn = q / q_norm[:, None]
     qf = np.asarray(r.law_params.get("q_f", QF_IDENT), float)
     qf = qf / np.linalg.norm(qf)
     err = 2.0 * np.degrees(np.arccos(np.clip(np.abs(qn @ qf), 0.0, 1.0)))
@@ -138,7 +140,7 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     # inertial components R(q) h = C_bi(q)^T h
     C = np.array([lr.quat_dcm(qq) for qq in qn])
     h_in = np.einsum("nji,nj->ni", C, h)
-    s = {"t": t, "q": qn, "att_err_deg": err, "omega_deg_s": np.degrees(omega),
+    s = {"t": t, "q": qn, "q_norm": q_norm, "att_err_deg": err, "omega_deg_s": np.degrees(omega),
          "omega_norm_deg_s": np.degrees(np.linalg.norm(omega, axis=1)), "h_c": h_c,
          "hc_norm": np.linalg.norm(h_c, axis=1), "h": h, "h_norm": np.linalg.norm(h, axis=1),
          "h_inertial": h_in, "E": r.output("E"), "W": r.W, "T": r.TV[:, 0], "V": r.TV[:, 1]}
@@ -164,16 +166,16 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
             a_t0 = cl.a_t0
             A_t = c[:, None, :] * a_t0.T[None] + sn[:, None, :] * cl.a_s0.T[None]
             M = A_t * cl.h_swr[None, None, :]
-            S = np.linalg.svd(M, compute_uv=False)
+            S = _three_singular_values(np.linalg.svd(M, compute_uv=False))
             hr = math.sqrt(float(cl.h_swr @ cl.h_swr))
             s["S"] = S
-            s["sigma33"] = math.sqrt(3.0) * S[:, -1] / hr            # eq. 280 (sqrt(3/N) S33 / h_swr)
+            s["sigma33"] = math.sqrt(3.0) * S[:, 2] / hr             # eq. 280 (sqrt(3/N) S33 / h_swr)
             s["sigma_basis"] = "A_t diag(h_swr) (eq. 272)"
         else:
             A_s, _, _ = lr.axes(cl, cl.delta0)
-            S = np.linalg.svd(A_s, compute_uv=False)
+            S = lr.singular_values3(A_s)
             s["S"] = np.tile(S, (len(t), 1))
-            s["sigma33"] = np.full(len(t), math.sqrt(3.0 / cl.n) * S[-1])
+            s["sigma33"] = np.full(len(t), math.sqrt(3.0 / cl.n) * S[2])
             s["sigma_basis"] = "A_s (eq. 217)"
     na = model.n_appendages
     if na:
@@ -195,6 +197,12 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     s["S_law"] = aux[:, 6:9]
     s["alpha"] = aux[:, 18]
     return s
+
+
+def _three_singular_values(S: np.ndarray) -> np.ndarray:
+    """(n, min(3, N)) singular values of 3 x N matrices -> (n, 3): for N < 3 the rank is at
+    most N, so S22 (N = 1) and S33 are 0 (a cluster of fewer than 3 devices is always singular)."""
+    return np.pad(S, ((0, 0), (0, 3 - S.shape[1]))) if S.shape[1] < 3 else S
 
 
 def _intervals(t, mask) -> list[list[float]]:
@@ -273,6 +281,8 @@ def metrics(model: LoadedModel, r: simmod.SimResult, s: dict) -> dict:
     scale = max(float(np.abs(s["T"]).max()), float(np.abs(s["W"]).max()), 1e-300)
     m["energy_balance_residual_J"] = float(np.abs(res).max())
     m["energy_balance_residual_rel"] = float(np.abs(res).max() / scale)
+    # the integrator does not renormalise q: max | |q| - 1 | over the run (0 for the exact solution)
+    m["quaternion_norm_drift"] = float(np.abs(s["q_norm"] - 1.0).max())
     m["work_J"] = float(s["W"][-1])
     hi = s["h_inertial"]
     h0 = float(np.linalg.norm(hi[0]))
@@ -1087,7 +1097,8 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
             init.setdefault(base, {})[idx] = simmod._num(k, v)
             continue
         lparams[k] = v
-    simmod.normalize_law_params(lparams, len(model.devices))   # raises on unknown names
+    # raises on unknown names and on parameters this law does not read (simmod.LAW_PARAMS)
+    simmod.normalize_law_params(lparams, len(model.devices), law, {d.kind for d in model.devices})
     if mparams:
         model.set_params(mparams)
     kw = {"q": list(Q0_EQ336), "omega": [0.0, 0.0, 0.0]}
@@ -1099,7 +1110,11 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
         for i, x in parts.items():
             v[i] = x
         kw[_INIT_ARG[base]] = v
-    x0 = model.initial_state(**kw)
+    try:
+        x0 = model.initial_state(**kw)
+    except ModelError as e:          # a code of the generated C (RC_MEANING), e.g. phi's 3: not a traceback
+        raise UsageError(f"{model.name}: cannot build the initial state from these parameters and initial "
+                         f"conditions: {e}") from None
     t_final = 200.0 if t_final is None else simmod._num("t_final", t_final)
     if law in ("direct", "spm") and "t_man" not in lparams:
         lparams["t_man"] = 5.0 / 6.0 * t_final
@@ -1113,8 +1128,11 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
         raise UsageError(f"{', '.join(tol)}: for --method dp54 or cvodes (rk4 takes dt)")
     if method == "dp54" and "dt" in runkw:
         raise UsageError("dt: for --method rk4 or cvodes (dp54 takes rtol/atol; t_out sets the samples)")
-    r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
-                        progress=progress, label=f"{model.name}/{law}", method=method, **tol)
+    try:
+        r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
+                            progress=progress, label=f"{model.name}/{law}", method=method, **tol)
+    except ModelError as e:          # raised only while setting up the law (the run itself returns codes)
+        raise UsageError(f"{model.name}/{law}: cannot set up the run with these parameters: {e}") from None
     run = Run(law, law, lparams)
     s = series(model, r, run)
     m = metrics(model, r, s)

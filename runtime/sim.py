@@ -38,7 +38,9 @@ Law parameters (``law_params``; CLI ``--set name=value``), with their defaults:
 
 Vector parameters can also be set by component: ``q_f_0`` .. ``q_f_3``, ``omega_f_x``, ``l_r_y``,
 ``K1_z`` (diagonal), ``K_delta_2`` (device 2), ``h_final_x`` ...  Unknown names and values
-raise :class:`runtime.cli.UsageError`.
+raise :class:`runtime.cli.UsageError`, and so does a parameter that the chosen law does not
+read on the spacecraft's cluster (``LAW_PARAMS``, e.g. ``k0`` for ``none``, ``inverse`` for the
+Lyapunov law on momentum wheels); a run records only the parameters its law reads.
 """
 from __future__ import annotations
 
@@ -90,6 +92,50 @@ SCALARS = ("k0", "k2", "h_sq", "t_r", "t_start", "alpha0", "k_sigma", "zeta", "o
            "t_man", "ol_t_r", "ol_t_start", "theta_spm")
 PER_DEVICE = ("K_delta", "delta_final")
 LAW_PARAM_NAMES = tuple(sorted(set(VECTORS) | set(SCALARS) | set(PER_DEVICE) | set(MODES) | {"K1"}))
+
+# Which parameters each law reads, by cluster ("mw": all momentum wheels, "cmg": all CMGs;
+# "any": whatever the devices) -- the one statement of it: a parameter given for a law that
+# does not read it is an error (normalize_law_params), and a run records only these.
+_LYAPUNOV = ("k0", "K1", "q_f", "omega_f", "omega_f_dot", "k2_mode", "k2", "h_sq", "t_r", "t_start")
+_SERVO = ("K_delta", "omdot", "spc", "zeta", "omega_n", "spc_h_sq")           # eq. 244 (+ eq. 311), eq. 245
+_INVERSE = ("inverse", "alpha_mode", "alpha0", "k_sigma")                    # eqs. 247-250, 262-263, 282
+_OPEN_LOOP = ("t_man", "ol_t_r", "ol_t_start", "q_f", "h_final")             # q_f -> h_final (eq. 331)
+LAW_PARAMS: dict[str, dict[str, tuple[str, ...]]] = {
+    "none": {"any": ()},
+    "lyapunov": {"mw": _LYAPUNOV + ("dist", "hold"),                           # eqs. 232-235
+                 "cmg": _LYAPUNOV + _INVERSE + ("d_mode",) + _SERVO + ("hold",)},   # eq. 243 + steering
+    "direct": {"mw": _OPEN_LOOP + ("h_0", "dist", "hold"),                     # eq. 332
+               "cmg": _OPEN_LOOP + ("delta_final",) + _SERVO + ("hold",)},    # eq. 338 through eq. 244
+    "spm": {"mw": _OPEN_LOOP + ("h_0", "theta_spm", "dist", "hold"),           # eqs. 333-335
+            "cmg": _OPEN_LOOP + ("h_0", "theta_spm") + _INVERSE + _SERVO + ("hold",)},   # D of eq. 272
+    "torque": {"cmg": ("l_r", "omega_f") + _INVERSE + ("d_mode",) + _SERVO + ("hold",)},  # Sec. 5.4.1
+}
+assert set(LAW_PARAMS) == set(LAWS) and all(set(v) <= set(LAW_PARAM_NAMES)
+                                            for by in LAW_PARAMS.values() for v in by.values())
+_CLUSTER_WORDS = {"mw": " on momentum wheels", "cmg": " on CMGs", "any": ""}
+
+
+def law_param_names(law: str, kinds) -> tuple[str, ...] | None:
+    """The parameters ``law`` reads on a cluster of these device kinds (LAW_PARAMS); None when
+    the law does not fly such a cluster (pack_law then refuses it with its own message)."""
+    by = LAW_PARAMS.get(law)
+    if by is None:
+        return None
+    kinds = set(kinds)
+    key = "any" if "any" in by else ("mw" if kinds == {"mw"} else "cmg" if kinds == {"cmg"} else None)
+    return by.get(key) if key else None
+
+
+def _unused_law_param(law: str, kinds, key: str, base: str) -> None:
+    """Raise the UsageError for a parameter ``key`` (component of ``base``) that ``law`` does not read."""
+    names = law_param_names(law, kinds)
+    if names is None or base in names:
+        return
+    by = LAW_PARAMS[law]
+    where = _CLUSTER_WORDS["any" if "any" in by else ("mw" if set(kinds) == {"mw"} else "cmg")]
+    takes = f"it takes {', '.join(names)}" if names else "it takes no parameters"
+    raise UsageError(f"law {law!r}{where} does not use parameter {key!r} ({takes})")
+
 
 DRV_ERRORS = {-1: "bad arguments (sizes, tolerances or output times)", -2: "work buffer too small",
               -3: "maximum number of steps reached", -4: "step size underflow", -5: "the model's rhs failed",
@@ -213,12 +259,19 @@ def _vec(name, value, n) -> np.ndarray:
 _COMP = {"x": 0, "y": 1, "z": 2}
 
 
-def normalize_law_params(params: Mapping | None, n_dev: int) -> dict:
-    """Validate names and fold component forms (q_f_0, l_r_x, K_delta_2, K1_z ...) into vectors."""
+def normalize_law_params(params: Mapping | None, n_dev: int, law: str | None = None, kinds=None) -> dict:
+    """Validate names and fold component forms (q_f_0, l_r_x, K_delta_2, K1_z ...) into vectors.
+
+    With ``law`` and ``kinds`` (the cluster's device kinds), a parameter that this law does
+    not read on such a cluster (LAW_PARAMS) is an error naming the law and the parameter and
+    listing what the law takes -- not silently ignored."""
     out: dict = {}
     comps: dict[str, dict[int, float]] = {}
+    check = law is not None and kinds is not None
     for key, val in (params or {}).items():
         if key in LAW_PARAM_NAMES:
+            if check:
+                _unused_law_param(law, kinds, key, key)
             out[key] = val
             continue
         base, _, suf = key.rpartition("_")
@@ -233,6 +286,8 @@ def normalize_law_params(params: Mapping | None, n_dev: int) -> dict:
                 idx = _COMP.get(suf, -1)
                 ok = idx >= 0
             if ok:
+                if check:
+                    _unused_law_param(law, kinds, key, base)
                 comps.setdefault(base, {})[idx] = _num(key, val)
                 continue
         raise UsageError(f"unknown law parameter {key!r} (known: {', '.join(LAW_PARAM_NAMES)}; vector "
@@ -422,9 +477,9 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
     p = model.params if p is None else np.asarray(p, float)
     x0 = np.asarray(x0, float)
     n_dev = len(model.devices)
-    prm = normalize_law_params(law_params, n_dev)
-    clf, cl = _cluster_flat(model, x0, p)
     kinds = {d.kind for d in model.devices}
+    prm = normalize_law_params(law_params, n_dev, law, kinds)
+    clf, cl = _cluster_flat(model, x0, p)
     ip = np.zeros(N_IP + 2 * max(model.nu, 1) + model.nv, dtype=np.int32)
     dp = np.zeros(N_DP)
     for k, v in _offsets(model).items():
@@ -569,6 +624,9 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
             res["delta_final"] = dfin.tolist()
             dp[DP["DELTAF"]:DP["DELTAF"] + n_dev] = dfin
     Ib = body_inertia(model, p)
+    used = law_param_names(law, kinds)          # the record: what this law reads (LAW_PARAMS)
+    if used is not None:
+        res = {k: v for k, v in res.items() if k in used}
     return PackedLaw(ip, dp, clf, np.ascontiguousarray(Ib.reshape(-1)), cl, res)
 
 

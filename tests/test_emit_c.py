@@ -418,6 +418,19 @@ def test_not_positive_definite_returns_2(built):
         assert 2 in prep_rc                      # a device or modal pivot is parameter-only
 
 
+def test_phi_nonfinite_result_returns_3(built):
+    """Finite x and p whose Phi overflows (every parameter the largest double): phi returns 3
+    (<NAME>_ERR_NONFINITE_RESULT) instead of writing NaN/Inf entries; finite cases return 0."""
+    x, u, p = _random_cases(built, n=1, seed=7)[0]
+    huge = np.full_like(p, np.finfo(float).max)
+    with np.errstate(all="ignore"):
+        assert not np.all(np.isfinite(built.num.phi(x, huge)))       # the reference overflows too
+    (_, _, results), _ = built.run([(x, u, huge), (x, u, p)])
+    assert results[0]["phi"][0] == 3
+    assert results[1]["phi"][0] == 0 and np.all(np.isfinite(results[1]["phi"][1]))
+    assert f"#define {built.name.upper()}_ERR_NONFINITE_RESULT 3" in built.files[f"{built.name}.h"].decode()
+
+
 def test_sanitizers_clean(built):
     """Every function, the prepared ones included, under -fsanitize=address,undefined, on
     valid, non-finite (x, p and pd) and not-PD inputs."""

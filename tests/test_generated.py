@@ -163,7 +163,10 @@ def test_manifest_matches_model(name, models):
                                           "omega_swr": d.omega_swr} for j, d in enumerate(sc.devices, 1)]
     assert man["initial"]["units"] == {"delta0": "rad", "omega_swr": "rad/s"}
     assert [f["name"] for f in man["casadi"]["functions"]] == list(ce.FUNCTION_NAMES)
-    assert [c["code"] for c in man["c"]["return_codes"]] == [0, 1, 2]
+    assert [c["code"] for c in man["c"]["return_codes"]] == [0, 1, 2, 3]
+    header = (GEN / name / f"{name}.h").read_text()
+    for c in man["c"]["return_codes"]:                  # every code is a macro of the header
+        assert f"#define {c['macro']} {c['code']}\n" in header, c
     assert [f["name"] for f in man["c"]["functions"]] == [
         f"{name}_{f}" for f in ("rhs", "phi", "velocities", "energy", "power", "outputs", "default_params")]
     # the recorded hashes are those of the committed files

@@ -678,6 +678,7 @@ def _svd_check(lib, D):
     s1 = sn[0]
     s3 = np.concatenate([sn, np.zeros(3 - len(sn))])           # the implicit zero singular values
     assert np.max(np.abs(S[: len(sn)] - sn)) <= 4e-15 * s1, (S, sn)
+    assert np.all(S[N:] == 0.0), S                      # N < 3: rank <= N, sigma33 = 0 exactly
     assert np.all(np.diff(S) <= 0)                                         # eq. 252
     assert np.allclose(U.T @ U, np.eye(3), atol=1e-14)
     assert np.max(np.abs(U @ np.diag(S) @ Vt.T - D)) <= 1e-14 * s1         # eq. 251 (truncated)

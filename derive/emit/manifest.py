@@ -6,10 +6,11 @@ shortest round-trip repr.
 """
 from __future__ import annotations
 
-import hashlib
 import json
 import re
 from importlib import metadata
+
+from .. import integrity
 
 FORMAT = "flexmex-manifest"
 FORMAT_VERSION = 1
@@ -21,6 +22,8 @@ C_RETURN_CODES = (             # (code, macro suffix: <NAME>_<suffix> in <name>.
     (0, "OK", "success"),
     (1, "ERR_NONFINITE", "non-finite input: an element of x, u or p is NaN or +-Inf"),
     (2, "ERR_NOT_PD", "Phi is not positive definite at this state and these parameters"),
+    (3, "ERR_NONFINITE_RESULT", "non-finite result: x and p are finite but an entry of Phi would be NaN "
+                                "or +-Inf (overflow); returned by <name>_phi, which then writes nothing"),
 )
 C_FUNCTIONS = (
     ("rhs", ("x", "u", "p"), ("xdot",)),
@@ -139,7 +142,7 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
         "c": {
             "header": f"{name}.h",
             "source": f"{name}.c",
-            "return_codes": [{"code": c, "macro": f"{name.upper()}_{n}", "meaning": m}
+            "return_codes": [{"code": c, "macro": f"{name.upper()}_{n}", "meaning": m.replace("<name>", name)}
                              for c, n, m in C_RETURN_CODES],
             "functions": [{"name": f"{name}_{fn}", "inputs": list(i), "outputs": list(o)}
                           for fn, i, o in C_FUNCTIONS],
@@ -173,8 +176,8 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
             "functions": fns,
         }
     if files is not None:
-        man["files"] = {k: {"bytes": len(v), "sha256": hashlib.sha256(v).hexdigest()}
-                        for k, v in sorted(files.items())}
+        # what derive.integrity (the runtime's loader, 'generate --check') verifies
+        man["files"] = {k: integrity.file_record(v) for k, v in sorted(files.items())}
     return man
 
 

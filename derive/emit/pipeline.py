@@ -22,6 +22,7 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from .. import integrity
 from . import c as c_emit
 from . import casadi as casadi_emit
 from . import equations_md
@@ -30,7 +31,7 @@ from . import manifest
 REPO = Path(__file__).resolve().parents[2]
 CONFIG_DIR = REPO / "configs"
 
-MANIFEST = "manifest.json"
+MANIFEST = integrity.MANIFEST
 
 
 class GenerateError(RuntimeError):
@@ -204,8 +205,17 @@ def check_up_to_date(config_paths, out_dir="generated", modes: int | None = None
     Returns the stale files as paths under ``out_dir``: differing, missing from
     ``out_dir``, or present there but no longer generated.  Empty when up to date.
     """
+    return check(config_paths, out_dir, modes)[0]
+
+
+def check(config_paths, out_dir="generated", modes: int | None = None) -> tuple[list[Path], list[str]]:
+    """``(stale, corrupt)``: the stale files of :func:`check_up_to_date`, and one line per
+    code file of an existing ``out_dir/<name>/`` that is not the file its own manifest
+    describes (edited or truncated since generation) -- :func:`derive.integrity.problems`,
+    the verification the runtime's loader applies."""
     out = Path(out_dir)
     stale: list[Path] = []
+    corrupt: list[str] = []
     with tempfile.TemporaryDirectory(prefix="flexmex-check-") as tmpd:
         tmp = Path(tmpd)
         rendered = _load_all(config_paths, modes)
@@ -214,9 +224,11 @@ def check_up_to_date(config_paths, out_dir="generated", modes: int | None = None
             new_dir, old_dir = tmp / name, out / name
             new = set(os.listdir(new_dir))
             old = set(os.listdir(old_dir)) if old_dir.is_dir() else set()
+            if MANIFEST in old:
+                corrupt += integrity.problems(old_dir)
             for f in sorted(new | old):
                 if f not in new or f not in old:
                     stale.append(old_dir / f)
                 elif (new_dir / f).read_bytes() != (old_dir / f).read_bytes():
                     stale.append(old_dir / f)
-    return stale
+    return stale, corrupt

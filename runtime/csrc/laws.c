@@ -513,6 +513,13 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
             }
         }
     }
+    /* a 3 x N matrix with N < 3 has rank <= N: its 3 - N smallest singular values are 0
+     * exactly (the rotations leave rounding-level rows there, which are not singular values) */
+    for (k = N; k < 3; ++k) {
+        S[k] = 0.0;
+        for (j = 0; j < N; ++j)
+            R[k][j] = 0.0;
+    }
     for (j = 0; j < N; ++j)
         for (k = 0; k < 3; ++k) {
             if (Bt)

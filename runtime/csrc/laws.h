@@ -94,7 +94,8 @@ int fx_eig3_sym(const double A[9], double w[3], double V[9]);
  * Jacobi diagonalisation of D D^T (no LAPACK):  D = U diag(S) V_t^T, S descending (eq. 252),
  * U 3x3 orthogonal, V_t N x 3 (row-major, V_t[j*3+k]) with orthonormal columns for S_k > 0
  * (zero columns for S_k = 0).  Additionally Bt (N x 3, may be NULL) = D^T U = V_t diag(S),
- * which is what the steering laws use (no division by a small S).  Returns FX_OK or FX_EARG. */
+ * which is what the steering laws use (no division by a small S).  For N < 3, S_k = 0 exactly
+ * for k >= N (the rank of D is at most N; sigma33 of eq. 280 is 0).  Returns FX_OK or FX_EARG. */
 int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, double *Bt);
 
 /* ---------------------------------------------------------------- Lyapunov law (5.2, 5.6, eq. 337) */
