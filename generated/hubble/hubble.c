@@ -4406,6 +4406,8 @@ int hubble_phi(const double *restrict x, const double *restrict p, double *restr
     const double *L = work;
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     hubble_phi_blocks_(x, p, work);
+    /* finite x and p, a non-finite entry (overflow): an error, not a matrix of NaN/Inf */
+    if (!hubble_finite_(L, HUBBLE_NSLOT_)) return HUBBLE_ERR_NONFINITE_RESULT;
     for (i = 0; i < HUBBLE_NV * HUBBLE_NV; ++i) Phi[i] = 0.0;
     Phi[138] = L[0];
     Phi[6] = L[1];

@@ -29,7 +29,9 @@
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- * hubble_phi does not factor Phi and returns 0 or 1.  hubble_prepare returns 1 or 2
+ *   3  non-finite result (hubble_phi only): x and p are finite but an entry of Phi
+ *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); Phi is not written
+ * hubble_phi does not factor Phi and returns 0, 1 or 3.  hubble_prepare returns 1 or 2
  * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
  * prepared functions return the same code.
  *
@@ -75,6 +77,7 @@
 #define HUBBLE_OK 0
 #define HUBBLE_ERR_NONFINITE 1
 #define HUBBLE_ERR_NOT_PD 2
+#define HUBBLE_ERR_NONFINITE_RESULT 3
 
 #ifdef __cplusplus
 extern "C" {
@@ -88,7 +91,7 @@ int hubble_rhs_prepared(const double *x, const double *u, const double *pd, doub
 int hubble_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */
 int hubble_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
-/* Phi(x, p): HUBBLE_NV x HUBBLE_NV, row-major (symmetric) */
+/* Phi(x, p): HUBBLE_NV x HUBBLE_NV, row-major (symmetric); 0, 1, or 3 if an entry would be non-finite */
 int hubble_phi(const double *x, const double *p, double *Phi, double *work);
 /* vbar solving Phi vbar = pbar - p0 */
 int hubble_velocities(const double *x, const double *p, double *vbar, double *work);

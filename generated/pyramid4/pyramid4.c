@@ -1211,6 +1211,8 @@ int pyramid4_phi(const double *restrict x, const double *restrict p, double *res
     const double *L = work;
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     pyramid4_phi_blocks_(x, p, work);
+    /* finite x and p, a non-finite entry (overflow): an error, not a matrix of NaN/Inf */
+    if (!pyramid4_finite_(L, PYRAMID4_NSLOT_)) return PYRAMID4_ERR_NONFINITE_RESULT;
     for (i = 0; i < PYRAMID4_NV * PYRAMID4_NV; ++i) Phi[i] = 0.0;
     Phi[66] = L[0];
     Phi[6] = L[1];

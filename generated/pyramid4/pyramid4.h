@@ -29,7 +29,9 @@
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- * pyramid4_phi does not factor Phi and returns 0 or 1.  pyramid4_prepare returns 1 or 2
+ *   3  non-finite result (pyramid4_phi only): x and p are finite but an entry of Phi
+ *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); Phi is not written
+ * pyramid4_phi does not factor Phi and returns 0, 1 or 3.  pyramid4_prepare returns 1 or 2
  * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
  * prepared functions return the same code.
  *
@@ -69,6 +71,7 @@
 #define PYRAMID4_OK 0
 #define PYRAMID4_ERR_NONFINITE 1
 #define PYRAMID4_ERR_NOT_PD 2
+#define PYRAMID4_ERR_NONFINITE_RESULT 3
 
 #ifdef __cplusplus
 extern "C" {
@@ -82,7 +85,7 @@ int pyramid4_rhs_prepared(const double *x, const double *u, const double *pd, do
 int pyramid4_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */
 int pyramid4_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
-/* Phi(x, p): PYRAMID4_NV x PYRAMID4_NV, row-major (symmetric) */
+/* Phi(x, p): PYRAMID4_NV x PYRAMID4_NV, row-major (symmetric); 0, 1, or 3 if an entry would be non-finite */
 int pyramid4_phi(const double *x, const double *p, double *Phi, double *work);
 /* vbar solving Phi vbar = pbar - p0 */
 int pyramid4_velocities(const double *x, const double *p, double *vbar, double *work);

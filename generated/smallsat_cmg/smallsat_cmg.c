@@ -2636,6 +2636,8 @@ int smallsat_cmg_phi(const double *restrict x, const double *restrict p, double 
     const double *L = work;
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     smallsat_cmg_phi_blocks_(x, p, work);
+    /* finite x and p, a non-finite entry (overflow): an error, not a matrix of NaN/Inf */
+    if (!smallsat_cmg_finite_(L, SMALLSAT_CMG_NSLOT_)) return SMALLSAT_CMG_ERR_NONFINITE_RESULT;
     for (i = 0; i < SMALLSAT_CMG_NV * SMALLSAT_CMG_NV; ++i) Phi[i] = 0.0;
     Phi[96] = L[0];
     Phi[6] = L[1];

@@ -29,7 +29,9 @@
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- * smallsat_cmg_phi does not factor Phi and returns 0 or 1.  smallsat_cmg_prepare returns 1 or 2
+ *   3  non-finite result (smallsat_cmg_phi only): x and p are finite but an entry of Phi
+ *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); Phi is not written
+ * smallsat_cmg_phi does not factor Phi and returns 0, 1 or 3.  smallsat_cmg_prepare returns 1 or 2
  * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
  * prepared functions return the same code.
  *
@@ -71,6 +73,7 @@
 #define SMALLSAT_CMG_OK 0
 #define SMALLSAT_CMG_ERR_NONFINITE 1
 #define SMALLSAT_CMG_ERR_NOT_PD 2
+#define SMALLSAT_CMG_ERR_NONFINITE_RESULT 3
 
 #ifdef __cplusplus
 extern "C" {
@@ -84,7 +87,7 @@ int smallsat_cmg_rhs_prepared(const double *x, const double *u, const double *pd
 int smallsat_cmg_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */
 int smallsat_cmg_rhs(const double *x, const double *u, const double *p, double *xdot, double *work);
-/* Phi(x, p): SMALLSAT_CMG_NV x SMALLSAT_CMG_NV, row-major (symmetric) */
+/* Phi(x, p): SMALLSAT_CMG_NV x SMALLSAT_CMG_NV, row-major (symmetric); 0, 1, or 3 if an entry would be non-finite */
 int smallsat_cmg_phi(const double *x, const double *p, double *Phi, double *work);
 /* vbar solving Phi vbar = pbar - p0 */
 int smallsat_cmg_velocities(const double *x, const double *p, double *vbar, double *work);

@@ -2534,6 +2534,8 @@ int smallsat_mw_phi(const double *restrict x, const double *restrict p, double *
     const double *L = work;
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(p, SMALLSAT_MW_NP)) return 1;
     smallsat_mw_phi_blocks_(x, p, work);
+    /* finite x and p, a non-finite entry (overflow): an error, not a matrix of NaN/Inf */
+    if (!smallsat_mw_finite_(L, SMALLSAT_MW_NSLOT_)) return SMALLSAT_MW_ERR_NONFINITE_RESULT;
     for (i = 0; i < SMALLSAT_MW_NV * SMALLSAT_MW_NV; ++i) Phi[i] = 0.0;
     Phi[96] = L[0];
     Phi[6] = L[1];
