@@ -45,6 +45,7 @@ import jinja2
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
+from . import conventions
 from .manifest import generator_version
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
@@ -916,6 +917,7 @@ def _build(model, source_path, sha256) -> dict:
         "coupling": [(n, [vels[j].name for j in cols]) for n, cols in st.coupling],
         "n_fill": st.n_fill,
         "split": sp_,
+        "conventions": conventions.header_lines(),
     }
 
 

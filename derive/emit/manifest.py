@@ -11,6 +11,8 @@ import json
 import re
 from importlib import metadata
 
+from . import conventions
+
 FORMAT = "flexmex-manifest"
 FORMAT_VERSION = 1
 
@@ -136,6 +138,7 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
                      "velocity": v.name} for i, (s, v) in enumerate(zip(model.pbar, model.velocities))],
         "outputs": outputs,
         "initial": initial,
+        "conventions": conventions.manifest_section(),   # frames, quaternion, gimbal sign, hub data
         "c": {
             "header": f"{name}.h",
             "source": f"{name}.c",
