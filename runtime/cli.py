@@ -4,6 +4,8 @@
     flexmex check [--json FILE] [--report FILE]        the seed's equations and claims vs the derivation
     flexmex generate CONFIG... [--out DIR] [--update | --check] [--modes N]
     flexmex simulate SPACECRAFT --law LAW [--t-final T] [--method rk4|dp54|cvodes] [--set name=value ...] [--out DIR]
+                     [--input NAME=VALUE ...] [--inputs FILE.csv [--hold | --linear]]
+    flexmex simulate SPACECRAFT --list                 every law, --set key (units, defaults) and input
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
 
@@ -79,6 +81,18 @@ def cmd_generate(args) -> int:
 def cmd_simulate(args) -> int:
     from runtime import scenarios
 
+    if args.list:
+        from runtime import simhelp
+
+        print(simhelp.list_text(args.spacecraft))
+        return 0
+    if not args.law:
+        from runtime.sim import LAWS
+
+        raise UsageError(f"simulate {args.spacecraft}: --law is required (one of {', '.join(LAWS)}; "
+                         f"'flexmex simulate {args.spacecraft} --list' lists the laws and keys)")
+    if args.interp and not args.inputs:
+        raise UsageError(f"--{args.interp}: applies to an input table (--inputs FILE.csv)")
     overrides = {}
     for item in args.set or []:
         if "=" not in item:
@@ -89,7 +103,8 @@ def cmd_simulate(args) -> int:
         except ValueError:
             overrides[k.strip()] = v.strip()      # a mode name (inverse=sda, k2_mode=quat ...): the law validates it
     summary = scenarios.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
-                                 out=Path(args.out), progress=not args.quiet, method=args.method)
+                                 out=Path(args.out), progress=not args.quiet, method=args.method,
+                                 inputs=args.input or None, inputs_file=args.inputs, interp=args.interp or "hold")
     print(summary)
     return 0
 
@@ -129,6 +144,18 @@ def _positive_int(text: str) -> int:
     return n
 
 
+class _SimulateHelp(argparse.Action):
+    """``flexmex simulate --help``: the usage, then every law and --set key (runtime/simhelp.py,
+    rendered only when asked for)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from runtime import simhelp
+
+        parser.epilog = simhelp.help_text()
+        parser.print_help()
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="flexmex", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -155,17 +182,32 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--check", action="store_true", help="regenerate into a temporary folder and diff")
     p.set_defaults(func=cmd_generate)
 
-    p = sub.add_parser("simulate", help="fly one maneuver")
+    p = sub.add_parser("simulate", help="fly one maneuver", add_help=False,
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       description="Fly one maneuver of a generated spacecraft model (a name under generated/ or a\n"
+                                   "directory) and write out/<spacecraft>_<law>/ (trajectory, summary.json, plots).")
+    p.add_argument("-h", "--help", action=_SimulateHelp, nargs=0, help="show this help, every law and --set key, and exit")
     p.add_argument("spacecraft")
-    p.add_argument("--law", required=True)
-    p.add_argument("--t-final", type=float, default=None)
-    p.add_argument("--set", action="append", metavar="NAME=VALUE")
+    p.add_argument("--law", default=None, help="the control law (see below); required unless --list")
+    p.add_argument("--list", action="store_true",
+                   help="list every law, --set key (with units and defaults) and input of SPACECRAFT, and exit")
+    p.add_argument("--t-final", type=float, default=None, help="end time in s (default 200)")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="a law parameter, initial condition, run key or model parameter (below; repeatable)")
     p.add_argument("--method", default="rk4", choices=("rk4", "dp54", "cvodes"),
                    help="integrator: rk4 (fixed step, --set dt=...), dp54 (adaptive, --set rtol=... atol=...), "
                         "cvodes (CasADi/SUNDIALS, the law sampled every dt and held)")
+    p.add_argument("--input", action="append", metavar="NAME=VALUE",
+                   help="a constant open-loop input (an input of the manifest, e.g. g_w_1=0.01), added to the law's")
+    p.add_argument("--inputs", metavar="FILE.csv", help="a table of inputs: a column 't' (s) and input names")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--hold", dest="interp", action="store_const", const="hold",
+                   help="the table's values are held between its rows (the default)")
+    g.add_argument("--linear", dest="interp", action="store_const", const="linear",
+                   help="the table's values are interpolated linearly between its rows")
     p.add_argument("--out", default="reports/simulate")
     p.add_argument("--quiet", action="store_true")
-    p.set_defaults(func=cmd_simulate)
+    p.set_defaults(func=cmd_simulate, interp=None)
 
     p = sub.add_parser("reproduce", help="reproduce the seed's examples")
     p.add_argument("names", nargs="*")

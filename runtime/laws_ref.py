@@ -70,6 +70,7 @@ D_FULL, D_APPROX = 0, 1
 OMDOT_NEGLECT, OMDOT_GIVEN, OMDOT_RIGID = 0, 1, 2
 SPC_OFF, SPC_PROJECT, SPC_ADD = 0, 1, 2
 OL_DIRECT_MW, OL_SPM, OL_DIRECT_CMG = 0, 1, 2
+SCHED_HOLD, SCHED_LINEAR = 0, 1          # the open-loop input table (laws.h fx_sched)
 
 
 class LawError(Exception):

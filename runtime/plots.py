@@ -51,7 +51,7 @@ def _lines(ax, data, key, ylabel, comp=None, transform=None, legend=True, labels
             cols = range(y.shape[1]) if comp is None else [comp]
             for c in cols:
                 ax.plot(s["t"], y[:, c], linestyle=style, color=COLORS[c % len(COLORS)], lw=1.0,
-                        label=f"{lab} {labels[c] if labels else c + 1}" if legend else None)
+                        label=f"{lab} {labels[c] if labels and c < len(labels) else c + 1}" if legend else None)
     ax.set_ylabel(ylabel, fontsize=8)
     ax.set_xlabel("t (s)", fontsize=8)
     ax.tick_params(labelsize=7)
@@ -69,7 +69,7 @@ def _per_run_components(axes_row, data, key, ylabel, labels):
         y = s[key]
         for c in range(y.shape[1]):
             ax.plot(s["t"], y[:, c], color=COLORS[c % len(COLORS)], linestyle=d.run.style, lw=1.0,
-                    label=labels[c] if labels else str(c + 1))
+                    label=labels[c] if labels and c < len(labels) else str(c + 1))
         ax.set_title(lab, fontsize=8)
         ax.set_ylabel(ylabel, fontsize=8)
         ax.set_xlabel("t (s)", fontsize=8)
@@ -80,6 +80,17 @@ def _per_run_components(axes_row, data, key, ylabel, labels):
 
 XYZ = ("x", "y", "z")
 Q = ("q0", "q1", "q2", "q3")
+
+
+def _names(model, which: str) -> tuple:
+    """Legend labels by the spacecraft file's names (the manifest's structure): the gimballed
+    devices (delta columns), the free-spin devices (h_swa, g_w columns) or the appendages."""
+    if model is None:
+        return None
+    if which == "appendages":
+        return tuple(model.appendage_names)
+    devs = model.gimballed if which == "gimballed" else model.free_spin
+    return tuple(d.name or f"device {d.index}" for d in devs)
 
 
 # ------------------------------------------------------------------------------------ scenarios
@@ -155,18 +166,20 @@ def _fig5_6(scen, model, data, out, group):
         a.set_ylabel("singular values (N m s)", fontsize=8)
         a.legend(fontsize=6)
         a.grid(alpha=0.3)
-    _per_run_components(ax[2], data, "delta_deg", "delta (deg)", None)
-    _per_run_components(ax[3], data, "delta_dot_deg_s", "delta_dot (deg/s)", None)
+    _per_run_components(ax[2], data, "delta_deg", "delta (deg)", _names(model, "gimballed"))
+    _per_run_components(ax[3], data, "delta_dot_deg_s", "delta_dot (deg/s)", _names(model, "gimballed"))
     _finish(fig)
     return [p1, _save(fig, out / "fig6_reorientation.png")]
 
 
-def _appendage_figure(scen, data, out, fname, title, first_only=True):
+def _appendage_figure(scen, data, out, fname, title, first_only=True, model=None):
     d0 = next(iter(data.values()))
     na = d0.s["nu1"].shape[1] if "nu1" in d0.s else 0
     if not na:
         return []
     nr = (na + 1 + 1) // 2
+    names = _names(model, "appendages") or ()
+    names = names if len(names) == na else tuple(f"appendage {k + 1}" for k in range(na))
     fig, ax = _fig(nr, 2, title, w=5.0, h=2.3)
     for k in range(na):
         a = ax[k // 2, k % 2]
@@ -174,7 +187,7 @@ def _appendage_figure(scen, data, out, fname, title, first_only=True):
             a.plot(d.s["t"], d.s["nu1"][:, k], linestyle=d.run.style, color=COLORS[i % len(COLORS)], lw=0.9,
                    label=lab)
         a.set_ylabel(f"nu_{k + 1},1 (m)", fontsize=8)
-        a.set_title(f"appendage {k + 1}, first assumed mode", fontsize=8)
+        a.set_title(f"{names[k]} (appendage {k + 1}), first assumed mode", fontsize=8)
         a.grid(alpha=0.3)
         a.tick_params(labelsize=7)
         a.legend(fontsize=6)
@@ -193,53 +206,59 @@ def _appendage_figure(scen, data, out, fname, title, first_only=True):
     return [_save(fig, out / fname)]
 
 
-def _mw_reorientation(scen, data, out, fname, title):
+def _mw_reorientation(scen, data, out, fname, title, model=None):
     fig, ax = _fig(2, 2, title)
+    spin = _names(model, "free_spin") or ("1", "2", "3", "4")
     _lines(ax[0, 0], data, "omega_deg_s", "omega (deg/s)", labels=XYZ)
     _lines(ax[0, 1], data, "q", "quaternion", labels=Q)
-    _lines(ax[1, 0], data, "h_swa", "rotor momenta h_swa (N m s)", labels=("1", "2", "3", "4"))
-    _lines(ax[1, 1], data, "g_w", "spin-axis torques g_w (N m)", labels=("1", "2", "3", "4"))
+    _lines(ax[1, 0], data, "h_swa", "rotor momenta h_swa (N m s)", labels=spin)
+    _lines(ax[1, 1], data, "g_w", "spin-axis torques g_w (N m)", labels=spin)
     _finish(fig)
     return [_save(fig, out / fname)]
 
 
 def _fig9_11(scen, model, data, out):
     paths = _mw_reorientation(scen, data, out, "fig9_reorientation.png",
-                              "SPM (solid) and direct (dashed) maneuvers, momentum wheels (seed Fig. 9)")
+                              "SPM (solid) and direct (dashed) maneuvers, momentum wheels (seed Fig. 9)", model)
     fig, ax = _fig(1, 1, "Cluster norms (seed Fig. 10)", w=6)
     _lines(ax[0, 0], data, "hc_norm", "|h_c| (N m s)")
     _finish(fig)
     paths.append(_save(fig, out / "fig10_cluster_norm.png"))
-    paths += _appendage_figure(scen, data, out, "fig11_appendages.png", "Appendage excitations (seed Fig. 11)")
+    paths += _appendage_figure(scen, data, out, "fig11_appendages.png", "Appendage excitations (seed Fig. 11)",
+                               model=model)
     return paths
 
 
 def _fig12_13(scen, model, data, out):
     paths = _mw_reorientation(scen, data, out, "fig12_reorientation.png",
-                              "Lyapunov maneuver with (solid) and without (dashed) SP weighting, MWs (seed Fig. 12)")
-    paths += _appendage_figure(scen, data, out, "fig13_appendages.png", "Appendage excitations (seed Fig. 13)")
+                              "Lyapunov maneuver with (solid) and without (dashed) SP weighting, MWs (seed Fig. 12)",
+                              model)
+    paths += _appendage_figure(scen, data, out, "fig13_appendages.png", "Appendage excitations (seed Fig. 13)",
+                               model=model)
     return paths
 
 
-def _cmg_reorientation(data, out, fname, title):
+def _cmg_reorientation(data, out, fname, title, model=None):
     fig, ax = _fig(2, 2, title)
+    gim = _names(model, "gimballed") or ("1", "2", "3", "4")
     _lines(ax[0, 0], data, "omega_deg_s", "omega (deg/s)", labels=XYZ)
     _lines(ax[0, 1], data, "q", "quaternion", labels=Q)
-    _lines(ax[1, 0], data, "delta_deg", "gimbal angles (deg)", labels=("1", "2", "3", "4"))
-    _lines(ax[1, 1], data, "delta_dot_deg_s", "gimbal rates (deg/s)", labels=("1", "2", "3", "4"))
+    _lines(ax[1, 0], data, "delta_deg", "gimbal angles (deg)", labels=gim)
+    _lines(ax[1, 1], data, "delta_dot_deg_s", "gimbal rates (deg/s)", labels=gim)
     _finish(fig)
     return _save(fig, out / fname)
 
 
 def _fig14_15(scen, model, data, out):
     paths = [_cmg_reorientation(data, out, "fig14_reorientation.png",
-                                "SPM (solid) and direct (dashed) maneuvers, CMGs (seed Fig. 14)")]
+                                "SPM (solid) and direct (dashed) maneuvers, CMGs (seed Fig. 14)", model)]
     fig, ax = _fig(1, 2, "Cluster norms and singular values (seed Fig. 15)")
     _lines(ax[0, 0], data, "hc_norm", "|h_c| (N m s)")
     _lines(ax[0, 1], data, "sigma33", "sigma33 (eq. 280)")
     _finish(fig)
     paths.append(_save(fig, out / "fig15_cluster.png"))
-    paths += _appendage_figure(scen, data, out, "fig14_15_appendages.png", "Appendage excitations (CMG SPM vs direct)")
+    paths += _appendage_figure(scen, data, out, "fig14_15_appendages.png", "Appendage excitations (CMG SPM vs direct)",
+                               model=model)
     return paths
 
 
@@ -251,7 +270,7 @@ def _fig16_18(scen, model, data, out):
     _lines(ax[1, 1], data, "delta_dot_deg_s", "gimbal rates (deg/s)", legend=False)
     _finish(fig)
     paths = [_save(fig, out / "fig16_reorientation.png")]
-    paths += _appendage_figure(scen, data, out, "fig17_modes.png", "Modal responses (seed Fig. 17)")
+    paths += _appendage_figure(scen, data, out, "fig17_modes.png", "Modal responses (seed Fig. 17)", model=model)
     fig, ax = _fig(1, 2, "Singular values and potential energy (seed Fig. 18)")
     _lines(ax[0, 0], data, "sigma33", "sigma33 (eq. 280)")
     _lines(ax[0, 1], data, "V_total", "appendage potential energy (J)")
@@ -268,7 +287,8 @@ def _fig19_20(scen, model, data, out):
     _lines(ax[1, 1], data, "omega_norm_deg_s", "|omega| (deg/s)")
     _finish(fig)
     paths = [_save(fig, out / "fig19_reorientation.png")]
-    paths += _appendage_figure(scen, data, out, "fig20_appendages.png", "Hubble appendage excitations (seed Fig. 20)")
+    paths += _appendage_figure(scen, data, out, "fig20_appendages.png", "Hubble appendage excitations (seed Fig. 20)",
+                               model=model)
     return paths
 
 
@@ -278,15 +298,15 @@ def _generic(scen, model, data, out):
     _lines(ax[0, 1], data, "omega_deg_s", "omega (deg/s)", labels=XYZ)
     d0 = next(iter(data.values()))
     if "delta_dot_deg_s" in d0.s:
-        _lines(ax[1, 0], data, "delta_dot_deg_s", "gimbal rates (deg/s)")
+        _lines(ax[1, 0], data, "delta_dot_deg_s", "gimbal rates (deg/s)", labels=_names(model, "gimballed"))
     elif "h_swa" in d0.s:
-        _lines(ax[1, 0], data, "h_swa", "rotor momenta (N m s)")
+        _lines(ax[1, 0], data, "h_swa", "rotor momenta (N m s)", labels=_names(model, "free_spin"))
     else:
         ax[1, 0].set_visible(False)
     _lines(ax[1, 1], data, "hc_norm", "|h_c| (N m s)")
     _finish(fig)
     paths = [_save(fig, out / "reorientation.png")]
-    paths += _appendage_figure(scen, data, out, "appendages.png", f"{scen.title}: appendages")
+    paths += _appendage_figure(scen, data, out, "appendages.png", f"{scen.title}: appendages", model=model)
     return paths
 
 

@@ -1028,6 +1028,20 @@ def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/rep
 
 # ============================================================================ custom runs
 
+def run_warnings(m: dict) -> list[str]:
+    """What the printed summary warns about: the near-singular intervals of the run
+    (sigma33 < NEAR_SINGULAR, eq. 280) and its singular ones (< SINGULAR)."""
+    out = []
+    near = m.get("near_singular_intervals_s") or []
+    if near:
+        spans = ", ".join(f"{a:g}-{b:g} s" for a, b in near[:6]) + (f" (+{len(near) - 6} more)" if len(near) > 6 else "")
+        sing = m.get("singular_intervals_s") or []
+        out.append(f"near-singular cluster: sigma33 (eq. 280) < {NEAR_SINGULAR} during {spans}; "
+                   f"min sigma33 = {m['min_sigma33']:.3g} at t = {m['t_min_sigma33_s']:g} s"
+                   + (f"; below {SINGULAR} (singular) during {len(sing)} interval(s)" if sing else ""))
+    return out
+
+
 class Summary(dict):
     def __str__(self) -> str:
         lines = [f"{self['spacecraft']} / {self['law']}: t = 0 .. {self['t_final_s']} s, wrote {self['out']}"]
@@ -1038,6 +1052,8 @@ class Summary(dict):
                 lines.append(f"  {k:38s} {v}")
             elif isinstance(v, list) and len(v) <= 8:
                 lines.append(f"  {k:38s} {', '.join(_f(x) if isinstance(x, float) else str(x) for x in v)}")
+        lines += [f"note: {w}" for w in self.get("notes") or []]
+        lines += [f"warning: {w}" for w in self.get("warnings") or []]
         return "\n".join(lines)
 
 
@@ -1046,10 +1062,34 @@ INITIAL_KEYS = {"q0": 4, "omega0": 3, "delta0": None, "delta_dot0": None, "omega
 _INIT_ARG = {"q0": "q", "omega0": "omega", "delta0": "delta", "delta_dot0": "delta_dot", "omega_swr0": "omega_swr",
              "nu0": "nu", "mu0": "mu"}
 RUN_KEYS = ("dt", "t_out", "rtol", "atol")
+# what `flexmex simulate --help` / `--list` say about them (runtime/simhelp.py):
+# base -> (unit, default, how the key is indexed, meaning)
+INITIAL_DOC = {
+    "q0": ("1", "seed eq. 336: " + ", ".join(f"{v:g}" for v in Q0_EQ336), "q0_0..q0_3",
+           "attitude quaternion, body relative to inertial, scalar first (normalised)"),
+    "omega0": ("rad/s", "0 (at rest)", "omega0_x, omega0_y, omega0_z", "body angular velocity"),
+    "delta0": ("rad", "the spacecraft file's delta0", "delta0_1.. (gimballed devices in order)", "gimbal angle"),
+    "delta_dot0": ("rad/s", "0", "delta_dot0_1.. (gimballed devices in order)", "gimbal rate"),
+    "omega_swr0": ("rad/s", "the spacecraft file's rotor rate", "omega_swr0_1.. (free-spin devices in order)",
+                   "rotor rate relative to the gimbal"),
+    "nu0": ("m", "0 (undeformed)", "nu0_0.. (0-based over all modes, appendage by appendage)", "modal amplitude"),
+    "mu0": ("m/s", "0", "mu0_0.. (as nu0)", "modal rate"),
+}
+RUN_DOC = {
+    "dt": ("s", "0.01", "step (rk4) or control interval (cvodes)"),
+    "t_out": ("s", "t_final/2000 rounded to dt (at least dt)", "sample interval of the trajectory"),
+    "rtol": ("1", "1e-8", "relative tolerance (dp54, cvodes)"),
+    "atol": ("1", "1e-10", "absolute tolerance (dp54, cvodes)"),
+}
+DEFAULT_START = ("the attitude of seed eq. 336 (q0 = " + ", ".join(f"{v:g}" for v in Q0_EQ336) + ") at rest "
+                 "(omega0 = 0, v = 0), the gimbals at the spacecraft file's initial angles (delta0_deg), the "
+                 "rotors at its rates (omega_swr / h_swr), the appendages undeformed and at rest")
 
 
 def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides: Mapping | None = None,
-             out: Path | str = "reports/simulate", progress=None, method: str = "rk4") -> Summary:
+             out: Path | str = "reports/simulate", progress=None, method: str = "rk4",
+             inputs: Mapping | Sequence[str] | None = None, inputs_file: str | Path | None = None,
+             interp: str = "hold") -> Summary:
     """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
 
     ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
@@ -1058,6 +1098,9 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
     step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
     sampled every dt and held).  Unknown names are errors (UsageError).
+    ``inputs`` (name -> value, or "NAME=VALUE" items) are constant open-loop inputs and
+    ``inputs_file`` a CSV table of inputs against time (``interp`` 'hold' or 'linear'), added
+    to the law's inputs (rules: :mod:`runtime.inputs`).
     Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots).
     """
     from . import plots
@@ -1083,10 +1126,22 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
             if base in ("delta0", "delta_dot0", "omega_swr0") and idx is not None:
                 idx -= 1
             if idx is None or not 0 <= idx < n:
-                raise UsageError(f"initial condition {k!r}: index out of range (0..{n - 1} or x/y/z)")
+                from .simhelp import initial_keys
+
+                valid = [r[0] for r in initial_keys(model.manifest) if r[0].rpartition("_")[0] == base]
+                raise UsageError(f"initial condition {k!r}: no such key for {model.name} ("
+                                 + (f"{base} keys: {valid[0]}..{valid[-1]}" if valid else f"it has no {base} keys")
+                                 + "; 'flexmex simulate " + model.name + " --list' lists them)")
             init.setdefault(base, {})[idx] = simmod._num(k, v)
             continue
         lparams[k] = v
+    for k in lparams:                                          # none of the four kinds of key
+        try:
+            simmod.normalize_law_params({k: 0.0}, len(model.devices))
+        except UsageError:
+            from .simhelp import unknown_key
+
+            raise unknown_key(k, model) from None
     simmod.normalize_law_params(lparams, len(model.devices))   # raises on unknown names
     if mparams:
         model.set_params(mparams)
@@ -1101,6 +1156,10 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
         kw[_INIT_ARG[base]] = v
     x0 = model.initial_state(**kw)
     t_final = 200.0 if t_final is None else simmod._num("t_final", t_final)
+    from . import inputs as inmod
+
+    sched = inmod.build(model.name, list(model.inputs), inmod.parse_constants(inputs, list(model.inputs), model.name),
+                        inputs_file, interp)
     if law in ("direct", "spm") and "t_man" not in lparams:
         lparams["t_man"] = 5.0 / 6.0 * t_final
     method = str(method).lower()
@@ -1114,7 +1173,7 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     if method == "dp54" and "dt" in runkw:
         raise UsageError("dt: for --method rk4 or cvodes (dp54 takes rtol/atol; t_out sets the samples)")
     r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
-                        progress=progress, label=f"{model.name}/{law}", method=method, **tol)
+                        progress=progress, label=f"{model.name}/{law}", method=method, inputs=sched, **tol)
     run = Run(law, law, lparams)
     s = series(model, r, run)
     m = metrics(model, r, s)
@@ -1128,6 +1187,8 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
              for k in ("method", "dt", "rtol", "atol")}
     integ.update(steps=r.stats["steps"], rhs_calls=r.stats["rhs_calls"], law_calls=r.stats["law_calls"])
     summ = Summary(spacecraft=model.name, law=law, t_final_s=t_final, out=str(d), metrics=m,
-                   law_params=r.law_params, model_overrides=mparams, initial=kw, integrator=integ, files=files)
+                   law_params=r.law_params, model_overrides=mparams, initial=kw, integrator=integ, files=files,
+                   inputs=sched.record() if sched is not None else None,
+                   warnings=run_warnings(m), notes=list(r.stats.get("notes", [])))
     write_json(d / "summary.json", dict(summ))
     return summ

@@ -38,7 +38,11 @@ Law parameters (``law_params``; CLI ``--set name=value``), with their defaults:
 
 Vector parameters can also be set by component: ``q_f_0`` .. ``q_f_3``, ``omega_f_x``, ``l_r_y``,
 ``K1_z`` (diagonal), ``K_delta_2`` (device 2), ``h_final_x`` ...  Unknown names and values
-raise :class:`runtime.cli.UsageError`.
+raise :class:`runtime.cli.UsageError`.  LAW_DOC / LAW_PARAM_DOC (below the tables) give each
+law and parameter its unit, default and the laws that read it (``flexmex simulate --help``).
+
+Open-loop inputs (``inputs=``, a :class:`runtime.inputs.InputSchedule`: constants or a table of
+inputs against time, held or linear) are added to the law's inputs inside the compiled loop.
 """
 from __future__ import annotations
 
@@ -58,7 +62,7 @@ from .model import LoadedModel
 # ---------------------------------------------------------------- driver.c slot layout
 IP = {k: i for i, k in enumerate(
     "FAMILY K1MODE K2MODE DIST INVERSE ALPHAMODE DMODE OMDOT SPC OLKIND X_HSWA X_DELTA X_Q V_OMEGA "
-    "V_DDOT U_GG U_GW HOLD POWER FAST".split())}
+    "V_DDOT U_GG U_GW HOLD POWER FAST SCHED_N SCHED_INTERP".split())}
 NMAX = lr.NMAX
 DP = {"K0": 0, "K1": 1, "QF": 10, "OMF": 14, "OMFD": 17, "K2": 20, "LHSQ": 21, "TR": 22, "TSTART": 23,
       "ALPHA0": 24, "KSIGMA": 25, "ZETA": 26, "OMN": 27, "SHSQ": 28, "TMAN": 29, "OLTR": 30, "OLTSTART": 31,
@@ -90,6 +94,55 @@ SCALARS = ("k0", "k2", "h_sq", "t_r", "t_start", "alpha0", "k_sigma", "zeta", "o
            "t_man", "ol_t_r", "ol_t_start", "theta_spm")
 PER_DEVICE = ("K_delta", "delta_final")
 LAW_PARAM_NAMES = tuple(sorted(set(VECTORS) | set(SCALARS) | set(PER_DEVICE) | set(MODES) | {"K1"}))
+
+# ---- what `flexmex simulate --help` / `--list` say about each law parameter (data, rendered by
+# runtime/simhelp.py; tests/test_simulate_cli.py checks it covers LAW_PARAM_NAMES):
+# name -> (unit, default, the laws that read it, meaning).  "CMG steering" is read by every law
+# that steers a CMG cluster (lyapunov, direct, spm, torque).
+_LY, _OL, _ST = ("lyapunov",), ("direct", "spm"), ("lyapunov", "direct", "spm", "torque")
+LAW_DOC = {
+    "none": "zero inputs: free motion, or driven by --input / --inputs alone",
+    "lyapunov": "Lyapunov feedback to q_f (eqs. 232-235; CMG: eq. 243 + steering), all-MW or all-CMG",
+    "direct": "open loop over t_man: eq. 332 (MW) or eq. 338 (CMG)",
+    "spm": "open-loop stationary-platform maneuver over t_man, eq. 335 (MW or CMG)",
+    "torque": "constant required torque l_r through the CMG steering (Sec. 5.4.1), CMG only",
+}
+LAW_PARAM_DOC = {
+    "k0": ("N m", "1.0", _LY, "attitude gain (eqs. 232-234)"),
+    "K1": ("N m s", "critical damping, K1_ii = sqrt(2 J_ii k0) (eq. 233)", _LY,
+           "rate gain: a scalar, 3 diagonal entries (K1_x..K1_z) or a 3x3 matrix"),
+    "q_f": ("1", "1, 0, 0, 0", _LY + _OL, "target quaternion q_f_0..q_f_3 (scalar first); open loop: h_final of eq. 331"),
+    "omega_f": ("rad/s", "0", _LY + ("torque",), "target body rate omega_f_x..z"),
+    "omega_f_dot": ("rad/s^2", "0", _LY, "target body acceleration"),
+    "k2_mode": ("-", "off", _LY, "stationary-platform weighting: off | const (eq. 315) | quat (eq. 325)"),
+    "k2": ("1/s", "0", _LY, "weight of eq. 315 (k2~ of eq. 325 for k2_mode=quat)"),
+    "h_sq": ("(N m s)^2", "<= 0: |J omega + h_c|^2 from the state", _LY, "h^T h of eq. 315"),
+    "t_r": ("s", "0 (no smoothing)", _LY, "ramp time of the cubic smoothing, eq. 337"),
+    "t_start": ("s", "0", _LY, "time origin of the smoothing ramp"),
+    "inverse": ("-", "sda", _ST, "CMG steering inverse: exact (eq. 247) | pinv (248) | sr (249) | sda (262)"),
+    "alpha_mode": ("-", "sigma", _ST, "CMG steering: avoidance parameter const | det (eq. 250) | sigma (eq. 282)"),
+    "alpha0": ("(N m s)^2", "0.01 h_ref^2 (h_ref^2 = mean h_swr^2)", _ST, "CMG steering: alpha scale (eqs. 249-250, 282)"),
+    "k_sigma": ("1", "10", _ST, "CMG steering: exponent gain of eq. 282"),
+    "d_mode": ("-", "full", _ST, "CMG steering: D of eq. 242 (full) or eq. 272 (approx)"),
+    "K_delta": ("1/s", "10", _ST, "CMG steering: gimbal-rate servo gain of eq. 244 (K_delta_1.. per device)"),
+    "omdot": ("-", "neglect", _ST, "CMG steering: omega_dot in eq. 245: neglect | given | rigid"),
+    "spc": ("-", "0 (off)", _ST, "CMG steering: eq. 311 correction: 0/off | 1/project | 2/add"),
+    "zeta": ("1", "1", _ST, "CMG steering: damping of eq. 310"),
+    "omega_n": ("rad/s", "0", _ST, "CMG steering: natural frequency of eq. 310"),
+    "spc_h_sq": ("(N m s)^2", "<= 0: from the state", _ST, "CMG steering: h^2 of eq. 309"),
+    "dist": ("-", "exact for 3 wheels, else minnorm", _LY + _OL, "MW torque distribution: exact (eq. 217) | minnorm (eq. 235)"),
+    "t_man": ("s", "5/6 t_final (flexmex simulate; required in the Python API)", _OL, "maneuver time (eqs. 332, 335, 338)"),
+    "ol_t_r": ("s", "0 (constant rate)", _OL, "smoothing ramp of the open-loop profile (<= t_man/2)"),
+    "ol_t_start": ("s", "0", _OL, "start of the open-loop maneuver"),
+    "h_0": ("N m s", "the cluster momentum at the start", _OL, "initial cluster momentum (eq. 331)"),
+    "h_final": ("N m s", "eq. 331 from the start and q_f", _OL, "final cluster momentum"),
+    "theta_spm": ("rad", "eq. 333 from h_0 and h_final", ("spm",), "rotation angle of the stationary-platform maneuver"),
+    "delta_final": ("rad", "the gimbal angles with A_s h_swr = h_final along the SPM arc", ("direct",),
+                    "final gimbal angles of eq. 338 (CMG; delta_final_1.. per device)"),
+    "l_r": ("N m", "0", ("torque",), "required torque l_r_x..z through the CMG steering"),
+    "hold": ("-", "stage (cvodes: step)", ("none",) + _LY + _OL + ("torque",),
+             "where the law (and the input table) is evaluated: stage (every RK4 stage) | step (once per step, held)"),
+}
 
 DRV_ERRORS = {-1: "bad arguments (sizes, tolerances or output times)", -2: "work buffer too small",
               -3: "maximum number of steps reached", -4: "step size underflow", -5: "the model's rhs failed",
@@ -415,8 +468,9 @@ def velocity_sources(model: LoadedModel) -> list[int]:
 
 
 def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.ndarray, p=None,
-             fast: bool = True) -> PackedLaw:
-    """Validate the law and its parameters and fill the driver's slot arrays."""
+             fast: bool = True, inputs=None) -> PackedLaw:
+    """Validate the law and its parameters and fill the driver's slot arrays; ``inputs`` (a
+    runtime.inputs.InputSchedule) is appended to dp after the fixed slots (driver.c)."""
     if law not in LAWS:
         raise UsageError(f"unknown law {law!r} (one of {', '.join(LAWS)})")
     p = model.params if p is None else np.asarray(p, float)
@@ -569,6 +623,13 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
             res["delta_final"] = dfin.tolist()
             dp[DP["DELTAF"]:DP["DELTAF"] + n_dev] = dfin
     Ib = body_inertia(model, p)
+    if inputs is not None:                    # the open-loop input table (driver.c, laws.h fx_sched)
+        U = np.asarray(inputs.u, float).reshape(inputs.rows, -1)
+        if U.shape[1] != model.nu or not np.all(np.isfinite(U)) or not np.all(np.diff(inputs.t) > 0):
+            raise UsageError(f"{model.name}: input table must have {model.nu} finite columns and increasing times")
+        ip[IP["SCHED_N"]] = inputs.rows
+        ip[IP["SCHED_INTERP"]] = {"hold": lr.SCHED_HOLD, "linear": lr.SCHED_LINEAR}[inputs.interp]
+        dp = np.concatenate([dp, np.asarray(inputs.t, float), U.reshape(-1)])
     return PackedLaw(ip, dp, clf, np.ascontiguousarray(Ib.reshape(-1)), cl, res)
 
 
@@ -702,7 +763,7 @@ def _run_cvodes(model: LoadedModel, pk: PackedLaw, x0, t0, dt, nsteps, every, dp
         return int(rc), ""
     p = np.asarray(model.params, float)
     rtol, atol, max_steps = float(dp5o[0]), float(dp5o[1]), int(dp5o[5])
-    free = pk.ip[IP["FAMILY"]] == FAM_NONE
+    free = pk.ip[IP["FAMILY"]] == FAM_NONE and pk.ip[IP["SCHED_N"]] == 0
     z = np.append(np.asarray(x0, float), 0.0)
     u = np.zeros(max(nu, 1))
     aux = np.zeros(naux)
@@ -825,7 +886,7 @@ class _Progress:
 def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_final: float, dt: float | None = None,
              rtol: float | None = None, atol: float | None = None, method: str = "rk4", t_out=None,
              progress=None, progress_every: int | None = None, t0: float = 0.0, max_steps: int = 10_000_000,
-             label: str | None = None, fast: bool = True) -> SimResult:
+             label: str | None = None, fast: bool = True, inputs=None) -> SimResult:
     """Fly ``law`` from ``x0`` over [t0, t_final] in one call into compiled code.
 
     ``method='rk4'``: fixed step ``dt`` (default 0.01 s); ``t_out`` is a sample interval
@@ -840,6 +901,8 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     per control interval here (about 1-2 ms each), so this path is the accurate reference,
     not the fast one.  ``progress``: True for a bar on stderr, or
     f(t, t_final) (return False to abort); called every ``progress_every`` steps.
+    ``inputs``: a :class:`runtime.inputs.InputSchedule` (open-loop inputs, added to the law's:
+    u = law(t, x) + table(t)); its rules for each method are those of :mod:`runtime.inputs`.
     """
     if not isinstance(model, LoadedModel):
         raise UsageError("simulate: model must be a runtime.model.LoadedModel (runtime.model.load(name))")
@@ -850,7 +913,6 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     t_final, t0 = _num("t_final", t_final), _num("t0", t0)
     if not t_final > t0:
         raise UsageError(f"t_final must exceed t0 (got t_final={t_final}, t0={t0})")
-    pk = pack_law(model, law, law_params, x0, fast=fast)
     n_dev = len(model.devices)
     naux = AUX_BASE + 2 * n_dev
     method = {"rk4": "rk4", "dp54": "dp54", "dp5": "dp54", "dopri5": "dp54", "cvodes": "cvodes"}.get(str(method).lower())
@@ -927,6 +989,14 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
         nsteps, every = 0, 0
         dt = 0.0
         pe = progress_every or max(1, nt // 100)
+    notes: list = []
+    if inputs is not None:
+        from . import inputs as inmod
+
+        inputs = inmod.for_run(inputs, method, dt if method != "dp54" else None, t0, t_final,
+                               str((law_params or {}).get("hold", "step" if method == "cvodes" else "stage")))
+        notes = list(inputs.notes)
+    pk = pack_law(model, law, law_params, x0, fast=fast, inputs=inputs)
     nxa = model.nx + 1
     T = np.zeros(rows)
     X = np.zeros((rows, nxa))
@@ -957,7 +1027,8 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
           "atol": dp5o[1] if method != "rk4" else None, "steps": int(stats[0]), "accepted": int(stats[1]),
           "rejected": int(stats[2]), "rhs_calls": int(stats[3]), "law_calls": int(stats[4]),
           "t_reached": float(stats[5]), "wall_s": wall, "rc": int(rc),
-          "steps_per_s": float(stats[0]) / wall if wall > 0 else float("nan"), "fast_path": bool(stats[10])}
+          "steps_per_s": float(stats[0]) / wall if wall > 0 else float("nan"), "fast_path": bool(stats[10]),
+          "notes": notes}
     res = SimResult(model.name, law, pk.resolved, T[:n].copy(), X[:n, :model.nx].copy(), U[:n, :model.nu].copy(),
                     Y[:n, :model.ny].copy(), X[:n, model.nx].copy(), TV[:n].copy(), AUX[:n].copy(),
                     {"states": list(model.states), "inputs": list(model.inputs), "outputs": list(model.output_names),

@@ -113,7 +113,7 @@ def test_custom_run(tmp_path):
     assert (d / "trajectory.npz").is_file() and (d / "summary.json").is_file() and (d / "reorientation.png").is_file()
     assert s["model_overrides"] == {"EI_1": 0.004} and s["law_params"]["k0"] == 2.0
     assert "peak_omega_deg_s" in str(s)
-    with pytest.raises(UsageError, match="unknown law parameter 'bogus'"):
+    with pytest.raises(UsageError, match="unknown --set key 'bogus'"):
         scenarios.simulate("smallsat_cmg", "lyapunov", 1.0, {"bogus": 1.0}, tmp_path)
     with pytest.raises(UsageError, match="unit vector"):
         scenarios.simulate("smallsat_cmg", "lyapunov", 1.0, {"a_g_1_x": 0.5}, tmp_path)

@@ -46,7 +46,8 @@
  * fx_drv_slots() hands to runtime/sim.py, which checks its own tables against them by name. */
 #define FX_IP_SLOTS(X)                                                                              \
     X(FAMILY) X(K1MODE) X(K2MODE) X(DIST) X(INVERSE) X(ALPHAMODE) X(DMODE) X(OMDOT) X(SPC) X(OLKIND) \
-    X(X_HSWA) X(X_DELTA) X(X_Q) X(V_OMEGA) X(V_DDOT) X(U_GG) X(U_GW) X(HOLD) X(POWER) X(FAST)
+    X(X_HSWA) X(X_DELTA) X(X_Q) X(V_OMEGA) X(V_DDOT) X(U_GG) X(U_GW) X(HOLD) X(POWER) X(FAST)     \
+    X(SCHED_N) X(SCHED_INTERP)
 #define FX_IP_ENUM(n) IP_##n,
 enum { FX_IP_SLOTS(FX_IP_ENUM) IP_N };
 /* ip[IP_N + i], i < NU: the velocity conjugate to input i (power = sum u_i vbar_k), -1: none;
@@ -63,6 +64,11 @@ enum { FX_IP_SLOTS(FX_IP_ENUM) IP_N };
     X(H0, 3) X(HF, 3) X(THETA, 1) X(LR, 3) X(KDELTA, FX_NMAX) X(DELTA0, FX_NMAX) X(DELTAF, FX_NMAX)
 #define FX_DP_ENUM(n, len) DP_##n, DP_##n##_END_ = DP_##n + (len) - 1,
 enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
+/* The open-loop input table (laws.h fx_sched), added to the law's u: ip[IP_SCHED_N] = m rows
+ * (0: none), ip[IP_SCHED_INTERP] = FX_SCHED_HOLD | FX_SCHED_LINEAR; the rows follow the fixed
+ * slots, dp[DP_N .. DP_N + m) the times, then dp[DP_N + m ..] the m x NU values.  The table is
+ * read in place: dp must stay valid while the run (or the law set up by fx_drv_law_setup) is
+ * in use. */
 #define CL_STRIDE 15     /* kind, a_s0[3], a_g[3], I_sw, I_tw, I_sg, I_gg, I_tg, omega_swr, h_swr, delta0 */
 #define AUX_BASE 27      /* l_r[3] hc_dot[3] S[3] U[9] alpha k_sm k2 F dF l_p[3] rc, then dd_des[n] dd[n] */
 
@@ -84,6 +90,8 @@ typedef struct {
     double l_r[3];
     double omega_f[3];
     int family;
+    fx_sched sched;                 /* the open-loop input table (sched.m = 0: none) */
+    double t_step;                  /* start of the integrator step being evaluated (fx_system.t_step) */
     int power_conj;                 /* 1: power = u . vbar(conjugate) with the law's vbar */
     int pmap[NU > 0 ? NU : 1];
     /* fast path: one rhs per stage.  The law's velocities are read off rhs(x, 0) (the
@@ -331,6 +339,16 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
     if (n < 0 || n > FX_NMAX)
         return FX_EARG;
     c->family = ip[IP_FAMILY];
+    c->sched.m = ip[IP_SCHED_N];
+    c->sched.nu = NU;
+    c->sched.interp = ip[IP_SCHED_INTERP];
+    if (c->sched.m < 0 || (c->sched.m > 0 && c->sched.interp != FX_SCHED_HOLD
+                           && c->sched.interp != FX_SCHED_LINEAR))
+        return FX_EARG;
+    if (c->sched.m > 0) {
+        c->sched.t = dp + DP_N;
+        c->sched.u = dp + DP_N + c->sched.m;
+    }
     c->power_conj = ip[IP_POWER] != 0;
     for (i = 0; i < NU; ++i) {
         c->pmap[i] = ip[IP_N + i];
@@ -540,7 +558,7 @@ static int torque_law(void *ctx, double t, const double *x, double *u)
     return FX_OK;
 }
 
-static int law_eval(drv_ctx *c, double t, const double *x, double *u)
+static int law_eval_family(drv_ctx *c, double t, const double *x, double *u)
 {
     int j;
     if (c->family == FAM_NONE) {
@@ -551,6 +569,16 @@ static int law_eval(drv_ctx *c, double t, const double *x, double *u)
     if (c->family == FAM_TORQUE)
         return torque_law(c, t, x, u);
     return fx_loop_law(&c->loop, t, x, u);
+}
+
+/* u = the law's inputs + the open-loop input table at t: at a breakpoint of a held table the
+ * value after it at the step's start (t == t_step) and the value before it inside the step */
+static int law_eval(drv_ctx *c, double t, const double *x, double *u)
+{
+    int rc = law_eval_family(c, t, x, u);
+    if (rc == FX_OK && c->sched.m > 0)
+        rc = fx_sched_add(&c->sched, t, t > c->t_step ? -1 : 1, u);
+    return rc;
 }
 
 /* law internals of the last evaluation into aux (naux = AUX_BASE + 2 n) */
@@ -694,6 +722,7 @@ int fx_drv_eval_law(const double *p, const double *I_body, const double *clf, co
     rc = setup(c, p, I_body, clf, ip, dp);
     if (rc)
         return DRV_ESETUP;
+    c->t_step = t;
     rc = law_eval(c, t, law_x(c, x), u);
     if (aux)
         write_aux(c, rc, aux, naux);
@@ -703,7 +732,9 @@ int fx_drv_eval_law(const double *p, const double *I_body, const double *clf, co
 /* The law alone with its memory kept between calls (runtime/sim.py's sampled-data loop around
  * an external integrator, e.g. CVODES through CasADi): fx_drv_law_setup once into work
  * (fx_drv_work_size(0) doubles), then fx_drv_law_next at each control time, in increasing t.
- * The work buffer holds the whole law context (no pointer to the caller's p is kept). */
+ * The work buffer holds the whole law context: no pointer to the caller's p is kept, but the
+ * open-loop input table is read from dp in place (keep dp until the last fx_drv_law_next).
+ * Each fx_drv_law_next call is the start of a control interval (held tables: the value from t on). */
 int fx_drv_law_setup(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
                      double *work, long nwork, int *setup_rc)
 {
@@ -726,7 +757,9 @@ int fx_drv_law_setup(const double *p, const double *I_body, const double *clf, c
 int fx_drv_law_next(double t, const double *x, double *u, double *aux, int naux, double *work)
 {
     drv_ctx *c = (drv_ctx *)(void *)work;
-    int rc = law_eval(c, t, law_x(c, x), u);
+    int rc;
+    c->t_step = t;
+    rc = law_eval(c, t, law_x(c, x), u);
     if (aux)
         write_aux(c, rc, aux, naux);
     return rc;
@@ -807,9 +840,11 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         mwork->c = c;
         c->v_valid = 0;
         sys.rhs_work = (double *)mwork;
-        sys.law = (c->family == FAM_NONE) ? 0 : drv_law_cb;
+        sys.law = (c->family == FAM_NONE && c->sched.m == 0) ? 0 : drv_law_cb;
         sys.law_ctx = c;
         sys.u_const = 0;
+        sys.t_step = &c->t_step;
+        c->t_step = t0;
 
         if (method == 0) {
             long chunk, done = 0;
@@ -863,6 +898,20 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
             while (k0 < nt) {
                 long n = nt - k0 < chunk ? nt - k0 : chunk;
                 long steps_before = (long)stats[0];
+                /* no step crosses a row of the input table: DP5 restarts at each (the jump of a
+                 * held table or the kink of a linear one is not inside any step) */
+                double tb = c->sched.m > 1 ? fx_sched_next(&c->sched, tcur) : HUGE_VAL;
+                double xb[NXA];
+                int to_row = 0;
+                if (tb < tout[k0 + n - 1]) {
+                    long m = 0;
+                    while (m < n && tout[k0 + m] <= tb + FX_SCHED_TTOL * (1.0 + fabs(tb)))
+                        ++m;
+                    if (m == 0)
+                        to_row = 1;      /* to the row's time without an output */
+                    else
+                        n = m;
+                }
                 if (o.max_steps > 0) {
                     long left = (long)dp5o[5] - steps_before;
                     if (left <= 0) {
@@ -870,6 +919,16 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
                         break;
                     }
                     o.max_steps = left;
+                }
+                if (to_row) {
+                    rc = fx_dp5(&sys, &o, tcur, x, &tb, 1, xb, 0, work, nwork, &st);
+                    add_stats(stats, &st);
+                    if (rc)
+                        break;
+                    tcur = tb;
+                    if (st.h_last > 0.0)
+                        o.h0 = st.h_last;
+                    continue;
                 }
                 rc = fx_dp5(&sys, &o, tcur, x, tout + k0, n, X + (size_t)k0 * NXA, U + (size_t)k0 * NU,
                             work, nwork, &st);
@@ -920,7 +979,9 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
                 const double *xk = X + (size_t)k * NXA;
                 int r1 = FX_FN(outputs)(xk, p, Y + (size_t)k * NY, ywork);
                 int r2 = FX_FN(energy)(xk, p, TV + 2 * k, ywork);
-                int r3 = law_eval(cc, T[k], law_x(cc, xk), u);
+                int r3;
+                cc->t_step = T[k];
+                r3 = law_eval(cc, T[k], law_x(cc, xk), u);
                 if (r1)
                     for (i = 0; i < NY; ++i)
                         Y[(size_t)k * NY + (size_t)i] = NAN;

@@ -33,6 +33,13 @@ static int sys_ok(const fx_system *s)
     return s && s->nx > 0 && s->nu >= 0 && s->rhs;
 }
 
+/* tell the law where the step whose stages follow starts (fx_system.t_step) */
+static void mark_step(const fx_system *s, double t)
+{
+    if (s->t_step)
+        *s->t_step = t;
+}
+
 /* u = law(t, x) (or the constant input) */
 static int eval_u(const fx_system *s, double t, const double *x, double *u, fx_int_stats *st)
 {
@@ -119,6 +126,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         if (n == nsteps && !store)
             break;
         /* the input at (t, x): needed for the stage-1 derivative and for output */
+        mark_step(sys, t);
         if (n < nsteps || (store && uout)) {
             rc = eval_u(sys, t, x, u, st);
             if (rc)
@@ -333,6 +341,7 @@ int fx_dp5(const fx_system *sys, const fx_dp5_opts *opts, double t0, double *x,
     expo1 = 0.2 - o.beta * 0.75;
 
     /* outputs at t0 */
+    mark_step(sys, t0);
     while (iout < nt && tout[iout] == t0) {
         if (xout)
             copy_n(xout + (size_t)iout * (size_t)nx, x, nx);
@@ -380,6 +389,7 @@ int fx_dp5(const fx_system *sys, const fx_dp5_opts *opts, double t0, double *x,
             last = 0;
         }
         st->nsteps++;
+        mark_step(sys, t);
         /* stages 2..7, the law evaluated at each */
         for (i = 0; i < nx; ++i)
             yt[i] = x[i] + h * A21 * k1[i];
@@ -452,6 +462,7 @@ int fx_dp5(const fx_system *sys, const fx_dp5_opts *opts, double t0, double *x,
                     }
                 }
                 if (uout) {
+                    mark_step(sys, tout[iout]);
                     rc = eval_u(sys, tout[iout], xo, uout + (size_t)iout * (size_t)nu, st);
                     if (rc)
                         return rc;

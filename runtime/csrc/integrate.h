@@ -56,6 +56,12 @@ typedef struct {
     fx_law_fn law;                  /* NULL: u = u_const throughout */
     void *law_ctx;
     const double *u_const;          /* input when law == NULL (NULL: u = 0) */
+    double *t_step;                 /* NULL, or receives the start time of the step whose stages
+                                       the law is called for next (RK4: every step; DP5: every
+                                       attempted step, and the output time before a dense-output
+                                       law call), so that a law can tell a call at the step's
+                                       start (t == *t_step) from one inside it (t > *t_step):
+                                       e.g. the one-sided limits of a held input table */
 } fx_system;
 
 typedef struct {

@@ -1268,6 +1268,72 @@ int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_s
     return law_openloop_ax(cl, pp, st, 0, out);
 }
 
+/* ------------------------------------------------------------------ open-loop input table */
+
+static int sched_ok(const fx_sched *s)
+{
+    return s && s->m >= 1 && s->nu >= 0 && s->t && (s->nu == 0 || s->u)
+           && (s->interp == FX_SCHED_HOLD || s->interp == FX_SCHED_LINEAR);
+}
+
+/* the last row k with t_k <= t, -1 if t < t_0 (bisection) */
+static long sched_row(const fx_sched *s, double t)
+{
+    long lo = 0, hi = s->m - 1;
+    if (!(t >= s->t[0]))
+        return -1;
+    if (t >= s->t[hi])
+        return hi;
+    while (hi - lo > 1) {          /* t_lo <= t < t_hi */
+        long mid = lo + (hi - lo) / 2;
+        if (s->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+int fx_sched_add(const fx_sched *s, double t, int side, double *u)
+{
+    long k;
+    int i;
+    if (!sched_ok(s) || (s->nu > 0 && !u))
+        return FX_EARG;
+    if (!isfinite(t))
+        return FX_ENONFINITE;
+    if (s->interp == FX_SCHED_HOLD) {
+        double tol = FX_SCHED_TTOL * (1.0 + fabs(t));
+        k = sched_row(s, side < 0 ? t - tol : t + tol);
+        if (k < 0)
+            k = 0;
+        for (i = 0; i < s->nu; ++i)
+            u[i] += s->u[k * s->nu + i];
+        return FX_OK;
+    }
+    k = sched_row(s, t);
+    if (k < 0 || k >= s->m - 1) {
+        k = k < 0 ? 0 : s->m - 1;
+        for (i = 0; i < s->nu; ++i)
+            u[i] += s->u[k * s->nu + i];
+    } else {
+        double w = (t - s->t[k]) / (s->t[k + 1] - s->t[k]);
+        const double *a = s->u + k * s->nu, *b = a + s->nu;
+        for (i = 0; i < s->nu; ++i)
+            u[i] += a[i] + w * (b[i] - a[i]);
+    }
+    return FX_OK;
+}
+
+double fx_sched_next(const fx_sched *s, double t)
+{
+    long k;
+    if (!sched_ok(s) || !isfinite(t))
+        return HUGE_VAL;
+    k = sched_row(s, t + FX_SCHED_TTOL * (1.0 + fabs(t)));
+    return k + 1 < s->m ? s->t[k + 1] : HUGE_VAL;
+}
+
 /* ------------------------------------------------------------------ closed-loop adapter */
 
 int fx_loop_law(void *ctx, double t, const double *x, double *u)

@@ -261,6 +261,33 @@ double fx_smooth(double tau, double t_r);
 double fx_ol_profile(double tau, double t_man, double t_r);
 int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st, fx_law_out *out);
 
+/* ---------------------------------------------------------------- open-loop input table */
+/* Inputs against time, read in place from caller-owned memory (runtime/csrc/driver.c keeps it
+ * in the law's parameter array dp): m rows (t_k, u_k), t strictly increasing (t: m doubles,
+ * u: m x nu row-major).  FX_SCHED_HOLD: u(t) = u_k on t_k <= t < t_{k+1} (zero-order hold);
+ * FX_SCHED_LINEAR: linear between consecutive rows.  Before t_0 the first row and after
+ * t_{m-1} the last row are held.  At a breakpoint of a held table, side > 0 takes the value
+ * after it (right limit) and side < 0 the value before it (left limit); a time within
+ * FX_SCHED_TTOL (1 + |t|) seconds of a breakpoint counts as at it.  An integrator step that
+ * starts at a breakpoint and ends at the next one thus sees one row at all of its stages. */
+#define FX_SCHED_HOLD 0
+#define FX_SCHED_LINEAR 1
+#define FX_SCHED_TTOL 1e-9
+
+typedef struct {
+    int m;                          /* rows (>= 1) */
+    int nu;                         /* columns: the model's inputs */
+    int interp;                     /* FX_SCHED_* */
+    const double *t;                /* m times (s), strictly increasing */
+    const double *u;                /* m x nu values */
+} fx_sched;
+
+/* u[i] += the table's input i at time t (i < nu).  Returns FX_OK, FX_ENONFINITE (t not
+ * finite) or FX_EARG (m < 1, nu < 0, missing arrays, unknown interp); u unchanged on error. */
+int fx_sched_add(const fx_sched *s, double t, int side, double *u);
+/* The first breakpoint t_k later than t (by more than the tolerance), or HUGE_VAL if none. */
+double fx_sched_next(const fx_sched *s, double t);
+
 /* ---------------------------------------------------------------- closed loop on a generated model */
 /* The generated model's velocities() (docs/INTERFACES.md). */
 typedef int (*fx_vel_fn)(const double *x, const double *p, double *vbar, double *work);
