@@ -84,7 +84,7 @@ def cmd_simulate(args) -> int:
     if args.list:
         from runtime import simhelp
 
-        print(simhelp.list_text(args.spacecraft))
+        _print_long(simhelp.list_text(args.spacecraft))
         return 0
     if not args.law:
         from runtime.sim import LAWS
@@ -144,6 +144,17 @@ def _positive_int(text: str) -> int:
     return n
 
 
+def _print_long(text: str) -> None:
+    """Print a long listing; a reader that stops early (``| head``) is not an error."""
+    try:
+        sys.stdout.write(text if text.endswith("\n") else text + "\n")
+        sys.stdout.flush()
+    except BrokenPipeError:
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())   # no second error at exit
+
+
 class _SimulateHelp(argparse.Action):
     """``flexmex simulate --help``: the usage, then every law and --set key (runtime/simhelp.py,
     rendered only when asked for)."""
@@ -152,7 +163,7 @@ class _SimulateHelp(argparse.Action):
         from runtime import simhelp
 
         parser.epilog = simhelp.help_text()
-        parser.print_help()
+        _print_long(parser.format_help())
         parser.exit()
 
 
