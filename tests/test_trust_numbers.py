@@ -274,7 +274,7 @@ def test_c_law_singular_values_for_two_cmgs(tiny):
 # ================================================================= law parameters a law does not read
 
 @pytest.mark.parametrize("law, sets, expect", [
-    ("none", ["k0=5"], "law 'none' does not use parameter 'k0' (it takes no parameters)"),
+    ("none", ["k0=5"], "law 'none' does not use parameter 'k0' (it takes hold)"),
     ("lyapunov", ["k0=5", "inverse=sda"], "law 'lyapunov' on momentum wheels does not use parameter 'inverse' "
                                           "(it takes k0, K1, q_f, omega_f, omega_f_dot, k2_mode, k2, h_sq, t_r, "
                                           "t_start, dist, hold)"),
@@ -301,7 +301,7 @@ def test_law_parameter_sets_are_data_and_a_run_records_its_own():
         sim.pack_law(m, "lyapunov", dict(dist="exact"), x0)
     pk = sim.pack_law(m, "lyapunov", dict(k0=1.0, K_delta_2=5.0), x0)
     assert set(pk.resolved) == set(sim.LAW_PARAMS["lyapunov"]["cmg"]) and pk.resolved["k0"] == 1.0
-    assert sim.pack_law(m, "none", None, x0).resolved == {}
+    assert sim.pack_law(m, "none", None, x0).resolved == {"hold": "stage"}     # where an input table is read
     # every parameter a scenario sets is one its law reads
     for scen in scenarios.SCENARIOS.values():
         mm = rmodel.load(scen.spacecraft)
