@@ -24,12 +24,32 @@ __all__ = [
     "spin_inertia_problem", "gimbal_inertia_problem",
     "beam_length_problem", "beam_normal_problem",
     "GIMBALLED", "ROTOR_INERTIAS", "BEAM_POSITIVE",
+    "MAG_MAX", "MAG_MIN", "magnitude_problem",
+    "MAX_DEVICES", "MAX_APPENDAGES", "MAX_MODES", "MAX_MODES_TOTAL", "size_problems",
 ]
 
 TOL_UNIT = 1e-9        # | |a| - 1 |, and |a_s0 . a_g|
 TOL_REL = 1e-9         # |r0| vs length, n.r0 (relative to |r0|), hub symmetry
 TOL_TRIANGLE = 1e-12   # principal-moment triangle inequality, relative to I3
 TOL_PD = 1e-12         # smallest principal moment must exceed TOL_PD * largest
+
+#: every number of a spacecraft (file or run-time parameter, SI units) has |x| <= MAG_MAX, and a
+#: quantity that must be positive (a mass, rho, l, EI, I_sw) is >= MAG_MIN: beyond these the
+#: equations overflow or lose all digits (1e308 inertia, a subnormal mass) long before any
+#: real spacecraft (the largest ever flown: ~4e5 kg, ~1e8 kg m^2; the smallest wheels ~1e-7 kg m^2)
+MAG_MAX = 1e12
+MAG_MIN = 1e-12
+
+#: Size limits: ONE definition, applied by derive.spec to a spacecraft file (derive, generate)
+#: and by runtime.scenarios.simulate to a loaded model.  MAX_DEVICES is the capacity of the
+#: runtime's control laws (FX_NMAX in runtime/csrc/laws.h, checked when the driver is bound):
+#: the model is derived and generated beyond it only with --allow-large, and no flag lets the
+#: runtime fly it.  The others bound the work (the derivation and the C grow with the mode
+#: count; 3 appendages x 20 modes derive in ~30 s): --allow-large lifts them.
+MAX_DEVICES = 16
+MAX_APPENDAGES = 32
+MAX_MODES = 20             # assumed modes per appendage
+MAX_MODES_TOTAL = 100      # assumed modes of all appendages together
 
 #: device kinds with a free gimbal (the gimbal-axis inertia is inverted, seed eq. 22)
 GIMBALLED = ("gmw", "cmg")
@@ -42,13 +62,30 @@ BEAM_POSITIVE = ("rho", "length", "EI")
 # ----------------------------------------------------------------------------- scalars
 
 def finite_problem(x) -> str | None:
-    """A number must be finite."""
-    return None if math.isfinite(float(x)) else f"must be finite, got {x!r}"
+    """A number must be finite (an integer too large for a double is not)."""
+    try:
+        v = float(x)
+    except OverflowError:
+        return (f"an integer of about {int(x.bit_length() * 0.30103) + 1} digits is too large for a double "
+                f"(|x| < 1.8e308)")
+    return None if math.isfinite(v) else f"must be finite, got {x!r}"
+
+
+def magnitude_problem(x) -> str | None:
+    """|x| <= MAG_MAX (a number the equations can carry without overflow)."""
+    return None if abs(float(x)) <= MAG_MAX else \
+        f"magnitude {float(x):.6g} is beyond the limit {MAG_MAX:g} (SI units: no spacecraft is this large)"
+
+
+def _tiny(x: float, what: str = "must be") -> str | None:
+    return (f"{what} at least {MAG_MIN:g} (got {x!r}: so small a value makes the equations lose "
+            f"every digit)") if 0 < x < MAG_MIN else None
 
 
 def positive_problem(x: float) -> str | None:
-    """x > 0 (rho, l, EI of a beam, ...)."""
-    return None if float(x) > 0 else f"must be positive, got {float(x)!r}"
+    """x >= MAG_MIN > 0 (rho, l, EI of a beam, ...)."""
+    x = float(x)
+    return (None if x > 0 else f"must be positive, got {x!r}") or _tiny(x)
 
 
 def nonnegative_problem(x: float) -> str | None:
@@ -60,7 +97,8 @@ def nonnegative_problem(x: float) -> str | None:
 
 def hub_mass_problem(m: float) -> str | None:
     """The hub mass (devices' masses included, seed eq. 2) is positive."""
-    return None if float(m) > 0 else f"hub mass must be positive, got {float(m)!r}"
+    m = float(m)
+    return (None if m > 0 else f"hub mass must be positive, got {m!r}") or _tiny(m, "hub mass must be")
 
 
 def _principal_problem(lam, what: str) -> str | None:
@@ -124,7 +162,9 @@ def spin_gimbal_orthogonal_problem(spin_axis, gimbal_axis) -> str | None:
 
 def spin_inertia_problem(I_sw: float) -> str | None:
     """The wheel spin inertia is positive (it divides h_swr, seed eq. 10)."""
-    return None if float(I_sw) > 0 else f"wheel spin inertia must be positive (I_sw > 0), got {float(I_sw)!r}"
+    x = float(I_sw)
+    return (None if x > 0 else f"wheel spin inertia must be positive (I_sw > 0), got {x!r}") or \
+        _tiny(x, "wheel spin inertia must be")
 
 
 def gimbal_inertia_problem(kind: str, I_gg: float, I_tw: float) -> str | None:
@@ -154,3 +194,32 @@ def beam_normal_problem(normal, r0) -> str | None:
     if abs(dot) > TOL_REL * float(np.linalg.norm(r0)):
         return f"must be orthogonal to the beam direction r0 (n.r0 = {dot:.3g}; seed Sec. 4.1 assumes n.r0 = 0)"
     return None
+
+
+# ----------------------------------------------------------------------------- sizes
+
+def size_problems(n_devices: int, modes, allow_large: bool = False, runtime: bool = False) -> list[tuple[str, str]]:
+    """(what, rule) for every size limit a spacecraft breaks: ``n_devices`` devices and
+    appendages with ``modes`` (a list: assumed modes per appendage).  ``allow_large`` lifts
+    every limit except, with ``runtime`` (a model to fly), MAX_DEVICES."""
+    out: list[tuple[str, str]] = []
+    lift = "; --allow-large lifts this limit"
+    if n_devices > MAX_DEVICES and not (allow_large and not runtime):
+        how = ("no flag lifts it: the runtime's control laws are compiled for at most "
+               f"{MAX_DEVICES} devices (FX_NMAX in runtime/csrc/laws.h)") if runtime else \
+            (f"the runtime's control laws handle at most {MAX_DEVICES} (FX_NMAX in runtime/csrc/laws.h); "
+             "--allow-large generates it anyway, but flexmex simulate cannot fly it")
+        out.append(("devices", f"{n_devices} devices, more than {MAX_DEVICES}: {how}"))
+    if allow_large:
+        return out
+    if len(modes) > MAX_APPENDAGES:
+        out.append(("appendages", f"{len(modes)} appendages, more than the limit {MAX_APPENDAGES}{lift}"))
+    for k, m in enumerate(modes):
+        if m > MAX_MODES:
+            out.append((f"appendages[{k}].modes", f"{m} modes, more than the limit {MAX_MODES} per appendage "
+                        f"(the derivation and the code grow with the mode count){lift}"))
+            break
+    total = sum(modes)
+    if not out and total > MAX_MODES_TOTAL:
+        out.append(("appendages", f"{total} assumed modes in all, more than the limit {MAX_MODES_TOTAL}{lift}"))
+    return out

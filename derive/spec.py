@@ -9,8 +9,12 @@ File format
 -----------
 Top level::
 
-    name        = "pyramid4"   # required; ^[a-z][a-z0-9_]*$, <= 32 chars, not a C99
-                               # keyword (it prefixes the generated C symbols)
+    name        = "pyramid4"   # required; ^[a-z][a-z0-9_]*$, <= 32 chars, not a C
+                               # keyword (it prefixes the generated C symbols), and
+                               # not reserved (c_prefix_problem): no <math.h>/<stddef.h>
+                               # name or macro (nan, null, sqrt, m_pi ...), no macro or
+                               # identifier of runtime/csrc (nx, np, aug ...), not fx,
+                               # fx_*, flexmex, flexmex_*, not read as a number (inf)
     description = "..."        # optional free text
 
 ``[hub]`` (required) -- the rigid body INCLUDING the translational (parallel-axis)
@@ -67,7 +71,13 @@ r = b + (x/l) r0 + v n x r0 / l)::
     modes     = 2             # number of assumed modes, integer >= 1
 
 There is no ``[defaults]`` section: unknown fields anywhere are errors.  Integers are
-accepted where floats are expected, booleans never.  Every violation raises
+accepted where floats are expected, booleans never.  Every number has |x| <= 1e12 (SI;
+an integer too large for a double is refused as such), and the quantities that must be
+positive (mass, I_sw, rho, length, EI) are >= 1e-12 (derive.rules.MAG_MAX, MAG_MIN).  A file
+is at most FILE_MAX_BYTES (1 MiB).  Size limits (derive.rules, shared with the runtime;
+``allow_large`` lifts them): at most 16 devices (the runtime's control laws), 32
+appendages, 20 modes per appendage, 100 in all.  Device and appendage names are labels
+(manifest, equations.md, plots): they never reach the C.  Every violation raises
 ``SpecError(path, field, rule)``, ``str()`` = ``"<file>: <field>: <rule>"``, where
 ``field`` is dotted with 0-based indices in file order, e.g. ``devices[2].gimbal_axis``
 or ``cluster.I_sw``.  Device and appendage names share one namespace and must be
@@ -105,6 +115,44 @@ C99_KEYWORDS = frozenset(
     "goto if inline int long register restrict return short signed sizeof static struct "
     "switch typedef union unsigned void volatile while _Bool _Complex _Imaginary".split()
 )
+#: keywords of later C standards (C11, C23) that a newer compiler reads as such
+C_LATER_KEYWORDS = frozenset("alignas alignof bool constexpr false nullptr static_assert thread_local true "
+                             "typeof typeof_unqual".split())
+
+# The spacecraft name reaches C (the device and appendage names do not: they are labels in the
+# manifest, equations.md and the plots).  The generated symbols are <name>_<suffix> and
+# <NAME>_<SUFFIX>, and the runtime compiles the driver with -DFX_NAME=<name> -DFX_UPPER=<NAME>,
+# which the preprocessor expands before pasting: a name whose upper-case form is an object-like
+# macro (NAN from <math.h>, NULL from <stddef.h>, NX of runtime/csrc/driver.c), or whose
+# <name>_<suffix> is a runtime identifier (aug_rhs in driver.c), breaks the build.  Hence:
+#: object-like macros of the headers the C includes (<math.h>, <stddef.h>; C99 and common
+#: POSIX/SVID extensions), upper case
+C_HEADER_MACROS = frozenset(
+    "NULL NAN INFINITY HUGE_VAL HUGE_VALF HUGE_VALL FP_NAN FP_INFINITE FP_ZERO FP_SUBNORMAL FP_NORMAL "
+    "FP_FAST_FMA FP_FAST_FMAF FP_FAST_FMAL FP_ILOGB0 FP_ILOGBNAN FP_LLOGB0 FP_LLOGBNAN MATH_ERRNO "
+    "MATH_ERREXCEPT FP_INT_UPWARD FP_INT_DOWNWARD FP_INT_TOWARDZERO FP_INT_TONEARESTFROMZERO FP_INT_TONEAREST "
+    "M_E M_LOG2E M_LOG10E M_LN2 M_LN10 M_PI M_PI_2 M_PI_4 M_1_PI M_2_PI M_2_SQRTPI M_SQRT2 M_SQRT1_2 "
+    "MAXFLOAT HUGE DOMAIN SING OVERFLOW UNDERFLOW TLOSS PLOSS X_TLOSS".split())
+#: identifiers those headers reserve (types, the lower-case macros, the <math.h> functions)
+C_HEADER_NAMES = frozenset(
+    "math_errhandling offsetof ptrdiff_t size_t wchar_t max_align_t float_t double_t "
+    "fpclassify isfinite isinf isnan isnormal signbit isgreater isgreaterequal isless islessequal "
+    "islessgreater isunordered acos asin atan atan2 cos sin tan acosh asinh atanh cosh sinh tanh exp exp2 "
+    "expm1 frexp ilogb ldexp log log10 log1p log2 logb modf scalbn scalbln cbrt fabs hypot pow sqrt erf erfc "
+    "lgamma tgamma ceil floor nearbyint rint lrint llrint round lround llround trunc fmod remainder remquo "
+    "copysign nan nextafter nexttoward fdim fmax fmin fma j0 j1 jn y0 y1 yn gamma".split())
+#: macros and identifiers of the runtime's C (runtime/csrc) the name would collide with
+#: (tests/test_hostile_inputs.py recomputes this set from the sources)
+RUNTIME_C_NAMES = frozenset(
+    "nx nu np nv ny nwork npd nxa aux_base cl_stride ctx_d dwork_d ywork_d drv_eabort drv_ealloc drv_esetup "
+    "fam_none fam_torque vsrc_omega vsrc_omega_swr aug fake rc".split())
+#: prefixes of the runtime's own C symbols and macros (fx_*, FX_*, FLEXMEX_*_H)
+RUNTIME_C_PREFIXES = ("fx", "flexmex")
+#: words Python and most tools read as numbers
+NUMBER_WORDS = frozenset({"inf", "infinity", "nan"})
+
+#: the largest spacecraft file read (the reference files are < 10 kB)
+FILE_MAX_BYTES = 1 << 20
 
 # The numeric (physical) rules and their tolerances TOL_UNIT, TOL_REL, TOL_TRIANGLE live in
 # derive.rules, shared with the run-time parameter check (runtime.model.validate_params);
@@ -198,6 +246,7 @@ def _number(path, field: str, v) -> float:
     if not isinstance(v, (int, float)):
         raise SpecError(path, field, f"must be a number, got {type(v).__name__}")
     _rule(path, field, rules.finite_problem(v))
+    _rule(path, field, rules.magnitude_problem(v))
     return float(v)
 
 
@@ -244,9 +293,27 @@ def _cname(path, field, v) -> str:
         raise SpecError(path, field, f"{s!r} is not a lower-case C identifier (^[a-z][a-z0-9_]*$)")
     if len(s) > NAME_MAX:
         raise SpecError(path, field, f"{s!r} is too long ({len(s)} > {NAME_MAX} characters)")
-    if s in C99_KEYWORDS:
-        raise SpecError(path, field, f"{s!r} is a C99 keyword")
+    if s in C99_KEYWORDS or s in C_LATER_KEYWORDS:
+        raise SpecError(path, field, f"{s!r} is a C keyword")
     return s
+
+
+def c_prefix_problem(name: str) -> str | None:
+    """Why ``name`` (a lower-case C identifier) cannot prefix the generated C symbols, or None."""
+    if name in NUMBER_WORDS:
+        return f"{name!r} reads as a number (float({name!r})); choose another name"
+    for p in RUNTIME_C_PREFIXES:
+        if name == p or name.startswith(p + "_"):
+            return f"{name!r} is reserved: names {p}, {p}_* are the runtime's own C symbols (fx_*, FX_*, FLEXMEX_*)"
+    if name.upper() in C_HEADER_MACROS:
+        return (f"{name!r} is reserved: its upper-case form {name.upper()} is a macro of <math.h>/<stddef.h>, "
+                f"so the generated C (macros {name.upper()}_*) could not compile")
+    if name in C_HEADER_NAMES:
+        return f"{name!r} is reserved: an identifier of the C library headers the generated code includes"
+    if name in RUNTIME_C_NAMES:
+        return (f"{name!r} is reserved: it collides with a macro or identifier of the runtime's C "
+                f"(runtime/csrc: {name.upper()} or {name}_*)")
+    return None
 
 
 # ----------------------------------------------------------------------------- sections
@@ -295,6 +362,8 @@ def _device(path, d: dict, fname: Callable[[str], str]) -> Device:
         omega = _number(path, fname("omega_swr"), d["omega_swr"])
     else:
         omega = _number(path, fname("h_swr"), d["h_swr"]) / inert["I_sw"]
+        _rule(path, fname("h_swr"), rules.magnitude_problem(omega) and
+              f"h_swr / I_sw = omega_swr = {omega:.6g} rad/s is beyond the limit {rules.MAG_MAX:g}")
     delta0 = math.radians(_number(path, fname("delta0_deg"), d.get("delta0_deg", 0.0)))
     return Device(name, kind, a_s, a_g, inert["I_sw"], inert["I_tw"], inert["I_sg"], inert["I_gg"],
                   inert["I_tg"], omega, delta0)
@@ -364,15 +433,28 @@ def _appendages(path, items) -> list[Appendage]:
 
 # ----------------------------------------------------------------------------- public API
 
-def spacecraft_from_dict(data: dict, path, *, sha256: str | None = None) -> Spacecraft:
+def _check_sizes(path, sc: "Spacecraft", allow_large: bool, devices_field: str, modes_field=None) -> None:
+    """The size limits of derive.rules (shared with the runtime), as SpecError."""
+    probs = rules.size_problems(len(sc.devices), [a.modes for a in sc.appendages], allow_large=allow_large)
+    if probs:
+        what, rule = probs[0]
+        field = {"devices": devices_field}.get(what, what)
+        if modes_field and "modes" in rule:
+            field = modes_field
+        raise SpecError(path, field, rule)
+
+
+def spacecraft_from_dict(data: dict, path, *, sha256: str | None = None, allow_large: bool = False) -> Spacecraft:
     """Validate parsed TOML ``data`` (as from ``tomllib``) and build a Spacecraft.
 
     ``path`` is used in error messages and stored as ``source``.  ``sha256`` defaults
     to the hash of the canonical JSON of ``data`` (load_spacecraft passes the hash of
-    the file bytes).
+    the file bytes).  ``allow_large`` lifts the size limits of :mod:`derive.rules`
+    (devices, appendages, modes).
     """
     _check_keys(path, data, "", ("name", "hub"), ("description", "devices", "cluster", "appendages"))
     name = _cname(path, "name", data["name"])
+    _rule(path, "name", c_prefix_problem(name))
     description = _string(path, "description", data.get("description", ""))
     hub = _hub(path, data["hub"])
     if "devices" in data and "cluster" in data:
@@ -390,25 +472,38 @@ def spacecraft_from_dict(data: dict, path, *, sha256: str | None = None) -> Spac
 
     if sha256 is None:
         sha256 = hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
-    return Spacecraft(name, description, hub, tuple(devices), tuple(appendages), str(path), sha256)
+    sc = Spacecraft(name, description, hub, tuple(devices), tuple(appendages), str(path), sha256)
+    _check_sizes(path, sc, allow_large, "cluster.kind" if "cluster" in data else "devices")
+    return sc
 
 
-def load_spacecraft(path, modes_override: int | None = None) -> Spacecraft:
+def load_spacecraft(path, modes_override: int | None = None, *, allow_large: bool = False) -> Spacecraft:
     """Read and validate a spacecraft TOML file; ``modes_override`` replaces every
-    appendage's mode count."""
+    appendage's mode count.  Files above FILE_MAX_BYTES are refused unread;
+    ``allow_large`` lifts the size limits of :mod:`derive.rules` (devices, appendages, modes)."""
     try:
-        raw = Path(path).read_bytes()
+        with open(path, "rb") as fh:
+            raw = fh.read(FILE_MAX_BYTES + 1)
     except OSError as e:
         raise SpecError(path, "(file)", f"cannot read file: {e.strerror or e}") from None
+    if len(raw) > FILE_MAX_BYTES:
+        raise SpecError(path, "(file)", f"larger than the limit of {FILE_MAX_BYTES} bytes (1 MiB) for a "
+                                        f"spacecraft file")
     try:
         data = tomllib.loads(raw.decode("utf-8"))
     except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
         raise SpecError(path, "(toml)", f"invalid TOML: {e}") from None
-    sc = spacecraft_from_dict(data, path, sha256=hashlib.sha256(raw).hexdigest())
-    if modes_override is not None:
+    except RecursionError:
+        raise SpecError(path, "(toml)", "values nested too deeply to parse (a spacecraft file nests at most "
+                                        "3 levels: [[devices]], a matrix's rows)") from None
+    override = modes_override is not None
+    sc = spacecraft_from_dict(data, path, sha256=hashlib.sha256(raw).hexdigest(), allow_large=allow_large or override)
+    if override:
         if isinstance(modes_override, bool) or not isinstance(modes_override, int) or modes_override < 1:
             raise SpecError(path, "modes_override", f"mode count must be an integer >= 1, got {modes_override!r}")
         sc = sc.with_modes(modes_override)
+        _check_sizes(path, sc, allow_large, "cluster.kind" if "cluster" in data else "devices",
+                     modes_field="--modes")
     return sc
 
 

@@ -1,14 +1,31 @@
 """The ``flexmex`` command line.
 
-    flexmex derive CONFIG [--modes N]                  derive and summarise the symbolic model
+    flexmex derive CONFIG [--modes N] [--allow-large]  derive and summarise the symbolic model
     flexmex check [--json FILE] [--report FILE]        the seed's equations and claims vs the derivation
-    flexmex generate CONFIG... [--out DIR] [--update | --check] [--modes N]
+    flexmex generate CONFIG... [--out DIR] [--update | --check] [--modes N] [--allow-large]
     flexmex simulate SPACECRAFT --law LAW [--t-final T] [--method rk4|dp54|cvodes] [--set name=value ...] [--out DIR]
+                     [--max-steps N] [--max-samples N] [--allow-large]
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
 
 Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
-finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter or scenario).
+finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter, scenario or
+output directory; a file that cannot be written), 3 when a simulation started and failed while
+running (``simulate``: the control law failed, the model's equations failed, the state became
+non-finite, the step budget ran out): the message names the law, the time and the cause (the
+singularity, for a CMG cluster), and the samples up to that time with the state reached are
+saved in the output directory (summary.json ``failure``, trajectory.npz ``t_fail``, ``x_fail``).
+Every error is one line ``flexmex: error: ...`` on stderr.
+
+Limits (checked before any work starts; the message names the flag that lifts each):
+spacecraft files of at most 1 MiB; at most 16 devices (the runtime's control laws), 32
+appendages, 20 modes per appendage and 100 in all (``--allow-large``, derive.rules); a
+simulation of at most 1,000,000 steps (``--max-steps``) and 200,000 samples (``--max-samples``).
+
+Output directories are never taken from the user: ``generate`` replaces ``DIR/<name>/`` only if
+it is flexmex output (its manifest.json, nothing else in it), ``simulate``, ``reproduce`` and
+``run`` write only into directories that are new, empty or carry flexmex's ``.flexmex-output``
+marker (runtime/fileio.py); otherwise exit 2, and nothing is touched.
 """
 from __future__ import annotations
 
@@ -20,13 +37,13 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 
-from runtime.errors import UsageError  # noqa: E402  (one class, also under python -m runtime.cli)
+from runtime.errors import SimulationFailed, UsageError  # noqa: E402  (one class, also under python -m runtime.cli)
 
 
-def _load(path: str, modes: int | None = None):
+def _load(path: str, modes: int | None = None, allow_large: bool = False):
     from derive.spec import load_spacecraft
 
-    return load_spacecraft(path, modes_override=modes)
+    return load_spacecraft(path, modes_override=modes, allow_large=allow_large)
 
 
 def cmd_derive(args) -> int:
@@ -34,7 +51,7 @@ def cmd_derive(args) -> int:
 
     for path in args.configs:
         t0 = time.perf_counter()
-        sc = _load(path, args.modes)
+        sc = _load(path, args.modes, args.allow_large)
         model = derive(sc)
         dt = time.perf_counter() - t0
         kinds = ", ".join(f"{d.name}:{d.kind}" for d in sc.devices) or "none"
@@ -61,7 +78,7 @@ def cmd_generate(args) -> int:
     from derive.emit import pipeline
 
     if args.check:
-        stale = pipeline.check_up_to_date(args.configs, args.out, modes=args.modes)
+        stale = pipeline.check_up_to_date(args.configs, args.out, modes=args.modes, allow_large=args.allow_large)
         if stale:
             for f in stale:
                 print(f"stale: {f}")
@@ -70,7 +87,7 @@ def cmd_generate(args) -> int:
         print("generated code is up to date")
         return 0
     configs = args.configs or sorted(str(p) for p in (REPO / "configs").glob("*.toml"))
-    written = pipeline.generate(configs, args.out, modes=args.modes)
+    written = pipeline.generate(configs, args.out, modes=args.modes, allow_large=args.allow_large)
     for p in written:
         print(f"wrote {p}")
     return 0
@@ -89,7 +106,8 @@ def cmd_simulate(args) -> int:
         except ValueError:
             overrides[k.strip()] = v.strip()      # a mode name (inverse=sda, k2_mode=quat ...): the law validates it
     summary = scenarios.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
-                                 out=Path(args.out), progress=not args.quiet, method=args.method)
+                                 out=Path(args.out), progress=not args.quiet, method=args.method,
+                                 max_steps=args.max_steps, max_samples=args.max_samples, allow_large=args.allow_large)
     print(summary)
     return 0
 
@@ -129,6 +147,12 @@ def _positive_int(text: str) -> int:
     return n
 
 
+ALLOW_LARGE_HELP = ("lift the size limits on appendages and modes (derive.rules: 32 appendages, 20 modes each, "
+                    "100 in all); derive and generate also beyond 16 devices, which simulate cannot fly")
+DEFAULT_MAX_STEPS = 1_000_000             # = runtime.sim.DEFAULT_MAX_STEPS (tests/test_hostile_inputs.py)
+DEFAULT_MAX_SAMPLES = 200_000             # = runtime.sim.DEFAULT_MAX_SAMPLES
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="flexmex", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -137,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("configs", nargs="+")
     p.add_argument("--modes", type=_positive_int, default=None,
                    help="assumed modes per appendage (overrides the file)")
+    p.add_argument("--allow-large", action="store_true", help=ALLOW_LARGE_HELP)
     p.set_defaults(func=cmd_derive)
 
     p = sub.add_parser("check", help="check the seed's printed equations and claims")
@@ -153,6 +178,7 @@ def build_parser() -> argparse.ArgumentParser:
     g = p.add_mutually_exclusive_group()
     g.add_argument("--update", action="store_true", help="rewrite the committed outputs (the default action)")
     g.add_argument("--check", action="store_true", help="regenerate into a temporary folder and diff")
+    p.add_argument("--allow-large", action="store_true", help=ALLOW_LARGE_HELP)
     p.set_defaults(func=cmd_generate)
 
     p = sub.add_parser("simulate", help="fly one maneuver")
@@ -165,6 +191,12 @@ def build_parser() -> argparse.ArgumentParser:
                         "cvodes (CasADi/SUNDIALS, the law sampled every dt and held)")
     p.add_argument("--out", default="reports/simulate")
     p.add_argument("--quiet", action="store_true")
+    p.add_argument("--max-steps", type=_positive_int, default=DEFAULT_MAX_STEPS, metavar="N",
+                   help=f"the integration-step budget (default {DEFAULT_MAX_STEPS}): rk4 and cvodes refuse a run "
+                        f"of more than N steps of dt before starting, dp54 and cvodes stop after N steps")
+    p.add_argument("--max-samples", type=_positive_int, default=DEFAULT_MAX_SAMPLES, metavar="N",
+                   help=f"the most samples a run stores (default {DEFAULT_MAX_SAMPLES})")
+    p.add_argument("--allow-large", action="store_true", help=ALLOW_LARGE_HELP)
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser("reproduce", help="reproduce the seed's examples")
@@ -188,8 +220,19 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except (SpecError, UsageError, GenerateError) as e:
-        print(f"flexmex: error: {e}", file=sys.stderr)
+        print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return 2
+    except SimulationFailed as e:
+        print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
+        return 3
+    except OSError as e:                 # a file that cannot be read or written (read-only, full, vanished)
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"flexmex: error: {where}{_one_line(e.strerror or e)}", file=sys.stderr)
+        return 2
+
+
+def _one_line(e: BaseException) -> str:
+    return " ".join(str(e).split())
 
 
 if __name__ == "__main__":

@@ -53,7 +53,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-NMAX = 16
+from derive import rules as _rules
+
+NMAX = _rules.MAX_DEVICES  # FX_NMAX of laws.h (fx_drv_layout is compared with it when the driver is bound)
+TOL_SINGULAR = 1e-12      # FX_TOL_SINGULAR of laws.h
 
 # return codes
 OK, ENONFINITE, EARG, ESINGULAR, EKIND, EGEOM, EMODEL = 0, 1, 2, 3, 4, 5, 6
@@ -379,13 +382,23 @@ def alpha_of(cl: Cluster, mode, alpha0, k_sigma, D, S=None):
     raise LawError(EARG, "alpha_mode")
 
 
+def singular3(M, tol) -> bool:
+    """laws.c's test: |det M| <= tol |M|_F^3 (singular to working precision)."""
+    M = np.asarray(M, float)
+    return not abs(np.linalg.det(M)) > tol * float(np.linalg.norm(M)) ** 3
+
+
 def cmg_invert(D, inverse, alpha, l_r):
     """delta_dot_des: exact (247), pseudoinverse (248), SR (249), SDA (262-263)."""
     if inverse == INV_EXACT:
         if D.shape[1] != 3:
             raise LawError(EARG, "exact inverse needs N = 3")
+        if singular3(D, TOL_SINGULAR):
+            raise LawError(ESINGULAR, "D is singular (exact inverse, eq. 247)")
         return np.linalg.solve(D, l_r)
     if inverse == INV_PINV:
+        if singular3(D @ D.T, TOL_SINGULAR ** 2):
+            raise LawError(ESINGULAR, "D D^T is singular (pseudoinverse, eq. 248)")
         return D.T @ np.linalg.solve(D @ D.T, l_r)
     if inverse == INV_SR:
         return D.T @ np.linalg.solve(D @ D.T + alpha * np.eye(3), l_r)

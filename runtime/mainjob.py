@@ -73,8 +73,20 @@ def run(out: Path) -> Path:
     """Run the main job into ``out``; returns the path of REPORT.md."""
     from . import report, scenarios
 
+    from derive.emit import pipeline
+
+    from .errors import UsageError
+    from .fileio import claim_output_dir
+
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    # nothing of the user's is overwritten: out, out/<scenario> and out/generated/<name> must be
+    # flexmex output (or new), checked before the check runs (runtime.fileio)
+    scenarios.check_output_dirs(out, [MAIN_SCENARIO])
+    try:
+        pipeline.preflight(pipeline.spacecraft_names(pipeline.default_configs()), out / "generated")
+    except pipeline.GenerateError as e:
+        raise UsageError(str(e)) from None
+    claim_output_dir(out)
     notes: list[str] = []
     t0 = time.perf_counter()
     _log("flexmex run: derive and check ...")

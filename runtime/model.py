@@ -35,6 +35,7 @@ from derive import rules           # a leaf module: numpy only (no sympy, no oth
 from derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: the tolerances of the rules)
 
 from .cli import UsageError
+from .fileio import is_model_dir
 
 REPO = Path(__file__).resolve().parent.parent
 CSRC = Path(__file__).resolve().parent / "csrc"
@@ -71,10 +72,13 @@ def generated_root() -> Path:
 
 
 def available() -> list[str]:
+    """The generated models under generated_root(): directories ``<name>/`` with a flexmex
+    manifest.  Hidden entries (``.<name>.tmp-*``: the staging directories of a generate
+    running now or interrupted) are never models."""
     root = generated_root()
     if not root.is_dir():
         return []
-    return sorted(p.name for p in root.iterdir() if (p / "manifest.json").is_file())
+    return sorted(p.name for p in root.iterdir() if not p.name.startswith(".") and is_model_dir(p))
 
 
 def find(name_or_dir) -> Path:
@@ -86,7 +90,7 @@ def find(name_or_dir) -> Path:
     if p.suffix == ".toml" and p.is_file():
         from derive.spec import load_spacecraft          # numpy + tomllib only
 
-        sc = load_spacecraft(p)
+        sc = load_spacecraft(p, allow_large=True)       # the size limits: simulate checks the model
         d = generated_root() / sc.name
         man = d / "manifest.json"
         if not man.is_file():
@@ -102,7 +106,7 @@ def find(name_or_dir) -> Path:
         return d.resolve()
     name = p.stem if p.suffix == ".toml" else p.name
     d = generated_root() / name
-    if (d / "manifest.json").is_file():
+    if not name.startswith(".") and (d / "manifest.json").is_file():
         return d.resolve()
     avail = available()
     hint = f"available: {', '.join(avail)}" if avail else \
@@ -444,6 +448,9 @@ class LoadedModel:
         bad = [name for name, x in zip(self.param_names, p) if rules.finite_problem(x)]
         if bad:
             raise UsageError(f"{nm}: parameters must be finite: {', '.join(bad)}")
+        for name, x in zip(self.param_names, p):
+            if rules.magnitude_problem(x):
+                raise UsageError(f"{nm}: {name}: {rules.magnitude_problem(x)}")
 
         def g(k):
             return float(p[self._pidx[k]])

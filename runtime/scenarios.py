@@ -33,7 +33,8 @@ import numpy as np
 from . import laws_ref as lr
 from . import sim as simmod
 from .cli import UsageError
-from .fileio import atomic_write
+from .errors import SimulationFailed
+from .fileio import atomic_write, claim_output_dir, output_dir_problem
 from .model import LoadedModel, load
 
 Q0_EQ336 = (0.1423, 0.2645, -0.5291, 0.7936)     # seed eq. 336 (scalar first, eq. 363)
@@ -940,14 +941,55 @@ def _jsonable(o):
     return o
 
 
-def write_npz(path: Path, r: simmod.SimResult) -> None:
+def write_npz(path: Path, r: simmod.SimResult, failure: "simmod.SimulationError | None" = None) -> None:
+    """The trajectory; for a run that stopped early also ``t_fail`` and ``x_fail`` (the time
+    and state reached, NaN if unknown) and ``failure`` (the message)."""
+    extra = {}
+    if failure is not None:
+        xf = failure.x_fail
+        extra = dict(t_fail=np.array(np.nan if failure.t_fail is None else failure.t_fail),
+                     x_fail=np.full(r.x.shape[1], np.nan) if xf is None else np.asarray(xf, float),
+                     failure=np.array(str(failure)))
+
     def w(fh):
         np.savez_compressed(fh, t=r.t, x=r.x, u=r.u, y=r.y, W=r.W, TV=r.TV, aux=r.aux,
                             state_names=np.array(r.names["states"]), input_names=np.array(r.names["inputs"]),
                             output_names=np.array(r.names["outputs"]), aux_names=np.array(r.names["aux"]),
                             model=np.array(r.model), law=np.array(r.law),
-                            law_params=np.array(json.dumps(_jsonable(r.law_params))))
+                            law_params=np.array(json.dumps(_jsonable(r.law_params))), **extra)
     _atomic(path, w)
+
+
+def _save_failed_run(model: LoadedModel, law: str, r: simmod.SimResult, failure, d: Path, record: dict) -> None:
+    """A custom run that stopped early: trajectory.npz (the samples so far, t_fail, x_fail),
+    summary.json (``failure``: the message, the time, the state reached, the cluster's
+    singular values there; the metrics of the samples so far), the plots if they can be drawn;
+    then SimulationFailed (exit 3)."""
+    from . import plots
+
+    xf = failure.x_fail
+    fail = {"message": str(failure), "reason": failure.reason, "t_fail_s": failure.t_fail,
+            "samples_saved": int(len(r.t)), "t_last_sample_s": float(r.t[-1]) if len(r.t) else None,
+            "state_at_failure": dict(zip(model.states, (float(v) for v in xf))) if xf is not None else None}
+    sing = simmod.cluster_singularity(model, xf) if xf is not None else None
+    if sing is not None:
+        fail["cluster_at_failure"] = sing
+    write_npz(d / "trajectory.npz", r, failure)
+    files, m = ["trajectory.npz"], {}
+    if len(r.t) >= 2:
+        try:
+            run = Run(law, law, r.law_params)
+            s = series(model, r, run)
+            m = metrics(model, r, s)
+            scen = Scenario(name=d.name, title=f"{model.name}: {law} (custom run, stopped at t = "
+                                               f"{failure.t_fail:.6g} s)", spacecraft=model.name, figures="custom",
+                            runs=(run,), t_final=float(r.t[-1]), initial=record.get("initial", {}))
+            files += [p.name for p in plots.plot_scenario(scen, model, {law: RunData(run, r, s, m)}, d)]
+        except Exception:                     # noqa: BLE001 -- samples of a failed run may not plot: keep the failure
+            pass
+    write_json(d / "summary.json", {**record, "out": str(d), "failure": fail, "metrics": m, "files": files})
+    saved = f"{len(r.t)} samples (up to t = {float(r.t[-1]):.6g} s)" if len(r.t) else "no samples (it failed at the start)"
+    raise SimulationFailed(f"{failure}; {saved} and the state at the failure saved in {d}", out=d)
 
 
 def _slug(label: str) -> str:
@@ -978,6 +1020,15 @@ def scenario_summary(scen: Scenario, model: LoadedModel, data: dict[str, RunData
     }
 
 
+def check_output_dirs(out: Path, names: Sequence[str], option: str = "--out") -> None:
+    """UsageError unless ``out`` and every ``out/<scenario>`` may receive flexmex output (new,
+    empty or marked: runtime.fileio); touches nothing."""
+    for d in [Path(out)] + [Path(out) / n for n in names]:
+        prob = output_dir_problem(d, option if d == Path(out) else f"{option} (scenario directory)")
+        if prob:
+            raise UsageError(prob)
+
+
 def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/reproduce", progress=None) -> dict:
     """Fly the named scenarios (all if None) and write out/<scenario>/ (see module docstring).
 
@@ -986,17 +1037,19 @@ def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/rep
     """
     from . import plots
 
-    names = list(SCENARIOS) if not names else list(names)
+    names = list(dict.fromkeys(SCENARIOS if not names else names))
     bad = [n for n in names if n not in SCENARIOS]
     if bad:
         raise UsageError(f"unknown scenario(s) {', '.join(map(repr, bad))} (known: {', '.join(SCENARIOS)})")
     out = Path(out)
+    check_output_dirs(out, names)
     done: dict[str, tuple] = {}
     walls: dict[str, float] = {}
     for n in names:
         t0 = time.perf_counter()
         done[n] = run_scenario(n, progress=progress)
         walls[n] = time.perf_counter() - t0
+    claim_output_dir(out)
     summaries = {}
     for n in names:
         scen, model, data = done[n]
@@ -1009,7 +1062,7 @@ def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/rep
                     group.update(d2)
             ctx = {**group, **data}
         claims = evaluate_claims(scen, ctx)
-        d = out / n
+        d = claim_output_dir(out / n)
         files = []
         for lab, rd in data.items():
             p = d / f"{_slug(lab)}.npz"
@@ -1048,8 +1101,21 @@ _INIT_ARG = {"q0": "q", "omega0": "omega", "delta0": "delta", "delta_dot0": "del
 RUN_KEYS = ("dt", "t_out", "rtol", "atol")
 
 
+def check_model_size(model: LoadedModel, allow_large: bool = False) -> None:
+    """The size limits of derive.rules (the ones generate applies to the spacecraft file) on a
+    loaded model; UsageError naming the limit and the flag that lifts it."""
+    from derive import rules
+
+    probs = rules.size_problems(len(model.devices), list(model.modes), allow_large=allow_large, runtime=True)
+    if probs:
+        what, rule = probs[0]
+        raise UsageError(f"{model.name}: {what}: {rule}")
+
+
 def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides: Mapping | None = None,
-             out: Path | str = "reports/simulate", progress=None, method: str = "rk4") -> Summary:
+             out: Path | str = "reports/simulate", progress=None, method: str = "rk4",
+             max_steps: int = simmod.DEFAULT_MAX_STEPS, max_samples: int = simmod.DEFAULT_MAX_SAMPLES,
+             allow_large: bool = False) -> Summary:
     """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
 
     ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
@@ -1058,13 +1124,22 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
     step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
     sampled every dt and held).  Unknown names are errors (UsageError).
-    Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots).
+    Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots), which must be new,
+    empty or flexmex output (runtime.fileio); checked, with the model's size and the run's cost
+    (``max_steps``, ``max_samples``, see runtime.sim), before anything runs.  A run that stops
+    early still writes the samples up to that time and the state reached (summary.json
+    ``failure``, trajectory.npz ``t_fail``, ``x_fail``) and raises SimulationFailed.
     """
     from . import plots
 
     if law not in simmod.LAWS:
         raise UsageError(f"unknown law {law!r} (one of {', '.join(simmod.LAWS)})")
     model = load(spacecraft)
+    check_model_size(model, allow_large)
+    d = Path(out) / f"{model.name}_{law}"
+    prob = output_dir_problem(d)
+    if prob:
+        raise UsageError(prob)
     overrides = dict(overrides or {})
     mparams, lparams, init, runkw = {}, {}, {}, {}
     n_g, n_s, n_m = len(model.gimballed), len(model.free_spin), sum(model.modes)
@@ -1107,18 +1182,34 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     if method not in ("rk4", "dp54", "cvodes"):
         raise UsageError(f"unknown method {method!r} (one of rk4, dp54, cvodes)")
     dt = simmod._num("dt", runkw.get("dt", 0.01))
-    t_out = runkw.get("t_out", max(dt, round(t_final / 2000.0 / dt) * dt))
+    if not dt > 0:
+        raise UsageError(f"dt = {dt:g}: the step must be positive (--set dt=...)")
+    if not t_final > 0:
+        raise UsageError(f"t_final = {t_final:g}: must be positive (--t-final)")
+    affordable = t_final / dt <= max_steps         # else runtime.sim refuses the run (the step limit)
+    t_out = runkw.get("t_out", max(dt, round(t_final / 2000.0 / dt) * dt) if affordable else dt)
     tol = {k: runkw[k] for k in ("rtol", "atol") if k in runkw}
     if method == "rk4" and tol:
         raise UsageError(f"{', '.join(tol)}: for --method dp54 or cvodes (rk4 takes dt)")
     if method == "dp54" and "dt" in runkw:
         raise UsageError("dt: for --method rk4 or cvodes (dp54 takes rtol/atol; t_out sets the samples)")
-    r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
-                        progress=progress, label=f"{model.name}/{law}", method=method, **tol)
+    failure = None
+    try:
+        r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
+                            progress=progress, label=f"{model.name}/{law}", method=method, max_steps=max_steps,
+                            max_samples=max_samples, **tol)
+    except simmod.SimulationError as e:
+        if e.result is None:
+            raise
+        r, failure = e.result, e
     run = Run(law, law, lparams)
+    claim_output_dir(d)
+    if failure is not None:
+        _save_failed_run(model, law, r, failure, d, dict(spacecraft=model.name, law=law, t_final_s=t_final,
+                                                           law_params=r.law_params, model_overrides=mparams,
+                                                           initial=kw))
     s = series(model, r, run)
     m = metrics(model, r, s)
-    d = Path(out) / f"{model.name}_{law}"
     write_npz(d / "trajectory.npz", r)
     files = ["trajectory.npz"]
     scen = Scenario(name=f"{model.name}_{law}", title=f"{model.name}: {law} (custom run)", spacecraft=model.name,

@@ -98,17 +98,31 @@ DRV_ERRORS = {-1: "bad arguments (sizes, tolerances or output times)", -2: "work
 LAW_ERRORS = {1: "non-finite input", 2: "bad argument", 3: "singular matrix", 4: "device kind not handled by this law",
               5: "axes not unit / not orthogonal", 6: "the model's velocities() failed"}
 
+#: the work a run may take unless asked for more (flexmex simulate --max-steps, --max-samples):
+#: integration steps (RK4: (t_final - t0)/dt, checked before starting; DP5 and CVODES: the
+#: run stops there, with the samples so far) and stored samples (memory: ~1 kB each for hubble)
+DEFAULT_MAX_STEPS = 1_000_000
+DEFAULT_MAX_SAMPLES = 200_000
+#: the smallest relative tolerance (dp54, cvodes): below, the error estimate is rounding noise
+#: (a few hundred machine epsilons) and the step size collapses
+RTOL_MIN = 1e-13
+
 _DP_T = ctypes.POINTER(ctypes.c_double)
 _IP_T = ctypes.POINTER(ctypes.c_int)
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_double, ctypes.c_long)
 
 
 class SimulationError(RuntimeError):
-    """The compiled loop stopped early; ``.result`` holds the samples computed so far."""
+    """The compiled loop stopped early; ``.result`` holds the samples computed so far,
+    ``.t_fail`` / ``.x_fail`` the time and state reached (None if unknown) and ``.reason``
+    the cause in words (the message without the model/law/time prefix)."""
 
-    def __init__(self, msg, result=None):
+    def __init__(self, msg, result=None, t_fail=None, x_fail=None, reason=None):
         super().__init__(msg)
         self.result = result
+        self.t_fail = t_fail
+        self.x_fail = x_fail
+        self.reason = reason or msg
 
 
 # ---------------------------------------------------------------- results
@@ -200,6 +214,17 @@ def _num(name, value) -> float:
     return v
 
 
+def _tolerances(rtol, atol) -> tuple[float, float]:
+    r = 1e-8 if rtol is None else _num("rtol", rtol)
+    a = 1e-10 if atol is None else _num("atol", atol)
+    if not (r > 0 and a > 0):
+        raise UsageError(f"rtol and atol must be positive (got rtol = {r:g}, atol = {a:g})")
+    if not RTOL_MIN <= r < 1.0:
+        raise UsageError(f"rtol = {r:g}: must be at least {RTOL_MIN:g} (a smaller relative tolerance is below "
+                         f"rounding, ~500 machine epsilons, and the step size collapses) and below 1")
+    return r, a
+
+
 def _vec(name, value, n) -> np.ndarray:
     try:
         a = np.asarray(value, dtype=float).reshape(-1)
@@ -268,7 +293,8 @@ def _cluster_flat(model: LoadedModel, x0: np.ndarray, p: np.ndarray) -> tuple[np
     flat = np.zeros(1 + CL_STRIDE * NMAX)
     flat[0] = n
     if n > NMAX:
-        raise UsageError(f"{model.name}: {n} devices, the law library handles at most {NMAX}")
+        raise UsageError(f"{model.name}: {n} devices, more than {NMAX}: no flag lifts it: the runtime's control "
+                         f"laws are compiled for at most {NMAX} devices (FX_NMAX in runtime/csrc/laws.h)")
     g = lambda k: float(p[model.param_index(k)])   # noqa: E731
     w0 = model.default_omega_swr()
     spin_i = {d.index: i for i, d in enumerate(model.free_spin)}
@@ -568,6 +594,10 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
             dfin = _vec("delta_final", dfin, n_dev)
             res["delta_final"] = dfin.tolist()
             dp[DP["DELTAF"]:DP["DELTAF"] + n_dev] = dfin
+    steers = kinds == {"cmg"} and law in ("lyapunov", "torque", "spm")
+    if steers and ip[IP["INVERSE"]] == lr.INV_EXACT and n_dev != 3:
+        raise UsageError(f"law parameter inverse='exact' (eq. 247, delta_dot = D^-1 l_r) needs exactly 3 CMGs: "
+                         f"{model.name} has {n_dev} (use inverse=pinv, sr or sda)")
     Ib = body_inertia(model, p)
     return PackedLaw(ip, dp, clf, np.ascontiguousarray(Ib.reshape(-1)), cl, res)
 
@@ -739,41 +769,51 @@ def _run_cvodes(model: LoadedModel, pk: PackedLaw, x0, t0, dt, nsteps, every, dp
         stats[3] += float(st.get("nfevals", 0))
         return not (max_steps > 0 and stats[0] > max_steps)
 
+    def stop(code, t, zk, msg=""):
+        """A run that stopped early: the state reached in the row after the last sample (as fx_drv_run)."""
+        k = int(stats[8])
+        if zk is not None and k < len(T) and np.all(np.isfinite(zk)):
+            T[k] = t
+            X[k] = zk
+            stats[11] = 1.0
+        return code, msg
+
     stats[5] = t0
     if law(t0, z[:nx]):
-        return -6, ""
+        return stop(-6, t0, z)
     sample(0, t0, z)
     if free:
         I = _cvodes_integrator(model, dt, dt * every * np.arange(1, rows), rtol, atol, max_steps)
         try:
             Z = np.asarray(I(x0=z, p=np.concatenate([u[:nu], p]))["xf"]).T
         except RuntimeError as e:
-            return -8, str(e)
+            return stop(-8, t0, z, str(e))
         if not add(I):
-            return -3, ""
+            return stop(-3, t0, z)
         for k in range(1, rows):
             t = t0 + k * every * dt
             if not np.all(np.isfinite(Z[k - 1])):
-                return -7, ""
+                return stop(-7, stats[5], X[k - 1])
             if law(t, Z[k - 1, :nx]):
-                return -6, ""
+                return stop(-6, t, Z[k - 1])
             sample(k, t, Z[k - 1])
             stats[5] = t
         return 0, ""
     I = _cvodes_integrator(model, dt, None, rtol, atol, max_steps)
     for k in range(1, nsteps + 1):
+        zprev = z
         try:
             z = np.asarray(I(x0=z, p=np.concatenate([u[:nu], p]))["xf"]).reshape(-1)
         except RuntimeError as e:
-            return -8, str(e)
+            return stop(-8, stats[5], zprev, str(e))
         if not add(I):
-            return -3, ""
+            return stop(-3, stats[5], zprev)
         if not np.all(np.isfinite(z)):
-            return -7, ""
+            return stop(-7, stats[5], zprev)
         t = t0 + k * dt
         stats[5] = t
         if law(t, z[:nx]):
-            return -6, ""
+            return stop(-6, t, z)
         if k % every == 0:
             sample(k // every, t, z)
         if prog is not None and k % pe == 0 and k < nsteps and prog(t, k):
@@ -824,8 +864,9 @@ class _Progress:
 
 def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_final: float, dt: float | None = None,
              rtol: float | None = None, atol: float | None = None, method: str = "rk4", t_out=None,
-             progress=None, progress_every: int | None = None, t0: float = 0.0, max_steps: int = 10_000_000,
-             label: str | None = None, fast: bool = True) -> SimResult:
+             progress=None, progress_every: int | None = None, t0: float = 0.0,
+             max_steps: int = DEFAULT_MAX_STEPS, label: str | None = None, fast: bool = True,
+             max_samples: int = DEFAULT_MAX_SAMPLES) -> SimResult:
     """Fly ``law`` from ``x0`` over [t0, t_final] in one call into compiled code.
 
     ``method='rk4'``: fixed step ``dt`` (default 0.01 s); ``t_out`` is a sample interval
@@ -840,6 +881,12 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     per control interval here (about 1-2 ms each), so this path is the accurate reference,
     not the fast one.  ``progress``: True for a bar on stderr, or
     f(t, t_final) (return False to abort); called every ``progress_every`` steps.
+
+    Work is bounded before anything runs: RK4 and CVODES refuse more than ``max_steps``
+    steps of dt (UsageError naming the limit; DP5 and CVODES stop at ``max_steps``
+    integrator steps), every method more than ``max_samples`` samples.  A run that stops
+    early raises :class:`SimulationError` with the samples so far and the time and state
+    reached (``t_fail``, ``x_fail``).
     """
     if not isinstance(model, LoadedModel):
         raise UsageError("simulate: model must be a runtime.model.LoadedModel (runtime.model.load(name))")
@@ -850,6 +897,9 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     t_final, t0 = _num("t_final", t_final), _num("t0", t0)
     if not t_final > t0:
         raise UsageError(f"t_final must exceed t0 (got t_final={t_final}, t0={t0})")
+    max_steps, max_samples = int(max_steps), int(max_samples)
+    if max_steps < 1 or max_samples < 2:
+        raise UsageError(f"max_steps must be >= 1 and max_samples >= 2 (got {max_steps}, {max_samples})")
     pk = pack_law(model, law, law_params, x0, fast=fast)
     n_dev = len(model.devices)
     naux = AUX_BASE + 2 * n_dev
@@ -864,14 +914,15 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
             raise UsageError("hold: with method='cvodes' the law is sampled every dt and held (hold='step'); "
                              f"hold={(law_params or {})['hold']!r} does not apply")
         if method == "cvodes":
-            dp5o[:] = [1e-8 if rtol is None else _num("rtol", rtol), 1e-10 if atol is None else _num("atol", atol),
-                       0.0, 0.0, 0.0, float(max_steps)]
-            if not (dp5o[0] > 0 and dp5o[1] > 0):
-                raise UsageError("rtol and atol must be positive")
+            dp5o[:] = [*_tolerances(rtol, atol), 0.0, 0.0, 0.0, float(max_steps)]
         dt = 0.01 if dt is None else _num("dt", dt)
         if not dt > 0:
-            raise UsageError(f"dt must be positive, got {dt}")
-        nsteps = int(round((t_final - t0) / dt))
+            raise UsageError(f"dt = {dt:g}: the step must be positive")
+        ratio = (t_final - t0) / dt
+        if not ratio <= max_steps + 0.5:
+            raise UsageError(f"t_final - t0 = {t_final - t0:g} s at dt = {dt:g} s is {ratio:.4g} steps, more than "
+                             f"the limit max_steps = {max_steps} (flexmex simulate --max-steps N lifts it)")
+        nsteps = int(round(ratio))
         if nsteps < 1 or abs(nsteps * dt - (t_final - t0)) > 1e-9 * max(1.0, t_final - t0):
             raise UsageError(f"t_final - t0 = {t_final - t0} is not a whole number of steps dt = {dt}")
         if t_out is None:
@@ -894,7 +945,8 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
                     raise UsageError("with RK4, t_out must be equally spaced multiples of dt from t0 to t_final "
                                      "(or give a sample interval); use method='dp54' for arbitrary times")
             if nsteps % every:
-                raise UsageError(f"the sample interval ({every} steps) does not divide the {nsteps} steps")
+                raise UsageError(f"t_out = {every * dt:g} s ({every} steps of dt = {dt:g} s) does not divide "
+                                 f"t_final - t0 = {t_final - t0:g} s ({nsteps} steps)")
         rows = nsteps // every + 1
         tout = np.zeros(1)
         nt = 0
@@ -902,10 +954,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     else:
         if dt is not None:
             raise UsageError("dt is for method='rk4' or 'cvodes'; DP5 takes rtol/atol")
-        dp5o[:] = [1e-8 if rtol is None else _num("rtol", rtol), 1e-10 if atol is None else _num("atol", atol),
-                   0.0, 0.0, 0.0, float(max_steps)]
-        if not (dp5o[0] > 0 and dp5o[1] > 0):
-            raise UsageError("rtol and atol must be positive")
+        dp5o[:] = [*_tolerances(rtol, atol), 0.0, 0.0, 0.0, float(max_steps)]
         if t_out is None:
             tout = np.linspace(t0, t_final, 1001)
         else:
@@ -913,6 +962,10 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
             if ta.size == 1:
                 if not ta[0] > 0:
                     raise UsageError("the sample interval t_out must be positive")
+                if not (t_final - t0) / ta[0] < max_samples:
+                    raise UsageError(f"t_out = {ta[0]:g} s over t_final - t0 = {t_final - t0:g} s is "
+                                     f"{(t_final - t0) / ta[0]:.4g} samples, more than the limit max_samples = "
+                                     f"{max_samples} (flexmex simulate --max-samples N lifts it)")
                 m = int(round((t_final - t0) / ta[0]))
                 tout = t0 + ta[0] * np.arange(m + 1)
                 if tout[-1] < t_final - 1e-9:
@@ -927,8 +980,11 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
         nsteps, every = 0, 0
         dt = 0.0
         pe = progress_every or max(1, nt // 100)
+    if rows > max_samples:
+        raise UsageError(f"{rows} samples, more than the limit max_samples = {max_samples} (choose a longer "
+                         f"sample interval t_out; flexmex simulate --max-samples N lifts the limit)")
     nxa = model.nx + 1
-    T = np.zeros(rows)
+    T = np.full(rows, np.nan)                 # rows the run did not store keep NaN
     X = np.zeros((rows, nxa))
     U = np.zeros((rows, max(model.nu, 1)))
     Y = np.zeros((rows, max(model.ny, 1)))
@@ -953,6 +1009,13 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     elif progress and prog.tty:
         sys.stderr.write("\n")
     n = int(stats[8])
+    x_fail = t_fail = None
+    if rc != 0 and n < rows and stats[11] == 1.0:
+        t_fail, x_fail = float(T[n]), X[n, :model.nx].copy()
+    while n > 0 and np.isnan(T[n - 1]):        # a row counted but never stored (the step that failed)
+        n -= 1
+    if rc != 0 and x_fail is None and n > 0:
+        t_fail, x_fail = float(T[n - 1]), X[n - 1, :model.nx].copy()
     st = {"method": method, "dt": dt if method != "dp54" else None, "rtol": dp5o[0] if method != "rk4" else None,
           "atol": dp5o[1] if method != "rk4" else None, "steps": int(stats[0]), "accepted": int(stats[1]),
           "rejected": int(stats[2]), "rhs_calls": int(stats[3]), "law_calls": int(stats[4]),
@@ -971,10 +1034,72 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
         if rc == -6:
             msg += f" ({LAW_ERRORS.get(int(stats[7]), int(stats[7]))})"
         if rc == -5:
-            msg += f" (rhs code {int(stats[6])})"
+            msg += f" (rhs code {int(stats[6])}: {RHS_ERRORS.get(int(stats[6]), 'error')})"
         if rc == -101:
             msg += f" (law code {int(stats[9])}: {LAW_ERRORS.get(int(stats[9]), '')})"
+        if rc == -3:
+            msg += f" (max_steps = {max_steps}; flexmex simulate --max-steps N lifts the limit)"
         if rc == -8:
             msg += f": {cv_msg[-600:]}"
-        raise SimulationError(f"{model.name}/{law}: simulation stopped at t = {stats[5]:.6g} s: {msg}", res)
+        t_stop = float(stats[5]) if t_fail is None else t_fail
+        reason = _failure_reason(model, law, pk, rc, msg, x_fail, int(stats[7]))
+        res.stats["t_fail"] = t_stop
+        raise SimulationError(f"{model.name}/{law}: simulation stopped at t = {t_stop:.6g} s: {reason}", res,
+                              t_fail=t_stop, x_fail=x_fail, reason=reason)
     return res
+
+
+#: what a non-zero code of the generated <name>_rhs means (generated/<name>/<name>.h)
+RHS_ERRORS = {1: "non-finite input", 2: "Phi not positive definite"}
+#: sigma33 (eq. 280) below this: the cluster is called singular in failure messages
+SIGMA33_SINGULAR = 0.05
+
+
+def cluster_singularity(model: LoadedModel, x, p=None) -> dict | None:
+    """For an all-CMG cluster at state ``x``: sigma33 (eq. 280, sqrt(3/N) S_3 / h_swr from the
+    singular values S of A_t diag(h_swr), S_3 = 0 for N < 3), S and the singular direction u_3
+    (the body direction in which the cluster produces no torque); None for other clusters."""
+    if not model.devices or any(d.kind != "cmg" for d in model.devices):
+        return None
+    x = np.asarray(x, float)
+    p = model.params if p is None else p
+    _, cl = _cluster_flat(model, x, p)
+    delta = np.array([x[model.state_index(f"delta_{d.index}")] for d in model.devices])
+    if not np.all(np.isfinite(delta)):
+        return None
+    _, A_t, _ = lr.axes(cl, delta)
+    U, S, _ = np.linalg.svd(A_t * cl.h_swr)
+    S = np.concatenate([S, np.zeros(3 - S.size)])
+    u3 = U[:, 2] * (1.0 if U[np.argmax(np.abs(U[:, 2])), 2] >= 0 else -1.0)
+    hr = math.sqrt(float(cl.h_swr @ cl.h_swr))
+    return {"sigma33": math.sqrt(3.0) * float(S[2]) / hr if hr > 0 else 0.0, "S": S.tolist(),
+            "u3": u3.tolist(), "delta_deg": np.degrees(delta).tolist()}
+
+
+def _law_label(law: str, pk: PackedLaw) -> str:
+    inv = pk.resolved.get("inverse")
+    eq = {"exact": "eq. 247", "pinv": "eq. 248", "sr": "eq. 249", "sda": "eqs. 262-263"}.get(inv)
+    cmg = pk.cluster.n and all(int(k) == lr.KIND_CMG for k in pk.cluster.kind)
+    steers = cmg and law in ("lyapunov", "torque", "spm")
+    return f"the control law {law!r}" + (f" (inverse {inv!r}, {eq})" if steers and eq else "")
+
+
+def _failure_reason(model: LoadedModel, law: str, pk: PackedLaw, rc: int, msg: str, x_fail, law_code: int) -> str:
+    """The cause of a stopped run in words: the law, and the singularity when the CMG cluster
+    is singular at the state reached (issue 8: not just 'bad argument' or 'the rhs failed')."""
+    sing = None
+    if x_fail is not None and rc in (-5, -6, -7, -8):
+        try:
+            sing = cluster_singularity(model, x_fail)
+        except (UsageError, ValueError, np.linalg.LinAlgError):
+            sing = None
+    what = LAW_ERRORS.get(law_code, f"code {law_code}")
+    if sing is None or not sing["sigma33"] < SIGMA33_SINGULAR:
+        return f"{_law_label(law, pk)} failed ({what})" if rc == -6 else msg
+    where = (f"the CMG cluster is singular there: sigma33 = {sing['sigma33']:.3g} (eq. 280), singular values "
+             f"of A_t diag(h_swr) {', '.join(f'{v:.3g}' for v in sing['S'])} N m s, singular direction u3 = "
+             f"[{', '.join(f'{round(v, 3) + 0.0:.3f}' for v in sing['u3'])}] (no torque about it), gimbal angles "
+             f"[{', '.join(f'{v:.4g}' for v in sing['delta_deg'])}] deg")
+    if rc == -6:
+        return f"{_law_label(law, pk)} failed ({what}): {where}"
+    return f"{_law_label(law, pk)} met a singular CMG cluster and the run failed ({msg}): {where}"

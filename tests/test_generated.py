@@ -203,7 +203,7 @@ def test_no_absolute_paths_in_outputs():
 def out_with_previous(tmp_path, rendered):
     out = tmp_path / "gen"
     pipeline.write([("pyramid4", rendered["pyramid4"])], out)
-    (out / "pyramid4" / "marker.txt").write_bytes(b"previous run")
+    (out / "pyramid4" / "equations.md").write_bytes(b"previous run")    # a file generation rewrites
     return out, _tree(out / "pyramid4")
 
 
@@ -265,7 +265,7 @@ def test_successful_write_replaces_directory(out_with_previous, rendered, monkey
     if not exchange:
         monkeypatch.setattr(pipeline, "_exchange", lambda a, b: False)
     written = pipeline.write([("pyramid4", rendered["pyramid4"])], out)
-    assert _tree(out / "pyramid4") == rendered["pyramid4"]          # marker.txt gone
+    assert _tree(out / "pyramid4") == rendered["pyramid4"]          # the previous equations.md replaced
     assert sorted(p.name for p in written) == sorted(rendered["pyramid4"])
     assert _leftovers(out) == []
     assert oct((out / "pyramid4").stat().st_mode & 0o777) == oct(0o755)

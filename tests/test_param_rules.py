@@ -261,7 +261,10 @@ def test_rules_accept_edges_and_refuse_beyond():
     assert rules.beam_normal_problem([0, 1, 0], [2.0, 1e-8, 0]) is not None
     assert rules.finite_problem(float("nan")) and rules.finite_problem(float("inf"))
     assert rules.positive_problem(0.0) and rules.nonnegative_problem(-1e-300)
-    assert rules.positive_problem(1e-300) is None and rules.nonnegative_problem(0.0) is None
+    assert rules.positive_problem(rules.MAG_MIN) is None and rules.nonnegative_problem(0.0) is None
+    assert "at least" in rules.positive_problem(1e-300) and rules.hub_mass_problem(5e-324)   # issue 8 sec. 4
+    assert rules.magnitude_problem(rules.MAG_MAX) is None and rules.magnitude_problem(-1e308)
+    assert "too large for a double" in rules.finite_problem(10 ** 400)
 
 
 # ------------------------------------------------------------------------------ one source

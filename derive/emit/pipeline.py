@@ -8,6 +8,16 @@ new one in and deleting the old one (restored if the second rename fails).  A fa
 interrupted run therefore leaves the previous files intact (at worst a stray hidden
 ``.<name>.tmp-*`` / ``.<name>.old-*`` directory).
 
+Nothing of the user's is replaced: before anything is rendered, ``<out>`` must be a writable
+directory (or creatable) outside any generated model directory, and every ``<out>/<name>/``
+that exists must be flexmex output -- a ``manifest.json`` of ours, and nothing in it but that
+manifest, the files it lists and the files the new generation writes
+(:func:`runtime.fileio.model_dir_problem`); otherwise :class:`GenerateError` (the CLI: one
+line, exit 2) and nothing is touched.  The staging directories carry the generating
+process's id (``.<name>.tmp-<pid>-*``, ``.<name>.old-<pid>-*``); a run removes those that an
+interrupted run left behind (its process gone; an ``.old-`` one is moved back if ``<name>/``
+is missing), never one holding files generation does not write.
+
 ``check_up_to_date`` renders into a temporary directory and compares byte for byte.
 
 Output is machine independent: the spacecraft's path is written relative to the repository
@@ -18,9 +28,12 @@ from __future__ import annotations
 import ctypes
 import errno
 import os
+import re
 import shutil
 import tempfile
 from pathlib import Path
+
+from runtime.fileio import model_dir_problem, read_manifest, target_problem
 
 from . import c as c_emit
 from . import casadi as casadi_emit
@@ -75,11 +88,16 @@ def render(model, source: str, sha256: str) -> dict[str, bytes]:
     return files
 
 
-def render_config(path, modes: int | None = None) -> tuple[str, dict[str, bytes]]:
+def output_names(name: str) -> set[str]:
+    """The files :func:`render` writes for spacecraft ``name``."""
+    return {f"{name}.h", f"{name}.c", f"{name}.casadi", "equations.md", MANIFEST}
+
+
+def render_config(path, modes: int | None = None, allow_large: bool = False) -> tuple[str, dict[str, bytes]]:
     from ..model import derive
     from ..spec import load_spacecraft
 
-    sc = load_spacecraft(path, modes_override=modes)
+    sc = load_spacecraft(path, modes_override=modes, allow_large=allow_large)
     model = derive(sc)
     return sc.name, render(model, source_path(path), sc.sha256)
 
@@ -142,7 +160,7 @@ def _swap_in(tmp: Path, dest: Path) -> None:
     if _exchange(tmp, dest):
         shutil.rmtree(tmp)              # tmp now holds the previous output
         return
-    old = Path(tempfile.mkdtemp(prefix=f".{dest.name}.old-", dir=dest.parent))
+    old = Path(tempfile.mkdtemp(prefix=f".{dest.name}.old-{os.getpid()}-", dir=dest.parent))
     os.rmdir(old)
     os.rename(dest, old)
     try:
@@ -153,12 +171,41 @@ def _swap_in(tmp: Path, dest: Path) -> None:
     shutil.rmtree(old)
 
 
-def _load_all(config_paths, modes):
+def preflight(names, out_dir) -> None:
+    """Raise GenerateError unless generating ``names`` into ``out_dir`` loses nothing (see the
+    module docstring); touches nothing."""
+    out = Path(out_dir)
+    prob = target_problem(out, "--out")
+    if prob:
+        raise GenerateError(prob)
+    for name in names:
+        prob = model_dir_problem(out / name, output_names(name))
+        if prob:
+            raise GenerateError(prob)
+
+
+def spacecraft_names(config_paths, modes=None, allow_large: bool = False) -> list[str]:
+    """The spacecraft names of the files (read and validated, not derived); the files that
+    cannot be read are skipped (rendering reports them)."""
+    from ..spec import SpecError, load_spacecraft
+
+    names = []
+    for p in config_paths or default_configs():
+        try:
+            names.append(load_spacecraft(p, modes_override=modes, allow_large=allow_large).name)
+        except SpecError:
+            break
+    return names
+
+
+def _load_all(config_paths, modes, allow_large=False, out_dir=None):
     paths = [Path(p) for p in (config_paths or default_configs())]
+    if out_dir is not None:                       # refuse before the (slow) derivation
+        preflight(spacecraft_names(paths, modes, allow_large), out_dir)
     rendered: list[tuple[str, dict[str, bytes]]] = []
     seen: dict[str, Path] = {}
     for p in paths:
-        name, files = render_config(p, modes)
+        name, files = render_config(p, modes, allow_large=True) if allow_large else render_config(p, modes)
         if name in seen:
             raise GenerateError(f"{p}: spacecraft name {name!r} already used by {seen[name]}")
         seen[name] = p
@@ -166,15 +213,73 @@ def _load_all(config_paths, modes):
     return rendered
 
 
+_LEFTOVER = re.compile(r"^\.(?P<name>[a-z][a-z0-9_]*)\.(?P<kind>tmp|old)-(?:(?P<pid>\d+)-)?[A-Za-z0-9_]+$")
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:                      # EPERM: it exists, owned by someone else
+        return True
+    return True
+
+
+def clean_leftovers(out_dir) -> list[Path]:
+    """Remove the staging directories an interrupted generate left in ``out_dir`` (see the
+    module docstring); returns what was removed or restored."""
+    out = Path(out_dir)
+    done: list[Path] = []
+    try:
+        entries = sorted(os.listdir(out))
+    except OSError:
+        return done
+    for e in entries:
+        m = _LEFTOVER.match(e)
+        d = out / e
+        if not m or d.is_symlink() or not d.is_dir():
+            continue
+        if m["pid"] and _alive(int(m["pid"])):
+            continue                      # a generate running now
+        name = m["name"]
+        man = read_manifest(d)
+        listed = man.get("files") if man else None
+        allowed = output_names(name) | {k for k in (listed if isinstance(listed, dict) else ()) if isinstance(k, str)}
+        try:
+            inside = os.listdir(d)
+        except OSError:
+            continue
+        if any(x not in allowed or not (d / x).is_file() or (d / x).is_symlink() for x in inside):
+            continue                      # not only generated files: not ours to delete
+        dest = out / name
+        if m["kind"] == "old" and not os.path.lexists(dest) and man is not None:
+            os.rename(d, dest)            # the previous output, renamed aside when the run stopped
+        else:
+            shutil.rmtree(d, ignore_errors=True)
+        done.append(d)
+    return done
+
+
 def write(rendered, out_dir) -> list[Path]:
     """Write already rendered outputs (name, files) into ``out_dir`` atomically per spacecraft."""
     out = Path(out_dir)
+    prob = target_problem(out, "--out")
+    if prob:
+        raise GenerateError(prob)
+    for name, files in rendered:                  # again, just before replacing anything
+        prob = model_dir_problem(out / name, set(files))
+        if prob:
+            raise GenerateError(prob)
     out.mkdir(parents=True, exist_ok=True)
+    clean_leftovers(out)
     staged: list[tuple[Path, Path]] = []
     written: list[Path] = []
     try:
         for name, files in rendered:
-            tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-", dir=out))
+            tmp = Path(tempfile.mkdtemp(prefix=f".{name}.tmp-{os.getpid()}-", dir=out))
             staged.append((tmp, out / name))
             _write_tree(tmp, files)
         for tmp, dest in staged:
@@ -188,17 +293,20 @@ def write(rendered, out_dir) -> list[Path]:
     return written
 
 
-def generate(config_paths, out_dir="generated", modes: int | None = None) -> list[Path]:
+def generate(config_paths, out_dir="generated", modes: int | None = None, allow_large: bool = False) -> list[Path]:
     """Generate ``<out_dir>/<name>/`` for every spacecraft file (all files of the repo's
     configs/ when ``config_paths`` is empty); returns the files written.
 
     Every spacecraft is rendered before any output directory is replaced, so an error in
-    one leaves all previous outputs untouched.
+    one leaves all previous outputs untouched; a directory that is not flexmex output is
+    refused before anything is rendered (GenerateError).  ``allow_large`` lifts the size
+    limits of :mod:`derive.rules`.
     """
-    return write(_load_all(config_paths, modes), out_dir)
+    return write(_load_all(config_paths, modes, allow_large, out_dir=out_dir), out_dir)
 
 
-def check_up_to_date(config_paths, out_dir="generated", modes: int | None = None) -> list[Path]:
+def check_up_to_date(config_paths, out_dir="generated", modes: int | None = None,
+                     allow_large: bool = False) -> list[Path]:
     """Regenerate into a temporary directory and compare byte for byte with ``out_dir``.
 
     Returns the stale files as paths under ``out_dir``: differing, missing from
@@ -208,7 +316,7 @@ def check_up_to_date(config_paths, out_dir="generated", modes: int | None = None
     stale: list[Path] = []
     with tempfile.TemporaryDirectory(prefix="flexmex-check-") as tmpd:
         tmp = Path(tmpd)
-        rendered = _load_all(config_paths, modes)
+        rendered = _load_all(config_paths, modes, allow_large)
         write(rendered, tmp)
         for name, _ in rendered:
             new_dir, old_dir = tmp / name, out / name

@@ -753,7 +753,8 @@ static void add_stats(double *acc, const fx_int_stats *s)
  * Outputs (rows x ...): T (rows), X (NXA: x and W), U (NU), Y (NY), TV (2), AUX (naux).
  * progress(t, steps) is called every progress_every steps (RK4) or output times (DP5); a
  * non-zero return aborts (DRV_EABORT).  stats = [nsteps, naccept, nreject, nrhs, nlaw,
- * t_reached, rc_rhs, rc_law, rows_done, setup_rc, fast_path].  work: nwork >=
+ * t_reached, rc_rhs, rc_law, rows_done, setup_rc, fast_path, stop_row] (12 doubles; stop_row = 1:
+ * a run that stopped early left the state it reached in row rows_done of T, X).  work: nwork >=
  * fx_drv_work_size(1) doubles (else DRV_EALLOC).
  */
 int fx_drv_run(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
@@ -932,5 +933,15 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         }
     }
     stats[8] = (double)rows;
+    /* a run that stopped early: the state it reached (RK4: the start of the failing step; DP5:
+     * the last accepted step), at t = stats[5], in the row after the last sample if there is
+     * one (stats[11] = 1; outputs, energies and aux of that row are not written) */
+    stats[11] = 0.0;
+    if (rc != 0 && rc != DRV_EABORT && rows >= 0 && rows < (method == 0 ? (every > 0 ? nsteps / every + 1 : 0) : nt)) {
+        for (i = 0; i < NXA; ++i)
+            X[(size_t)rows * NXA + (size_t)i] = x[i];
+        T[rows] = stats[5];
+        stats[11] = 1.0;
+    }
     return rc;
 }

@@ -118,6 +118,19 @@ static double det3(const double *M)
          + M[2] * (M[3] * M[7] - M[4] * M[6]);
 }
 
+/* 1 if the 3x3 M is singular to working precision: |det M| <= tol |M|_F^3 (det M = s1 s2 s3 for
+ * the singular values; |M|_F >= s1), so that no solve returns rounding noise amplified by 1e16
+ * as a finite answer. */
+static int singular3(const double *M, double tol)
+{
+    double f = 0.0;
+    int i;
+    for (i = 0; i < 9; ++i)
+        f += M[i] * M[i];
+    f = sqrt(f);
+    return !(fabs(det3(M)) > tol * (f * f * f));
+}
+
 /* G(q)^T v for v in R^4 (G of eq. 62). */
 static void GT_times(const double *qf, const double *v, double *out)
 {
@@ -829,6 +842,8 @@ static int invert_core(const double *D, int N, int inverse, double alpha, const 
     case FX_INV_EXACT:                                                  /* eq. 247 */
         if (N != 3)
             return FX_EARG;
+        if (singular3(D, FX_TOL_SINGULAR))
+            return FX_ESINGULAR;
         rc = solve3(D, l_r, delta_dot_des);
         if (rc)
             zero_n(delta_dot_des, N);
@@ -847,6 +862,8 @@ static int invert_core(const double *D, int N, int inverse, double alpha, const 
         if (inverse == FX_INV_SR)
             for (i = 0; i < 3; ++i)
                 M[4 * i] += alpha;
+        if (inverse == FX_INV_PINV && singular3(M, FX_TOL_SINGULAR * FX_TOL_SINGULAR))   /* M = D D^T */
+            return FX_ESINGULAR;
         rc = solve3(M, l_r, y);
         if (rc)
             return rc;

@@ -27,6 +27,7 @@ extern "C" {
 #endif
 
 #define FX_NMAX 16                  /* maximum number of devices in a cluster */
+#define FX_TOL_SINGULAR 1e-12       /* exact inverse: D singular if |det D| <= tol |D|_F^3 (pinv: tol^2 on D D^T) */
 
 /* ---------------------------------------------------------------- return codes */
 #define FX_OK 0
