@@ -1,18 +1,35 @@
 """The ``flexmex`` command line.
 
-    flexmex derive CONFIG [--modes N]                  derive and summarise the symbolic model
+    flexmex derive CONFIG [--modes N] [--allow-large]  derive and summarise the symbolic model
     flexmex check [--json FILE] [--report FILE]        the seed's equations and claims vs the derivation
-    flexmex generate CONFIG... [--out DIR] [--update | --check] [--modes N]
+    flexmex generate CONFIG... [--out DIR] [--update | --check] [--modes N] [--allow-large]
     flexmex simulate SPACECRAFT --law LAW [--t-final T] [--method rk4|dp54|cvodes] [--set name=value ...] [--out DIR]
                      [--input NAME=VALUE ...] [--inputs FILE.csv [--hold | --linear]]
     flexmex simulate SPACECRAFT --list                 every law, --set key (units, defaults) and input
+                     [--max-steps N] [--max-samples N] [--allow-large]
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
 
 Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
-finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter or scenario;
+finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter, scenario or
+output directory; a file that cannot be written;
 a generated model whose .c, .h or .casadi is not the file its manifest describes -- refused by
-every command that loads it, and reported so by ``generate --check``).
+every command that loads it, and reported so by ``generate --check``), 3 when a simulation started and failed while
+running (``simulate``: the control law failed, the model's equations failed, the state became
+non-finite, the step budget ran out): the message names the law, the time and the cause (the
+singularity, for a CMG cluster), and the samples up to that time with the state reached are
+saved in the output directory (summary.json ``failure``, trajectory.npz ``t_fail``, ``x_fail``).
+Every error is one line ``flexmex: error: ...`` on stderr.
+
+Limits (checked before any work starts; the message names the flag that lifts each):
+spacecraft files of at most 1 MiB; at most 16 devices (the runtime's control laws), 32
+appendages, 20 modes per appendage and 100 in all (``--allow-large``, derive.rules); a
+simulation of at most 1,000,000 steps (``--max-steps``) and 200,000 samples (``--max-samples``).
+
+Output directories are never taken from the user: ``generate`` replaces ``DIR/<name>/`` only if
+it is flexmex output (its manifest.json, nothing else in it), ``simulate``, ``reproduce`` and
+``run`` write only into directories that are new, empty or carry flexmex's ``.flexmex-output``
+marker (runtime/fileio.py); otherwise exit 2, and nothing is touched.
 """
 from __future__ import annotations
 
@@ -24,13 +41,13 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 
-from runtime.errors import UsageError  # noqa: E402  (one class, also under python -m runtime.cli)
+from runtime.errors import SimulationFailed, UsageError  # noqa: E402  (one class, also under python -m runtime.cli)
 
 
-def _load(path: str, modes: int | None = None):
+def _load(path: str, modes: int | None = None, allow_large: bool = False):
     from derive.spec import load_spacecraft
 
-    return load_spacecraft(path, modes_override=modes)
+    return load_spacecraft(path, modes_override=modes, allow_large=allow_large)
 
 
 def cmd_derive(args) -> int:
@@ -38,7 +55,7 @@ def cmd_derive(args) -> int:
 
     for path in args.configs:
         t0 = time.perf_counter()
-        sc = _load(path, args.modes)
+        sc = _load(path, args.modes, args.allow_large)
         model = derive(sc)
         dt = time.perf_counter() - t0
         kinds = ", ".join(f"{d.name}:{d.kind}" for d in sc.devices) or "none"
@@ -65,7 +82,7 @@ def cmd_generate(args) -> int:
     from derive.emit import pipeline
 
     if args.check:
-        stale, corrupt = pipeline.check(args.configs, args.out, modes=args.modes)
+        stale, corrupt = pipeline.check(args.configs, args.out, modes=args.modes, allow_large=args.allow_large)
         for f in stale:
             print(f"stale: {f}")
         if corrupt:        # the loader's verification (derive.integrity): it refuses these models
@@ -78,7 +95,7 @@ def cmd_generate(args) -> int:
         print("generated code is up to date")
         return 0
     configs = args.configs or sorted(str(p) for p in (REPO / "configs").glob("*.toml"))
-    written = pipeline.generate(configs, args.out, modes=args.modes)
+    written = pipeline.generate(configs, args.out, modes=args.modes, allow_large=args.allow_large)
     for p in written:
         print(f"wrote {p}")
     return 0
@@ -110,7 +127,8 @@ def cmd_simulate(args) -> int:
             overrides[k.strip()] = v.strip()      # a mode name (inverse=sda, k2_mode=quat ...): the law validates it
     summary = scenarios.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
                                  out=Path(args.out), progress=not args.quiet, method=args.method,
-                                 inputs=args.input or None, inputs_file=args.inputs, interp=args.interp or "hold")
+                                 inputs=args.input or None, inputs_file=args.inputs, interp=args.interp or "hold",
+                                 max_steps=args.max_steps, max_samples=args.max_samples, allow_large=args.allow_large)
     print(summary)
     return 0
 
@@ -171,6 +189,10 @@ class _SimulateHelp(argparse.Action):
         parser.epilog = simhelp.help_text()
         _print_long(parser.format_help())
         parser.exit()
+ALLOW_LARGE_HELP = ("lift the size limits on appendages and modes (derive.rules: 32 appendages, 20 modes each, "
+                    "100 in all); derive and generate also beyond 16 devices, which simulate cannot fly")
+DEFAULT_MAX_STEPS = 1_000_000             # = runtime.sim.DEFAULT_MAX_STEPS (tests/test_hostile_inputs.py)
+DEFAULT_MAX_SAMPLES = 200_000             # = runtime.sim.DEFAULT_MAX_SAMPLES
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -181,6 +203,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("configs", nargs="+")
     p.add_argument("--modes", type=_positive_int, default=None,
                    help="assumed modes per appendage (overrides the file)")
+    p.add_argument("--allow-large", action="store_true", help=ALLOW_LARGE_HELP)
     p.set_defaults(func=cmd_derive)
 
     p = sub.add_parser("check", help="check the seed's printed equations and claims")
@@ -197,6 +220,7 @@ def build_parser() -> argparse.ArgumentParser:
     g = p.add_mutually_exclusive_group()
     g.add_argument("--update", action="store_true", help="rewrite the committed outputs (the default action)")
     g.add_argument("--check", action="store_true", help="regenerate into a temporary folder and diff")
+    p.add_argument("--allow-large", action="store_true", help=ALLOW_LARGE_HELP)
     p.set_defaults(func=cmd_generate)
 
     p = sub.add_parser("simulate", help="fly one maneuver", add_help=False,
@@ -224,6 +248,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the table's values are interpolated linearly between its rows")
     p.add_argument("--out", default="reports/simulate")
     p.add_argument("--quiet", action="store_true")
+    p.add_argument("--max-steps", type=_positive_int, default=DEFAULT_MAX_STEPS, metavar="N",
+                   help=f"the integration-step budget (default {DEFAULT_MAX_STEPS}): rk4 and cvodes refuse a run "
+                        f"of more than N steps of dt before starting, dp54 and cvodes stop after N steps")
+    p.add_argument("--max-samples", type=_positive_int, default=DEFAULT_MAX_SAMPLES, metavar="N",
+                   help=f"the most samples a run stores (default {DEFAULT_MAX_SAMPLES})")
+    p.add_argument("--allow-large", action="store_true", help=ALLOW_LARGE_HELP)
     p.set_defaults(func=cmd_simulate, interp=None)
 
     p = sub.add_parser("reproduce", help="reproduce the seed's examples")
@@ -247,8 +277,19 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except (SpecError, UsageError, GenerateError) as e:
-        print(f"flexmex: error: {e}", file=sys.stderr)
+        print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return 2
+    except SimulationFailed as e:
+        print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
+        return 3
+    except OSError as e:                 # a file that cannot be read or written (read-only, full, vanished)
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"flexmex: error: {where}{_one_line(e.strerror or e)}", file=sys.stderr)
+        return 2
+
+
+def _one_line(e: BaseException) -> str:
+    return " ".join(str(e).split())
 
 
 if __name__ == "__main__":

@@ -36,3 +36,19 @@ def atomic_write(path: Path, write: Callable) -> Path:
 
 def atomic_write_text(path: Path, text: str) -> Path:
     return atomic_write(path, lambda fh: fh.write(text.encode("utf-8")))
+
+
+# Which directories flexmex may write into: derive/outdirs.py (one rule for generate and the runtime)
+from derive.outdirs import (MANIFEST, MANIFEST_FORMAT, OUTPUT_MARKER, OUTPUT_MARKER_TEXT,  # noqa: E402,F401
+                            enclosing_model_dir, is_model_dir, model_dir_problem, output_dir_problem,
+                            read_manifest, target_problem)
+
+
+def claim_output_dir(d) -> Path:
+    """Create ``d`` (and its parents) and mark it as flexmex output (call after
+    :func:`output_dir_problem` said it is fine)."""
+    d = Path(d)
+    d.mkdir(parents=True, exist_ok=True)
+    if not (d / OUTPUT_MARKER).is_file():
+        atomic_write_text(d / OUTPUT_MARKER, OUTPUT_MARKER_TEXT)
+    return d
