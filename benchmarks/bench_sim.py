@@ -28,7 +28,8 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
 from runtime import model as rmodel  # noqa: E402
-from runtime import scenarios, sim  # noqa: E402
+from runtime import runs, sim  # noqa: E402
+from runtime.reproduction import scenarios  # noqa: E402
 
 TARGET_MW600_S = 0.5
 TARGET_REPRODUCE_S = 120.0
@@ -40,7 +41,7 @@ def med(xs):
 
 def bench_mw600(repeats: int) -> list[tuple]:
     m = rmodel.load("smallsat_mw")
-    x0 = m.initial_state(q=scenarios.Q0_EQ336)
+    x0 = m.initial_state(q=runs.Q0_EQ336)
     rows = []
     cases = [("SPM (eq. 335)", "spm", dict(t_man=500.0)), ("direct (eq. 332)", "direct", dict(t_man=500.0)),
              ("Lyapunov + SPW (eqs. 234, 315)", "lyapunov", dict(k0=0.05, t_r=20.0, k2_mode="quat", k2=0.1)),
@@ -62,7 +63,7 @@ def bench_steps(repeats: int) -> list[tuple]:
         ("hubble", dict(scenarios._HUB), dict(delta=scenarios._deg([60, 60, 60, 60]))),
     ):
         m = rmodel.load(name)
-        x0 = m.initial_state(q=scenarios.Q0_EQ336, **init)
+        x0 = m.initial_state(q=runs.Q0_EQ336, **init)
         sps, walls = [], []
         for _ in range(repeats):
             r = sim.simulate(m, "lyapunov", lp, x0, 100.0, dt=0.01, t_out=0.5)

@@ -41,7 +41,7 @@ MAG_MAX = 1e12
 MAG_MIN = 1e-12
 
 #: Size limits: ONE definition, applied by derive.spec to a spacecraft file (derive, generate)
-#: and by runtime.scenarios.simulate to a loaded model.  MAX_DEVICES is the capacity of the
+#: and by runtime.runs.simulate to a loaded model.  MAX_DEVICES is the capacity of the
 #: runtime's control laws (FX_NMAX in runtime/csrc/laws.h, checked when the driver is bound):
 #: the model is derived and generated beyond it only with --allow-large, and no flag lets the
 #: runtime fly it.  The others bound the work (the derivation and the C grow with the mode

@@ -102,7 +102,7 @@ def cmd_generate(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from runtime import scenarios
+    from runtime import runs
 
     if args.list:
         from runtime import simhelp
@@ -125,7 +125,7 @@ def cmd_simulate(args) -> int:
             overrides[k.strip()] = float(v)
         except ValueError:
             overrides[k.strip()] = v.strip()      # a mode name (inverse=sda, k2_mode=quat ...): the law validates it
-    summary = scenarios.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
+    summary = runs.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
                                  out=Path(args.out), progress=not args.quiet, method=args.method,
                                  inputs=args.input or None, inputs_file=args.inputs, interp=args.interp or "hold",
                                  max_steps=args.max_steps, max_samples=args.max_samples, allow_large=args.allow_large)
@@ -134,7 +134,7 @@ def cmd_simulate(args) -> int:
 
 
 def cmd_reproduce(args) -> int:
-    from runtime import scenarios
+    from runtime.reproduction import scenarios
 
     if args.list:
         for name, sc in scenarios.SCENARIOS.items():

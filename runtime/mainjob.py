@@ -15,7 +15,7 @@ import os
 import time
 from pathlib import Path
 
-from .scenarios import write_text
+from .runs import write_text
 
 REPO = Path(__file__).resolve().parent.parent
 MAIN_SCENARIO = "fig19_20_hubble_lyapunov_spw"
@@ -71,7 +71,7 @@ def step_generated(notes: list[str], out: Path | None = None) -> Path | None:
 
 def run(out: Path) -> Path:
     """Run the main job into ``out``; returns the path of REPORT.md."""
-    from . import report, scenarios
+    from .reproduction import report, scenarios
 
     from derive.emit import pipeline
 
@@ -113,6 +113,6 @@ def run(out: Path) -> Path:
     notes.append(f"{MAIN_SCENARIO}: {len(summ['runs'])} runs in {time.perf_counter() - t1:.1f} s; "
                  + "; ".join(f"{lab}: final attitude error {_err(r)}" for lab, r in summ["runs"].items()))
     notes.append(f"main job wall time {time.perf_counter() - t0:.0f} s")
-    path = report.write(out, notes)
+    path = report.write(out, notes, names=list(scenarios.SCENARIOS))
     _log(f"wrote {path}")
     return path

@@ -35,7 +35,7 @@ from derive import integrity       # a leaf module: stdlib only (the check 'gene
 from derive import rules           # a leaf module: numpy only (no sympy, no other derive module)
 from derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: the tolerances of the rules)
 
-from .cli import UsageError
+from .errors import UsageError
 from .fileio import is_model_dir
 
 REPO = Path(__file__).resolve().parent.parent

@@ -59,20 +59,17 @@ from typing import Mapping
 import numpy as np
 
 from . import laws_ref as lr
-from .cli import UsageError
+from . import slots
+from .errors import UsageError
 from .model import LoadedModel
 
 # ---------------------------------------------------------------- driver.c slot layout
-IP = {k: i for i, k in enumerate(
-    "FAMILY K1MODE K2MODE DIST INVERSE ALPHAMODE DMODE OMDOT SPC OLKIND X_HSWA X_DELTA X_Q V_OMEGA "
-    "V_DDOT U_GG U_GW HOLD POWER FAST SCHED_N SCHED_INTERP".split())}
-NMAX = lr.NMAX
-DP = {"K0": 0, "K1": 1, "QF": 10, "OMF": 14, "OMFD": 17, "K2": 20, "LHSQ": 21, "TR": 22, "TSTART": 23,
-      "ALPHA0": 24, "KSIGMA": 25, "ZETA": 26, "OMN": 27, "SHSQ": 28, "TMAN": 29, "OLTR": 30, "OLTSTART": 31,
-      "H0": 32, "HF": 35, "THETA": 38, "LR": 39, "KDELTA": 42, "DELTA0": 42 + NMAX, "DELTAF": 42 + 2 * NMAX}
-N_IP, N_DP = len(IP), 42 + 3 * NMAX
-CL_STRIDE = 15
-AUX_BASE = 27
+# the driver's flat layout (ip slots, dp offsets, cluster stride, aux base), read from driver.c's
+# X-macros -- the one place an offset is written (runtime/slots.py); check_slot_tables still
+# compares it with the compiled library's own tables
+IP, DP, N_DP, NMAX, CL_STRIDE, AUX_BASE = slots.IP, slots.DP, slots.N_DP, slots.NMAX, slots.CL_STRIDE, slots.AUX_BASE
+N_IP = len(IP)
+assert NMAX == lr.NMAX, "laws_ref.NMAX differs from laws.h FX_NMAX"
 AUX_NAMES = (["l_r_x", "l_r_y", "l_r_z", "hc_dot_x", "hc_dot_y", "hc_dot_z", "S_1", "S_2", "S_3"]
              + [f"U_{i}{k}" for i in range(1, 4) for k in range(1, 4)]
              + ["alpha", "k_sm", "k2", "F", "dF", "l_p_x", "l_p_y", "l_p_z", "law_rc"])

@@ -3,7 +3,7 @@ every ``--set`` key with its unit and default, the inputs, and the default start
 
 Rendered from the tables where the keys are defined: the laws and their parameters
 (``runtime/sim.py``: LAWS, LAW_DOC, LAW_PARAM_DOC), the initial conditions and run keys
-(``runtime/scenarios.py``: INITIAL_KEYS, INITIAL_DOC, RUN_KEYS, RUN_DOC, DEFAULT_START) and,
+(``runtime/runkeys.py``: INITIAL_KEYS, INITIAL_DOC, RUN_KEYS, RUN_DOC, DEFAULT_START) and,
 for ``--list``, the spacecraft's own manifest (``generated/<name>/manifest.json``: model
 parameters and inputs with units and defaults; devices and appendages by name).  Reading a
 manifest compiles nothing.
@@ -21,9 +21,9 @@ KINDS = ("law parameters", "initial conditions", "run keys", "model parameters")
 
 
 def _tables():
-    from . import scenarios, sim
+    from . import runkeys, sim
 
-    return sim, scenarios
+    return sim, runkeys
 
 
 def _fmt_rows(rows, indent="  ") -> list[str]:

@@ -81,3 +81,62 @@ def test_runtime_needs_no_sympy_nor_the_derivation(module):
     assert not _hits(module, "sympy"), module
     for part in ("derive.model", "derive.energy", "derive.numeric", "derive.emit"):
         assert not _hits(module, part), (module, part)
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("derive")))
+def test_the_derivation_never_imports_the_runtime(module):
+    """Data flows one way: spacecraft file -> derive -> generated -> runtime."""
+    assert not _hits(module, "runtime"), module
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("runtime")
+                                          and not m.startswith("runtime.reproduction")
+                                          and m not in ("runtime.cli", "runtime.mainjob")))
+def test_the_general_runtime_can_be_read_without_the_reproduction(module):
+    assert not _hits(module, "runtime.reproduction"), module
+
+
+def _flexmex_graph() -> dict[str, set[str]]:
+    """module -> the flexmex modules it imports (anywhere in the file), names resolved to modules."""
+    g = {}
+    for m, p in MODULES.items():
+        deps = set()
+        for i in _imports(p):
+            while i and i not in MODULES:
+                i = i.rpartition(".")[0]
+            if i and i != m:
+                deps.add(i)
+        g[m] = deps
+    return g
+
+
+def test_no_import_cycles():
+    """No two modules import each other, directly or round a longer circle (imports inside
+    functions count: they are circles too, only deferred).  A package imports its own
+    __init__ implicitly, which is not a circle."""
+    g = _flexmex_graph()
+    for m in g:
+        g[m] = {d for d in g[m] if not m.startswith(d + ".")}
+    state: dict[str, int] = {}
+    cycles = []
+
+    def visit(m, stack):
+        state[m] = 1
+        for d in sorted(g[m]):
+            if state.get(d) == 1:
+                cycles.append(stack[stack.index(d):] + [d])
+            elif d not in state:
+                visit(d, stack + [d])
+        state[m] = 2
+
+    for m in sorted(g):
+        if m not in state:
+            visit(m, [m])
+    assert not cycles, cycles
+
+
+def test_the_cycle_test_can_fail(monkeypatch):
+    fake = {"a": {"b"}, "b": {"a"}}
+    monkeypatch.setattr(__import__(__name__), "_flexmex_graph", lambda: {k: set(v) for k, v in fake.items()})
+    with pytest.raises(AssertionError):
+        test_no_import_cycles()

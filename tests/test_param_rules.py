@@ -54,8 +54,27 @@ def _imported_after(stmt: str) -> list[str]:
 def test_runtime_model_imports_no_sympy_and_only_derive_rules(stmt):
     mods = _imported_after(stmt)
     assert not [m for m in mods if m == "sympy" or m.startswith("sympy.")], stmt
-    assert {m for m in mods if m == "derive" or m.startswith("derive.")} <= {"derive", "derive.rules"}, stmt
+    # the leaves the runtime may read: the rules (numpy), the manifest check and the output-directory
+    # rules (standard library only; see test_leaves_import_the_standard_library_only)
+    assert {m for m in mods if m == "derive" or m.startswith("derive.")} <= {"derive", *LEAVES}, stmt
     assert "derive.rules" in mods
+
+
+LEAVES = ("derive.rules", "derive.integrity", "derive.outdirs")
+
+
+@pytest.mark.parametrize("leaf", ["integrity", "outdirs"])
+def test_leaves_import_the_standard_library_only(leaf):
+    import sys
+
+    tree = ast.parse((REPO / "derive" / f"{leaf}.py").read_text())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            assert node.level == 0 or node.module in ("integrity",), (leaf, node.module)
+            if node.level == 0:
+                assert node.module.split(".")[0] in sys.stdlib_module_names | {"__future__"}, (leaf, node.module)
+        elif isinstance(node, ast.Import):
+            assert all(a.name.split(".")[0] in sys.stdlib_module_names for a in node.names), leaf
 
 
 def test_rules_module_imports_numpy_only():

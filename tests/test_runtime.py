@@ -496,10 +496,10 @@ def test_driver_slot_tables_are_checked_by_name(models, monkeypatch):
 def test_no_sympy_during_a_simulation():
     code = (
         "import sys\n"
-        "from runtime import model, sim, scenarios\n"
+        "from runtime import model, sim, runs\n"
         "m = model.load('smallsat_mw')\n"
         "r = sim.simulate(m, 'lyapunov', {'k0': 1.0}, m.initial_state(q=[0.9, 0.1, 0, 0]), 2.0)\n"
-        "s = scenarios.series(m, r)\n"
+        "s = runs.series(m, r)\n"
         "print('sympy' in sys.modules)\n")
     out = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"

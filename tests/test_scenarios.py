@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime import mainjob, report, scenarios, sim
+from runtime import mainjob, runs, sim
+from runtime.reproduction import report, scenarios
 from runtime.cli import UsageError, main
 from runtime.model import load
 
@@ -106,7 +107,7 @@ def test_unknown_scenario_is_a_usage_error(tmp_path):
 
 
 def test_custom_run(tmp_path):
-    s = scenarios.simulate("smallsat_cmg", "lyapunov", t_final=20.0,
+    s = runs.simulate("smallsat_cmg", "lyapunov", t_final=20.0,
                            overrides={"k0": 2.0, "K_delta": 10.0, "EI_1": 0.004, "q0_0": 0.95, "dt": 0.02},
                            out=tmp_path)
     d = tmp_path / "smallsat_cmg_lyapunov"
@@ -114,11 +115,11 @@ def test_custom_run(tmp_path):
     assert s["model_overrides"] == {"EI_1": 0.004} and s["law_params"]["k0"] == 2.0
     assert "peak_omega_deg_s" in str(s)
     with pytest.raises(UsageError, match="unknown --set key 'bogus'"):
-        scenarios.simulate("smallsat_cmg", "lyapunov", 1.0, {"bogus": 1.0}, tmp_path)
+        runs.simulate("smallsat_cmg", "lyapunov", 1.0, {"bogus": 1.0}, tmp_path)
     with pytest.raises(UsageError, match="unit vector"):
-        scenarios.simulate("smallsat_cmg", "lyapunov", 1.0, {"a_g_1_x": 0.5}, tmp_path)
+        runs.simulate("smallsat_cmg", "lyapunov", 1.0, {"a_g_1_x": 0.5}, tmp_path)
     with pytest.raises(UsageError, match="unknown law"):
-        scenarios.simulate("smallsat_cmg", "fly", 1.0, {}, tmp_path)
+        runs.simulate("smallsat_cmg", "fly", 1.0, {}, tmp_path)
     assert main(["simulate", "smallsat_mw", "--law", "spm", "--t-final", "12", "--set", "dt=0.02",
                  "--out", str(tmp_path), "--quiet"]) == 0
 

@@ -21,7 +21,7 @@ import pytest
 
 from runtime import inputs as inmod
 from runtime import model as rmodel
-from runtime import scenarios, sim
+from runtime import runs, sim
 from runtime.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
@@ -55,9 +55,9 @@ def test_help_lists_every_law_and_key_kind():
         assert f"\n  {law} " in out, law
     for name in sim.LAW_PARAM_NAMES:                         # every law parameter, by name
         assert f"\n  {name} " in out, name
-    for base in scenarios.INITIAL_KEYS:                      # every initial condition
+    for base in runs.INITIAL_KEYS:                      # every initial condition
         assert f"\n  {base}_* " in out, base
-    for k in scenarios.RUN_KEYS:
+    for k in runs.RUN_KEYS:
         assert f"\n  {k} " in out, k
     assert "I_tw_2 [kg m^2]" in out and "--list" in out      # model parameters: where to find them
     assert "default start" in out and "eq. 336" in out and "0.1423" in out
@@ -73,8 +73,8 @@ def test_law_parameter_table_is_complete():
         assert unit and default and meaning, name
         assert set(laws) <= set(sim.LAWS), name
     assert set(sim.LAW_DOC) == set(sim.LAWS)
-    assert set(scenarios.INITIAL_DOC) == set(scenarios.INITIAL_KEYS)
-    assert set(scenarios.RUN_DOC) == set(scenarios.RUN_KEYS)
+    assert set(runs.INITIAL_DOC) == set(runs.INITIAL_KEYS)
+    assert set(runs.RUN_DOC) == set(runs.RUN_KEYS)
 
 
 def test_list_shows_every_key_of_the_spacecraft_with_units():
@@ -94,7 +94,7 @@ def test_list_shows_every_key_of_the_spacecraft_with_units():
         assert i["name"] in rows and i["unit"] in rows[i["name"]]
     for name in sim.LAW_PARAM_NAMES:
         assert name in rows, name
-    for k in scenarios.RUN_KEYS:
+    for k in runs.RUN_KEYS:
         assert k in rows
     assert "default start" in proc.stdout
 
@@ -224,7 +224,7 @@ def test_csv_schedule_drives_the_run_as_casadi_integrates_it(mw, tmp_path, capsy
     assert main(args) == 0
     assert csv.read_bytes() == data                                   # the user's file untouched
     d, sn, un = _npz(out, "smallsat_mw_none")
-    x0 = mw.initial_state(q=scenarios.Q0_EQ336, omega=[0.01, 0.0, 0.005])
+    x0 = mw.initial_state(q=runs.Q0_EQ336, omega=[0.01, 0.0, 0.005])
     assert np.allclose(d["x"][0], x0, rtol=0, atol=1e-15)
     # the recorded inputs are the table's (held: the row in force; linear: interpolated)
     sched = inmod.InputSchedule(T_ROWS, _table(mw), interp)
@@ -244,7 +244,7 @@ def test_csv_schedule_drives_the_run_as_casadi_integrates_it(mw, tmp_path, capsy
 def test_held_schedule_with_the_other_integrators(mw, method):
     """DP5 restarts at each row, so no step straddles a jump (without the restarts, at
     rtol = 1e-6: error 7.5e-7 and 43 rejected steps); CVODES samples the table every dt."""
-    x0 = mw.initial_state(q=scenarios.Q0_EQ336, omega=[0.01, 0.0, 0.005])
+    x0 = mw.initial_state(q=runs.Q0_EQ336, omega=[0.01, 0.0, 0.005])
     sched = inmod.InputSchedule(T_ROWS, _table(mw), "hold")
     if method == "dp54":
         kw, bound = dict(rtol=1e-6, atol=1e-8, t_out=0.1), 1e-7       # observed 6.3e-10
@@ -365,13 +365,13 @@ def test_summary_warns_of_a_near_singular_interval(tmp_path, t_final, warned):
     m = summ["metrics"]
     warn = [ln for ln in proc.stdout.splitlines() if ln.startswith("warning: near-singular")]
     if warned:
-        assert m["min_sigma33"] < scenarios.NEAR_SINGULAR and m["near_singular_intervals_s"]
+        assert m["min_sigma33"] < runs.NEAR_SINGULAR and m["near_singular_intervals_s"]
         a, b = m["near_singular_intervals_s"][0]
         assert 0 < a < b < float(t_final)                    # entered and left during the run
-        assert len(warn) == 1 and f"sigma33 (eq. 280) < {scenarios.NEAR_SINGULAR}" in warn[0]
+        assert len(warn) == 1 and f"sigma33 (eq. 280) < {runs.NEAR_SINGULAR}" in warn[0]
         assert f"{a:g}-{b:g} s" in warn[0] and summ["warnings"] == [warn[0][len("warning: "):]]
     else:
-        assert m["min_sigma33"] > scenarios.NEAR_SINGULAR and not m["near_singular_intervals_s"]
+        assert m["min_sigma33"] > runs.NEAR_SINGULAR and not m["near_singular_intervals_s"]
         assert warn == [] and summ["warnings"] == []
 
 
@@ -392,7 +392,7 @@ def test_plots_label_devices_and_appendages_by_their_names(tmp_path, monkeypatch
         return save(fig, path)
 
     monkeypatch.setattr(plots, "_save", record)
-    scenarios.simulate("smallsat_mw", "lyapunov", t_final=1.0, out=tmp_path, progress=False)
+    runs.simulate("smallsat_mw", "lyapunov", t_final=1.0, out=tmp_path, progress=False)
     m = rmodel.load("smallsat_mw")
     for d in m.devices:                                       # mw1, mw2, mw3
         assert any(t.endswith(f" {d.name}") for t in texts), (d.name, texts)

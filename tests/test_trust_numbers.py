@@ -24,7 +24,8 @@ import pytest
 from derive import integrity
 from runtime import laws_ref as lr
 from runtime import model as rmodel
-from runtime import scenarios
+from runtime import runs
+from runtime.reproduction import scenarios
 from runtime import sim
 from runtime.cli import UsageError, main
 
@@ -241,7 +242,7 @@ def test_svd_of_fewer_than_3_columns_has_zero_trailing_values():
 def test_sigma33_is_zero_for_fewer_than_3_devices(tiny, tmp_path, name):
     """min sigma33 = 0 and the near-singular and singular intervals are the whole run."""
     _, d = tiny[name]
-    s = scenarios.simulate(str(d), "none", t_final=2.0, overrides={"dt": 0.01}, out=tmp_path)
+    s = runs.simulate(str(d), "none", t_final=2.0, overrides={"dt": 0.01}, out=tmp_path)
     m = s["metrics"]
     assert m["min_sigma33"] == 0.0
     assert m["near_singular_intervals_s"] == [[0.0, 2.0]] and m["singular_intervals_s"] == [[0.0, 2.0]]
@@ -259,7 +260,7 @@ def test_c_law_singular_values_for_two_cmgs(tiny):
                      x0, 2.0, dt=0.01, t_out=0.1)
     S = np.stack([r.aux_(f"S_{k}") for k in (1, 2, 3)], axis=1)
     assert np.all(S[:, 2] == 0.0) and np.all(S[:, 1] > 0)
-    cl = scenarios._cluster(m, x0)
+    cl = runs._cluster(m, x0)
     for k in range(0, len(r.t), 5):
         xk = r.x[k]
         delta = np.array([xk[m.state_index(f"delta_{j}")] for j in (1, 2)])
@@ -313,7 +314,7 @@ def test_law_parameter_sets_are_data_and_a_run_records_its_own():
 # ================================================================= quaternion norm drift
 
 def test_quaternion_norm_drift_is_reported(tmp_path):
-    s = scenarios.simulate("smallsat_mw", "lyapunov", t_final=20.0, overrides={"k0": 0.05}, out=tmp_path)
+    s = runs.simulate("smallsat_mw", "lyapunov", t_final=20.0, overrides={"k0": 0.05}, out=tmp_path)
     m = s["metrics"]
     keys = list(m)
     assert keys.index("quaternion_norm_drift") == keys.index("energy_balance_residual_rel") + 1
@@ -332,12 +333,12 @@ def test_quaternion_norm_drift_is_reported(tmp_path):
     r = sim.simulate(model, "none", None, model.initial_state(), 1.0, dt=0.01, t_out=0.1)
     iq = [model.state_index(f"q_{i}") for i in range(4)]
     r.x[-1, iq] *= 1.0 + 1e-6
-    met = scenarios.metrics(model, r, scenarios.series(model, r))
+    met = runs.metrics(model, r, runs.series(model, r))
     assert abs(met["quaternion_norm_drift"] - 1e-6) < 1e-12
 
 
 def test_reproduce_report_lists_quaternion_drift():
-    from runtime import report
+    from runtime.reproduction import report
 
     assert ("quaternion_norm_drift", "quaternion norm drift, max abs(abs(q) - 1)") in report.METRIC_ROWS
     rows = [k for k, _ in report.METRIC_ROWS]

@@ -1,6 +1,6 @@
 """``out/REPORT.md``: the seed's statements about each reproduced example beside what this run shows.
 
-Reads ``out/<scenario>/summary.json`` (written by :func:`runtime.scenarios.reproduce`) and,
+Reads ``out/<scenario>/summary.json`` (written by :func:`runtime.reproduction.scenarios.reproduce`) and,
 when present, ``out/check.json`` (the equation/claim check of :mod:`derive.check`).  For
 every scenario: the parameters and where each comes from, the key metrics per run, and each
 quoted statement of the seed with the measurement and a verdict (agrees / partly / differs /
@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 from typing import Iterable
 
-from .scenarios import SCENARIOS, write_text
+from ..runs import write_text
 
 VERDICT_MARK = {"agrees": "agrees", "partly": "partly", "differs": "**differs**", "n/a": "n/a"}
 
@@ -62,9 +62,13 @@ def _md(s: str) -> str:
     return str(s).replace("|", "\\|").replace("\n", " ")
 
 
-def load_summaries(out: Path) -> dict[str, dict]:
+def load_summaries(out: Path, names: Iterable[str] | None = None) -> dict[str, dict]:
+    """The summaries of the scenarios ``names`` (in that order; None: every ``out/*/summary.json``,
+    sorted by name) that are present under ``out``."""
+    if names is None:
+        names = sorted(p.parent.name for p in Path(out).glob("*/summary.json"))
     found = {}
-    for name in SCENARIOS:
+    for name in names:
         p = Path(out) / name / "summary.json"
         if p.is_file():
             try:
@@ -98,9 +102,11 @@ def _check_section(out: Path) -> list[str]:
     return lines
 
 
-def render(out: Path, notes: Iterable[str] = ()) -> str:
+def render(out: Path, notes: Iterable[str] = (), names: Iterable[str] | None = None) -> str:
+    """REPORT.md for the scenarios ``names`` (their order; the caller passes
+    ``runtime.reproduction.scenarios.SCENARIOS``, which this module does not import)."""
     out = Path(out)
-    summ = load_summaries(out)
+    summ = load_summaries(out, names)
     L = ["# flexmex: reproduction of K. A. Ford (AFIT 1997), Chapters 5-6", ""]
     notes = list(notes)
     if notes:
@@ -161,8 +167,8 @@ def render(out: Path, notes: Iterable[str] = ()) -> str:
     return "\n".join(L) + "\n"
 
 
-def write(out: Path, notes: Iterable[str] = ()) -> Path:
+def write(out: Path, notes: Iterable[str] = (), names: Iterable[str] | None = None) -> Path:
     """Render and write ``out/REPORT.md`` atomically; returns its path."""
     path = Path(out) / "REPORT.md"
-    write_text(path, render(out, notes))
+    write_text(path, render(out, notes, names))
     return path
