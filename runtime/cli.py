@@ -64,7 +64,14 @@ def cmd_derive(args) -> int:
 
 def cmd_check(args) -> int:
     from derive.check import runner
+    from runtime.fileio import target_problem
 
+    for opt, f in (("--json", args.json), ("--report", args.report)):      # before the (long) check
+        if f and Path(f).is_dir():
+            raise UsageError(f"{opt} {f}: is a directory")
+        prob = f and target_problem(Path(f).absolute().parent, f"{opt} {f}: its directory")
+        if prob:
+            raise UsageError(prob)
     findings = runner.run(samples=args.samples, seed=args.seed)
     sys.stdout.write(runner.table(findings))
     if args.json:

@@ -100,6 +100,21 @@ def _exists(p: Path) -> bool:
         return True          # it is there, but cannot be looked at (EACCES): the caller says why
 
 
+def _can_create_in(d: Path) -> bool:
+    """Whether a file can be created in the existing directory d (tried: a hidden temporary
+    file, removed at once; permissions alone do not say it for root or /proc-like trees)."""
+    try:
+        fd, tmp = tempfile.mkstemp(dir=d, prefix=".flexmex-probe-")
+    except OSError:
+        return False
+    os.close(fd)
+    try:
+        os.unlink(tmp)
+    except OSError:
+        pass
+    return True
+
+
 def target_problem(path, option: str = "--out") -> str | None:
     """Why files cannot be written into the directory ``path`` (created if missing), or None:
     it is a file, a dangling link, below a file, not writable, or inside a generated model
@@ -115,7 +130,7 @@ def target_problem(path, option: str = "--out") -> str | None:
         q = q.parent
     if not q.is_dir():
         return f"{what}: cannot be created: {q} is a file, not a directory"
-    if not os.access(q, os.W_OK | os.X_OK):
+    if not os.access(q, os.W_OK | os.X_OK) or not _can_create_in(q):
         return f"{what}: cannot write there: {q} is not writable"
     enc = enclosing_model_dir(p)
     if enc is not None:

@@ -24,6 +24,7 @@ from __future__ import annotations
 import json
 import math
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
@@ -32,10 +33,12 @@ import numpy as np
 
 from . import laws_ref as lr
 from . import sim as simmod
+from derive.rules import magnitude_problem
+
 from .cli import UsageError
 from .errors import SimulationFailed
 from .fileio import atomic_write, claim_output_dir, output_dir_problem
-from .model import LoadedModel, load
+from .model import LoadedModel, ModelError, load
 
 Q0_EQ336 = (0.1423, 0.2645, -0.5291, 0.7936)     # seed eq. 336 (scalar first, eq. 363)
 QF_IDENT = (1.0, 0.0, 0.0, 0.0)                  # seed eq. 336
@@ -977,16 +980,21 @@ def _save_failed_run(model: LoadedModel, law: str, r: simmod.SimResult, failure,
     write_npz(d / "trajectory.npz", r, failure)
     files, m = ["trajectory.npz"], {}
     if len(r.t) >= 2:
-        try:
-            run = Run(law, law, r.law_params)
-            s = series(model, r, run)
-            m = metrics(model, r, s)
-            scen = Scenario(name=d.name, title=f"{model.name}: {law} (custom run, stopped at t = "
-                                               f"{failure.t_fail:.6g} s)", spacecraft=model.name, figures="custom",
-                            runs=(run,), t_final=float(r.t[-1]), initial=record.get("initial", {}))
-            files += [p.name for p in plots.plot_scenario(scen, model, {law: RunData(run, r, s, m)}, d)]
-        except Exception:                     # noqa: BLE001 -- samples of a failed run may not plot: keep the failure
-            pass
+        # the samples of a failed run (often growing without bound) may overflow in the metrics or
+        # not plot: the failure is what is reported (one line), not numpy's warnings about them
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            try:
+                run = Run(law, law, r.law_params)
+                s = series(model, r, run)
+                m = metrics(model, r, s)
+                scen = Scenario(name=d.name, title=f"{model.name}: {law} (custom run, stopped at t = "
+                                                   f"{failure.t_fail:.6g} s)", spacecraft=model.name,
+                                figures="custom", runs=(run,), t_final=float(r.t[-1]),
+                                initial=record.get("initial", {}))
+                files += [p.name for p in plots.plot_scenario(scen, model, {law: RunData(run, r, s, m)}, d)]
+            except Exception:                 # noqa: BLE001 -- keep the failure, with the samples saved
+                pass
     write_json(d / "summary.json", {**record, "out": str(d), "failure": fail, "metrics": m, "files": files})
     saved = f"{len(r.t)} samples (up to t = {float(r.t[-1]):.6g} s)" if len(r.t) else "no samples (it failed at the start)"
     raise SimulationFailed(f"{failure}; {saved} and the state at the failure saved in {d}", out=d)
@@ -1099,6 +1107,9 @@ INITIAL_KEYS = {"q0": 4, "omega0": 3, "delta0": None, "delta_dot0": None, "omega
 _INIT_ARG = {"q0": "q", "omega0": "omega", "delta0": "delta", "delta_dot0": "delta_dot", "omega_swr0": "omega_swr",
              "nu0": "nu", "mu0": "mu"}
 RUN_KEYS = ("dt", "t_out", "rtol", "atol")
+_NO_SUCH = {"q0": "no q0", "omega0": "no omega0", "delta0": "no gimballed devices (no gimbal angles)",
+            "delta_dot0": "no gimballed devices (no gimbal rates)", "omega_swr0": "no free-spin wheels",
+            "nu0": "no appendages (no modes)", "mu0": "no appendages (no modes)"}
 
 
 def check_model_size(model: LoadedModel, allow_large: bool = False) -> None:
@@ -1144,6 +1155,7 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     mparams, lparams, init, runkw = {}, {}, {}, {}
     n_g, n_s, n_m = len(model.gimballed), len(model.free_spin), sum(model.modes)
     sizes = {"q0": 4, "omega0": 3, "delta0": n_g, "delta_dot0": n_g, "omega_swr0": n_s, "nu0": n_m, "mu0": n_m}
+    init_keys: list[str] = []
     for k, v in overrides.items():
         if k in model._pidx:
             mparams[k] = v
@@ -1157,9 +1169,16 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
             idx = {"x": 0, "y": 1, "z": 2}.get(suf) if base == "omega0" else (int(suf) if suf.isdigit() else None)
             if base in ("delta0", "delta_dot0", "omega_swr0") and idx is not None:
                 idx -= 1
+            if n == 0:
+                raise UsageError(f"initial condition {k!r}: {model.name} has {_NO_SUCH[base]}")
             if idx is None or not 0 <= idx < n:
-                raise UsageError(f"initial condition {k!r}: index out of range (0..{n - 1} or x/y/z)")
-            init.setdefault(base, {})[idx] = simmod._num(k, v)
+                first = 1 if base in ("delta0", "delta_dot0", "omega_swr0") else 0
+                raise UsageError(f"initial condition {k!r}: index out of range ({first}..{n - 1 + first} or x/y/z)")
+            val = simmod._num(k, v)
+            if magnitude_problem(val):
+                raise UsageError(f"initial condition {k}: {magnitude_problem(val)}")
+            init.setdefault(base, {})[idx] = val
+            init_keys.append(k)
             continue
         lparams[k] = v
     simmod.normalize_law_params(lparams, len(model.devices))   # raises on unknown names
@@ -1174,7 +1193,11 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
         for i, x in parts.items():
             v[i] = x
         kw[_INIT_ARG[base]] = v
-    x0 = model.initial_state(**kw)
+    try:
+        x0 = model.initial_state(**kw)
+    except ModelError as e:
+        raise UsageError(f"{model.name}: the initial conditions {', '.join(init_keys) or '(defaults)'} "
+                         f"give no valid state: {e}") from None
     t_final = 200.0 if t_final is None else simmod._num("t_final", t_final)
     if law in ("direct", "spm") and "t_man" not in lparams:
         lparams["t_man"] = 5.0 / 6.0 * t_final

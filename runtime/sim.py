@@ -93,7 +93,8 @@ LAW_PARAM_NAMES = tuple(sorted(set(VECTORS) | set(SCALARS) | set(PER_DEVICE) | s
 
 DRV_ERRORS = {-1: "bad arguments (sizes, tolerances or output times)", -2: "work buffer too small",
               -3: "maximum number of steps reached", -4: "step size underflow", -5: "the model's rhs failed",
-              -6: "the control law failed", -7: "the state became non-finite", -100: "aborted",
+              -6: "the control law failed", -100: "aborted",
+              -7: "the state became non-finite (is the step dt too large for this motion?)",
               -8: "CVODES failed", -101: "law set-up rejected (cluster geometry or parameters)", -102: "work buffer too small (fx_drv_work_size)"}
 LAW_ERRORS = {1: "non-finite input", 2: "bad argument", 3: "singular matrix", 4: "device kind not handled by this law",
               5: "axes not unit / not orthogonal", 6: "the model's velocities() failed"}
@@ -202,16 +203,38 @@ def _bad(name, value):
     raise UsageError(f"law parameter {name}: bad value {value!r}")
 
 
+#: names _num checks that are settings of the run, not law parameters
+RUN_SETTINGS = ("t_final", "t0", "dt", "t_out", "rtol", "atol")
+
+
 def _num(name, value) -> float:
+    what = name if name in RUN_SETTINGS or "0_" in name else f"law parameter {name}"
     if isinstance(value, bool) or isinstance(value, str):
-        raise UsageError(f"law parameter {name}: value {value!r} is not a number")
+        raise UsageError(f"{what}: value {value!r} is not a number")
     try:
         v = float(value)
-    except (TypeError, ValueError):
-        raise UsageError(f"law parameter {name}: value {value!r} is not a number") from None
+    except (TypeError, ValueError, OverflowError):
+        raise UsageError(f"{what}: value {value!r} is not a number") from None
     if not math.isfinite(v):
-        raise UsageError(f"law parameter {name}: value must be finite, got {value!r}")
+        raise UsageError(f"{what}: value must be finite, got {value!r}")
     return v
+
+
+def _check_magnitudes(prm: Mapping) -> None:
+    """Every number of the law's parameters within derive.rules.MAG_MAX (a gain of 1e308
+    overflows the law at its first call)."""
+    from derive import rules
+
+    for k, v in prm.items():
+        if isinstance(v, (str, bool)) or v is None:
+            continue
+        try:
+            a = np.asarray(v, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            continue
+        big = a[np.isfinite(a) & (np.abs(a) > rules.MAG_MAX)]
+        if big.size:
+            raise UsageError(f"law parameter {k}: {rules.magnitude_problem(float(big[0]))}")
 
 
 def _tolerances(rtol, atol) -> tuple[float, float]:
@@ -223,6 +246,17 @@ def _tolerances(rtol, atol) -> tuple[float, float]:
         raise UsageError(f"rtol = {r:g}: must be at least {RTOL_MIN:g} (a smaller relative tolerance is below "
                          f"rounding, ~500 machine epsilons, and the step size collapses) and below 1")
     return r, a
+
+
+def _times(t_out) -> np.ndarray:
+    """t_out (a sample interval or sample times) as finite floats, else UsageError."""
+    try:
+        ta = np.atleast_1d(np.asarray(t_out, float))
+    except (TypeError, ValueError):
+        raise UsageError(f"t_out: value {t_out!r} is not a number (a sample interval in s, or times)") from None
+    if ta.size == 0 or not np.all(np.isfinite(ta)):
+        raise UsageError(f"t_out: must be finite, got {t_out!r}")
+    return ta
 
 
 def _vec(name, value, n) -> np.ndarray:
@@ -449,6 +483,7 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
     x0 = np.asarray(x0, float)
     n_dev = len(model.devices)
     prm = normalize_law_params(law_params, n_dev)
+    _check_magnitudes(prm)
     clf, cl = _cluster_flat(model, x0, p)
     kinds = {d.kind for d in model.devices}
     ip = np.zeros(N_IP + 2 * max(model.nu, 1) + model.nv, dtype=np.int32)
@@ -930,7 +965,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
             while nsteps % every:
                 every += 1
         else:
-            ta = np.atleast_1d(np.asarray(t_out, float))
+            ta = _times(t_out)
             if ta.size == 1:
                 r = float(ta[0]) / dt
                 every = int(round(r))
@@ -944,6 +979,8 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
                         or abs(ta[-1] - t_final) > 1e-9 * max(1.0, t_final)):
                     raise UsageError("with RK4, t_out must be equally spaced multiples of dt from t0 to t_final "
                                      "(or give a sample interval); use method='dp54' for arbitrary times")
+            if every > nsteps:
+                raise UsageError(f"t_out = {every * dt:g} s is longer than t_final - t0 = {t_final - t0:g} s")
             if nsteps % every:
                 raise UsageError(f"t_out = {every * dt:g} s ({every} steps of dt = {dt:g} s) does not divide "
                                  f"t_final - t0 = {t_final - t0:g} s ({nsteps} steps)")
@@ -958,7 +995,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
         if t_out is None:
             tout = np.linspace(t0, t_final, 1001)
         else:
-            ta = np.atleast_1d(np.asarray(t_out, float))
+            ta = _times(t_out)
             if ta.size == 1:
                 if not ta[0] > 0:
                     raise UsageError("the sample interval t_out must be positive")

@@ -140,6 +140,19 @@ def test_read_only_out_directory(tmp_path):
     assert tree(ro) == {"keep.txt": b"x"}
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux /proc (a tree no one can write)")
+def test_uncreatable_out_directory(tmp_path, capsys):
+    """A path where no directory can be created (under /proc, refused even to root): one line,
+    exit 2, before any work (check --json would otherwise fail after the whole check)."""
+    for argv in (["generate", PYRAMID, "--out", "/proc/flexmex-test"],
+                 ["simulate", "pyramid4", "--law", "none", "--t-final", "0.1", "--quiet", "--out", "/proc/flexmex-test"],
+                 ["reproduce", "fig4_sda_vs_sr", "--quiet", "--out", "/proc/flexmex-test"],
+                 ["check", "--json", "/proc/flexmex-test/check.json"]):
+        rc, line = in_process(capsys, *argv)
+        assert rc == 2 and "/proc/flexmex-test" in line and "cannot write there" in line, line
+    one_line_error(run_cli("run", "--out", "/proc/flexmex-test"), 2, "cannot write there")
+
+
 @needs_generated
 def test_simulate_refuses_a_run_directory_that_is_not_flexmex_output(tmp_path, capsys):
     out = tmp_path / "runs"
@@ -358,12 +371,29 @@ SIM = ("simulate", "smallsat_mw", "--law", "none", "--quiet")
     (["--t-final", "2", "--max-steps", "100"], ["200 steps", "max_steps = 100", "--max-steps"]),
     (["--t-final", "3000", "--set", "t_out=0.01"], ["300001 samples", "--max-samples"]),
     (["--method", "dp54", "--t-final", "1e4", "--set", "t_out=0.01"], ["samples", "--max-samples"]),
+    (["--t-final", "1", "--set", "t_out=nan"], ["t_out", "finite"]),
+    (["--t-final", "1", "--set", "t_out=abc"], ["t_out", "not a number"]),
+    (["--t-final", "1", "--set", "t_out=1e300"], ["t_out = 1e+300 s is longer than"]),
+    (["--t-final", "nan"], ["t_final", "finite"]),
+    (["--t-final", "-1"], ["t_final = -1", "positive"]),
+    (["--t-final", "1", "--set", "nu0_1=1e200"], ["nu0_1", "beyond the limit 1e+12"]),
+    (["--t-final", "1", "--set", "omega0_x=1e300"], ["omega0_x", "beyond the limit"]),
+    (["--t-final", "1", "--set", "delta0_1=1"], ["delta0_1", "no gimballed devices"]),
+    (["--t-final", "1", "--set", "I_xx=1e308"], ["I_xx", "beyond the limit"]),
 ])
 def test_bad_run_settings(tmp_path, capsys, extra, needles):
     rc, line = in_process(capsys, *SIM, "--out", tmp_path / "o", *extra)
     assert rc == 2
     for n in needles:
         assert n in line, (n, line)
+    assert not (tmp_path / "o").exists()
+
+
+@needs_generated
+def test_law_parameter_beyond_the_magnitude_limit(tmp_path, capsys):
+    rc, line = in_process(capsys, "simulate", "smallsat_mw", "--law", "lyapunov", "--quiet", "--t-final", "1",
+                          "--set", "k0=1e308", "--out", tmp_path / "o")
+    assert rc == 2 and "law parameter k0" in line and "beyond the limit" in line
     assert not (tmp_path / "o").exists()
 
 
