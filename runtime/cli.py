@@ -22,7 +22,7 @@ spacecraft files of at most 1 MiB; at most 16 devices (the runtime's control law
 appendages, 20 modes per appendage and 100 in all (``--allow-large``, derive.rules); a
 simulation of at most 1,000,000 steps (``--max-steps``) and 200,000 samples (``--max-samples``).
 
-Output directories are never taken from the user: ``generate`` replaces ``DIR/<name>/`` only if
+Nothing of the user's is overwritten: ``generate`` replaces ``DIR/<name>/`` only if
 it is flexmex output (its manifest.json, nothing else in it), ``simulate``, ``reproduce`` and
 ``run`` write only into directories that are new, empty or carry flexmex's ``.flexmex-output``
 marker (runtime/fileio.py); otherwise exit 2, and nothing is touched.

@@ -533,3 +533,25 @@ def test_inverses_refuse_a_cluster_singular_to_rounding():
         assert ei.value.code == lr.ESINGULAR
     Dn = -(lr.axes(pk.cluster, np.array([np.pi / 2 - 0.3, 0.0, 0.0]))[1] * pk.cluster.h_swr)
     assert np.allclose(Dn @ lr.cmg_invert(Dn, lr.INV_EXACT, 0.0, np.array([0.0, 0.0, 1.0])), [0, 0, 1])
+
+
+@needs_generated
+def test_an_interrupted_swap_is_restored_and_a_live_run_left_alone(tmp_path, monkeypatch):
+    """The fallback swap renames the old output to .<name>.old-<pid>-*: if the run died there
+    (<name>/ missing), the next run puts it back; a staging directory of a live process (this
+    one) is not touched."""
+    from derive.emit import pipeline
+
+    root = tmp_path / "gen"
+    root.mkdir()
+    old = root / f".pyramid4.old-{dead_pid()}-zz9"
+    shutil.copytree(GEN / "pyramid4", old)
+    live = root / f".smallsat_mw.tmp-{os.getpid()}-live0000"
+    shutil.copytree(GEN / "smallsat_mw", live)
+    pipeline.clean_leftovers(root)
+    assert tree(root / "pyramid4") == tree(GEN / "pyramid4") and not old.exists()
+    assert live.is_dir()
+    from runtime import model as rmodel
+
+    monkeypatch.setenv("FLEXMEX_GENERATED", str(root))
+    assert rmodel.available() == ["pyramid4"]
