@@ -15,7 +15,7 @@ running (``simulate``: the control law failed, the model's equations failed, the
 non-finite, the step budget ran out): the message names the law, the time and the cause (the
 singularity, for a CMG cluster), and the samples up to that time with the state reached are
 saved in the output directory (summary.json ``failure``, trajectory.npz ``t_fail``, ``x_fail``).
-Every error is one line ``flexmex: error: ...`` on stderr.
+130 when interrupted (Ctrl-C).  Every error is one line ``flexmex: error: ...`` on stderr.
 
 Limits (checked before any work starts; the message names the flag that lifts each):
 spacecraft files of at most 1 MiB; at most 16 devices (the runtime's control laws), 32
@@ -232,6 +232,9 @@ def main(argv: list[str] | None = None) -> int:
     except SimulationFailed as e:
         print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return 3
+    except KeyboardInterrupt:
+        print("flexmex: interrupted", file=sys.stderr)
+        return 130
     except OSError as e:                 # a file that cannot be read or written (read-only, full, vanished)
         where = f"{e.filename}: " if e.filename else ""
         print(f"flexmex: error: {where}{_one_line(e.strerror or e)}", file=sys.stderr)
