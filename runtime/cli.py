@@ -19,14 +19,14 @@ running (``simulate``: the control law failed, the model's equations failed, the
 non-finite, the step budget ran out): the message names the law, the time and the cause (the
 singularity, for a CMG cluster), and the samples up to that time with the state reached are
 saved in the output directory (summary.json ``failure``, trajectory.npz ``t_fail``, ``x_fail``).
-Every error is one line ``flexmex: error: ...`` on stderr.
+130 when interrupted (Ctrl-C).  Every error is one line ``flexmex: error: ...`` on stderr.
 
 Limits (checked before any work starts; the message names the flag that lifts each):
 spacecraft files of at most 1 MiB; at most 16 devices (the runtime's control laws), 32
 appendages, 20 modes per appendage and 100 in all (``--allow-large``, derive.rules); a
 simulation of at most 1,000,000 steps (``--max-steps``) and 200,000 samples (``--max-samples``).
 
-Output directories are never taken from the user: ``generate`` replaces ``DIR/<name>/`` only if
+Nothing of the user's is overwritten: ``generate`` replaces ``DIR/<name>/`` only if
 it is flexmex output (its manifest.json, nothing else in it), ``simulate``, ``reproduce`` and
 ``run`` write only into directories that are new, empty or carry flexmex's ``.flexmex-output``
 marker (runtime/fileio.py); otherwise exit 2, and nothing is touched.
@@ -68,7 +68,14 @@ def cmd_derive(args) -> int:
 
 def cmd_check(args) -> int:
     from derive.check import runner
+    from runtime.fileio import target_problem
 
+    for opt, f in (("--json", args.json), ("--report", args.report)):      # before the (long) check
+        if f and Path(f).is_dir():
+            raise UsageError(f"{opt} {f}: is a directory")
+        prob = f and target_problem(Path(f).absolute().parent, f"{opt} {f}: its directory")
+        if prob:
+            raise UsageError(prob)
     findings = runner.run(samples=args.samples, seed=args.seed)
     sys.stdout.write(runner.table(findings))
     if args.json:
@@ -282,6 +289,9 @@ def main(argv: list[str] | None = None) -> int:
     except SimulationFailed as e:
         print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return 3
+    except KeyboardInterrupt:
+        print("flexmex: interrupted", file=sys.stderr)
+        return 130
     except OSError as e:                 # a file that cannot be read or written (read-only, full, vanished)
         where = f"{e.filename}: " if e.filename else ""
         print(f"flexmex: error: {where}{_one_line(e.strerror or e)}", file=sys.stderr)

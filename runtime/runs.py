@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
@@ -28,6 +29,7 @@ import numpy as np
 
 from . import laws_ref as lr
 from . import sim as simmod
+from derive.rules import magnitude_problem
 from .errors import UsageError
 from .errors import SimulationFailed
 from .fileio import atomic_write, claim_output_dir, output_dir_problem
@@ -334,16 +336,21 @@ def _save_failed_run(model: LoadedModel, law: str, r: simmod.SimResult, failure,
     write_npz(d / "trajectory.npz", r, failure)
     files, m = ["trajectory.npz"], {}
     if len(r.t) >= 2:
-        try:
-            run = Run(law, law, r.law_params)
-            s = series(model, r, run)
-            m = metrics(model, r, s)
-            scen = Scenario(name=d.name, title=f"{model.name}: {law} (custom run, stopped at t = "
-                                               f"{failure.t_fail:.6g} s)", spacecraft=model.name, figures="custom",
-                            runs=(run,), t_final=float(r.t[-1]), initial=record.get("initial", {}))
-            files += [p.name for p in plots.plot_scenario(scen, model, {law: RunData(run, r, s, m)}, d)]
-        except Exception:                     # noqa: BLE001 -- samples of a failed run may not plot: keep the failure
-            pass
+        # the samples of a failed run (often growing without bound) may overflow in the metrics or
+        # not plot: the failure is what is reported (one line), not numpy's warnings about them
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            try:
+                run = Run(law, law, r.law_params)
+                s = series(model, r, run)
+                m = metrics(model, r, s)
+                scen = Scenario(name=d.name, title=f"{model.name}: {law} (custom run, stopped at t = "
+                                                   f"{failure.t_fail:.6g} s)", spacecraft=model.name,
+                                figures="custom", runs=(run,), t_final=float(r.t[-1]),
+                                initial=record.get("initial", {}))
+                files += [p.name for p in plots.plot_scenario(scen, model, {law: RunData(run, r, s, m)}, d)]
+            except Exception:                 # noqa: BLE001 -- keep the failure, with the samples saved
+                pass
     write_json(d / "summary.json", {**record, "out": str(d), "failure": fail, "metrics": m, "files": files})
     saved = f"{len(r.t)} samples (up to t = {float(r.t[-1]):.6g} s)" if len(r.t) else "no samples (it failed at the start)"
     raise SimulationFailed(f"{failure}; {saved} and the state at the failure saved in {d}", out=d)
@@ -384,6 +391,10 @@ class Summary(dict):
 
 # the keys of a custom run's start and integration, and what --help / --list say of them
 from .runkeys import DEFAULT_START, INITIAL_DOC, INITIAL_KEYS, RUN_DOC, RUN_KEYS, _INIT_ARG  # noqa: E402,F401
+
+_NO_SUCH = {"q0": "no q0", "omega0": "no omega0", "delta0": "no gimballed devices (no gimbal angles)",
+            "delta_dot0": "no gimballed devices (no gimbal rates)", "omega_swr0": "no free-spin wheels",
+            "nu0": "no appendages (no modes)", "mu0": "no appendages (no modes)"}
 
 
 def check_model_size(model: LoadedModel, allow_large: bool = False) -> None:
@@ -446,6 +457,8 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
             idx = {"x": 0, "y": 1, "z": 2}.get(suf) if base == "omega0" else (int(suf) if suf.isdigit() else None)
             if base in ("delta0", "delta_dot0", "omega_swr0") and idx is not None:
                 idx -= 1
+            if n == 0:
+                raise UsageError(f"initial condition {k!r}: {model.name} has {_NO_SUCH[base]}")
             if idx is None or not 0 <= idx < n:
                 from .simhelp import initial_keys
 
@@ -453,7 +466,10 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
                 raise UsageError(f"initial condition {k!r}: no such key for {model.name} ("
                                  + (f"{base} keys: {valid[0]}..{valid[-1]}" if valid else f"it has no {base} keys")
                                  + "; 'flexmex simulate " + model.name + " --list' lists them)")
-            init.setdefault(base, {})[idx] = simmod._num(k, v)
+            val = simmod._num(k, v)
+            if magnitude_problem(val):
+                raise UsageError(f"initial condition {k}: {magnitude_problem(val)}")
+            init.setdefault(base, {})[idx] = val
             continue
         lparams[k] = v
     for k in lparams:                                          # none of the four kinds of key

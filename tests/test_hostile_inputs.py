@@ -140,6 +140,19 @@ def test_read_only_out_directory(tmp_path):
     assert tree(ro) == {"keep.txt": b"x"}
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux /proc (a tree no one can write)")
+def test_uncreatable_out_directory(tmp_path, capsys):
+    """A path where no directory can be created (under /proc, refused even to root): one line,
+    exit 2, before any work (check --json would otherwise fail after the whole check)."""
+    for argv in (["generate", PYRAMID, "--out", "/proc/flexmex-test"],
+                 ["simulate", "pyramid4", "--law", "none", "--t-final", "0.1", "--quiet", "--out", "/proc/flexmex-test"],
+                 ["reproduce", "fig4_sda_vs_sr", "--quiet", "--out", "/proc/flexmex-test"],
+                 ["check", "--json", "/proc/flexmex-test/check.json"]):
+        rc, line = in_process(capsys, *argv)
+        assert rc == 2 and "/proc/flexmex-test" in line and "cannot write there" in line, line
+    one_line_error(run_cli("run", "--out", "/proc/flexmex-test"), 2, "cannot write there")
+
+
 @needs_generated
 def test_simulate_refuses_a_run_directory_that_is_not_flexmex_output(tmp_path, capsys):
     out = tmp_path / "runs"
@@ -358,12 +371,29 @@ SIM = ("simulate", "smallsat_mw", "--law", "none", "--quiet")
     (["--t-final", "2", "--max-steps", "100"], ["200 steps", "max_steps = 100", "--max-steps"]),
     (["--t-final", "3000", "--set", "t_out=0.01"], ["300001 samples", "--max-samples"]),
     (["--method", "dp54", "--t-final", "1e4", "--set", "t_out=0.01"], ["samples", "--max-samples"]),
+    (["--t-final", "1", "--set", "t_out=nan"], ["t_out", "finite"]),
+    (["--t-final", "1", "--set", "t_out=abc"], ["t_out", "not a number"]),
+    (["--t-final", "1", "--set", "t_out=1e300"], ["t_out = 1e+300 s is longer than"]),
+    (["--t-final", "nan"], ["t_final", "finite"]),
+    (["--t-final", "-1"], ["t_final = -1", "positive"]),
+    (["--t-final", "1", "--set", "nu0_1=1e200"], ["nu0_1", "beyond the limit 1e+12"]),
+    (["--t-final", "1", "--set", "omega0_x=1e300"], ["omega0_x", "beyond the limit"]),
+    (["--t-final", "1", "--set", "delta0_1=1"], ["delta0_1", "no gimballed devices"]),
+    (["--t-final", "1", "--set", "I_xx=1e308"], ["I_xx", "beyond the limit"]),
 ])
 def test_bad_run_settings(tmp_path, capsys, extra, needles):
     rc, line = in_process(capsys, *SIM, "--out", tmp_path / "o", *extra)
     assert rc == 2
     for n in needles:
         assert n in line, (n, line)
+    assert not (tmp_path / "o").exists()
+
+
+@needs_generated
+def test_law_parameter_beyond_the_magnitude_limit(tmp_path, capsys):
+    rc, line = in_process(capsys, "simulate", "smallsat_mw", "--law", "lyapunov", "--quiet", "--t-final", "1",
+                          "--set", "k0=1e308", "--out", tmp_path / "o")
+    assert rc == 2 and "law parameter k0" in line and "beyond the limit" in line
     assert not (tmp_path / "o").exists()
 
 
@@ -503,3 +533,25 @@ def test_inverses_refuse_a_cluster_singular_to_rounding():
         assert ei.value.code == lr.ESINGULAR
     Dn = -(lr.axes(pk.cluster, np.array([np.pi / 2 - 0.3, 0.0, 0.0]))[1] * pk.cluster.h_swr)
     assert np.allclose(Dn @ lr.cmg_invert(Dn, lr.INV_EXACT, 0.0, np.array([0.0, 0.0, 1.0])), [0, 0, 1])
+
+
+@needs_generated
+def test_an_interrupted_swap_is_restored_and_a_live_run_left_alone(tmp_path, monkeypatch):
+    """The fallback swap renames the old output to .<name>.old-<pid>-*: if the run died there
+    (<name>/ missing), the next run puts it back; a staging directory of a live process (this
+    one) is not touched."""
+    from derive.emit import pipeline
+
+    root = tmp_path / "gen"
+    root.mkdir()
+    old = root / f".pyramid4.old-{dead_pid()}-zz9"
+    shutil.copytree(GEN / "pyramid4", old)
+    live = root / f".smallsat_mw.tmp-{os.getpid()}-live0000"
+    shutil.copytree(GEN / "smallsat_mw", live)
+    pipeline.clean_leftovers(root)
+    assert tree(root / "pyramid4") == tree(GEN / "pyramid4") and not old.exists()
+    assert live.is_dir()
+    from runtime import model as rmodel
+
+    monkeypatch.setenv("FLEXMEX_GENERATED", str(root))
+    assert rmodel.available() == ["pyramid4"]
