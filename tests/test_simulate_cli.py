@@ -115,7 +115,7 @@ def test_unknown_key_names_the_kinds_and_the_nearest(capsys, tmp_path, key, near
     if key == "omega0_q":          # an initial-condition key with a bad index has its own message
         assert "initial condition 'omega0_q'" in line and "omega0 keys: omega0_x..omega0_z" in line
     elif key == "delta0_1":        # smallsat_mw's wheels have no gimbal angle state
-        assert "initial condition 'delta0_1'" in line and "it has no delta0 keys" in line
+        assert "initial condition 'delta0_1'" in line and "has no gimballed devices" in line
     elif key == "nu0_9":           # 3 beams x 2 modes: nu0_0..nu0_5
         assert "initial condition 'nu0_9'" in line and "nu0 keys: nu0_0..nu0_5" in line
     else:

@@ -524,9 +524,10 @@ def _ch3_momenta(S) -> list[Finding]:
         if N == 1:
             d = devs[0]
             resid = (s.h - s.hub["I"] @ s.omega - skew(s.hub["c"]) @ s.vel - d["a_s"] * d["h_swa"] - d["a_g"] * d["h_ga"])
-            # extracted from h by cancellation: compared on the scale 1e-6 |h| (a discrepancy above 1e-15 |h| still shows)
-            a11.add(s, h_sga, [d["a_s"] @ resid], scale=1e-6 * np.linalg.norm(s.h))
-            a13.add(s, h_ta, [d["a_t"] @ resid], scale=1e-6 * np.linalg.norm(s.h))
+            # extracted from h by cancellation: compared on the scale 1e-4 |h| (a discrepancy above 1e-13 |h| still
+            # shows; on 1e-6 |h| the cancellation's rounding sat within 120x of the tolerance)
+            a11.add(s, h_sga, [d["a_s"] @ resid], scale=1e-4 * np.linalg.norm(s.h))
+            a13.add(s, h_ta, [d["a_t"] @ resid], scale=1e-4 * np.linalg.norm(s.h))
             a57.add(s, ch3.eq_57(d["I_sw"], d["a_s"], s.omega, d["omega_swr"]), d["h_swa"])
     for s in (s for key in ("gmw1", "gmw3", "mw3") for s in S[key]):
         sp_ = s.spin
