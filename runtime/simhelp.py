@@ -53,11 +53,20 @@ def _wrap(head: str, words: list[str], width: int = 96, indent: str = "  ") -> l
     return out
 
 
-def _law_params(sim) -> list[str]:
-    lines = ["Law parameters (--set NAME=VALUE), by law:"]
+def _law_params(sim, kinds=None) -> list[str]:
+    """The law parameters by law: for any cluster (``kinds`` None: the union over clusters), or
+    the ones each law reads on a cluster of these device kinds (sim.LAW_PARAMS)."""
+    lines = ["Law parameters (--set NAME=VALUE), by law" + ("" if kinds is None else " on this cluster") + ":"]
     w = max(len(n) for n in sim.LAWS)
     for law in sim.LAWS:
-        names = sorted((n for n, d in sim.LAW_PARAM_DOC.items() if law in d[2]), key=str.lower)
+        if kinds is None:
+            names = sorted((n for n, d in sim.LAW_PARAM_DOC.items() if law in d[2]), key=str.lower)
+        else:
+            own = sim.law_param_names(law, kinds)
+            if own is None:
+                lines.append(f"  {law.ljust(w)}  (does not fly this cluster)")
+                continue
+            names = sorted(own, key=str.lower) or ["(none)"]
         lines += _wrap(f"{law.ljust(w)} ", names)
     rows = []
     for name in sorted(sim.LAW_PARAM_DOC, key=str.lower):
@@ -162,7 +171,7 @@ def list_text(spacecraft: str) -> str:
     lines += _laws(sim)
     lines += [f"  (lyapunov, direct and spm need an all-MW or all-CMG cluster, torque a CMG cluster; "
               f"this one: {', '.join(kinds)})", ""]
-    lines += _law_params(sim) + [""]
+    lines += _law_params(sim, {str(x.get("kind")) for x in devs}) + [""]
     lines += ["Initial conditions (--set NAME=VALUE; key  unit  default  meaning):"]
     lines += _fmt_rows(initial_keys(man))
     lines += [f"  default start: {scn.DEFAULT_START}", ""]

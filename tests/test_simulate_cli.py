@@ -77,6 +77,28 @@ def test_law_parameter_table_is_complete():
     assert set(runs.RUN_DOC) == set(runs.RUN_KEYS)
 
 
+def test_list_gives_each_law_the_parameters_it_reads_on_this_cluster():
+    """--list knows the cluster: on momentum wheels the Lyapunov law reads no CMG steering
+    parameter and the torque law does not fly (sim.LAW_PARAMS, the rule simulate enforces)."""
+    proc = _run(["simulate", "smallsat_mw", "--list"])
+    assert proc.returncode == 0, proc.stderr
+    by_law = {}
+    lines = proc.stdout.splitlines()
+    start = next(i for i, ln in enumerate(lines) if ln.startswith("Law parameters"))
+    for ln in lines[start + 1:]:
+        if ln.startswith("  name "):
+            break
+        head = ln.split()
+        if ln.startswith("  ") and head and head[0] in sim.LAWS and not ln.startswith("   "):
+            law, words = head[0], head[1:]
+            by_law[law] = set(words)
+        elif head:
+            by_law[law] |= set(head)
+    assert by_law["lyapunov"] == set(sim.LAW_PARAMS["lyapunov"]["mw"]), by_law["lyapunov"]
+    assert "inverse" not in by_law["lyapunov"] and "dist" in by_law["lyapunov"]
+    assert by_law["torque"] == {"(does", "not", "fly", "this", "cluster)"}
+
+
 def test_list_shows_every_key_of_the_spacecraft_with_units():
     proc = _run(["simulate", "smallsat_cmg", "--list"])        # no --law needed
     assert proc.returncode == 0, proc.stderr
