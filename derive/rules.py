@@ -25,7 +25,8 @@ __all__ = [
     "beam_length_problem", "beam_normal_problem",
     "GIMBALLED", "ROTOR_INERTIAS", "BEAM_POSITIVE",
     "MAG_MAX", "MAG_MIN", "magnitude_problem",
-    "MAX_DEVICES", "MAX_APPENDAGES", "MAX_MODES", "MAX_MODES_TOTAL", "size_problems",
+    "MAX_DEVICES", "MAX_APPENDAGES", "MAX_MODES", "MAX_MODES_TOTAL", "HARD_MAX_DEVICES", "HARD_MAX_APPENDAGES",
+    "HARD_MAX_MODES", "HARD_MAX_MODES_TOTAL", "size_problems",
 ]
 
 TOL_UNIT = 1e-9        # | |a| - 1 |, and |a_s0 . a_g|
@@ -50,6 +51,12 @@ MAX_DEVICES = 16
 MAX_APPENDAGES = 32
 MAX_MODES = 20             # assumed modes per appendage
 MAX_MODES_TOTAL = 100      # assumed modes of all appendages together
+#: ceilings that --allow-large does not lift: beyond them the work has no useful bound (and
+#: cosh(beta_i l) of the clamped-free shapes overflows a double past mode ~225, seed eq. 326)
+HARD_MAX_DEVICES = 256
+HARD_MAX_APPENDAGES = 256
+HARD_MAX_MODES = 200
+HARD_MAX_MODES_TOTAL = 1000
 
 #: device kinds with a free gimbal (the gimbal-axis inertia is inverted, seed eq. 22)
 GIMBALLED = ("gmw", "cmg")
@@ -211,6 +218,19 @@ def size_problems(n_devices: int, modes, allow_large: bool = False, runtime: boo
              "--allow-large generates it anyway, but flexmex simulate cannot fly it")
         out.append(("devices", f"{n_devices} devices, more than {MAX_DEVICES}: {how}"))
     if allow_large:
+        hard = "; no flag lifts this ceiling"
+        if n_devices > HARD_MAX_DEVICES:
+            out.append(("devices", f"{n_devices} devices, more than the ceiling {HARD_MAX_DEVICES}{hard}"))
+        if len(modes) > HARD_MAX_APPENDAGES:
+            out.append(("appendages", f"{len(modes)} appendages, more than the ceiling {HARD_MAX_APPENDAGES}{hard}"))
+        big = [(k, m) for k, m in enumerate(modes) if m > HARD_MAX_MODES]
+        if big:
+            k, m = big[0]
+            out.append((f"appendages[{k}].modes", f"{m} modes, more than the ceiling {HARD_MAX_MODES} per appendage "
+                        f"(cosh(beta l) of the shapes overflows a double past mode ~225){hard}"))
+        elif sum(modes) > HARD_MAX_MODES_TOTAL:
+            out.append(("appendages", f"{sum(modes)} assumed modes in all, more than the ceiling "
+                        f"{HARD_MAX_MODES_TOTAL}{hard}"))
         return out
     if len(modes) > MAX_APPENDAGES:
         out.append(("appendages", f"{len(modes)} appendages, more than the limit {MAX_APPENDAGES}{lift}"))

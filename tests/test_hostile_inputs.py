@@ -555,3 +555,15 @@ def test_an_interrupted_swap_is_restored_and_a_live_run_left_alone(tmp_path, mon
 
     monkeypatch.setenv("FLEXMEX_GENERATED", str(root))
     assert rmodel.available() == ["pyramid4"]
+
+
+def test_allow_large_still_has_a_ceiling(tmp_path, capsys):
+    """--allow-large lifts the working limits, not every bound: modes = 10**18 with the flag is
+    refused before any work (a ceiling no flag lifts), and nothing is written."""
+    rc, line = in_process(capsys, "generate", SMALLSAT_MW, "--modes", str(10 ** 18), "--allow-large",
+                          "--out", tmp_path / "o")
+    assert rc == 2 and f"more than the ceiling {rules.HARD_MAX_MODES} per appendage" in line
+    assert "no flag lifts this ceiling" in line and not (tmp_path / "o").exists()
+    assert rules.size_problems(3, [rules.HARD_MAX_MODES] * 3, allow_large=True) == []       # at the ceiling: fine
+    assert rules.size_problems(3, [rules.HARD_MAX_MODES + 1], allow_large=True)
+    assert rules.size_problems(rules.HARD_MAX_DEVICES + 1, [2], allow_large=True)
