@@ -87,6 +87,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import os
 import json
 import math
 import re
@@ -482,6 +483,8 @@ def load_spacecraft(path, modes_override: int | None = None, *, allow_large: boo
     appendage's mode count.  Files above FILE_MAX_BYTES are refused unread;
     ``allow_large`` lifts the size limits of :mod:`derive.rules` (devices, appendages, modes)."""
     try:
+        if os.path.exists(path) and not os.path.isfile(path):      # a FIFO or a device would block or never end
+            raise SpecError(path, "(file)", "not a regular file (a spacecraft file is a TOML text file)")
         with open(path, "rb") as fh:
             raw = fh.read(FILE_MAX_BYTES + 1)
     except OSError as e:

@@ -41,6 +41,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from derive.rules import magnitude_problem
+
 from .errors import UsageError
 
 MAX_ROWS = 1_000_000
@@ -104,6 +106,14 @@ def _finite(where: str, text: str) -> float:
         raise UsageError(f"{where}: {s!r} is not a number") from None
     if not math.isfinite(v):
         raise UsageError(f"{where}: {s!r} is not finite (every value must be a finite number)")
+    return _in_range(where, v)
+
+
+def _in_range(where: str, v: float) -> float:
+    """An input within derive.rules' magnitude bound (|u| <= 1e12 SI, as every other number)."""
+    prob = magnitude_problem(v)
+    if prob:
+        raise UsageError(f"{where}: {prob}")
     return v
 
 
@@ -134,6 +144,7 @@ def parse_constants(items: Sequence[str] | Mapping | None, inputs: Sequence[str]
                 raise UsageError(f"--input {k}: {v!r} is not a number") from None
             if not math.isfinite(val):
                 raise UsageError(f"--input {k}: {v!r} is not finite")
+            val = _in_range(f"--input {k}", val)
         out[k] = val
     return out
 

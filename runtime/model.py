@@ -159,10 +159,8 @@ def _sources(gen_dir: Path, name: str) -> tuple[list[Path], list[Path]]:
     for f in RUNTIME_HEADERS:
         if (CSRC / f).is_file():
             h_files.append(CSRC / f)
-    extra = sorted(p for p in gen_dir.glob("*.c") if p.name != f"{name}.c")   # helper files, if any
-    extra_h = sorted(p for p in gen_dir.glob("*.h") if p.name != f"{name}.h")
-    c_files[1:1] = extra
-    h_files += extra_h
+    # only the generated files the manifest describes (and verifies) are compiled: another .c or
+    # .h a user keeps beside them is never linked into the model
     for p in c_files[:1] + h_files[:1]:
         if not p.is_file():
             raise UsageError(f"{gen_dir}: missing generated file {p.name} (run 'flexmex generate')")
@@ -211,7 +209,9 @@ def build_library(gen_dir: Path, name: str, manifest: Mapping | None = None) -> 
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
-            raise RuntimeError(f"compiling {name} failed ({' '.join(cmd)}):\n{proc.stderr[-4000:]}")
+            first = next((ln for ln in proc.stderr.splitlines() if "error" in ln), proc.stderr.strip()[:200])
+            raise UsageError(f"{gen_dir}: compiling {name} with {cmd[0]} failed: {first.strip()} "
+                             f"(is the compiler (CC) a C99 compiler?)")
         os.replace(tmp, lib)                 # atomic: readers see the old or the complete file
     finally:
         if os.path.exists(tmp):

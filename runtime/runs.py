@@ -360,10 +360,29 @@ def _slug(label: str) -> str:
     return "".join(c if c.isalnum() else "_" for c in label.lower()).strip("_").replace("__", "_")
 
 
+#: a run whose energy balance or quaternion norm is off by more than this is not to be trusted
+#: (RK4 at the default dt keeps both near 1e-10 .. 1e-15 on the reference spacecraft)
+ENERGY_RESIDUAL_WARN = 1e-3      # relative: |E(t) - E(0) - int power dt| / scale
+QUATERNION_DRIFT_WARN = 1e-6     # max | |q| - 1 |
+
+
 def run_warnings(m: dict) -> list[str]:
-    """What the printed summary warns about: the near-singular intervals of the run
-    (sigma33 < NEAR_SINGULAR, eq. 280) and its singular ones (< SINGULAR)."""
+    """What the printed summary warns about: an integration that did not hold the energy
+    balance or the quaternion norm (ENERGY_RESIDUAL_WARN, QUATERNION_DRIFT_WARN: the step is
+    too large for the motion, or the law drove it beyond what the model describes), the
+    near-singular intervals of the run (sigma33 < NEAR_SINGULAR, eq. 280) and its singular
+    ones (< SINGULAR)."""
     out = []
+    e = m.get("energy_balance_residual_rel")
+    qd = m.get("quaternion_norm_drift")
+    bad = []
+    if isinstance(e, (int, float)) and not e <= ENERGY_RESIDUAL_WARN:
+        bad.append(f"energy-balance residual {e:.3g} (relative; > {ENERGY_RESIDUAL_WARN:g})")
+    if isinstance(qd, (int, float)) and not qd <= QUATERNION_DRIFT_WARN:
+        bad.append(f"quaternion norm drift {qd:.3g} (> {QUATERNION_DRIFT_WARN:g})")
+    if bad:
+        out.append("the integration is not to be trusted: " + ", ".join(bad)
+                   + "; reduce dt (--set dt=...), use --method dp54, or check the inputs and law gains")
     near = m.get("near_singular_intervals_s") or []
     if near:
         spans = ", ".join(f"{a:g}-{b:g} s" for a, b in near[:6]) + (f" (+{len(near) - 6} more)" if len(near) > 6 else "")
@@ -512,8 +531,11 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
         raise UsageError(f"dt = {dt:g}: the step must be positive (--set dt=...)")
     if not t_final > 0:
         raise UsageError(f"t_final = {t_final:g}: must be positive (--t-final)")
-    affordable = t_final / dt <= max_steps         # else runtime.sim refuses the run (the step limit)
-    t_out = runkw.get("t_out", max(dt, round(t_final / 2000.0 / dt) * dt) if affordable else dt)
+    if method == "dp54":                           # no step: samples every t_final / 2000 by default
+        t_out = runkw.get("t_out", t_final / 2000.0)
+    else:
+        affordable = t_final / dt <= max_steps     # else runtime.sim refuses the run (the step limit)
+        t_out = runkw.get("t_out", max(dt, round(t_final / 2000.0 / dt) * dt) if affordable else dt)
     tol = {k: runkw[k] for k in ("rtol", "atol") if k in runkw}
     if method == "rk4" and tol:
         raise UsageError(f"{', '.join(tol)}: for --method dp54 or cvodes (rk4 takes dt)")

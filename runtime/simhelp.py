@@ -69,7 +69,10 @@ def _law_params(sim, kinds=None) -> list[str]:
             names = sorted(own, key=str.lower) or ["(none)"]
         lines += _wrap(f"{law.ljust(w)} ", names)
     rows = []
+    used = None if kinds is None else {n for law in sim.LAWS for n in (sim.law_param_names(law, kinds) or ())}
     for name in sorted(sim.LAW_PARAM_DOC, key=str.lower):
+        if used is not None and name not in used:          # --list: only what some law reads on this cluster
+            continue
         unit, default, laws, meaning = sim.LAW_PARAM_DOC[name]
         short = len(default) <= 24
         rows.append((name, unit, default if short else "see meaning",

@@ -567,3 +567,25 @@ def test_allow_large_still_has_a_ceiling(tmp_path, capsys):
     assert rules.size_problems(3, [rules.HARD_MAX_MODES] * 3, allow_large=True) == []       # at the ceiling: fine
     assert rules.size_problems(3, [rules.HARD_MAX_MODES + 1], allow_large=True)
     assert rules.size_problems(rules.HARD_MAX_DEVICES + 1, [2], allow_large=True)
+
+
+def test_a_fifo_or_directory_as_spacecraft_file_is_refused_unread(tmp_path, capsys):
+    """A named pipe would block the reader forever, a directory is not a file: both refused at once."""
+    fifo = tmp_path / "sc.toml"
+    os.mkfifo(fifo)
+    rc, line = in_process(capsys, "derive", fifo)
+    assert rc == 2 and f"{fifo}: (file): not a regular file" in line
+    rc, line = in_process(capsys, "generate", tmp_path, "--out", tmp_path / "o")
+    assert rc == 2 and "not a regular file" in line and not (tmp_path / "o").exists()
+
+
+def test_only_the_manifests_code_is_compiled(tmp_path, capsys):
+    """A .c or .h a user keeps beside a generated model is never compiled into it (it is not
+    verified by the manifest): a copy with a broken notes.c still flies, and the file is kept."""
+    d = tmp_path / "smallsat_mw"
+    shutil.copytree(GEN / "smallsat_mw", d)
+    (d / "notes.c").write_text("this is not C\n")
+    (d / "extra.h").write_text("#error never included\n")
+    rc, _ = in_process(capsys, "simulate", d, "--law", "none", "--t-final", "0.1", "--out", tmp_path / "s", "--quiet")
+    assert rc == 0
+    assert (d / "notes.c").read_text() == "this is not C\n"

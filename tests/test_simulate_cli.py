@@ -114,8 +114,10 @@ def test_list_shows_every_key_of_the_spacecraft_with_units():
     assert "cmg1" in rows["delta0_1"] and "beam3, mode 2" in rows["nu0_5"]
     for i in man["inputs"]:
         assert i["name"] in rows and i["unit"] in rows[i["name"]]
-    for name in sim.LAW_PARAM_NAMES:
+    on_cmgs = {n for law in sim.LAWS for n in (sim.law_param_names(law, {"cmg"}) or ())}
+    for name in on_cmgs:                                       # every law parameter this cluster's laws read
         assert name in rows, name
+    assert "dist" not in rows and "dist" in sim.LAW_PARAM_NAMES      # a wheel-only parameter is not listed
     for k in runs.RUN_KEYS:
         assert k in rows
     assert "default start" in proc.stdout
@@ -476,3 +478,25 @@ def test_conventions_say_what_the_model_does():
     total = m.param("m") + sum(m.param(f"rho_{a}") * m.param(f"l_{a}") for a in range(1, m.n_appendages + 1))
     assert np.allclose(Pvv, total * np.eye(3), rtol=1e-14, atol=1e-12)
     assert total > m.param("m")
+
+
+def test_a_run_that_breaks_the_energy_balance_is_flagged(tmp_path):
+    """A run the integrator could not follow (a huge external torque at the default dt) exits 0
+    but its summary says the integration is not to be trusted; a sound run says nothing of it."""
+    bad = runs.simulate("smallsat_mw", "none", t_final=10.0, out=tmp_path / "bad", progress=False,
+                        inputs=["g_e_x=1e11"])
+    assert bad["metrics"]["energy_balance_residual_rel"] > runs.ENERGY_RESIDUAL_WARN
+    assert any("not to be trusted" in w and "energy-balance residual" in w for w in bad["warnings"]), bad["warnings"]
+    assert "warning: the integration is not to be trusted" in str(bad)
+    good = runs.simulate("smallsat_mw", "none", t_final=10.0, out=tmp_path / "good", progress=False,
+                         inputs=["g_e_x=0.01"])
+    assert good["metrics"]["energy_balance_residual_rel"] < 1e-8 and good["metrics"]["quaternion_norm_drift"] < 1e-10
+    assert not any("not to be trusted" in w for w in good["warnings"])
+
+
+def test_dp54_default_samples_do_not_depend_on_a_step(tmp_path):
+    """dp54 takes no dt: its default sample interval is t_final / 2000 however long the run."""
+    s = runs.simulate("smallsat_mw", "none", t_final=100000.0, out=tmp_path, progress=False, method="dp54")
+    with np.load(Path(s["out"]) / "trajectory.npz") as z:
+        t = z["t"]
+    assert len(t) == 2001 and abs(t[1] - t[0] - 50.0) < 1e-9

@@ -590,7 +590,7 @@ def _c_appB(cfg):
             if res.fun < best[0]:
                 best = (float(res.fun), {"J": _tolist(J), "axis": _tolist(a), "Phi": Phi, "shape": _tolist(res.x)})
     return [_C("claim-appB", "a rest-to-rest eigenaxis rotation cannot in general keep the stationary platform "
-                             "condition (eq. 390 overdetermined)", best[0] > 1e-3, 1e-4 / max(best[0], 1e-300),
+                             "condition (eq. 390 overdetermined)", best[0] > 1e-4, 1e-4 / max(best[0], 1e-300),
                f"{n_sc} random (J, eigenaxis, angle 0.3-3 rad, 50 s, inertial h) x 2 Nelder-Mead searches over a "
                f"3-parameter family of rest-to-rest profiles and the momentum scale, minimising max_t | |h_c|^2 - "
                f"|h|^2 | relative to its natural scale |J omega|^2 + 2|h||J omega|: smallest value found "
@@ -933,13 +933,16 @@ def _c_ch6(cfg):
     e = 1e-6
     vals = [k(0.0), k(tr), (k(e) - k(0.0)) / e, (k(tr - 1e-9) - k(tr - 1e-9 - e)) / e, k(tr + 1e-9) - k(tr - 1e-9)]
     mono = all(k(a) <= k(b) + 1e-15 for a, b in zip(np.linspace(0, tr, 200)[:-1], np.linspace(0, tr, 200)[1:]))
-    ok = abs(vals[0]) < 1e-12 and abs(vals[1] - 1) < 1e-12 and abs(vals[2]) < 1e-5 and abs(vals[3]) < 1e-5 \
-        and abs(vals[4]) < 1e-8 and mono
+    # each property in units of its allowance (values 1e-12, slopes 1e-5 for the 1e-6 one-sided step on a
+    # cubic whose slope there is ~7.5e-9, jump 1e-8); monotone or not
+    r337 = max(abs(vals[0]) / 1e-12, abs(vals[1] - 1) / 1e-12, abs(vals[2]) / 1e-5, abs(vals[3]) / 1e-5,
+               abs(vals[4]) / 1e-8) if mono else math.inf
+    ok = r337 <= 1.0
     out.append(_C("claim-eq337", "the cubic rises from 0 to 1 over [0, t_r] with zero slope at both ends, continuous "
-                                 "at t_r", ok, max(abs(vals[2]), abs(vals[3]), abs(vals[4])),
+                                 "at t_r", ok, r337,
                   f"k(0) = {vals[0]}, k(t_r) = {vals[1]}, slopes at the ends {vals[2]:.1e}, {vals[3]:.1e}, jump at t_r "
                   f"{vals[4]:.1e}, monotone: {mono}; second derivative jumps from -6/t_r^2 to 0 at t_r (C^1 only, "
-                  f"as claimed)", ("eq337",), margin_note="values of a cubic at its ends (exact), one-sided slopes ~3e-6 t^2 (judged at 1e-5 by design of the 1e-6 step) and a jump of 0 at t_r: the verdict rests on exact polynomial values"))
+                  f"as claimed); residual: the worst of these in units of its allowance", ("eq337",), tol=1.0))
     return out
 
 

@@ -4,7 +4,7 @@ Every numeric verdict compares a non-negative ``residual`` (how far the printed 
 from the derivation, relative) with a ``tolerance``: ``agrees`` when residual <= tolerance.
 Its ``margin`` is the factor between the two, on whichever side the residual falls
 (tolerance / residual when it agrees, residual / tolerance when it disagrees).  The rule
-(:data:`MIN_MARGIN`, enforced by ``tests/test_check_margins.py``): every verdict sits at least
+(:data:`MIN_MARGIN`, enforced by ``tests/test_check_full.py``): every verdict sits at least
 100x away from its tolerance, so no libm, CPU or compiler difference can flip it -- or the
 finding says why not in ``margin_note``.
 """
