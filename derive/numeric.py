@@ -79,6 +79,8 @@ class NumericModel:
     def energy(self, x, p=None) -> tuple[float, float]:
         vbar = self.velocities(x, p)
         T, V = self._call(self._TV, x, p=p, vbar=vbar)
+        if np.iscomplexobj(T):                # the check's complex-step derivatives pass through
+            return complex(T), complex(V)
         return float(T), float(V)
 
     def kinetic_from_velocities(self, x, vbar, p=None) -> float:

@@ -42,6 +42,7 @@ import numpy as np
 import sympy as sp
 from scipy.linalg import expm
 
+from derive.check.calculus import complex_step
 from derive.check.finding import Finding
 from derive.seed import ch3, ch4
 from derive.seed.ch3 import skew
@@ -737,7 +738,8 @@ def _ch3_summaries(S) -> list[Finding]:
     for s in (s for key in RIGID for s in S[key]):
         def C(q):
             q0, qv = q[0], q[1:]
-            return (q0**2 - qv @ qv) * np.eye(3) + 2 * np.outer(qv, qv) - 2 * q0 * skew(qv)
+            qx = np.array([[0, -qv[2], qv[1]], [qv[2], 0, -qv[0]], [-qv[1], qv[0], 0]])   # complex-safe cross matrix
+            return (q0**2 - qv @ qv) * np.eye(3) + 2 * np.outer(qv, qv) - 2 * q0 * qx
         qd = ch3.eq_61_62(s.q, s.omega)
         Cd = _ddt(lambda qq: C(qq), s.q, qd)
         att = max(att, _res(Cd, -skew(s.omega) @ C(s.q)))
@@ -748,7 +750,7 @@ def _ch3_summaries(S) -> list[Finding]:
         "eq20": ("angular momentum rate h_dot = -omega^x h - v^x p + g_e", "model velocities, random inputs"),
         "eq61-62": ("quaternion kinematics q_dot = 1/2 G(q) omega",
                     "model velocities, all rigid structures; also C_dot = -omega^x C (eq. 354) for C(q) of eq. 366 along "
-                    "eq. 61-62 (numerical derivative): max {att:.1e}"),
+                    "eq. 61-62 (complex-step derivative): max {att:.1e}"),
         "eq73-75": ("velocities from pbar_gmw = Phi_gmw vbar_gmw vs the model's velocities", "Phi of eqs. 71-72"),
         "eq63": ("GMW summary: h_dot", sysd), "eq64": ("GMW summary: p_dot", sysd),
         "eq65": ("GMW summary: h_swa_dot = g_w", sysd), "eq66": ("GMW summary: h_ga_dot", sysd),
@@ -866,8 +868,8 @@ def _ch3_phi_energy(S) -> list[Finding]:
     sym_r = {k: (0.0 if v[1] == 0 else 1.0) for k, v in sym.items()}
 
     fdd = ("rigid hub/GMW/MW (no CMG: its wheel-holding torque is not an input); vs NumericModel.power, and vs dT/dt "
-           f"along NumericModel.rhs by Richardson-extrapolated central differences: max {afd.r:.1e} relative to "
-           f"max(|P|, 1e-3 T) (numerical-derivative tolerance {FD_TOL:g})")
+           f"along NumericModel.rhs by the complex step: max {afd.r:.1e} relative to "
+           f"max(|P|, 1e-3 T) (tolerance {FD_TOL:g})")
 
     def sd(k):
         n, nz, t = sym[k]
@@ -898,14 +900,12 @@ def _ch3_phi_energy(S) -> list[Finding]:
     ]
 
 
-def _ddt(fun, x, f, h=2e-3):
-    """d/dt fun(x(t)) along xdot = f by Richardson-extrapolated central differences."""
-    def D(hh):
-        return (fun(x + hh * f) - fun(x - hh * f)) / (2 * hh)
-    return (4 * D(h / 2) - D(h)) / 3
+def _ddt(fun, x, f):
+    """d/dt fun(x(t)) along xdot = f, exact to rounding (the complex step, derive.check.calculus)."""
+    return complex_step(fun, x, f)
 
 
-FD_TOL = 1e-7   # numerical d/dt (Richardson central differences): round-off ~ eps E / h
+FD_TOL = 1e-9   # d/dt by the complex step (exact to rounding): the rate's own tolerance
 
 
 def _power(s, a106, a108, fd):

@@ -144,20 +144,7 @@ def _cmg_data():
                                              first_moment=[0.0, 0.0, 0.0]), devices=devs)
 
 
-CS_H = 1e-100           # complex step
-
-
-def complex_step(fun: Callable, x, dx):
-    """Directional derivative (dfun/dx) dx by the complex step, exact to rounding for the
-    analytic functions used here.  A function that casts its argument to float (and so would
-    drop the imaginary part) raises (ComplexWarning as an error) instead of returning a silent
-    zero; a real result means fun does not depend on x (e.g. the locked-wheel J), derivative 0."""
-    import warnings
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", np.exceptions.ComplexWarning)
-        y = np.asarray(fun(np.asarray(x, float) + 1j * CS_H * np.asarray(dx, float)))
-    return y.imag / CS_H if np.iscomplexobj(y) else np.zeros(y.shape)
+from .calculus import CS_H, complex_step  # noqa: E402,F401  (shared with equations_ch34)
 
 
 class _Plant:
