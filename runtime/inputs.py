@@ -134,17 +134,8 @@ def parse_constants(items: Sequence[str] | Mapping | None, inputs: Sequence[str]
             raise _unknown_input(f"--input {k}", k, inputs, model)
         if k in out:
             raise UsageError(f"--input {k}: given twice")
-        val = _finite(f"--input {k}", v) if isinstance(v, str) else None
-        if val is None:
-            if isinstance(v, bool):
-                raise UsageError(f"--input {k}: {v!r} is not a number")
-            try:
-                val = float(v)
-            except (TypeError, ValueError):
-                raise UsageError(f"--input {k}: {v!r} is not a number") from None
-            if not math.isfinite(val):
-                raise UsageError(f"--input {k}: {v!r} is not finite")
-            val = _in_range(f"--input {k}", val)
+        # a number given through the Python API is checked as its text, by the one rule (_finite)
+        val = _finite(f"--input {k}", v if isinstance(v, str) else str(v))
         out[k] = val
     return out
 
