@@ -647,9 +647,10 @@ class LoadedModel:
     def casadi_functions(self, jacobians: bool = True) -> dict:
         """name -> casadi.Function from ``<name>.casadi`` (empty if the file is absent).
 
-        ``rhs_jac_x`` / ``rhs_jac_u`` are not stored in the file (manifest: stored = false);
-        with ``jacobians`` they are rebuilt here by CasADi AD from the loaded ``rhs``, as
-        derive.emit.casadi.load does (that module imports sympy, this one does not)."""
+        ``rhs_jac_x`` / ``rhs_jac_u`` are stored in the file (CasADi AD at generation); a file
+        of an older generation without them gets them rebuilt here (``jacobians``) by CasADi AD
+        from the loaded ``rhs``, as derive.emit.casadi.load does (that module imports sympy,
+        this one does not)."""
         if self._casadi is None:
             path = self.dir / f"{self.name}.casadi"
             if not path.is_file():

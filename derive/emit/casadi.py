@@ -35,16 +35,18 @@ Functions (named inputs ``x``, ``u``, ``p``; outputs named as below):
 ``default_params()``      ``p``
 ========================  ======================================================
 
-File format: the functions of ``SERIALIZED`` (all of the above but the two Jacobians),
+File format: the functions of ``SERIALIZED`` (all of the above, the two Jacobians included),
 in that order, packed as ONE list of Functions by ``casadi.StringSerializer`` and written
 as its (ASCII) encoding; that is exactly what ``casadi.FileSerializer`` writes, so
-``casadi.FileDeserializer(path).unpack()`` returns the list.  :func:`load` returns a
-name -> Function dict and adds ``rhs_jac_x``/``rhs_jac_u``, rebuilt by CasADi AD from the
-loaded ``rhs`` (identical graphs to :func:`build`'s); other readers use
-``rhs.jacobian()`` or ``casadi.jacobian`` on ``rhs``.  The Jacobians are not stored because
-they would be ~70 % of the file (hubble, 2 modes: 4.8 MB of 6.7 MB).  The encoding is
-deterministic: the same model gives the same bytes in every process and under any
-PYTHONHASHSEED (tests/test_generated.py).
+``casadi.FileDeserializer(path).unpack()`` returns the list.  The Jacobians ``rhs_jac_x``
+(A) and ``rhs_jac_u`` (B) are stored, built by CasADi AD through the structured solve
+(:func:`_jacobians`): they are ~70 % of the file (hubble, 2 modes: 4.8 MB of 6.7 MB) but a
+reader (``flexmex linearize``, a controller designer's script) gets the exact A, B without
+re-running AD.  An older file without them still loads: :func:`load` then rebuilds them from
+``rhs`` (identical graphs).  The output Jacobian dy/dx is NOT stored (hubble: 5.9 MB more,
+while AD builds it from ``outputs`` in ~0.1 s): runtime/linear builds it on load.  The
+encoding is deterministic: the same model gives the same bytes in every process and under
+any PYTHONHASHSEED (tests/test_generated.py).
 """
 from __future__ import annotations
 
@@ -57,7 +59,7 @@ import sympy as sp
 FUNCTION_NAMES = ("rhs", "rhs_jac_x", "rhs_jac_u", "phi", "p0", "velocities", "energy", "power",
                   "outputs", "default_params")
 
-SERIALIZED = tuple(n for n in FUNCTION_NAMES if n not in ("rhs_jac_x", "rhs_jac_u"))
+SERIALIZED = FUNCTION_NAMES      # everything, the Jacobians included (module docstring)
 
 N_RIGID = 6      # omega (3) and v (3) lead the velocity vector
 

@@ -115,6 +115,10 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
     devs = [{"index": d.index, "name": d.name, "kind": d.kind,
              "gimballed": d.gimballed, "free_spin": d.free_spin} for d in model.devices]
     apps = [{"index": a.index, "name": a.name, "modes": len(a.nu)} for a in model.appendages]
+    for row, a in zip(apps, model.appendages):     # the appendage's own coordinates, by manifest name
+        row["states"] = [str(s) for s in a.nu]             # modal amplitudes (configuration)
+        row["momenta"] = [str(s) for s in a.h_nu]          # their conjugate momentum states
+        row["velocities"] = [str(s) for s in a.mu]         # modal rates (velocity vector vbar)
     # initial conditions of the spacecraft file (read by runtime.model.initial_state)
     initial = {"devices": [{"index": j, "name": d.name, "kind": d.kind, "delta0": float(d.delta0),
                             "omega_swr": float(d.omega_swr)} for j, d in enumerate(sc.devices, 1)],
@@ -173,8 +177,8 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
             "file": f"{name}.casadi",
             "format": "casadi.StringSerializer encoding of one list of Functions "
                       "(= casadi.FileSerializer; read with casadi.FileDeserializer(path).unpack() "
-                      "or derive.emit.casadi.load); functions with stored=false are rebuilt by AD "
-                      "from rhs on load",
+                      "or derive.emit.casadi.load); rhs_jac_x, rhs_jac_u: CasADi AD of rhs; "
+                      "functions with stored=false are rebuilt by AD from rhs on load",
             "functions": fns,
         }
     if files is not None:
