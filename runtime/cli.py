@@ -9,6 +9,8 @@
                      [--max-steps N] [--max-samples N] [--allow-large]
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
+    flexmex linearize SPACECRAFT [--at state.json] [--out ss.npz|ss.mat|ss.json] [--reduced]
+    flexmex modes SPACECRAFT [--at state.json] [--out DIR]   natural frequencies, shares, clamped-hub frequencies
 
 Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
 finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter, scenario or
@@ -159,6 +161,20 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_linearize(args) -> int:
+    """A, B, C, D at rest or at --at (runtime/linear)."""
+    from runtime.linear import cli as lcli
+
+    return lcli.linearize(args)
+
+
+def cmd_modes(args) -> int:
+    """Modal analysis of the free-floating spacecraft (runtime/linear)."""
+    from runtime.linear import cli as lcli
+
+    return lcli.modes(args)
+
+
 def _write_atomic(path: Path, text: str) -> None:
     from runtime.fileio import atomic_write_text
 
@@ -269,6 +285,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_reproduce)
+
+    p = sub.add_parser("linearize", help="A, B, C, D of a generated model at an equilibrium (manifest names)")
+    p.add_argument("spacecraft", help="a name under generated/, a generated directory or a current spacecraft file")
+    p.add_argument("--at", metavar="state.json", help="a JSON object of state names and values "
+                   "(default: at rest, gimbals at their initial angles, rotors at their rates)")
+    p.add_argument("--out", metavar="FILE", help="write the model: .npz (numpy), .mat (MATLAB) or .json")
+    p.add_argument("--reduced", action="store_true",
+                   help="the minimal model without the conserved momenta h, p (and one quaternion component), "
+                        "with only the inputs that conserve them")
+    p.set_defaults(func=cmd_linearize)
+
+    p = sub.add_parser("modes", help="natural frequencies of the free-floating spacecraft, shares per appendage, "
+                                     "clamped-hub frequencies")
+    p.add_argument("spacecraft", help="a name under generated/, a generated directory or a current spacecraft file")
+    p.add_argument("--at", metavar="state.json", help="the state to linearize at (as for linearize)")
+    p.add_argument("--out", metavar="DIR", help="write modes.json, modes.md and mode_shapes.png into DIR")
+    p.set_defaults(func=cmd_modes)
 
     p = sub.add_parser("run", help="the main job")
     p.add_argument("--out", default="reports")

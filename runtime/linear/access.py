@@ -1,0 +1,145 @@
+"""A generated model as its manifest and CasADi functions (no compiled C, no sympy)."""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UsageError
+
+
+@dataclass
+class Generated:
+    dir: Path
+    manifest: dict
+    functions: dict = field(repr=False)
+
+    @property
+    def name(self) -> str:
+        return str(self.manifest["spacecraft"]["name"])
+
+    def names(self, key: str) -> list[str]:
+        return [str(r["name"]) for r in self.manifest.get(key, [])]
+
+    @property
+    def states(self) -> list[str]:
+        return self.names("states")
+
+    @property
+    def inputs(self) -> list[str]:
+        return self.names("inputs")
+
+    @property
+    def outputs(self) -> list[str]:
+        return self.names("outputs")
+
+    @property
+    def velocities(self) -> list[str]:
+        return self.names("velocities")
+
+    def default_params(self) -> np.ndarray:
+        return np.array([float(r["default"]) for r in self.manifest["parameters"]])
+
+    def param(self, name: str, p=None):
+        names = self.names("parameters")
+        if name not in names:
+            return None
+        return float((self.default_params() if p is None else p)[names.index(name)])
+
+    def appendages(self) -> list[dict]:
+        """Per appendage: index, name, and the indices of its own states (modal amplitudes),
+        momenta and velocities, from the manifest (older manifests: the names nu_a_k, mu_a_k)."""
+        sidx = {n: i for i, n in enumerate(self.states)}
+        vidx = {n: i for i, n in enumerate(self.velocities)}
+        out = []
+        for a in self.manifest.get("structure", {}).get("appendages", []):
+            k = int(a["index"])
+            st = a.get("states") or [f"nu_{k}_{i}" for i in range(1, int(a["modes"]) + 1)]
+            ve = a.get("velocities") or [f"mu_{k}_{i}" for i in range(1, int(a["modes"]) + 1)]
+            out.append({"index": k, "name": str(a["name"]), "row": a, "states": list(st), "velocities": list(ve),
+                        "state_idx": [sidx[n] for n in st], "velocity_idx": [vidx[n] for n in ve]})
+        return out
+
+    def momentum_state_idx(self) -> list[int]:
+        """State index of each velocity's conjugate momentum (pbar = Phi vbar + p0), vbar order."""
+        return [int(r["state_index"]) for r in self.manifest["momenta"]]
+
+
+def _load_functions(path: Path) -> dict:
+    import casadi as ca
+
+    fns = ca.FileDeserializer(str(path)).unpack()
+    fns = {f.name(): f for f in (fns if isinstance(fns, (list, tuple)) else [fns])}
+    if "rhs" in fns and "rhs_jac_x" not in fns:          # an older generation: rebuild by AD
+        rhs = fns["rhs"]
+        x, u, p = rhs.sx_in()
+        xdot = rhs(x, u, p)
+        fns["rhs_jac_x"] = ca.Function("rhs_jac_x", [x, u, p], [ca.densify(ca.jacobian(xdot, x))],
+                                       ["x", "u", "p"], ["A"])
+        fns["rhs_jac_u"] = ca.Function("rhs_jac_u", [x, u, p], [ca.densify(ca.jacobian(xdot, u))],
+                                       ["x", "u", "p"], ["B"])
+    return fns
+
+
+def from_spacecraft(sc) -> Generated:
+    """The same object for a spacecraft (derive.spec.Spacecraft) derived in memory: the CasADi
+    functions and the manifest that ``flexmex generate`` would write (derive.emit), no files, no C.
+    For a spacecraft file without current generated code, and for the tests."""
+    from derive.emit import casadi as ce
+    from derive.emit import manifest as me
+    from derive.model import derive
+
+    model = derive(sc)
+    cm = ce.build(model)
+    man = me.build(model, str(sc.source), sc.sha256, files=None, casadi_functions=cm.functions)
+    return Generated(Path("."), man, dict(cm.functions))
+
+
+def _current_generated(path: Path):
+    """For a spacecraft file: its generated directory if current, else the Spacecraft."""
+    from derive.spec import load_spacecraft
+
+    from ..model import generated_root
+
+    sc = load_spacecraft(path)
+    man = generated_root() / sc.name / "manifest.json"
+    try:
+        if json.loads(man.read_text()).get("spacecraft", {}).get("sha256") == sc.sha256:
+            return man.parent, None
+    except (OSError, ValueError):
+        pass
+    return None, sc
+
+
+def open_model(name_or_dir) -> Generated:
+    """A spacecraft name (generated/<name>), a generated directory or a spacecraft file: its
+    generated directory if that is current (runtime.model.find), verified against its manifest;
+    otherwise the file is derived in memory (:func:`from_spacecraft`; a note on stderr)."""
+    import sys
+
+    from ..model import find, verify
+
+    p = Path(str(name_or_dir))
+    if p.suffix == ".toml" and p.is_file():
+        d, sc = _current_generated(p)
+        if sc is not None:
+            print(f"flexmex: note: {p}: no current generated code for {sc.name!r}; deriving it in memory",
+                  file=sys.stderr)
+            return from_spacecraft(sc)
+    d = find(name_or_dir)
+    man_path = d / "manifest.json"
+    try:
+        man = json.loads(man_path.read_text())
+    except (OSError, ValueError) as e:
+        raise UsageError(f"{man_path}: cannot read manifest: {e}") from None
+    verify(d, man)
+    cas = d / f"{man['spacecraft']['name']}.casadi"
+    if not cas.is_file():
+        raise UsageError(f"{d}: missing generated file {cas.name} (run 'flexmex generate')")
+    fns = _load_functions(cas)
+    for need in ("rhs", "phi", "p0", "velocities", "energy", "outputs"):
+        if need not in fns:
+            raise UsageError(f"{cas}: function {need!r} missing (run 'flexmex generate')")
+    return Generated(d, man, fns)
