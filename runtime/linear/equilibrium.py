@@ -10,7 +10,10 @@ gyroscopic torque on a gimbal): an equilibrium.
 
 ``--at state.json`` (:func:`state_from_file`): a JSON object of manifest state names and
 numbers, e.g. ``{"delta_1": 0.5, "h_x": 0.1}``; the states it does not name keep their
-default value; q is normalised.  The resulting x need not be an equilibrium: :func:`residual` says how far
+default value; q is normalised.  A file that names no momentum state
+(h_*, p_*, h_ga_*, h_swa_*, h_nu_*) gets the momenta of rest in the configuration it gives
+(pbar = Phi vbar + p0 there, the rotors at their rates), so ``{"delta_1": 0.5}`` is again an
+equilibrium.  The resulting x need not be an equilibrium: :func:`residual` says how far
 xdot(x, 0) is from zero, and the callers report it.
 """
 from __future__ import annotations
@@ -28,7 +31,9 @@ from .access import Generated
 MAX_STATE_FILE = 1 << 20
 
 
-def default_state(gm: Generated, p=None) -> np.ndarray:
+def default_state(gm: Generated, p=None, config=None) -> np.ndarray:
+    """At rest (module docstring); with ``config`` (a state vector) at rest in its configuration
+    (its gimbal angles, modal amplitudes and attitude) instead of the file's."""
     p = gm.default_params() if p is None else p
     states, vels = gm.states, gm.velocities
     sidx, vidx = {n: i for i, n in enumerate(states)}, {n: i for i, n in enumerate(vels)}
@@ -37,10 +42,12 @@ def default_state(gm: Generated, p=None) -> np.ndarray:
     vbar = np.zeros(len(vels))
     for d in gm.manifest.get("initial", {}).get("devices", []):
         j = int(d["index"])
-        if f"delta_{j}" in sidx:
+        if f"delta_{j}" in sidx and config is None:
             x[sidx[f"delta_{j}"]] = float(d["delta0"])
         if f"omega_swr_{j}" in vidx:                     # a free-spin rotor: its rate is a velocity
             vbar[vidx[f"omega_swr_{j}"]] = float(d["omega_swr"])
+    if config is not None:
+        x = np.array(config, dtype=float)
     Phi = np.asarray(gm.functions["phi"](x, p))
     p0 = np.asarray(gm.functions["p0"](x, p)).ravel()
     x[gm.momentum_state_idx()] = Phi @ vbar + p0
@@ -74,6 +81,10 @@ def state_from_file(gm: Generated, path, p=None) -> np.ndarray:
         if not math.isfinite(float(v)) or abs(float(v)) > 1e12:
             raise UsageError(f"{where}: {k}: the value must be finite with |value| <= 1e12, got {v}")
         x[states.index(k)] = float(v)
+    mom = gm.momentum_state_idx()
+    if not any(states[i] in data for i in mom):     # no momentum given: at rest in the configuration given
+        x[mom] = 0.0
+        x[mom] = default_state(gm, p, config=x)[mom]
     q = x[[states.index(f"q_{i}") for i in range(4)]]
     if not np.linalg.norm(q) > 1e-12:
         raise UsageError(f"{where}: q_0..q_3: the quaternion must be non-zero")

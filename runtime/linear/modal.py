@@ -102,7 +102,7 @@ def analyse(gm: Generated, x0, p=None, ss: StateSpace | None = None) -> dict:
     lam, vec = np.linalg.eig(red.A)
     rho = max(float(np.abs(lam).max()), 1e-300)
     zero = np.abs(lam) <= ZERO_REL * rho
-    osc = (~zero) & (lam.imag > 0) & (np.abs(lam.real) <= 1e-6 * np.abs(lam))
+    osc = (~zero) & (lam.imag > 1e-6 * np.abs(lam))       # one per conjugate pair; Re in max_abs_real
     unstable = (~zero) & (lam.real > 1e-6 * np.abs(lam)) & (lam.imag >= 0)
     Phi = np.asarray(gm.functions["phi"](x0, p))
     K = _hessian_V(gm, x0, p)
