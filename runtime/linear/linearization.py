@@ -72,15 +72,17 @@ def output_jacobian(gm: Generated):
     return gm.functions["outputs_jac_x"]
 
 
-def linearize(gm: Generated, x0, p=None) -> StateSpace:
+def linearize(gm: Generated, x0, p=None, outputs: bool = True) -> StateSpace:
+    """A, B (and C, D with ``outputs``; else C, D have no rows) at x0, u = 0."""
     p = gm.default_params() if p is None else np.asarray(p, float)
     x0 = np.asarray(x0, float)
     u0 = np.zeros(len(gm.inputs))
     A = np.asarray(gm.functions["rhs_jac_x"](x0, u0, p))
     B = np.asarray(gm.functions["rhs_jac_u"](x0, u0, p))
-    C = np.asarray(output_jacobian(gm)(x0, p))
+    C = np.asarray(output_jacobian(gm)(x0, p)) if outputs else np.zeros((0, A.shape[0]))
     D = np.zeros((C.shape[0], B.shape[1]))
-    return StateSpace(gm.name, A, B, C, D, gm.states, gm.inputs, gm.outputs, x0, residual(gm, x0, p))
+    return StateSpace(gm.name, A, B, C, D, gm.states, gm.inputs, gm.outputs if outputs else [], x0,
+                      residual(gm, x0, p))
 
 
 def conserved_rows(gm: Generated, x0) -> tuple[np.ndarray, list[str]]:

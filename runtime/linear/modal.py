@@ -81,13 +81,13 @@ def groups(gm: Generated) -> list[dict]:
 def cantilever(gm: Generated, x0, p, Phi=None, K=None) -> list[dict]:
     Phi = np.asarray(gm.functions["phi"](x0, p)) if Phi is None else Phi
     K = _hessian_V(gm, x0, p) if K is None else K
-    from scipy.linalg import eigh
-
     out = []
     for a in gm.appendages():
         Ma = Phi[np.ix_(a["velocity_idx"], a["velocity_idx"])]
         Ka = K[np.ix_(a["state_idx"], a["state_idx"])]
-        w2 = eigh(Ka, Ma, eigvals_only=True)
+        Lc = np.linalg.cholesky(Ma)                    # K x = w^2 M x  ->  (L^-1 K L^-T) y = w^2 y
+        Li = np.linalg.inv(Lc)
+        w2 = np.linalg.eigvalsh(Li @ Ka @ Li.T)     # numpy only: importing scipy.linalg costs ~1 s
         out.append({"appendage": a["name"], "index": a["index"],
                     "frequencies_hz": [math.sqrt(max(v, 0.0)) / (2 * math.pi) for v in w2]})
     return out
@@ -97,7 +97,7 @@ def analyse(gm: Generated, x0, p=None, ss: StateSpace | None = None) -> dict:
     """Everything ``flexmex modes`` reports (module docstring), as plain data (JSON-ready
     but for the numpy mode vectors under ``_vectors``)."""
     p = gm.default_params() if p is None else np.asarray(p, float)
-    ss = linearize(gm, x0, p) if ss is None else ss
+    ss = linearize(gm, x0, p, outputs=False) if ss is None else ss     # modes need no C
     red = reduce(gm, ss)
     lam, vec = np.linalg.eig(red.A)
     rho = max(float(np.abs(lam).max()), 1e-300)
