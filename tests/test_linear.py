@@ -206,3 +206,14 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(argv, needle, tmp_pa
     assert len(lines) == 1 and lines[0].startswith("flexmex: error: ") and needle in lines[0], err
     assert "Traceback" not in err and out == ""
     assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+def test_rigid_jordan_chains_are_not_reported_as_slow_modes():
+    """pyramid4 starts singular (delta = 0): the gimbal and attitude chains' zero eigenvalues
+    split by rounding into pairs up to ~1e-5 rad/s, which must be counted as rigid, not listed."""
+    gm = access.open_model("pyramid4")
+    res = modal.analyse(gm, equilibrium.default_state(gm))
+    f = [m["frequency_hz"] for m in res["modes"]]
+    assert len(f) == 2 and min(f) > 0.1                                # the two gyroscopic modes (0.21, 0.26 Hz)
+    assert res["rigid_zero_eigenvalues"] == 7
+    assert res["largest_zero_eigenvalue"] < res["zero_threshold"] / 10

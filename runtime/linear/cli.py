@@ -40,7 +40,8 @@ def linearize(args) -> int:
     if args.reduced:
         ss = linearization.reduce(gm, ss)
     lam = np.linalg.eigvals(ss.A)
-    f = sorted({round(float(v), 12) for v in np.abs(lam.imag) / (2 * np.pi) if v > 0})
+    _, osc, _, _ = modal.classify(lam, ss.A)
+    f = sorted(float(v) / (2 * np.pi) for v in lam.imag[osc])
     kind = "reduced" if ss.reduced else "full"
     print(f"{gm.name}: {kind} linear model, {len(ss.states)} states, {len(ss.inputs)} inputs, "
           f"{len(ss.outputs)} outputs")

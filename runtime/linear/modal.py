@@ -8,7 +8,7 @@ the reduced model (runtime.linear.linearization.reduce: the conserved inertial m
 |q|^2 removed).  The model has no damping and is conservative, so at a stable equilibrium the
 eigenvalues are imaginary pairs lambda = +-i omega (Re lambda at rounding level; reported as
 ``max_abs_real``); each pair is one mode with frequency |Im lambda| / 2 pi.  Eigenvalues with
-|lambda| <= ZERO_REL * spectral radius are the rigid (zero-frequency) motions -- the attitude,
+|lambda| <= the threshold of :func:`classify` are the rigid (zero-frequency) motions -- the attitude,
 gimbal angles and wheel momenta that any constant value of which is again an equilibrium --
 and are counted, not listed.  Real pairs (an unstable equilibrium, e.g. spin about the
 intermediate axis) are listed separately as ``unstable``.  Without spinning rotors the same
@@ -42,7 +42,24 @@ import numpy as np
 from .access import Generated
 from .linearization import StateSpace, linearize, reduce
 
-ZERO_REL = 1e-6
+ZERO_REL = 1e-4
+
+
+def classify(lam, A=None):
+    """Masks (zero, oscillatory with Im > 0, unstable with Re > 0 and Im >= 0) and the zero
+    threshold |lambda| <= ZERO_REL rho(A).  The rigid motions form Jordan chains (a gimbal angle
+    under its rate, the attitude), whose zero eigenvalues rounding splits into small pairs
+    ~(eps)^(1/k) rho: observed 5e-6 rho for pyramid4 at its singular start (delta = 0),
+    <= 1e-8 rho for hubble; the slowest flexible mode sits at 7e-3 rho for hubble with 4 modes
+    per appendage (0.63 rad/s, rho = 86 rad/s).  So ZERO_REL = 1e-4 is 20x above the one and
+    70x below the other; a model whose modes span more than ~4 decades would need a finer test
+    (``largest_zero_eigenvalue`` and ``zero_threshold`` are reported)."""
+    rho = max(float(np.abs(lam).max()), 1e-300) if len(lam) else 1.0
+    thr = ZERO_REL * rho
+    zero = np.abs(lam) <= thr
+    osc = (~zero) & (lam.imag > 1e-6 * np.abs(lam))       # one per conjugate pair; Re in max_abs_real
+    unstable = (~zero) & (lam.real > 1e-6 * np.abs(lam)) & (lam.imag >= 0)
+    return zero, osc, unstable, thr
 
 
 def _hessian_V(gm: Generated, x0, p) -> np.ndarray:
@@ -100,10 +117,7 @@ def analyse(gm: Generated, x0, p=None, ss: StateSpace | None = None) -> dict:
     ss = linearize(gm, x0, p, outputs=False) if ss is None else ss     # modes need no C
     red = reduce(gm, ss)
     lam, vec = np.linalg.eig(red.A)
-    rho = max(float(np.abs(lam).max()), 1e-300)
-    zero = np.abs(lam) <= ZERO_REL * rho
-    osc = (~zero) & (lam.imag > 1e-6 * np.abs(lam))       # one per conjugate pair; Re in max_abs_real
-    unstable = (~zero) & (lam.real > 1e-6 * np.abs(lam)) & (lam.imag >= 0)
+    zero, osc, unstable, thr = classify(lam, red.A)
     Phi = np.asarray(gm.functions["phi"](x0, p))
     K = _hessian_V(gm, x0, p)
     Jv = _velocity_jacobian(gm, x0, p)
@@ -153,6 +167,8 @@ def analyse(gm: Generated, x0, p=None, ss: StateSpace | None = None) -> dict:
         "x0": {n: float(v) for n, v in zip(ss.states, ss.x0)},
         "modes": modes,
         "rigid_zero_eigenvalues": int(zero.sum()),
+        "zero_threshold": thr,
+        "largest_zero_eigenvalue": float(np.abs(lam[zero]).max()) if zero.any() else 0.0,
         "unstable": [{"eigenvalue": [float(lam[k].real), float(lam[k].imag)]} for k in np.flatnonzero(unstable)],
         "max_abs_real": float(np.abs(lam[~zero].real).max()) if (~zero).any() else 0.0,
         "clamped_hub": cant,
