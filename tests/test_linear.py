@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -29,7 +30,20 @@ def _beamsat(modes: int):
     data = {"name": "beamsat", "hub": HUB,
             "appendages": [{"name": "beam", "attach": [R, 0, 0], "direction": [L, 0, 0], "normal": [0, 0, 1],
                             "rho": RHO, "length": L, "EI": EI, "modes": modes}]}
-    return access.from_spacecraft(spacecraft_from_dict(data, "beamsat.toml"))
+    return _in_memory(spacecraft_from_dict(data, "beamsat.toml"))
+
+
+def _in_memory(sc) -> access.Generated:
+    """What 'flexmex generate' would write, without files: the CasADi functions and the manifest
+    (derive.emit; the runtime itself never derives)."""
+    from derive.emit import casadi as ce
+    from derive.emit import manifest as me
+    from derive.model import derive
+
+    model = derive(sc)
+    cm = ce.build(model)
+    man = me.build(model, str(sc.source), sc.sha256, files=None, casadi_functions=cm.functions)
+    return access.Generated(Path("."), man, dict(cm.functions))
 
 
 def fe_free_hub_beam(m, Izz, r, rho, length, ei, ne):

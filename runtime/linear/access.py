@@ -83,51 +83,13 @@ def _load_functions(path: Path) -> dict:
     return fns
 
 
-def from_spacecraft(sc) -> Generated:
-    """The same object for a spacecraft (derive.spec.Spacecraft) derived in memory: the CasADi
-    functions and the manifest that ``flexmex generate`` would write (derive.emit), no files, no C.
-    For a spacecraft file without current generated code, and for the tests."""
-    from derive.emit import casadi as ce
-    from derive.emit import manifest as me
-    from derive.model import derive
-
-    model = derive(sc)
-    cm = ce.build(model)
-    man = me.build(model, str(sc.source), sc.sha256, files=None, casadi_functions=cm.functions)
-    return Generated(Path("."), man, dict(cm.functions))
-
-
-def _current_generated(path: Path):
-    """For a spacecraft file: its generated directory if current, else the Spacecraft."""
-    from derive.spec import load_spacecraft
-
-    from ..model import generated_root
-
-    sc = load_spacecraft(path)
-    man = generated_root() / sc.name / "manifest.json"
-    try:
-        if json.loads(man.read_text()).get("spacecraft", {}).get("sha256") == sc.sha256:
-            return man.parent, None
-    except (OSError, ValueError):
-        pass
-    return None, sc
-
-
 def open_model(name_or_dir) -> Generated:
-    """A spacecraft name (generated/<name>), a generated directory or a spacecraft file: its
-    generated directory if that is current (runtime.model.find), verified against its manifest;
-    otherwise the file is derived in memory (:func:`from_spacecraft`; a note on stderr)."""
-    import sys
-
+    """A spacecraft name (generated/<name>), a generated directory or a spacecraft file whose
+    generated directory is current (runtime.model.find), verified against its manifest.  (The
+    runtime never derives: a file without current generated code is refused with the
+    'flexmex generate' hint; tests build a Generated from derive.emit directly.)"""
     from ..model import find, verify
 
-    p = Path(str(name_or_dir))
-    if p.suffix == ".toml" and p.is_file():
-        d, sc = _current_generated(p)
-        if sc is not None:
-            print(f"flexmex: note: {p}: no current generated code for {sc.name!r}; deriving it in memory",
-                  file=sys.stderr)
-            return from_spacecraft(sc)
     d = find(name_or_dir)
     man_path = d / "manifest.json"
     try:
