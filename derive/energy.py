@@ -146,3 +146,119 @@ def beam_potential(EI, length, nu: sp.Matrix) -> sp.Expr:
     m = len(nu)
     Khat = sp.Matrix(m, m, lambda i, j: _const(mi.K[i][j]))
     return EI / length**3 * (nu.T * Khat * nu)[0] / 2
+
+
+# ------------------------------------------------------------------------------------------------
+# Appendages as they are built (issue 10): stepped sections, a second bending plane, a tip body
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class Section:
+    """One section of a beam for the Ritz sums: its run-time rho, EI, EI_n (symbols; EI_n None
+    without a second plane) and the integrals of the shapes over it (``derive.modes``: the
+    :class:`~derive.modes.ModalIntegrals` of the whole length for a uniform beam, exact
+    z0, z1, z2 = 1, 1/2, 1/3; a :class:`~derive.modes.SegmentIntegrals` for a section)."""
+    rho: sp.Expr
+    EI: sp.Expr
+    EI_n: sp.Expr | None
+    z: tuple                    # int 1, int xi, int xi^2 over the section
+    m1: tuple
+    m2: tuple
+    M3: tuple
+    K: tuple
+
+
+def uniform_section(rho, EI, EI_n, n_shapes: int) -> Section:
+    mi = modal_integrals(n_shapes)
+    return Section(rho, EI, EI_n, (sp.Integer(1), sp.Rational(1, 2), sp.Rational(1, 3)), mi.m1, mi.m2, mi.M3, mi.K)
+
+
+def _gram_entry(sec: Section, k: tuple, l: tuple):
+    """int_section f_k f_l dxi for basis functions named ('1',), ('xi',), ('phi', i) (0-based i)."""
+    kinds = sorted([k, l], key=lambda t: ("1", "xi", "phi").index(t[0]))
+    a, b = kinds
+    if a[0] == "1":
+        return {"1": sec.z[0], "xi": sec.z[1]}.get(b[0]) if b[0] != "phi" else _c(sec.m1[b[1]])
+    if a[0] == "xi":
+        return sec.z[2] if b[0] == "xi" else _c(sec.m2[b[1]])
+    return _c(sec.M3[a[1]][b[1]])
+
+
+def _c(x):
+    return x if isinstance(x, sp.Basic) else _const(float(x))
+
+
+def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix,
+                      length, sections: list[Section], nu_u: sp.Matrix, mu_u: sp.Matrix,
+                      nu_n: sp.Matrix, mu_n: sp.Matrix) -> Body:
+    """1/2 int_0^l rho(x) |v + omega x r(x) + w_dot e_n + w_n_dot n|^2 dx, section by section.
+
+    The element at xi = x/l sits at r = b + xi l e_r + w(xi) e_n + w_n(xi) n (appendage frame
+    e_r = r0/l, e_n = n x r0/l, n), w = sum_i phi_i nu_u_i (the seed's plane, eq. 118) and
+    w_n = sum_j phi_j nu_n_j (the second plane), so u = v + omega x r + w_dot e_n + w_n_dot n
+    = sum_k f_k(xi) c_k over f = (1, xi, phi_1..phi_mu, phi_1..phi_mn) with
+    c = (v + omega x b, omega x l e_r, nu_u_i omega x e_n + mu_u_i e_n, nu_n_j omega x n + mu_n_j n),
+    and int |u|^2 dm = l sum_s rho_s sum_kl G^s_kl c_k . c_l, G^s_kl = int_section f_k f_l dxi.
+    """
+    mu_count, mn_count = len(nu_u), len(nu_n)
+    W = sp.Matrix(sp.symbols(f"W_{index}_1:4", real=True))
+    U = sp.Matrix(sp.symbols(f"U_{index}_1:4", real=True))
+    B = sp.Matrix(sp.symbols(f"B_{index}_1:4", real=True))
+    e1, e2, e3 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
+    coeffs = [(("1",), U + W.cross(B)), (("xi",), W.cross(length * e1))]
+    coeffs += [(("phi", i), nu_u[i] * W.cross(e2) + mu_u[i] * e2) for i in range(mu_count)]
+    coeffs += [(("phi", j), nu_n[j] * W.cross(e3) + mu_n[j] * e3) for j in range(mn_count)]
+    total = sp.Integer(0)
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            dot = sp.expand((coeffs[k][1].T * coeffs[l][1])[0])
+            if dot == 0:
+                continue
+            weight = sp.Add(*[sec.rho * _gram_entry(sec, coeffs[k][0], coeffs[l][0]) for sec in sections])
+            if weight == 0:
+                continue
+            total += (1 if k == l else 2) * weight * dot
+    T = sp.expand(length * total / 2)
+    R = appendage_frame(r0, n, length)
+    b_local = R.T * b
+    local_of = list(R.T * omega) + list(R.T * v) + list(mu_u) + list(mu_n)
+    return Body(f"appendage_{index}", list(W) + list(U) + list(mu_u) + list(mu_n), T, local_of,
+                {B[i]: b_local[i] for i in range(3)})
+
+
+def stepped_beam_potential(length, sections: list[Section], nu_u: sp.Matrix, nu_n: sp.Matrix) -> sp.Expr:
+    """1/2 int_0^l (EI (w'')^2 + EI_n (w_n'')^2) dx = sum_s (1/(2 l^3)) (EI_s nu_u^T K^s nu_u
+    + EI_n_s nu_n^T K^s nu_n), K^s_ij = int_section phi_i'' phi_j'' dxi (w'' = phi'' nu / l^2)."""
+    V = sp.Integer(0)
+    for sec in sections:
+        for EI, nu in ((sec.EI, nu_u), (sec.EI_n, nu_n)):
+            m = len(nu)
+            if m == 0:
+                continue
+            K = sp.Matrix(m, m, lambda i, j: _c(sec.K[i][j]))
+            V += EI * (nu.T * K * nu)[0] / 2
+    return V / length**3
+
+
+def tip_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix, length,
+             m_tip, J_tip: sp.Matrix, tip_u, tip_n, rate_u, rate_n, srate_u, srate_n) -> Body:
+    """A rigid body with its mass centre at the beam's tip (body-frame components).
+
+    Its point moves with the tip: r_P = b + r0 + w(l) e_n + w_n(l) n, so
+    v_P = v + omega x r_P + w_dot(l) e_n + w_n_dot(l) n; its angular velocity adds to the hub's
+    the rate of the tip section's small rotation, theta = w'(l) n - w_n'(l) e_n (a slope w' of
+    the displacement along e_n turns e_r towards e_n: a rotation about n; a slope w_n' along n
+    turns e_r towards n: a rotation about -e_n), Omega = omega + theta_dot.
+    T = 1/2 m |v_P|^2 + 1/2 Omega^T J Omega, J about the tip point in body axes.  Arguments:
+    tip displacements ``tip_u``, ``tip_n`` (w(l), w_n(l)), their rates ``rate_*`` and the slope
+    rates ``srate_*`` (w_dot'(l)), linear in the modal amplitudes and rates.  J is not turned by
+    theta: like the beam's displacement field, the tip body's rotation is kept to first order
+    in the amplitudes (T stays quadratic in them, as the beam's does).
+    """
+    e_n = n.cross(r0) / length
+    r_P = b + r0 + tip_u * e_n + tip_n * n
+    v_P = v + omega.cross(r_P) + rate_u * e_n + rate_n * n
+    Om = omega + srate_u * n - srate_n * e_n
+    P = sp.Matrix(sp.symbols(f"P_tip_{index}_1:4", real=True))
+    O = sp.Matrix(sp.symbols(f"O_tip_{index}_1:4", real=True))
+    T = sp.expand(m_tip * (P.T * P)[0] / 2 + (O.T * J_tip * O)[0] / 2)
+    return Body(f"tip_{index}", list(P) + list(O), T, list(v_P) + list(Om))

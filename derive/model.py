@@ -34,6 +34,7 @@ import sympy as sp
 
 from . import energy
 from .kinematics import device_axes, quaternion_rate_matrix
+from .modes import phi_slope_tip, segment_integrals
 
 AXES = ("x", "y", "z")
 
@@ -96,9 +97,22 @@ class AppendageSymbols:
     rho: sp.Symbol
     l: sp.Symbol
     EI: sp.Symbol
-    nu: sp.Matrix
+    nu: sp.Matrix                 # every modal amplitude: the u-plane's, then the n-plane's
     mu: sp.Matrix
     h_nu: sp.Matrix
+    modes_u: int = 0              # modes bending along u = n x r0 / l (the seed's plane)
+    modes_n: int = 0              # modes bending along n (second plane, issue 10)
+    sections: list = None         # energy.Section per stepped section (None: the seed's uniform beam)
+    m_tip: sp.Symbol = None       # tip body (issue 10) or None
+    J_tip: sp.Matrix = None
+
+    @property
+    def nu_u(self) -> sp.Matrix:
+        return self.nu[:self.modes_u, :]
+
+    @property
+    def nu_n(self) -> sp.Matrix:
+        return self.nu[self.modes_u:, :]
 
 
 @dataclass
@@ -212,6 +226,10 @@ def _tip_value(i: int) -> sp.Integer:
     return sp.Integer(k)
 
 
+def _fconst(x: float):
+    return energy._const(float(x))
+
+
 def derive(sc) -> Model:
     """Build the first-principles model of a spacecraft (:class:`derive.spec.Spacecraft`)."""
     params: list[Var] = []
@@ -273,13 +291,55 @@ def derive(sc) -> Model:
         b = param_vec(f"b_{a_idx}", "m", f"attach point of appendage {a_idx}", a.attach)
         r0 = param_vec(f"r0_{a_idx}", "m", f"undeformed direction of appendage {a_idx} (|r0| = l)", a.direction)
         n = param_vec(f"n_{a_idx}", "1", f"flexure-plane normal of appendage {a_idx}", a.normal)
-        rho = param(f"rho_{a_idx}", "kg/m", f"mass per length of appendage {a_idx}", a.rho)
+        segs = getattr(a, "segments", ())
+        modes_n = getattr(a, "modes_n", 0)
+        if not segs:
+            rho = param(f"rho_{a_idx}", "kg/m", f"mass per length of appendage {a_idx}", a.rho)
         ln = param(f"l_{a_idx}", "m", f"length of appendage {a_idx}", a.length)
-        EI = param(f"EI_{a_idx}", "N m^2", f"bending stiffness of appendage {a_idx}", a.EI)
-        nu = sp.Matrix([_sym(f"nu_{a_idx}_{k}") for k in range(1, a.modes + 1)])
-        mu = sp.Matrix([_sym(f"mu_{a_idx}_{k}") for k in range(1, a.modes + 1)])
-        h_nu = sp.Matrix([_sym(f"h_nu_{a_idx}_{k}") for k in range(1, a.modes + 1)])
-        apps.append(AppendageSymbols(a.name, a_idx, b, r0, n, rho, ln, EI, nu, mu, h_nu))
+        if not segs:
+            EI = param(f"EI_{a_idx}", "N m^2", f"bending stiffness of appendage {a_idx}", a.EI)
+        nm = a.modes + modes_n
+        nu = sp.Matrix([_sym(f"nu_{a_idx}_{k}") for k in range(1, nm + 1)])
+        mu = sp.Matrix([_sym(f"mu_{a_idx}_{k}") for k in range(1, nm + 1)])
+        h_nu = sp.Matrix([_sym(f"h_nu_{a_idx}_{k}") for k in range(1, nm + 1)])
+        if segs:
+            # stepped sections (issue 10): rho, EI (and EI_n) per section; the section
+            # boundaries xi_s (fractions of l) are structure, see derive.spec
+            sections, start, acc = [], 0.0, 0.0
+            n_sh = max(a.modes, modes_n)
+            for s_idx, sg in enumerate(segs, start=1):
+                acc += sg.length
+                end = 1.0 if s_idx == len(segs) else acc / a.length
+                rho_s = param(f"rho_{a_idx}_{s_idx}", "kg/m",
+                              f"mass per length of appendage {a_idx}, section {s_idx} (xi {start:.6g}..{end:.6g})",
+                              sg.rho)
+                EI_s = param(f"EI_{a_idx}_{s_idx}", "N m^2", f"bending stiffness (along u) of appendage {a_idx}, "
+                                                             f"section {s_idx}", sg.EI)
+                EIn_s = (param(f"EI_n_{a_idx}_{s_idx}", "N m^2", f"bending stiffness along n of appendage {a_idx}, "
+                                                                  f"section {s_idx}", sg.EI_n)
+                         if sg.EI_n is not None else None)
+                si = segment_integrals(n_sh, start, end)
+                sections.append(energy.Section(rho_s, EI_s, EIn_s, (_fconst(si.z0), _fconst(si.z1), _fconst(si.z2)),
+                                               si.m1, si.m2, si.M3, si.K))
+                start = end
+            rho = EI = None
+        else:
+            sections = None
+        if modes_n and not segs:
+            EI_n = param(f"EI_n_{a_idx}", "N m^2", f"bending stiffness along n of appendage {a_idx}", a.EI_n)
+            sections = [energy.uniform_section(rho, EI, EI_n, max(a.modes, modes_n))]
+        m_tip = J_tip = None
+        if getattr(a, "tip_mass", None) is not None:
+            m_tip = param(f"m_tip_{a_idx}", "kg", f"mass of the tip body of appendage {a_idx} (centre at the tip)",
+                          a.tip_mass)
+            Jv = {}
+            for (i, j) in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)):
+                Jv[(i, j)] = param(f"J_tip_{a_idx}_{AXES[i]}{AXES[j]}", "kg m^2",
+                                   f"inertia of the tip body of appendage {a_idx} about the tip point, "
+                                   f"body axes, {AXES[i]}{AXES[j]}", a.tip_inertia[i][j])
+            J_tip = sp.Matrix(3, 3, lambda i, j: Jv[(min(i, j), max(i, j))])
+        apps.append(AppendageSymbols(a.name, a_idx, b, r0, n, rho, ln, EI, nu, mu, h_nu,
+                                     a.modes, modes_n, sections, m_tip, J_tip))
 
     gim = [d for d in devices if d.gimballed]
     spin = [d for d in devices if d.free_spin]
@@ -291,8 +351,24 @@ def derive(sc) -> Model:
                                        d.I_sw, d.I_tw, d.I_sg, d.I_gg, d.I_tg)
     V_apps = []
     for a in apps:
-        bodies.append(energy.beam_body(a.index, omega, v, a.b, a.r0, a.n, a.rho, a.l, a.nu, a.mu))
-        V_apps.append(energy.beam_potential(a.EI, a.l, a.nu))
+        if a.sections is None:          # the seed's uniform one-plane beam (eq. 118)
+            bodies.append(energy.beam_body(a.index, omega, v, a.b, a.r0, a.n, a.rho, a.l, a.nu, a.mu))
+            V_a = energy.beam_potential(a.EI, a.l, a.nu)
+        else:                           # stepped and/or two-plane (issue 10)
+            bodies.append(energy.stepped_beam_body(a.index, omega, v, a.b, a.r0, a.n, a.l, a.sections,
+                                                   a.nu_u, a.mu[:a.modes_u, :], a.nu_n, a.mu[a.modes_u:, :]))
+            V_a = energy.stepped_beam_potential(a.l, a.sections, a.nu_u, a.nu_n)
+        if a.m_tip is not None:         # tip body: the tip's velocity, the tip section's rotation rate
+            mu_u, mu_n = a.mu[:a.modes_u, :], a.mu[a.modes_u:, :]
+            tv = [_tip_value(k) for k in range(1, a.modes_u + 1)]
+            tvn = [_tip_value(k) for k in range(1, a.modes_n + 1)]
+            sl = [_fconst(phi_slope_tip(k)) for k in range(1, a.modes_u + 1)]
+            sln = [_fconst(phi_slope_tip(k)) for k in range(1, a.modes_n + 1)]
+            dot = lambda c, x: sum((ci * xi for ci, xi in zip(c, x)), sp.Integer(0))  # noqa: E731
+            bodies.append(energy.tip_body(a.index, omega, v, a.b, a.r0, a.n, a.l, a.m_tip, a.J_tip,
+                                          dot(tv, a.nu_u), dot(tvn, a.nu_n), dot(tv, mu_u), dot(tvn, mu_n),
+                                          dot(sl, mu_u) / a.l, dot(sln, mu_n) / a.l))
+        V_apps.append(V_a)
     V = sum(V_apps, sp.Integer(0))
 
     vel_syms = list(omega) + list(v) + [d.delta_dot for d in gim] + [d.omega_swr for d in spin]
@@ -396,12 +472,18 @@ def derive(sc) -> Model:
         states.append(Var(s.name, s, "N m s", f"absolute spin-axis momentum of rotor {d.index}"))
     for d in gim:
         states.append(Var(d.delta.name, d.delta, "rad", f"gimbal angle of device {d.index}"))
+    def mode_label(a, k):
+        if not a.modes_n:
+            return f"appendage {a.index} mode {k}"
+        return (f"appendage {a.index} mode {k} (plane u, shape {k})" if k <= a.modes_u
+                else f"appendage {a.index} mode {k} (plane n, shape {k - a.modes_u})")
+
     for a in apps:
         for k, s in enumerate(a.h_nu, start=1):
-            states.append(Var(s.name, s, "kg m^2/s", f"modal momentum, appendage {a.index} mode {k}"))
+            states.append(Var(s.name, s, "kg m^2/s", f"modal momentum, {mode_label(a, k)}"))
     for a in apps:
         for k, s in enumerate(a.nu, start=1):
-            states.append(Var(s.name, s, "m", f"modal amplitude, appendage {a.index} mode {k}"))
+            states.append(Var(s.name, s, "m", f"modal amplitude, {mode_label(a, k)}"))
     for k, s in enumerate(q):
         states.append(Var(s.name, s, "1", "attitude quaternion, scalar first" if k == 0 else f"attitude quaternion, vector {k}"))
 
@@ -416,7 +498,7 @@ def derive(sc) -> Model:
     velocities += [Var(d.omega_swr.name, d.omega_swr, "rad/s", f"rotor rate relative to its gimbal, device {d.index}")
                    for d in spin]
     for a in apps:
-        velocities += [Var(s.name, s, "m/s", f"modal rate, appendage {a.index} mode {k}")
+        velocities += [Var(s.name, s, "m/s", f"modal rate, {mode_label(a, k)}")
                        for k, s in enumerate(a.mu, start=1)]
 
     model = Model(sc, states, inputs, params, velocities, devices, apps, omega, v, h, pm, q,
@@ -429,9 +511,12 @@ def derive(sc) -> Model:
     outs += [(f"J_{AXES[i]}{AXES[k]}", J[i, k], "kg m^2", "inertia-like matrix of h = J omega + h_c")
              for i, k in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
     outs += [(f"V_app_{a.index}", V_apps[a.index - 1], "J", "strain energy of the appendage") for a in apps]
-    outs += [(f"w_tip_{a.index}", sum((_tip_value(k) * nu for k, nu in enumerate(a.nu, start=1)), sp.Integer(0)),
+    outs += [(f"w_tip_{a.index}", sum((_tip_value(k) * nu for k, nu in enumerate(a.nu_u, start=1)), sp.Integer(0)),
               "m", "tip deflection of the appendage along its normal, sum_i psi_i(l) nu_i (psi_i(l) = +-2, eq. 326)")
              for a in apps]
+    outs += [(f"w_tip_n_{a.index}", sum((_tip_value(k) * nu for k, nu in enumerate(a.nu_n, start=1)), sp.Integer(0)),
+              "m", "tip deflection of the appendage along n (second plane), sum_j psi_j(l) nu_n_j")
+             for a in apps if a.modes_n]
     outs += [("E", E, "J", "balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)")]
     model.outputs = outs
     return model

@@ -428,3 +428,75 @@ def modal_frequency(beta, EI, rho, l):
 def modal_period(beta, EI, rho, l):
     """T_i = 2 pi / omega_i in seconds (same broadcasting as modal_frequency)."""
     return 2 * math.pi / modal_frequency(beta, EI, rho, l)
+
+
+# --------------------------------------------------------------------------------------------
+# non-uniform beams (issue 10): integrals over a section and the tip slope
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class SegmentIntegrals:
+    """Integrals over one section a <= xi <= b of the clamped-free shapes (eq 326), for the
+    Ritz (assumed-modes) treatment of a stepped beam: the basis stays the uniform beam's
+    eigenfunctions over the whole length, and the mass and stiffness are summed section by
+    section, int rho f_k f_l dx = l sum_s rho_s int_{a_s}^{b_s} f_k f_l dxi and
+    int EI psi_i'' psi_j'' dx = l^-3 sum_s EI_s int_{a_s}^{b_s} phi_i'' phi_j'' dxi.
+
+    z0 = b - a, z1 = int xi, z2 = int xi^2; m1[i] = int phi_i, m2[i] = int xi phi_i,
+    M3[i][j] = int phi_i phi_j, K[i][j] = int phi_i'' phi_j'' (no longer diagonal)."""
+
+    z0: float
+    z1: float
+    z2: float
+    m1: tuple[float, ...]
+    m2: tuple[float, ...]
+    M3: tuple[tuple[float, ...], ...]
+    K: tuple[tuple[float, ...], ...]
+
+
+@functools.lru_cache(maxsize=None)
+def _segment_integrals(n: int, a: float, b: float) -> SegmentIntegrals:
+    from mpmath.calculus.quadrature import GaussLegendre
+
+    dps = _dps_for(max(n, 1))
+    with mpmath.workdps(dps):
+        A, B = mpmath.mpf(a), mpmath.mpf(b)
+        bmax = float(_beta_mp(max(n, 1), dps))
+        panels = max(4, int(math.ceil(bmax * (b - a) / 2)))
+        ref = GaussLegendre(mpmath.mp).calc_nodes(_GL_DEGREE, mpmath.mp.prec)
+        h = (B - A) / panels
+        xs, ws = [], []
+        for p in range(panels):
+            lo = A + p * h
+            for t, w in ref:
+                xs.append(lo + (t + 1) * h / 2)
+                ws.append(w * h / 2)
+        samples = [_sample_mp(i, xs, dps) for i in range(1, n + 1)]
+        P = [smp[0] for smp in samples]
+        P2 = [smp[1] for smp in samples]
+        wP = [[w * v for w, v in zip(ws, row)] for row in P]
+        wP2 = [[w * v for w, v in zip(ws, row)] for row in P2]
+        return SegmentIntegrals(
+            z0=float(B - A), z1=float((B**2 - A**2) / 2), z2=float((B**3 - A**3) / 3),
+            m1=tuple(float(mpmath.fsum(r)) for r in wP),
+            m2=tuple(float(mpmath.fsum(x * v for x, v in zip(xs, r))) for r in wP),
+            M3=tuple(tuple(float(mpmath.fdot(wP[i], P[j])) for j in range(n)) for i in range(n)),
+            K=tuple(tuple(float(mpmath.fdot(wP2[i], P2[j])) for j in range(n)) for i in range(n)),
+        )
+
+
+def segment_integrals(n, a: float, b: float) -> SegmentIntegrals:
+    """:class:`SegmentIntegrals` of the first n shapes over a <= xi <= b (0 <= a < b <= 1),
+    by the same high-precision Gauss-Legendre quadrature as :func:`modal_integrals` (panels of
+    width <= 2/beta_n), rounded to float.  Cached (structural constants)."""
+    n = _check_count(n)
+    a, b = float(a), float(b)
+    if not (0.0 <= a < b <= 1.0):
+        raise ValueError(f"segment must satisfy 0 <= a < b <= 1, got [{a!r}, {b!r}]")
+    return _segment_integrals(n, a, b)
+
+
+@functools.lru_cache(maxsize=None)
+def phi_slope_tip(i) -> float:
+    """phi_i'(1) = l psi_i'(l): the tip slope of mode i (literal eq-326 form in mpmath), which
+    turns the modal rates into the tip section's small rotation rate (tip body, issue 10)."""
+    return float(phi_mp(_check_index(i), 1, k=1))

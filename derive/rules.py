@@ -23,6 +23,7 @@ __all__ = [
     "unit_vector_problem", "spin_gimbal_orthogonal_problem",
     "spin_inertia_problem", "gimbal_inertia_problem",
     "beam_length_problem", "beam_normal_problem",
+    "tip_mass_problem", "tip_inertia_problem", "segment_lengths_problem", "MAX_SEGMENTS",
     "GIMBALLED", "ROTOR_INERTIAS", "BEAM_POSITIVE",
     "MAG_MAX", "MAG_MIN", "magnitude_problem",
     "MAX_DEVICES", "MAX_APPENDAGES", "MAX_MODES", "MAX_MODES_TOTAL", "HARD_MAX_DEVICES", "HARD_MAX_APPENDAGES",
@@ -64,6 +65,8 @@ GIMBALLED = ("gmw", "cmg")
 ROTOR_INERTIAS = ("I_sw", "I_tw", "I_sg", "I_gg", "I_tg")
 #: beam properties that must be positive: mass per length, length, bending stiffness
 BEAM_POSITIVE = ("rho", "length", "EI")
+#: stepped sections per appendage (structure: each adds its modal integrals to the derivation)
+MAX_SEGMENTS = 16
 
 
 # ----------------------------------------------------------------------------- scalars
@@ -200,6 +203,46 @@ def beam_normal_problem(normal, r0) -> str | None:
     dot = float(n @ r0)
     if abs(dot) > TOL_REL * float(np.linalg.norm(r0)):
         return f"must be orthogonal to the beam direction r0 (n.r0 = {dot:.3g}; seed Sec. 4.1 assumes n.r0 = 0)"
+    return None
+
+
+def tip_mass_problem(m: float) -> str | None:
+    """The mass of a tip body is positive (an appendage without a tip body has no tip_mass)."""
+    m = float(m)
+    return (None if m > 0 else f"tip mass must be positive, got {m!r}") or _tiny(m, "tip mass must be")
+
+
+def tip_inertia_problem(inertia) -> str | None:
+    """The tip body's inertia about the tip point (its mass centre): symmetric (TOL_REL
+    relative), positive SEMI-definite (a point mass has J = 0; a thin rod has one zero
+    moment) and, for a physical mass distribution, principal moments obeying the triangle
+    inequality J1 + J2 >= J3 (J_i = sum of two non-negative second moments)."""
+    J = np.asarray(inertia, dtype=float)
+    scale = float(np.max(np.abs(J)))
+    if scale == 0.0:
+        return None
+    asym = float(np.max(np.abs(J - J.T)))
+    if asym > TOL_REL * scale:
+        return f"tip inertia must be symmetric (max |J - J^T| = {asym:.3g}, tolerance {TOL_REL:g} relative)"
+    lam = np.linalg.eigvalsh(0.5 * (J + J.T))
+    if lam[0] < -TOL_PD * abs(lam[2]):
+        return f"tip inertia must be positive semi-definite (principal moments {lam.tolist()})"
+    if lam[0] + lam[1] < lam[2] * (1.0 - TOL_TRIANGLE):
+        return (f"tip inertia has principal moments {lam.tolist()} breaking the triangle inequality "
+                f"J1 + J2 >= J3 (no mass distribution has them)")
+    return None
+
+
+def segment_lengths_problem(lengths, length: float) -> str | None:
+    """Stepped sections: each length positive, together the beam length l (TOL_REL relative)."""
+    ls = [float(x) for x in lengths]
+    bad = [k for k, x in enumerate(ls) if not x > 0]
+    if bad:
+        return f"segment lengths must be positive, segment {bad[0]} has {ls[bad[0]]!r}"
+    tot = math.fsum(ls)
+    if abs(tot - float(length)) > TOL_REL * float(length):
+        return (f"segment lengths add up to {tot:.12g}, not the beam length l = {float(length):.12g} "
+                f"(tolerance {TOL_REL:g} relative)")
     return None
 
 

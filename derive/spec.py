@@ -70,6 +70,32 @@ r = b + (x/l) r0 + v n x r0 / l)::
     EI        = 0.0031935     # bending stiffness, N m^2, > 0
     modes     = 2             # number of assumed modes, integer >= 1
 
+Optional additions per appendage (issue 10; an appendage without them is the seed's uniform
+one-plane beam and generates exactly as before)::
+
+    tip_mass    = 0.5                       # kg, > 0: a rigid body at the tip, its mass centre
+                                            # at the tip point
+    tip_inertia = [[Jxx,Jxy,Jxz], ...]      # 3x3 about the tip point, body axes, kg m^2;
+                                            # symmetric, positive SEMI-definite, triangle
+                                            # inequality (rules.tip_inertia_problem); needs
+                                            # tip_mass; default 0 (a point mass)
+    EI_n        = 0.02                      # N m^2, > 0: a second bending plane, displacement
+                                            # along n (the first plane bends along
+                                            # u = n x r0 / l); needs modes_n
+    modes_n     = 2                         # assumed modes of the second plane, integer >= 1
+    segments    = [{length = 0.8, rho = 0.3, EI = 40.0, EI_n = 40.0}, ...]
+                                            # stepped sections, root to tip, instead of rho and
+                                            # EI (and EI_n): lengths > 0 adding up to `length`
+                                            # (TOL_REL), rho, EI > 0; EI_n in every segment or
+                                            # in none (then with modes_n); at most
+                                            # rules.MAX_SEGMENTS segments
+
+The segment boundaries, as fractions of the length, are structure (fixed at generation): the
+modal integrals over a segment are transcendental in its end points (the clamped-free shapes
+of seed eq. 326), so a run-time boundary would need a quadrature in the generated code.  The
+total length l stays a run-time parameter (the segments scale with it), as do every segment's
+rho, EI, EI_n and the tip body's mass and inertia.
+
 There is no ``[defaults]`` section: unknown fields anywhere are errors.  Integers are
 accepted where floats are expected, booleans never.  Every number has |x| <= 1e12 (SI;
 an integer too large for a double is refused as such), and the quantities that must be
@@ -102,7 +128,7 @@ from . import rules
 from .rules import GIMBALLED, TOL_REL, TOL_TRIANGLE, TOL_UNIT, mass_centre_inertia_problem  # noqa: F401
 
 __all__ = [
-    "SpecError", "Hub", "Device", "Appendage", "Spacecraft",
+    "SpecError", "Hub", "Device", "Appendage", "Segment", "Spacecraft",
     "load_spacecraft", "validate_file", "spacecraft_from_dict", "DEVICE_KINDS",
 ]
 
@@ -191,15 +217,38 @@ class Device:
 
 
 @dataclass(frozen=True)
+class Segment:
+    """One stepped section of an appendage (root to tip)."""
+    length: float                                 # m
+    rho: float                                    # kg/m
+    EI: float                                     # N m^2, bending along u = n x r0 / l
+    EI_n: float | None = None                     # N m^2, bending along n (second plane) or None
+
+
+@dataclass(frozen=True)
 class Appendage:
     name: str
     attach: Vec3                                  # b, m
     direction: Vec3                               # r0, m
     normal: Vec3                                  # n_hat
-    rho: float                                    # kg/m
+    rho: float | None                             # kg/m (None: given per segment)
     length: float                                 # m
-    EI: float                                     # N m^2
+    EI: float | None                              # N m^2 (None: given per segment)
     modes: int
+    tip_mass: float | None = None                 # kg; None: no tip body
+    tip_inertia: tuple[Vec3, Vec3, Vec3] | None = None   # kg m^2 about the tip point, body axes
+    EI_n: float | None = None                     # N m^2, second plane of a uniform beam
+    modes_n: int = 0                              # assumed modes of the second plane (0: none)
+    segments: tuple[Segment, ...] = ()            # stepped sections (empty: uniform)
+
+    @property
+    def two_plane(self) -> bool:
+        return self.modes_n > 0
+
+    @property
+    def plain(self) -> bool:
+        """The seed's uniform one-plane beam (none of the issue-10 additions)."""
+        return self.tip_mass is None and not self.two_plane and not self.segments
 
 
 @dataclass(frozen=True)
@@ -216,7 +265,7 @@ class Spacecraft:
         """Copy with every appendage keeping ``n`` assumed modes."""
         if isinstance(n, bool) or not isinstance(n, int) or n < 1:
             raise SpecError(self.source, "modes", f"mode count must be an integer >= 1, got {n!r}")
-        apps = tuple(dataclasses.replace(a, modes=n) for a in self.appendages)
+        apps = tuple(dataclasses.replace(a, modes=n, modes_n=n if a.modes_n else 0) for a in self.appendages)
         return dataclasses.replace(self, appendages=apps)
 
 
@@ -405,6 +454,39 @@ def _cluster(path, c) -> list[Device]:
 
 
 _APPENDAGE_KEYS = ("name", "attach", "direction", "normal", "rho", "length", "EI", "modes")
+_APPENDAGE_OPTIONAL = ("tip_mass", "tip_inertia", "EI_n", "modes_n", "segments")
+
+
+def _mode_count(path, field, modes) -> int:
+    if isinstance(modes, bool) or not isinstance(modes, int):
+        raise SpecError(path, field, f"must be an integer, got {type(modes).__name__}")
+    if modes < 1:
+        raise SpecError(path, field, f"must be an integer >= 1, got {modes}")
+    return modes
+
+
+def _segments(path, f, items, length) -> tuple[Segment, ...]:
+    field = f"{f}.segments"
+    if not isinstance(items, list) or not items:
+        raise SpecError(path, field, "must be a non-empty array of tables [{length, rho, EI[, EI_n]}, ...]")
+    if len(items) > rules.MAX_SEGMENTS:
+        raise SpecError(path, field, f"{len(items)} segments, more than the limit {rules.MAX_SEGMENTS}")
+    out = []
+    for s_idx, seg in enumerate(items):
+        sf = f"{field}[{s_idx}]"
+        _check_keys(path, seg, sf, ("length", "rho", "EI"), ("EI_n",))
+        ls = _positive(path, f"{sf}.length", seg["length"])
+        rho = _positive(path, f"{sf}.rho", seg["rho"])
+        EI = _positive(path, f"{sf}.EI", seg["EI"])
+        EI_n = _positive(path, f"{sf}.EI_n", seg["EI_n"]) if "EI_n" in seg else None
+        out.append(Segment(ls, rho, EI, EI_n))
+    with_n = [sg.EI_n is not None for sg in out]
+    if any(with_n) and not all(with_n):
+        k = with_n.index(False)
+        raise SpecError(path, f"{field}[{k}].EI_n", "give EI_n in every segment or in none (the second "
+                                                  "bending plane runs the whole length)")
+    _rule(path, field, rules.segment_lengths_problem([sg.length for sg in out], length))
+    return tuple(out)
 
 
 def _appendages(path, items) -> list[Appendage]:
@@ -413,22 +495,59 @@ def _appendages(path, items) -> list[Appendage]:
     out = []
     for k, a in enumerate(items):
         f = f"appendages[{k}]"
-        _check_keys(path, a, f, _APPENDAGE_KEYS)
+        stepped = isinstance(a, dict) and "segments" in a
+        if stepped:
+            for key in ("rho", "EI", "EI_n"):
+                if key in a:
+                    raise SpecError(path, f"{f}.{key}", f"give {key} per segment when segments are given "
+                                                        f"(segments = [{{length, rho, EI, EI_n}}, ...])")
+            _check_keys(path, a, f, tuple(k_ for k_ in _APPENDAGE_KEYS if k_ not in ("rho", "EI")),
+                        _APPENDAGE_OPTIONAL)
+        else:
+            _check_keys(path, a, f, _APPENDAGE_KEYS, _APPENDAGE_OPTIONAL)
         name = _cname(path, f"{f}.name", a["name"])
         b = _vec3(path, f"{f}.attach", a["attach"])
         r0 = _vec3(path, f"{f}.direction", a["direction"])
         n = _unit(path, f"{f}.normal", a["normal"], "n")
-        rho = _positive(path, f"{f}.rho", a["rho"])
         length = _positive(path, f"{f}.length", a["length"])
-        EI = _positive(path, f"{f}.EI", a["EI"])
-        modes = a["modes"]
-        if isinstance(modes, bool) or not isinstance(modes, int):
-            raise SpecError(path, f"{f}.modes", f"must be an integer, got {type(modes).__name__}")
-        if modes < 1:
-            raise SpecError(path, f"{f}.modes", f"must be an integer >= 1, got {modes}")
+        if stepped:
+            rho = EI = None
+        else:
+            rho = _positive(path, f"{f}.rho", a["rho"])
+            EI = _positive(path, f"{f}.EI", a["EI"])
+        modes = _mode_count(path, f"{f}.modes", a["modes"])
         _rule(path, f"{f}.direction", rules.beam_length_problem(r0, length))
         _rule(path, f"{f}.normal", rules.beam_normal_problem(n, r0))
-        out.append(Appendage(name, b, r0, n, rho, length, EI, modes))
+        extra: dict = {}
+        if "tip_inertia" in a and "tip_mass" not in a:
+            raise SpecError(path, f"{f}.tip_mass", "missing: tip_inertia needs the tip body's tip_mass (kg)")
+        if "tip_mass" in a:
+            extra["tip_mass"] = _number(path, f"{f}.tip_mass", a["tip_mass"])
+            _rule(path, f"{f}.tip_mass", rules.tip_mass_problem(extra["tip_mass"]))
+            J = ((0.0, 0.0, 0.0),) * 3
+            if "tip_inertia" in a:
+                rows = a["tip_inertia"]
+                if not isinstance(rows, list) or len(rows) != 3:
+                    raise SpecError(path, f"{f}.tip_inertia", "must be a 3x3 matrix (list of 3 rows of length 3)")
+                Jm = np.array([_vec3(path, f"{f}.tip_inertia[{i}]", r) for i, r in enumerate(rows)])
+                _rule(path, f"{f}.tip_inertia", rules.tip_inertia_problem(Jm))
+                Jm = 0.5 * (Jm + Jm.T)
+                J = tuple(tuple(float(x) + 0.0 for x in r) for r in Jm)
+            extra["tip_inertia"] = J
+        segs = _segments(path, f, a["segments"], length) if stepped else ()
+        has_n = ("EI_n" in a) or any(sg.EI_n is not None for sg in segs)
+        if has_n and "modes_n" not in a:
+            raise SpecError(path, f"{f}.modes_n", "missing: a second bending plane (EI_n) needs its modes_n")
+        if "modes_n" in a and not has_n:
+            raise SpecError(path, f"{f}.EI_n", "missing: modes_n needs the second plane's stiffness EI_n "
+                                               "(in every segment when segments are given)")
+        if has_n:
+            extra["modes_n"] = _mode_count(path, f"{f}.modes_n", a["modes_n"])
+            if "EI_n" in a:
+                extra["EI_n"] = _positive(path, f"{f}.EI_n", a["EI_n"])
+        if segs:
+            extra["segments"] = segs
+        out.append(Appendage(name, b, r0, n, rho, length, EI, modes, **extra))
     return out
 
 
@@ -436,7 +555,8 @@ def _appendages(path, items) -> list[Appendage]:
 
 def _check_sizes(path, sc: "Spacecraft", allow_large: bool, devices_field: str, modes_field=None) -> None:
     """The size limits of derive.rules (shared with the runtime), as SpecError."""
-    probs = rules.size_problems(len(sc.devices), [a.modes for a in sc.appendages], allow_large=allow_large)
+    probs = rules.size_problems(len(sc.devices), [a.modes + a.modes_n for a in sc.appendages],
+                                allow_large=allow_large)
     if probs:
         what, rule = probs[0]
         field = {"devices": devices_field}.get(what, what)

@@ -366,7 +366,7 @@ class LoadedModel:
     def _appendage_info(self) -> tuple[int, list[int]]:
         modes = []
         k = 1
-        while f"EI_{k}" in self._pidx:
+        while f"l_{k}" in self._pidx:          # every appendage has its length (EI_k: not a stepped one)
             modes.append(sum(1 for s in self.states if s.startswith(f"nu_{k}_")))
             k += 1
         return len(modes), modes
@@ -499,7 +499,19 @@ class LoadedModel:
             check(f"I_gg_{j}", rules.gimbal_inertia_problem(d.kind, g(f"I_gg_{j}"), g(f"I_tw_{j}")))
         for k in range(1, self.n_appendages + 1):
             for q in rules.BEAM_POSITIVE:
-                check(f"{BEAM_PARAM[q]}_{k}", rules.positive_problem(g(f"{BEAM_PARAM[q]}_{k}")))
+                if has(f"{BEAM_PARAM[q]}_{k}"):     # a stepped appendage has rho, EI per section
+                    check(f"{BEAM_PARAM[q]}_{k}", rules.positive_problem(g(f"{BEAM_PARAM[q]}_{k}")))
+            # issue 10: second plane, stepped sections, tip body
+            extra = [f"EI_n_{k}"] + [f"{q}_{k}_{s}" for s in range(1, rules.MAX_SEGMENTS + 1)
+                                      for q in ("rho", "EI", "EI_n")]
+            for name in extra:
+                if has(name):
+                    check(name, rules.positive_problem(g(name)))
+            if has(f"m_tip_{k}"):
+                check(f"m_tip_{k}", rules.tip_mass_problem(g(f"m_tip_{k}")))
+                ax = "xyz"
+                J = np.array([[g(f"J_tip_{k}_{ax[min(i, j)]}{ax[max(i, j)]}") for j in range(3)] for i in range(3)])
+                check(f"J_tip_{k}", rules.tip_inertia_problem(J), " (set the components together)")
             n = self.vector_param(f"n_{k}", p)
             r0 = self.vector_param(f"r0_{k}", p)
             check(f"n_{k}", rules.unit_vector_problem(n, "n"), "; set all three components")

@@ -205,7 +205,29 @@ def context(model, source: str, sha256: str) -> dict:
         "power": _entry(tex, model.power),
         "outputs": outputs,
         "has_cmg": any(d.kind == "cmg" for d in model.devices),
+        "features": _features(model),
     }
+
+
+def _features(model) -> list[dict]:
+    """Rows of the issue-10 appendage table (empty for the seed's uniform one-plane beams)."""
+    from .manifest import appendage_features
+
+    rows = []
+    for a in model.appendages:
+        f = appendage_features(a)
+        if not f:
+            continue
+        k = a.index
+        names = [v.name for v in model.params]
+        own = [nm for nm in names if nm in (f"rho_{k}", f"EI_{k}", f"EI_n_{k}", f"m_tip_{k}")
+               or nm.startswith((f"rho_{k}_", f"EI_{k}_", f"EI_n_{k}_", f"J_tip_{k}_"))]
+        edges = f.get("section_edges_xi")
+        rows.append({"index": k, "name": a.name, "modes_u": f["modes_u"], "modes_n": f["modes_n"],
+                     "edges": ", ".join(f"{e:.6g}" for e in edges) if edges else "uniform",
+                     "tip": "yes" if f["tip_body"] else "no",
+                     "params": ", ".join(f"`{nm}`" for nm in own)})
+    return rows
 
 
 def environment(template_dir: Path | None = None) -> jinja2.Environment:

@@ -102,6 +102,25 @@ def velocity_sources(model) -> list[int | None]:
     return out
 
 
+def appendage_features(a) -> dict:
+    """The issue-10 structure of an appendage (nothing for the seed's uniform one-plane beam):
+    modes per plane (the states nu_k_1.. are the u-plane's, then the n-plane's), the section
+    boundaries as fractions of l (structure), whether it carries a tip body."""
+    out: dict = {}
+    if a.modes_n or a.sections is not None or a.m_tip is not None:
+        out["modes_u"], out["modes_n"] = a.modes_u, a.modes_n
+        sc_a = a.sections if a.rho is None else None
+        if sc_a is not None:
+            xi, edges = 0.0, [0.0]
+            for sec in sc_a:
+                xi += float(sec.z[0])
+                edges.append(xi)
+            edges[-1] = 1.0
+            out["section_edges_xi"] = edges
+        out["tip_body"] = a.m_tip is not None
+    return out
+
+
 def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None,
           casadi_functions: dict | None = None) -> dict:
     """The manifest as a plain dict.
@@ -114,7 +133,8 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
     name = model.name
     devs = [{"index": d.index, "name": d.name, "kind": d.kind,
              "gimballed": d.gimballed, "free_spin": d.free_spin} for d in model.devices]
-    apps = [{"index": a.index, "name": a.name, "modes": len(a.nu)} for a in model.appendages]
+    apps = [{"index": a.index, "name": a.name, "modes": len(a.nu), **appendage_features(a)}
+            for a in model.appendages]
     # initial conditions of the spacecraft file (read by runtime.model.initial_state)
     initial = {"devices": [{"index": j, "name": d.name, "kind": d.kind, "delta0": float(d.delta0),
                             "omega_swr": float(d.omega_swr)} for j, d in enumerate(sc.devices, 1)],
