@@ -59,7 +59,8 @@ def cmd_derive(args) -> int:
         model = derive(sc)
         dt = time.perf_counter() - t0
         kinds = ", ".join(f"{d.name}:{d.kind}" for d in sc.devices) or "none"
-        modes = ", ".join(f"{a.name}:{a.modes}" for a in sc.appendages) or "none"
+        modes = ", ".join(f"{a.name}:{a.modes}" + (f"+{a.modes_n}n" if a.modes_n else "")
+                          for a in sc.appendages) or "none"
         print(f"{sc.name}: devices [{kinds}], appendages [{modes}]")
         print(f"  states {len(model.states)}, inputs {len(model.inputs)}, parameters {len(model.params)}, "
               f"velocities {len(model.velocities)}; derived in {dt:.2f} s")

@@ -282,7 +282,8 @@ def test_stepped_two_plane_beam_with_tip_body_against_finite_elements(stepped_mo
             first = rel
     # N_STEP modes per plane: w'' jumps at every step and W''(1) != 0 under the tip's rotary
     # inertia, which the smooth clamped-free basis (phi'' continuous, phi''(1) = 0) approaches
-    # only algebraically (observed with 6 modes: 7.8e-3, 7.3e-3, 7.9e-2, 6.0e-2; with 2: 0.14 ..)
+    # only algebraically (observed with 4 modes: 1.7e-2, 1.6e-2, 0.16, 0.13; with 2: 4.1e-2, 3.8e-2,
+    # 0.36, 0.29; with 6: 7.8e-3, 7.3e-3, 7.9e-2, 6.0e-2)
     print("stepped two-plane tip: rel. errors", first, "->", prev)
     assert np.all(prev < first / 2), (prev, first)
     assert prev[0] < 5e-2, prev
@@ -301,6 +302,39 @@ def test_two_plane_uniform_beam_planes_separate():
     assert np.allclose(both[:3], fe[:3], rtol=2e-5)    # observed 1.3e-7
     beta = np.array([1.8751040687119611, 4.694091132974175])
     assert np.allclose(w_n, (beta / 1.2) ** 2 * math.sqrt(5.0 / 0.5), rtol=1e-12)
+
+
+
+def _clamped_free_slope_tip(k: int) -> float:
+    """phi_k'(1) of seed eq. 326 computed here (numpy, brentq on cos b cosh b + 1)."""
+    b = brentq(lambda x: math.cos(x) * math.cosh(x) + 1, (k - 1) * math.pi + 0.1, k * math.pi)
+    sig = (math.cosh(b) + math.cos(b)) / (math.sinh(b) + math.sin(b))
+    return b * (math.sinh(b) + math.sin(b) - sig * (math.cosh(b) - math.cos(b)))
+
+
+def test_tip_body_turns_with_the_tip_tangent():
+    """The tip body's angular velocity adds the rotation rate of the tip tangent
+    t = e_r + w' e_u + w_n' n: t x t_dot = w_dot' n - w_n_dot' e_u (small slopes).  The clamped
+    frequencies cannot see the sign of the second plane's rotation (nu_n -> -nu_n), the coupling
+    with the hub can: d^2 T / d omega d mu of an isotropic tip inertia j 1 is j times that rate."""
+    base = {"rho": 0.4, "EI": 9.0, "EI_n": 4.0, "modes": 2, "modes_n": 2, "tip_mass": 0.3,
+            "direction": [0.0, 0.9, 1.2], "length": 1.5, "normal": [1.0, 0.0, 0.0], "attach": [0.1, 0.2, 0.3]}
+    j = 0.05
+    with_j = derive(_sc(dict(base, tip_inertia=[[j, 0, 0], [0, j, 0], [0, 0, j]])))
+    without = derive(_sc(base))
+    idx = [with_j.index(s.name, "velocities") for s in with_j.appendages[0].mu]
+
+    def block(m):                      # Phi[omega, mu] at rest with m's own defaults (J = 0 without)
+        subs = {v.symbol: v.default for v in m.params}
+        subs.update({s: 0 for s in m.appendages[0].nu})
+        return np.array(m.Phi.extract([0, 1, 2], idx).xreplace(subs).evalf(17), dtype=float)
+
+    d = block(with_j) - block(without)
+    r0, n = np.array([0.0, 0.9, 1.2]), np.array([1.0, 0.0, 0.0])
+    e_u = np.cross(n, r0) / 1.5
+    want = np.column_stack([j * _clamped_free_slope_tip(k) / 1.5 * n for k in (1, 2)]
+                           + [-j * _clamped_free_slope_tip(k) / 1.5 * e_u for k in (1, 2)])
+    assert np.allclose(d, want, rtol=1e-12, atol=1e-15), (d, want)
 
 
 # ------------------------------------------------------------------------- nonlinear run, old files
@@ -404,3 +438,34 @@ def test_old_file_output_is_bit_identical(tmp_path):
     assert sorted(p.name for p in new.iterdir()) == names
     _, mismatch, errors = filecmp.cmpfiles(old, new, names, shallow=False)
     assert mismatch == [] and errors == []
+
+
+def boomsat_cantilever_table() -> str:
+    """The clamped-hub frequencies (Hz) of configs/boomsat.toml's appendages: the derivation's
+    (the file's modes) beside the finite-element model above (README's table; not a test:
+    ``python tests/test_appendage_features.py``)."""
+    from derive.spec import load_spacecraft
+
+    sc = load_spacecraft(REPO / "configs" / "boomsat.toml")
+    model = derive(sc)
+    lines = ["| appendage | features | derivation (Hz), file's modes | finite elements (Hz) |", "|---|---|---|---|"]
+    for k, (a, asym) in enumerate(zip(sc.appendages, model.appendages)):
+        idx = [model.index(s.name, "velocities") for s in asym.mu]
+        subs = {v.symbol: v.default for v in model.params}
+        subs.update({s: 0 for s in asym.nu})
+        M = np.array(model.Phi.extract(idx, idx).xreplace(subs).evalf(17), dtype=float)
+        K = np.array(sp.hessian(model.V_appendages[k], list(asym.nu)).xreplace(subs).evalf(17), dtype=float)
+        w = np.sort(np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True)))
+        secs = [(s.length, s.rho, s.EI, s.EI_n) for s in a.segments] or [(a.length, a.rho, a.EI, a.EI_n)]
+        R = np.column_stack([np.array(a.direction) / a.length, np.cross(a.normal, a.direction) / a.length, a.normal])
+        J = R.T @ np.array(a.tip_inertia if a.tip_inertia else np.zeros((3, 3))) @ R
+        fe = fe_cantilever(secs, 40, m_tip=a.tip_mass or 0.0, J_uu=J[1, 1], J_nn=J[2, 2], J_un=J[1, 2])
+        feats = ", ".join(f for f, on in (("tip body", a.tip_mass), ("two planes", a.modes_n),
+                                          (f"{len(a.segments)} sections", a.segments)) if on)
+        lines.append(f"| {a.name} | {feats} | {', '.join(f'{x / (2 * math.pi):.3f}' for x in w)} | "
+                     f"{', '.join(f'{x / (2 * math.pi):.3f}' for x in fe[:len(w)])} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(boomsat_cantilever_table())
