@@ -428,6 +428,28 @@ def test_run_time_rules_for_the_new_parameters(all_features_dir):
     mdl.set_params({"J_tip_1_zz": 0.008, "m_tip_1": 1.0, "EI_1_2": 6.0})     # physical: accepted
 
 
+@pytest.mark.parametrize("fn", ["tip_mass_problem", "tip_inertia_problem", "segment_lengths_problem"])
+def test_new_rule_functions_are_used_by_both_paths(all_features_dir, monkeypatch, fn):
+    """One definition (derive.rules) for the file and the run-time check: a probe rule that refuses
+    everything is reported by both (the segment lengths are structure: the file only)."""
+    import tomllib
+
+    from derive import rules
+    from runtime.errors import UsageError
+    from runtime.model import load
+
+    mdl = load(str(all_features_dir))
+    sentinel = f"<probe rule {fn}>"
+    monkeypatch.setattr(rules, fn, lambda *a, **k: sentinel)
+    with pytest.raises(SpecError, match=sentinel):
+        spacecraft_from_dict(tomllib.loads(ALL_FEATURES), "<probe>")
+    if fn == "segment_lengths_problem":
+        mdl.validate_params()
+    else:
+        with pytest.raises(UsageError, match=sentinel):
+            mdl.validate_params()
+
+
 def test_old_file_output_is_bit_identical(tmp_path):
     """smallsat_mw (uniform one-plane beams only) generates exactly the committed files."""
     from derive.emit import pipeline

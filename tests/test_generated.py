@@ -157,7 +157,7 @@ def test_manifest_matches_model(name, models):
                                  "nv": len(model.velocities), "ny": len(model.outputs)}
     assert [(d["name"], d["kind"]) for d in man["structure"]["devices"]] == [(d.name, d.kind) for d in sc.devices]
     assert [(a["name"], a["modes"]) for a in man["structure"]["appendages"]] == \
-        [(a.name, a.modes) for a in sc.appendages]
+        [(a.name, a.modes + a.modes_n) for a in sc.appendages]          # both bending planes (issue 10)
     # the initial conditions the runtime reads (it never re-reads the spacecraft file)
     assert man["initial"]["devices"] == [{"index": j, "name": d.name, "kind": d.kind, "delta0": d.delta0,
                                           "omega_swr": d.omega_swr} for j, d in enumerate(sc.devices, 1)]

@@ -288,7 +288,10 @@ def test_rules_accept_edges_and_refuse_beyond():
 
 # ------------------------------------------------------------------------------ one source
 
-RULE_FUNCTIONS = [n for n in rules.__all__ if n.endswith("_problem")]
+#: the issue-10 rules (tip body, stepped sections) need a spacecraft that has them: the same probe
+#: runs in tests/test_appendage_features.py (test_new_rule_functions_are_used_by_both_paths)
+APPENDAGE_RULES = ("tip_mass_problem", "tip_inertia_problem", "segment_lengths_problem")
+RULE_FUNCTIONS = [n for n in rules.__all__ if n.endswith("_problem") and n not in APPENDAGE_RULES]
 
 
 @needs_generated
