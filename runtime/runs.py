@@ -427,38 +427,29 @@ def check_model_size(model: LoadedModel, allow_large: bool = False) -> None:
         raise UsageError(f"{model.name}: {what}: {rule}")
 
 
-def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides: Mapping | None = None,
-             out: Path | str = "reports/simulate", progress=None, method: str = "rk4",
-             inputs: Mapping | Sequence[str] | None = None, inputs_file: str | Path | None = None,
-             interp: str = "hold", max_steps: int = simmod.DEFAULT_MAX_STEPS,
-             max_samples: int = simmod.DEFAULT_MAX_SAMPLES, allow_large: bool = False) -> Summary:
-    """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
+@dataclass
+class RunPlan:
+    """A custom run's set-up, checked (:func:`plan_run`): what :func:`runtime.sim.simulate` takes."""
+    mparams: dict               # model parameters set on the model (validated by its rules)
+    lparams: dict               # law parameters
+    initial: dict               # LoadedModel.initial_state keywords
+    x0: np.ndarray
+    t_final: float
+    method: str
+    dt: float
+    t_out: float
+    tol: dict                   # rtol / atol, when given
+    sched: object               # runtime.inputs schedule or None
 
-    ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
-    ``EI_1``), law parameters (:mod:`runtime.sim`, e.g. ``k0``, ``t_man``, ``q_f_0``), initial
-    conditions (``q0_0..q0_3``, ``omega0_x``, ``delta0_1`` (rad) ..., default: the attitude
-    of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
-    step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
-    sampled every dt and held).  Unknown names are errors (UsageError).
-    ``inputs`` (name -> value, or "NAME=VALUE" items) are constant open-loop inputs and
-    ``inputs_file`` a CSV table of inputs against time (``interp`` 'hold' or 'linear'), added
-    to the law's inputs (rules: :mod:`runtime.inputs`).
-    Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots), which must be new,
-    empty or flexmex output (runtime.fileio); checked, with the model's size and the run's cost
-    (``max_steps``, ``max_samples``, see runtime.sim), before anything runs.  A run that stops
-    early still writes the samples up to that time and the state reached (summary.json
-    ``failure``, trajectory.npz ``t_fail``, ``x_fail``) and raises SimulationFailed.
-    """
-    from . import plots
 
-    if law not in simmod.LAWS:
-        raise UsageError(f"unknown law {law!r} (one of {', '.join(simmod.LAWS)})")
-    model = load(spacecraft)
-    check_model_size(model, allow_large)
-    d = Path(out) / f"{model.name}_{law}"
-    prob = output_dir_problem(d)
-    if prob:
-        raise UsageError(prob)
+def plan_run(model: LoadedModel, law: str, t_final: float | None = None, overrides: Mapping | None = None,
+             method: str = "rk4", inputs: Mapping | Sequence[str] | None = None,
+             inputs_file: str | Path | None = None, interp: str = "hold",
+             max_steps: int = simmod.DEFAULT_MAX_STEPS) -> RunPlan:
+    """Sort ``overrides`` into model parameters (set on ``model``, validated by the rules of
+    derive.rules), law parameters, initial conditions and run keys, and build the initial
+    state -- the checks :func:`simulate` applies before it flies (UsageError naming the key
+    and the rule).  Shared with the Monte Carlo sweeps (runtime/sweep/)."""
     overrides = dict(overrides or {})
     mparams, lparams, init, runkw = {}, {}, {}, {}
     n_g, n_s, n_m = len(model.gimballed), len(model.free_spin), sum(model.modes)
@@ -541,6 +532,45 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
         raise UsageError(f"{', '.join(tol)}: for --method dp54 or cvodes (rk4 takes dt)")
     if method == "dp54" and "dt" in runkw:
         raise UsageError("dt: for --method rk4 or cvodes (dp54 takes rtol/atol; t_out sets the samples)")
+    return RunPlan(mparams, lparams, kw, x0, t_final, method, dt, t_out, tol, sched)
+
+
+def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides: Mapping | None = None,
+             out: Path | str = "reports/simulate", progress=None, method: str = "rk4",
+             inputs: Mapping | Sequence[str] | None = None, inputs_file: str | Path | None = None,
+             interp: str = "hold", max_steps: int = simmod.DEFAULT_MAX_STEPS,
+             max_samples: int = simmod.DEFAULT_MAX_SAMPLES, allow_large: bool = False) -> Summary:
+    """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
+
+    ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
+    ``EI_1``), law parameters (:mod:`runtime.sim`, e.g. ``k0``, ``t_man``, ``q_f_0``), initial
+    conditions (``q0_0..q0_3``, ``omega0_x``, ``delta0_1`` (rad) ..., default: the attitude
+    of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
+    step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
+    sampled every dt and held).  Unknown names are errors (UsageError).
+    ``inputs`` (name -> value, or "NAME=VALUE" items) are constant open-loop inputs and
+    ``inputs_file`` a CSV table of inputs against time (``interp`` 'hold' or 'linear'), added
+    to the law's inputs (rules: :mod:`runtime.inputs`).
+    Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots), which must be new,
+    empty or flexmex output (runtime.fileio); checked, with the model's size and the run's cost
+    (``max_steps``, ``max_samples``, see runtime.sim), before anything runs.  A run that stops
+    early still writes the samples up to that time and the state reached (summary.json
+    ``failure``, trajectory.npz ``t_fail``, ``x_fail``) and raises SimulationFailed.
+    """
+    from . import plots
+
+    if law not in simmod.LAWS:
+        raise UsageError(f"unknown law {law!r} (one of {', '.join(simmod.LAWS)})")
+    model = load(spacecraft)
+    check_model_size(model, allow_large)
+    d = Path(out) / f"{model.name}_{law}"
+    prob = output_dir_problem(d)
+    if prob:
+        raise UsageError(prob)
+    pl = plan_run(model, law, t_final, overrides, method=method, inputs=inputs, inputs_file=inputs_file,
+                  interp=interp, max_steps=max_steps)
+    mparams, lparams, kw, x0, t_final, method = pl.mparams, pl.lparams, pl.initial, pl.x0, pl.t_final, pl.method
+    sched, dt, t_out, tol = pl.sched, pl.dt, pl.t_out, pl.tol
     failure = None
     try:
         r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
