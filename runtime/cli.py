@@ -9,6 +9,8 @@
                      [--max-steps N] [--max-samples N] [--allow-large]
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
+    flexmex sweep STUDY.toml [--samples N] [--scheduler ADDRESS] [--out DIR] [--workers N] [--only INDEX]
+                                                       a Monte Carlo campaign / gain sweep on Dask (runtime/sweep/)
 
 Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
 finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter, scenario or
@@ -159,6 +161,28 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_sweep(args) -> int:
+    """A Monte Carlo campaign / gain sweep of a study file on Dask (runtime/sweep/)."""
+    from runtime.sweep import campaign
+
+    if args.only is not None:
+        res = campaign.run(args.study, samples=args.samples, only=args.only)
+        row = res["only"]
+        print(f"sample {row['sample']} (replicate {row['replicate']}, grid point {row['grid_point']}): "
+              f"{row['status']}{': ' + row['message'] if row['message'] else ''}")
+        for k, v in row.items():
+            if k not in ("sample", "replicate", "grid_point", "status", "message", "wall_s") and v is not None:
+                print(f"  {k:44s} {v!r}" if isinstance(v, float) else f"  {k:44s} {v}")
+        print(f"replay with simulate: {res['replay']['simulate']}")
+        return 0
+    s = campaign.run(args.study, samples=args.samples, scheduler=args.scheduler, out=args.out,
+                     workers=args.workers, quiet=args.quiet, batch=args.batch)
+    c = s["status"]
+    print(f"{s['spacecraft']} / {s['law']}: {s['rows']} samples ({s['ran']} run now): {c['ok']} ok, "
+          f"{c['rejected']} rejected, {c['failed']} failed; wrote {s['out']}/results.parquet, summary.md, summary.json")
+    return 0
+
+
 def _write_atomic(path: Path, text: str) -> None:
     from runtime.fileio import atomic_write_text
 
@@ -269,6 +293,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_reproduce)
+
+    p = sub.add_parser("sweep", help="a Monte Carlo campaign / gain sweep of a study file on Dask")
+    p.add_argument("study", metavar="STUDY.toml")
+    p.add_argument("--samples", type=_positive_int, default=None, help="samples per grid point (overrides the file)")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="an existing Dask scheduler (tcp://host:8786); default: an embedded local cluster")
+    p.add_argument("--workers", type=_positive_int, default=None,
+                   help="worker processes of the embedded cluster (default: one per core)")
+    p.add_argument("--batch", type=_positive_int, default=None, help="samples per Dask task (default: chosen)")
+    p.add_argument("--out", default=None, help="results directory (default reports/sweep/<study name>); "
+                                               "re-running into it resumes")
+    p.add_argument("--only", type=int, default=None, metavar="INDEX",
+                   help="run sample INDEX alone in this process and print it (nothing is written)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("run", help="the main job")
     p.add_argument("--out", default="reports")

@@ -97,7 +97,7 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     h_c = np.stack([r.output(f"h_c_{a}") for a in "xyz"], axis=1)
     h = np.stack([r.state(f"h_{a}") for a in "xyz"], axis=1)
     # inertial components R(q) h = C_bi(q)^T h
-    C = np.array([lr.quat_dcm(qq) for qq in qn])
+    C = _quat_dcms(qn)                              # lr.quat_dcm of every row, vectorized
     h_in = np.einsum("nji,nj->ni", C, h)
     s = {"t": t, "q": qn, "q_norm": q_norm, "att_err_deg": err, "omega_deg_s": np.degrees(omega),
          "omega_norm_deg_s": np.degrees(np.linalg.norm(omega, axis=1)), "h_c": h_c,
@@ -156,6 +156,24 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     s["S_law"] = aux[:, 6:9]
     s["alpha"] = aux[:, 18]
     return s
+
+
+def _quat_dcms(q: np.ndarray) -> np.ndarray:
+    """C_bi(q) of eq. 366 for each row of q (n x 4): the formula of laws_ref.quat_dcm,
+    (q0^2 - e.e) 1 + 2 e e^T - 2 q0 e^x, on all rows at once."""
+    q0, e = q[:, 0], q[:, 1:]
+    C = 2.0 * e[:, :, None] * e[:, None, :]
+    d = q0 ** 2 - np.einsum("ni,ni->n", e, e)
+    for i in range(3):
+        C[:, i, i] += d
+    w = 2.0 * q0
+    C[:, 0, 1] += w * e[:, 2]
+    C[:, 0, 2] -= w * e[:, 1]
+    C[:, 1, 0] -= w * e[:, 2]
+    C[:, 1, 2] += w * e[:, 0]
+    C[:, 2, 0] += w * e[:, 1]
+    C[:, 2, 1] -= w * e[:, 0]
+    return C
 
 
 def _three_singular_values(S: np.ndarray) -> np.ndarray:
