@@ -171,7 +171,7 @@ def cmd_sweep(args) -> int:
         print(f"sample {row['sample']} (replicate {row['replicate']}, grid point {row['grid_point']}): "
               f"{row['status']}{': ' + row['message'] if row['message'] else ''}")
         for k, v in row.items():
-            if k not in ("sample", "replicate", "grid_point", "status", "message", "wall_s") and v is not None:
+            if k not in ("sample", "replicate", "grid_point", "status", "message", "wall_s") and v not in (None, ""):
                 print(f"  {k:44s} {v!r}" if isinstance(v, float) else f"  {k:44s} {v}")
         print(f"replay with simulate: {res['replay']['simulate']}")
         return 0
