@@ -148,14 +148,31 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     s["l_r"] = aux[:, 0:3]
     s["hc_dot_cmd"] = aux[:, 3:6]
     s["l_p"] = aux[:, 23:26]
-    U = aux[:, 9:18].reshape(-1, 3, 3).copy()
-    for k in range(1, len(U)):                     # SVD signs are arbitrary: keep each column continuous
-        flip = np.einsum("ic,ic->c", U[k], U[k - 1]) < 0
-        U[k][:, flip] *= -1.0
-    s["U"] = U
+    s["U"] = continuous_columns(aux[:, 9:18].reshape(-1, 3, 3))   # SVD signs are arbitrary
     s["S_law"] = aux[:, 6:9]
     s["alpha"] = aux[:, 18]
     return s
+
+
+def continuous_columns(U: np.ndarray) -> np.ndarray:
+    """Flip the sign of column c of U[k] (n x 3 x 3) where it points against column c of the
+    (already flipped) U[k-1] -- the loop ``for k: U[k][:, (U[k] . U[k-1]) < 0] *= -1``, exactly,
+    without a Python step per row: with d_k the column dots of the raw matrices, the sign of
+    row k is s_k = s_(k-1) sign(d_k), restarting at +1 where d_k is 0 or NaN (where the loop's
+    test is false whatever s_(k-1)); a segmented product of +-1, so no rounding differs."""
+    U = np.array(U, dtype=float)
+    n = len(U)
+    if n < 2:
+        return U
+    d = np.einsum("kic,kic->kc", U[1:], U[:-1])
+    g = np.ones((n, U.shape[2]))
+    g[1:][d < 0] = -1.0
+    reset = np.ones((n, U.shape[2]), bool)
+    reset[1:] = ~((d < 0) | (d > 0))
+    C = np.cumprod(g, axis=0)
+    r = np.maximum.accumulate(np.where(reset, np.arange(n)[:, None], 0), axis=0)
+    sgn = C / np.take_along_axis(C, r, axis=0)
+    return U * sgn[:, None, :]
 
 
 def _quat_dcms(q: np.ndarray) -> np.ndarray:

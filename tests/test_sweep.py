@@ -394,3 +394,44 @@ def test_changed_study_in_the_same_out_is_an_error(base, capsys, tmp_path):
     assert rc == 2
     assert err.startswith(f"flexmex: error: {one}: holds the results of a different study (seed differs")
     assert sorted(p.name for p in (one / "parts").iterdir()) == before
+
+
+@needs_generated
+def test_unreachable_scheduler_is_one_line_and_nothing_written(base, capsys, tmp_path):
+    s, _ = base
+    with socket.socket() as sk:
+        sk.bind(("127.0.0.1", 0))
+        port = sk.getsockname()[1]                 # closed again: nobody listens there
+    rc, so, err = sweep(capsys, s, "--scheduler", f"tcp://127.0.0.1:{port}", "--out", tmp_path / "o")
+    assert rc == 2
+    assert err.startswith(f"flexmex: error: --scheduler tcp://127.0.0.1:{port}: cannot connect") and err.count("\n") == 1
+    assert not (tmp_path / "o").exists()
+
+
+def test_vectorized_series_helpers_equal_the_loops():
+    """runs.series computes, per sample, the SVD-column continuity and the DCMs without a
+    Python step per row (the per-sample cost of a sweep): the same numbers as the loops
+    (continuity bit for bit, including zero and NaN rows; DCMs to rounding)."""
+    from runtime import laws_ref as lr
+    from runtime import runs
+
+    def loop(U):
+        U = U.copy()
+        for k in range(1, len(U)):
+            flip = np.einsum("ic,ic->c", U[k], U[k - 1]) < 0
+            U[k][:, flip] *= -1.0
+        return U
+
+    rng = np.random.default_rng(0)
+    for trial in range(100):
+        n = int(rng.integers(1, 60))
+        U = rng.standard_normal((n, 3, 3))
+        if trial % 3 == 0:
+            U[rng.integers(0, n, 3)] = 0.0
+        if trial % 5 == 0:
+            U[rng.integers(0, n), :, 1] = np.nan
+        a, b = loop(U), runs.continuous_columns(U)
+        assert np.array_equal(a, b, equal_nan=True) and np.array_equal(np.signbit(a), np.signbit(b))
+    q = rng.standard_normal((50, 4))
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    assert np.allclose(runs._quat_dcms(q), np.array([lr.quat_dcm(x) for x in q]), rtol=0, atol=1e-15)

@@ -130,7 +130,7 @@ def _client(scheduler: str | None, workers: int | None):
 
     if scheduler:
         try:
-            client = Client(scheduler, timeout="20s")
+            client = Client(scheduler, timeout="10s")
         except (OSError, TimeoutError) as e:
             raise UsageError(f"--scheduler {scheduler}: cannot connect: {' '.join(str(e).split())}") from None
         try:
@@ -149,6 +149,7 @@ def run(study_path, samples: int | None = None, scheduler: str | None = None, ou
         workers: int | None = None, quiet: bool = False, only: int | None = None, batch: int | None = None,
         plots: bool = True) -> dict:
     """Run (or resume) the campaign of ``study_path``; returns the summary (summary.py)."""
+    t_start = time.perf_counter()
     study, model, nominal, record, schema = prepare(study_path, samples)
     n = samples or study.samples
     total = study.total(n)
@@ -160,30 +161,47 @@ def run(study_path, samples: int | None = None, scheduler: str | None = None, ou
     out = Path(out) if out is not None else Path("reports/sweep") / Path(study.path).stem
     store = st.Store(out, record, schema)
     store.check()
-    store.open(study.text)
     done = store.done()
     todo = [i for i in range(total) if i not in done]
-    if todo:
-        spec = {**study.spec(), "nominal": nominal, "manifest_sha": record["campaign"]["model_manifest_sha256"]}
-        _execute(spec, todo, total, total - len(todo), store, scheduler, workers, quiet, batch or study.batch)
+    timing = {"prepare_s": time.perf_counter() - t_start}
+    client = cluster = None
+    if todo:                         # connect (or start the cluster) before anything is written
+        t0 = time.perf_counter()
+        client, cluster = _client(scheduler, workers)
+        timing["cluster_start_s"] = time.perf_counter() - t0
+    try:
+        store.open(study.text)
+        if todo:
+            spec = {**study.spec(), "nominal": nominal, "manifest_sha": record["campaign"]["model_manifest_sha256"]}
+            timing.update(_execute(client, spec, todo, total, total - len(todo), store, quiet, batch or study.batch))
+    finally:
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+    t1 = time.perf_counter()
     table = store.read(total)
     store.write_results(table)
     summ = sm.summarize(study, table, {**record, "samples": n}, out, len(model.devices), str(study_path), plots=plots)
+    timing["summary_s"] = time.perf_counter() - t1
     summ["out"] = str(out)
     summ["ran"] = len(todo)
+    summ["timing"] = timing          # this run's wall times (not written: they depend on the machine and its load)
     return summ
 
 
-def _execute(spec, todo, total, done0, store, scheduler, workers, quiet, batch) -> None:
+def _execute(client, spec, todo, total, done0, store, quiet, batch) -> dict:
+    """Run ``todo`` on the cluster of ``client``, one part file per finished batch; returns
+    the wall time of the samples, the worker count and the batch size."""
     from dask.distributed import as_completed
 
     from .worker import run_batch
 
-    client, cluster = _client(scheduler, workers)
+    t1 = time.perf_counter()
     prog = Progress(total, done0, quiet)
     try:
         nw = max(1, len(client.scheduler_info().get("workers", {})))
-        size = batch or max(1, min(50, math.ceil(len(todo) / (4 * nw))))
+        size = batch or max(1, min(50, math.ceil(len(todo) / (16 * nw))))     # ~16 tasks per worker: balanced ends
         chunks = [todo[k:k + size] for k in range(0, len(todo), size)]
         futs = [client.submit(run_batch, spec, ch, pure=False) for ch in chunks]
         for fut in as_completed(futs):
@@ -194,11 +212,10 @@ def _execute(spec, todo, total, done0, store, scheduler, workers, quiet, batch) 
             store.write_part(rows)
             prog.update(rows)
             _maybe_stop_for_test(store)
+        t2 = time.perf_counter()
     finally:
         prog.close()
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    return {"samples_s": t2 - t1, "workers": nw, "batch": size}
 
 
 def _maybe_stop_for_test(store) -> None:

@@ -140,11 +140,8 @@ def summarize(study, table: pa.Table, record: dict, out: Path, n_dev: int, study
         if not np.any(np.isfinite(v[okmask])) and c != "time_to_1deg_s":
             continue
         key = np.where(np.isfinite(v), v, np.inf if direction == "max" else -np.inf)   # missing: never settled
-        key = np.where(okmask, key, np.nan)
         cand = [k for k in range(len(v)) if okmask[k]]
         cand.sort(key=lambda k: (-key[k] if direction == "max" else key[k], samples[k]))
-        if not any(np.isfinite(v[k]) for k in cand) and all(not np.isfinite(v[k]) for k in cand):
-            pass
         worst[c] = [{"sample": int(samples[k]), "value": (float(v[k]) if np.isfinite(v[k]) else None),
                      **replay_commands(study, rows[k], n_dev, study_cmd_path)} for k in cand[:N_WORST]]
         rk = []
