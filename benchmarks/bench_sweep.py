@@ -18,6 +18,11 @@ dispersed (5 %, 3 %).  Measured side by side in one run, all on this machine's c
 4. the same through a real ``dask scheduler`` + ``dask worker`` (1 process) on localhost: the
    per-sample overhead of a remote worker = (wall per sample remote - embedded 1 worker).
 
+``--overhead-only`` measures just the per-sample overhead with short flights (2 s of the same
+maneuver, ~10 ms of work each, so that the load of a shared machine hides less of it): the
+same samples in this process (worker.run_sample in a loop), on the embedded 1-worker cluster
+and through a real scheduler + worker.
+
 Goals (issue 12): 3 within 20 % of 1 (throughput), speed-up 1 -> 2 workers >= 1.8x.
 """
 from __future__ import annotations
@@ -143,13 +148,39 @@ def remote_sweep(study: Path, out: Path) -> dict:
                 p.kill()
 
 
+def overhead(n: int, batch: int) -> None:
+    from runtime.sweep import campaign
+
+    with tempfile.TemporaryDirectory(prefix="flexmex-bench-sweep-") as d:
+        d = Path(d)
+        st = d / "short.toml"
+        st.write_text(STUDY.format(n=n, batch=batch).replace("t_final = 600.0", "t_final = 2.0")
+                      .replace("t_man = 500.0", "t_man = 1.5"))
+        campaign.prepare(st)
+        w_loop = _sample_loop(str(st), list(range(n)))
+        t_l = sweep(st, d / "l")["samples_s"]
+        t_r = remote_sweep(st, d / "r")["samples_s"]
+    print(f"\nper-sample overhead, {n} samples of a 2 s flight, batches of {batch}, 1 worker; load average "
+          f"{os.getloadavg()[0]:.2f}:")
+    print("| run | wall s | ms per sample | overhead vs the loop, ms per sample |")
+    print("|---|---:|---:|---:|")
+    for label, w in (("worker.run_sample looped in one process", w_loop), ("embedded LocalCluster, 1 worker", t_l),
+                     ("dask scheduler + dask worker on localhost", t_r)):
+        print(f"| {label} | {w:.2f} | {1e3 * w / n:.2f} | {1e3 * (w - w_loop) / n:.2f} |")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--samples", type=int, default=1000)
     ap.add_argument("--remote-samples", type=int, default=200,
                     help="samples of the remote-worker and the 1-worker embedded comparison of it")
     ap.add_argument("--batch", type=int, default=25)
+    ap.add_argument("--overhead-only", action="store_true", help="only the per-sample overhead (short flights)")
+    ap.add_argument("--overhead-samples", type=int, default=400)
     a = ap.parse_args()
+    if a.overhead_only:
+        overhead(a.overhead_samples, a.batch)
+        return 0
     ncore = os.cpu_count() or 1
     N, NR = a.samples, a.remote_samples
     print(f"# bench_sweep: {N} samples of the smallsat_mw 600 s SPM maneuver; {ncore} cores; "

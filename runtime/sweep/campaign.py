@@ -141,7 +141,7 @@ def _client(scheduler: str | None, workers: int | None):
         return client, None
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                           silence_logs=logging.ERROR, scheduler_port=0)
+                           silence_logs=logging.CRITICAL, scheduler_port=0)   # no worker tracebacks at shutdown
     return Client(cluster), cluster
 
 
