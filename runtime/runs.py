@@ -97,7 +97,7 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     h_c = np.stack([r.output(f"h_c_{a}") for a in "xyz"], axis=1)
     h = np.stack([r.state(f"h_{a}") for a in "xyz"], axis=1)
     # inertial components R(q) h = C_bi(q)^T h
-    C = np.array([lr.quat_dcm(qq) for qq in qn])
+    C = _quat_dcms(qn)                              # lr.quat_dcm of every row, vectorized
     h_in = np.einsum("nji,nj->ni", C, h)
     s = {"t": t, "q": qn, "q_norm": q_norm, "att_err_deg": err, "omega_deg_s": np.degrees(omega),
          "omega_norm_deg_s": np.degrees(np.linalg.norm(omega, axis=1)), "h_c": h_c,
@@ -148,14 +148,49 @@ def series(model: LoadedModel, r: simmod.SimResult, run: Run | None = None) -> d
     s["l_r"] = aux[:, 0:3]
     s["hc_dot_cmd"] = aux[:, 3:6]
     s["l_p"] = aux[:, 23:26]
-    U = aux[:, 9:18].reshape(-1, 3, 3).copy()
-    for k in range(1, len(U)):                     # SVD signs are arbitrary: keep each column continuous
-        flip = np.einsum("ic,ic->c", U[k], U[k - 1]) < 0
-        U[k][:, flip] *= -1.0
-    s["U"] = U
+    s["U"] = continuous_columns(aux[:, 9:18].reshape(-1, 3, 3))   # SVD signs are arbitrary
     s["S_law"] = aux[:, 6:9]
     s["alpha"] = aux[:, 18]
     return s
+
+
+def continuous_columns(U: np.ndarray) -> np.ndarray:
+    """Flip the sign of column c of U[k] (n x 3 x 3) where it points against column c of the
+    (already flipped) U[k-1] -- the loop ``for k: U[k][:, (U[k] . U[k-1]) < 0] *= -1``, exactly,
+    without a Python step per row: with d_k the column dots of the raw matrices, the sign of
+    row k is s_k = s_(k-1) sign(d_k), restarting at +1 where d_k is 0 or NaN (where the loop's
+    test is false whatever s_(k-1)); a segmented product of +-1, so no rounding differs."""
+    U = np.array(U, dtype=float)
+    n = len(U)
+    if n < 2:
+        return U
+    d = np.einsum("kic,kic->kc", U[1:], U[:-1])
+    g = np.ones((n, U.shape[2]))
+    g[1:][d < 0] = -1.0
+    reset = np.ones((n, U.shape[2]), bool)
+    reset[1:] = ~((d < 0) | (d > 0))
+    C = np.cumprod(g, axis=0)
+    r = np.maximum.accumulate(np.where(reset, np.arange(n)[:, None], 0), axis=0)
+    sgn = C / np.take_along_axis(C, r, axis=0)
+    return U * sgn[:, None, :]
+
+
+def _quat_dcms(q: np.ndarray) -> np.ndarray:
+    """C_bi(q) of eq. 366 for each row of q (n x 4): the formula of laws_ref.quat_dcm,
+    (q0^2 - e.e) 1 + 2 e e^T - 2 q0 e^x, on all rows at once."""
+    q0, e = q[:, 0], q[:, 1:]
+    C = 2.0 * e[:, :, None] * e[:, None, :]
+    d = q0 ** 2 - np.einsum("ni,ni->n", e, e)
+    for i in range(3):
+        C[:, i, i] += d
+    w = 2.0 * q0
+    C[:, 0, 1] += w * e[:, 2]
+    C[:, 0, 2] -= w * e[:, 1]
+    C[:, 1, 0] -= w * e[:, 2]
+    C[:, 1, 2] += w * e[:, 0]
+    C[:, 2, 0] += w * e[:, 1]
+    C[:, 2, 1] -= w * e[:, 0]
+    return C
 
 
 def _three_singular_values(S: np.ndarray) -> np.ndarray:
@@ -427,38 +462,29 @@ def check_model_size(model: LoadedModel, allow_large: bool = False) -> None:
         raise UsageError(f"{model.name}: {what}: {rule}")
 
 
-def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides: Mapping | None = None,
-             out: Path | str = "reports/simulate", progress=None, method: str = "rk4",
-             inputs: Mapping | Sequence[str] | None = None, inputs_file: str | Path | None = None,
-             interp: str = "hold", max_steps: int = simmod.DEFAULT_MAX_STEPS,
-             max_samples: int = simmod.DEFAULT_MAX_SAMPLES, allow_large: bool = False) -> Summary:
-    """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
+@dataclass
+class RunPlan:
+    """A custom run's set-up, checked (:func:`plan_run`): what :func:`runtime.sim.simulate` takes."""
+    mparams: dict               # model parameters set on the model (validated by its rules)
+    lparams: dict               # law parameters
+    initial: dict               # LoadedModel.initial_state keywords
+    x0: np.ndarray
+    t_final: float
+    method: str
+    dt: float
+    t_out: float
+    tol: dict                   # rtol / atol, when given
+    sched: object               # runtime.inputs schedule or None
 
-    ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
-    ``EI_1``), law parameters (:mod:`runtime.sim`, e.g. ``k0``, ``t_man``, ``q_f_0``), initial
-    conditions (``q0_0..q0_3``, ``omega0_x``, ``delta0_1`` (rad) ..., default: the attitude
-    of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
-    step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
-    sampled every dt and held).  Unknown names are errors (UsageError).
-    ``inputs`` (name -> value, or "NAME=VALUE" items) are constant open-loop inputs and
-    ``inputs_file`` a CSV table of inputs against time (``interp`` 'hold' or 'linear'), added
-    to the law's inputs (rules: :mod:`runtime.inputs`).
-    Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots), which must be new,
-    empty or flexmex output (runtime.fileio); checked, with the model's size and the run's cost
-    (``max_steps``, ``max_samples``, see runtime.sim), before anything runs.  A run that stops
-    early still writes the samples up to that time and the state reached (summary.json
-    ``failure``, trajectory.npz ``t_fail``, ``x_fail``) and raises SimulationFailed.
-    """
-    from . import plots
 
-    if law not in simmod.LAWS:
-        raise UsageError(f"unknown law {law!r} (one of {', '.join(simmod.LAWS)})")
-    model = load(spacecraft)
-    check_model_size(model, allow_large)
-    d = Path(out) / f"{model.name}_{law}"
-    prob = output_dir_problem(d)
-    if prob:
-        raise UsageError(prob)
+def plan_run(model: LoadedModel, law: str, t_final: float | None = None, overrides: Mapping | None = None,
+             method: str = "rk4", inputs: Mapping | Sequence[str] | None = None,
+             inputs_file: str | Path | None = None, interp: str = "hold",
+             max_steps: int = simmod.DEFAULT_MAX_STEPS) -> RunPlan:
+    """Sort ``overrides`` into model parameters (set on ``model``, validated by the rules of
+    derive.rules), law parameters, initial conditions and run keys, and build the initial
+    state -- the checks :func:`simulate` applies before it flies (UsageError naming the key
+    and the rule).  Shared with the Monte Carlo sweeps (runtime/sweep/)."""
     overrides = dict(overrides or {})
     mparams, lparams, init, runkw = {}, {}, {}, {}
     n_g, n_s, n_m = len(model.gimballed), len(model.free_spin), sum(model.modes)
@@ -541,6 +567,45 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
         raise UsageError(f"{', '.join(tol)}: for --method dp54 or cvodes (rk4 takes dt)")
     if method == "dp54" and "dt" in runkw:
         raise UsageError("dt: for --method rk4 or cvodes (dp54 takes rtol/atol; t_out sets the samples)")
+    return RunPlan(mparams, lparams, kw, x0, t_final, method, dt, t_out, tol, sched)
+
+
+def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides: Mapping | None = None,
+             out: Path | str = "reports/simulate", progress=None, method: str = "rk4",
+             inputs: Mapping | Sequence[str] | None = None, inputs_file: str | Path | None = None,
+             interp: str = "hold", max_steps: int = simmod.DEFAULT_MAX_STEPS,
+             max_samples: int = simmod.DEFAULT_MAX_SAMPLES, allow_large: bool = False) -> Summary:
+    """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
+
+    ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
+    ``EI_1``), law parameters (:mod:`runtime.sim`, e.g. ``k0``, ``t_man``, ``q_f_0``), initial
+    conditions (``q0_0..q0_3``, ``omega0_x``, ``delta0_1`` (rad) ..., default: the attitude
+    of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
+    step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
+    sampled every dt and held).  Unknown names are errors (UsageError).
+    ``inputs`` (name -> value, or "NAME=VALUE" items) are constant open-loop inputs and
+    ``inputs_file`` a CSV table of inputs against time (``interp`` 'hold' or 'linear'), added
+    to the law's inputs (rules: :mod:`runtime.inputs`).
+    Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots), which must be new,
+    empty or flexmex output (runtime.fileio); checked, with the model's size and the run's cost
+    (``max_steps``, ``max_samples``, see runtime.sim), before anything runs.  A run that stops
+    early still writes the samples up to that time and the state reached (summary.json
+    ``failure``, trajectory.npz ``t_fail``, ``x_fail``) and raises SimulationFailed.
+    """
+    from . import plots
+
+    if law not in simmod.LAWS:
+        raise UsageError(f"unknown law {law!r} (one of {', '.join(simmod.LAWS)})")
+    model = load(spacecraft)
+    check_model_size(model, allow_large)
+    d = Path(out) / f"{model.name}_{law}"
+    prob = output_dir_problem(d)
+    if prob:
+        raise UsageError(prob)
+    pl = plan_run(model, law, t_final, overrides, method=method, inputs=inputs, inputs_file=inputs_file,
+                  interp=interp, max_steps=max_steps)
+    mparams, lparams, kw, x0, t_final, method = pl.mparams, pl.lparams, pl.initial, pl.x0, pl.t_final, pl.method
+    sched, dt, t_out, tol = pl.sched, pl.dt, pl.t_out, pl.tol
     failure = None
     try:
         r = simmod.simulate(model, law, lparams, x0, t_final, dt=None if method == "dp54" else dt, t_out=t_out,
