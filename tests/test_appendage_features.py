@@ -462,6 +462,135 @@ def test_old_file_output_is_bit_identical(tmp_path):
     assert mismatch == [] and errors == []
 
 
+# ------------------------------------------------------------------ flexmex modes boomsat
+
+def ritz_cantilever(a, n_gauss=24) -> np.ndarray:
+    """The clamped-hub frequencies (Hz) of a spacecraft-file appendage in the manifest's basis,
+    built here from the file and derive.modes' shape functions alone (not from the derivation):
+    deflection w_p(x) = sum_k phi_k(x/l) nu_{p,k} in each plane p (u first, then n),
+    T = 1/2 int rho |w_dot|^2 dx + 1/2 m_tip |w_dot(l)|^2 + 1/2 theta_dot.J.theta_dot with the tip
+    section's rotation theta = w_u'(l) n - w_n'(l) u, V = 1/2 int EI_p (w_p'')^2 dx; Gauss-Legendre
+    quadrature per section (exact to rounding for these smooth shapes)."""
+    from derive.modes import phi, phi_d, phi_dd
+
+    L = a.length
+    secs = [(s.length, s.rho, s.EI, s.EI_n) for s in a.segments] or [(L, a.rho, a.EI, a.EI_n)]
+    planes = [(0, a.modes)] + ([(1, a.modes_n)] if a.modes_n else [])
+    idx = [(p, k) for p, m in planes for k in range(1, m + 1)]
+    n = len(idx)
+    M, K = np.zeros((n, n)), np.zeros((n, n))
+    g, wg = np.polynomial.legendre.leggauss(n_gauss)
+    x0 = 0.0
+    for length, rho, ei, ei_n in secs:
+        xa, xb = x0 / L, (x0 + length) / L
+        xi = 0.5 * (xb - xa) * g + 0.5 * (xa + xb)
+        w = 0.5 * (xb - xa) * wg
+        for r, (p, i) in enumerate(idx):
+            for c, (q, j) in enumerate(idx):
+                if p != q:
+                    continue
+                M[r, c] += rho * L * np.sum(w * phi(i, xi) * phi(j, xi))
+                K[r, c] += (ei if p == 0 else ei_n) / L**3 * np.sum(w * phi_dd(i, xi) * phi_dd(j, xi))
+        x0 += length
+    if a.tip_mass is not None:
+        e = np.array(a.direction) / L
+        nn = np.array(a.normal)
+        u = np.cross(nn, e)
+        J = np.array(a.tip_inertia)
+        rot = {0: nn, 1: -u}                   # d theta / d w_p'
+        for r, (p, i) in enumerate(idx):
+            for c, (q, j) in enumerate(idx):
+                M[r, c] += (a.tip_mass * phi(i, 1.0) * phi(j, 1.0) if p == q else 0.0) + \
+                    rot[p] @ J @ rot[q] * phi_d(i, 1.0) * phi_d(j, 1.0) / L**2
+    return np.sqrt(np.sort(scipy.linalg.eigh(K, M, eigvals_only=True))) / (2 * math.pi)
+
+
+@pytest.fixture(scope="module")
+def boomsat():
+    from derive.spec import load_spacecraft
+    from runtime.linear import access
+
+    return access.open_model("boomsat"), load_spacecraft(REPO / "configs" / "boomsat.toml")
+
+
+def test_boomsat_modes_clamped_hub_and_free_floating(boomsat):
+    """flexmex modes on the generated boomsat (tip body, two planes, stepped sections):
+
+    * its clamped-hub frequencies are the appendage-only Ritz problem built here from the file
+      (ritz_cantilever) and lie above the finite elements (a Ritz basis bounds from above:
+      0.14 % for the tip-loaded mag_boom, 1.3 % and 5.3 % for the stepped antenna_boom);
+    * with the rotors stopped (no gyroscopic coupling), the free-floating flexible frequencies
+      lie above the clamped-hub ones (clamping the hub and the gimbals adds constraints: f_k >=
+      c_k, Rayleigh's constraint theorem, all appendages pooled) and tend to them as the hub's
+      mass and inertia grow;
+    * every mode's strain shares sum to 1 and a two-plane appendage's planes to its share."""
+    from runtime.linear import equilibrium, modal
+
+    gm, sc = boomsat
+    res = modal.analyse(gm, equilibrium.default_state(gm))
+    for c, a in zip(res["clamped_hub"], sc.appendages):
+        ref = ritz_cantilever(a)
+        np.testing.assert_allclose(c["frequencies_hz"], ref, rtol=1e-9, err_msg=a.name)
+        secs = [(s.length, s.rho, s.EI, s.EI_n) for s in a.segments] or [(a.length, a.rho, a.EI, a.EI_n)]
+        e, nn = np.array(a.direction) / a.length, np.array(a.normal)
+        R = np.column_stack([e, np.cross(nn, e), nn])
+        J = R.T @ np.array(a.tip_inertia if a.tip_inertia else np.zeros((3, 3))) @ R
+        fe = fe_cantilever(secs, 30, m_tip=a.tip_mass or 0.0, J_uu=J[1, 1], J_nn=J[2, 2], J_un=J[1, 2])
+        # from above; the uniform array_mast's basis is its exact eigenfunctions, equal to the
+        # finite elements within their own error (4e-7 observed with 30 elements per section)
+        assert np.all(ref >= fe[:len(ref)] / (2 * math.pi) * (1 - 4e-5)), a.name
+    for m in res["modes"]:
+        assert abs(sum(m["shares"].values()) - 1.0) < 1e-12
+        assert set(m["plane_shares"]) == {"mag_boom", "array_mast"}
+        for g, d in m["plane_shares"].items():
+            assert list(d) == ["u", "n"] and abs(sum(d.values()) - m["shares"][g]) < 1e-12
+    n_elastic = sum(len(a["states"]) for a in gm.appendages())
+    assert len(res["modes"]) == n_elastic + 3           # + the three CMGs' gyroscopic modes (h_swr = 7.2)
+
+    names = gm.names("parameters")
+    p = gm.default_params()
+    p[[names.index(f"omega_swr_{j}") for j in (1, 2, 3)]] = 0.0
+    clamped = np.sort([f for c in res["clamped_hub"] for f in c["frequencies_hz"]])
+    for scale, rtol in ((1.0, None), (1e6, 1e-5)):
+        q = p.copy()
+        q[[names.index(k) for k in ("m", "I_xx", "I_yy", "I_zz")]] *= scale
+        r = modal.analyse(gm, equilibrium.default_state(gm, q), q)
+        f = np.array([m["frequency_hz"] for m in r["modes"]])
+        assert len(f) == n_elastic and not r["unstable"]
+        assert np.all(f >= clamped * (1 - 1e-9)), (scale, f, clamped)
+        if rtol:
+            np.testing.assert_allclose(f, clamped, rtol=rtol)
+        else:
+            assert f[0] > clamped[0] * 1.01                # the light hub swings: visibly above
+
+
+def test_boomsat_modes_cli_plots_each_plane(boomsat, tmp_path, capsys):
+    """``flexmex modes boomsat --out D`` as a user runs it: exit 0, the table with the per-plane
+    strain, modes.json, and the plot with one panel per appendage and bending plane whose
+    coordinates are the manifest's planes (the n-plane's nu_a_3, nu_a_4 are shapes 1, 2 of
+    that plane, not shapes 3, 4 of one plane); an older manifest without ``planes`` reads the same."""
+    from runtime import cli
+    from runtime.linear import access, writers
+
+    gm, _ = boomsat
+    out = tmp_path / "modes"
+    assert cli.main(["modes", "boomsat", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "| mag_boom strain % (u, n) | array_mast strain % (u, n) | antenna_boom strain % |" in text
+    assert "Clamped-hub (cantilever) frequencies" in text
+    js = json.loads((out / "modes.json").read_text())
+    assert len(js["modes"]) == 13 and "plane_shares" in js["modes"][0]
+    png = (out / "mode_shapes.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
+    panels = [(a["name"], pl["plane"], pl["states"], pl["shapes"]) for a, pl in writers._panels(gm.appendages())]
+    assert panels == [("mag_boom", "u", ["nu_1_1", "nu_1_2"], [1, 2]), ("mag_boom", "n", ["nu_1_3", "nu_1_4"], [1, 2]),
+                      ("array_mast", "u", ["nu_2_1", "nu_2_2"], [1, 2]), ("array_mast", "n", ["nu_2_3", "nu_2_4"], [1, 2]),
+                      ("antenna_boom", "u", ["nu_3_1", "nu_3_2"], [1, 2])]
+    for a in gm.appendages():
+        old = {k: v for k, v in a["row"].items() if k not in ("planes", "basis")}
+        assert access._planes(old, a["states"], a["velocities"]) == access._planes(a["row"], a["states"], a["velocities"])
+
+
 def boomsat_cantilever_table() -> str:
     """The clamped-hub frequencies (Hz) of configs/boomsat.toml's appendages: the derivation's
     (the file's modes) beside the finite-element model above (README's table; not a test:

@@ -105,10 +105,21 @@ def velocity_sources(model) -> list[int | None]:
 def appendage_features(a) -> dict:
     """The issue-10 structure of an appendage (nothing for the seed's uniform one-plane beam):
     modes per plane (the states nu_k_1.. are the u-plane's, then the n-plane's), the section
-    boundaries as fractions of l (structure), whether it carries a tip body."""
+    boundaries as fractions of l (structure), whether it carries a tip body; and what a mode
+    shape needs (runtime.linear's plot): the ``basis`` -- ``clamped_free_uniform``, the uniform
+    clamped-free eigenfunctions phi_k(x/l) of derive.modes (seed eq. 326) over the whole length,
+    in every plane and section -- and the ``planes``, each with its coordinates by manifest name
+    and the basis function number k of each (deflection along the plane's direction
+    w(xi) = sum_k phi_k(xi) nu_k; u = n x r0 / l, then n)."""
     out: dict = {}
     if a.modes_n or a.sections is not None or a.m_tip is not None:
         out["modes_u"], out["modes_n"] = a.modes_u, a.modes_n
+        out["basis"] = "clamped_free_uniform"
+        planes = [("u", "n x r0 / l", 0, a.modes_u), ("n", "n", a.modes_u, a.modes_n)]
+        out["planes"] = [{"plane": pl, "direction": d, "shapes": list(range(1, m + 1)),
+                          "states": [str(s) for s in a.nu[o:o + m]],
+                          "velocities": [str(s) for s in a.mu[o:o + m]]}
+                         for pl, d, o, m in planes if m]
         sc_a = a.sections if a.rho is None else None
         if sc_a is not None:
             xi, edges = 0.0, [0.0]

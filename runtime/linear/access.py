@@ -50,7 +50,9 @@ class Generated:
 
     def appendages(self) -> list[dict]:
         """Per appendage: index, name, and the indices of its own states (modal amplitudes),
-        momenta and velocities, from the manifest (older manifests: the names nu_a_k, mu_a_k)."""
+        momenta and velocities, from the manifest (older manifests: the names nu_a_k, mu_a_k);
+        its ``basis`` and its bending ``planes`` (:func:`_planes`), each with the state and
+        velocity indices of its coordinates."""
         sidx = {n: i for i, n in enumerate(self.states)}
         vidx = {n: i for i, n in enumerate(self.velocities)}
         out = []
@@ -59,12 +61,33 @@ class Generated:
             st = a.get("states") or [f"nu_{k}_{i}" for i in range(1, int(a["modes"]) + 1)]
             ve = a.get("velocities") or [f"mu_{k}_{i}" for i in range(1, int(a["modes"]) + 1)]
             out.append({"index": k, "name": str(a["name"]), "row": a, "states": list(st), "velocities": list(ve),
-                        "state_idx": [sidx[n] for n in st], "velocity_idx": [vidx[n] for n in ve]})
+                        "state_idx": [sidx[n] for n in st], "velocity_idx": [vidx[n] for n in ve],
+                        "basis": str(a.get("basis", "clamped_free_uniform")),
+                        "planes": [dict(pl, state_idx=[sidx[n] for n in pl["states"]],
+                                        velocity_idx=[vidx[n] for n in pl["velocities"]])
+                                   for pl in _planes(a, list(st), list(ve))]})
         return out
 
     def momentum_state_idx(self) -> list[int]:
         """State index of each velocity's conjugate momentum (pbar = Phi vbar + p0), vbar order."""
         return [int(r["state_index"]) for r in self.manifest["momenta"]]
+
+
+def _planes(row: dict, states: list[str], velocities: list[str]) -> list[dict]:
+    """The bending planes of a manifest appendage row: its ``planes`` (issue-10 appendages:
+    [{"plane", "direction", "shapes", "states", "velocities"}], the basis function number k of
+    each coordinate in ``shapes``); else, from ``modes_u``/``modes_n`` (the u-plane's
+    coordinates first, then the n-plane's) or, for the seed's uniform one-plane beam, one plane
+    u with shapes 1..modes."""
+    if row.get("planes"):
+        return [{"plane": str(p["plane"]), "direction": str(p.get("direction", "")),
+                 "shapes": [int(k) for k in p["shapes"]], "states": [str(n) for n in p["states"]],
+                 "velocities": [str(n) for n in p["velocities"]]} for p in row["planes"]]
+    mu_ = int(row.get("modes_u", len(states)))
+    mn = int(row.get("modes_n", 0))
+    out = [("u", "n x r0 / l", 0, mu_), ("n", "n", mu_, mn)]
+    return [{"plane": pl, "direction": d, "shapes": list(range(1, m + 1)), "states": states[o:o + m],
+             "velocities": velocities[o:o + m]} for pl, d, o, m in out if m]
 
 
 def _load_functions(path: Path) -> dict:

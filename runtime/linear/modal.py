@@ -22,6 +22,10 @@ are therefore taken in the appendages' own coordinates (listed by the manifest):
 * ``shares[a]``: the strain-energy fraction V_a / V of appendage a, V_a = 1/2 Re(dx_a^* (K dx)_a),
   K the Hessian of the strain energy (AD of ``energy``): where the mode stores its elastic
   energy (the shares add up to 1);
+* ``plane_shares[a][plane]`` (appendages that bend in two planes): the same fraction split by
+  the plane's own coordinates (the manifest's ``planes``): they add up to the appendage's share,
+  and since V has no u-n coupling (each plane's curvature with its own EI) each is the plane's
+  own strain energy;
 * ``kinetic_hub``: the hub's own kinetic energy, 1/2 m |dv|^2 + Re(dv^* (domega x c)) +
   1/2 domega^* I domega (the hub parameters m, c, I of the manifest: the hub alone, seed eq. 2),
   over the mode's kinetic energy 1/2 dvbar^* Phi dvbar: how much the hub swings in the mode;
@@ -32,6 +36,8 @@ Clamped hub.  With the hub held fixed (omega = v = 0, the gimbals locked), appen
 its own coordinates only: M_a = Phi[mu_a, mu_a] (its modal-rate block of Phi), K_a = K[nu_a, nu_a],
 and its cantilever frequencies are sqrt(eig(K_a, M_a)) / 2 pi -- for the uniform beam with
 the exact clamped-free shapes exactly beta_i^2 sqrt(EI / (rho l^4)) / 2 pi (seed eq. 329).
+For the issue-10 appendages the same blocks hold the tip body and the sections (the Ritz
+problem of the clamped-free beam in the manifest's basis, both planes together).
 """
 from __future__ import annotations
 
@@ -91,7 +97,7 @@ def groups(gm: Generated) -> list[dict]:
         out.append({"name": "devices", "kind": "devices", "velocity_idx": dev, "state_idx": []})
     for a in apps:
         out.append({"name": a["name"], "kind": "appendage", "index": a["index"],
-                    "velocity_idx": a["velocity_idx"], "state_idx": a["state_idx"]})
+                    "velocity_idx": a["velocity_idx"], "state_idx": a["state_idx"], "planes": a["planes"]})
     return out
 
 
@@ -135,6 +141,9 @@ def analyse(gm: Generated, x0, p=None, ss: StateSpace | None = None) -> dict:
         Vg = {g["name"]: 0.5 * float(np.real(np.vdot(dx[g["state_idx"]], Kx[g["state_idx"]])))
               for g in grp if g["kind"] == "appendage"}
         Vt = sum(Vg.values())
+        Vp = {g["name"]: {pl["plane"]: 0.5 * float(np.real(np.vdot(dx[pl["state_idx"]], Kx[pl["state_idx"]])))
+                          for pl in g["planes"]}
+              for g in grp if g["kind"] == "appendage" and len(g["planes"]) > 1}
         Tt = 0.5 * float(np.real(np.vdot(dv, Phi @ dv)))
         w, vl = dv[[vidx[f"omega_{a}"] for a in "xyz"]], dv[[vidx[f"v_{a}"] for a in "xyz"]]
         Th = 0.5 * m_h * float(np.real(np.vdot(vl, vl))) + float(np.real(np.vdot(vl, np.cross(w, c_h)))) \
@@ -147,6 +156,8 @@ def analyse(gm: Generated, x0, p=None, ss: StateSpace | None = None) -> dict:
         modes.append({"frequency_hz": om / (2 * math.pi), "period_s": 2 * math.pi / om,
                       "eigenvalue": [float(lam[k].real), om],
                       "shares": {n: (v / Vt if Vt > 0 else 0.0) for n, v in Vg.items()},
+                      **({"plane_shares": {n: {pl: (v / Vt if Vt > 0 else 0.0) for pl, v in d.items()}
+                                           for n, d in Vp.items()}} if Vp else {}),
                       "kinetic_hub": Th / Tt if Tt > 0 else 0.0,
                       "kinetic_elastic": {n: (v / Tt if Tt > 0 else 0.0) for n, v in Te.items()}})
         vectors.append(dx)

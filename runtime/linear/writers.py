@@ -94,18 +94,25 @@ def _pct(v: float) -> str:
 def modes_table(res: dict) -> str:
     """The Markdown tables: free-floating modes with their shares, then the clamped-hub frequencies."""
     groups = [g for g in res["groups"] if g not in ("hub", "devices")]
+    planes = {}                          # two-plane appendages: their planes, in manifest order
+    for m in res["modes"]:
+        for g, d in m.get("plane_shares", {}).items():
+            planes.setdefault(g, list(d))
     lines = [f"Modes of the free-floating {res['spacecraft']} at rest "
              f"(gyroscopic coupling of the spinning rotors included; {res['rigid_zero_eigenvalues']} rigid "
              f"zero eigenvalues not listed).  strain %: the appendage's share of the mode's strain energy; "
-             f"hub KE %: the hub's own share of the mode's kinetic energy", ""]
-    head = (["mode", "f (Hz)", "period (s)"] + [f"{g} strain %" for g in groups] +
+             f"hub KE %: the hub's own share of the mode's kinetic energy"
+             + ("; (u, n): the strain % per bending plane" if planes else ""), ""]
+    head = (["mode", "f (Hz)", "period (s)"] +
+            [f"{g} strain %" + (f" ({', '.join(planes[g])})" if g in planes else "") for g in groups] +
             ["hub KE %", "clamped-hub f of the dominant appendage (Hz)"])
     lines.append("| " + " | ".join(head) + " |")
     lines.append("|" + "|".join(["---"] * len(head)) + "|")
     for i, m in enumerate(res["modes"], 1):
         near = m.get("nearest_clamped_hz")
         cells = [str(i), f"{m['frequency_hz']:.6g}", f"{m['period_s']:.4g}"] + \
-            [_pct(m["shares"][g]) for g in groups] + [_pct(m["kinetic_hub"])] + \
+            [_pct(m["shares"][g]) + (" (" + ", ".join(_pct(m["plane_shares"][g][pl]) for pl in planes[g]) + ")"
+                                     if g in planes else "") for g in groups] + [_pct(m["kinetic_hub"])] + \
             [f"{near:.6g} ({m['dominant_appendage']})" if near is not None else "-"]
         lines.append("| " + " | ".join(cells) + " |")
     for u in res.get("unstable", []):
@@ -124,27 +131,25 @@ def modes_table(res: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _shape_groups(app: dict):
-    """Per appendage: {line key: [(state position within the appendage, mode number k)]} for the
-    coordinates named <key>_<k> (nu_1_1, nu_1_2 -> key nu_1); None if the manifest says the
-    appendage uses another basis."""
-    basis = app["row"].get("basis")
-    if basis not in (None, "clamped_free_uniform"):
-        return None
-    out = {}
-    for pos, n in enumerate(app["states"]):
-        key, _, k = n.rpartition("_")
-        if not k.isdigit():
-            return None
-        out.setdefault(key, []).append((pos, int(k)))
-    return out
+BASES = ("clamped_free_uniform",)        # the bases whose shapes the plot knows (derive.modes.phi)
+
+
+def _panels(apps: list[dict]) -> list[tuple[dict, dict]]:
+    """(appendage, plane) per panel of the plot, from the manifest's ``basis`` and ``planes``
+    (runtime.linear.access): one panel per bending plane of every appendage whose basis the
+    plot knows (the uniform clamped-free shapes phi_k(x/l) over the whole length, also for
+    stepped sections)."""
+    return [(a, pl) for a in apps if a["basis"] in BASES for pl in a["planes"]]
 
 
 def plot_mode_shapes(path, gm, res: dict, nmodes: int = 6) -> Path | None:
-    """Deflection along each appendage of the lowest ``nmodes`` modes, w(xi) = sum_k phi_k(xi) dnu_k
-    with the assumed-mode shapes of derive.modes (the clamped-free shapes of seed eq. 326, the
-    basis of the generated uniform beams), one panel per appendage; every mode scaled so that
-    its largest deflection over all appendages is 1 and phased so that it is real there."""
+    """Deflection along each appendage of the lowest ``nmodes`` modes, one panel per appendage
+    and bending plane: w(xi) = sum_k phi_k(xi) dnu_k over the plane's coordinates (the
+    manifest's ``planes``: the basis function number k of each), with the assumed-mode shapes
+    of derive.modes (the clamped-free shapes of seed eq. 326, the basis of the generated beams
+    also for stepped sections, whose boundaries are drawn dotted).  Every mode is scaled so
+    that its largest deflection over all appendages and planes is 1 and phased so that it is
+    real there."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -152,48 +157,43 @@ def plot_mode_shapes(path, gm, res: dict, nmodes: int = 6) -> Path | None:
 
     from derive.modes import phi
 
-    apps = gm.appendages()
-    if not apps or not res["modes"]:
+    panels = _panels(gm.appendages())
+    if not panels or not res["modes"]:
         return None
     xi = np.linspace(0.0, 1.0, 101)
     ms = list(range(min(nmodes, len(res["modes"]))))
-    ncol = min(3, len(apps))
-    nrow = math.ceil(len(apps) / ncol)
+    ncol = min(3, len(panels))
+    nrow = math.ceil(len(panels) / ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.0 * nrow), squeeze=False)
     curves = {}
     for mi in ms:
         dx = res["_vectors"][mi]
-        shapes = {}
-        for a in apps:
-            g = _shape_groups(a)
-            if g is None:
-                continue
-            for key, items in g.items():
-                w = sum(dx[a["state_idx"][pos]] * phi(k, xi) for pos, k in items)
-                shapes[(a["name"], key)] = np.asarray(w, dtype=complex)
-        if not shapes:
-            continue
-        big = max(shapes.values(), key=lambda w: np.abs(w).max())
+        shapes = [np.asarray(sum(dx[j] * phi(k, xi) for j, k in zip(pl["state_idx"], pl["shapes"])), dtype=complex)
+                  for _, pl in panels]
+        big = max(shapes, key=lambda w: np.abs(w).max())
         j = int(np.argmax(np.abs(big)))
         scale = big[j] if abs(big[j]) > 0 else 1.0
-        for k, w in shapes.items():
-            curves[(mi, k)] = np.real(w / scale)
-    for ai, a in enumerate(apps):
-        ax = axes[ai // ncol][ai % ncol]
+        for pi, w in enumerate(shapes):
+            curves[(mi, pi)] = np.real(w / scale)
+    for pi, (a, pl) in enumerate(panels):
+        ax = axes[pi // ncol][pi % ncol]
         length = gm.param(f"l_{a['index']}") or 1.0
         for mi in ms:
-            for (m2, (an, key)), w in curves.items():
-                if m2 == mi and an == a["name"]:
-                    ax.plot(xi * length, w, label=f"mode {mi + 1}: {res['modes'][mi]['frequency_hz']:.4g} Hz"
-                            + (f" ({key})" if len(_shape_groups(a) or {}) > 1 else ""))
-        ax.set_title(a["name"])
+            ax.plot(xi * length, curves[(mi, pi)], color=f"C{mi % 10}",
+                    label=f"mode {mi + 1}: {res['modes'][mi]['frequency_hz']:.4g} Hz")
+        for e in a["row"].get("section_edges_xi", [])[1:-1]:
+            ax.axvline(e * length, color="0.5", lw=0.8, ls=":")
+        title = a["name"] if len(a["planes"]) == 1 else f"{a['name']}, plane {pl['plane']} (along {pl['direction']})"
+        if a["row"].get("tip_body"):
+            title += ", tip body"
+        ax.set_title(title, fontsize=10)
         ax.set_xlabel("distance from the root (m)")
         ax.set_ylabel("elastic deflection (scaled)")
         ax.axhline(0.0, color="0.7", lw=0.5)
         ax.grid(alpha=0.3)
-        if ai == 0:
+        if pi == 0:
             ax.legend(fontsize=7)
-    for k in range(len(apps), nrow * ncol):
+    for k in range(len(panels), nrow * ncol):
         axes[k // ncol][k % ncol].axis("off")
     fig.suptitle(f"{res['spacecraft']}: mode shapes of the free-floating spacecraft")
     fig.tight_layout()
