@@ -105,7 +105,8 @@ class _Printer(C99CodePrinter):
 
     def __init__(self, names: dict):
         # no math_macros: M_PI, M_SQRT2, ... are POSIX, not C99 (number symbols become floats)
-        super().__init__({"precision": 17, "math_macros": {}})
+        # order "none": terms in sympy's canonical argument order (deterministic), not re-sorted
+        super().__init__({"precision": 17, "math_macros": {}, "order": "none"})
         self._names = names
 
     def _print_Pow(self, expr):
@@ -135,21 +136,248 @@ class Code:
 
 def _numbers_as_floats(e):
     """pi, E, ... as 17-digit floats (C99 <math.h> has no M_PI)."""
-    consts = sorted(e.atoms(sp.NumberSymbol), key=sp.default_sort_key)
+    found, seen, stack = set(), set(), [e]
+    while stack:                     # over the DAG: shared subtrees once
+        a = stack.pop()
+        if a in seen:
+            continue
+        seen.add(a)
+        if a.is_NumberSymbol:
+            found.add(a)
+        elif a.args:
+            stack.extend(a.args)
+    consts = sorted(found, key=sp.default_sort_key)
     return e.xreplace({c: sp.Float(c.evalf(30), 17) for c in consts}) if consts else e
+
+
+def _coeff_neg(a) -> bool:
+    """sympy's ``_coeff_isneg``: a negative number, or a product with a negative number first."""
+    if a.is_Number:
+        return bool(a.is_extended_negative)
+    return bool(a.is_Mul and a.args[0].is_Number and a.args[0].is_extended_negative)
+
+
+def count_ops(expr) -> int:
+    """``int(sympy.count_ops(expr))`` for the expressions the emitter prints (sums, products,
+    powers, functions of symbols and numbers), without rebuilding any expression: the same
+    rules (``-x`` one NEG, ``a - b`` one SUB, ``a/b`` one DIV, ``x**-1`` one DIV, ``x**k`` one
+    POW plus the operations of k, a call one operation), read off the arguments.  Statistics
+    only; tests/test_emit_c.py checks it against sympy's on every emitted statement."""
+    n = 0
+    stack = [(expr, False)]          # (expression, negate it first)
+    while stack:
+        a, neg = stack.pop()
+        if a.is_Number:
+            if neg:
+                a = -a
+            if a.is_Rational:
+                if a is not _ONE:
+                    n += (a.p < 0) + (a.q != 1)
+            continue
+        if a.is_Symbol:
+            continue
+        if a.is_Mul:
+            args = list(a.args)
+            if neg:                                  # -a, as sympy evaluates it
+                c = args[0]
+                if c == -1:
+                    args = args[1:]
+                else:
+                    args[0] = -c
+                if len(args) == 1:
+                    stack.append((args[0], False))
+                    continue
+            if args[0].is_Number and args[0].is_extended_negative:
+                n += 1                               # NEG
+                if args[0] == -1:
+                    args = args[1:]
+                else:
+                    args[0] = -args[0]
+            # fraction(): numerator and denominator factors
+            num, den = [], []
+            for f in args:
+                if f.is_Rational:
+                    if f.p != 1:
+                        num.append(sp.Integer(f.p))
+                    if f.q != 1:
+                        den.append(sp.Integer(f.q))
+                elif f.is_Pow and f.args[1].is_extended_negative:
+                    b, e = f.args
+                    den.append(b if e == -1 else sp.Pow(b, -e))
+                else:
+                    num.append(f)
+            num_int = all(f.is_Integer for f in num)
+            if num_int or den:
+                n += 1                               # DIV
+                if num_int:
+                    if den:
+                        stack.append((den[0] if len(den) == 1 else sp.Mul(*den), False))
+                    continue
+                d = den[0] if len(den) == 1 else sp.Mul(*den)
+                if not d.is_Integer:
+                    stack.append((d, False))
+                stack.append((num[0] if len(num) == 1 else sp.Mul(*num), False))
+                continue
+            if len(args) > 1:
+                n += len(args) - 1                   # MUL
+                stack.extend((f, False) for f in args)
+                continue
+            f = args[0]                              # -f: f's own operation (an Add's is not counted)
+            if f.is_Pow or f.is_Function:
+                n += 1
+            stack.extend((t, False) for t in f.args)
+            continue
+        if neg:
+            if a.is_Add:
+                stack.append((sp.Add(*[-t for t in a.args]), False))   # pragma: no cover (cse output)
+                continue
+            n += 1                                   # pragma: no cover
+        if a.is_Add:
+            terms = a.args
+            negs = 0
+            for i, t in enumerate(terms):
+                isn = _coeff_neg(t)
+                negs += isn
+                stack.append((t, isn))
+            n += len(terms) - 1
+            if negs == len(terms):
+                n += 1                               # -x - y: NEG + SUB
+            continue
+        if a.is_Pow:
+            if a.args[1] == -1:
+                n += 1                               # DIV
+                stack.append((a.args[0], False))
+                continue
+            n += 1
+        elif a.is_Function:
+            n += 1
+        stack.extend((t, False) for t in a.args)
+    return n
+
+
+_SE_FUNCS = ("sin", "cos", "tan", "exp", "log", "asin", "acos", "atan", "sinh", "cosh", "tanh")
+
+
+def cse(exprs: list, symbols) -> tuple[list, list]:
+    """Common-subexpression elimination of sympy ``exprs`` by SymEngine's ``cse`` (which
+    scales: sympy's own is quadratic in the program size): ``(replacements, reduced)`` as
+    sympy's ``cse`` returns them, the temporaries named from ``symbols`` in SymEngine's
+    (dependency) order.
+
+    The expressions are translated node by node over their DAG (shared subtrees once) and
+    back: every symbol of the input returns as itself (with its assumptions) and every Float
+    crosses as a placeholder symbol (SymEngine would round it to a double), so the numbers
+    printed are the numbers given.  The result depends only on the expressions (their
+    canonical sympy form) and the pinned SymEngine: not on the hash seed or dict order.
+    """
+    import symengine as se
+
+    fwd: dict = {}
+    back: dict = {}                  # symengine symbol name -> sympy atom
+    se_func = {name: getattr(se, name) for name in _SE_FUNCS}
+
+    def to_se(e):
+        r = fwd.get(e)
+        if r is not None:
+            return r
+        if e.is_Float:
+            r = se.RealDouble(float(e))
+        elif e.is_Symbol:
+            name = f"fmx_cse_in{len(back)}"
+            back[name] = e
+            r = se.Symbol(name)
+        elif e.is_Integer:
+            r = se.Integer(int(e))
+        elif e.is_Rational:
+            r = se.Rational(int(e.p), int(e.q))
+        elif e.is_Add:
+            r = se.Add(*[to_se(a) for a in e.args])
+        elif e.is_Mul:
+            r = se.Mul(*[to_se(a) for a in e.args])
+        elif e.is_Pow:
+            r = se.Pow(to_se(e.args[0]), to_se(e.args[1]))
+        elif isinstance(e, sp.Function) and e.func.__name__ in se_func:
+            r = se_func[e.func.__name__](*[to_se(a) for a in e.args])
+        else:
+            raise ValueError(f"cse: unsupported {e.func.__name__} in {e}")
+        fwd[e] = r
+        return r
+
+    sexprs = [to_se(sp.sympify(e)) for e in exprs]
+    repl, reduced = se.cse(sexprs)
+    from sympy.core.parameters import distribute
+    with distribute(False):
+        return _cse_back(repl, reduced, back, se_func, symbols)
+
+
+def _tidy_sum(terms: list):
+    """A sum from SymEngine (which distributes every number over a sum) with the forms sympy's
+    cse keeps: a number common to all terms up to sign taken out ((a + b)/2, not a/2 + b/2)
+    and a product with an all-negative sum factor written as minus the product with the
+    positive sum (a*(-b - c) + d -> d - a*(b + c): the sign joins the outer sum)."""
+    out = []
+    for t in terms:
+        if t.is_Mul:
+            negsums = [f for f in t.args if f.is_Add and all(_coeff_neg(a) for a in f.args)]
+            if len(negsums) == 1:
+                f = negsums[0]
+                pos = sp.Add(*[-a for a in f.args])
+                t = sp.Mul(sp.S.NegativeOne, *[pos if g is f else g for g in t.args])
+        out.append(t)
+    coefs = [t.as_coeff_Mul()[0] for t in out]
+    c = abs(coefs[0])
+    if c != 1 and c != 0 and all(abs(k) == c and (k.is_Float == c.is_Float) for k in coefs):
+        return sp.Mul(c, sp.Add(*[sp.Mul(k / c, t.as_coeff_Mul()[1]) for k, t in zip(coefs, out)]))
+    return sp.Add(*out)
+
+
+def _cse_back(repl, reduced, back, se_func, symbols):
+    rev: dict = {}
+
+    def to_sp(e):
+        r = rev.get(e)
+        if r is not None:
+            return r
+        t = type(e).__name__
+        if e.is_Symbol:
+            r = back[e.name]
+        elif e.is_Number:
+            r = sp.sympify(e._sympy_())
+        elif t == "Add":
+            r = _tidy_sum([to_sp(a) for a in e.args])
+        elif t == "Mul":
+            r = sp.Mul(*[to_sp(a) for a in e.args])
+        elif t == "Pow":
+            r = sp.Pow(*[to_sp(a) for a in e.args])
+        elif t in se_func:
+            r = getattr(sp, t)(*[to_sp(a) for a in e.args])
+        else:
+            raise ValueError(f"cse: unsupported {t} from SymEngine")  # pragma: no cover
+        rev[e] = r
+        return r
+
+    out = []
+    for tsym, val in repl:
+        v = to_sp(val)
+        name = next(symbols)
+        if tsym.name in back:
+            raise RuntimeError(f"cse: temporary {tsym} clashes with an input")   # pragma: no cover
+        back[tsym.name] = name
+        out.append((name, v))
+    return out, [to_sp(e) for e in reduced]
 
 
 def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code:
     """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``)."""
     exprs = [_numbers_as_floats(sp.sympify(e)) for e in exprs]
-    repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(tmp), optimizations=None, order="canonical")
+    repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
     code = Code()
     for sym, val in repl:
         code.lines.append(f"const double {sym} = {printer.doprint(val)};")
-        code.ops += int(sp.count_ops(val))
+        code.ops += count_ops(val)
     for tgt, val in zip(targets, reduced):
         code.lines.append(f"{tgt} = {printer.doprint(val)};")
-        code.ops += int(sp.count_ops(val))
+        code.ops += count_ops(val)
     used = set()
     for e in exprs:
         used |= {arg_of[s] for s in e.free_symbols if s in arg_of}
@@ -613,7 +841,7 @@ def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool =
     # sympy's own distribution on: cse's rebuilt -(a + b) becomes -a - b; optimizations="basic"
     # measured worse (more instructions) on the shipped models
     with distribute(True):
-        repl, reduced = sp.cse(exprs, symbols=gen, optimizations=None, order="canonical")
+        repl, reduced = cse(exprs, gen)
     nodes = [Stmt(s, v) for s, v in repl] + [Stmt(st_.lhs, e, st_.pivot) for st_, e in zip(stmts, reduced)]
     return _schedule(nodes, outputs_last, nearest)
 
@@ -675,7 +903,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     stores = []
     for nd in order:
         rhs = printer.doprint(nd.expr)
-        code.ops += int(sp.count_ops(nd.expr))
+        code.ops += count_ops(nd.expr)
         if isinstance(nd.lhs, str):
             if not defer_outputs:
                 code.lines.append(f"{nd.lhs} = {rhs};")
@@ -769,9 +997,10 @@ def prepared_split(model, st: Structure) -> Prepared:
     for j in sv.p_pivots:
         (_, ts), = sv.r[j].items()
         key, sign = H.placeholder(H.coef(ts))
-        assert sign == 1 and key in H.placeholders
+        assert sign == 1
         keys.append(key)
     index = {s: k for k, s in enumerate(H.placeholders)}
+    assert all(key in index for key in keys)
     reads = []
     for prog in (rhs, vel):
         r = set()
@@ -860,6 +1089,7 @@ def _build(model, source_path, sha256) -> dict:
     sp_ = prepared_split(model, st)
     H = sp_.hoister
     pd_of = {H.placeholders[c]: k for k, c in enumerate(sp_.pd)}
+    placeholder_set = set(H.placeholders)
     xnames = {s: f"x[{i}]" for i, s in enumerate(xs)}
     xnames.update({s: f"u[{i}]" for i, s in enumerate(us)})
     xnames.update({H.placeholders[c]: f"pd[{k}]" for k, c in enumerate(sp_.pd)})
@@ -872,7 +1102,7 @@ def _build(model, source_path, sha256) -> dict:
     for code, allowed in ((prepare, {"p"}), (rhs_core, {"x", "u", "pd"}), (vel_core, {"x", "pd"})):
         for nd in (sp_.prepare if code is prepare else sp_.rhs if code is rhs_core else sp_.velocities):
             for s in nd.expr.free_symbols:
-                if s in H.placeholders and s not in pd_of:
+                if s in placeholder_set and s not in pd_of:
                     raise RuntimeError(f"placeholder {s} read but not in pd")   # pragma: no cover
         assert code.uses <= allowed, (code.uses, allowed)
     npd = len(sp_.pd)
