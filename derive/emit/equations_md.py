@@ -17,6 +17,7 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
+from .c import count_ops
 
 MAX_OPS = 120
 TEMPLATE = "equations.md.j2"
@@ -75,7 +76,8 @@ def _dot(t: str) -> str:
 
 
 def _ops(expr) -> int:
-    return int(sp.count_ops(expr))
+    """sympy's count_ops of ``expr`` (computed without rebuilding it: derive.emit.c.count_ops)."""
+    return count_ops(sp.sympify(expr))
 
 
 def _entry(tex: _Tex, expr) -> dict:
