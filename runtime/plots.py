@@ -31,8 +31,25 @@ def _fig(nr, nc, title, w=5.0, h=2.6):
     return fig, axes
 
 
+#: fixed margins and gaps of every figure, inches: left (tick labels + y label), right, bottom
+#: (tick labels + x label), top (the suptitle and an axes title), between columns, between rows (x label of the
+#: row above + an axes title)
+_MARGINS = dict(left=0.62, right=0.15, bottom=0.48, top=0.90, wgap=0.62, hgap=0.70)
+
+
 def _finish(fig):
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    """A fixed layout from the grid's geometry (what tight_layout chose for these figures,
+    without measuring every text: that measuring was a third of ``flexmex reproduce``)."""
+    w, h = fig.get_size_inches()
+    nr, nc = fig.axes[0].get_subplotspec().get_gridspec().get_geometry()
+    m = dict(_MARGINS)
+    if not any(ax.get_title() for ax in fig.axes):       # no axes titles: the rows closer
+        m["top"] -= 0.28
+        m["hgap"] -= 0.22
+    aw = (w - m["left"] - m["right"] - (nc - 1) * m["wgap"]) / nc
+    ah = (h - m["top"] - m["bottom"] - (nr - 1) * m["hgap"]) / nr
+    fig.subplots_adjust(left=m["left"] / w, right=1 - m["right"] / w, bottom=m["bottom"] / h,
+                        top=1 - m["top"] / h, wspace=m["wgap"] / aw, hspace=m["hgap"] / ah)
 
 
 def _lines(ax, data, key, ylabel, comp=None, transform=None, legend=True, labels=None):
