@@ -73,15 +73,15 @@
  * hubble_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   hubble_prepare              3884
- *   hubble_rhs_prepared         2024
+ *   hubble_prepare              3766
+ *   hubble_rhs_prepared         2012
  *   hubble_velocities_prepared  1151
- *   hubble_rhs                  4687  (from p: nothing hoisted)
- *   hubble_phi                  2556
- *   hubble_velocities           5035  (prepare + velocities_prepared)
- *   hubble_energy               6719
- *   hubble_power                5054
- *   hubble_outputs              7715
+ *   hubble_rhs                  4581  (from p: nothing hoisted)
+ *   hubble_phi                  2623
+ *   hubble_velocities           4917  (prepare + velocities_prepared)
+ *   hubble_energy               6667
+ *   hubble_power                4936
+ *   hubble_outputs              7622
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H

@@ -68,14 +68,14 @@
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
  *   pyramid4_prepare              285
- *   pyramid4_rhs_prepared         629
- *   pyramid4_velocities_prepared  464
- *   pyramid4_rhs                  970  (from p: nothing hoisted)
+ *   pyramid4_rhs_prepared         637
+ *   pyramid4_velocities_prepared  460
+ *   pyramid4_rhs                  980  (from p: nothing hoisted)
  *   pyramid4_phi                  507
- *   pyramid4_velocities           749  (prepare + velocities_prepared)
- *   pyramid4_energy               1072
- *   pyramid4_power                768
- *   pyramid4_outputs              1497
+ *   pyramid4_velocities           745  (prepare + velocities_prepared)
+ *   pyramid4_energy               1068
+ *   pyramid4_power                764
+ *   pyramid4_outputs              1494
  */
 #ifndef PYRAMID4_H
 #define PYRAMID4_H

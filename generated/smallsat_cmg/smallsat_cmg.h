@@ -69,15 +69,15 @@
  * smallsat_cmg_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_cmg_prepare              2010
- *   smallsat_cmg_rhs_prepared         1226
+ *   smallsat_cmg_prepare              1948
+ *   smallsat_cmg_rhs_prepared         1223
  *   smallsat_cmg_velocities_prepared  733
- *   smallsat_cmg_rhs                  2646  (from p: nothing hoisted)
- *   smallsat_cmg_phi                  1401
- *   smallsat_cmg_velocities           2743  (prepare + velocities_prepared)
- *   smallsat_cmg_energy               3680
- *   smallsat_cmg_power                2760
- *   smallsat_cmg_outputs              4284
+ *   smallsat_cmg_rhs                  2595  (from p: nothing hoisted)
+ *   smallsat_cmg_phi                  1433
+ *   smallsat_cmg_velocities           2681  (prepare + velocities_prepared)
+ *   smallsat_cmg_energy               3656
+ *   smallsat_cmg_power                2698
+ *   smallsat_cmg_outputs              4243
  */
 #ifndef SMALLSAT_CMG_H
 #define SMALLSAT_CMG_H

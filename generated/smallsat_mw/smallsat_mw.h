@@ -69,15 +69,15 @@
  * smallsat_mw_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_mw_prepare              2208
- *   smallsat_mw_rhs_prepared         929
+ *   smallsat_mw_prepare              2146
+ *   smallsat_mw_rhs_prepared         917
  *   smallsat_mw_velocities_prepared  535
- *   smallsat_mw_rhs                  2505  (from p: nothing hoisted)
- *   smallsat_mw_phi                  1386
- *   smallsat_mw_velocities           2743  (prepare + velocities_prepared)
- *   smallsat_mw_energy               3677
- *   smallsat_mw_power                2760
- *   smallsat_mw_outputs              4212
+ *   smallsat_mw_rhs                  2435  (from p: nothing hoisted)
+ *   smallsat_mw_phi                  1417
+ *   smallsat_mw_velocities           2681  (prepare + velocities_prepared)
+ *   smallsat_mw_energy               3648
+ *   smallsat_mw_power                2698
+ *   smallsat_mw_outputs              4163
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
