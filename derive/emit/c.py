@@ -33,8 +33,11 @@ checked by :mod:`derive.spec`) and numbers; the free-text description and the so
 only into comments, escaped by :func:`comment_text`.
 
 Generation is deterministic: every collection is ordered explicitly (sympy's canonical
-argument order, creation order, ``sympy.cse(order="canonical")``), floats are printed with
-``repr`` (parameter defaults) or 17 significant digits (sympy's C99 printer).
+argument order, creation order, the pinned SymEngine's CSE (:func:`cse`), which does not
+depend on Python's hash seed), statements are printed in sympy's canonical argument order,
+floats with ``repr`` (parameter defaults) or 17 significant digits (sympy's C99 printer).
+Operation counts (statistics) come from :func:`count_ops`, sympy's rules without rebuilding
+expressions.
 """
 from __future__ import annotations
 
