@@ -361,14 +361,14 @@ def test_nonfinite_pd_returns_1(built):
     return 1 (they scan only the entries they do not read; a non-finite entry they read must
     surface in a result or a pivot: tested here entry by entry)."""
     x, u, p = _random_cases(built, n=1, seed=8)[0]
-    npd = _npd(built)
+    npd = _npd(built) - 2            # the last two entries hold the ABI hash (tests/test_capi.py)
     assert npd > 0
-    cases = [(x, u, p, k, val) for k in range(npd) for val in (math.nan, math.inf, -math.inf)]
+    cases = [(x, u, p, k, val) for k in range(npd + 2) for val in (math.nan, math.inf, -math.inf)]
     (_, _, results), _ = built.run(cases)
     for (_, _, _, k, val), got in zip(cases, results):
         assert got["prepare"][0] == 0
         for f in ("rhs_prepared", "velocities_prepared"):
-            assert got[f][0] == 1, (f, k, val, got[f][0])
+            assert got[f][0] == (1 if k < npd else 4), (f, k, val, got[f][0])
     # and a finite change of an entry is not mistaken for a non-finite one
     (_, _, ok), _ = built.run([(x, u, p, k, 1.5) for k in range(0, npd, max(1, npd // 16))])
     for got in ok:
@@ -592,52 +592,7 @@ def _rk4(num, x, u, p, dt, n):
     return x
 
 
-@pytest.mark.skipif(shutil.which("make") is None, reason="make not found")
-def test_embed_example(tmp_path):
-    """examples/embed builds with its Makefile against a generated smallsat_mw (shipped modes),
-    and its RK4 manoeuvre matches the numpy reference integrated the same way; |h| is conserved."""
-    gen = tmp_path / "generated" / "smallsat_mw"
-    model, _ = _generate("smallsat_mw", None, gen)
-    build = tmp_path / "build"
-    build.mkdir()
-    r = subprocess.run(["make", "-C", str(ROOT / "examples" / "embed"), f"MODEL_DIR={gen}", f"BUILD={build}",
-                        f"CC={GCC}", "CFLAGS=" + " ".join(STRICT)], capture_output=True, text=True)
-    assert r.returncode == 0 and "warning" not in r.stderr, r.stdout + r.stderr
-    run = subprocess.run([str(build / "embed")], capture_output=True, text=True, timeout=120)
-    assert run.returncode == 0, run.stderr
-    x0, xf, hn = {}, {}, {}
-    for line in run.stdout.splitlines():
-        tok = line.split()
-        if tok[0] == "x0":
-            x0[tok[1]] = float(tok[2])
-        elif tok[0] == "x":
-            xf[tok[1]] = float(tok[2])
-        else:
-            hn[tok[0]] = float(tok[1])
-    names = [v.name for v in model.states]
-    assert list(x0) == names and list(xf) == names
-    num = model.numeric()
-    p = num.default_params()
-    omega_swr = [d.omega_swr for d in model.spacecraft.devices]
-    assert omega_swr == [144.0] * 3
-    x_init = num.state_from(p=p, omega_swr=omega_swr)
-    _assert_close([x0[n] for n in names], x_init, "initial state")
-    assert all(x0[f"p_{a}"] == 0.0 for a in "xyz")
-    u = np.zeros(num.nu)
-    for j, tq in enumerate((0.02, -0.01, 0.015), start=1):
-        u[num.index(f"g_w_{j}")] = tq
-    x_ref = _rk4(num, x_init, u, p, 0.01, 1000)
-    _assert_close([xf[n] for n in names], x_ref, "final state", rtol=1e-9)
-    # wheel momenta integrate the motor torques exactly: h_swa_dot = g_w
-    for j, tq in enumerate((0.02, -0.01, 0.015), start=1):
-        assert abs(xf[f"h_swa_{j}"] - (7.2 + 10 * tq)) < 1e-9
-    # zero external load, p = 0: |h| is conserved (d|h|^2/dt = -2 h.(v x p) = 0)
-    assert hn["hnorm0"] > 1.0
-    assert abs(hn["hnorm"] - hn["hnorm0"]) <= 1e-12 * hn["hnorm0"]
-    h_ref = np.linalg.norm(x_ref[:3])
-    assert abs(h_ref - hn["hnorm0"]) <= 1e-12 * hn["hnorm0"]
-    # and the attitude moved: this was a manoeuvre
-    assert abs(xf["q_0"] - 1.0) > 1e-6
+# test_embed_example: in tests/test_capi.py (examples/embed builds against any model)
 
 
 # --------------------------------------------------------------------------------------- generic solve

@@ -51,6 +51,9 @@ from .manifest import generator_version
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
 HEADER_TEMPLATE = "model.h.j2"
 SOURCE_TEMPLATE = "model.c.j2"
+JAC_TEMPLATE = "model_jac.c.j2"
+CMAKE_TEMPLATE = "model.cmake.j2"
+PKGCONFIG_TEMPLATE = "model.pc.j2"
 N_RIGID = 6                      # omega (3), v (3): the R block of Phi
 
 
@@ -891,13 +894,14 @@ def _build(model, source_path, sha256) -> dict:
     n_ppiv = len(sp_.solve.p_pivots)
 
     sc = model.spacecraft
-    return {
+    ctx = {
         "name": name,
         "NAME": name.upper(),
         "generator": comment_text(f"flexmex {generator_version()}"),
         "source": comment_text(source_path),
         "sha256": comment_text(sha256),
         "description": comment_text(getattr(sc, "description", "")),
+        "pc_description": comment_text(getattr(sc, "description", ""), limit=200, quote=False).replace("$", "_"),
         "nx": nx, "nu": nu_, "np": np_, "nv": nv, "ny": len(out_exprs),
         "nslot": nslot, "npd": npd, "pd_scan": pd_scan, "pd_groups": sp_.groups,
         "pd_pivots": sp_.pivots,
@@ -919,6 +923,10 @@ def _build(model, source_path, sha256) -> dict:
         "split": sp_,
         "conventions": conventions.header_lines(),
     }
+    ctx.update(capi(model, st, sp_, prepare, xnames, pnames, ctx))
+    ops["rhs_jac_prepared"] = ctx["rhs_jac"].ops
+    ops["outputs_jac"] = prepare.ops + ctx["outputs_jac"].ops
+    return ctx
 
 
 def c_lines(code: Code, args) -> list[str]:
@@ -933,11 +941,18 @@ def _env() -> jinja2.Environment:
     return env
 
 
+def file_names(name: str) -> list[str]:
+    """The files :func:`emit` writes for model ``name``."""
+    return [f"{name}.h", f"{name}.c", f"{name}_jac.c", "CMakeLists.txt", f"{name}.pc"]
+
+
 def render(ctx: dict) -> dict[str, bytes]:
     env = _env()
     name = ctx["name"]
     out = {}
-    for fname, tmpl in ((f"{name}.h", HEADER_TEMPLATE), (f"{name}.c", SOURCE_TEMPLATE)):
+    for fname, tmpl in ((f"{name}.h", HEADER_TEMPLATE), (f"{name}.c", SOURCE_TEMPLATE),
+                        (f"{name}_jac.c", JAC_TEMPLATE), ("CMakeLists.txt", CMAKE_TEMPLATE),
+                        (f"{name}.pc", PKGCONFIG_TEMPLATE)):
         text = env.get_template(tmpl).render(template=tmpl, **ctx)
         data = text.encode("ascii")          # raises if anything non-ASCII slipped through
         out[fname] = data
@@ -945,5 +960,400 @@ def render(ctx: dict) -> dict[str, bytes]:
 
 
 def emit(model, source_path, sha256) -> dict[str, bytes]:
-    """The generated C of ``model``: ``{"<name>.h": bytes, "<name>.c": bytes}`` (pure ASCII)."""
+    """The generated C of ``model`` (pure ASCII): ``<name>.h``, ``<name>.c`` (everything but the
+    Jacobians), ``<name>_jac.c`` (the Jacobians), and the build glue for embedders:
+    ``CMakeLists.txt`` (target ``flexmex::<name>``) and ``<name>.pc`` (pkg-config)."""
     return render(build(model, source_path, sha256))
+
+
+# --------------------------------------------------------------------------------------- C API completion
+# (issue 9 sec. 1: exact Jacobians, momenta / p0 / initial state, index macros, ABI hash).
+# Kept apart from the rhs emitter above: these functions only read its planned programs.
+
+ABI_SLOTS = 2                    # pd[NPD-2], pd[NPD-1]: the ABI hash, as two 32-bit halves
+ERR_ABI = 4                      # <NAME>_ERR_ABI: pd written by another model or version
+
+
+class _FastC:
+    """A small C99 printer for the derivative programs (Symbol, numbers, +, *, numeric powers,
+    sin, cos; anything else through :class:`_Printer`), linear time, with an operation count
+    in the manner of count_ops.  Sympy's printer is correct but slow on the many statements
+    of a Jacobian program."""
+
+    def __init__(self, names: dict):
+        self.names = names
+        self.slow = _Printer(names)
+        self.ops = 0
+
+    def num(self, e) -> str:
+        if e.is_Integer:
+            return f"{int(e)}.0"
+        if e.is_Rational:
+            return f"({int(e.p)}.0/{int(e.q)}.0)"
+        if e.is_Float:
+            r = repr(float(e))
+            return r if ("." in r or "e" in r or "n" in r) else r + ".0"
+        return self.slow.doprint(e)
+
+    def atom(self, e) -> str:
+        """e printed so that it can be a factor of a product."""
+        t = self.p(e)
+        if e.is_Add or (e.is_Number and e < 0) or t.startswith("-"):
+            return f"({t})"
+        return t
+
+    def p(self, e) -> str:
+        if e.is_Symbol:
+            n = self.names.get(e)
+            return n if n is not None else self.slow.doprint(e)
+        if e.is_Number:
+            return self.num(e)
+        if e.is_Add:
+            self.ops += len(e.args) - 1
+            out = ""
+            for k, a in enumerate(e.args):
+                t = self.p(a)
+                if a.is_Add:
+                    t = f"({t})"
+                if k == 0:
+                    out = t
+                elif t.startswith("-"):
+                    out += f" - {t[1:]}"
+                else:
+                    out += f" + {t}"
+            return out
+        if e.is_Mul:
+            args = list(e.args)
+            neg = False
+            if args[0].is_Number and args[0] < 0:
+                neg = True
+                args[0] = -args[0]
+                if args[0] == 1:
+                    args = args[1:]
+            num, den = [], []
+            for a in args:
+                if a.is_Pow and a.exp.is_Number and a.exp < 0:
+                    den.append(a.base ** (-a.exp))
+                else:
+                    num.append(a)
+            self.ops += max(len(num) - 1, 0) + len(den) + (1 if neg else 0)
+            t = "*".join(self.atom(a) for a in num) if num else "1.0"
+            for d in den:
+                t += f"/{self.atom(d)}"
+            return f"-{t}" if neg else t
+        if e.is_Pow and e.exp.is_Number:
+            b, k = e.args
+            if k.is_Integer and 2 <= abs(int(k)) <= 3:
+                self.ops += abs(int(k)) - 1 + (1 if k < 0 else 0)
+                prod = "*".join([self.atom(b)] * abs(int(k)))
+                return f"({prod})" if k > 0 else f"(1.0/({prod}))"
+            if k == -1:
+                self.ops += 1
+                return f"(1.0/{self.atom(b)})"
+            self.ops += 1
+            return self.slow.doprint(e)
+        if isinstance(e, (sp.sin, sp.cos)):
+            self.ops += 1
+            return f"{type(e).__name__}({self.p(e.args[0])})"
+        self.ops += int(sp.count_ops(e))
+        return self.slow.doprint(e)
+
+
+def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: str | None = None) -> Code:
+    """:func:`print_program` (outputs deferred until after every check, pivots checked,
+    ``output_check`` for code 3) with the fast printer :class:`_FastC`."""
+    names = dict(names)
+    k = 0
+    for nd in order:
+        if not isinstance(nd.lhs, str):
+            names[nd.lhs] = f"{tmp}{k}"
+            k += 1
+    pr = _FastC(names)
+    code = Code()
+    stores = []
+    for nd in order:
+        rhs = pr.p(nd.expr)
+        for s in nd.expr.free_symbols:
+            nm = names.get(s, "")
+            if "[" in nm:
+                code.uses.add(nm.split("[")[0])
+        if isinstance(nd.lhs, str):
+            o = f"o{len(stores)}"
+            code.lines.append(f"const double {o} = {rhs};")
+            stores.append((nd.lhs, o))
+        else:
+            name = names[nd.lhs]
+            code.lines.append(f"const double {name} = {rhs};")
+            if nd.pivot:
+                code.lines.append(f"if (!({name} > 0.0) || !isfinite({name})) return 2;")
+    if stores:
+        if output_check is not None:
+            zero = _balanced([f"{o}*0.0" for _, o in stores], "+")
+            code.lines.append(f"if ({output_check} && !({zero} == 0.0)) return 3;")
+        code.lines += [f"{lhs} = {o};" for lhs, o in stores]
+    code.ops = pr.ops
+    code.order = order
+    return code
+
+
+def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d"):
+    """Forward-mode differentiation of a planned straight-line program (:func:`plan`).
+
+    ``seeds`` maps the independent symbols to column indices; ``out_row(lhs)`` maps an output
+    lvalue of the program (``"xdot[3]"``) to its row (or None: not differentiated).  Every
+    statement ``t = f(s_1, ..., s_k)`` gets, per column c it depends on, the statement
+    ``dt_c = sum_i (df/ds_i) ds_i_c`` with the partials df/ds_i as their own temporaries
+    (sympy ``diff`` of the small CSE'd expression).  Only the columns a value really depends
+    on are carried, so the result is the structural sparsity pattern of the Jacobian; a
+    derivative that sympy reduces to 0 is dropped.
+
+    Exactness through the solve: the program *is* the structured LDL^T factorization of Phi
+    and its substitutions, so differentiating it gives d vbar = Phi^-1 (d b - dPhi vbar) with
+    the same pivots and L; derivatives in the momenta meet only the substitutions (the
+    factorization does not depend on them), and with the device/modal pivots in pd only the
+    6x6 Schur part of the factorization is differentiated (by the configuration states).
+    Pivot statements keep their checks (return 2).
+
+    Returns (statements: the original values the derivatives need plus the derivative
+    statements, in order; rows: row -> {column: symbol or number})."""
+    deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
+    out: list[Stmt] = []
+    rows: dict = {}
+    counter = iter(range(10 ** 9))
+
+    def name():
+        return sp.Symbol(f"{dtmp}{next(counter)}")
+
+    for nd in order:
+        e = nd.expr
+        if not isinstance(nd.lhs, str):
+            out.append(Stmt(nd.lhs, e, nd.pivot))
+        fs = sorted((s for s in e.free_symbols if s in deriv), key=sp.default_sort_key)
+        acc: dict = {}
+        for s in fs:
+            g = _partial(e, s)
+            if g == 0:
+                continue
+            if not (g.is_Symbol or g.is_Number):
+                gs = name()
+                out.append(Stmt(gs, g))
+                g = gs
+            for c, ds in deriv[s].items():
+                acc.setdefault(c, []).append(g * ds)
+        dd: dict = {}
+        for c in sorted(acc):
+            v = sp.Add(*acc[c])
+            if v == 0:
+                continue
+            if not (v.is_Symbol or v.is_Number):
+                vs = name()
+                out.append(Stmt(vs, v))
+                v = vs
+            dd[c] = v
+        if isinstance(nd.lhs, str):
+            r = out_row(nd.lhs)
+            if r is not None:
+                rows[r] = dd
+        elif dd:
+            deriv[nd.lhs] = dd
+    return out, rows
+
+
+def _partial(e, s):
+    """d e / d s for the operations of the planned programs (+, *, numeric powers, sin, cos;
+    anything else by sympy's diff): linear in the size of e, without sympy's Derivative."""
+    if e == s:
+        return _ONE
+    if s not in e.free_symbols:
+        return sp.S.Zero
+    if e.is_Add:
+        return sp.Add(*[_partial(a, s) for a in e.args if s in a.free_symbols])
+    if e.is_Mul:
+        args = e.args
+        terms = []
+        for i, a in enumerate(args):
+            if s in a.free_symbols:
+                terms.append(sp.Mul(_partial(a, s), *args[:i], *args[i + 1:]))
+        return sp.Add(*terms)
+    if e.is_Pow and e.exp.is_Number:
+        b, k = e.args
+        return k * b ** (k - 1) * _partial(b, s)
+    if isinstance(e, sp.sin):
+        return sp.cos(e.args[0]) * _partial(e.args[0], s)
+    if isinstance(e, sp.cos):
+        return -sp.sin(e.args[0]) * _partial(e.args[0], s)
+    return sp.diff(e, s)          # pragma: no cover - not produced by the emitter
+
+
+def _value_number(stmts: list[Stmt]) -> list[Stmt]:
+    """Statements whose expression repeats an earlier one's (after renaming) reuse its value
+    (cheap global value numbering; the derivative program has many equal partials)."""
+    subs: dict = {}
+    seen: dict = {}
+    out = []
+    for nd in stmts:
+        e = nd.expr.xreplace(subs) if subs else nd.expr
+        if isinstance(nd.lhs, str) or nd.pivot:
+            out.append(Stmt(nd.lhs, e, nd.pivot))
+            continue
+        hit = seen.get(e)
+        if hit is not None:
+            subs[nd.lhs] = hit
+            continue
+        if e.is_Symbol or e.is_Number:
+            subs[nd.lhs] = e
+            continue
+        seen[e] = nd.lhs
+        out.append(Stmt(nd.lhs, e, nd.pivot))
+    return out
+
+
+def ccs(rows: dict, ncols: int, col0: int = 0):
+    """Compressed-column pattern of the entries rows[r][c] with col0 <= c < col0 + ncols:
+    (colptr, rowind, [(row, col)] in CCS order)."""
+    entries = sorted(((c - col0, r) for r, dd in rows.items() for c in dd if col0 <= c < col0 + ncols))
+    colptr = [0] * (ncols + 1)
+    for c, _ in entries:
+        colptr[c + 1] += 1
+    for c in range(ncols):
+        colptr[c + 1] += colptr[c]
+    return colptr, [r for _, r in entries], [(r, c + col0) for c, r in entries]
+
+
+def _jac_program(base: list[Stmt], seeds: dict, out_row, blocks):
+    """The planned program of a Jacobian: :func:`forward_jacobian` of ``base``, the nonzeros
+    stored as ``<array>[k]`` in CCS order for each (array, ncols, col0) of ``blocks``, then the
+    demand-driven schedule of :func:`plan` (which drops what no nonzero
+    and no pivot check needs).  No second sympy CSE: the derivative statements are small
+    already and a value-numbering pass merges the repeated ones.  Returns (planned statements, patterns per block)."""
+    stmts, rows = forward_jacobian(base, seeds, out_row)
+    pats = []
+    outs = []
+    for arr, ncols, col0 in blocks:
+        colptr, rowind, entries = ccs(rows, ncols, col0)
+        pats.append((colptr, rowind))
+        outs += [Stmt(f"{arr}[{k}]", rows[r][c]) for k, (r, c) in enumerate(entries)]
+    return _schedule(_value_number(stmts + outs), outputs_last=False), pats
+
+
+def macro_ident(name: str) -> str:
+    """A manifest name as the tail of a C macro: every character outside [A-Za-z0-9_] becomes
+    '_', letters upper-case ("delta_2" -> "DELTA_2", "EI_3" -> "EI_3")."""
+    import re
+
+    return re.sub(r"[^A-Za-z0-9_]", "_", name).upper()
+
+
+def index_macros(NAME: str, groups) -> list[tuple[str, int, str]]:
+    """(macro, index, name) for every entry of ``groups`` = [(letter, names)]: <NAME>_<letter>_<NAME>;
+    two names giving one macro are an emitter error (ValueError)."""
+    seen: dict = {}
+    out = []
+    for letter, names in groups:
+        for i, n in enumerate(names):
+            m = f"{NAME}_{letter}_{macro_ident(n)}"
+            if m in seen:
+                raise ValueError(f"index macro {m} would name both {seen[m]} and {letter} {n!r}")
+            seen[m] = f"{letter} {n!r}"
+            out.append((m, i, n))
+    return out
+
+
+def version_number(v: str) -> int:
+    """"major.minor.patch" -> major * 10000 + minor * 100 + patch (non-digits ignored)."""
+    import re
+
+    parts = [int(re.match(r"\d*", s).group() or 0) for s in (v.split(".") + ["0", "0"])[:3]]
+    return parts[0] * 10000 + parts[1] * 100 + parts[2]
+
+
+def abi_hash(layout: dict) -> str:
+    """16 hex digits (64 bits) of the SHA-256 of the layout (names, order and sizes of x, u, p,
+    pd, work; the statements that write pd): changes with any layout, not with the numbers."""
+    import hashlib
+    import json
+
+    return hashlib.sha256(json.dumps(layout, sort_keys=True).encode()).hexdigest()[:16].upper()
+
+
+def capi(model, st: Structure, sp_: Prepared, prepare: Code, xnames: dict, pnames: dict, ctx: dict) -> dict:
+    """The template context of the C API completion (see :func:`build`)."""
+    name, NAME = ctx["name"], ctx["NAME"]
+    xs = [v.symbol for v in model.states]
+    us = [v.symbol for v in model.inputs]
+    ps = [v.symbol for v in model.params]
+    vs = [v.symbol for v in model.velocities]
+    nx, nu_, nv = len(xs), len(us), len(vs)
+
+    # rhs Jacobian (x, u, pd) -> Jx (d xdot/dx), Ju (d xdot/du), CCS
+    seeds = {s: j for j, s in enumerate(xs)}
+    seeds.update({s: nx + j for j, s in enumerate(us)})
+
+    def xdot_row(lhs):
+        return int(lhs[len("xdot["):-1]) if lhs.startswith("xdot[") else None
+
+    jac_order, (jx, ju) = _jac_program(sp_.rhs, seeds, xdot_row, [("Jx", nx, 0), ("Ju", nu_, nx)])
+    rhs_jac = print_jac_program(jac_order, xnames, "t")
+    assert rhs_jac.uses <= {"x", "u", "pd"}, rhs_jac.uses
+
+    # output Jacobian (x, p, pd) -> Jy (d y/dx): the velocities program, then y(x, p, vbar)
+    base = [nd for nd in sp_.velocities if not isinstance(nd.lhs, str)]
+    base += [Stmt(f"y[{i}]", _numbers_as_floats(sp.sympify(o[1]))) for i, o in enumerate(model.outputs)]
+    base = plan(base, "h", outputs_last=False)
+
+    def y_row(lhs):
+        return int(lhs[len("y["):-1]) if lhs.startswith("y[") else None
+
+    yjac_order, (jy,) = _jac_program(base, {s: j for j, s in enumerate(xs)}, y_row,
+                                     [("Jy", nx, 0)])
+    out_jac = print_jac_program(yjac_order, {**xnames, **pnames}, "t")
+    assert out_jac.uses <= {"x", "p", "pd"}, out_jac.uses
+
+    # momenta pbar = Phi vbar + p0 (seed eq. 186) and p0, from (x, vbar, p)
+    mnames = {**{s: f"x[{i}]" for i, s in enumerate(xs)}, **pnames,
+              **{s: f"vbar[{i}]" for i, s in enumerate(vs)}}
+    marg = {}
+    for arr, syms in (("x", xs), ("p", ps), ("vbar", vs)):
+        marg.update({s: arr for s in syms})
+    # pbar_i = p0_i + sum_j Phi_ij vbar_j from the stored slots L of <name>_phi_blocks_ (the
+    # structural nonzeros of Phi, each once: Phi is symmetric)
+    terms: list = [[] for _ in range(nv)]
+    for (a, b), k in sorted(st.slot.items(), key=lambda kv: kv[1]):
+        if (a, b) not in st.phi_nonzero:
+            continue
+        i, j = st.order[a], st.order[b]
+        terms[i].append(f"L[{k}]*vbar[{j}]")
+        if i != j:
+            terms[j].append(f"L[{k}]*vbar[{i}]")
+    pbar_sums = [_balanced(t, "+") if t else "0.0" for t in terms]
+    p0code = _cse_code(list(model.p0), [f"p0[{i}]" for i in range(nv)], _Printer(mnames), "t", marg)
+    p0_into_pbar = _cse_code(list(model.p0), [f"pbar[{i}]" for i in range(nv)], _Printer(mnames), "t", marg)
+    mom_state = [model.index(s.name) for s in model.pbar]
+
+    macros = index_macros(NAME, [("X", [v.name for v in model.states]), ("U", [v.name for v in model.inputs]),
+                                 ("P", [v.name for v in model.params]), ("V", [v.name for v in model.velocities]),
+                                 ("Y", [o[0] for o in model.outputs])])
+    npd_core = ctx["npd"]
+    npd = npd_core + ABI_SLOTS
+    # work: max(packed Phi, pd) + vbar (energy, power, outputs), + NX for <name>_initial_state
+    nwork = max(ctx["nslot"], npd) + nv + nx
+    layout = {
+        "name": name, "x": [v.name for v in model.states], "u": [v.name for v in model.inputs],
+        "p": [v.name for v in model.params], "v": [v.name for v in model.velocities],
+        "y": [o[0] for o in model.outputs], "npd": npd, "nwork": nwork, "nslot": ctx["nslot"],
+        "pd_groups": list(ctx["pd_groups"]), "pd_pivots": list(ctx["pd_pivots"]),
+        "prepare": prepare.lines, "jx": jx, "ju": ju, "jy": jy, "abi": 1,
+    }
+    h = abi_hash(layout)
+    version = generator_version()
+    return {
+        "npd_core": npd_core, "npd": npd, "nwork": nwork,
+        "abi_hash": h, "abi_hi": int(h[:8], 16), "abi_lo": int(h[8:], 16), "err_abi": ERR_ABI,
+        "version": version, "version_num": version_number(version),
+        "macros": macros,
+        "jx": jx, "ju": ju, "jy": jy,
+        "rhs_jac": rhs_jac, "outputs_jac": out_jac, "pbar_sums": pbar_sums, "p0code": p0code,
+        "p0_into_pbar": p0_into_pbar,
+        "mom_state": mom_state,
+        "config_check": "(" + _balanced([f"x[{i}]*0.0" for i in range(nx) if i not in mom_state], "+") + ") == 0.0",
+    }

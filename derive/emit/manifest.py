@@ -25,6 +25,8 @@ C_RETURN_CODES = (             # (code, macro suffix: <NAME>_<suffix> in <name>.
     (2, "ERR_NOT_PD", "Phi is not positive definite at this state and these parameters"),
     (3, "ERR_NONFINITE_RESULT", "non-finite result: x and p are finite but an entry of Phi would be NaN "
                                 "or +-Inf (overflow); returned by <name>_phi, which then writes nothing"),
+    (4, "ERR_ABI", "pd was not written by this file's <name>_prepare (its ABI hash differs: another "
+                   "model or version); returned by the _prepared functions, which then write nothing"),
 )
 C_FUNCTIONS = (
     ("rhs", ("x", "u", "p"), ("xdot",)),
@@ -34,6 +36,15 @@ C_FUNCTIONS = (
     ("power", ("x", "u", "p"), ("P",)),
     ("outputs", ("x", "p"), ("y",)),
     ("default_params", (), ("p",)),
+    ("prepare", ("p",), ("pd",)),
+    ("rhs_prepared", ("x", "u", "pd"), ("xdot",)),
+    ("velocities_prepared", ("x", "pd"), ("vbar",)),
+    ("momenta", ("x", "vbar", "p"), ("pbar",)),
+    ("p0", ("x", "p"), ("p0",)),
+    ("initial_state", ("x_config", "vbar", "p"), ("x",)),
+    ("rhs_jac", ("x", "u", "p"), ("Jx", "Ju")),                 # in <name>_jac.c, CCS
+    ("rhs_jac_prepared", ("x", "u", "pd"), ("Jx", "Ju")),
+    ("outputs_jac", ("x", "p"), ("Jy",)),
 )
 
 
@@ -148,7 +159,8 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
                              for c, n, m in C_RETURN_CODES],
             "functions": [{"name": f"{name}_{fn}", "inputs": list(i), "outputs": list(o)}
                           for fn, i, o in C_FUNCTIONS],
-            "layout": "Phi is written row-major (NV*NV); TV = [T, V]",
+            "jac_source": f"{name}_jac.c",
+            "layout": "Phi is written row-major (NV*NV); TV = [T, V]; Jacobians compressed-column",
         },
     }
     header = (files or {}).get(f"{name}.h")
@@ -156,6 +168,15 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
         m = re.search(rb"#define\s+" + name.upper().encode() + rb"_NWORK\s+(\d+)", header)
         if m:
             man["c"]["nwork"] = int(m.group(1))
+        m = re.search(rb"#define\s+" + name.upper().encode() + rb"_ABI_HASH\s+(0x[0-9A-F]+)ULL", header)
+        if m:
+            man["c"]["abi_hash"] = m.group(1).decode()
+        nnz = {k: re.search(rb"#define\s+" + name.upper().encode() + rb"_" + k.encode() + rb"_NNZ\s+(\d+)", header)
+               for k in ("JX", "JU", "JY")}
+        if all(nnz.values()):
+            man["c"]["jacobians"] = {
+                "source": f"{name}_jac.c", "format": "compressed column (CCS); patterns <NAME>_J?_COLPTR/ROWIND",
+                "nnz": {k.lower(): int(v.group(1)) for k, v in nnz.items()}}
     else:
         man["c"]["generated"] = False
     if casadi_functions is not None:

@@ -74,7 +74,7 @@ def render(model, source: str, sha256: str) -> dict[str, bytes]:
     cm = casadi_emit.build(model)
     files[f"{model.name}.casadi"] = casadi_emit.serialize(cm.functions)
     c_files = c_emit.emit(model, source, sha256)
-    expected = {f"{model.name}.h", f"{model.name}.c"}
+    expected = set(c_emit.file_names(model.name))
     if not isinstance(c_files, dict) or set(c_files) != expected:
         raise GenerateError(f"C emitter returned {sorted(c_files) if isinstance(c_files, dict) else c_files!r}, "
                             f"expected {sorted(expected)}")
