@@ -4353,16 +4353,26 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     L[120] = (a102*a102)*a525 + a109*(p[114]*p[114]) + (a125*a125)*a526 + a132*(p[126]*p[126]) + (a148*a148)*a527 + a17*(p[66]*p[66]) + (a33*a33)*a522 + a40*(p[78]*p[78]) + a522*(p[63]*p[63]) + a523*(a56*a56) + a523*(p[75]*p[75]) + a524*(a79*a79) + a524*(p[87]*p[87]) + a525*(p[99]*p[99]) + a526*(p[111]*p[111]) + a527*(p[123]*p[123]) + a63*(p[90]*p[90]) + a86*(p[102]*p[102]) + p[0];
 }
 
+/* 1 if pd carries this file's ABI hash (written by its hubble_prepare) */
+static int hubble_abi_ok_(const double *restrict pd)
+{
+    return pd[HUBBLE_NPD - 2] == (double)HUBBLE_ABI_HASH_HI && pd[HUBBLE_NPD - 1] == (double)HUBBLE_ABI_HASH_LO;
+}
+
 int hubble_prepare(const double *restrict p, double *restrict pd)
 {
     int i, rc;
     if (!hubble_finite_(p, HUBBLE_NP)) {
-        for (i = 0; i < HUBBLE_NPD; ++i) pd[i] = NAN;
-        return 1;
+        for (i = 0; i < HUBBLE_NPD - 2; ++i) pd[i] = NAN;
+        rc = 1;
+    } else {
+        rc = hubble_prepare_(p, pd);
+        if (rc)     /* the prepared functions then return 2 as well */
+            for (i = 0; i < HUBBLE_NPD - 2; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
     }
-    rc = hubble_prepare_(p, pd);
-    if (rc)     /* the prepared functions then return 2 as well */
-        for (i = 0; i < HUBBLE_NPD; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
+    /* the ABI hash, always: a failed prepare's pd still gives its own code, not HUBBLE_ERR_ABI */
+    pd[HUBBLE_NPD - 2] = (double)HUBBLE_ABI_HASH_HI;
+    pd[HUBBLE_NPD - 1] = (double)HUBBLE_ABI_HASH_LO;
     return rc;
 }
 
@@ -4370,6 +4380,7 @@ int hubble_rhs_prepared(const double *restrict x, const double *restrict u, cons
 {
     int rc;
     (void)work;
+    if (!hubble_abi_ok_(pd)) return HUBBLE_ERR_ABI;
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU)) return 1;
     rc = hubble_check_pd_(pd, HUBBLE_PD_NONE_, HUBBLE_NPD);
     if (rc) return rc;
@@ -4384,6 +4395,7 @@ int hubble_velocities_prepared(const double *restrict x, const double *restrict 
 {
     int rc;
     (void)work;
+    if (!hubble_abi_ok_(pd)) return HUBBLE_ERR_ABI;
     if (!hubble_finite_(x, HUBBLE_NX)) return 1;
     rc = hubble_check_pd_(pd, HUBBLE_PD_RHS_, HUBBLE_PD_VEL_);
     if (rc) return rc;
@@ -5633,5 +5645,144 @@ int hubble_outputs(const double *restrict x, const double *restrict p, double *r
     y[38] = 2*x[34] - 2*x[35];
     y[39] = 2*x[36] - 2*x[37];
     y[40] = p[19]*t394 + p[31]*t395 + p[43]*t396 + p[55]*t397 + (1.0/2.0)*p[18]*(t402*t402) + (1.0/2.0)*p[30]*(t403*t403) + (1.0/2.0)*p[42]*(t404*t404) + (1.0/2.0)*p[54]*(t405*t405) + (1.0/2.0)*p[16]*(t406*t406) + (1.0/2.0)*p[28]*(t407*t407) + (1.0/2.0)*p[40]*(t408*t408) + (1.0/2.0)*p[52]*(t409*t409) + p[20]*t398 + p[32]*t399 + p[44]*t400 + p[56]*t401 + p[17]*t394 + p[17]*t398 + p[29]*t395 + p[29]*t399 + p[41]*t396 + p[41]*t400 + p[53]*t397 + p[53]*t401 + (1.0/2.0)*vb[10]*(vb[10]*t65 - t410*t412 + t410*t417 + t413*t416) + (1.0/2.0)*vb[11]*(vb[11]*t65 - t412*t418 + t413*t421 + t417*t418) + (1.0/2.0)*vb[12]*(vb[12]*t88 - t422*t424 + t422*t429 + t425*t428) + (1.0/2.0)*vb[13]*(vb[13]*t88 - t424*t430 + t425*t433 + t429*t430) + (1.0/2.0)*vb[14]*(vb[14]*t111 - t434*t436 + t434*t441 + t437*t440) + (1.0/2.0)*vb[15]*(vb[15]*t111 - t436*t442 + t437*t445 + t441*t442) + (1.0/2.0)*vb[16]*(vb[16]*t134 - t446*t448 + t446*t453 + t449*t452) + (1.0/2.0)*vb[17]*(vb[17]*t134 - t448*t454 + t449*t457 + t453*t454) + (1.0/2.0)*vb[18]*(vb[18]*t157 - t458*t460 + t458*t465 + t461*t464) + (1.0/2.0)*vb[19]*(vb[19]*t157 - t460*t466 + t461*t469 + t465*t466) + (1.0/2.0)*vb[20]*(vb[20]*t180 - t470*t472 + t470*t477 + t473*t476) + (1.0/2.0)*vb[21]*(vb[21]*t180 - t472*t478 + t473*t481 + t477*t478) + (1.0/2.0)*vb[0]*(p[4]*vb[0] + p[5]*vb[1] + p[6]*vb[2] + p[2]*vb[5] - p[3]*vb[4]) + (1.0/2.0)*vb[1]*(p[5]*vb[0] + p[7]*vb[1] + p[8]*vb[2] - p[1]*vb[5] + p[3]*vb[3]) + (1.0/2.0)*vb[2]*(p[6]*vb[0] + p[8]*vb[1] + p[9]*vb[2] + p[1]*vb[4] - p[2]*vb[3]) - t13*t407 - t18*t408 - t23*t409 + t378 + t381 + t384 + t387 + t390 + t393 - t406*t8 + (1.0/2.0)*t411*(t411*(t195 + t573) + t413*t67 + t484*t561 + t487*t548 - t524*t56 - t525*t56 - t527*t56) + (1.0/2.0)*t413*(vb[10]*t416 + vb[11]*t421 + t411*t67 + t413*(t573 + t77) + t417*t526 + t482*t488 + t484*t560) + (1.0/2.0)*t417*(-t412*t65 + t413*t526 + t524 + t525 + t527) + (1.0/2.0)*t423*(t423*(t201 + t575) + t425*t90 + t491*t563 + t494*t550 - t528*t79 - t529*t79 - t531*t79) + (1.0/2.0)*t425*(vb[12]*t428 + vb[13]*t433 + t423*t90 + t425*(t100 + t575) + t429*t530 + t489*t495 + t491*t562) + (1.0/2.0)*t429*(-t424*t88 + t425*t530 + t528 + t529 + t531) + (1.0/2.0)*t435*(-t102*t532 - t102*t533 - t102*t535 + t113*t437 + t435*(t207 + t577) + t498*t565 + t501*t552) + (1.0/2.0)*t437*(vb[14]*t440 + vb[15]*t445 + t113*t435 + t437*(t123 + t577) + t441*t534 + t496*t502 + t498*t564) + (1.0/2.0)*t441*(-t111*t436 + t437*t534 + t532 + t533 + t535) + (1.0/2.0)*t447*(-t125*t536 - t125*t537 - t125*t539 + t136*t449 + t447*(t213 + t579) + t505*t567 + t508*t554) + (1.0/2.0)*t449*(vb[16]*t452 + vb[17]*t457 + t136*t447 + t449*(t146 + t579) + t453*t538 + t503*t509 + t505*t566) + (1.0/2.0)*t453*(-t134*t448 + t449*t538 + t536 + t537 + t539) + (1.0/2.0)*t459*(-t148*t540 - t148*t541 - t148*t543 + t159*t461 + t459*(t219 + t581) + t512*t569 + t515*t556) + (1.0/2.0)*t461*(vb[18]*t464 + vb[19]*t469 + t159*t459 + t461*(t169 + t581) + t465*t542 + t510*t516 + t512*t568) + (1.0/2.0)*t465*(-t157*t460 + t461*t542 + t540 + t541 + t543) + (1.0/2.0)*t471*(-t171*t544 - t171*t545 - t171*t547 + t182*t473 + t471*(t225 + t583) + t519*t571 + t522*t558) + (1.0/2.0)*t473*(vb[20]*t476 + vb[21]*t481 + t182*t471 + t473*(t192 + t583) + t477*t546 + t517*t523 + t519*t570) + (1.0/2.0)*t477*(-t180*t472 + t473*t546 + t544 + t545 + t547) + (1.0/2.0)*t482*(t413*t488 + t483 + t484*t56*t65) + (1.0/2.0)*t484*(t232*t484 + t411*t561 + t413*t560 + t483*t56 + t548*t549) + (1.0/2.0)*t489*(t425*t495 + t490 + t491*t79*t88) + (1.0/2.0)*t491*(t236*t491 + t423*t563 + t425*t562 + t490*t79 + t550*t551) + (1.0/2.0)*t496*(t102*t111*t498 + t437*t502 + t497) + (1.0/2.0)*t498*(t102*t497 + t240*t498 + t435*t565 + t437*t564 + t552*t553) + (1.0/2.0)*t503*(t125*t134*t505 + t449*t509 + t504) + (1.0/2.0)*t505*(t125*t504 + t244*t505 + t447*t567 + t449*t566 + t554*t555) + (1.0/2.0)*t510*(t148*t157*t512 + t461*t516 + t511) + (1.0/2.0)*t512*(t148*t511 + t248*t512 + t459*t569 + t461*t568 + t556*t557) + (1.0/2.0)*t517*(t171*t180*t519 + t473*t523 + t518) + (1.0/2.0)*t519*(t171*t518 + t252*t519 + t471*t571 + t473*t570 + t558*t559) + (1.0/2.0)*t548*(t411*t487 + t484*t549 + t548*t65) + (1.0/2.0)*t550*(t423*t494 + t491*t551 + t550*t88) + (1.0/2.0)*t552*(t111*t552 + t435*t501 + t498*t553) + (1.0/2.0)*t554*(t134*t554 + t447*t508 + t505*t555) + (1.0/2.0)*t556*(t157*t556 + t459*t515 + t512*t557) + (1.0/2.0)*t558*(t180*t558 + t471*t522 + t519*t559) + (1.0/2.0)*vb[3]*(-p[2]*vb[2] + p[3]*vb[1] + p[0]*vb[3]) + (1.0/2.0)*vb[4]*(p[1]*vb[2] - p[3]*vb[0] + p[0]*vb[4]) + (1.0/2.0)*vb[5]*(-p[1]*vb[1] + p[2]*vb[0] + p[0]*vb[5]);
+    return 0;
+}
+
+
+/* ------------------------------------------------------------------ C API completion
+ * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
+
+const int HUBBLE_MOMENTUM_STATE[HUBBLE_NV] = {
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 14, 15, 16, 17, 18, 19,
+    20, 21, 22, 23, 24, 25
+};
+
+/* 1 if the configuration entries of x (all but the momenta) are finite */
+static int hubble_config_finite_(const double *restrict x)
+{
+    return ((((((x[10]*0.0 + x[11]*0.0) + (x[12]*0.0 + x[13]*0.0)) + ((x[26]*0.0 + x[27]*0.0) + (x[28]*0.0 + x[29]*0.0))) + (((x[30]*0.0 + x[31]*0.0) + (x[32]*0.0 + x[33]*0.0)) + ((x[34]*0.0 + x[35]*0.0) + (x[36]*0.0 + x[37]*0.0)))) + ((x[38]*0.0 + x[39]*0.0) + (x[40]*0.0 + x[41]*0.0)))) == 0.0;
+}
+
+int hubble_p0(const double *restrict x, const double *restrict p, double *restrict p0, double *restrict work)
+{
+    (void)work;
+    if (!hubble_config_finite_(x) || !hubble_finite_(p, HUBBLE_NP)) return 1;
+    {
+        const double t0 = cos(x[10]);
+        const double t1 = sin(x[10]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[11]);
+        const double t4 = sin(x[11]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[12]);
+        const double t7 = sin(x[12]);
+        const double t8 = p[40]*p[45];
+        const double t9 = cos(x[13]);
+        const double t10 = sin(x[13]);
+        const double t11 = p[52]*p[57];
+        p0[0] = t11*(p[46]*t9 - t10*(-p[50]*p[48] + p[51]*p[47])) + t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        p0[1] = t11*(p[47]*t9 - t10*(p[49]*p[48] - p[51]*p[46])) + t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        p0[2] = t11*(p[48]*t9 - t10*(-p[49]*p[47] + p[50]*p[46])) + t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        p0[3] = 0;
+        p0[4] = 0;
+        p0[5] = 0;
+        p0[6] = 0;
+        p0[7] = 0;
+        p0[8] = 0;
+        p0[9] = 0;
+        p0[10] = 0;
+        p0[11] = 0;
+        p0[12] = 0;
+        p0[13] = 0;
+        p0[14] = 0;
+        p0[15] = 0;
+        p0[16] = 0;
+        p0[17] = 0;
+        p0[18] = 0;
+        p0[19] = 0;
+        p0[20] = 0;
+        p0[21] = 0;
+    }
+    return 0;
+}
+
+int hubble_momenta(const double *restrict x, const double *restrict vbar, const double *restrict p, double *restrict pbar, double *restrict work)
+{
+    const double *L = work;
+    if (!hubble_config_finite_(x) || !hubble_finite_(vbar, HUBBLE_NV) || !hubble_finite_(p, HUBBLE_NP)) return 1;
+    hubble_phi_blocks_(x, p, work);
+    if (!hubble_finite_(L, HUBBLE_NSLOT_)) return HUBBLE_ERR_NONFINITE_RESULT;
+    {
+        const double t0 = cos(x[10]);
+        const double t1 = sin(x[10]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[11]);
+        const double t4 = sin(x[11]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[12]);
+        const double t7 = sin(x[12]);
+        const double t8 = p[40]*p[45];
+        const double t9 = cos(x[13]);
+        const double t10 = sin(x[13]);
+        const double t11 = p[52]*p[57];
+        pbar[0] = t11*(p[46]*t9 - t10*(-p[50]*p[48] + p[51]*p[47])) + t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        pbar[1] = t11*(p[47]*t9 - t10*(p[49]*p[48] - p[51]*p[46])) + t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        pbar[2] = t11*(p[48]*t9 - t10*(-p[49]*p[47] + p[50]*p[46])) + t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        pbar[3] = 0;
+        pbar[4] = 0;
+        pbar[5] = 0;
+        pbar[6] = 0;
+        pbar[7] = 0;
+        pbar[8] = 0;
+        pbar[9] = 0;
+        pbar[10] = 0;
+        pbar[11] = 0;
+        pbar[12] = 0;
+        pbar[13] = 0;
+        pbar[14] = 0;
+        pbar[15] = 0;
+        pbar[16] = 0;
+        pbar[17] = 0;
+        pbar[18] = 0;
+        pbar[19] = 0;
+        pbar[20] = 0;
+        pbar[21] = 0;
+    }
+    pbar[0] += (((((L[1]*vbar[6] + L[5]*vbar[7]) + (L[9]*vbar[8] + L[13]*vbar[9])) + ((L[17]*vbar[10] + L[24]*vbar[11]) + (L[31]*vbar[12] + L[38]*vbar[13]))) + (((L[45]*vbar[14] + L[52]*vbar[15]) + (L[59]*vbar[16] + L[66]*vbar[17])) + ((L[73]*vbar[18] + L[80]*vbar[19]) + (L[87]*vbar[20] + L[94]*vbar[21])))) + (((L[100]*vbar[0] + L[101]*vbar[1]) + (L[102]*vbar[2] + L[103]*vbar[3])) + (L[104]*vbar[4] + L[105]*vbar[5])));
+    pbar[1] += (((((L[2]*vbar[6] + L[6]*vbar[7]) + (L[10]*vbar[8] + L[14]*vbar[9])) + ((L[18]*vbar[10] + L[25]*vbar[11]) + (L[32]*vbar[12] + L[39]*vbar[13]))) + (((L[46]*vbar[14] + L[53]*vbar[15]) + (L[60]*vbar[16] + L[67]*vbar[17])) + ((L[74]*vbar[18] + L[81]*vbar[19]) + (L[88]*vbar[20] + L[95]*vbar[21])))) + (((L[101]*vbar[0] + L[106]*vbar[1]) + (L[107]*vbar[2] + L[108]*vbar[3])) + (L[109]*vbar[4] + L[110]*vbar[5])));
+    pbar[2] += (((((L[3]*vbar[6] + L[7]*vbar[7]) + (L[11]*vbar[8] + L[15]*vbar[9])) + ((L[19]*vbar[10] + L[26]*vbar[11]) + (L[33]*vbar[12] + L[40]*vbar[13]))) + (((L[47]*vbar[14] + L[54]*vbar[15]) + (L[61]*vbar[16] + L[68]*vbar[17])) + ((L[75]*vbar[18] + L[82]*vbar[19]) + (L[89]*vbar[20] + L[96]*vbar[21])))) + (((L[102]*vbar[0] + L[107]*vbar[1]) + (L[111]*vbar[2] + L[112]*vbar[3])) + (L[113]*vbar[4] + L[114]*vbar[5])));
+    pbar[3] += (((((L[20]*vbar[10] + L[27]*vbar[11]) + (L[34]*vbar[12] + L[41]*vbar[13])) + ((L[48]*vbar[14] + L[55]*vbar[15]) + (L[62]*vbar[16] + L[69]*vbar[17]))) + (((L[76]*vbar[18] + L[83]*vbar[19]) + (L[90]*vbar[20] + L[97]*vbar[21])) + ((L[103]*vbar[0] + L[108]*vbar[1]) + (L[112]*vbar[2] + L[115]*vbar[3])))) + (L[116]*vbar[4] + L[117]*vbar[5]));
+    pbar[4] += (((((L[21]*vbar[10] + L[28]*vbar[11]) + (L[35]*vbar[12] + L[42]*vbar[13])) + ((L[49]*vbar[14] + L[56]*vbar[15]) + (L[63]*vbar[16] + L[70]*vbar[17]))) + (((L[77]*vbar[18] + L[84]*vbar[19]) + (L[91]*vbar[20] + L[98]*vbar[21])) + ((L[104]*vbar[0] + L[109]*vbar[1]) + (L[113]*vbar[2] + L[116]*vbar[3])))) + (L[118]*vbar[4] + L[119]*vbar[5]));
+    pbar[5] += (((((L[22]*vbar[10] + L[29]*vbar[11]) + (L[36]*vbar[12] + L[43]*vbar[13])) + ((L[50]*vbar[14] + L[57]*vbar[15]) + (L[64]*vbar[16] + L[71]*vbar[17]))) + (((L[78]*vbar[18] + L[85]*vbar[19]) + (L[92]*vbar[20] + L[99]*vbar[21])) + ((L[105]*vbar[0] + L[110]*vbar[1]) + (L[114]*vbar[2] + L[117]*vbar[3])))) + (L[119]*vbar[4] + L[120]*vbar[5]));
+    pbar[6] += ((L[0]*vbar[6] + L[1]*vbar[0]) + (L[2]*vbar[1] + L[3]*vbar[2]));
+    pbar[7] += ((L[4]*vbar[7] + L[5]*vbar[0]) + (L[6]*vbar[1] + L[7]*vbar[2]));
+    pbar[8] += ((L[8]*vbar[8] + L[9]*vbar[0]) + (L[10]*vbar[1] + L[11]*vbar[2]));
+    pbar[9] += ((L[12]*vbar[9] + L[13]*vbar[0]) + (L[14]*vbar[1] + L[15]*vbar[2]));
+    pbar[10] += (((L[16]*vbar[10] + L[17]*vbar[0]) + (L[18]*vbar[1] + L[19]*vbar[2])) + ((L[20]*vbar[3] + L[21]*vbar[4]) + L[22]*vbar[5]));
+    pbar[11] += (((L[23]*vbar[11] + L[24]*vbar[0]) + (L[25]*vbar[1] + L[26]*vbar[2])) + ((L[27]*vbar[3] + L[28]*vbar[4]) + L[29]*vbar[5]));
+    pbar[12] += (((L[30]*vbar[12] + L[31]*vbar[0]) + (L[32]*vbar[1] + L[33]*vbar[2])) + ((L[34]*vbar[3] + L[35]*vbar[4]) + L[36]*vbar[5]));
+    pbar[13] += (((L[37]*vbar[13] + L[38]*vbar[0]) + (L[39]*vbar[1] + L[40]*vbar[2])) + ((L[41]*vbar[3] + L[42]*vbar[4]) + L[43]*vbar[5]));
+    pbar[14] += (((L[44]*vbar[14] + L[45]*vbar[0]) + (L[46]*vbar[1] + L[47]*vbar[2])) + ((L[48]*vbar[3] + L[49]*vbar[4]) + L[50]*vbar[5]));
+    pbar[15] += (((L[51]*vbar[15] + L[52]*vbar[0]) + (L[53]*vbar[1] + L[54]*vbar[2])) + ((L[55]*vbar[3] + L[56]*vbar[4]) + L[57]*vbar[5]));
+    pbar[16] += (((L[58]*vbar[16] + L[59]*vbar[0]) + (L[60]*vbar[1] + L[61]*vbar[2])) + ((L[62]*vbar[3] + L[63]*vbar[4]) + L[64]*vbar[5]));
+    pbar[17] += (((L[65]*vbar[17] + L[66]*vbar[0]) + (L[67]*vbar[1] + L[68]*vbar[2])) + ((L[69]*vbar[3] + L[70]*vbar[4]) + L[71]*vbar[5]));
+    pbar[18] += (((L[72]*vbar[18] + L[73]*vbar[0]) + (L[74]*vbar[1] + L[75]*vbar[2])) + ((L[76]*vbar[3] + L[77]*vbar[4]) + L[78]*vbar[5]));
+    pbar[19] += (((L[79]*vbar[19] + L[80]*vbar[0]) + (L[81]*vbar[1] + L[82]*vbar[2])) + ((L[83]*vbar[3] + L[84]*vbar[4]) + L[85]*vbar[5]));
+    pbar[20] += (((L[86]*vbar[20] + L[87]*vbar[0]) + (L[88]*vbar[1] + L[89]*vbar[2])) + ((L[90]*vbar[3] + L[91]*vbar[4]) + L[92]*vbar[5]));
+    pbar[21] += (((L[93]*vbar[21] + L[94]*vbar[0]) + (L[95]*vbar[1] + L[96]*vbar[2])) + ((L[97]*vbar[3] + L[98]*vbar[4]) + L[99]*vbar[5]));
+    return 0;
+}
+
+int hubble_initial_state(const double *restrict x_config, const double *restrict vbar, const double *restrict p, double *restrict x, double *restrict work)
+{
+    /* work: [0, NSLOT) packed Phi, then pbar (NV), then a copy of x_config (NX) */
+    double *pb = work + HUBBLE_NSLOT_, *xc = work + HUBBLE_NSLOT_ + HUBBLE_NV;
+    int i, rc;
+    for (i = 0; i < HUBBLE_NX; ++i) xc[i] = x_config[i];
+    for (i = 0; i < HUBBLE_NV; ++i) xc[HUBBLE_MOMENTUM_STATE[i]] = 0.0;
+    rc = hubble_momenta(xc, vbar, p, pb, work);
+    if (rc) return rc;
+    for (i = 0; i < HUBBLE_NX; ++i) x[i] = xc[i];
+    for (i = 0; i < HUBBLE_NV; ++i) x[HUBBLE_MOMENTUM_STATE[i]] = pb[i];
     return 0;
 }

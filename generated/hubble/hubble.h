@@ -49,8 +49,10 @@
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- *   3  non-finite result (hubble_phi only): x and p are finite but an entry of Phi
- *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); Phi is not written
+ *   3  non-finite result (hubble_phi, hubble_momenta, hubble_initial_state): x and p are finite but an entry of Phi
+ *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); nothing is written
+ *   4  (HUBBLE_ERR_ABI, the _prepared functions) pd does not carry this file's
+ *      HUBBLE_ABI_HASH: it was written by another model or another version (nothing is written)
  * hubble_phi does not factor Phi and returns 0, 1 or 3.  hubble_prepare returns 1 or 2
  * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
  * prepared functions return the same code.
@@ -82,6 +84,8 @@
  *   hubble_energy               6719
  *   hubble_power                5054
  *   hubble_outputs              7715
+ *   hubble_rhs_jac_prepared     34191  (forward mode through the solve)
+ *   hubble_outputs_jac          40043  (prepare + forward mode)
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H
@@ -91,13 +95,279 @@
 #define HUBBLE_NP 130       /* parameters p */
 #define HUBBLE_NV 22       /* velocities vbar */
 #define HUBBLE_NY 41       /* outputs y */
-#define HUBBLE_NPD 645     /* prepared parameters pd (hubble_prepare) */
-#define HUBBLE_NWORK 667 /* doubles of scratch memory every function needs */
+#define HUBBLE_NPD 647     /* prepared parameters pd (hubble_prepare), the ABI hash in the last two */
+#define HUBBLE_NWORK 711 /* doubles of scratch memory every function needs */
+#define HUBBLE_NWORK_JAC HUBBLE_NWORK   /* ... the Jacobian functions included */
 
 #define HUBBLE_OK 0
 #define HUBBLE_ERR_NONFINITE 1
 #define HUBBLE_ERR_NOT_PD 2
 #define HUBBLE_ERR_NONFINITE_RESULT 3
+#define HUBBLE_ERR_ABI 4      /* pd was not written by this file's hubble_prepare */
+
+/* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
+ * (names, order, sizes, what hubble_prepare writes where): it changes when a layout
+ * changes, not when only numbers do; hubble_prepare writes it into pd (as two 32-bit
+ * halves, pd[HUBBLE_NPD-2] = HI, pd[HUBBLE_NPD-1] = LO) and every _prepared function checks it */
+#define HUBBLE_FLEXMEX_VERSION "0.1.0"
+#define HUBBLE_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
+#define HUBBLE_ABI_HASH 0xC4490F467250C75EULL
+#define HUBBLE_ABI_HASH_HI 3293122374UL
+#define HUBBLE_ABI_HASH_LO 1917896542UL
+
+/* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
+ * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
+ * entry the equations can make nonzero, none they cannot) */
+#define HUBBLE_JX_NNZ 1608   /* d xdot / d x: NX x NX */
+#define HUBBLE_JU_NNZ 10   /* d xdot / d u: NX x NU */
+#define HUBBLE_JY_NNZ 922   /* d y / d x: NY x NX */
+
+/* Index macros: x[HUBBLE_X_Q_0], u[HUBBLE_U_G_E_X], p[...], vbar[HUBBLE_V_...], y[HUBBLE_Y_...] */
+#define HUBBLE_X_H_X 0
+#define HUBBLE_X_H_Y 1
+#define HUBBLE_X_H_Z 2
+#define HUBBLE_X_P_X 3
+#define HUBBLE_X_P_Y 4
+#define HUBBLE_X_P_Z 5
+#define HUBBLE_X_H_GA_1 6
+#define HUBBLE_X_H_GA_2 7
+#define HUBBLE_X_H_GA_3 8
+#define HUBBLE_X_H_GA_4 9
+#define HUBBLE_X_DELTA_1 10
+#define HUBBLE_X_DELTA_2 11
+#define HUBBLE_X_DELTA_3 12
+#define HUBBLE_X_DELTA_4 13
+#define HUBBLE_X_H_NU_1_1 14
+#define HUBBLE_X_H_NU_1_2 15
+#define HUBBLE_X_H_NU_2_1 16
+#define HUBBLE_X_H_NU_2_2 17
+#define HUBBLE_X_H_NU_3_1 18
+#define HUBBLE_X_H_NU_3_2 19
+#define HUBBLE_X_H_NU_4_1 20
+#define HUBBLE_X_H_NU_4_2 21
+#define HUBBLE_X_H_NU_5_1 22
+#define HUBBLE_X_H_NU_5_2 23
+#define HUBBLE_X_H_NU_6_1 24
+#define HUBBLE_X_H_NU_6_2 25
+#define HUBBLE_X_NU_1_1 26
+#define HUBBLE_X_NU_1_2 27
+#define HUBBLE_X_NU_2_1 28
+#define HUBBLE_X_NU_2_2 29
+#define HUBBLE_X_NU_3_1 30
+#define HUBBLE_X_NU_3_2 31
+#define HUBBLE_X_NU_4_1 32
+#define HUBBLE_X_NU_4_2 33
+#define HUBBLE_X_NU_5_1 34
+#define HUBBLE_X_NU_5_2 35
+#define HUBBLE_X_NU_6_1 36
+#define HUBBLE_X_NU_6_2 37
+#define HUBBLE_X_Q_0 38
+#define HUBBLE_X_Q_1 39
+#define HUBBLE_X_Q_2 40
+#define HUBBLE_X_Q_3 41
+#define HUBBLE_U_G_E_X 0
+#define HUBBLE_U_G_E_Y 1
+#define HUBBLE_U_G_E_Z 2
+#define HUBBLE_U_F_E_X 3
+#define HUBBLE_U_F_E_Y 4
+#define HUBBLE_U_F_E_Z 5
+#define HUBBLE_U_G_G_1 6
+#define HUBBLE_U_G_G_2 7
+#define HUBBLE_U_G_G_3 8
+#define HUBBLE_U_G_G_4 9
+#define HUBBLE_P_M 0
+#define HUBBLE_P_C_X 1
+#define HUBBLE_P_C_Y 2
+#define HUBBLE_P_C_Z 3
+#define HUBBLE_P_I_XX 4
+#define HUBBLE_P_I_XY 5
+#define HUBBLE_P_I_XZ 6
+#define HUBBLE_P_I_YY 7
+#define HUBBLE_P_I_YZ 8
+#define HUBBLE_P_I_ZZ 9
+#define HUBBLE_P_A_S0_1_X 10
+#define HUBBLE_P_A_S0_1_Y 11
+#define HUBBLE_P_A_S0_1_Z 12
+#define HUBBLE_P_A_G_1_X 13
+#define HUBBLE_P_A_G_1_Y 14
+#define HUBBLE_P_A_G_1_Z 15
+#define HUBBLE_P_I_SW_1 16
+#define HUBBLE_P_I_TW_1 17
+#define HUBBLE_P_I_SG_1 18
+#define HUBBLE_P_I_GG_1 19
+#define HUBBLE_P_I_TG_1 20
+#define HUBBLE_P_OMEGA_SWR_1 21
+#define HUBBLE_P_A_S0_2_X 22
+#define HUBBLE_P_A_S0_2_Y 23
+#define HUBBLE_P_A_S0_2_Z 24
+#define HUBBLE_P_A_G_2_X 25
+#define HUBBLE_P_A_G_2_Y 26
+#define HUBBLE_P_A_G_2_Z 27
+#define HUBBLE_P_I_SW_2 28
+#define HUBBLE_P_I_TW_2 29
+#define HUBBLE_P_I_SG_2 30
+#define HUBBLE_P_I_GG_2 31
+#define HUBBLE_P_I_TG_2 32
+#define HUBBLE_P_OMEGA_SWR_2 33
+#define HUBBLE_P_A_S0_3_X 34
+#define HUBBLE_P_A_S0_3_Y 35
+#define HUBBLE_P_A_S0_3_Z 36
+#define HUBBLE_P_A_G_3_X 37
+#define HUBBLE_P_A_G_3_Y 38
+#define HUBBLE_P_A_G_3_Z 39
+#define HUBBLE_P_I_SW_3 40
+#define HUBBLE_P_I_TW_3 41
+#define HUBBLE_P_I_SG_3 42
+#define HUBBLE_P_I_GG_3 43
+#define HUBBLE_P_I_TG_3 44
+#define HUBBLE_P_OMEGA_SWR_3 45
+#define HUBBLE_P_A_S0_4_X 46
+#define HUBBLE_P_A_S0_4_Y 47
+#define HUBBLE_P_A_S0_4_Z 48
+#define HUBBLE_P_A_G_4_X 49
+#define HUBBLE_P_A_G_4_Y 50
+#define HUBBLE_P_A_G_4_Z 51
+#define HUBBLE_P_I_SW_4 52
+#define HUBBLE_P_I_TW_4 53
+#define HUBBLE_P_I_SG_4 54
+#define HUBBLE_P_I_GG_4 55
+#define HUBBLE_P_I_TG_4 56
+#define HUBBLE_P_OMEGA_SWR_4 57
+#define HUBBLE_P_B_1_X 58
+#define HUBBLE_P_B_1_Y 59
+#define HUBBLE_P_B_1_Z 60
+#define HUBBLE_P_R0_1_X 61
+#define HUBBLE_P_R0_1_Y 62
+#define HUBBLE_P_R0_1_Z 63
+#define HUBBLE_P_N_1_X 64
+#define HUBBLE_P_N_1_Y 65
+#define HUBBLE_P_N_1_Z 66
+#define HUBBLE_P_RHO_1 67
+#define HUBBLE_P_L_1 68
+#define HUBBLE_P_EI_1 69
+#define HUBBLE_P_B_2_X 70
+#define HUBBLE_P_B_2_Y 71
+#define HUBBLE_P_B_2_Z 72
+#define HUBBLE_P_R0_2_X 73
+#define HUBBLE_P_R0_2_Y 74
+#define HUBBLE_P_R0_2_Z 75
+#define HUBBLE_P_N_2_X 76
+#define HUBBLE_P_N_2_Y 77
+#define HUBBLE_P_N_2_Z 78
+#define HUBBLE_P_RHO_2 79
+#define HUBBLE_P_L_2 80
+#define HUBBLE_P_EI_2 81
+#define HUBBLE_P_B_3_X 82
+#define HUBBLE_P_B_3_Y 83
+#define HUBBLE_P_B_3_Z 84
+#define HUBBLE_P_R0_3_X 85
+#define HUBBLE_P_R0_3_Y 86
+#define HUBBLE_P_R0_3_Z 87
+#define HUBBLE_P_N_3_X 88
+#define HUBBLE_P_N_3_Y 89
+#define HUBBLE_P_N_3_Z 90
+#define HUBBLE_P_RHO_3 91
+#define HUBBLE_P_L_3 92
+#define HUBBLE_P_EI_3 93
+#define HUBBLE_P_B_4_X 94
+#define HUBBLE_P_B_4_Y 95
+#define HUBBLE_P_B_4_Z 96
+#define HUBBLE_P_R0_4_X 97
+#define HUBBLE_P_R0_4_Y 98
+#define HUBBLE_P_R0_4_Z 99
+#define HUBBLE_P_N_4_X 100
+#define HUBBLE_P_N_4_Y 101
+#define HUBBLE_P_N_4_Z 102
+#define HUBBLE_P_RHO_4 103
+#define HUBBLE_P_L_4 104
+#define HUBBLE_P_EI_4 105
+#define HUBBLE_P_B_5_X 106
+#define HUBBLE_P_B_5_Y 107
+#define HUBBLE_P_B_5_Z 108
+#define HUBBLE_P_R0_5_X 109
+#define HUBBLE_P_R0_5_Y 110
+#define HUBBLE_P_R0_5_Z 111
+#define HUBBLE_P_N_5_X 112
+#define HUBBLE_P_N_5_Y 113
+#define HUBBLE_P_N_5_Z 114
+#define HUBBLE_P_RHO_5 115
+#define HUBBLE_P_L_5 116
+#define HUBBLE_P_EI_5 117
+#define HUBBLE_P_B_6_X 118
+#define HUBBLE_P_B_6_Y 119
+#define HUBBLE_P_B_6_Z 120
+#define HUBBLE_P_R0_6_X 121
+#define HUBBLE_P_R0_6_Y 122
+#define HUBBLE_P_R0_6_Z 123
+#define HUBBLE_P_N_6_X 124
+#define HUBBLE_P_N_6_Y 125
+#define HUBBLE_P_N_6_Z 126
+#define HUBBLE_P_RHO_6 127
+#define HUBBLE_P_L_6 128
+#define HUBBLE_P_EI_6 129
+#define HUBBLE_V_OMEGA_X 0
+#define HUBBLE_V_OMEGA_Y 1
+#define HUBBLE_V_OMEGA_Z 2
+#define HUBBLE_V_V_X 3
+#define HUBBLE_V_V_Y 4
+#define HUBBLE_V_V_Z 5
+#define HUBBLE_V_DELTA_DOT_1 6
+#define HUBBLE_V_DELTA_DOT_2 7
+#define HUBBLE_V_DELTA_DOT_3 8
+#define HUBBLE_V_DELTA_DOT_4 9
+#define HUBBLE_V_MU_1_1 10
+#define HUBBLE_V_MU_1_2 11
+#define HUBBLE_V_MU_2_1 12
+#define HUBBLE_V_MU_2_2 13
+#define HUBBLE_V_MU_3_1 14
+#define HUBBLE_V_MU_3_2 15
+#define HUBBLE_V_MU_4_1 16
+#define HUBBLE_V_MU_4_2 17
+#define HUBBLE_V_MU_5_1 18
+#define HUBBLE_V_MU_5_2 19
+#define HUBBLE_V_MU_6_1 20
+#define HUBBLE_V_MU_6_2 21
+#define HUBBLE_Y_OMEGA_X 0
+#define HUBBLE_Y_OMEGA_Y 1
+#define HUBBLE_Y_OMEGA_Z 2
+#define HUBBLE_Y_DELTA_DOT_1 3
+#define HUBBLE_Y_DELTA_DOT_2 4
+#define HUBBLE_Y_DELTA_DOT_3 5
+#define HUBBLE_Y_DELTA_DOT_4 6
+#define HUBBLE_Y_MU_1_1 7
+#define HUBBLE_Y_MU_1_2 8
+#define HUBBLE_Y_MU_2_1 9
+#define HUBBLE_Y_MU_2_2 10
+#define HUBBLE_Y_MU_3_1 11
+#define HUBBLE_Y_MU_3_2 12
+#define HUBBLE_Y_MU_4_1 13
+#define HUBBLE_Y_MU_4_2 14
+#define HUBBLE_Y_MU_5_1 15
+#define HUBBLE_Y_MU_5_2 16
+#define HUBBLE_Y_MU_6_1 17
+#define HUBBLE_Y_MU_6_2 18
+#define HUBBLE_Y_H_C_X 19
+#define HUBBLE_Y_H_C_Y 20
+#define HUBBLE_Y_H_C_Z 21
+#define HUBBLE_Y_J_XX 22
+#define HUBBLE_Y_J_XY 23
+#define HUBBLE_Y_J_XZ 24
+#define HUBBLE_Y_J_YY 25
+#define HUBBLE_Y_J_YZ 26
+#define HUBBLE_Y_J_ZZ 27
+#define HUBBLE_Y_V_APP_1 28
+#define HUBBLE_Y_V_APP_2 29
+#define HUBBLE_Y_V_APP_3 30
+#define HUBBLE_Y_V_APP_4 31
+#define HUBBLE_Y_V_APP_5 32
+#define HUBBLE_Y_V_APP_6 33
+#define HUBBLE_Y_W_TIP_1 34
+#define HUBBLE_Y_W_TIP_2 35
+#define HUBBLE_Y_W_TIP_3 36
+#define HUBBLE_Y_W_TIP_4 37
+#define HUBBLE_Y_W_TIP_5 38
+#define HUBBLE_Y_W_TIP_6 39
+#define HUBBLE_Y_E 40
 
 #ifdef __cplusplus
 extern "C" {
@@ -123,6 +393,31 @@ int hubble_power(const double *x, const double *u, const double *p, double *P, d
 int hubble_outputs(const double *x, const double *p, double *y, double *work);
 /* p = the parameters of the spacecraft file */
 void hubble_default_params(double *p);
+
+/* pbar = Phi(x) vbar + p0(x) (seed eq. 186): the generalized momenta, HUBBLE_NV doubles ordered
+ * like vbar, at the configuration of x (its momentum entries are not read); 0, 1 or 3 */
+int hubble_momenta(const double *x, const double *vbar, const double *p, double *pbar, double *work);
+/* p0(x) = dT/dvbar at vbar = 0 (the CMG rotors' momenta), HUBBLE_NV doubles; 0 or 1 */
+int hubble_p0(const double *x, const double *p, double *p0, double *work);
+/* x = x_config with its momentum entries set from the velocities: pbar = Phi vbar + p0 at the
+ * configuration (q, delta, nu) of x_config, whose momentum entries are ignored; 0, 1 or 3 */
+int hubble_initial_state(const double *x_config, const double *vbar, const double *p, double *x, double *work);
+/* Jx = d xdot/d x (HUBBLE_JX_NNZ values), Ju = d xdot/d u (HUBBLE_JU_NNZ), CCS; codes as hubble_rhs */
+int hubble_rhs_jac(const double *x, const double *u, const double *p, double *Jx, double *Ju, double *work);
+/* the same from pd = hubble_prepare(p) (bit-identical to hubble_rhs_jac); codes as hubble_rhs_prepared */
+int hubble_rhs_jac_prepared(const double *x, const double *u, const double *pd, double *Jx, double *Ju, double *work);
+/* Jy = d y/d x (HUBBLE_JY_NNZ values), CCS; codes as hubble_outputs */
+int hubble_outputs_jac(const double *x, const double *p, double *Jy, double *work);
+
+/* the CCS patterns of the Jacobians (row indices ascending within each column) */
+extern const int HUBBLE_JX_COLPTR[HUBBLE_NX + 1];
+extern const int HUBBLE_JX_ROWIND[HUBBLE_JX_NNZ > 0 ? HUBBLE_JX_NNZ : 1];
+extern const int HUBBLE_JU_COLPTR[HUBBLE_NU + 1];
+extern const int HUBBLE_JU_ROWIND[HUBBLE_JU_NNZ > 0 ? HUBBLE_JU_NNZ : 1];
+extern const int HUBBLE_JY_COLPTR[HUBBLE_NX + 1];
+extern const int HUBBLE_JY_ROWIND[HUBBLE_JY_NNZ > 0 ? HUBBLE_JY_NNZ : 1];
+/* the state holding the momentum conjugate to velocity k: x[HUBBLE_MOMENTUM_STATE[k]] = pbar[k] */
+extern const int HUBBLE_MOMENTUM_STATE[HUBBLE_NV];
 
 extern const char *const hubble_state_names[HUBBLE_NX];
 extern const char *const hubble_input_names[HUBBLE_NU];

@@ -1158,16 +1158,26 @@ static void pyramid4_phi_blocks_(const double *restrict x, const double *restric
     L[35] = p[0];
 }
 
+/* 1 if pd carries this file's ABI hash (written by its pyramid4_prepare) */
+static int pyramid4_abi_ok_(const double *restrict pd)
+{
+    return pd[PYRAMID4_NPD - 2] == (double)PYRAMID4_ABI_HASH_HI && pd[PYRAMID4_NPD - 1] == (double)PYRAMID4_ABI_HASH_LO;
+}
+
 int pyramid4_prepare(const double *restrict p, double *restrict pd)
 {
     int i, rc;
     if (!pyramid4_finite_(p, PYRAMID4_NP)) {
-        for (i = 0; i < PYRAMID4_NPD; ++i) pd[i] = NAN;
-        return 1;
+        for (i = 0; i < PYRAMID4_NPD - 2; ++i) pd[i] = NAN;
+        rc = 1;
+    } else {
+        rc = pyramid4_prepare_(p, pd);
+        if (rc)     /* the prepared functions then return 2 as well */
+            for (i = 0; i < PYRAMID4_NPD - 2; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
     }
-    rc = pyramid4_prepare_(p, pd);
-    if (rc)     /* the prepared functions then return 2 as well */
-        for (i = 0; i < PYRAMID4_NPD; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
+    /* the ABI hash, always: a failed prepare's pd still gives its own code, not PYRAMID4_ERR_ABI */
+    pd[PYRAMID4_NPD - 2] = (double)PYRAMID4_ABI_HASH_HI;
+    pd[PYRAMID4_NPD - 1] = (double)PYRAMID4_ABI_HASH_LO;
     return rc;
 }
 
@@ -1175,6 +1185,7 @@ int pyramid4_rhs_prepared(const double *restrict x, const double *restrict u, co
 {
     int rc;
     (void)work;
+    if (!pyramid4_abi_ok_(pd)) return PYRAMID4_ERR_ABI;
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(u, PYRAMID4_NU)) return 1;
     rc = pyramid4_check_pd_(pd, PYRAMID4_PD_NONE_, PYRAMID4_NPD);
     if (rc) return rc;
@@ -1189,6 +1200,7 @@ int pyramid4_velocities_prepared(const double *restrict x, const double *restric
 {
     int rc;
     (void)work;
+    if (!pyramid4_abi_ok_(pd)) return PYRAMID4_ERR_ABI;
     if (!pyramid4_finite_(x, PYRAMID4_NX)) return 1;
     rc = pyramid4_check_pd_(pd, PYRAMID4_PD_RHS_, PYRAMID4_PD_VEL_);
     if (rc) return rc;
@@ -1496,5 +1508,107 @@ int pyramid4_outputs(const double *restrict x, const double *restrict p, double 
     y[14] = p[19]*t100 + p[31]*t101 + p[43]*t102 + p[55]*t103 + p[18]*t108 + p[30]*t109 + p[42]*t110 + p[54]*t111 + p[16]*t108 + p[28]*t109 + p[40]*t110 + p[52]*t111 + p[20]*t104 + p[32]*t105 + p[44]*t106 + p[56]*t107 + p[17]*t100 + p[17]*t104 + p[29]*t101 + p[29]*t105 + p[41]*t102 + p[41]*t106 + p[53]*t103 + p[53]*t107 + p[8];
     y[15] = p[19]*t112 + p[31]*t113 + p[43]*t114 + p[55]*t115 + p[18]*t120 + p[30]*t121 + p[42]*t122 + p[54]*t123 + p[16]*t120 + p[28]*t121 + p[40]*t122 + p[52]*t123 + p[20]*t116 + p[32]*t117 + p[44]*t118 + p[56]*t119 + p[17]*t112 + p[17]*t116 + p[29]*t113 + p[29]*t117 + p[41]*t114 + p[41]*t118 + p[53]*t115 + p[53]*t119 + p[9];
     y[16] = p[19]*t124 + p[31]*t125 + p[43]*t126 + p[55]*t127 + (1.0/2.0)*p[18]*(t132*t132) + (1.0/2.0)*p[30]*(t133*t133) + (1.0/2.0)*p[42]*(t134*t134) + (1.0/2.0)*p[54]*(t135*t135) + (1.0/2.0)*p[16]*(t136*t136) + (1.0/2.0)*p[28]*(t137*t137) + (1.0/2.0)*p[40]*(t138*t138) + (1.0/2.0)*p[52]*(t139*t139) + p[20]*t128 + p[32]*t129 + p[44]*t130 + p[56]*t131 + p[17]*t124 + p[17]*t128 + p[29]*t125 + p[29]*t129 + p[41]*t126 + p[41]*t130 + p[53]*t127 + p[53]*t131 + (1.0/2.0)*vb[0]*(p[4]*vb[0] + p[5]*vb[1] + p[6]*vb[2] + p[2]*vb[5] - p[3]*vb[4]) + (1.0/2.0)*vb[1]*(p[5]*vb[0] + p[7]*vb[1] + p[8]*vb[2] - p[1]*vb[5] + p[3]*vb[3]) + (1.0/2.0)*vb[2]*(p[6]*vb[0] + p[8]*vb[1] + p[9]*vb[2] + p[1]*vb[4] - p[2]*vb[3]) - t13*t137 - t136*t8 - t138*t18 - t139*t23 + (1.0/2.0)*vb[3]*(-p[2]*vb[2] + p[3]*vb[1] + p[0]*vb[3]) + (1.0/2.0)*vb[4]*(p[1]*vb[2] - p[3]*vb[0] + p[0]*vb[4]) + (1.0/2.0)*vb[5]*(-p[1]*vb[1] + p[2]*vb[0] + p[0]*vb[5]);
+    return 0;
+}
+
+
+/* ------------------------------------------------------------------ C API completion
+ * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
+
+const int PYRAMID4_MOMENTUM_STATE[PYRAMID4_NV] = {
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9
+};
+
+/* 1 if the configuration entries of x (all but the momenta) are finite */
+static int pyramid4_config_finite_(const double *restrict x)
+{
+    return ((((x[10]*0.0 + x[11]*0.0) + (x[12]*0.0 + x[13]*0.0)) + ((x[14]*0.0 + x[15]*0.0) + (x[16]*0.0 + x[17]*0.0)))) == 0.0;
+}
+
+int pyramid4_p0(const double *restrict x, const double *restrict p, double *restrict p0, double *restrict work)
+{
+    (void)work;
+    if (!pyramid4_config_finite_(x) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
+    {
+        const double t0 = cos(x[10]);
+        const double t1 = sin(x[10]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[11]);
+        const double t4 = sin(x[11]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[12]);
+        const double t7 = sin(x[12]);
+        const double t8 = p[40]*p[45];
+        const double t9 = cos(x[13]);
+        const double t10 = sin(x[13]);
+        const double t11 = p[52]*p[57];
+        p0[0] = t11*(p[46]*t9 - t10*(-p[50]*p[48] + p[51]*p[47])) + t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        p0[1] = t11*(p[47]*t9 - t10*(p[49]*p[48] - p[51]*p[46])) + t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        p0[2] = t11*(p[48]*t9 - t10*(-p[49]*p[47] + p[50]*p[46])) + t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        p0[3] = 0;
+        p0[4] = 0;
+        p0[5] = 0;
+        p0[6] = 0;
+        p0[7] = 0;
+        p0[8] = 0;
+        p0[9] = 0;
+    }
+    return 0;
+}
+
+int pyramid4_momenta(const double *restrict x, const double *restrict vbar, const double *restrict p, double *restrict pbar, double *restrict work)
+{
+    const double *L = work;
+    if (!pyramid4_config_finite_(x) || !pyramid4_finite_(vbar, PYRAMID4_NV) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
+    pyramid4_phi_blocks_(x, p, work);
+    if (!pyramid4_finite_(L, PYRAMID4_NSLOT_)) return PYRAMID4_ERR_NONFINITE_RESULT;
+    {
+        const double t0 = cos(x[10]);
+        const double t1 = sin(x[10]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[11]);
+        const double t4 = sin(x[11]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[12]);
+        const double t7 = sin(x[12]);
+        const double t8 = p[40]*p[45];
+        const double t9 = cos(x[13]);
+        const double t10 = sin(x[13]);
+        const double t11 = p[52]*p[57];
+        pbar[0] = t11*(p[46]*t9 - t10*(-p[50]*p[48] + p[51]*p[47])) + t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        pbar[1] = t11*(p[47]*t9 - t10*(p[49]*p[48] - p[51]*p[46])) + t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        pbar[2] = t11*(p[48]*t9 - t10*(-p[49]*p[47] + p[50]*p[46])) + t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        pbar[3] = 0;
+        pbar[4] = 0;
+        pbar[5] = 0;
+        pbar[6] = 0;
+        pbar[7] = 0;
+        pbar[8] = 0;
+        pbar[9] = 0;
+    }
+    pbar[0] += ((((L[1]*vbar[6] + L[5]*vbar[7]) + (L[9]*vbar[8] + L[13]*vbar[9])) + ((L[16]*vbar[0] + L[17]*vbar[1]) + (L[18]*vbar[2] + L[19]*vbar[4]))) + L[20]*vbar[5]);
+    pbar[1] += ((((L[2]*vbar[6] + L[6]*vbar[7]) + (L[10]*vbar[8] + L[14]*vbar[9])) + ((L[17]*vbar[0] + L[21]*vbar[1]) + (L[22]*vbar[2] + L[23]*vbar[3]))) + L[25]*vbar[5]);
+    pbar[2] += ((((L[3]*vbar[6] + L[7]*vbar[7]) + (L[11]*vbar[8] + L[15]*vbar[9])) + ((L[18]*vbar[0] + L[22]*vbar[1]) + (L[26]*vbar[2] + L[27]*vbar[3]))) + L[28]*vbar[4]);
+    pbar[3] += ((L[23]*vbar[1] + L[27]*vbar[2]) + L[30]*vbar[3]);
+    pbar[4] += ((L[19]*vbar[0] + L[28]*vbar[2]) + L[33]*vbar[4]);
+    pbar[5] += ((L[20]*vbar[0] + L[25]*vbar[1]) + L[35]*vbar[5]);
+    pbar[6] += ((L[0]*vbar[6] + L[1]*vbar[0]) + (L[2]*vbar[1] + L[3]*vbar[2]));
+    pbar[7] += ((L[4]*vbar[7] + L[5]*vbar[0]) + (L[6]*vbar[1] + L[7]*vbar[2]));
+    pbar[8] += ((L[8]*vbar[8] + L[9]*vbar[0]) + (L[10]*vbar[1] + L[11]*vbar[2]));
+    pbar[9] += ((L[12]*vbar[9] + L[13]*vbar[0]) + (L[14]*vbar[1] + L[15]*vbar[2]));
+    return 0;
+}
+
+int pyramid4_initial_state(const double *restrict x_config, const double *restrict vbar, const double *restrict p, double *restrict x, double *restrict work)
+{
+    /* work: [0, NSLOT) packed Phi, then pbar (NV), then a copy of x_config (NX) */
+    double *pb = work + PYRAMID4_NSLOT_, *xc = work + PYRAMID4_NSLOT_ + PYRAMID4_NV;
+    int i, rc;
+    for (i = 0; i < PYRAMID4_NX; ++i) xc[i] = x_config[i];
+    for (i = 0; i < PYRAMID4_NV; ++i) xc[PYRAMID4_MOMENTUM_STATE[i]] = 0.0;
+    rc = pyramid4_momenta(xc, vbar, p, pb, work);
+    if (rc) return rc;
+    for (i = 0; i < PYRAMID4_NX; ++i) x[i] = xc[i];
+    for (i = 0; i < PYRAMID4_NV; ++i) x[PYRAMID4_MOMENTUM_STATE[i]] = pb[i];
     return 0;
 }

@@ -49,8 +49,10 @@
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- *   3  non-finite result (pyramid4_phi only): x and p are finite but an entry of Phi
- *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); Phi is not written
+ *   3  non-finite result (pyramid4_phi, pyramid4_momenta, pyramid4_initial_state): x and p are finite but an entry of Phi
+ *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); nothing is written
+ *   4  (PYRAMID4_ERR_ABI, the _prepared functions) pd does not carry this file's
+ *      PYRAMID4_ABI_HASH: it was written by another model or another version (nothing is written)
  * pyramid4_phi does not factor Phi and returns 0, 1 or 3.  pyramid4_prepare returns 1 or 2
  * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
  * prepared functions return the same code.
@@ -76,6 +78,8 @@
  *   pyramid4_energy               1072
  *   pyramid4_power                768
  *   pyramid4_outputs              1497
+ *   pyramid4_rhs_jac_prepared     4763  (forward mode through the solve)
+ *   pyramid4_outputs_jac          5864  (prepare + forward mode)
  */
 #ifndef PYRAMID4_H
 #define PYRAMID4_H
@@ -85,13 +89,147 @@
 #define PYRAMID4_NP 58       /* parameters p */
 #define PYRAMID4_NV 10       /* velocities vbar */
 #define PYRAMID4_NY 17       /* outputs y */
-#define PYRAMID4_NPD 95     /* prepared parameters pd (pyramid4_prepare) */
-#define PYRAMID4_NWORK 105 /* doubles of scratch memory every function needs */
+#define PYRAMID4_NPD 97     /* prepared parameters pd (pyramid4_prepare), the ABI hash in the last two */
+#define PYRAMID4_NWORK 125 /* doubles of scratch memory every function needs */
+#define PYRAMID4_NWORK_JAC PYRAMID4_NWORK   /* ... the Jacobian functions included */
 
 #define PYRAMID4_OK 0
 #define PYRAMID4_ERR_NONFINITE 1
 #define PYRAMID4_ERR_NOT_PD 2
 #define PYRAMID4_ERR_NONFINITE_RESULT 3
+#define PYRAMID4_ERR_ABI 4      /* pd was not written by this file's pyramid4_prepare */
+
+/* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
+ * (names, order, sizes, what pyramid4_prepare writes where): it changes when a layout
+ * changes, not when only numbers do; pyramid4_prepare writes it into pd (as two 32-bit
+ * halves, pd[PYRAMID4_NPD-2] = HI, pd[PYRAMID4_NPD-1] = LO) and every _prepared function checks it */
+#define PYRAMID4_FLEXMEX_VERSION "0.1.0"
+#define PYRAMID4_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
+#define PYRAMID4_ABI_HASH 0x6D2CBE3FA45ECAC2ULL
+#define PYRAMID4_ABI_HASH_HI 1831648831UL
+#define PYRAMID4_ABI_HASH_LO 2757675714UL
+
+/* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
+ * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
+ * entry the equations can make nonzero, none they cannot) */
+#define PYRAMID4_JX_NNZ 264   /* d xdot / d x: NX x NX */
+#define PYRAMID4_JU_NNZ 10   /* d xdot / d u: NX x NU */
+#define PYRAMID4_JY_NNZ 178   /* d y / d x: NY x NX */
+
+/* Index macros: x[PYRAMID4_X_Q_0], u[PYRAMID4_U_G_E_X], p[...], vbar[PYRAMID4_V_...], y[PYRAMID4_Y_...] */
+#define PYRAMID4_X_H_X 0
+#define PYRAMID4_X_H_Y 1
+#define PYRAMID4_X_H_Z 2
+#define PYRAMID4_X_P_X 3
+#define PYRAMID4_X_P_Y 4
+#define PYRAMID4_X_P_Z 5
+#define PYRAMID4_X_H_GA_1 6
+#define PYRAMID4_X_H_GA_2 7
+#define PYRAMID4_X_H_GA_3 8
+#define PYRAMID4_X_H_GA_4 9
+#define PYRAMID4_X_DELTA_1 10
+#define PYRAMID4_X_DELTA_2 11
+#define PYRAMID4_X_DELTA_3 12
+#define PYRAMID4_X_DELTA_4 13
+#define PYRAMID4_X_Q_0 14
+#define PYRAMID4_X_Q_1 15
+#define PYRAMID4_X_Q_2 16
+#define PYRAMID4_X_Q_3 17
+#define PYRAMID4_U_G_E_X 0
+#define PYRAMID4_U_G_E_Y 1
+#define PYRAMID4_U_G_E_Z 2
+#define PYRAMID4_U_F_E_X 3
+#define PYRAMID4_U_F_E_Y 4
+#define PYRAMID4_U_F_E_Z 5
+#define PYRAMID4_U_G_G_1 6
+#define PYRAMID4_U_G_G_2 7
+#define PYRAMID4_U_G_G_3 8
+#define PYRAMID4_U_G_G_4 9
+#define PYRAMID4_P_M 0
+#define PYRAMID4_P_C_X 1
+#define PYRAMID4_P_C_Y 2
+#define PYRAMID4_P_C_Z 3
+#define PYRAMID4_P_I_XX 4
+#define PYRAMID4_P_I_XY 5
+#define PYRAMID4_P_I_XZ 6
+#define PYRAMID4_P_I_YY 7
+#define PYRAMID4_P_I_YZ 8
+#define PYRAMID4_P_I_ZZ 9
+#define PYRAMID4_P_A_S0_1_X 10
+#define PYRAMID4_P_A_S0_1_Y 11
+#define PYRAMID4_P_A_S0_1_Z 12
+#define PYRAMID4_P_A_G_1_X 13
+#define PYRAMID4_P_A_G_1_Y 14
+#define PYRAMID4_P_A_G_1_Z 15
+#define PYRAMID4_P_I_SW_1 16
+#define PYRAMID4_P_I_TW_1 17
+#define PYRAMID4_P_I_SG_1 18
+#define PYRAMID4_P_I_GG_1 19
+#define PYRAMID4_P_I_TG_1 20
+#define PYRAMID4_P_OMEGA_SWR_1 21
+#define PYRAMID4_P_A_S0_2_X 22
+#define PYRAMID4_P_A_S0_2_Y 23
+#define PYRAMID4_P_A_S0_2_Z 24
+#define PYRAMID4_P_A_G_2_X 25
+#define PYRAMID4_P_A_G_2_Y 26
+#define PYRAMID4_P_A_G_2_Z 27
+#define PYRAMID4_P_I_SW_2 28
+#define PYRAMID4_P_I_TW_2 29
+#define PYRAMID4_P_I_SG_2 30
+#define PYRAMID4_P_I_GG_2 31
+#define PYRAMID4_P_I_TG_2 32
+#define PYRAMID4_P_OMEGA_SWR_2 33
+#define PYRAMID4_P_A_S0_3_X 34
+#define PYRAMID4_P_A_S0_3_Y 35
+#define PYRAMID4_P_A_S0_3_Z 36
+#define PYRAMID4_P_A_G_3_X 37
+#define PYRAMID4_P_A_G_3_Y 38
+#define PYRAMID4_P_A_G_3_Z 39
+#define PYRAMID4_P_I_SW_3 40
+#define PYRAMID4_P_I_TW_3 41
+#define PYRAMID4_P_I_SG_3 42
+#define PYRAMID4_P_I_GG_3 43
+#define PYRAMID4_P_I_TG_3 44
+#define PYRAMID4_P_OMEGA_SWR_3 45
+#define PYRAMID4_P_A_S0_4_X 46
+#define PYRAMID4_P_A_S0_4_Y 47
+#define PYRAMID4_P_A_S0_4_Z 48
+#define PYRAMID4_P_A_G_4_X 49
+#define PYRAMID4_P_A_G_4_Y 50
+#define PYRAMID4_P_A_G_4_Z 51
+#define PYRAMID4_P_I_SW_4 52
+#define PYRAMID4_P_I_TW_4 53
+#define PYRAMID4_P_I_SG_4 54
+#define PYRAMID4_P_I_GG_4 55
+#define PYRAMID4_P_I_TG_4 56
+#define PYRAMID4_P_OMEGA_SWR_4 57
+#define PYRAMID4_V_OMEGA_X 0
+#define PYRAMID4_V_OMEGA_Y 1
+#define PYRAMID4_V_OMEGA_Z 2
+#define PYRAMID4_V_V_X 3
+#define PYRAMID4_V_V_Y 4
+#define PYRAMID4_V_V_Z 5
+#define PYRAMID4_V_DELTA_DOT_1 6
+#define PYRAMID4_V_DELTA_DOT_2 7
+#define PYRAMID4_V_DELTA_DOT_3 8
+#define PYRAMID4_V_DELTA_DOT_4 9
+#define PYRAMID4_Y_OMEGA_X 0
+#define PYRAMID4_Y_OMEGA_Y 1
+#define PYRAMID4_Y_OMEGA_Z 2
+#define PYRAMID4_Y_DELTA_DOT_1 3
+#define PYRAMID4_Y_DELTA_DOT_2 4
+#define PYRAMID4_Y_DELTA_DOT_3 5
+#define PYRAMID4_Y_DELTA_DOT_4 6
+#define PYRAMID4_Y_H_C_X 7
+#define PYRAMID4_Y_H_C_Y 8
+#define PYRAMID4_Y_H_C_Z 9
+#define PYRAMID4_Y_J_XX 10
+#define PYRAMID4_Y_J_XY 11
+#define PYRAMID4_Y_J_XZ 12
+#define PYRAMID4_Y_J_YY 13
+#define PYRAMID4_Y_J_YZ 14
+#define PYRAMID4_Y_J_ZZ 15
+#define PYRAMID4_Y_E 16
 
 #ifdef __cplusplus
 extern "C" {
@@ -117,6 +255,31 @@ int pyramid4_power(const double *x, const double *u, const double *p, double *P,
 int pyramid4_outputs(const double *x, const double *p, double *y, double *work);
 /* p = the parameters of the spacecraft file */
 void pyramid4_default_params(double *p);
+
+/* pbar = Phi(x) vbar + p0(x) (seed eq. 186): the generalized momenta, PYRAMID4_NV doubles ordered
+ * like vbar, at the configuration of x (its momentum entries are not read); 0, 1 or 3 */
+int pyramid4_momenta(const double *x, const double *vbar, const double *p, double *pbar, double *work);
+/* p0(x) = dT/dvbar at vbar = 0 (the CMG rotors' momenta), PYRAMID4_NV doubles; 0 or 1 */
+int pyramid4_p0(const double *x, const double *p, double *p0, double *work);
+/* x = x_config with its momentum entries set from the velocities: pbar = Phi vbar + p0 at the
+ * configuration (q, delta, nu) of x_config, whose momentum entries are ignored; 0, 1 or 3 */
+int pyramid4_initial_state(const double *x_config, const double *vbar, const double *p, double *x, double *work);
+/* Jx = d xdot/d x (PYRAMID4_JX_NNZ values), Ju = d xdot/d u (PYRAMID4_JU_NNZ), CCS; codes as pyramid4_rhs */
+int pyramid4_rhs_jac(const double *x, const double *u, const double *p, double *Jx, double *Ju, double *work);
+/* the same from pd = pyramid4_prepare(p) (bit-identical to pyramid4_rhs_jac); codes as pyramid4_rhs_prepared */
+int pyramid4_rhs_jac_prepared(const double *x, const double *u, const double *pd, double *Jx, double *Ju, double *work);
+/* Jy = d y/d x (PYRAMID4_JY_NNZ values), CCS; codes as pyramid4_outputs */
+int pyramid4_outputs_jac(const double *x, const double *p, double *Jy, double *work);
+
+/* the CCS patterns of the Jacobians (row indices ascending within each column) */
+extern const int PYRAMID4_JX_COLPTR[PYRAMID4_NX + 1];
+extern const int PYRAMID4_JX_ROWIND[PYRAMID4_JX_NNZ > 0 ? PYRAMID4_JX_NNZ : 1];
+extern const int PYRAMID4_JU_COLPTR[PYRAMID4_NU + 1];
+extern const int PYRAMID4_JU_ROWIND[PYRAMID4_JU_NNZ > 0 ? PYRAMID4_JU_NNZ : 1];
+extern const int PYRAMID4_JY_COLPTR[PYRAMID4_NX + 1];
+extern const int PYRAMID4_JY_ROWIND[PYRAMID4_JY_NNZ > 0 ? PYRAMID4_JY_NNZ : 1];
+/* the state holding the momentum conjugate to velocity k: x[PYRAMID4_MOMENTUM_STATE[k]] = pbar[k] */
+extern const int PYRAMID4_MOMENTUM_STATE[PYRAMID4_NV];
 
 extern const char *const pyramid4_state_names[PYRAMID4_NX];
 extern const char *const pyramid4_input_names[PYRAMID4_NU];

@@ -2583,16 +2583,26 @@ static void smallsat_cmg_phi_blocks_(const double *restrict x, const double *res
     L[74] = a13*(p[54]*p[54]) + (a29*a29)*a291 + a291*(p[51]*p[51]) + a292*(a52*a52) + a292*(p[63]*p[63]) + a293*(a75*a75) + a293*(p[75]*p[75]) + a36*(p[66]*p[66]) + a59*(p[78]*p[78]) + p[0];
 }
 
+/* 1 if pd carries this file's ABI hash (written by its smallsat_cmg_prepare) */
+static int smallsat_cmg_abi_ok_(const double *restrict pd)
+{
+    return pd[SMALLSAT_CMG_NPD - 2] == (double)SMALLSAT_CMG_ABI_HASH_HI && pd[SMALLSAT_CMG_NPD - 1] == (double)SMALLSAT_CMG_ABI_HASH_LO;
+}
+
 int smallsat_cmg_prepare(const double *restrict p, double *restrict pd)
 {
     int i, rc;
     if (!smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) {
-        for (i = 0; i < SMALLSAT_CMG_NPD; ++i) pd[i] = NAN;
-        return 1;
+        for (i = 0; i < SMALLSAT_CMG_NPD - 2; ++i) pd[i] = NAN;
+        rc = 1;
+    } else {
+        rc = smallsat_cmg_prepare_(p, pd);
+        if (rc)     /* the prepared functions then return 2 as well */
+            for (i = 0; i < SMALLSAT_CMG_NPD - 2; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
     }
-    rc = smallsat_cmg_prepare_(p, pd);
-    if (rc)     /* the prepared functions then return 2 as well */
-        for (i = 0; i < SMALLSAT_CMG_NPD; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
+    /* the ABI hash, always: a failed prepare's pd still gives its own code, not SMALLSAT_CMG_ERR_ABI */
+    pd[SMALLSAT_CMG_NPD - 2] = (double)SMALLSAT_CMG_ABI_HASH_HI;
+    pd[SMALLSAT_CMG_NPD - 1] = (double)SMALLSAT_CMG_ABI_HASH_LO;
     return rc;
 }
 
@@ -2600,6 +2610,7 @@ int smallsat_cmg_rhs_prepared(const double *restrict x, const double *restrict u
 {
     int rc;
     (void)work;
+    if (!smallsat_cmg_abi_ok_(pd)) return SMALLSAT_CMG_ERR_ABI;
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(u, SMALLSAT_CMG_NU)) return 1;
     rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_NONE_, SMALLSAT_CMG_NPD);
     if (rc) return rc;
@@ -2614,6 +2625,7 @@ int smallsat_cmg_velocities_prepared(const double *restrict x, const double *res
 {
     int rc;
     (void)work;
+    if (!smallsat_cmg_abi_ok_(pd)) return SMALLSAT_CMG_ERR_ABI;
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX)) return 1;
     rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_RHS_, SMALLSAT_CMG_PD_VEL_);
     if (rc) return rc;
@@ -3347,5 +3359,116 @@ int smallsat_cmg_outputs(const double *restrict x, const double *restrict p, dou
     y[25] = 2*x[20] - 2*x[21];
     y[26] = 2*x[22] - 2*x[23];
     y[27] = p[19]*t228 + p[31]*t229 + p[43]*t230 + (1.0/2.0)*p[18]*(t234*t234) + (1.0/2.0)*p[30]*(t235*t235) + (1.0/2.0)*p[42]*(t236*t236) + (1.0/2.0)*p[16]*(t237*t237) + (1.0/2.0)*p[28]*(t238*t238) + (1.0/2.0)*p[40]*(t239*t239) + p[20]*t231 + p[32]*t232 + p[44]*t233 + p[17]*t228 + p[17]*t231 + p[29]*t229 + p[29]*t232 + p[41]*t230 + p[41]*t233 + (1.0/2.0)*vb[9]*(vb[9]*t51 - t240*t242 + t240*t247 + t243*t246) + (1.0/2.0)*vb[10]*(vb[10]*t51 - t242*t248 + t243*t251 + t247*t248) + (1.0/2.0)*vb[11]*(vb[11]*t74 - t252*t254 + t252*t259 + t255*t258) + (1.0/2.0)*vb[12]*(vb[12]*t74 - t254*t260 + t255*t263 + t259*t260) + (1.0/2.0)*vb[13]*(vb[13]*t97 - t264*t266 + t264*t271 + t267*t270) + (1.0/2.0)*vb[14]*(vb[14]*t97 - t266*t272 + t267*t275 + t271*t272) + (1.0/2.0)*vb[0]*(p[4]*vb[0] + p[5]*vb[1] + p[6]*vb[2] + p[2]*vb[5] - p[3]*vb[4]) + (1.0/2.0)*vb[1]*(p[5]*vb[0] + p[7]*vb[1] + p[8]*vb[2] - p[1]*vb[5] + p[3]*vb[3]) + (1.0/2.0)*vb[2]*(p[6]*vb[0] + p[8]*vb[1] + p[9]*vb[2] + p[1]*vb[4] - p[2]*vb[3]) - t12*t238 - t17*t239 + t221 + t224 + t227 - t237*t7 + (1.0/2.0)*t241*(t241*(t112 + t322) + t243*t53 + t278*t316 + t281*t309 - t297*t42 - t298*t42 - t300*t42) + (1.0/2.0)*t243*(vb[9]*t246 + vb[10]*t251 + t241*t53 + t243*(t322 + t63) + t247*t299 + t276*t282 + t278*t315) + (1.0/2.0)*t247*(-t242*t51 + t243*t299 + t297 + t298 + t300) + (1.0/2.0)*t253*(t253*(t118 + t324) + t255*t76 + t285*t318 + t288*t311 - t301*t65 - t302*t65 - t304*t65) + (1.0/2.0)*t255*(vb[11]*t258 + vb[12]*t263 + t253*t76 + t255*(t324 + t86) + t259*t303 + t283*t289 + t285*t317) + (1.0/2.0)*t259*(-t254*t74 + t255*t303 + t301 + t302 + t304) + (1.0/2.0)*t265*(t265*(t124 + t326) + t267*t99 + t292*t320 + t295*t313 - t305*t88 - t306*t88 - t308*t88) + (1.0/2.0)*t267*(vb[13]*t270 + vb[14]*t275 + t265*t99 + t267*(t109 + t326) + t271*t307 + t290*t296 + t292*t319) + (1.0/2.0)*t271*(-t266*t97 + t267*t307 + t305 + t306 + t308) + (1.0/2.0)*t276*(t243*t282 + t277 + t278*t42*t51) + (1.0/2.0)*t278*(t131*t278 + t241*t316 + t243*t315 + t277*t42 + t309*t310) + (1.0/2.0)*t283*(t255*t289 + t284 + t285*t65*t74) + (1.0/2.0)*t285*(t135*t285 + t253*t318 + t255*t317 + t284*t65 + t311*t312) + (1.0/2.0)*t290*(t267*t296 + t291 + t292*t88*t97) + (1.0/2.0)*t292*(t139*t292 + t265*t320 + t267*t319 + t291*t88 + t313*t314) + (1.0/2.0)*t309*(t241*t281 + t278*t310 + t309*t51) + (1.0/2.0)*t311*(t253*t288 + t285*t312 + t311*t74) + (1.0/2.0)*t313*(t265*t295 + t292*t314 + t313*t97) + (1.0/2.0)*vb[3]*(-p[2]*vb[2] + p[3]*vb[1] + p[0]*vb[3]) + (1.0/2.0)*vb[4]*(p[1]*vb[2] - p[3]*vb[0] + p[0]*vb[4]) + (1.0/2.0)*vb[5]*(-p[1]*vb[1] + p[2]*vb[0] + p[0]*vb[5]);
+    return 0;
+}
+
+
+/* ------------------------------------------------------------------ C API completion
+ * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
+
+const int SMALLSAT_CMG_MOMENTUM_STATE[SMALLSAT_CMG_NV] = {
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 13, 14, 15, 16, 17
+};
+
+/* 1 if the configuration entries of x (all but the momenta) are finite */
+static int smallsat_cmg_config_finite_(const double *restrict x)
+{
+    return (((((x[9]*0.0 + x[10]*0.0) + (x[11]*0.0 + x[18]*0.0)) + ((x[19]*0.0 + x[20]*0.0) + (x[21]*0.0 + x[22]*0.0))) + (((x[23]*0.0 + x[24]*0.0) + (x[25]*0.0 + x[26]*0.0)) + x[27]*0.0))) == 0.0;
+}
+
+int smallsat_cmg_p0(const double *restrict x, const double *restrict p, double *restrict p0, double *restrict work)
+{
+    (void)work;
+    if (!smallsat_cmg_config_finite_(x) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
+    {
+        const double t0 = cos(x[9]);
+        const double t1 = sin(x[9]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[10]);
+        const double t4 = sin(x[10]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[11]);
+        const double t7 = sin(x[11]);
+        const double t8 = p[40]*p[45];
+        p0[0] = t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        p0[1] = t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        p0[2] = t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        p0[3] = 0;
+        p0[4] = 0;
+        p0[5] = 0;
+        p0[6] = 0;
+        p0[7] = 0;
+        p0[8] = 0;
+        p0[9] = 0;
+        p0[10] = 0;
+        p0[11] = 0;
+        p0[12] = 0;
+        p0[13] = 0;
+        p0[14] = 0;
+    }
+    return 0;
+}
+
+int smallsat_cmg_momenta(const double *restrict x, const double *restrict vbar, const double *restrict p, double *restrict pbar, double *restrict work)
+{
+    const double *L = work;
+    if (!smallsat_cmg_config_finite_(x) || !smallsat_cmg_finite_(vbar, SMALLSAT_CMG_NV) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
+    smallsat_cmg_phi_blocks_(x, p, work);
+    if (!smallsat_cmg_finite_(L, SMALLSAT_CMG_NSLOT_)) return SMALLSAT_CMG_ERR_NONFINITE_RESULT;
+    {
+        const double t0 = cos(x[9]);
+        const double t1 = sin(x[9]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[10]);
+        const double t4 = sin(x[10]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[11]);
+        const double t7 = sin(x[11]);
+        const double t8 = p[40]*p[45];
+        pbar[0] = t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        pbar[1] = t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        pbar[2] = t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        pbar[3] = 0;
+        pbar[4] = 0;
+        pbar[5] = 0;
+        pbar[6] = 0;
+        pbar[7] = 0;
+        pbar[8] = 0;
+        pbar[9] = 0;
+        pbar[10] = 0;
+        pbar[11] = 0;
+        pbar[12] = 0;
+        pbar[13] = 0;
+        pbar[14] = 0;
+    }
+    pbar[0] += ((((L[1]*vbar[6] + L[5]*vbar[7]) + (L[9]*vbar[8] + L[13]*vbar[9])) + ((L[20]*vbar[10] + L[27]*vbar[11]) + (L[34]*vbar[12] + L[41]*vbar[13]))) + (((L[48]*vbar[14] + L[54]*vbar[0]) + (L[55]*vbar[1] + L[56]*vbar[2])) + ((L[57]*vbar[3] + L[58]*vbar[4]) + L[59]*vbar[5])));
+    pbar[1] += ((((L[2]*vbar[6] + L[6]*vbar[7]) + (L[10]*vbar[8] + L[14]*vbar[9])) + ((L[21]*vbar[10] + L[28]*vbar[11]) + (L[35]*vbar[12] + L[42]*vbar[13]))) + (((L[49]*vbar[14] + L[55]*vbar[0]) + (L[60]*vbar[1] + L[61]*vbar[2])) + ((L[62]*vbar[3] + L[63]*vbar[4]) + L[64]*vbar[5])));
+    pbar[2] += ((((L[3]*vbar[6] + L[7]*vbar[7]) + (L[11]*vbar[8] + L[15]*vbar[9])) + ((L[22]*vbar[10] + L[29]*vbar[11]) + (L[36]*vbar[12] + L[43]*vbar[13]))) + (((L[50]*vbar[14] + L[56]*vbar[0]) + (L[61]*vbar[1] + L[65]*vbar[2])) + ((L[66]*vbar[3] + L[67]*vbar[4]) + L[68]*vbar[5])));
+    pbar[3] += ((((L[16]*vbar[9] + L[23]*vbar[10]) + (L[30]*vbar[11] + L[37]*vbar[12])) + ((L[44]*vbar[13] + L[51]*vbar[14]) + (L[57]*vbar[0] + L[62]*vbar[1]))) + ((L[66]*vbar[2] + L[69]*vbar[3]) + (L[70]*vbar[4] + L[71]*vbar[5])));
+    pbar[4] += ((((L[17]*vbar[9] + L[24]*vbar[10]) + (L[31]*vbar[11] + L[38]*vbar[12])) + ((L[45]*vbar[13] + L[52]*vbar[14]) + (L[58]*vbar[0] + L[63]*vbar[1]))) + ((L[67]*vbar[2] + L[70]*vbar[3]) + (L[72]*vbar[4] + L[73]*vbar[5])));
+    pbar[5] += ((((L[18]*vbar[9] + L[25]*vbar[10]) + (L[32]*vbar[11] + L[39]*vbar[12])) + ((L[46]*vbar[13] + L[53]*vbar[14]) + (L[59]*vbar[0] + L[64]*vbar[1]))) + ((L[68]*vbar[2] + L[71]*vbar[3]) + (L[73]*vbar[4] + L[74]*vbar[5])));
+    pbar[6] += ((L[0]*vbar[6] + L[1]*vbar[0]) + (L[2]*vbar[1] + L[3]*vbar[2]));
+    pbar[7] += ((L[4]*vbar[7] + L[5]*vbar[0]) + (L[6]*vbar[1] + L[7]*vbar[2]));
+    pbar[8] += ((L[8]*vbar[8] + L[9]*vbar[0]) + (L[10]*vbar[1] + L[11]*vbar[2]));
+    pbar[9] += (((L[12]*vbar[9] + L[13]*vbar[0]) + (L[14]*vbar[1] + L[15]*vbar[2])) + ((L[16]*vbar[3] + L[17]*vbar[4]) + L[18]*vbar[5]));
+    pbar[10] += (((L[19]*vbar[10] + L[20]*vbar[0]) + (L[21]*vbar[1] + L[22]*vbar[2])) + ((L[23]*vbar[3] + L[24]*vbar[4]) + L[25]*vbar[5]));
+    pbar[11] += (((L[26]*vbar[11] + L[27]*vbar[0]) + (L[28]*vbar[1] + L[29]*vbar[2])) + ((L[30]*vbar[3] + L[31]*vbar[4]) + L[32]*vbar[5]));
+    pbar[12] += (((L[33]*vbar[12] + L[34]*vbar[0]) + (L[35]*vbar[1] + L[36]*vbar[2])) + ((L[37]*vbar[3] + L[38]*vbar[4]) + L[39]*vbar[5]));
+    pbar[13] += (((L[40]*vbar[13] + L[41]*vbar[0]) + (L[42]*vbar[1] + L[43]*vbar[2])) + ((L[44]*vbar[3] + L[45]*vbar[4]) + L[46]*vbar[5]));
+    pbar[14] += (((L[47]*vbar[14] + L[48]*vbar[0]) + (L[49]*vbar[1] + L[50]*vbar[2])) + ((L[51]*vbar[3] + L[52]*vbar[4]) + L[53]*vbar[5]));
+    return 0;
+}
+
+int smallsat_cmg_initial_state(const double *restrict x_config, const double *restrict vbar, const double *restrict p, double *restrict x, double *restrict work)
+{
+    /* work: [0, NSLOT) packed Phi, then pbar (NV), then a copy of x_config (NX) */
+    double *pb = work + SMALLSAT_CMG_NSLOT_, *xc = work + SMALLSAT_CMG_NSLOT_ + SMALLSAT_CMG_NV;
+    int i, rc;
+    for (i = 0; i < SMALLSAT_CMG_NX; ++i) xc[i] = x_config[i];
+    for (i = 0; i < SMALLSAT_CMG_NV; ++i) xc[SMALLSAT_CMG_MOMENTUM_STATE[i]] = 0.0;
+    rc = smallsat_cmg_momenta(xc, vbar, p, pb, work);
+    if (rc) return rc;
+    for (i = 0; i < SMALLSAT_CMG_NX; ++i) x[i] = xc[i];
+    for (i = 0; i < SMALLSAT_CMG_NV; ++i) x[SMALLSAT_CMG_MOMENTUM_STATE[i]] = pb[i];
     return 0;
 }

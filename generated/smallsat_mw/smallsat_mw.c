@@ -2481,16 +2481,26 @@ static void smallsat_mw_phi_blocks_(const double *restrict x, const double *rest
     L[74] = a288*(a47*a47) + a288*(p[51]*p[51]) + a289*(a70*a70) + a289*(p[63]*p[63]) + a290*(a93*a93) + a290*(p[75]*p[75]) + a31*(p[54]*p[54]) + a54*(p[66]*p[66]) + a77*(p[78]*p[78]) + p[0];
 }
 
+/* 1 if pd carries this file's ABI hash (written by its smallsat_mw_prepare) */
+static int smallsat_mw_abi_ok_(const double *restrict pd)
+{
+    return pd[SMALLSAT_MW_NPD - 2] == (double)SMALLSAT_MW_ABI_HASH_HI && pd[SMALLSAT_MW_NPD - 1] == (double)SMALLSAT_MW_ABI_HASH_LO;
+}
+
 int smallsat_mw_prepare(const double *restrict p, double *restrict pd)
 {
     int i, rc;
     if (!smallsat_mw_finite_(p, SMALLSAT_MW_NP)) {
-        for (i = 0; i < SMALLSAT_MW_NPD; ++i) pd[i] = NAN;
-        return 1;
+        for (i = 0; i < SMALLSAT_MW_NPD - 2; ++i) pd[i] = NAN;
+        rc = 1;
+    } else {
+        rc = smallsat_mw_prepare_(p, pd);
+        if (rc)     /* the prepared functions then return 2 as well */
+            for (i = 0; i < SMALLSAT_MW_NPD - 2; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
     }
-    rc = smallsat_mw_prepare_(p, pd);
-    if (rc)     /* the prepared functions then return 2 as well */
-        for (i = 0; i < SMALLSAT_MW_NPD; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
+    /* the ABI hash, always: a failed prepare's pd still gives its own code, not SMALLSAT_MW_ERR_ABI */
+    pd[SMALLSAT_MW_NPD - 2] = (double)SMALLSAT_MW_ABI_HASH_HI;
+    pd[SMALLSAT_MW_NPD - 1] = (double)SMALLSAT_MW_ABI_HASH_LO;
     return rc;
 }
 
@@ -2498,6 +2508,7 @@ int smallsat_mw_rhs_prepared(const double *restrict x, const double *restrict u,
 {
     int rc;
     (void)work;
+    if (!smallsat_mw_abi_ok_(pd)) return SMALLSAT_MW_ERR_ABI;
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU)) return 1;
     rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_NPD);
     if (rc) return rc;
@@ -2512,6 +2523,7 @@ int smallsat_mw_velocities_prepared(const double *restrict x, const double *rest
 {
     int rc;
     (void)work;
+    if (!smallsat_mw_abi_ok_(pd)) return SMALLSAT_MW_ERR_ABI;
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX)) return 1;
     rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_RHS_, SMALLSAT_MW_PD_VEL_);
     if (rc) return rc;
@@ -3227,5 +3239,100 @@ int smallsat_mw_outputs(const double *restrict x, const double *restrict p, doub
     y[25] = 2*x[17] - 2*x[18];
     y[26] = 2*x[19] - 2*x[20];
     y[27] = p[19]*t216 + p[31]*t217 + p[43]*t218 + (1.0/2.0)*p[18]*(t8*t8) + (1.0/2.0)*p[30]*(t19*t19) + (1.0/2.0)*p[42]*(t30*t30) + (1.0/2.0)*p[16]*(t9*t9) + (1.0/2.0)*p[28]*(t20*t20) + (1.0/2.0)*p[40]*(t31*t31) + p[20]*t219 + p[32]*t220 + p[44]*t221 + p[17]*t216 + p[17]*t219 + p[29]*t217 + p[29]*t220 + p[41]*t218 + p[41]*t221 + (1.0/2.0)*vb[9]*(vb[9]*t51 - t222*t224 + t222*t229 + t225*t228) + (1.0/2.0)*vb[10]*(vb[10]*t51 - t224*t230 + t225*t233 + t229*t230) + (1.0/2.0)*vb[11]*(vb[11]*t74 - t234*t236 + t234*t241 + t237*t240) + (1.0/2.0)*vb[12]*(vb[12]*t74 - t236*t242 + t237*t245 + t241*t242) + (1.0/2.0)*vb[13]*(vb[13]*t97 - t246*t248 + t246*t253 + t249*t252) + (1.0/2.0)*vb[14]*(vb[14]*t97 - t248*t254 + t249*t257 + t253*t254) + (1.0/2.0)*vb[0]*(p[4]*vb[0] + p[5]*vb[1] + p[6]*vb[2] + p[2]*vb[5] - p[3]*vb[4]) + (1.0/2.0)*vb[1]*(p[5]*vb[0] + p[7]*vb[1] + p[8]*vb[2] - p[1]*vb[5] + p[3]*vb[3]) + (1.0/2.0)*vb[2]*(p[6]*vb[0] + p[8]*vb[1] + p[9]*vb[2] + p[1]*vb[4] - p[2]*vb[3]) + t209 + t212 + t215 + (1.0/2.0)*t223*(t223*(t112 + t304) + t225*t53 + t260*t298 + t263*t291 - t279*t42 - t280*t42 - t282*t42) + (1.0/2.0)*t225*(vb[9]*t228 + vb[10]*t233 + t223*t53 + t225*(t304 + t63) + t229*t281 + t258*t264 + t260*t297) + (1.0/2.0)*t229*(-t224*t51 + t225*t281 + t279 + t280 + t282) + (1.0/2.0)*t235*(t235*(t118 + t306) + t237*t76 + t267*t300 + t270*t293 - t283*t65 - t284*t65 - t286*t65) + (1.0/2.0)*t237*(vb[11]*t240 + vb[12]*t245 + t235*t76 + t237*(t306 + t86) + t241*t285 + t265*t271 + t267*t299) + (1.0/2.0)*t241*(-t236*t74 + t237*t285 + t283 + t284 + t286) + (1.0/2.0)*t247*(t247*(t124 + t308) + t249*t99 + t274*t302 + t277*t295 - t287*t88 - t288*t88 - t290*t88) + (1.0/2.0)*t249*(vb[13]*t252 + vb[14]*t257 + t247*t99 + t249*(t109 + t308) + t253*t289 + t272*t278 + t274*t301) + (1.0/2.0)*t253*(-t248*t97 + t249*t289 + t287 + t288 + t290) + (1.0/2.0)*t258*(t225*t264 + t259 + t260*t42*t51) + (1.0/2.0)*t260*(t131*t260 + t223*t298 + t225*t297 + t259*t42 + t291*t292) + (1.0/2.0)*t265*(t237*t271 + t266 + t267*t65*t74) + (1.0/2.0)*t267*(t135*t267 + t235*t300 + t237*t299 + t266*t65 + t293*t294) + (1.0/2.0)*t272*(t249*t278 + t273 + t274*t88*t97) + (1.0/2.0)*t274*(t139*t274 + t247*t302 + t249*t301 + t273*t88 + t295*t296) + (1.0/2.0)*t291*(t223*t263 + t260*t292 + t291*t51) + (1.0/2.0)*t293*(t235*t270 + t267*t294 + t293*t74) + (1.0/2.0)*t295*(t247*t277 + t274*t296 + t295*t97) + (1.0/2.0)*vb[3]*(-p[2]*vb[2] + p[3]*vb[1] + p[0]*vb[3]) + (1.0/2.0)*vb[4]*(p[1]*vb[2] - p[3]*vb[0] + p[0]*vb[4]) + (1.0/2.0)*vb[5]*(-p[1]*vb[1] + p[2]*vb[0] + p[0]*vb[5]);
+    return 0;
+}
+
+
+/* ------------------------------------------------------------------ C API completion
+ * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
+
+const int SMALLSAT_MW_MOMENTUM_STATE[SMALLSAT_MW_NV] = {
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14
+};
+
+/* 1 if the configuration entries of x (all but the momenta) are finite */
+static int smallsat_mw_config_finite_(const double *restrict x)
+{
+    return (((((x[15]*0.0 + x[16]*0.0) + (x[17]*0.0 + x[18]*0.0)) + ((x[19]*0.0 + x[20]*0.0) + (x[21]*0.0 + x[22]*0.0))) + (x[23]*0.0 + x[24]*0.0))) == 0.0;
+}
+
+int smallsat_mw_p0(const double *restrict x, const double *restrict p, double *restrict p0, double *restrict work)
+{
+    (void)work;
+    if (!smallsat_mw_config_finite_(x) || !smallsat_mw_finite_(p, SMALLSAT_MW_NP)) return 1;
+    {
+        (void)x;
+        (void)p;
+        p0[0] = 0;
+        p0[1] = 0;
+        p0[2] = 0;
+        p0[3] = 0;
+        p0[4] = 0;
+        p0[5] = 0;
+        p0[6] = 0;
+        p0[7] = 0;
+        p0[8] = 0;
+        p0[9] = 0;
+        p0[10] = 0;
+        p0[11] = 0;
+        p0[12] = 0;
+        p0[13] = 0;
+        p0[14] = 0;
+    }
+    return 0;
+}
+
+int smallsat_mw_momenta(const double *restrict x, const double *restrict vbar, const double *restrict p, double *restrict pbar, double *restrict work)
+{
+    const double *L = work;
+    if (!smallsat_mw_config_finite_(x) || !smallsat_mw_finite_(vbar, SMALLSAT_MW_NV) || !smallsat_mw_finite_(p, SMALLSAT_MW_NP)) return 1;
+    smallsat_mw_phi_blocks_(x, p, work);
+    if (!smallsat_mw_finite_(L, SMALLSAT_MW_NSLOT_)) return SMALLSAT_MW_ERR_NONFINITE_RESULT;
+    {
+        pbar[0] = 0;
+        pbar[1] = 0;
+        pbar[2] = 0;
+        pbar[3] = 0;
+        pbar[4] = 0;
+        pbar[5] = 0;
+        pbar[6] = 0;
+        pbar[7] = 0;
+        pbar[8] = 0;
+        pbar[9] = 0;
+        pbar[10] = 0;
+        pbar[11] = 0;
+        pbar[12] = 0;
+        pbar[13] = 0;
+        pbar[14] = 0;
+    }
+    pbar[0] += ((((L[1]*vbar[6] + L[5]*vbar[7]) + (L[9]*vbar[8] + L[13]*vbar[9])) + ((L[20]*vbar[10] + L[27]*vbar[11]) + (L[34]*vbar[12] + L[41]*vbar[13]))) + (((L[48]*vbar[14] + L[54]*vbar[0]) + (L[55]*vbar[1] + L[56]*vbar[2])) + ((L[57]*vbar[3] + L[58]*vbar[4]) + L[59]*vbar[5])));
+    pbar[1] += ((((L[2]*vbar[6] + L[6]*vbar[7]) + (L[10]*vbar[8] + L[14]*vbar[9])) + ((L[21]*vbar[10] + L[28]*vbar[11]) + (L[35]*vbar[12] + L[42]*vbar[13]))) + (((L[49]*vbar[14] + L[55]*vbar[0]) + (L[60]*vbar[1] + L[61]*vbar[2])) + ((L[62]*vbar[3] + L[63]*vbar[4]) + L[64]*vbar[5])));
+    pbar[2] += ((((L[3]*vbar[6] + L[7]*vbar[7]) + (L[11]*vbar[8] + L[15]*vbar[9])) + ((L[22]*vbar[10] + L[29]*vbar[11]) + (L[36]*vbar[12] + L[43]*vbar[13]))) + (((L[50]*vbar[14] + L[56]*vbar[0]) + (L[61]*vbar[1] + L[65]*vbar[2])) + ((L[66]*vbar[3] + L[67]*vbar[4]) + L[68]*vbar[5])));
+    pbar[3] += ((((L[16]*vbar[9] + L[23]*vbar[10]) + (L[30]*vbar[11] + L[37]*vbar[12])) + ((L[44]*vbar[13] + L[51]*vbar[14]) + (L[57]*vbar[0] + L[62]*vbar[1]))) + ((L[66]*vbar[2] + L[69]*vbar[3]) + (L[70]*vbar[4] + L[71]*vbar[5])));
+    pbar[4] += ((((L[17]*vbar[9] + L[24]*vbar[10]) + (L[31]*vbar[11] + L[38]*vbar[12])) + ((L[45]*vbar[13] + L[52]*vbar[14]) + (L[58]*vbar[0] + L[63]*vbar[1]))) + ((L[67]*vbar[2] + L[70]*vbar[3]) + (L[72]*vbar[4] + L[73]*vbar[5])));
+    pbar[5] += ((((L[18]*vbar[9] + L[25]*vbar[10]) + (L[32]*vbar[11] + L[39]*vbar[12])) + ((L[46]*vbar[13] + L[53]*vbar[14]) + (L[59]*vbar[0] + L[64]*vbar[1]))) + ((L[68]*vbar[2] + L[71]*vbar[3]) + (L[73]*vbar[4] + L[74]*vbar[5])));
+    pbar[6] += ((L[0]*vbar[6] + L[1]*vbar[0]) + (L[2]*vbar[1] + L[3]*vbar[2]));
+    pbar[7] += ((L[4]*vbar[7] + L[5]*vbar[0]) + (L[6]*vbar[1] + L[7]*vbar[2]));
+    pbar[8] += ((L[8]*vbar[8] + L[9]*vbar[0]) + (L[10]*vbar[1] + L[11]*vbar[2]));
+    pbar[9] += (((L[12]*vbar[9] + L[13]*vbar[0]) + (L[14]*vbar[1] + L[15]*vbar[2])) + ((L[16]*vbar[3] + L[17]*vbar[4]) + L[18]*vbar[5]));
+    pbar[10] += (((L[19]*vbar[10] + L[20]*vbar[0]) + (L[21]*vbar[1] + L[22]*vbar[2])) + ((L[23]*vbar[3] + L[24]*vbar[4]) + L[25]*vbar[5]));
+    pbar[11] += (((L[26]*vbar[11] + L[27]*vbar[0]) + (L[28]*vbar[1] + L[29]*vbar[2])) + ((L[30]*vbar[3] + L[31]*vbar[4]) + L[32]*vbar[5]));
+    pbar[12] += (((L[33]*vbar[12] + L[34]*vbar[0]) + (L[35]*vbar[1] + L[36]*vbar[2])) + ((L[37]*vbar[3] + L[38]*vbar[4]) + L[39]*vbar[5]));
+    pbar[13] += (((L[40]*vbar[13] + L[41]*vbar[0]) + (L[42]*vbar[1] + L[43]*vbar[2])) + ((L[44]*vbar[3] + L[45]*vbar[4]) + L[46]*vbar[5]));
+    pbar[14] += (((L[47]*vbar[14] + L[48]*vbar[0]) + (L[49]*vbar[1] + L[50]*vbar[2])) + ((L[51]*vbar[3] + L[52]*vbar[4]) + L[53]*vbar[5]));
+    return 0;
+}
+
+int smallsat_mw_initial_state(const double *restrict x_config, const double *restrict vbar, const double *restrict p, double *restrict x, double *restrict work)
+{
+    /* work: [0, NSLOT) packed Phi, then pbar (NV), then a copy of x_config (NX) */
+    double *pb = work + SMALLSAT_MW_NSLOT_, *xc = work + SMALLSAT_MW_NSLOT_ + SMALLSAT_MW_NV;
+    int i, rc;
+    for (i = 0; i < SMALLSAT_MW_NX; ++i) xc[i] = x_config[i];
+    for (i = 0; i < SMALLSAT_MW_NV; ++i) xc[SMALLSAT_MW_MOMENTUM_STATE[i]] = 0.0;
+    rc = smallsat_mw_momenta(xc, vbar, p, pb, work);
+    if (rc) return rc;
+    for (i = 0; i < SMALLSAT_MW_NX; ++i) x[i] = xc[i];
+    for (i = 0; i < SMALLSAT_MW_NV; ++i) x[SMALLSAT_MW_MOMENTUM_STATE[i]] = pb[i];
     return 0;
 }

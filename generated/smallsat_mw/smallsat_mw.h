@@ -49,8 +49,10 @@
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- *   3  non-finite result (smallsat_mw_phi only): x and p are finite but an entry of Phi
- *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); Phi is not written
+ *   3  non-finite result (smallsat_mw_phi, smallsat_mw_momenta, smallsat_mw_initial_state): x and p are finite but an entry of Phi
+ *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); nothing is written
+ *   4  (SMALLSAT_MW_ERR_ABI, the _prepared functions) pd does not carry this file's
+ *      SMALLSAT_MW_ABI_HASH: it was written by another model or another version (nothing is written)
  * smallsat_mw_phi does not factor Phi and returns 0, 1 or 3.  smallsat_mw_prepare returns 1 or 2
  * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
  * prepared functions return the same code.
@@ -78,6 +80,8 @@
  *   smallsat_mw_energy               3677
  *   smallsat_mw_power                2760
  *   smallsat_mw_outputs              4212
+ *   smallsat_mw_rhs_jac_prepared     10410  (forward mode through the solve)
+ *   smallsat_mw_outputs_jac          14875  (prepare + forward mode)
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
@@ -87,13 +91,193 @@
 #define SMALLSAT_MW_NP 82       /* parameters p */
 #define SMALLSAT_MW_NV 15       /* velocities vbar */
 #define SMALLSAT_MW_NY 28       /* outputs y */
-#define SMALLSAT_MW_NPD 303     /* prepared parameters pd (smallsat_mw_prepare) */
-#define SMALLSAT_MW_NWORK 318 /* doubles of scratch memory every function needs */
+#define SMALLSAT_MW_NPD 305     /* prepared parameters pd (smallsat_mw_prepare), the ABI hash in the last two */
+#define SMALLSAT_MW_NWORK 345 /* doubles of scratch memory every function needs */
+#define SMALLSAT_MW_NWORK_JAC SMALLSAT_MW_NWORK   /* ... the Jacobian functions included */
 
 #define SMALLSAT_MW_OK 0
 #define SMALLSAT_MW_ERR_NONFINITE 1
 #define SMALLSAT_MW_ERR_NOT_PD 2
 #define SMALLSAT_MW_ERR_NONFINITE_RESULT 3
+#define SMALLSAT_MW_ERR_ABI 4      /* pd was not written by this file's smallsat_mw_prepare */
+
+/* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
+ * (names, order, sizes, what smallsat_mw_prepare writes where): it changes when a layout
+ * changes, not when only numbers do; smallsat_mw_prepare writes it into pd (as two 32-bit
+ * halves, pd[SMALLSAT_MW_NPD-2] = HI, pd[SMALLSAT_MW_NPD-1] = LO) and every _prepared function checks it */
+#define SMALLSAT_MW_FLEXMEX_VERSION "0.1.0"
+#define SMALLSAT_MW_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
+#define SMALLSAT_MW_ABI_HASH 0x820715CE9AA4C3FBULL
+#define SMALLSAT_MW_ABI_HASH_HI 2181502414UL
+#define SMALLSAT_MW_ABI_HASH_LO 2594489339UL
+
+/* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
+ * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
+ * entry the equations can make nonzero, none they cannot) */
+#define SMALLSAT_MW_JX_NNZ 474   /* d xdot / d x: NX x NX */
+#define SMALLSAT_MW_JU_NNZ 9   /* d xdot / d u: NX x NU */
+#define SMALLSAT_MW_JY_NNZ 348   /* d y / d x: NY x NX */
+
+/* Index macros: x[SMALLSAT_MW_X_Q_0], u[SMALLSAT_MW_U_G_E_X], p[...], vbar[SMALLSAT_MW_V_...], y[SMALLSAT_MW_Y_...] */
+#define SMALLSAT_MW_X_H_X 0
+#define SMALLSAT_MW_X_H_Y 1
+#define SMALLSAT_MW_X_H_Z 2
+#define SMALLSAT_MW_X_P_X 3
+#define SMALLSAT_MW_X_P_Y 4
+#define SMALLSAT_MW_X_P_Z 5
+#define SMALLSAT_MW_X_H_SWA_1 6
+#define SMALLSAT_MW_X_H_SWA_2 7
+#define SMALLSAT_MW_X_H_SWA_3 8
+#define SMALLSAT_MW_X_H_NU_1_1 9
+#define SMALLSAT_MW_X_H_NU_1_2 10
+#define SMALLSAT_MW_X_H_NU_2_1 11
+#define SMALLSAT_MW_X_H_NU_2_2 12
+#define SMALLSAT_MW_X_H_NU_3_1 13
+#define SMALLSAT_MW_X_H_NU_3_2 14
+#define SMALLSAT_MW_X_NU_1_1 15
+#define SMALLSAT_MW_X_NU_1_2 16
+#define SMALLSAT_MW_X_NU_2_1 17
+#define SMALLSAT_MW_X_NU_2_2 18
+#define SMALLSAT_MW_X_NU_3_1 19
+#define SMALLSAT_MW_X_NU_3_2 20
+#define SMALLSAT_MW_X_Q_0 21
+#define SMALLSAT_MW_X_Q_1 22
+#define SMALLSAT_MW_X_Q_2 23
+#define SMALLSAT_MW_X_Q_3 24
+#define SMALLSAT_MW_U_G_E_X 0
+#define SMALLSAT_MW_U_G_E_Y 1
+#define SMALLSAT_MW_U_G_E_Z 2
+#define SMALLSAT_MW_U_F_E_X 3
+#define SMALLSAT_MW_U_F_E_Y 4
+#define SMALLSAT_MW_U_F_E_Z 5
+#define SMALLSAT_MW_U_G_W_1 6
+#define SMALLSAT_MW_U_G_W_2 7
+#define SMALLSAT_MW_U_G_W_3 8
+#define SMALLSAT_MW_P_M 0
+#define SMALLSAT_MW_P_C_X 1
+#define SMALLSAT_MW_P_C_Y 2
+#define SMALLSAT_MW_P_C_Z 3
+#define SMALLSAT_MW_P_I_XX 4
+#define SMALLSAT_MW_P_I_XY 5
+#define SMALLSAT_MW_P_I_XZ 6
+#define SMALLSAT_MW_P_I_YY 7
+#define SMALLSAT_MW_P_I_YZ 8
+#define SMALLSAT_MW_P_I_ZZ 9
+#define SMALLSAT_MW_P_A_S0_1_X 10
+#define SMALLSAT_MW_P_A_S0_1_Y 11
+#define SMALLSAT_MW_P_A_S0_1_Z 12
+#define SMALLSAT_MW_P_A_G_1_X 13
+#define SMALLSAT_MW_P_A_G_1_Y 14
+#define SMALLSAT_MW_P_A_G_1_Z 15
+#define SMALLSAT_MW_P_I_SW_1 16
+#define SMALLSAT_MW_P_I_TW_1 17
+#define SMALLSAT_MW_P_I_SG_1 18
+#define SMALLSAT_MW_P_I_GG_1 19
+#define SMALLSAT_MW_P_I_TG_1 20
+#define SMALLSAT_MW_P_DELTA_LOCK_1 21
+#define SMALLSAT_MW_P_A_S0_2_X 22
+#define SMALLSAT_MW_P_A_S0_2_Y 23
+#define SMALLSAT_MW_P_A_S0_2_Z 24
+#define SMALLSAT_MW_P_A_G_2_X 25
+#define SMALLSAT_MW_P_A_G_2_Y 26
+#define SMALLSAT_MW_P_A_G_2_Z 27
+#define SMALLSAT_MW_P_I_SW_2 28
+#define SMALLSAT_MW_P_I_TW_2 29
+#define SMALLSAT_MW_P_I_SG_2 30
+#define SMALLSAT_MW_P_I_GG_2 31
+#define SMALLSAT_MW_P_I_TG_2 32
+#define SMALLSAT_MW_P_DELTA_LOCK_2 33
+#define SMALLSAT_MW_P_A_S0_3_X 34
+#define SMALLSAT_MW_P_A_S0_3_Y 35
+#define SMALLSAT_MW_P_A_S0_3_Z 36
+#define SMALLSAT_MW_P_A_G_3_X 37
+#define SMALLSAT_MW_P_A_G_3_Y 38
+#define SMALLSAT_MW_P_A_G_3_Z 39
+#define SMALLSAT_MW_P_I_SW_3 40
+#define SMALLSAT_MW_P_I_TW_3 41
+#define SMALLSAT_MW_P_I_SG_3 42
+#define SMALLSAT_MW_P_I_GG_3 43
+#define SMALLSAT_MW_P_I_TG_3 44
+#define SMALLSAT_MW_P_DELTA_LOCK_3 45
+#define SMALLSAT_MW_P_B_1_X 46
+#define SMALLSAT_MW_P_B_1_Y 47
+#define SMALLSAT_MW_P_B_1_Z 48
+#define SMALLSAT_MW_P_R0_1_X 49
+#define SMALLSAT_MW_P_R0_1_Y 50
+#define SMALLSAT_MW_P_R0_1_Z 51
+#define SMALLSAT_MW_P_N_1_X 52
+#define SMALLSAT_MW_P_N_1_Y 53
+#define SMALLSAT_MW_P_N_1_Z 54
+#define SMALLSAT_MW_P_RHO_1 55
+#define SMALLSAT_MW_P_L_1 56
+#define SMALLSAT_MW_P_EI_1 57
+#define SMALLSAT_MW_P_B_2_X 58
+#define SMALLSAT_MW_P_B_2_Y 59
+#define SMALLSAT_MW_P_B_2_Z 60
+#define SMALLSAT_MW_P_R0_2_X 61
+#define SMALLSAT_MW_P_R0_2_Y 62
+#define SMALLSAT_MW_P_R0_2_Z 63
+#define SMALLSAT_MW_P_N_2_X 64
+#define SMALLSAT_MW_P_N_2_Y 65
+#define SMALLSAT_MW_P_N_2_Z 66
+#define SMALLSAT_MW_P_RHO_2 67
+#define SMALLSAT_MW_P_L_2 68
+#define SMALLSAT_MW_P_EI_2 69
+#define SMALLSAT_MW_P_B_3_X 70
+#define SMALLSAT_MW_P_B_3_Y 71
+#define SMALLSAT_MW_P_B_3_Z 72
+#define SMALLSAT_MW_P_R0_3_X 73
+#define SMALLSAT_MW_P_R0_3_Y 74
+#define SMALLSAT_MW_P_R0_3_Z 75
+#define SMALLSAT_MW_P_N_3_X 76
+#define SMALLSAT_MW_P_N_3_Y 77
+#define SMALLSAT_MW_P_N_3_Z 78
+#define SMALLSAT_MW_P_RHO_3 79
+#define SMALLSAT_MW_P_L_3 80
+#define SMALLSAT_MW_P_EI_3 81
+#define SMALLSAT_MW_V_OMEGA_X 0
+#define SMALLSAT_MW_V_OMEGA_Y 1
+#define SMALLSAT_MW_V_OMEGA_Z 2
+#define SMALLSAT_MW_V_V_X 3
+#define SMALLSAT_MW_V_V_Y 4
+#define SMALLSAT_MW_V_V_Z 5
+#define SMALLSAT_MW_V_OMEGA_SWR_1 6
+#define SMALLSAT_MW_V_OMEGA_SWR_2 7
+#define SMALLSAT_MW_V_OMEGA_SWR_3 8
+#define SMALLSAT_MW_V_MU_1_1 9
+#define SMALLSAT_MW_V_MU_1_2 10
+#define SMALLSAT_MW_V_MU_2_1 11
+#define SMALLSAT_MW_V_MU_2_2 12
+#define SMALLSAT_MW_V_MU_3_1 13
+#define SMALLSAT_MW_V_MU_3_2 14
+#define SMALLSAT_MW_Y_OMEGA_X 0
+#define SMALLSAT_MW_Y_OMEGA_Y 1
+#define SMALLSAT_MW_Y_OMEGA_Z 2
+#define SMALLSAT_MW_Y_OMEGA_SWR_1 3
+#define SMALLSAT_MW_Y_OMEGA_SWR_2 4
+#define SMALLSAT_MW_Y_OMEGA_SWR_3 5
+#define SMALLSAT_MW_Y_MU_1_1 6
+#define SMALLSAT_MW_Y_MU_1_2 7
+#define SMALLSAT_MW_Y_MU_2_1 8
+#define SMALLSAT_MW_Y_MU_2_2 9
+#define SMALLSAT_MW_Y_MU_3_1 10
+#define SMALLSAT_MW_Y_MU_3_2 11
+#define SMALLSAT_MW_Y_H_C_X 12
+#define SMALLSAT_MW_Y_H_C_Y 13
+#define SMALLSAT_MW_Y_H_C_Z 14
+#define SMALLSAT_MW_Y_J_XX 15
+#define SMALLSAT_MW_Y_J_XY 16
+#define SMALLSAT_MW_Y_J_XZ 17
+#define SMALLSAT_MW_Y_J_YY 18
+#define SMALLSAT_MW_Y_J_YZ 19
+#define SMALLSAT_MW_Y_J_ZZ 20
+#define SMALLSAT_MW_Y_V_APP_1 21
+#define SMALLSAT_MW_Y_V_APP_2 22
+#define SMALLSAT_MW_Y_V_APP_3 23
+#define SMALLSAT_MW_Y_W_TIP_1 24
+#define SMALLSAT_MW_Y_W_TIP_2 25
+#define SMALLSAT_MW_Y_W_TIP_3 26
+#define SMALLSAT_MW_Y_E 27
 
 #ifdef __cplusplus
 extern "C" {
@@ -119,6 +303,31 @@ int smallsat_mw_power(const double *x, const double *u, const double *p, double 
 int smallsat_mw_outputs(const double *x, const double *p, double *y, double *work);
 /* p = the parameters of the spacecraft file */
 void smallsat_mw_default_params(double *p);
+
+/* pbar = Phi(x) vbar + p0(x) (seed eq. 186): the generalized momenta, SMALLSAT_MW_NV doubles ordered
+ * like vbar, at the configuration of x (its momentum entries are not read); 0, 1 or 3 */
+int smallsat_mw_momenta(const double *x, const double *vbar, const double *p, double *pbar, double *work);
+/* p0(x) = dT/dvbar at vbar = 0 (the CMG rotors' momenta), SMALLSAT_MW_NV doubles; 0 or 1 */
+int smallsat_mw_p0(const double *x, const double *p, double *p0, double *work);
+/* x = x_config with its momentum entries set from the velocities: pbar = Phi vbar + p0 at the
+ * configuration (q, delta, nu) of x_config, whose momentum entries are ignored; 0, 1 or 3 */
+int smallsat_mw_initial_state(const double *x_config, const double *vbar, const double *p, double *x, double *work);
+/* Jx = d xdot/d x (SMALLSAT_MW_JX_NNZ values), Ju = d xdot/d u (SMALLSAT_MW_JU_NNZ), CCS; codes as smallsat_mw_rhs */
+int smallsat_mw_rhs_jac(const double *x, const double *u, const double *p, double *Jx, double *Ju, double *work);
+/* the same from pd = smallsat_mw_prepare(p) (bit-identical to smallsat_mw_rhs_jac); codes as smallsat_mw_rhs_prepared */
+int smallsat_mw_rhs_jac_prepared(const double *x, const double *u, const double *pd, double *Jx, double *Ju, double *work);
+/* Jy = d y/d x (SMALLSAT_MW_JY_NNZ values), CCS; codes as smallsat_mw_outputs */
+int smallsat_mw_outputs_jac(const double *x, const double *p, double *Jy, double *work);
+
+/* the CCS patterns of the Jacobians (row indices ascending within each column) */
+extern const int SMALLSAT_MW_JX_COLPTR[SMALLSAT_MW_NX + 1];
+extern const int SMALLSAT_MW_JX_ROWIND[SMALLSAT_MW_JX_NNZ > 0 ? SMALLSAT_MW_JX_NNZ : 1];
+extern const int SMALLSAT_MW_JU_COLPTR[SMALLSAT_MW_NU + 1];
+extern const int SMALLSAT_MW_JU_ROWIND[SMALLSAT_MW_JU_NNZ > 0 ? SMALLSAT_MW_JU_NNZ : 1];
+extern const int SMALLSAT_MW_JY_COLPTR[SMALLSAT_MW_NX + 1];
+extern const int SMALLSAT_MW_JY_ROWIND[SMALLSAT_MW_JY_NNZ > 0 ? SMALLSAT_MW_JY_NNZ : 1];
+/* the state holding the momentum conjugate to velocity k: x[SMALLSAT_MW_MOMENTUM_STATE[k]] = pbar[k] */
+extern const int SMALLSAT_MW_MOMENTUM_STATE[SMALLSAT_MW_NV];
 
 extern const char *const smallsat_mw_state_names[SMALLSAT_MW_NX];
 extern const char *const smallsat_mw_input_names[SMALLSAT_MW_NU];
