@@ -177,8 +177,8 @@ def main(argv=None):
     import re
     ref = np.array(jac(x, u, p)[0])
     jsrc = (gen / f"{name}_jac.c").read_text()
-    colptr = [int(t) for t in re.search(rf"{NAME}_JX_COLPTR\[[^\]]*\] = \{{([^}}]*)\}}", jsrc).group(1).split(",")]
-    rowind = [int(t) for t in re.search(rf"{NAME}_JX_ROWIND\[[^\]]*\] = \{{([^}}]*)\}}", jsrc).group(1).split(",")]
+    colptr = [int(t) for t in re.search(rf"{name}_jx_colptr\[[^\]]*\] = \{{([^}}]*)\}}", jsrc).group(1).split(",")]
+    rowind = [int(t) for t in re.search(rf"{name}_jx_rowind\[[^\]]*\] = \{{([^}}]*)\}}", jsrc).group(1).split(",")]
     results: dict = {k: [] for k in exes}
     n = {}
     for label, exe in exes.items():                      # calibrate: a batch of ~20 ms

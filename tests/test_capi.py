@@ -108,7 +108,7 @@ class Model:
     def pattern(self, which, ncols):
         vals = []
         for arr in ("COLPTR", "ROWIND"):
-            m = re.search(rf"const int {self.name.upper()}_{which}_{arr}\[[^\]]*\] = \{{([^}}]*)\}}",
+            m = re.search(rf"const int {self.name}_{which.lower()}_{arr.lower()}\[[^\]]*\] = \{{([^}}]*)\}}",
                           (self.dir / f"{self.name}_jac.c").read_text())
             vals.append([int(t) for t in m.group(1).replace("\n", " ").split(",")])
         colptr, rowind = vals

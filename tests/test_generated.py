@@ -163,12 +163,14 @@ def test_manifest_matches_model(name, models):
                                           "omega_swr": d.omega_swr} for j, d in enumerate(sc.devices, 1)]
     assert man["initial"]["units"] == {"delta0": "rad", "omega_swr": "rad/s"}
     assert [f["name"] for f in man["casadi"]["functions"]] == list(ce.FUNCTION_NAMES)
-    assert [c["code"] for c in man["c"]["return_codes"]] == [0, 1, 2, 3]
+    assert [c["code"] for c in man["c"]["return_codes"]] == [0, 1, 2, 3, 4]
     header = (GEN / name / f"{name}.h").read_text()
     for c in man["c"]["return_codes"]:                  # every code is a macro of the header
         assert f"#define {c['macro']} {c['code']}\n" in header, c
     assert [f["name"] for f in man["c"]["functions"]] == [
-        f"{name}_{f}" for f in ("rhs", "phi", "velocities", "energy", "power", "outputs", "default_params")]
+        f"{name}_{f}" for f in ("rhs", "phi", "velocities", "energy", "power", "outputs", "default_params",
+                                "prepare", "rhs_prepared", "velocities_prepared", "momenta", "p0", "initial_state",
+                                "rhs_jac", "rhs_jac_prepared", "outputs_jac")]
     # the recorded hashes are those of the committed files
     import hashlib
     for fname, info in man["files"].items():
