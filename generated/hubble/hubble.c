@@ -5652,7 +5652,7 @@ int hubble_outputs(const double *restrict x, const double *restrict p, double *r
 /* ------------------------------------------------------------------ C API completion
  * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
 
-const int HUBBLE_MOMENTUM_STATE[HUBBLE_NV] = {
+const int hubble_momentum_state[HUBBLE_NV] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 14, 15, 16, 17, 18, 19,
     20, 21, 22, 23, 24, 25
 };

@@ -103,7 +103,8 @@
 #define HUBBLE_ERR_NONFINITE 1
 #define HUBBLE_ERR_NOT_PD 2
 #define HUBBLE_ERR_NONFINITE_RESULT 3
-#define HUBBLE_ERR_ABI 4      /* pd was not written by this file's hubble_prepare */
+/* pd was not written by this file's hubble_prepare (the _prepared functions) */
+#define HUBBLE_ERR_ABI 4
 
 /* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
  * (names, order, sizes, what hubble_prepare writes where): it changes when a layout
@@ -409,15 +410,22 @@ int hubble_rhs_jac_prepared(const double *x, const double *u, const double *pd, 
 /* Jy = d y/d x (HUBBLE_JY_NNZ values), CCS; codes as hubble_outputs */
 int hubble_outputs_jac(const double *x, const double *p, double *Jy, double *work);
 
-/* the CCS patterns of the Jacobians (row indices ascending within each column) */
-extern const int HUBBLE_JX_COLPTR[HUBBLE_NX + 1];
-extern const int HUBBLE_JX_ROWIND[HUBBLE_JX_NNZ > 0 ? HUBBLE_JX_NNZ : 1];
-extern const int HUBBLE_JU_COLPTR[HUBBLE_NU + 1];
-extern const int HUBBLE_JU_ROWIND[HUBBLE_JU_NNZ > 0 ? HUBBLE_JU_NNZ : 1];
-extern const int HUBBLE_JY_COLPTR[HUBBLE_NX + 1];
-extern const int HUBBLE_JY_ROWIND[HUBBLE_JY_NNZ > 0 ? HUBBLE_JY_NNZ : 1];
+/* the CCS patterns of the Jacobians (row indices ascending within each column), in hubble_jac.c */
+extern const int hubble_jx_colptr[HUBBLE_NX + 1];
+extern const int hubble_jx_rowind[HUBBLE_JX_NNZ > 0 ? HUBBLE_JX_NNZ : 1];
+extern const int hubble_ju_colptr[HUBBLE_NU + 1];
+extern const int hubble_ju_rowind[HUBBLE_JU_NNZ > 0 ? HUBBLE_JU_NNZ : 1];
+extern const int hubble_jy_colptr[HUBBLE_NX + 1];
+extern const int hubble_jy_rowind[HUBBLE_JY_NNZ > 0 ? HUBBLE_JY_NNZ : 1];
 /* the state holding the momentum conjugate to velocity k: x[HUBBLE_MOMENTUM_STATE[k]] = pbar[k] */
-extern const int HUBBLE_MOMENTUM_STATE[HUBBLE_NV];
+extern const int hubble_momentum_state[HUBBLE_NV];
+#define HUBBLE_JX_COLPTR hubble_jx_colptr
+#define HUBBLE_JX_ROWIND hubble_jx_rowind
+#define HUBBLE_JU_COLPTR hubble_ju_colptr
+#define HUBBLE_JU_ROWIND hubble_ju_rowind
+#define HUBBLE_JY_COLPTR hubble_jy_colptr
+#define HUBBLE_JY_ROWIND hubble_jy_rowind
+#define HUBBLE_MOMENTUM_STATE hubble_momentum_state
 
 extern const char *const hubble_state_names[HUBBLE_NX];
 extern const char *const hubble_input_names[HUBBLE_NU];

@@ -20,13 +20,13 @@
 #include "hubble.h"
 
 
-const int HUBBLE_JX_COLPTR[HUBBLE_NX + 1] = {
+const int hubble_jx_colptr[HUBBLE_NX + 1] = {
     0, 42, 84, 126, 168, 210, 252, 294, 336, 378, 420, 462, 504, 546, 588, 630,
     672, 714, 756, 798, 840, 882, 924, 966, 1008, 1050, 1092, 1134, 1176, 1218, 1260, 1302,
     1344, 1386, 1428, 1470, 1512, 1554, 1596, 1599, 1602, 1605, 1608
 };
 
-const int HUBBLE_JX_ROWIND[HUBBLE_JX_NNZ > 0 ? HUBBLE_JX_NNZ : 1] = {
+const int hubble_jx_rowind[HUBBLE_JX_NNZ > 0 ? HUBBLE_JX_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,
     16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31,
     32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 0, 1, 2, 3, 4, 5,
@@ -130,21 +130,21 @@ const int HUBBLE_JX_ROWIND[HUBBLE_JX_NNZ > 0 ? HUBBLE_JX_NNZ : 1] = {
     40, 41, 38, 39, 41, 38, 39, 40
 };
 
-const int HUBBLE_JU_COLPTR[HUBBLE_NU + 1] = {
+const int hubble_ju_colptr[HUBBLE_NU + 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10
 };
 
-const int HUBBLE_JU_ROWIND[HUBBLE_JU_NNZ > 0 ? HUBBLE_JU_NNZ : 1] = {
+const int hubble_ju_rowind[HUBBLE_JU_NNZ > 0 ? HUBBLE_JU_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 };
 
-const int HUBBLE_JY_COLPTR[HUBBLE_NX + 1] = {
+const int hubble_jy_colptr[HUBBLE_NX + 1] = {
     0, 23, 46, 69, 92, 115, 138, 161, 184, 207, 230, 259, 288, 317, 346, 369,
     392, 415, 438, 461, 484, 507, 530, 553, 576, 599, 622, 647, 672, 697, 722, 747,
     772, 797, 822, 847, 872, 897, 922, 922, 922, 922, 922
 };
 
-const int HUBBLE_JY_ROWIND[HUBBLE_JY_NNZ > 0 ? HUBBLE_JY_NNZ : 1] = {
+const int hubble_jy_rowind[HUBBLE_JY_NNZ > 0 ? HUBBLE_JY_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,
     16, 17, 18, 19, 20, 21, 40, 0, 1, 2, 3, 4, 5, 6, 7, 8,
     9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 40, 0, 1,

@@ -1515,7 +1515,7 @@ int pyramid4_outputs(const double *restrict x, const double *restrict p, double 
 /* ------------------------------------------------------------------ C API completion
  * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
 
-const int PYRAMID4_MOMENTUM_STATE[PYRAMID4_NV] = {
+const int pyramid4_momentum_state[PYRAMID4_NV] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 };
 

@@ -97,7 +97,8 @@
 #define PYRAMID4_ERR_NONFINITE 1
 #define PYRAMID4_ERR_NOT_PD 2
 #define PYRAMID4_ERR_NONFINITE_RESULT 3
-#define PYRAMID4_ERR_ABI 4      /* pd was not written by this file's pyramid4_prepare */
+/* pd was not written by this file's pyramid4_prepare (the _prepared functions) */
+#define PYRAMID4_ERR_ABI 4
 
 /* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
  * (names, order, sizes, what pyramid4_prepare writes where): it changes when a layout
@@ -271,15 +272,22 @@ int pyramid4_rhs_jac_prepared(const double *x, const double *u, const double *pd
 /* Jy = d y/d x (PYRAMID4_JY_NNZ values), CCS; codes as pyramid4_outputs */
 int pyramid4_outputs_jac(const double *x, const double *p, double *Jy, double *work);
 
-/* the CCS patterns of the Jacobians (row indices ascending within each column) */
-extern const int PYRAMID4_JX_COLPTR[PYRAMID4_NX + 1];
-extern const int PYRAMID4_JX_ROWIND[PYRAMID4_JX_NNZ > 0 ? PYRAMID4_JX_NNZ : 1];
-extern const int PYRAMID4_JU_COLPTR[PYRAMID4_NU + 1];
-extern const int PYRAMID4_JU_ROWIND[PYRAMID4_JU_NNZ > 0 ? PYRAMID4_JU_NNZ : 1];
-extern const int PYRAMID4_JY_COLPTR[PYRAMID4_NX + 1];
-extern const int PYRAMID4_JY_ROWIND[PYRAMID4_JY_NNZ > 0 ? PYRAMID4_JY_NNZ : 1];
+/* the CCS patterns of the Jacobians (row indices ascending within each column), in pyramid4_jac.c */
+extern const int pyramid4_jx_colptr[PYRAMID4_NX + 1];
+extern const int pyramid4_jx_rowind[PYRAMID4_JX_NNZ > 0 ? PYRAMID4_JX_NNZ : 1];
+extern const int pyramid4_ju_colptr[PYRAMID4_NU + 1];
+extern const int pyramid4_ju_rowind[PYRAMID4_JU_NNZ > 0 ? PYRAMID4_JU_NNZ : 1];
+extern const int pyramid4_jy_colptr[PYRAMID4_NX + 1];
+extern const int pyramid4_jy_rowind[PYRAMID4_JY_NNZ > 0 ? PYRAMID4_JY_NNZ : 1];
 /* the state holding the momentum conjugate to velocity k: x[PYRAMID4_MOMENTUM_STATE[k]] = pbar[k] */
-extern const int PYRAMID4_MOMENTUM_STATE[PYRAMID4_NV];
+extern const int pyramid4_momentum_state[PYRAMID4_NV];
+#define PYRAMID4_JX_COLPTR pyramid4_jx_colptr
+#define PYRAMID4_JX_ROWIND pyramid4_jx_rowind
+#define PYRAMID4_JU_COLPTR pyramid4_ju_colptr
+#define PYRAMID4_JU_ROWIND pyramid4_ju_rowind
+#define PYRAMID4_JY_COLPTR pyramid4_jy_colptr
+#define PYRAMID4_JY_ROWIND pyramid4_jy_rowind
+#define PYRAMID4_MOMENTUM_STATE pyramid4_momentum_state
 
 extern const char *const pyramid4_state_names[PYRAMID4_NX];
 extern const char *const pyramid4_input_names[PYRAMID4_NU];

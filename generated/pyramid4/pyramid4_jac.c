@@ -20,12 +20,12 @@
 #include "pyramid4.h"
 
 
-const int PYRAMID4_JX_COLPTR[PYRAMID4_NX + 1] = {
+const int pyramid4_jx_colptr[PYRAMID4_NX + 1] = {
     0, 18, 36, 54, 72, 90, 108, 126, 144, 162, 180, 198, 216, 234, 252, 255,
     258, 261, 264
 };
 
-const int PYRAMID4_JX_ROWIND[PYRAMID4_JX_NNZ > 0 ? PYRAMID4_JX_NNZ : 1] = {
+const int pyramid4_jx_rowind[PYRAMID4_JX_NNZ > 0 ? PYRAMID4_JX_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,
     16, 17, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13,
     14, 15, 16, 17, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
@@ -45,20 +45,20 @@ const int PYRAMID4_JX_ROWIND[PYRAMID4_JX_NNZ > 0 ? PYRAMID4_JX_NNZ : 1] = {
     16, 17, 14, 15, 17, 14, 15, 16
 };
 
-const int PYRAMID4_JU_COLPTR[PYRAMID4_NU + 1] = {
+const int pyramid4_ju_colptr[PYRAMID4_NU + 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10
 };
 
-const int PYRAMID4_JU_ROWIND[PYRAMID4_JU_NNZ > 0 ? PYRAMID4_JU_NNZ : 1] = {
+const int pyramid4_ju_rowind[PYRAMID4_JU_NNZ > 0 ? PYRAMID4_JU_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 };
 
-const int PYRAMID4_JY_COLPTR[PYRAMID4_NX + 1] = {
+const int pyramid4_jy_colptr[PYRAMID4_NX + 1] = {
     0, 11, 22, 33, 44, 55, 66, 77, 88, 99, 110, 127, 144, 161, 178, 178,
     178, 178, 178
 };
 
-const int PYRAMID4_JY_ROWIND[PYRAMID4_JY_NNZ > 0 ? PYRAMID4_JY_NNZ : 1] = {
+const int pyramid4_jy_rowind[PYRAMID4_JY_NNZ > 0 ? PYRAMID4_JY_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 0, 1, 2, 3, 4,
     5, 6, 7, 8, 9, 16, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9,
     16, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 0, 1, 2, 3,

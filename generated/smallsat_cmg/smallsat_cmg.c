@@ -3366,7 +3366,7 @@ int smallsat_cmg_outputs(const double *restrict x, const double *restrict p, dou
 /* ------------------------------------------------------------------ C API completion
  * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
 
-const int SMALLSAT_CMG_MOMENTUM_STATE[SMALLSAT_CMG_NV] = {
+const int smallsat_cmg_momentum_state[SMALLSAT_CMG_NV] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 13, 14, 15, 16, 17
 };
 

@@ -99,7 +99,8 @@
 #define SMALLSAT_CMG_ERR_NONFINITE 1
 #define SMALLSAT_CMG_ERR_NOT_PD 2
 #define SMALLSAT_CMG_ERR_NONFINITE_RESULT 3
-#define SMALLSAT_CMG_ERR_ABI 4      /* pd was not written by this file's smallsat_cmg_prepare */
+/* pd was not written by this file's smallsat_cmg_prepare (the _prepared functions) */
+#define SMALLSAT_CMG_ERR_ABI 4
 
 /* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
  * (names, order, sizes, what smallsat_cmg_prepare writes where): it changes when a layout
@@ -322,15 +323,22 @@ int smallsat_cmg_rhs_jac_prepared(const double *x, const double *u, const double
 /* Jy = d y/d x (SMALLSAT_CMG_JY_NNZ values), CCS; codes as smallsat_cmg_outputs */
 int smallsat_cmg_outputs_jac(const double *x, const double *p, double *Jy, double *work);
 
-/* the CCS patterns of the Jacobians (row indices ascending within each column) */
-extern const int SMALLSAT_CMG_JX_COLPTR[SMALLSAT_CMG_NX + 1];
-extern const int SMALLSAT_CMG_JX_ROWIND[SMALLSAT_CMG_JX_NNZ > 0 ? SMALLSAT_CMG_JX_NNZ : 1];
-extern const int SMALLSAT_CMG_JU_COLPTR[SMALLSAT_CMG_NU + 1];
-extern const int SMALLSAT_CMG_JU_ROWIND[SMALLSAT_CMG_JU_NNZ > 0 ? SMALLSAT_CMG_JU_NNZ : 1];
-extern const int SMALLSAT_CMG_JY_COLPTR[SMALLSAT_CMG_NX + 1];
-extern const int SMALLSAT_CMG_JY_ROWIND[SMALLSAT_CMG_JY_NNZ > 0 ? SMALLSAT_CMG_JY_NNZ : 1];
+/* the CCS patterns of the Jacobians (row indices ascending within each column), in smallsat_cmg_jac.c */
+extern const int smallsat_cmg_jx_colptr[SMALLSAT_CMG_NX + 1];
+extern const int smallsat_cmg_jx_rowind[SMALLSAT_CMG_JX_NNZ > 0 ? SMALLSAT_CMG_JX_NNZ : 1];
+extern const int smallsat_cmg_ju_colptr[SMALLSAT_CMG_NU + 1];
+extern const int smallsat_cmg_ju_rowind[SMALLSAT_CMG_JU_NNZ > 0 ? SMALLSAT_CMG_JU_NNZ : 1];
+extern const int smallsat_cmg_jy_colptr[SMALLSAT_CMG_NX + 1];
+extern const int smallsat_cmg_jy_rowind[SMALLSAT_CMG_JY_NNZ > 0 ? SMALLSAT_CMG_JY_NNZ : 1];
 /* the state holding the momentum conjugate to velocity k: x[SMALLSAT_CMG_MOMENTUM_STATE[k]] = pbar[k] */
-extern const int SMALLSAT_CMG_MOMENTUM_STATE[SMALLSAT_CMG_NV];
+extern const int smallsat_cmg_momentum_state[SMALLSAT_CMG_NV];
+#define SMALLSAT_CMG_JX_COLPTR smallsat_cmg_jx_colptr
+#define SMALLSAT_CMG_JX_ROWIND smallsat_cmg_jx_rowind
+#define SMALLSAT_CMG_JU_COLPTR smallsat_cmg_ju_colptr
+#define SMALLSAT_CMG_JU_ROWIND smallsat_cmg_ju_rowind
+#define SMALLSAT_CMG_JY_COLPTR smallsat_cmg_jy_colptr
+#define SMALLSAT_CMG_JY_ROWIND smallsat_cmg_jy_rowind
+#define SMALLSAT_CMG_MOMENTUM_STATE smallsat_cmg_momentum_state
 
 extern const char *const smallsat_cmg_state_names[SMALLSAT_CMG_NX];
 extern const char *const smallsat_cmg_input_names[SMALLSAT_CMG_NU];

@@ -20,12 +20,12 @@
 #include "smallsat_cmg.h"
 
 
-const int SMALLSAT_CMG_JX_COLPTR[SMALLSAT_CMG_NX + 1] = {
+const int smallsat_cmg_jx_colptr[SMALLSAT_CMG_NX + 1] = {
     0, 28, 56, 84, 112, 140, 168, 196, 224, 252, 280, 308, 336, 364, 392, 420,
     448, 476, 504, 532, 560, 588, 616, 644, 672, 675, 678, 681, 684
 };
 
-const int SMALLSAT_CMG_JX_ROWIND[SMALLSAT_CMG_JX_NNZ > 0 ? SMALLSAT_CMG_JX_NNZ : 1] = {
+const int smallsat_cmg_jx_rowind[SMALLSAT_CMG_JX_NNZ > 0 ? SMALLSAT_CMG_JX_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,
     16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 0, 1, 2, 3,
     4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
@@ -71,20 +71,20 @@ const int SMALLSAT_CMG_JX_ROWIND[SMALLSAT_CMG_JX_NNZ > 0 ? SMALLSAT_CMG_JX_NNZ :
     25, 26, 27, 24, 26, 27, 24, 25, 27, 24, 25, 26
 };
 
-const int SMALLSAT_CMG_JU_COLPTR[SMALLSAT_CMG_NU + 1] = {
+const int smallsat_cmg_ju_colptr[SMALLSAT_CMG_NU + 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 };
 
-const int SMALLSAT_CMG_JU_ROWIND[SMALLSAT_CMG_JU_NNZ > 0 ? SMALLSAT_CMG_JU_NNZ : 1] = {
+const int smallsat_cmg_ju_rowind[SMALLSAT_CMG_JU_NNZ > 0 ? SMALLSAT_CMG_JU_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8
 };
 
-const int SMALLSAT_CMG_JY_COLPTR[SMALLSAT_CMG_NX + 1] = {
+const int smallsat_cmg_jy_colptr[SMALLSAT_CMG_NX + 1] = {
     0, 16, 32, 48, 64, 80, 96, 112, 128, 144, 166, 188, 210, 226, 242, 258,
     274, 290, 306, 324, 342, 360, 378, 396, 414, 414, 414, 414, 414
 };
 
-const int SMALLSAT_CMG_JY_ROWIND[SMALLSAT_CMG_JY_NNZ > 0 ? SMALLSAT_CMG_JY_NNZ : 1] = {
+const int smallsat_cmg_jy_rowind[SMALLSAT_CMG_JY_NNZ > 0 ? SMALLSAT_CMG_JY_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 27,
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 27,
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 27,

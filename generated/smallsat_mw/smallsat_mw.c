@@ -3246,7 +3246,7 @@ int smallsat_mw_outputs(const double *restrict x, const double *restrict p, doub
 /* ------------------------------------------------------------------ C API completion
  * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
 
-const int SMALLSAT_MW_MOMENTUM_STATE[SMALLSAT_MW_NV] = {
+const int smallsat_mw_momentum_state[SMALLSAT_MW_NV] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14
 };
 

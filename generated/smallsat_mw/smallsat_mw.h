@@ -99,7 +99,8 @@
 #define SMALLSAT_MW_ERR_NONFINITE 1
 #define SMALLSAT_MW_ERR_NOT_PD 2
 #define SMALLSAT_MW_ERR_NONFINITE_RESULT 3
-#define SMALLSAT_MW_ERR_ABI 4      /* pd was not written by this file's smallsat_mw_prepare */
+/* pd was not written by this file's smallsat_mw_prepare (the _prepared functions) */
+#define SMALLSAT_MW_ERR_ABI 4
 
 /* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
  * (names, order, sizes, what smallsat_mw_prepare writes where): it changes when a layout
@@ -319,15 +320,22 @@ int smallsat_mw_rhs_jac_prepared(const double *x, const double *u, const double 
 /* Jy = d y/d x (SMALLSAT_MW_JY_NNZ values), CCS; codes as smallsat_mw_outputs */
 int smallsat_mw_outputs_jac(const double *x, const double *p, double *Jy, double *work);
 
-/* the CCS patterns of the Jacobians (row indices ascending within each column) */
-extern const int SMALLSAT_MW_JX_COLPTR[SMALLSAT_MW_NX + 1];
-extern const int SMALLSAT_MW_JX_ROWIND[SMALLSAT_MW_JX_NNZ > 0 ? SMALLSAT_MW_JX_NNZ : 1];
-extern const int SMALLSAT_MW_JU_COLPTR[SMALLSAT_MW_NU + 1];
-extern const int SMALLSAT_MW_JU_ROWIND[SMALLSAT_MW_JU_NNZ > 0 ? SMALLSAT_MW_JU_NNZ : 1];
-extern const int SMALLSAT_MW_JY_COLPTR[SMALLSAT_MW_NX + 1];
-extern const int SMALLSAT_MW_JY_ROWIND[SMALLSAT_MW_JY_NNZ > 0 ? SMALLSAT_MW_JY_NNZ : 1];
+/* the CCS patterns of the Jacobians (row indices ascending within each column), in smallsat_mw_jac.c */
+extern const int smallsat_mw_jx_colptr[SMALLSAT_MW_NX + 1];
+extern const int smallsat_mw_jx_rowind[SMALLSAT_MW_JX_NNZ > 0 ? SMALLSAT_MW_JX_NNZ : 1];
+extern const int smallsat_mw_ju_colptr[SMALLSAT_MW_NU + 1];
+extern const int smallsat_mw_ju_rowind[SMALLSAT_MW_JU_NNZ > 0 ? SMALLSAT_MW_JU_NNZ : 1];
+extern const int smallsat_mw_jy_colptr[SMALLSAT_MW_NX + 1];
+extern const int smallsat_mw_jy_rowind[SMALLSAT_MW_JY_NNZ > 0 ? SMALLSAT_MW_JY_NNZ : 1];
 /* the state holding the momentum conjugate to velocity k: x[SMALLSAT_MW_MOMENTUM_STATE[k]] = pbar[k] */
-extern const int SMALLSAT_MW_MOMENTUM_STATE[SMALLSAT_MW_NV];
+extern const int smallsat_mw_momentum_state[SMALLSAT_MW_NV];
+#define SMALLSAT_MW_JX_COLPTR smallsat_mw_jx_colptr
+#define SMALLSAT_MW_JX_ROWIND smallsat_mw_jx_rowind
+#define SMALLSAT_MW_JU_COLPTR smallsat_mw_ju_colptr
+#define SMALLSAT_MW_JU_ROWIND smallsat_mw_ju_rowind
+#define SMALLSAT_MW_JY_COLPTR smallsat_mw_jy_colptr
+#define SMALLSAT_MW_JY_ROWIND smallsat_mw_jy_rowind
+#define SMALLSAT_MW_MOMENTUM_STATE smallsat_mw_momentum_state
 
 extern const char *const smallsat_mw_state_names[SMALLSAT_MW_NX];
 extern const char *const smallsat_mw_input_names[SMALLSAT_MW_NU];

@@ -20,12 +20,12 @@
 #include "smallsat_mw.h"
 
 
-const int SMALLSAT_MW_JX_COLPTR[SMALLSAT_MW_NX + 1] = {
+const int smallsat_mw_jx_colptr[SMALLSAT_MW_NX + 1] = {
     0, 22, 44, 66, 88, 110, 132, 154, 176, 198, 220, 242, 264, 286, 308, 330,
     352, 374, 396, 418, 440, 462, 465, 468, 471, 474
 };
 
-const int SMALLSAT_MW_JX_ROWIND[SMALLSAT_MW_JX_NNZ > 0 ? SMALLSAT_MW_JX_NNZ : 1] = {
+const int smallsat_mw_jx_rowind[SMALLSAT_MW_JX_NNZ > 0 ? SMALLSAT_MW_JX_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
     19, 20, 21, 22, 23, 24, 0, 1, 2, 3, 4, 5, 9, 10, 11, 12,
     13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 0, 1, 2, 3,
@@ -58,20 +58,20 @@ const int SMALLSAT_MW_JX_ROWIND[SMALLSAT_MW_JX_NNZ > 0 ? SMALLSAT_MW_JX_NNZ : 1]
     24, 21, 23, 24, 21, 22, 24, 21, 22, 23
 };
 
-const int SMALLSAT_MW_JU_COLPTR[SMALLSAT_MW_NU + 1] = {
+const int smallsat_mw_ju_colptr[SMALLSAT_MW_NU + 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 };
 
-const int SMALLSAT_MW_JU_ROWIND[SMALLSAT_MW_JU_NNZ > 0 ? SMALLSAT_MW_JU_NNZ : 1] = {
+const int smallsat_mw_ju_rowind[SMALLSAT_MW_JU_NNZ > 0 ? SMALLSAT_MW_JU_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8
 };
 
-const int SMALLSAT_MW_JY_COLPTR[SMALLSAT_MW_NX + 1] = {
+const int smallsat_mw_jy_colptr[SMALLSAT_MW_NX + 1] = {
     0, 16, 32, 48, 64, 80, 96, 112, 128, 144, 160, 176, 192, 208, 224, 240,
     258, 276, 294, 312, 330, 348, 348, 348, 348, 348
 };
 
-const int SMALLSAT_MW_JY_ROWIND[SMALLSAT_MW_JY_NNZ > 0 ? SMALLSAT_MW_JY_NNZ : 1] = {
+const int smallsat_mw_jy_rowind[SMALLSAT_MW_JY_NNZ > 0 ? SMALLSAT_MW_JY_NNZ : 1] = {
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 27,
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 27,
     0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 27,
