@@ -4453,16 +4453,26 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     L[120] = p[0] + a110*(p[114]*p[114]) + a133*(p[126]*p[126]) + a17*(p[66]*p[66]) + a41*(p[78]*p[78]) + a505*(a104*a104) + a505*(p[99]*p[99]) + a506*(a126*a126) + a506*(p[111]*p[111]) + a507*(a150*a150) + a507*(p[123]*p[123]) + a508*(a34*a34) + a508*(p[63]*p[63]) + a509*(a57*a57) + a509*(p[75]*p[75]) + a510*(a79*a79) + a510*(p[87]*p[87]) + a64*(p[90]*p[90]) + a87*(p[102]*p[102]);
 }
 
+/* 1 if pd carries this file's ABI hash (written by its hubble_prepare) */
+static int hubble_abi_ok_(const double *restrict pd)
+{
+    return pd[HUBBLE_NPD - 2] == (double)HUBBLE_ABI_HASH_HI && pd[HUBBLE_NPD - 1] == (double)HUBBLE_ABI_HASH_LO;
+}
+
 int hubble_prepare(const double *restrict p, double *restrict pd)
 {
     int i, rc;
     if (!hubble_finite_(p, HUBBLE_NP)) {
-        for (i = 0; i < HUBBLE_NPD; ++i) pd[i] = NAN;
-        return 1;
+        for (i = 0; i < HUBBLE_NPD - 2; ++i) pd[i] = NAN;
+        rc = 1;
+    } else {
+        rc = hubble_prepare_(p, pd);
+        if (rc)     /* the prepared functions then return 2 as well */
+            for (i = 0; i < HUBBLE_NPD - 2; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
     }
-    rc = hubble_prepare_(p, pd);
-    if (rc)     /* the prepared functions then return 2 as well */
-        for (i = 0; i < HUBBLE_NPD; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
+    /* the ABI hash, always: a failed prepare's pd still gives its own code, not HUBBLE_ERR_ABI */
+    pd[HUBBLE_NPD - 2] = (double)HUBBLE_ABI_HASH_HI;
+    pd[HUBBLE_NPD - 1] = (double)HUBBLE_ABI_HASH_LO;
     return rc;
 }
 
@@ -4470,6 +4480,7 @@ int hubble_rhs_prepared(const double *restrict x, const double *restrict u, cons
 {
     int rc;
     (void)work;
+    if (!hubble_abi_ok_(pd)) return HUBBLE_ERR_ABI;
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU)) return 1;
     rc = hubble_check_pd_(pd, HUBBLE_PD_NONE_, HUBBLE_NPD);
     if (rc) return rc;
@@ -4484,6 +4495,7 @@ int hubble_velocities_prepared(const double *restrict x, const double *restrict 
 {
     int rc;
     (void)work;
+    if (!hubble_abi_ok_(pd)) return HUBBLE_ERR_ABI;
     if (!hubble_finite_(x, HUBBLE_NX)) return 1;
     rc = hubble_check_pd_(pd, HUBBLE_PD_RHS_, HUBBLE_PD_VEL_);
     if (rc) return rc;
@@ -5704,5 +5716,144 @@ int hubble_outputs(const double *restrict x, const double *restrict p, double *r
     y[38] = 2*(x[34] - x[35]);
     y[39] = 2*(x[36] - x[37]);
     y[40] = t346 + t349 + t352 + t355 + t358 + t361 + t482*p[31] + t482*p[29] + t483*p[56] + t483*p[53] + t484*p[20] + t484*p[17] + t504*p[19] + t504*p[17] + t510*p[32] + t510*p[29] + t511*p[43] + t511*p[41] + t512*p[55] + t512*p[53] + t520*p[44] + t520*p[41] + (1.0/2.0)*t366*(t370 + t372 + t373 + t374*t375 - t367*t368) + (1.0/2.0)*t367*(t200*t374 + t367*(t198 + t537) + t406*t413 + t416*t538 - t370*t41 - t372*t41 - t373*t41) + (1.0/2.0)*t374*(t200*t367 + t366*t375 + t374*(t227 + t537) + t406*t415 + t407*t522 + t532*vb[20] + t535*vb[21]) + (1.0/2.0)*t376*(t380 + t382 + t383 + t384*t385 - t103*t378) + (1.0/2.0)*t377*(t218*t385 + t377*(t216 + t438) + t431*t436 + t439*t441 - t380*t93 - t382*t93 - t383*t93) + (1.0/2.0)*t385*(t218*t377 + t376*t384 + t385*(t237 + t438) + t431*t546 + t481*vb[17] + t524*vb[16] + t547*t548) + (1.0/2.0)*t386*(t242*t395 + t386*(t240 + t459) + t452*t457 + t461*t462 - t118*t389 - t118*t391 - t118*t393) + (1.0/2.0)*t392*(t389 + t391 + t393 + t394*t395 - t128*t387) + (1.0/2.0)*t395*(t242*t386 + t392*t394 + t395*(t254 + t459) + t452*t541 + t480*vb[14] + t517*t519 + t523*vb[15]) + (1.0/2.0)*t396*(t400 + t402 + t403 + t404*t405 - t185*t398) + (1.0/2.0)*t397*(t195*t404 + t397*(t193 + t540) + t418*t428 + t430*t533 - t191*t400 - t191*t402 - t191*t403) + (1.0/2.0)*t404*(t195*t397 + t396*t405 + t404*(t248 + t540) + t418*t421 + t422*t545 + t485*vb[10] + t521*vb[11]) + (1.0/2.0)*t406*(t367*t413 + t374*t415 + t406*t62 + t408*t41 + t416*t417) + (1.0/2.0)*t407*(t408 + t368*t406 + t374*t522) + (1.0/2.0)*t416*(t367*t538 + t406*t417 + t416*t51) + (1.0/2.0)*t418*(t191*t423 + t211*t418 + t397*t428 + t404*t421 + t429*t430) + (1.0/2.0)*t422*(t423 + t404*t545 + t185*t191*t418) + (1.0/2.0)*t430*(t185*t430 + t397*t533 + t418*t429) + (1.0/2.0)*t431*(t114*t431 + t377*t436 + t385*t546 + t439*t486 + t549*t93) + (1.0/2.0)*t439*(t103*t439 + t377*t441 + t431*t486) + (1.0/2.0)*t442*(t170*t450 + t442*(t168 + t470) + t463*t468 + t473*t474 - t166*t445 - t166*t447 - t166*t449) + (1.0/2.0)*t448*(t445 + t447 + t449 + t450*t451 - t160*t443) + (1.0/2.0)*t450*(t170*t442 + t448*t451 + t450*(t251 + t470) + t463*t478 + t475*vb[13] + t476*t477 + t479*vb[12]) + (1.0/2.0)*t452*(t118*t518 + t139*t452 + t386*t457 + t395*t541 + t462*t542) + (1.0/2.0)*t462*(t128*t462 + t386*t461 + t452*t542) + (1.0/2.0)*t463*(t166*t543 + t234*t463 + t442*t468 + t450*t478 + t474*t544) + (1.0/2.0)*t474*(t160*t474 + t442*t473 + t463*t544) + (1.0/2.0)*t477*(t543 + t450*t476 + t160*t166*t463) + (1.0/2.0)*t488*(t488*t87 + t490*t66 + t491*t498 + t500*t501 + t502*t503) + (1.0/2.0)*t489*(t490 + t488*t507 + t501*t508) + (1.0/2.0)*t491*(t145*t501 + t488*t498 + t491*(t144 + t530) + t502*t513 - t526*t66 - t527*t66 - t528*t66) + (1.0/2.0)*t501*(t145*t491 + t488*t500 + t489*t508 + t501*(t245 + t530) + t515*t534 + t516*vb[19] + t525*vb[18]) + (1.0/2.0)*t502*(t488*t503 + t491*t513 + t502*t76) + (1.0/2.0)*t515*(t526 + t527 + t528 + t501*t534 - t491*t507) + (1.0/2.0)*t517*(t518 + t395*t519 + t118*t128*t452) + (1.0/2.0)*t547*(t549 + t385*t548 + t103*t431*t93) + (1.0/2.0)*p[18]*(t364*t364) + (1.0/2.0)*p[30]*(t362*t362) + (1.0/2.0)*p[42]*(t505*t505) + (1.0/2.0)*p[54]*(t487*t487) + (1.0/2.0)*p[16]*(t365*t365) + (1.0/2.0)*p[28]*(t363*t363) + (1.0/2.0)*p[40]*(t506*t506) + (1.0/2.0)*p[52]*(t509*t509) + (1.0/2.0)*vb[10]*(t185*vb[10] + t396*t401 + t404*t485 - t398*t401) + (1.0/2.0)*vb[11]*(t185*vb[11] + t396*t399 + t404*t521 - t398*t399) + (1.0/2.0)*vb[12]*(t160*vb[12] + t446*t448 + t450*t479 - t443*t446) + (1.0/2.0)*vb[13]*(t160*vb[13] + t444*t448 + t450*t475 - t443*t444) + (1.0/2.0)*vb[14]*(t128*vb[14] + t390*t392 + t395*t480 - t387*t390) + (1.0/2.0)*vb[15]*(t128*vb[15] + t388*t392 + t395*t523 - t387*t388) + (1.0/2.0)*vb[16]*(t103*vb[16] + t376*t379 + t385*t524 - t378*t379) + (1.0/2.0)*vb[17]*(t103*vb[17] + t376*t381 + t385*t481 - t378*t381) + (1.0/2.0)*vb[18]*(t496*t515 + t501*t525 + t76*vb[18] - t496*t514) + (1.0/2.0)*vb[19]*(t492*t515 + t501*t516 + t76*vb[19] - t492*t514) + (1.0/2.0)*vb[20]*(t366*t371 + t374*t532 + t51*vb[20] - t371*t531) + (1.0/2.0)*vb[21]*(t366*t369 + t374*t535 + t51*vb[21] - t369*t531) + (1.0/2.0)*vb[0]*(p[4]*vb[0] + p[5]*vb[1] + p[6]*vb[2] + p[2]*vb[5] - p[3]*vb[4]) + (1.0/2.0)*vb[1]*(p[5]*vb[0] + p[7]*vb[1] + p[8]*vb[2] + p[3]*vb[3] - p[1]*vb[5]) + (1.0/2.0)*vb[2]*(p[6]*vb[0] + p[8]*vb[1] + p[9]*vb[2] + p[1]*vb[4] - p[2]*vb[3]) + (1.0/2.0)*vb[3]*(p[3]*vb[1] + p[0]*vb[3] - p[2]*vb[2]) + (1.0/2.0)*vb[4]*(p[1]*vb[2] + p[0]*vb[4] - p[3]*vb[0]) + (1.0/2.0)*vb[5]*(p[2]*vb[0] + p[0]*vb[5] - p[1]*vb[1]) - t11*t506 - t17*t363 - t23*t365 - t509*t6;
+    return 0;
+}
+
+
+/* ------------------------------------------------------------------ C API completion
+ * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
+
+const int hubble_momentum_state[HUBBLE_NV] = {
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 14, 15, 16, 17, 18, 19,
+    20, 21, 22, 23, 24, 25
+};
+
+/* 1 if the configuration entries of x (all but the momenta) are finite */
+static int hubble_config_finite_(const double *restrict x)
+{
+    return ((((((x[10]*0.0 + x[11]*0.0) + (x[12]*0.0 + x[13]*0.0)) + ((x[26]*0.0 + x[27]*0.0) + (x[28]*0.0 + x[29]*0.0))) + (((x[30]*0.0 + x[31]*0.0) + (x[32]*0.0 + x[33]*0.0)) + ((x[34]*0.0 + x[35]*0.0) + (x[36]*0.0 + x[37]*0.0)))) + ((x[38]*0.0 + x[39]*0.0) + (x[40]*0.0 + x[41]*0.0)))) == 0.0;
+}
+
+int hubble_p0(const double *restrict x, const double *restrict p, double *restrict p0, double *restrict work)
+{
+    (void)work;
+    if (!hubble_config_finite_(x) || !hubble_finite_(p, HUBBLE_NP)) return 1;
+    {
+        const double t0 = cos(x[10]);
+        const double t1 = sin(x[10]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[11]);
+        const double t4 = sin(x[11]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[12]);
+        const double t7 = sin(x[12]);
+        const double t8 = p[40]*p[45];
+        const double t9 = cos(x[13]);
+        const double t10 = sin(x[13]);
+        const double t11 = p[52]*p[57];
+        p0[0] = t11*(p[46]*t9 - t10*(-p[50]*p[48] + p[51]*p[47])) + t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        p0[1] = t11*(p[47]*t9 - t10*(p[49]*p[48] - p[51]*p[46])) + t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        p0[2] = t11*(p[48]*t9 - t10*(-p[49]*p[47] + p[50]*p[46])) + t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        p0[3] = 0;
+        p0[4] = 0;
+        p0[5] = 0;
+        p0[6] = 0;
+        p0[7] = 0;
+        p0[8] = 0;
+        p0[9] = 0;
+        p0[10] = 0;
+        p0[11] = 0;
+        p0[12] = 0;
+        p0[13] = 0;
+        p0[14] = 0;
+        p0[15] = 0;
+        p0[16] = 0;
+        p0[17] = 0;
+        p0[18] = 0;
+        p0[19] = 0;
+        p0[20] = 0;
+        p0[21] = 0;
+    }
+    return 0;
+}
+
+int hubble_momenta(const double *restrict x, const double *restrict vbar, const double *restrict p, double *restrict pbar, double *restrict work)
+{
+    const double *L = work;
+    if (!hubble_config_finite_(x) || !hubble_finite_(vbar, HUBBLE_NV) || !hubble_finite_(p, HUBBLE_NP)) return 1;
+    hubble_phi_blocks_(x, p, work);
+    if (!hubble_finite_(L, HUBBLE_NSLOT_)) return HUBBLE_ERR_NONFINITE_RESULT;
+    {
+        const double t0 = cos(x[10]);
+        const double t1 = sin(x[10]);
+        const double t2 = p[16]*p[21];
+        const double t3 = cos(x[11]);
+        const double t4 = sin(x[11]);
+        const double t5 = p[28]*p[33];
+        const double t6 = cos(x[12]);
+        const double t7 = sin(x[12]);
+        const double t8 = p[40]*p[45];
+        const double t9 = cos(x[13]);
+        const double t10 = sin(x[13]);
+        const double t11 = p[52]*p[57];
+        pbar[0] = t11*(p[46]*t9 - t10*(-p[50]*p[48] + p[51]*p[47])) + t2*(p[10]*t0 - t1*(-p[14]*p[12] + p[15]*p[11])) + t5*(p[22]*t3 - t4*(-p[26]*p[24] + p[27]*p[23])) + t8*(p[34]*t6 - t7*(-p[38]*p[36] + p[39]*p[35]));
+        pbar[1] = t11*(p[47]*t9 - t10*(p[49]*p[48] - p[51]*p[46])) + t2*(p[11]*t0 - t1*(p[13]*p[12] - p[15]*p[10])) + t5*(p[23]*t3 - t4*(p[25]*p[24] - p[27]*p[22])) + t8*(p[35]*t6 - t7*(p[37]*p[36] - p[39]*p[34]));
+        pbar[2] = t11*(p[48]*t9 - t10*(-p[49]*p[47] + p[50]*p[46])) + t2*(p[12]*t0 - t1*(-p[13]*p[11] + p[14]*p[10])) + t5*(p[24]*t3 - t4*(-p[25]*p[23] + p[26]*p[22])) + t8*(p[36]*t6 - t7*(-p[37]*p[35] + p[38]*p[34]));
+        pbar[3] = 0;
+        pbar[4] = 0;
+        pbar[5] = 0;
+        pbar[6] = 0;
+        pbar[7] = 0;
+        pbar[8] = 0;
+        pbar[9] = 0;
+        pbar[10] = 0;
+        pbar[11] = 0;
+        pbar[12] = 0;
+        pbar[13] = 0;
+        pbar[14] = 0;
+        pbar[15] = 0;
+        pbar[16] = 0;
+        pbar[17] = 0;
+        pbar[18] = 0;
+        pbar[19] = 0;
+        pbar[20] = 0;
+        pbar[21] = 0;
+    }
+    pbar[0] += (((((L[1]*vbar[6] + L[5]*vbar[7]) + (L[9]*vbar[8] + L[13]*vbar[9])) + ((L[17]*vbar[10] + L[24]*vbar[11]) + (L[31]*vbar[12] + L[38]*vbar[13]))) + (((L[45]*vbar[14] + L[52]*vbar[15]) + (L[59]*vbar[16] + L[66]*vbar[17])) + ((L[73]*vbar[18] + L[80]*vbar[19]) + (L[87]*vbar[20] + L[94]*vbar[21])))) + (((L[100]*vbar[0] + L[101]*vbar[1]) + (L[102]*vbar[2] + L[103]*vbar[3])) + (L[104]*vbar[4] + L[105]*vbar[5])));
+    pbar[1] += (((((L[2]*vbar[6] + L[6]*vbar[7]) + (L[10]*vbar[8] + L[14]*vbar[9])) + ((L[18]*vbar[10] + L[25]*vbar[11]) + (L[32]*vbar[12] + L[39]*vbar[13]))) + (((L[46]*vbar[14] + L[53]*vbar[15]) + (L[60]*vbar[16] + L[67]*vbar[17])) + ((L[74]*vbar[18] + L[81]*vbar[19]) + (L[88]*vbar[20] + L[95]*vbar[21])))) + (((L[101]*vbar[0] + L[106]*vbar[1]) + (L[107]*vbar[2] + L[108]*vbar[3])) + (L[109]*vbar[4] + L[110]*vbar[5])));
+    pbar[2] += (((((L[3]*vbar[6] + L[7]*vbar[7]) + (L[11]*vbar[8] + L[15]*vbar[9])) + ((L[19]*vbar[10] + L[26]*vbar[11]) + (L[33]*vbar[12] + L[40]*vbar[13]))) + (((L[47]*vbar[14] + L[54]*vbar[15]) + (L[61]*vbar[16] + L[68]*vbar[17])) + ((L[75]*vbar[18] + L[82]*vbar[19]) + (L[89]*vbar[20] + L[96]*vbar[21])))) + (((L[102]*vbar[0] + L[107]*vbar[1]) + (L[111]*vbar[2] + L[112]*vbar[3])) + (L[113]*vbar[4] + L[114]*vbar[5])));
+    pbar[3] += (((((L[20]*vbar[10] + L[27]*vbar[11]) + (L[34]*vbar[12] + L[41]*vbar[13])) + ((L[48]*vbar[14] + L[55]*vbar[15]) + (L[62]*vbar[16] + L[69]*vbar[17]))) + (((L[76]*vbar[18] + L[83]*vbar[19]) + (L[90]*vbar[20] + L[97]*vbar[21])) + ((L[103]*vbar[0] + L[108]*vbar[1]) + (L[112]*vbar[2] + L[115]*vbar[3])))) + (L[116]*vbar[4] + L[117]*vbar[5]));
+    pbar[4] += (((((L[21]*vbar[10] + L[28]*vbar[11]) + (L[35]*vbar[12] + L[42]*vbar[13])) + ((L[49]*vbar[14] + L[56]*vbar[15]) + (L[63]*vbar[16] + L[70]*vbar[17]))) + (((L[77]*vbar[18] + L[84]*vbar[19]) + (L[91]*vbar[20] + L[98]*vbar[21])) + ((L[104]*vbar[0] + L[109]*vbar[1]) + (L[113]*vbar[2] + L[116]*vbar[3])))) + (L[118]*vbar[4] + L[119]*vbar[5]));
+    pbar[5] += (((((L[22]*vbar[10] + L[29]*vbar[11]) + (L[36]*vbar[12] + L[43]*vbar[13])) + ((L[50]*vbar[14] + L[57]*vbar[15]) + (L[64]*vbar[16] + L[71]*vbar[17]))) + (((L[78]*vbar[18] + L[85]*vbar[19]) + (L[92]*vbar[20] + L[99]*vbar[21])) + ((L[105]*vbar[0] + L[110]*vbar[1]) + (L[114]*vbar[2] + L[117]*vbar[3])))) + (L[119]*vbar[4] + L[120]*vbar[5]));
+    pbar[6] += ((L[0]*vbar[6] + L[1]*vbar[0]) + (L[2]*vbar[1] + L[3]*vbar[2]));
+    pbar[7] += ((L[4]*vbar[7] + L[5]*vbar[0]) + (L[6]*vbar[1] + L[7]*vbar[2]));
+    pbar[8] += ((L[8]*vbar[8] + L[9]*vbar[0]) + (L[10]*vbar[1] + L[11]*vbar[2]));
+    pbar[9] += ((L[12]*vbar[9] + L[13]*vbar[0]) + (L[14]*vbar[1] + L[15]*vbar[2]));
+    pbar[10] += (((L[16]*vbar[10] + L[17]*vbar[0]) + (L[18]*vbar[1] + L[19]*vbar[2])) + ((L[20]*vbar[3] + L[21]*vbar[4]) + L[22]*vbar[5]));
+    pbar[11] += (((L[23]*vbar[11] + L[24]*vbar[0]) + (L[25]*vbar[1] + L[26]*vbar[2])) + ((L[27]*vbar[3] + L[28]*vbar[4]) + L[29]*vbar[5]));
+    pbar[12] += (((L[30]*vbar[12] + L[31]*vbar[0]) + (L[32]*vbar[1] + L[33]*vbar[2])) + ((L[34]*vbar[3] + L[35]*vbar[4]) + L[36]*vbar[5]));
+    pbar[13] += (((L[37]*vbar[13] + L[38]*vbar[0]) + (L[39]*vbar[1] + L[40]*vbar[2])) + ((L[41]*vbar[3] + L[42]*vbar[4]) + L[43]*vbar[5]));
+    pbar[14] += (((L[44]*vbar[14] + L[45]*vbar[0]) + (L[46]*vbar[1] + L[47]*vbar[2])) + ((L[48]*vbar[3] + L[49]*vbar[4]) + L[50]*vbar[5]));
+    pbar[15] += (((L[51]*vbar[15] + L[52]*vbar[0]) + (L[53]*vbar[1] + L[54]*vbar[2])) + ((L[55]*vbar[3] + L[56]*vbar[4]) + L[57]*vbar[5]));
+    pbar[16] += (((L[58]*vbar[16] + L[59]*vbar[0]) + (L[60]*vbar[1] + L[61]*vbar[2])) + ((L[62]*vbar[3] + L[63]*vbar[4]) + L[64]*vbar[5]));
+    pbar[17] += (((L[65]*vbar[17] + L[66]*vbar[0]) + (L[67]*vbar[1] + L[68]*vbar[2])) + ((L[69]*vbar[3] + L[70]*vbar[4]) + L[71]*vbar[5]));
+    pbar[18] += (((L[72]*vbar[18] + L[73]*vbar[0]) + (L[74]*vbar[1] + L[75]*vbar[2])) + ((L[76]*vbar[3] + L[77]*vbar[4]) + L[78]*vbar[5]));
+    pbar[19] += (((L[79]*vbar[19] + L[80]*vbar[0]) + (L[81]*vbar[1] + L[82]*vbar[2])) + ((L[83]*vbar[3] + L[84]*vbar[4]) + L[85]*vbar[5]));
+    pbar[20] += (((L[86]*vbar[20] + L[87]*vbar[0]) + (L[88]*vbar[1] + L[89]*vbar[2])) + ((L[90]*vbar[3] + L[91]*vbar[4]) + L[92]*vbar[5]));
+    pbar[21] += (((L[93]*vbar[21] + L[94]*vbar[0]) + (L[95]*vbar[1] + L[96]*vbar[2])) + ((L[97]*vbar[3] + L[98]*vbar[4]) + L[99]*vbar[5]));
+    return 0;
+}
+
+int hubble_initial_state(const double *restrict x_config, const double *restrict vbar, const double *restrict p, double *restrict x, double *restrict work)
+{
+    /* work: [0, NSLOT) packed Phi, then pbar (NV), then a copy of x_config (NX) */
+    double *pb = work + HUBBLE_NSLOT_, *xc = work + HUBBLE_NSLOT_ + HUBBLE_NV;
+    int i, rc;
+    for (i = 0; i < HUBBLE_NX; ++i) xc[i] = x_config[i];
+    for (i = 0; i < HUBBLE_NV; ++i) xc[HUBBLE_MOMENTUM_STATE[i]] = 0.0;
+    rc = hubble_momenta(xc, vbar, p, pb, work);
+    if (rc) return rc;
+    for (i = 0; i < HUBBLE_NX; ++i) x[i] = xc[i];
+    for (i = 0; i < HUBBLE_NV; ++i) x[HUBBLE_MOMENTUM_STATE[i]] = pb[i];
     return 0;
 }

@@ -2493,16 +2493,26 @@ static void smallsat_mw_phi_blocks_(const double *restrict x, const double *rest
     L[74] = p[0] + a271*(a68*a68) + a271*(p[63]*p[63]) + a272*(a46*a46) + a272*(p[51]*p[51]) + a273*(a90*a90) + a273*(p[75]*p[75]) + a31*(p[54]*p[54]) + a53*(p[66]*p[66]) + a75*(p[78]*p[78]);
 }
 
+/* 1 if pd carries this file's ABI hash (written by its smallsat_mw_prepare) */
+static int smallsat_mw_abi_ok_(const double *restrict pd)
+{
+    return pd[SMALLSAT_MW_NPD - 2] == (double)SMALLSAT_MW_ABI_HASH_HI && pd[SMALLSAT_MW_NPD - 1] == (double)SMALLSAT_MW_ABI_HASH_LO;
+}
+
 int smallsat_mw_prepare(const double *restrict p, double *restrict pd)
 {
     int i, rc;
     if (!smallsat_mw_finite_(p, SMALLSAT_MW_NP)) {
-        for (i = 0; i < SMALLSAT_MW_NPD; ++i) pd[i] = NAN;
-        return 1;
+        for (i = 0; i < SMALLSAT_MW_NPD - 2; ++i) pd[i] = NAN;
+        rc = 1;
+    } else {
+        rc = smallsat_mw_prepare_(p, pd);
+        if (rc)     /* the prepared functions then return 2 as well */
+            for (i = 0; i < SMALLSAT_MW_NPD - 2; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
     }
-    rc = smallsat_mw_prepare_(p, pd);
-    if (rc)     /* the prepared functions then return 2 as well */
-        for (i = 0; i < SMALLSAT_MW_NPD; ++i) pd[i] = 0.0;   /* 1/d = 0: not > 0 */
+    /* the ABI hash, always: a failed prepare's pd still gives its own code, not SMALLSAT_MW_ERR_ABI */
+    pd[SMALLSAT_MW_NPD - 2] = (double)SMALLSAT_MW_ABI_HASH_HI;
+    pd[SMALLSAT_MW_NPD - 1] = (double)SMALLSAT_MW_ABI_HASH_LO;
     return rc;
 }
 
@@ -2510,6 +2520,7 @@ int smallsat_mw_rhs_prepared(const double *restrict x, const double *restrict u,
 {
     int rc;
     (void)work;
+    if (!smallsat_mw_abi_ok_(pd)) return SMALLSAT_MW_ERR_ABI;
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU)) return 1;
     rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_NPD);
     if (rc) return rc;
@@ -2524,6 +2535,7 @@ int smallsat_mw_velocities_prepared(const double *restrict x, const double *rest
 {
     int rc;
     (void)work;
+    if (!smallsat_mw_abi_ok_(pd)) return SMALLSAT_MW_ERR_ABI;
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX)) return 1;
     rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_RHS_, SMALLSAT_MW_PD_VEL_);
     if (rc) return rc;
@@ -3223,5 +3235,100 @@ int smallsat_mw_outputs(const double *restrict x, const double *restrict p, doub
     y[25] = 2*(x[17] - x[18]);
     y[26] = 2*(x[19] - x[20]);
     y[27] = t193 + t196 + t199 + t273*p[19] + t273*p[17] + t274*p[32] + t274*p[29] + t275*p[43] + t275*p[41] + t280*p[44] + t280*p[41] + t287*p[31] + t287*p[29] + t288*p[20] + t288*p[17] + (1.0/2.0)*t200*(t200*t53 + t207*t208 + t210*t33 + t212*t213 + t214*t215) + (1.0/2.0)*t208*(t200*t207 + t208*(t244 + t85) + t213*t87 + t214*t246 - t240*t33 - t242*t33 - t245*t33) + (1.0/2.0)*t209*(t210 + t213*t236 + t200*t33*t43) + (1.0/2.0)*t213*(t200*t212 + t208*t87 + t209*t236 + t213*(t124 + t244) + t241*t258 + t259*vb[14] + t260*vb[13]) + (1.0/2.0)*t214*(t200*t215 + t208*t246 + t214*t43) + (1.0/2.0)*t220*(t217 + t219 + t221 + t233*t235 - t228*t234) + (1.0/2.0)*t227*(t108*t238 + t121*t227 + t226*t228 + t231*t261 + t233*t271) + (1.0/2.0)*t228*(t112*t233 + t226*t227 + t228*(t110 + t230) + t231*t232 - t108*t217 - t108*t219 - t108*t221) + (1.0/2.0)*t231*(t102*t231 + t227*t261 + t228*t232) + (1.0/2.0)*t233*(t112*t228 + t220*t235 + t227*t271 + t233*(t139 + t230) + t237*t239 + t270*vb[12] + t272*vb[11]) + (1.0/2.0)*t237*(t238 + t227*t234 + t233*t239) + (1.0/2.0)*t241*(t240 + t242 + t245 + t213*t258 - t279*t43) + (1.0/2.0)*t247*(t251 + t249*t250 + t252*t257) + (1.0/2.0)*t249*(t249*t79 + t251*t57 + t252*t267 + t262*t266 + t268*t269) + (1.0/2.0)*t252*(t116*t262 + t247*t257 + t249*t267 + t252*(t130 + t284) + t277*t289 + t278*vb[10] + t290*vb[9]) + (1.0/2.0)*t262*(t116*t252 + t249*t266 + t262*(t115 + t284) + t268*t286 - t281*t57 - t282*t57 - t285*t57) + (1.0/2.0)*t268*(t249*t269 + t262*t286 + t268*t67) + (1.0/2.0)*t277*(t281 + t282 + t285 + t252*t289 - t250*t262) + (1.0/2.0)*p[18]*(t30*t30) + (1.0/2.0)*p[30]*(t19*t19) + (1.0/2.0)*p[42]*(t8*t8) + (1.0/2.0)*p[16]*(t31*t31) + (1.0/2.0)*p[28]*(t20*t20) + (1.0/2.0)*p[40]*(t9*t9) + (1.0/2.0)*vb[9]*(t252*t290 + t255*t277 + t67*vb[9] - t255*t276) + (1.0/2.0)*vb[10]*(t252*t278 + t253*t277 + t67*vb[10] - t253*t276) + (1.0/2.0)*vb[11]*(t102*vb[11] + t216*t220 + t233*t272 - t216*t291) + (1.0/2.0)*vb[12]*(t102*vb[12] + t218*t220 + t233*t270 - t218*t291) + (1.0/2.0)*vb[13]*(t201*t241 + t213*t260 + t43*vb[13] - t201*t279) + (1.0/2.0)*vb[14]*(t205*t241 + t213*t259 + t43*vb[14] - t205*t279) + (1.0/2.0)*vb[0]*(p[4]*vb[0] + p[5]*vb[1] + p[6]*vb[2] + p[2]*vb[5] - p[3]*vb[4]) + (1.0/2.0)*vb[1]*(p[5]*vb[0] + p[7]*vb[1] + p[8]*vb[2] + p[3]*vb[3] - p[1]*vb[5]) + (1.0/2.0)*vb[2]*(p[6]*vb[0] + p[8]*vb[1] + p[9]*vb[2] + p[1]*vb[4] - p[2]*vb[3]) + (1.0/2.0)*vb[3]*(p[3]*vb[1] + p[0]*vb[3] - p[2]*vb[2]) + (1.0/2.0)*vb[4]*(p[1]*vb[2] + p[0]*vb[4] - p[3]*vb[0]) + (1.0/2.0)*vb[5]*(p[2]*vb[0] + p[0]*vb[5] - p[1]*vb[1]);
+    return 0;
+}
+
+
+/* ------------------------------------------------------------------ C API completion
+ * momenta, p0, initial state from velocities, the exact Jacobians and their patterns */
+
+const int smallsat_mw_momentum_state[SMALLSAT_MW_NV] = {
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14
+};
+
+/* 1 if the configuration entries of x (all but the momenta) are finite */
+static int smallsat_mw_config_finite_(const double *restrict x)
+{
+    return (((((x[15]*0.0 + x[16]*0.0) + (x[17]*0.0 + x[18]*0.0)) + ((x[19]*0.0 + x[20]*0.0) + (x[21]*0.0 + x[22]*0.0))) + (x[23]*0.0 + x[24]*0.0))) == 0.0;
+}
+
+int smallsat_mw_p0(const double *restrict x, const double *restrict p, double *restrict p0, double *restrict work)
+{
+    (void)work;
+    if (!smallsat_mw_config_finite_(x) || !smallsat_mw_finite_(p, SMALLSAT_MW_NP)) return 1;
+    {
+        (void)x;
+        (void)p;
+        p0[0] = 0;
+        p0[1] = 0;
+        p0[2] = 0;
+        p0[3] = 0;
+        p0[4] = 0;
+        p0[5] = 0;
+        p0[6] = 0;
+        p0[7] = 0;
+        p0[8] = 0;
+        p0[9] = 0;
+        p0[10] = 0;
+        p0[11] = 0;
+        p0[12] = 0;
+        p0[13] = 0;
+        p0[14] = 0;
+    }
+    return 0;
+}
+
+int smallsat_mw_momenta(const double *restrict x, const double *restrict vbar, const double *restrict p, double *restrict pbar, double *restrict work)
+{
+    const double *L = work;
+    if (!smallsat_mw_config_finite_(x) || !smallsat_mw_finite_(vbar, SMALLSAT_MW_NV) || !smallsat_mw_finite_(p, SMALLSAT_MW_NP)) return 1;
+    smallsat_mw_phi_blocks_(x, p, work);
+    if (!smallsat_mw_finite_(L, SMALLSAT_MW_NSLOT_)) return SMALLSAT_MW_ERR_NONFINITE_RESULT;
+    {
+        pbar[0] = 0;
+        pbar[1] = 0;
+        pbar[2] = 0;
+        pbar[3] = 0;
+        pbar[4] = 0;
+        pbar[5] = 0;
+        pbar[6] = 0;
+        pbar[7] = 0;
+        pbar[8] = 0;
+        pbar[9] = 0;
+        pbar[10] = 0;
+        pbar[11] = 0;
+        pbar[12] = 0;
+        pbar[13] = 0;
+        pbar[14] = 0;
+    }
+    pbar[0] += ((((L[1]*vbar[6] + L[5]*vbar[7]) + (L[9]*vbar[8] + L[13]*vbar[9])) + ((L[20]*vbar[10] + L[27]*vbar[11]) + (L[34]*vbar[12] + L[41]*vbar[13]))) + (((L[48]*vbar[14] + L[54]*vbar[0]) + (L[55]*vbar[1] + L[56]*vbar[2])) + ((L[57]*vbar[3] + L[58]*vbar[4]) + L[59]*vbar[5])));
+    pbar[1] += ((((L[2]*vbar[6] + L[6]*vbar[7]) + (L[10]*vbar[8] + L[14]*vbar[9])) + ((L[21]*vbar[10] + L[28]*vbar[11]) + (L[35]*vbar[12] + L[42]*vbar[13]))) + (((L[49]*vbar[14] + L[55]*vbar[0]) + (L[60]*vbar[1] + L[61]*vbar[2])) + ((L[62]*vbar[3] + L[63]*vbar[4]) + L[64]*vbar[5])));
+    pbar[2] += ((((L[3]*vbar[6] + L[7]*vbar[7]) + (L[11]*vbar[8] + L[15]*vbar[9])) + ((L[22]*vbar[10] + L[29]*vbar[11]) + (L[36]*vbar[12] + L[43]*vbar[13]))) + (((L[50]*vbar[14] + L[56]*vbar[0]) + (L[61]*vbar[1] + L[65]*vbar[2])) + ((L[66]*vbar[3] + L[67]*vbar[4]) + L[68]*vbar[5])));
+    pbar[3] += ((((L[16]*vbar[9] + L[23]*vbar[10]) + (L[30]*vbar[11] + L[37]*vbar[12])) + ((L[44]*vbar[13] + L[51]*vbar[14]) + (L[57]*vbar[0] + L[62]*vbar[1]))) + ((L[66]*vbar[2] + L[69]*vbar[3]) + (L[70]*vbar[4] + L[71]*vbar[5])));
+    pbar[4] += ((((L[17]*vbar[9] + L[24]*vbar[10]) + (L[31]*vbar[11] + L[38]*vbar[12])) + ((L[45]*vbar[13] + L[52]*vbar[14]) + (L[58]*vbar[0] + L[63]*vbar[1]))) + ((L[67]*vbar[2] + L[70]*vbar[3]) + (L[72]*vbar[4] + L[73]*vbar[5])));
+    pbar[5] += ((((L[18]*vbar[9] + L[25]*vbar[10]) + (L[32]*vbar[11] + L[39]*vbar[12])) + ((L[46]*vbar[13] + L[53]*vbar[14]) + (L[59]*vbar[0] + L[64]*vbar[1]))) + ((L[68]*vbar[2] + L[71]*vbar[3]) + (L[73]*vbar[4] + L[74]*vbar[5])));
+    pbar[6] += ((L[0]*vbar[6] + L[1]*vbar[0]) + (L[2]*vbar[1] + L[3]*vbar[2]));
+    pbar[7] += ((L[4]*vbar[7] + L[5]*vbar[0]) + (L[6]*vbar[1] + L[7]*vbar[2]));
+    pbar[8] += ((L[8]*vbar[8] + L[9]*vbar[0]) + (L[10]*vbar[1] + L[11]*vbar[2]));
+    pbar[9] += (((L[12]*vbar[9] + L[13]*vbar[0]) + (L[14]*vbar[1] + L[15]*vbar[2])) + ((L[16]*vbar[3] + L[17]*vbar[4]) + L[18]*vbar[5]));
+    pbar[10] += (((L[19]*vbar[10] + L[20]*vbar[0]) + (L[21]*vbar[1] + L[22]*vbar[2])) + ((L[23]*vbar[3] + L[24]*vbar[4]) + L[25]*vbar[5]));
+    pbar[11] += (((L[26]*vbar[11] + L[27]*vbar[0]) + (L[28]*vbar[1] + L[29]*vbar[2])) + ((L[30]*vbar[3] + L[31]*vbar[4]) + L[32]*vbar[5]));
+    pbar[12] += (((L[33]*vbar[12] + L[34]*vbar[0]) + (L[35]*vbar[1] + L[36]*vbar[2])) + ((L[37]*vbar[3] + L[38]*vbar[4]) + L[39]*vbar[5]));
+    pbar[13] += (((L[40]*vbar[13] + L[41]*vbar[0]) + (L[42]*vbar[1] + L[43]*vbar[2])) + ((L[44]*vbar[3] + L[45]*vbar[4]) + L[46]*vbar[5]));
+    pbar[14] += (((L[47]*vbar[14] + L[48]*vbar[0]) + (L[49]*vbar[1] + L[50]*vbar[2])) + ((L[51]*vbar[3] + L[52]*vbar[4]) + L[53]*vbar[5]));
+    return 0;
+}
+
+int smallsat_mw_initial_state(const double *restrict x_config, const double *restrict vbar, const double *restrict p, double *restrict x, double *restrict work)
+{
+    /* work: [0, NSLOT) packed Phi, then pbar (NV), then a copy of x_config (NX) */
+    double *pb = work + SMALLSAT_MW_NSLOT_, *xc = work + SMALLSAT_MW_NSLOT_ + SMALLSAT_MW_NV;
+    int i, rc;
+    for (i = 0; i < SMALLSAT_MW_NX; ++i) xc[i] = x_config[i];
+    for (i = 0; i < SMALLSAT_MW_NV; ++i) xc[SMALLSAT_MW_MOMENTUM_STATE[i]] = 0.0;
+    rc = smallsat_mw_momenta(xc, vbar, p, pb, work);
+    if (rc) return rc;
+    for (i = 0; i < SMALLSAT_MW_NX; ++i) x[i] = xc[i];
+    for (i = 0; i < SMALLSAT_MW_NV; ++i) x[SMALLSAT_MW_MOMENTUM_STATE[i]] = pb[i];
     return 0;
 }
