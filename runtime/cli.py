@@ -9,6 +9,7 @@
                      [--max-steps N] [--max-samples N] [--allow-large]
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
+    flexmex fmu CONFIG|NAME [--out FILE.fmu] [--kind me|cs|both]   an FMI 2.0 FMU of a generated model
 
 Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
 finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter, scenario or
@@ -159,6 +160,14 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_fmu(args) -> int:
+    """An FMI 2.0 FMU (Model Exchange and/or Co-Simulation) of a generated model (runtime/fmu)."""
+    from runtime.fmu import build_fmu, summary
+
+    print(summary(build_fmu(args.model, args.out, args.kind)))
+    return 0
+
+
 def _write_atomic(path: Path, text: str) -> None:
     from runtime.fileio import atomic_write_text
 
@@ -273,6 +282,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="the main job")
     p.add_argument("--out", default="reports")
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("fmu", help="build an FMI 2.0 FMU (Model Exchange and Co-Simulation) of a generated model")
+    p.add_argument("model", metavar="CONFIG|NAME", help="a spacecraft file or the name of a generated model")
+    p.add_argument("--out", default=None, metavar="FILE.fmu", help="the FMU to write (default ./NAME.fmu)")
+    p.add_argument("--kind", default="both", choices=("me", "cs", "both"),
+                   help="Model Exchange, Co-Simulation or both in one FMU (default both)")
+    p.set_defaults(func=cmd_fmu)
     return ap
 
 
