@@ -143,6 +143,79 @@ def _jvp_function(fns: dict, name: str):
     return ca.Function(f"{name}_fmu_jvp", [x, u, p, dx, du], [dz], ["x", "u", "p", "dx", "du"], ["dz"])
 
 
+def has_c_jacobians(gen_dir: Path, name: str) -> bool:
+    """Whether the generated C API has the exact sparse Jacobians (NAME_rhs_jac_prepared,
+    NAME_outputs_jac with their CCS patterns in the header)."""
+    h = (Path(gen_dir) / f"{name}.h").read_text()
+    return f"{name}_rhs_jac_prepared(" in h and f"{name}_outputs_jac(" in h and "_JX_COLPTR" in h
+
+
+def model_c_sources(gen_dir: Path, name: str, man: dict) -> list[str]:
+    """The generated C files of the model: ``<name>.c`` and every other ``.c`` its manifest lists
+    (e.g. ``<name>_jac.c``), never a file the manifest does not describe."""
+    files = sorted(f for f in man.get("files", {}) if f.endswith(".c"))
+    return [f"{name}.c"] + [f for f in files if f != f"{name}.c"]
+
+
+_PATTERN_PRINTER = r"""
+#include <stdio.h>
+#include "%(name)s.h"
+static void dump(const char *key, const int *colptr, const int *rowind, int ncol)
+{
+    int j, k;
+    printf("%%s %%d", key, ncol);
+    for (j = 0; j < ncol; j++)
+        for (k = colptr[j]; k < colptr[j + 1]; k++)
+            printf(" %%d:%%d", rowind[k], j);
+    printf("\n");
+}
+int main(void)
+{
+    dump("JX", %(UP)s_JX_COLPTR, %(UP)s_JX_ROWIND, %(UP)s_NX);
+    dump("JU", %(UP)s_JU_COLPTR, %(UP)s_JU_ROWIND, %(UP)s_NU);
+    dump("JY", %(UP)s_JY_COLPTR, %(UP)s_JY_ROWIND, %(UP)s_NX);
+    printf("N %%d %%d\n", %(UP)s_NX, %(UP)s_NY);
+    return 0;
+}
+"""
+
+
+def _c_patterns(cc: list[str], inc: list[str], model_objs: list[str], tmp: Path, name: str) -> dict:
+    """The CCS patterns of the C Jacobians (JX: d xdot/dx, JU: d xdot/du, JY: d y/dx), read from
+    the compiled arrays (a small program linked with the model's objects prints them), as
+    lists of column indices per row."""
+    src = tmp / "fx_patterns.c"
+    src.write_text(_PATTERN_PRINTER % {"name": name, "UP": name.upper()})
+    exe = tmp / "fx_patterns"
+    _run(cc + ["-std=c99", "-O0"] + inc + [str(src)] + model_objs + ["-o", str(exe)] + list(fxmodel.LDLIBS),
+         f"{name} FMU (Jacobian patterns)")
+    out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split("\n")
+    nx, ny = (int(v) for v in next(ln for ln in out if ln.startswith("N ")).split()[1:])
+    nrows = {"JX": nx, "JU": nx, "JY": ny}
+    pat = {}
+    for ln in out:
+        parts = ln.split()
+        if parts and parts[0] in nrows:
+            rows: list[list[int]] = [[] for _ in range(nrows[parts[0]])]
+            for e in parts[2:]:
+                r, c = e.split(":")
+                rows[int(r)].append(int(c))
+            pat[parts[0]] = rows
+    return pat
+
+
+def _rest_jvp_function(fns: dict, name: str):
+    """CasADi Function (x, p, dx) -> d[vbar; T; V]/dx . dx by forward AD: the rows the C API
+    has no Jacobian of (velocities, energies)."""
+    import casadi as ca
+
+    x, p = fns["velocities"].sx_in()
+    z = ca.vertcat(fns["velocities"](x, p), *fns["energy"](x, p))
+    dx = ca.SX.sym("dx", x.shape[0])
+    dz = ca.jtimes(z, x, dx)
+    return ca.Function(f"{name}_fmu_jvp", [x, p, dx], [dz], ["x", "p", "dx"], ["dz"])
+
+
 def _render(ctx: dict) -> str:
     import jinja2
 
@@ -204,16 +277,24 @@ def build_fmu(name_or_dir, out=None, kind: str = "both") -> Path:
     if not all(k in fns for k in ("rhs", "outputs", "velocities", "energy")):
         raise UsageError(f"{gen_dir}: {name}.casadi lacks rhs/outputs/velocities/energy (run 'flexmex generate')")
     deps = sparsity.dependencies(fns)
-    jvp = _jvp_function(fns, name)
+    capi = has_c_jacobians(gen_dir, name)
+    if capi:
+        jvp = _rest_jvp_function(fns, name)
+        jvp_source = (f"the C API's exact sparse Jacobians ({name}_rhs_jac_prepared, {name}_outputs_jac) for "
+                      f"der(x) and y; CasADi forward AD of the stored velocities and energy, C by "
+                      f"casadi.CodeGenerator ({name}_fmu_jvp.c), for v and T, V")
+    else:
+        jvp = _jvp_function(fns, name)
+        jvp_source = ("STOPGAP: CasADi forward AD (jtimes) of the stored functions, C by casadi.CodeGenerator "
+                      f"({name}_fmu_jvp.c)")
     layout = modeldesc.Layout(lm.nx, lm.nu, lm.np, lm.ny, lm.nv)
     from derive import rules
 
     gen_tool = f"flexmex {man.get('generator', {}).get('version', '')}".strip()
     ctx = {
         "name": name, "upper": name.upper(), "guid": guid, "generator": gen_tool,
-        "jvp_kind": "casadi",
-        "jvp_source": ("STOPGAP: CasADi forward AD (jtimes) of the stored functions, C by casadi.CodeGenerator "
-                       f"({name}_fmu_jvp.c)"),
+        "jvp_kind": "capi" if capi else "casadi",
+        "jvp_source": jvp_source,
         "jvp": {"sz_arg": int(jvp.sz_arg()), "sz_res": int(jvp.sz_res()), "sz_iw": int(jvp.sz_iw()),
                 "sz_w": int(jvp.sz_w())},
         "p_default": [repr(float(s["default"])) for s in man["parameters"]],
@@ -230,11 +311,10 @@ def build_fmu(name_or_dir, out=None, kind: str = "both") -> Path:
         root = Path(tmp) / "fmu"
         src = root / "sources"
         src.mkdir(parents=True)
-        files: dict[str, bytes] = {
-            f"{name}.c": (gen_dir / f"{name}.c").read_bytes(),
-            f"{name}.h": (gen_dir / f"{name}.h").read_bytes(),
-            f"{name}_fmu.c": glue.encode("ascii"),
-        }
+        model_c = model_c_sources(gen_dir, name, man)
+        files: dict[str, bytes] = {f: (gen_dir / f).read_bytes() for f in model_c}
+        files[f"{name}.h"] = (gen_dir / f"{name}.h").read_bytes()
+        files[f"{name}_fmu.c"] = glue.encode("ascii")
         for f in LAYER_SOURCES + LAYER_HEADERS:
             files[f] = (FMI2_CSRC / f).read_bytes()
         for f in RUNTIME_SOURCES + RUNTIME_HEADERS:
@@ -254,20 +334,24 @@ def build_fmu(name_or_dir, out=None, kind: str = "both") -> Path:
             (src / f).write_bytes(data)
         sources = sorted(p.name for p in src.iterdir())
         (src / "buildDescription.xml").write_bytes(_build_description(name, sources))
-        md = modeldesc.model_description(man, guid=guid, x_start=x_start, deps=deps, kinds=KINDS[kind],
-                                         sources=sources, generation_tool=gen_tool)
-        (root / "modelDescription.xml").write_bytes(md)
         bdir = root / "binaries" / plat
         bdir.mkdir(parents=True)
         cc = fxmodel._compiler()
         inc = [f"-I{src}", f"-I{hdr_dir}"]
-        obj = Path(tmp) / f"{name}_fmu_jvp.o"
-        base = [f for f in fxmodel.CFLAGS if f != "-shared"]
-        _run(cc + base + list(JVP_EXTRA_FLAGS) + inc + ["-c", str(src / jvp_c), "-o", str(obj)], f"{name} FMU")
+        base = [f for f in fxmodel.CFLAGS if f != "-shared"] + ["-fvisibility=hidden"]
+        objs = {}
+        for f in model_c + [f"{name}_fmu.c"] + list(LAYER_SOURCES + RUNTIME_SOURCES) + [jvp_c]:
+            o = Path(tmp) / (f[:-2] + ".o")
+            extra = list(JVP_EXTRA_FLAGS) if f == jvp_c else []
+            _run(cc + base + extra + inc + ["-c", str(src / f), "-o", str(o)], f"{name} FMU")
+            objs[f] = str(o)
         lib = bdir / f"{name}{suffix}"
-        csrcs = [str(src / f) for f in (f"{name}.c", f"{name}_fmu.c") + LAYER_SOURCES + RUNTIME_SOURCES]
-        _run(cc + list(fxmodel.CFLAGS) + ["-fvisibility=hidden"] + inc + csrcs + [str(obj), "-o", str(lib)]
-             + list(fxmodel.LDLIBS), f"{name} FMU")
+        _run(cc + ["-shared"] + list(objs.values()) + ["-o", str(lib)] + list(fxmodel.LDLIBS), f"{name} FMU")
+        if capi:       # the dependencies of der(x) and y: the C Jacobians' own patterns
+            sparsity.use_c_patterns(deps, _c_patterns(cc, inc, [objs[f] for f in model_c], Path(tmp), name))
+        md = modeldesc.model_description(man, guid=guid, x_start=x_start, deps=deps, kinds=KINDS[kind],
+                                         sources=sources, generation_tool=gen_tool)
+        (root / "modelDescription.xml").write_bytes(md)
         entries = sorted(p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file())
 
         def write(fh):

@@ -35,3 +35,15 @@ def dependencies(fns: dict) -> dict:
         "initial_derivatives": list(zip(dxx, dxu, dxp)),
         "rhs_x": dxx, "rhs_u": dxu,
     }
+
+
+def use_c_patterns(deps: dict, pat: dict) -> None:
+    """Replace the CasADi patterns of d xdot/d(x, u) and d y/dx by the C API's Jacobian patterns
+    (``runtime.fmu.build.c_patterns``): the ones the FMU's derivatives are computed from."""
+    ny = len(pat["JY"])
+    deps["outputs"] = [list(r) for r in pat["JY"]] + deps["outputs"][ny:]
+    deps["derivatives"] = [(list(a), list(b)) for a, b in zip(pat["JX"], pat["JU"])]
+    deps["initial_outputs"] = [(list(pat["JY"][i]), ps) if i < ny else (xs, ps)
+                               for i, (xs, ps) in enumerate(deps["initial_outputs"])]
+    deps["initial_derivatives"] = [(list(pat["JX"][i]), list(pat["JU"][i]), ps)
+                                   for i, (_, _, ps) in enumerate(deps["initial_derivatives"])]

@@ -179,6 +179,7 @@ static const char *fxf_rc_text(int rc)
     case 1: return "non-finite input (an element of x, u or the parameters is NaN or Inf)";
     case 2: return "Phi (the momentum map) is not positive definite";
     case 3: return "non-finite result at finite inputs (overflow)";
+    case 4: return "pd was not written by this model's prepare (ABI hash mismatch)";
     default: return "error";
     }
 }
