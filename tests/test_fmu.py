@@ -123,6 +123,10 @@ def test_fmu_validates_and_describes_the_model(built, name):
     assert {f"binaries/linux64/{name}.so", f"sources/{name}.c", f"sources/{name}.h", f"sources/{name}_fmu.c",
             "sources/fxfmu.c", "sources/buildDescription.xml", "modelDescription.xml"} <= names
     assert not any(n.endswith("fmi2Functions.h") for n in names)     # the importer's headers, not ours
+    from fmpy.model_description import read_build_description
+
+    build = read_build_description(str(b.path), validate=True)     # FMI's buildDescription schema
+    assert build[0].modelIdentifier == name and f"{name}.c" in build[0].sourceFileSets[0].sourceFiles
     assert root.get("guid") == guid_of(b.lm.dir)
     for k in ("ModelExchange", "CoSimulation"):
         el = root.find(k)

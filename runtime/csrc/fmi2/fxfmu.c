@@ -1016,7 +1016,8 @@ fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind k, fmi2Status *va
     FXF_ALLOW("fmi2GetStatus", FXF_S_STEP_COMPLETE | FXF_S_STEP_FAILED | FXF_S_STEP_CANCELED | FXF_S_TERMINATED);
     (void)k;
     (void)value;
-    FXF_ERR(s, "fmi2GetStatus: no asynchronous step (fmi2DoStep never returns fmi2Pending)");
+    fxf_log(s, fmi2Discard, "logStatusError", "fmi2GetStatus: no asynchronous step (fmi2DoStep never returns "
+            "fmi2Pending)");
     return fmi2Discard;
 }
 
