@@ -27,7 +27,7 @@ from scipy.integrate import solve_ivp  # noqa: E402
 from runtime import cli  # noqa: E402
 from runtime.fmu import modeldesc  # noqa: E402
 from runtime.fmu.build import guid_of  # noqa: E402
-from runtime.model import load  # noqa: E402
+from runtime.model import find, load  # noqa: E402
 
 MODELS = ("smallsat_cmg", "hubble")
 T_FINAL = 2.0
@@ -189,7 +189,7 @@ def test_cli_bad_input_is_one_line(tmp_path, capsys):
 
 def test_xml_strings_are_escaped(tmp_path):
     """Every string goes through the XML writer: & < > " in a description survive a parse."""
-    man = json.loads((load("smallsat_mw").dir / "manifest.json").read_text())
+    man = json.loads((find("smallsat_mw") / "manifest.json").read_text())     # no compile
     nasty = 'a & b < c > d "e" \'f\''
     man["spacecraft"]["description"] = nasty
     man["parameters"][0]["meaning"] = nasty

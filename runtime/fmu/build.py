@@ -38,6 +38,10 @@ RUNTIME_HEADERS = ("integrate.h",)
 #: the CasADi-generated C of the stopgap Jacobian: CasADi's code has unused parameters
 JVP_EXTRA_FLAGS = ("-Wno-unused-parameter",)
 ZIP_TIME = (1980, 1, 1, 0, 0, 0)
+#: the C API's Jacobian file (<name>_jac.c: long straight-line forward-mode code) is compiled at
+#: -O0: gcc's register allocation needs minutes of CPU for it at -O1/-O2 on hubble (103 s at -O1
+#: against 2 s at -O0, measured), and only fmi2GetDirectionalDerivative runs it; the rest is -O2
+JAC_OPT = "-O0"
 
 
 def fmi2_headers() -> Path:
@@ -343,7 +347,8 @@ def build_fmu(name_or_dir, out=None, kind: str = "both") -> Path:
         for f in model_c + [f"{name}_fmu.c"] + list(LAYER_SOURCES + RUNTIME_SOURCES) + [jvp_c]:
             o = Path(tmp) / (f[:-2] + ".o")
             extra = list(JVP_EXTRA_FLAGS) if f == jvp_c else []
-            _run(cc + base + extra + inc + ["-c", str(src / f), "-o", str(o)], f"{name} FMU")
+            flags = [JAC_OPT if (fl == "-O2" and f.endswith("_jac.c")) else fl for fl in base]
+            _run(cc + flags + extra + inc + ["-c", str(src / f), "-o", str(o)], f"{name} FMU")
             objs[f] = str(o)
         lib = bdir / f"{name}{suffix}"
         _run(cc + ["-shared"] + list(objs.values()) + ["-o", str(lib)] + list(fxmodel.LDLIBS), f"{name} FMU")
