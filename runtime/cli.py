@@ -13,6 +13,7 @@
     flexmex modes SPACECRAFT [--at state.json] [--out DIR]   natural frequencies, shares, clamped-hub frequencies
     flexmex sweep STUDY.toml [--samples N] [--scheduler ADDRESS] [--out DIR] [--workers N] [--only INDEX]
                                                        a Monte Carlo campaign / gain sweep on Dask (runtime/sweep/)
+    flexmex fmu CONFIG|NAME [--out FILE.fmu] [--kind me|cs|both]   an FMI 2.0 FMU of a generated model
 
 Exit status: 0 on success (``check`` exits 0 whatever it finds), 1 when ``generate --check``
 finds stale files, 2 on bad input (a bad spacecraft file, argument, law, parameter, scenario or
@@ -176,6 +177,8 @@ def cmd_modes(args) -> int:
     from runtime.linear import cli as lcli
 
     return lcli.modes(args)
+
+
 def cmd_sweep(args) -> int:
     """A Monte Carlo campaign / gain sweep of a study file on Dask (runtime/sweep/)."""
     from runtime.sweep import campaign
@@ -195,6 +198,14 @@ def cmd_sweep(args) -> int:
     c = s["status"]
     print(f"{s['spacecraft']} / {s['law']}: {s['rows']} samples ({s['ran']} run now): {c['ok']} ok, "
           f"{c['rejected']} rejected, {c['failed']} failed; wrote {s['out']}/results.parquet, summary.md, summary.json")
+    return 0
+
+
+def cmd_fmu(args) -> int:
+    """An FMI 2.0 FMU (Model Exchange and/or Co-Simulation) of a generated model (runtime/fmu)."""
+    from runtime.fmu import build_fmu, summary
+
+    print(summary(build_fmu(args.model, args.out, args.kind)))
     return 0
 
 
@@ -325,6 +336,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--at", metavar="state.json", help="the state to linearize at (as for linearize)")
     p.add_argument("--out", metavar="DIR", help="write modes.json, modes.md and mode_shapes.png into DIR")
     p.set_defaults(func=cmd_modes)
+
     p = sub.add_parser("sweep", help="a Monte Carlo campaign / gain sweep of a study file on Dask")
     p.add_argument("study", metavar="STUDY.toml")
     p.add_argument("--samples", type=_positive_int, default=None, help="samples per grid point (overrides the file)")
@@ -343,6 +355,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="the main job")
     p.add_argument("--out", default="reports")
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("fmu", help="build an FMI 2.0 FMU (Model Exchange and Co-Simulation) of a generated model")
+    p.add_argument("model", metavar="CONFIG|NAME", help="a spacecraft file or the name of a generated model")
+    p.add_argument("--out", default=None, metavar="FILE.fmu", help="the FMU to write (default ./NAME.fmu)")
+    p.add_argument("--kind", default="both", choices=("me", "cs", "both"),
+                   help="Model Exchange, Co-Simulation or both in one FMU (default both)")
+    p.set_defaults(func=cmd_fmu)
     return ap
 
 
