@@ -128,6 +128,10 @@ def test_fmu_validates_and_describes_the_model(built, name):
     build = read_build_description(str(b.path), validate=True)     # FMI's buildDescription schema
     assert build[0].modelIdentifier == name and f"{name}.c" in build[0].sourceFileSets[0].sourceFiles
     assert root.get("guid") == guid_of(b.lm.dir)
+    with zipfile.ZipFile(b.path) as zf:                 # the C API's exact Jacobians, where the C has them
+        glue = zf.read(f"sources/{name}_fmu.c").decode()
+    if f"{name}_rhs_jac_prepared(" in (b.lm.dir / f"{name}.h").read_text():
+        assert f"{name}_rhs_jac_prepared(x, u, pd, Jx, Ju, work)" in glue and f"sources/{name}_jac.c" in names
     for k in ("ModelExchange", "CoSimulation"):
         el = root.find(k)
         assert el.get("providesDirectionalDerivative") == "true"
