@@ -30,6 +30,28 @@ from .integrity import MANIFEST
 # their own error class (GenerateError, UsageError), which the CLI prints as one line, exit 2.
 
 
+# ----------------------------------------------------------------------------- where things live
+#
+# ``DATA_ROOT`` holds configs/, generated/ and templates/ beside derive/ and runtime/: the repository in
+# a source checkout, the ``flexmex`` package folder in an installed wheel (pyproject.toml maps the
+# folders into the package). A checkout is writable and its generated/ is the committed output;
+# an installed package is not written: there ``flexmex generate`` writes into ./generated and the
+# runtime looks there before the reference models shipped in the package.
+
+DATA_ROOT = Path(__file__).resolve().parent.parent
+
+
+def is_checkout() -> bool:
+    """True in a source checkout (the repository's pyproject.toml beside derive/), False in a wheel."""
+    return (DATA_ROOT / "pyproject.toml").is_file()
+
+
+def default_generated_dir() -> Path:
+    """Where ``flexmex generate`` writes without ``--out``: the checkout's generated/, else
+    ./generated (an installed package is never written into)."""
+    return DATA_ROOT / "generated" if is_checkout() else Path.cwd() / "generated"
+
+
 MANIFEST_FORMAT = "flexmex-manifest"
 OUTPUT_MARKER = ".flexmex-output"
 OUTPUT_MARKER_TEXT = ('{"format": "flexmex-output", "format_version": 1, "note": "flexmex output: flexmex '

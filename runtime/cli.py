@@ -87,6 +87,10 @@ def cmd_check(args) -> int:
 
 def cmd_generate(args) -> int:
     from derive.emit import pipeline
+    from derive.outdirs import default_generated_dir
+
+    if args.out is None:
+        args.out = str(default_generated_dir())
 
     if args.check:
         stale, corrupt = pipeline.check(args.configs, args.out, modes=args.modes, allow_large=args.allow_large)
@@ -101,7 +105,7 @@ def cmd_generate(args) -> int:
             return 1
         print("generated code is up to date")
         return 0
-    configs = args.configs or sorted(str(p) for p in (REPO / "configs").glob("*.toml"))
+    configs = args.configs or [str(p) for p in pipeline.default_configs()]
     written = pipeline.generate(configs, args.out, modes=args.modes, allow_large=args.allow_large)
     for p in written:
         print(f"wrote {p}")
@@ -222,7 +226,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("generate", help="emit C, CasADi, manifest and equations into generated/<name>/")
     p.add_argument("configs", nargs="*")
-    p.add_argument("--out", default=str(REPO / "generated"))
+    p.add_argument("--out", default=None, help="output folder (default: the checkout's generated/; "
+                   "./generated for an installed flexmex)")
     p.add_argument("--modes", type=_positive_int, default=None)
     g = p.add_mutually_exclusive_group()
     g.add_argument("--update", action="store_true", help="rewrite the committed outputs (the default action)")

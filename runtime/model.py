@@ -37,6 +37,7 @@ from derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: the tole
 
 from .errors import UsageError
 from .fileio import is_model_dir
+from derive.outdirs import default_generated_dir, is_checkout  # a leaf: the standard library only
 
 REPO = Path(__file__).resolve().parent.parent
 CSRC = Path(__file__).resolve().parent / "csrc"
@@ -71,18 +72,30 @@ class ModelError(RuntimeError):
 # --------------------------------------------------------------------------- locating
 
 def generated_root() -> Path:
+    """Where generated models are looked up first: $FLEXMEX_GENERATED, else the checkout's
+    generated/, else (an installed package) ./generated, the default of ``flexmex generate``."""
     env = os.environ.get("FLEXMEX_GENERATED")
-    return Path(env) if env else REPO / "generated"
+    return Path(env) if env else default_generated_dir()
+
+
+def generated_roots() -> list[Path]:
+    """Every place a model is looked up, in order: generated_root(), then (an installed package
+    without $FLEXMEX_GENERATED) the reference models shipped inside the package."""
+    roots = [generated_root()]
+    if not os.environ.get("FLEXMEX_GENERATED") and not is_checkout():
+        roots.append(REPO / "generated")
+    return roots
 
 
 def available() -> list[str]:
     """The generated models under generated_root(): directories ``<name>/`` with a flexmex
     manifest.  Hidden entries (``.<name>.tmp-*``: the staging directories of a generate
     running now or interrupted) are never models."""
-    root = generated_root()
-    if not root.is_dir():
-        return []
-    return sorted(p.name for p in root.iterdir() if not p.name.startswith(".") and is_model_dir(p))
+    names = set()
+    for root in generated_roots():
+        if root.is_dir():
+            names.update(p.name for p in root.iterdir() if not p.name.startswith(".") and is_model_dir(p))
+    return sorted(names)
 
 
 def find(name_or_dir) -> Path:
@@ -95,7 +108,8 @@ def find(name_or_dir) -> Path:
         from derive.spec import load_spacecraft          # numpy + tomllib only
 
         sc = load_spacecraft(p, allow_large=True)       # the size limits: simulate checks the model
-        d = generated_root() / sc.name
+        d = next((r / sc.name for r in generated_roots() if (r / sc.name / "manifest.json").is_file()),
+                 generated_root() / sc.name)
         man = d / "manifest.json"
         if not man.is_file():
             raise UsageError(f"{p}: no generated code for spacecraft {sc.name!r} under {generated_root()} "
@@ -110,8 +124,9 @@ def find(name_or_dir) -> Path:
         return d.resolve()
     name = p.stem if p.suffix == ".toml" else p.name
     d = generated_root() / name
-    if not name.startswith(".") and (d / "manifest.json").is_file():
-        return d.resolve()
+    for root in generated_roots():
+        if not name.startswith(".") and (root / name / "manifest.json").is_file():
+            return (root / name).resolve()
     avail = available()
     hint = f"available: {', '.join(avail)}" if avail else \
         f"no generated models under {generated_root()} (run 'flexmex generate')"

@@ -140,3 +140,22 @@ def test_the_cycle_test_can_fail(monkeypatch):
     monkeypatch.setattr(__import__(__name__), "_flexmex_graph", lambda: {k: set(v) for k, v in fake.items()})
     with pytest.raises(AssertionError):
         test_no_import_cycles()
+
+
+@pytest.mark.parametrize("module", sorted(MODULES))
+def test_one_import_name(module):
+    """Every project import goes through the one package ``flexmex`` (issue 9): a bare ``derive`` or
+    ``runtime`` import would load a second copy of a module from a checkout and fail in a wheel."""
+    bad = sorted(i for i in _imports(MODULES[module]) if i.split(".")[0] in ("derive", "runtime"))
+    assert not bad, (module, bad)
+
+
+def test_tests_and_benchmarks_use_the_one_import_name():
+    offenders = []
+    for d in ("tests", "benchmarks", "examples", "scripts"):
+        for p in sorted((REPO / d).rglob("*.py")):
+            for node in ast.walk(ast.parse(p.read_text(), filename=str(p))):
+                names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                    [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level else []
+                offenders += [f"{p.relative_to(REPO)}: {n}" for n in names if n.split(".")[0] in ("derive", "runtime")]
+    assert not offenders, offenders

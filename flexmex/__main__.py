@@ -1,0 +1,4 @@
+"""``python -m flexmex`` is the ``flexmex`` command."""
+from flexmex.runtime.cli import main
+
+raise SystemExit(main())
