@@ -16,6 +16,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -411,7 +412,15 @@ def _check_user_run(out: str, name: str):
     assert float(h0) > 0
 
 
-@pytest.mark.skipif(shutil.which("cmake") is None, reason="cmake not installed")
+def _tool(name: str) -> str:
+    """A build tool of the test environment: the project's test extra installs cmake and
+    pkg-config (pkgconf) into the virtual environment beside this Python; else from PATH."""
+    here = Path(sys.executable).parent / name
+    found = str(here) if here.exists() else shutil.which(name)
+    assert found, f"{name} not found (pip install -e '.[test]' installs it)"
+    return found
+
+
 def test_user_program_cmake_route(tmp_path):
     """add_subdirectory(<generated>/<name>) + target_link_libraries(app flexmex::<name>)."""
     name = "smallsat_mw"
@@ -423,17 +432,16 @@ def test_user_program_cmake_route(tmp_path):
         f"add_subdirectory({GEN / name} flexmex_{name})\n"
         f"target_link_libraries(app PRIVATE flexmex::{name})\n")
     b = tmp_path / "build"
-    r = subprocess.run(["cmake", "-S", str(tmp_path), "-B", str(b), f"-DCMAKE_C_COMPILER={GCC}"],
+    r = subprocess.run([_tool("cmake"), "-S", str(tmp_path), "-B", str(b), f"-DCMAKE_C_COMPILER={GCC}"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
-    r = subprocess.run(["cmake", "--build", str(b)], capture_output=True, text=True)
+    r = subprocess.run([_tool("cmake"), "--build", str(b)], capture_output=True, text=True)
     assert r.returncode == 0 and "warning" not in (r.stdout + r.stderr).lower(), r.stdout + r.stderr
     run = subprocess.run([str(b / "app")], capture_output=True, text=True, timeout=60)
     assert run.returncode == 0, run.stderr
     _check_user_run(run.stdout, name)
 
 
-@pytest.mark.skipif(shutil.which("pkg-config") is None, reason="pkg-config not installed")
 def test_user_program_pkg_config_route(tmp_path):
     """cc app.c $(pkg-config --variable=sources NAME) $(pkg-config --cflags --libs NAME)."""
     name = "smallsat_cmg"
@@ -441,7 +449,7 @@ def test_user_program_pkg_config_route(tmp_path):
     env = dict(os.environ, PKG_CONFIG_PATH=str(GEN / name))
 
     def pc(*a):
-        r = subprocess.run(["pkg-config", *a, name], capture_output=True, text=True, env=env)
+        r = subprocess.run([_tool("pkg-config"), *a, name], capture_output=True, text=True, env=env)
         assert r.returncode == 0, r.stderr
         return r.stdout.split()
 

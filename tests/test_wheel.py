@@ -131,10 +131,10 @@ def test_reproduce_one_of_the_seeds_scenarios(installed):
 
 
 def test_fmu_from_the_installed_package(installed):
-    py, work, _ = installed
-    helptext = _run(installed, "--help").stdout
-    if " fmu" not in helptext:
-        pytest.skip("this build has no 'flexmex fmu' command")
+    _, work, _ = installed
     _run(installed, "fmu", "smallsat_mw", "--out", "smallsat_mw.fmu")
     names = zipfile.ZipFile(work / "smallsat_mw.fmu").namelist()
-    assert "modelDescription.xml" in names
+    assert "modelDescription.xml" in names and "binaries/linux64/smallsat_mw.so" in names
+    from fmpy.validation import validate_fmu
+
+    assert validate_fmu(str(work / "smallsat_mw.fmu")) == []
