@@ -3,6 +3,9 @@
     python benchmarks/bench_sim.py                  # everything (3 repeats, 1 whole reproduce)
     python benchmarks/bench_sim.py --quick          # inner loop only (no whole reproduce)
     python benchmarks/bench_sim.py --repeats 5 --reproduce-repeats 2
+    python benchmarks/bench_sim.py --laws --against /path/to/base/checkout --repeats 7
+        # closed-loop per-step medians (hubble Lyapunov/SDA, smallsat_mw SPM), this tree
+        # against another checkout, runs interleaved in fresh processes
 
 Measures (medians over the repeats, printed as Markdown tables):
 
@@ -18,6 +21,7 @@ Libraries are compiled (or found in the cache) before timing; compile time is re
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import sys
 import tempfile
@@ -73,6 +77,60 @@ def bench_steps(repeats: int) -> list[tuple]:
     return rows
 
 
+LAW_CASES = ("hubble Lyapunov/SDA (Figs. 19-20)", "smallsat_mw SPM (Figs. 9-11)")
+
+
+# the child of bench_laws_ab: imports the runtime of the tree it is given, nothing of this file
+_LAW_CHILD = """
+import json, sys
+sys.path.insert(0, %r)
+from runtime import model as rmodel, runs, sim
+from runtime.reproduction import scenarios
+cases = {
+    "hubble Lyapunov/SDA (Figs. 19-20)": ("hubble", "lyapunov", dict(scenarios._HUB),
+                                          dict(delta=scenarios._deg([60, 60, 60, 60])), 100.0),
+    "smallsat_mw SPM (Figs. 9-11)": ("smallsat_mw", "spm", dict(t_man=500.0), {}, 600.0),
+}
+res = {}
+for label, (name, law, lp, init, tf) in cases.items():
+    m = rmodel.load(name)
+    x0 = m.initial_state(q=runs.Q0_EQ336, **init)
+    r = sim.simulate(m, law, lp, x0, tf, dt=0.01, t_out=0.5)
+    res[label] = 1e6 * r.stats["wall_s"] / r.stats["steps"]
+print(json.dumps(res))
+"""
+
+
+def bench_laws_ab(repeats: int, against: Path | None) -> None:
+    """Per-step medians of LAW_CASES; with ``against``, that checkout's too, each repeat one
+    fresh process per tree, alternating (A B A B ...), and the ratio base / this."""
+    import json
+    import subprocess
+    trees = [("this", REPO)] + ([("base", Path(against).resolve())] if against else [])
+    got: dict[str, dict[str, list[float]]] = {k: {} for k, _ in trees}
+    for _ in range(repeats):
+        for key, tree in trees:
+            env = dict(os.environ, PYTHONPATH=str(tree))
+            out = subprocess.run([sys.executable, "-c", _LAW_CHILD % str(tree)],
+                                 env=env, cwd=str(tree), capture_output=True, text=True, check=True)
+            for k, v in json.loads(out.stdout.strip().splitlines()[-1]).items():
+                got[key].setdefault(k, []).append(v)
+    print(f"## Closed loop per step (RK4 dt = 0.01 s), median of {repeats} interleaved runs\n")
+    if against:
+        print(f"base: {against}\n")
+        print("| scenario | base (us/step) | this (us/step) | speed-up |")
+        print("|---|---|---|---|")
+        for k in LAW_CASES:
+            a, b = med(got["base"][k]), med(got["this"][k])
+            print(f"| {k} | {a:.2f} | {b:.2f} | {a / b:.2f}x |")
+    else:
+        print("| scenario | us/step |")
+        print("|---|---|")
+        for k in LAW_CASES:
+            print(f"| {k} | {med(got['this'][k]):.2f} |")
+    print()
+
+
 def bench_reproduce(repeats: int) -> tuple[dict, list[float]]:
     per: dict[str, list[tuple[float, float]]] = {}
     totals = []
@@ -91,7 +149,14 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--reproduce-repeats", type=int, default=1)
     ap.add_argument("--quick", action="store_true", help="skip the whole reproduce")
+    ap.add_argument("--laws", action="store_true",
+                    help="only the closed-loop per-step medians (hubble Lyapunov/SDA, smallsat_mw SPM)")
+    ap.add_argument("--against", type=Path, default=None,
+                    help="with --laws: another checkout (e.g. the base commit) measured interleaved")
     a = ap.parse_args(argv)
+    if a.laws:
+        bench_laws_ab(a.repeats, a.against)
+        return 0
 
     t0 = time.perf_counter()
     compiled = [n for n in ("pyramid4", "smallsat_mw", "smallsat_cmg", "hubble") if rmodel.load(n).compiled_now]

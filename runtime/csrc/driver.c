@@ -105,6 +105,7 @@ typedef struct {
     double as_lock[FX_NMAX][3];     /* a_s of the locked (MW) gimbals, set up once */
     int swr_slot[FX_NMAX];          /* velocity slot of omega_swr of the s-th free-spin device */
     fx_loop loop;
+    fx_loop_cache lcache;           /* the law's run constants (zeroed with the context) */
     double vbar[NV];
     double vx[NX];                  /* the state vbar belongs to */
     double xl[NX];                  /* the state as the law sees it (q normalised) */
@@ -568,7 +569,7 @@ static int law_eval_family(drv_ctx *c, double t, const double *x, double *u)
     }
     if (c->family == FAM_TORQUE)
         return torque_law(c, t, x, u);
-    return fx_loop_law(&c->loop, t, x, u);
+    return fx_loop_law_cached(&c->loop, &c->lcache, t, x, u);
 }
 
 /* u = the law's inputs + the open-loop input table at t: at a breakpoint of a held table the

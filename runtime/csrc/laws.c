@@ -38,6 +38,13 @@ static int finite_n(const double *a, int n)
     return 1;
 }
 
+static void memcpy_d(double *dst, const double *src, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        dst[i] = src[i];
+}
+
 static void zero_n(double *a, int n)
 {
     int i;
@@ -112,6 +119,75 @@ static int solve3(const double *M, const double *b, double *x)
     return finite_n(x, 3) ? FX_OK : FX_ESINGULAR;
 }
 
+/* solve3 split in two: lu3_factor records the elimination of M (pivots, multipliers) and
+ * lu3_solve replays it on b in solve3's order of operations, so lu3_solve(lu3_factor(M), b)
+ * is bit-identical to solve3(M, b) -- for a constant M, factored once per run. */
+static void lu3_factor(const double *M, fx_lu3 *lu)
+{
+    double (*a)[3] = lu->a;
+    int i, j, k;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            a[i][j] = M[3 * i + j];
+            lu->f[i][j] = 0.0;
+        }
+    lu->rc = FX_OK;
+    for (k = 0; k < 3; ++k) {
+        int piv = k;
+        double best = fabs(a[k][k]);
+        for (i = k + 1; i < 3; ++i)
+            if (fabs(a[i][k]) > best) {
+                best = fabs(a[i][k]);
+                piv = i;
+            }
+        lu->piv[k] = piv;
+        if (!(best > 1e-300)) {
+            lu->rc = FX_ESINGULAR;
+            return;
+        }
+        if (piv != k)
+            for (j = 0; j < 3; ++j) {
+                double t = a[k][j];
+                a[k][j] = a[piv][j];
+                a[piv][j] = t;
+            }
+        for (i = k + 1; i < 3; ++i) {
+            double f = a[i][k] / a[k][k];
+            lu->f[i][k] = f;
+            for (j = k; j < 3; ++j)
+                a[i][j] -= f * a[k][j];
+        }
+    }
+}
+
+static int lu3_solve(const fx_lu3 *lu, const double *b, double *x)
+{
+    double y[3];
+    int i, j, k;
+    if (lu->rc)
+        return lu->rc;
+    y[0] = b[0];
+    y[1] = b[1];
+    y[2] = b[2];
+    for (k = 0; k < 3; ++k) {
+        int piv = lu->piv[k];
+        if (piv != k) {
+            double t = y[k];
+            y[k] = y[piv];
+            y[piv] = t;
+        }
+        for (i = k + 1; i < 3; ++i)
+            y[i] -= lu->f[i][k] * y[k];
+    }
+    for (i = 2; i >= 0; --i) {
+        double s = y[i];
+        for (j = i + 1; j < 3; ++j)
+            s -= lu->a[i][j] * x[j];
+        x[i] = s / lu->a[i][i];
+    }
+    return finite_n(x, 3) ? FX_OK : FX_ESINGULAR;
+}
+
 static double det3(const double *M)
 {
     return M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6])
@@ -167,14 +243,16 @@ static int state_finite(const fx_cluster *cl, const fx_law_state *st)
         && finite_n(st->h_w, n) && finite_n(st->omega_dot, 3);
 }
 
-static void out_zero(fx_law_out *o)
+/* zero the outputs; the per-device arrays up to index nz (FX_NMAX: all; the closed loop passes
+ * n once the entries >= n are known to be zero, see fx_loop_cache.out_clean) */
+static void out_zero_n(fx_law_out *o, int nz)
 {
     zero_n(o->hc_dot, 3);
     zero_n(o->l_r, 3);
-    zero_n(o->g_w, FX_NMAX);
-    zero_n(o->g_g, FX_NMAX);
-    zero_n(o->delta_dot_des, FX_NMAX);
-    zero_n(o->delta_ddot, FX_NMAX);
+    zero_n(o->g_w, nz);
+    zero_n(o->g_g, nz);
+    zero_n(o->delta_dot_des, nz);
+    zero_n(o->delta_ddot, nz);
     zero_n(o->omega_dot, 3);
     o->alpha = 0.0;
     zero_n(o->S, 3);
@@ -183,6 +261,11 @@ static void out_zero(fx_law_out *o)
     o->dF = 0.0;
     o->k_sm = 0.0;
     o->k2 = 0.0;
+}
+
+static void out_zero(fx_law_out *o)
+{
+    out_zero_n(o, FX_NMAX);
 }
 
 static int fail(fx_law_out *o, int rc)
@@ -258,9 +341,6 @@ static void col3(const double *M, int n, int j, double *c)
  * state completion, B/D, the torque distribution, eq. 245, eqs. 302-308, J_dot -- instead of
  * each re-evaluating cos/sin.  Internal functions taking "const fx_axes_cache *ax" accept NULL
  * and then compute the axes themselves (the public entry points pass NULL). */
-typedef struct {
-    double A_s[3 * FX_NMAX], A_t[3 * FX_NMAX];
-} fx_axes_cache;
 
 static const fx_axes_cache *axes_get(const fx_cluster *cl, const double *delta, const fx_axes_cache *ax,
                                      fx_axes_cache *local)
@@ -655,12 +735,27 @@ int fx_law_lyapunov(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law
 
 /* ------------------------------------------------------------------ MW */
 
+/* M = A_s A_s^T (eq. 235) */
+static void mw_gram(const double *A_s, int n, double M[9])
+{
+    int i, j, k;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            double s = 0.0;
+            for (k = 0; k < n; ++k)
+                s += A_s[i * n + k] * A_s[j * n + k];
+            M[3 * i + j] = s;
+        }
+}
+
+/* lu (may be NULL): the factorisation of the matrix of eq. 217 (A_s) / eq. 235 (A_s A_s^T) for
+ * this dist, from lu3_factor (fx_loop_cache, all-MW clusters) */
 static int mw_distribute_ax(const fx_cluster *cl, const double *delta, const fx_axes_cache *ax, int dist,
-                            const double hc_dot[3], double *g_w)
+                            const double hc_dot[3], double *g_w, const fx_lu3 *lu)
 {
     double A_s_l[3 * FX_NMAX];
     const double *A_s;
-    int n, i, j, rc;
+    int n, j, rc;
     if (!cluster_ok(cl) || !g_w)
         return FX_EARG;
     n = cl->n;
@@ -676,22 +771,19 @@ static int mw_distribute_ax(const fx_cluster *cl, const double *delta, const fx_
     if (dist == FX_DIST_EXACT) {                                        /* eq. 217 */
         if (n != 3)
             return FX_EARG;
-        rc = solve3(A_s, hc_dot, g_w);
+        rc = lu ? lu3_solve(lu, hc_dot, g_w) : solve3(A_s, hc_dot, g_w);
         if (rc)
             zero_n(g_w, n);
         return rc;
     }
     if (dist == FX_DIST_MINNORM) {                                      /* eq. 235 */
         double M[9], y[3];
-        for (i = 0; i < 3; ++i)
-            for (j = 0; j < 3; ++j) {
-                double s = 0.0;
-                int k;
-                for (k = 0; k < n; ++k)
-                    s += A_s[i * n + k] * A_s[j * n + k];
-                M[3 * i + j] = s;
-            }
-        rc = solve3(M, hc_dot, y);
+        if (lu) {
+            rc = lu3_solve(lu, hc_dot, y);
+        } else {
+            mw_gram(A_s, n, M);
+            rc = solve3(M, hc_dot, y);
+        }
         if (rc)
             return rc;
         for (j = 0; j < n; ++j)
@@ -704,17 +796,17 @@ static int mw_distribute_ax(const fx_cluster *cl, const double *delta, const fx_
 int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const double hc_dot[3],
                      double *g_w)
 {
-    return mw_distribute_ax(cl, delta, 0, dist, hc_dot, g_w);
+    return mw_distribute_ax(cl, delta, 0, dist, hc_dot, g_w, 0);
 }
 
 static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st,
-                     const fx_axes_cache *ax, fx_law_out *out)
+                     const fx_axes_cache *ax, const fx_lu3 *lu, int nz, fx_law_out *out)
 {
     fx_axes_cache axl;
     int rc;
     if (!out)
         return FX_EARG;
-    out_zero(out);
+    out_zero_n(out, nz);
     if (!cluster_ok(cl) || !pp || !st)
         return FX_EARG;
     if (!all_kind(cl, FX_KIND_MW))
@@ -725,7 +817,7 @@ static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_
     rc = lyap_core(cl, &pp->lyap, st, ax, 1, out->hc_dot, &out->k_sm, &out->k2);
     if (rc)
         return fail(out, rc);
-    rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w);
+    rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w, lu);
     if (rc)
         return fail(out, rc);
     out->l_r[0] = out->hc_dot[0];
@@ -736,7 +828,7 @@ static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_
 
 int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_mw_ax(cl, pp, st, 0, out);
+    return law_mw_ax(cl, pp, st, 0, 0, FX_NMAX, out);
 }
 
 /* ------------------------------------------------------------------ CMG steering */
@@ -1120,14 +1212,14 @@ int fx_cmg_steer(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_s
 }
 
 static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st,
-                      const fx_axes_cache *ax, fx_law_out *out)
+                      const fx_axes_cache *ax, int nz, fx_law_out *out)
 {
     fx_axes_cache axl;
     double l_r[3], k_sm, k2;
     int rc;
     if (!out)
         return FX_EARG;
-    out_zero(out);
+    out_zero_n(out, nz);
     if (!cluster_ok(cl) || !pp || !st)
         return FX_EARG;
     if (!all_kind(cl, FX_KIND_CMG))
@@ -1148,7 +1240,7 @@ static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_la
 
 int fx_law_cmg(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_cmg_ax(cl, pp, st, 0, out);
+    return law_cmg_ax(cl, pp, st, 0, FX_NMAX, out);
 }
 
 /* ------------------------------------------------------------------ open loop */
@@ -1184,14 +1276,14 @@ double fx_ol_profile(double tau, double t_man, double t_r)
 }
 
 static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st,
-                           const fx_axes_cache *ax, fx_law_out *out)
+                           const fx_axes_cache *ax, const fx_lu3 *lu, int nz, fx_law_out *out)
 {
     fx_axes_cache axl;
     double r;
     int n, i, j, rc;
     if (!out)
         return FX_EARG;
-    out_zero(out);
+    out_zero_n(out, nz);
     if (!cluster_ok(cl) || !pp || !st)
         return FX_EARG;
     n = cl->n;
@@ -1210,7 +1302,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
             return FX_ENONFINITE;
         for (i = 0; i < 3; ++i)
             out->hc_dot[i] = out->l_r[i] = r * (pp->h_final[i] - pp->h_0[i]) / pp->t_man;
-        rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w);
+        rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w, lu);
         return rc ? fail(out, rc) : FX_OK;
     case FX_OL_SPM: {                                                   /* eqs. 334-335 */
         double e[3], ne, hcd[3];
@@ -1234,7 +1326,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
         for (i = 0; i < 3; ++i)
             out->hc_dot[i] = hcd[i];
         if (all_kind(cl, FX_KIND_MW)) {
-            rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, hcd, out->g_w);
+            rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, hcd, out->g_w, lu);
             for (i = 0; i < 3; ++i)
                 out->l_r[i] = hcd[i];
             return rc ? fail(out, rc) : FX_OK;
@@ -1289,7 +1381,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
 
 int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_openloop_ax(cl, pp, st, 0, out);
+    return law_openloop_ax(cl, pp, st, 0, 0, FX_NMAX, out);
 }
 
 /* ------------------------------------------------------------------ open-loop input table */
@@ -1360,13 +1452,54 @@ double fx_sched_next(const fx_sched *s, double t)
 
 /* ------------------------------------------------------------------ closed-loop adapter */
 
+/* The MW distribution mode of the loop's law (-1: none). */
+static int loop_dist(const fx_loop *L)
+{
+    if (!L->params)
+        return -1;
+    if (L->family == FX_FAM_MW)
+        return ((const fx_mw_params *)L->params)->dist;
+    if (L->family == FX_FAM_OPENLOOP)
+        return ((const fx_ol_params *)L->params)->dist;
+    return -1;
+}
+
+/* The all-MW run constants (fx_loop_cache): the axes at delta0, J of eq. 216 exactly as
+ * state_complete_ax sums it, and the factorisation of the distribution matrix. */
+static void loop_cache_mw(const fx_loop *L, const fx_axes_cache *ax, const fx_law_state *st,
+                          fx_loop_cache *K)
+{
+    const fx_cluster *cl = L->cl;
+    double M[9];
+    int dist = loop_dist(L);
+    K->ax = *ax;
+    memcpy_d(K->J, st->J, 9);
+    K->lu_dist = dist;
+    if (dist == FX_DIST_EXACT && cl->n == 3) {
+        lu3_factor(ax->A_s, &K->lu);
+    } else if (dist == FX_DIST_MINNORM) {
+        mw_gram(ax->A_s, cl->n, M);
+        lu3_factor(M, &K->lu);
+    } else {
+        K->lu_dist = -1;
+    }
+    K->have_mw = 1;
+}
+
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
+{
+    return fx_loop_law_cached(ctx, 0, t, x, u);
+}
+
+int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, double *u)
 {
     fx_loop *L = (fx_loop *)ctx;
     const fx_cluster *cl;
     fx_law_state *st;
-    fx_axes_cache ax;              /* the axes at st->delta: once for state completion and law */
-    int rc, j, i, g = 0, s = 0;
+    fx_axes_cache axl;             /* the axes at st->delta: once for state completion and law */
+    const fx_axes_cache *ax = &axl;
+    const fx_lu3 *lu = 0;
+    int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1;
     if (!L || !L->cl || !cluster_ok(L->cl) || !L->velocities || !u || L->nu < 0)
         return FX_EARG;
     cl = L->cl;
@@ -1409,24 +1542,47 @@ int fx_loop_law(void *ctx, double t, const double *x, double *u)
             L->omega_prev[i] = st->omega[i];
         L->have_prev = 1;
     }
-    fx_axes(cl, st->delta, ax.A_s, ax.A_t, 0);
-    rc = state_complete_ax(cl, L->I_body, st, &ax);
+    if (K && K->have_mw) {
+        /* all MW: delta = delta0 in every call, so the axes and J are the run's constants;
+         * h_c = A_s h_swa (eq. 217) summed as state_complete_ax does */
+        ax = &K->ax;
+        memcpy_d(st->J, K->J, 9);
+        zero_n(st->h_c, 3);
+        for (j = 0; j < cl->n; ++j)
+            for (i = 0; i < 3; ++i)
+                st->h_c[i] += ax->A_s[i * cl->n + j] * st->h_w[j];
+        if (K->lu_dist >= 0 && K->lu_dist == loop_dist(L))
+            lu = &K->lu;
+        rc = FX_OK;
+    } else {
+        fx_axes(cl, st->delta, axl.A_s, axl.A_t, 0);
+        rc = state_complete_ax(cl, L->I_body, st, &axl);
+        if (!rc && K && all_kind(cl, FX_KIND_MW))
+            loop_cache_mw(L, &axl, st, K);
+    }
+    if (K && K->out_clean)
+        nz = cl->n;
     if (!rc) {
         switch (L->family) {
         case FX_FAM_MW:
-            rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, &ax, &L->out);
+            rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, &L->out);
             break;
         case FX_FAM_CMG:
-            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, &ax, &L->out);
+            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, &L->out);
             break;
         case FX_FAM_OPENLOOP:
-            rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, &ax, &L->out);
+            rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, &L->out);
             break;
         default:
             rc = FX_EARG;
+            called = 0;
         }
+    } else {
+        called = 0;
     }
     L->rc = rc;
+    if (K && called)
+        K->out_clean = 1;      /* the law zeroed all of L->out (at its start or on an error path) */
     if (rc)
         return rc;
     g = s = 0;

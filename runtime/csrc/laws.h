@@ -325,6 +325,37 @@ typedef struct {
     long ncalls;
 } fx_loop;
 
+/* The gimbal-axis matrices A_s, A_t (3 x N, row-major) at one set of angles. */
+typedef struct {
+    double A_s[3 * FX_NMAX], A_t[3 * FX_NMAX];
+} fx_axes_cache;
+
+/* A 3x3 Gaussian elimination with partial pivoting, recorded so that solving with it repeats
+ * solve-from-scratch's arithmetic exactly (bit-identical results). */
+typedef struct {
+    double a[3][3];                 /* the eliminated (upper-triangular) matrix */
+    double f[3][3];                 /* multipliers f[i][k], i > k */
+    int piv[3];
+    int rc;                         /* FX_OK or FX_ESINGULAR (then solving returns it) */
+} fx_lu3;
+
+/* Run constants of fx_loop_law_cached, caller-owned (zero-initialise it; zero it again
+ * whenever the loop's cluster, I_body or the MW distribution mode change).  For a cluster of
+ * momentum wheels only (all gimbals locked at delta0) the axes, J (eq. 216) and the
+ * factorisation of the eq. 217 / 235 matrix are constant in a run: they are computed at the
+ * first call and reused, with bit-identical results. */
+typedef struct {
+    int have_mw;                    /* 1: ax, J, lu below hold the all-MW constants */
+    int lu_dist;                    /* the FX_DIST_* lu was factored for */
+    int out_clean;                  /* 1: the law output's entries >= n are zero already */
+    fx_axes_cache ax;
+    double J[9];
+    fx_lu3 lu;
+} fx_loop_cache;
+
+/* fx_loop_law with the caller-owned run constants K (NULL: as fx_loop_law).  Same results. */
+int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, double *u);
+
 /* Zero-initialise the struct, then set the fields above "written by fx_loop_law".
  * Returns 0 or the law's / model's error code (FX_EMODEL when velocities() fails).
  * FX_OMDOT_GIVEN inside the loop uses the backward difference of omega between the last two
