@@ -977,6 +977,7 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
                 cc->loop.params = 0;
             }
             cc->loop.have_prev = 0;
+            cc->lcache.cold = 1;        /* samples: the SVD from scratch, as a single evaluation */
             for (k = 0; k < rows; ++k) {
                 const double *xk = X + (size_t)k * NXA;
                 int r1 = FX_FN(outputs)(xk, p, Y + (size_t)k * NY, ywork);

@@ -533,18 +533,59 @@ int fx_eig3_sym(const double A[9], double w[3], double V[9])
     return sweep;
 }
 
+/* U = the columns of U0 orthonormalised by modified Gram-Schmidt; 0 if a column has norm
+ * < 0.5 before or after the projections (then U is not written) */
+static int orth3(const double U0[9], double U[9])
+{
+    double c[3][3];
+    int k, l, i;
+    for (k = 0; k < 3; ++k) {
+        double nn;
+        for (i = 0; i < 3; ++i)
+            c[k][i] = U0[3 * i + k];
+        if (!(sqrt(dot3(c[k], c[k])) >= 0.5))
+            return 0;
+        for (l = 0; l < k; ++l) {
+            double d = dot3(c[l], c[k]);
+            for (i = 0; i < 3; ++i)
+                c[k][i] -= d * c[l][i];
+        }
+        nn = sqrt(dot3(c[k], c[k]));
+        if (!(nn >= 0.5))
+            return 0;
+        for (i = 0; i < 3; ++i)
+            c[k][i] /= nn;
+    }
+    for (k = 0; k < 3; ++k)
+        for (i = 0; i < 3; ++i)
+            U[3 * i + k] = c[k][i];
+    return 1;
+}
+
 int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, double *Bt)
+{
+    return fx_svd3n_from(D, N, 0, U, S, V_t, Bt);
+}
+
+int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
+                  double *Bt)
 {
     double R[3][FX_NMAX];
     int i, j, k, sweep;
     static const int P[3] = {0, 0, 1}, Q[3] = {1, 2, 2};
     if (N < 1 || N > FX_NMAX || !D)
         return FX_EARG;
-    for (i = 0; i < 3; ++i) {
-        for (j = 0; j < N; ++j)
-            R[i][j] = D[i * N + j];
-        for (k = 0; k < 3; ++k)
-            U[3 * i + k] = (i == k) ? 1.0 : 0.0;
+    if (U0 && orth3(U0, U)) {                  /* R = U^T D */
+        for (i = 0; i < 3; ++i)
+            for (j = 0; j < N; ++j)
+                R[i][j] = U[i] * D[j] + U[3 + i] * D[N + j] + U[6 + i] * D[2 * N + j];
+    } else {
+        for (i = 0; i < 3; ++i) {
+            for (j = 0; j < N; ++j)
+                R[i][j] = D[i * N + j];
+            for (k = 0; k < 3; ++k)
+                U[3 * i + k] = (i == k) ? 1.0 : 0.0;
+        }
     }
     /* One-sided Jacobi: rotate the rows of R = U^T D until they are mutually orthogonal.
      * Each rotation is the Jacobi rotation of the 2x2 block of the Gram matrix D D^T. */
@@ -1145,9 +1186,10 @@ static int steer_ok(const fx_steer_params *sp, int n)
     return isfinite(sp->alpha0) && isfinite(sp->k_sigma) && finite_n(sp->K_delta, n);
 }
 
+/* K (may be NULL): the closed loop's cache; its U_prev starts the SVD (fx_svd3n_from) */
 static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
                         const fx_axes_cache *ax, const double omega_f[3], const double l_r[3],
-                        int d_mode_override, fx_law_out *out)
+                        int d_mode_override, fx_law_out *out, fx_loop_cache *K)
 {
     fx_axes_cache axl;
     double D[3 * FX_NMAX], w[3], M[9], Bt[3 * FX_NMAX];
@@ -1179,9 +1221,16 @@ static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const f
     need_svd = !sp->skip_diag || sda || sp->alpha_mode == FX_ALPHA_SIGMA;
     need_gram = sp->alpha_mode == FX_ALPHA_DET || sp->inverse == FX_INV_PINV || sp->inverse == FX_INV_SR;
     if (need_svd) {
-        rc = fx_svd3n(D, n, out->U, out->S, 0, sda ? Bt : 0);
+        const double *U0 = (K && K->have_U && !K->cold) ? K->U_prev : 0;
+        if (K)
+            K->have_U = 0;
+        rc = fx_svd3n_from(D, n, U0, out->U, out->S, 0, sda ? Bt : 0);
         if (rc)
             return fail(out, rc);
+        if (K && finite_n(out->U, 9)) {
+            memcpy_d(K->U_prev, out->U, 9);
+            K->have_U = 1;
+        }
     } else {
         zero_n(out->S, 3);                     /* skipped diagnostics read 0, not a stale value */
         zero_n(out->U, 9);
@@ -1208,11 +1257,11 @@ static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const f
 int fx_cmg_steer(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
                  const double omega_f[3], const double l_r[3], int d_mode_override, fx_law_out *out)
 {
-    return cmg_steer_ax(cl, sp, st, 0, omega_f, l_r, d_mode_override, out);
+    return cmg_steer_ax(cl, sp, st, 0, omega_f, l_r, d_mode_override, out, 0);
 }
 
 static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st,
-                      const fx_axes_cache *ax, int nz, fx_law_out *out)
+                      const fx_axes_cache *ax, int nz, fx_law_out *out, fx_loop_cache *K)
 {
     fx_axes_cache axl;
     double l_r[3], k_sm, k2;
@@ -1230,7 +1279,7 @@ static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_la
     rc = lyap_core(cl, &pp->lyap, st, ax, 0, l_r, &k_sm, &k2);          /* eq. 243 (+315) */
     if (rc)
         return fail(out, rc);
-    rc = cmg_steer_ax(cl, &pp->steer, st, ax, pp->lyap.omega_f, l_r, -1, out);
+    rc = cmg_steer_ax(cl, &pp->steer, st, ax, pp->lyap.omega_f, l_r, -1, out, K);
     if (rc)
         return rc;
     out->k_sm = k_sm;
@@ -1240,7 +1289,7 @@ static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_la
 
 int fx_law_cmg(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_cmg_ax(cl, pp, st, 0, FX_NMAX, out);
+    return law_cmg_ax(cl, pp, st, 0, FX_NMAX, out, 0);
 }
 
 /* ------------------------------------------------------------------ open loop */
@@ -1276,7 +1325,8 @@ double fx_ol_profile(double tau, double t_man, double t_r)
 }
 
 static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st,
-                           const fx_axes_cache *ax, const fx_lu3 *lu, int nz, fx_law_out *out)
+                           const fx_axes_cache *ax, const fx_lu3 *lu, int nz, fx_law_out *out,
+                           fx_loop_cache *K)
 {
     fx_axes_cache axl;
     double r;
@@ -1335,7 +1385,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
             /* h_c_dot = -A_t diag(h_swr) delta_dot + B delta_ddot (eq. 220): the demand is
              * met through D of eq. 272 (B delta_ddot tolerated, as in Sec. 5.2). */
             double k_sm = out->k_sm;
-            rc = cmg_steer_ax(cl, &pp->steer, st, ax, 0, hcd, FX_D_APPROX, out);
+            rc = cmg_steer_ax(cl, &pp->steer, st, ax, 0, hcd, FX_D_APPROX, out, K);
             if (rc)
                 return rc;
             for (i = 0; i < 3; ++i)
@@ -1381,7 +1431,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
 
 int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_openloop_ax(cl, pp, st, 0, 0, FX_NMAX, out);
+    return law_openloop_ax(cl, pp, st, 0, 0, FX_NMAX, out, 0);
 }
 
 /* ------------------------------------------------------------------ open-loop input table */
@@ -1568,10 +1618,10 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
             rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, &L->out);
             break;
         case FX_FAM_CMG:
-            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, &L->out);
+            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, &L->out, K);
             break;
         case FX_FAM_OPENLOOP:
-            rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, &L->out);
+            rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, &L->out, K);
             break;
         default:
             rc = FX_EARG;
@@ -1611,6 +1661,7 @@ size_t fx_laws_sizeof(int which)
     case 6: return sizeof(fx_cmg_params);
     case 7: return sizeof(fx_ol_params);
     case 8: return sizeof(fx_loop);
+    case 9: return sizeof(fx_loop_cache);
     default: return 0;
     }
 }

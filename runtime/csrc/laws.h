@@ -98,6 +98,15 @@ int fx_eig3_sym(const double A[9], double w[3], double V[9]);
  * which is what the steering laws use (no division by a small S).  For N < 3, S_k = 0 exactly
  * for k >= N (the rank of D is at most N; sigma33 of eq. 280 is 0).  Returns FX_OK or FX_EARG. */
 int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, double *Bt);
+/* fx_svd3n started from the basis U0 (3x3, e.g. the U of a nearby D) instead of the identity:
+ * the rows of U0^T D are rotated, so a good U0 leaves one or two Jacobi sweeps instead of four
+ * or five.  U0's columns are first re-orthonormalised (modified Gram-Schmidt, so errors do not
+ * accumulate from call to call); U0 = NULL, or a U0 with a column of norm < 0.5 or dependent
+ * columns, starts from the identity (= fx_svd3n, bit-identical).  Same outputs and accuracy
+ * as fx_svd3n; S, Bt and the subspaces agree with it to rounding, the signs and the order of
+ * U's columns for equal S_k may differ. */
+int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
+                  double *Bt);
 
 /* ---------------------------------------------------------------- Lyapunov law (5.2, 5.6, eq. 337) */
 #define FX_K1_GIVEN 0               /* K1 = params.K1 (3x3, positive definite) */
@@ -348,12 +357,17 @@ typedef struct {
     int have_mw;                    /* 1: ax, J, lu below hold the all-MW constants */
     int lu_dist;                    /* the FX_DIST_* lu was factored for */
     int out_clean;                  /* 1: the law output's entries >= n are zero already */
+    int have_U;                     /* 1: U_prev is the previous call's U of D (CMG steering) */
+    int cold;                       /* 1: never start the SVD from U_prev (e.g. output samples) */
+    double U_prev[9];               /* fx_svd3n_from starts there: D moves little per call */
     fx_axes_cache ax;
     double J[9];
     fx_lu3 lu;
 } fx_loop_cache;
 
-/* fx_loop_law with the caller-owned run constants K (NULL: as fx_loop_law).  Same results. */
+/* fx_loop_law with the caller-owned run constants K (NULL: as fx_loop_law).  Same results;
+ * bit-identical except that the CMG steering's SVD of D starts from the previous call's U
+ * (fx_svd3n_from), which agrees with the cold start to rounding. */
 int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, double *u);
 
 /* Zero-initialise the struct, then set the fields above "written by fx_loop_law".
@@ -364,7 +378,7 @@ int fx_loop_law(void *ctx, double t, const double *x, double *u);
 
 /* sizeof of the public structs, for binding checks: which = 0 fx_cluster, 1 fx_law_state,
  * 2 fx_lyap_params, 3 fx_law_out, 4 fx_mw_params, 5 fx_steer_params, 6 fx_cmg_params,
- * 7 fx_ol_params, 8 fx_loop.  Returns 0 for an unknown index. */
+ * 7 fx_ol_params, 8 fx_loop, 9 fx_loop_cache.  Returns 0 for an unknown index. */
 size_t fx_laws_sizeof(int which);
 
 #ifdef __cplusplus

@@ -1,0 +1,125 @@
+"""The closed loop's run constants (fx_loop_cache) and the warm-started SVD (fx_svd3n_from).
+
+fx_loop_law_cached must give bit-identical outputs to fx_loop_law for an all-MW cluster (axes,
+J of eq. 216 and the eq. 217 / 235 factorisation computed once per run), and fx_svd3n_from the
+same SVD as fx_svd3n / numpy at random, near-singular and eq. 272 pyramid matrices from any
+starting basis.  Reuses the C build and the helpers of tests/test_laws.py.
+"""
+from __future__ import annotations
+
+import ctypes as C
+
+import numpy as np
+
+from test_laws import (CMWP, COLP, PD, D2R, R, I_hub, c_cluster, c_lyap, lib, make_loop,  # noqa: F401
+                       mw_pyramid4, plant_params, ptr, pyramid, rand_lyap, rand_q, ref, smallsat_mw)
+
+
+def _bind(lib):
+    f = lib.fx_svd3n_from
+    f.restype, f.argtypes = C.c_int, [PD, C.c_int, PD, PD, PD, PD, PD]
+    g = lib.fx_loop_law_cached
+    g.restype, g.argtypes = C.c_int, [C.c_void_p, C.c_void_p, C.c_double, PD, PD]
+    h = lib.fx_loop_law
+    h.restype, h.argtypes = C.c_int, [C.c_void_p, C.c_double, PD, PD]
+
+
+def _svd_from(lib, D, U0):
+    N = D.shape[1]
+    U, S, Vt, Bt = np.zeros(9), np.zeros(3), np.zeros(3 * N), np.zeros(3 * N)
+    u0 = None if U0 is None else ptr(np.ascontiguousarray(U0, float).ravel().copy())
+    assert lib.fx_svd3n_from(ptr(np.ascontiguousarray(D)), N, u0, ptr(U), ptr(S), ptr(Vt), ptr(Bt)) == 0
+    return U.reshape(3, 3), S, Vt.reshape(N, 3), Bt.reshape(N, 3)
+
+
+def _check(lib, D, U0):
+    N = D.shape[1]
+    U, S, Vt, Bt = _svd_from(lib, D, U0)
+    Uc, Sc, Vc, Bc = _svd_from(lib, D, None)
+    sn = np.linalg.svd(D, compute_uv=False)
+    s1 = sn[0]
+    assert np.max(np.abs(S[: len(sn)] - sn)) <= 4e-15 * s1, (S, sn)        # numpy's singular values
+    assert np.max(np.abs(S - Sc)) <= 4e-15 * s1                             # = the cold start's
+    assert np.all(S[N:] == 0.0) and np.all(np.diff(S) <= 0)                 # eq. 252
+    assert np.allclose(U.T @ U, np.eye(3), atol=1e-14)
+    assert np.max(np.abs(U @ np.diag(S) @ Vt.T - D)) <= 1e-14 * s1         # eq. 251
+    assert np.max(np.abs(Bt - D.T @ U)) <= 1e-14 * s1
+    # what SDA uses (eqs. 262-263): sum_k Bt_k w_k u_k^T, invariant to the signs of u_k
+    w = np.array([1 / S[0] ** 2, 1 / S[1] ** 2 if S[1] > 0 else 0.0, 1 / (S[2] ** 2 + 0.1)])
+    wc = np.array([1 / Sc[0] ** 2, 1 / Sc[1] ** 2 if Sc[1] > 0 else 0.0, 1 / (Sc[2] ** 2 + 0.1)])
+    if N >= 3 and sn[1] > 1e-3 * s1 and sn[0] - sn[1] > 1e-3 * s1 and sn[1] - sn[2] > 1e-3 * s1:
+        P, Pc = Bt @ np.diag(w) @ U.T, Bc @ np.diag(wc) @ Uc.T
+        assert np.max(np.abs(P - Pc)) <= 1e-11 * np.max(np.abs(Pc))
+
+
+def test_svd3n_from_against_numpy_and_the_cold_start(lib, pyramid):
+    _bind(lib)
+    rng = np.random.default_rng(71)
+    for k in range(240):
+        N = int(rng.integers(1, 9))
+        D = rng.normal(size=(3, N))
+        if k % 3 == 1 and N >= 3:                                           # near rank 2
+            U, s, Vt = np.linalg.svd(D)
+            s[2] *= 10 ** rng.uniform(-12, -4)
+            D = U @ np.diag(s) @ Vt[:3]
+        if k % 7 == 2 and N >= 2:                                           # exact rank 1
+            D = np.outer(rng.normal(size=3), rng.normal(size=N))
+        Un = np.linalg.svd(D)[0]
+        starts = [np.linalg.qr(rng.normal(size=(3, 3)))[0],                # any orthogonal basis
+                  Un + 1e-3 * rng.normal(size=(3, 3)),                      # a nearby D's U, not orthogonal
+                  Un[:, ::-1] * np.array([1.0, -1.0, 1.0]),                # permuted, a sign flipped
+                  np.zeros((3, 3)),                                         # unusable: the identity
+                  np.outer(np.ones(3), [1.0, 1.0, 1.0])]                    # dependent columns: the identity
+        for U0 in starts:
+            _check(lib, D, U0)
+    # unusable starts and NULL are the cold start, bit for bit
+    D = rng.normal(size=(3, 4))
+    a, b = _svd_from(lib, D, None), _svd_from(lib, D, np.zeros((3, 3)))
+    assert all(np.array_equal(x, y) for x, y in zip(a, b))
+    # the pyramid D of eq. 272 near and at the Table 2 singular angles, from the U one step before
+    sc, cl = pyramid
+    d0 = np.array([13.455, -13.455, -54.343, 54.343]) * D2R
+    for eps in (0.0, 1e-6, 1e-4, 1e-2, 0.3):
+        d = d0 + eps * rng.normal(size=4)
+        _, D = R.cmg_BD(cl, d, np.zeros(3), R.D_APPROX)
+        _, Dp = R.cmg_BD(cl, d + 1e-3 * rng.normal(size=4), np.zeros(3), R.D_APPROX)
+        _check(lib, D, _svd_from(lib, Dp, None)[0])
+
+
+def test_loop_law_cached_is_bit_identical_for_wheels(lib, smallsat_mw):
+    """All-MW clusters: the cached axes, J (eq. 216) and the recorded elimination of eq. 217 /
+    235 give the same bytes as the uncached loop, call after call (MW Lyapunov, eq. 234, and
+    the open-loop SPM of eq. 335, exact and minimum-norm distributions, 3 and 4 wheels)."""
+    _bind(lib)
+    rng = np.random.default_rng(72)
+    nbytes = lib.fx_laws_sizeof(9)
+    assert nbytes > 0
+    for sc, cl in (smallsat_mw, (smallsat_mw[0], mw_pyramid4())):
+        n = cl.n
+        Ib = I_hub(sc)
+        ccl = c_cluster(lib, cl)
+        p = plant_params(cl, Ib)
+        for fam, dist in ((0, R.DIST_EXACT), (0, R.DIST_MINNORM), (2, R.DIST_EXACT), (2, R.DIST_MINNORM)):
+            if dist == R.DIST_EXACT and n != 3:
+                continue
+            if fam == 0:
+                par = CMWP(lyap=c_lyap(rand_lyap(rng)), dist=dist)
+            else:
+                par = COLP(kind=R.OL_SPM, t_start=0.0, t_man=50.0, t_r=0.0, theta_spm=0.7, dist=dist)
+                par.h_final[:] = list(rng.normal(size=3) * 5)
+            loops = [make_loop(lib, ccl, fam, par, "mwrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_hswa=6,
+                               x_q=6 + n, v_omega=0, u_gw=6) for _ in range(2)]
+            K = (C.c_char * nbytes)()
+            nonzero = 0
+            for k in range(25):
+                x = np.concatenate([rng.normal(size=6) * 0.1, rng.normal(size=n) * 5 + 7, rand_q(rng)])
+                u1, u2 = np.zeros(6 + n), np.zeros(6 + n)
+                t = 30.0 + 0.5 * k                                  # inside the maneuver
+                r1 = lib.fx_loop_law(ref(loops[0]), t, ptr(x), ptr(u1))
+                r2 = lib.fx_loop_law_cached(ref(loops[1]), C.cast(K, C.c_void_p), t, ptr(x), ptr(u2))
+                assert r1 == r2 == 0, (r1, r2)
+                assert np.array_equal(u1, u2)
+                assert bytes(loops[0].st) == bytes(loops[1].st)
+                assert bytes(loops[0].out) == bytes(loops[1].out)
+                nonzero += np.linalg.norm(u1[6:]) > 0
+            assert nonzero >= 20, nonzero                                       # the law acted
