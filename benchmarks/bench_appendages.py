@@ -1,7 +1,7 @@
 """Generation time and generated-code size with the issue-10 appendages (tip bodies, two
 bending planes, stepped sections) against uniform one-plane beams with the same mode counts.
 
-Each measurement runs in a fresh interpreter: the time of ``derive.model.derive`` and of the
+Each measurement runs in a fresh interpreter: the time of ``flexmex.derive.model.derive`` and of the
 whole generation (derive + CasADi + C + equations.md + manifest, ``pipeline.render``, nothing
 written), as CPU time of the child (``time.process_time``; the machine is shared, so wall
 time is printed beside it), and the sizes of the generated files.
@@ -25,9 +25,9 @@ REPO = Path(__file__).resolve().parent.parent
 
 CHILD = r"""
 import json, sys, time, tomllib
-from derive.spec import spacecraft_from_dict
-from derive.model import derive
-from derive.emit import pipeline
+from flexmex.derive.spec import spacecraft_from_dict
+from flexmex.derive.model import derive
+from flexmex.derive.emit import pipeline
 arg = json.loads(sys.argv[1])
 data = tomllib.loads(open(arg["config"]).read())
 m = arg["modes"]

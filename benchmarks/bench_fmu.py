@@ -6,7 +6,7 @@
 Both integrate the same model with the same RK4 step (dt = 0.01 s, inputs constant, no control
 law) from the same state:
 
-* **C driver**: ``runtime.sim.simulate(model, 'none', ...)`` -- one call into
+* **C driver**: ``flexmex.runtime.sim.simulate(model, 'none', ...)`` -- one call into
   runtime/csrc/driver.c (``NAME_rhs_prepared`` per stage), samples every 10 s only;
   per step = wall / steps.
 * **fmi2DoStep, H = dt**: the FMU's Co-Simulation (fmu_solver = 0, fmu_step = dt), one
@@ -33,10 +33,10 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from runtime import model as rmodel  # noqa: E402
-from runtime import sim  # noqa: E402
-from runtime.fmu import build_fmu  # noqa: E402
-from runtime.fmu.build import fmi2_headers  # noqa: E402
+from flexmex.runtime import model as rmodel  # noqa: E402
+from flexmex.runtime import sim  # noqa: E402
+from flexmex.runtime.fmu import build_fmu  # noqa: E402
+from flexmex.runtime.fmu.build import fmi2_headers  # noqa: E402
 
 DT = 0.01
 GOAL = 1.5

@@ -1,7 +1,7 @@
 """Generation time: ``flexmex generate`` (and gcc -O2 of its C) as a user runs it, this tree
 against a baseline checkout, side by side.
 
-Each measurement is a fresh ``python -m runtime.cli generate CONFIG --out TMP`` (import, derive,
+Each measurement is a fresh ``python -m flexmex.runtime.cli generate CONFIG --out TMP`` (import, derive,
 emit C, CasADi, equations.md, manifest) run with the checkout's directory first on the path;
 the time is the child's CPU time (user + sys, from ``getrusage``), which a loaded machine
 inflates less than wall time.  Runs of this tree and of the baseline alternate (A B A B ...), so
@@ -65,7 +65,7 @@ def generate(root: Path, config: Path, out: Path, compile_c: bool) -> tuple[floa
         shutil.rmtree(out)
     env = dict(os.environ, PYTHONPATH=str(root))
     c0 = _cpu()
-    subprocess.run([sys.executable, "-m", "runtime.cli", "generate", str(config), "--out", str(out)],
+    subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", "generate", str(config), "--out", str(out)],
                    cwd=root, env=env, check=True, capture_output=True)
     c1 = _cpu()
     (mdir,) = [p for p in out.iterdir() if not p.name.startswith(".")]

@@ -35,7 +35,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from derive.emit import casadi as casadi_emit  # noqa: E402
+from flexmex.derive.emit import casadi as casadi_emit  # noqa: E402
 
 HARNESS = r"""
 #define _POSIX_C_SOURCE 199309L

@@ -1,6 +1,6 @@
 """``flexmex modes`` time (goal: hubble with 4 modes per appendage under 5 s).
 
-Each measurement is a fresh ``python -m runtime.cli modes MODEL`` (wall and CPU time of the
+Each measurement is a fresh ``python -m flexmex.runtime.cli modes MODEL`` (wall and CPU time of the
 whole command: interpreter start, imports, reading the .casadi file, A, the eigenvalues, the
 shares, the table), median of the repeats; the phases are timed in one more fresh process.
 The models are the shipped generated/hubble (2 modes per appendage) and, with ``--modes4``,
@@ -26,7 +26,7 @@ REPO = Path(__file__).resolve().parent.parent
 PHASES = r"""
 import sys, time
 t0 = time.perf_counter()
-from runtime.linear import access, equilibrium, linearization, modal, writers
+from flexmex.runtime.linear import access, equilibrium, linearization, modal, writers
 t1 = time.perf_counter()
 gm = access.open_model(sys.argv[1])
 t2 = time.perf_counter()
@@ -53,7 +53,7 @@ def wall(model: str, repeats: int, extra=()) -> tuple[list[float], list[float]]:
     for _ in range(repeats):
         r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "runtime.cli", "modes", model, *extra], cwd=REPO, env=env(),
+        subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", "modes", model, *extra], cwd=REPO, env=env(),
                        check=True, capture_output=True)
         out.append(time.perf_counter() - t0)
         r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -77,7 +77,7 @@ def main() -> None:
     if a.modes4:
         tmp = tempfile.TemporaryDirectory(prefix="flexmex-bench-modes-")
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "runtime.cli", "generate", "configs/hubble.toml", "--modes", "4",
+        subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", "generate", "configs/hubble.toml", "--modes", "4",
                         "--out", tmp.name], cwd=REPO, env=env(), check=True, capture_output=True)
         print(f"(generated hubble with 4 modes in {time.perf_counter() - t0:.1f} s, not timed below)")
         rows.append(("hubble (4 modes)", str(Path(tmp.name) / "hubble")))

@@ -2,8 +2,8 @@
 (runtime/plots.py ``_finish``) against matplotlib's ``tight_layout`` (the earlier layout),
 side by side in one run.
 
-Each measurement is a fresh interpreter running ``runtime.cli.main(["reproduce", ...])``; for
-the "tight" runs ``runtime.plots._finish`` is replaced by ``fig.tight_layout(rect=(0, 0, 1,
+Each measurement is a fresh interpreter running ``flexmex.runtime.cli.main(["reproduce", ...])``; for
+the "tight" runs ``flexmex.runtime.plots._finish`` is replaced by ``fig.tight_layout(rect=(0, 0, 1,
 0.96))``.  Runs alternate (fixed, tight, fixed, ...); the child's CPU time (user + sys) is
 reported, medians and their ratio.
 
@@ -26,8 +26,8 @@ REPO = Path(__file__).resolve().parent.parent
 
 CHILD = r"""
 import sys
-from runtime import plots
-from runtime.cli import main
+from flexmex.runtime import plots
+from flexmex.runtime.cli import main
 if sys.argv[1] == "tight":
     plots._finish = lambda fig: fig.tight_layout(rect=(0, 0, 1, 0.96))
 sys.exit(main(["reproduce", *sys.argv[3:], "--out", sys.argv[2]]))

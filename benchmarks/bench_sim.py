@@ -31,9 +31,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from runtime import model as rmodel  # noqa: E402
-from runtime import runs, sim  # noqa: E402
-from runtime.reproduction import scenarios  # noqa: E402
+from flexmex.runtime import model as rmodel  # noqa: E402
+from flexmex.runtime import runs, sim  # noqa: E402
+from flexmex.runtime.reproduction import scenarios  # noqa: E402
 
 TARGET_MW600_S = 0.5
 TARGET_REPRODUCE_S = 120.0
@@ -84,8 +84,8 @@ LAW_CASES = ("hubble Lyapunov/SDA (Figs. 19-20)", "smallsat_mw SPM (Figs. 9-11)"
 _LAW_CHILD = """
 import json, sys
 sys.path.insert(0, %r)
-from runtime import model as rmodel, runs, sim
-from runtime.reproduction import scenarios
+from flexmex.runtime import model as rmodel, runs, sim
+from flexmex.runtime.reproduction import scenarios
 cases = {
     "hubble Lyapunov/SDA (Figs. 19-20)": ("hubble", "lyapunov", dict(scenarios._HUB),
                                           dict(delta=scenarios._deg([60, 60, 60, 60])), 100.0),

@@ -8,10 +8,10 @@ samples every 0.5 s) with the hub inertia axes tilted (0.5 deg), EI and rho of t
 dispersed (5 %, 3 %).  Measured side by side in one run, all on this machine's cores
 (``os.cpu_count()``, printed with the load average, since others may use them):
 
-1. bare C driver: ``runtime.sim.simulate`` of the nominal maneuver looped in one plain process
+1. bare C driver: ``flexmex.runtime.sim.simulate`` of the nominal maneuver looped in one plain process
    per core (concurrent.futures, spawn) and in one process -- the reference throughput;
 2. the same per-sample work as the sweep (draw, rule checks, flight, every metric:
-   ``runtime.sweep.worker.run_sample``) in one plain process per core -- what Dask adds is the
+   ``flexmex.runtime.sweep.worker.run_sample``) in one plain process per core -- what Dask adds is the
    difference between this and 3;
 3. ``flexmex sweep`` on the embedded LocalCluster with one worker per core, and with 1 worker
    (speed-up 1 -> 2), from submission to the last part file written (cluster start-up apart);
@@ -77,8 +77,8 @@ relative = true
 
 def _bare_loop(n: int) -> tuple[float, int]:
     """n nominal flights through the C driver in this process; (wall of the loop, steps)."""
-    from runtime import model as rmodel
-    from runtime import runs, sim
+    from flexmex.runtime import model as rmodel
+    from flexmex.runtime import runs, sim
 
     m = rmodel.load("smallsat_mw")
     pl = runs.plan_run(m, "spm", 600.0, {"t_man": 500.0, "q_f": [1.0, 0.0, 0.0, 0.0], "t_out": 0.5})
@@ -91,7 +91,7 @@ def _bare_loop(n: int) -> tuple[float, int]:
 
 def _sample_loop(study_path: str, indices: list[int]) -> float:
     """The sweep's per-sample work (worker.run_sample) on ``indices`` in this process."""
-    from runtime.sweep import campaign, worker
+    from flexmex.runtime.sweep import campaign, worker
 
     study, model, nominal, _, _ = campaign.prepare(study_path)
     t = time.perf_counter()
@@ -119,7 +119,7 @@ def free_port() -> int:
 
 
 def sweep(study: Path, out: Path, **kw) -> dict:
-    from runtime.sweep import campaign
+    from flexmex.runtime.sweep import campaign
 
     s = campaign.run(study, out=out, quiet=True, plots=False, **kw)
     assert s["status"]["ok"] == s["rows"], s["status"]
@@ -149,7 +149,7 @@ def remote_sweep(study: Path, out: Path) -> dict:
 
 
 def overhead(n: int, batch: int) -> None:
-    from runtime.sweep import campaign
+    from flexmex.runtime.sweep import campaign
 
     with tempfile.TemporaryDirectory(prefix="flexmex-bench-sweep-") as d:
         d = Path(d)
@@ -192,7 +192,7 @@ def main() -> int:
         study.write_text(STUDY.format(n=N, batch=a.batch))
         study_r = d / "bench_remote.toml"
         study_r.write_text(STUDY.format(n=NR, batch=a.batch))
-        from runtime.sweep import campaign
+        from flexmex.runtime.sweep import campaign
 
         campaign.prepare(study)          # compile / cache the model before any timing
 

@@ -154,9 +154,9 @@ def beam_potential(EI, length, nu: sp.Matrix) -> sp.Expr:
 @dataclass
 class Section:
     """One section of a beam for the Ritz sums: its run-time rho, EI, EI_n (symbols; EI_n None
-    without a second plane) and the integrals of the shapes over it (``derive.modes``: the
-    :class:`~derive.modes.ModalIntegrals` of the whole length for a uniform beam, exact
-    z0, z1, z2 = 1, 1/2, 1/3; a :class:`~derive.modes.SegmentIntegrals` for a section)."""
+    without a second plane) and the integrals of the shapes over it (``flexmex.derive.modes``: the
+    :class:`~flexmex.derive.modes.ModalIntegrals` of the whole length for a uniform beam, exact
+    z0, z1, z2 = 1, 1/2, 1/3; a :class:`~flexmex.derive.modes.SegmentIntegrals` for a section)."""
     rho: sp.Expr
     EI: sp.Expr
     EI_n: sp.Expr | None

@@ -1,6 +1,6 @@
 """The symbolic model: T, V, the momentum map Phi, momenta and the first-order equations.
 
-From the energies of :mod:`derive.energy` (every mass element's velocity), with the
+From the energies of :mod:`flexmex.derive.energy` (every mass element's velocity), with the
 quasi-velocities omega, v of the body frame and the true coordinates delta (gimbal angles),
 theta (cyclic wheel angles) and nu (modal amplitudes):
 
@@ -215,7 +215,7 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
 
 
 def _tip_value(i: int) -> sp.Integer:
-    """psi_i(l) of the assumed mode i (seed eq. 326): 2 (-1)^(i+1) exactly (derive.modes.phi_tip,
+    """psi_i(l) of the assumed mode i (seed eq. 326): 2 (-1)^(i+1) exactly (flexmex.derive.modes.phi_tip,
     computed there from the shape to double precision)."""
     from .modes import phi_tip
 
@@ -231,7 +231,7 @@ def _fconst(x: float):
 
 
 def derive(sc) -> Model:
-    """Build the first-principles model of a spacecraft (:class:`derive.spec.Spacecraft`)."""
+    """Build the first-principles model of a spacecraft (:class:`flexmex.derive.spec.Spacecraft`)."""
     params: list[Var] = []
 
     def param(name, unit, meaning, default) -> sp.Symbol:
@@ -304,7 +304,7 @@ def derive(sc) -> Model:
         h_nu = sp.Matrix([_sym(f"h_nu_{a_idx}_{k}") for k in range(1, nm + 1)])
         if segs:
             # stepped sections (issue 10): rho, EI (and EI_n) per section; the section
-            # boundaries xi_s (fractions of l) are structure, see derive.spec
+            # boundaries xi_s (fractions of l) are structure, see flexmex.derive.spec
             sections, start, acc = [], 0.0, 0.0
             n_sh = max(a.modes, modes_n)
             for s_idx, sg in enumerate(segs, start=1):

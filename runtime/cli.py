@@ -28,7 +28,7 @@ saved in the output directory (summary.json ``failure``, trajectory.npz ``t_fail
 
 Limits (checked before any work starts; the message names the flag that lifts each):
 spacecraft files of at most 1 MiB; at most 16 devices (the runtime's control laws), 32
-appendages, 20 modes per appendage and 100 in all (``--allow-large``, derive.rules); a
+appendages, 20 modes per appendage and 100 in all (``--allow-large``, flexmex.derive.rules); a
 simulation of at most 1,000,000 steps (``--max-steps``) and 200,000 samples (``--max-samples``).
 
 Nothing of the user's is overwritten: ``generate`` replaces ``DIR/<name>/`` only if
@@ -46,17 +46,17 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 
-from runtime.errors import SimulationFailed, UsageError  # noqa: E402  (one class, also under python -m runtime.cli)
+from flexmex.runtime.errors import SimulationFailed, UsageError  # noqa: E402  (one class, also under python -m flexmex.runtime.cli)
 
 
 def _load(path: str, modes: int | None = None, allow_large: bool = False):
-    from derive.spec import load_spacecraft
+    from flexmex.derive.spec import load_spacecraft
 
     return load_spacecraft(path, modes_override=modes, allow_large=allow_large)
 
 
 def cmd_derive(args) -> int:
-    from derive.model import derive
+    from flexmex.derive.model import derive
 
     for path in args.configs:
         t0 = time.perf_counter()
@@ -73,8 +73,8 @@ def cmd_derive(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from derive.check import runner
-    from runtime.fileio import target_problem
+    from flexmex.derive.check import runner
+    from flexmex.runtime.fileio import target_problem
 
     for opt, f in (("--json", args.json), ("--report", args.report)):      # before the (long) check
         if f and Path(f).is_dir():
@@ -92,8 +92,8 @@ def cmd_check(args) -> int:
 
 
 def cmd_generate(args) -> int:
-    from derive.emit import pipeline
-    from derive.outdirs import default_generated_dir
+    from flexmex.derive.emit import pipeline
+    from flexmex.derive.outdirs import default_generated_dir
 
     if args.out is None:
         args.out = str(default_generated_dir())
@@ -102,7 +102,7 @@ def cmd_generate(args) -> int:
         stale, corrupt = pipeline.check(args.configs, args.out, modes=args.modes, allow_large=args.allow_large)
         for f in stale:
             print(f"stale: {f}")
-        if corrupt:        # the loader's verification (derive.integrity): it refuses these models
+        if corrupt:        # the loader's verification (flexmex.derive.integrity): it refuses these models
             for line in corrupt:
                 print(f"flexmex: error: {line}", file=sys.stderr)
             return 2
@@ -119,15 +119,15 @@ def cmd_generate(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from runtime import runs
+    from flexmex.runtime import runs
 
     if args.list:
-        from runtime import simhelp
+        from flexmex.runtime import simhelp
 
         _print_long(simhelp.list_text(args.spacecraft))
         return 0
     if not args.law:
-        from runtime.sim import LAWS
+        from flexmex.runtime.sim import LAWS
 
         raise UsageError(f"simulate {args.spacecraft}: --law is required (one of {', '.join(LAWS)}; "
                          f"'flexmex simulate {args.spacecraft} --list' lists the laws and keys)")
@@ -151,7 +151,7 @@ def cmd_simulate(args) -> int:
 
 
 def cmd_reproduce(args) -> int:
-    from runtime.reproduction import scenarios
+    from flexmex.runtime.reproduction import scenarios
 
     if args.list:
         for name, sc in scenarios.SCENARIOS.items():
@@ -163,7 +163,7 @@ def cmd_reproduce(args) -> int:
 
 def cmd_run(args) -> int:
     """The main job: derive and check, generate, fly the default (Hubble) maneuver, write the report."""
-    from runtime import mainjob
+    from flexmex.runtime import mainjob
 
     mainjob.run(Path(args.out))
     return 0
@@ -171,21 +171,21 @@ def cmd_run(args) -> int:
 
 def cmd_linearize(args) -> int:
     """A, B, C, D at rest or at --at (runtime/linear)."""
-    from runtime.linear import cli as lcli
+    from flexmex.runtime.linear import cli as lcli
 
     return lcli.linearize(args)
 
 
 def cmd_modes(args) -> int:
     """Modal analysis of the free-floating spacecraft (runtime/linear)."""
-    from runtime.linear import cli as lcli
+    from flexmex.runtime.linear import cli as lcli
 
     return lcli.modes(args)
 
 
 def cmd_sweep(args) -> int:
     """A Monte Carlo campaign / gain sweep of a study file on Dask (runtime/sweep/)."""
-    from runtime.sweep import campaign
+    from flexmex.runtime.sweep import campaign
 
     if args.only is not None:
         res = campaign.run(args.study, samples=args.samples, only=args.only)
@@ -207,14 +207,14 @@ def cmd_sweep(args) -> int:
 
 def cmd_fmu(args) -> int:
     """An FMI 2.0 FMU (Model Exchange and/or Co-Simulation) of a generated model (runtime/fmu)."""
-    from runtime.fmu import build_fmu, summary
+    from flexmex.runtime.fmu import build_fmu, summary
 
     print(summary(build_fmu(args.model, args.out, args.kind)))
     return 0
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    from runtime.fileio import atomic_write_text
+    from flexmex.runtime.fileio import atomic_write_text
 
     atomic_write_text(path, text)
 
@@ -245,15 +245,15 @@ class _SimulateHelp(argparse.Action):
     rendered only when asked for)."""
 
     def __call__(self, parser, namespace, values, option_string=None):
-        from runtime import simhelp
+        from flexmex.runtime import simhelp
 
         parser.epilog = simhelp.help_text()
         _print_long(parser.format_help())
         parser.exit()
-ALLOW_LARGE_HELP = ("lift the size limits on appendages and modes (derive.rules: 32 appendages, 20 modes each, "
+ALLOW_LARGE_HELP = ("lift the size limits on appendages and modes (flexmex.derive.rules: 32 appendages, 20 modes each, "
                     "100 in all); derive and generate also beyond 16 devices, which simulate cannot fly")
-DEFAULT_MAX_STEPS = 1_000_000             # = runtime.sim.DEFAULT_MAX_STEPS (tests/test_hostile_inputs.py)
-DEFAULT_MAX_SAMPLES = 200_000             # = runtime.sim.DEFAULT_MAX_SAMPLES
+DEFAULT_MAX_STEPS = 1_000_000             # = flexmex.runtime.sim.DEFAULT_MAX_STEPS (tests/test_hostile_inputs.py)
+DEFAULT_MAX_SAMPLES = 200_000             # = flexmex.runtime.sim.DEFAULT_MAX_SAMPLES
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -371,8 +371,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from derive.emit.pipeline import GenerateError
-    from derive.spec import SpecError
+    from flexmex.derive.emit.pipeline import GenerateError
+    from flexmex.derive.spec import SpecError
 
     args = build_parser().parse_args(argv)
     try:

@@ -29,8 +29,8 @@ import scipy.linalg
 import sympy as sp
 from scipy.optimize import brentq
 
-from derive.model import derive
-from derive.spec import SpecError, spacecraft_from_dict
+from flexmex.derive.model import derive
+from flexmex.derive.spec import SpecError, spacecraft_from_dict
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -373,7 +373,7 @@ segments = [{ length = 0.6, rho = 0.6, EI = 12.0, EI_n = 20.0 },
 
 @pytest.fixture(scope="module")
 def all_features_dir(tmp_path_factory):
-    from derive.emit import pipeline
+    from flexmex.derive.emit import pipeline
 
     root = tmp_path_factory.mktemp("allfeat")
     cfg = root / "allfeat.toml"
@@ -386,16 +386,16 @@ def test_nonlinear_run_with_every_feature_holds_energy_and_momentum(all_features
     """Free tumbling with the boom deflected in both planes and the wheel driven (an internal
     torque): the runtime's energy balance E(t) - E(0) - int P dt and the drift of the inertial
     angular momentum stay at the integrator's error (RK4, dt = 1 ms), and the boom moves."""
-    from runtime import runs
+    from flexmex.runtime import runs
 
     man = json.loads((all_features_dir / "manifest.json").read_text())
     app = man["structure"]["appendages"][0]
     assert (app["modes"], app["modes_u"], app["modes_n"], app["tip_body"]) == (3, 2, 1, True)
     assert [p["name"] for p in man["parameters"] if p["name"].startswith(("rho_1", "EI_", "m_tip", "J_tip_1_xy"))] \
         == ["rho_1_1", "EI_1_1", "EI_n_1_1", "rho_1_2", "EI_1_2", "EI_n_1_2", "m_tip_1", "J_tip_1_xy"]
-    from runtime import sim
-    from runtime.inputs import InputSchedule
-    from runtime.model import load
+    from flexmex.runtime import sim
+    from flexmex.runtime.inputs import InputSchedule
+    from flexmex.runtime.model import load
 
     mdl = load(str(all_features_dir))
     # the mass centre at rest (p = 0): then p_dot = -omega x p keeps p = 0 and the angular
@@ -415,8 +415,8 @@ def test_nonlinear_run_with_every_feature_holds_energy_and_momentum(all_features
 
 
 def test_run_time_rules_for_the_new_parameters(all_features_dir):
-    from runtime.errors import UsageError
-    from runtime.model import load
+    from flexmex.runtime.errors import UsageError
+    from flexmex.runtime.model import load
 
     mdl = load(str(all_features_dir))
     for name, value, words in (("m_tip_1", -1.0, "positive"), ("EI_n_1_2", 0.0, "positive"),
@@ -430,13 +430,13 @@ def test_run_time_rules_for_the_new_parameters(all_features_dir):
 
 @pytest.mark.parametrize("fn", ["tip_mass_problem", "tip_inertia_problem", "segment_lengths_problem"])
 def test_new_rule_functions_are_used_by_both_paths(all_features_dir, monkeypatch, fn):
-    """One definition (derive.rules) for the file and the run-time check: a probe rule that refuses
+    """One definition (flexmex.derive.rules) for the file and the run-time check: a probe rule that refuses
     everything is reported by both (the segment lengths are structure: the file only)."""
     import tomllib
 
-    from derive import rules
-    from runtime.errors import UsageError
-    from runtime.model import load
+    from flexmex.derive import rules
+    from flexmex.runtime.errors import UsageError
+    from flexmex.runtime.model import load
 
     mdl = load(str(all_features_dir))
     sentinel = f"<probe rule {fn}>"
@@ -452,7 +452,7 @@ def test_new_rule_functions_are_used_by_both_paths(all_features_dir, monkeypatch
 
 def test_old_file_output_is_bit_identical(tmp_path):
     """smallsat_mw (uniform one-plane beams only) generates exactly the committed files."""
-    from derive.emit import pipeline
+    from flexmex.derive.emit import pipeline
 
     pipeline.generate([REPO / "configs" / "smallsat_mw.toml"], tmp_path)
     new, old = tmp_path / "smallsat_mw", REPO / "generated" / "smallsat_mw"
@@ -466,12 +466,12 @@ def test_old_file_output_is_bit_identical(tmp_path):
 
 def ritz_cantilever(a, n_gauss=24) -> np.ndarray:
     """The clamped-hub frequencies (Hz) of a spacecraft-file appendage in the manifest's basis,
-    built here from the file and derive.modes' shape functions alone (not from the derivation):
+    built here from the file and flexmex.derive.modes' shape functions alone (not from the derivation):
     deflection w_p(x) = sum_k phi_k(x/l) nu_{p,k} in each plane p (u first, then n),
     T = 1/2 int rho |w_dot|^2 dx + 1/2 m_tip |w_dot(l)|^2 + 1/2 theta_dot.J.theta_dot with the tip
     section's rotation theta = w_u'(l) n - w_n'(l) u, V = 1/2 int EI_p (w_p'')^2 dx; Gauss-Legendre
     quadrature per section (exact to rounding for these smooth shapes)."""
-    from derive.modes import phi, phi_d, phi_dd
+    from flexmex.derive.modes import phi, phi_d, phi_dd
 
     L = a.length
     secs = [(s.length, s.rho, s.EI, s.EI_n) for s in a.segments] or [(L, a.rho, a.EI, a.EI_n)]
@@ -507,8 +507,8 @@ def ritz_cantilever(a, n_gauss=24) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def boomsat():
-    from derive.spec import load_spacecraft
-    from runtime.linear import access
+    from flexmex.derive.spec import load_spacecraft
+    from flexmex.runtime.linear import access
 
     return access.open_model("boomsat"), load_spacecraft(REPO / "configs" / "boomsat.toml")
 
@@ -524,7 +524,7 @@ def test_boomsat_modes_clamped_hub_and_free_floating(boomsat):
       c_k, Rayleigh's constraint theorem, all appendages pooled) and tend to them as the hub's
       mass and inertia grow;
     * every mode's strain shares sum to 1 and a two-plane appendage's planes to its share."""
-    from runtime.linear import equilibrium, modal
+    from flexmex.runtime.linear import equilibrium, modal
 
     gm, sc = boomsat
     res = modal.analyse(gm, equilibrium.default_state(gm))
@@ -569,8 +569,8 @@ def test_boomsat_modes_cli_plots_each_plane(boomsat, tmp_path, capsys):
     strain, modes.json, and the plot with one panel per appendage and bending plane whose
     coordinates are the manifest's planes (the n-plane's nu_a_3, nu_a_4 are shapes 1, 2 of
     that plane, not shapes 3, 4 of one plane); an older manifest without ``planes`` reads the same."""
-    from runtime import cli
-    from runtime.linear import access, writers
+    from flexmex.runtime import cli
+    from flexmex.runtime.linear import access, writers
 
     gm, _ = boomsat
     out = tmp_path / "modes"
@@ -595,7 +595,7 @@ def boomsat_cantilever_table() -> str:
     """The clamped-hub frequencies (Hz) of configs/boomsat.toml's appendages: the derivation's
     (the file's modes) beside the finite-element model above (README's table; not a test:
     ``python tests/test_appendage_features.py``)."""
-    from derive.spec import load_spacecraft
+    from flexmex.derive.spec import load_spacecraft
 
     sc = load_spacecraft(REPO / "configs" / "boomsat.toml")
     model = derive(sc)

@@ -87,7 +87,7 @@ def _cc(args, cwd):
 
 class Model:
     def __init__(self, name, tmp: Path, sanitize=False):
-        from derive.emit import casadi as ce
+        from flexmex.derive.emit import casadi as ce
 
         self.name, self.dir = name, GEN / name
         self.man = json.loads((self.dir / "manifest.json").read_text())
@@ -312,7 +312,7 @@ def test_abi_hash_in_pd(model):
 
 def test_abi_hash_tracks_layout_not_numbers():
     """The hash changes with the names/sizes of the layout, not with the parameter values."""
-    from derive.emit import c as ce
+    from flexmex.derive.emit import c as ce
 
     base = {"x": ["a", "b"], "npd": 3}
     assert ce.abi_hash(base) == ce.abi_hash(dict(base))
@@ -323,8 +323,8 @@ def test_abi_hash_tracks_layout_not_numbers():
     assert len(hashes) == 4
     # the committed files were generated from configs with their own numbers; the hash is a
     # hash of the layout only: the same structure with other numbers keeps it
-    from derive.model import derive
-    from derive.spec import load_spacecraft, spacecraft_from_dict
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import load_spacecraft, spacecraft_from_dict
     import tomllib
 
     data = tomllib.loads((ROOT / "configs" / "pyramid4.toml").read_text())
@@ -339,7 +339,7 @@ def test_abi_hash_tracks_layout_not_numbers():
 def test_index_macros_match_manifest(model):
     """<NAME>_X_/U_/P_/V_/Y_<name> for every entry, in the manifest's order; names that map to
     one macro are an emitter error."""
-    from derive.emit import c as ce
+    from flexmex.derive.emit import c as ce
 
     NAME = model.name.upper()
     for letter, key in (("X", "states"), ("U", "inputs"), ("P", "parameters"), ("V", "velocities"), ("Y", "outputs")):
@@ -470,7 +470,7 @@ def test_embed_example(name, tmp_path):
     integrates (it checks that itself: exit 0); the final state matches the CasADi rhs
     integrated the same way."""
     import casadi as ca
-    from derive.emit import casadi as ce
+    from flexmex.derive.emit import casadi as ce
 
     r = subprocess.run(["make", "-C", str(ROOT / "examples" / "embed"), f"MODEL={name}", f"BUILD={tmp_path}",
                         f"CC={GCC}", "CFLAGS=" + " ".join(WARN + ["-O2"])], capture_output=True, text=True)

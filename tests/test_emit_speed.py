@@ -9,10 +9,10 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from derive.emit import c as cemit
-from derive.emit import equations_md
-from derive.model import derive
-from derive.spec import load_spacecraft
+from flexmex.derive.emit import c as cemit
+from flexmex.derive.emit import equations_md
+from flexmex.derive.model import derive
+from flexmex.derive.spec import load_spacecraft
 
 REPO = Path(__file__).resolve().parents[1]
 

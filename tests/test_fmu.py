@@ -24,10 +24,10 @@ from fmpy.fmi2 import FMU2Model, FMU2Slave, defaultCallbacks, fmi2CallbackFuncti
 from fmpy.validation import validate_fmu  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from runtime import cli  # noqa: E402
-from runtime.fmu import modeldesc  # noqa: E402
-from runtime.fmu.build import guid_of  # noqa: E402
-from runtime.model import find, load  # noqa: E402
+from flexmex.runtime import cli  # noqa: E402
+from flexmex.runtime.fmu import modeldesc  # noqa: E402
+from flexmex.runtime.fmu.build import guid_of  # noqa: E402
+from flexmex.runtime.model import find, load  # noqa: E402
 
 MODELS = ("smallsat_cmg", "hubble")
 T_FINAL = 2.0

@@ -17,9 +17,9 @@ from scipy.io import loadmat
 from scipy.linalg import eigh
 from scipy.optimize import brentq
 
-from derive.spec import spacecraft_from_dict
-from runtime import cli
-from runtime.linear import access, equilibrium, linearization, modal
+from flexmex.derive.spec import spacecraft_from_dict
+from flexmex.runtime import cli
+from flexmex.runtime.linear import access, equilibrium, linearization, modal
 
 HUB = {"mass": 5.0, "inertia": [[2.0, 0, 0], [0, 2.0, 0], [0, 0, 2.0]], "first_moment": [0.0, 0.0, 0.0]}
 R, RHO, L, EI = 0.5, 1.0, 2.0, 10.0
@@ -35,10 +35,10 @@ def _beamsat(modes: int):
 
 def _in_memory(sc) -> access.Generated:
     """What 'flexmex generate' would write, without files: the CasADi functions and the manifest
-    (derive.emit; the runtime itself never derives)."""
-    from derive.emit import casadi as ce
-    from derive.emit import manifest as me
-    from derive.model import derive
+    (flexmex.derive.emit; the runtime itself never derives)."""
+    from flexmex.derive.emit import casadi as ce
+    from flexmex.derive.emit import manifest as me
+    from flexmex.derive.model import derive
 
     model = derive(sc)
     cm = ce.build(model)

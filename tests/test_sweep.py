@@ -1,7 +1,7 @@
 """flexmex sweep: Monte Carlo campaigns and gain sweeps on Dask (runtime/sweep/).
 
 Small studies of smallsat_mw (21 states) and smallsat_cmg over a few seconds of flight, run as a
-user runs them (runtime.cli.main, or the real ``dask scheduler`` / ``dask worker`` processes):
+user runs them (flexmex.runtime.cli.main, or the real ``dask scheduler`` / ``dask worker`` processes):
 the same rows bit for bit with 1 and 2 workers, after an interruption and resume and on a
 separate scheduler + worker; rule breaks are rejected rows, law failures failed rows; the
 summary's percentiles agree with the Parquet file; bad study files are one line, exit 2, and
@@ -23,9 +23,9 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from runtime import cli
-from runtime.sweep import sampling, study as studymod
-from runtime.sweep.store import result_columns
+from flexmex.runtime import cli
+from flexmex.runtime.sweep import sampling, study as studymod
+from flexmex.runtime.sweep.store import result_columns
 
 REPO = Path(__file__).resolve().parent.parent
 needs_generated = pytest.mark.skipif(not (REPO / "generated" / "smallsat_mw" / "manifest.json").is_file(),
@@ -261,7 +261,7 @@ def test_summary_percentiles_agree_with_the_parquet_file(base):
 
 
 def studymod_percentiles():
-    from runtime.sweep.summary import PERCENTILES
+    from flexmex.runtime.sweep.summary import PERCENTILES
 
     return PERCENTILES
 
@@ -294,7 +294,7 @@ def test_worst_case_replays_alone(base, capsys, tmp_path):
 @needs_generated
 def test_rule_breaking_dispersion_gives_rejected_rows(capsys, tmp_path):
     """A large spread of I_xx (-160 % .. +120 % of nominal): the samples whose hub inertia is
-    not positive definite or breaks the triangle inequality (derive.rules) are rejected with
+    not positive definite or breaks the triangle inequality (flexmex.derive.rules) are rejected with
     the rule; the rest fly."""
     text = STUDY.split("[[dispersions]]")[0].replace("samples = 4", "samples = 6").replace("t_final = 4.0",
                                                                                            "t_final = 1.0")
@@ -412,8 +412,8 @@ def test_vectorized_series_helpers_equal_the_loops():
     """runs.series computes, per sample, the SVD-column continuity and the DCMs without a
     Python step per row (the per-sample cost of a sweep): the same numbers as the loops
     (continuity bit for bit, including zero and NaN rows; DCMs to rounding)."""
-    from runtime import laws_ref as lr
-    from runtime import runs
+    from flexmex.runtime import laws_ref as lr
+    from flexmex.runtime import runs
 
     def loop(U):
         U = U.copy()

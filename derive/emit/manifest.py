@@ -49,11 +49,10 @@ C_FUNCTIONS = (
 
 
 def generator_version() -> str:
-    """flexmex's version, from its one source ``derive.__version__`` (pyproject.toml reads
+    """flexmex's version, from its one source ``flexmex.derive.__version__`` (pyproject.toml reads
     it too): the manifest's generator.version and, as "flexmex <version>", every banner."""
-    import derive
-
-    return str(derive.__version__)
+    import flexmex.derive
+    return str(flexmex.derive.__version__)
 
 
 def dependency_versions() -> dict[str, str]:
@@ -117,8 +116,8 @@ def appendage_features(a) -> dict:
     """The issue-10 structure of an appendage (nothing for the seed's uniform one-plane beam):
     modes per plane (the states nu_k_1.. are the u-plane's, then the n-plane's), the section
     boundaries as fractions of l (structure), whether it carries a tip body; and what a mode
-    shape needs (runtime.linear's plot): the ``basis`` -- ``clamped_free_uniform``, the uniform
-    clamped-free eigenfunctions phi_k(x/l) of derive.modes (seed eq. 326) over the whole length,
+    shape needs (flexmex.runtime.linear's plot): the ``basis`` -- ``clamped_free_uniform``, the uniform
+    clamped-free eigenfunctions phi_k(x/l) of flexmex.derive.modes (seed eq. 326) over the whole length,
     in every plane and section -- and the ``planes``, each with its coordinates by manifest name
     and the basis function number k of each (deflection along the plane's direction
     w(xi) = sum_k phi_k(xi) nu_k; u = n x r0 / l, then n)."""
@@ -161,7 +160,7 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
         row["states"] = [str(s) for s in a.nu]             # modal amplitudes (configuration)
         row["momenta"] = [str(s) for s in a.h_nu]          # their conjugate momentum states
         row["velocities"] = [str(s) for s in a.mu]         # modal rates (velocity vector vbar)
-    # initial conditions of the spacecraft file (read by runtime.model.initial_state)
+    # initial conditions of the spacecraft file (read by flexmex.runtime.model.initial_state)
     initial = {"devices": [{"index": j, "name": d.name, "kind": d.kind, "delta0": float(d.delta0),
                             "omega_swr": float(d.omega_swr)} for j, d in enumerate(sc.devices, 1)],
                "units": {"delta0": "rad", "omega_swr": "rad/s"}}
@@ -229,12 +228,12 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
             "file": f"{name}.casadi",
             "format": "casadi.StringSerializer encoding of one list of Functions "
                       "(= casadi.FileSerializer; read with casadi.FileDeserializer(path).unpack() "
-                      "or derive.emit.casadi.load); rhs_jac_x, rhs_jac_u: CasADi AD of rhs; "
+                      "or flexmex.derive.emit.casadi.load); rhs_jac_x, rhs_jac_u: CasADi AD of rhs; "
                       "functions with stored=false are rebuilt by AD from rhs on load",
             "functions": fns,
         }
     if files is not None:
-        # what derive.integrity (the runtime's loader, 'generate --check') verifies
+        # what flexmex.derive.integrity (the runtime's loader, 'generate --check') verifies
         man["files"] = {k: integrity.file_record(v) for k, v in sorted(files.items())}
     return man
 

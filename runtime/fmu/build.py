@@ -2,7 +2,7 @@
 
 ``build_fmu(name_or_dir, out, kind)``: the generated model (verified against its manifest, as
 every command that loads it does), its state at rest, the structural sparsity of its
-Jacobians (:mod:`runtime.fmu.sparsity`), modelDescription.xml (:mod:`runtime.fmu.modeldesc`),
+Jacobians (:mod:`flexmex.runtime.fmu.sparsity`), modelDescription.xml (:mod:`flexmex.runtime.fmu.modeldesc`),
 the model-specific C (templates/fmu_model.c.j2) behind the generic FMI layer
 (runtime/csrc/fmi2/), compiled for this platform with the FMI 2.0 headers of the installed
 FMPy package (never copied into the repository), the sources (with buildDescription.xml) in
@@ -111,7 +111,7 @@ def rules_table(lm) -> list[dict]:
         add("HUB_INERTIA", [pi(n) for n in inertia], fxmodel.HUB_INERTIA)
         if has("m") and all(has(f"c_{a}") for a in "xyz"):
             add("MASS_CENTRE", [pi("m")] + vec("c") + [pi(n) for n in inertia], fxmodel.HUB_FIRST_MOMENT)
-    from derive import rules
+    from flexmex.derive import rules
 
     for d in lm.devices:
         j = d.index
@@ -292,7 +292,7 @@ def build_fmu(name_or_dir, out=None, kind: str = "both") -> Path:
         jvp_source = ("STOPGAP: CasADi forward AD (jtimes) of the stored functions, C by casadi.CodeGenerator "
                       f"({name}_fmu_jvp.c)")
     layout = modeldesc.Layout(lm.nx, lm.nu, lm.np, lm.ny, lm.nv)
-    from derive import rules
+    from flexmex.derive import rules
 
     gen_tool = f"flexmex {man.get('generator', {}).get('version', '')}".strip()
     ctx = {

@@ -11,7 +11,7 @@ rest of the spacecraft file, seed eq. 209: pbar = p0 at zero velocities), their 
 outputs), ``v.<name>`` (the velocities vbar, solving Phi vbar = pbar - p0, seed eq. 209), ``T``
 and ``V`` (kinetic and strain energy), and the Co-Simulation solver settings ``fmu_solver``,
 ``fmu_step``, ``fmu_rtol``, ``fmu_atol``.  ``<ModelStructure>`` lists the dependencies from the
-structural sparsity of the model's Jacobians (:mod:`runtime.fmu.sparsity`).  Every string goes
+structural sparsity of the model's Jacobians (:mod:`flexmex.runtime.fmu.sparsity`).  Every string goes
 through xml.etree, so it is escaped.
 """
 from __future__ import annotations

@@ -39,7 +39,7 @@ def dependencies(fns: dict) -> dict:
 
 def use_c_patterns(deps: dict, pat: dict) -> None:
     """Replace the CasADi patterns of d xdot/d(x, u) and d y/dx by the C API's Jacobian patterns
-    (``runtime.fmu.build.c_patterns``): the ones the FMU's derivatives are computed from."""
+    (``flexmex.runtime.fmu.build.c_patterns``): the ones the FMU's derivatives are computed from."""
     ny = len(pat["JY"])
     deps["outputs"] = [list(r) for r in pat["JY"]] + deps["outputs"][ny:]
     deps["derivatives"] = [(list(a), list(b)) for a, b in zip(pat["JX"], pat["JU"])]

@@ -108,9 +108,9 @@ def _load_functions(path: Path) -> dict:
 
 def open_model(name_or_dir) -> Generated:
     """A spacecraft name (generated/<name>), a generated directory or a spacecraft file whose
-    generated directory is current (runtime.model.find), verified against its manifest.  (The
+    generated directory is current (flexmex.runtime.model.find), verified against its manifest.  (The
     runtime never derives: a file without current generated code is refused with the
-    'flexmex generate' hint; tests build a Generated from derive.emit directly.)"""
+    'flexmex generate' hint; tests build a Generated from flexmex.derive.emit directly.)"""
     from ..model import find, verify
 
     d = find(name_or_dir)

@@ -1,7 +1,7 @@
 """``flexmex linearize`` and ``flexmex modes`` (runtime/cli.py parses, this runs).
 
-Every argument is checked before any work: the spacecraft (runtime.model.find), the --at file
-(runtime.linear.equilibrium), the --out file's suffix and directory; a bad one is a UsageError
+Every argument is checked before any work: the spacecraft (flexmex.runtime.model.find), the --at file
+(flexmex.runtime.linear.equilibrium), the --out file's suffix and directory; a bad one is a UsageError
 (one line, exit 2) and nothing is written.
 """
 from __future__ import annotations

@@ -4,7 +4,7 @@ clamped-hub (cantilever) frequencies of each appendage.
 The gyroscopic system.  With spinning rotors (a CMG's h_swr, a wheel's omega_swr) the linear
 equations about rest have gyroscopic (skew) coupling, so there is no real symmetric M, K
 eigenproblem: the frequencies are taken from the eigenvalues of the first-order matrix A_r of
-the reduced model (runtime.linear.linearization.reduce: the conserved inertial momenta and
+the reduced model (flexmex.runtime.linear.linearization.reduce: the conserved inertial momenta and
 |q|^2 removed).  The model has no damping and is conservative, so at a stable equilibrium the
 eigenvalues are imaginary pairs lambda = +-i omega (Re lambda at rounding level; reported as
 ``max_abs_real``); each pair is one mode with frequency |Im lambda| / 2 pi.  Eigenvalues with

@@ -131,12 +131,12 @@ def modes_table(res: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-BASES = ("clamped_free_uniform",)        # the bases whose shapes the plot knows (derive.modes.phi)
+BASES = ("clamped_free_uniform",)        # the bases whose shapes the plot knows (flexmex.derive.modes.phi)
 
 
 def _panels(apps: list[dict]) -> list[tuple[dict, dict]]:
     """(appendage, plane) per panel of the plot, from the manifest's ``basis`` and ``planes``
-    (runtime.linear.access): one panel per bending plane of every appendage whose basis the
+    (flexmex.runtime.linear.access): one panel per bending plane of every appendage whose basis the
     plot knows (the uniform clamped-free shapes phi_k(x/l) over the whole length, also for
     stepped sections)."""
     return [(a, pl) for a in apps if a["basis"] in BASES for pl in a["planes"]]
@@ -146,7 +146,7 @@ def plot_mode_shapes(path, gm, res: dict, nmodes: int = 6) -> Path | None:
     """Deflection along each appendage of the lowest ``nmodes`` modes, one panel per appendage
     and bending plane: w(xi) = sum_k phi_k(xi) dnu_k over the plane's coordinates (the
     manifest's ``planes``: the basis function number k of each), with the assumed-mode shapes
-    of derive.modes (the clamped-free shapes of seed eq. 326, the basis of the generated beams
+    of flexmex.derive.modes (the clamped-free shapes of seed eq. 326, the basis of the generated beams
     also for stepped sections, whose boundaries are drawn dotted).  Every mode is scaled so
     that its largest deflection over all appendages and planes is 1 and phased so that it is
     real there."""
@@ -155,7 +155,7 @@ def plot_mode_shapes(path, gm, res: dict, nmodes: int = 6) -> Path | None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from derive.modes import phi
+    from flexmex.derive.modes import phi
 
     panels = _panels(gm.appendages())
     if not panels or not res["modes"]:

@@ -2,7 +2,7 @@
 
 :func:`run` checks the study against the model (bad input: one line, exit 2, nothing
 written), opens the results store (resuming what is there), and runs the missing samples in
-batches as Dask tasks (:func:`runtime.sweep.worker.run_batch`): by default on an embedded
+batches as Dask tasks (:func:`flexmex.runtime.sweep.worker.run_batch`): by default on an embedded
 ``LocalCluster`` (one worker process per core, one thread each: the C driver holds the GIL-free
 part only briefly, processes scale); ``scheduler="tcp://host:8786"`` uses an existing cluster
 (``dask scheduler`` / ``dask worker`` on any machines that can import flexmex and find the

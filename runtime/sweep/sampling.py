@@ -11,7 +11,7 @@ bounds); a value is ``nominal + offset`` or, ``relative``, ``nominal * (1 + offs
 ``multivariate_normal`` offsets share a covariance (Cholesky-free: eigen-decomposition, so a
 semi-definite covariance works).  ``hub_inertia_rotation``: J -> R J R^T with R = exp([theta]x)
 (Rodrigues), theta ~ N(0, sigma_deg) per axis -- the eigenvalues of J (the principal moments,
-hence positive definiteness and the triangle inequality of derive.rules) are unchanged, only
+hence positive definiteness and the triangle inequality of flexmex.derive.rules) are unchanged, only
 the principal axes tilt.  ``device_axes_rotation``: the spin and gimbal axes of one device
 turned by the same R, so they stay unit and orthogonal (a misalignment).
 """

@@ -126,7 +126,7 @@ class Dispersion:
 class Study:
     path: str                         # the file as given
     spacecraft: str                   # as written in the file
-    spacecraft_ref: str               # what runtime.model.load takes (a path resolved against the file)
+    spacecraft_ref: str               # what flexmex.runtime.model.load takes (a path resolved against the file)
     law: str
     samples: int
     seed: int

@@ -5,13 +5,13 @@ content-hash cache of runtime/model.py under ``$FLEXMEX_CACHE``) the study's mod
 first batch and keeps it; every sample then
 
 1. draws its values (runtime/sweep/sampling.py: a function of (seed, replicate) only);
-2. is checked as ``flexmex simulate`` checks a run (:func:`runtime.runs.plan_run`: the
-   parameter rules of derive.rules through ``LoadedModel.set_params``, the law's parameter
+2. is checked as ``flexmex simulate`` checks a run (:func:`flexmex.runtime.runs.plan_run`: the
+   parameter rules of flexmex.derive.rules through ``LoadedModel.set_params``, the law's parameter
    names and values, the initial conditions, the integration keys) -- a break is a row with
    status ``rejected`` and the rule as its message;
-3. flies in ONE call into the C driver (:func:`runtime.sim.simulate`: no Python per step);
+3. flies in ONE call into the C driver (:func:`flexmex.runtime.sim.simulate`: no Python per step);
    a law or integration failure is a row ``failed`` with the message ``simulate`` prints;
-4. gets every metric ``simulate`` reports (:func:`runtime.runs.metrics`), flattened to
+4. gets every metric ``simulate`` reports (:func:`flexmex.runtime.runs.metrics`), flattened to
    columns (:func:`flatten_metrics`).
 
 A sample never raises: one bad sample is one row, the campaign goes on.
