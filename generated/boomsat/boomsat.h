@@ -49,8 +49,10 @@
  *   2  Phi (the momentum map, pbar = Phi vbar + p0) is not positive definite at this
  *      state and these parameters: a pivot <= 0 or non-finite in its structured
  *      Cholesky (LDL^T) factorization (the outputs are not written)
- *   3  non-finite result (boomsat_phi only): x and p are finite but an entry of Phi
- *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); Phi is not written
+ *   3  non-finite result (boomsat_phi, boomsat_momenta, boomsat_initial_state): x and p are finite but an entry of Phi
+ *      would be NaN or +-Inf (an overflow, e.g. from a huge parameter); nothing is written
+ *   4  (BOOMSAT_ERR_ABI, the _prepared functions) pd does not carry this file's
+ *      BOOMSAT_ABI_HASH: it was written by another model or another version (nothing is written)
  * boomsat_phi does not factor Phi and returns 0, 1 or 3.  boomsat_prepare returns 1 or 2
  * when p is non-finite or a parameter-only pivot fails, and then fills pd so that the
  * prepared functions return the same code.
@@ -69,15 +71,17 @@
  * boomsat_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   boomsat_prepare              3042
- *   boomsat_rhs_prepared         2244
+ *   boomsat_prepare              2898
+ *   boomsat_rhs_prepared         2247
  *   boomsat_velocities_prepared  1470
- *   boomsat_rhs                  4097  (from p: nothing hoisted)
- *   boomsat_phi                  1993
- *   boomsat_velocities           4512  (prepare + velocities_prepared)
- *   boomsat_energy               5917
- *   boomsat_power                4529
- *   boomsat_outputs              6565
+ *   boomsat_rhs                  4013  (from p: nothing hoisted)
+ *   boomsat_phi                  2099
+ *   boomsat_velocities           4368  (prepare + velocities_prepared)
+ *   boomsat_energy               5842
+ *   boomsat_power                4385
+ *   boomsat_outputs              6464
+ *   boomsat_rhs_jac_prepared     35475  (forward mode through the solve)
+ *   boomsat_outputs_jac          28524  (prepare + forward mode)
  */
 #ifndef BOOMSAT_H
 #define BOOMSAT_H
@@ -87,13 +91,228 @@
 #define BOOMSAT_NP 95       /* parameters p */
 #define BOOMSAT_NV 19       /* velocities vbar */
 #define BOOMSAT_NY 34       /* outputs y */
-#define BOOMSAT_NPD 532     /* prepared parameters pd (boomsat_prepare) */
-#define BOOMSAT_NWORK 551 /* doubles of scratch memory every function needs */
+#define BOOMSAT_NPD 534     /* prepared parameters pd (boomsat_prepare), the ABI hash in the last two */
+#define BOOMSAT_NWORK 589 /* doubles of scratch memory every function needs */
+#define BOOMSAT_NWORK_JAC BOOMSAT_NWORK   /* ... the Jacobian functions included */
 
 #define BOOMSAT_OK 0
 #define BOOMSAT_ERR_NONFINITE 1
 #define BOOMSAT_ERR_NOT_PD 2
 #define BOOMSAT_ERR_NONFINITE_RESULT 3
+/* pd was not written by this file's boomsat_prepare (the _prepared functions) */
+#define BOOMSAT_ERR_ABI 4
+
+/* the flexmex that generated this file, and the hash of the layout of x, u, p, pd and work
+ * (names, order, sizes, what boomsat_prepare writes where): it changes when a layout
+ * changes, not when only numbers do; boomsat_prepare writes it into pd (as two 32-bit
+ * halves, pd[BOOMSAT_NPD-2] = HI, pd[BOOMSAT_NPD-1] = LO) and every _prepared function checks it */
+#define BOOMSAT_FLEXMEX_VERSION "0.1.0"
+#define BOOMSAT_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
+#define BOOMSAT_ABI_HASH 0xFF31AEADF62885D1ULL
+#define BOOMSAT_ABI_HASH_HI 4281446061UL
+#define BOOMSAT_ABI_HASH_LO 4129850833UL
+
+/* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
+ * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
+ * entry the equations can make nonzero, none they cannot) */
+#define BOOMSAT_JX_NNZ 1164   /* d xdot / d x: NX x NX */
+#define BOOMSAT_JU_NNZ 9   /* d xdot / d u: NX x NU */
+#define BOOMSAT_JY_NNZ 678   /* d y / d x: NY x NX */
+
+/* Index macros: x[BOOMSAT_X_Q_0], u[BOOMSAT_U_G_E_X], p[...], vbar[BOOMSAT_V_...], y[BOOMSAT_Y_...] */
+#define BOOMSAT_X_H_X 0
+#define BOOMSAT_X_H_Y 1
+#define BOOMSAT_X_H_Z 2
+#define BOOMSAT_X_P_X 3
+#define BOOMSAT_X_P_Y 4
+#define BOOMSAT_X_P_Z 5
+#define BOOMSAT_X_H_GA_1 6
+#define BOOMSAT_X_H_GA_2 7
+#define BOOMSAT_X_H_GA_3 8
+#define BOOMSAT_X_DELTA_1 9
+#define BOOMSAT_X_DELTA_2 10
+#define BOOMSAT_X_DELTA_3 11
+#define BOOMSAT_X_H_NU_1_1 12
+#define BOOMSAT_X_H_NU_1_2 13
+#define BOOMSAT_X_H_NU_1_3 14
+#define BOOMSAT_X_H_NU_1_4 15
+#define BOOMSAT_X_H_NU_2_1 16
+#define BOOMSAT_X_H_NU_2_2 17
+#define BOOMSAT_X_H_NU_2_3 18
+#define BOOMSAT_X_H_NU_2_4 19
+#define BOOMSAT_X_H_NU_3_1 20
+#define BOOMSAT_X_H_NU_3_2 21
+#define BOOMSAT_X_NU_1_1 22
+#define BOOMSAT_X_NU_1_2 23
+#define BOOMSAT_X_NU_1_3 24
+#define BOOMSAT_X_NU_1_4 25
+#define BOOMSAT_X_NU_2_1 26
+#define BOOMSAT_X_NU_2_2 27
+#define BOOMSAT_X_NU_2_3 28
+#define BOOMSAT_X_NU_2_4 29
+#define BOOMSAT_X_NU_3_1 30
+#define BOOMSAT_X_NU_3_2 31
+#define BOOMSAT_X_Q_0 32
+#define BOOMSAT_X_Q_1 33
+#define BOOMSAT_X_Q_2 34
+#define BOOMSAT_X_Q_3 35
+#define BOOMSAT_U_G_E_X 0
+#define BOOMSAT_U_G_E_Y 1
+#define BOOMSAT_U_G_E_Z 2
+#define BOOMSAT_U_F_E_X 3
+#define BOOMSAT_U_F_E_Y 4
+#define BOOMSAT_U_F_E_Z 5
+#define BOOMSAT_U_G_G_1 6
+#define BOOMSAT_U_G_G_2 7
+#define BOOMSAT_U_G_G_3 8
+#define BOOMSAT_P_M 0
+#define BOOMSAT_P_C_X 1
+#define BOOMSAT_P_C_Y 2
+#define BOOMSAT_P_C_Z 3
+#define BOOMSAT_P_I_XX 4
+#define BOOMSAT_P_I_XY 5
+#define BOOMSAT_P_I_XZ 6
+#define BOOMSAT_P_I_YY 7
+#define BOOMSAT_P_I_YZ 8
+#define BOOMSAT_P_I_ZZ 9
+#define BOOMSAT_P_A_S0_1_X 10
+#define BOOMSAT_P_A_S0_1_Y 11
+#define BOOMSAT_P_A_S0_1_Z 12
+#define BOOMSAT_P_A_G_1_X 13
+#define BOOMSAT_P_A_G_1_Y 14
+#define BOOMSAT_P_A_G_1_Z 15
+#define BOOMSAT_P_I_SW_1 16
+#define BOOMSAT_P_I_TW_1 17
+#define BOOMSAT_P_I_SG_1 18
+#define BOOMSAT_P_I_GG_1 19
+#define BOOMSAT_P_I_TG_1 20
+#define BOOMSAT_P_OMEGA_SWR_1 21
+#define BOOMSAT_P_A_S0_2_X 22
+#define BOOMSAT_P_A_S0_2_Y 23
+#define BOOMSAT_P_A_S0_2_Z 24
+#define BOOMSAT_P_A_G_2_X 25
+#define BOOMSAT_P_A_G_2_Y 26
+#define BOOMSAT_P_A_G_2_Z 27
+#define BOOMSAT_P_I_SW_2 28
+#define BOOMSAT_P_I_TW_2 29
+#define BOOMSAT_P_I_SG_2 30
+#define BOOMSAT_P_I_GG_2 31
+#define BOOMSAT_P_I_TG_2 32
+#define BOOMSAT_P_OMEGA_SWR_2 33
+#define BOOMSAT_P_A_S0_3_X 34
+#define BOOMSAT_P_A_S0_3_Y 35
+#define BOOMSAT_P_A_S0_3_Z 36
+#define BOOMSAT_P_A_G_3_X 37
+#define BOOMSAT_P_A_G_3_Y 38
+#define BOOMSAT_P_A_G_3_Z 39
+#define BOOMSAT_P_I_SW_3 40
+#define BOOMSAT_P_I_TW_3 41
+#define BOOMSAT_P_I_SG_3 42
+#define BOOMSAT_P_I_GG_3 43
+#define BOOMSAT_P_I_TG_3 44
+#define BOOMSAT_P_OMEGA_SWR_3 45
+#define BOOMSAT_P_B_1_X 46
+#define BOOMSAT_P_B_1_Y 47
+#define BOOMSAT_P_B_1_Z 48
+#define BOOMSAT_P_R0_1_X 49
+#define BOOMSAT_P_R0_1_Y 50
+#define BOOMSAT_P_R0_1_Z 51
+#define BOOMSAT_P_N_1_X 52
+#define BOOMSAT_P_N_1_Y 53
+#define BOOMSAT_P_N_1_Z 54
+#define BOOMSAT_P_RHO_1 55
+#define BOOMSAT_P_L_1 56
+#define BOOMSAT_P_EI_1 57
+#define BOOMSAT_P_EI_N_1 58
+#define BOOMSAT_P_M_TIP_1 59
+#define BOOMSAT_P_J_TIP_1_XX 60
+#define BOOMSAT_P_J_TIP_1_XY 61
+#define BOOMSAT_P_J_TIP_1_XZ 62
+#define BOOMSAT_P_J_TIP_1_YY 63
+#define BOOMSAT_P_J_TIP_1_YZ 64
+#define BOOMSAT_P_J_TIP_1_ZZ 65
+#define BOOMSAT_P_B_2_X 66
+#define BOOMSAT_P_B_2_Y 67
+#define BOOMSAT_P_B_2_Z 68
+#define BOOMSAT_P_R0_2_X 69
+#define BOOMSAT_P_R0_2_Y 70
+#define BOOMSAT_P_R0_2_Z 71
+#define BOOMSAT_P_N_2_X 72
+#define BOOMSAT_P_N_2_Y 73
+#define BOOMSAT_P_N_2_Z 74
+#define BOOMSAT_P_RHO_2 75
+#define BOOMSAT_P_L_2 76
+#define BOOMSAT_P_EI_2 77
+#define BOOMSAT_P_EI_N_2 78
+#define BOOMSAT_P_B_3_X 79
+#define BOOMSAT_P_B_3_Y 80
+#define BOOMSAT_P_B_3_Z 81
+#define BOOMSAT_P_R0_3_X 82
+#define BOOMSAT_P_R0_3_Y 83
+#define BOOMSAT_P_R0_3_Z 84
+#define BOOMSAT_P_N_3_X 85
+#define BOOMSAT_P_N_3_Y 86
+#define BOOMSAT_P_N_3_Z 87
+#define BOOMSAT_P_L_3 88
+#define BOOMSAT_P_RHO_3_1 89
+#define BOOMSAT_P_EI_3_1 90
+#define BOOMSAT_P_RHO_3_2 91
+#define BOOMSAT_P_EI_3_2 92
+#define BOOMSAT_P_RHO_3_3 93
+#define BOOMSAT_P_EI_3_3 94
+#define BOOMSAT_V_OMEGA_X 0
+#define BOOMSAT_V_OMEGA_Y 1
+#define BOOMSAT_V_OMEGA_Z 2
+#define BOOMSAT_V_V_X 3
+#define BOOMSAT_V_V_Y 4
+#define BOOMSAT_V_V_Z 5
+#define BOOMSAT_V_DELTA_DOT_1 6
+#define BOOMSAT_V_DELTA_DOT_2 7
+#define BOOMSAT_V_DELTA_DOT_3 8
+#define BOOMSAT_V_MU_1_1 9
+#define BOOMSAT_V_MU_1_2 10
+#define BOOMSAT_V_MU_1_3 11
+#define BOOMSAT_V_MU_1_4 12
+#define BOOMSAT_V_MU_2_1 13
+#define BOOMSAT_V_MU_2_2 14
+#define BOOMSAT_V_MU_2_3 15
+#define BOOMSAT_V_MU_2_4 16
+#define BOOMSAT_V_MU_3_1 17
+#define BOOMSAT_V_MU_3_2 18
+#define BOOMSAT_Y_OMEGA_X 0
+#define BOOMSAT_Y_OMEGA_Y 1
+#define BOOMSAT_Y_OMEGA_Z 2
+#define BOOMSAT_Y_DELTA_DOT_1 3
+#define BOOMSAT_Y_DELTA_DOT_2 4
+#define BOOMSAT_Y_DELTA_DOT_3 5
+#define BOOMSAT_Y_MU_1_1 6
+#define BOOMSAT_Y_MU_1_2 7
+#define BOOMSAT_Y_MU_1_3 8
+#define BOOMSAT_Y_MU_1_4 9
+#define BOOMSAT_Y_MU_2_1 10
+#define BOOMSAT_Y_MU_2_2 11
+#define BOOMSAT_Y_MU_2_3 12
+#define BOOMSAT_Y_MU_2_4 13
+#define BOOMSAT_Y_MU_3_1 14
+#define BOOMSAT_Y_MU_3_2 15
+#define BOOMSAT_Y_H_C_X 16
+#define BOOMSAT_Y_H_C_Y 17
+#define BOOMSAT_Y_H_C_Z 18
+#define BOOMSAT_Y_J_XX 19
+#define BOOMSAT_Y_J_XY 20
+#define BOOMSAT_Y_J_XZ 21
+#define BOOMSAT_Y_J_YY 22
+#define BOOMSAT_Y_J_YZ 23
+#define BOOMSAT_Y_J_ZZ 24
+#define BOOMSAT_Y_V_APP_1 25
+#define BOOMSAT_Y_V_APP_2 26
+#define BOOMSAT_Y_V_APP_3 27
+#define BOOMSAT_Y_W_TIP_1 28
+#define BOOMSAT_Y_W_TIP_2 29
+#define BOOMSAT_Y_W_TIP_3 30
+#define BOOMSAT_Y_W_TIP_N_1 31
+#define BOOMSAT_Y_W_TIP_N_2 32
+#define BOOMSAT_Y_E 33
 
 #ifdef __cplusplus
 extern "C" {
@@ -119,6 +338,38 @@ int boomsat_power(const double *x, const double *u, const double *p, double *P, 
 int boomsat_outputs(const double *x, const double *p, double *y, double *work);
 /* p = the parameters of the spacecraft file */
 void boomsat_default_params(double *p);
+
+/* pbar = Phi(x) vbar + p0(x) (seed eq. 186): the generalized momenta, BOOMSAT_NV doubles ordered
+ * like vbar, at the configuration of x (its momentum entries are not read); 0, 1 or 3 */
+int boomsat_momenta(const double *x, const double *vbar, const double *p, double *pbar, double *work);
+/* p0(x) = dT/dvbar at vbar = 0 (the CMG rotors' momenta), BOOMSAT_NV doubles; 0 or 1 */
+int boomsat_p0(const double *x, const double *p, double *p0, double *work);
+/* x = x_config with its momentum entries set from the velocities: pbar = Phi vbar + p0 at the
+ * configuration (q, delta, nu) of x_config, whose momentum entries are ignored; 0, 1 or 3 */
+int boomsat_initial_state(const double *x_config, const double *vbar, const double *p, double *x, double *work);
+/* Jx = d xdot/d x (BOOMSAT_JX_NNZ values), Ju = d xdot/d u (BOOMSAT_JU_NNZ), CCS; codes as boomsat_rhs */
+int boomsat_rhs_jac(const double *x, const double *u, const double *p, double *Jx, double *Ju, double *work);
+/* the same from pd = boomsat_prepare(p) (bit-identical to boomsat_rhs_jac); codes as boomsat_rhs_prepared */
+int boomsat_rhs_jac_prepared(const double *x, const double *u, const double *pd, double *Jx, double *Ju, double *work);
+/* Jy = d y/d x (BOOMSAT_JY_NNZ values), CCS; codes as boomsat_outputs */
+int boomsat_outputs_jac(const double *x, const double *p, double *Jy, double *work);
+
+/* the CCS patterns of the Jacobians (row indices ascending within each column), in boomsat_jac.c */
+extern const int boomsat_jx_colptr[BOOMSAT_NX + 1];
+extern const int boomsat_jx_rowind[BOOMSAT_JX_NNZ > 0 ? BOOMSAT_JX_NNZ : 1];
+extern const int boomsat_ju_colptr[BOOMSAT_NU + 1];
+extern const int boomsat_ju_rowind[BOOMSAT_JU_NNZ > 0 ? BOOMSAT_JU_NNZ : 1];
+extern const int boomsat_jy_colptr[BOOMSAT_NX + 1];
+extern const int boomsat_jy_rowind[BOOMSAT_JY_NNZ > 0 ? BOOMSAT_JY_NNZ : 1];
+/* the state holding the momentum conjugate to velocity k: x[BOOMSAT_MOMENTUM_STATE[k]] = pbar[k] */
+extern const int boomsat_momentum_state[BOOMSAT_NV];
+#define BOOMSAT_JX_COLPTR boomsat_jx_colptr
+#define BOOMSAT_JX_ROWIND boomsat_jx_rowind
+#define BOOMSAT_JU_COLPTR boomsat_ju_colptr
+#define BOOMSAT_JU_ROWIND boomsat_ju_rowind
+#define BOOMSAT_JY_COLPTR boomsat_jy_colptr
+#define BOOMSAT_JY_ROWIND boomsat_jy_rowind
+#define BOOMSAT_MOMENTUM_STATE boomsat_momentum_state
 
 extern const char *const boomsat_state_names[BOOMSAT_NX];
 extern const char *const boomsat_input_names[BOOMSAT_NU];

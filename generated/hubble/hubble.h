@@ -75,17 +75,17 @@
  * hubble_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   hubble_prepare              3884
- *   hubble_rhs_prepared         2024
+ *   hubble_prepare              3766
+ *   hubble_rhs_prepared         2012
  *   hubble_velocities_prepared  1151
- *   hubble_rhs                  4687  (from p: nothing hoisted)
- *   hubble_phi                  2556
- *   hubble_velocities           5035  (prepare + velocities_prepared)
- *   hubble_energy               6719
- *   hubble_power                5054
- *   hubble_outputs              7715
- *   hubble_rhs_jac_prepared     34191  (forward mode through the solve)
- *   hubble_outputs_jac          40043  (prepare + forward mode)
+ *   hubble_rhs                  4581  (from p: nothing hoisted)
+ *   hubble_phi                  2623
+ *   hubble_velocities           4917  (prepare + velocities_prepared)
+ *   hubble_energy               6667
+ *   hubble_power                4936
+ *   hubble_outputs              7622
+ *   hubble_rhs_jac_prepared     34077  (forward mode through the solve)
+ *   hubble_outputs_jac          40304  (prepare + forward mode)
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H
@@ -112,9 +112,9 @@
  * halves, pd[HUBBLE_NPD-2] = HI, pd[HUBBLE_NPD-1] = LO) and every _prepared function checks it */
 #define HUBBLE_FLEXMEX_VERSION "0.1.0"
 #define HUBBLE_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define HUBBLE_ABI_HASH 0xC4490F467250C75EULL
-#define HUBBLE_ABI_HASH_HI 3293122374UL
-#define HUBBLE_ABI_HASH_LO 1917896542UL
+#define HUBBLE_ABI_HASH 0xE33752538BB18E70ULL
+#define HUBBLE_ABI_HASH_HI 3812053587UL
+#define HUBBLE_ABI_HASH_LO 2343669360UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

@@ -70,16 +70,16 @@
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
  *   pyramid4_prepare              285
- *   pyramid4_rhs_prepared         629
- *   pyramid4_velocities_prepared  464
- *   pyramid4_rhs                  970  (from p: nothing hoisted)
+ *   pyramid4_rhs_prepared         637
+ *   pyramid4_velocities_prepared  460
+ *   pyramid4_rhs                  980  (from p: nothing hoisted)
  *   pyramid4_phi                  507
- *   pyramid4_velocities           749  (prepare + velocities_prepared)
- *   pyramid4_energy               1072
- *   pyramid4_power                768
- *   pyramid4_outputs              1497
- *   pyramid4_rhs_jac_prepared     4763  (forward mode through the solve)
- *   pyramid4_outputs_jac          5864  (prepare + forward mode)
+ *   pyramid4_velocities           745  (prepare + velocities_prepared)
+ *   pyramid4_energy               1068
+ *   pyramid4_power                764
+ *   pyramid4_outputs              1494
+ *   pyramid4_rhs_jac_prepared     4807  (forward mode through the solve)
+ *   pyramid4_outputs_jac          5889  (prepare + forward mode)
  */
 #ifndef PYRAMID4_H
 #define PYRAMID4_H
@@ -106,9 +106,9 @@
  * halves, pd[PYRAMID4_NPD-2] = HI, pd[PYRAMID4_NPD-1] = LO) and every _prepared function checks it */
 #define PYRAMID4_FLEXMEX_VERSION "0.1.0"
 #define PYRAMID4_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define PYRAMID4_ABI_HASH 0x6D2CBE3FA45ECAC2ULL
-#define PYRAMID4_ABI_HASH_HI 1831648831UL
-#define PYRAMID4_ABI_HASH_LO 2757675714UL
+#define PYRAMID4_ABI_HASH 0x3FA0E759FD43F8C4ULL
+#define PYRAMID4_ABI_HASH_HI 1067509593UL
+#define PYRAMID4_ABI_HASH_LO 4249090244UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

@@ -71,17 +71,17 @@
  * smallsat_cmg_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_cmg_prepare              2010
- *   smallsat_cmg_rhs_prepared         1226
+ *   smallsat_cmg_prepare              1948
+ *   smallsat_cmg_rhs_prepared         1223
  *   smallsat_cmg_velocities_prepared  733
- *   smallsat_cmg_rhs                  2646  (from p: nothing hoisted)
- *   smallsat_cmg_phi                  1401
- *   smallsat_cmg_velocities           2743  (prepare + velocities_prepared)
- *   smallsat_cmg_energy               3680
- *   smallsat_cmg_power                2760
- *   smallsat_cmg_outputs              4284
- *   smallsat_cmg_rhs_jac_prepared     14580  (forward mode through the solve)
- *   smallsat_cmg_outputs_jac          17545  (prepare + forward mode)
+ *   smallsat_cmg_rhs                  2595  (from p: nothing hoisted)
+ *   smallsat_cmg_phi                  1433
+ *   smallsat_cmg_velocities           2681  (prepare + velocities_prepared)
+ *   smallsat_cmg_energy               3656
+ *   smallsat_cmg_power                2698
+ *   smallsat_cmg_outputs              4243
+ *   smallsat_cmg_rhs_jac_prepared     14535  (forward mode through the solve)
+ *   smallsat_cmg_outputs_jac          17522  (prepare + forward mode)
  */
 #ifndef SMALLSAT_CMG_H
 #define SMALLSAT_CMG_H
@@ -108,9 +108,9 @@
  * halves, pd[SMALLSAT_CMG_NPD-2] = HI, pd[SMALLSAT_CMG_NPD-1] = LO) and every _prepared function checks it */
 #define SMALLSAT_CMG_FLEXMEX_VERSION "0.1.0"
 #define SMALLSAT_CMG_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define SMALLSAT_CMG_ABI_HASH 0xC0F64B737E78D61AULL
-#define SMALLSAT_CMG_ABI_HASH_HI 3237366643UL
-#define SMALLSAT_CMG_ABI_HASH_LO 2121848346UL
+#define SMALLSAT_CMG_ABI_HASH 0xE36FB8F5E3C1E6CAULL
+#define SMALLSAT_CMG_ABI_HASH_HI 3815749877UL
+#define SMALLSAT_CMG_ABI_HASH_LO 3821135562UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

@@ -71,17 +71,17 @@
  * smallsat_mw_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_mw_prepare              2208
- *   smallsat_mw_rhs_prepared         929
+ *   smallsat_mw_prepare              2146
+ *   smallsat_mw_rhs_prepared         917
  *   smallsat_mw_velocities_prepared  535
- *   smallsat_mw_rhs                  2505  (from p: nothing hoisted)
- *   smallsat_mw_phi                  1386
- *   smallsat_mw_velocities           2743  (prepare + velocities_prepared)
- *   smallsat_mw_energy               3677
- *   smallsat_mw_power                2760
- *   smallsat_mw_outputs              4212
- *   smallsat_mw_rhs_jac_prepared     10410  (forward mode through the solve)
- *   smallsat_mw_outputs_jac          14875  (prepare + forward mode)
+ *   smallsat_mw_rhs                  2435  (from p: nothing hoisted)
+ *   smallsat_mw_phi                  1417
+ *   smallsat_mw_velocities           2681  (prepare + velocities_prepared)
+ *   smallsat_mw_energy               3648
+ *   smallsat_mw_power                2698
+ *   smallsat_mw_outputs              4163
+ *   smallsat_mw_rhs_jac_prepared     10329  (forward mode through the solve)
+ *   smallsat_mw_outputs_jac          14826  (prepare + forward mode)
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
@@ -108,9 +108,9 @@
  * halves, pd[SMALLSAT_MW_NPD-2] = HI, pd[SMALLSAT_MW_NPD-1] = LO) and every _prepared function checks it */
 #define SMALLSAT_MW_FLEXMEX_VERSION "0.1.0"
 #define SMALLSAT_MW_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define SMALLSAT_MW_ABI_HASH 0x820715CE9AA4C3FBULL
-#define SMALLSAT_MW_ABI_HASH_HI 2181502414UL
-#define SMALLSAT_MW_ABI_HASH_LO 2594489339UL
+#define SMALLSAT_MW_ABI_HASH 0x23A822EBE0BDCC06ULL
+#define SMALLSAT_MW_ABI_HASH_HI 598221547UL
+#define SMALLSAT_MW_ABI_HASH_LO 3770534918UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
