@@ -562,11 +562,15 @@ def test_hostile_description_and_path(tmp_path):
             # only the banner's source / description lines differ from the clean generation
             diff = [(a, b) for a, b in zip(text.splitlines(), clean[fname].decode().splitlines()) if a != b]
             assert len(text.splitlines()) == len(clean[fname].decode().splitlines())
-            assert all(a.startswith((" * source:", " * description:", " * sha256:")) for a, _ in diff), diff
+            # (and, in the pkg-config file, its one Description line, which holds no variable reference)
+            banner = ("Description: flexmex model ",) if fname.endswith(".pc") else \
+                (" * source:", " * description:", " * sha256:")
+            assert all(a.startswith(banner) for a, _ in diff), diff
             # the escaped text stays within one comment line: no comment delimiter inside it
             for a, _ in diff:
                 body = a.split(":", 1)[1]
                 assert "*/" not in body and "/*" not in body and "??" not in body
+                assert not fname.endswith(".pc") or "$" not in body
         _cc([GCC, *STRICT, "-c", "pyramid4.c", "-o", "pyramid4.o"], cwd=d)
 
 

@@ -105,7 +105,10 @@ def test_generate_and_simulate_a_users_spacecraft(installed):
     ref = (REPO / "generated" / "smallsat_mw" / "smallsat_mw.h").read_text()
     ref = ref.replace("smallsat_mw", "mysat").replace("SMALLSAT_MW", "MYSAT")
     mine = (gen / "mysat.h").read_text()
-    assert mine[mine.index("#define MYSAT_H"):] == ref[ref.index("#define MYSAT_H"):]
+    # (and but for the ABI hash, which names the model: a pd of smallsat_mw is refused by mysat)
+    def body(text):
+        return [ln for ln in text[text.index("#define MYSAT_H"):].splitlines() if "ABI_HASH" not in ln]
+    assert body(mine) == body(ref)
     _run(installed, "simulate", "mysat.toml", "--law", "lyapunov", "--quiet", "--out", "runs")
     summary = json.loads((work / "runs" / "mysat_lyapunov" / "summary.json").read_text())
     assert summary["spacecraft"] == "mysat"
