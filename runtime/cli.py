@@ -7,6 +7,7 @@
                      [--input NAME=VALUE ...] [--inputs FILE.csv [--hold | --linear]]
     flexmex simulate SPACECRAFT --list                 every law, --set key (units, defaults) and input
                      [--max-steps N] [--max-samples N] [--allow-large]
+    flexmex optimize SPACECRAFT --slew AXIS:DEG | --to q --time T | --time-max T [--minimize TERM:W,...] [...]
     flexmex reproduce [NAME ...] [--out DIR] [--list]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
 
@@ -19,6 +20,8 @@ running (``simulate``: the control law failed, the model's equations failed, the
 non-finite, the step budget ran out): the message names the law, the time and the cause (the
 singularity, for a CMG cluster), and the samples up to that time with the state reached are
 saved in the output directory (summary.json ``failure``, trajectory.npz ``t_fail``, ``x_fail``).
+``optimize``: 4 when the solver (IPOPT) did not converge, 5 when the optimum was not confirmed by its
+replay in the full model (outputs written, summary.json ``verified: false``).
 130 when interrupted (Ctrl-C).  Every error is one line ``flexmex: error: ...`` on stderr.
 
 Limits (checked before any work starts; the message names the flag that lifts each):
@@ -137,6 +140,31 @@ def cmd_simulate(args) -> int:
                                  inputs=args.input or None, inputs_file=args.inputs, interp=args.interp or "hold",
                                  max_steps=args.max_steps, max_samples=args.max_samples, allow_large=args.allow_large)
     print(summary)
+    return 0
+
+
+def cmd_optimize(args) -> int:
+    """An optimal reorientation (runtime/optimize): solved, replayed in the full model, compared."""
+    from runtime.optimize import OptimizeFailed, optimize
+
+    try:
+        rec = optimize(args.spacecraft, slew=args.slew, to=args.to, time=args.time, time_max=args.time_max,
+                       minimize=args.minimize, intervals=args.intervals, degree=args.degree,
+                       gimbal_rate_max=args.gimbal_rate_max, gimbal_torque_max=args.gimbal_torque_max,
+                       wheel_speed_max=args.wheel_speed_max, wheel_torque_max=args.wheel_torque_max,
+                       sigma_min=args.sigma_min, hessian=args.hessian, max_iter=args.max_iter, out=args.out,
+                       seed_k0=args.seed_k0, replay_dt=args.replay_dt, compare=not args.no_compare)
+    except OptimizeFailed as e:
+        print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
+        return e.code
+    if not args.quiet:
+        rp = rec["replay"]
+        print(f"{rec['spacecraft']}: {rec['maneuver']} in {rec['T_s']:.6g} s: IPOPT {rec['solver']['status']} "
+              f"({rec['solver']['iterations']} iterations, {rec['solver']['wall_s']:.1f} s); verified by the replay "
+              f"(final error {rp['final_attitude_error_deg']:.3g} deg); wrote {rec['out']}")
+        from runtime.optimize.report import table
+
+        print(table(rec["comparison"]), end="")
     return 0
 
 
@@ -262,6 +290,36 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"the most samples a run stores (default {DEFAULT_MAX_SAMPLES})")
     p.add_argument("--allow-large", action="store_true", help=ALLOW_LARGE_HELP)
     p.set_defaults(func=cmd_simulate, interp=None)
+
+    p = sub.add_parser("optimize", help="an optimal reorientation, verified by replay in the full model",
+                       description="Solve an optimal rest-to-rest reorientation (CasADi Opti + IPOPT, direct "
+                                   "collocation on the generated model), replay it in the full model (C runtime) and "
+                                   "compare it with the seed's laws. Exit 0 verified, 2 bad input, 4 solver failed, "
+                                   "5 not verified by the replay.")
+    p.add_argument("spacecraft")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--slew", metavar="AXIS:DEG", help="rotation from q = (1,0,0,0) about a body axis (x, y, z, -z, or ax,ay,az)")
+    g.add_argument("--to", metavar="q0,q1,q2,q3", help="the final attitude quaternion (scalar first)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--time", type=float, metavar="T", help="the maneuver time, s (fixed)")
+    g.add_argument("--time-max", type=float, metavar="T", help="free final time up to T s (with --minimize time)")
+    p.add_argument("--minimize", default=None, metavar="TERM:W,...",
+                   help="objective: strain, residual, effort, time with weights (default residual:1,effort:0.01)")
+    p.add_argument("--intervals", type=int, default=40, help="collocation intervals (default 40)")
+    p.add_argument("--degree", type=int, default=3, help="collocation degree (Legendre points, default 3)")
+    p.add_argument("--gimbal-rate-max", type=float, default=None, metavar="RAD_S")
+    p.add_argument("--gimbal-torque-max", type=float, default=None, metavar="NM")
+    p.add_argument("--wheel-speed-max", type=float, default=None, metavar="RAD_S")
+    p.add_argument("--wheel-torque-max", type=float, default=None, metavar="NM")
+    p.add_argument("--sigma-min", type=float, default=None, help="lower bound on sigma33 (seed eq. 280), CMGs")
+    p.add_argument("--hessian", default="limited-memory", choices=("limited-memory", "exact"))
+    p.add_argument("--max-iter", type=_positive_int, default=500)
+    p.add_argument("--seed-k0", type=float, default=None, help="Lyapunov gain k0 of the warm start and comparison")
+    p.add_argument("--replay-dt", type=float, default=0.01, help="the replay's RK4 step bound, s (default 0.01)")
+    p.add_argument("--no-compare", action="store_true", help="do not fly the seed's laws for the comparison")
+    p.add_argument("--out", default="reports/optimize")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=cmd_optimize)
 
     p = sub.add_parser("reproduce", help="reproduce the seed's examples")
     p.add_argument("names", nargs="*")

@@ -1,0 +1,135 @@
+"""Optimal reorientations on the generated model (``flexmex optimize``, issue 11).
+
+Modules: :mod:`.problem` (maneuver, reduced model with the gimbal dynamics eliminated exactly,
+scaling), :mod:`.transcription` (direct collocation), :mod:`.objectives` (terms and
+constraints), :mod:`.solve` (CasADi Opti + IPOPT, Lyapunov warm start), :mod:`.replay` (the
+full model in the C runtime), :mod:`.report` (comparison with the seed's laws, outputs).
+
+Exit codes of ``flexmex optimize``: 0 solved and verified by the replay; 2 bad input; 4 the
+solver failed (IPOPT did not converge; nothing but the message); 5 solved but the replay in
+the full model did not confirm it (outputs written, summary.json ``verified: false``).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UsageError
+
+EXIT_SOLVER_FAILED = 4
+EXIT_NOT_VERIFIED = 5
+
+
+class OptimizeFailed(Exception):
+    """The optimization did not give a verified optimum; ``.code`` is the exit status."""
+
+    def __init__(self, msg: str, code: int, out=None):
+        super().__init__(msg)
+        self.code = code
+        self.out = out
+
+
+def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=None, intervals=40, degree=3,
+             gimbal_rate_max=None, gimbal_torque_max=None, wheel_speed_max=None, wheel_torque_max=None,
+             sigma_min=None, hessian="limited-memory", max_iter=500, out="reports/optimize", seed_k0=None,
+             replay_dt=0.01, compare=True, progress=None) -> dict:
+    """Solve, replay, compare and write ``out/<spacecraft>_optimize/``; returns the summary.
+    Raises UsageError (bad input), OptimizeFailed (code 4: solver; 5: replay not verified)."""
+    from ..fileio import claim_output_dir, output_dir_problem
+    from ..model import load
+    from ..runs import check_model_size
+    from . import objectives as obj
+    from . import problem as pb
+    from . import replay as rp
+    from . import report
+    from .solve import SolverFailed, solve
+
+    if (slew is None) == (to is None):
+        raise UsageError("optimize: give exactly one of --slew AXIS:DEG or --to q0,q1,q2,q3")
+    if (time is None) == (time_max is None):
+        raise UsageError("optimize: give exactly one of --time T (fixed) or --time-max T (free final time)")
+    T = float(time if time is not None else time_max)
+    if not (math.isfinite(T) and T > 0):
+        raise UsageError(f"optimize: --time {T:g}: the maneuver time must be a positive number of seconds")
+    if not (isinstance(intervals, int) and 2 <= intervals <= 2000):
+        raise UsageError(f"optimize: --intervals {intervals}: must be an integer in 2..2000")
+    if degree not in (1, 2, 3, 4, 5):
+        raise UsageError(f"optimize: --degree {degree}: must be 1..5")
+    if hessian not in ("exact", "limited-memory"):
+        raise UsageError(f"optimize: --hessian {hessian!r}: one of exact, limited-memory")
+    for nm, v in (("--gimbal-rate-max", gimbal_rate_max), ("--gimbal-torque-max", gimbal_torque_max),
+                  ("--wheel-speed-max", wheel_speed_max), ("--wheel-torque-max", wheel_torque_max),
+                  ("--sigma-min", sigma_min), ("--replay-dt", replay_dt)):
+        if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
+            raise UsageError(f"optimize: {nm} {v}: must be a positive number")
+    weights = obj.parse_objective(minimize)
+    if "time" in weights and time_max is None:
+        raise UsageError("optimize: --minimize time needs a free final time: give --time-max T instead of --time")
+    if slew is not None:
+        axis, deg = pb.parse_slew(slew)
+        qf = pb.axis_angle_quat(axis, deg)
+        label = f"slew {deg:g} deg about {np.round(axis, 4).tolist()}"
+    else:
+        qf = pb.parse_quat(to)
+        label = f"to q = {np.round(qf, 6).tolist()}"
+    model = load(spacecraft)
+    check_model_size(model)
+    if sigma_min is not None and not (model.devices and all(d.kind == "cmg" for d in model.devices)):
+        raise UsageError(f"optimize: --sigma-min: {model.name} has no CMG cluster (eq. 280 bounds CMG gimbal angles)")
+    if gimbal_rate_max is not None and not model.gimballed:
+        raise UsageError(f"optimize: --gimbal-rate-max: {model.name} has no gimballed devices")
+    if (wheel_speed_max is not None or wheel_torque_max is not None) and not model.free_spin:
+        raise UsageError(f"optimize: --wheel-*-max: {model.name} has no free-spin wheels")
+    d = Path(out) / f"{model.name}_optimize"
+    prob = output_dir_problem(d)
+    if prob:
+        raise UsageError(prob)
+    q0 = np.array([1.0, 0.0, 0.0, 0.0])
+    x0 = model.initial_state(q=q0)
+    red = pb.build_reduced(model)
+    s0 = pb.reduce_state(red, x0, np.zeros(red.nw))
+    man = pb.Maneuver(q0, qf, T, time_max is not None, x0, s0, label)
+    lim = pb.Limits(gimbal_rate_max, gimbal_torque_max, wheel_speed_max, wheel_torque_max, sigma_min)
+    seed_params = {} if seed_k0 is None else {"k0": float(seed_k0)}
+    if seed_k0 is None:
+        seed_params = {"k0": default_k0(model, T)}
+    try:
+        sol = solve(red, man, weights, lim, N=intervals, d=degree, hessian=hessian, max_iter=max_iter,
+                    seed_params=seed_params)
+    except SolverFailed as e:
+        raise OptimizeFailed(str(e), EXIT_SOLVER_FAILED) from None
+    r, pred = rp.replay(red, sol, man, replay_dt)
+    verdict = rp.check(red, r, pred, man)
+    seed = report.fly_seed(model, man, sol.T, seed_params) if compare else {}
+    claim_output_dir(d)
+    record = {"spacecraft": model.name, "maneuver": label, "q0": q0.tolist(), "q_f": qf.tolist(),
+              "T_s": sol.T, "free_time": man.free_time, "objective": weights,
+              "limits": {k: v for k, v in vars(lim).items()},
+              "method": {"transcription": "direct collocation (Legendre)", "intervals": sol.N, "degree": sol.d,
+                         "controls": "gimbal accelerations (held), wheel torques (held)",
+                         "model": "reduced: gimbal dynamics eliminated exactly (runtime/optimize/problem.py)",
+                         "hessian": hessian},
+              "solver": {"status": sol.status, "iterations": sol.iterations, "objective": sol.objective,
+                         "terms": sol.terms, "wall_s": sol.wall_s},
+              "warm_start": sol.warm_start, "seed_law_params": seed_params, "replay": verdict,
+              "verified": verdict["verified"], "out": str(d)}
+    report.write(d, model, man, sol, r, pred, verdict, seed, record)
+    if not verdict["verified"]:
+        why = []
+        if not verdict["attitude_ok"]:
+            why.append(f"final attitude error {verdict['final_attitude_error_deg']:.3g} deg > {rp.ATT_TOL_DEG} deg")
+        if verdict.get("deflection_ok") is False:
+            why.append(f"peak tip deflection off by {100 * verdict['peak_tip_deflection_rel_dev']:.3g} %")
+        if verdict.get("energy_ok") is False:
+            why.append(f"residual energy off by {100 * verdict['residual_energy_rel_dev']:.3g} %")
+        raise OptimizeFailed(f"{model.name}: the optimum was NOT verified by the replay in the full model: "
+                             f"{'; '.join(why)} (try more --intervals); results in {d}", EXIT_NOT_VERIFIED, d)
+    return record
+
+
+def default_k0(model, T: float) -> float:
+    """A Lyapunov gain (eq. 232) for the warm start and the comparison: the seed's 0.35 for its
+    200-s CMG maneuvers (Sec. 6.1.4) scaled as 1/T^2 to the maneuver time (k0 ~ omega_n^2)."""
+    return 0.35 * (200.0 / T) ** 2 if T < 200.0 else 0.35

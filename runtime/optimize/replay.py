@@ -1,0 +1,111 @@
+"""Verified, not believed: the optimum's controls drive the FULL model in the C runtime.
+
+The solver's controls are the gimbal accelerations a (held on each interval) and the wheel
+torques g_w (held); the full model's inputs are the motor torques g_g and g_w.  The
+discretization implies the state between the collocation points (the collocation
+polynomials, runtime/optimize/transcription.py), so the gimbal torques the full model needs
+are evaluated on that trajectory, exactly (problem.py: g_g = d/dt h_ga - rhs_h_ga, AD), every
+replay step dt, and handed to the compiled driver as a linear input table (runtime/inputs.py;
+g_w on its own held rows when the cluster has no gimbals).  The driver integrates the full
+model (gimbal dynamics included) by RK4 at the fixed step dt, law 'none'.
+
+Checks (all must hold, else the command exits 5 with the numbers):
+* final attitude error <= ``ATT_TOL_DEG`` (0.01 deg);
+* peak tip deflection and residual vibration energy within ``REL_TOL`` (1 %) of the solver's
+  prediction (the collocation polynomials on the same fine grid); an energy below
+  ``ENERGY_FLOOR_REL`` of the maneuver's peak strain energy counts as that floor (the replay's
+  RK4 error at dt is of that order).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import sim as simmod
+from ..inputs import InputSchedule
+from . import objectives as obj
+
+ATT_TOL_DEG = 0.01
+REL_TOL = 0.01
+ENERGY_FLOOR_REL = 1e-4
+DT_TARGET = 0.01
+
+
+def replay_step(T: float, N: int, dt_target: float = DT_TARGET) -> tuple[float, int]:
+    """A fixed step dividing every interval h = T/N, no larger than dt_target."""
+    h = T / N
+    k = max(1, math.ceil(h / dt_target - 1e-9))
+    return h / k, k
+
+
+def predicted(red, sol, t: np.ndarray) -> dict:
+    """The solver's predicted trajectory at times t: full states, tip deflections, energies."""
+    m = red.model
+    S = sol.state_at(t)
+    full = red.fn["full"]
+    X = np.array(full(S.T)).T if len(t) else np.zeros((0, m.nx))
+    X = np.asarray(full.map(len(t))(S.T)).T
+    itip = [m.output_index(f"w_tip_{k}") for k in range(1, m.n_appendages + 1)]
+    tip = np.array([m.outputs(x)[itip] for x in X]) if itip else np.zeros((len(t), 0))
+    E_res_f = float(red.fn["E_res"](S[-1]))
+    return {"t": t, "s": S, "x": X, "tip": tip, "E_res_final": E_res_f}
+
+
+def torque_table(red, sol, t: np.ndarray) -> np.ndarray:
+    """The full model's inputs u(t) along the solver's trajectory (rows: t)."""
+    S = sol.state_at(t)
+    C = sol.control_at(np.minimum(t, sol.T * (1 - 1e-12)))
+    U = np.asarray(red.fn["u_full"].map(len(t))(S.T, C.T)).T
+    return U
+
+
+def replay(red, sol, man, dt_target: float = DT_TARGET) -> tuple[simmod.SimResult, dict]:
+    m = red.model
+    dt, k = replay_step(sol.T, sol.N, dt_target)
+    n = sol.N * k
+    t = np.arange(n + 1) * dt
+    t[-1] = sol.T
+    U = torque_table(red, sol, t)
+    if red.nw:
+        sched = InputSchedule(t, U, "linear", "optimize (collocation trajectory)", tuple(m.inputs))
+    else:                                  # wheel torques only: held per interval, exactly as solved
+        tk = sol.t_nodes[:-1]
+        Uk = np.asarray(red.fn["u_full"].map(sol.N)(sol.s_nodes[:, :-1], sol.c)).T
+        sched = InputSchedule(tk, Uk, "hold", "optimize (held wheel torques)", tuple(m.inputs))
+    r = simmod.simulate(m, "none", {}, man.x0, float(n * dt), dt=dt, t_out=dt, inputs=sched,
+                        max_steps=max(simmod.DEFAULT_MAX_STEPS, n + 1))
+    pred = predicted(red, sol, r.t)
+    return r, pred
+
+
+def qerr_deg(q, qf) -> float:
+    q = np.asarray(q, float) / np.linalg.norm(q)
+    return float(2.0 * math.degrees(math.acos(min(1.0, abs(float(np.dot(q, qf)))))))
+
+
+def check(red, r: simmod.SimResult, pred: dict, man) -> dict:
+    m = red.model
+    iq = [m.state_index(f"q_{i}") for i in range(4)]
+    err = qerr_deg(r.x[-1, iq], man.qf)
+    itip = [m.output_index(f"w_tip_{k}") for k in range(1, m.n_appendages + 1)]
+    out = {"final_attitude_error_deg": err, "attitude_tolerance_deg": ATT_TOL_DEG,
+           "attitude_ok": bool(err <= ATT_TOL_DEG), "dt_s": float(r.t[1] - r.t[0]), "steps": int(len(r.t) - 1)}
+    ok = out["attitude_ok"]
+    if itip:
+        peak_r = float(np.abs(r.y[:, itip]).max())
+        peak_p = float(np.abs(pred["tip"]).max())
+        Vpk = float(np.max(r.TV[:, 1]))
+        E_r = obj.residual_energy(m, r.x[-1])
+        E_p = pred["E_res_final"]
+        floor = ENERGY_FLOOR_REL * max(Vpk, 1e-300)
+        e_dev = abs(E_r - E_p) / max(abs(E_p), floor)
+        p_dev = abs(peak_r - peak_p) / max(peak_p, 1e-300)
+        out.update(peak_tip_deflection_replay_m=peak_r, peak_tip_deflection_predicted_m=peak_p,
+                   peak_tip_deflection_rel_dev=p_dev, residual_energy_replay_J=E_r,
+                   residual_energy_predicted_J=E_p, residual_energy_rel_dev=e_dev,
+                   residual_energy_floor_J=floor, rel_tolerance=REL_TOL,
+                   deflection_ok=bool(p_dev <= REL_TOL), energy_ok=bool(e_dev <= REL_TOL))
+        ok = ok and out["deflection_ok"] and out["energy_ok"]
+    out["verified"] = bool(ok)
+    return out

@@ -1,0 +1,219 @@
+"""Assemble and solve the NLP (CasADi Opti + IPOPT): reduced model, collocation, objectives,
+constraints, scaling and the warm start from the seed's Lyapunov maneuver."""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import UsageError
+from . import objectives as obj
+from .problem import Limits, Maneuver, Reduced, quat_conj, quat_mul, reduce_state, scales
+from .transcription import Grid, collocation_coefficients, evaluate, transcribe
+
+
+class SolverFailed(Exception):
+    """IPOPT did not converge (exit 4)."""
+
+
+@dataclass
+class Solution:
+    T: float
+    N: int
+    d: int
+    tau: np.ndarray
+    t_nodes: np.ndarray          # (N+1,)
+    s_nodes: np.ndarray          # (ns, N+1)
+    s_coll: np.ndarray           # (N, ns, d)
+    c: np.ndarray                # (nc, N) piecewise constant
+    status: str
+    iterations: int
+    objective: float
+    terms: dict
+    wall_s: float
+    warm_start: dict
+
+    def state_at(self, t: np.ndarray) -> np.ndarray:
+        return evaluate(self.s_nodes, self.s_coll, self.tau, self.T, self.N, np.asarray(t, float))
+
+    def control_at(self, t: np.ndarray) -> np.ndarray:
+        h = self.T / self.N
+        k = np.clip(np.floor(np.asarray(t, float) / h + 1e-9).astype(int), 0, self.N - 1)
+        return self.c[:, k].T
+
+
+def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarray):
+    """The seed's Lyapunov maneuver of the same slew (runtime.sim, compiled), sampled at the
+    NLP's times: states s = [z; delta_dot]; controls: the gimbal accelerations of its rates
+    (differences over the intervals) and its wheel torques."""
+    from .. import sim as simmod
+
+    m = red.model
+    dt = 0.01
+    Tw = math.ceil(man.T / dt - 1e-9) * dt
+    info = {"law": "lyapunov", "law_params": dict(seed_params), "ok": True}
+    try:
+        r = simmod.simulate(m, "lyapunov", dict(seed_params, q_f=list(man.qf)), man.x0, Tw, dt=dt, t_out=dt)
+        t, X = r.t, r.x
+        Y = r.y
+    except simmod.SimulationError as e:
+        info["ok"] = False
+        info["message"] = str(e)
+        if e.result is None or len(e.result.t) < 2:
+            return None, None, info
+        t, X, Y = e.result.t, e.result.x, e.result.y
+    iw = [m.output_index(f"delta_dot_{dv.index}") for dv in red.g_dev]
+    S = np.stack([np.interp(t_grid, t, X[:, i]) for i in red.z_idx]
+                 + [np.interp(t_grid, t, Y[:, i]) for i in iw], axis=0) if len(t) else None
+    return S, (t, X, Y), info
+
+
+def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 40, d: int = 3,
+          omega_f=(0.0, 0.0, 0.0), hessian: str = "limited-memory", max_iter: int = 1000, tol: float = 1e-8,
+          seed_params: dict | None = None, T_bounds=(None, None), verbose: bool = False) -> Solution:
+    import casadi as ca
+
+    m = red.model
+    fns = m.casadi_functions(jacobians=False)
+    p = ca.DM(m.params)
+    s_sc, c_sc = scales(red, man, limits)
+    # --- warm start (the seed's Lyapunov maneuver); it also refines the state scales: a state the
+    # warm start moves by more than its nominal size is scaled by that motion
+    t_grid = np.linspace(0.0, man.T, N + 1)
+    tau_ = collocation_coefficients(d)[0]
+    tc = np.array([(k + tau_[j]) * man.T / N for k in range(N) for j in range(1, d + 1)])
+    S, raw, winfo = warm_start(red, man, seed_params or {}, np.concatenate([t_grid, tc]))
+    if S is not None:
+        s_sc = np.maximum(s_sc, np.abs(S).max(axis=1))
+    opti = ca.Opti()
+    grid = Grid(opti, red.ns, red.ncontrols, N, d, s_sc, c_sc, man.free_time, man.T)
+    T = grid.T
+    pts = transcribe(opti, red, grid)
+    full = red.fn["full"]
+    # --- initial state (fixed) and final conditions
+    opti.subject_to(grid.Xs[:, 0] == ca.DM(man.s0) / grid.s_scale)
+    sN = grid.s(N)
+    xN = full(sN)
+    iq = [m.state_index(f"q_{i}") for i in range(4)]
+    qN = ca.vertcat(*[xN[i] for i in iq])
+    qfc = quat_conj(man.qf)
+    # vector part of q_f^* (x) q(T)
+    a0, a1, a2, a3 = (float(v) for v in qfc)
+    b0, b1, b2, b3 = qN[0], qN[1], qN[2], qN[3]
+    qerr_vec = ca.vertcat(a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+                          a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+                          a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0)
+    opti.subject_to(qerr_vec == 0)
+    vN = red.fn["vbar"](sN)
+    iom = [m.velocity_index(f"omega_{a}") for a in "xyz"]
+    om_sc = max(2.0 * math.acos(min(1.0, abs(float(np.dot(man.q0, man.qf))))) / man.T, 1e-4)
+    opti.subject_to((ca.vertcat(*[vN[i] for i in iom]) - ca.DM(omega_f)) / om_sc == 0)
+    if red.nw:
+        opti.subject_to(grid.Xs[red.nz:, N] == 0)
+    # --- objective
+    mu_idx = obj.modal_indices(m)
+    J = 0
+    terms_expr = {}
+    # reference values: the warm start's (set below), else 1
+    if "strain" in weights:
+        terms_expr["strain"] = sum(wq * red.fn["V"](skj) for (_, _, skj, _, wq) in pts)
+    if "residual" in weights:
+        terms_expr["residual"] = red.fn["E_res"](sN)
+    if "effort" in weights and red.ncontrols:
+        terms_expr["effort"] = sum(wq * ca.sumsqr(ck / grid.c_scale) for (_, j, _, ck, wq) in pts) / T
+    if "time" in weights:
+        if not man.free_time:
+            raise UsageError("--minimize time: needs a free final time (give --time-max instead of --time)")
+        terms_expr["time"] = T
+    # --- path constraints at the collocation points
+    if limits.gimbal_rate is not None and red.nw:
+        wl = limits.gimbal_rate / s_sc[red.nz:]
+        for k in range(N + 1):
+            opti.subject_to(opti.bounded(-wl, grid.Xs[red.nz:, k], wl))
+        for k in range(N):
+            opti.subject_to(opti.bounded(-ca.repmat(ca.DM(wl), 1, d), grid.Xc[k][red.nz:, :],
+                                         ca.repmat(ca.DM(wl), 1, d)))
+    if limits.wheel_torque is not None and red.nc:
+        cl = limits.wheel_torque / c_sc[red.nw:]
+        opti.subject_to(opti.bounded(-ca.repmat(ca.DM(cl), 1, N), grid.Us[red.nw:, :], ca.repmat(ca.DM(cl), 1, N)))
+    gg = red.fn["gg"]
+    if limits.gimbal_torque is not None and red.nw:
+        for (_, _, skj, ck, _) in pts:
+            opti.subject_to(opti.bounded(-1, gg(skj, ck) / limits.gimbal_torque, 1))
+    if limits.wheel_speed is not None and m.free_spin:
+        isw = [m.velocity_index(f"omega_swr_{dv.index}") for dv in m.free_spin]
+        for (_, _, skj, _, _) in pts:
+            vb = red.fn["vbar"](skj)
+            opti.subject_to(opti.bounded(-1, ca.vertcat(*[vb[i] for i in isw]) / limits.wheel_speed, 1))
+    if limits.sigma_min is not None:
+        if not (m.devices and all(dv.kind == "cmg" for dv in m.devices)):
+            raise UsageError("--sigma-min: a bound on the CMG singularity measure (eq. 280) needs a CMG cluster")
+        idl = [red.z_idx.index(i) for i in red.delta_idx]
+        for (_, _, skj, _, _) in pts:
+            for e in obj.sigma_minor_exprs(m, [skj[i] for i in idl], limits.sigma_min):
+                opti.subject_to(e >= 0)
+    if man.free_time:
+        lo, hi = T_bounds
+        opti.subject_to(opti.bounded(lo if lo else 1e-3 * man.T, grid.Tvar, hi if hi else man.T))
+    refs = {}
+    if S is not None:
+        Sn, Sc = S[:, :N + 1], S[:, N + 1:]
+        opti.set_initial(grid.Xs, Sn / s_sc[:, None])
+        for k in range(N):
+            opti.set_initial(grid.Xc[k], Sc[:, k * d:(k + 1) * d] / s_sc[:, None])
+        if red.ncontrols:
+            C0 = np.zeros((red.ncontrols, N))
+            if red.nw:
+                C0[:red.nw] = np.diff(Sn[red.nz:], axis=1) / (man.T / N)
+            if red.nc:
+                t_r, X_r, _ = raw
+                U_r = None
+                # wheel torques of the law at the interval starts (the law's u is not in raw: re-fly cheaply)
+                C0[red.nw:] = 0.0
+            opti.set_initial(grid.Us, C0 / c_sc[:, None])
+        # reference values of the terms at the warm start (so weight 1 ~ 1)
+        xw = m.initial_state() if False else None  # noqa: F841
+    if man.free_time:
+        opti.set_initial(grid.Tvar, man.T)
+    for k, e in terms_expr.items():
+        refs[k] = 1.0
+    # normalise: the residual / strain by the warm start's values where positive
+    if S is not None and raw is not None:
+        t_r, X_r, _ = raw
+        xf = X_r[-1]
+        if "residual" in terms_expr:
+            refs["residual"] = max(obj.residual_energy(m, xf), 1e-12)
+        if "strain" in terms_expr:
+            V = np.array([m.energy(xx)[1] for xx in X_r[:: max(1, len(X_r) // 400)]])
+            refs["strain"] = max(float(V.mean()) * man.T, 1e-12)
+    if "time" in terms_expr:
+        refs["time"] = man.T
+    J = sum(weights[k] * terms_expr[k] / refs[k] for k in terms_expr)
+    opti.minimize(J)
+    opts = {"ipopt.max_iter": int(max_iter), "ipopt.tol": tol, "ipopt.print_level": 5 if verbose else 0,
+            "print_time": False, "ipopt.sb": "yes", "ipopt.hessian_approximation": hessian,
+            "ipopt.mu_strategy": "adaptive", "ipopt.acceptable_tol": 1e-5, "ipopt.acceptable_iter": 10}
+    opti.solver("ipopt", opts)
+    t0 = time.perf_counter()
+    try:
+        sol = opti.solve()
+        ok = True
+    except RuntimeError:
+        sol = opti.debug
+        ok = False
+    wall = time.perf_counter() - t0
+    stats = opti.stats()
+    status = str(stats.get("return_status", "unknown"))
+    iters = int(stats.get("iter_count", -1))
+    if not ok:
+        raise SolverFailed(f"IPOPT did not converge: {status} after {iters} iterations ({wall:.1f} s); "
+                           f"try more intervals (--intervals), a longer --time, looser limits or --max-iter")
+    Tv = float(sol.value(grid.Tvar)) if man.free_time else man.T
+    s_nodes = np.asarray(sol.value(grid.Xs)).reshape(red.ns, N + 1) * s_sc[:, None]
+    s_coll = np.stack([np.asarray(sol.value(grid.Xc[k])).reshape(red.ns, d) * s_sc[:, None] for k in range(N)])
+    c = (np.asarray(sol.value(grid.Us)).reshape(red.ncontrols, N) * c_sc[:, None]) if red.ncontrols else np.zeros((0, N))
+    terms = {k: float(sol.value(e)) for k, e in terms_expr.items()}
+    return Solution(Tv, N, d, grid.tau, np.linspace(0, Tv, N + 1), s_nodes, s_coll, c, status, iters,
+                    float(sol.value(J)), terms, wall, winfo)
