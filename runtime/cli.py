@@ -312,7 +312,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--wheel-speed-max", type=float, default=None, metavar="RAD_S")
     p.add_argument("--wheel-torque-max", type=float, default=None, metavar="NM")
     p.add_argument("--sigma-min", type=float, default=None, help="lower bound on sigma33 (seed eq. 280), CMGs")
-    p.add_argument("--hessian", default="limited-memory", choices=("limited-memory", "exact"))
+    p.add_argument("--hessian", default="exact", choices=("limited-memory", "exact"))
     p.add_argument("--max-iter", type=_positive_int, default=500)
     p.add_argument("--seed-k0", type=float, default=None, help="Lyapunov gain k0 of the warm start and comparison")
     p.add_argument("--replay-dt", type=float, default=0.01, help="the replay's RK4 step bound, s (default 0.01)")

@@ -33,7 +33,7 @@ class OptimizeFailed(Exception):
 
 def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=None, intervals=40, degree=3,
              gimbal_rate_max=None, gimbal_torque_max=None, wheel_speed_max=None, wheel_torque_max=None,
-             sigma_min=None, hessian="limited-memory", max_iter=500, out="reports/optimize", seed_k0=None,
+             sigma_min=None, hessian="exact", max_iter=500, out="reports/optimize", seed_k0=None,
              replay_dt=0.01, compare=True, progress=None) -> dict:
     """Solve, replay, compare and write ``out/<spacecraft>_optimize/``; returns the summary.
     Raises UsageError (bad input), OptimizeFailed (code 4: solver; 5: replay not verified)."""

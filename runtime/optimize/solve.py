@@ -71,7 +71,7 @@ def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarra
 
 
 def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 40, d: int = 3,
-          omega_f=(0.0, 0.0, 0.0), hessian: str = "limited-memory", max_iter: int = 1000, tol: float = 1e-8,
+          omega_f=(0.0, 0.0, 0.0), hessian: str = "exact", max_iter: int = 1000, tol: float = 1e-8,
           seed_params: dict | None = None, T_bounds=(None, None), verbose: bool = False) -> Solution:
     import casadi as ca
 
