@@ -153,7 +153,8 @@ def cmd_optimize(args) -> int:
                        gimbal_rate_max=args.gimbal_rate_max, gimbal_torque_max=args.gimbal_torque_max,
                        wheel_speed_max=args.wheel_speed_max, wheel_torque_max=args.wheel_torque_max,
                        sigma_min=args.sigma_min, hessian=args.hessian, max_iter=args.max_iter, out=args.out,
-                       seed_k0=args.seed_k0, replay_dt=args.replay_dt, compare=not args.no_compare)
+                       seed_k0=args.seed_k0, replay_dt=args.replay_dt, compare=not args.no_compare,
+                       free_modes=args.free_modes)
     except OptimizeFailed as e:
         print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return e.code
@@ -304,8 +305,10 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--time", type=float, metavar="T", help="the maneuver time, s (fixed)")
     g.add_argument("--time-max", type=float, metavar="T", help="free final time up to T s (with --minimize time)")
     p.add_argument("--minimize", default=None, metavar="TERM:W,...",
-                   help="objective: strain, residual, effort, time with weights (default residual:1,effort:0.01)")
-    p.add_argument("--intervals", type=int, default=40, help="collocation intervals (default 40)")
+                   help="objective: strain, residual, effort, time with weights (default effort, with the modes at rest at T)")
+    p.add_argument("--free-modes", action="store_true",
+                   help="do not require the appendage modes at rest at T (nu = mu = 0); minimize 'residual' instead")
+    p.add_argument("--intervals", type=int, default=150, help="collocation intervals (default 150)")
     p.add_argument("--degree", type=int, default=3, help="collocation degree (Legendre points, default 3)")
     p.add_argument("--gimbal-rate-max", type=float, default=None, metavar="RAD_S")
     p.add_argument("--gimbal-torque-max", type=float, default=None, metavar="NM")

@@ -31,10 +31,10 @@ class OptimizeFailed(Exception):
         self.out = out
 
 
-def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=None, intervals=40, degree=3,
+def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=None, intervals=150, degree=3,
              gimbal_rate_max=None, gimbal_torque_max=None, wheel_speed_max=None, wheel_torque_max=None,
              sigma_min=None, hessian="exact", max_iter=500, out="reports/optimize", seed_k0=None,
-             replay_dt=0.01, compare=True, progress=None) -> dict:
+             replay_dt=0.01, compare=True, progress=None, free_modes=False) -> dict:
     """Solve, replay, compare and write ``out/<spacecraft>_optimize/``; returns the summary.
     Raises UsageError (bad input), OptimizeFailed (code 4: solver; 5: replay not verified)."""
     from ..fileio import claim_output_dir, output_dir_problem
@@ -97,7 +97,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         seed_params = {"k0": default_k0(model, T)}
     try:
         sol = solve(red, man, weights, lim, N=intervals, d=degree, hessian=hessian, max_iter=max_iter,
-                    seed_params=seed_params)
+                    seed_params=seed_params, modes_at_rest=not free_modes)
     except SolverFailed as e:
         raise OptimizeFailed(str(e), EXIT_SOLVER_FAILED) from None
     r, pred = rp.replay(red, sol, man, replay_dt)
@@ -113,6 +113,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
                          "hessian": hessian},
               "solver": {"status": sol.status, "iterations": sol.iterations, "objective": sol.objective,
                          "terms": sol.terms, "wall_s": sol.wall_s},
+              "modes_at_rest_at_T": (not free_modes) and model.n_appendages > 0,
               "warm_start": sol.warm_start, "seed_law_params": seed_params, "replay": verdict,
               "verified": verdict["verified"], "out": str(d)}
     report.write(d, model, man, sol, r, pred, verdict, seed, record)

@@ -33,7 +33,7 @@ TERMS = ("strain", "residual", "effort", "time")
 def parse_objective(text: str | None) -> dict[str, float]:
     """``residual``, ``strain:1,effort:1e-3`` ... -> {term: weight}."""
     if text is None or not str(text).strip():
-        return {"residual": 1.0, "effort": 0.01}     # a little effort keeps the optimum unique
+        return {"effort": 1.0}          # with the modes at rest at T (the default): no residual vibration
     out = {}
     for part in str(text).split(","):
         name, sep, wt = part.strip().partition(":")

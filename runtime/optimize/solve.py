@@ -72,7 +72,8 @@ def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarra
 
 def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 40, d: int = 3,
           omega_f=(0.0, 0.0, 0.0), hessian: str = "exact", max_iter: int = 1000, tol: float = 1e-8,
-          seed_params: dict | None = None, T_bounds=(None, None), verbose: bool = False) -> Solution:
+          seed_params: dict | None = None, T_bounds=(None, None), verbose: bool = False,
+          modes_at_rest: bool = False) -> Solution:
     import casadi as ca
 
     m = red.model
@@ -112,6 +113,14 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     opti.subject_to((ca.vertcat(*[vN[i] for i in iom]) - ca.DM(omega_f)) / om_sc == 0)
     if red.nw:
         opti.subject_to(grid.Xs[red.nz:, N] == 0)
+    imu = obj.modal_indices(m)
+    if modes_at_rest and imu:
+        # no residual vibration: nu(T) = 0 and mu(T) = 0 (then E_res(T) = 0 exactly); scaled by the
+        # modal coordinates' scale and that over the maneuver time
+        inu = [red.z_idx.index(m.state_index(n)) for n in m.states if n.startswith("nu_")]
+        opti.subject_to(grid.Xs[inu, N] == 0)
+        nu_sc = float(np.min(s_sc[inu]))
+        opti.subject_to(ca.vertcat(*[vN[i] for i in imu]) * (man.T / nu_sc) == 0)
     # --- objective
     mu_idx = obj.modal_indices(m)
     J = 0
@@ -194,7 +203,7 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     opti.minimize(J)
     opts = {"ipopt.max_iter": int(max_iter), "ipopt.tol": tol, "ipopt.print_level": 5 if verbose else 0,
             "print_time": False, "ipopt.sb": "yes", "ipopt.hessian_approximation": hessian,
-            "ipopt.mu_strategy": "adaptive", "ipopt.acceptable_tol": 1e-5, "ipopt.acceptable_iter": 10}
+            "ipopt.mu_strategy": "adaptive", "ipopt.acceptable_tol": 1e-3, "ipopt.acceptable_iter": 5}
     opti.solver("ipopt", opts)
     t0 = time.perf_counter()
     try:
