@@ -174,6 +174,28 @@ def test_cli_rigid_verified_and_coarse_not(rigid_dir, tmp_path):
     assert summ["verified"] is False and summ["replay"]["attitude_ok"] is False
 
 
+def test_flexible_beats_the_seed_laws_on_residual_vibration(tmp_path):
+    """smallsat_mw (3 wheels, 3 beams x 2 modes), 10 deg about z in 20 s: the optimum (modes at rest
+    at T), replayed in the full model, leaves far less vibration than the seed's Lyapunov law and
+    Lyapunov + SPW flown for the same slew and time (observed: 6e-13 J vs 8.6e-5 J)."""
+    from runtime.cli import main
+
+    rc = main(["optimize", "smallsat_mw", "--slew", "z:10", "--time", "20", "--intervals", "50",
+               "--out", str(tmp_path), "--quiet"])
+    assert rc == 0
+    summ = json.loads((tmp_path / "smallsat_mw_optimize" / "summary.json").read_text())
+    assert summ["verified"] is True
+    cmp = summ["comparison"]
+    opt = cmp["optimal (replayed)"]
+    seeds = [cmp[k] for k in ("Lyapunov", "Lyapunov + SPW")]
+    assert all("failed" not in s for s in seeds)
+    best = min(s["residual_energy_J"] for s in seeds)
+    assert best > 1e-7                                   # the seed's laws do leave vibration
+    assert opt["residual_energy_J"] < 1e-3 * best
+    assert max(opt["peak_tip_deflection_m"], 0) < min(s["peak_tip_deflection_m"] for s in seeds)
+    assert summ["replay"]["final_attitude_error_deg"] <= 0.01
+
+
 @pytest.mark.parametrize("args, words", [
     (["smallsat_cmg", "--time", "60"], "exactly one of --slew"),
     (["smallsat_cmg", "--slew", "q:30", "--time", "60"], "axis"),

@@ -80,8 +80,12 @@ def replay(red, sol, man, dt_target: float = DT_TARGET) -> tuple[simmod.SimResul
 
 
 def qerr_deg(q, qf) -> float:
+    """The rotation angle of q_f^* (x) q, by atan2 (accurate near 0, unlike acos)."""
+    from .problem import quat_conj, quat_mul
+
     q = np.asarray(q, float) / np.linalg.norm(q)
-    return float(2.0 * math.degrees(math.acos(min(1.0, abs(float(np.dot(q, qf)))))))
+    e = quat_mul(quat_conj(np.asarray(qf, float)), q)
+    return float(2.0 * math.degrees(math.atan2(float(np.linalg.norm(e[1:])), abs(float(e[0])))))
 
 
 def check(red, r: simmod.SimResult, pred: dict, man) -> dict:
