@@ -169,7 +169,6 @@ def build_reduced(model: LoadedModel) -> Reduced:
     gg_inputs = [ins.index(f"g_g_{d.index}") for d in g_dev]
     red = Reduced(model, z_idx, g_dev, h_ga, delta_idx, F, G, ctrl_inputs, gg_inputs,
                   nz=len(z_idx), nw=len(g_dev), nc=len(ctrl_inputs))
-    mom = model._mom_idx                 # state index of the momentum of each velocity
 
     s = ca.SX.sym("s", red.ns)
     c = ca.SX.sym("c", red.ncontrols)

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import UsageError
 from . import objectives as obj
-from .problem import Limits, Maneuver, Reduced, quat_conj, quat_mul, reduce_state, scales
+from .problem import Limits, Maneuver, Reduced, quat_conj, scales
 from .transcription import Grid, collocation_coefficients, evaluate, transcribe
 
 
@@ -77,8 +77,6 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     import casadi as ca
 
     m = red.model
-    fns = m.casadi_functions(jacobians=False)
-    p = ca.DM(m.params)
     s_sc, c_sc = scales(red, man, limits)
     # --- warm start (the seed's Lyapunov maneuver); it also refines the state scales: a state the
     # warm start moves by more than its nominal size is scaled by that motion
@@ -122,8 +120,6 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
         nu_sc = float(np.min(s_sc[inu]))
         opti.subject_to(ca.vertcat(*[vN[i] for i in imu]) * (man.T / nu_sc) == 0)
     # --- objective
-    mu_idx = obj.modal_indices(m)
-    J = 0
     terms_expr = {}
     # reference values: the warm start's (set below), else 1
     if "strain" in weights:
@@ -176,19 +172,12 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
             C0 = np.zeros((red.ncontrols, N))
             if red.nw:
                 C0[:red.nw] = np.diff(Sn[red.nz:], axis=1) / (man.T / N)
-            if red.nc:
-                t_r, X_r, _ = raw
-                U_r = None
-                # wheel torques of the law at the interval starts (the law's u is not in raw: re-fly cheaply)
-                C0[red.nw:] = 0.0
+            # wheel torques: started at 0 (the states carry the warm start)
             opti.set_initial(grid.Us, C0 / c_sc[:, None])
-        # reference values of the terms at the warm start (so weight 1 ~ 1)
-        xw = m.initial_state() if False else None  # noqa: F841
     if man.free_time:
         opti.set_initial(grid.Tvar, man.T)
-    for k, e in terms_expr.items():
-        refs[k] = 1.0
-    # normalise: the residual / strain by the warm start's values where positive
+    # reference values of the terms (so that weight 1 means about 1): the warm start's
+    refs = {k: 1.0 for k in terms_expr}
     if S is not None and raw is not None:
         t_r, X_r, _ = raw
         xf = X_r[-1]
