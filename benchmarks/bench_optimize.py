@@ -1,7 +1,7 @@
 """Optimal maneuvers (issue 11): solve, verify by replay, compare with the seed's laws.
 
     python benchmarks/bench_optimize.py                 # smallsat_cmg and hubble
-    python benchmarks/bench_optimize.py --only smallsat_cmg --intervals 60
+    python benchmarks/bench_optimize.py --only smallsat_cmg --intervals 150
 
 Cases (goals of issue 11):
 
@@ -41,7 +41,7 @@ def main(argv=None) -> int:
     rows = []
     for name in a.only or list(CASES):
         c = CASES[name]
-        N = a.intervals or (60 if name == "smallsat_cmg" else 60)
+        N = a.intervals or 150
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
             try:
