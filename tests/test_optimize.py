@@ -106,7 +106,8 @@ def _cubic_errors(rigid_dir, N):
 def test_rigid_minimum_effort_slew_is_the_cubic(rigid_dir):
     """Rest-to-rest minimum int g_w^2 about a principal axis: the analytic optimum is the cubic
     angle theta(t) = theta_f (3 tau^2 - 2 tau^3) with the torque linear in t.  The held torques of
-    the transcription converge to it (observed: 7e-4 / 2e-4 at 12 / 24 intervals)."""
+    the transcription converge to it (observed, angle / torque: 7.2e-4 / 7.7e-3 at 12 intervals,
+    1.7e-4 / 2.4e-3 at 24)."""
     e12, g12 = _cubic_errors(rigid_dir, 12)
     e24, g24 = _cubic_errors(rigid_dir, 24)
     assert e12 < 5e-3 and g12 < 5e-2
