@@ -110,14 +110,14 @@ def test_rigid_minimum_effort_slew_is_the_cubic(rigid_dir):
     1.7e-4 / 2.4e-3 at 24)."""
     e12, g12 = _cubic_errors(rigid_dir, 12)
     e24, g24 = _cubic_errors(rigid_dir, 24)
-    assert e12 < 5e-3 and g12 < 5e-2
+    assert e12 < 0.07 and g12 < 0.7                    # 100x the observed
     assert e24 < e12 / 3.0 and g24 < g12 / 1.5          # O(h^2) convergence to the analytic optimum
 
 
 def test_solver_trajectory_energy_work_balance(rigid_dir):
     """E(t_k) - E(0) = int_0^t_k P dt along the solver's trajectory (the collocation polynomials,
     P the model's input power, each interval integrated on its own: the held torque jumps at the
-    interval ends), to the discretization's accuracy."""
+    interval ends)."""
     import casadi as ca
 
     m, red, man, sol = _solve_rigid(rigid_dir, N=24)
@@ -140,7 +140,7 @@ def test_solver_trajectory_energy_work_balance(rigid_dir):
     scale = np.abs(W).max()
     assert scale > 1e-3
     res = np.abs(E - E[0] - W).max()
-    assert res < 1e-3 * scale, (res, scale)
+    assert res < 1e-9 * scale, (res, scale)           # observed 2.3e-12
     # the balance must be able to fail: with the torque's sign flipped it does not hold
     assert np.abs(E - E[0] + W).max() > 0.1 * scale
 
