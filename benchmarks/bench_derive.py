@@ -1,7 +1,7 @@
 """Derivation time: the four reference spacecraft and scaling series.
 
 Each measurement runs in a fresh interpreter (sympy's cache would otherwise make repeats
-cheaper than a user's first run); the time is that of ``derive.model.derive`` alone (import
+cheaper than a user's first run); the time is that of ``flexmex.derive.model.derive`` alone (import
 and file parsing excluded). Prints Markdown tables of medians.
 
     python benchmarks/bench_derive.py                # references (3 repeats) + scaling series
@@ -20,8 +20,8 @@ REPO = Path(__file__).resolve().parent.parent
 
 CHILD = r"""
 import json, sys, time
-from derive.spec import load_spacecraft, spacecraft_from_dict
-from derive.model import derive
+from flexmex.derive.spec import load_spacecraft, spacecraft_from_dict
+from flexmex.derive.model import derive
 arg = json.loads(sys.argv[1])
 if "config" in arg:
     sc = load_spacecraft(arg["config"], modes_override=arg.get("modes"))

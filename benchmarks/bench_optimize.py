@@ -27,7 +27,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from runtime.optimize import OptimizeFailed, optimize  # noqa: E402
+from flexmex.runtime.optimize import OptimizeFailed, optimize  # noqa: E402
 
 CASES = {"smallsat_cmg": dict(slew="z:30", time=60.0, goal_s=60.0),
          "hubble": dict(slew="z:20", time=300.0, goal_s=300.0)}

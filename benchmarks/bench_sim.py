@@ -27,9 +27,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from runtime import model as rmodel  # noqa: E402
-from runtime import runs, sim  # noqa: E402
-from runtime.reproduction import scenarios  # noqa: E402
+from flexmex.runtime import model as rmodel  # noqa: E402
+from flexmex.runtime import runs, sim  # noqa: E402
+from flexmex.runtime.reproduction import scenarios  # noqa: E402
 
 TARGET_MW600_S = 0.5
 TARGET_REPRODUCE_S = 120.0

@@ -4,9 +4,9 @@
 alongside it (``files``: name -> ``{"bytes", "sha256"}``; the manifest cannot record its own
 hash).  :func:`problems` compares the model's code -- ``<name>.c``, ``<name>.h`` and
 ``<name>.casadi``, the files a simulation runs on -- with that record.  It is the one
-verification both places use: the runtime's loader (:func:`runtime.model.load`, which refuses
+verification both places use: the runtime's loader (:func:`flexmex.runtime.model.load`, which refuses
 to compile or fly a model whose code differs from its manifest) and ``flexmex generate
---check`` (:func:`derive.emit.pipeline.check_up_to_date`).
+--check`` (:func:`flexmex.derive.emit.pipeline.check_up_to_date`).
 
 This module is a leaf: it imports the standard library only (no numpy, no sympy, no other
 ``derive`` module), so the runtime may import it without pulling in the symbolic side.

@@ -1,6 +1,6 @@
 """The symbolic model: T, V, the momentum map Phi, momenta and the first-order equations.
 
-From the energies of :mod:`derive.energy` (every mass element's velocity), with the
+From the energies of :mod:`flexmex.derive.energy` (every mass element's velocity), with the
 quasi-velocities omega, v of the body frame and the true coordinates delta (gimbal angles),
 theta (cyclic wheel angles) and nu (modal amplitudes):
 
@@ -201,7 +201,7 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
 
 
 def _tip_value(i: int) -> sp.Integer:
-    """psi_i(l) of the assumed mode i (seed eq. 326): 2 (-1)^(i+1) exactly (derive.modes.phi_tip,
+    """psi_i(l) of the assumed mode i (seed eq. 326): 2 (-1)^(i+1) exactly (flexmex.derive.modes.phi_tip,
     computed there from the shape to double precision)."""
     from .modes import phi_tip
 
@@ -213,7 +213,7 @@ def _tip_value(i: int) -> sp.Integer:
 
 
 def derive(sc) -> Model:
-    """Build the first-principles model of a spacecraft (:class:`derive.spec.Spacecraft`)."""
+    """Build the first-principles model of a spacecraft (:class:`flexmex.derive.spec.Spacecraft`)."""
     params: list[Var] = []
 
     def param(name, unit, meaning, default) -> sp.Symbol:

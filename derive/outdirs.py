@@ -1,7 +1,7 @@
 """Which directories flexmex may write into or replace (issue 8, "nothing lost").
 
-A leaf (standard library only, like :mod:`derive.integrity`): ``flexmex generate``
-(:mod:`derive.emit.pipeline`) and the runtime's output writers (:mod:`runtime.fileio`) ask the
+A leaf (standard library only, like :mod:`flexmex.derive.integrity`): ``flexmex generate``
+(:mod:`flexmex.derive.emit.pipeline`) and the runtime's output writers (:mod:`flexmex.runtime.fileio`) ask the
 same functions, so the rule exists once and the data still flows one way (derive -> runtime).
 """
 from __future__ import annotations

@@ -1,8 +1,8 @@
 """The physical rules on a spacecraft's numbers, stated once.
 
-Both places that accept spacecraft numbers apply these rules: :mod:`derive.spec` on a
+Both places that accept spacecraft numbers apply these rules: :mod:`flexmex.derive.spec` on a
 spacecraft file (and names the location as ``<file>: <field>``, raising ``SpecError``) and
-:meth:`runtime.model.LoadedModel.validate_params` on the run-time parameter vector (names the
+:meth:`flexmex.runtime.model.LoadedModel.validate_params` on the run-time parameter vector (names the
 location as ``<model>: <parameter>``, raising ``UsageError``).  Each rule is a pure function
 on numbers that returns ``None`` when the rule holds, otherwise the rule in words with the
 offending values (no location: the caller adds it).
@@ -41,8 +41,8 @@ TOL_PD = 1e-12         # smallest principal moment must exceed TOL_PD * largest
 MAG_MAX = 1e12
 MAG_MIN = 1e-12
 
-#: Size limits: ONE definition, applied by derive.spec to a spacecraft file (derive, generate)
-#: and by runtime.runs.simulate to a loaded model.  MAX_DEVICES is the capacity of the
+#: Size limits: ONE definition, applied by flexmex.derive.spec to a spacecraft file (derive, generate)
+#: and by flexmex.runtime.runs.simulate to a loaded model.  MAX_DEVICES is the capacity of the
 #: runtime's control laws (FX_NMAX in runtime/csrc/laws.h, checked when the driver is bound):
 #: the model is derived and generated beyond it only with --allow-large, and no flag lets the
 #: runtime fly it.  The others bound the work (the derivation and the C grow with the mode

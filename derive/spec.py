@@ -73,8 +73,8 @@ r = b + (x/l) r0 + v n x r0 / l)::
 There is no ``[defaults]`` section: unknown fields anywhere are errors.  Integers are
 accepted where floats are expected, booleans never.  Every number has |x| <= 1e12 (SI;
 an integer too large for a double is refused as such), and the quantities that must be
-positive (mass, I_sw, rho, length, EI) are >= 1e-12 (derive.rules.MAG_MAX, MAG_MIN).  A file
-is at most FILE_MAX_BYTES (1 MiB).  Size limits (derive.rules, shared with the runtime;
+positive (mass, I_sw, rho, length, EI) are >= 1e-12 (flexmex.derive.rules.MAG_MAX, MAG_MIN).  A file
+is at most FILE_MAX_BYTES (1 MiB).  Size limits (flexmex.derive.rules, shared with the runtime;
 ``allow_large`` lifts them): at most 16 devices (the runtime's control laws), 32
 appendages, 20 modes per appendage, 100 in all.  Device and appendage names are labels
 (manifest, equations.md, plots): they never reach the C.  Every violation raises
@@ -156,7 +156,7 @@ NUMBER_WORDS = frozenset({"inf", "infinity", "nan"})
 FILE_MAX_BYTES = 1 << 20
 
 # The numeric (physical) rules and their tolerances TOL_UNIT, TOL_REL, TOL_TRIANGLE live in
-# derive.rules, shared with the run-time parameter check (runtime.model.validate_params);
+# flexmex.derive.rules, shared with the run-time parameter check (flexmex.runtime.model.validate_params);
 # this module adds the file's own rules (types, fields, names) and the field names.
 
 
@@ -252,7 +252,7 @@ def _number(path, field: str, v) -> float:
 
 
 def _rule(path, field: str, problem: str | None) -> None:
-    """Raise SpecError(path, field, problem) if a derive.rules rule reported a problem."""
+    """Raise SpecError(path, field, problem) if a flexmex.derive.rules rule reported a problem."""
     if problem:
         raise SpecError(path, field, problem)
 
@@ -435,7 +435,7 @@ def _appendages(path, items) -> list[Appendage]:
 # ----------------------------------------------------------------------------- public API
 
 def _check_sizes(path, sc: "Spacecraft", allow_large: bool, devices_field: str, modes_field=None) -> None:
-    """The size limits of derive.rules (shared with the runtime), as SpecError."""
+    """The size limits of flexmex.derive.rules (shared with the runtime), as SpecError."""
     probs = rules.size_problems(len(sc.devices), [a.modes for a in sc.appendages], allow_large=allow_large)
     if probs:
         what, rule = probs[0]
@@ -450,7 +450,7 @@ def spacecraft_from_dict(data: dict, path, *, sha256: str | None = None, allow_l
 
     ``path`` is used in error messages and stored as ``source``.  ``sha256`` defaults
     to the hash of the canonical JSON of ``data`` (load_spacecraft passes the hash of
-    the file bytes).  ``allow_large`` lifts the size limits of :mod:`derive.rules`
+    the file bytes).  ``allow_large`` lifts the size limits of :mod:`flexmex.derive.rules`
     (devices, appendages, modes).
     """
     _check_keys(path, data, "", ("name", "hub"), ("description", "devices", "cluster", "appendages"))
@@ -481,7 +481,7 @@ def spacecraft_from_dict(data: dict, path, *, sha256: str | None = None, allow_l
 def load_spacecraft(path, modes_override: int | None = None, *, allow_large: bool = False) -> Spacecraft:
     """Read and validate a spacecraft TOML file; ``modes_override`` replaces every
     appendage's mode count.  Files above FILE_MAX_BYTES are refused unread;
-    ``allow_large`` lifts the size limits of :mod:`derive.rules` (devices, appendages, modes)."""
+    ``allow_large`` lifts the size limits of :mod:`flexmex.derive.rules` (devices, appendages, modes)."""
     try:
         if os.path.exists(path) and not os.path.isfile(path):      # a FIFO or a device would block or never end
             raise SpecError(path, "(file)", "not a regular file (a spacecraft file is a TOML text file)")

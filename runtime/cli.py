@@ -26,7 +26,7 @@ replay in the full model (outputs written, summary.json ``verified: false``).
 
 Limits (checked before any work starts; the message names the flag that lifts each):
 spacecraft files of at most 1 MiB; at most 16 devices (the runtime's control laws), 32
-appendages, 20 modes per appendage and 100 in all (``--allow-large``, derive.rules); a
+appendages, 20 modes per appendage and 100 in all (``--allow-large``, flexmex.derive.rules); a
 simulation of at most 1,000,000 steps (``--max-steps``) and 200,000 samples (``--max-samples``).
 
 Nothing of the user's is overwritten: ``generate`` replaces ``DIR/<name>/`` only if
@@ -44,17 +44,17 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 
 
-from runtime.errors import SimulationFailed, UsageError  # noqa: E402  (one class, also under python -m runtime.cli)
+from flexmex.runtime.errors import SimulationFailed, UsageError  # noqa: E402  (one class, also under python -m flexmex.runtime.cli)
 
 
 def _load(path: str, modes: int | None = None, allow_large: bool = False):
-    from derive.spec import load_spacecraft
+    from flexmex.derive.spec import load_spacecraft
 
     return load_spacecraft(path, modes_override=modes, allow_large=allow_large)
 
 
 def cmd_derive(args) -> int:
-    from derive.model import derive
+    from flexmex.derive.model import derive
 
     for path in args.configs:
         t0 = time.perf_counter()
@@ -70,8 +70,8 @@ def cmd_derive(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from derive.check import runner
-    from runtime.fileio import target_problem
+    from flexmex.derive.check import runner
+    from flexmex.runtime.fileio import target_problem
 
     for opt, f in (("--json", args.json), ("--report", args.report)):      # before the (long) check
         if f and Path(f).is_dir():
@@ -89,13 +89,13 @@ def cmd_check(args) -> int:
 
 
 def cmd_generate(args) -> int:
-    from derive.emit import pipeline
+    from flexmex.derive.emit import pipeline
 
     if args.check:
         stale, corrupt = pipeline.check(args.configs, args.out, modes=args.modes, allow_large=args.allow_large)
         for f in stale:
             print(f"stale: {f}")
-        if corrupt:        # the loader's verification (derive.integrity): it refuses these models
+        if corrupt:        # the loader's verification (flexmex.derive.integrity): it refuses these models
             for line in corrupt:
                 print(f"flexmex: error: {line}", file=sys.stderr)
             return 2
@@ -112,15 +112,15 @@ def cmd_generate(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from runtime import runs
+    from flexmex.runtime import runs
 
     if args.list:
-        from runtime import simhelp
+        from flexmex.runtime import simhelp
 
         _print_long(simhelp.list_text(args.spacecraft))
         return 0
     if not args.law:
-        from runtime.sim import LAWS
+        from flexmex.runtime.sim import LAWS
 
         raise UsageError(f"simulate {args.spacecraft}: --law is required (one of {', '.join(LAWS)}; "
                          f"'flexmex simulate {args.spacecraft} --list' lists the laws and keys)")
@@ -145,7 +145,7 @@ def cmd_simulate(args) -> int:
 
 def cmd_optimize(args) -> int:
     """An optimal reorientation (runtime/optimize): solved, replayed in the full model, compared."""
-    from runtime.optimize import OptimizeFailed, optimize
+    from flexmex.runtime.optimize import OptimizeFailed, optimize
 
     try:
         rec = optimize(args.spacecraft, slew=args.slew, to=args.to, time=args.time, time_max=args.time_max,
@@ -163,14 +163,14 @@ def cmd_optimize(args) -> int:
         print(f"{rec['spacecraft']}: {rec['maneuver']} in {rec['T_s']:.6g} s: IPOPT {rec['solver']['status']} "
               f"({rec['solver']['iterations']} iterations, {rec['solver']['wall_s']:.1f} s); verified by the replay "
               f"(final error {rp['final_attitude_error_deg']:.3g} deg); wrote {rec['out']}")
-        from runtime.optimize.report import table
+        from flexmex.runtime.optimize.report import table
 
         print(table(rec["comparison"]), end="")
     return 0
 
 
 def cmd_reproduce(args) -> int:
-    from runtime.reproduction import scenarios
+    from flexmex.runtime.reproduction import scenarios
 
     if args.list:
         for name, sc in scenarios.SCENARIOS.items():
@@ -182,14 +182,14 @@ def cmd_reproduce(args) -> int:
 
 def cmd_run(args) -> int:
     """The main job: derive and check, generate, fly the default (Hubble) maneuver, write the report."""
-    from runtime import mainjob
+    from flexmex.runtime import mainjob
 
     mainjob.run(Path(args.out))
     return 0
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    from runtime.fileio import atomic_write_text
+    from flexmex.runtime.fileio import atomic_write_text
 
     atomic_write_text(path, text)
 
@@ -220,15 +220,15 @@ class _SimulateHelp(argparse.Action):
     rendered only when asked for)."""
 
     def __call__(self, parser, namespace, values, option_string=None):
-        from runtime import simhelp
+        from flexmex.runtime import simhelp
 
         parser.epilog = simhelp.help_text()
         _print_long(parser.format_help())
         parser.exit()
-ALLOW_LARGE_HELP = ("lift the size limits on appendages and modes (derive.rules: 32 appendages, 20 modes each, "
+ALLOW_LARGE_HELP = ("lift the size limits on appendages and modes (flexmex.derive.rules: 32 appendages, 20 modes each, "
                     "100 in all); derive and generate also beyond 16 devices, which simulate cannot fly")
-DEFAULT_MAX_STEPS = 1_000_000             # = runtime.sim.DEFAULT_MAX_STEPS (tests/test_hostile_inputs.py)
-DEFAULT_MAX_SAMPLES = 200_000             # = runtime.sim.DEFAULT_MAX_SAMPLES
+DEFAULT_MAX_STEPS = 1_000_000             # = flexmex.runtime.sim.DEFAULT_MAX_STEPS (tests/test_hostile_inputs.py)
+DEFAULT_MAX_SAMPLES = 200_000             # = flexmex.runtime.sim.DEFAULT_MAX_SAMPLES
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -338,8 +338,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from derive.emit.pipeline import GenerateError
-    from derive.spec import SpecError
+    from flexmex.derive.emit.pipeline import GenerateError
+    from flexmex.derive.spec import SpecError
 
     args = build_parser().parse_args(argv)
     try:

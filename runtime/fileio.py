@@ -39,7 +39,7 @@ def atomic_write_text(path: Path, text: str) -> Path:
 
 
 # Which directories flexmex may write into: derive/outdirs.py (one rule for generate and the runtime)
-from derive.outdirs import (MANIFEST, MANIFEST_FORMAT, OUTPUT_MARKER, OUTPUT_MARKER_TEXT,  # noqa: E402,F401
+from flexmex.derive.outdirs import (MANIFEST, MANIFEST_FORMAT, OUTPUT_MARKER, OUTPUT_MARKER_TEXT,  # noqa: E402,F401
                             enclosing_model_dir, is_model_dir, model_dir_problem, output_dir_problem,
                             read_manifest, target_problem)
 

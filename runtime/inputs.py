@@ -41,7 +41,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from derive.rules import magnitude_problem
+from flexmex.derive.rules import magnitude_problem
 
 from .errors import UsageError
 
@@ -110,7 +110,7 @@ def _finite(where: str, text: str) -> float:
 
 
 def _in_range(where: str, v: float) -> float:
-    """An input within derive.rules' magnitude bound (|u| <= 1e12 SI, as every other number)."""
+    """An input within flexmex.derive.rules' magnitude bound (|u| <= 1e12 SI, as every other number)."""
     prob = magnitude_problem(v)
     if prob:
         raise UsageError(f"{where}: {prob}")

@@ -53,7 +53,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from derive import rules as _rules
+from flexmex.derive import rules as _rules
 
 NMAX = _rules.MAX_DEVICES  # FX_NMAX of laws.h (fx_drv_layout is compared with it when the driver is bound)
 TOL_SINGULAR = 1e-12      # FX_TOL_SINGULAR of laws.h
@@ -122,7 +122,7 @@ class Cluster:
 
     @classmethod
     def from_devices(cls, devices) -> "Cluster":
-        """From objects with the attributes of derive.spec.Device (duck-typed)."""
+        """From objects with the attributes of flexmex.derive.spec.Device (duck-typed)."""
         d = list(devices)
         arr = lambda name: np.array([float(getattr(x, name)) for x in d])  # noqa: E731
         I_sw, w = arr("I_sw"), arr("omega_swr")

@@ -1,8 +1,8 @@
 """The main job (``flexmex run``, the README's main command; works from a fresh clone).
 
-1. derive and check: :func:`derive.check.runner.run` -> ``out/check.md``, ``out/check.json``
+1. derive and check: :func:`flexmex.derive.check.runner.run` -> ``out/check.md``, ``out/check.json``
 
-2. ``generated/`` up to date: :func:`derive.emit.pipeline.check_up_to_date` for the shipped
+2. ``generated/`` up to date: :func:`flexmex.derive.emit.pipeline.check_up_to_date` for the shipped
    spacecraft files.  The repository is never
    modified: when ``generated/`` is stale or missing, the current derivation is generated into
    ``out/generated/`` and the simulation flies that (with a note saying so);
@@ -26,7 +26,7 @@ def _log(msg: str) -> None:
 
 
 def step_check(out: Path, notes: list[str]) -> None:
-    from derive.check import runner
+    from flexmex.derive.check import runner
 
     t0 = time.perf_counter()
     findings = runner.run()
@@ -43,7 +43,7 @@ def step_check(out: Path, notes: list[str]) -> None:
 def step_generated(notes: list[str], out: Path | None = None) -> Path | None:
     """Verify generated/; returns the generated root the simulation should use (None: the
     repository's generated/)."""
-    from derive.emit import pipeline
+    from flexmex.derive.emit import pipeline
 
     t0 = time.perf_counter()
     configs = [str(p) for p in pipeline.default_configs()]
@@ -73,14 +73,14 @@ def run(out: Path) -> Path:
     """Run the main job into ``out``; returns the path of REPORT.md."""
     from .reproduction import report, scenarios
 
-    from derive.emit import pipeline
+    from flexmex.derive.emit import pipeline
 
     from .errors import UsageError
     from .fileio import claim_output_dir
 
     out = Path(out)
     # nothing of the user's is overwritten: out, out/<scenario> and out/generated/<name> must be
-    # flexmex output (or new), checked before the check runs (runtime.fileio)
+    # flexmex output (or new), checked before the check runs (flexmex.runtime.fileio)
     scenarios.check_output_dirs(out, [MAIN_SCENARIO])
     try:
         pipeline.preflight(pipeline.spacecraft_names(pipeline.default_configs()), out / "generated")

@@ -7,7 +7,7 @@ library cached by the content hash of every C source and the compiler flags, und
 imports sympy: a simulation only touches numpy, ctypes and the compiled code.
 
 The returned :class:`LoadedModel` exposes the manifest's names, an editable parameter vector
-(validated with the rules of :mod:`derive.rules`, the functions :mod:`derive.spec` applies to the
+(validated with the rules of :mod:`flexmex.derive.rules`, the functions :mod:`flexmex.derive.spec` applies to the
 file), the model functions of the C ABI
 (docs/INTERFACES.md) as numpy calls, and :meth:`LoadedModel.initial_state`, which builds a
 state from physical quantities with the momenta through Phi (seed eq. 209):
@@ -31,9 +31,9 @@ from typing import Mapping
 
 import numpy as np
 
-from derive import integrity       # a leaf module: stdlib only (the check 'generate --check' applies too)
-from derive import rules           # a leaf module: numpy only (no sympy, no other derive module)
-from derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: the tolerances of the rules)
+from flexmex.derive import integrity       # a leaf module: stdlib only (the check 'generate --check' applies too)
+from flexmex.derive import rules           # a leaf module: numpy only (no sympy, no other derive module)
+from flexmex.derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: the tolerances of the rules)
 
 from .errors import UsageError
 from .fileio import is_model_dir
@@ -50,11 +50,11 @@ CFLAGS = ("-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-fPIC
           "-fno-strict-aliasing")
 LDLIBS = ("-lm",)
 
-#: parameter validation: the rules (and TOL_UNIT, TOL_REL) are those of derive.rules, shared
-#: with derive.spec; these name the run-time parameters they apply to
+#: parameter validation: the rules (and TOL_UNIT, TOL_REL) are those of flexmex.derive.rules, shared
+#: with flexmex.derive.spec; these name the run-time parameters they apply to
 HUB_INERTIA = "I_xx..I_zz"
 HUB_FIRST_MOMENT = "c_x..c_z"
-BEAM_PARAM = {"rho": "rho", "length": "l", "EI": "EI"}     # derive.rules.BEAM_POSITIVE -> parameter
+BEAM_PARAM = {"rho": "rho", "length": "l", "EI": "EI"}     # flexmex.derive.rules.BEAM_POSITIVE -> parameter
 
 _DP = ctypes.POINTER(ctypes.c_double)
 
@@ -92,7 +92,7 @@ def find(name_or_dir) -> Path:
     if p.is_dir() and (p / "manifest.json").is_file():
         return p.resolve()
     if p.suffix == ".toml" and p.is_file():
-        from derive.spec import load_spacecraft          # numpy + tomllib only
+        from flexmex.derive.spec import load_spacecraft          # numpy + tomllib only
 
         sc = load_spacecraft(p, allow_large=True)       # the size limits: simulate checks the model
         d = generated_root() / sc.name
@@ -173,7 +173,7 @@ def _defines(name: str) -> list[str]:
 
 def verify(gen_dir: Path, manifest: Mapping | None = None) -> None:
     """Refuse a model whose ``<name>.c``, ``.h`` or ``.casadi`` is not the file its manifest
-    describes (SHA-256 recorded at generation; :func:`derive.integrity.problems`, the same
+    describes (SHA-256 recorded at generation; :func:`flexmex.derive.integrity.problems`, the same
     verification ``flexmex generate --check`` applies): an edited or truncated file is a
     UsageError naming the file, never a simulation with other numbers."""
     bad = integrity.problems(gen_dir, None if manifest is None else dict(manifest))
@@ -237,7 +237,7 @@ class DeviceInfo:
 
 
 def _momentum_name(vname: str) -> str:
-    """The momentum state conjugate to a velocity (seed eq. 209 ordering, derive.model)."""
+    """The momentum state conjugate to a velocity (seed eq. 209 ordering, flexmex.derive.model)."""
     if vname.startswith("omega_swr_"):
         return "h_swa_" + vname[len("omega_swr_"):]
     if vname.startswith("omega_"):
@@ -456,7 +456,7 @@ class LoadedModel:
         self.params = self.default_params.copy()
 
     def validate_params(self, p=None) -> None:
-        """The physical rules of :mod:`derive.rules` (the same functions derive.spec applies to
+        """The physical rules of :mod:`flexmex.derive.rules` (the same functions flexmex.derive.spec applies to
         the spacecraft file) on a parameter vector; raises UsageError naming the parameter(s)
         and the rule.  Includes the mass-centre rule on (m, c, I) when the first moment
         c_x..c_z is a parameter."""
@@ -649,7 +649,7 @@ class LoadedModel:
 
         ``rhs_jac_x`` / ``rhs_jac_u`` are not stored in the file (manifest: stored = false);
         with ``jacobians`` they are rebuilt here by CasADi AD from the loaded ``rhs``, as
-        derive.emit.casadi.load does (that module imports sympy, this one does not)."""
+        flexmex.derive.emit.casadi.load does (that module imports sympy, this one does not)."""
         if self._casadi is None:
             path = self.dir / f"{self.name}.casadi"
             if not path.is_file():

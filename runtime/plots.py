@@ -5,7 +5,7 @@ dotted, 2 dash-dot, 3 dashed, 4 solid).  Every file is written atomically.
 """
 from __future__ import annotations
 
-from runtime.fileio import atomic_write
+from flexmex.runtime.fileio import atomic_write
 from pathlib import Path
 
 import matplotlib

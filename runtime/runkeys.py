@@ -1,6 +1,6 @@
 """The keys of a custom run (``flexmex simulate --set``): initial conditions and integration keys,
-with what ``--help`` / ``--list`` say of each.  A leaf shared by :mod:`runtime.runs` (which
-reads the values) and :mod:`runtime.simhelp` (which renders the tables)."""
+with what ``--help`` / ``--list`` say of each.  A leaf shared by :mod:`flexmex.runtime.runs` (which
+reads the values) and :mod:`flexmex.runtime.simhelp` (which renders the tables)."""
 from __future__ import annotations
 
 Q0_EQ336 = (0.1423, 0.2645, -0.5291, 0.7936)     # seed eq. 336 (scalar first, eq. 363): the default start

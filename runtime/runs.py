@@ -1,11 +1,11 @@
 """Custom runs: fly a generated model under a law and write what a user needs to judge it.
 
-:func:`simulate` flies one maneuver in compiled code (:mod:`runtime.sim`) and writes, under
+:func:`simulate` flies one maneuver in compiled code (:mod:`flexmex.runtime.sim`) and writes, under
 ``out/<spacecraft>_<law>/``:
 
 * ``trajectory.npz`` -- ``t``, ``x``, ``u``, ``y`` (model outputs), ``W`` (input work), ``TV``
   (kinetic and potential energy), ``aux`` (law internals), with the manifest's names;
-* ``*.png`` -- the plots of :mod:`runtime.plots`;
+* ``*.png`` -- the plots of :mod:`flexmex.runtime.plots`;
 * ``summary.json`` -- final attitude error, peak |omega|, peak |delta_dot|, minimum sigma33
   (eq. 280, from A_t for CMGs, A_s for wheels) and the near-singular intervals (sigma33 < 0.2),
   peak and time integral of the appendage strain energy, peak modal deflection per appendage,
@@ -13,7 +13,7 @@
   norm drift (max | |q| - 1 |), inertial angular-momentum drift.
 
 The metrics (:func:`series`, :func:`metrics`) and the writers are shared with the seed's
-reproduction (:mod:`runtime.reproduction`), which this module does not import.  Every file is
+reproduction (:mod:`flexmex.runtime.reproduction`), which this module does not import.  Every file is
 written atomically (temporary file + rename).  No sympy is imported.
 """
 from __future__ import annotations
@@ -29,7 +29,7 @@ import numpy as np
 
 from . import laws_ref as lr
 from . import sim as simmod
-from derive.rules import magnitude_problem
+from flexmex.derive.rules import magnitude_problem
 from .errors import UsageError
 from .errors import SimulationFailed
 from .fileio import atomic_write, claim_output_dir, output_dir_problem
@@ -48,7 +48,7 @@ D2R = math.pi / 180.0
 @dataclass(frozen=True)
 class Run:
     label: str                  # e.g. "SR", "SDA", "direct", "SPM", "case 1"
-    law: str                    # runtime.sim law name
+    law: str                    # flexmex.runtime.sim law name
     law_params: dict
     style: str = "-"            # the seed's line style for this run (legends of Figs. 4-20)
 
@@ -417,9 +417,9 @@ _NO_SUCH = {"q0": "no q0", "omega0": "no omega0", "delta0": "no gimballed device
 
 
 def check_model_size(model: LoadedModel, allow_large: bool = False) -> None:
-    """The size limits of derive.rules (the ones generate applies to the spacecraft file) on a
+    """The size limits of flexmex.derive.rules (the ones generate applies to the spacecraft file) on a
     loaded model; UsageError naming the limit and the flag that lifts it."""
-    from derive import rules
+    from flexmex.derive import rules
 
     probs = rules.size_problems(len(model.devices), list(model.modes), allow_large=allow_large, runtime=True)
     if probs:
@@ -435,17 +435,17 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     """A custom run: ``spacecraft`` (a generated name or directory) flown with ``law``.
 
     ``overrides`` (name -> number) may set model parameters (the manifest's names, e.g.
-    ``EI_1``), law parameters (:mod:`runtime.sim`, e.g. ``k0``, ``t_man``, ``q_f_0``), initial
+    ``EI_1``), law parameters (:mod:`flexmex.runtime.sim`, e.g. ``k0``, ``t_man``, ``q_f_0``), initial
     conditions (``q0_0..q0_3``, ``omega0_x``, ``delta0_1`` (rad) ..., default: the attitude
     of eq. 336 at rest) and ``dt`` / ``t_out`` / ``rtol`` / ``atol``.  ``method``: 'rk4' (fixed
     step dt), 'dp54' (adaptive, rtol/atol) or 'cvodes' (CasADi's CVODES to rtol/atol, the law
     sampled every dt and held).  Unknown names are errors (UsageError).
     ``inputs`` (name -> value, or "NAME=VALUE" items) are constant open-loop inputs and
     ``inputs_file`` a CSV table of inputs against time (``interp`` 'hold' or 'linear'), added
-    to the law's inputs (rules: :mod:`runtime.inputs`).
+    to the law's inputs (rules: :mod:`flexmex.runtime.inputs`).
     Writes ``out/<spacecraft>_<law>/`` (trajectory, summary.json, plots), which must be new,
-    empty or flexmex output (runtime.fileio); checked, with the model's size and the run's cost
-    (``max_steps``, ``max_samples``, see runtime.sim), before anything runs.  A run that stops
+    empty or flexmex output (flexmex.runtime.fileio); checked, with the model's size and the run's cost
+    (``max_steps``, ``max_samples``, see flexmex.runtime.sim), before anything runs.  A run that stops
     early still writes the samples up to that time and the state reached (summary.json
     ``failure``, trajectory.npz ``t_fail``, ``x_fail``) and raises SimulationFailed.
     """
@@ -534,7 +534,7 @@ def simulate(spacecraft: str, law: str, t_final: float | None = None, overrides:
     if method == "dp54":                           # no step: samples every t_final / 2000 by default
         t_out = runkw.get("t_out", t_final / 2000.0)
     else:
-        affordable = t_final / dt <= max_steps     # else runtime.sim refuses the run (the step limit)
+        affordable = t_final / dt <= max_steps     # else flexmex.runtime.sim refuses the run (the step limit)
         t_out = runkw.get("t_out", max(dt, round(t_final / 2000.0 / dt) * dt) if affordable else dt)
     tol = {k: runkw[k] for k in ("rtol", "atol") if k in runkw}
     if method == "rk4" and tol:

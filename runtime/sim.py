@@ -38,13 +38,13 @@ Law parameters (``law_params``; CLI ``--set name=value``), with their defaults:
 
 Vector parameters can also be set by component: ``q_f_0`` .. ``q_f_3``, ``omega_f_x``, ``l_r_y``,
 ``K1_z`` (diagonal), ``K_delta_2`` (device 2), ``h_final_x`` ...  Unknown names and values
-raise :class:`runtime.errors.UsageError`, and so does a parameter that the chosen law does not
+raise :class:`flexmex.runtime.errors.UsageError`, and so does a parameter that the chosen law does not
 read on the spacecraft's cluster (``LAW_PARAMS``, e.g. ``k0`` for ``none``, ``inverse`` for the
 Lyapunov law on momentum wheels); a run records only the parameters its law reads.  LAW_DOC /
 LAW_PARAM_DOC (below the tables) give each law and parameter its unit, default and the laws
 that read it (``flexmex simulate --help``; the laws are those of LAW_PARAMS).
 
-Open-loop inputs (``inputs=``, a :class:`runtime.inputs.InputSchedule`: constants or a table of
+Open-loop inputs (``inputs=``, a :class:`flexmex.runtime.inputs.InputSchedule`: constants or a table of
 inputs against time, held or linear) are added to the law's inputs inside the compiled loop.
 """
 from __future__ import annotations
@@ -320,9 +320,9 @@ def _num(name, value) -> float:
 
 
 def _check_magnitudes(prm: Mapping) -> None:
-    """Every number of the law's parameters within derive.rules.MAG_MAX (a gain of 1e308
+    """Every number of the law's parameters within flexmex.derive.rules.MAG_MAX (a gain of 1e308
     overflows the law at its first call)."""
-    from derive import rules
+    from flexmex.derive import rules
 
     for k, v in prm.items():
         if isinstance(v, (str, bool)) or v is None:
@@ -585,7 +585,7 @@ def velocity_sources(model: LoadedModel) -> list[int]:
 def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.ndarray, p=None,
              fast: bool = True, inputs=None) -> PackedLaw:
     """Validate the law and its parameters and fill the driver's slot arrays; ``inputs`` (a
-    runtime.inputs.InputSchedule) is appended to dp after the fixed slots (driver.c)."""
+    flexmex.runtime.inputs.InputSchedule) is appended to dp after the fixed slots (driver.c)."""
     if law not in LAWS:
         raise UsageError(f"unknown law {law!r} (one of {', '.join(LAWS)})")
     p = model.params if p is None else np.asarray(p, float)
@@ -1035,8 +1035,8 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     per control interval here (about 1-2 ms each), so this path is the accurate reference,
     not the fast one.  ``progress``: True for a bar on stderr, or
     f(t, t_final) (return False to abort); called every ``progress_every`` steps.
-    ``inputs``: a :class:`runtime.inputs.InputSchedule` (open-loop inputs, added to the law's:
-    u = law(t, x) + table(t)); its rules for each method are those of :mod:`runtime.inputs`.
+    ``inputs``: a :class:`flexmex.runtime.inputs.InputSchedule` (open-loop inputs, added to the law's:
+    u = law(t, x) + table(t)); its rules for each method are those of :mod:`flexmex.runtime.inputs`.
 
     Work is bounded before anything runs: RK4 and CVODES refuse more than ``max_steps``
     steps of dt (UsageError naming the limit; DP5 and CVODES stop at ``max_steps``
@@ -1045,7 +1045,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     reached (``t_fail``, ``x_fail``).
     """
     if not isinstance(model, LoadedModel):
-        raise UsageError("simulate: model must be a runtime.model.LoadedModel (runtime.model.load(name))")
+        raise UsageError("simulate: model must be a flexmex.runtime.model.LoadedModel (flexmex.runtime.model.load(name))")
     run, _ = _bind(model)
     x0 = np.ascontiguousarray(x0, float).reshape(-1)
     if x0.size != model.nx or not np.all(np.isfinite(x0)):

@@ -4,7 +4,7 @@
 
 The C side makes its enums from those lists; this module makes the Python tables (slot name ->
 index in ``ip``, slot name -> offset in ``dp``) from the same text, so an offset exists once.
-:func:`runtime.sim.check_slot_tables` still compares them with the compiled library's own
+:func:`flexmex.runtime.sim.check_slot_tables` still compares them with the compiled library's own
 ``fx_drv_slots`` (a stale build cannot pass)."""
 from __future__ import annotations
 

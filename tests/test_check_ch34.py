@@ -1,4 +1,4 @@
-"""The Chapter 3-4 check (derive.check.equations_ch34): runs on a small sample count and pins the
+"""The Chapter 3-4 check (flexmex.derive.check.equations_ch34): runs on a small sample count and pins the
 verdicts, so that any change of a transcription, of the model or of the check shows up here.
 
 Every disagreement pinned below was inspected by hand against a derivation on paper:
@@ -20,9 +20,9 @@ import inspect
 import numpy as np
 import pytest
 
-from derive.check import equations_ch34 as E
-from derive.check.finding import Finding
-from derive.seed import ch3, ch4
+from flexmex.derive.check import equations_ch34 as E
+from flexmex.derive.check.finding import Finding
+from flexmex.derive.seed import ch3, ch4
 
 PINNED = {
     "agrees": {
@@ -87,7 +87,7 @@ def test_printed_latex_attached(findings):
 
 
 def test_transcriptions_do_not_import_the_derivation():
-    """RULE (independence): derive.seed.* never imports the model, the energies or the modes."""
+    """RULE (independence): flexmex.derive.seed.* never imports the model, the energies or the modes."""
     for mod in (ch3, ch4):
         tree = ast.parse(inspect.getsource(mod))
         names = set()
@@ -116,13 +116,13 @@ def test_seed_typos_are_transcribed_as_printed():
 
 
 def test_random_spacecraft_are_physical_bodies():
-    """The check's random spacecraft pass every rule of the spacecraft file (derive.rules via
-    derive.spec), incl. the mass-centre rule: a random hub whose first moment made the inertia
+    """The check's random spacecraft pass every rule of the spacecraft file (flexmex.derive.rules via
+    flexmex.derive.spec), incl. the mass-centre rule: a random hub whose first moment made the inertia
     about its mass centre impossible once stopped the full check (`flexmex run`)."""
     import numpy as np
 
-    from derive.check.equations_ch34 import STRUCTURES, random_spec
-    from derive.spec import spacecraft_from_dict
+    from flexmex.derive.check.equations_ch34 import STRUCTURES, random_spec
+    from flexmex.derive.spec import spacecraft_from_dict
 
     rng = np.random.default_rng(2026)
     for key, (kinds, modes) in sorted(STRUCTURES.items()):

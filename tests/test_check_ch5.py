@@ -1,4 +1,4 @@
-"""Pins the findings of the Chapter 5-6 / appendix check (derive.check.equations_ch5, claims).
+"""Pins the findings of the Chapter 5-6 / appendix check (flexmex.derive.check.equations_ch5, claims).
 
 Every disagreement below was inspected by hand (see the finding's detail/evidence):
 eq245 (star bracketing), eq258/eq259 (S^T S for a rectangular S), eq306-308 (signs of
@@ -134,7 +134,7 @@ PINNED = {
 
 @pytest.fixture(scope="module")
 def findings():
-    from derive.check import claims, equations_ch5
+    from flexmex.derive.check import claims, equations_ch5
 
     ctx = types.SimpleNamespace(samples=2, seed=1997)
     return equations_ch5.checks(ctx) + claims.checks(ctx)

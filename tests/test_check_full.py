@@ -14,8 +14,8 @@ from collections import Counter
 
 import pytest
 
-from derive.check import runner
-from derive.check.finding import MIN_MARGIN, Finding, margin_violations
+from flexmex.derive.check import runner
+from flexmex.derive.check.finding import MIN_MARGIN, Finding, margin_violations
 
 
 @pytest.fixture(scope="module")

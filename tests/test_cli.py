@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from runtime.cli import main
+from flexmex.runtime.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -43,7 +43,7 @@ def test_generate_bad_file_writes_nothing(tmp_path, capsys):
 
 
 def test_unknown_subcommand_exit_2():
-    proc = subprocess.run([sys.executable, "-m", "runtime.cli", "fly-to-the-moon"], cwd=REPO,
+    proc = subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", "fly-to-the-moon"], cwd=REPO,
                           capture_output=True, text=True)
     assert proc.returncode == 2
     assert "invalid choice" in proc.stderr
@@ -73,14 +73,14 @@ def test_generate_duplicate_spacecraft_names_exit_2(tmp_path, capsys):
 
 @pytest.mark.parametrize("argv", [["check", "--samples", "0"], ["derive", "configs/pyramid4.toml", "--modes", "-1"]])
 def test_nonpositive_counts_exit_2(argv):
-    proc = subprocess.run([sys.executable, "-m", "runtime.cli", *argv], cwd=REPO, capture_output=True, text=True)
+    proc = subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", *argv], cwd=REPO, capture_output=True, text=True)
     assert proc.returncode == 2, proc.stderr
     assert "must be >= 1" in proc.stderr
 
 
 def test_unknown_spacecraft_under_python_m_exit_2():
-    """UsageError raised deep in the runtime is the CLI's class also under ``python -m runtime.cli``."""
-    proc = subprocess.run([sys.executable, "-m", "runtime.cli", "simulate", "nosuch", "--law", "lyapunov", "--quiet"],
+    """UsageError raised deep in the runtime is the CLI's class also under ``python -m flexmex.runtime.cli``."""
+    proc = subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", "simulate", "nosuch", "--law", "lyapunov", "--quiet"],
                           cwd=REPO, capture_output=True, text=True)
     assert proc.returncode == 2, proc.stderr
     assert "Traceback" not in proc.stderr and "nosuch" in proc.stderr

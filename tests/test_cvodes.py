@@ -14,9 +14,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runtime import model as rmodel
-from runtime import sim
-from runtime.cli import UsageError
+from flexmex.runtime import model as rmodel
+from flexmex.runtime import sim
+from flexmex.runtime.cli import UsageError
 
 
 @pytest.fixture(scope="module")
@@ -132,7 +132,7 @@ def test_cli_method(tmp_path):
     import subprocess
     import sys
 
-    base = [sys.executable, "-m", "runtime.cli", "simulate", "smallsat_mw", "--law", "lyapunov", "--quiet",
+    base = [sys.executable, "-m", "flexmex.runtime.cli", "simulate", "smallsat_mw", "--law", "lyapunov", "--quiet",
             "--t-final", "2", "--out", str(tmp_path)]
     p = subprocess.run(base + ["--method", "cvodes", "--set", "k0=1", "--set", "rtol=1e-9"],
                        capture_output=True, text=True)

@@ -1,4 +1,4 @@
-"""The standalone C emitter (derive.emit.c): warning-free C99, equal to the numpy reference,
+"""The standalone C emitter (flexmex.derive.emit.c): warning-free C99, equal to the numpy reference,
 return codes, sanitizers, determinism, hostile spacecraft text, and the embedding example.
 
 Every config is generated with 1 assumed mode per appendage (the structure of Phi -- scalar
@@ -21,9 +21,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derive.emit import c as cemit
-from derive.model import derive
-from derive.spec import load_spacecraft, spacecraft_from_dict
+from flexmex.derive.emit import c as cemit
+from flexmex.derive.model import derive
+from flexmex.derive.spec import load_spacecraft, spacecraft_from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ["smallsat_mw", "smallsat_cmg", "pyramid4", "hubble"]
@@ -503,8 +503,8 @@ def test_banner_and_op_counts(built):
 def test_generation_is_deterministic(tmp_path):
     """Byte-identical output across runs and PYTHONHASHSEED values."""
     script = ("import sys, hashlib\n"
-              "from derive.spec import load_spacecraft\nfrom derive.model import derive\n"
-              "from derive.emit import c\n"
+              "from flexmex.derive.spec import load_spacecraft\nfrom flexmex.derive.model import derive\n"
+              "from flexmex.derive.emit import c\n"
               "sc = load_spacecraft(sys.argv[1], modes_override=1)\n"
               "files = c.emit(derive(sc), sc.source, sc.sha256)\n"
               "print(' '.join(k + ':' + hashlib.sha256(v).hexdigest() for k, v in sorted(files.items())))\n")

@@ -1,4 +1,4 @@
-"""CasADi functions (derive.emit.casadi) against the numpy reference (derive.numeric).
+"""CasADi functions (flexmex.derive.emit.casadi) against the numpy reference (flexmex.derive.numeric).
 
 Every function at 20 random states and parameter perturbations for every shipped
 spacecraft (1 assumed mode per appendage for the sweep, plus a check at the shipped mode
@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derive.emit import casadi as ce
-from derive.model import derive
-from derive.spec import load_spacecraft
+from flexmex.derive.emit import casadi as ce
+from flexmex.derive.model import derive
+from flexmex.derive.spec import load_spacecraft
 
 REPO = Path(__file__).resolve().parent.parent
 CONFIGS = sorted(p.stem for p in (REPO / "configs").glob("*.toml"))

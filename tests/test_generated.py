@@ -2,7 +2,7 @@
 
 * staleness: rendering every configs/*.toml gives byte-identical files to generated/<name>/
   (``flexmex generate --update`` fixes a failure); the C files are skipped while the C
-  emitter (derive.emit.c) is absent;
+  emitter (flexmex.derive.emit.c) is absent;
 * determinism: two fresh interpreters with different PYTHONHASHSEED generate identical bytes;
 * the manifest lists (states, inputs, parameters, velocities, outputs, structure) match the model;
 * atomicity: a failing emitter, a failing second spacecraft or a failing rename leave the
@@ -18,10 +18,10 @@ from pathlib import Path
 
 import pytest
 
-from derive.emit import casadi as ce
-from derive.emit import equations_md, manifest, pipeline
-from derive.model import derive
-from derive.spec import load_spacecraft
+from flexmex.derive.emit import casadi as ce
+from flexmex.derive.emit import equations_md, manifest, pipeline
+from flexmex.derive.model import derive
+from flexmex.derive.spec import load_spacecraft
 
 REPO = Path(__file__).resolve().parent.parent
 GEN = REPO / "generated"
@@ -90,7 +90,7 @@ def test_check_up_to_date_real_pipeline():
 
 _GEN_SCRIPT = """
 import sys
-from derive.emit import pipeline
+from flexmex.derive.emit import pipeline
 pipeline.generate([sys.argv[1]], sys.argv[2])
 """
 

@@ -19,12 +19,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derive import rules
-from derive import spec
-from runtime import cli
-from runtime import fileio
-from runtime import laws_ref as lr
-from runtime import sim
+from flexmex.derive import rules
+from flexmex.derive import spec
+from flexmex.runtime import cli
+from flexmex.runtime import fileio
+from flexmex.runtime import laws_ref as lr
+from flexmex.runtime import sim
 
 REPO = Path(__file__).resolve().parent.parent
 GEN = REPO / "generated"
@@ -38,9 +38,9 @@ needs_generated = pytest.mark.skipif(not (GEN / "pyramid4" / "manifest.json").is
 # ------------------------------------------------------------------------------ helpers
 
 def run_cli(*argv, cwd=None, env=None) -> subprocess.CompletedProcess:
-    """``python -m runtime.cli ARGV`` in a fresh interpreter with this tree first on the path."""
+    """``python -m flexmex.runtime.cli ARGV`` in a fresh interpreter with this tree first on the path."""
     e = dict(os.environ, PYTHONPATH=str(REPO), **(env or {}))
-    return subprocess.run([sys.executable, "-m", "runtime.cli", *map(str, argv)], cwd=cwd or REPO, env=e,
+    return subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", *map(str, argv)], cwd=cwd or REPO, env=e,
                           capture_output=True, text=True, timeout=300)
 
 
@@ -57,7 +57,7 @@ def one_line_error(proc: subprocess.CompletedProcess, status: int, *needles: str
 
 
 def in_process(capsys, *argv) -> tuple[int, str]:
-    """runtime.cli.main(ARGV) in this process: (status, the one error line or '')."""
+    """flexmex.runtime.cli.main(ARGV) in this process: (status, the one error line or '')."""
     rc = cli.main([str(a) for a in argv])
     err = capsys.readouterr().err
     lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("\r")]
@@ -411,7 +411,7 @@ def test_limits_have_one_definition():
 
 @needs_generated
 def test_generate_and_simulate_apply_the_same_size_limits(tmp_path, capsys, monkeypatch):
-    """Lower the shared limits (derive.rules) and both commands refuse the same model by the
+    """Lower the shared limits (flexmex.derive.rules) and both commands refuse the same model by the
     same number: generate the file, simulate the generated model."""
     monkeypatch.setattr(rules, "MAX_DEVICES", 3)
     rc, g = in_process(capsys, "generate", PYRAMID, "--out", tmp_path / "o")
@@ -492,7 +492,7 @@ def test_run_stopped_while_running_saves_samples_and_state(tmp_path):
 def test_rk4_failure_state_is_the_step_that_failed(tmp_path):
     """The driver leaves the state reached in the row after the last sample (stats[11]): at a
     singular start the law fails before the first sample is stored, and x_fail is x0."""
-    from runtime import model as rmodel
+    from flexmex.runtime import model as rmodel
 
     m = rmodel.load("smallsat_cmg")
     x0 = m.initial_state(delta=[np.pi / 2, 0.0, 0.0])
@@ -515,7 +515,7 @@ def test_inverses_refuse_a_cluster_singular_to_rounding():
     (sigma33 ~ 4e-17): the exact and pseudo inverses return 'singular' (3) in the compiled law
     and in laws_ref, instead of gimbal rates ~1e15 deg/s (what they returned before); SR and
     SDA, regularised, still steer; away from it nothing changes."""
-    from runtime import model as rmodel
+    from flexmex.runtime import model as rmodel
 
     m = rmodel.load("smallsat_cmg")
     x_sing = m.initial_state(delta=[np.pi / 2, 0.0, 0.0])
@@ -540,7 +540,7 @@ def test_an_interrupted_swap_is_restored_and_a_live_run_left_alone(tmp_path, mon
     """The fallback swap renames the old output to .<name>.old-<pid>-*: if the run died there
     (<name>/ missing), the next run puts it back; a staging directory of a live process (this
     one) is not touched."""
-    from derive.emit import pipeline
+    from flexmex.derive.emit import pipeline
 
     root = tmp_path / "gen"
     root.mkdir()
@@ -551,7 +551,7 @@ def test_an_interrupted_swap_is_restored_and_a_live_run_left_alone(tmp_path, mon
     pipeline.clean_leftovers(root)
     assert tree(root / "pyramid4") == tree(GEN / "pyramid4") and not old.exists()
     assert live.is_dir()
-    from runtime import model as rmodel
+    from flexmex.runtime import model as rmodel
 
     monkeypatch.setenv("FLEXMEX_GENERATED", str(root))
     assert rmodel.available() == ["pyramid4"]

@@ -1,6 +1,6 @@
 """One-way data flow, checked on the import graph (AST, every module of derive/ and runtime/).
 
-* the derivation and the emitters never read the transcription of the print (derive.seed);
+* the derivation and the emitters never read the transcription of the print (flexmex.derive.seed);
 * the transcription never reads the derivation (it is the print, nothing else);
 * nothing reads the check but the CLI, the main job and the tests;
 * the runtime does not import sympy or the derivation (a simulation runs on generated code).
@@ -20,7 +20,7 @@ def _module_name(path: Path) -> str:
     parts = list(rel.parts)
     if parts[-1] == "__init__":
         parts = parts[:-1]
-    return ".".join(parts)
+    return ".".join(["flexmex", *parts])       # the import name: derive/ is flexmex.derive
 
 
 def _imports(path: Path) -> set[str]:
@@ -52,34 +52,34 @@ def _hits(module: str, forbidden: str) -> list[str]:
 
 
 def test_the_graph_is_not_empty():
-    assert "derive.model" in MODULES and "derive.seed.ch3" in MODULES and "runtime.sim" in MODULES
-    assert "derive.modes" in _imports(MODULES["derive.energy"])      # the parser sees relative imports
+    assert "flexmex.derive.model" in MODULES and "flexmex.derive.seed.ch3" in MODULES and "flexmex.runtime.sim" in MODULES
+    assert "flexmex.derive.modes" in _imports(MODULES["flexmex.derive.energy"])      # the parser sees relative imports
 
 
-@pytest.mark.parametrize("module", sorted(m for m in MODULES if not m.startswith(("derive.seed", "derive.check"))))
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if not m.startswith(("flexmex.derive.seed", "flexmex.derive.check"))))
 def test_derivation_emitters_runtime_never_read_the_print(module):
-    assert not _hits(module, "derive.seed"), module
+    assert not _hits(module, "flexmex.derive.seed"), module
 
 
-@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("derive.seed")))
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("flexmex.derive.seed")))
 def test_the_print_reads_nothing_of_flexmex(module):
     own = [i for i in _imports(MODULES[module]) if i.startswith(("derive", "runtime"))
-           and not i.startswith("derive.seed")]
+           and not i.startswith("flexmex.derive.seed")]
     assert not own, (module, own)
 
 
-@pytest.mark.parametrize("module", sorted(m for m in MODULES if not m.startswith("derive.check")))
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if not m.startswith("flexmex.derive.check")))
 def test_only_cli_and_mainjob_read_the_check(module):
-    if module in ("runtime.cli", "runtime.mainjob"):
+    if module in ("flexmex.runtime.cli", "flexmex.runtime.mainjob"):
         return
-    assert not _hits(module, "derive.check"), module
+    assert not _hits(module, "flexmex.derive.check"), module
 
 
 @pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("runtime")
-                                          and m not in ("runtime.cli", "runtime.mainjob")))
+                                          and m not in ("flexmex.runtime.cli", "flexmex.runtime.mainjob")))
 def test_runtime_needs_no_sympy_nor_the_derivation(module):
     assert not _hits(module, "sympy"), module
-    for part in ("derive.model", "derive.energy", "derive.numeric", "derive.emit"):
+    for part in ("flexmex.derive.model", "flexmex.derive.energy", "flexmex.derive.numeric", "flexmex.derive.emit"):
         assert not _hits(module, part), (module, part)
 
 
@@ -90,10 +90,10 @@ def test_the_derivation_never_imports_the_runtime(module):
 
 
 @pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("runtime")
-                                          and not m.startswith("runtime.reproduction")
-                                          and m not in ("runtime.cli", "runtime.mainjob")))
+                                          and not m.startswith("flexmex.runtime.reproduction")
+                                          and m not in ("flexmex.runtime.cli", "flexmex.runtime.mainjob")))
 def test_the_general_runtime_can_be_read_without_the_reproduction(module):
-    assert not _hits(module, "runtime.reproduction"), module
+    assert not _hits(module, "flexmex.runtime.reproduction"), module
 
 
 def _flexmex_graph() -> dict[str, set[str]]:

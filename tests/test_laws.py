@@ -1,12 +1,12 @@
 """Tests of the runtime control-law library (runtime/csrc/laws.c) and the integrators
 (runtime/csrc/integrate.c) against the numpy reference (runtime/laws_ref.py), numpy / scipy,
-and the first-principles model (derive.model).
+and the first-principles model (flexmex.derive.model).
 
 Seed: K. A. Ford (1997), Chapters 5-6.  The C is compiled here with
 ``gcc -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror`` into a temporary shared library and bound
 with ctypes.  Small C test plants (harmonic oscillator, rigid body, rigid spacecraft with MWs or
 CMGs in the state layout of docs/INTERFACES.md) are compiled alongside; the rigid plants are
-themselves checked against derive.model.
+themselves checked against flexmex.derive.model.
 """
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime import laws_ref as R
+from flexmex.runtime import laws_ref as R
 
 ROOT = Path(__file__).resolve().parents[1]
 CSRC = ROOT / "runtime" / "csrc"
@@ -432,7 +432,7 @@ def assert_out_equal(oc: dict, orf: R.LawOut, tol=1e-12, keys=None, alpha0=0.0):
 # ============================================================================ clusters
 
 def load_cluster(name):
-    from derive.spec import load_spacecraft
+    from flexmex.derive.spec import load_spacecraft
 
     sc = load_spacecraft(CONFIGS / f"{name}.toml")
     return sc, R.Cluster.from_devices(sc.devices)
@@ -837,7 +837,7 @@ def test_cmg_BD_alpha_invert(lib, pyramid, smallsat_cmg):
 def test_spc_F_gradient_hessian_eqs_302_308(lib, pyramid, smallsat_cmg):
     """F, dF/ddelta (eq. 305 as printed agrees) and d/dt(dF/ddelta) = (H delta_dot)^T: the printed
     eq. 308 does not (its signs), the corrected form does -- against central differences."""
-    from derive.seed import ch5 as S5
+    from flexmex.derive.seed import ch5 as S5
 
     rng = np.random.default_rng(8)
     for sc, cl in (pyramid, smallsat_cmg):
@@ -1161,8 +1161,8 @@ def test_sda_error_never_exceeds_sr_eq_271(lib, pyramid):
 
 @pytest.fixture(scope="module")
 def model_pyramid():
-    from derive.model import derive
-    from derive.spec import load_spacecraft
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import load_spacecraft
 
     sc = load_spacecraft(CONFIGS / "pyramid4.toml")
     return sc, derive(sc).numeric()
@@ -1215,8 +1215,8 @@ def model_mw_rigid():
     """smallsat_mw without its appendages (Table 4/5 hub and wheels)."""
     import tomllib
 
-    from derive.model import derive
-    from derive.spec import spacecraft_from_dict
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import spacecraft_from_dict
 
     raw = tomllib.loads((CONFIGS / "smallsat_mw.toml").read_text())
     raw.pop("appendages", None)
@@ -1460,7 +1460,7 @@ def make_loop(lib, ccl, family, params, vel, p, nv, nu, I_body, **offs):
 
 
 def test_rigid_plants_match_the_model(lib, model_pyramid, model_mw_rigid):
-    """The C test plants (eqs. 77-82 and 85-90) agree with derive.model's rhs."""
+    """The C test plants (eqs. 77-82 and 85-90) agree with flexmex.derive.model's rhs."""
     rng = np.random.default_rng(60)
     for (sc, nm), name in ((model_mw_rigid, "mwrig_rhs"), (model_pyramid, "cmgrig_rhs")):
         cl = R.Cluster.from_devices(sc.devices)
@@ -1611,8 +1611,8 @@ def model_cmg_rigid():
     """smallsat_cmg without its appendages (Table 4/6 hub and CMGs)."""
     import tomllib
 
-    from derive.model import derive
-    from derive.spec import spacecraft_from_dict
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import spacecraft_from_dict
 
     raw = tomllib.loads((CONFIGS / "smallsat_cmg.toml").read_text())
     raw.pop("appendages", None)
@@ -1717,8 +1717,8 @@ def test_generated_model_if_present(lib, tmp_path, name):
     getattr(G, f"{name}_default_params").argtypes = [PD]
     p = np.zeros(npar)
     getattr(G, f"{name}_default_params")(ptr(p))
-    from derive.model import derive
-    from derive.spec import load_spacecraft
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import load_spacecraft
 
     sc = load_spacecraft(CONFIGS / f"{name}.toml")
     m = derive(sc)

@@ -50,8 +50,8 @@ import pytest
 import sympy as sp
 import sympy.physics.mechanics as me
 
-from derive.model import derive
-from derive.spec import spacecraft_from_dict
+from flexmex.derive.model import derive
+from flexmex.derive.spec import spacecraft_from_dict
 
 N_DEV = 2
 RTOL = 1e-9

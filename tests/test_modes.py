@@ -1,4 +1,4 @@
-"""Tests for derive.modes: clamped-free assumed modes (seed eqs 163-175, 326-330)."""
+"""Tests for flexmex.derive.modes: clamped-free assumed modes (seed eqs 163-175, 326-330)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import mpmath
 import numpy as np
 import pytest
 
-from derive import modes
-from derive.modes import (
+from flexmex.derive import modes
+from flexmex.derive.modes import (
     ModalIntegrals,
     clamped_free_eigenvalues,
     modal_frequency,

@@ -63,7 +63,7 @@ delta0_deg = 0.0
 
 @pytest.fixture(scope="module")
 def rigid_dir(tmp_path_factory):
-    from derive.emit.pipeline import generate
+    from flexmex.derive.emit.pipeline import generate
 
     root = tmp_path_factory.mktemp("opt")
     cfg = root / "rigid1.toml"
@@ -73,9 +73,9 @@ def rigid_dir(tmp_path_factory):
 
 
 def _solve_rigid(rigid_dir, N=12, T=60.0, deg=30.0):
-    from runtime.model import load
-    from runtime.optimize import problem as pb
-    from runtime.optimize.solve import solve
+    from flexmex.runtime.model import load
+    from flexmex.runtime.optimize import problem as pb
+    from flexmex.runtime.optimize.solve import solve
 
     m = load(rigid_dir)
     red = pb.build_reduced(m)
@@ -146,14 +146,14 @@ def test_solver_trajectory_energy_work_balance(rigid_dir):
 
 
 def _cli(args, env=None):
-    return subprocess.run([sys.executable, "-m", "runtime.cli", "optimize", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", "optimize", *args], capture_output=True, text=True,
                           cwd=REPO, env=env)
 
 
 def test_cli_rigid_verified_and_coarse_not(rigid_dir, tmp_path):
     """The command solves, replays and writes; a deliberately coarse discretization (2 intervals,
     degree 1) is refused by the replay with exit 5 -- never a silent optimum."""
-    from runtime.cli import main
+    from flexmex.runtime.cli import main
 
     out = tmp_path / "ok"
     rc = main(["optimize", str(rigid_dir), "--slew", "z:90", "--time", "20", "--minimize", "effort",
@@ -179,7 +179,7 @@ def test_flexible_beats_the_seed_laws_on_residual_vibration(tmp_path):
     """smallsat_mw (3 wheels, 3 beams x 2 modes), 10 deg about z in 20 s: the optimum (modes at rest
     at T), replayed in the full model, leaves far less vibration than the seed's Lyapunov law and
     Lyapunov + SPW flown for the same slew and time (observed: 6e-13 J vs 8.6e-5 J)."""
-    from runtime.cli import main
+    from flexmex.runtime.cli import main
 
     rc = main(["optimize", "smallsat_mw", "--slew", "z:10", "--time", "20", "--intervals", "50",
                "--out", str(tmp_path), "--quiet"])
@@ -210,7 +210,7 @@ def test_flexible_beats_the_seed_laws_on_residual_vibration(tmp_path):
     (["nosuchcraft", "--slew", "z:30", "--time", "60"], "unknown spacecraft"),
 ])
 def test_bad_options_exit_2(args, words, tmp_path, capsys):
-    from runtime.cli import main
+    from flexmex.runtime.cli import main
 
     rc = main(["optimize", *args, "--out", str(tmp_path)])
     err = capsys.readouterr().err

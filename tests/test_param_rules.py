@@ -1,8 +1,8 @@
-"""The physical parameter rules are stated once (derive.rules) and enforced in both places
-that accept spacecraft numbers: the spacecraft file (derive.spec, SpecError naming the field)
-and the run-time parameter vector (runtime.model.LoadedModel.validate_params, UsageError
+"""The physical parameter rules are stated once (flexmex.derive.rules) and enforced in both places
+that accept spacecraft numbers: the spacecraft file (flexmex.derive.spec, SpecError naming the field)
+and the run-time parameter vector (flexmex.runtime.model.LoadedModel.validate_params, UsageError
 naming the parameter).  For every rule the same bad value is refused by both, with the same
-rule text; the good defaults pass both; runtime.model stays free of sympy.
+rule text; the good defaults pass both; flexmex.runtime.model stays free of sympy.
 """
 from __future__ import annotations
 
@@ -18,10 +18,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derive import rules
-from derive.spec import SpecError, spacecraft_from_dict
-from runtime import model as rmodel
-from runtime.errors import UsageError
+from flexmex.derive import rules
+from flexmex.derive.spec import SpecError, spacecraft_from_dict
+from flexmex.runtime import model as rmodel
+from flexmex.runtime.errors import UsageError
 
 REPO = Path(__file__).resolve().parent.parent
 CONFIGS = REPO / "configs"
@@ -50,17 +50,17 @@ def _imported_after(stmt: str) -> list[str]:
     return json.loads(out.stdout)
 
 
-@pytest.mark.parametrize("stmt", ["import runtime.model", "import derive.rules"])
+@pytest.mark.parametrize("stmt", ["import flexmex.runtime.model", "import flexmex.derive.rules"])
 def test_runtime_model_imports_no_sympy_and_only_derive_rules(stmt):
     mods = _imported_after(stmt)
     assert not [m for m in mods if m == "sympy" or m.startswith("sympy.")], stmt
     # the leaves the runtime may read: the rules (numpy), the manifest check and the output-directory
     # rules (standard library only; see test_leaves_import_the_standard_library_only)
-    assert {m for m in mods if m == "derive" or m.startswith("derive.")} <= {"derive", *LEAVES}, stmt
-    assert "derive.rules" in mods
+    assert {m for m in mods if m == "flexmex.derive" or m.startswith("flexmex.derive.")} <= {"flexmex.derive", *LEAVES}, stmt
+    assert "flexmex.derive.rules" in mods
 
 
-LEAVES = ("derive.rules", "derive.integrity", "derive.outdirs")
+LEAVES = ("flexmex.derive.rules", "flexmex.derive.integrity", "flexmex.derive.outdirs")
 
 
 @pytest.mark.parametrize("leaf", ["integrity", "outdirs"])
@@ -84,13 +84,13 @@ def test_rules_module_imports_numpy_only():
         if isinstance(node, ast.Import):
             imported |= {a.name.split(".")[0] for a in node.names}
         elif isinstance(node, ast.ImportFrom):
-            assert node.level == 0, "derive.rules must not import other derive modules"
+            assert node.level == 0, "flexmex.derive.rules must not import other derive modules"
             imported.add(node.module.split(".")[0])
     assert imported <= {"__future__", "math", "numpy"}, imported
 
 
 def test_tolerances_defined_once():
-    import derive.spec as spec
+    import flexmex.derive.spec as spec
 
     assert (spec.TOL_UNIT, spec.TOL_REL) == (rules.TOL_UNIT, rules.TOL_REL) == (rmodel.TOL_UNIT, rmodel.TOL_REL)
     for mod in ("derive/spec.py", "runtime/model.py"):
@@ -294,7 +294,7 @@ RULE_FUNCTIONS = [n for n in rules.__all__ if n.endswith("_problem")]
 @needs_generated
 @pytest.mark.parametrize("fn", RULE_FUNCTIONS)
 def test_each_rule_function_is_used_by_both_paths(models, monkeypatch, fn):
-    """Make one rule of derive.rules refuse everything: both the file check and the run-time
+    """Make one rule of flexmex.derive.rules refuse everything: both the file check and the run-time
     check must then refuse the good defaults, with that rule's text (neither has its own copy)."""
     sentinel = f"<probe rule {fn}>"
     monkeypatch.setattr(rules, fn, lambda *a, **k: sentinel)

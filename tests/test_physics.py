@@ -25,9 +25,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from derive.model import derive
-from derive.modes import clamped_free_eigenvalues, modal_frequency, modal_integrals, phi, phi_dd
-from derive.spec import load_spacecraft, spacecraft_from_dict
+from flexmex.derive.model import derive
+from flexmex.derive.modes import clamped_free_eigenvalues, modal_frequency, modal_integrals, phi, phi_dd
+from flexmex.derive.spec import load_spacecraft, spacecraft_from_dict
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 NAMES = ("pyramid4", "smallsat_mw", "smallsat_cmg", "hubble")
@@ -241,7 +241,7 @@ def a_s(model, x, p, d):
 
 
 def kinetic_by_quadrature(model, nm, x, p):
-    """T and V from the mass elements, independently of derive.energy: hub (seed eq. 92), gimbal
+    """T and V from the mass elements, independently of flexmex.derive.energy: hub (seed eq. 92), gimbal
     frames and rotors (eqs. 97-101), beams by Gauss-Legendre quadrature of
     1/2 int rho |v + omega x r + w_dot e_n|^2 dx with r = b + x e_r + w e_n, e_r = r0/l,
     e_n = n x r0 / l (eq. 118), w = sum phi_i(x/l) nu_i; V = 1/2 int EI (w'')^2 dx."""

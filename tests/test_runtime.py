@@ -17,10 +17,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime import laws_ref as lr
-from runtime import model as rmodel
-from runtime import sim
-from runtime.cli import UsageError, main
+from flexmex.runtime import laws_ref as lr
+from flexmex.runtime import model as rmodel
+from flexmex.runtime import sim
+from flexmex.runtime.cli import UsageError, main
 
 REPO = Path(__file__).resolve().parent.parent
 SPACECRAFT = ("pyramid4", "smallsat_mw", "smallsat_cmg", "hubble")
@@ -462,8 +462,8 @@ def test_sampled_law_diagnostics_are_computed(models):
 
 def test_tip_deflection_output_is_the_mode_shapes_at_the_tip(models):
     """Output w_tip_k of the generated code = sum_i psi_i(l) nu_k,i with psi_i(l) evaluated from
-    the shapes of eq. 326 (derive.modes.phi at xi = 1: +2, -2, ...), at a random state."""
-    from derive.modes import phi
+    the shapes of eq. 326 (flexmex.derive.modes.phi at xi = 1: +2, -2, ...), at a random state."""
+    from flexmex.derive.modes import phi
 
     m = models["hubble"]
     rng = np.random.default_rng(3)

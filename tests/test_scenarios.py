@@ -7,10 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime import mainjob, runs, sim
-from runtime.reproduction import report, scenarios
-from runtime.cli import UsageError, main
-from runtime.model import load
+from flexmex.runtime import mainjob, runs, sim
+from flexmex.runtime.reproduction import report, scenarios
+from flexmex.runtime.cli import UsageError, main
+from flexmex.runtime.model import load
 
 REPO = Path(__file__).resolve().parent.parent
 

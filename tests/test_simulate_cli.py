@@ -19,13 +19,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime import inputs as inmod
-from runtime import model as rmodel
-from runtime import runs, sim
-from runtime.cli import main
+from flexmex.runtime import inputs as inmod
+from flexmex.runtime import model as rmodel
+from flexmex.runtime import runs, sim
+from flexmex.runtime.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
-PY = [sys.executable, "-m", "runtime.cli"]
+PY = [sys.executable, "-m", "flexmex.runtime.cli"]
 
 
 def _run(args, cwd=REPO):
@@ -402,7 +402,7 @@ def test_summary_warns_of_a_near_singular_interval(tmp_path, t_final, warned):
 # ============================================================================ plots by name
 
 def test_plots_label_devices_and_appendages_by_their_names(tmp_path, monkeypatch):
-    from runtime import plots
+    from flexmex.runtime import plots
 
     texts: list[str] = []
     save = plots._save

@@ -1,4 +1,4 @@
-"""Tests for derive.spec: the reference configs and every validation rule.
+"""Tests for flexmex.derive.spec: the reference configs and every validation rule.
 
 Seed: K. A. Ford (1997).  Geometry conventions: a_t0 = a_s0 x a_g (Sec. 3.1),
 A_t = A_t0 cos(delta) + A_s0 sin(delta) (eqs. 26, 30), D = -A_t diag(h_swr) at
@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derive.spec import SpecError, load_spacecraft, spacecraft_from_dict, validate_file
+from flexmex.derive.spec import SpecError, load_spacecraft, spacecraft_from_dict, validate_file
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 NAMES = ("pyramid4", "smallsat_mw", "smallsat_cmg", "hubble")
@@ -367,8 +367,8 @@ def test_first_moment_rule_matches_phi_definiteness():
     """The mass-centre rule is exactly what keeps Phi positive definite at rest (seed eqs 5-8)."""
     import numpy as np
 
-    from derive.model import derive
-    from derive.spec import mass_centre_inertia_problem
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import mass_centre_inertia_problem
 
     data = {"name": "probe", "hub": {"mass": 100.0, "inertia": [[86.215, 0, 0], [0, 85.07, 0], [0, 0, 113.565]],
                                      "first_moment": [0.0, 0.0, 0.0]}}

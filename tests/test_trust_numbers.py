@@ -21,13 +21,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from derive import integrity
-from runtime import laws_ref as lr
-from runtime import model as rmodel
-from runtime import runs
-from runtime.reproduction import scenarios
-from runtime import sim
-from runtime.cli import UsageError, main
+from flexmex.derive import integrity
+from flexmex.runtime import laws_ref as lr
+from flexmex.runtime import model as rmodel
+from flexmex.runtime import runs
+from flexmex.runtime.reproduction import scenarios
+from flexmex.runtime import sim
+from flexmex.runtime.cli import UsageError, main
 
 REPO = Path(__file__).resolve().parent.parent
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None and shutil.which("cc") is None,
@@ -71,7 +71,7 @@ def _toml(name, devices) -> str:
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory):
     """configs and generated directories of the small spacecraft: {name: (toml, generated dir)}."""
-    from derive.emit import pipeline
+    from flexmex.derive.emit import pipeline
 
     root = tmp_path_factory.mktemp("tiny")
     cfgs = []
@@ -338,7 +338,7 @@ def test_quaternion_norm_drift_is_reported(tmp_path):
 
 
 def test_reproduce_report_lists_quaternion_drift():
-    from runtime.reproduction import report
+    from flexmex.runtime.reproduction import report
 
     assert ("quaternion_norm_drift", "quaternion norm drift, max abs(abs(q) - 1)") in report.METRIC_ROWS
     rows = [k for k, _ in report.METRIC_ROWS]

@@ -6,8 +6,8 @@ stated in the finding's ``detail``.  ``agrees`` means no counterexample within t
 ``disagrees`` comes with the counterexample in ``evidence`` and the corrected statement in
 ``corrected``.  Tables are checked for internal consistency (kind ``table``).
 
-The dynamics used for counterexamples are those of :mod:`derive.model` (through the plants of
-:mod:`derive.check.equations_ch5`); the printed forms come from :mod:`derive.seed`.
+The dynamics used for counterexamples are those of :mod:`flexmex.derive.model` (through the plants of
+:mod:`flexmex.derive.check.equations_ch5`); the printed forms come from :mod:`flexmex.derive.seed`.
 
 ``checks(ctx)``: ``ctx.samples`` (default 8) scales every budget, ``ctx.seed`` (default 1997).
 """
@@ -887,9 +887,9 @@ def _c_ch6(cfg):
         from ..modes import clamped_free_eigenvalues
 
         lib = list(clamped_free_eigenvalues(4))
-        src = "derive.modes.clamped_free_eigenvalues"
+        src = "flexmex.derive.modes.clamped_free_eigenvalues"
     except Exception as e:  # noqa: BLE001
-        lib, src = None, f"derive.modes unavailable ({type(e).__name__})"
+        lib, src = None, f"flexmex.derive.modes unavailable ({type(e).__name__})"
     own = _beta_roots(4)
     pr = S6.eq_329()
     rounded = [float(f"{b:.5g}") for b in own]

@@ -1,13 +1,13 @@
 """Chapters 3 and 4 of the seed: every transcribed printed equation against the first-principles model.
 
-``checks(ctx) -> list[Finding]``.  The printed forms come from :mod:`derive.seed.ch3` and
-:mod:`derive.seed.ch4` (transcriptions, never fed to the derivation); the reference is
-:func:`derive.model.derive` evaluated through ``Model.numeric()``.  Nothing here is bent to agree:
+``checks(ctx) -> list[Finding]``.  The printed forms come from :mod:`flexmex.derive.seed.ch3` and
+:mod:`flexmex.derive.seed.ch4` (transcriptions, never fed to the derivation); the reference is
+:func:`flexmex.derive.model.derive` evaluated through ``Model.numeric()``.  Nothing here is bent to agree:
 a printed form that does not match the model is reported with a sample state and, where one
 exists, a corrected form that is itself verified against the model to the same tolerance.
 
 Sampling.  Random spacecraft are built from TOML-like dicts through
-``derive.spec.spacecraft_from_dict(d, "<random>")``: random proper hub inertias (random principal
+``flexmex.derive.spec.spacecraft_from_dict(d, "<random>")``: random proper hub inertias (random principal
 moments obeying the triangle inequality, random orientation), random first moments, random unit
 spin axes a_s0 with random unit gimbal axes a_g orthogonal to them, random device inertias,
 random b, r0 (|r0| = l), n orthogonal to r0, rho, l, EI.  One model is derived per *structure*
@@ -24,7 +24,7 @@ Readings used to evaluate the seed's notation (definitions, not fitted): I_s = I
 (eq. 3); I_t = I_tw + I_tg (text after eq. 55); I_g = I_gg + I_tw (the total gimbal-axis inertia
 of wheel plus frame, Sec. 3.1 "including the gimbal frame"; the wheel is axisymmetric, eq. 38);
 h_swr = I_sw omega_swr (eq. 84); dimensional modal integrals m1 = rho m1hat, m2 = rho m2hat,
-M3 = (rho/l) M3hat, K = (EI/l^3) Khat from derive.modes.modal_integrals (eqs. 170-173);
+M3 = (rho/l) M3hat, K = (EI/l^3) Khat from flexmex.derive.modes.modal_integrals (eqs. 170-173);
 I_sys, c_sys, m_sys = hub plus every undeformed beam.  "Derivation-step" equations (33-59, 83,
 143-183) are fed the model's velocities; the seed's *systems* (63-68, 77-80, 85-89, 195-198,
 201-208) are run end to end: the seed's own Phi (71, 81, 90, 184-194, 209) is solved for the
@@ -42,10 +42,10 @@ import numpy as np
 import sympy as sp
 from scipy.linalg import expm
 
-from derive.check.calculus import complex_step
-from derive.check.finding import Finding
-from derive.seed import ch3, ch4
-from derive.seed.ch3 import skew
+from flexmex.derive.check.calculus import complex_step
+from flexmex.derive.check.finding import Finding
+from flexmex.derive.seed import ch3, ch4
+from flexmex.derive.seed.ch3 import skew
 
 TOL = 1e-9
 DEFAULT_SAMPLES = 24
@@ -95,7 +95,7 @@ def random_spec(rng, kinds, modes) -> dict:
 
     The hub is a physical body: the random principal moments (triangle inequality) are its
     inertia about its own mass centre, moved to the body origin by the parallel-axis theorem,
-    I = I_c + (|c|^2 1 - c c^T)/m, so that the file passes derive.rules' mass-centre rule."""
+    I = I_c + (|c|^2 1 - c c^T)/m, so that the file passes flexmex.derive.rules' mass-centre rule."""
     I1, I2 = rng.uniform(5.0, 60.0, size=2)
     I3 = rng.uniform(abs(I1 - I2) + 0.5, I1 + I2 - 0.5)
     Rm = _rotation(rng)
@@ -174,8 +174,8 @@ def model_for(key: str):
     """(Model, NumericModel, axes function) for a structure, derived once per process."""
     if key in _MODELS:
         return _MODELS[key]
-    from derive.model import derive
-    from derive.spec import spacecraft_from_dict
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import spacecraft_from_dict
 
     kinds, modes = STRUCTURES[key]
     sc = spacecraft_from_dict(random_spec(np.random.default_rng(12345), kinds, modes), "<random>")
@@ -253,7 +253,7 @@ def _vecs(devs, key):
 
 
 def _fields(nu, mu, l, EI, betas):
-    from derive.modes import phi, phi_dd, phi_ddd
+    from flexmex.derive.modes import phi, phi_dd, phi_ddd
 
     idx = range(1, len(nu) + 1)
     nu, mu = np.asarray(nu, float), np.asarray(mu, float)
@@ -272,8 +272,8 @@ def _fields(nu, mu, l, EI, betas):
 
 
 def make_sample(key: str, k: int, rng) -> Sample:
-    from derive.modes import clamped_free_eigenvalues, modal_integrals
-    from derive.spec import spacecraft_from_dict
+    from flexmex.derive.modes import clamped_free_eigenvalues, modal_integrals
+    from flexmex.derive.spec import spacecraft_from_dict
 
     kinds, modes = STRUCTURES[key]
     model, nm, axes = model_for(key)
@@ -901,7 +901,7 @@ def _ch3_phi_energy(S) -> list[Finding]:
 
 
 def _ddt(fun, x, f):
-    """d/dt fun(x(t)) along xdot = f, exact to rounding (the complex step, derive.check.calculus)."""
+    """d/dt fun(x(t)) along xdot = f, exact to rounding (the complex step, flexmex.derive.check.calculus)."""
     return complex_step(fun, x, f)
 
 
@@ -1335,7 +1335,7 @@ def _ch4_full(S) -> list[Finding]:
 
 
 def _ch4_beam_bcs(S) -> list[Finding]:
-    from derive.modes import clamped_free_eigenvalues, modal_integrals, phi, phi_d, phi_dd, phi_ddd
+    from flexmex.derive.modes import clamped_free_eigenvalues, modal_integrals, phi, phi_d, phi_dd, phi_ddd
 
     F = []
     # eq 165 and 160-161 on the shapes
@@ -1345,7 +1345,7 @@ def _ch4_beam_bcs(S) -> list[Finding]:
         vals = ch4.eq_165(phi(i, 0.0), phi_d(i, 0.0) / b, phi_dd(i, 1.0) / b**2, phi_ddd(i, 1.0) / b**3)
         scale = max(abs(phi(i, xx)) for xx in np.linspace(0, 1, 101))
         r165 = max(r165, float(np.max(np.abs(vals))) / scale)
-    F.append(Finding("eq165", "equation", "comparison-function BCs psi(0) = psi'(0) = psi''(l) = psi'''(l) = 0 on derive.modes shapes",
+    F.append(Finding("eq165", "equation", "comparison-function BCs psi(0) = psi'(0) = psi''(l) = psi'''(l) = 0 on flexmex.derive.modes shapes",
                      "agrees" if r165 <= TOL else "disagrees", r165,
                      f"modes 1-3, k-th derivative scaled by beta^k and by max|psi|; max {r165:.1e}", printed=_printed(["eq165"]),
                      tolerance=TOL))
@@ -1373,12 +1373,12 @@ def _ch4_beam_bcs(S) -> list[Finding]:
             proj = [ch4.integrate(lambda xx, a=a: -a["psi"](xx) * a["stiff4"](xx), a["l"]) for a in s.apps]
             a162.add(s, np.concatenate(proj), np.concatenate(rb["h_nu"]))
     F.append(_finding("eq160-161", "natural BCs (EI v'')'(l) = 0, EI v''(l) = 0 on assumed-mode fields", a160,
-                      "fields v = psi^T nu with derive.modes shapes; values relative to EI max|v''| (third derivative times l)",
+                      "fields v = psi^T nu with flexmex.derive.modes shapes; values relative to EI max|v''| (third derivative times l)",
                       printed_ids=["eq160", "eq161"]))
     F.append(_finding("eq162", "cantilever equation at omega = v = 0, Galerkin-projected, vs the model's h_nu_dot", a162,
                       "state with omega = v = 0 (momenta through the model's Phi), no loads; -int psi (EI v'')'' dx"))
     F.append(_finding("eq170-173", "dimensional modal integrals m1, m2, M3, K by quadrature of the shapes vs rho m1hat, "
-                      "rho m2hat, (rho/l) M3hat, (EI/l^3) Khat", a170, "derive.modes shapes and modal_integrals",
+                      "rho m2hat, (rho/l) M3hat, (EI/l^3) Khat", a170, "flexmex.derive.modes shapes and modal_integrals",
                       printed_ids=["eq170", "eq171", "eq172", "eq173"]))
     return F
 

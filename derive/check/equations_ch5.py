@@ -1,9 +1,9 @@
 """Check: the printed equations of Chapters 5-6 and the appendices (seed eqs. 210-412).
 
-Every printed form (``derive.seed.ch5``, ``ch6``, ``appendix``) is compared with an
+Every printed form (``flexmex.derive.seed.ch5``, ``ch6``, ``appendix``) is compared with an
 independent computation:
 
-* the first-principles model :mod:`derive.model` (its ``rhs`` and ``velocities``), for the
+* the first-principles model :mod:`flexmex.derive.model` (its ``rhs`` and ``velocities``), for the
   equations that describe the dynamics (210-220, 224-245, 283-298, 312-319).  Time
   derivatives along the model's trajectories are complex-step derivatives of the model's own
   quantities along ``rhs`` (:func:`complex_step`: exact to rounding, no subtraction), never
@@ -148,7 +148,7 @@ from .calculus import CS_H, complex_step  # noqa: E402,F401  (shared with equati
 
 
 class _Plant:
-    """A rigid spacecraft of derive.model with the quantities the checks need."""
+    """A rigid spacecraft of flexmex.derive.model with the quantities the checks need."""
 
     def __init__(self, kind: str):
         from ..model import derive
@@ -865,7 +865,7 @@ def _c_283_311(cfg):
             r308, ev = rr, {"delta": d.tolist(), "delta_dot": dd.tolist(), "eq308": pr.tolist(), "d_dt_dFddelta": ref.tolist()}
     out.append(_F("eq306-308", "d/dt(dF/ddelta), the delta_dot coefficient of F_ddot (eq. 308) vs differences of eq. 305",
                   r308, 1e-7, f"{10 * cfg.samples} random (delta, delta_dot) on the pyramid; reading: lost overdot on "
-                              f"the left side and lost transposes restored (see derive.seed.ch5.eq_308). The printed "
+                              f"the left side and lost transposes restored (see flexmex.derive.seed.ch5.eq_308). The printed "
                               f"signs are wrong in both terms; the corrected form reproduces the difference quotient "
                               f"to {rcor:.1e}", ("eq306", "eq307", "eq308"),
                   corrected=r"\frac{d}{dt}\left(\frac{\partial F}{\partial\delta}\right) = \dot{\delta}^T(\Delta^c"

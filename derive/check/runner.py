@@ -20,7 +20,7 @@ def make_context(samples: int = 20, seed: int = 1997) -> types.SimpleNamespace:
 def run(samples: int = 20, seed: int = 1997, modules=MODULES) -> list[Finding]:
     findings: list[Finding] = []
     for name in modules:
-        mod = importlib.import_module(f"derive.check.{name}")
+        mod = importlib.import_module(f"flexmex.derive.check.{name}")
         ctx = make_context(samples, seed)
         findings.extend(mod.checks(ctx))
     ids = [f.id for f in findings]

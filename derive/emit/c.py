@@ -29,7 +29,7 @@ ranges, few register spills), keep every value in a ``const double`` local, writ
 outputs only after every check, and never multiply by a structural zero.
 
 Nothing from the spacecraft file reaches the C except validated identifiers (names are
-checked by :mod:`derive.spec`) and numbers; the free-text description and the source path go
+checked by :mod:`flexmex.derive.spec`) and numbers; the free-text description and the source path go
 only into comments, escaped by :func:`comment_text`.
 
 Generation is deterministic: every collection is ordered explicitly (sympy's canonical

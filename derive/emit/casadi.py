@@ -311,7 +311,7 @@ class CasadiModel:
 
 
 def build(model) -> CasadiModel:
-    """All CasADi functions of a :class:`derive.model.Model`."""
+    """All CasADi functions of a :class:`flexmex.derive.model.Model`."""
     def syms(vars_):
         return [ca.SX.sym(v.name) for v in vars_]
 

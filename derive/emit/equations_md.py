@@ -1,6 +1,6 @@
 """``equations.md``: the generated equations in readable form (Markdown + LaTeX).
 
-Everything comes from the :class:`derive.model.Model` and is printed with ``sympy.latex``.
+Everything comes from the :class:`flexmex.derive.model.Model` and is printed with ``sympy.latex``.
 Expressions above ``MAX_OPS`` sympy operations are summarised by their operation count
 instead of printed (the Hubble Phi's rigid block alone has ~4000 operations per entry),
 which keeps the file to a few hundred kilobytes.  The generalized forces are written

@@ -38,11 +38,10 @@ C_FUNCTIONS = (
 
 
 def generator_version() -> str:
-    """flexmex's version, from its one source ``derive.__version__`` (pyproject.toml reads
+    """flexmex's version, from its one source ``flexmex.derive.__version__`` (pyproject.toml reads
     it too): the manifest's generator.version and, as "flexmex <version>", every banner."""
-    import derive
-
-    return str(derive.__version__)
+    import flexmex.derive
+    return str(flexmex.derive.__version__)
 
 
 def dependency_versions() -> dict[str, str]:
@@ -115,7 +114,7 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
     devs = [{"index": d.index, "name": d.name, "kind": d.kind,
              "gimballed": d.gimballed, "free_spin": d.free_spin} for d in model.devices]
     apps = [{"index": a.index, "name": a.name, "modes": len(a.nu)} for a in model.appendages]
-    # initial conditions of the spacecraft file (read by runtime.model.initial_state)
+    # initial conditions of the spacecraft file (read by flexmex.runtime.model.initial_state)
     initial = {"devices": [{"index": j, "name": d.name, "kind": d.kind, "delta0": float(d.delta0),
                             "omega_swr": float(d.omega_swr)} for j, d in enumerate(sc.devices, 1)],
                "units": {"delta0": "rad", "omega_swr": "rad/s"}}
@@ -173,12 +172,12 @@ def build(model, source: str, sha256: str, files: dict[str, bytes] | None = None
             "file": f"{name}.casadi",
             "format": "casadi.StringSerializer encoding of one list of Functions "
                       "(= casadi.FileSerializer; read with casadi.FileDeserializer(path).unpack() "
-                      "or derive.emit.casadi.load); functions with stored=false are rebuilt by AD "
+                      "or flexmex.derive.emit.casadi.load); functions with stored=false are rebuilt by AD "
                       "from rhs on load",
             "functions": fns,
         }
     if files is not None:
-        # what derive.integrity (the runtime's loader, 'generate --check') verifies
+        # what flexmex.derive.integrity (the runtime's loader, 'generate --check') verifies
         man["files"] = {k: integrity.file_record(v) for k, v in sorted(files.items())}
     return man
 

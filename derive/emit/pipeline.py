@@ -12,7 +12,7 @@ Nothing of the user's is replaced: before anything is rendered, ``<out>`` must b
 directory (or creatable) outside any generated model directory, and every ``<out>/<name>/``
 that exists must be flexmex output -- a ``manifest.json`` of ours, and nothing in it but that
 manifest, the files it lists and the files the new generation writes
-(:func:`derive.outdirs.model_dir_problem`); otherwise :class:`GenerateError` (the CLI: one
+(:func:`flexmex.derive.outdirs.model_dir_problem`); otherwise :class:`GenerateError` (the CLI: one
 line, exit 2) and nothing is touched.  The staging directories carry the generating
 process's id (``.<name>.tmp-<pid>-*``, ``.<name>.old-<pid>-*``); a run removes those that an
 interrupted run left behind (its process gone; an ``.old-`` one is moved back if ``<name>/``
@@ -300,7 +300,7 @@ def generate(config_paths, out_dir="generated", modes: int | None = None, allow_
     Every spacecraft is rendered before any output directory is replaced, so an error in
     one leaves all previous outputs untouched; a directory that is not flexmex output is
     refused before anything is rendered (GenerateError).  ``allow_large`` lifts the size
-    limits of :mod:`derive.rules`.
+    limits of :mod:`flexmex.derive.rules`.
     """
     return write(_load_all(config_paths, modes, allow_large, out_dir=out_dir), out_dir)
 
@@ -319,7 +319,7 @@ def check(config_paths, out_dir="generated", modes: int | None = None,
           allow_large: bool = False) -> tuple[list[Path], list[str]]:
     """``(stale, corrupt)``: the stale files of :func:`check_up_to_date`, and one line per
     code file of an existing ``out_dir/<name>/`` that is not the file its own manifest
-    describes (edited or truncated since generation) -- :func:`derive.integrity.problems`,
+    describes (edited or truncated since generation) -- :func:`flexmex.derive.integrity.problems`,
     the verification the runtime's loader applies."""
     out = Path(out_dir)
     stale: list[Path] = []

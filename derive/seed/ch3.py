@@ -4,7 +4,7 @@ Every function transcribes one numbered equation (or a tight group) of seed line
 numpy, in the seed's own notation.  Nothing here is derived: each function evaluates what the
 page says, including its apparent typos.  Where the scan lost a symbol (a dot, a transpose, a
 ``\\times`` superscript) the *reading decision* is stated in the docstring; nothing else is
-changed.  The check (derive.check.equations_ch34) compares these against the first-principles
+changed.  The check (flexmex.derive.check.equations_ch34) compares these against the first-principles
 model; this module is read by nothing else (see docs/INTERFACES.md, DESIGN one-way data flow).
 
 Conventions (seed Sec. 3.1, App. A):

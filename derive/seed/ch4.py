@@ -1,9 +1,9 @@
 """Chapter 4 of the seed (Ford 1997), *as printed*: Euler-Bernoulli appendages, hybrid and
 assumed-modes equations, and the full system with GMWs (seed lines ~890-1245).
 
-As in :mod:`derive.seed.ch3`, each function evaluates what the page says (apparent typos
+As in :mod:`flexmex.derive.seed.ch3`, each function evaluates what the page says (apparent typos
 included) in numpy and the seed's notation; reading decisions for symbols lost in the scan are
-stated in the docstrings.  Read only by derive.check.equations_ch34.
+stated in the docstrings.  Read only by flexmex.derive.check.equations_ch34.
 
 Conventions:
 

@@ -11,7 +11,7 @@ Rules of this module
 * Every function is the *printed* form, in seed notation, numpy only.  Nothing here is
   derived; a reading decision (a dot, subscript or transpose the scan evidently lost) is
   stated in the docstring, and only such obvious losses are repaired -- a sign, a factor or
-  a bracket is never changed.  The check (derive.check.equations_ch5 / claims) compares
+  a bracket is never changed.  The check (flexmex.derive.check.equations_ch5 / claims) compares
   these forms with independent computations.
 * Shapes: body vectors are (3,), device columns are (N,), axis matrices A_s, A_t, A_g are
   (3, N), diagonal N x N inertia matrices (I_t, I_s, I_g, I_sw, ...) are passed as their

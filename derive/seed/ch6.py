@@ -6,7 +6,7 @@ smoothing (337), the CMG direct maneuver (338).  Tables 1-3 belong to Sec. 5.4 b
 here with the other tables.  Numbers quoted in the running text of Chapters 5-6 that the
 check tests are collected in ``QUOTED``.
 
-As in :mod:`derive.seed.ch5`: printed forms only, numpy, reading decisions in docstrings.
+As in :mod:`flexmex.derive.seed.ch5`: printed forms only, numpy, reading decisions in docstrings.
 Table values are copied digit for digit (including evident misprints, which are noted).
 """
 from __future__ import annotations

@@ -45,7 +45,7 @@ class Solution:
 
 
 def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarray):
-    """The seed's Lyapunov maneuver of the same slew (runtime.sim, compiled), sampled at the
+    """The seed's Lyapunov maneuver of the same slew (flexmex.runtime.sim, compiled), sampled at the
     NLP's times: states s = [z; delta_dot]; controls: the gimbal accelerations of its rates
     (differences over the intervals) and its wheel torques."""
     from .. import sim as simmod

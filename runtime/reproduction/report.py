@@ -1,7 +1,7 @@
 """``out/REPORT.md``: the seed's statements about each reproduced example beside what this run shows.
 
-Reads ``out/<scenario>/summary.json`` (written by :func:`runtime.reproduction.scenarios.reproduce`) and,
-when present, ``out/check.json`` (the equation/claim check of :mod:`derive.check`).  For
+Reads ``out/<scenario>/summary.json`` (written by :func:`flexmex.runtime.reproduction.scenarios.reproduce`) and,
+when present, ``out/check.json`` (the equation/claim check of :mod:`flexmex.derive.check`).  For
 every scenario: the parameters and where each comes from, the key metrics per run, and each
 quoted statement of the seed with the measurement and a verdict (agrees / partly / differs /
 n/a), followed by a list of every place where this run and the seed differ.
@@ -104,7 +104,7 @@ def _check_section(out: Path) -> list[str]:
 
 def render(out: Path, notes: Iterable[str] = (), names: Iterable[str] | None = None) -> str:
     """REPORT.md for the scenarios ``names`` (their order; the caller passes
-    ``runtime.reproduction.scenarios.SCENARIOS``, which this module does not import)."""
+    ``flexmex.runtime.reproduction.scenarios.SCENARIOS``, which this module does not import)."""
     out = Path(out)
     summ = load_summaries(out, names)
     L = ["# flexmex: reproduction of K. A. Ford (AFIT 1997), Chapters 5-6", ""]
@@ -153,7 +153,7 @@ def render(out: Path, notes: Iterable[str] = (), names: Iterable[str] | None = N
                      f"| {_md(p['source'])} |")
         for lab, r in runs.items():
             lp = {k: v for k, v in r["law_params"].items() if k not in ("hold",)}
-            L.append(f"| law `{r['law']}` ({_md(lab)}) | {_md(json.dumps(lp, default=str))} | runtime.sim |")
+            L.append(f"| law `{r['law']}` ({_md(lab)}) | {_md(json.dumps(lp, default=str))} | flexmex.runtime.sim |")
         L.append("")
         pngs = [f for f in s.get("files", []) if f.endswith(".png")]
         if pngs:

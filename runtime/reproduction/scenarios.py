@@ -3,12 +3,12 @@
 One scenario per example of K. A. Ford (AFIT 1997), Chapters 5 and 6 (seed Tables 1-8,
 Figs. 4-20).  Every number is cited: a seed table or equation where the seed gives it,
 "chosen" (with the reason) where it is silent.  :func:`reproduce` flies every run of the
-named scenarios in compiled code (:mod:`runtime.sim`) and writes, under ``out/<scenario>/``:
+named scenarios in compiled code (:mod:`flexmex.runtime.sim`) and writes, under ``out/<scenario>/``:
 
 * ``<run>.npz`` -- the trajectory: ``t``, ``x``, ``u``, ``y`` (model outputs), ``W`` (input
   work), ``TV`` (kinetic and potential energy), ``aux`` (law internals), with the manifest's
   names (``state_names``, ``input_names``, ``output_names``, ``aux_names``);
-* ``*.png`` -- what the seed plots (matplotlib, Agg backend; :mod:`runtime.plots`);
+* ``*.png`` -- what the seed plots (matplotlib, Agg backend; :mod:`flexmex.runtime.plots`);
 * ``summary.json`` -- per run: final attitude error, peak |omega|, peak |delta_dot|, minimum
   sigma33 (eq. 280, from A_t for CMGs, A_s for wheels) and the near-singular intervals
   (sigma33 < 0.2), peak and time integral of the appendage strain energy, peak modal
@@ -16,9 +16,9 @@ named scenarios in compiled code (:mod:`runtime.sim`) and writes, under ``out/<s
   (E(t) - E(0) - int power dt), quaternion norm drift (max | |q| - 1 |), inertial
   angular-momentum drift; and each of the seed's
   statements about the example beside what this run shows (rendered by
-  :mod:`runtime.reproduction.report` into ``out/REPORT.md``).
+  :mod:`flexmex.runtime.reproduction.report` into ``out/REPORT.md``).
 
-The metrics, the writers and custom runs are the general runtime's (:mod:`runtime.runs`).
+The metrics, the writers and custom runs are the general runtime's (:mod:`flexmex.runtime.runs`).
 Every file is written atomically (temporary file + rename).  No sympy is imported.
 """
 from __future__ import annotations
@@ -716,7 +716,7 @@ def scenario_summary(scen: Scenario, model: LoadedModel, data: dict[str, RunData
 
 def check_output_dirs(out: Path, names: Sequence[str], option: str = "--out") -> None:
     """UsageError unless ``out`` and every ``out/<scenario>`` may receive flexmex output (new,
-    empty or marked: runtime.fileio); touches nothing."""
+    empty or marked: flexmex.runtime.fileio); touches nothing."""
     for d in [Path(out)] + [Path(out) / n for n in names]:
         prob = output_dir_problem(d, option if d == Path(out) else f"{option} (scenario directory)")
         if prob:
