@@ -52,6 +52,10 @@ def _hits(module: str, forbidden: str) -> list[str]:
 
 
 def test_the_graph_is_not_empty():
+    # every parametrized rule below has modules to check (a filter that matches nothing is a test
+    # that cannot fail)
+    assert sum(m.startswith("flexmex.runtime.") for m in MODULES) > 20
+    assert sum(m.startswith("flexmex.derive.") for m in MODULES) > 20
     assert "flexmex.derive.model" in MODULES and "flexmex.derive.seed.ch3" in MODULES and "flexmex.runtime.sim" in MODULES
     assert "flexmex.derive.modes" in _imports(MODULES["flexmex.derive.energy"])      # the parser sees relative imports
 
@@ -63,7 +67,7 @@ def test_derivation_emitters_runtime_never_read_the_print(module):
 
 @pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("flexmex.derive.seed")))
 def test_the_print_reads_nothing_of_flexmex(module):
-    own = [i for i in _imports(MODULES[module]) if i.startswith(("derive", "runtime"))
+    own = [i for i in _imports(MODULES[module]) if i.startswith(("flexmex.derive", "flexmex.runtime", "derive", "runtime"))
            and not i.startswith("flexmex.derive.seed")]
     assert not own, (module, own)
 
@@ -75,7 +79,7 @@ def test_only_cli_and_mainjob_read_the_check(module):
     assert not _hits(module, "flexmex.derive.check"), module
 
 
-@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("runtime")
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("flexmex.runtime")
                                           and m not in ("flexmex.runtime.cli", "flexmex.runtime.mainjob")))
 def test_runtime_needs_no_sympy_nor_the_derivation(module):
     assert not _hits(module, "sympy"), module
@@ -83,13 +87,13 @@ def test_runtime_needs_no_sympy_nor_the_derivation(module):
         assert not _hits(module, part), (module, part)
 
 
-@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("derive")))
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("flexmex.derive")))
 def test_the_derivation_never_imports_the_runtime(module):
     """Data flows one way: spacecraft file -> derive -> generated -> runtime."""
-    assert not _hits(module, "runtime"), module
+    assert not _hits(module, "flexmex.runtime"), module
 
 
-@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("runtime")
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("flexmex.runtime")
                                           and not m.startswith("flexmex.runtime.reproduction")
                                           and m not in ("flexmex.runtime.cli", "flexmex.runtime.mainjob")))
 def test_the_general_runtime_can_be_read_without_the_reproduction(module):
