@@ -52,3 +52,21 @@ def claim_output_dir(d) -> Path:
     if not (d / OUTPUT_MARKER).is_file():
         atomic_write_text(d / OUTPUT_MARKER, OUTPUT_MARKER_TEXT)
     return d
+
+
+def output_file(path, suffixes: tuple[str, ...], rule: str) -> Path:
+    """The ``--out FILE`` of a command that writes one file (``flexmex fmu``, ``linearize``),
+    refused before any work if it cannot be one: its suffix must be one of ``suffixes`` (else
+    ``rule``, the sentence that says so), it may not be a directory, and its directory must be
+    one flexmex may write into (:func:`target_problem`).  Raises UsageError (one line, exit 2)."""
+    from .errors import UsageError
+
+    p = Path(path)
+    if p.suffix.lower() not in suffixes:
+        raise UsageError(f"--out {path}: {rule}")
+    if p.is_dir():
+        raise UsageError(f"--out {path}: is a directory")
+    prob = target_problem(p.absolute().parent, f"--out {path}: its directory")
+    if prob:
+        raise UsageError(prob)
+    return p

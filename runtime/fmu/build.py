@@ -23,7 +23,7 @@ from pathlib import Path
 
 from .. import model as fxmodel
 from ..errors import UsageError
-from ..fileio import atomic_write, target_problem
+from ..fileio import atomic_write, output_file
 from . import modeldesc, sparsity
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
@@ -253,15 +253,7 @@ def default_out(name: str) -> Path:
 
 
 def check_out(out: Path) -> Path:
-    out = Path(out)
-    if out.suffix.lower() != ".fmu":
-        raise UsageError(f"--out {out}: an FMU file name must end in .fmu")
-    if out.is_dir():
-        raise UsageError(f"--out {out}: is a directory")
-    prob = target_problem(out.absolute().parent, f"--out {out}: its directory")
-    if prob:
-        raise UsageError(prob)
-    return out
+    return output_file(out, (".fmu",), "an FMU file name must end in .fmu")
 
 
 def build_fmu(name_or_dir, out=None, kind: str = "both") -> Path:

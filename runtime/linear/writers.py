@@ -29,18 +29,11 @@ SUFFIXES = (".npz", ".mat", ".json")
 
 def check_out(path) -> Path:
     """The --out path of linearize, refused (UsageError) before any work if it cannot be one."""
-    from ..fileio import target_problem
+    from ..fileio import output_file
 
-    p = Path(path)
-    if p.suffix.lower() not in SUFFIXES:
-        raise UsageError(f"--out {path}: the suffix must be one of {', '.join(SUFFIXES)} "
-                         f"(the file format), got {p.suffix or 'none'!r}")
-    if p.is_dir():
-        raise UsageError(f"--out {path}: is a directory")
-    prob = target_problem(p.absolute().parent, f"--out {path}: its directory")
-    if prob:
-        raise UsageError(prob)
-    return p
+    suffix = Path(path).suffix
+    return output_file(path, SUFFIXES, f"the suffix must be one of {', '.join(SUFFIXES)} "
+                                       f"(the file format), got {suffix or 'none'!r}")
 
 
 def _json_payload(ss: StateSpace) -> dict:
