@@ -2,8 +2,11 @@
 
 :func:`load` reads ``manifest.json``, compiles the generated C together with the runtime's C
 (control laws, integrators and the simulation driver, ``runtime/csrc/``) ONCE into a shared
-library cached by the content hash of every C source and the compiler flags, under
-``$FLEXMEX_CACHE`` or ``~/.cache/flexmex``, and binds it with :mod:`ctypes`.  Nothing here
+library cached by the content hash of every C source, the compiler flags and the host CPU, under
+``$FLEXMEX_CACHE`` or ``~/.cache/flexmex``, and binds it with :mod:`ctypes`.  The library is
+built for the host's instruction set (``-march=native -ffp-contract=off``, no fast-math: results
+bit-identical to the portable build) unless ``$FLEXMEX_PORTABLE`` or ``portable=True`` asks for
+the portable one, or the compiler cannot (:func:`isa_build`).  Nothing here
 imports sympy: a simulation only touches numpy, ctypes and the compiled code.
 
 The returned :class:`LoadedModel` exposes the manifest's names, an editable parameter vector
@@ -50,6 +53,14 @@ RUNTIME_HEADERS = ("laws.h", "integrate.h")
 CFLAGS = ("-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-fPIC", "-shared",
           "-fno-strict-aliasing")
 LDLIBS = ("-lm",)
+#: the cached library is built for the host's instruction set (issue 13): -march=native for the
+#: wider registers and instructions, -ffp-contract=off so that no a*b+c is fused into an FMA and
+#: no fast-math, so every result is bit-identical to the portable build (tests/test_native_isa.py).
+#: They go right after the compiler's name, before any flags a user's CC carries (which win).
+NATIVE_FLAGS = ("-march=native", "-ffp-contract=off")
+PORTABLE_FLAGS = ("-ffp-contract=off",)
+#: set (to anything but '', '0', 'no', 'false') to force the portable build
+PORTABLE_ENV = "FLEXMEX_PORTABLE"
 
 #: parameter validation: the rules (and TOL_UNIT, TOL_REL) are those of flexmex.derive.rules, shared
 #: with flexmex.derive.spec; these name the run-time parameters they apply to
@@ -163,6 +174,69 @@ def _compiler_id(cc: list[str]) -> str:
 
 
 _CC_ID: dict[str, str] = {}
+_ISA: dict[str, tuple[tuple[str, ...], str]] = {}
+
+
+def portable_forced() -> bool:
+    """True when ``$FLEXMEX_PORTABLE`` asks for the portable build."""
+    return os.environ.get(PORTABLE_ENV, "").strip().lower() not in ("", "0", "no", "false")
+
+
+def _cpu_id() -> str:
+    """The host CPU as /proc/cpuinfo names it (model name and feature flags of the first CPU)."""
+    try:
+        text = Path("/proc/cpuinfo").read_text(errors="replace")
+    except OSError:
+        return ""
+    keep = {}
+    for ln in text.splitlines():
+        k, _, v = ln.partition(":")
+        k = k.strip()
+        if k in ("model name", "flags", "Features", "CPU implementer", "CPU part") and k not in keep:
+            keep[k] = " ".join(sorted(v.split())) if k in ("flags", "Features") else v.strip()
+        if not ln.strip() and keep:
+            break
+    return "; ".join(f"{k}: {keep[k]}" for k in sorted(keep))
+
+
+def isa_build(cc: list[str] | None = None, portable: bool | None = None) -> tuple[tuple[str, ...], str]:
+    """(flags, description) of the instruction-set part of the cached library's build.
+
+    Native (:data:`NATIVE_FLAGS`) when the compiler accepts ``-march=native`` and the portable
+    build is not forced (``portable=True`` or ``$FLEXMEX_PORTABLE``); else :data:`PORTABLE_FLAGS`.
+    The description names the host (what ``-march=native`` resolves to, ``cc -march=native -Q
+    --help=target``, and /proc/cpuinfo's model name and flags) and goes into the cache key, so a
+    cache directory shared between machines never hands one CPU's library to another; for the
+    portable build it says why (forced, or the compiler cannot do -march=native)."""
+    cc = _compiler() if cc is None else cc
+    if portable is None:
+        portable = portable_forced()
+    if portable:
+        return PORTABLE_FLAGS, f"portable (forced: {PORTABLE_ENV} or portable=True)"
+    key = " ".join(cc)
+    if key not in _ISA:
+        cpu = _cpu_id()
+        try:
+            probe = subprocess.run(cc[:1] + list(NATIVE_FLAGS) + cc[1:] + ["-E", "-x", "c", os.devnull],
+                                   capture_output=True, text=True, timeout=60)
+            ok = probe.returncode == 0
+            why = (probe.stderr.strip().splitlines() or ["rejected"])[0] if not ok else ""
+        except (OSError, subprocess.SubprocessError) as e:
+            ok, why = False, str(e)
+        if ok:
+            try:
+                q = subprocess.run(cc[:1] + list(NATIVE_FLAGS) + cc[1:] + ["-Q", "--help=target"],
+                                   capture_output=True, text=True, timeout=60)
+                target = q.stdout if q.returncode == 0 else ""
+            except (OSError, subprocess.SubprocessError):
+                target = ""
+            march = next((ln.split()[-1] for ln in target.splitlines()
+                          if ln.strip().startswith("-march=") and len(ln.split()) > 1), "native")
+            digest = hashlib.sha256((target + "\0" + cpu).encode()).hexdigest()[:16]
+            _ISA[key] = (NATIVE_FLAGS, f"native (-march={march}, host {digest})")
+        else:
+            _ISA[key] = (PORTABLE_FLAGS, f"portable ({cc[0]} cannot build -march=native: {why})")
+    return _ISA[key]
 
 
 def _sources(gen_dir: Path, name: str) -> tuple[list[Path], list[Path]]:
@@ -197,25 +271,31 @@ def verify(gen_dir: Path, manifest: Mapping | None = None) -> None:
         raise UsageError(bad[0] + more)
 
 
-def build_library(gen_dir: Path, name: str, manifest: Mapping | None = None) -> tuple[Path, bool]:
+def build_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
+                  portable: bool | None = None) -> tuple[Path, bool]:
     """Compile (or reuse) the shared library of a verified model directory (:func:`verify`;
-    ``manifest``: its parsed manifest.json, read here when None); returns (path, compiled_now)."""
+    ``manifest``: its parsed manifest.json, read here when None); returns (path, compiled_now).
+    Built for the host's instruction set unless ``portable`` (or ``$FLEXMEX_PORTABLE``) says
+    otherwise (:func:`isa_build`); the cache key holds the compiler, every flag and the CPU."""
     verify(gen_dir, manifest)
     c_files, h_files = _sources(gen_dir, name)
     cc = _compiler()
     key = " ".join(cc)
     if key not in _CC_ID:
         _CC_ID[key] = _compiler_id(cc)
+    isa_flags, isa_what = isa_build(cc, portable)
+    cc = cc[:1] + list(isa_flags) + cc[1:]
     flags = list(CFLAGS) + _defines(name) + [f"-I{gen_dir}", f"-I{CSRC}"]
     h = hashlib.sha256()
-    h.update(f"flexmex-lib-v1\0{_CC_ID[key]}\0{' '.join(cc)}\0".encode())
+    native = isa_flags == NATIVE_FLAGS
+    h.update(f"flexmex-lib-v2\0{_CC_ID[key]}\0{' '.join(cc)}\0{isa_what if native else ''}\0".encode())
     h.update(" ".join(CFLAGS + tuple(_defines(name)) + LDLIBS).encode())
     for p in c_files + h_files:
         h.update(b"\0" + p.name.encode() + b"\0")
         h.update(p.read_bytes())
     digest = h.hexdigest()[:20]
     cdir = cache_dir()
-    lib = cdir / f"{name}-{digest}.so"
+    lib = cdir / f"{name}-{'n' if native else 'p'}{digest}.so"
     if lib.is_file():
         return lib, False
     fd, tmp = tempfile.mkstemp(dir=cdir, prefix=f".{name}-{digest}.", suffix=".so.tmp")
@@ -269,7 +349,7 @@ def _momentum_name(vname: str) -> str:
 class LoadedModel:
     """A compiled spacecraft model (see module docstring)."""
 
-    def __init__(self, gen_dir: Path):
+    def __init__(self, gen_dir: Path, portable: bool | None = None):
         self.dir = Path(gen_dir)
         man_path = self.dir / "manifest.json"
         try:
@@ -287,7 +367,9 @@ class LoadedModel:
         self.velocity_names = _names(m.get("velocities"))
         self.output_names = _names(m.get("outputs"))
         self.state_names, self.input_names = self.states, self.inputs
-        self.library, self.compiled_now = build_library(self.dir, self.name, m)   # verifies the files first
+        self.library, self.compiled_now = build_library(self.dir, self.name, m, portable)   # verifies first
+        #: 'native (-march=..., host ...)' or 'portable (why)': the instruction set of the library
+        self.isa = isa_build(None, portable)[1]
         self._lib = ctypes.CDLL(str(self.library))
         self._bind()
         if self.states and len(self.states) != self.nx:
@@ -723,12 +805,13 @@ def _ptr(a: np.ndarray):
     return a.ctypes.data_as(_DP)
 
 
-def load(name_or_dir) -> LoadedModel:
+def load(name_or_dir, portable: bool | None = None) -> LoadedModel:
     """The compiled model of a spacecraft name (``generated/<name>``) or a generated directory.
 
     The shared library is compiled at most once per content hash (and cached on disk); a
     second :func:`load` in the same process returns a new LoadedModel (own parameters) bound
-    to the same library.
+    to the same library.  ``portable=True`` (or ``$FLEXMEX_PORTABLE``) forces the portable
+    build; the default builds for the host's instruction set (:func:`isa_build`).
     """
     d = find(name_or_dir)
-    return LoadedModel(d)
+    return LoadedModel(d, portable)
