@@ -19,7 +19,8 @@
 * NumPy                 -- flexmex.derive.numeric.NumericModel.rhs (lambdify + numpy.linalg.solve).
 
 Every C variant is compiled with the same compiler and flags, once per flag set (default
-``-O2`` and ``-O2 -fno-math-errno``), and timed by the same C loop in process CPU time
+``-O2``, the portable build, and ``-O2 -march=native -ffp-contract=off``, the host-ISA build
+the runtime caches: runtime/model.py NATIVE_FLAGS), and timed by the same C loop in process CPU time
 (CLOCK_PROCESS_CPUTIME_ID).  The executables are run in interleaved rounds (each round runs
 every executable once, in rotating order, for ``--repeats`` batches), so machine load hits
 them alike; the table reports the median over all batches of the time per evaluation and the
@@ -28,8 +29,14 @@ compile the generated model file (flexmex's <name>.c, CasADi's generated .c).  `
 instructions per call (valgrind, exact, load-independent: the difference of two runs of
 different lengths).  All results are checked against NumPy.
 
+Each C row also gets its flop count (``+ - * /`` of the generated function bodies as written,
+benchmarks/_machine.py: flexmex's ``<name>_rhs_core_`` / ``<name>_prepare_``, CasADi's
+``casadi_f0``; sin/cos calls apart) and its time as a multiple of the two-multiply-pipe bound,
+flops / 2 per cycle at the clock measured in the same run (a chain of dependent adds); the
+load average is printed before and after.
+
     python benchmarks/bench_rhs.py [--config hubble] [--modes N] [--rounds 5] [--repeats 9]
-                                   [--flags="-O2" --flags="-O2 -fno-math-errno"] [--callgrind]
+                                   [--flags="-O2" --flags="-O2 -march=native -ffp-contract=off"] [--callgrind]
                                    [--no-python] [--cc gcc]
 """
 from __future__ import annotations
@@ -49,12 +56,14 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from flexmex.derive.emit import c as cemit                      # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import _machine                                                 # noqa: E402
 from flexmex.derive.emit import casadi as casadi_emit           # noqa: E402
 from flexmex.derive.model import derive                         # noqa: E402
 from flexmex.derive.spec import load_spacecraft                 # noqa: E402
 
 BASE_FLAGS = ["-std=c99"]
-DEFAULT_FLAGS = ["-O2", "-O2 -fno-math-errno"]
+DEFAULT_FLAGS = ["-O2", "-O2 -march=native -ffp-contract=off"]
 
 HARNESS = r"""
 #define _POSIX_C_SOURCE 199309L
@@ -298,6 +307,17 @@ def main(argv=None):
                                              x, u, p), srcs))
             ca_results[label] = fn
 
+        c_text = {k: (build / k).read_text() for k in [fm_src] + [f"ca_{fn.name()}.c" for _, fn, _ in ca_fns]}
+        core = _machine.c_flops(c_text[fm_src], f"{name}_rhs_core_")
+        prep = _machine.c_flops(c_text[fm_src], f"{name}_prepare_")
+        flops = {"flexmex rhs": prep["flops"] + core["flops"], "flexmex rhs_prepared": core["flops"],
+                 "flexmex prepare": prep["flops"]}
+        ca_ops = {}
+        for label, fn, _ in ca_fns:
+            ca_ops[label] = _machine.c_flops(c_text[f"ca_{fn.name()}.c"], "casadi_f0")
+            flops[label] = ca_ops[label]["flops"]
+        load_before = _machine.load()
+
         exes = {}          # (label, flags) -> exe
         compile_s = {}     # (label, flags) -> seconds to compile the model's C (the generated file)
         objects = {}       # (source, flags) -> (object, seconds)
@@ -352,16 +372,24 @@ def main(argv=None):
         scale = np.max(np.abs(xd_ref))
         agree = {k: float(np.max(np.abs(v - xd_ref)) / scale) for k, v in results.items()}
 
+        hz, how = _machine.clock_hz(args.cc)
+        load_after = _machine.load()
         mods = sorted({len(a.nu) for a in model.appendages}) or "-"
         print(f"{name}: nx={num.nx} nv={num.nv} np={num.np} npd={ctx['npd']}; modes per appendage {mods}; "
               f"{args.cc} {' '.join(BASE_FLAGS)} + flags below; median of {args.rounds} interleaved rounds "
               f"x {args.repeats} batches; op counts: rhs {ctx['ops']['rhs']}, rhs_prepared "
               f"{ctx['ops']['rhs_prepared']}, prepare {ctx['ops']['prepare']}")
         print(f"ratio = CasADi SX C (same flags) / row: > 1 is faster than CasADi's generated C")
+        print(f"clock {hz / 1e9:.3f} GHz ({how}); load before {load_before}, after {load_after}")
+        print(f"flops (+-*/ as written) rhs_prepared {core['flops']} ({core['mul']} mul, {core['add']} add/sub, "
+              f"{core['div']} div; calls {core['calls']}), prepare {prep['flops']}; CasADi SX C (pd in) "
+              f"{ca_ops['CasADi SX C (pd in)']['flops']} ({ca_ops['CasADi SX C (pd in)']['mul']} mul; "
+              f"calls {ca_ops['CasADi SX C (pd in)']['calls']}); bound = flops / 2 per cycle")
         for flags in flag_sets:
             base = statistics.median(times[("CasADi SX C", flags)])
             print(f"\nflags {flags}")
-            hdr = f"| {'implementation':28s} | {'median/eval':>12s} | {'ratio':>6s} | {'compile':>8s} |"
+            hdr = (f"| {'implementation':28s} | {'median/eval':>12s} | {'ratio':>6s} | {'compile':>8s} | "
+                   f"{'flops':>6s} | {'x bound':>7s} |")
             if instr and flags == flag_sets[0]:
                 hdr += f" {'instr/call':>10s} |"
             print(hdr)
@@ -369,7 +397,8 @@ def main(argv=None):
             for label, _, _ in variants:
                 med = statistics.median(times[(label, flags)])
                 line = (f"| {label:28s} | {med * 1e6:9.3f} us | {base / med:6.2f} | "
-                        f"{compile_s[(label, flags)]:6.2f} s |")
+                        f"{compile_s[(label, flags)]:6.2f} s | {flops[label]:6d} | "
+                        f"{med / _machine.bound_s(flops[label], hz):7.2f} |")
                 if instr and flags == flag_sets[0]:
                     line += f" {instr[label]:10.0f} |"
                 print(line)
