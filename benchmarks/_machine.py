@@ -32,8 +32,8 @@ def function_body(c_text: str, fname: str) -> str:
     m = re.search(rf"^[^\n;]*\b{re.escape(fname)}\([^)]*\)\s*\{{[ \t]*\n", c_text, re.M)
     if not m:
         raise KeyError(fname)
-    end = c_text.index("\n}\n", m.end())
-    return c_text[m.end():end]
+    end = re.compile(r"\n\}[^\n]*\n").search(c_text, m.end())
+    return c_text[m.end():end.start() if end else len(c_text)]
 
 
 def c_flops(c_text: str, fname: str) -> dict:
@@ -41,9 +41,11 @@ def c_flops(c_text: str, fname: str) -> dict:
     function body (see the module docstring)."""
     out = {"add": 0, "mul": 0, "div": 0}
     calls: dict = {}
-    for line in function_body(c_text, fname).splitlines():
-        s = line.strip()
-        if s.startswith(("/*", "*", "//", "for ", "for(", "return")):
+    body = re.sub(r"/\*.*?\*/|//[^\n]*", " ", function_body(c_text, fname), flags=re.S)
+    for stmt in body.split(";"):                     # statements, not lines: some span lines
+        s = " ".join(stmt.split())
+        s = s.lstrip("{} ")
+        if s.startswith(("for ", "for(", "return")) or not s:
             continue
         if s.startswith("if ") and "0.0" not in s:
             continue
