@@ -22,6 +22,10 @@ _DP = ctypes.POINTER(ctypes.c_double)
 
 
 def _native_or_skip():
+    own = [f for f in rmodel._compiler()[1:] if f.startswith(("-march", "-mfma", "-mavx", "-ffp-contract", "-ffast-math",
+                                                                "-Ofast", "-funsafe-math"))]
+    if own:     # a user's CC flags come after ours and win: e.g. the FMA run of README "Where the suite was run"
+        pytest.skip(f"CC carries its own instruction-set / contraction flags {own}, which override the build's")
     flags, what = rmodel.isa_build(portable=False)
     if flags != rmodel.NATIVE_FLAGS:
         assert what.startswith("portable (") and "cannot build -march=native" in what
