@@ -135,3 +135,18 @@ def test_portable_fallback_when_the_compiler_cannot(monkeypatch):
     assert "-march=native" not in flags and "-ffp-contract=off" in flags
     monkeypatch.setenv(rmodel.PORTABLE_ENV, "yes")
     assert rmodel.isa_build(["gcc"])[0] == rmodel.PORTABLE_FLAGS
+
+
+def test_the_cache_key_names_the_cpu(monkeypatch):
+    """Another CPU (another /proc/cpuinfo) gives another native build description, which is
+    part of the library's cache key: a shared FLEXMEX_CACHE never hands one CPU's library to
+    another."""
+    _native_or_skip()
+    seen = set()
+    for cpu in ("model name: A; flags: avx2 fma", "model name: B; flags: sse2"):
+        monkeypatch.setattr(rmodel, "_ISA", {})
+        monkeypatch.setattr(rmodel, "_cpu_id", lambda cpu=cpu: cpu)
+        flags, what = rmodel.isa_build(portable=False)
+        assert flags == rmodel.NATIVE_FLAGS
+        seen.add(what)
+    assert len(seen) == 2
