@@ -7,7 +7,9 @@ full model in the C runtime), :mod:`.report` (comparison with the seed's laws, o
 
 Exit codes of ``flexmex optimize``: 0 solved and verified by the replay; 2 bad input; 4 the
 solver failed (IPOPT did not converge; nothing but the message); 5 solved but the replay in
-the full model did not confirm it (outputs written, summary.json ``verified: false``).
+the full model did not confirm it: final attitude, final body and gimbal rates, peak tip
+deflection, residual vibration energy (the rules in :mod:`.replay`; outputs written,
+summary.json ``verified: false`` and the failed checks in the message).
 """
 from __future__ import annotations
 
@@ -101,8 +103,8 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     except SolverFailed as e:
         raise OptimizeFailed(str(e), EXIT_SOLVER_FAILED) from None
     r, pred = rp.replay(red, sol, man, replay_dt)
-    verdict = rp.check(red, r, pred, man)
     seed = report.fly_seed(model, man, sol.T, seed_params) if compare else {}
+    verdict = rp.check(red, r, pred, man, energy_ref=report.best_seed_energy(seed))
     claim_output_dir(d)
     record = {"spacecraft": model.name, "maneuver": label, "q0": q0.tolist(), "q_f": qf.tolist(),
               "T_s": sol.T, "free_time": man.free_time, "objective": weights,
@@ -119,12 +121,19 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     report.write(d, model, man, sol, r, pred, verdict, seed, record)
     if not verdict["verified"]:
         why = []
-        if not verdict["attitude_ok"]:
-            why.append(f"final attitude error {verdict['final_attitude_error_deg']:.3g} deg > {rp.ATT_TOL_DEG} deg")
-        if verdict.get("deflection_ok") is False:
-            why.append(f"peak tip deflection off by {100 * verdict['peak_tip_deflection_rel_dev']:.3g} %")
-        if verdict.get("energy_ok") is False:
-            why.append(f"residual energy off by {100 * verdict['residual_energy_rel_dev']:.3g} %")
+        v = verdict
+        if not v["attitude_ok"]:
+            why.append(f"final attitude error {v['final_attitude_error_deg']:.3g} deg > {rp.ATT_TOL_DEG} deg")
+        if not v["rates_ok"]:
+            why.append(f"final body / gimbal rate error {v['final_body_rate_error_rad_s']:.3g} / "
+                       f"{v['final_gimbal_rate_error_rad_s']:.3g} rad/s (tolerance {v['rate_tolerance_rad_s']:.3g})")
+        if v.get("deflection_ok") is False:
+            why.append(f"peak tip deflection off by {100 * v['peak_tip_deflection_rel_dev']:.3g} %")
+        if v.get("energy_ok") is False and v["residual_energy_check"] == "relative":
+            why.append(f"residual energy off by {100 * v['residual_energy_rel_dev']:.3g} %")
+        elif v.get("energy_ok") is False:
+            why.append(f"residual energy {v['residual_energy_replay_J']:.3g} J > {rp.REST_ENERGY_REL:g} x "
+                       f"{v['residual_energy_reference']} ({v['residual_energy_reference_J']:.3g} J)")
         raise OptimizeFailed(f"{model.name}: the optimum was NOT verified by the replay in the full model: "
                              f"{'; '.join(why)} (try more --intervals); results in {d}", EXIT_NOT_VERIFIED, d)
     return record

@@ -9,12 +9,29 @@ replay step dt, and handed to the compiled driver as a linear input table (runti
 g_w on its own held rows when the cluster has no gimbals).  The driver integrates the full
 model (gimbal dynamics included) by RK4 at the fixed step dt, law 'none'.
 
-Checks (all must hold, else the command exits 5 with the numbers):
+Checks (all must hold, else the command exits 5 with the numbers; every number is in
+summary.json ``replay``):
+
 * final attitude error <= ``ATT_TOL_DEG`` (0.01 deg);
-* peak tip deflection and residual vibration energy within ``REL_TOL`` (1 %) of the solver's
-  prediction (the collocation polynomials on the same fine grid); an energy below
-  ``ENERGY_FLOOR_REL`` of the maneuver's peak strain energy counts as that floor (the replay's
-  RK4 error at dt is of that order).
+* final rates: the body rates omega(T) against the target (rest, or the given spin) and the
+  gimbal rates delta_dot(T) against 0 (the solver constrains both, solve.py), each component
+  within ``rate_tolerance_rad_s`` = radians(ATT_TOL_DEG) / T: a rate that would carry the
+  attitude (or a gimbal) no further than the attitude tolerance in one more maneuver time --
+  the final attitude alone says nothing about whether the spacecraft stays there;
+* peak tip deflection within ``REL_TOL`` (1 %) of the solver's prediction (the collocation
+  polynomials on the same fine grid), a quantity of the maneuver's size;
+* residual vibration energy E_res(T) (strain + modal kinetic, so it also bounds the modal
+  rates mu(T) in the mass-matrix norm):
+  - where the prediction is non-negligible (above the bound below: free modes), within
+    ``REL_TOL`` (1 %) of it (``residual_energy_check: "relative"``);
+  - where it is negligible -- with the modes constrained to rest at T (the default) the
+    prediction is ~0 by construction (1e-31 J) and the replay's ~1e-14 J is RK4 error, so a
+    relative match is meaningless and the old floor passed vacuously -- the REPLAY's energy
+    must be <= ``REST_ENERGY_REL`` (1e-3) x a reference: the residual energy of the seed's
+    best law flown for the same slew and time (the comparison; 100x stricter than the issue's
+    "10x lower" goal), or, with ``--no-compare``, the replay's own peak strain energy during
+    the maneuver (``residual_energy_check: "absolute"``, the reference named in
+    ``residual_energy_reference``).  A replay that leaves vibration fails it.
 """
 from __future__ import annotations
 
@@ -28,7 +45,7 @@ from . import objectives as obj
 
 ATT_TOL_DEG = 0.01
 REL_TOL = 0.01
-ENERGY_FLOOR_REL = 1e-4
+REST_ENERGY_REL = 1e-3
 DT_TARGET = 0.01
 
 
@@ -88,28 +105,60 @@ def qerr_deg(q, qf) -> float:
     return float(2.0 * math.degrees(math.atan2(float(np.linalg.norm(e[1:])), abs(float(e[0])))))
 
 
-def check(red, r: simmod.SimResult, pred: dict, man) -> dict:
+def rate_tolerance(T: float) -> float:
+    """rad/s: the rate that drifts ATT_TOL_DEG in one more maneuver time T."""
+    return math.radians(ATT_TOL_DEG) / T
+
+
+def check(red, r: simmod.SimResult, pred: dict, man, energy_ref: tuple[float, str] | None = None,
+          omega_f=(0.0, 0.0, 0.0)) -> dict:
+    """The verdict of the replay (module docstring).  ``energy_ref``: (J, what) the reference of
+    the absolute residual-energy bound, default the replay's peak strain energy."""
     m = red.model
     iq = [m.state_index(f"q_{i}") for i in range(4)]
     err = qerr_deg(r.x[-1, iq], man.qf)
     itip = [m.output_index(f"w_tip_{k}") for k in range(1, m.n_appendages + 1)]
+    T = float(r.t[-1])
     out = {"final_attitude_error_deg": err, "attitude_tolerance_deg": ATT_TOL_DEG,
            "attitude_ok": bool(err <= ATT_TOL_DEG), "dt_s": float(r.t[1] - r.t[0]), "steps": int(len(r.t) - 1)}
-    ok = out["attitude_ok"]
+    # final rates: body rates against the target, gimbal rates against rest
+    vb = m.velocities(r.x[-1])
+    vn = m.velocity_names
+    om = np.array([vb[vn.index(f"omega_{a}")] for a in "xyz"])
+    om_err = float(np.abs(om - np.asarray(omega_f, float)).max())
+    wg = np.array([vb[vn.index(f"delta_dot_{d.index}")] for d in m.gimballed])
+    wg_err = float(np.abs(wg).max()) if wg.size else 0.0
+    rtol = rate_tolerance(T)
+    out.update(final_body_rates_rad_s=om.tolist(), target_body_rates_rad_s=[float(v) for v in omega_f],
+               final_body_rate_error_rad_s=om_err, final_gimbal_rates_rad_s=wg.tolist(),
+               final_gimbal_rate_error_rad_s=wg_err, rate_tolerance_rad_s=rtol,
+               rate_tolerance_rule="radians(attitude_tolerance_deg) / T: drifts at most the attitude "
+                                   "tolerance in one more maneuver time",
+               rates_ok=bool(om_err <= rtol and wg_err <= rtol))
+    ok = out["attitude_ok"] and out["rates_ok"]
     if itip:
+        imu = obj.modal_indices(m)
+        out["final_modal_rates"] = [float(vb[k]) for k in imu]
         peak_r = float(np.abs(r.y[:, itip]).max())
         peak_p = float(np.abs(pred["tip"]).max())
-        Vpk = float(np.max(r.TV[:, 1]))
         E_r = obj.residual_energy(m, r.x[-1])
         E_p = pred["E_res_final"]
-        floor = ENERGY_FLOOR_REL * max(Vpk, 1e-300)
-        e_dev = abs(E_r - E_p) / max(abs(E_p), floor)
+        if energy_ref is None or not energy_ref[0] > 0:
+            energy_ref = (float(np.max(r.TV[:, 1])), "peak strain energy of the replay")
+        bound = REST_ENERGY_REL * energy_ref[0]
         p_dev = abs(peak_r - peak_p) / max(peak_p, 1e-300)
         out.update(peak_tip_deflection_replay_m=peak_r, peak_tip_deflection_predicted_m=peak_p,
-                   peak_tip_deflection_rel_dev=p_dev, residual_energy_replay_J=E_r,
-                   residual_energy_predicted_J=E_p, residual_energy_rel_dev=e_dev,
-                   residual_energy_floor_J=floor, rel_tolerance=REL_TOL,
-                   deflection_ok=bool(p_dev <= REL_TOL), energy_ok=bool(e_dev <= REL_TOL))
+                   peak_tip_deflection_rel_dev=p_dev, rel_tolerance=REL_TOL, deflection_ok=bool(p_dev <= REL_TOL),
+                   residual_energy_replay_J=E_r, residual_energy_predicted_J=E_p,
+                   residual_energy_reference_J=energy_ref[0], residual_energy_reference=energy_ref[1],
+                   residual_energy_bound_J=bound)
+        if E_p > bound:
+            e_dev = abs(E_r - E_p) / E_p
+            out.update(residual_energy_check="relative", residual_energy_rel_dev=e_dev,
+                       energy_ok=bool(e_dev <= REL_TOL))
+        else:
+            out.update(residual_energy_check="absolute", residual_energy_rel_dev=None,
+                       energy_ok=bool(E_r <= bound))
         ok = ok and out["deflection_ok"] and out["energy_ok"]
     out["verified"] = bool(ok)
     return out

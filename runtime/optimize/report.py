@@ -56,6 +56,16 @@ def fly_seed(model, man, T: float, seed_params: dict) -> dict:
     return out
 
 
+def best_seed_energy(seed: dict) -> tuple[float, str] | None:
+    """(J, label) the least residual vibration energy of the seed's laws flown (None if none flew):
+    the reference of the replay's absolute residual-energy bound (replay.py)."""
+    ok = [(rw["residual_energy_J"], lab) for lab, (_, rw) in seed.items() if "failed" not in rw]
+    if not ok:
+        return None
+    e, lab = min(ok)
+    return float(e), f"residual energy of the seed's best law ({lab})"
+
+
 def table(rows: dict) -> str:
     cols = [("peak_tip_deflection_m", "peak tip defl. [m]"), ("residual_energy_J", "residual vib. energy [J]"),
             ("peak_gimbal_rate_deg_s", "peak gimbal rate [deg/s]"), ("min_sigma33", "min sigma33 (eq. 280)"),
