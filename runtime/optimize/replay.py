@@ -4,9 +4,11 @@ The solver's controls are the gimbal accelerations a (held on each interval) and
 torques g_w (held); the full model's inputs are the motor torques g_g and g_w.  The
 discretization implies the state between the collocation points (the collocation
 polynomials, runtime/optimize/transcription.py), so the gimbal torques the full model needs
-are evaluated on that trajectory, exactly (problem.py: g_g = d/dt h_ga - rhs_h_ga, AD), every
-replay step dt, and handed to the compiled driver as a linear input table (runtime/inputs.py;
-g_w on its own held rows when the cluster has no gimbals).  The driver integrates the full
+are evaluated on that trajectory, exactly (problem.py: g_g = d/dt h_ga - rhs_h_ga, AD), at the
+midpoint of every replay step dt and handed to the compiled driver as a table held over each
+step (runtime/inputs.py; the midpoint rule, O(dt^2); dt divides the intervals, so the jumps of
+the held controls at their ends fall between steps; g_w alone, as solved, on held rows per
+interval when the cluster has no gimbals).  The driver integrates the full
 model (gimbal dynamics included) by RK4 at the fixed step dt, law 'none'.
 
 Checks (all must hold, else the command exits 5 with the numbers; every number is in
@@ -81,11 +83,14 @@ def replay(red, sol, man, dt_target: float = DT_TARGET) -> tuple[simmod.SimResul
     m = red.model
     dt, k = replay_step(sol.T, sol.N, dt_target)
     n = sol.N * k
-    t = np.arange(n + 1) * dt
-    t[-1] = sol.T
-    U = torque_table(red, sol, t)
     if red.nw:
-        sched = InputSchedule(t, U, "linear", "optimize (collocation trajectory)", tuple(m.inputs))
+        # the torques at the step midpoints, held over each step: the held gimbal accelerations jump
+        # at the interval ends (on the step grid), and g_g with them; a linear table smeared each jump
+        # over a step (a replay error of O(dt): 2.8e-6 rad/s in the final gimbal rates of pyramid4,
+        # 20 deg about x in 60 s), the midpoint rule keeps it O(dt^2)
+        tk = np.arange(n) * dt
+        U = torque_table(red, sol, tk + 0.5 * dt)
+        sched = InputSchedule(tk, U, "hold", "optimize (collocation trajectory, step midpoints)", tuple(m.inputs))
     else:                                  # wheel torques only: held per interval, exactly as solved
         tk = sol.t_nodes[:-1]
         Uk = np.asarray(red.fn["u_full"].map(sol.N)(sol.s_nodes[:, :-1], sol.c)).T
