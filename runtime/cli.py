@@ -8,7 +8,7 @@
     flexmex simulate SPACECRAFT --list                 every law, --set key (units, defaults) and input
                      [--max-steps N] [--max-samples N] [--allow-large]
     flexmex optimize SPACECRAFT --slew AXIS:DEG | --to q --time T | --time-max T [--minimize TERM:W,...] [...]
-    flexmex reproduce [NAME ...] [--out DIR] [--list]
+    flexmex reproduce [NAME ...] [--out DIR] [--list] [--workers N]
     flexmex run [--out DIR]                            the main job: derive, check, generate, fly Hubble, report
     flexmex linearize SPACECRAFT [--at state.json] [--out ss.npz|ss.mat|ss.json] [--reduced]
     flexmex modes SPACECRAFT [--at state.json] [--out DIR]   natural frequencies, shares, clamped-hub frequencies
@@ -186,7 +186,9 @@ def cmd_reproduce(args) -> int:
         for name, sc in scenarios.SCENARIOS.items():
             print(f"{name:24s} {sc.title}")
         return 0
-    scenarios.reproduce(args.names or None, out=Path(args.out), progress=not args.quiet)
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers {args.workers}: must be at least 1 (1: draw the figures in this process)")
+    scenarios.reproduce(args.names or None, out=Path(args.out), progress=not args.quiet, workers=args.workers)
     return 0
 
 
@@ -384,6 +386,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="reports/reproduce")
     p.add_argument("--list", action="store_true")
     p.add_argument("--quiet", action="store_true")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="processes drawing the figures (default: one per CPU; 1: in this process)")
     p.set_defaults(func=cmd_reproduce)
 
     p = sub.add_parser("linearize", help="A, B, C, D of a generated model at an equilibrium (manifest names)")

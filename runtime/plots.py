@@ -376,6 +376,10 @@ def _generic(scen, model, data):
             + _appendage_figure(scen, data, "appendages.png", f"{scen.title}: appendages", model=model))
 
 
+#: plot kinds whose figures show the scenario's whole group (the same figures, drawn from the same
+#: runs, for each scenario of the group)
+GROUP_KINDS = frozenset({"fig5_6"})
+
 _KINDS = {"fig4": _fig4, "fig9_11": _fig9_11, "fig12_13": _fig12_13, "fig14_15": _fig14_15,
           "fig16_18": _fig16_18, "fig19_20": _fig19_20}
 

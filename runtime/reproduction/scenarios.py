@@ -723,13 +723,17 @@ def check_output_dirs(out: Path, names: Sequence[str], option: str = "--out") ->
             raise UsageError(prob)
 
 
-def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/reproduce", progress=None) -> dict:
+def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/reproduce", progress=None,
+              workers: int | None = None) -> dict:
     """Fly the named scenarios (all if None) and write out/<scenario>/ (see module docstring).
 
     Returns {scenario: summary dict}.  Scenarios of a group (Figs. 5-6) are evaluated and
-    plotted together when reproduced together.
+    plotted together when reproduced together.  The figures are drawn in a process pool
+    (``workers`` processes; None: one per CPU; 1: here, one after the other) while the next
+    scenarios fly (:mod:`.render`); the files are the same either way.  Nothing is written
+    before every run has flown.
     """
-    from .. import plots
+    from .render import Renderer
 
     names = list(dict.fromkeys(SCENARIOS if not names else names))
     bad = [n for n in names if n not in SCENARIOS]
@@ -739,34 +743,46 @@ def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/rep
     check_output_dirs(out, names)
     done: dict[str, tuple] = {}
     walls: dict[str, float] = {}
-    for n in names:
-        t0 = time.perf_counter()
-        done[n] = run_scenario(n, progress=progress)
-        walls[n] = time.perf_counter() - t0
-    claim_output_dir(out)
-    summaries = {}
-    for n in names:
-        scen, model, data = done[n]
-        t0 = time.perf_counter()
-        ctx = dict(data)
-        group = {}
-        if scen.group:
-            for m_, (sc2, _, d2) in done.items():
-                if sc2.group == scen.group:
-                    group.update(d2)
-            ctx = {**group, **data}
-        claims = evaluate_claims(scen, ctx)
-        d = claim_output_dir(out / n)
-        files = []
-        for lab, rd in data.items():
-            p = d / f"{_slug(lab)}.npz"
-            write_npz(p, rd.result)
-            files.append(p.name)
-        files += [p.name for p in plots.plot_scenario(scen, model, data, d, group=group or None)]
-        summ = scenario_summary(scen, model, data, claims, files, walls[n] + time.perf_counter() - t0)
-        summ["simulation_wall_s"] = walls[n]
-        write_json(d / "summary.json", summ)
-        summaries[n] = summ
+    groups: dict[str, dict] = {}
+    jobs: dict[str, list] = {}
+    with Renderer(workers) as renderer:
+        for n in names:
+            t0 = time.perf_counter()
+            done[n] = run_scenario(n, progress=progress)
+            walls[n] = time.perf_counter() - t0
+            scen = done[n][0]
+            members = [m for m in names if SCENARIOS[m].group and SCENARIOS[m].group == scen.group]
+            if members and n != members[-1]:
+                continue                              # a group's figures need all its runs
+            for m in members or [n]:
+                sc, model, data = done[m]
+                group = {}
+                for m2 in members:
+                    group.update(done[m2][2])
+                groups[m] = group
+                jobs[m] = renderer.submit(sc, model, data, group=group or None)
+        claim_output_dir(out)
+        summaries = {}
+        for n in names:
+            scen, model, data = done[n]
+            t0 = time.perf_counter()
+            group = groups[n]
+            ctx = {**group, **data} if group else dict(data)
+            claims = evaluate_claims(scen, ctx)
+            d = claim_output_dir(out / n)
+            files = []
+            for lab, rd in data.items():
+                p = d / f"{_slug(lab)}.npz"
+                write_npz(p, rd.result)
+                files.append(p.name)
+            own = time.perf_counter() - t0
+            paths, drawing = renderer.write(jobs[n], d)   # waits for the pool
+            files += [p.name for p in paths]
+            wall = walls[n] + own + drawing               # drawing: the figures' time in their process
+            summ = scenario_summary(scen, model, data, claims, files, wall)
+            summ["simulation_wall_s"] = walls[n]
+            write_json(d / "summary.json", summ)
+            summaries[n] = summ
     from . import report
 
     report.write(out, names=list(SCENARIOS))
