@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import os
 import signal
-from concurrent.futures import Future
+from concurrent.futures import Future, wait
 from pathlib import Path
 
 import pytest
@@ -75,6 +75,7 @@ def test_a_dead_worker_costs_only_time(flown, tmp_path):
         jobs = pool.submit(scen, model, data)
         for pid in list(pool._pool._processes):                # killed while drawing (a draw takes > 0.1 s)
             os.kill(pid, signal.SIGKILL)
+        wait([jobs[0][1][0]])                                  # the pool has seen it: BrokenProcessPool
         (p,), _ = pool.write(jobs, tmp_path / "pool")
         assert pool._pool is None                              # the broken pool was dropped; drawn here
     assert p.read_bytes() == ref.read_bytes()

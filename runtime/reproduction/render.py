@@ -18,6 +18,8 @@ pool's bytes with the serial path's.
 * A figure that shows a whole group (seed Figs. 5-6: the three Table 3 cases in one figure, the
   same file in each case's directory; :data:`flexmex.runtime.plots.GROUP_KINDS`) is drawn once
   and its bytes written into every member's directory.
+* Once every scenario has flown the main process draws, too: a figure no worker has started
+  when its file is due is drawn here.
 * The workers ignore SIGINT: Ctrl-C reaches the main process, which stops the pool
   (``flexmex: interrupted``, no worker tracebacks).
 """
@@ -83,7 +85,7 @@ class Renderer:
         self.workers = default_workers() if workers is None else max(1, int(workers))
         self._pool: ProcessPoolExecutor | None = None
         self._shared: dict[tuple, object] = {}          # group figures: drawn once
-        self._counted: dict[int, object] = {}           # the handles whose drawing time is counted
+        self._done: dict[int, tuple] = {}               # id(handle): (handle, PNG bytes, seconds)
         if self.workers > 1:
             methods = multiprocessing.get_all_start_methods()
             ctx = multiprocessing.get_context("fork" if "fork" in methods else None)
@@ -135,6 +137,8 @@ class Renderer:
     def _result(self, handle) -> tuple[bytes, float]:
         fut, args = handle
         if isinstance(fut, Future):
+            if fut.cancel():                             # not started yet: this process is free, draw it here
+                return _draw(*args)
             try:
                 return fut.result()
             except BrokenProcessPool:                    # a worker died: draw it here
@@ -145,12 +149,12 @@ class Renderer:
     def write(self, jobs: list[tuple[str, object]], d: Path) -> tuple[list[Path], float]:
         """Wait for the figures of :meth:`submit` and write them (atomically) into ``d``; returns
         their paths and the seconds their drawing took in its process (a group figure counts
-        once, for the first directory it is written into)."""
-        paths, cpu = [], 0.0
+        once, for the first directory it is written into).  A figure no worker has started yet
+        is drawn here (this process has nothing else to do)."""
+        paths, took = [], 0.0
         for fname, handle in jobs:
-            data, c = self._result(handle)
-            if id(handle) not in self._counted:
-                self._counted[id(handle)] = handle
-                cpu += c
-            paths.append(plots.write_png(Path(d) / fname, data))
-        return paths, cpu
+            if id(handle) not in self._done:
+                self._done[id(handle)] = (handle, *self._result(handle))
+                took += self._done[id(handle)][2]
+            paths.append(plots.write_png(Path(d) / fname, self._done[id(handle)][1]))
+        return paths, took
