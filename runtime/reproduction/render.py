@@ -18,8 +18,9 @@ pool's bytes with the serial path's.
 * A figure that shows a whole group (seed Figs. 5-6: the three Table 3 cases in one figure, the
   same file in each case's directory; :data:`flexmex.runtime.plots.GROUP_KINDS`) is drawn once
   and its bytes written into every member's directory.
-* Once every scenario has flown the main process draws, too: a figure no worker has started
-  when its file is due is drawn here.
+* Once every scenario has flown the main process draws, too (:meth:`Renderer.help`): the
+  figures no worker has taken yet, from the last submitted back, while the workers take them
+  from the front.
 * The workers ignore SIGINT: Ctrl-C reaches the main process, which stops the pool
   (``flexmex: interrupted``, no worker tracebacks).
 """
@@ -86,14 +87,16 @@ class Renderer:
         self._pool: ProcessPoolExecutor | None = None
         self._shared: dict[tuple, object] = {}          # group figures: drawn once
         self._done: dict[int, tuple] = {}               # id(handle): (handle, PNG bytes, seconds)
+        self._handles: list = []                         # in submission order
         if self.workers > 1:
             methods = multiprocessing.get_all_start_methods()
             ctx = multiprocessing.get_context("fork" if "fork" in methods else None)
             try:
                 self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx,
                                                  initializer=_worker_init)
-            except (OSError, ImportError, NotImplementedError, ValueError):   # no semaphores, no /dev/shm
-                self._pool = None
+                self._pool.submit(int).result()          # the workers start now, before any other thread
+            except (OSError, ImportError, NotImplementedError, ValueError, BrokenProcessPool):
+                self.close()                             # no semaphores, no /dev/shm, no fork
         if self._pool is None:
             self.workers = 1
 
@@ -129,6 +132,7 @@ class Renderer:
                 out.append((fname, self._shared[key]))
                 continue
             handle = self._start((light, names, pdata, pgroup, k))
+            self._handles.append(handle)
             if key is not None:
                 self._shared[key] = handle
             out.append((fname, handle))
@@ -145,6 +149,17 @@ class Renderer:
                 self.close()
                 return _draw(*args)
         return fut.result()
+
+    def help(self) -> int:
+        """Draw here, from the last submitted back, the figures no worker has taken yet (call it
+        when this process has nothing else to do: every figure submitted); returns how many."""
+        n = 0
+        for handle in reversed(self._handles):
+            fut, args = handle
+            if id(handle) not in self._done and isinstance(fut, Future) and fut.cancel():
+                self._done[id(handle)] = (handle, *_draw(*args))
+                n += 1
+        return n
 
     def write(self, jobs: list[tuple[str, object]], d: Path) -> tuple[list[Path], float]:
         """Wait for the figures of :meth:`submit` and write them (atomically) into ``d``; returns

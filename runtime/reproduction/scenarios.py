@@ -730,9 +730,14 @@ def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/rep
     Returns {scenario: summary dict}.  Scenarios of a group (Figs. 5-6) are evaluated and
     plotted together when reproduced together.  The figures are drawn in a process pool
     (``workers`` processes; None: one per CPU; 1: here, one after the other) while the next
-    scenarios fly (:mod:`.render`); the files are the same either way.  Nothing is written
-    before every run has flown.
+    scenarios fly (:mod:`.render`), and up to ``workers`` scenarios fly at once in threads
+    (the compiled driver runs without the GIL and has no mutable globals; one at a time when a
+    progress bar is drawn on a terminal); the files are the same either way.  Nothing is
+    written before every run has flown.
     """
+    import sys
+    from concurrent.futures import ThreadPoolExecutor
+
     from .render import Renderer
 
     names = list(dict.fromkeys(SCENARIOS if not names else names))
@@ -745,11 +750,21 @@ def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/rep
     walls: dict[str, float] = {}
     groups: dict[str, dict] = {}
     jobs: dict[str, list] = {}
-    with Renderer(workers) as renderer:
+
+    def fly(n):
+        t0 = time.perf_counter()
+        return run_scenario(n, progress=progress), time.perf_counter() - t0
+
+    with Renderer(workers) as renderer, ThreadPoolExecutor(max_workers=renderer.workers) as fliers:
+        bar = bool(progress) and not callable(progress) and bool(getattr(sys.stderr, "isatty", lambda: False)())
+        flights = {} if renderer.workers == 1 or bar else {n: fliers.submit(fly, n) for n in names}
         for n in names:
-            t0 = time.perf_counter()
-            done[n] = run_scenario(n, progress=progress)
-            walls[n] = time.perf_counter() - t0
+            try:
+                done[n], walls[n] = flights[n].result() if flights else fly(n)
+            except BaseException:
+                for f in flights.values():
+                    f.cancel()
+                raise
             scen = done[n][0]
             members = [m for m in names if SCENARIOS[m].group and SCENARIOS[m].group == scen.group]
             if members and n != members[-1]:
@@ -761,6 +776,7 @@ def reproduce(names: Sequence[str] | None = None, out: Path | str = "reports/rep
                     group.update(done[m2][2])
                 groups[m] = group
                 jobs[m] = renderer.submit(sc, model, data, group=group or None)
+        renderer.help()                               # every run has flown: this process draws too
         claim_output_dir(out)
         summaries = {}
         for n in names:
