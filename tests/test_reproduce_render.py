@@ -111,9 +111,11 @@ def test_reproduce_workers_must_be_positive(tmp_path, capsys):
     assert not (tmp_path / "o").exists()
 
 
-def test_summary_records_the_figures_in_order(tmp_path):
-    """reproduce with a pool lists the files as the serial path wrote them (npz, then the figures
-    in plots.figures order)."""
-    summ = scenarios.reproduce(["fig4_sda_vs_sr"], out=tmp_path, workers=2)
+@pytest.mark.parametrize("workers", [1, 2])
+def test_summary_records_the_figures_in_order(tmp_path, workers):
+    """reproduce (runs flown in threads, figures in the pool; or both here) lists the files as the
+    serial path wrote them: the npz, then the figures in plots.figures order."""
+    summ = scenarios.reproduce(["fig4_sda_vs_sr"], out=tmp_path, workers=workers)
     js = json.loads((tmp_path / "fig4_sda_vs_sr" / "summary.json").read_text())
     assert js["files"] == summ["fig4_sda_vs_sr"]["files"] == ["sr.npz", "sda.npz", "fig4_torques.png"]
+    assert all(c["verdict"] == "agrees" for c in js["claims"])
