@@ -187,7 +187,7 @@ def cmd_reproduce(args) -> int:
             print(f"{name:24s} {sc.title}")
         return 0
     if args.workers is not None and args.workers < 1:
-        raise UsageError(f"--workers {args.workers}: must be at least 1 (1: draw the figures in this process)")
+        raise UsageError(f"--workers {args.workers}: must be at least 1 (1: everything in this process)")
     scenarios.reproduce(args.names or None, out=Path(args.out), progress=not args.quiet, workers=args.workers)
     return 0
 
@@ -387,7 +387,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help="processes drawing the figures (default: one per CPU; 1: in this process)")
+                   help="processes drawing the figures, runs flown at once (default: one per CPU; 1: all here)")
     p.set_defaults(func=cmd_reproduce)
 
     p = sub.add_parser("linearize", help="A, B, C, D of a generated model at an equilibrium (manifest names)")

@@ -107,7 +107,7 @@ def test_reproduce_workers_must_be_positive(tmp_path, capsys):
     assert main(["reproduce", "fig4_sda_vs_sr", "--workers", "0", "--quiet", "--out", str(tmp_path / "o")]) == 2
     cap = capsys.readouterr()
     assert cap.out == "" and cap.err.splitlines() == [
-        "flexmex: error: --workers 0: must be at least 1 (1: draw the figures in this process)"]
+        "flexmex: error: --workers 0: must be at least 1 (1: everything in this process)"]
     assert not (tmp_path / "o").exists()
 
 
