@@ -73,7 +73,7 @@ def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarra
 def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 40, d: int = 3,
           omega_f=(0.0, 0.0, 0.0), hessian: str = "exact", max_iter: int = 1000, tol: float = 1e-8,
           seed_params: dict | None = None, T_bounds=(None, None), verbose: bool = False,
-          modes_at_rest: bool = False) -> Solution:
+          modes_at_rest: bool = False, solver_options: dict | None = None) -> Solution:
     import casadi as ca
 
     m = red.model
@@ -191,8 +191,15 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     J = sum(weights[k] * terms_expr[k] / refs[k] for k in terms_expr)
     opti.minimize(J)
     opts = {"ipopt.max_iter": int(max_iter), "ipopt.tol": tol, "ipopt.print_level": 5 if verbose else 0,
-            "print_time": False, "ipopt.sb": "yes", "ipopt.hessian_approximation": hessian,
-            "ipopt.mu_strategy": "adaptive", "ipopt.acceptable_tol": 1e-3, "ipopt.acceptable_iter": 5}
+            "print_time": bool(verbose), "ipopt.sb": "yes", "ipopt.hessian_approximation": hessian,
+            "ipopt.mu_strategy": "adaptive", "ipopt.acceptable_tol": 1e-3, "ipopt.acceptable_iter": 5,
+            # MUMPS' pivot tolerance: with its default (1e-6) the factorization of this KKT matrix
+            # (Jacobian condition ~1e9: the modes' and momenta's scales) misreports the inertia, and
+            # IPOPT then regularizes the Hessian by up to 1e8 every iteration (a dozen refactorizations
+            # each, and a stall): smallsat_cmg 30 deg / 60 s / 150 intervals took 46 iterations and
+            # 255 s; with 1e-3 it takes 5 iterations and no regularization (README, flexmex optimize)
+            "ipopt.mumps_pivtol": 1e-3}
+    opts.update(solver_options or {})
     opti.solver("ipopt", opts)
     t0 = time.perf_counter()
     try:
