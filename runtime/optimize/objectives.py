@@ -55,6 +55,24 @@ def parse_objective(text: str | None) -> dict[str, float]:
     return out
 
 
+EFFORT_REGULARIZATION = 1e-4
+
+
+def regularized(weights: dict[str, float]) -> dict[str, float]:
+    """The weights IPOPT is given: ``residual`` (and ``time``) alone have no isolated minimum --
+    E_res(T) depends on the 2 n_modes modal coordinates and rates at T only, so every control
+    history that ends with the modes at rest is optimal (a manifold of optima; IPOPT stalls on
+    the singular reduced Hessian, or stops on a jagged member of it that the replay in the full
+    model does not reproduce to 1 %).  Then an effort term of weight ``EFFORT_REGULARIZATION``
+    (1e-4 of the reference value) is added (unless the effort is given, e.g. effort:0): it selects the smoothest of the optima and changes
+    the residual the optimum reaches by nothing measurable (smallsat_mw 30 deg / 60 s: 1.5e-18 J
+    predicted, 2.5e-13 J replayed; README, flexmex optimize)."""
+    pos = {k for k, w in weights.items() if w > 0}
+    if pos and pos <= {"residual", "time"} and "effort" not in weights:
+        return dict(weights, effort=EFFORT_REGULARIZATION)
+    return dict(weights)
+
+
 def modal_indices(model):
     vn = model.velocity_names
     return [k for k, n in enumerate(vn) if n.startswith("mu_")]

@@ -77,6 +77,7 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     import casadi as ca
 
     m = red.model
+    weights = obj.regularized(weights)        # residual / time alone: + a small effort term
     s_sc, c_sc = scales(red, man, limits)
     # --- warm start (the seed's Lyapunov maneuver); it also refines the state scales: a state the
     # warm start moves by more than its nominal size is scaled by that motion
