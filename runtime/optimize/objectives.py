@@ -64,9 +64,10 @@ def regularized(weights: dict[str, float]) -> dict[str, float]:
     history that ends with the modes at rest is optimal (a manifold of optima; IPOPT stalls on
     the singular reduced Hessian, or stops on a jagged member of it that the replay in the full
     model does not reproduce to 1 %).  Then an effort term of weight ``EFFORT_REGULARIZATION``
-    (1e-4 of the reference value) is added (unless the effort is given, e.g. effort:0): it selects the smoothest of the optima and changes
-    the residual the optimum reaches by nothing measurable (smallsat_mw 30 deg / 60 s: 1.5e-18 J
-    predicted, 2.5e-13 J replayed; README, flexmex optimize)."""
+    (1e-4 of the reference value) is added, unless the effort is given (``effort:0`` opts out):
+    it selects the smoothest of the optima and changes the residual the optimum reaches by
+    nothing measurable (smallsat_mw 30 deg / 60 s: 1.5e-18 J predicted, 2.5e-13 J replayed;
+    README, flexmex optimize)."""
     pos = {k for k, w in weights.items() if w > 0}
     if pos and pos <= {"residual", "time"} and "effort" not in weights:
         return dict(weights, effort=EFFORT_REGULARIZATION)
