@@ -5,7 +5,6 @@ in benchmarks/bench_optimize.py; here the iteration counts and the optimum's phy
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 
 def _setup(name, deg, T):
