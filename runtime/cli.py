@@ -136,8 +136,19 @@ def cmd_simulate(args) -> int:
                          f"'flexmex simulate {args.spacecraft} --list' lists the laws and keys)")
     if args.interp and not args.inputs:
         raise UsageError(f"--{args.interp}: applies to an input table (--inputs FILE.csv)")
+    overrides = _set_items(args.set)
+    summary = runs.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
+                                 out=Path(args.out), progress=not args.quiet, method=args.method,
+                                 inputs=args.input or None, inputs_file=args.inputs, interp=args.interp or "hold",
+                                 max_steps=args.max_steps, max_samples=args.max_samples, allow_large=args.allow_large)
+    print(summary)
+    return 0
+
+
+def _set_items(items) -> dict:
+    """``--set NAME=VALUE`` items as a dict (numbers as floats; other words kept for the law to check)."""
     overrides = {}
-    for item in args.set or []:
+    for item in items or []:
         if "=" not in item:
             raise UsageError(f"--set {item!r}: expected name=value")
         k, v = item.split("=", 1)
@@ -145,12 +156,7 @@ def cmd_simulate(args) -> int:
             overrides[k.strip()] = float(v)
         except ValueError:
             overrides[k.strip()] = v.strip()      # a mode name (inverse=sda, k2_mode=quat ...): the law validates it
-    summary = runs.simulate(args.spacecraft, args.law, t_final=args.t_final, overrides=overrides,
-                                 out=Path(args.out), progress=not args.quiet, method=args.method,
-                                 inputs=args.input or None, inputs_file=args.inputs, interp=args.interp or "hold",
-                                 max_steps=args.max_steps, max_samples=args.max_samples, allow_large=args.allow_large)
-    print(summary)
-    return 0
+    return overrides
 
 
 def cmd_optimize(args) -> int:
@@ -164,7 +170,7 @@ def cmd_optimize(args) -> int:
                        wheel_speed_max=args.wheel_speed_max, wheel_torque_max=args.wheel_torque_max,
                        sigma_min=args.sigma_min, hessian=args.hessian, max_iter=args.max_iter, out=args.out,
                        seed_k0=args.seed_k0, replay_dt=args.replay_dt, compare=not args.no_compare,
-                       free_modes=args.free_modes)
+                       free_modes=args.free_modes, overrides=_set_items(args.set))
     except OptimizeFailed as e:
         print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return e.code
@@ -377,6 +383,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed-k0", type=float, default=None, help="Lyapunov gain k0 of the warm start and comparison")
     p.add_argument("--replay-dt", type=float, default=0.01, help="the replay's RK4 step bound, s (default 0.01)")
     p.add_argument("--no-compare", action="store_true", help="do not fly the seed's laws for the comparison")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="a model parameter, or the rest state it starts from: delta0_I (gimbal angle, rad), "
+                        "omega_swr0_I (rotor rate, rad/s); as for simulate")
     p.add_argument("--out", default="reports/optimize")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_optimize)

@@ -208,6 +208,11 @@ def test_flexible_beats_the_seed_laws_on_residual_vibration(tmp_path):
     (["smallsat_cmg", "--slew", "z:30", "--time", "60", "--intervals", "1"], "--intervals"),
     (["smallsat_mw", "--slew", "z:30", "--time", "60", "--sigma-min", "0.3"], "no CMG cluster"),
     (["nosuchcraft", "--slew", "z:30", "--time", "60"], "unknown spacecraft"),
+    (["smallsat_cmg", "--slew", "z:30", "--time", "60", "--set", "omega0_x=0.1"], "starts at rest"),
+    (["smallsat_cmg", "--slew", "z:30", "--time", "60", "--set", "q0_1=0.3"], "starts at rest"),
+    (["smallsat_cmg", "--slew", "z:30", "--time", "60", "--set", "wiggle=1"], "not a parameter of smallsat_cmg"),
+    (["smallsat_cmg", "--slew", "z:30", "--time", "60", "--set", "delta0_9=1"], "no such key"),
+    (["smallsat_cmg", "--slew", "z:30", "--time", "60", "--set", "delta0_1=inf"], "finite"),
 ])
 def test_bad_options_exit_2(args, words, tmp_path, capsys):
     from flexmex.runtime.cli import main
@@ -217,3 +222,20 @@ def test_bad_options_exit_2(args, words, tmp_path, capsys):
     assert rc == 2
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("flexmex: error: ") and words in lines[0], err
+    assert not any(tmp_path.iterdir())                       # nothing written
+
+
+def test_start_state_sets_the_rest_state_it_is_given():
+    """``optimize --set delta0_I=...``: the maneuver starts at rest at q = 1 with those gimbal angles,
+    its momenta those of the model's own initial_state (pbar = Phi vbar + p0, seed eq. 209)."""
+    from flexmex.runtime.model import load
+    from flexmex.runtime.optimize import start_state
+
+    m = load("smallsat_cmg")
+    q0 = np.array([1.0, 0.0, 0.0, 0.0])
+    delta = m.default_delta().copy()
+    delta[1] = 0.7
+    x = start_state(m, q0, {"delta0_2": 0.7})
+    assert np.array_equal(x, m.initial_state(q=q0, delta=delta))
+    assert not np.array_equal(x, start_state(m, q0, {}))
+    assert np.array_equal(start_state(m, q0, {}), m.initial_state(q=q0))

@@ -33,11 +33,42 @@ class OptimizeFailed(Exception):
         self.out = out
 
 
+#: the initial conditions ``--set`` may give: a rest-to-rest maneuver starts at rest (rates, modes 0)
+REST_START_KEYS = ("delta0", "omega_swr0")
+
+
+def start_state(model, q0, overrides) -> np.ndarray:
+    """The maneuver's initial state: at rest at ``q0``, the gimbals at the file's delta0 and the
+    rotors at its rates unless ``overrides`` sets ``delta0_I`` / ``omega_swr0_I`` (model parameters
+    in ``overrides`` are set on ``model``); the checks and error messages of ``simulate``'s
+    ``--set`` (runtime/runs.plan_run)."""
+    from ..runkeys import INITIAL_KEYS
+    from ..runs import plan_run
+
+    overrides = dict(overrides or {})
+    for k in overrides:
+        base = k.rpartition("_")[0]
+        if k.startswith("q0_") or (base in INITIAL_KEYS and base not in REST_START_KEYS):
+            raise UsageError(f"optimize --set {k}: a rest-to-rest maneuver starts at rest at q = (1, 0, 0, 0); "
+                             f"of the initial conditions only {', '.join(b + '_I' for b in REST_START_KEYS)} "
+                             "can be set (the target: --slew / --to)")
+        if k not in model._pidx and base not in INITIAL_KEYS:
+            raise UsageError(f"optimize --set {k}: not a parameter of {model.name} nor one of "
+                             f"{', '.join(b + '_I' for b in REST_START_KEYS)} "
+                             f"('flexmex simulate {model.name} --list' lists the parameters)")
+    for i, v in enumerate(q0):
+        overrides[f"q0_{i}"] = float(v)
+    return plan_run(model, "none", None, overrides).x0
+
+
 def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=None, intervals=150, degree=3,
              gimbal_rate_max=None, gimbal_torque_max=None, wheel_speed_max=None, wheel_torque_max=None,
              sigma_min=None, hessian="exact", max_iter=500, out="reports/optimize", seed_k0=None,
-             replay_dt=0.01, compare=True, progress=None, free_modes=False) -> dict:
+             replay_dt=0.01, compare=True, progress=None, free_modes=False, overrides=None) -> dict:
     """Solve, replay, compare and write ``out/<spacecraft>_optimize/``; returns the summary.
+    ``overrides`` (``--set``): model parameters and the rest state the maneuver starts from,
+    ``delta0_I`` / ``omega_swr0_I`` (as for ``simulate``, checked by the same rules); the start is
+    at rest, at q = (1, 0, 0, 0).
     Raises UsageError (bad input), OptimizeFailed (code 4: solver; 5: replay not verified)."""
     from ..fileio import claim_output_dir, output_dir_problem
     from ..model import load
@@ -89,7 +120,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     if prob:
         raise UsageError(prob)
     q0 = np.array([1.0, 0.0, 0.0, 0.0])
-    x0 = model.initial_state(q=q0)
+    x0 = start_state(model, q0, overrides)
     red = pb.build_reduced(model)
     s0 = pb.reduce_state(red, x0, np.zeros(red.nw))
     man = pb.Maneuver(q0, qf, T, time_max is not None, x0, s0, label)
@@ -107,7 +138,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     verdict = rp.check(red, r, pred, man, energy_ref=report.best_seed_energy(seed))
     claim_output_dir(d)
     record = {"spacecraft": model.name, "maneuver": label, "q0": q0.tolist(), "q_f": qf.tolist(),
-              "T_s": sol.T, "free_time": man.free_time, "objective": weights,
+              "T_s": sol.T, "free_time": man.free_time, "objective": weights, "set": dict(overrides or {}),
               "limits": {k: v for k, v in vars(lim).items()},
               "method": {"transcription": "direct collocation (Legendre)", "intervals": sol.N, "degree": sol.d,
                          "controls": "gimbal accelerations (held), wheel torques (held)",
