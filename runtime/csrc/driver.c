@@ -565,6 +565,10 @@ static int law_eval_family(drv_ctx *c, double t, const double *x, double *u)
     if (c->family == FAM_NONE) {
         for (j = 0; j < NU; ++j)
             u[j] = 0.0;
+        /* in the fast path the velocities are the reconstruction from rhs(x, 0) (which has
+         * just succeeded): fill_state cannot fail and its state is not read, so it is skipped */
+        if (c->fast && c->loop.velocities == fake_velocities)
+            return FX_OK;
         return fill_state(c, t, x) == FX_EMODEL ? FX_EMODEL : FX_OK;
     }
     if (c->family == FAM_TORQUE)
@@ -666,7 +670,8 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
         copy_x(c->vx, x);
         c->xd_valid = 1;
     }
-    rc = law_eval(c, t, law_x(c, x), u);
+    /* no law (inputs alone): the law does not read x, no normalised copy is needed */
+    rc = law_eval(c, t, (c->family == FAM_NONE && c->fast) ? x : law_x(c, x), u);
     if (rc == FX_OK) {               /* the law's velocities belong to this x */
         copy_x(c->vx, x);
         /* in the fast path c->vbar is the reconstruction from rhs(x, 0), with the
