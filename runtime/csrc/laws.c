@@ -682,14 +682,17 @@ double fx_smooth(double tau, double t_r)
 /* The bracket of eqs. 232 / 243 / 316 (times k_sm).  with_Jdot: include -1/2 J_dot (w + w_f)
  * (eq. 232; for the CMG split of eq. 236 the term lives in D instead). */
 static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law_state *st,
-                     const fx_axes_cache *ax, int with_Jdot, double *v, double *k_sm_out, double *k2_out)
+                     const fx_axes_cache *ax, int with_Jdot, int p_checked, double *v, double *k_sm_out,
+                     double *k2_out)
 {
     double e2[3], K1[9], Jw[3], h[3], gq[3], tmp[3], Jwfd[3];
     double k_sm, k2 = 0.0;
     int i;
-    if (!isfinite(pp->k0) || !finite_n(pp->q_f, 4) || !finite_n(pp->omega_f, 3)
+    /* p_checked: pp passed these checks at an earlier call of the run (fx_loop_cache.lyap_ok;
+     * the parameters are constant in a run) */
+    if (!p_checked && (!isfinite(pp->k0) || !finite_n(pp->q_f, 4) || !finite_n(pp->omega_f, 3)
         || !finite_n(pp->omega_f_dot, 3) || !finite_n(pp->K1, 9) || !isfinite(pp->k2)
-        || !isfinite(pp->h_sq) || !isfinite(pp->t_r) || !isfinite(pp->t_start))
+        || !isfinite(pp->h_sq) || !isfinite(pp->t_r) || !isfinite(pp->t_start)))
         return FX_ENONFINITE;
     for (i = 0; i < 3; ++i)
         e2[i] = st->omega[i] - pp->omega_f[i];                          /* eq. 223 */
@@ -768,7 +771,7 @@ int fx_law_lyapunov(const fx_cluster *cl, const fx_lyap_params *pp, const fx_law
         zero_n(hc_dot, 3);
         return FX_ENONFINITE;
     }
-    rc = lyap_core(cl, pp, st, 0, 1, hc_dot, 0, 0);
+    rc = lyap_core(cl, pp, st, 0, 1, 0, hc_dot, 0, 0);
     if (rc)
         zero_n(hc_dot, 3);
     return rc;
@@ -841,7 +844,7 @@ int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const 
 }
 
 static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st,
-                     const fx_axes_cache *ax, const fx_lu3 *lu, int nz, fx_law_out *out)
+                     const fx_axes_cache *ax, const fx_lu3 *lu, int nz, int p_checked, fx_law_out *out)
 {
     fx_axes_cache axl;
     int rc;
@@ -855,7 +858,7 @@ static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_
     if (!state_finite(cl, st))
         return FX_ENONFINITE;
     ax = axes_get(cl, st->delta, ax, &axl);
-    rc = lyap_core(cl, &pp->lyap, st, ax, 1, out->hc_dot, &out->k_sm, &out->k2);
+    rc = lyap_core(cl, &pp->lyap, st, ax, 1, p_checked, out->hc_dot, &out->k_sm, &out->k2);
     if (rc)
         return fail(out, rc);
     rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w, lu);
@@ -869,7 +872,7 @@ static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_
 
 int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_mw_ax(cl, pp, st, 0, 0, FX_NMAX, out);
+    return law_mw_ax(cl, pp, st, 0, 0, FX_NMAX, 0, out);
 }
 
 /* ------------------------------------------------------------------ CMG steering */
@@ -1189,7 +1192,7 @@ static int steer_ok(const fx_steer_params *sp, int n)
 /* K (may be NULL): the closed loop's cache; its U_prev starts the SVD (fx_svd3n_from) */
 static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
                         const fx_axes_cache *ax, const double omega_f[3], const double l_r[3],
-                        int d_mode_override, fx_law_out *out, fx_loop_cache *K)
+                        int d_mode_override, int st_checked, fx_law_out *out, fx_loop_cache *K)
 {
     fx_axes_cache axl;
     double D[3 * FX_NMAX], w[3], M[9], Bt[3 * FX_NMAX];
@@ -1201,7 +1204,8 @@ static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const f
     if (!all_kind(cl, FX_KIND_CMG))
         return fail(out, FX_EKIND);
     n = cl->n;
-    if (!state_finite(cl, st) || !finite_n(l_r, 3) || !steer_ok(sp, n)
+    /* st_checked: the caller has just checked state_finite(cl, st) (law_cmg_ax, law_openloop_ax) */
+    if ((!st_checked && !state_finite(cl, st)) || !finite_n(l_r, 3) || !steer_ok(sp, n)
         || (omega_f && !finite_n(omega_f, 3)))
         return fail(out, FX_ENONFINITE);
     for (i = 0; i < 3; ++i) {
@@ -1257,11 +1261,11 @@ static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const f
 int fx_cmg_steer(const fx_cluster *cl, const fx_steer_params *sp, const fx_law_state *st,
                  const double omega_f[3], const double l_r[3], int d_mode_override, fx_law_out *out)
 {
-    return cmg_steer_ax(cl, sp, st, 0, omega_f, l_r, d_mode_override, out, 0);
+    return cmg_steer_ax(cl, sp, st, 0, omega_f, l_r, d_mode_override, 0, out, 0);
 }
 
 static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st,
-                      const fx_axes_cache *ax, int nz, fx_law_out *out, fx_loop_cache *K)
+                      const fx_axes_cache *ax, int nz, int p_checked, fx_law_out *out, fx_loop_cache *K)
 {
     fx_axes_cache axl;
     double l_r[3], k_sm, k2;
@@ -1276,10 +1280,10 @@ static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_la
     if (!state_finite(cl, st))
         return FX_ENONFINITE;
     ax = axes_get(cl, st->delta, ax, &axl);
-    rc = lyap_core(cl, &pp->lyap, st, ax, 0, l_r, &k_sm, &k2);          /* eq. 243 (+315) */
+    rc = lyap_core(cl, &pp->lyap, st, ax, 0, p_checked, l_r, &k_sm, &k2);          /* eq. 243 (+315) */
     if (rc)
         return fail(out, rc);
-    rc = cmg_steer_ax(cl, &pp->steer, st, ax, pp->lyap.omega_f, l_r, -1, out, K);
+    rc = cmg_steer_ax(cl, &pp->steer, st, ax, pp->lyap.omega_f, l_r, -1, 1, out, K);
     if (rc)
         return rc;
     out->k_sm = k_sm;
@@ -1289,7 +1293,7 @@ static int law_cmg_ax(const fx_cluster *cl, const fx_cmg_params *pp, const fx_la
 
 int fx_law_cmg(const fx_cluster *cl, const fx_cmg_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_cmg_ax(cl, pp, st, 0, FX_NMAX, out, 0);
+    return law_cmg_ax(cl, pp, st, 0, FX_NMAX, 0, out, 0);
 }
 
 /* ------------------------------------------------------------------ open loop */
@@ -1385,7 +1389,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
             /* h_c_dot = -A_t diag(h_swr) delta_dot + B delta_ddot (eq. 220): the demand is
              * met through D of eq. 272 (B delta_ddot tolerated, as in Sec. 5.2). */
             double k_sm = out->k_sm;
-            rc = cmg_steer_ax(cl, &pp->steer, st, ax, 0, hcd, FX_D_APPROX, out, K);
+            rc = cmg_steer_ax(cl, &pp->steer, st, ax, 0, hcd, FX_D_APPROX, 1, out, K);
             if (rc)
                 return rc;
             for (i = 0; i < 3; ++i)
@@ -1615,10 +1619,10 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     if (!rc) {
         switch (L->family) {
         case FX_FAM_MW:
-            rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, &L->out);
+            rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, K && K->lyap_ok, &L->out);
             break;
         case FX_FAM_CMG:
-            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, &L->out, K);
+            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, K && K->lyap_ok, &L->out, K);
             break;
         case FX_FAM_OPENLOOP:
             rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, &L->out, K);
@@ -1632,7 +1636,9 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     }
     L->rc = rc;
     if (K && called)
-        K->out_clean = 1;      /* the law zeroed all of L->out (at its start or on an error path) */
+        K->out_clean = 1;
+    if (K && rc == FX_OK && (L->family == FX_FAM_MW || L->family == FX_FAM_CMG))
+        K->lyap_ok = 1;        /* the Lyapunov parameters passed lyap_core's checks (constant in a run) */      /* the law zeroed all of L->out (at its start or on an error path) */
     if (rc)
         return rc;
     g = s = 0;

@@ -349,16 +349,18 @@ typedef struct {
 } fx_lu3;
 
 /* Run constants of fx_loop_law_cached, caller-owned (zero-initialise it; zero it again
- * whenever the loop's cluster, I_body or the MW distribution mode change).  For a cluster of
- * momentum wheels only (all gimbals locked at delta0) the axes, J (eq. 216) and the
- * factorisation of the eq. 217 / 235 matrix are constant in a run: they are computed at the
- * first call and reused, with bit-identical results. */
+ * whenever the loop's cluster, I_body, the law's parameters or the MW distribution mode
+ * change).  For a cluster of momentum wheels only (all gimbals locked at delta0) the axes, J
+ * (eq. 216) and the factorisation of the eq. 217 / 235 matrix are constant in a run: they are
+ * computed at the first call and reused, with bit-identical results; the Lyapunov parameters'
+ * finiteness checks (lyap_core) are made until a call succeeds, then skipped. */
 typedef struct {
     int have_mw;                    /* 1: ax, J, lu below hold the all-MW constants */
     int lu_dist;                    /* the FX_DIST_* lu was factored for */
     int out_clean;                  /* 1: the law output's entries >= n are zero already */
     int have_U;                     /* 1: U_prev is the previous call's U of D (CMG steering) */
     int cold;                       /* 1: never start the SVD from U_prev (e.g. output samples) */
+    int lyap_ok;                    /* 1: the Lyapunov parameters passed their finiteness checks */
     double U_prev[9];               /* fx_svd3n_from starts there: D moves little per call */
     fx_axes_cache ax;
     double J[9];
