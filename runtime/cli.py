@@ -432,13 +432,20 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from flexmex.derive.emit.pipeline import GenerateError
     from flexmex.derive.spec import SpecError
 
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (SpecError, UsageError, GenerateError) as e:
+    except (SpecError, UsageError) as e:
+        print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
+        return 2
+    except RuntimeError as e:
+        # the generator's GenerateError: only the commands that import the generator (and sympy,
+        # ~1 s of start-up that simulate and the others need not pay) can raise it
+        pl = sys.modules.get("flexmex.derive.emit.pipeline")
+        if pl is None or not isinstance(e, pl.GenerateError):
+            raise
         print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return 2
     except SimulationFailed as e:

@@ -99,6 +99,8 @@ typedef struct {
      * momentum rows additively, derive/model.py); both are verified at set-up. */
     int fast;
     int bmap[NU > 0 ? NU : 1];
+    int fast_in[NU > 0 ? NU : 1];   /* 1: input i adds to a state (bmap) and its power is u . vbar (pmap, vsrc) */
+    double u0[NU > 0 ? NU : 1];     /* zeros: the input of rhs(x, 0) */
     int vsrc[NV];
     double xd0[NX];                 /* rhs(vx, 0) */
     int xd_valid;
@@ -284,14 +286,12 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
         for (i = 0; i < NU; ++i) {
             if (u[i] == 0.0)
                 continue;
-            if (c->bmap[i] < 0 || !isfinite(u[i]))
+            if (!c->fast_in[i] || !isfinite(u[i])) {
                 ok = 0;
-            else
-                xdot[c->bmap[i]] += u[i];
-            if (c->pmap[i] < 0 || c->vsrc[c->pmap[i]] == -1)
-                ok = 0;
-            else
-                P += u[i] * c->vbar[c->pmap[i]];
+                break;
+            }
+            xdot[c->bmap[i]] += u[i];
+            P += u[i] * c->vbar[c->pmap[i]];
         }
         if (ok) {
             xdot[NX] = P;
@@ -371,6 +371,8 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
         if (c->vsrc[i] == VSRC_OMEGA_SWR && j < FX_NMAX)
             c->swr_slot[j++] = i;
     }
+    for (i = 0; i < NU; ++i)
+        c->fast_in[i] = c->bmap[i] >= 0 && c->pmap[i] >= 0 && c->vsrc[c->pmap[i]] != -1;
     c->cl.n = n;
     for (j = 0; j < n; ++j) {
         const double *d = clf + 1 + CL_STRIDE * j;
@@ -658,12 +660,8 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
     drv_ctx *c = (drv_ctx *)ctx;
     int rc;
     if (c->fast) {
-        double u0[NU > 0 ? NU : 1];
-        int i;
-        for (i = 0; i < NU; ++i)
-            u0[i] = 0.0;
         c->xd_valid = c->v_valid = 0;
-        rc = FX_FN(rhs_prepared)(x, u0, c->pd, c->xd0, c->vwork);
+        rc = FX_FN(rhs_prepared)(x, c->u0, c->pd, c->xd0, c->vwork);
         if (rc)
             return FX_EMODEL;
         vbar_from_xdot(c, x, c->xd0, c->vbar);
@@ -673,7 +671,8 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
     /* no law (inputs alone): the law does not read x, no normalised copy is needed */
     rc = law_eval(c, t, (c->family == FAM_NONE && c->fast) ? x : law_x(c, x), u);
     if (rc == FX_OK) {               /* the law's velocities belong to this x */
-        copy_x(c->vx, x);
+        if (!c->fast)                /* (the fast path copied x above) */
+            copy_x(c->vx, x);
         /* in the fast path c->vbar is the reconstruction from rhs(x, 0), with the
          * unrecoverable entries (v) set to 0: not valid for the power f_e . v */
         c->v_valid = c->fast ? 0 : 1;
