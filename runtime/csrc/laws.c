@@ -351,12 +351,20 @@ static const fx_axes_cache *axes_get(const fx_cluster *cl, const double *delta, 
     return local;
 }
 
-static void add_outer(double *J, double w, const double *a, const double *b)
+/* J += w a b^T; (w a_i) b_k, the product order of w * a[i] * b[k]: bit-identical to it (C99, no
+ * contraction), written out so that the twelve calls of a CMG state completion inline */
+static inline void add_outer(double *J, double w, const double *a, const double *b)
 {
-    int i, k;
-    for (i = 0; i < 3; ++i)
-        for (k = 0; k < 3; ++k)
-            J[3 * i + k] += w * a[i] * b[k];
+    const double w0 = w * a[0], w1 = w * a[1], w2 = w * a[2];
+    J[0] += w0 * b[0];
+    J[1] += w0 * b[1];
+    J[2] += w0 * b[2];
+    J[3] += w1 * b[0];
+    J[4] += w1 * b[1];
+    J[5] += w1 * b[2];
+    J[6] += w2 * b[0];
+    J[7] += w2 * b[1];
+    J[8] += w2 * b[2];
 }
 
 static int state_complete_ax(const fx_cluster *cl, const double I_body[9], fx_law_state *st,
