@@ -82,10 +82,16 @@ LAW_CASES = ("hubble Lyapunov/SDA (Figs. 19-20)", "smallsat_mw SPM (Figs. 9-11)"
 
 # the child of bench_laws_ab: imports the runtime of the tree it is given, nothing of this file
 _LAW_CHILD = """
-import json, sys
-sys.path.insert(0, %r)
-from flexmex.runtime import model as rmodel, runs, sim
-from flexmex.runtime.reproduction import scenarios
+import importlib, json, os, sys, time
+tree = %r
+sys.path.insert(0, tree)
+# a tree from before the flexmex package (e.g. the base commit 0a1cbf3) has top-level runtime/;
+# without this, "flexmex.runtime" would silently resolve to the installed (editable) checkout
+pkg = "flexmex.runtime" if os.path.isdir(os.path.join(tree, "flexmex")) else "runtime"
+rmodel, runs, sim = (importlib.import_module(pkg + "." + n) for n in ("model", "runs", "sim"))
+scenarios = importlib.import_module(pkg + ".reproduction.scenarios")
+for mod in (rmodel, sim):
+    assert os.path.realpath(mod.__file__).startswith(os.path.realpath(tree) + os.sep), (mod.__file__, tree)
 cases = {
     "hubble Lyapunov/SDA (Figs. 19-20)": ("hubble", "lyapunov", dict(scenarios._HUB),
                                           dict(delta=scenarios._deg([60, 60, 60, 60])), 100.0),
@@ -95,15 +101,21 @@ res = {}
 for label, (name, law, lp, init, tf) in cases.items():
     m = rmodel.load(name)
     x0 = m.initial_state(q=runs.Q0_EQ336, **init)
+    c0 = time.process_time()
     r = sim.simulate(m, law, lp, x0, tf, dt=0.01, t_out=0.5)
+    cpu = time.process_time() - c0
     res[label] = 1e6 * r.stats["wall_s"] / r.stats["steps"]
+    res["cpu " + label] = 1e6 * cpu / r.stats["steps"]
 print(json.dumps(res))
 """
 
 
 def bench_laws_ab(repeats: int, against: Path | None) -> None:
     """Per-step medians of LAW_CASES; with ``against``, that checkout's too, each repeat one
-    fresh process per tree, alternating (A B A B ...), and the ratio base / this."""
+    fresh process per tree, alternating (A B A B ...), and the ratio base / this.  Printed twice:
+    the wall time of the compiled run (stats wall_s) and the process CPU time of the whole
+    sim.simulate call (time.process_time: the time the process ran, not the time it waited for
+    a core -- the steadier of the two on a loaded machine)."""
     import json
     import subprocess
     trees = [("this", REPO)] + ([("base", Path(against).resolve())] if against else [])
@@ -118,17 +130,19 @@ def bench_laws_ab(repeats: int, against: Path | None) -> None:
     print(f"## Closed loop per step (RK4 dt = 0.01 s), median of {repeats} interleaved runs\n")
     if against:
         print(f"base: {against}\n")
-        print("| scenario | base (us/step) | this (us/step) | speed-up |")
-        print("|---|---|---|---|")
-        for k in LAW_CASES:
-            a, b = med(got["base"][k]), med(got["this"][k])
-            print(f"| {k} | {a:.2f} | {b:.2f} | {a / b:.2f}x |")
-    else:
-        print("| scenario | us/step |")
-        print("|---|---|")
-        for k in LAW_CASES:
-            print(f"| {k} | {med(got['this'][k]):.2f} |")
-    print()
+    for what, pre in (("wall", ""), ("CPU", "cpu ")):
+        if against:
+            print(f"| scenario | base ({what} us/step) | this ({what} us/step) | speed-up |")
+            print("|---|---|---|---|")
+            for k in LAW_CASES:
+                a, b = med(got["base"][pre + k]), med(got["this"][pre + k])
+                print(f"| {k} | {a:.2f} | {b:.2f} | {a / b:.2f}x |")
+        else:
+            print(f"| scenario | {what} us/step |")
+            print("|---|---|")
+            for k in LAW_CASES:
+                print(f"| {k} | {med(got['this'][pre + k]):.2f} |")
+        print()
 
 
 def bench_reproduce(repeats: int) -> tuple[dict, list[float]]:
