@@ -204,9 +204,8 @@ def main(argv=None) -> int:
     ap.add_argument("--t-long", type=float, default=100.0)
     ap.add_argument("--t-short", type=float, default=1.0)
     a = ap.parse_args(argv)
-    try:
-        import Basilisk  # noqa: F401
-    except ImportError:
+    import importlib.util
+    if importlib.util.find_spec("Basilisk") is None:
         print("bench_basilisk: needs Basilisk (pip install 'flexmex[bench]', bsk 2.12.1)", file=sys.stderr)
         return 2
     from importlib.metadata import version
