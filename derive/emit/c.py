@@ -1353,35 +1353,47 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     out: list[Stmt] = []
     rows: dict = {}
     counter = iter(range(10 ** 9))
+    fsyms: dict = {}                     # free symbols per subexpression (sympy recomputes them)
+
+    made: dict = {}                      # derivative expression -> its temporary (created once)
 
     def name():
         return sp.Symbol(f"{dtmp}{next(counter)}")
+
+    def temp(expr):
+        # a temporary for expr; one already made for an equal expression is reused (the
+        # number is still consumed, so the names -- and sympy's argument orders -- are those
+        # the value numbering of :func:`_jac_program` would leave)
+        t = name()
+        hit = made.get(expr)
+        if hit is not None:
+            return hit
+        made[expr] = t
+        out.append(Stmt(t, expr))
+        return t
 
     for nd in order:
         e = nd.expr
         if not isinstance(nd.lhs, str):
             out.append(Stmt(nd.lhs, e, nd.pivot))
-        fs = sorted((s for s in e.free_symbols if s in deriv), key=sp.default_sort_key)
+        fs = sorted((s for s in _free(e, fsyms) if s in deriv), key=sp.default_sort_key)
         acc: dict = {}
         for s in fs:
-            g = _partial(e, s)
+            g = _partial(e, s, fsyms)
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
-                gs = name()
-                out.append(Stmt(gs, g))
-                g = gs
+                g = temp(g)
             for c, ds in deriv[s].items():
-                acc.setdefault(c, []).append(g * ds)
+                acc.setdefault(c, []).append(_mul_atoms(g, ds))
         dd: dict = {}
         for c in sorted(acc):
-            v = sp.Add(*acc[c])
+            terms = acc[c]
+            v = terms[0] if len(terms) == 1 else sp.Add(*terms)
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
-                vs = name()
-                out.append(Stmt(vs, v))
-                v = vs
+                v = temp(v)
             dd[c] = v
         if isinstance(nd.lhs, str):
             r = out_row(nd.lhs)
@@ -1392,29 +1404,64 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     return out, rows
 
 
-def _partial(e, s):
+def _free(e, memo: dict):
+    """``e.free_symbols``, memoized in ``memo`` (sympy walks the whole tree on every call)."""
+    f = memo.get(e)
+    if f is None:
+        f = memo[e] = e.free_symbols
+    return f
+
+
+def _mul_atoms(a, b):
+    """``a * b`` for a, b Symbols or Numbers: sympy's product, built directly in the cases
+    whose canonical form is known (a factor 1; two distinct Symbols, in sympy's argument
+    order ``Basic.compare``) -- the same expression sympy's ``Mul`` returns, without its
+    flattening and assumption queries; anything else through ``Mul``."""
+    if b is _ONE:
+        return a
+    if a is _ONE:
+        return b
+    if a.is_Symbol and b.is_Symbol and a != b:
+        return sp.Mul._from_args((a, b) if sp.Basic.compare(a, b) < 0 else (b, a), True)
+    return a * b
+
+
+def _partial(e, s, memo: dict | None = None):
     """d e / d s for the operations of the planned programs (+, *, numeric powers, sin, cos;
-    anything else by sympy's diff): linear in the size of e, without sympy's Derivative."""
+    anything else by sympy's diff): linear in the size of e, without sympy's Derivative.
+    ``memo`` caches free symbols (:func:`_free`).  A product's factor of derivative 1 is
+    dropped by rebuilding the canonical product of the other factors directly (removing a
+    factor keeps sympy's argument order; a number times a sum goes through ``Mul``)."""
+    if memo is None:
+        memo = {}
     if e == s:
         return _ONE
-    if s not in e.free_symbols:
+    if s not in _free(e, memo):
         return sp.S.Zero
     if e.is_Add:
-        return sp.Add(*[_partial(a, s) for a in e.args if s in a.free_symbols])
+        return sp.Add(*[_partial(a, s, memo) for a in e.args if s in _free(a, memo)])
     if e.is_Mul:
         args = e.args
         terms = []
         for i, a in enumerate(args):
-            if s in a.free_symbols:
-                terms.append(sp.Mul(_partial(a, s), *args[:i], *args[i + 1:]))
-        return sp.Add(*terms)
+            if s in _free(a, memo):
+                da = _partial(a, s, memo)
+                rest = args[:i] + args[i + 1:]
+                if da is _ONE and len(rest) == 1:
+                    terms.append(rest[0])
+                elif (da is _ONE and len(rest) > 1 and not any(r.is_Number for r in rest[1:])
+                      and not (rest[0].is_Number and (len(rest) == 2 and rest[1].is_Add or rest[0] is _ONE))):
+                    terms.append(sp.Mul._from_args(rest, e.is_commutative))
+                else:
+                    terms.append(sp.Mul(da, *rest))
+        return terms[0] if len(terms) == 1 else sp.Add(*terms)
     if e.is_Pow and e.exp.is_Number:
         b, k = e.args
-        return k * b ** (k - 1) * _partial(b, s)
+        return k * b ** (k - 1) * _partial(b, s, memo)
     if isinstance(e, sp.sin):
-        return sp.cos(e.args[0]) * _partial(e.args[0], s)
+        return sp.cos(e.args[0]) * _partial(e.args[0], s, memo)
     if isinstance(e, sp.cos):
-        return -sp.sin(e.args[0]) * _partial(e.args[0], s)
+        return -sp.sin(e.args[0]) * _partial(e.args[0], s, memo)
     return sp.diff(e, s)          # pragma: no cover - not produced by the emitter
 
 
@@ -1425,7 +1472,9 @@ def _value_number(stmts: list[Stmt]) -> list[Stmt]:
     seen: dict = {}
     out = []
     for nd in stmts:
-        e = nd.expr.xreplace(subs) if subs else nd.expr
+        e = nd.expr
+        if subs and not subs.keys().isdisjoint(e.free_symbols):
+            e = e.xreplace(subs)
         if isinstance(nd.lhs, str) or nd.pivot:
             out.append(Stmt(nd.lhs, e, nd.pivot))
             continue
