@@ -46,6 +46,8 @@ from pathlib import Path
 
 import jinja2
 import sympy as sp
+from sympy.core.add import _addsort
+from sympy.core.mul import _mulsort
 from sympy.printing.c import C99CodePrinter
 
 from . import conventions
@@ -261,6 +263,90 @@ def count_ops(expr) -> int:
     return n
 
 
+def _fmul(*factors):
+    """``sympy.Mul(*factors)``, built directly when sympy's flattening has nothing to do:
+    commutative factors, at most one number (not 0 or 1, and not beside a single sum, which
+    sympy may distribute), no product, every base distinct (no powers to merge), no numeric
+    base and no exp.  Then sympy's result is the number (if any) followed by the other factors
+    in its argument order (``_mulsort``) -- the same expression, without ``Mul.flatten``'s
+    pairwise merging and assumption queries.  Anything else goes through ``sympy.Mul``."""
+    if len(factors) == 1:
+        return factors[0]
+    coeff = None
+    rest = []
+    bases = set()
+    for f in factors:
+        if f.is_Number:
+            if coeff is not None or f.is_zero or f == 1 or not f.is_finite:
+                return sp.Mul(*factors)
+            coeff = f
+            continue
+        if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp):
+            return sp.Mul(*factors)
+        b = f
+        if f.is_Pow:
+            b = f.args[0]
+            if b.is_Number or b.is_Mul or isinstance(b, sp.exp) or b is sp.S.Exp1:
+                return sp.Mul(*factors)
+        if b in bases:
+            return sp.Mul(*factors)
+        bases.add(b)
+        rest.append(f)
+    if coeff is not None and len(rest) == 1 and rest[0].is_Add:
+        return sp.Mul(*factors)
+    if not rest:
+        return coeff
+    _mulsort(rest)
+    if coeff is not None:
+        rest.insert(0, coeff)
+    elif len(rest) == 1:
+        return rest[0]
+    r = sp.Mul._from_args(rest, True)
+    if _CHECK_FAST:
+        assert r == sp.Mul(*factors) and r.args == sp.Mul(*factors).args, (factors, r)
+    return r
+
+
+def _fadd(*terms):
+    """``sympy.Add(*terms)``, built directly when sympy's flattening has nothing to do:
+    commutative terms, no sum among them, at most one number (finite), and no two terms
+    alike (``as_coeff_Mul`` rests distinct: nothing to collect).  Then sympy's result is the
+    number (if not 0) followed by the terms in its argument order (``_addsort``).  Anything
+    else goes through ``sympy.Add``."""
+    if len(terms) == 1:
+        return terms[0]
+    coeff = None
+    rest = []
+    seen = set()
+    for t in terms:
+        if t.is_Number:
+            if coeff is not None or not t.is_finite:
+                return sp.Add(*terms)
+            coeff = t
+            continue
+        if t.is_Add or not t.is_commutative:
+            return sp.Add(*terms)
+        c, m = t.as_coeff_Mul()
+        if m in seen or not c.is_finite or (c.is_Float and c == 0):
+            return sp.Add(*terms)
+        seen.add(m)
+        rest.append(t)
+    if not rest:
+        return sp.Add(*terms)
+    _addsort(rest)
+    if coeff is not None and not coeff.is_zero:
+        rest.insert(0, coeff)
+    if len(rest) == 1:
+        return rest[0]
+    r = sp.Add._from_args(rest, True)
+    if _CHECK_FAST:
+        assert r == sp.Add(*terms) and r.args == sp.Add(*terms).args, (terms, r)
+    return r
+
+
+_CHECK_FAST = bool(__import__("os").environ.get("FLEXMEX_CHECK_FAST"))   # development check
+
+
 _SE_FUNCS = ("sin", "cos", "tan", "exp", "log", "asin", "acos", "atan", "sinh", "cosh", "tanh")
 
 
@@ -327,14 +413,14 @@ def _tidy_sum(terms: list):
             negsums = [f for f in t.args if f.is_Add and all(_coeff_neg(a) for a in f.args)]
             if len(negsums) == 1:
                 f = negsums[0]
-                pos = sp.Add(*[-a for a in f.args])
-                t = sp.Mul(sp.S.NegativeOne, *[pos if g is f else g for g in t.args])
+                pos = _fadd(*[-a for a in f.args])
+                t = _fmul(sp.S.NegativeOne, *[pos if g is f else g for g in t.args])
         out.append(t)
     coefs = [t.as_coeff_Mul()[0] for t in out]
     c = abs(coefs[0])
     if c != 1 and c != 0 and all(abs(k) == c and (k.is_Float == c.is_Float) for k in coefs):
-        return sp.Mul(c, sp.Add(*[sp.Mul(k / c, t.as_coeff_Mul()[1]) for k, t in zip(coefs, out)]))
-    return sp.Add(*out)
+        return _fmul(c, _fadd(*[_fmul(k / c, t.as_coeff_Mul()[1]) for k, t in zip(coefs, out)]))
+    return _fadd(*out)
 
 
 def _cse_back(repl, reduced, back, se_func, symbols):
@@ -352,7 +438,7 @@ def _cse_back(repl, reduced, back, se_func, symbols):
         elif t == "Add":
             r = _tidy_sum([to_sp(a) for a in e.args])
         elif t == "Mul":
-            r = sp.Mul(*[to_sp(a) for a in e.args])
+            r = _fmul(*[to_sp(a) for a in e.args])
         elif t == "Pow":
             r = sp.Pow(*[to_sp(a) for a in e.args])
         elif t in se_func:
@@ -1389,7 +1475,7 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
         dd: dict = {}
         for c in sorted(acc):
             terms = acc[c]
-            v = terms[0] if len(terms) == 1 else sp.Add(*terms)
+            v = _fadd(*terms)
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
@@ -1439,7 +1525,7 @@ def _partial(e, s, memo: dict | None = None):
     if s not in _free(e, memo):
         return sp.S.Zero
     if e.is_Add:
-        return sp.Add(*[_partial(a, s, memo) for a in e.args if s in _free(a, memo)])
+        return _fadd(*[_partial(a, s, memo) for a in e.args if s in _free(a, memo)])
     if e.is_Mul:
         args = e.args
         terms = []
@@ -1453,8 +1539,8 @@ def _partial(e, s, memo: dict | None = None):
                       and not (rest[0].is_Number and (len(rest) == 2 and rest[1].is_Add or rest[0] is _ONE))):
                     terms.append(sp.Mul._from_args(rest, e.is_commutative))
                 else:
-                    terms.append(sp.Mul(da, *rest))
-        return terms[0] if len(terms) == 1 else sp.Add(*terms)
+                    terms.append(_fmul(da, *rest))
+        return _fadd(*terms)
     if e.is_Pow and e.exp.is_Number:
         b, k = e.args
         return k * b ** (k - 1) * _partial(b, s, memo)
