@@ -65,7 +65,10 @@ def generate(root: Path, config: Path, out: Path, compile_c: bool) -> tuple[floa
         shutil.rmtree(out)
     env = dict(os.environ, PYTHONPATH=str(root))
     c0 = _cpu()
-    subprocess.run([sys.executable, "-m", "flexmex.runtime.cli", "generate", str(config), "--out", str(out)],
+    # a checkout from before the one import name (no flexmex/ folder, e.g. b3b86ac) has its CLI at
+    # runtime.cli; "-m flexmex.runtime.cli" there would run the installed flexmex, not the checkout
+    cli = "flexmex.runtime.cli" if (root / "flexmex" / "__init__.py").is_file() else "runtime.cli"
+    subprocess.run([sys.executable, "-m", cli, "generate", str(config), "--out", str(out)],
                    cwd=root, env=env, check=True, capture_output=True)
     c1 = _cpu()
     (mdir,) = [p for p in out.iterdir() if not p.name.startswith(".")]
