@@ -886,6 +886,26 @@ def _nearest_roots(roots: list[int], deps: list[list[int]]) -> list[int]:
     return out
 
 
+def _preorder_symbols(e, memo: dict) -> tuple:
+    """The symbols of ``e`` in the order ``sympy.preorder_traversal`` first meets them (each
+    once), memoized per subexpression in ``memo`` (shared subtrees are walked once)."""
+    r = memo.get(e)
+    if r is not None:
+        return r
+    if e.is_Symbol:
+        r = (e,)
+    elif not e.args:
+        r = ()
+    else:
+        seen: dict = {}
+        for a in e.args:
+            for x in _preorder_symbols(a, memo):
+                seen.setdefault(x, None)
+        r = tuple(seen)
+    memo[e] = r
+    return r
+
+
 def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> list[Stmt]:
     """Demand-driven order: for each root (output or pivot, in order) its missing dependencies
     depth first, then the root -- every temporary is computed just before its first use,
@@ -893,14 +913,8 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
     With ``outputs_last`` the outputs (C lvalues) come after everything else, in order; with
     ``nearest`` the roots are taken in the order of :func:`_nearest_roots`."""
     defined = {nd.lhs: i for i, nd in enumerate(nodes) if not isinstance(nd.lhs, str)}
-    deps = []
-    for nd in nodes:
-        seen, ds = set(), []
-        for s in sp.preorder_traversal(nd.expr):
-            if s.is_Symbol and s in defined and s not in seen:
-                seen.add(s)
-                ds.append(defined[s])
-        deps.append(ds)
+    memo: dict = {}
+    deps = [[defined[s] for s in _preorder_symbols(nd.expr, memo) if s in defined] for nd in nodes]
     is_out = [isinstance(nd.lhs, str) for nd in nodes]
     roots = [i for i, nd in enumerate(nodes) if is_out[i] or nd.pivot]
     if nearest:
