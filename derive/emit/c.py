@@ -165,102 +165,105 @@ def _coeff_neg(a) -> bool:
     return bool(a.is_Mul and a.args[0].is_Number and a.args[0].is_extended_negative)
 
 
-def count_ops(expr) -> int:
+def count_ops(expr, memo: dict | None = None) -> int:
     """``int(sympy.count_ops(expr))`` for the expressions the emitter prints (sums, products,
-    powers, functions of symbols and numbers), without rebuilding any expression: the same
+    powers, functions of symbols and numbers), without rebuilding any expression, memoized per
+    (subexpression, sign) so shared subtrees are counted without being walked again: the same
     rules (``-x`` one NEG, ``a - b`` one SUB, ``a/b`` one DIV, ``x**-1`` one DIV, ``x**k`` one
     POW plus the operations of k, a call one operation), read off the arguments.  Statistics
     only; tests/test_emit_c.py checks it against sympy's on every emitted statement."""
+    return _count(expr, False, {} if memo is None else memo)
+
+
+def _count(a, neg: bool, memo: dict) -> int:
+    """The operations of ``a`` (negated first if ``neg``) by :func:`count_ops`'s rules."""
+    key = (a, neg)
+    r = memo.get(key)
+    if r is None:
+        r = memo[key] = _count1(a, neg, memo)
+    return r
+
+
+def _count1(a, neg: bool, memo: dict) -> int:
     n = 0
-    stack = [(expr, False)]          # (expression, negate it first)
-    while stack:
-        a, neg = stack.pop()
-        if a.is_Number:
-            if neg:
-                a = -a
-            if a.is_Rational:
-                if a is not _ONE:
-                    n += (a.p < 0) + (a.q != 1)
-            continue
-        if a.is_Symbol:
-            continue
-        if a.is_Mul:
-            args = list(a.args)
-            if neg:                                  # -a, as sympy evaluates it
-                c = args[0]
-                if c == -1:
-                    args = args[1:]
-                else:
-                    args[0] = -c
-                if len(args) == 1:
-                    stack.append((args[0], False))
-                    continue
-            if args[0].is_Number and args[0].is_extended_negative:
-                n += 1                               # NEG
-                if args[0] == -1:
-                    args = args[1:]
-                else:
-                    args[0] = -args[0]
-            # fraction(): numerator and denominator factors
-            num, den = [], []
-            for f in args:
-                if f.is_Rational:
-                    if f.p != 1:
-                        num.append(sp.Integer(f.p))
-                    if f.q != 1:
-                        den.append(sp.Integer(f.q))
-                elif f.is_Pow and f.args[1].is_extended_negative:
-                    b, e = f.args
-                    den.append(b if e == -1 else sp.Pow(b, -e))
-                else:
-                    num.append(f)
-            num_int = all(f.is_Integer for f in num)
-            if num_int or den:
-                n += 1                               # DIV
-                if num_int:
-                    if den:
-                        stack.append((den[0] if len(den) == 1 else sp.Mul(*den), False))
-                    continue
-                d = den[0] if len(den) == 1 else sp.Mul(*den)
-                if not d.is_Integer:
-                    stack.append((d, False))
-                stack.append((num[0] if len(num) == 1 else sp.Mul(*num), False))
-                continue
-            if len(args) > 1:
-                n += len(args) - 1                   # MUL
-                stack.extend((f, False) for f in args)
-                continue
-            f = args[0]                              # -f: f's own operation (an Add's is not counted)
-            if f.is_Pow or f.is_Function:
-                n += 1
-            stack.extend((t, False) for t in f.args)
-            continue
+    if a.is_Number:
         if neg:
-            if a.is_Add:
-                stack.append((sp.Add(*[-t for t in a.args]), False))   # pragma: no cover (cse output)
-                continue
-            n += 1                                   # pragma: no cover
+            a = -a
+        if a.is_Rational:
+            if a is not _ONE:
+                n += (a.p < 0) + (a.q != 1)
+        return n
+    if a.is_Symbol:
+        return 0
+    if a.is_Mul:
+        args = list(a.args)
+        if neg:                                  # -a, as sympy evaluates it
+            c = args[0]
+            if c == -1:
+                args = args[1:]
+            else:
+                args[0] = -c
+            if len(args) == 1:
+                return _count(args[0], False, memo)
+        if args[0].is_Number and args[0].is_extended_negative:
+            n += 1                               # NEG
+            if args[0] == -1:
+                args = args[1:]
+            else:
+                args[0] = -args[0]
+        # fraction(): numerator and denominator factors
+        num, den = [], []
+        for f in args:
+            if f.is_Rational:
+                if f.p != 1:
+                    num.append(sp.Integer(f.p))
+                if f.q != 1:
+                    den.append(sp.Integer(f.q))
+            elif f.is_Pow and f.args[1].is_extended_negative:
+                b, e = f.args
+                den.append(b if e == -1 else sp.Pow(b, -e))
+            else:
+                num.append(f)
+        num_int = all(f.is_Integer for f in num)
+        if num_int or den:
+            n += 1                               # DIV
+            if num_int:
+                if den:
+                    n += _count(den[0] if len(den) == 1 else sp.Mul(*den), False, memo)
+                return n
+            d = den[0] if len(den) == 1 else sp.Mul(*den)
+            if not d.is_Integer:
+                n += _count(d, False, memo)
+            return n + _count(num[0] if len(num) == 1 else sp.Mul(*num), False, memo)
+        if len(args) > 1:
+            n += len(args) - 1                   # MUL
+            return n + sum(_count(f, False, memo) for f in args)
+        f = args[0]                              # -f: f's own operation (an Add's is not counted)
+        if f.is_Pow or f.is_Function:
+            n += 1
+        return n + sum(_count(t, False, memo) for t in f.args)
+    if neg:
         if a.is_Add:
-            terms = a.args
-            negs = 0
-            for i, t in enumerate(terms):
-                isn = _coeff_neg(t)
-                negs += isn
-                stack.append((t, isn))
-            n += len(terms) - 1
-            if negs == len(terms):
-                n += 1                               # -x - y: NEG + SUB
-            continue
-        if a.is_Pow:
-            if a.args[1] == -1:
-                n += 1                               # DIV
-                stack.append((a.args[0], False))
-                continue
-            n += 1
-        elif a.is_Function:
-            n += 1
-        stack.extend((t, False) for t in a.args)
-    return n
+            return _count(sp.Add(*[-t for t in a.args]), False, memo)   # pragma: no cover (cse output)
+        n += 1                                   # pragma: no cover
+    if a.is_Add:
+        terms = a.args
+        negs = 0
+        for t in terms:
+            isn = _coeff_neg(t)
+            negs += isn
+            n += _count(t, isn, memo)
+        n += len(terms) - 1
+        if negs == len(terms):
+            n += 1                               # -x - y: NEG + SUB
+        return n
+    if a.is_Pow:
+        if a.args[1] == -1:
+            return n + 1 + _count(a.args[0], False, memo)     # DIV
+        n += 1
+    elif a.is_Function:
+        n += 1
+    return n + sum(_count(t, False, memo) for t in a.args)
 
 
 def _fmul(*factors):

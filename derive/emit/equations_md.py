@@ -134,9 +134,10 @@ def context(model, source: str, sha256: str) -> dict:
            "ops": sum(e["ops"] for e in entries)}
 
     # ---- generalized forces --------------------------------------------------------------------
-    def depends(c):
-        return [f"({i},{j})" for i in range(nv) for j in range(i, nv)
-                if pattern[i][j] and model.Phi[i, j].has(c)]
+    phi_syms = {(i, j): model.Phi[i, j].free_symbols for i in range(nv) for j in range(i, nv) if pattern[i][j]}
+
+    def depends(c):          # c a Symbol: has(c) is membership in the free symbols
+        return [f"({i},{j})" for (i, j), fs in phi_syms.items() if c in fs]
 
     gim = [d for d in model.devices if d.gimballed]
     forces = []
