@@ -400,13 +400,17 @@ def derive(sc) -> Model:
         # T_b = 1/2 ell^T H ell exactly (quadratic form), so dT_b/dell = H ell.
         H_ell = H * ell_of
         T += (ell_of.T * H_ell)[0] / 2
+        H_syms, ell_syms = H.free_symbols, ell_of.free_symbols
         for c in config:
-            dH = H.diff(c)                                  # explicit dependence (modal amplitudes)
-            dl = ell_of.diff(c)                             # through the local velocities (gimbal angles)
+            # a coordinate the body's H (ell) does not contain has dH (dl) = 0: no diff needed
+            dH = H.diff(c) if c in H_syms else None         # explicit dependence (modal amplitudes)
+            dl = ell_of.diff(c) if c in ell_syms else None  # through the local velocities (gimbal angles)
+            if dH is None and dl is None:
+                continue
             term = sp.Integer(0)
-            if dH != sp.zeros(*dH.shape):
+            if dH is not None and dH != sp.zeros(*dH.shape):
                 term += (ell_of.T * dH * ell_of)[0] / 2
-            if dl != sp.zeros(*dl.shape):
+            if dl is not None and dl != sp.zeros(*dl.shape):
                 term += (H_ell.T * dl)[0]
             dT_dconfig[c] += term
 

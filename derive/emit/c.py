@@ -298,7 +298,7 @@ def _fmul(*factors):
     if coeff is not None and len(rest) == 1 and rest[0].is_Add:
         return sp.Mul(*factors)
     if not rest:
-        return coeff
+        return sp.S.One if coeff is None else coeff
     _mulsort(rest)
     if coeff is not None:
         rest.insert(0, coeff)
@@ -644,7 +644,7 @@ class Hoister:
 
     @staticmethod
     def coef(terms):
-        return terms[0] if len(terms) == 1 else sp.Add(*terms)
+        return _fadd(*terms)
 
     # ---- normal form
     def norm(self, e) -> dict:
@@ -681,13 +681,13 @@ class Hoister:
                         mono.append(m)
                 else:
                     multi.append(pa)
-            c = sp.Mul(*coef)
+            c = _fmul(*coef) if coef else _ONE
             if not multi:
-                return {sp.Mul(*mono): [c]}
+                return {(_fmul(*mono) if mono else _ONE): [c]}
             if len(multi) == 1 and not mono:
                 return {m: [c * self.coef(ts)] for m, ts in multi[0].items()}
             mono += [self.to_expr(pm) for pm in multi]
-            return {sp.Mul(*mono): [c]}
+            return {_fmul(*mono): [c]}
         if e.is_Pow:
             b, k = e.args
             if not k.is_Number:
@@ -727,9 +727,9 @@ class Hoister:
             groups.setdefault(key, []).append(m if sign > 0 else -m)
         terms = []
         for key, ms in groups.items():
-            inner = sp.Add(*ms)
-            terms.append(inner if key == 1 else sp.Mul(key, inner))
-        return sp.Add(*terms)
+            inner = _fadd(*ms)
+            terms.append(inner if key == 1 else _fmul(key, inner))
+        return _fadd(*terms) if terms else sp.S.Zero
 
     # ---- values of the symbolic solve
     def value(self, poly: dict, pivot: bool = False, lhs=None) -> dict:
