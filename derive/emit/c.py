@@ -142,6 +142,22 @@ class Code:
     order: list = field(default_factory=list)   # the planned statements (programs only)
 
 
+def _numbers_as_floats_all(exprs: list) -> list:
+    """:func:`_numbers_as_floats` of every expression; one walk over their joint DAG first, and
+    if it meets no number symbol (the usual case) the expressions are returned as they are."""
+    seen, stack = set(), list(exprs)
+    while stack:
+        a = stack.pop()
+        if a in seen:
+            continue
+        seen.add(a)
+        if a.is_NumberSymbol:
+            return [_numbers_as_floats(e) for e in exprs]
+        if a.args:
+            stack.extend(a.args)
+    return list(exprs)
+
+
 def _numbers_as_floats(e):
     """pi, E, ... as 17-digit floats (C99 <math.h> has no M_PI)."""
     found, seen, stack = set(), set(), [e]
@@ -464,7 +480,7 @@ def _cse_back(repl, reduced, back, se_func, symbols):
 
 def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code:
     """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``)."""
-    exprs = [_numbers_as_floats(sp.sympify(e)) for e in exprs]
+    exprs = _numbers_as_floats_all([sp.sympify(e) for e in exprs])
     repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
     code = Code()
     for sym, val in repl:
@@ -592,7 +608,7 @@ _ONE = sp.S.One
 def _neg(c):
     """-c without distributing a -1 factor over a sum (keeps shared sums shared)."""
     if c.is_Add:
-        return sp.Add(*[_neg(a) for a in c.args])
+        return _fadd(*[_neg(a) for a in c.args])
     return -c
 
 
@@ -759,7 +775,7 @@ def _mul(a: dict, b: dict) -> dict:
         return {}
     (ma, ta), = a.items()
     (mb, tb), = b.items()
-    return {ma * mb: [Hoister.coef(ta) * Hoister.coef(tb)]}
+    return {_fmul(ma, mb): [_fmul(Hoister.coef(ta), Hoister.coef(tb))]}
 
 
 def _sub_into(acc: dict, term: dict) -> None:
@@ -943,7 +959,7 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
 
 def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool = False) -> list[Stmt]:
     """Joint CSE of every statement's expression, then :func:`_schedule`."""
-    exprs = [_numbers_as_floats(sp.sympify(s.expr)) for s in stmts]
+    exprs = _numbers_as_floats_all([sp.sympify(s.expr) for s in stmts])
     gen = (sp.Symbol(f"fmx_{tmp}{i}") for i in range(10 ** 9))
     from sympy.core.parameters import distribute
 
