@@ -214,6 +214,27 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
     return H
 
 
+def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
+    """``A * B`` for the derivation's matrices, the same entries sympy's product gives: each
+    entry ``Add(*[A_ik * B_kj])`` over the k where both are nonzero (k ascending), without
+    sympy's checks for 0 * oo (``0 * A_ik`` per entry, an assumption query on every
+    expression: the entries here are finite, built from real symbols and the spacecraft
+    file's finite numbers).  Exact: no expansion, no reordering beyond sympy's own."""
+    if A.shape[1] != B.shape[0]:
+        raise sp.ShapeError(f"Matrix size mismatch: {A.shape} * {B.shape}.")
+    o = B.shape[1]
+    Brows = [[(j, b) for j, b in enumerate(row) if b != 0] for row in B.tolist()]
+    out = []
+    for row in A.tolist():
+        acc: list = [[] for _ in range(o)]
+        for k, a in enumerate(row):
+            if a != 0:
+                for j, b in Brows[k]:
+                    acc[j].append(a * b)
+        out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
+    return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
+
+
 def _tip_value(i: int) -> sp.Integer:
     """psi_i(l) of the assumed mode i (seed eq. 326): 2 (-1)^(i+1) exactly (flexmex.derive.modes.phi_tip,
     computed there from the shape to double precision)."""
@@ -391,15 +412,16 @@ def derive(sc) -> Model:
         ell0 = ell_of.xreplace(zero_v)
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
         Ya = Y[:, active]
-        Phi_a = Ya.T * H * Ya
-        p0_a = Ya.T * H * ell0
+        YtH = _matmul(Ya.T, H)
+        Phi_a = _matmul(YtH, Ya)
+        p0_a = _matmul(YtH, ell0)
         for ii, i in enumerate(active):
             p0[i] += p0_a[ii]
             for kk, k in enumerate(active):
                 Phi[i, k] += Phi_a[ii, kk]
         # T_b = 1/2 ell^T H ell exactly (quadratic form), so dT_b/dell = H ell.
-        H_ell = H * ell_of
-        T += (ell_of.T * H_ell)[0] / 2
+        H_ell = _matmul(H, ell_of)
+        T += _matmul(ell_of.T, H_ell)[0] / 2
         H_syms, ell_syms = H.free_symbols, ell_of.free_symbols
         for c in config:
             # a coordinate the body's H (ell) does not contain has dH (dl) = 0: no diff needed
@@ -409,9 +431,9 @@ def derive(sc) -> Model:
                 continue
             term = sp.Integer(0)
             if dH is not None and dH != sp.zeros(*dH.shape):
-                term += (ell_of.T * dH * ell_of)[0] / 2
+                term += _matmul(_matmul(ell_of.T, dH), ell_of)[0] / 2
             if dl is not None and dl != sp.zeros(*dl.shape):
-                term += (H_ell.T * dl)[0]
+                term += _matmul(H_ell.T, dl)[0]
             dT_dconfig[c] += term
 
     h_ga = sp.Matrix([_sym(f"h_ga_{d.index}") for d in gim])
