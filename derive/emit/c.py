@@ -905,24 +905,24 @@ def _nearest_roots(roots: list[int], deps: list[list[int]]) -> list[int]:
     return out
 
 
-def _preorder_symbols(e, memo: dict) -> tuple:
-    """The symbols of ``e`` in the order ``sympy.preorder_traversal`` first meets them (each
-    once), memoized per subexpression in ``memo`` (shared subtrees are walked once)."""
-    r = memo.get(e)
-    if r is not None:
-        return r
-    if e.is_Symbol:
-        r = (e,)
-    elif not e.args:
-        r = ()
-    else:
-        seen: dict = {}
-        for a in e.args:
-            for x in _preorder_symbols(a, memo):
-                seen.setdefault(x, None)
-        r = tuple(seen)
-    memo[e] = r
-    return r
+def _preorder_deps(e, defined: dict) -> list:
+    """``defined[s]`` for the symbols s of ``e`` that are in ``defined``, in the order
+    ``sympy.preorder_traversal`` first meets them (each once); an explicit stack instead of
+    sympy's generator."""
+    out, seen, stack = [], set(), [e]
+    while stack:
+        a = stack.pop()
+        if a.is_Symbol:
+            if a not in seen:
+                seen.add(a)
+                k = defined.get(a)
+                if k is not None:
+                    out.append(k)
+        else:
+            args = a.args
+            if args:
+                stack.extend(reversed(args))
+    return out
 
 
 def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> list[Stmt]:
@@ -932,8 +932,7 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
     With ``outputs_last`` the outputs (C lvalues) come after everything else, in order; with
     ``nearest`` the roots are taken in the order of :func:`_nearest_roots`."""
     defined = {nd.lhs: i for i, nd in enumerate(nodes) if not isinstance(nd.lhs, str)}
-    memo: dict = {}
-    deps = [[defined[s] for s in _preorder_symbols(nd.expr, memo) if s in defined] for nd in nodes]
+    deps = [_preorder_deps(nd.expr, defined) for nd in nodes]
     is_out = [isinstance(nd.lhs, str) for nd in nodes]
     roots = [i for i, nd in enumerate(nodes) if is_out[i] or nd.pivot]
     if nearest:
@@ -1350,7 +1349,7 @@ class _FastC:
     def atom(self, e) -> str:
         """e printed so that it can be a factor of a product."""
         t = self.p(e)
-        if e.is_Add or (e.is_Number and e < 0) or t.startswith("-"):
+        if e.is_Add or (e.is_Number and e.is_extended_negative) or t.startswith("-"):
             return f"({t})"
         return t
 
@@ -1377,14 +1376,14 @@ class _FastC:
         if e.is_Mul:
             args = list(e.args)
             neg = False
-            if args[0].is_Number and args[0] < 0:
+            if args[0].is_Number and args[0].is_extended_negative:
                 neg = True
                 args[0] = -args[0]
                 if args[0] == 1:
                     args = args[1:]
             num, den = [], []
             for a in args:
-                if a.is_Pow and a.exp.is_Number and a.exp < 0:
+                if a.is_Pow and a.exp.is_Number and a.exp.is_extended_negative:
                     den.append(a.base ** (-a.exp))
                 else:
                     num.append(a)
