@@ -79,3 +79,62 @@ def test_count_ops_is_sympys_on_every_statement(smallsat_mw, monkeypatch):
     for e in (-(x + y), -(x * y + z) * 2, x / y, -x / (2 * y), (x - y) ** -2, -x - y, 3 * x / (2 * y),
               sp.sqrt(x + y), -sp.sin(x) / 3, sp.Mul(-1, sp.Add(x * y, x * z), evaluate=False)):
         assert fast(e) == int(sp.count_ops(e)), e
+
+
+def _same(a, b):
+    """Structurally the same sympy expression: equal, same type, same argument order."""
+    return a == b and type(a) is type(b) and a.args == b.args
+
+
+def test_fast_product_and_sum_are_sympys():
+    """_fmul/_fadd build sympy's canonical Mul/Add directly where its flattening has nothing to
+    do (and defer to sympy elsewhere): the result is sympy's, argument order included, on the
+    shapes where a direct build would go wrong (numbers, 1, 0, equal bases, nested products and
+    sums, a number beside one sum, like terms, floats)."""
+    x, y, z = sp.symbols("x y z", real=True)
+    t0, t1, t10 = sp.symbols("fmx_t0 fmx_t1 fmx_t10")
+    half, f = sp.Rational(1, 2), sp.Float(2.5)
+    factors = [(x, y), (y, x), (t10, t1, t0), (-1, x), (2, x, y), (half, x + y), (2, x + y, z),
+               (x, x), (x, x ** 2), (x, sp.sin(y), y ** -1), (x, 2 * y), (1, x), (0, x), (f, x),
+               (sp.Float(1.0), x), (2, 3), (sp.sqrt(2), x), (sp.exp(x), sp.exp(y)), (x,), (),
+               (x + 1, x + 1), (sp.cos(x), sp.sin(x), -3, t1), (sp.Integer(-1), x + y)]
+    for fs in factors:
+        fs = [sp.sympify(a) for a in fs]
+        assert _same(cemit._fmul(*fs), sp.Mul(*fs)), fs
+    terms = [(x, y), (y, x, 1), (x, x), (x, 2 * x), (x * y, -x * y), (x, 0), (1, 2, x), (x, y + z),
+             (f, x), (sp.Float(0.0), x), (x * y, t1, -t0 * x, half), (sp.sin(x), sp.cos(x), x ** 2),
+             (x,), (), (2 * x, 3 * y, -2 * x), (sp.Float(1.5) * x, sp.Float(2.5) * x)]
+    for ts in terms:
+        ts = [sp.sympify(a) for a in ts]
+        assert _same(cemit._fadd(*ts), sp.Add(*ts)), ts
+
+
+def test_fast_paths_agree_with_sympy_on_a_whole_model(smallsat_mw, monkeypatch):
+    """Every product and sum the emitter builds directly (SymEngine's results back in sympy,
+    the normal form, the solve, the forward Jacobian) is checked against sympy's own while
+    smallsat_mw's C is built; and the build is the same as without the check."""
+    plain = cemit.build(smallsat_mw, "configs/smallsat_mw.toml", "0")
+    monkeypatch.setattr(cemit, "_CHECK_FAST", True)
+    calls = []
+    fm, fa = cemit._fmul, cemit._fadd
+    monkeypatch.setattr(cemit, "_fmul", lambda *a: calls.append(1) or fm(*a))
+    monkeypatch.setattr(cemit, "_fadd", lambda *a: calls.append(1) or fa(*a))
+    checked = cemit.build(smallsat_mw, "configs/smallsat_mw.toml", "0")
+    assert len(calls) > 1000
+    assert cemit.render(checked) == cemit.render(plain)
+
+
+def test_derivation_products_are_sympys():
+    """flexmex.derive.model._matmul (the bodies' quadratic forms without sympy's 0*oo checks)
+    gives sympy's matrix product entry for entry, argument order included."""
+    from flexmex.derive.model import _matmul
+
+    x, y, z = sp.symbols("x y z", real=True)
+    A = sp.Matrix([[x, 0, sp.cos(y)], [0, 0, 0], [sp.Rational(1, 2), x * y + 1, sp.Float(0.25)]])
+    B = sp.Matrix([[y, 0], [z - x, 2], [0, sp.sin(x) * z]])
+    for P, Q in ((A, B), (A, A), (A.T, A), (B.T, A), (B.T, B), (sp.zeros(2, 3), B), (A[:, :0], B[:0, :])):
+        R, S = _matmul(P, Q), P * Q
+        assert R.shape == S.shape
+        assert all(_same(r, s) for r, s in zip(R, S)), (P, Q)
+    with pytest.raises(sp.ShapeError):
+        _matmul(A, B.T)
