@@ -46,6 +46,8 @@ from pathlib import Path
 
 import jinja2
 import sympy as sp
+from sympy.core.add import _addsort
+from sympy.core.mul import _mulsort
 from sympy.printing.c import C99CodePrinter
 
 from . import conventions
@@ -140,6 +142,22 @@ class Code:
     order: list = field(default_factory=list)   # the planned statements (programs only)
 
 
+def _numbers_as_floats_all(exprs: list) -> list:
+    """:func:`_numbers_as_floats` of every expression; one walk over their joint DAG first, and
+    if it meets no number symbol (the usual case) the expressions are returned as they are."""
+    seen, stack = set(), list(exprs)
+    while stack:
+        a = stack.pop()
+        if a in seen:
+            continue
+        seen.add(a)
+        if a.is_NumberSymbol:
+            return [_numbers_as_floats(e) for e in exprs]
+        if a.args:
+            stack.extend(a.args)
+    return list(exprs)
+
+
 def _numbers_as_floats(e):
     """pi, E, ... as 17-digit floats (C99 <math.h> has no M_PI)."""
     found, seen, stack = set(), set(), [e]
@@ -163,102 +181,189 @@ def _coeff_neg(a) -> bool:
     return bool(a.is_Mul and a.args[0].is_Number and a.args[0].is_extended_negative)
 
 
-def count_ops(expr) -> int:
+def count_ops(expr, memo: dict | None = None) -> int:
     """``int(sympy.count_ops(expr))`` for the expressions the emitter prints (sums, products,
-    powers, functions of symbols and numbers), without rebuilding any expression: the same
+    powers, functions of symbols and numbers), without rebuilding any expression, memoized per
+    (subexpression, sign) so shared subtrees are counted without being walked again: the same
     rules (``-x`` one NEG, ``a - b`` one SUB, ``a/b`` one DIV, ``x**-1`` one DIV, ``x**k`` one
     POW plus the operations of k, a call one operation), read off the arguments.  Statistics
     only; tests/test_emit_c.py checks it against sympy's on every emitted statement."""
+    return _count(expr, False, {} if memo is None else memo)
+
+
+def _count(a, neg: bool, memo: dict) -> int:
+    """The operations of ``a`` (negated first if ``neg``) by :func:`count_ops`'s rules."""
+    key = (a, neg)
+    r = memo.get(key)
+    if r is None:
+        r = memo[key] = _count1(a, neg, memo)
+    return r
+
+
+def _count1(a, neg: bool, memo: dict) -> int:
     n = 0
-    stack = [(expr, False)]          # (expression, negate it first)
-    while stack:
-        a, neg = stack.pop()
-        if a.is_Number:
-            if neg:
-                a = -a
-            if a.is_Rational:
-                if a is not _ONE:
-                    n += (a.p < 0) + (a.q != 1)
-            continue
-        if a.is_Symbol:
-            continue
-        if a.is_Mul:
-            args = list(a.args)
-            if neg:                                  # -a, as sympy evaluates it
-                c = args[0]
-                if c == -1:
-                    args = args[1:]
-                else:
-                    args[0] = -c
-                if len(args) == 1:
-                    stack.append((args[0], False))
-                    continue
-            if args[0].is_Number and args[0].is_extended_negative:
-                n += 1                               # NEG
-                if args[0] == -1:
-                    args = args[1:]
-                else:
-                    args[0] = -args[0]
-            # fraction(): numerator and denominator factors
-            num, den = [], []
-            for f in args:
-                if f.is_Rational:
-                    if f.p != 1:
-                        num.append(sp.Integer(f.p))
-                    if f.q != 1:
-                        den.append(sp.Integer(f.q))
-                elif f.is_Pow and f.args[1].is_extended_negative:
-                    b, e = f.args
-                    den.append(b if e == -1 else sp.Pow(b, -e))
-                else:
-                    num.append(f)
-            num_int = all(f.is_Integer for f in num)
-            if num_int or den:
-                n += 1                               # DIV
-                if num_int:
-                    if den:
-                        stack.append((den[0] if len(den) == 1 else sp.Mul(*den), False))
-                    continue
-                d = den[0] if len(den) == 1 else sp.Mul(*den)
-                if not d.is_Integer:
-                    stack.append((d, False))
-                stack.append((num[0] if len(num) == 1 else sp.Mul(*num), False))
-                continue
-            if len(args) > 1:
-                n += len(args) - 1                   # MUL
-                stack.extend((f, False) for f in args)
-                continue
-            f = args[0]                              # -f: f's own operation (an Add's is not counted)
-            if f.is_Pow or f.is_Function:
-                n += 1
-            stack.extend((t, False) for t in f.args)
-            continue
+    if a.is_Number:
         if neg:
-            if a.is_Add:
-                stack.append((sp.Add(*[-t for t in a.args]), False))   # pragma: no cover (cse output)
-                continue
-            n += 1                                   # pragma: no cover
+            a = -a
+        if a.is_Rational:
+            if a is not _ONE:
+                n += (a.p < 0) + (a.q != 1)
+        return n
+    if a.is_Symbol:
+        return 0
+    if a.is_Mul:
+        args = list(a.args)
+        if neg:                                  # -a, as sympy evaluates it
+            c = args[0]
+            if c == -1:
+                args = args[1:]
+            else:
+                args[0] = -c
+            if len(args) == 1:
+                return _count(args[0], False, memo)
+        if args[0].is_Number and args[0].is_extended_negative:
+            n += 1                               # NEG
+            if args[0] == -1:
+                args = args[1:]
+            else:
+                args[0] = -args[0]
+        # fraction(): numerator and denominator factors
+        num, den = [], []
+        for f in args:
+            if f.is_Rational:
+                if f.p != 1:
+                    num.append(sp.Integer(f.p))
+                if f.q != 1:
+                    den.append(sp.Integer(f.q))
+            elif f.is_Pow and f.args[1].is_extended_negative:
+                b, e = f.args
+                den.append(b if e == -1 else sp.Pow(b, -e))
+            else:
+                num.append(f)
+        num_int = all(f.is_Integer for f in num)
+        if num_int or den:
+            n += 1                               # DIV
+            if num_int:
+                if den:
+                    n += _count(den[0] if len(den) == 1 else sp.Mul(*den), False, memo)
+                return n
+            d = den[0] if len(den) == 1 else sp.Mul(*den)
+            if not d.is_Integer:
+                n += _count(d, False, memo)
+            return n + _count(num[0] if len(num) == 1 else sp.Mul(*num), False, memo)
+        if len(args) > 1:
+            n += len(args) - 1                   # MUL
+            return n + sum(_count(f, False, memo) for f in args)
+        f = args[0]                              # -f: f's own operation (an Add's is not counted)
+        if f.is_Pow or f.is_Function:
+            n += 1
+        return n + sum(_count(t, False, memo) for t in f.args)
+    if neg:
         if a.is_Add:
-            terms = a.args
-            negs = 0
-            for i, t in enumerate(terms):
-                isn = _coeff_neg(t)
-                negs += isn
-                stack.append((t, isn))
-            n += len(terms) - 1
-            if negs == len(terms):
-                n += 1                               # -x - y: NEG + SUB
+            return _count(sp.Add(*[-t for t in a.args]), False, memo)   # pragma: no cover (cse output)
+        n += 1                                   # pragma: no cover
+    if a.is_Add:
+        terms = a.args
+        negs = 0
+        for t in terms:
+            isn = _coeff_neg(t)
+            negs += isn
+            n += _count(t, isn, memo)
+        n += len(terms) - 1
+        if negs == len(terms):
+            n += 1                               # -x - y: NEG + SUB
+        return n
+    if a.is_Pow:
+        if a.args[1] == -1:
+            return n + 1 + _count(a.args[0], False, memo)     # DIV
+        n += 1
+    elif a.is_Function:
+        n += 1
+    return n + sum(_count(t, False, memo) for t in a.args)
+
+
+def _fmul(*factors):
+    """``sympy.Mul(*factors)``, built directly when sympy's flattening has nothing to do:
+    commutative factors, at most one number (not 0 or 1, and not beside a single sum, which
+    sympy may distribute), no product, every base distinct (no powers to merge), no numeric
+    base and no exp.  Then sympy's result is the number (if any) followed by the other factors
+    in its argument order (``_mulsort``) -- the same expression, without ``Mul.flatten``'s
+    pairwise merging and assumption queries.  Anything else goes through ``sympy.Mul``."""
+    if len(factors) == 1:
+        return factors[0]
+    coeff = None
+    rest = []
+    bases = set()
+    for f in factors:
+        if f.is_Number:
+            if coeff is not None or f.is_zero or f == 1 or not f.is_finite:
+                return sp.Mul(*factors)
+            coeff = f
             continue
-        if a.is_Pow:
-            if a.args[1] == -1:
-                n += 1                               # DIV
-                stack.append((a.args[0], False))
-                continue
-            n += 1
-        elif a.is_Function:
-            n += 1
-        stack.extend((t, False) for t in a.args)
-    return n
+        if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp):
+            return sp.Mul(*factors)
+        b = f
+        if f.is_Pow:
+            b = f.args[0]
+            if b.is_Number or b.is_Mul or isinstance(b, sp.exp) or b is sp.S.Exp1:
+                return sp.Mul(*factors)
+        if b in bases:
+            return sp.Mul(*factors)
+        bases.add(b)
+        rest.append(f)
+    if coeff is not None and len(rest) == 1 and rest[0].is_Add:
+        return sp.Mul(*factors)
+    if not rest:
+        return sp.S.One if coeff is None else coeff
+    _mulsort(rest)
+    if coeff is not None:
+        rest.insert(0, coeff)
+    elif len(rest) == 1:
+        return rest[0]
+    r = sp.Mul._from_args(rest, True)
+    if _CHECK_FAST:
+        assert r == sp.Mul(*factors) and r.args == sp.Mul(*factors).args, (factors, r)
+    return r
+
+
+def _fadd(*terms):
+    """``sympy.Add(*terms)``, built directly when sympy's flattening has nothing to do:
+    commutative terms, no sum among them, at most one number (finite), and no two terms
+    alike (``as_coeff_Mul`` rests distinct: nothing to collect).  Then sympy's result is the
+    number (if not 0) followed by the terms in its argument order (``_addsort``).  Anything
+    else goes through ``sympy.Add``."""
+    if len(terms) == 1:
+        return terms[0]
+    coeff = None
+    rest = []
+    seen = set()
+    for t in terms:
+        if t.is_Number:
+            if coeff is not None or not t.is_finite:
+                return sp.Add(*terms)
+            coeff = t
+            continue
+        if t.is_Add or not t.is_commutative:
+            return sp.Add(*terms)
+        c, m = t.as_coeff_Mul()
+        if m in seen or not c.is_finite or (c.is_Float and c == 0):
+            return sp.Add(*terms)
+        seen.add(m)
+        rest.append(t)
+    if not rest:
+        return sp.Add(*terms)
+    _addsort(rest)
+    if coeff is not None and not coeff.is_zero:
+        rest.insert(0, coeff)
+    if len(rest) == 1:
+        return rest[0]
+    r = sp.Add._from_args(rest, True)
+    if _CHECK_FAST:
+        assert r == sp.Add(*terms) and r.args == sp.Add(*terms).args, (terms, r)
+    return r
+
+
+_CHECK_FAST = bool(__import__("os").environ.get("FLEXMEX_CHECK_FAST"))   # development check
 
 
 _SE_FUNCS = ("sin", "cos", "tan", "exp", "log", "asin", "acos", "atan", "sinh", "cosh", "tanh")
@@ -327,14 +432,14 @@ def _tidy_sum(terms: list):
             negsums = [f for f in t.args if f.is_Add and all(_coeff_neg(a) for a in f.args)]
             if len(negsums) == 1:
                 f = negsums[0]
-                pos = sp.Add(*[-a for a in f.args])
-                t = sp.Mul(sp.S.NegativeOne, *[pos if g is f else g for g in t.args])
+                pos = _fadd(*[-a for a in f.args])
+                t = _fmul(sp.S.NegativeOne, *[pos if g is f else g for g in t.args])
         out.append(t)
     coefs = [t.as_coeff_Mul()[0] for t in out]
     c = abs(coefs[0])
     if c != 1 and c != 0 and all(abs(k) == c and (k.is_Float == c.is_Float) for k in coefs):
-        return sp.Mul(c, sp.Add(*[sp.Mul(k / c, t.as_coeff_Mul()[1]) for k, t in zip(coefs, out)]))
-    return sp.Add(*out)
+        return _fmul(c, _fadd(*[_fmul(k / c, t.as_coeff_Mul()[1]) for k, t in zip(coefs, out)]))
+    return _fadd(*out)
 
 
 def _cse_back(repl, reduced, back, se_func, symbols):
@@ -352,7 +457,7 @@ def _cse_back(repl, reduced, back, se_func, symbols):
         elif t == "Add":
             r = _tidy_sum([to_sp(a) for a in e.args])
         elif t == "Mul":
-            r = sp.Mul(*[to_sp(a) for a in e.args])
+            r = _fmul(*[to_sp(a) for a in e.args])
         elif t == "Pow":
             r = sp.Pow(*[to_sp(a) for a in e.args])
         elif t in se_func:
@@ -375,7 +480,7 @@ def _cse_back(repl, reduced, back, se_func, symbols):
 
 def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code:
     """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``)."""
-    exprs = [_numbers_as_floats(sp.sympify(e)) for e in exprs]
+    exprs = _numbers_as_floats_all([sp.sympify(e) for e in exprs])
     repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
     code = Code()
     for sym, val in repl:
@@ -503,7 +608,7 @@ _ONE = sp.S.One
 def _neg(c):
     """-c without distributing a -1 factor over a sum (keeps shared sums shared)."""
     if c.is_Add:
-        return sp.Add(*[_neg(a) for a in c.args])
+        return _fadd(*[_neg(a) for a in c.args])
     return -c
 
 
@@ -555,7 +660,7 @@ class Hoister:
 
     @staticmethod
     def coef(terms):
-        return terms[0] if len(terms) == 1 else sp.Add(*terms)
+        return _fadd(*terms)
 
     # ---- normal form
     def norm(self, e) -> dict:
@@ -592,13 +697,13 @@ class Hoister:
                         mono.append(m)
                 else:
                     multi.append(pa)
-            c = sp.Mul(*coef)
+            c = _fmul(*coef) if coef else _ONE
             if not multi:
-                return {sp.Mul(*mono): [c]}
+                return {(_fmul(*mono) if mono else _ONE): [c]}
             if len(multi) == 1 and not mono:
                 return {m: [c * self.coef(ts)] for m, ts in multi[0].items()}
             mono += [self.to_expr(pm) for pm in multi]
-            return {sp.Mul(*mono): [c]}
+            return {_fmul(*mono): [c]}
         if e.is_Pow:
             b, k = e.args
             if not k.is_Number:
@@ -638,9 +743,9 @@ class Hoister:
             groups.setdefault(key, []).append(m if sign > 0 else -m)
         terms = []
         for key, ms in groups.items():
-            inner = sp.Add(*ms)
-            terms.append(inner if key == 1 else sp.Mul(key, inner))
-        return sp.Add(*terms)
+            inner = _fadd(*ms)
+            terms.append(inner if key == 1 else _fmul(key, inner))
+        return _fadd(*terms) if terms else sp.S.Zero
 
     # ---- values of the symbolic solve
     def value(self, poly: dict, pivot: bool = False, lhs=None) -> dict:
@@ -670,7 +775,7 @@ def _mul(a: dict, b: dict) -> dict:
         return {}
     (ma, ta), = a.items()
     (mb, tb), = b.items()
-    return {ma * mb: [Hoister.coef(ta) * Hoister.coef(tb)]}
+    return {_fmul(ma, mb): [_fmul(Hoister.coef(ta), Hoister.coef(tb))]}
 
 
 def _sub_into(acc: dict, term: dict) -> None:
@@ -800,6 +905,26 @@ def _nearest_roots(roots: list[int], deps: list[list[int]]) -> list[int]:
     return out
 
 
+def _preorder_deps(e, defined: dict) -> list:
+    """``defined[s]`` for the symbols s of ``e`` that are in ``defined``, in the order
+    ``sympy.preorder_traversal`` first meets them (each once); an explicit stack instead of
+    sympy's generator."""
+    out, seen, stack = [], set(), [e]
+    while stack:
+        a = stack.pop()
+        if a.is_Symbol:
+            if a not in seen:
+                seen.add(a)
+                k = defined.get(a)
+                if k is not None:
+                    out.append(k)
+        else:
+            args = a.args
+            if args:
+                stack.extend(reversed(args))
+    return out
+
+
 def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> list[Stmt]:
     """Demand-driven order: for each root (output or pivot, in order) its missing dependencies
     depth first, then the root -- every temporary is computed just before its first use,
@@ -807,14 +932,7 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
     With ``outputs_last`` the outputs (C lvalues) come after everything else, in order; with
     ``nearest`` the roots are taken in the order of :func:`_nearest_roots`."""
     defined = {nd.lhs: i for i, nd in enumerate(nodes) if not isinstance(nd.lhs, str)}
-    deps = []
-    for nd in nodes:
-        seen, ds = set(), []
-        for s in sp.preorder_traversal(nd.expr):
-            if s.is_Symbol and s in defined and s not in seen:
-                seen.add(s)
-                ds.append(defined[s])
-        deps.append(ds)
+    deps = [_preorder_deps(nd.expr, defined) for nd in nodes]
     is_out = [isinstance(nd.lhs, str) for nd in nodes]
     roots = [i for i, nd in enumerate(nodes) if is_out[i] or nd.pivot]
     if nearest:
@@ -840,7 +958,7 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
 
 def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool = False) -> list[Stmt]:
     """Joint CSE of every statement's expression, then :func:`_schedule`."""
-    exprs = [_numbers_as_floats(sp.sympify(s.expr)) for s in stmts]
+    exprs = _numbers_as_floats_all([sp.sympify(s.expr) for s in stmts])
     gen = (sp.Symbol(f"fmx_{tmp}{i}") for i in range(10 ** 9))
     from sympy.core.parameters import distribute
 
@@ -1231,7 +1349,7 @@ class _FastC:
     def atom(self, e) -> str:
         """e printed so that it can be a factor of a product."""
         t = self.p(e)
-        if e.is_Add or (e.is_Number and e < 0) or t.startswith("-"):
+        if e.is_Add or (e.is_Number and e.is_extended_negative) or t.startswith("-"):
             return f"({t})"
         return t
 
@@ -1258,14 +1376,14 @@ class _FastC:
         if e.is_Mul:
             args = list(e.args)
             neg = False
-            if args[0].is_Number and args[0] < 0:
+            if args[0].is_Number and args[0].is_extended_negative:
                 neg = True
                 args[0] = -args[0]
                 if args[0] == 1:
                     args = args[1:]
             num, den = [], []
             for a in args:
-                if a.is_Pow and a.exp.is_Number and a.exp < 0:
+                if a.is_Pow and a.exp.is_Number and a.exp.is_extended_negative:
                     den.append(a.base ** (-a.exp))
                 else:
                     num.append(a)
@@ -1353,35 +1471,47 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     out: list[Stmt] = []
     rows: dict = {}
     counter = iter(range(10 ** 9))
+    fsyms: dict = {}                     # free symbols per subexpression (sympy recomputes them)
+
+    made: dict = {}                      # derivative expression -> its temporary (created once)
 
     def name():
         return sp.Symbol(f"{dtmp}{next(counter)}")
+
+    def temp(expr):
+        # a temporary for expr; one already made for an equal expression is reused (the
+        # number is still consumed, so the names -- and sympy's argument orders -- are those
+        # the value numbering of :func:`_jac_program` would leave)
+        t = name()
+        hit = made.get(expr)
+        if hit is not None:
+            return hit
+        made[expr] = t
+        out.append(Stmt(t, expr))
+        return t
 
     for nd in order:
         e = nd.expr
         if not isinstance(nd.lhs, str):
             out.append(Stmt(nd.lhs, e, nd.pivot))
-        fs = sorted((s for s in e.free_symbols if s in deriv), key=sp.default_sort_key)
+        fs = sorted((s for s in _free(e, fsyms) if s in deriv), key=sp.default_sort_key)
         acc: dict = {}
         for s in fs:
-            g = _partial(e, s)
+            g = _partial(e, s, fsyms)
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
-                gs = name()
-                out.append(Stmt(gs, g))
-                g = gs
+                g = temp(g)
             for c, ds in deriv[s].items():
-                acc.setdefault(c, []).append(g * ds)
+                acc.setdefault(c, []).append(_mul_atoms(g, ds))
         dd: dict = {}
         for c in sorted(acc):
-            v = sp.Add(*acc[c])
+            terms = acc[c]
+            v = _fadd(*terms)
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
-                vs = name()
-                out.append(Stmt(vs, v))
-                v = vs
+                v = temp(v)
             dd[c] = v
         if isinstance(nd.lhs, str):
             r = out_row(nd.lhs)
@@ -1392,29 +1522,64 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     return out, rows
 
 
-def _partial(e, s):
+def _free(e, memo: dict):
+    """``e.free_symbols``, memoized in ``memo`` (sympy walks the whole tree on every call)."""
+    f = memo.get(e)
+    if f is None:
+        f = memo[e] = e.free_symbols
+    return f
+
+
+def _mul_atoms(a, b):
+    """``a * b`` for a, b Symbols or Numbers: sympy's product, built directly in the cases
+    whose canonical form is known (a factor 1; two distinct Symbols, in sympy's argument
+    order ``Basic.compare``) -- the same expression sympy's ``Mul`` returns, without its
+    flattening and assumption queries; anything else through ``Mul``."""
+    if b is _ONE:
+        return a
+    if a is _ONE:
+        return b
+    if a.is_Symbol and b.is_Symbol and a != b:
+        return sp.Mul._from_args((a, b) if sp.Basic.compare(a, b) < 0 else (b, a), True)
+    return a * b
+
+
+def _partial(e, s, memo: dict | None = None):
     """d e / d s for the operations of the planned programs (+, *, numeric powers, sin, cos;
-    anything else by sympy's diff): linear in the size of e, without sympy's Derivative."""
+    anything else by sympy's diff): linear in the size of e, without sympy's Derivative.
+    ``memo`` caches free symbols (:func:`_free`).  A product's factor of derivative 1 is
+    dropped by rebuilding the canonical product of the other factors directly (removing a
+    factor keeps sympy's argument order; a number times a sum goes through ``Mul``)."""
+    if memo is None:
+        memo = {}
     if e == s:
         return _ONE
-    if s not in e.free_symbols:
+    if s not in _free(e, memo):
         return sp.S.Zero
     if e.is_Add:
-        return sp.Add(*[_partial(a, s) for a in e.args if s in a.free_symbols])
+        return _fadd(*[_partial(a, s, memo) for a in e.args if s in _free(a, memo)])
     if e.is_Mul:
         args = e.args
         terms = []
         for i, a in enumerate(args):
-            if s in a.free_symbols:
-                terms.append(sp.Mul(_partial(a, s), *args[:i], *args[i + 1:]))
-        return sp.Add(*terms)
+            if s in _free(a, memo):
+                da = _partial(a, s, memo)
+                rest = args[:i] + args[i + 1:]
+                if da is _ONE and len(rest) == 1:
+                    terms.append(rest[0])
+                elif (da is _ONE and len(rest) > 1 and not any(r.is_Number for r in rest[1:])
+                      and not (rest[0].is_Number and (len(rest) == 2 and rest[1].is_Add or rest[0] is _ONE))):
+                    terms.append(sp.Mul._from_args(rest, e.is_commutative))
+                else:
+                    terms.append(_fmul(da, *rest))
+        return _fadd(*terms)
     if e.is_Pow and e.exp.is_Number:
         b, k = e.args
-        return k * b ** (k - 1) * _partial(b, s)
+        return k * b ** (k - 1) * _partial(b, s, memo)
     if isinstance(e, sp.sin):
-        return sp.cos(e.args[0]) * _partial(e.args[0], s)
+        return sp.cos(e.args[0]) * _partial(e.args[0], s, memo)
     if isinstance(e, sp.cos):
-        return -sp.sin(e.args[0]) * _partial(e.args[0], s)
+        return -sp.sin(e.args[0]) * _partial(e.args[0], s, memo)
     return sp.diff(e, s)          # pragma: no cover - not produced by the emitter
 
 
@@ -1425,7 +1590,9 @@ def _value_number(stmts: list[Stmt]) -> list[Stmt]:
     seen: dict = {}
     out = []
     for nd in stmts:
-        e = nd.expr.xreplace(subs) if subs else nd.expr
+        e = nd.expr
+        if subs and not subs.keys().isdisjoint(e.free_symbols):
+            e = e.xreplace(subs)
         if isinstance(nd.lhs, str) or nd.pivot:
             out.append(Stmt(nd.lhs, e, nd.pivot))
             continue
