@@ -7,7 +7,8 @@ Cases (goals of issue 11):
 
 * smallsat_cmg, 30 deg about z, rest to rest in 60 s, minimum residual vibration: solved and
   verified in < 60 s;
-* hubble, 20 deg about z in 300 s: < 5 min;
+* hubble, 20 deg about z in 300 s: < 5 min, from the gimbal angles of the Figs. 19-20 scenario
+  (delta0 = 60 deg each, sigma33 = 0.42; at the file's delta0 = 0 the cluster is singular about z);
 * both: the replayed residual vibration energy >= 10x lower than the seed's best law
   (Lyapunov, Lyapunov + SPW) for the same slew and time, with the peak gimbal rate no higher
   than the seed's laws' peak on the same maneuver.
@@ -19,6 +20,7 @@ shared: the wall times are what this run measured, not a property of the code al
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import tempfile
 import time
@@ -30,7 +32,8 @@ sys.path.insert(0, str(REPO))
 from flexmex.runtime.optimize import OptimizeFailed, optimize  # noqa: E402
 
 CASES = {"smallsat_cmg": dict(slew="z:30", time=60.0, goal_s=60.0),
-         "hubble": dict(slew="z:20", time=300.0, goal_s=300.0)}
+         "hubble": dict(slew="z:20", time=300.0, goal_s=300.0,
+                        set={f"delta0_{i}": math.radians(60.0) for i in range(1, 5)})}
 
 
 def main(argv=None) -> int:
@@ -45,7 +48,7 @@ def main(argv=None) -> int:
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
             try:
-                rec = optimize(name, slew=c["slew"], time=c["time"], intervals=N, out=tmp)
+                rec = optimize(name, slew=c["slew"], time=c["time"], intervals=N, out=tmp, overrides=c.get("set"))
                 status = "verified"
             except OptimizeFailed as e:
                 rec, status = None, f"exit {e.code}: {e}"
