@@ -170,14 +170,16 @@ def cmd_optimize(args) -> int:
                        wheel_speed_max=args.wheel_speed_max, wheel_torque_max=args.wheel_torque_max,
                        sigma_min=args.sigma_min, hessian=args.hessian, max_iter=args.max_iter, out=args.out,
                        seed_k0=args.seed_k0, replay_dt=args.replay_dt, compare=not args.no_compare,
-                       free_modes=args.free_modes, overrides=_set_items(args.set))
+                       free_modes=args.free_modes, overrides=_set_items(args.set), replay=args.replay,
+                       servo_gain=args.servo_gain)
     except OptimizeFailed as e:
         print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return e.code
     if not args.quiet:
         rp = rec["replay"]
         print(f"{rec['spacecraft']}: {rec['maneuver']} in {rec['T_s']:.6g} s: IPOPT {rec['solver']['status']} "
-              f"({rec['solver']['iterations']} iterations, {rec['solver']['wall_s']:.1f} s); verified by the replay "
+              f"({rec['solver']['iterations']} iterations, {rec['solver']['wall_s']:.1f} s); verified by the "
+              f"{rp.get('mode', 'open')} replay "
               f"(final error {rp['final_attitude_error_deg']:.3g} deg); wrote {rec['out']}")
         from flexmex.runtime.optimize.report import table
 
@@ -382,6 +384,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-iter", type=_positive_int, default=500)
     p.add_argument("--seed-k0", type=float, default=None, help="Lyapunov gain k0 of the warm start and comparison")
     p.add_argument("--replay-dt", type=float, default=0.01, help="the replay's RK4 step bound, s (default 0.01)")
+    p.add_argument("--replay", choices=("open", "servo"), default=None,
+                   help="verify through the gimbal-rate servo of seed eq. 244 (servo: default for gimballed "
+                        "clusters) or with the motor torques open loop (open: default for wheels)")
+    p.add_argument("--servo-gain", type=float, default=None, metavar="K_DELTA",
+                   help="the servo replay's gimbal-rate gain K_delta, 1/s (default 10, eq. 244)")
     p.add_argument("--no-compare", action="store_true", help="do not fly the seed's laws for the comparison")
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="a model parameter, or the rest state it starts from: delta0_I (gimbal angle, rad), "

@@ -64,13 +64,18 @@ def start_state(model, q0, overrides) -> np.ndarray:
 def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=None, intervals=150, degree=3,
              gimbal_rate_max=None, gimbal_torque_max=None, wheel_speed_max=None, wheel_torque_max=None,
              sigma_min=None, hessian="exact", max_iter=500, out="reports/optimize", seed_k0=None,
-             replay_dt=0.01, compare=True, progress=None, free_modes=False, overrides=None) -> dict:
+             replay_dt=0.01, compare=True, progress=None, free_modes=False, overrides=None, replay=None,
+             servo_gain=None) -> dict:
     """Solve, replay, compare and write ``out/<spacecraft>_optimize/``; returns the summary.
     ``overrides`` (``--set``): model parameters and the rest state the maneuver starts from,
     ``delta0_I`` / ``omega_swr0_I`` (as for ``simulate``, checked by the same rules); the start is
-    at rest, at q = (1, 0, 0, 0).
+    at rest, at q = (1, 0, 0, 0).  ``replay``: 'servo' (the default for gimballed clusters: through
+    the gimbal-rate servo of seed eq. 244, gain ``servo_gain`` K_delta, default 10 1/s) or 'open'
+    (the motor torques open loop; the default and the only one for wheels-only clusters), see
+    :mod:`.replay`.
     Raises UsageError (bad input), OptimizeFailed (code 4: solver; 5: replay not verified)."""
     from ..fileio import claim_output_dir, output_dir_problem
+    from .. import sim as simmod
     from ..model import load
     from ..runs import check_model_size
     from . import objectives as obj
@@ -94,7 +99,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         raise UsageError(f"optimize: --hessian {hessian!r}: one of exact, limited-memory")
     for nm, v in (("--gimbal-rate-max", gimbal_rate_max), ("--gimbal-torque-max", gimbal_torque_max),
                   ("--wheel-speed-max", wheel_speed_max), ("--wheel-torque-max", wheel_torque_max),
-                  ("--sigma-min", sigma_min), ("--replay-dt", replay_dt)):
+                  ("--sigma-min", sigma_min), ("--replay-dt", replay_dt), ("--servo-gain", servo_gain)):
         if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
             raise UsageError(f"optimize: {nm} {v}: must be a positive number")
     weights = obj.parse_objective(minimize)
@@ -113,6 +118,16 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         raise UsageError(f"optimize: --sigma-min: {model.name} has no CMG cluster (eq. 280 bounds CMG gimbal angles)")
     if gimbal_rate_max is not None and not model.gimballed:
         raise UsageError(f"optimize: --gimbal-rate-max: {model.name} has no gimballed devices")
+    if replay not in (None, "open", "servo"):
+        raise UsageError(f"optimize: --replay {replay!r}: one of open, servo")
+    if replay is None:
+        replay = "servo" if model.gimballed else "open"
+    if replay == "servo" and not model.gimballed:
+        raise UsageError(f"optimize: --replay servo: {model.name} has no gimballed devices (the servo of eq. 244 "
+                         "drives gimbal rates); use --replay open")
+    if servo_gain is not None and replay != "servo":
+        raise UsageError("optimize: --servo-gain: only with --replay servo (the gimbal-rate servo, eq. 244)")
+    K_delta = rp.K_DELTA if servo_gain is None else float(servo_gain)
     if (wheel_speed_max is not None or wheel_torque_max is not None) and not model.free_spin:
         raise UsageError(f"optimize: --wheel-*-max: {model.name} has no free-spin wheels")
     d = Path(out) / f"{model.name}_optimize"
@@ -133,9 +148,19 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
                     seed_params=seed_params, modes_at_rest=not free_modes)
     except SolverFailed as e:
         raise OptimizeFailed(str(e), EXIT_SOLVER_FAILED) from None
-    r, pred = rp.replay(red, sol, man, replay_dt)
+    if replay == "servo":
+        try:
+            r, pred = rp.replay_servo(red, sol, man, replay_dt, K_delta)
+        except simmod.SimulationError as e:
+            raise OptimizeFailed(f"{model.name}: the optimum was NOT verified: {e} (try --replay open, a larger "
+                                 "--servo-gain or more --intervals)", EXIT_NOT_VERIFIED) from None
+        servo_rec = r.stats["servo"]
+    else:
+        r, pred = rp.replay(red, sol, man, replay_dt)
+        servo_rec = {"mode": "open"}
     seed = report.fly_seed(model, man, sol.T, seed_params) if compare else {}
     verdict = rp.check(red, r, pred, man, energy_ref=report.best_seed_energy(seed))
+    verdict.update(servo_rec)
     claim_output_dir(d)
     record = {"spacecraft": model.name, "maneuver": label, "q0": q0.tolist(), "q_f": qf.tolist(),
               "T_s": sol.T, "free_time": man.free_time, "objective": weights, "set": dict(overrides or {}),
@@ -165,7 +190,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         elif v.get("energy_ok") is False:
             why.append(f"residual energy {v['residual_energy_replay_J']:.3g} J > {rp.REST_ENERGY_REL:g} x "
                        f"{v['residual_energy_reference']} ({v['residual_energy_reference_J']:.3g} J)")
-        raise OptimizeFailed(f"{model.name}: the optimum was NOT verified by the replay in the full model: "
+        raise OptimizeFailed(f"{model.name}: the optimum was NOT verified by the {replay} replay in the full model: "
                              f"{'; '.join(why)} (try more --intervals); results in {d}", EXIT_NOT_VERIFIED, d)
     return record
 

@@ -11,6 +11,34 @@ the held controls at their ends fall between steps; g_w alone, as solved, on hel
 interval when the cluster has no gimbals).  The driver integrates the full
 model (gimbal dynamics included) by RK4 at the fixed step dt, law 'none'.
 
+The servo replay (``--replay servo``, the default for gimballed clusters; seed eq. 244)
+---------------------------------------------------------------------------------------
+Real CMGs are driven through a gimbal-rate loop, and the open-loop replay of g_g(t) can diverge
+on CMG clusters (the full model linearized along a gimbal-torque-limited pyramid4 optimum has
+eigenvalues to +0.63 1/s).  :func:`replay_servo` integrates the full model by RK4 at the same
+fixed step dt (a small Python loop on the compiled ``rhs``, ``phi``, ``velocities``) with, at
+EVERY RK4 stage (t, x), the motor torques
+
+    g_g = g_ff + g_servo,   g_servo = S(x) K_delta (delta_dot_opt(t) - delta_dot(x)),
+
+g_ff the open replay's feed-forward torque (held over the step, midpoint, as above),
+delta_dot_opt(t) the optimum's gimbal rates (the collocation polynomials at the stage time)
+and K_delta (default 10 1/s, runtime/sim.py's eq. 244 gain).  The acceleration command
+delta_ddot_cmd = delta_ddot_ff + K_delta (delta_dot_opt - delta_dot) of eq. 244 is turned into
+torque EXACTLY as the full model needs at the current state: g_g only adds to d h_ga/dt
+(manifest ``adds_to_state``) and vbar = Phi^-1 (pbar - p0) with Phi and p0 independent of the
+momenta, so a torque increment dg changes the gimbal accelerations by (Phi^-1)_GG dg; its
+inverse is the Schur complement S = Phi_GG - Phi_GF Phi_FF^-1 Phi_FG (the gimbal inertia the
+motor sees, hub and rotor coupling included), formed by a numerical solve on Phi's F block
+(Phi is never inverted).  Eq. 245's "I_g delta_ddot" is the same term with the coupling
+neglected; eq. 245's gyroscopic terms are not added, they are in g_ff already (problem.py's
+u_full).  So the servo adds exactly K_delta (delta_dot_opt - delta_dot) to the gimbal
+accelerations the feed-forward produces: with the replay on the optimum the correction is 0,
+off it the gimbal-rate error decays as exp(-K_delta t).  Wheel torques g_w: as solved (held).
+``summary.json`` ``replay`` records ``mode``, ``K_delta_1_s`` and
+``servo_correction`` = peak |g_servo| / peak |g_ff| (over all stages and gimbals): how much
+feedback the verification needed.  The checks below are the same for both replays.
+
 Checks (all must hold, else the command exits 5 with the numbers; every number is in
 summary.json ``replay``):
 
@@ -99,6 +127,128 @@ def replay(red, sol, man, dt_target: float = DT_TARGET) -> tuple[simmod.SimResul
                         max_steps=max(simmod.DEFAULT_MAX_STEPS, n + 1))
     pred = predicted(red, sol, r.t)
     return r, pred
+
+
+K_DELTA = 10.0            # 1/s, the default gimbal-rate servo gain (runtime/sim.py, seed eq. 244)
+
+
+class _Bound:
+    """The compiled model's rhs, power, velocities and phi on buffers bound once (ctypes
+    pointers made once: per call they cost more than the C itself on these small models)."""
+
+    def __init__(self, model):
+        import ctypes
+
+        dp = ctypes.POINTER(ctypes.c_double)
+        self.m = model
+        self.x = np.zeros(model.nx)
+        self.u = np.zeros(model.nu)
+        self.p = np.ascontiguousarray(model.params, float).copy()
+        self.xdot = np.zeros(model.nx)
+        self.pw = np.zeros(1)
+        self.vb = np.zeros(model.nv)
+        self.P = np.zeros(model.nv * model.nv)
+        self.work = np.zeros_like(model._work)
+        ptr = {k: getattr(self, k).ctypes.data_as(dp) for k in ("x", "u", "p", "xdot", "pw", "vb", "P", "work")}
+        self._calls = {
+            "rhs": (model._rhs, (ptr["x"], ptr["u"], ptr["p"], ptr["xdot"], ptr["work"])),
+            "power": (model._power, (ptr["x"], ptr["u"], ptr["p"], ptr["pw"], ptr["work"])),
+            "velocities": (model._vel, (ptr["x"], ptr["p"], ptr["vb"], ptr["work"])),
+            "phi": (model._phi, (ptr["x"], ptr["p"], ptr["P"], ptr["work"]))}
+
+    def __call__(self, name: str) -> None:
+        fn, args = self._calls[name]
+        self.m._check(fn(*args), name)
+
+
+def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
+                 K_delta: float = K_DELTA) -> tuple[simmod.SimResult, dict]:
+    """The optimum replayed in the full model through the gimbal-rate servo of seed eq. 244
+    (module docstring): RK4 at the step of :func:`replay_step`, the feed-forward torques of the
+    open replay plus S(x) K_delta (delta_dot_opt(t) - delta_dot) at every stage.  Returns the
+    SimResult (its ``u``: the torques applied at the step starts; ``stats['servo']``: the
+    correction's size) and the prediction on its grid."""
+    m = red.model
+    if not red.nw:
+        raise ValueError("replay_servo: the cluster has no gimballed devices")
+    dt, k = replay_step(sol.T, sol.N, dt_target)
+    n = sol.N * k
+    tk = np.arange(n) * dt
+    U = torque_table(red, sol, tk + 0.5 * dt)                  # feed-forward, held over each step
+    th = np.arange(2 * n + 1) * (0.5 * dt)                     # every RK4 stage time
+    W_opt = sol.state_at(np.minimum(th, sol.T))[:, red.nz:]    # the optimum's gimbal rates
+    gg = np.asarray(red.gg_inputs, int)
+    vn = m.velocity_names
+    G = [vn.index(f"delta_dot_{d.index}") for d in red.g_dev]
+    F = [j for j in range(m.nv) if j not in G]
+    iGG, iGF, iFG, iFF = (np.ravel_multi_index(np.ix_(a, b), (m.nv, m.nv)) for a, b in
+                          ((G, G), (G, F), (F, G), (F, F)))
+    K = float(K_delta)
+    peak_servo = 0.0
+    b = _Bound(m)
+
+    def u_at(x, u_ff, w_opt):
+        """g_ff + S(x) K (w_opt - delta_dot(x)) into b.u (b.x = x on return)."""
+        nonlocal peak_servo
+        b.x[:] = x
+        b("velocities")
+        b("phi")
+        P = b.P
+        Sx = P[iGG] - P[iGF] @ np.linalg.solve(P[iFF], P[iFG])      # Schur complement, eq. 209's blocks
+        g = Sx @ (K * (w_opt - b.vb[G]))
+        peak_servo = max(peak_servo, float(np.abs(g).max()))
+        b.u[:] = u_ff
+        b.u[gg] += g
+
+    def f():
+        b("rhs")
+        b("power")
+        return b.xdot.copy(), float(b.pw[0])
+
+    X = np.empty((n + 1, m.nx))
+    Uo = np.empty((n + 1, m.nu))
+    Wk = np.zeros(n + 1)
+    x = np.array(man.x0, float)
+    X[0] = x
+    for i in range(n):
+        u_ff = U[i]
+        u_at(x, u_ff, W_opt[2 * i])
+        Uo[i] = b.u
+        k1, p1 = f()
+        x2 = x + 0.5 * dt * k1
+        u_at(x2, u_ff, W_opt[2 * i + 1])
+        k2, p2 = f()
+        x3 = x + 0.5 * dt * k2
+        u_at(x3, u_ff, W_opt[2 * i + 1])
+        k3, p3 = f()
+        x4 = x + dt * k3
+        u_at(x4, u_ff, W_opt[2 * i + 2])
+        k4, p4 = f()
+        x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        if not np.all(np.isfinite(x)):
+            raise simmod.SimulationError(f"{m.name}: the servo replay diverged at t = {(i + 1) * dt:g} s")
+        Wk[i + 1] = Wk[i] + dt / 6.0 * (p1 + 2 * p2 + 2 * p3 + p4)
+        X[i + 1] = x
+    u_at(x, U[-1], W_opt[-1])
+    Uo[n] = b.u
+    t = np.arange(n + 1) * dt
+    Y = np.array([m.outputs(xx) for xx in X])
+    TV = np.array([m.energy(xx) for xx in X])
+    peak_ff = float(np.abs(U[:, gg]).max())
+    stats = {"servo": {"mode": "servo", "K_delta_1_s": K, "peak_servo_torque_Nm": peak_servo,
+                       "peak_feedforward_torque_Nm": peak_ff,
+                       "servo_correction": peak_servo / peak_ff if peak_ff > 0 else float("inf")},
+             "steps": n, "dt": dt}
+    # the driver's law internals (zero for law 'none'), delta_dot_des_j: the servo's command
+    n_dev = len(m.devices)
+    aux_names = simmod._aux_names(n_dev)
+    aux = np.zeros((n + 1, len(aux_names)))
+    for j, d in enumerate(red.g_dev):
+        aux[:, aux_names.index(f"delta_dot_des_{d.index}")] = W_opt[::2, j]
+    r = simmod.SimResult(m.name, "none", {}, t, X, Uo, Y, Wk, TV, aux,
+                         {"states": list(m.states), "inputs": list(m.inputs), "outputs": list(m.output_names),
+                          "velocities": list(m.velocity_names), "aux": aux_names}, stats)
+    return r, predicted(red, sol, r.t)
 
 
 def qerr_deg(q, qf) -> float:
