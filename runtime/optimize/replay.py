@@ -158,7 +158,9 @@ class _Bound:
 
     def __call__(self, name: str) -> None:
         fn, args = self._calls[name]
-        self.m._check(fn(*args), name)
+        rc = fn(*args)
+        if rc != 0:                  # a replay that diverged: the verdict "not verified", not a traceback
+            raise simmod.SimulationError(f"{self.m.name}_{name} returned {rc} in the servo replay")
 
 
 def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
@@ -190,6 +192,9 @@ def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
     def u_at(x, u_ff, w_opt):
         """g_ff + S(x) K (w_opt - delta_dot(x)) into b.u (b.x = x on return)."""
         nonlocal peak_servo
+        if not np.all(np.isfinite(x)):
+            raise simmod.SimulationError(f"{m.name}: the servo replay diverged (non-finite state) "
+                                         f"at t = {i * dt:g} s")
         b.x[:] = x
         b("velocities")
         b("phi")
@@ -210,6 +215,7 @@ def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
     Wk = np.zeros(n + 1)
     x = np.array(man.x0, float)
     X[0] = x
+    i = 0
     for i in range(n):
         u_ff = U[i]
         u_at(x, u_ff, W_opt[2 * i])
@@ -225,10 +231,9 @@ def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
         u_at(x4, u_ff, W_opt[2 * i + 2])
         k4, p4 = f()
         x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-        if not np.all(np.isfinite(x)):
-            raise simmod.SimulationError(f"{m.name}: the servo replay diverged at t = {(i + 1) * dt:g} s")
         Wk[i + 1] = Wk[i] + dt / 6.0 * (p1 + 2 * p2 + 2 * p3 + p4)
         X[i + 1] = x
+    i = n
     u_at(x, U[-1], W_opt[-1])
     Uo[n] = b.u
     t = np.arange(n + 1) * dt
