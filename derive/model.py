@@ -197,14 +197,53 @@ def _sym(name: str) -> sp.Symbol:
 def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
     """H with T = 1/2 ell^T H ell (the Hessian of T in ell), read off the polynomial's coefficients.
 
+    The expanded T (a sum of monomials, as the energies build it) is split term by term into
+    its power product of ``local`` and the cofactor; the cofactors are brought into one
+    coefficient domain as ``sp.Poly(T, *local)`` does (``construct_domain``: e.g. every number
+    a Float of the widest precision once T holds a Float) and summed there per monomial, so H's
+    entries are the expressions ``Poly(...).terms()`` gives, without Poly's re-expansion of T.
+    Anything else (T not a sum of such terms) goes through ``sp.Poly`` itself.
+
     Raises if T is not a homogeneous quadratic form in ``local`` (a derivation error).
     """
+    from sympy.polys.constructor import construct_domain
+
     n = len(local)
+    pos = {s: i for i, s in enumerate(local)}
+    monos: dict[tuple, list] = {}
+    terms = sp.Add.make_args(T) if T.is_Add else None
+    for t in terms or ():
+        idx, rest = [], []
+        for f in sp.Mul.make_args(t):
+            b, e = f.as_base_exp()
+            if b in pos and e.is_Integer and e > 0:
+                idx += [pos[b]] * int(e)
+            elif not pos.keys().isdisjoint(f.free_symbols):
+                terms = None            # not a power product in ell: Poly decides
+                break
+            else:
+                rest.append(f)
+        if terms is None:
+            break
+        monos.setdefault(tuple(sorted(idx)), []).append(sp.Mul(*rest))
+    if terms is None:
+        items = []
+        for monom, coeff in sp.Poly(T, *local).terms():
+            items.append(([i for i, k in enumerate(monom) for _ in range(k)], coeff))
+    else:
+        keys = list(monos)
+        K, conv = construct_domain([c for k in keys for c in monos[k]])
+        it = iter(conv)
+        items = []
+        for key in keys:
+            tot = K.zero
+            for _ in monos[key]:
+                tot += next(it)
+            items.append((list(key), K.to_sympy(tot)))
     H = sp.zeros(n, n)
-    for monom, coeff in sp.Poly(T, *local).terms():
-        if sum(monom) != 2:
-            raise ValueError(f"kinetic energy term of degree {sum(monom)} in the local velocities")
-        idx = [i for i, k in enumerate(monom) for _ in range(k)]
+    for idx, coeff in items:
+        if len(idx) != 2:
+            raise ValueError(f"kinetic energy term of degree {len(idx)} in the local velocities")
         i, k = idx
         if i == k:
             H[i, i] += 2 * coeff
@@ -233,6 +272,23 @@ def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
                     acc[j].append(a * b)
         out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
     return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
+
+
+def _mdiff(A: sp.Matrix, c: sp.Symbol) -> sp.Matrix:
+    """``A.diff(c)``, the same entries (sympy's ``Matrix.diff`` ends in ``applyfunc(lambda e:
+    e.diff(c))`` after its array-derivative dispatch), without that dispatch; an entry that does
+    not contain ``c`` is 0 without a call."""
+    return A.applyfunc(lambda e: e.diff(c) if c in e.free_symbols else sp.S.Zero)
+
+
+def _jacobian(f: sp.Matrix, xs: list) -> sp.Matrix:
+    """``f.jacobian(xs)`` of a column ``f``, the same entries (sympy's is ``f[j].diff(xs[i])``
+    entry by entry); an entry whose expression does not contain the variable is 0 without a call."""
+    rows = []
+    for e in f:
+        fs = e.free_symbols
+        rows.append([e.diff(x) if x in fs else sp.S.Zero for x in xs])
+    return sp.Matrix(rows) if rows else sp.zeros(0, len(xs))
 
 
 def _tip_value(i: int) -> sp.Integer:
@@ -408,7 +464,7 @@ def derive(sc) -> Model:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
         H = _quadratic_form_matrix(body.T, body.local).xreplace(aux)
-        Y = ell_of.jacobian(vbar)                     # ell = Y vbar + ell_0 (linear in vbar)
+        Y = _jacobian(ell_of, vel_syms)               # ell = Y vbar + ell_0 (linear in vbar)
         ell0 = ell_of.xreplace(zero_v)
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
         Ya = Y[:, active]
@@ -425,8 +481,8 @@ def derive(sc) -> Model:
         H_syms, ell_syms = H.free_symbols, ell_of.free_symbols
         for c in config:
             # a coordinate the body's H (ell) does not contain has dH (dl) = 0: no diff needed
-            dH = H.diff(c) if c in H_syms else None         # explicit dependence (modal amplitudes)
-            dl = ell_of.diff(c) if c in ell_syms else None  # through the local velocities (gimbal angles)
+            dH = _mdiff(H, c) if c in H_syms else None         # explicit dependence (modal amplitudes)
+            dl = _mdiff(ell_of, c) if c in ell_syms else None  # through the local velocities (gimbal angles)
             if dH is None and dl is None:
                 continue
             term = sp.Integer(0)

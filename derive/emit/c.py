@@ -41,6 +41,7 @@ expressions.
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -60,6 +61,7 @@ JAC_TEMPLATE = "model_jac.c.j2"
 CMAKE_TEMPLATE = "model.cmake.j2"
 PKGCONFIG_TEMPLATE = "model.pc.j2"
 N_RIGID = 6                      # omega (3), v (3): the R block of Phi
+PREPARE_SPLIT = 400              # statements per function of <name>_prepare_ (print_program's split)
 
 
 # --------------------------------------------------------------------------------------- comments
@@ -140,6 +142,8 @@ class Code:
     ops: int = 0
     uses: set = field(default_factory=set)      # which argument arrays are referenced
     order: list = field(default_factory=list)   # the planned statements (programs only)
+    parts: list = field(default_factory=list)   # ``lines`` split into functions (print_program's split)
+    nkeep: int = 0                              # values the parts hand on through ``wk``
 
 
 def _numbers_as_floats_all(exprs: list) -> list:
@@ -1006,8 +1010,51 @@ def _balanced(terms: list[str], op: str) -> str:
     return terms[0]
 
 
+def split_program(lines_of: list[list[str]], defs: list, reads: list[list], args: list[str],
+                  size: int) -> tuple[list[list[str]], int]:
+    """Statements (``lines_of[i]``: the C lines of statement i, which defines the local
+    ``defs[i]`` or None and reads the locals ``reads[i]``) cut into consecutive parts of
+    ``size`` statements, each the body of its own function of ``args`` and ``wk``: a local
+    defined in one part and read in a later one is stored into ``wk[k]`` after its definition
+    and loaded (``const double <name> = wk[k];``) at the start of each later part that reads it.
+
+    The statements and their order are unchanged; a double goes through memory unchanged, so
+    the results are bit-identical to the one-function program.  What changes is the compile:
+    gcc's register allocation and dead-store passes grow faster than linearly with a
+    function's size (``-ftime-report`` on the 12-appendage series: LRA hard-register
+    assignment, DSE, IRA), and a few-hundred-statement function is cheap to compile."""
+    n = len(lines_of)
+    part_of = [i // size for i in range(n)]
+    def_part = {d: part_of[i] for i, d in enumerate(defs) if d is not None}
+    keep: dict = {}                       # local name -> wk index, in the order of definition
+    needed = set()
+    for i in range(n):
+        for r in reads[i]:
+            if r in def_part and def_part[r] < part_of[i]:
+                needed.add(r)
+    for d in defs:
+        if d in needed:
+            keep[d] = len(keep)
+    parts: list[list[str]] = []
+    for c in range(part_of[-1] + 1 if n else 0):
+        idx = [i for i in range(c * size, min(n, (c + 1) * size))]
+        loads = sorted({r for i in idx for r in reads[i] if r in keep and def_part[r] < c}, key=keep.get)
+        body = [f"const double {r} = wk[{keep[r]}];" for r in loads]
+        used = {"wk"} if loads else set()
+        for i in idx:
+            body += lines_of[i]
+            if defs[i] in keep:
+                body.append(f"wk[{keep[defs[i]]}] = {defs[i]};")
+                used.add("wk")
+        text = "\n".join(body)
+        words = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text))
+        parts.append([f"(void){a};" for a in args + ["wk"] if a not in words] + body)
+    return parts, len(keep)
+
+
 def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 2;",
-                  output_check: str | None = None, defer_outputs: bool = True) -> Code:
+                  output_check: str | None = None, defer_outputs: bool = True,
+                  split: int | None = None, split_args: list[str] = ()) -> Code:
     """C statements of a planned program: locals ``const double <tmp><k>`` numbered in order,
     ``if (!(d > 0.0) || !isfinite(d)) return 2;`` after each pivot.
 
@@ -1015,7 +1062,12 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     puts them and stored at the end, after every check (nothing is written on failure).
     With ``output_check`` (a C condition, e.g. ``chk``) they are also checked, when the
     condition holds, to be finite before any is stored: ``if (chk && !(o0*0.0 + o1*0.0 + ...
-    == 0.0)) return 3;`` (x*0.0 is 0 for finite x, NaN for NaN and +-Inf; exact, branch-free)."""
+    == 0.0)) return 3;`` (x*0.0 is 0 for finite x, NaN for NaN and +-Inf; exact, branch-free).
+
+    With ``split`` (a number of statements; only without ``defer_outputs``) and more statements
+    than that, ``Code.parts`` also holds the program cut into functions of ``split_args`` and
+    ``wk`` (:func:`split_program`), ``Code.nkeep`` the size of ``wk``; ``Code.lines`` is the
+    whole program as one body either way."""
     names = dict(names)
     k = 0
     for nd in order:
@@ -1025,9 +1077,12 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     printer = _Printer(names)
     code = Code()
     stores = []
+    splitting = split is not None and not defer_outputs and len(order) > split
+    lines_of, defs, reads = [], [], []
     for nd in order:
         rhs = printer.doprint(nd.expr)
         code.ops += count_ops(nd.expr)
+        start = len(code.lines)
         if isinstance(nd.lhs, str):
             if not defer_outputs:
                 code.lines.append(f"{nd.lhs} = {rhs};")
@@ -1035,15 +1090,23 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
                 o = f"o{len(stores)}"
                 code.lines.append(f"const double {o} = {rhs};")
                 stores.append((nd.lhs, o))
+            defs.append(None)
         else:
             name = names[nd.lhs]
             code.lines.append(f"const double {name} = {rhs};")
             if nd.pivot:
                 code.lines.append(f"if (!({name} > 0.0) || !isfinite({name})) {fail}")
-        for s in nd.expr.free_symbols:
+            defs.append(name)
+        fs = nd.expr.free_symbols
+        for s in fs:
             nm = names.get(s, "")
             if "[" in nm:
                 code.uses.add(nm.split("[")[0])
+        if splitting:
+            lines_of.append(code.lines[start:])
+            reads.append([names[s] for s in fs if s in names and "[" not in names[s]])
+    if splitting:
+        code.parts, code.nkeep = split_program(lines_of, defs, reads, list(split_args), split)
     if stores:
         if output_check is not None:
             zero = _balanced([f"{o}*0.0" for _, o in stores], "+")
@@ -1218,7 +1281,8 @@ def _build(model, source_path, sha256) -> dict:
     xnames.update({s: f"u[{i}]" for i, s in enumerate(us)})
     xnames.update({H.placeholders[c]: f"pd[{k}]" for k, c in enumerate(sp_.pd)})
     pnames = {s: f"p[{i}]" for i, s in enumerate(ps)}
-    prepare = print_program(sp_.prepare, pnames, "a", defer_outputs=False)
+    prepare = print_program(sp_.prepare, pnames, "a", defer_outputs=False, split=PREPARE_SPLIT,
+                            split_args=["p", "pd"])
     direct = print_program(direct_rhs(model, st), {**xnames, **pnames}, "t")
     assert direct.uses <= {"x", "u", "p"}, direct.uses
     rhs_core = print_program(sp_.rhs, xnames, "t", output_check="chk")

@@ -92,7 +92,8 @@ def input_structure(model) -> list[dict]:
     power_is_conjugate_sum = sp.expand(power.subs({u.symbol: 0 for u in model.inputs})) == 0
     out = []
     for u in model.inputs:
-        col = model.xdot.diff(u.symbol)
+        # xdot.diff(u) entry by entry (what sympy's Matrix.diff ends in), 0 where u is absent
+        col = model.xdot.applyfunc(lambda e, s=u.symbol: e.diff(s) if s in e.free_symbols else sp.S.Zero)
         nz = [k for k in range(col.rows) if col[k] != 0]
         adds = nz[0] if (len(nz) == 1 and sp.simplify(col[nz[0]] - 1) == 0) else None
         dP = power.diff(u.symbol)
