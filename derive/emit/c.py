@@ -61,7 +61,11 @@ JAC_TEMPLATE = "model_jac.c.j2"
 CMAKE_TEMPLATE = "model.cmake.j2"
 PKGCONFIG_TEMPLATE = "model.pc.j2"
 N_RIGID = 6                      # omega (3), v (3): the R block of Phi
-PREPARE_SPLIT = 400              # statements per function of <name>_prepare_ (print_program's split)
+# statements per function of the programs cut into several (split_program; None: one function).
+# Measured on the 12-appendage series (gcc -O2 CPU, interleaved, loaded machine): cutting
+# <name>_prepare_ takes its C from ~23 s to ~16 s; cutting _rhs_direct_ or _phi_blocks_ too
+# gave nothing measurable (17-19 s), so they stay one function (the templates print them whole)
+SPLIT = {"prepare": 400}
 
 
 # --------------------------------------------------------------------------------------- comments
@@ -482,17 +486,29 @@ def _cse_back(repl, reduced, back, se_func, symbols):
     return out, [to_sp(e) for e in reduced]
 
 
-def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code:
-    """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``)."""
+def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict, split: int | None = None,
+              split_args: list[str] = ()) -> Code:
+    """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``).
+    With ``split``, ``Code.parts`` as :func:`print_program` makes them (:func:`split_program`)."""
     exprs = _numbers_as_floats_all([sp.sympify(e) for e in exprs])
     repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
     code = Code()
+    tmps = {sym for sym, _ in repl}
+    defs, reads = [], []
     for sym, val in repl:
         code.lines.append(f"const double {sym} = {printer.doprint(val)};")
         code.ops += count_ops(val)
+        defs.append(str(sym))
+        if split is not None:
+            reads.append([str(r) for r in val.free_symbols if r in tmps])
     for tgt, val in zip(targets, reduced):
         code.lines.append(f"{tgt} = {printer.doprint(val)};")
         code.ops += count_ops(val)
+        defs.append(None)
+        if split is not None:
+            reads.append([str(r) for r in val.free_symbols if r in tmps])
+    if split is not None and len(code.lines) > split:
+        code.parts, code.nkeep = split_program([[ln] for ln in code.lines], defs, reads, list(split_args), split)
     used = set()
     for e in exprs:
         used |= {arg_of[s] for s in e.free_symbols if s in arg_of}
@@ -1064,7 +1080,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     condition holds, to be finite before any is stored: ``if (chk && !(o0*0.0 + o1*0.0 + ...
     == 0.0)) return 3;`` (x*0.0 is 0 for finite x, NaN for NaN and +-Inf; exact, branch-free).
 
-    With ``split`` (a number of statements; only without ``defer_outputs``) and more statements
+    With ``split`` (a number of statements) and more statements
     than that, ``Code.parts`` also holds the program cut into functions of ``split_args`` and
     ``wk`` (:func:`split_program`), ``Code.nkeep`` the size of ``wk``; ``Code.lines`` is the
     whole program as one body either way."""
@@ -1077,7 +1093,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     printer = _Printer(names)
     code = Code()
     stores = []
-    splitting = split is not None and not defer_outputs and len(order) > split
+    splitting = split is not None and len(order) > split
     lines_of, defs, reads = [], [], []
     for nd in order:
         rhs = printer.doprint(nd.expr)
@@ -1090,7 +1106,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
                 o = f"o{len(stores)}"
                 code.lines.append(f"const double {o} = {rhs};")
                 stores.append((nd.lhs, o))
-            defs.append(None)
+            defs.append(o if defer_outputs else None)
         else:
             name = names[nd.lhs]
             code.lines.append(f"const double {name} = {rhs};")
@@ -1105,13 +1121,18 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
         if splitting:
             lines_of.append(code.lines[start:])
             reads.append([names[s] for s in fs if s in names and "[" not in names[s]])
-    if splitting:
-        code.parts, code.nkeep = split_program(lines_of, defs, reads, list(split_args), split)
     if stores:
+        start = len(code.lines)
         if output_check is not None:
             zero = _balanced([f"{o}*0.0" for _, o in stores], "+")
             code.lines.append(f"if ({output_check} && !({zero} == 0.0)) return 3;")
         code.lines += [f"{lhs} = {o};" for lhs, o in stores]
+        if splitting:                   # the stores: the last part's last statement
+            lines_of.append(code.lines[start:])
+            defs.append(None)
+            reads.append([o for _, o in stores])
+    if splitting:
+        code.parts, code.nkeep = split_program(lines_of, defs, reads, list(split_args), split)
     code.order = order
     return code
 
@@ -1281,7 +1302,7 @@ def _build(model, source_path, sha256) -> dict:
     xnames.update({s: f"u[{i}]" for i, s in enumerate(us)})
     xnames.update({H.placeholders[c]: f"pd[{k}]" for k, c in enumerate(sp_.pd)})
     pnames = {s: f"p[{i}]" for i, s in enumerate(ps)}
-    prepare = print_program(sp_.prepare, pnames, "a", defer_outputs=False, split=PREPARE_SPLIT,
+    prepare = print_program(sp_.prepare, pnames, "a", defer_outputs=False, split=SPLIT["prepare"],
                             split_args=["p", "pd"])
     direct = print_program(direct_rhs(model, st), {**xnames, **pnames}, "t")
     assert direct.uses <= {"x", "u", "p"}, direct.uses
