@@ -138,3 +138,96 @@ def test_derivation_products_are_sympys():
         assert all(_same(r, s) for r, s in zip(R, S)), (P, Q)
     with pytest.raises(sp.ShapeError):
         _matmul(A, B.T)
+
+
+def _poly_quadratic_form(T, local):
+    """The reference: H read off sp.Poly(T, *local).terms() (what the derivation did before)."""
+    H = sp.zeros(len(local), len(local))
+    for monom, coeff in sp.Poly(T, *local).terms():
+        assert sum(monom) == 2
+        i, k = [i for i, n in enumerate(monom) for _ in range(n)]
+        if i == k:
+            H[i, i] += 2 * coeff
+        else:
+            H[i, k] += coeff
+            H[k, i] += coeff
+    return H
+
+
+def test_quadratic_form_matrix_is_polys():
+    """flexmex.derive.model._quadratic_form_matrix reads H off the expanded T term by term, in
+    the coefficient domain Poly would choose: the same expressions as sp.Poly (srepr, so Float
+    precision and 1.0 factors included) on a real beam body (Floats from the modal integrals),
+    the hub (Rationals), products, and a T that is not a sum of monomials (Poly itself)."""
+    from flexmex.derive import energy
+    from flexmex.derive.model import _quadratic_form_matrix
+
+    w = sp.Matrix(sp.symbols("w1:4", real=True))
+    v = sp.Matrix(sp.symbols("v1:4", real=True))
+    vec = lambda n: sp.Matrix(sp.symbols(f"{n}1:4", real=True))  # noqa: E731
+    rho, ln, m = sp.symbols("rho l m", positive=True)
+    nu = sp.Matrix(sp.symbols("nu1:3", real=True))
+    mu = sp.Matrix(sp.symbols("mu1:3", real=True))
+    bodies = [energy.beam_body(1, w, v, vec("b"), vec("r"), vec("n"), rho, ln, nu, mu),
+              energy.hub_body(m, vec("c"), sp.Matrix(3, 3, sp.symbols("I1:10", real=True)), w, v)]
+    x, y = sp.symbols("x y", real=True)
+    a, b = sp.symbols("a b", real=True)
+    cases = [(bd.T, bd.local) for bd in bodies]
+    cases += [(sp.expand(a * x ** 2 / 2 + b * x * y + sp.Float(1.5) * y ** 2), [x, y]),
+              ((a * x ** 2 + b * y ** 2) / 2, [x, y]), (a * x * y, [x, y])]
+    for T, local in cases:
+        got, ref = _quadratic_form_matrix(T, local), _poly_quadratic_form(T, local)
+        assert [sp.srepr(e) for e in got] == [sp.srepr(e) for e in ref], T
+    assert any(e.atoms(sp.Float) for e in _quadratic_form_matrix(*cases[0]))   # the Float domain was met
+    with pytest.raises(ValueError, match="degree 3"):
+        _quadratic_form_matrix(a * x ** 3 + b * x * y, [x, y])
+
+
+def test_entrywise_jacobian_and_diff_are_sympys():
+    from flexmex.derive.model import _jacobian, _mdiff
+
+    x, y, z = sp.symbols("x y z", real=True)
+    f = sp.Matrix([x * sp.cos(y) + z, sp.Integer(3), y ** 2 * z, sp.sin(x * z)])
+    assert _jacobian(f, [x, y, z]) == f.jacobian([x, y, z])
+    A = sp.Matrix([[x * y, 2], [sp.cos(z) * x, y]])
+    for s in (x, y, z):
+        assert _mdiff(A, s) == A.diff(s)
+        assert _mdiff(f, s) == f.diff(s)
+
+
+@pytest.mark.skipif(not __import__("shutil").which("gcc"), reason="gcc not found")
+def test_split_program_is_bit_identical(tmp_path):
+    """print_program's split (the functions <name>_prepare_ is cut into) computes the same
+    doubles as the one-function program: the same statements, values handed on through wk."""
+    import subprocess
+
+    p = sp.symbols("p0:4", real=True)
+    a = sp.symbols("a0:12", real=True)
+    stmts = [cemit.Stmt(a[0], p[0] * p[1] + sp.Float(0.1, 17)), cemit.Stmt(a[1], p[2] + p[3], True),
+             cemit.Stmt(a[2], a[0] * a[1] - p[0]), cemit.Stmt("pd[0]", a[2] + a[0]),
+             cemit.Stmt(a[3], sp.cos(a[2]) * a[1]), cemit.Stmt(a[4], a[3] ** 2 + a[0] / a[1]),
+             cemit.Stmt("pd[1]", a[4] * a[2] - a[3]), cemit.Stmt(a[5], a[4] + a[0] * p[3]),
+             cemit.Stmt("pd[2]", a[5] * a[1] + a[2])]
+    names = {s: f"p[{i}]" for i, s in enumerate(p)}
+    whole = cemit.print_program(stmts, names, "a", defer_outputs=False)
+    cut = cemit.print_program(stmts, names, "a", defer_outputs=False, split=2, split_args=["p", "pd"])
+    assert not whole.parts and len(cut.parts) == 5 and cut.nkeep >= 2
+    assert cut.lines == whole.lines
+    src = ["#include <math.h>", "#include <stdio.h>",
+           "static int whole(const double *restrict p, double *restrict pd)", "{"]
+    src += ["    " + ln for ln in cemit.c_lines(whole, ["p"])] + ["    return 0;", "}"]
+    for k, part in enumerate(cut.parts):
+        src += [f"static int part{k}(const double *restrict p, double *restrict pd, double *restrict wk)", "{"]
+        src += ["    " + ln for ln in part] + ["    return 0;", "}"]
+    src += ["int main(void)", "{", "    double p[4], pd[3], pc[3], wk[%d];" % max(cut.nkeep, 1), "    int k, i;",
+            "    for (k = 0; k < 50; ++k) {",
+            "        for (i = 0; i < 4; ++i) p[i] = 0.37 * (k + 1) + 0.11 * i;",
+            "        if (whole(p, pd)) return 3;"]
+    src += [f"        if (part{k}(p, pc, wk)) return 3;" for k in range(len(cut.parts))]
+    src += ["        for (i = 0; i < 3; ++i) printf(\"%a %a\\n\", pd[i], pc[i]);", "    }", "    return 0;", "}"]
+    (tmp_path / "t.c").write_text("\n".join(src) + "\n")
+    subprocess.run(["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "t.c", "-lm", "-o", "t"],
+                   cwd=tmp_path, check=True)
+    out = subprocess.run([str(tmp_path / "t")], capture_output=True, text=True, check=True).stdout.split("\n")
+    pairs = [ln.split() for ln in out if ln]
+    assert len(pairs) == 150 and all(x == y for x, y in pairs)
