@@ -26,7 +26,10 @@ form and solve with nothing hoisted (:func:`direct_rhs`: cheaper when parameter 
 redone on every call).  The emitted programs (:func:`plan`, :func:`print_program`) are
 scheduled demand-driven (every temporary computed just before its first use: short live
 ranges, few register spills), keep every value in a ``const double`` local, write their
-outputs only after every check, and never multiply by a structural zero.
+outputs only after every check, and never multiply by a structural zero.  ``<name>_prepare_``
+is cut into static functions of ``SPLIT["prepare"]`` statements (:func:`split_program`; values
+read by a later part go through a local ``wk`` array): the same statements, bit-identical
+results, and gcc -O2 compiles the parts much faster than one huge function.
 
 Nothing from the spacecraft file reaches the C except validated identifiers (names are
 checked by :mod:`flexmex.derive.spec`) and numbers; the free-text description and the source path go
