@@ -44,26 +44,58 @@ class Solution:
         return self.c[:, k].T
 
 
-def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarray):
-    """The seed's Lyapunov maneuver of the same slew (flexmex.runtime.sim, compiled), sampled at the
-    NLP's times: states s = [z; delta_dot]; controls: the gimbal accelerations of its rates
-    (differences over the intervals) and its wheel torques."""
+WARM_SETTLE = 8.0     # omega_n T of the re-flown warm start (critically damped: settled to ~1e-3)
+WARM_MISS = 0.1       # re-fly when the seed's gains end farther off than this fraction of the slew
+
+
+def _fly_lyapunov(m, man, params):
     from .. import sim as simmod
 
-    m = red.model
     dt = 0.01
     Tw = math.ceil(man.T / dt - 1e-9) * dt
-    info = {"law": "lyapunov", "law_params": dict(seed_params), "ok": True}
+    info = {"law": "lyapunov", "law_params": dict(params), "ok": True}
     try:
-        r = simmod.simulate(m, "lyapunov", dict(seed_params, q_f=list(man.qf)), man.x0, Tw, dt=dt, t_out=dt)
-        t, X = r.t, r.x
-        Y = r.y
+        r = simmod.simulate(m, "lyapunov", dict(params, q_f=list(man.qf)), man.x0, Tw, dt=dt, t_out=dt)
+        t, X, Y = r.t, r.x, r.y
     except simmod.SimulationError as e:
         info["ok"] = False
         info["message"] = str(e)
         if e.result is None or len(e.result.t) < 2:
-            return None, None, info
+            return None, info
         t, X, Y = e.result.t, e.result.x, e.result.y
+    return (t, X, Y), info
+
+
+def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarray):
+    """The seed's Lyapunov maneuver of the same slew (flexmex.runtime.sim, compiled), sampled at the
+    NLP's times: states s = [z; delta_dot]; controls: the gimbal accelerations of its rates
+    (differences over the intervals) and its wheel torques.
+
+    If the seed's gains (``seed_params``, the comparison's) end the maneuver farther off than
+    ``WARM_MISS`` of the slew angle at T (hubble 20 deg / 300 s with k0 = 0.35 N m: 16.3 deg off,
+    its attitude loop's natural period sqrt(J/k0) ~ 1.5 h), the law is flown again with the gain
+    of a loop that settles in T, k0 = J_max (WARM_SETTLE / T)^2 (eqs. 232-233, critically damped
+    K1), and the closer of the two is the warm start (``warm_start.refined_k0`` records it): a
+    warm start that ends near the target starts IPOPT near feasibility (hubble: 63 iterations
+    from the stalled start)."""
+    from .replay import qerr_deg
+
+    m = red.model
+    raw, info = _fly_lyapunov(m, man, seed_params)
+    iq = [m.state_index(f"q_{i}") for i in range(4)]
+    ang = math.degrees(2.0 * math.acos(min(1.0, abs(float(np.dot(man.q0, man.qf))))))
+    err = qerr_deg(raw[1][-1, iq], man.qf) if raw is not None else float("inf")
+    info["final_error_deg"] = err
+    if not (err <= WARM_MISS * ang):
+        k0 = float(np.max(np.linalg.eigvalsh(m.hub_inertia()))) * (WARM_SETTLE / man.T) ** 2
+        raw2, info2 = _fly_lyapunov(m, man, dict(seed_params, k0=k0))
+        err2 = qerr_deg(raw2[1][-1, iq], man.qf) if raw2 is not None else float("inf")
+        if err2 < err:
+            raw, info = raw2, dict(info2, final_error_deg=err2, refined_k0=k0,
+                                   seed_gains_final_error_deg=err)
+    if raw is None:
+        return None, None, info
+    t, X, Y = raw
     iw = [m.output_index(f"delta_dot_{dv.index}") for dv in red.g_dev]
     S = np.stack([np.interp(t_grid, t, X[:, i]) for i in red.z_idx]
                  + [np.interp(t_grid, t, Y[:, i]) for i in iw], axis=0) if len(t) else None
@@ -199,7 +231,12 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
             # IPOPT then regularizes the Hessian by up to 1e8 every iteration (a dozen refactorizations
             # each, and a stall): smallsat_cmg 30 deg / 60 s / 150 intervals took 46 iterations and
             # 255 s; with 1e-3 it takes 5 iterations and no regularization (README, flexmex optimize)
-            "ipopt.mumps_pivtol": 1e-3}
+            "ipopt.mumps_pivtol": 1e-3,
+            # MUMPS' fill-reducing ordering: METIS (5) instead of its automatic choice (7), which on
+            # these block-banded collocation KKT matrices picked an ordering with ~7x the
+            # factorization work (hubble, 150 intervals, 24k variables: 26.6 s -> 3.9 s CPU for the
+            # search directions of 2 iterations; README, flexmex optimize)
+            "ipopt.mumps_pivot_order": 5}
     opts.update(solver_options or {})
     opti.solver("ipopt", opts)
     t0 = time.perf_counter()
