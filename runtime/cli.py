@@ -184,6 +184,8 @@ def cmd_optimize(args) -> int:
         from flexmex.runtime.optimize.report import table
 
         print(table(rec["comparison"]), end="")
+    for w in rec.get("warnings") or []:      # e.g. the gimbal-torque clip bound in the servo replay
+        print(f"flexmex: warning: {w}", file=sys.stderr)
     return 0
 
 

@@ -118,3 +118,77 @@ def test_replay_options_bad_input(extra, msg, tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == 2 and err.startswith("flexmex: error:") and msg in err and err.count("\n") == 1
     assert not any(tmp_path.iterdir())
+
+
+@pytest.fixture(scope="module")
+def pyr10():
+    """pyramid4, 10 deg about x in 60 s at minimum effort, unconstrained, 12 intervals (solved once)."""
+    from flexmex.runtime.model import load
+    from flexmex.runtime.optimize import problem as pb
+    from flexmex.runtime.optimize.solve import solve
+
+    m = load("pyramid4")
+    red = pb.build_reduced(m)
+    q0 = np.array([1.0, 0.0, 0.0, 0.0])
+    x0 = m.initial_state(q=q0, delta=np.zeros(4))
+    man = pb.Maneuver(q0, pb.axis_angle_quat([1, 0, 0], 10.0), 60.0, False, x0,
+                      pb.reduce_state(red, x0, np.zeros(4)), "x:10")
+    sol = solve(red, man, {"effort": 1.0}, pb.Limits(), N=12, d=3, hessian="exact",
+                seed_params={"k0": 0.35 * (200 / 60.0) ** 2})
+    return m, red, man, sol
+
+
+def test_servo_replay_clips_gimbal_torque_and_reports_it(pyr10):
+    """--gimbal-torque-max in the servo replay: the motor torque applied at every RK4 stage is
+    clipped at the limit and the clip is recorded.  A limit 10x above the optimum's peak never
+    binds (torque_clipped false, 0 stages, the trajectory identical to the unlimited replay); a
+    limit at half the unlimited replay's peak torque binds (observed: clipped over a large part of
+    the steps), the applied torques stay within it, the demand before the clip exceeds it, and the
+    replay, no longer the optimum, fails the verdict (it ends off target)."""
+    from flexmex.runtime.optimize import replay as rp
+
+    m, red, man, sol = pyr10
+    gg = list(red.gg_inputs)
+    r0, _ = rp.replay_servo(red, sol, man)
+    peak = float(np.abs(r0.u[:, gg]).max())
+    assert "torque_clipped" not in r0.stats["servo"]            # no limit: nothing to report
+    r1, p1 = rp.replay_servo(red, sol, man, torque_max=10 * peak)
+    s1 = r1.stats["servo"]
+    assert s1["torque_clipped"] is False and s1["clipped_stages"] == 0 and s1["first_clip_t_s"] is None
+    assert s1["peak_demanded_torque_Nm"] == pytest.approx(peak, rel=1e-6)
+    assert np.array_equal(r1.x, r0.x)
+    lim = 0.5 * peak
+    r2, p2 = rp.replay_servo(red, sol, man, torque_max=lim)
+    s2 = r2.stats["servo"]
+    print("CLIP", peak, s2)
+    assert s2["torque_clipped"] is True and s2["gimbal_torque_limit_Nm"] == lim
+    assert 0 < s2["clipped_steps"] <= s2["clipped_stages"] <= 4 * r2.stats["steps"]
+    assert s2["clipped_steps"] >= 0.05 * r2.stats["steps"]
+    assert 0 <= s2["first_clip_t_s"] < man.T
+    assert s2["peak_demanded_torque_Nm"] > lim and s2["peak_clip_excess_Nm"] > 0
+    assert np.abs(r2.u[:, gg]).max() <= lim * (1 + 1e-12)
+    v2 = rp.check(red, r2, p2, man)
+    assert v2["verified"] is False and v2["attitude_ok"] is False
+
+
+def test_optimize_reports_a_binding_clip(pyr10, tmp_path, monkeypatch, capsys):
+    """The command, as a user runs it: the unconstrained optimum (the solver stubbed to return it)
+    replayed with --gimbal-torque-max at half its peak torque: exit 5, one line that says the
+    torque was clipped at the limit, summary.json replay.torque_clipped true."""
+    from flexmex.runtime.cli import main
+    from flexmex.runtime.optimize import replay as rp
+    from flexmex.runtime.optimize import solve as solve_mod
+
+    m, red, man, sol = pyr10
+    t = np.linspace(0.0, man.T, 6001)
+    lim = 0.5 * float(np.abs(rp.torque_table(red, sol, t)[:, list(red.gg_inputs)]).max())
+    monkeypatch.setattr(solve_mod, "solve", lambda *a, **k: sol)
+    rc = main(["optimize", "pyramid4", "--slew", "x:10", "--time", "60", "--minimize", "effort", "--intervals", "12",
+               "--gimbal-torque-max", f"{lim!r}", "--no-compare", "--quiet", "--out", str(tmp_path)] + DELTA0)
+    err = capsys.readouterr().err
+    assert rc == 5 and err.count("\n") == 1
+    assert err.startswith("flexmex: error: pyramid4: the optimum was NOT verified by the servo replay")
+    assert f"gimbal torque was clipped at the limit {lim:g} N m" in err
+    s = json.loads((tmp_path / "pyramid4_optimize" / "summary.json").read_text())
+    assert s["verified"] is False and s["replay"]["torque_clipped"] is True
+    assert s["replay"]["clipped_steps"] > 0 and s["warnings"] and "clipped" in s["warnings"][0]

@@ -150,7 +150,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         raise OptimizeFailed(str(e), EXIT_SOLVER_FAILED) from None
     if replay == "servo":
         try:
-            r, pred = rp.replay_servo(red, sol, man, replay_dt, K_delta)
+            r, pred = rp.replay_servo(red, sol, man, replay_dt, K_delta, torque_max=gimbal_torque_max)
         except simmod.SimulationError as e:
             raise OptimizeFailed(f"{model.name}: the optimum was NOT verified: {e} (try --replay open, a larger "
                                  "--servo-gain or more --intervals)", EXIT_NOT_VERIFIED) from None
@@ -161,6 +161,11 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     seed = report.fly_seed(model, man, sol.T, seed_params) if compare else {}
     verdict = rp.check(red, r, pred, man, energy_ref=report.best_seed_energy(seed))
     verdict.update(servo_rec)
+    warnings = []
+    if servo_rec.get("torque_clipped"):
+        warnings.append(f"the servo replay's gimbal torque was clipped at the limit {servo_rec['gimbal_torque_limit_Nm']:g} "
+                        f"N m in {servo_rec['clipped_steps']} of {r.stats['steps']} steps (first at t = "
+                        f"{servo_rec['first_clip_t_s']:g} s; peak demand {servo_rec['peak_demanded_torque_Nm']:.4g} N m)")
     claim_output_dir(d)
     record = {"spacecraft": model.name, "maneuver": label, "q0": q0.tolist(), "q_f": qf.tolist(),
               "T_s": sol.T, "free_time": man.free_time, "objective": weights, "set": dict(overrides or {}),
@@ -173,7 +178,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
                          "terms": sol.terms, "wall_s": sol.wall_s},
               "modes_at_rest_at_T": (not free_modes) and model.n_appendages > 0,
               "warm_start": sol.warm_start, "seed_law_params": seed_params, "replay": verdict,
-              "verified": verdict["verified"], "out": str(d)}
+              "verified": verdict["verified"], "warnings": warnings, "out": str(d)}
     report.write(d, model, man, sol, r, pred, verdict, seed, record)
     if not verdict["verified"]:
         why = []
@@ -191,7 +196,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
             why.append(f"residual energy {v['residual_energy_replay_J']:.3g} J > {rp.REST_ENERGY_REL:g} x "
                        f"{v['residual_energy_reference']} ({v['residual_energy_reference_J']:.3g} J)")
         raise OptimizeFailed(f"{model.name}: the optimum was NOT verified by the {replay} replay in the full model: "
-                             f"{'; '.join(why)} (try more --intervals); results in {d}", EXIT_NOT_VERIFIED, d)
+                             f"{'; '.join(why + warnings)} (try more --intervals); results in {d}", EXIT_NOT_VERIFIED, d)
     return record
 
 

@@ -35,6 +35,12 @@ neglected; eq. 245's gyroscopic terms are not added, they are in g_ff already (p
 u_full).  So the servo adds exactly K_delta (delta_dot_opt - delta_dot) to the gimbal
 accelerations the feed-forward produces: with the replay on the optimum the correction is 0,
 off it the gimbal-rate error decays as exp(-K_delta t).  Wheel torques g_w: as solved (held).
+With a gimbal-torque limit (``--gimbal-torque-max``; the spacecraft files give none) the motor
+torque g_ff + g_servo is clipped at it at every stage, as a saturating motor would be; whether
+the clip bound (stages, steps, first time, peak demand) is recorded in ``replay``
+(``torque_clipped``, ...) and, when it bound, said by the command (a warning, or part of the
+exit-5 message): the feed-forward obeys the limit at the collocation points only, so between
+them, and with the servo's correction on top, the demand can exceed it.
 ``summary.json`` ``replay`` records ``mode``, ``K_delta_1_s`` and
 ``servo_correction`` = peak |g_servo| / peak |g_ff| (over all stages and gimbals): how much
 feedback the verification needed.  The checks below are the same for both replays.
@@ -164,12 +170,19 @@ class _Bound:
 
 
 def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
-                 K_delta: float = K_DELTA) -> tuple[simmod.SimResult, dict]:
+                 K_delta: float = K_DELTA, torque_max: float | None = None) -> tuple[simmod.SimResult, dict]:
     """The optimum replayed in the full model through the gimbal-rate servo of seed eq. 244
     (module docstring): RK4 at the step of :func:`replay_step`, the feed-forward torques of the
     open replay plus S(x) K_delta (delta_dot_opt(t) - delta_dot) at every stage.  Returns the
     SimResult (its ``u``: the torques applied at the step starts; ``stats['servo']``: the
-    correction's size) and the prediction on its grid."""
+    correction's size) and the prediction on its grid.
+
+    ``torque_max`` (N m, the problem's gimbal-torque limit, ``--gimbal-torque-max``): the motor
+    torque applied at every stage, g_ff + g_servo, is clipped to [-torque_max, torque_max] per
+    gimbal, as a real motor saturates.  Whether the clip bound is recorded, never silent:
+    ``stats['servo']`` ``gimbal_torque_limit_Nm``, ``torque_clipped`` (bool), ``clipped_stages``
+    (RK4 stage evaluations with a gimbal clipped), ``clipped_steps``, ``first_clip_t_s``,
+    ``peak_demanded_torque_Nm`` (before the clip) and ``peak_clip_excess_Nm`` (demand - limit)."""
     m = red.model
     if not red.nw:
         raise ValueError("replay_servo: the cluster has no gimballed devices")
@@ -187,6 +200,8 @@ def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
                           ((G, G), (G, F), (F, G), (F, F)))
     K = float(K_delta)
     peak_servo = 0.0
+    lim = None if torque_max is None else float(torque_max)
+    clip = {"stages": 0, "steps": set(), "first_t": None, "peak_demand": 0.0}
     b = _Bound(m)
 
     def u_at(x, u_ff, w_opt):
@@ -204,6 +219,16 @@ def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
         peak_servo = max(peak_servo, float(np.abs(g).max()))
         b.u[:] = u_ff
         b.u[gg] += g
+        if lim is not None:
+            dem = b.u[gg]
+            peak = float(np.abs(dem).max())
+            clip["peak_demand"] = max(clip["peak_demand"], peak)
+            if peak > lim:                      # the motor saturates: applied torque clipped, counted
+                clip["stages"] += 1
+                clip["steps"].add(i)
+                if clip["first_t"] is None:
+                    clip["first_t"] = i * dt
+                b.u[gg] = np.clip(dem, -lim, lim)
 
     def f():
         b("rhs")
@@ -244,6 +269,11 @@ def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
                        "peak_feedforward_torque_Nm": peak_ff,
                        "servo_correction": peak_servo / peak_ff if peak_ff > 0 else float("inf")},
              "steps": n, "dt": dt}
+    if lim is not None:
+        stats["servo"].update(gimbal_torque_limit_Nm=lim, torque_clipped=bool(clip["stages"]),
+                              clipped_stages=int(clip["stages"]), clipped_steps=len(clip["steps"]),
+                              first_clip_t_s=clip["first_t"], peak_demanded_torque_Nm=clip["peak_demand"],
+                              peak_clip_excess_Nm=max(0.0, clip["peak_demand"] - lim))
     # the driver's law internals (zero for law 'none'), delta_dot_des_j: the servo's command
     n_dev = len(m.devices)
     aux_names = simmod._aux_names(n_dev)
