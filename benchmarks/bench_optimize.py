@@ -13,7 +13,8 @@ Cases (goals of issue 11):
   (Lyapunov, Lyapunov + SPW) for the same slew and time, with the peak gimbal rate no higher
   than the seed's laws' peak on the same maneuver.
 
-Prints one Markdown table: wall time (solve + replay + the seed's runs), IPOPT status and
+Prints one Markdown table: wall time (solve + replay + the seed's runs; with this process's CPU
+time and the 1-minute load average before and after), IPOPT status and
 iterations, verified, residual energies and their ratio, peak gimbal rates.  The machine is
 shared: the wall times are what this run measured, not a property of the code alone.
 """
@@ -21,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 import tempfile
 import time
@@ -31,9 +33,20 @@ sys.path.insert(0, str(REPO))
 
 from flexmex.runtime.optimize import OptimizeFailed, optimize  # noqa: E402
 
+# hubble on 100 intervals (3 s): its excited modes are the arrays' slowest (0.63 rad/s, 10-s period,
+# ~13 collocation points per period); on 50 (6 s) the replay fails (peak tip deflection 7.8 % off,
+# residual energy 1e3x the bound), on 100 it verifies (README, flexmex optimize)
 CASES = {"smallsat_cmg": dict(slew="z:30", time=60.0, goal_s=60.0),
-         "hubble": dict(slew="z:20", time=300.0, goal_s=300.0,
+         "hubble": dict(slew="z:20", time=300.0, goal_s=300.0, intervals=100,
                         set={f"delta0_{i}": math.radians(60.0) for i in range(1, 5)})}
+
+
+def _load() -> str:
+    """The 1-minute load average (the machine is shared: wall time is read against it)."""
+    try:
+        return f"{os.getloadavg()[0]:.1f}"
+    except OSError:
+        return "?"
 
 
 def main(argv=None) -> int:
@@ -44,17 +57,21 @@ def main(argv=None) -> int:
     rows = []
     for name in a.only or list(CASES):
         c = CASES[name]
-        N = a.intervals or 150
+        N = a.intervals or c.get("intervals", 150)
         with tempfile.TemporaryDirectory() as tmp:
-            t0 = time.perf_counter()
+            load0 = _load()
+            t0, c0 = time.perf_counter(), time.process_time()
             try:
                 rec = optimize(name, slew=c["slew"], time=c["time"], intervals=N, out=tmp, overrides=c.get("set"))
                 status = "verified"
             except OptimizeFailed as e:
                 rec, status = None, f"exit {e.code}: {e}"
             wall = time.perf_counter() - t0
+            cpu = time.process_time() - c0
+            load1 = _load()
         if rec is None:
-            rows.append(f"| {name} {c['slew']} in {c['time']:g} s | {N} | {wall:.1f} | {status} | | | | |")
+            rows.append(f"| {name} {c['slew']} in {c['time']:g} s | {N} | {wall:.1f} ({cpu:.1f} CPU; load {load0}-{load1}) | "
+                        f"{status} | | | | |")
             continue
         cmp = rec["comparison"]
         opt = cmp["optimal (replayed)"]
@@ -62,7 +79,8 @@ def main(argv=None) -> int:
         best = min(seeds.items(), key=lambda kv: kv[1]["residual_energy_J"]) if seeds else None
         ratio = best[1]["residual_energy_J"] / max(opt["residual_energy_J"], 1e-300) if best else float("nan")
         seed_rate = max((v.get("peak_gimbal_rate_deg_s") or 0.0) for v in seeds.values()) if seeds else float("nan")
-        rows.append(f"| {name} {c['slew']} in {c['time']:g} s | {N} | {wall:.1f} (goal < {c['goal_s']:g}) | "
+        rows.append(f"| {name} {c['slew']} in {c['time']:g} s | {N} | {wall:.1f} (goal < {c['goal_s']:g}; "
+                    f"{cpu:.1f} CPU; load {load0}-{load1}) | "
                     f"{rec['solver']['status']} / {rec['solver']['iterations']} it / {status} | "
                     f"{opt['residual_energy_J']:.3g} | {best[0] if best else '-'}: "
                     f"{best[1]['residual_energy_J'] if best else float('nan'):.3g} | {ratio:.3g} (goal >= 10) | "

@@ -102,13 +102,93 @@ def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarra
     return S, (t, X, Y), info
 
 
+PBH_TOL = 1e-9        # relative: sigma_min [A - lambda I, B] below this (scaled): lambda uncontrollable
+ROW_TOL = 1e-8        # relative: directions of the modal end conditions the reachable states do not move
+
+
+def controllable_modal_rows(red: Reduced, man: Maneuver, s_sc, inu, imu, nu_sc):
+    """The modal end conditions r = [nu(T); mu(T) T / nu_sc] = 0 (2 n_modes equations) reduced to
+    the directions the controls can move: ``(C, info)``, C (k x 2 n_modes, orthonormal rows) with
+    C r = 0 imposed instead, or ``(None, info)`` when every direction is controllable (then r = 0
+    is imposed as it is).
+
+    Symmetric appendages (hubble: arrays 1-4 and 5-6 mirror images) have antisymmetric mode
+    combinations the hub cannot excite: the linearization of the reduced model at the start
+    (A, B: exact AD Jacobians of f in the NLP's scaling) has eigenvalues lambda with
+    sigma_min [A - lambda I, B] ~ 1e-14 (Popov-Belevitch-Hautus test; hubble: 4 pairs, at 0.628,
+    2.515, 3.938 and 15.754 rad/s; the controllable ones >= 3e-6).  Those combinations start at
+    rest and stay there, so r = 0 constrains them twice: the constraint Jacobian of the NLP is
+    rank deficient, IPOPT regularizes it and converges linearly (hubble 20 deg / 300 s: dual
+    infeasibility -12 % per iteration, 45 iterations).  The uncontrollable left null vectors Y of
+    the PBH test span the directions no control moves; r's Jacobian G on their orthogonal
+    complement (the reachable directions) has a row space of dimension k; C is its orthonormal
+    basis (SVD).  Nothing is dropped unchecked: the replay still checks the residual energy of
+    ALL modes (runtime/optimize/replay.py)."""
+    import casadi as ca
+
+    f, vbar = red.fn["f"], red.fn["vbar"]
+    s = ca.SX.sym("s", red.ns)
+    c = ca.SX.sym("c", red.ncontrols)
+    D = np.asarray(s_sc, float)
+    sh = ca.SX.sym("sh", red.ns)                       # the NLP's scaled state
+    fs = f(sh * ca.DM(D), c) / ca.DM(D)
+    r = ca.vertcat(sh[inu], vbar(sh * ca.DM(D))[imu] * (man.T / nu_sc))
+    fn = ca.Function("lin", [sh, c], [ca.jacobian(fs, sh), ca.jacobian(fs, c), ca.jacobian(r, sh)])
+    A, B, G = (np.array(v) for v in fn(np.asarray(man.s0) / D, np.zeros(red.ncontrols)))
+    n = A.shape[0]
+    AB = np.hstack([A, B])
+    scale = np.linalg.norm(AB, 2)
+    ys = []
+    for lam in np.linalg.eigvals(A):
+        M = np.hstack([A - lam * np.eye(n), B])
+        U, sv, _ = np.linalg.svd(M)
+        for j in np.nonzero(sv < PBH_TOL * scale)[0]:
+            ys += [U[:, j].real, U[:, j].imag]
+    info = {"equations": int(G.shape[0])}
+    if not ys:
+        return None, dict(info, imposed=int(G.shape[0]), uncontrollable_directions=0)
+    Y = np.stack(ys, axis=1)
+    Uy, sy, _ = np.linalg.svd(Y, full_matrices=False)
+    Y = Uy[:, sy > 1e-6 * sy[0]]                        # orthonormal basis of the uncontrollable directions
+    Q = np.linalg.svd(np.eye(n) - Y @ Y.T)[0][:, :n - Y.shape[1]]   # the reachable directions
+    Ug, sg, _ = np.linalg.svd(G @ Q, full_matrices=False)
+    k = int(np.sum(sg > ROW_TOL * sg[0]))
+    if k == G.shape[0]:
+        return None, dict(info, imposed=k, uncontrollable_directions=int(Y.shape[1]))
+    return Ug[:, :k].T, dict(info, imposed=k, uncontrollable_directions=int(Y.shape[1]))
+
+
 def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 40, d: int = 3,
           omega_f=(0.0, 0.0, 0.0), hessian: str = "exact", max_iter: int = 1000, tol: float = 1e-8,
           seed_params: dict | None = None, T_bounds=(None, None), verbose: bool = False,
-          modes_at_rest: bool = False, solver_options: dict | None = None) -> Solution:
+          modes_at_rest: bool = False, solver_options: dict | None = None, staged: bool | None = None,
+          initial: Solution | None = None) -> Solution:
+    """The NLP of the module docstring, solved.  ``initial``: a Solution on the same grid to start
+    from instead of the warm start's trajectory (the scales and reference values stay the warm
+    start's).  ``staged`` (None: when the modes are to be at rest at T and the warm start had to
+    be re-flown, :func:`warm_start`): first the same problem with the modes free at T, then the
+    modes-at-rest problem started from its optimum.  hubble 20 deg / 300 s (150 intervals), from
+    the re-flown Lyapunov maneuver: modes free 4 iterations (Newton's quadratic convergence);
+    modes at rest from the Lyapunov maneuver directly 37 iterations, wandering (constraint
+    violation up to 4e2, backtracking line searches); staged: see README, flexmex optimize."""
     import casadi as ca
 
     m = red.model
+    if staged is None:
+        staged = False
+        if modes_at_rest and initial is None and obj.modal_indices(m):
+            probe = warm_start(red, man, seed_params or {}, np.zeros(1))[2]
+            staged = "refined_k0" in probe
+    if staged and modes_at_rest and initial is None:
+        kw = dict(N=N, d=d, omega_f=omega_f, hessian=hessian, max_iter=max_iter, tol=tol, seed_params=seed_params,
+                  T_bounds=T_bounds, verbose=verbose, solver_options=solver_options, staged=False)
+        s1 = solve(red, man, weights, limits, modes_at_rest=False, **kw)
+        s2 = solve(red, man, weights, limits, modes_at_rest=True, initial=s1, **kw)
+        s2.warm_start = dict(s2.warm_start, staged={"modes_free_first": {"status": s1.status,
+                                                                          "iterations": s1.iterations,
+                                                                          "wall_s": s1.wall_s}})
+        s2.wall_s += s1.wall_s
+        return s2
     weights = obj.regularized(weights)        # residual / time alone: + a small effort term
     s_sc, c_sc = scales(red, man, limits)
     # --- warm start (the seed's Lyapunov maneuver); it also refines the state scales: a state the
@@ -145,13 +225,19 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     if red.nw:
         opti.subject_to(grid.Xs[red.nz:, N] == 0)
     imu = obj.modal_indices(m)
+    modal_info = None
     if modes_at_rest and imu:
         # no residual vibration: nu(T) = 0 and mu(T) = 0 (then E_res(T) = 0 exactly); scaled by the
         # modal coordinates' scale and that over the maneuver time
         inu = [red.z_idx.index(m.state_index(n)) for n in m.states if n.startswith("nu_")]
-        opti.subject_to(grid.Xs[inu, N] == 0)
         nu_sc = float(np.min(s_sc[inu]))
-        opti.subject_to(ca.vertcat(*[vN[i] for i in imu]) * (man.T / nu_sc) == 0)
+        Cm, modal_info = controllable_modal_rows(red, man, s_sc, inu, imu, nu_sc)
+        if Cm is None:
+            opti.subject_to(grid.Xs[inu, N] == 0)
+            opti.subject_to(ca.vertcat(*[vN[i] for i in imu]) * (man.T / nu_sc) == 0)
+        else:
+            r_modal = ca.vertcat(grid.Xs[inu, N], ca.vertcat(*[vN[i] for i in imu]) * (man.T / nu_sc))
+            opti.subject_to(ca.mtimes(ca.DM(Cm), r_modal) == 0)
     # --- objective
     terms_expr = {}
     # reference values: the warm start's (set below), else 1
@@ -207,8 +293,14 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
                 C0[:red.nw] = np.diff(Sn[red.nz:], axis=1) / (man.T / N)
             # wheel torques: started at 0 (the states carry the warm start)
             opti.set_initial(grid.Us, C0 / c_sc[:, None])
+    if initial is not None:                    # a previous solution on this grid (staged)
+        opti.set_initial(grid.Xs, initial.s_nodes / s_sc[:, None])
+        for k in range(N):
+            opti.set_initial(grid.Xc[k], initial.s_coll[k] / s_sc[:, None])
+        if red.ncontrols:
+            opti.set_initial(grid.Us, initial.c / c_sc[:, None])
     if man.free_time:
-        opti.set_initial(grid.Tvar, man.T)
+        opti.set_initial(grid.Tvar, man.T if initial is None else initial.T)
     # reference values of the terms (so that weight 1 means about 1): the warm start's
     refs = {k: 1.0 for k in terms_expr}
     if S is not None and raw is not None:
@@ -258,5 +350,7 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     s_coll = np.stack([np.asarray(sol.value(grid.Xc[k])).reshape(red.ns, d) * s_sc[:, None] for k in range(N)])
     c = (np.asarray(sol.value(grid.Us)).reshape(red.ncontrols, N) * c_sc[:, None]) if red.ncontrols else np.zeros((0, N))
     terms = {k: float(sol.value(e)) for k, e in terms_expr.items()}
+    if modal_info is not None:
+        winfo = dict(winfo, modal_end_constraints=modal_info)
     return Solution(Tv, N, d, grid.tau, np.linspace(0, Tv, N + 1), s_nodes, s_coll, c, status, iters,
                     float(sol.value(J)), terms, wall, winfo)
