@@ -73,14 +73,21 @@ def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarra
 
     If the seed's gains (``seed_params``, the comparison's) end the maneuver farther off than
     ``WARM_MISS`` of the slew angle at T (hubble 20 deg / 300 s with k0 = 0.35 N m: 16.3 deg off,
-    its attitude loop's natural period sqrt(J/k0) ~ 1.5 h), the law is flown again with the gain
+    its attitude loop's period 2 pi sqrt(J_z/k0) ~ 27 min), the law is flown again with the gain
     of a loop that settles in T, k0 = J_max (WARM_SETTLE / T)^2 (eqs. 232-233, critically damped
-    K1), and the closer of the two is the warm start (``warm_start.refined_k0`` records it): a
-    warm start that ends near the target starts IPOPT near feasibility (hubble: 63 iterations
-    from the stalled start)."""
+    K1; hubble: 52.7 N m, 0.017 deg off at T), and the closer of the two is the warm start
+    (``warm_start.refined_k0`` records it): a warm start that ends near the target starts IPOPT
+    near feasibility (hubble, 150 intervals, modes free at T: 4 iterations).  The flights are
+    remembered on ``red`` (one entry), so the stages of a staged solve fly them once."""
     from .replay import qerr_deg
 
     m = red.model
+    key = (tuple(np.asarray(man.qf, float)), float(man.T), np.asarray(man.x0, float).tobytes(),
+           tuple(sorted((k, repr(v)) for k, v in seed_params.items())))
+    memo = red.__dict__.setdefault("_warm_memo", {})       # one entry: the staged solve's stages share it
+    if key in memo:
+        raw, info = memo[key]
+        return _sample(red, raw, t_grid), raw, dict(info)
     raw, info = _fly_lyapunov(m, man, seed_params)
     iq = [m.state_index(f"q_{i}") for i in range(4)]
     ang = math.degrees(2.0 * math.acos(min(1.0, abs(float(np.dot(man.q0, man.qf))))))
@@ -93,13 +100,21 @@ def warm_start(red: Reduced, man: Maneuver, seed_params: dict, t_grid: np.ndarra
         if err2 < err:
             raw, info = raw2, dict(info2, final_error_deg=err2, refined_k0=k0,
                                    seed_gains_final_error_deg=err)
+    memo.clear()
+    memo[key] = (raw, info)
     if raw is None:
-        return None, None, info
+        return None, None, dict(info)
+    return _sample(red, raw, t_grid), raw, dict(info)
+
+
+def _sample(red: Reduced, raw, t_grid):
+    if raw is None:
+        return None
     t, X, Y = raw
+    m = red.model
     iw = [m.output_index(f"delta_dot_{dv.index}") for dv in red.g_dev]
-    S = np.stack([np.interp(t_grid, t, X[:, i]) for i in red.z_idx]
-                 + [np.interp(t_grid, t, Y[:, i]) for i in iw], axis=0) if len(t) else None
-    return S, (t, X, Y), info
+    return np.stack([np.interp(t_grid, t, X[:, i]) for i in red.z_idx]
+                    + [np.interp(t_grid, t, Y[:, i]) for i in iw], axis=0) if len(t) else None
 
 
 PBH_TOL = 1e-9        # relative: sigma_min [A - lambda I, B] below this (scaled): lambda uncontrollable
