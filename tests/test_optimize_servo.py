@@ -5,9 +5,9 @@ pyramid4 (4 CMGs, no appendages) from delta = 0 on 12 intervals: 20 deg about x 
 minimum effort with the gimbal torque limited to 0.008 N m (0.8 of the unconstrained peak,
 9.98e-3 N m observed) -- an optimum whose open-loop replay diverges (observed: 10.1 deg off,
 3.56 rad/s gimbal rates at T) and which the servo replay verifies with a correction of 1.9e-5 of
-the feed-forward torque (1.75e-3 since the servo replay clips at the limit: the demand exceeds it
-by up to 0.19 % between the collocation points, clipped in 772 of 6000 steps); and 10 deg about x unconstrained, verified by both replays, which then
-agree."""
+the feed-forward torque, its motor clip at the limit never binding (the NLP bounds the torque
+on the interpolated trajectory, runtime/optimize/transcription.py); and 10 deg about x
+unconstrained, verified by both replays, which then agree."""
 from __future__ import annotations
 
 import json
@@ -23,8 +23,11 @@ TORQUE_CASE = ["optimize", "pyramid4", "--slew", "x:20", "--time", "60", "--mini
 def test_servo_verifies_what_open_replay_does_not(tmp_path, monkeypatch, capsys):
     """The gimbal-torque-limited case, run as the CLI runs it (one solve shared by the two runs):
     by default (servo) exit 0, summary.json says which replay ran, K_delta = 10 1/s and a small
-    correction (observed peak |g_servo| / peak |g_ff| = 1.9e-5; 1.75e-3 with the clip), the final gimbal rates within the
-    unchanged tolerance and the applied torque within the limit; ``--replay open`` on the same
+    correction (observed peak |g_servo| / peak |g_ff| = 1.9e-5), the final gimbal rates within the
+    unchanged tolerance, the applied torque within the limit and the motor's clip never binding
+    (the NLP bounds the torque on the interpolated trajectory, transcription.py: observed peak
+    demand 7.9968e-3 N m; before, bounded at the collocation points only, it exceeded the limit
+    between them and the clip bound in 772 of 6000 steps); ``--replay open`` on the same
     optimum exits 5, not verified (the attitude check fails: observed 10.1 deg)."""
     from flexmex.runtime.cli import main
     from flexmex.runtime.model import load
@@ -43,7 +46,8 @@ def test_servo_verifies_what_open_replay_does_not(tmp_path, monkeypatch, capsys)
     v = s["replay"]
     assert s["verified"] is True and v["verified"] is True
     assert v["mode"] == "servo" and v["K_delta_1_s"] == 10.0
-    assert 0 < v["servo_correction"] < 2e-3                                   # observed 1.9e-5; clipped 1.75e-3
+    assert 0 < v["servo_correction"] < 2e-3                                   # observed 1.9e-5
+    assert v["torque_clipped"] is False and v["clipped_stages"] == 0 and v["peak_demanded_torque_Nm"] <= 0.008
     assert v["servo_correction"] == pytest.approx(v["peak_servo_torque_Nm"] / v["peak_feedforward_torque_Nm"])
     assert v["final_attitude_error_deg"] <= 0.01 and v["rates_ok"]
     tr = np.load(tmp_path / "servo" / "pyramid4_optimize" / "trajectory.npz")

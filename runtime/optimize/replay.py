@@ -39,8 +39,10 @@ With a gimbal-torque limit (``--gimbal-torque-max``; the spacecraft files give n
 torque g_ff + g_servo is clipped at it at every stage, as a saturating motor would be; whether
 the clip bound (stages, steps, first time, peak demand) is recorded in ``replay``
 (``torque_clipped``, ...) and, when it bound, said by the command (a warning, or part of the
-exit-5 message): the feed-forward obeys the limit at the collocation points only, so between
-them, and with the servo's correction on top, the demand can exceed it.
+exit-5 message): the NLP keeps the feed-forward under the limit on the interpolated trajectory
+with a headroom (transcription.py), so on an optimum the servo tracks the clip does not bind;
+it does on a trajectory that asks for more (a lower limit than the one solved for, or a
+servo correcting a large deviation).
 ``summary.json`` ``replay`` records ``mode``, ``K_delta_1_s`` and
 ``servo_correction`` = peak |g_servo| / peak |g_ff| (over all stages and gimbals): how much
 feedback the verification needed.  The checks below are the same for both replays.

@@ -11,7 +11,11 @@ import numpy as np
 from ..errors import UsageError
 from . import objectives as obj
 from .problem import Limits, Maneuver, Reduced, quat_conj, scales
-from .transcription import Grid, collocation_coefficients, evaluate, transcribe
+from .transcription import Grid, collocation_coefficients, evaluate, path_points, transcribe
+
+
+TORQUE_HEADROOM = 1e-3   # the gimbal torque's samples stay this fraction under --gimbal-torque-max:
+                         # room for the excess between samples and the servo's correction (transcription.py)
 
 
 class SolverFailed(Exception):
@@ -266,7 +270,7 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
         if not man.free_time:
             raise UsageError("--minimize time: needs a free final time (give --time-max instead of --time)")
         terms_expr["time"] = T
-    # --- path constraints at the collocation points
+    # --- path constraints
     if limits.gimbal_rate is not None and red.nw:
         wl = limits.gimbal_rate / s_sc[red.nz:]
         for k in range(N + 1):
@@ -277,13 +281,18 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     if limits.wheel_torque is not None and red.nc:
         cl = limits.wheel_torque / c_sc[red.nw:]
         opti.subject_to(opti.bounded(-ca.repmat(ca.DM(cl), 1, N), grid.Us[red.nw:, :], ca.repmat(ca.DM(cl), 1, N)))
+    # gimbal rate (linear on each interval) and wheel torque (held): bounded everywhere by the
+    # above; gimbal torque and wheel speed: at the path points (transcription.py's docstring)
     gg = red.fn["gg"]
+    ppts = path_points(grid) if (limits.gimbal_torque is not None and red.nw) or \
+        (limits.wheel_speed is not None and m.free_spin) else []
     if limits.gimbal_torque is not None and red.nw:
-        for (_, _, skj, ck, _) in pts:
-            opti.subject_to(opti.bounded(-1, gg(skj, ck) / limits.gimbal_torque, 1))
+        gl = limits.gimbal_torque * (1.0 - TORQUE_HEADROOM)
+        for (_, _, sp, cp) in ppts:
+            opti.subject_to(opti.bounded(-1, gg(sp, cp) / gl, 1))
     if limits.wheel_speed is not None and m.free_spin:
         isw = [m.velocity_index(f"omega_swr_{dv.index}") for dv in m.free_spin]
-        for (_, _, skj, _, _) in pts:
+        for (_, _, skj, _) in ppts:
             vb = red.fn["vbar"](skj)
             opti.subject_to(opti.bounded(-1, ca.vertcat(*[vb[i] for i in isw]) / limits.wheel_speed, 1))
     if limits.sigma_min is not None:
