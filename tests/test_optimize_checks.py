@@ -102,13 +102,24 @@ def rigid(tmp_path_factory):
 def test_wheel_limits_honoured_and_binding(rigid, which):
     """|g_w| <= limit and |omega_swr| <= limit, in the NLP and in the replay, with the limit at 0.8
     of the unconstrained peak (observed: 2.36 N m / 236 rad/s); the effort rises (the
-    constraint is active) and the replay still verifies the optimum."""
+    constraint is active) and the replay still verifies the optimum.  Both also hold on the
+    interpolated trajectory at the replay's 6000 step midpoints (observed 1 + 1e-8 of the limit,
+    IPOPT's bound relaxation; a regression guard: the pre-fix NLP, bounded at the collocation
+    points only, also passed here, its extremes being at the nodes)."""
     base, base_gw, base_sp = rigid["base"]
     lim, sol, peak_nlp, peak_replay, verdict = rigid[which]
     assert (base_gw if which == "torque" else base_sp) > lim / 0.8 * 0.999
     assert peak_nlp <= lim * (1 + LIMIT_SLACK)
     assert peak_replay <= lim * (1 + LIMIT_SLACK)
     assert peak_nlp >= lim * (1 - LIMIT_SLACK)                     # it rides the limit
+    # on the trajectory as interpolated (the replay's step midpoints), not only at the points
+    t = (np.arange(6000) + 0.5) * (sol.T / 6000)
+    if which == "torque":
+        fine = np.abs(sol.control_at(t)).max()
+    else:
+        S = rigid["red"].fn["vbar"].map(len(t))(sol.state_at(t).T)
+        fine = np.abs(np.asarray(S)[[rigid["m"].velocity_index(f"omega_swr_{d.index}") for d in rigid["m"].free_spin]]).max()
+    assert fine <= lim * (1 + 1e-5)
     assert sol.terms["effort"] > base.terms["effort"] * 1.01
     assert verdict["verified"], verdict
 
@@ -203,7 +214,10 @@ def test_cmg_limits_honoured_and_binding(pyramid, which):
     and in the replay in the full model; the unconstrained optimum violates the limit and the
     constrained one rides it and pays in effort.  The torque-limited optimum is not asserted
     verified: its replay ends 4.6e-5 deg off but with a 7e-6 rad/s gimbal rate, above the
-    verdict's 2.9e-6 (the open-loop full model is unstable along such paths, see the report)."""
+    verdict's 2.9e-6 (the open-loop full model is unstable along such paths, see the report).
+    Rate and torque also hold on the trajectory as interpolated, at the replay's 6000 step
+    midpoints (observed: rate 1 + 1.5e-7 of the limit, solver tolerance; torque 0.9990, the NLP's
+    1e-3 headroom; with the torque bounded at the collocation points only it was 1.0016)."""
     lim, sol, r, verdict = pyramid[which]
     base = pyramid["base_peaks"]
     bound = {"rate": lim.gimbal_rate, "torque": lim.gimbal_torque, "sigma": lim.sigma_min}[which]
@@ -216,6 +230,17 @@ def test_cmg_limits_honoured_and_binding(pyramid, which):
         assert base[which] > bound * 1.1
         assert nlp[which] <= bound * (1 + LIMIT_SLACK) and rep[which] <= bound * (1 + LIMIT_SLACK)
         assert nlp[which] >= bound * (1 - LIMIT_SLACK)
+    if which in ("rate", "torque"):
+        # on the trajectory as interpolated (the replay's step midpoints), not only at the points:
+        # no slack (bounded at the collocation points only, the torque exceeded it there)
+        from flexmex.runtime.optimize import replay as rp
+
+        t = (np.arange(6000) + 0.5) * (sol.T / 6000)
+        if which == "rate":
+            fine = np.abs(sol.state_at(t)[:, pyramid["red"].nz:]).max()
+        else:
+            fine = np.abs(rp.torque_table(pyramid["red"], sol, t)[:, list(pyramid["red"].gg_inputs)]).max()
+        assert fine <= bound * (1 + 1e-5)                # observed: rate 1 + 1.5e-7 (solver tolerance)
     assert sol.terms["effort"] > pyramid["base"].terms["effort"] * 1.05
     assert verdict["final_attitude_error_deg"] <= 0.01
     if which != "torque":
