@@ -462,7 +462,12 @@ def test_structure_of_the_solve(built):
     device velocities couple to omega only; the solve is unrolled over the nonzeros."""
     st = cemit.analyse(built.model)
     names = [v.name for v in built.model.velocities]
-    assert st.order[-6:] == list(range(6))
+    # the rigid block last: v first when its pivots are parameter-only (cemit.rigid_order), which
+    # holds for every shipped model (Phi_vv = m I, the modal participations constant)
+    assert st.order[-6:] == [3, 4, 5, 0, 1, 2]
+    v_pivots = [st.order.index(i) for i in (3, 4, 5)]
+    ctx = _CTX[id(built.files)]
+    assert set(v_pivots) <= set(ctx["split"].solve.p_pivots)      # S_vv factored in prepare
     n_dev = sum(1 for n in names[6:] if not n.startswith("mu_"))
     assert len(st.blocks) == len(names) - 6 and all(len(b) == 1 for b in st.blocks)
     for vname, cols in st.coupling:
@@ -480,6 +485,7 @@ def test_structure_of_the_solve(built):
     assert len(ctx["pd_pivots"]) == n_p
     # D's pivots (devices and modes) depend on the parameters only: factored by prepare
     assert n_p >= len(names) - 6
+    assert ctx["n_x_pivots"] <= 3                          # only omega's, with v first
 
 
 def test_banner_and_op_counts(built):

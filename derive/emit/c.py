@@ -108,6 +108,25 @@ def comment_text(s: object, limit: int = 400, quote: bool = True) -> str:
 
 # --------------------------------------------------------------------------------------- printing
 
+# Sums print as balanced trees, (a + b) + (c + d), positive terms first, then "- (the negative
+# terms' balanced sum)": the same n - 1 additions as the left-to-right chain a + b + c + d that
+# C99 must evaluate in order (no reassociation without -ffast-math), but a dependency chain of
+# depth ceil(log2 n) + 1 instead of n - 1.  The long sums of the prepared programs (an entry of
+# the 6x6 Schur block with its 12 + 6 appendage terms, a substitution with 25 terms) lie on the
+# critical path of the LDL^T solve, where the adder's latency, not its throughput, set the time.
+BALANCED_SUMS = True
+
+
+def _signed_sum(pos: list[str], neg: list[str]) -> str:
+    """The printed terms pos - neg as balanced sums (see BALANCED_SUMS)."""
+    if not neg:
+        return _balanced(pos, "+").removeprefix("(").removesuffix(")") if len(pos) > 1 else pos[0]
+    n = _balanced(neg, "+")
+    if not pos:
+        return f"-{n}"
+    pp = _balanced(pos, "+")
+    return f"{pp.removeprefix('(').removesuffix(')') if len(pos) > 1 else pp} - {n}"
+
 class _Printer(C99CodePrinter):
     """sympy's C99 printer with the model's symbols mapped to array elements (x[3], p[12], ...)."""
 
@@ -131,6 +150,22 @@ class _Printer(C99CodePrinter):
     def _print_Symbol(self, expr):
         name = self._names.get(expr)
         return name if name is not None else super()._print_Symbol(expr)
+
+    def _print_Add(self, expr, order=None):
+        if not BALANCED_SUMS:
+            return super()._print_Add(expr, order=order)
+        from sympy.printing.precedence import precedence
+
+        prec = precedence(expr)
+        pos, neg = [], []
+        for term in self._as_ordered_terms(expr, order=order):
+            t = self._print(term)
+            if t.startswith("-") and not term.is_Add:
+                dest, t = neg, t[1:]
+            else:
+                dest = pos
+            dest.append(f"({t})" if precedence(term) < prec or term.is_Add else t)
+        return _signed_sum(pos, neg)
 
 
 @dataclass
@@ -511,9 +546,40 @@ class Structure:
     coupling: list[tuple[str, list[int]]]   # per D velocity: the R columns of C it touches
 
 
+# Eliminate v before omega when that leaves v's pivots parameter-only (see rigid_order).
+V_FIRST = True
+
+
+def rigid_order(model, nz, blocks) -> list[int]:
+    """The elimination order of the rigid 6-block R (after D): (v, omega) when the entries of Phi
+    that v's pivots are made of -- Phi[v, v], Phi[v, D_v] and Phi[D_v, D_v], D_v the D blocks
+    coupled to v -- depend on the parameters only, else (omega, v).
+
+    In the (v, omega) order the Schur complement of v, S_vv = Phi_vv - C_v D^-1 C_v^T (m I
+    minus the modal participation terms), is then a parameter-only 3x3
+    matrix: its LDL^T -- 3 pivots, their reciprocals and checks, L_vv -- moves into prepare,
+    and each call factors only omega's 3x3 S_ww - S_wv S_vv^-1 S_vw (the state-dependent
+    inertia with the appendage terms).  In the (omega, v) order all six rigid pivots depend
+    on the state as soon as the omega-v coupling does (the first moment of a flexing or
+    gimballed appendage): six divisions on the solve's critical path instead of three."""
+    if not V_FIRST or not hasattr(model, "params"):
+        return list(range(N_RIGID))
+    psyms = {v.symbol for v in model.params}
+    vidx = [3, 4, 5]
+    group = list(vidx)
+    for blk in blocks:
+        if any(nz[i][k] for i in vidx for k in blk):
+            group += blk
+    for a in group:
+        for b in group:
+            if nz[a][b] and not (sp.sympify(model.Phi[a, b]).free_symbols <= psyms):
+                return list(range(N_RIGID))
+    return vidx + [0, 1, 2]
+
+
 def analyse(model) -> Structure:
     """Zero pattern of Phi, the D blocks (verified against the device / appendage grouping)
-    and the symbolic LDL^T factorization (fill-in) in the order D first, then R."""
+    and the symbolic LDL^T factorization (fill-in) in the order D first, then R (its order: :func:`rigid_order`)."""
     Phi = model.Phi
     nv = Phi.rows
     names = [v.name for v in model.velocities]
@@ -574,7 +640,7 @@ def analyse(model) -> Structure:
             labels.append(f"appendage {key} ({', '.join(names[i] for i in members)}): {m}x{m} block, {shape};"
                           f" C couples it to {cols}")
 
-    order = [i for blk in blocks for i in blk] + list(range(N_RIGID))
+    order = [i for blk in blocks for i in blk] + rigid_order(model, nz, blocks)
     pattern = set()
     for a in range(nv):
         for b in range(a + 1):
@@ -1359,6 +1425,18 @@ class _FastC:
             return n if n is not None else self.slow.doprint(e)
         if e.is_Number:
             return self.num(e)
+        if e.is_Add and BALANCED_SUMS:
+            self.ops += len(e.args) - 1
+            pos, neg = [], []
+            for a in e.args:
+                t = self.p(a)
+                if a.is_Add:
+                    t = f"({t})"
+                if t.startswith("-"):
+                    neg.append(t[1:])
+                else:
+                    pos.append(t)
+            return _signed_sum(pos, neg)
         if e.is_Add:
             self.ops += len(e.args) - 1
             out = ""
