@@ -67,21 +67,21 @@
  *   appendage 3 (mu_3_1, mu_3_2): 2x2 block, blocks of size 2; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (110 stored entries, 0 of them fill-in).
- * 13 of the 19 pivots depend on the parameters only and are factored by
- * boomsat_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
+ * 16 of the 19 pivots depend on the parameters only and are factored by
+ * boomsat_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   boomsat_prepare              2898
- *   boomsat_rhs_prepared         2247
- *   boomsat_velocities_prepared  1470
- *   boomsat_rhs                  4013  (from p: nothing hoisted)
- *   boomsat_phi                  2099
- *   boomsat_velocities           4368  (prepare + velocities_prepared)
- *   boomsat_energy               5842
- *   boomsat_power                4385
- *   boomsat_outputs              6464
- *   boomsat_rhs_jac_prepared     35475  (forward mode through the solve)
- *   boomsat_outputs_jac          28524  (prepare + forward mode)
+ *   boomsat_prepare              2910
+ *   boomsat_rhs_prepared         2230
+ *   boomsat_velocities_prepared  1453
+ *   boomsat_rhs                  4015  (from p: nothing hoisted)
+ *   boomsat_phi                  2088
+ *   boomsat_velocities           4363  (prepare + velocities_prepared)
+ *   boomsat_energy               5837
+ *   boomsat_power                4380
+ *   boomsat_outputs              6459
+ *   boomsat_rhs_jac_prepared     33736  (forward mode through the solve)
+ *   boomsat_outputs_jac          26756  (prepare + forward mode)
  */
 #ifndef BOOMSAT_H
 #define BOOMSAT_H
@@ -91,8 +91,8 @@
 #define BOOMSAT_NP 95       /* parameters p */
 #define BOOMSAT_NV 19       /* velocities vbar */
 #define BOOMSAT_NY 34       /* outputs y */
-#define BOOMSAT_NPD 534     /* prepared parameters pd (boomsat_prepare), the ABI hash in the last two */
-#define BOOMSAT_NWORK 589 /* doubles of scratch memory every function needs */
+#define BOOMSAT_NPD 561     /* prepared parameters pd (boomsat_prepare), the ABI hash in the last two */
+#define BOOMSAT_NWORK 616 /* doubles of scratch memory every function needs */
 #define BOOMSAT_NWORK_JAC BOOMSAT_NWORK   /* ... the Jacobian functions included */
 
 #define BOOMSAT_OK 0
@@ -108,9 +108,9 @@
  * halves, pd[BOOMSAT_NPD-2] = HI, pd[BOOMSAT_NPD-1] = LO) and every _prepared function checks it */
 #define BOOMSAT_FLEXMEX_VERSION "0.1.0"
 #define BOOMSAT_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define BOOMSAT_ABI_HASH 0xFF31AEADF62885D1ULL
-#define BOOMSAT_ABI_HASH_HI 4281446061UL
-#define BOOMSAT_ABI_HASH_LO 4129850833UL
+#define BOOMSAT_ABI_HASH 0xBE4465435D1E9E45ULL
+#define BOOMSAT_ABI_HASH_HI 3192153411UL
+#define BOOMSAT_ABI_HASH_LO 1562287685UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

@@ -71,21 +71,21 @@
  *   appendage 6 (mu_6_1, mu_6_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (121 stored entries, 0 of them fill-in).
- * 16 of the 22 pivots depend on the parameters only and are factored by
- * hubble_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
+ * 19 of the 22 pivots depend on the parameters only and are factored by
+ * hubble_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   hubble_prepare              3766
- *   hubble_rhs_prepared         2012
- *   hubble_velocities_prepared  1151
- *   hubble_rhs                  4581  (from p: nothing hoisted)
+ *   hubble_prepare              3782
+ *   hubble_rhs_prepared         1991
+ *   hubble_velocities_prepared  1130
+ *   hubble_rhs                  4575  (from p: nothing hoisted)
  *   hubble_phi                  2623
- *   hubble_velocities           4917  (prepare + velocities_prepared)
- *   hubble_energy               6667
- *   hubble_power                4936
- *   hubble_outputs              7622
- *   hubble_rhs_jac_prepared     34077  (forward mode through the solve)
- *   hubble_outputs_jac          40304  (prepare + forward mode)
+ *   hubble_velocities           4912  (prepare + velocities_prepared)
+ *   hubble_energy               6662
+ *   hubble_power                4931
+ *   hubble_outputs              7617
+ *   hubble_rhs_jac_prepared     31864  (forward mode through the solve)
+ *   hubble_outputs_jac          38023  (prepare + forward mode)
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H
@@ -95,8 +95,8 @@
 #define HUBBLE_NP 130       /* parameters p */
 #define HUBBLE_NV 22       /* velocities vbar */
 #define HUBBLE_NY 41       /* outputs y */
-#define HUBBLE_NPD 647     /* prepared parameters pd (hubble_prepare), the ABI hash in the last two */
-#define HUBBLE_NWORK 711 /* doubles of scratch memory every function needs */
+#define HUBBLE_NPD 651     /* prepared parameters pd (hubble_prepare), the ABI hash in the last two */
+#define HUBBLE_NWORK 715 /* doubles of scratch memory every function needs */
 #define HUBBLE_NWORK_JAC HUBBLE_NWORK   /* ... the Jacobian functions included */
 
 #define HUBBLE_OK 0
@@ -112,9 +112,9 @@
  * halves, pd[HUBBLE_NPD-2] = HI, pd[HUBBLE_NPD-1] = LO) and every _prepared function checks it */
 #define HUBBLE_FLEXMEX_VERSION "0.1.0"
 #define HUBBLE_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define HUBBLE_ABI_HASH 0xE33752538BB18E70ULL
-#define HUBBLE_ABI_HASH_HI 3812053587UL
-#define HUBBLE_ABI_HASH_LO 2343669360UL
+#define HUBBLE_ABI_HASH 0x4DCBA69B535172B8ULL
+#define HUBBLE_ABI_HASH_HI 1305192091UL
+#define HUBBLE_ABI_HASH_LO 1397846712UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

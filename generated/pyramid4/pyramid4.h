@@ -64,22 +64,22 @@
  *   delta_dot_3: scalar pivot; C couples it to omega_x, omega_y, omega_z
  *   delta_dot_4: scalar pivot; C couples it to omega_x, omega_y, omega_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
- * unrolled over the structural nonzeros only (36 stored entries, 5 of them fill-in).
- * 4 of the 10 pivots depend on the parameters only and are factored by
- * pyramid4_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
+ * unrolled over the structural nonzeros only (31 stored entries, 0 of them fill-in).
+ * 7 of the 10 pivots depend on the parameters only and are factored by
+ * pyramid4_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   pyramid4_prepare              285
- *   pyramid4_rhs_prepared         637
- *   pyramid4_velocities_prepared  460
- *   pyramid4_rhs                  980  (from p: nothing hoisted)
- *   pyramid4_phi                  507
- *   pyramid4_velocities           745  (prepare + velocities_prepared)
- *   pyramid4_energy               1068
- *   pyramid4_power                764
- *   pyramid4_outputs              1494
- *   pyramid4_rhs_jac_prepared     4807  (forward mode through the solve)
- *   pyramid4_outputs_jac          5889  (prepare + forward mode)
+ *   pyramid4_prepare              314
+ *   pyramid4_rhs_prepared         549
+ *   pyramid4_velocities_prepared  372
+ *   pyramid4_rhs                  920  (from p: nothing hoisted)
+ *   pyramid4_phi                  508
+ *   pyramid4_velocities           686  (prepare + velocities_prepared)
+ *   pyramid4_energy               1009
+ *   pyramid4_power                705
+ *   pyramid4_outputs              1435
+ *   pyramid4_rhs_jac_prepared     3643  (forward mode through the solve)
+ *   pyramid4_outputs_jac          4736  (prepare + forward mode)
  */
 #ifndef PYRAMID4_H
 #define PYRAMID4_H
@@ -89,8 +89,8 @@
 #define PYRAMID4_NP 58       /* parameters p */
 #define PYRAMID4_NV 10       /* velocities vbar */
 #define PYRAMID4_NY 17       /* outputs y */
-#define PYRAMID4_NPD 97     /* prepared parameters pd (pyramid4_prepare), the ABI hash in the last two */
-#define PYRAMID4_NWORK 125 /* doubles of scratch memory every function needs */
+#define PYRAMID4_NPD 101     /* prepared parameters pd (pyramid4_prepare), the ABI hash in the last two */
+#define PYRAMID4_NWORK 129 /* doubles of scratch memory every function needs */
 #define PYRAMID4_NWORK_JAC PYRAMID4_NWORK   /* ... the Jacobian functions included */
 
 #define PYRAMID4_OK 0
@@ -106,9 +106,9 @@
  * halves, pd[PYRAMID4_NPD-2] = HI, pd[PYRAMID4_NPD-1] = LO) and every _prepared function checks it */
 #define PYRAMID4_FLEXMEX_VERSION "0.1.0"
 #define PYRAMID4_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define PYRAMID4_ABI_HASH 0x3FA0E759FD43F8C4ULL
-#define PYRAMID4_ABI_HASH_HI 1067509593UL
-#define PYRAMID4_ABI_HASH_LO 4249090244UL
+#define PYRAMID4_ABI_HASH 0xECF9D2350D6FF3E2ULL
+#define PYRAMID4_ABI_HASH_HI 3975795253UL
+#define PYRAMID4_ABI_HASH_LO 225440738UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

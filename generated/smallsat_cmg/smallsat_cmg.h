@@ -67,21 +67,21 @@
  *   appendage 3 (mu_3_1, mu_3_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (75 stored entries, 0 of them fill-in).
- * 9 of the 15 pivots depend on the parameters only and are factored by
- * smallsat_cmg_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
+ * 12 of the 15 pivots depend on the parameters only and are factored by
+ * smallsat_cmg_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_cmg_prepare              1948
- *   smallsat_cmg_rhs_prepared         1223
- *   smallsat_cmg_velocities_prepared  733
- *   smallsat_cmg_rhs                  2595  (from p: nothing hoisted)
- *   smallsat_cmg_phi                  1433
- *   smallsat_cmg_velocities           2681  (prepare + velocities_prepared)
- *   smallsat_cmg_energy               3656
- *   smallsat_cmg_power                2698
- *   smallsat_cmg_outputs              4243
- *   smallsat_cmg_rhs_jac_prepared     14535  (forward mode through the solve)
- *   smallsat_cmg_outputs_jac          17522  (prepare + forward mode)
+ *   smallsat_cmg_prepare              1971
+ *   smallsat_cmg_rhs_prepared         1202
+ *   smallsat_cmg_velocities_prepared  712
+ *   smallsat_cmg_rhs                  2576  (from p: nothing hoisted)
+ *   smallsat_cmg_phi                  1438
+ *   smallsat_cmg_velocities           2683  (prepare + velocities_prepared)
+ *   smallsat_cmg_energy               3658
+ *   smallsat_cmg_power                2700
+ *   smallsat_cmg_outputs              4245
+ *   smallsat_cmg_rhs_jac_prepared     13169  (forward mode through the solve)
+ *   smallsat_cmg_outputs_jac          16190  (prepare + forward mode)
  */
 #ifndef SMALLSAT_CMG_H
 #define SMALLSAT_CMG_H
@@ -91,8 +91,8 @@
 #define SMALLSAT_CMG_NP 82       /* parameters p */
 #define SMALLSAT_CMG_NV 15       /* velocities vbar */
 #define SMALLSAT_CMG_NY 28       /* outputs y */
-#define SMALLSAT_CMG_NPD 356     /* prepared parameters pd (smallsat_cmg_prepare), the ABI hash in the last two */
-#define SMALLSAT_CMG_NWORK 399 /* doubles of scratch memory every function needs */
+#define SMALLSAT_CMG_NPD 360     /* prepared parameters pd (smallsat_cmg_prepare), the ABI hash in the last two */
+#define SMALLSAT_CMG_NWORK 403 /* doubles of scratch memory every function needs */
 #define SMALLSAT_CMG_NWORK_JAC SMALLSAT_CMG_NWORK   /* ... the Jacobian functions included */
 
 #define SMALLSAT_CMG_OK 0
@@ -108,9 +108,9 @@
  * halves, pd[SMALLSAT_CMG_NPD-2] = HI, pd[SMALLSAT_CMG_NPD-1] = LO) and every _prepared function checks it */
 #define SMALLSAT_CMG_FLEXMEX_VERSION "0.1.0"
 #define SMALLSAT_CMG_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define SMALLSAT_CMG_ABI_HASH 0xE36FB8F5E3C1E6CAULL
-#define SMALLSAT_CMG_ABI_HASH_HI 3815749877UL
-#define SMALLSAT_CMG_ABI_HASH_LO 3821135562UL
+#define SMALLSAT_CMG_ABI_HASH 0x378537EB5D6558C1ULL
+#define SMALLSAT_CMG_ABI_HASH_HI 931477483UL
+#define SMALLSAT_CMG_ABI_HASH_LO 1566922945UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

@@ -67,21 +67,21 @@
  *   appendage 3 (mu_3_1, mu_3_2): 2x2 block, diagonal: 2 scalar pivots; C couples it to omega_x, omega_y, omega_z, v_x, v_y, v_z
  * D's blocks are factored first, then the Schur complement S = R - C D^-1 C^T (6x6),
  * unrolled over the structural nonzeros only (75 stored entries, 0 of them fill-in).
- * 9 of the 15 pivots depend on the parameters only and are factored by
- * smallsat_mw_prepare (with the parameter-only part of the Schur update); 6 are factored per call.
+ * 12 of the 15 pivots depend on the parameters only and are factored by
+ * smallsat_mw_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_mw_prepare              2146
- *   smallsat_mw_rhs_prepared         917
- *   smallsat_mw_velocities_prepared  535
- *   smallsat_mw_rhs                  2435  (from p: nothing hoisted)
- *   smallsat_mw_phi                  1417
- *   smallsat_mw_velocities           2681  (prepare + velocities_prepared)
- *   smallsat_mw_energy               3648
- *   smallsat_mw_power                2698
- *   smallsat_mw_outputs              4163
- *   smallsat_mw_rhs_jac_prepared     10329  (forward mode through the solve)
- *   smallsat_mw_outputs_jac          14826  (prepare + forward mode)
+ *   smallsat_mw_prepare              2168
+ *   smallsat_mw_rhs_prepared         896
+ *   smallsat_mw_velocities_prepared  514
+ *   smallsat_mw_rhs                  2441  (from p: nothing hoisted)
+ *   smallsat_mw_phi                  1414
+ *   smallsat_mw_velocities           2682  (prepare + velocities_prepared)
+ *   smallsat_mw_energy               3649
+ *   smallsat_mw_power                2699
+ *   smallsat_mw_outputs              4164
+ *   smallsat_mw_rhs_jac_prepared     9605  (forward mode through the solve)
+ *   smallsat_mw_outputs_jac          14122  (prepare + forward mode)
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
@@ -91,8 +91,8 @@
 #define SMALLSAT_MW_NP 82       /* parameters p */
 #define SMALLSAT_MW_NV 15       /* velocities vbar */
 #define SMALLSAT_MW_NY 28       /* outputs y */
-#define SMALLSAT_MW_NPD 305     /* prepared parameters pd (smallsat_mw_prepare), the ABI hash in the last two */
-#define SMALLSAT_MW_NWORK 345 /* doubles of scratch memory every function needs */
+#define SMALLSAT_MW_NPD 309     /* prepared parameters pd (smallsat_mw_prepare), the ABI hash in the last two */
+#define SMALLSAT_MW_NWORK 349 /* doubles of scratch memory every function needs */
 #define SMALLSAT_MW_NWORK_JAC SMALLSAT_MW_NWORK   /* ... the Jacobian functions included */
 
 #define SMALLSAT_MW_OK 0
@@ -108,9 +108,9 @@
  * halves, pd[SMALLSAT_MW_NPD-2] = HI, pd[SMALLSAT_MW_NPD-1] = LO) and every _prepared function checks it */
 #define SMALLSAT_MW_FLEXMEX_VERSION "0.1.0"
 #define SMALLSAT_MW_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define SMALLSAT_MW_ABI_HASH 0x23A822EBE0BDCC06ULL
-#define SMALLSAT_MW_ABI_HASH_HI 598221547UL
-#define SMALLSAT_MW_ABI_HASH_LO 3770534918UL
+#define SMALLSAT_MW_ABI_HASH 0x5DBB89D67236CBE8ULL
+#define SMALLSAT_MW_ABI_HASH_HI 1572571606UL
+#define SMALLSAT_MW_ABI_HASH_LO 1916193768UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
