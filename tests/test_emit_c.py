@@ -755,3 +755,72 @@ def test_other_model_shapes(kind, tmp_path):
         for f in FUNCS:
             assert got[f][0] == 0
             _assert_close(got[f][1], ref[f], f"{kind} case {k}: {f}")
+
+
+def test_sums_print_as_balanced_trees():
+    """Both C printers write a sum of n terms as a balanced tree (dependency depth about log2 n,
+    not n - 1) with the same n - 1 additions, and the printed C is the same value: positive and
+    negative terms, numbers, nested products of sums (evaluated here as Python, whose + - * and
+    parentheses mean the same as C's for these)."""
+    import random
+
+    import sympy as sp
+
+    rnd = random.Random(3)
+    xs = sp.symbols("s0:32")
+    names = {s: f"v[{i}]" for i, s in enumerate(xs)}
+    vals = {s: rnd.uniform(-2, 2) for s in xs}
+    env = {"v": [vals[s] for s in xs]}
+
+    def depth(c):
+        """Longest chain of dependent + / - in the printed expression (parsed as Python,
+        left-associative like C)."""
+        import ast
+
+        def d(nd):
+            if isinstance(nd, ast.BinOp):
+                own = isinstance(nd.op, (ast.Add, ast.Sub))
+                return own + max(d(nd.left), d(nd.right))
+            if isinstance(nd, ast.UnaryOp):
+                return d(nd.operand)
+            return 0
+        return d(ast.parse(c, mode="eval").body)
+
+    for n in (2, 3, 7, 16, 25):
+        terms = [rnd.choice([1, -1, 2.5, -0.5]) * xs[k] * xs[(k + 5) % 32] for k in range(n)]
+        terms[0] = terms[0] * (xs[1] - xs[2] + 3 * xs[3])
+        e = sp.Add(*terms) + (sp.Float(1.25) if n % 2 else 0)
+        ref = float(e.subs(vals))
+        for pr in (cemit._Printer(names), cemit._FastC(names)):
+            c = pr.doprint(e) if isinstance(pr, cemit._Printer) else pr.p(e)
+            assert math.isclose(eval(c, env), ref, rel_tol=1e-12, abs_tol=1e-12), (n, c)
+            # log-depth (+ 1 for "pos - neg", + 2 for the nested sum of terms[0]), not n - 1
+            assert depth(c) <= math.ceil(math.log2(n + 1)) + 3, (n, depth(c), c)
+    assert cemit._signed_sum(["a"], []) == "a"
+    assert cemit._signed_sum(["a", "b", "c"], ["d"]) == "(a + b) + c - d"
+    assert cemit._signed_sum([], ["d", "e"]) == "-(d + e)"
+
+
+def test_rigid_order_v_first_only_when_its_pivots_are_parameter_only():
+    """cemit.rigid_order: (v, omega) when Phi[v, v], Phi[v, D_v] and Phi[D_v, D_v] (D_v: the D
+    blocks coupled to v) are parameter-only, else the old (omega, v)."""
+    from types import SimpleNamespace
+
+    import sympy as sp
+
+    m, I, J, c, k = sp.symbols("m I J c k")          # parameters
+    q = sp.Symbol("q")                               # a state
+    for coupling, expect in ((c, [3, 4, 5, 0, 1, 2]), (c * sp.cos(q), [0, 1, 2, 3, 4, 5]), (0, [3, 4, 5, 0, 1, 2])):
+        Phi = sp.zeros(8, 8)
+        for i in range(3):
+            Phi[i, i] = I + sp.sin(q) ** 2           # omega-omega depends on the state: never matters
+            Phi[3 + i, 3 + i] = m
+        Phi[6, 6], Phi[7, 7] = J, k * (2 + sp.cos(q))  # device 7's pivot depends on the state
+        Phi[0, 6] = Phi[6, 0] = J
+        Phi[1, 7] = Phi[7, 1] = J                    # device 7 couples to omega only
+        Phi[3, 6] = Phi[6, 3] = coupling             # device 6 couples to v_x
+        nz = [[Phi[i, j] != 0 for j in range(8)] for i in range(8)]
+        model = SimpleNamespace(Phi=Phi, params=[SimpleNamespace(symbol=s) for s in (m, I, J, c, k)])
+        assert cemit.rigid_order(model, nz, [[6], [7]]) == expect, coupling
+    # a model without parameter information (the unit tests' fakes) keeps (omega, v)
+    assert cemit.rigid_order(SimpleNamespace(Phi=Phi), nz, [[6], [7]]) == [0, 1, 2, 3, 4, 5]
