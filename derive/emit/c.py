@@ -1525,7 +1525,20 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
     return code
 
 
-def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d"):
+PREACC = True          # preaccumulation in forward_jacobian (off: plain forward mode)
+PREACC_SLACK = 4
+
+
+def _eliminate(nb: int, nu: int) -> bool:
+    """Markowitz-style rule of :func:`forward_jacobian`: eliminate a temporary with ``nb``
+    bases and ``nu`` readers when its worst-case fill (each reader gains every base: nb * nu
+    terms per column) is at most what keeping it costs per column (nb terms to form its
+    derivative, one per reader to use it) plus ``PREACC_SLACK`` (the readers usually share
+    bases already: measured best at 4 on smallsat_mw, smallsat_cmg and hubble)."""
+    return nb * nu <= nb + nu + PREACC_SLACK
+
+
+def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d", preacc: bool | None = None):
     """Forward-mode differentiation of a planned straight-line program (:func:`plan`).
 
     ``seeds`` maps the independent symbols to column indices; ``out_row(lhs)`` maps an output
@@ -1543,9 +1556,27 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     6x6 Schur part of the factorization is differentiated (by the configuration states).
     Pivot statements keep their checks (return 2).
 
+    Preaccumulation (vertex elimination of the computational graph, with ``preacc``, default
+    :data:`PREACC`): a temporary whose derivative is a combination of a few "base" values (the
+    seeds and the temporaries that carry columns) and that few statements read
+    (:func:`_eliminate`) gets no derivative columns; its readers take its local partials times
+    their own, once per call (``dt/db = sum_i dt/ds_i * ds_i/db``), instead of once per
+    column.  In a Jacobian of 24 dense columns the small linear forms of the solve's values
+    (a modal momentum rate's factors, the sines and cosines of a gimbal angle, the
+    substitutions' partial sums) then cost their few products once instead of per column;
+    the same chain rule, re-associated (rounding differs).  ``preacc=False``: plain forward
+    mode, every temporary with columns.
+
     Returns (statements: the original values the derivatives need plus the derivative
     statements, in order; rows: row -> {column: symbol or number})."""
+    if preacc is None:
+        preacc = PREACC
     deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
+    lin: dict = {}                       # eliminated temporary -> {base: coefficient atom}
+    uses: dict = {}                      # temporary -> number of statements reading it
+    for nd in order:
+        for s in nd.expr.free_symbols:
+            uses[s] = uses.get(s, 0) + 1
     out: list[Stmt] = []
     rows: dict = {}
     counter = iter(range(10 ** 9))
@@ -1572,15 +1603,35 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
         e = nd.expr
         if not isinstance(nd.lhs, str):
             out.append(Stmt(nd.lhs, e, nd.pivot))
-        fs = sorted((s for s in _free(e, fsyms) if s in deriv), key=sp.default_sort_key)
-        acc: dict = {}
+        fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=sp.default_sort_key)
+        parts = []                       # (base, local partial atom)
         for s in fs:
             g = _partial(e, s, fsyms)
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
                 g = temp(g)
-            for c, ds in deriv[s].items():
+            if s in lin:
+                parts += [(b, _mul_atoms(g, cb)) for b, cb in lin[s].items()]
+            else:
+                parts.append((s, g))
+        bases: dict = {}
+        for b, g in parts:
+            bases.setdefault(b, []).append(g)
+        co: dict = {}                    # base -> d value / d base (one atom per base)
+        for b in bases:
+            v = bases[b][0] if len(bases[b]) == 1 else _fadd(*bases[b])
+            if v == 0:
+                continue
+            if not (v.is_Symbol or v.is_Number):
+                v = temp(v)
+            co[b] = v
+        if co and not isinstance(nd.lhs, str) and preacc and _eliminate(len(co), uses.get(nd.lhs, 0)):
+            lin[nd.lhs] = co
+            continue
+        acc: dict = {}
+        for b, g in co.items():
+            for c, ds in deriv[b].items():
                 acc.setdefault(c, []).append(_mul_atoms(g, ds))
         dd: dict = {}
         for c in sorted(acc):

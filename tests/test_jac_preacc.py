@@ -1,0 +1,83 @@
+"""Preaccumulation in the forward-mode Jacobian (derive/emit/c.py: forward_jacobian, issue 13
+goal 2): the program with temporaries eliminated computes the same Jacobian as plain forward
+mode (the chain rule re-associated) with far fewer operations.
+
+Both programs of smallsat_cmg's rhs_jac_prepared are printed by the emitter's own printer and
+run here as Python (the printed C statements are valid Python expressions over x, u, pd) at
+random x, u and random positive pd: they must agree to rounding at every entry, and the
+preaccumulated one must need at least 20 % fewer flops (measured 29 %: 13301 -> 9424; with
+preaccumulation off the two are the same program and the test fails).  The generated C of
+every model is checked against casadi.jacobian in tests/test_capi.py."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from sympy.core.parameters import distribute
+
+from flexmex.derive.emit import c as cemit
+from flexmex.derive.model import derive
+from flexmex.derive.spec import load_spacecraft
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def programs():
+    model = derive(load_spacecraft(ROOT / "configs" / "smallsat_cmg.toml"))
+    with distribute(False):
+        st = cemit.analyse(model)
+        sp_ = cemit.prepared_split(model, st)
+    xs = [v.symbol for v in model.states]
+    us = [v.symbol for v in model.inputs]
+    nx, nu = len(xs), len(us)
+    seeds = {s: j for j, s in enumerate(xs)}
+    seeds.update({s: nx + j for j, s in enumerate(us)})
+    names = {s: f"x[{i}]" for i, s in enumerate(xs)}
+    names.update({s: f"u[{i}]" for i, s in enumerate(us)})
+    names.update({sp_.hoister.placeholders[c]: f"pd[{k}]" for k, c in enumerate(sp_.pd)})
+
+    def row(lhs):
+        return int(lhs[len("xdot["):-1]) if lhs.startswith("xdot[") else None
+
+    out = {}
+    for on in (False, True):
+        saved = cemit.PREACC
+        cemit.PREACC = on
+        try:
+            order, pats = cemit._jac_program(sp_.rhs, seeds, row, [("Jx", nx, 0), ("Ju", nu, nx)])
+        finally:
+            cemit.PREACC = saved
+        out[on] = (cemit.print_jac_program(order, names, "t"), pats)
+    return out, nx, nu, len(sp_.pd)
+
+
+def _run(code, x, u, pd, nnz):
+    """The printed statements as Python: 'const double t = e;' -> t = e; checks skipped."""
+    env = {"x": list(x), "u": list(u), "pd": list(pd), "Jx": [0.0] * nnz[0], "Ju": [0.0] * nnz[1],
+           "sin": math.sin, "cos": math.cos, "sqrt": math.sqrt, "isfinite": math.isfinite}
+    src = "\n".join(ln.replace("const double ", "").rstrip(";")
+                    for ln in code.lines if not ln.startswith("if "))
+    exec(compile(src, "<jac>", "exec"), env)
+    return np.array(env["Jx"]), np.array(env["Ju"])
+
+
+def test_preaccumulated_jacobian_equals_forward_mode(programs):
+    out, nx, nu, npd = programs
+    (plain, pats0), (pre, pats1) = out[False], out[True]
+    assert pats0 == pats1                                   # same structural pattern
+    assert pre.ops <= 0.8 * plain.ops, (pre.ops, plain.ops)
+    nnz = (len(pats0[0][1]), len(pats0[1][1]))
+    rng = np.random.default_rng(13)
+    for _ in range(4):
+        x = rng.uniform(-1.0, 1.0, nx)
+        u = rng.uniform(-1.0, 1.0, nu)
+        pd = rng.uniform(0.5, 1.5, npd)
+        a = _run(plain, x, u, pd, nnz)
+        b = _run(pre, x, u, pd, nnz)
+        for A, B in zip(a, b):
+            assert np.all(np.isfinite(A))
+            scale = max(np.max(np.abs(A)), 1e-300)
+            assert np.max(np.abs(A - B)) <= 1e-11 * scale, np.max(np.abs(A - B)) / scale
