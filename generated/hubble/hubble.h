@@ -84,8 +84,8 @@
  *   hubble_energy               6662
  *   hubble_power                4931
  *   hubble_outputs              7617
- *   hubble_rhs_jac_prepared     31864  (forward mode through the solve)
- *   hubble_outputs_jac          38023  (prepare + forward mode)
+ *   hubble_rhs_jac_prepared     20480  (forward mode through the solve)
+ *   hubble_outputs_jac          21079  (prepare + forward mode)
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H

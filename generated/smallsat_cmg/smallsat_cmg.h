@@ -80,8 +80,8 @@
  *   smallsat_cmg_energy               3658
  *   smallsat_cmg_power                2700
  *   smallsat_cmg_outputs              4245
- *   smallsat_cmg_rhs_jac_prepared     13169  (forward mode through the solve)
- *   smallsat_cmg_outputs_jac          16190  (prepare + forward mode)
+ *   smallsat_cmg_rhs_jac_prepared     9292  (forward mode through the solve)
+ *   smallsat_cmg_outputs_jac          10393  (prepare + forward mode)
  */
 #ifndef SMALLSAT_CMG_H
 #define SMALLSAT_CMG_H

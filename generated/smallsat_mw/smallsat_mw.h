@@ -80,8 +80,8 @@
  *   smallsat_mw_energy               3649
  *   smallsat_mw_power                2699
  *   smallsat_mw_outputs              4164
- *   smallsat_mw_rhs_jac_prepared     9605  (forward mode through the solve)
- *   smallsat_mw_outputs_jac          14122  (prepare + forward mode)
+ *   smallsat_mw_rhs_jac_prepared     7081  (forward mode through the solve)
+ *   smallsat_mw_outputs_jac          9363  (prepare + forward mode)
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
