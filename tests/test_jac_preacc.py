@@ -25,8 +25,12 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
-def programs():
-    model = derive(load_spacecraft(ROOT / "configs" / "smallsat_cmg.toml"))
+def model():
+    return derive(load_spacecraft(ROOT / "configs" / "smallsat_cmg.toml"))
+
+
+@pytest.fixture(scope="module")
+def programs(model):
     with distribute(False):
         st = cemit.analyse(model)
         sp_ = cemit.prepared_split(model, st)
@@ -81,3 +85,36 @@ def test_preaccumulated_jacobian_equals_forward_mode(programs):
             assert np.all(np.isfinite(A))
             scale = max(np.max(np.abs(A)), 1e-300)
             assert np.max(np.abs(A - B)) <= 1e-11 * scale, np.max(np.abs(A - B)) / scale
+
+
+def _repeated_sums(prog) -> int:
+    """Sums of the program that are some temporary's whole definition and occur again inside
+    another statement's expression."""
+    defs = {nd.expr: nd.lhs for nd in prog if not isinstance(nd.lhs, str) and nd.expr.is_Add}
+    n = 0
+    for nd in prog:
+        stack = list(nd.expr.args)
+        while stack:
+            a = stack.pop()
+            if a.is_Add and a in defs and defs[a] != nd.lhs:
+                n += 1
+            stack += a.args
+    return n
+
+
+def test_sums_with_a_temporary_are_not_recomputed(model):
+    """derive/emit/c.py share_sums (after cse, in plan): on smallsat_cmg's rhs_prepared the
+    sums t12 + t13 (the rotated gimbal axes) that SymEngine's distribution rebuilds inside the
+    momentum rates reuse their temporaries (9 additions; without the pass the check finds them)."""
+    found = {}
+    for on in (False, True):
+        saved = cemit.SHARE_SUMS
+        cemit.SHARE_SUMS = on
+        try:
+            with distribute(False):
+                st = cemit.analyse(model)
+                found[on] = _repeated_sums(cemit.prepared_split(model, st).rhs)
+        finally:
+            cemit.SHARE_SUMS = saved
+    assert found[False] > 0                 # the case the pass is for exists
+    assert found[True] == 0, found

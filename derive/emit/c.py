@@ -1022,6 +1022,29 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
     return [nodes[i] for i in order]
 
 
+SHARE_SUMS = True
+
+
+def share_sums(repl: list, reduced: list) -> tuple[list, list]:
+    """A pass after :func:`cse`: a sum that is already some temporary's whole definition
+    (``t14 = t12 + t13``) and reappears as a term or factor of a later expression
+    (``t87*(t12 + t13)``, rebuilt so by SymEngine's distribution) is replaced by that temporary.
+    Exact matches of the canonical sum only, so every value is the same floating-point
+    operation as before (bit-identical results); the replaced sum's additions go."""
+    sums: dict = {}
+    out = []
+    for s, v in repl:
+        if sums and v not in sums:
+            v = v.xreplace(sums)
+        out.append((s, v))
+        if v.is_Add:
+            sums.setdefault(v, s)
+    if not sums:
+        return out, reduced
+    red = [e if e in sums else e.xreplace(sums) for e in reduced]
+    return out, red
+
+
 def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool = False) -> list[Stmt]:
     """Joint CSE of every statement's expression, then :func:`_schedule`."""
     exprs = _numbers_as_floats_all([sp.sympify(s.expr) for s in stmts])
@@ -1032,6 +1055,8 @@ def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool =
     # measured worse (more instructions) on the shipped models
     with distribute(True):
         repl, reduced = cse(exprs, gen)
+    if SHARE_SUMS:
+        repl, reduced = share_sums(repl, reduced)
     nodes = [Stmt(s, v) for s, v in repl] + [Stmt(st_.lhs, e, st_.pivot) for st_, e in zip(stmts, reduced)]
     return _schedule(nodes, outputs_last, nearest)
 
