@@ -72,15 +72,15 @@
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
  *   boomsat_prepare              2910
- *   boomsat_rhs_prepared         2230
+ *   boomsat_rhs_prepared         2221
  *   boomsat_velocities_prepared  1453
- *   boomsat_rhs                  4015  (from p: nothing hoisted)
+ *   boomsat_rhs                  4006  (from p: nothing hoisted)
  *   boomsat_phi                  2088
  *   boomsat_velocities           4363  (prepare + velocities_prepared)
  *   boomsat_energy               5837
  *   boomsat_power                4380
  *   boomsat_outputs              6459
- *   boomsat_rhs_jac_prepared     23312  (forward mode through the solve)
+ *   boomsat_rhs_jac_prepared     23276  (forward mode through the solve)
  *   boomsat_outputs_jac          19167  (prepare + forward mode)
  */
 #ifndef BOOMSAT_H

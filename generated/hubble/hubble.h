@@ -76,15 +76,15 @@
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
  *   hubble_prepare              3782
- *   hubble_rhs_prepared         1991
+ *   hubble_rhs_prepared         1979
  *   hubble_velocities_prepared  1130
- *   hubble_rhs                  4575  (from p: nothing hoisted)
+ *   hubble_rhs                  4563  (from p: nothing hoisted)
  *   hubble_phi                  2623
  *   hubble_velocities           4912  (prepare + velocities_prepared)
  *   hubble_energy               6662
  *   hubble_power                4931
  *   hubble_outputs              7617
- *   hubble_rhs_jac_prepared     20480  (forward mode through the solve)
+ *   hubble_rhs_jac_prepared     20432  (forward mode through the solve)
  *   hubble_outputs_jac          21079  (prepare + forward mode)
  */
 #ifndef HUBBLE_H

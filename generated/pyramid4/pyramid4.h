@@ -70,15 +70,15 @@
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
  *   pyramid4_prepare              314
- *   pyramid4_rhs_prepared         549
+ *   pyramid4_rhs_prepared         537
  *   pyramid4_velocities_prepared  372
- *   pyramid4_rhs                  920  (from p: nothing hoisted)
+ *   pyramid4_rhs                  908  (from p: nothing hoisted)
  *   pyramid4_phi                  508
  *   pyramid4_velocities           686  (prepare + velocities_prepared)
  *   pyramid4_energy               1009
  *   pyramid4_power                705
  *   pyramid4_outputs              1435
- *   pyramid4_rhs_jac_prepared     2760  (forward mode through the solve)
+ *   pyramid4_rhs_jac_prepared     2712  (forward mode through the solve)
  *   pyramid4_outputs_jac          3350  (prepare + forward mode)
  */
 #ifndef PYRAMID4_H

@@ -72,15 +72,15 @@
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
  *   smallsat_cmg_prepare              1971
- *   smallsat_cmg_rhs_prepared         1202
+ *   smallsat_cmg_rhs_prepared         1193
  *   smallsat_cmg_velocities_prepared  712
- *   smallsat_cmg_rhs                  2576  (from p: nothing hoisted)
+ *   smallsat_cmg_rhs                  2567  (from p: nothing hoisted)
  *   smallsat_cmg_phi                  1438
  *   smallsat_cmg_velocities           2683  (prepare + velocities_prepared)
  *   smallsat_cmg_energy               3658
  *   smallsat_cmg_power                2700
  *   smallsat_cmg_outputs              4245
- *   smallsat_cmg_rhs_jac_prepared     9292  (forward mode through the solve)
+ *   smallsat_cmg_rhs_jac_prepared     9256  (forward mode through the solve)
  *   smallsat_cmg_outputs_jac          10393  (prepare + forward mode)
  */
 #ifndef SMALLSAT_CMG_H
