@@ -117,6 +117,25 @@ def comment_text(s: object, limit: int = 400, quote: bool = True) -> str:
 
 # --------------------------------------------------------------------------------------- printing
 
+# Sums print as balanced trees, (a + b) + (c + d), positive terms first, then "- (the negative
+# terms' balanced sum)": the same n - 1 additions as the left-to-right chain a + b + c + d that
+# C99 must evaluate in order (no reassociation without -ffast-math), but a dependency chain of
+# depth ceil(log2 n) + 1 instead of n - 1.  The long sums of the prepared programs (an entry of
+# the 6x6 Schur block with its 12 + 6 appendage terms, a substitution with 25 terms) lie on the
+# critical path of the LDL^T solve, where the adder's latency, not its throughput, set the time.
+BALANCED_SUMS = True
+
+
+def _signed_sum(pos: list[str], neg: list[str]) -> str:
+    """The printed terms pos - neg as balanced sums (see BALANCED_SUMS)."""
+    if not neg:
+        return _balanced(pos, "+").removeprefix("(").removesuffix(")") if len(pos) > 1 else pos[0]
+    n = _balanced(neg, "+")
+    if not pos:
+        return f"-{n}"
+    pp = _balanced(pos, "+")
+    return f"{pp.removeprefix('(').removesuffix(')') if len(pos) > 1 else pp} - {n}"
+
 class _Printer(C99CodePrinter):
     """sympy's C99 printer with the model's symbols mapped to array elements (x[3], p[12], ...)."""
 
@@ -140,6 +159,22 @@ class _Printer(C99CodePrinter):
     def _print_Symbol(self, expr):
         name = self._names.get(expr)
         return name if name is not None else super()._print_Symbol(expr)
+
+    def _print_Add(self, expr, order=None):
+        if not BALANCED_SUMS:
+            return super()._print_Add(expr, order=order)
+        from sympy.printing.precedence import precedence
+
+        prec = precedence(expr)
+        pos, neg = [], []
+        for term in self._as_ordered_terms(expr, order=order):
+            t = self._print(term)
+            if t.startswith("-") and not term.is_Add:
+                dest, t = neg, t[1:]
+            else:
+                dest = pos
+            dest.append(f"({t})" if precedence(term) < prec or term.is_Add else t)
+        return _signed_sum(pos, neg)
 
 
 @dataclass
@@ -534,9 +569,40 @@ class Structure:
     coupling: list[tuple[str, list[int]]]   # per D velocity: the R columns of C it touches
 
 
+# Eliminate v before omega when that leaves v's pivots parameter-only (see rigid_order).
+V_FIRST = True
+
+
+def rigid_order(model, nz, blocks) -> list[int]:
+    """The elimination order of the rigid 6-block R (after D): (v, omega) when the entries of Phi
+    that v's pivots are made of -- Phi[v, v], Phi[v, D_v] and Phi[D_v, D_v], D_v the D blocks
+    coupled to v -- depend on the parameters only, else (omega, v).
+
+    In the (v, omega) order the Schur complement of v, S_vv = Phi_vv - C_v D^-1 C_v^T (m I
+    minus the modal participation terms), is then a parameter-only 3x3
+    matrix: its LDL^T -- 3 pivots, their reciprocals and checks, L_vv -- moves into prepare,
+    and each call factors only omega's 3x3 S_ww - S_wv S_vv^-1 S_vw (the state-dependent
+    inertia with the appendage terms).  In the (omega, v) order all six rigid pivots depend
+    on the state as soon as the omega-v coupling does (the first moment of a flexing or
+    gimballed appendage): six divisions on the solve's critical path instead of three."""
+    if not V_FIRST or not hasattr(model, "params"):
+        return list(range(N_RIGID))
+    psyms = {v.symbol for v in model.params}
+    vidx = [3, 4, 5]
+    group = list(vidx)
+    for blk in blocks:
+        if any(nz[i][k] for i in vidx for k in blk):
+            group += blk
+    for a in group:
+        for b in group:
+            if nz[a][b] and not (sp.sympify(model.Phi[a, b]).free_symbols <= psyms):
+                return list(range(N_RIGID))
+    return vidx + [0, 1, 2]
+
+
 def analyse(model) -> Structure:
     """Zero pattern of Phi, the D blocks (verified against the device / appendage grouping)
-    and the symbolic LDL^T factorization (fill-in) in the order D first, then R."""
+    and the symbolic LDL^T factorization (fill-in) in the order D first, then R (its order: :func:`rigid_order`)."""
     Phi = model.Phi
     nv = Phi.rows
     names = [v.name for v in model.velocities]
@@ -597,7 +663,7 @@ def analyse(model) -> Structure:
             labels.append(f"appendage {key} ({', '.join(names[i] for i in members)}): {m}x{m} block, {shape};"
                           f" C couples it to {cols}")
 
-    order = [i for blk in blocks for i in blk] + list(range(N_RIGID))
+    order = [i for blk in blocks for i in blk] + rigid_order(model, nz, blocks)
     pattern = set()
     for a in range(nv):
         for b in range(a + 1):
@@ -979,6 +1045,29 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
     return [nodes[i] for i in order]
 
 
+SHARE_SUMS = True
+
+
+def share_sums(repl: list, reduced: list) -> tuple[list, list]:
+    """A pass after :func:`cse`: a sum that is already some temporary's whole definition
+    (``t14 = t12 + t13``) and reappears as a term or factor of a later expression
+    (``t87*(t12 + t13)``, rebuilt so by SymEngine's distribution) is replaced by that temporary.
+    Exact matches of the canonical sum only, so every value is the same floating-point
+    operation as before (bit-identical results); the replaced sum's additions go."""
+    sums: dict = {}
+    out = []
+    for s, v in repl:
+        if sums and v not in sums:
+            v = v.xreplace(sums)
+        out.append((s, v))
+        if v.is_Add:
+            sums.setdefault(v, s)
+    if not sums:
+        return out, reduced
+    red = [e if e in sums else e.xreplace(sums) for e in reduced]
+    return out, red
+
+
 def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool = False) -> list[Stmt]:
     """Joint CSE of every statement's expression, then :func:`_schedule`."""
     exprs = _numbers_as_floats_all([sp.sympify(s.expr) for s in stmts])
@@ -989,6 +1078,8 @@ def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool =
     # measured worse (more instructions) on the shipped models
     with distribute(True):
         repl, reduced = cse(exprs, gen)
+    if SHARE_SUMS:
+        repl, reduced = share_sums(repl, reduced)
     nodes = [Stmt(s, v) for s, v in repl] + [Stmt(st_.lhs, e, st_.pivot) for st_, e in zip(stmts, reduced)]
     return _schedule(nodes, outputs_last, nearest)
 
@@ -1447,6 +1538,18 @@ class _FastC:
             return n if n is not None else self.slow.doprint(e)
         if e.is_Number:
             return self.num(e)
+        if e.is_Add and BALANCED_SUMS:
+            self.ops += len(e.args) - 1
+            pos, neg = [], []
+            for a in e.args:
+                t = self.p(a)
+                if a.is_Add:
+                    t = f"({t})"
+                if t.startswith("-"):
+                    neg.append(t[1:])
+                else:
+                    pos.append(t)
+            return _signed_sum(pos, neg)
         if e.is_Add:
             self.ops += len(e.args) - 1
             out = ""
@@ -1535,7 +1638,20 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
     return code
 
 
-def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d"):
+PREACC = True          # preaccumulation in forward_jacobian (off: plain forward mode)
+PREACC_SLACK = 4
+
+
+def _eliminate(nb: int, nu: int) -> bool:
+    """Markowitz-style rule of :func:`forward_jacobian`: eliminate a temporary with ``nb``
+    bases and ``nu`` readers when its worst-case fill (each reader gains every base: nb * nu
+    terms per column) is at most what keeping it costs per column (nb terms to form its
+    derivative, one per reader to use it) plus ``PREACC_SLACK`` (the readers usually share
+    bases already: measured best at 4 on smallsat_mw, smallsat_cmg and hubble)."""
+    return nb * nu <= nb + nu + PREACC_SLACK
+
+
+def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d", preacc: bool | None = None):
     """Forward-mode differentiation of a planned straight-line program (:func:`plan`).
 
     ``seeds`` maps the independent symbols to column indices; ``out_row(lhs)`` maps an output
@@ -1553,9 +1669,27 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     6x6 Schur part of the factorization is differentiated (by the configuration states).
     Pivot statements keep their checks (return 2).
 
+    Preaccumulation (vertex elimination of the computational graph, with ``preacc``, default
+    :data:`PREACC`): a temporary whose derivative is a combination of a few "base" values (the
+    seeds and the temporaries that carry columns) and that few statements read
+    (:func:`_eliminate`) gets no derivative columns; its readers take its local partials times
+    their own, once per call (``dt/db = sum_i dt/ds_i * ds_i/db``), instead of once per
+    column.  In a Jacobian of 24 dense columns the small linear forms of the solve's values
+    (a modal momentum rate's factors, the sines and cosines of a gimbal angle, the
+    substitutions' partial sums) then cost their few products once instead of per column;
+    the same chain rule, re-associated (rounding differs).  ``preacc=False``: plain forward
+    mode, every temporary with columns.
+
     Returns (statements: the original values the derivatives need plus the derivative
     statements, in order; rows: row -> {column: symbol or number})."""
+    if preacc is None:
+        preacc = PREACC
     deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
+    lin: dict = {}                       # eliminated temporary -> {base: coefficient atom}
+    uses: dict = {}                      # temporary -> number of statements reading it
+    for nd in order:
+        for s in nd.expr.free_symbols:
+            uses[s] = uses.get(s, 0) + 1
     out: list[Stmt] = []
     rows: dict = {}
     counter = iter(range(10 ** 9))
@@ -1582,15 +1716,35 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
         e = nd.expr
         if not isinstance(nd.lhs, str):
             out.append(Stmt(nd.lhs, e, nd.pivot))
-        fs = sorted((s for s in _free(e, fsyms) if s in deriv), key=sp.default_sort_key)
-        acc: dict = {}
+        fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=sp.default_sort_key)
+        parts = []                       # (base, local partial atom)
         for s in fs:
             g = _partial(e, s, fsyms)
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
                 g = temp(g)
-            for c, ds in deriv[s].items():
+            if s in lin:
+                parts += [(b, _mul_atoms(g, cb)) for b, cb in lin[s].items()]
+            else:
+                parts.append((s, g))
+        bases: dict = {}
+        for b, g in parts:
+            bases.setdefault(b, []).append(g)
+        co: dict = {}                    # base -> d value / d base (one atom per base)
+        for b in bases:
+            v = bases[b][0] if len(bases[b]) == 1 else _fadd(*bases[b])
+            if v == 0:
+                continue
+            if not (v.is_Symbol or v.is_Number):
+                v = temp(v)
+            co[b] = v
+        if co and not isinstance(nd.lhs, str) and preacc and _eliminate(len(co), uses.get(nd.lhs, 0)):
+            lin[nd.lhs] = co
+            continue
+        acc: dict = {}
+        for b, g in co.items():
+            for c, ds in deriv[b].items():
                 acc.setdefault(c, []).append(_mul_atoms(g, ds))
         dd: dict = {}
         for c in sorted(acc):
