@@ -81,6 +81,17 @@ enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
 
 typedef int (*fx_progress_fn)(double t, long steps);
 
+/* one term u_i vbar_k of the power in the constant-input path (cst_rhs) */
+typedef struct {
+    int u;                          /* the input i */
+    int kind;                       /* PW_XDOT, PW_OMEGA, PW_SWR */
+    int idx;                        /* PW_XDOT: the xdot index; PW_OMEGA: the omega component;
+                                       PW_SWR: the x index of delta (-1: a locked gimbal) */
+    int hs;                         /* PW_SWR: the x index of h_swa */
+    double I_sw;                    /* PW_SWR: the rotor's spin inertia */
+    const double *as0, *at0;        /* PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
+} fx_pw;
+
 typedef struct {
     fx_cluster cl;
     fx_mw_params mw;
@@ -106,6 +117,15 @@ typedef struct {
     int xd_valid;
     double as_lock[FX_NMAX][3];     /* a_s of the locked (MW) gimbals, set up once */
     int swr_slot[FX_NMAX];          /* velocity slot of omega_swr of the s-th free-spin device */
+    /* constant inputs and no law (fx_drv_run: FAM_NONE, a one-row input table, the fast path's
+     * facts verified): u = ucst throughout, the integrator holds it (fx_system.u_const), each
+     * stage is rhs(x, u) and the power sum_i u_i vbar_k over the inputs that are not 0, with
+     * only those velocities read off xdot (see cst_rhs) */
+    int cst;
+    double ucst[NU > 0 ? NU : 1];
+    int npw;                        /* power terms u_i vbar_k, in input order */
+    fx_pw pw[NU > 0 ? NU : 1];
+    int pw_w;                       /* 1: some term needs omega */
     fx_loop loop;
     fx_loop_cache lcache;           /* the law's run constants (zeroed with the context) */
     double vbar[NV];
@@ -328,6 +348,129 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
     }
     xdot[NX] = P;
     return 0;
+}
+
+#define PW_XDOT 0
+#define PW_OMEGA 1
+#define PW_SWR 2
+
+/* x' = rhs(x, u), W' = power(x, u) with u = ucst (the constant-input path, cst_setup): one
+ * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0, the
+ * velocities read off this xdot exactly as vbar_from_xdot reads them off rhs(x, 0) (the
+ * kinematic rows do not depend on u, verified by fast_path_ok): delta_dot = d delta/dt,
+ * omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw - a_s(delta) . omega
+ * (seed eq. 10), computed only when an input does work on them.  The same terms in the same
+ * order as aug_rhs's fast path (seed eqs. 105-108: dE/dt = power). */
+static int cst_rhs(const double *x, const double *u, const double *p, double *xdot, double *work)
+{
+    drv_work *dw = (drv_work *)work;
+    const drv_ctx *c = dw->c;
+    const int npw = c->npw;
+    double P = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
+    int rc, k;
+    (void)p;
+    rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, dw->mwork);
+    if (rc)
+        return rc;
+    if (c->pw_w) {
+        const int xq = c->loop.x_q;
+        const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
+        const double d0 = xdot[xq], d1 = xdot[xq + 1], d2 = xdot[xq + 2], d3 = xdot[xq + 3];
+        const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
+        w0 = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
+        w1 = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
+        w2 = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
+    }
+    for (k = 0; k < npw; ++k) {
+        const fx_pw *t = &c->pw[k];
+        double v;
+        if (t->kind == PW_XDOT) {
+            v = xdot[t->idx];
+        } else if (t->kind == PW_OMEGA) {
+            v = t->idx == 0 ? w0 : (t->idx == 1 ? w1 : w2);
+        } else {
+            double as_w;
+            if (t->idx >= 0) {
+                const double d = x[t->idx], cs = cos(d), sn = sin(d);
+                as_w = (cs * t->as0[0] - sn * t->at0[0]) * w0;
+                as_w += (cs * t->as0[1] - sn * t->at0[1]) * w1;
+                as_w += (cs * t->as0[2] - sn * t->at0[2]) * w2;
+            } else {
+                as_w = t->as0[0] * w0;
+                as_w += t->as0[1] * w1;
+                as_w += t->as0[2] * w2;
+            }
+            v = x[t->hs] / t->I_sw - as_w;
+        }
+        P += u[t->u] * v;
+    }
+    xdot[NX] = P;
+    return 0;
+}
+
+/* The constant-input path (cst_rhs) for a run with no law and a one-row input table, if the
+ * fast path's facts hold (c->fast, checked by fast_path_ok) and every input that is not 0 does
+ * work on a velocity that can be read off xdot; else c->cst stays 0 (the law-callback path). */
+static void cst_setup(drv_ctx *c)
+{
+    int i, k, j, s, g;
+    c->cst = 0;
+    c->npw = c->pw_w = 0;
+    if (!c->fast || c->family != FAM_NONE || c->sched.m != 1 || !c->power_conj)
+        return;
+    for (i = 0; i < NU; ++i) {
+        double ui = c->sched.u[i];
+        int kk, src, n = c->npw;
+        c->ucst[i] = ui;
+        if (ui == 0.0)
+            continue;
+        if (!isfinite(ui) || c->pmap[i] < 0)
+            return;
+        kk = c->pmap[i];
+        src = c->vsrc[kk];
+        c->pw[n].u = i;
+        if (src >= 0) {
+            c->pw[n].kind = PW_XDOT;
+            c->pw[n].idx = src;
+        } else if (src == VSRC_OMEGA) {
+            int m = 0;
+            for (k = 0; k < kk; ++k)      /* the omega slots in order, as vbar_from_xdot */
+                m += c->vsrc[k] == VSRC_OMEGA;
+            c->pw[n].kind = PW_OMEGA;
+            c->pw[n].idx = m < 3 ? m : 2;
+            c->pw_w = 1;
+        } else if (src == VSRC_OMEGA_SWR) {
+            int found = 0;
+            for (j = 0, s = 0, g = 0; j < c->cl.n && !found; ++j) {
+                int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
+                int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
+                if (spin) {
+                    if (c->swr_slot[s] == kk) {
+                        if (gim && c->loop.x_delta < 0)
+                            return;
+                        c->pw[n].kind = PW_SWR;
+                        c->pw[n].idx = gim ? c->loop.x_delta + g : -1;
+                        c->pw[n].hs = c->loop.x_hswa + s;
+                        c->pw[n].I_sw = c->cl.I_sw[j];
+                        c->pw[n].as0 = gim ? c->cl.a_s0[j] : c->as_lock[j];
+                        c->pw[n].at0 = c->cl.a_t0[j];
+                        found = 1;
+                    }
+                    ++s;
+                }
+                g += gim;
+            }
+            if (!found || c->loop.x_hswa < 0)
+                return;
+            c->pw_w = 1;
+        } else {
+            return;                       /* v (f_e's conjugate) is not read off xdot */
+        }
+        c->npw = n + 1;
+    }
+    if (c->pw_w && c->loop.x_q < 0)
+        return;
+    c->cst = 1;
 }
 
 static int setup(drv_ctx *c, const double *p, const double *I_body, const double *clf, const int *ip,
@@ -833,6 +976,7 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         c->loop.velocities = fake_velocities;
         c->loop.vwork = (double *)(void *)c;
     }
+    cst_setup(c);
     stats[10] = c->fast ? 1.0 : 0.0;
     {
         /* mwork: the model's own work buffer for rhs/power, with the back pointer */
@@ -849,6 +993,11 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         sys.law = (c->family == FAM_NONE && c->sched.m == 0) ? 0 : drv_law_cb;
         sys.law_ctx = c;
         sys.u_const = 0;
+        if (c->cst) {                 /* constant inputs, no law: u held by the integrator */
+            sys.rhs = cst_rhs;
+            sys.law = 0;
+            sys.u_const = c->ucst;
+        }
         sys.t_step = &c->t_step;
         c->t_step = t0;
 

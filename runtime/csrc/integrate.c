@@ -102,7 +102,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
     fx_int_stats *st = stats ? stats : &local;
     double *k1, *k2, *k3, *k4, *xt, *u;
     long n, row = 0;
-    int nx, nu, i, rc;
+    int nx, nu, i, rc, law;
     stats_init(st);
     st->t = t0;
     if (!sys_ok(sys) || !x || nsteps < 0 || !isfinite(t0) || !isfinite(dt)
@@ -120,6 +120,8 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
     u = xt + nx;             /* nu doubles */
     if (!finite_n(x, nx))
         return FX_INT_ENONFINITE;
+    /* with no law u is the constant input, set at each step's start and the same at every stage */
+    law = sys->law != 0;
     for (n = 0; n <= nsteps; ++n) {
         double t = t0 + (double)n * dt;
         int store = (every > 0) && (n % every == 0);
@@ -150,7 +152,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         for (i = 0; i < nx; ++i)
             xt[i] = x[i] + 0.5 * dt * k1[i];
         /* stage 2 */
-        if (hold == FX_HOLD_STAGE)
+        if (hold == FX_HOLD_STAGE && law)
             rc = eval_cl(sys, t + 0.5 * dt, xt, u, k2, st);
         else
             rc = eval_f(sys, xt, u, k2, st);
@@ -159,7 +161,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         for (i = 0; i < nx; ++i)
             xt[i] = x[i] + 0.5 * dt * k2[i];
         /* stage 3 */
-        if (hold == FX_HOLD_STAGE)
+        if (hold == FX_HOLD_STAGE && law)
             rc = eval_cl(sys, t + 0.5 * dt, xt, u, k3, st);
         else
             rc = eval_f(sys, xt, u, k3, st);
@@ -168,7 +170,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         for (i = 0; i < nx; ++i)
             xt[i] = x[i] + dt * k3[i];
         /* stage 4 */
-        if (hold == FX_HOLD_STAGE)
+        if (hold == FX_HOLD_STAGE && law)
             rc = eval_cl(sys, t + dt, xt, u, k4, st);
         else
             rc = eval_f(sys, xt, u, k4, st);
