@@ -81,15 +81,15 @@ enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
 
 typedef int (*fx_progress_fn)(double t, long steps);
 
-/* one term u_i vbar_k of the power in the constant-input path (cst_rhs) */
+/* one term u_i vbar_k of the power in the constant-input path (aug_rhs_const) */
 typedef struct {
     int u;                          /* the input i */
-    int kind;                       /* PW_XDOT, PW_OMEGA, PW_SWR */
-    int idx;                        /* PW_XDOT: the xdot index; PW_OMEGA: the omega component;
-                                       PW_SWR: the x index of delta (-1: a locked gimbal) */
-    int hs;                         /* PW_SWR: the x index of h_swa */
-    double I_sw;                    /* PW_SWR: the rotor's spin inertia */
-    const double *as0, *at0;        /* PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
+    int kind;                       /* FX_PW_XDOT, FX_PW_OMEGA, FX_PW_SWR */
+    int idx;                        /* FX_PW_XDOT: the xdot index; FX_PW_OMEGA: the omega component;
+                                       FX_PW_SWR: the x index of delta (-1: a locked gimbal) */
+    int hs;                         /* FX_PW_SWR: the x index of h_swa */
+    double I_sw;                    /* FX_PW_SWR: the rotor's spin inertia */
+    const double *as0, *at0;        /* FX_PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
 } fx_pw;
 
 typedef struct {
@@ -120,7 +120,7 @@ typedef struct {
     /* constant inputs and no law (fx_drv_run: FAM_NONE, a one-row input table, the fast path's
      * facts verified): u = ucst throughout, the integrator holds it (fx_system.u_const), each
      * stage is rhs(x, u) and the power sum_i u_i vbar_k over the inputs that are not 0, with
-     * only those velocities read off xdot (see cst_rhs) */
+     * only those velocities read off xdot (see aug_rhs_const) */
     int cst;
     double ucst[NU > 0 ? NU : 1];
     int npw;                        /* power terms u_i vbar_k, in input order */
@@ -350,9 +350,9 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
     return 0;
 }
 
-#define PW_XDOT 0
-#define PW_OMEGA 1
-#define PW_SWR 2
+#define FX_PW_XDOT 0
+#define FX_PW_OMEGA 1
+#define FX_PW_SWR 2
 
 /* x' = rhs(x, u), W' = power(x, u) with u = ucst (the constant-input path, cst_setup): one
  * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0, the
@@ -361,7 +361,7 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
  * omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw - a_s(delta) . omega
  * (seed eq. 10), computed only when an input does work on them.  The same terms in the same
  * order as aug_rhs's fast path (seed eqs. 105-108: dE/dt = power). */
-static int cst_rhs(const double *x, const double *u, const double *p, double *xdot, double *work)
+static int aug_rhs_const(const double *x, const double *u, const double *p, double *xdot, double *work)
 {
     drv_work *dw = (drv_work *)work;
     const drv_ctx *c = dw->c;
@@ -384,9 +384,9 @@ static int cst_rhs(const double *x, const double *u, const double *p, double *xd
     for (k = 0; k < npw; ++k) {
         const fx_pw *t = &c->pw[k];
         double v;
-        if (t->kind == PW_XDOT) {
+        if (t->kind == FX_PW_XDOT) {
             v = xdot[t->idx];
-        } else if (t->kind == PW_OMEGA) {
+        } else if (t->kind == FX_PW_OMEGA) {
             v = t->idx == 0 ? w0 : (t->idx == 1 ? w1 : w2);
         } else {
             double as_w;
@@ -408,7 +408,7 @@ static int cst_rhs(const double *x, const double *u, const double *p, double *xd
     return 0;
 }
 
-/* The constant-input path (cst_rhs) for a run with no law and a one-row input table, if the
+/* The constant-input path (aug_rhs_const) for a run with no law and a one-row input table, if the
  * fast path's facts hold (c->fast, checked by fast_path_ok) and every input that is not 0 does
  * work on a velocity that can be read off xdot; else c->cst stays 0 (the law-callback path). */
 static void cst_setup(drv_ctx *c)
@@ -430,13 +430,13 @@ static void cst_setup(drv_ctx *c)
         src = c->vsrc[kk];
         c->pw[n].u = i;
         if (src >= 0) {
-            c->pw[n].kind = PW_XDOT;
+            c->pw[n].kind = FX_PW_XDOT;
             c->pw[n].idx = src;
         } else if (src == VSRC_OMEGA) {
             int m = 0;
             for (k = 0; k < kk; ++k)      /* the omega slots in order, as vbar_from_xdot */
                 m += c->vsrc[k] == VSRC_OMEGA;
-            c->pw[n].kind = PW_OMEGA;
+            c->pw[n].kind = FX_PW_OMEGA;
             c->pw[n].idx = m < 3 ? m : 2;
             c->pw_w = 1;
         } else if (src == VSRC_OMEGA_SWR) {
@@ -448,7 +448,7 @@ static void cst_setup(drv_ctx *c)
                     if (c->swr_slot[s] == kk) {
                         if (gim && c->loop.x_delta < 0)
                             return;
-                        c->pw[n].kind = PW_SWR;
+                        c->pw[n].kind = FX_PW_SWR;
                         c->pw[n].idx = gim ? c->loop.x_delta + g : -1;
                         c->pw[n].hs = c->loop.x_hswa + s;
                         c->pw[n].I_sw = c->cl.I_sw[j];
@@ -994,7 +994,7 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         sys.law_ctx = c;
         sys.u_const = 0;
         if (c->cst) {                 /* constant inputs, no law: u held by the integrator */
-            sys.rhs = cst_rhs;
+            sys.rhs = aug_rhs_const;
             sys.law = 0;
             sys.u_const = c->ucst;
         }
