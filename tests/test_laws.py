@@ -251,7 +251,8 @@ class CLoop(C.Structure):
 
 class CSystem(C.Structure):
     _fields_ = [("nx", C.c_int), ("nu", C.c_int), ("rhs", C.c_void_p), ("p", PD), ("rhs_work", PD),
-                ("law", C.c_void_p), ("law_ctx", C.c_void_p), ("u_const", PD), ("t_step", PD)]
+                ("law", C.c_void_p), ("law_ctx", C.c_void_p), ("u_const", PD), ("t_step", PD),
+                ("law_deriv", C.c_void_p)]
 
 
 class COpts(C.Structure):

@@ -113,6 +113,15 @@ typedef struct {
     int fast_in[NU > 0 ? NU : 1];   /* 1: input i adds to a state (bmap) and its power is u . vbar (pmap, vsrc) */
     double u0[NU > 0 ? NU : 1];     /* zeros: the input of rhs(x, 0) */
     int vsrc[NV];
+    /* vsrc sorted out once (setup, vbar_lists): the slots read off an xdot entry (vr_k <- vr_src),
+     * off omega (vw_k <- component vw_m), set to 0 (vz_k), and the free-spin rotors' omega_swr
+     * (slot vs_k, device vs_j, x index of delta vs_xd (-1: locked) and of h_swa vs_hs) */
+    int vr_n, vw_n, vz_n, vs_n;
+    int vr_k[NV], vr_src[NV], vw_k[NV], vw_m[NV], vz_k[NV];
+    int vs_k[FX_NMAX], vs_j[FX_NMAX], vs_xd[FX_NMAX], vs_hs[FX_NMAX];
+    /* the x entries the laws read (fill_state, fx_loop_law_cached: q, delta, h_swa), for law_x_fast */
+    int lx_n;
+    int lx_idx[2 * FX_NMAX];
     double xd0[NX];                 /* rhs(vx, 0) */
     int xd_valid;
     double as_lock[FX_NMAX][3];     /* a_s of the locked (MW) gimbals, set up once */
@@ -231,45 +240,79 @@ void fx_drv_layout(int *v)
     v[5] = NXA;
 }
 
-/* vbar from xdot0 = rhs(x, 0) (see vsrc); entries that cannot be recovered are set to 0 */
+/* vbar from xdot0 = rhs(x, 0) (see vsrc, sorted out by vbar_lists); entries that cannot be
+ * recovered are set to 0 */
 static void vbar_from_xdot(const drv_ctx *c, const double *x, const double *xd, double *vb)
 {
     const int xq = c->loop.x_q;
-    const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
-    const double d0 = xd[xq], d1 = xd[xq + 1], d2 = xd[xq + 2], d3 = xd[xq + 3];
-    const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
     double w[3];
-    int k, i, j, s = 0, g = 0;
-    /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62 */
-    w[0] = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
-    w[1] = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
-    w[2] = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
-    for (k = 0, i = 0; k < NV; ++k) {
-        if (c->vsrc[k] >= 0)
-            vb[k] = xd[c->vsrc[k]];
-        else if (c->vsrc[k] == VSRC_OMEGA)
-            vb[k] = w[i < 3 ? i++ : 2];
-        else
-            vb[k] = 0.0;
+    int k;
+    if (xq >= 0) {
+        const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
+        const double d0 = xd[xq], d1 = xd[xq + 1], d2 = xd[xq + 2], d3 = xd[xq + 3];
+        const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
+        /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62 */
+        w[0] = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
+        w[1] = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
+        w[2] = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
+    } else {
+        w[0] = w[1] = w[2] = 0.0;
     }
-    /* omega_swr of the free-spin devices, in cluster order (seed eq. 10) */
+    for (k = 0; k < c->vr_n; ++k)
+        vb[c->vr_k[k]] = xd[c->vr_src[k]];
+    for (k = 0; k < c->vw_n; ++k)
+        vb[c->vw_k[k]] = w[c->vw_m[k]];
+    for (k = 0; k < c->vz_n; ++k)
+        vb[c->vz_k[k]] = 0.0;
+    /* omega_swr of the free-spin devices (seed eq. 10) */
+    for (k = 0; k < c->vs_n; ++k) {
+        const int j = c->vs_j[k];
+        double as_w = 0.0;
+        int m;
+        if (c->vs_xd[k] >= 0) {
+            double d = x[c->vs_xd[k]], cs = cos(d), sn = sin(d);
+            for (m = 0; m < 3; ++m)
+                as_w += (cs * c->cl.a_s0[j][m] - sn * c->cl.a_t0[j][m]) * w[m];
+        } else {
+            for (m = 0; m < 3; ++m)
+                as_w += c->as_lock[j][m] * w[m];
+        }
+        vb[c->vs_k[k]] = x[c->vs_hs[k]] / c->cl.I_sw[j] - as_w;
+    }
+}
+
+/* vsrc sorted into the lists vbar_from_xdot reads, and the x entries the laws read
+ * (law_x_fast), once per set-up; the same entries, values and order of operations as reading
+ * vsrc at every call */
+static void vbar_lists(drv_ctx *c)
+{
+    int k, i = 0, j, s = 0, g = 0;
+    c->vr_n = c->vw_n = c->vz_n = c->vs_n = c->lx_n = 0;
+    for (k = 0; k < NV; ++k) {
+        if (c->vsrc[k] >= 0) {
+            c->vr_k[c->vr_n] = k;
+            c->vr_src[c->vr_n++] = c->vsrc[k];
+        } else if (c->vsrc[k] == VSRC_OMEGA) {
+            c->vw_k[c->vw_n] = k;
+            c->vw_m[c->vw_n++] = i < 3 ? i++ : 2;
+        } else {
+            c->vz_k[c->vz_n++] = k;    /* -1, and omega_swr until the rotor pass below */
+        }
+    }
     for (j = 0; j < c->cl.n; ++j) {
         int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
         int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
+        if (gim && c->loop.x_delta >= 0)
+            c->lx_idx[c->lx_n++] = c->loop.x_delta + g;
+        if (spin && c->loop.x_hswa >= 0)
+            c->lx_idx[c->lx_n++] = c->loop.x_hswa + s;
         if (spin) {
-            double as_w = 0.0;
-            int m, seen = 0;
-            if (gim) {
-                double d = x[c->loop.x_delta + g], cs = cos(d), sn = sin(d);
-                for (m = 0; m < 3; ++m)
-                    as_w += (cs * c->cl.a_s0[j][m] - sn * c->cl.a_t0[j][m]) * w[m];
-            } else {
-                for (m = 0; m < 3; ++m)
-                    as_w += c->as_lock[j][m] * w[m];
+            if (c->swr_slot[s] >= 0) {
+                c->vs_k[c->vs_n] = c->swr_slot[s];
+                c->vs_j[c->vs_n] = j;
+                c->vs_xd[c->vs_n] = gim ? c->loop.x_delta + g : -1;
+                c->vs_hs[c->vs_n++] = c->loop.x_hswa + s;
             }
-            (void)seen;
-            if (c->swr_slot[s] >= 0)
-                vb[c->swr_slot[s]] = x[c->loop.x_hswa + s] / c->cl.I_sw[j] - as_w;
             ++s;
         }
         g += gim;
@@ -287,6 +330,35 @@ static int fake_velocities(const double *x, const double *p, double *vbar, doubl
         for (k = 0; k < NV; ++k)
             vbar[k] = c->vbar[k];
     }
+    return 0;
+}
+
+/* aug_rhs's general way with power_conj: rhs(x, u) and the power u . vbar over the conjugate
+ * pairs from velocities(x) (computed only if an input that is not 0 does work) */
+static int aug_rhs_conj(drv_ctx *c, const double *x, const double *u, double *xdot, double *mwork)
+{
+    double P = 0.0;
+    int i, any = 0, rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, mwork);
+    if (rc)
+        return rc;
+    for (i = 0; i < NU; ++i)
+        if (u[i] != 0.0 && c->pmap[i] >= 0)
+            any = 1;
+    if (!any) {                      /* no input does work: skip the velocities */
+        xdot[NX] = 0.0;
+        return 0;
+    }
+    if (!c->v_valid || !same_x(c->vx, x)) {
+        rc = FX_FN(velocities_prepared)(x, c->pd, c->vbar, c->vwork);
+        if (rc)
+            return rc;
+        copy_x(c->vx, x);
+        c->v_valid = 1;
+    }
+    for (i = 0; i < NU; ++i)
+        if (c->pmap[i] >= 0)
+            P += u[i] * c->vbar[c->pmap[i]];
+    xdot[NX] = P;
     return 0;
 }
 
@@ -319,33 +391,14 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
         }
         P = 0.0;                      /* an input the fast path cannot take: the full way */
     }
+    if (c->power_conj)
+        return aug_rhs_conj(c, x, u, xdot, w->mwork);
     rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, w->mwork);
     if (rc)
         return rc;
-    if (c->power_conj) {
-        int i, any = 0;
-        for (i = 0; i < NU; ++i)
-            if (u[i] != 0.0 && c->pmap[i] >= 0)
-                any = 1;
-        if (!any) {                  /* no input does work: skip the velocities */
-            xdot[NX] = 0.0;
-            return 0;
-        }
-        if (!c->v_valid || !same_x(c->vx, x)) {
-            rc = FX_FN(velocities_prepared)(x, c->pd, c->vbar, c->vwork);
-            if (rc)
-                return rc;
-            copy_x(c->vx, x);
-            c->v_valid = 1;
-        }
-        for (i = 0; i < NU; ++i)
-            if (c->pmap[i] >= 0)
-                P += u[i] * c->vbar[c->pmap[i]];
-    } else {
-        rc = FX_FN(power)(x, u, p, &P, w->mwork);
-        if (rc)
-            return rc;
-    }
+    rc = FX_FN(power)(x, u, p, &P, w->mwork);
+    if (rc)
+        return rc;
     xdot[NX] = P;
     return 0;
 }
@@ -630,6 +683,7 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
     c->loop.u_gw = ip[IP_U_GW];
     for (i = 0; i < 9; ++i)
         c->loop.I_body[i] = I_body[i];
+    vbar_lists(c);
     return FX_OK;
 }
 
@@ -798,6 +852,28 @@ static const double *law_x(drv_ctx *c, const double *x)
     return c->xl;
 }
 
+/* law_x for the fast path, where the law's velocities do not come from x (fake_velocities): only
+ * the entries the laws read (q, delta, h_swa: lx_idx) are copied, q normalised as law_x does */
+static const double *law_x_fast(drv_ctx *c, const double *x)
+{
+    int i, xq = c->loop.x_q;
+    double n2 = 0.0;
+    if (xq < 0)
+        return x;
+    for (i = 0; i < c->lx_n; ++i)
+        c->xl[c->lx_idx[i]] = x[c->lx_idx[i]];
+    for (i = 0; i < 4; ++i) {
+        c->xl[xq + i] = x[xq + i];
+        n2 += x[xq + i] * x[xq + i];
+    }
+    if (n2 > 0.0) {
+        double s = 1.0 / sqrt(n2);
+        for (i = 0; i < 4; ++i)
+            c->xl[xq + i] *= s;
+    }
+    return c->xl;
+}
+
 static int drv_law_cb(void *ctx, double t, const double *x, double *u)
 {
     drv_ctx *c = (drv_ctx *)ctx;
@@ -823,6 +899,37 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
         c->v_valid = c->xd_valid = 0;
     }
     return rc;
+}
+
+/* fx_system.law_deriv of the fast path (RK4): drv_law_cb followed by aug_rhs at the same (t, x)
+ * in one call, with the same arithmetic -- rhs(x, 0) straight into xdot, the law's velocities
+ * read off it, the law, then xdot += B u and the power u . vbar -- but without the copies of
+ * x and of rhs(x, 0) and the same-state test between the two calls. */
+static int drv_law_deriv(void *ctx, double t, const double *x, double *u, double *xdot, int *law_failed)
+{
+    drv_ctx *c = (drv_ctx *)ctx;
+    double P = 0.0;
+    int rc, i;
+    *law_failed = 1;
+    c->xd_valid = c->v_valid = 0;     /* xd0 / vx are not filled here */
+    rc = FX_FN(rhs_prepared)(x, c->u0, c->pd, xdot, c->vwork);
+    if (rc)
+        return FX_EMODEL;
+    vbar_from_xdot(c, x, xdot, c->vbar);
+    rc = law_eval(c, t, c->family == FAM_NONE ? x : law_x_fast(c, x), u);
+    if (rc)
+        return rc;
+    *law_failed = 0;
+    for (i = 0; i < NU; ++i) {
+        if (u[i] == 0.0)
+            continue;
+        if (!c->fast_in[i] || !isfinite(u[i]))      /* an input the fast path cannot take */
+            return aug_rhs_conj(c, x, u, xdot, c->vwork);
+        xdot[c->bmap[i]] += u[i];
+        P += u[i] * c->vbar[c->pmap[i]];
+    }
+    xdot[NX] = P;
+    return 0;
 }
 
 /* Check the two structural facts of the fast path at a few states near x0: rhs(x, u) =
@@ -993,9 +1100,11 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         sys.law = (c->family == FAM_NONE && c->sched.m == 0) ? 0 : drv_law_cb;
         sys.law_ctx = c;
         sys.u_const = 0;
+        sys.law_deriv = (c->fast && sys.law) ? drv_law_deriv : 0;
         if (c->cst) {                 /* constant inputs, no law: u held by the integrator */
             sys.rhs = aug_rhs_const;
             sys.law = 0;
+            sys.law_deriv = 0;
             sys.u_const = c->ucst;
         }
         sys.t_step = &c->t_step;

@@ -70,6 +70,25 @@ static int eval_f(const fx_system *s, const double *x, const double *u, double *
     return 0;
 }
 
+/* u = law(t, x), f = rhs(x, u) through the fused callback (fx_system.law_deriv, s->law set) */
+static int eval_lr(const fx_system *s, double t, const double *x, double *u, double *f, fx_int_stats *st)
+{
+    int rc, law_failed = 0;
+    st->nlaw++;
+    st->nrhs++;
+    rc = s->law_deriv(s->law_ctx, t, x, u, f, &law_failed);
+    if (rc) {
+        if (law_failed) {
+            st->nrhs--;                 /* as eval_cl: the rhs was not reached */
+            st->rc_law = rc;
+            return FX_INT_ELAW;
+        }
+        st->rc_rhs = rc;
+        return FX_INT_ERHS;
+    }
+    return 0;
+}
+
 /* closed-loop derivative: u = law(t, x), f = rhs(x, u) */
 static int eval_cl(const fx_system *s, double t, const double *x, double *u, double *f, fx_int_stats *st)
 {
@@ -102,7 +121,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
     fx_int_stats *st = stats ? stats : &local;
     double *k1, *k2, *k3, *k4, *xt, *u;
     long n, row = 0;
-    int nx, nu, i, rc, law;
+    int nx, nu, i, rc, rc1, law, fused;
     stats_init(st);
     st->t = t0;
     if (!sys_ok(sys) || !x || nsteps < 0 || !isfinite(t0) || !isfinite(dt)
@@ -122,14 +141,21 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         return FX_INT_ENONFINITE;
     /* with no law u is the constant input, set at each step's start and the same at every stage */
     law = sys->law != 0;
+    fused = law && sys->law_deriv != 0;
     for (n = 0; n <= nsteps; ++n) {
         double t = t0 + (double)n * dt;
         int store = (every > 0) && (n % every == 0);
         if (n == nsteps && !store)
             break;
-        /* the input at (t, x): needed for the stage-1 derivative and for output */
+        /* the input at (t, x): needed for the stage-1 derivative and for output (with
+         * law_deriv: both in one call) */
         mark_step(sys, t);
-        if (n < nsteps || (store && uout)) {
+        rc1 = 0;
+        if (n < nsteps && fused) {
+            rc1 = eval_lr(sys, t, x, u, k1, st);
+            if (rc1 == FX_INT_ELAW)
+                return rc1;             /* (an rhs failure returns below, the row stored as without law_deriv) */
+        } else if (n < nsteps || (store && uout)) {
             rc = eval_u(sys, t, x, u, st);
             if (rc)
                 return rc;
@@ -146,13 +172,15 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         if (n == nsteps)
             break;
         /* stage 1 */
-        rc = eval_f(sys, x, u, k1, st);
+        rc = fused ? rc1 : eval_f(sys, x, u, k1, st);
         if (rc)
             return rc;
         for (i = 0; i < nx; ++i)
             xt[i] = x[i] + 0.5 * dt * k1[i];
         /* stage 2 */
-        if (hold == FX_HOLD_STAGE && law)
+        if (hold == FX_HOLD_STAGE && fused)
+            rc = eval_lr(sys, t + 0.5 * dt, xt, u, k2, st);
+        else if (hold == FX_HOLD_STAGE && law)
             rc = eval_cl(sys, t + 0.5 * dt, xt, u, k2, st);
         else
             rc = eval_f(sys, xt, u, k2, st);
@@ -161,7 +189,9 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         for (i = 0; i < nx; ++i)
             xt[i] = x[i] + 0.5 * dt * k2[i];
         /* stage 3 */
-        if (hold == FX_HOLD_STAGE && law)
+        if (hold == FX_HOLD_STAGE && fused)
+            rc = eval_lr(sys, t + 0.5 * dt, xt, u, k3, st);
+        else if (hold == FX_HOLD_STAGE && law)
             rc = eval_cl(sys, t + 0.5 * dt, xt, u, k3, st);
         else
             rc = eval_f(sys, xt, u, k3, st);
@@ -170,7 +200,9 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         for (i = 0; i < nx; ++i)
             xt[i] = x[i] + dt * k3[i];
         /* stage 4 */
-        if (hold == FX_HOLD_STAGE && law)
+        if (hold == FX_HOLD_STAGE && fused)
+            rc = eval_lr(sys, t + dt, xt, u, k4, st);
+        else if (hold == FX_HOLD_STAGE && law)
             rc = eval_cl(sys, t + dt, xt, u, k4, st);
         else
             rc = eval_f(sys, xt, u, k4, st);

@@ -35,6 +35,9 @@ extern "C" {
 
 typedef int (*fx_rhs_fn)(const double *x, const double *u, const double *p, double *xdot, double *work);
 typedef int (*fx_law_fn)(void *ctx, double t, const double *x, double *u);
+/* u = law(t, x) and xdot = rhs(x, u) in one call (fx_system.law_deriv); returns 0, or the code of
+ * the failing part with *law_failed = 1 (the law) or 0 (the rhs) */
+typedef int (*fx_law_deriv_fn)(void *ctx, double t, const double *x, double *u, double *xdot, int *law_failed);
 
 #define FX_INT_OK 0
 #define FX_INT_EARG (-1)            /* bad sizes, tolerances, output times not increasing ... */
@@ -62,6 +65,11 @@ typedef struct {
                                        law call), so that a law can tell a call at the step's
                                        start (t == *t_step) from one inside it (t > *t_step):
                                        e.g. the one-sided limits of a held input table */
+    fx_law_deriv_fn law_deriv;          /* NULL, or law then rhs at the same (t, x) in one call, with
+                                       the same results as law followed by rhs (ctx: law_ctx):
+                                       used by RK4 wherever it evaluates both (a driver can then
+                                       share work between them, e.g. runtime/csrc/driver.c's fast
+                                       path); counted as one law and one rhs call */
 } fx_system;
 
 typedef struct {
