@@ -81,6 +81,15 @@ enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
 
 typedef int (*fx_progress_fn)(double t, long steps);
 
+/* velocities read off rhs(x, 0) (vbar_from_xdot): the slots read off an xdot entry (vr_k <-
+ * vr_src), off omega (vw_k <- component vw_m), set to 0 (vz_k), and the free-spin rotors'
+ * omega_swr (slot vs_k, device vs_j, x index of delta vs_xd (-1: locked) and of h_swa vs_hs) */
+typedef struct {
+    int vr_n, vw_n, vz_n, vs_n;
+    int vr_k[NV], vr_src[NV], vw_k[NV], vw_m[NV], vz_k[NV];
+    int vs_k[FX_NMAX], vs_j[FX_NMAX], vs_xd[FX_NMAX], vs_hs[FX_NMAX];
+} drv_vlist;
+
 /* one term u_i vbar_k of the power in the constant-input path (aug_rhs_const) */
 typedef struct {
     int u;                          /* the input i */
@@ -113,12 +122,14 @@ typedef struct {
     int fast_in[NU > 0 ? NU : 1];   /* 1: input i adds to a state (bmap) and its power is u . vbar (pmap, vsrc) */
     double u0[NU > 0 ? NU : 1];     /* zeros: the input of rhs(x, 0) */
     int vsrc[NV];
-    /* vsrc sorted out once (setup, vbar_lists): the slots read off an xdot entry (vr_k <- vr_src),
-     * off omega (vw_k <- component vw_m), set to 0 (vz_k), and the free-spin rotors' omega_swr
-     * (slot vs_k, device vs_j, x index of delta vs_xd (-1: locked) and of h_swa vs_hs) */
-    int vr_n, vw_n, vz_n, vs_n;
-    int vr_k[NV], vr_src[NV], vw_k[NV], vw_m[NV], vz_k[NV];
-    int vs_k[FX_NMAX], vs_j[FX_NMAX], vs_xd[FX_NMAX], vs_hs[FX_NMAX];
+    /* vsrc sorted out once (setup, vbar_lists): every recoverable velocity (vl_all), and only
+     * those the fused fast path reads (vl_lean: the law's omega and delta_dot, the power's
+     * velocities of the inputs the law or the table can set, lu_idx) */
+    drv_vlist vl_all, vl_lean;
+    /* the inputs that can be non-zero after law_eval (ascending): those the law writes (u_gg,
+     * u_gw of the devices; the law zeroes the rest) or, with an input table, all */
+    int lu_n;
+    int lu_idx[NU > 0 ? NU : 1];
     /* the x entries the laws read (fill_state, fx_loop_law_cached: q, delta, h_swa), for law_x_fast */
     int lx_n;
     int lx_idx[2 * FX_NMAX];
@@ -242,7 +253,7 @@ void fx_drv_layout(int *v)
 
 /* vbar from xdot0 = rhs(x, 0) (see vsrc, sorted out by vbar_lists); entries that cannot be
  * recovered are set to 0 */
-static void vbar_from_xdot(const drv_ctx *c, const double *x, const double *xd, double *vb)
+static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x, const double *xd, double *vb)
 {
     const int xq = c->loop.x_q;
     double w[3];
@@ -258,47 +269,74 @@ static void vbar_from_xdot(const drv_ctx *c, const double *x, const double *xd, 
     } else {
         w[0] = w[1] = w[2] = 0.0;
     }
-    for (k = 0; k < c->vr_n; ++k)
-        vb[c->vr_k[k]] = xd[c->vr_src[k]];
-    for (k = 0; k < c->vw_n; ++k)
-        vb[c->vw_k[k]] = w[c->vw_m[k]];
-    for (k = 0; k < c->vz_n; ++k)
-        vb[c->vz_k[k]] = 0.0;
+    for (k = 0; k < L->vr_n; ++k)
+        vb[L->vr_k[k]] = xd[L->vr_src[k]];
+    for (k = 0; k < L->vw_n; ++k)
+        vb[L->vw_k[k]] = w[L->vw_m[k]];
+    for (k = 0; k < L->vz_n; ++k)
+        vb[L->vz_k[k]] = 0.0;
     /* omega_swr of the free-spin devices (seed eq. 10) */
-    for (k = 0; k < c->vs_n; ++k) {
-        const int j = c->vs_j[k];
+    for (k = 0; k < L->vs_n; ++k) {
+        const int j = L->vs_j[k];
         double as_w = 0.0;
         int m;
-        if (c->vs_xd[k] >= 0) {
-            double d = x[c->vs_xd[k]], cs = cos(d), sn = sin(d);
+        if (L->vs_xd[k] >= 0) {
+            double d = x[L->vs_xd[k]], cs = cos(d), sn = sin(d);
             for (m = 0; m < 3; ++m)
                 as_w += (cs * c->cl.a_s0[j][m] - sn * c->cl.a_t0[j][m]) * w[m];
         } else {
             for (m = 0; m < 3; ++m)
                 as_w += c->as_lock[j][m] * w[m];
         }
-        vb[c->vs_k[k]] = x[c->vs_hs[k]] / c->cl.I_sw[j] - as_w;
+        vb[L->vs_k[k]] = x[L->vs_hs[k]] / c->cl.I_sw[j] - as_w;
     }
 }
 
-/* vsrc sorted into the lists vbar_from_xdot reads, and the x entries the laws read
- * (law_x_fast), once per set-up; the same entries, values and order of operations as reading
- * vsrc at every call */
-static void vbar_lists(drv_ctx *c)
+/* vsrc sorted into the lists vbar_from_xdot reads (all, and the lean ones: need[k] != 0), the
+ * x entries the laws read (law_x_fast) and the inputs the law can set (lu_idx), once per
+ * set-up; the same entries, values and order of operations as reading vsrc at every call */
+static void vbar_list(const drv_ctx *c, const int *need, drv_vlist *L)
 {
     int k, i = 0, j, s = 0, g = 0;
-    c->vr_n = c->vw_n = c->vz_n = c->vs_n = c->lx_n = 0;
+    L->vr_n = L->vw_n = L->vz_n = L->vs_n = 0;
     for (k = 0; k < NV; ++k) {
+        int m = 0;
+        if (c->vsrc[k] == VSRC_OMEGA)
+            m = i < 3 ? i++ : 2;
+        if (need && !need[k])
+            continue;
         if (c->vsrc[k] >= 0) {
-            c->vr_k[c->vr_n] = k;
-            c->vr_src[c->vr_n++] = c->vsrc[k];
+            L->vr_k[L->vr_n] = k;
+            L->vr_src[L->vr_n++] = c->vsrc[k];
         } else if (c->vsrc[k] == VSRC_OMEGA) {
-            c->vw_k[c->vw_n] = k;
-            c->vw_m[c->vw_n++] = i < 3 ? i++ : 2;
+            L->vw_k[L->vw_n] = k;
+            L->vw_m[L->vw_n++] = m;
         } else {
-            c->vz_k[c->vz_n++] = k;    /* -1, and omega_swr until the rotor pass below */
+            L->vz_k[L->vz_n++] = k;    /* -1, and omega_swr until the rotor pass below */
         }
     }
+    for (j = 0; j < c->cl.n; ++j) {
+        int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
+        int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
+        if (spin) {
+            if (c->swr_slot[s] >= 0 && (!need || need[c->swr_slot[s]])) {
+                L->vs_k[L->vs_n] = c->swr_slot[s];
+                L->vs_j[L->vs_n] = j;
+                L->vs_xd[L->vs_n] = gim ? c->loop.x_delta + g : -1;
+                L->vs_hs[L->vs_n++] = c->loop.x_hswa + s;
+            }
+            ++s;
+        }
+        g += gim;
+    }
+}
+
+static void vbar_lists(drv_ctx *c)
+{
+    int need[NV], k, i, j, s = 0, g = 0, law_u[NU > 0 ? NU : 1];
+    c->lx_n = 0;
+    for (i = 0; i < NU; ++i)
+        law_u[i] = c->sched.m > 0;
     for (j = 0; j < c->cl.n; ++j) {
         int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
         int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
@@ -306,17 +344,30 @@ static void vbar_lists(drv_ctx *c)
             c->lx_idx[c->lx_n++] = c->loop.x_delta + g;
         if (spin && c->loop.x_hswa >= 0)
             c->lx_idx[c->lx_n++] = c->loop.x_hswa + s;
-        if (spin) {
-            if (c->swr_slot[s] >= 0) {
-                c->vs_k[c->vs_n] = c->swr_slot[s];
-                c->vs_j[c->vs_n] = j;
-                c->vs_xd[c->vs_n] = gim ? c->loop.x_delta + g : -1;
-                c->vs_hs[c->vs_n++] = c->loop.x_hswa + s;
-            }
-            ++s;
-        }
+        if (gim && c->loop.u_gg >= 0 && c->loop.u_gg + g < NU)
+            law_u[c->loop.u_gg + g] = 1;
+        if (spin && c->loop.u_gw >= 0 && c->loop.u_gw + s < NU)
+            law_u[c->loop.u_gw + s] = 1;
         g += gim;
+        s += spin;
     }
+    c->lu_n = 0;
+    for (i = 0; i < NU; ++i)
+        if (law_u[i])
+            c->lu_idx[c->lu_n++] = i;
+    for (k = 0; k < NV; ++k)
+        need[k] = 0;
+    if (c->loop.v_omega >= 0)
+        for (k = c->loop.v_omega; k < c->loop.v_omega + 3 && k < NV; ++k)
+            need[k] = 1;
+    if (c->loop.v_ddot >= 0)
+        for (k = c->loop.v_ddot; k < c->loop.v_ddot + g && k < NV; ++k)
+            need[k] = 1;
+    for (i = 0; i < c->lu_n; ++i)
+        if (c->pmap[c->lu_idx[i]] >= 0)
+            need[c->pmap[c->lu_idx[i]]] = 1;
+    vbar_list(c, 0, &c->vl_all);
+    vbar_list(c, need, &c->vl_lean);
 }
 
 /* the velocities() handed to the law in the fast path: the vbar reconstructed for this x */
@@ -883,7 +934,7 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
         rc = FX_FN(rhs_prepared)(x, c->u0, c->pd, c->xd0, c->vwork);
         if (rc)
             return FX_EMODEL;
-        vbar_from_xdot(c, x, c->xd0, c->vbar);
+        vbar_from_xdot(c, &c->vl_all, x, c->xd0, c->vbar);
         copy_x(c->vx, x);
         c->xd_valid = 1;
     }
@@ -909,18 +960,19 @@ static int drv_law_deriv(void *ctx, double t, const double *x, double *u, double
 {
     drv_ctx *c = (drv_ctx *)ctx;
     double P = 0.0;
-    int rc, i;
+    int rc, k;
     *law_failed = 1;
     c->xd_valid = c->v_valid = 0;     /* xd0 / vx are not filled here */
     rc = FX_FN(rhs_prepared)(x, c->u0, c->pd, xdot, c->vwork);
     if (rc)
         return FX_EMODEL;
-    vbar_from_xdot(c, x, xdot, c->vbar);
+    vbar_from_xdot(c, &c->vl_lean, x, xdot, c->vbar);
     rc = law_eval(c, t, c->family == FAM_NONE ? x : law_x_fast(c, x), u);
     if (rc)
         return rc;
     *law_failed = 0;
-    for (i = 0; i < NU; ++i) {
+    for (k = 0; k < c->lu_n; ++k) {
+        const int i = c->lu_idx[k];
         if (u[i] == 0.0)
             continue;
         if (!c->fast_in[i] || !isfinite(u[i]))      /* an input the fast path cannot take */
@@ -957,7 +1009,7 @@ static int fast_path_ok(drv_ctx *c, const double *x0)
             if (fabs(xd1[i] - xd0[i] - b) > 1e-9 * (1.0 + fabs(xd1[i]) + fabs(b)))
                 return 0;
         }
-        vbar_from_xdot(c, x, xd0, vr);
+        vbar_from_xdot(c, &c->vl_all, x, xd0, vr);
         for (k = 0; k < NV; ++k)
             if (c->vsrc[k] != -1 && fabs(vr[k] - vb[k]) > 1e-9 * (1e-6 + fabs(vb[k])))
                 return 0;
