@@ -10,7 +10,10 @@
  *
  * The parameters are prepared once per run (<name>_prepare) and every stage calls
  * <name>_rhs_prepared / <name>_velocities_prepared; power (when an input has no conjugate
- * velocity), outputs and energy at the samples take the raw p.
+ * velocity), outputs and energy at the samples take the raw p.  Per stage: the fast path (one
+ * rhs per stage, fast_path_ok) with RK4 evaluates law and rhs in one call (drv_law_deriv,
+ * fx_system.law_deriv); a run with no law and constant inputs holds u in the integrator and
+ * calls aug_rhs_const (cst_setup); otherwise the law callback drv_law_cb and aug_rhs.
  *
  * The law and its parameters arrive as flat arrays whose slots are the X-macro lists below;
  * the Python side (runtime/sim.py) mirrors them and checks them by name with fx_drv_slots()
