@@ -851,8 +851,11 @@ int fx_mw_distribute(const fx_cluster *cl, const double *delta, int dist, const 
     return mw_distribute_ax(cl, delta, 0, dist, hc_dot, g_w, 0);
 }
 
+/* st_checked: the caller has checked state_finite(cl, st) (fx_loop_law_cached's wheel path:
+ * the run constants J, delta, delta_dot once, the rest per call) */
 static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st,
-                     const fx_axes_cache *ax, const fx_lu3 *lu, int nz, int p_checked, fx_law_out *out)
+                     const fx_axes_cache *ax, const fx_lu3 *lu, int nz, int p_checked, int st_checked,
+                     fx_law_out *out)
 {
     fx_axes_cache axl;
     int rc;
@@ -863,7 +866,7 @@ static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_
         return FX_EARG;
     if (!all_kind(cl, FX_KIND_MW))
         return FX_EKIND;
-    if (!state_finite(cl, st))
+    if (!st_checked && !state_finite(cl, st))
         return FX_ENONFINITE;
     ax = axes_get(cl, st->delta, ax, &axl);
     rc = lyap_core(cl, &pp->lyap, st, ax, 1, p_checked, out->hc_dot, &out->k_sm, &out->k2);
@@ -880,7 +883,7 @@ static int law_mw_ax(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_
 
 int fx_law_mw(const fx_cluster *cl, const fx_mw_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_mw_ax(cl, pp, st, 0, 0, FX_NMAX, 0, out);
+    return law_mw_ax(cl, pp, st, 0, 0, FX_NMAX, 0, 0, out);
 }
 
 /* ------------------------------------------------------------------ CMG steering */
@@ -1336,9 +1339,10 @@ double fx_ol_profile(double tau, double t_man, double t_r)
     return fx_smooth(tau, t_r) * fx_smooth(t_man - tau, t_r) * t_man / (t_man - t_r);
 }
 
+/* st_checked: as in law_mw_ax */
 static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st,
-                           const fx_axes_cache *ax, const fx_lu3 *lu, int nz, fx_law_out *out,
-                           fx_loop_cache *K)
+                           const fx_axes_cache *ax, const fx_lu3 *lu, int nz, int st_checked,
+                           fx_law_out *out, fx_loop_cache *K)
 {
     fx_axes_cache axl;
     double r;
@@ -1349,7 +1353,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
     if (!cluster_ok(cl) || !pp || !st)
         return FX_EARG;
     n = cl->n;
-    if (!state_finite(cl, st) || !isfinite(pp->t_start) || !isfinite(pp->t_man) || !isfinite(pp->t_r))
+    if ((!st_checked && !state_finite(cl, st)) || !isfinite(pp->t_start) || !isfinite(pp->t_man) || !isfinite(pp->t_r))
         return FX_ENONFINITE;
     if (!(pp->t_man > 0.0) || (pp->t_r > 0.0 && pp->t_r > 0.5 * pp->t_man))
         return FX_EARG;
@@ -1443,7 +1447,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
 
 int fx_law_openloop(const fx_cluster *cl, const fx_ol_params *pp, const fx_law_state *st, fx_law_out *out)
 {
-    return law_openloop_ax(cl, pp, st, 0, 0, FX_NMAX, out, 0);
+    return law_openloop_ax(cl, pp, st, 0, 0, FX_NMAX, 0, out, 0);
 }
 
 /* ------------------------------------------------------------------ open-loop input table */
@@ -1561,7 +1565,7 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     fx_axes_cache axl;             /* the axes at st->delta: once for state completion and law */
     const fx_axes_cache *ax = &axl;
     const fx_lu3 *lu = 0;
-    int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1;
+    int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1, st_ok = 0, wheels;
     if (!L || !L->cl || !cluster_ok(L->cl) || !L->velocities || !u || L->nu < 0)
         return FX_EARG;
     cl = L->cl;
@@ -1578,7 +1582,13 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         st->omega[i] = L->vbar[L->v_omega + i];
     for (i = 0; i < 4; ++i)
         st->q[i] = (L->x_q >= 0) ? x[L->x_q + i] : (i == 0 ? 1.0 : 0.0);
-    for (j = 0; j < cl->n; ++j) {
+    /* all wheels with the run constants cached (K->st_const_ok): delta = delta0, delta_dot = 0
+     * and J stand in st from the call that cached them; only h_w is read from x */
+    wheels = K && K->have_mw && K->st_const_ok;
+    if (wheels)
+        for (j = 0; j < cl->n; ++j)
+            st->h_w[j] = x[L->x_hswa + j];
+    for (j = 0; !wheels && j < cl->n; ++j) {
         int gimballed = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
         int spin = (cl->kind[j] == FX_KIND_MW || cl->kind[j] == FX_KIND_GMW);
         if (gimballed) {
@@ -1608,11 +1618,16 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         /* all MW: delta = delta0 in every call, so the axes and J are the run's constants;
          * h_c = A_s h_swa (eq. 217) summed as state_complete_ax does */
         ax = &K->ax;
-        memcpy_d(st->J, K->J, 9);
+        if (!wheels)
+            memcpy_d(st->J, K->J, 9);
         zero_n(st->h_c, 3);
         for (j = 0; j < cl->n; ++j)
             for (i = 0; i < 3; ++i)
                 st->h_c[i] += ax->A_s[i * cl->n + j] * st->h_w[j];
+        /* the per-call part of state_finite (J, delta, delta_dot: checked when cached); not
+         * finite: the law makes the full check and reports it as without the cache */
+        st_ok = wheels && isfinite(st->t) && finite_n(st->omega, 3) && finite_n(st->q, 4)
+                && finite_n(st->h_c, 3) && finite_n(st->h_w, cl->n) && finite_n(st->omega_dot, 3);
         if (K->lu_dist >= 0 && K->lu_dist == loop_dist(L))
             lu = &K->lu;
         rc = FX_OK;
@@ -1627,13 +1642,13 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     if (!rc) {
         switch (L->family) {
         case FX_FAM_MW:
-            rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, K && K->lyap_ok, &L->out);
+            rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, K && K->lyap_ok, st_ok, &L->out);
             break;
         case FX_FAM_CMG:
             rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, K && K->lyap_ok, &L->out, K);
             break;
         case FX_FAM_OPENLOOP:
-            rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, &L->out, K);
+            rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, st_ok, &L->out, K);
             break;
         default:
             rc = FX_EARG;
@@ -1646,7 +1661,10 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     if (K && called)
         K->out_clean = 1;
     if (K && rc == FX_OK && (L->family == FX_FAM_MW || L->family == FX_FAM_CMG))
-        K->lyap_ok = 1;        /* the Lyapunov parameters passed lyap_core's checks (constant in a run) */      /* the law zeroed all of L->out (at its start or on an error path) */
+        K->lyap_ok = 1;        /* the Lyapunov parameters passed lyap_core's checks (constant in a run) */
+    if (K && K->have_mw && !K->st_const_ok && finite_n(st->J, 9) && finite_n(st->delta, cl->n)
+        && finite_n(st->delta_dot, cl->n))
+        K->st_const_ok = 1;    /* st's run constants are finite, and stay in st from now on */      /* the law zeroed all of L->out (at its start or on an error path) */
     if (rc)
         return rc;
     g = s = 0;

@@ -353,7 +353,10 @@ typedef struct {
  * change).  For a cluster of momentum wheels only (all gimbals locked at delta0) the axes, J
  * (eq. 216) and the factorisation of the eq. 217 / 235 matrix are constant in a run: they are
  * computed at the first call and reused, with bit-identical results; the Lyapunov parameters'
- * finiteness checks (lyap_core) are made until a call succeeds, then skipped. */
+ * finiteness checks (lyap_core) are made until a call succeeds, then skipped.  Wheels only:
+ * once st's J, delta0 and delta_dot = 0 are in the loop's st and finite (st_const_ok), later
+ * calls leave them there and check only st's other entries (so do not write to the loop's st
+ * between calls). */
 typedef struct {
     int have_mw;                    /* 1: ax, J, lu below hold the all-MW constants */
     int lu_dist;                    /* the FX_DIST_* lu was factored for */
@@ -361,6 +364,8 @@ typedef struct {
     int have_U;                     /* 1: U_prev is the previous call's U of D (CMG steering) */
     int cold;                       /* 1: never start the SVD from U_prev (e.g. output samples) */
     int lyap_ok;                    /* 1: the Lyapunov parameters passed their finiteness checks */
+    int st_const_ok;                /* 1 (all MW): st's J, delta, delta_dot are the run's finite
+                                     * constants (then only the rest is filled and checked per call) */
     double U_prev[9];               /* fx_svd3n_from starts there: D moves little per call */
     fx_axes_cache ax;
     double J[9];
