@@ -1620,10 +1620,20 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         ax = &K->ax;
         if (!wheels)
             memcpy_d(st->J, K->J, 9);
-        zero_n(st->h_c, 3);
-        for (j = 0; j < cl->n; ++j)
-            for (i = 0; i < 3; ++i)
-                st->h_c[i] += ax->A_s[i * cl->n + j] * st->h_w[j];
+        {
+            /* in registers (st->h_c and st->h_w may alias for the compiler), same sums */
+            const int n = cl->n;
+            double h0 = 0.0, h1 = 0.0, h2 = 0.0;
+            for (j = 0; j < n; ++j) {
+                const double hw = st->h_w[j];
+                h0 += ax->A_s[j] * hw;
+                h1 += ax->A_s[n + j] * hw;
+                h2 += ax->A_s[2 * n + j] * hw;
+            }
+            st->h_c[0] = h0;
+            st->h_c[1] = h1;
+            st->h_c[2] = h2;
+        }
         /* the per-call part of state_finite (J, delta, delta_dot: checked when cached); not
          * finite: the law makes the full check and reports it as without the cache */
         st_ok = wheels && isfinite(st->t) && finite_n(st->omega, 3) && finite_n(st->q, 4)
@@ -1667,6 +1677,12 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         K->st_const_ok = 1;    /* st's run constants are finite, and stay in st from now on */      /* the law zeroed all of L->out (at its start or on an error path) */
     if (rc)
         return rc;
+    if (wheels) {                       /* all MW: device j is the j-th spin input */
+        if (L->u_gw >= 0)
+            for (j = 0; j < cl->n; ++j)
+                u[L->u_gw + j] = L->out.g_w[j];
+        return FX_OK;
+    }
     g = s = 0;
     for (j = 0; j < cl->n; ++j) {
         int gimballed = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
