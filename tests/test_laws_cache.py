@@ -123,3 +123,44 @@ def test_loop_law_cached_is_bit_identical_for_wheels(lib, smallsat_mw):
                 assert bytes(loops[0].out) == bytes(loops[1].out)
                 nonzero += np.linalg.norm(u1[6:]) > 0
             assert nonzero >= 20, nonzero                                       # the law acted
+
+
+def test_loop_law_cached_wheels_nonfinite_state_as_uncached(lib, smallsat_mw):
+    """All-MW clusters, once the run constants are cached (fx_loop_cache.st_const_ok, only the
+    per-call entries of the law state checked): a non-finite x entry (omega, h_swa, q) or time
+    still gives the uncached loop's error code, output bytes and state bytes, and the next
+    finite call the same result again."""
+    _bind(lib)
+    rng = np.random.default_rng(73)
+    nbytes = lib.fx_laws_sizeof(9)
+    sc, cl = smallsat_mw
+    n = cl.n
+    Ib = I_hub(sc)
+    ccl = c_cluster(lib, cl)
+    p = plant_params(cl, Ib)
+    for fam in (0, 2):
+        if fam == 0:
+            par = CMWP(lyap=c_lyap(rand_lyap(rng)), dist=R.DIST_EXACT)
+        else:
+            par = COLP(kind=R.OL_SPM, t_start=0.0, t_man=50.0, t_r=0.0, theta_spm=0.7, dist=R.DIST_EXACT)
+            par.h_final[:] = list(rng.normal(size=3) * 5)
+        loops = [make_loop(lib, ccl, fam, par, "mwrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_hswa=6,
+                           x_q=6 + n, v_omega=0, u_gw=6) for _ in range(2)]
+        K = (C.c_char * nbytes)()
+        bad = 0
+        for k in range(16):
+            x = np.concatenate([rng.normal(size=6) * 0.1, rng.normal(size=n) * 5 + 7, rand_q(rng)])
+            t = 30.0 + 0.5 * k
+            if k >= 3 and k % 3 == 0:                       # after the constants are cached
+                x[[0, 6, 6 + n + 1, 6 + n - 1][(k // 3) % 4]] = (np.nan, np.inf, -np.inf, np.nan)[k % 4]
+            elif k >= 3 and k % 3 == 1 and k < 12:
+                t = np.nan
+            u1, u2 = np.zeros(6 + n), np.zeros(6 + n)
+            r1 = lib.fx_loop_law(ref(loops[0]), t, ptr(x), ptr(u1))
+            r2 = lib.fx_loop_law_cached(ref(loops[1]), C.cast(K, C.c_void_p), t, ptr(x), ptr(u2))
+            assert r1 == r2, (k, r1, r2)
+            bad += r1 != 0
+            assert np.array_equal(u1, u2, equal_nan=True)
+            assert bytes(loops[0].st) == bytes(loops[1].st)
+            assert bytes(loops[0].out) == bytes(loops[1].out)
+        assert bad >= 6, bad                                 # the non-finite calls failed
