@@ -575,14 +575,20 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
     return fx_svd3n_from(D, N, 0, U, S, V_t, Bt);
 }
 
-int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
-                  double *Bt)
+/* The body of fx_svd3n_from for N >= 1 (checked by the caller).  Inlined there once with N a
+ * constant for the common cluster sizes (3 and 4 devices: the loops over N unrolled) and once
+ * with N variable: the same operations in the same order, so the same bits for every N. */
+#if defined(__GNUC__)
+#define FX_SVD_INLINE static inline __attribute__((always_inline))
+#else
+#define FX_SVD_INLINE static inline
+#endif
+FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
+                             double *V_t, double *Bt)
 {
     double R[3][FX_NMAX];
     int i, j, k, sweep;
     static const int P[3] = {0, 0, 1}, Q[3] = {1, 2, 2};
-    if (N < 1 || N > FX_NMAX || !D)
-        return FX_EARG;
     if (U0 && orth3(U0, U)) {                  /* R = U^T D */
         for (i = 0; i < 3; ++i)
             for (j = 0; j < N; ++j)
@@ -670,6 +676,18 @@ int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], doubl
                 V_t[3 * j + k] = (S[k] > 0.0) ? R[k][j] / S[k] : 0.0;
         }
     return FX_OK;
+}
+
+int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
+                  double *Bt)
+{
+    if (N < 1 || N > FX_NMAX || !D)
+        return FX_EARG;
+    if (N == 4)
+        return svd3n_core(D, 4, U0, U, S, V_t, Bt);
+    if (N == 3)
+        return svd3n_core(D, 3, U0, U, S, V_t, Bt);
+    return svd3n_core(D, N, U0, U, S, V_t, Bt);
 }
 
 /* ------------------------------------------------------------------ Lyapunov law */
