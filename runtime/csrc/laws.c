@@ -29,13 +29,15 @@
 
 /* ------------------------------------------------------------------ small helpers */
 
+/* 1 if a[0..n-1] are all finite: a[i] * 0 is (+-)0 for a finite a[i] and NaN for an
+ * infinite or NaN one, and a NaN stays in the sum (no branch per entry; no overflow) */
 static int finite_n(const double *a, int n)
 {
+    double z = 0.0;
     int i;
     for (i = 0; i < n; ++i)
-        if (!isfinite(a[i]))
-            return 0;
-    return 1;
+        z += a[i] * 0.0;
+    return z == 0.0;
 }
 
 static void memcpy_d(double *dst, const double *src, int n)
