@@ -164,3 +164,36 @@ def test_loop_law_cached_wheels_nonfinite_state_as_uncached(lib, smallsat_mw):
             assert bytes(loops[0].st) == bytes(loops[1].st)
             assert bytes(loops[0].out) == bytes(loops[1].out)
         assert bad >= 6, bad                                 # the non-finite calls failed
+
+
+def test_sda_at_near_double_and_near_zero_singular_values_matches_numpy(lib):
+    """SDA (eqs. 262-263) where the SVD is hardest: sigma_11 and sigma_22 within 1e-8 of each
+    other (their singular vectors barely defined) and sigma_33 ~ 0 (1e-13 .. 1e-9 of sigma_11).
+    What the law outputs, D^T U W U^T l_r, is defined there: from the cold start (fx_cmg_invert,
+    fx_svd3n) and from a nearby D's U (fx_svd3n_from, the closed loop's warm start) it equals the
+    numpy reference to 1e-12 (relative to its largest entry), and S equals numpy's to 4e-15
+    sigma_11 -- for 4 devices (the unrolled path), 3 and 5 (the general one)."""
+    _bind(lib)
+    rng = np.random.default_rng(74)
+    for k in range(90):
+        N = (4, 3, 5)[k % 3]
+        Uq = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+        Vq = np.linalg.qr(rng.normal(size=(N, N)))[0][:3]
+        s1 = 10 ** rng.uniform(-1, 1)
+        s = np.array([s1, s1 * (1 - 10 ** rng.uniform(-12, -8)), s1 * 10 ** rng.uniform(-13, -9)])
+        D = np.ascontiguousarray(Uq @ np.diag(s) @ Vq)
+        alpha = (0.1, 0.3, 1.0)[(k // 3) % 3] * s1 ** 2     # with sigma_33 ~ 0 the error is ~ eps s1^2 / alpha
+        l_r = rng.normal(size=3)
+        ref_dd = R.cmg_invert(D, R.INV_SDA, alpha, l_r)
+        scale = np.max(np.abs(ref_dd))
+        dd = np.zeros(N)
+        assert lib.fx_cmg_invert(ptr(D.ravel().copy()), N, R.INV_SDA, alpha, ptr(l_r), ptr(dd), None, None) == 0
+        assert np.max(np.abs(dd - ref_dd)) <= 1e-12 * scale, (k, np.max(np.abs(dd - ref_dd)) / scale)
+        sn = np.linalg.svd(D, compute_uv=False)
+        Dp = D + 1e-4 * s1 * rng.normal(size=D.shape)                      # the previous call's D
+        for U0 in (None, _svd_from(lib, Dp, None)[0]):
+            U, S, _, Bt = _svd_from(lib, D, U0)
+            assert np.max(np.abs(S - sn)) <= 4e-15 * sn[0], (k, S, sn)
+            w = np.array([1 / S[0] ** 2, 1 / S[1] ** 2, 1 / (S[2] ** 2 + alpha)])
+            out = Bt @ (w * (U.T @ l_r))                        # the SDA sum of invert_core
+            assert np.max(np.abs(out - ref_dd)) <= 1e-12 * scale, (k, np.max(np.abs(out - ref_dd)) / scale)
