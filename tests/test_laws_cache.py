@@ -123,3 +123,77 @@ def test_loop_law_cached_is_bit_identical_for_wheels(lib, smallsat_mw):
                 assert bytes(loops[0].out) == bytes(loops[1].out)
                 nonzero += np.linalg.norm(u1[6:]) > 0
             assert nonzero >= 20, nonzero                                       # the law acted
+
+
+def test_loop_law_cached_wheels_nonfinite_state_as_uncached(lib, smallsat_mw):
+    """All-MW clusters, once the run constants are cached (fx_loop_cache.st_const_ok, only the
+    per-call entries of the law state checked): a non-finite x entry (omega, h_swa, q) or time
+    still gives the uncached loop's error code, output bytes and state bytes, and the next
+    finite call the same result again."""
+    _bind(lib)
+    rng = np.random.default_rng(73)
+    nbytes = lib.fx_laws_sizeof(9)
+    sc, cl = smallsat_mw
+    n = cl.n
+    Ib = I_hub(sc)
+    ccl = c_cluster(lib, cl)
+    p = plant_params(cl, Ib)
+    for fam in (0, 2):
+        if fam == 0:
+            par = CMWP(lyap=c_lyap(rand_lyap(rng)), dist=R.DIST_EXACT)
+        else:
+            par = COLP(kind=R.OL_SPM, t_start=0.0, t_man=50.0, t_r=0.0, theta_spm=0.7, dist=R.DIST_EXACT)
+            par.h_final[:] = list(rng.normal(size=3) * 5)
+        loops = [make_loop(lib, ccl, fam, par, "mwrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_hswa=6,
+                           x_q=6 + n, v_omega=0, u_gw=6) for _ in range(2)]
+        K = (C.c_char * nbytes)()
+        bad = 0
+        for k in range(16):
+            x = np.concatenate([rng.normal(size=6) * 0.1, rng.normal(size=n) * 5 + 7, rand_q(rng)])
+            t = 30.0 + 0.5 * k
+            if k >= 3 and k % 3 == 0:                       # after the constants are cached
+                x[[0, 6, 6 + n + 1, 6 + n - 1][(k // 3) % 4]] = (np.nan, np.inf, -np.inf, np.nan)[k % 4]
+            elif k >= 3 and k % 3 == 1 and k < 12:
+                t = np.nan
+            u1, u2 = np.zeros(6 + n), np.zeros(6 + n)
+            r1 = lib.fx_loop_law(ref(loops[0]), t, ptr(x), ptr(u1))
+            r2 = lib.fx_loop_law_cached(ref(loops[1]), C.cast(K, C.c_void_p), t, ptr(x), ptr(u2))
+            assert r1 == r2, (k, r1, r2)
+            bad += r1 != 0
+            assert np.array_equal(u1, u2, equal_nan=True)
+            assert bytes(loops[0].st) == bytes(loops[1].st)
+            assert bytes(loops[0].out) == bytes(loops[1].out)
+        assert bad >= 6, bad                                 # the non-finite calls failed
+
+
+def test_sda_at_near_double_and_near_zero_singular_values_matches_numpy(lib):
+    """SDA (eqs. 262-263) where the SVD is hardest: sigma_11 and sigma_22 within 1e-8 of each
+    other (their singular vectors barely defined) and sigma_33 ~ 0 (1e-13 .. 1e-9 of sigma_11).
+    What the law outputs, D^T U W U^T l_r, is defined there: from the cold start (fx_cmg_invert,
+    fx_svd3n) and from a nearby D's U (fx_svd3n_from, the closed loop's warm start) it equals the
+    numpy reference to 1e-12 (relative to its largest entry), and S equals numpy's to 4e-15
+    sigma_11 -- for 4 devices (the unrolled path), 3 and 5 (the general one)."""
+    _bind(lib)
+    rng = np.random.default_rng(74)
+    for k in range(90):
+        N = (4, 3, 5)[k % 3]
+        Uq = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+        Vq = np.linalg.qr(rng.normal(size=(N, N)))[0][:3]
+        s1 = 10 ** rng.uniform(-1, 1)
+        s = np.array([s1, s1 * (1 - 10 ** rng.uniform(-12, -8)), s1 * 10 ** rng.uniform(-13, -9)])
+        D = np.ascontiguousarray(Uq @ np.diag(s) @ Vq)
+        alpha = (0.1, 0.3, 1.0)[(k // 3) % 3] * s1 ** 2     # with sigma_33 ~ 0 the error is ~ eps s1^2 / alpha
+        l_r = rng.normal(size=3)
+        ref_dd = R.cmg_invert(D, R.INV_SDA, alpha, l_r)
+        scale = np.max(np.abs(ref_dd))
+        dd = np.zeros(N)
+        assert lib.fx_cmg_invert(ptr(D.ravel().copy()), N, R.INV_SDA, alpha, ptr(l_r), ptr(dd), None, None) == 0
+        assert np.max(np.abs(dd - ref_dd)) <= 1e-12 * scale, (k, np.max(np.abs(dd - ref_dd)) / scale)
+        sn = np.linalg.svd(D, compute_uv=False)
+        Dp = D + 1e-4 * s1 * rng.normal(size=D.shape)                      # the previous call's D
+        for U0 in (None, _svd_from(lib, Dp, None)[0]):
+            U, S, _, Bt = _svd_from(lib, D, U0)
+            assert np.max(np.abs(S - sn)) <= 4e-15 * sn[0], (k, S, sn)
+            w = np.array([1 / S[0] ** 2, 1 / S[1] ** 2, 1 / (S[2] ** 2 + alpha)])
+            out = Bt @ (w * (U.T @ l_r))                        # the SDA sum of invert_core
+            assert np.max(np.abs(out - ref_dd)) <= 1e-12 * scale, (k, np.max(np.abs(out - ref_dd)) / scale)

@@ -10,7 +10,10 @@
  *
  * The parameters are prepared once per run (<name>_prepare) and every stage calls
  * <name>_rhs_prepared / <name>_velocities_prepared; power (when an input has no conjugate
- * velocity), outputs and energy at the samples take the raw p.
+ * velocity), outputs and energy at the samples take the raw p.  Per stage: the fast path (one
+ * rhs per stage, fast_path_ok) with RK4 evaluates law and rhs in one call (drv_law_deriv,
+ * fx_system.law_deriv); a run with no law and constant inputs holds u in the integrator and
+ * calls aug_rhs_const (cst_setup); otherwise the law callback drv_law_cb and aug_rhs.
  *
  * The law and its parameters arrive as flat arrays whose slots are the X-macro lists below;
  * the Python side (runtime/sim.py) mirrors them and checks them by name with fx_drv_slots()
@@ -81,6 +84,26 @@ enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
 
 typedef int (*fx_progress_fn)(double t, long steps);
 
+/* velocities read off rhs(x, 0) (vbar_from_xdot): the slots read off an xdot entry (vr_k <-
+ * vr_src), off omega (vw_k <- component vw_m), set to 0 (vz_k), and the free-spin rotors'
+ * omega_swr (slot vs_k, device vs_j, x index of delta vs_xd (-1: locked) and of h_swa vs_hs) */
+typedef struct {
+    int vr_n, vw_n, vz_n, vs_n;
+    int vr_k[NV], vr_src[NV], vw_k[NV], vw_m[NV], vz_k[NV];
+    int vs_k[FX_NMAX], vs_j[FX_NMAX], vs_xd[FX_NMAX], vs_hs[FX_NMAX];
+} drv_vlist;
+
+/* one term u_i vbar_k of the power in the constant-input path (aug_rhs_const) */
+typedef struct {
+    int u;                          /* the input i */
+    int kind;                       /* FX_PW_XDOT, FX_PW_OMEGA, FX_PW_SWR */
+    int idx;                        /* FX_PW_XDOT: the xdot index; FX_PW_OMEGA: the omega component;
+                                       FX_PW_SWR: the x index of delta (-1: a locked gimbal) */
+    int hs;                         /* FX_PW_SWR: the x index of h_swa */
+    double I_sw;                    /* FX_PW_SWR: the rotor's spin inertia */
+    const double *as0, *at0;        /* FX_PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
+} fx_pw;
+
 typedef struct {
     fx_cluster cl;
     fx_mw_params mw;
@@ -102,10 +125,30 @@ typedef struct {
     int fast_in[NU > 0 ? NU : 1];   /* 1: input i adds to a state (bmap) and its power is u . vbar (pmap, vsrc) */
     double u0[NU > 0 ? NU : 1];     /* zeros: the input of rhs(x, 0) */
     int vsrc[NV];
+    /* vsrc sorted out once (setup, vbar_lists): every recoverable velocity (vl_all), and only
+     * those the fused fast path reads (vl_lean: the law's omega and delta_dot, the power's
+     * velocities of the inputs the law or the table can set, lu_idx) */
+    drv_vlist vl_all, vl_lean;
+    /* the inputs that can be non-zero after law_eval (ascending): those the law writes (u_gg,
+     * u_gw of the devices; the law zeroes the rest) or, with an input table, all */
+    int lu_n;
+    int lu_idx[NU > 0 ? NU : 1];
+    /* the x entries the laws read (fill_state, fx_loop_law_cached: q, delta, h_swa), for law_x_fast */
+    int lx_n;
+    int lx_idx[2 * FX_NMAX];
     double xd0[NX];                 /* rhs(vx, 0) */
     int xd_valid;
     double as_lock[FX_NMAX][3];     /* a_s of the locked (MW) gimbals, set up once */
     int swr_slot[FX_NMAX];          /* velocity slot of omega_swr of the s-th free-spin device */
+    /* constant inputs and no law (fx_drv_run: FAM_NONE, a one-row input table, the fast path's
+     * facts verified): u = ucst throughout, the integrator holds it (fx_system.u_const), each
+     * stage is rhs(x, u) and the power sum_i u_i vbar_k over the inputs that are not 0, with
+     * only those velocities read off xdot (see aug_rhs_const) */
+    int cst;
+    double ucst[NU > 0 ? NU : 1];
+    int npw;                        /* power terms u_i vbar_k, in input order */
+    fx_pw pw[NU > 0 ? NU : 1];
+    int pw_w;                       /* 1: some term needs omega */
     fx_loop loop;
     fx_loop_cache lcache;           /* the law's run constants (zeroed with the context) */
     double vbar[NV];
@@ -211,49 +254,123 @@ void fx_drv_layout(int *v)
     v[5] = NXA;
 }
 
-/* vbar from xdot0 = rhs(x, 0) (see vsrc); entries that cannot be recovered are set to 0 */
-static void vbar_from_xdot(const drv_ctx *c, const double *x, const double *xd, double *vb)
+/* vbar from xdot0 = rhs(x, 0) (see vsrc, sorted out by vbar_lists); entries that cannot be
+ * recovered are set to 0 */
+static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x, const double *xd, double *vb)
 {
     const int xq = c->loop.x_q;
-    const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
-    const double d0 = xd[xq], d1 = xd[xq + 1], d2 = xd[xq + 2], d3 = xd[xq + 3];
-    const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
     double w[3];
-    int k, i, j, s = 0, g = 0;
-    /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62 */
-    w[0] = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
-    w[1] = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
-    w[2] = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
-    for (k = 0, i = 0; k < NV; ++k) {
-        if (c->vsrc[k] >= 0)
-            vb[k] = xd[c->vsrc[k]];
-        else if (c->vsrc[k] == VSRC_OMEGA)
-            vb[k] = w[i < 3 ? i++ : 2];
-        else
-            vb[k] = 0.0;
+    int k;
+    if (xq >= 0) {
+        const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
+        const double d0 = xd[xq], d1 = xd[xq + 1], d2 = xd[xq + 2], d3 = xd[xq + 3];
+        const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
+        /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62 */
+        w[0] = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
+        w[1] = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
+        w[2] = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
+    } else {
+        w[0] = w[1] = w[2] = 0.0;
     }
-    /* omega_swr of the free-spin devices, in cluster order (seed eq. 10) */
+    for (k = 0; k < L->vr_n; ++k)
+        vb[L->vr_k[k]] = xd[L->vr_src[k]];
+    for (k = 0; k < L->vw_n; ++k)
+        vb[L->vw_k[k]] = w[L->vw_m[k]];
+    for (k = 0; k < L->vz_n; ++k)
+        vb[L->vz_k[k]] = 0.0;
+    /* omega_swr of the free-spin devices (seed eq. 10) */
+    for (k = 0; k < L->vs_n; ++k) {
+        const int j = L->vs_j[k];
+        double as_w = 0.0;
+        int m;
+        if (L->vs_xd[k] >= 0) {
+            double d = x[L->vs_xd[k]], cs = cos(d), sn = sin(d);
+            for (m = 0; m < 3; ++m)
+                as_w += (cs * c->cl.a_s0[j][m] - sn * c->cl.a_t0[j][m]) * w[m];
+        } else {
+            for (m = 0; m < 3; ++m)
+                as_w += c->as_lock[j][m] * w[m];
+        }
+        vb[L->vs_k[k]] = x[L->vs_hs[k]] / c->cl.I_sw[j] - as_w;
+    }
+}
+
+/* vsrc sorted into the lists vbar_from_xdot reads (all, and the lean ones: need[k] != 0), the
+ * x entries the laws read (law_x_fast) and the inputs the law can set (lu_idx), once per
+ * set-up; the same entries, values and order of operations as reading vsrc at every call */
+static void vbar_list(const drv_ctx *c, const int *need, drv_vlist *L)
+{
+    int k, i = 0, j, s = 0, g = 0;
+    L->vr_n = L->vw_n = L->vz_n = L->vs_n = 0;
+    for (k = 0; k < NV; ++k) {
+        int m = 0;
+        if (c->vsrc[k] == VSRC_OMEGA)
+            m = i < 3 ? i++ : 2;
+        if (need && !need[k])
+            continue;
+        if (c->vsrc[k] >= 0) {
+            L->vr_k[L->vr_n] = k;
+            L->vr_src[L->vr_n++] = c->vsrc[k];
+        } else if (c->vsrc[k] == VSRC_OMEGA) {
+            L->vw_k[L->vw_n] = k;
+            L->vw_m[L->vw_n++] = m;
+        } else {
+            L->vz_k[L->vz_n++] = k;    /* -1, and omega_swr until the rotor pass below */
+        }
+    }
     for (j = 0; j < c->cl.n; ++j) {
         int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
         int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
         if (spin) {
-            double as_w = 0.0;
-            int m, seen = 0;
-            if (gim) {
-                double d = x[c->loop.x_delta + g], cs = cos(d), sn = sin(d);
-                for (m = 0; m < 3; ++m)
-                    as_w += (cs * c->cl.a_s0[j][m] - sn * c->cl.a_t0[j][m]) * w[m];
-            } else {
-                for (m = 0; m < 3; ++m)
-                    as_w += c->as_lock[j][m] * w[m];
+            if (c->swr_slot[s] >= 0 && (!need || need[c->swr_slot[s]])) {
+                L->vs_k[L->vs_n] = c->swr_slot[s];
+                L->vs_j[L->vs_n] = j;
+                L->vs_xd[L->vs_n] = gim ? c->loop.x_delta + g : -1;
+                L->vs_hs[L->vs_n++] = c->loop.x_hswa + s;
             }
-            (void)seen;
-            if (c->swr_slot[s] >= 0)
-                vb[c->swr_slot[s]] = x[c->loop.x_hswa + s] / c->cl.I_sw[j] - as_w;
             ++s;
         }
         g += gim;
     }
+}
+
+static void vbar_lists(drv_ctx *c)
+{
+    int need[NV], k, i, j, s = 0, g = 0, law_u[NU > 0 ? NU : 1];
+    c->lx_n = 0;
+    for (i = 0; i < NU; ++i)
+        law_u[i] = c->sched.m > 0;
+    for (j = 0; j < c->cl.n; ++j) {
+        int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
+        int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
+        if (gim && c->loop.x_delta >= 0)
+            c->lx_idx[c->lx_n++] = c->loop.x_delta + g;
+        if (spin && c->loop.x_hswa >= 0)
+            c->lx_idx[c->lx_n++] = c->loop.x_hswa + s;
+        if (gim && c->loop.u_gg >= 0 && c->loop.u_gg + g < NU)
+            law_u[c->loop.u_gg + g] = 1;
+        if (spin && c->loop.u_gw >= 0 && c->loop.u_gw + s < NU)
+            law_u[c->loop.u_gw + s] = 1;
+        g += gim;
+        s += spin;
+    }
+    c->lu_n = 0;
+    for (i = 0; i < NU; ++i)
+        if (law_u[i])
+            c->lu_idx[c->lu_n++] = i;
+    for (k = 0; k < NV; ++k)
+        need[k] = 0;
+    if (c->loop.v_omega >= 0)
+        for (k = c->loop.v_omega; k < c->loop.v_omega + 3 && k < NV; ++k)
+            need[k] = 1;
+    if (c->loop.v_ddot >= 0)
+        for (k = c->loop.v_ddot; k < c->loop.v_ddot + g && k < NV; ++k)
+            need[k] = 1;
+    for (i = 0; i < c->lu_n; ++i)
+        if (c->pmap[c->lu_idx[i]] >= 0)
+            need[c->pmap[c->lu_idx[i]]] = 1;
+    vbar_list(c, 0, &c->vl_all);
+    vbar_list(c, need, &c->vl_lean);
 }
 
 /* the velocities() handed to the law in the fast path: the vbar reconstructed for this x */
@@ -267,6 +384,35 @@ static int fake_velocities(const double *x, const double *p, double *vbar, doubl
         for (k = 0; k < NV; ++k)
             vbar[k] = c->vbar[k];
     }
+    return 0;
+}
+
+/* aug_rhs's general way with power_conj: rhs(x, u) and the power u . vbar over the conjugate
+ * pairs from velocities(x) (computed only if an input that is not 0 does work) */
+static int aug_rhs_conj(drv_ctx *c, const double *x, const double *u, double *xdot, double *mwork)
+{
+    double P = 0.0;
+    int i, any = 0, rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, mwork);
+    if (rc)
+        return rc;
+    for (i = 0; i < NU; ++i)
+        if (u[i] != 0.0 && c->pmap[i] >= 0)
+            any = 1;
+    if (!any) {                      /* no input does work: skip the velocities */
+        xdot[NX] = 0.0;
+        return 0;
+    }
+    if (!c->v_valid || !same_x(c->vx, x)) {
+        rc = FX_FN(velocities_prepared)(x, c->pd, c->vbar, c->vwork);
+        if (rc)
+            return rc;
+        copy_x(c->vx, x);
+        c->v_valid = 1;
+    }
+    for (i = 0; i < NU; ++i)
+        if (c->pmap[i] >= 0)
+            P += u[i] * c->vbar[c->pmap[i]];
+    xdot[NX] = P;
     return 0;
 }
 
@@ -299,35 +445,139 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
         }
         P = 0.0;                      /* an input the fast path cannot take: the full way */
     }
+    if (c->power_conj)
+        return aug_rhs_conj(c, x, u, xdot, w->mwork);
     rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, w->mwork);
     if (rc)
         return rc;
-    if (c->power_conj) {
-        int i, any = 0;
-        for (i = 0; i < NU; ++i)
-            if (u[i] != 0.0 && c->pmap[i] >= 0)
-                any = 1;
-        if (!any) {                  /* no input does work: skip the velocities */
-            xdot[NX] = 0.0;
-            return 0;
+    rc = FX_FN(power)(x, u, p, &P, w->mwork);
+    if (rc)
+        return rc;
+    xdot[NX] = P;
+    return 0;
+}
+
+#define FX_PW_XDOT 0
+#define FX_PW_OMEGA 1
+#define FX_PW_SWR 2
+
+/* x' = rhs(x, u), W' = power(x, u) with u = ucst (the constant-input path, cst_setup): one
+ * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0, the
+ * velocities read off this xdot exactly as vbar_from_xdot reads them off rhs(x, 0) (the
+ * kinematic rows do not depend on u, verified by fast_path_ok): delta_dot = d delta/dt,
+ * omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw - a_s(delta) . omega
+ * (seed eq. 10), computed only when an input does work on them.  The same terms in the same
+ * order as aug_rhs's fast path (seed eqs. 105-108: dE/dt = power). */
+static int aug_rhs_const(const double *x, const double *u, const double *p, double *xdot, double *work)
+{
+    drv_work *dw = (drv_work *)work;
+    const drv_ctx *c = dw->c;
+    const int npw = c->npw;
+    double P = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
+    int rc, k;
+    (void)p;
+    rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, dw->mwork);
+    if (rc)
+        return rc;
+    if (c->pw_w) {
+        const int xq = c->loop.x_q;
+        const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
+        const double d0 = xdot[xq], d1 = xdot[xq + 1], d2 = xdot[xq + 2], d3 = xdot[xq + 3];
+        const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
+        w0 = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
+        w1 = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
+        w2 = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
+    }
+    for (k = 0; k < npw; ++k) {
+        const fx_pw *t = &c->pw[k];
+        double v;
+        if (t->kind == FX_PW_XDOT) {
+            v = xdot[t->idx];
+        } else if (t->kind == FX_PW_OMEGA) {
+            v = t->idx == 0 ? w0 : (t->idx == 1 ? w1 : w2);
+        } else {
+            double as_w;
+            if (t->idx >= 0) {
+                const double d = x[t->idx], cs = cos(d), sn = sin(d);
+                as_w = (cs * t->as0[0] - sn * t->at0[0]) * w0;
+                as_w += (cs * t->as0[1] - sn * t->at0[1]) * w1;
+                as_w += (cs * t->as0[2] - sn * t->at0[2]) * w2;
+            } else {
+                as_w = t->as0[0] * w0;
+                as_w += t->as0[1] * w1;
+                as_w += t->as0[2] * w2;
+            }
+            v = x[t->hs] / t->I_sw - as_w;
         }
-        if (!c->v_valid || !same_x(c->vx, x)) {
-            rc = FX_FN(velocities_prepared)(x, c->pd, c->vbar, c->vwork);
-            if (rc)
-                return rc;
-            copy_x(c->vx, x);
-            c->v_valid = 1;
-        }
-        for (i = 0; i < NU; ++i)
-            if (c->pmap[i] >= 0)
-                P += u[i] * c->vbar[c->pmap[i]];
-    } else {
-        rc = FX_FN(power)(x, u, p, &P, w->mwork);
-        if (rc)
-            return rc;
+        P += u[t->u] * v;
     }
     xdot[NX] = P;
     return 0;
+}
+
+/* The constant-input path (aug_rhs_const) for a run with no law and a one-row input table, if the
+ * fast path's facts hold (c->fast, checked by fast_path_ok) and every input that is not 0 does
+ * work on a velocity that can be read off xdot; else c->cst stays 0 (the law-callback path). */
+static void cst_setup(drv_ctx *c)
+{
+    int i, k, j, s, g;
+    c->cst = 0;
+    c->npw = c->pw_w = 0;
+    if (!c->fast || c->family != FAM_NONE || c->sched.m != 1 || !c->power_conj)
+        return;
+    for (i = 0; i < NU; ++i) {
+        double ui = c->sched.u[i];
+        int kk, src, n = c->npw;
+        c->ucst[i] = ui;
+        if (ui == 0.0)
+            continue;
+        if (!isfinite(ui) || c->pmap[i] < 0)
+            return;
+        kk = c->pmap[i];
+        src = c->vsrc[kk];
+        c->pw[n].u = i;
+        if (src >= 0) {
+            c->pw[n].kind = FX_PW_XDOT;
+            c->pw[n].idx = src;
+        } else if (src == VSRC_OMEGA) {
+            int m = 0;
+            for (k = 0; k < kk; ++k)      /* the omega slots in order, as vbar_from_xdot */
+                m += c->vsrc[k] == VSRC_OMEGA;
+            c->pw[n].kind = FX_PW_OMEGA;
+            c->pw[n].idx = m < 3 ? m : 2;
+            c->pw_w = 1;
+        } else if (src == VSRC_OMEGA_SWR) {
+            int found = 0;
+            for (j = 0, s = 0, g = 0; j < c->cl.n && !found; ++j) {
+                int gim = (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW);
+                int spin = (c->cl.kind[j] == FX_KIND_MW || c->cl.kind[j] == FX_KIND_GMW);
+                if (spin) {
+                    if (c->swr_slot[s] == kk) {
+                        if (gim && c->loop.x_delta < 0)
+                            return;
+                        c->pw[n].kind = FX_PW_SWR;
+                        c->pw[n].idx = gim ? c->loop.x_delta + g : -1;
+                        c->pw[n].hs = c->loop.x_hswa + s;
+                        c->pw[n].I_sw = c->cl.I_sw[j];
+                        c->pw[n].as0 = gim ? c->cl.a_s0[j] : c->as_lock[j];
+                        c->pw[n].at0 = c->cl.a_t0[j];
+                        found = 1;
+                    }
+                    ++s;
+                }
+                g += gim;
+            }
+            if (!found || c->loop.x_hswa < 0)
+                return;
+            c->pw_w = 1;
+        } else {
+            return;                       /* v (f_e's conjugate) is not read off xdot */
+        }
+        c->npw = n + 1;
+    }
+    if (c->pw_w && c->loop.x_q < 0)
+        return;
+    c->cst = 1;
 }
 
 static int setup(drv_ctx *c, const double *p, const double *I_body, const double *clf, const int *ip,
@@ -487,6 +737,7 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
     c->loop.u_gw = ip[IP_U_GW];
     for (i = 0; i < 9; ++i)
         c->loop.I_body[i] = I_body[i];
+    vbar_lists(c);
     return FX_OK;
 }
 
@@ -655,6 +906,28 @@ static const double *law_x(drv_ctx *c, const double *x)
     return c->xl;
 }
 
+/* law_x for the fast path, where the law's velocities do not come from x (fake_velocities): only
+ * the entries the laws read (q, delta, h_swa: lx_idx) are copied, q normalised as law_x does */
+static const double *law_x_fast(drv_ctx *c, const double *x)
+{
+    int i, xq = c->loop.x_q;
+    double n2 = 0.0;
+    if (xq < 0)
+        return x;
+    for (i = 0; i < c->lx_n; ++i)
+        c->xl[c->lx_idx[i]] = x[c->lx_idx[i]];
+    for (i = 0; i < 4; ++i) {
+        c->xl[xq + i] = x[xq + i];
+        n2 += x[xq + i] * x[xq + i];
+    }
+    if (n2 > 0.0) {
+        double s = 1.0 / sqrt(n2);
+        for (i = 0; i < 4; ++i)
+            c->xl[xq + i] *= s;
+    }
+    return c->xl;
+}
+
 static int drv_law_cb(void *ctx, double t, const double *x, double *u)
 {
     drv_ctx *c = (drv_ctx *)ctx;
@@ -664,7 +937,7 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
         rc = FX_FN(rhs_prepared)(x, c->u0, c->pd, c->xd0, c->vwork);
         if (rc)
             return FX_EMODEL;
-        vbar_from_xdot(c, x, c->xd0, c->vbar);
+        vbar_from_xdot(c, &c->vl_all, x, c->xd0, c->vbar);
         copy_x(c->vx, x);
         c->xd_valid = 1;
     }
@@ -680,6 +953,38 @@ static int drv_law_cb(void *ctx, double t, const double *x, double *u)
         c->v_valid = c->xd_valid = 0;
     }
     return rc;
+}
+
+/* fx_system.law_deriv of the fast path (RK4): drv_law_cb followed by aug_rhs at the same (t, x)
+ * in one call, with the same arithmetic -- rhs(x, 0) straight into xdot, the law's velocities
+ * read off it, the law, then xdot += B u and the power u . vbar -- but without the copies of
+ * x and of rhs(x, 0) and the same-state test between the two calls. */
+static int drv_law_deriv(void *ctx, double t, const double *x, double *u, double *xdot, int *law_failed)
+{
+    drv_ctx *c = (drv_ctx *)ctx;
+    double P = 0.0;
+    int rc, k;
+    *law_failed = 1;
+    c->xd_valid = c->v_valid = 0;     /* xd0 / vx are not filled here */
+    rc = FX_FN(rhs_prepared)(x, c->u0, c->pd, xdot, c->vwork);
+    if (rc)
+        return FX_EMODEL;
+    vbar_from_xdot(c, &c->vl_lean, x, xdot, c->vbar);
+    rc = law_eval(c, t, c->family == FAM_NONE ? x : law_x_fast(c, x), u);
+    if (rc)
+        return rc;
+    *law_failed = 0;
+    for (k = 0; k < c->lu_n; ++k) {
+        const int i = c->lu_idx[k];
+        if (u[i] == 0.0)
+            continue;
+        if (!c->fast_in[i] || !isfinite(u[i]))      /* an input the fast path cannot take */
+            return aug_rhs_conj(c, x, u, xdot, c->vwork);
+        xdot[c->bmap[i]] += u[i];
+        P += u[i] * c->vbar[c->pmap[i]];
+    }
+    xdot[NX] = P;
+    return 0;
 }
 
 /* Check the two structural facts of the fast path at a few states near x0: rhs(x, u) =
@@ -707,7 +1012,7 @@ static int fast_path_ok(drv_ctx *c, const double *x0)
             if (fabs(xd1[i] - xd0[i] - b) > 1e-9 * (1.0 + fabs(xd1[i]) + fabs(b)))
                 return 0;
         }
-        vbar_from_xdot(c, x, xd0, vr);
+        vbar_from_xdot(c, &c->vl_all, x, xd0, vr);
         for (k = 0; k < NV; ++k)
             if (c->vsrc[k] != -1 && fabs(vr[k] - vb[k]) > 1e-9 * (1e-6 + fabs(vb[k])))
                 return 0;
@@ -833,6 +1138,7 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         c->loop.velocities = fake_velocities;
         c->loop.vwork = (double *)(void *)c;
     }
+    cst_setup(c);
     stats[10] = c->fast ? 1.0 : 0.0;
     {
         /* mwork: the model's own work buffer for rhs/power, with the back pointer */
@@ -849,6 +1155,13 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         sys.law = (c->family == FAM_NONE && c->sched.m == 0) ? 0 : drv_law_cb;
         sys.law_ctx = c;
         sys.u_const = 0;
+        sys.law_deriv = (c->fast && sys.law) ? drv_law_deriv : 0;
+        if (c->cst) {                 /* constant inputs, no law: u held by the integrator */
+            sys.rhs = aug_rhs_const;
+            sys.law = 0;
+            sys.law_deriv = 0;
+            sys.u_const = c->ucst;
+        }
         sys.t_step = &c->t_step;
         c->t_step = t0;
 
