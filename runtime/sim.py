@@ -76,6 +76,7 @@ AUX_NAMES = (["l_r_x", "l_r_y", "l_r_z", "hc_dot_x", "hc_dot_y", "hc_dot_z", "S_
 assert len(AUX_NAMES) == AUX_BASE
 
 FAM_NONE, FAM_MW, FAM_CMG, FAM_OL, FAM_TORQUE = -1, 0, 1, 2, 3
+FAM_SERVO = 4     # internal (driver.c servo_add): law 'none' + the servo replay's gimbal-rate loop, never listed
 KIND_CODE = {"gmw": lr.KIND_GMW, "mw": lr.KIND_MW, "cmg": lr.KIND_CMG}
 
 MODES = {
@@ -583,9 +584,12 @@ def velocity_sources(model: LoadedModel) -> list[int]:
 
 
 def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.ndarray, p=None,
-             fast: bool = True, inputs=None) -> PackedLaw:
+             fast: bool = True, inputs=None, servo=None) -> PackedLaw:
     """Validate the law and its parameters and fill the driver's slot arrays; ``inputs`` (a
-    flexmex.runtime.inputs.InputSchedule) is appended to dp after the fixed slots (driver.c)."""
+    flexmex.runtime.inputs.InputSchedule) is appended to dp after the fixed slots (driver.c).
+    ``servo`` (internal, runtime/optimize/replay.py): (times, gimbal rates (rows x gimbals), K_delta,
+    torque limit or None) -- law 'none' with the input table as feed-forward becomes the driver's
+    servo family (FAM_SERVO, seed eq. 244), its rate table appended after the input table."""
     if law not in LAWS:
         raise UsageError(f"unknown law {law!r} (one of {', '.join(LAWS)})")
     p = model.params if p is None else np.asarray(p, float)
@@ -750,6 +754,17 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
         ip[IP["SCHED_N"]] = inputs.rows
         ip[IP["SCHED_INTERP"]] = {"hold": lr.SCHED_HOLD, "linear": lr.SCHED_LINEAR}[inputs.interp]
         dp = np.concatenate([dp, np.asarray(inputs.t, float), U.reshape(-1)])
+    if servo is not None:                     # internal: the servo replay (driver.c servo_setup)
+        ts, Ws, K, tmax = servo
+        ts, Ws = np.asarray(ts, float), np.asarray(Ws, float).reshape(len(ts), -1)
+        if law != "none" or inputs is None or not np.all(np.diff(ts) > 0) or not np.all(np.isfinite(Ws)):
+            raise UsageError(f"{model.name}: the servo replay needs law 'none', an input table and a finite rate table")
+        ip[IP["FAMILY"]] = FAM_SERVO
+        ip[IP["FAST"]] = 0
+        ip[IP["SERVO_N"]] = ts.size
+        dp[DP["KDELTA"]:DP["KDELTA"] + n_dev] = float(K)
+        dp[DP["TMAX"]] = 0.0 if tmax is None else float(tmax)
+        dp = np.concatenate([dp, ts, Ws.reshape(-1)])
     used = law_param_names(law, kinds)          # the record: what this law reads (LAW_PARAMS)
     if used is not None:
         res = {k: v for k, v in res.items() if k in used}
@@ -1020,7 +1035,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
              rtol: float | None = None, atol: float | None = None, method: str = "rk4", t_out=None,
              progress=None, progress_every: int | None = None, t0: float = 0.0,
              max_steps: int = DEFAULT_MAX_STEPS, label: str | None = None, fast: bool = True,
-             max_samples: int = DEFAULT_MAX_SAMPLES, inputs=None) -> SimResult:
+             max_samples: int = DEFAULT_MAX_SAMPLES, inputs=None, _servo=None) -> SimResult:
     """Fly ``law`` from ``x0`` over [t0, t_final] in one call into compiled code.
 
     ``method='rk4'``: fixed step ``dt`` (default 0.01 s); ``t_out`` is a sample interval
@@ -1147,7 +1162,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
         inputs = inmod.for_run(inputs, method, dt if method != "dp54" else None, t0, t_final,
                                str((law_params or {}).get("hold", "step" if method == "cvodes" else "stage")))
         notes = list(inputs.notes)
-    pk = pack_law(model, law, law_params, x0, fast=fast, inputs=inputs)
+    pk = pack_law(model, law, law_params, x0, fast=fast, inputs=inputs, servo=_servo)
     nxa = model.nx + 1
     T = np.full(rows, np.nan)                 # rows the run did not store keep NaN
     X = np.zeros((rows, nxa))
@@ -1155,7 +1170,7 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
     Y = np.zeros((rows, max(model.ny, 1)))
     TV = np.zeros((rows, 2))
     AUX = np.zeros((rows, naux))
-    stats = np.zeros(12)
+    stats = np.zeros(18)                      # 12, and 6 servo counters (driver.c fx_drv_run)
     prog = _Progress(progress, t0, t_final, label or f"{model.name}/{law}")
     cb = PROGRESS_FN(prog) if progress else PROGRESS_FN()
     wall = time.perf_counter()
@@ -1187,6 +1202,11 @@ def simulate(model: LoadedModel, law: str, law_params: Mapping | None, x0, t_fin
           "t_reached": float(stats[5]), "wall_s": wall, "rc": int(rc),
           "steps_per_s": float(stats[0]) / wall if wall > 0 else float("nan"), "fast_path": bool(stats[10]),
           "notes": notes}
+    if _servo is not None:                    # driver.c servo_add's counters
+        st["servo_c"] = {"clipped_stages": int(stats[12]), "clipped_steps": int(stats[13]),
+                         "first_clip_t_s": None if np.isnan(stats[14]) else float(stats[14]),
+                         "peak_servo_torque_Nm": float(stats[15]), "peak_demanded_torque_Nm": float(stats[16]),
+                         "servo_evaluations": int(stats[17])}
     res = SimResult(model.name, law, pk.resolved, T[:n].copy(), X[:n, :model.nx].copy(), U[:n, :model.nu].copy(),
                     Y[:n, :model.ny].copy(), X[:n, model.nx].copy(), TV[:n].copy(), AUX[:n].copy(),
                     {"states": list(model.states), "inputs": list(model.inputs), "outputs": list(model.output_names),

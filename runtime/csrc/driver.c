@@ -50,7 +50,7 @@
 #define FX_IP_SLOTS(X)                                                                              \
     X(FAMILY) X(K1MODE) X(K2MODE) X(DIST) X(INVERSE) X(ALPHAMODE) X(DMODE) X(OMDOT) X(SPC) X(OLKIND) \
     X(X_HSWA) X(X_DELTA) X(X_Q) X(V_OMEGA) X(V_DDOT) X(U_GG) X(U_GW) X(HOLD) X(POWER) X(FAST)     \
-    X(SCHED_N) X(SCHED_INTERP)
+    X(SCHED_N) X(SCHED_INTERP) X(SERVO_N)
 #define FX_IP_ENUM(n) IP_##n,
 enum { FX_IP_SLOTS(FX_IP_ENUM) IP_N };
 /* ip[IP_N + i], i < NU: the velocity conjugate to input i (power = sum u_i vbar_k), -1: none;
@@ -64,19 +64,24 @@ enum { FX_IP_SLOTS(FX_IP_ENUM) IP_N };
 #define FX_DP_SLOTS(X)                                                                              \
     X(K0, 1) X(K1, 9) X(QF, 4) X(OMF, 3) X(OMFD, 3) X(K2, 1) X(LHSQ, 1) X(TR, 1) X(TSTART, 1)         \
     X(ALPHA0, 1) X(KSIGMA, 1) X(ZETA, 1) X(OMN, 1) X(SHSQ, 1) X(TMAN, 1) X(OLTR, 1) X(OLTSTART, 1)  \
-    X(H0, 3) X(HF, 3) X(THETA, 1) X(LR, 3) X(KDELTA, FX_NMAX) X(DELTA0, FX_NMAX) X(DELTAF, FX_NMAX)
+    X(H0, 3) X(HF, 3) X(THETA, 1) X(LR, 3) X(KDELTA, FX_NMAX) X(DELTA0, FX_NMAX) X(DELTAF, FX_NMAX) X(TMAX, 1)
 #define FX_DP_ENUM(n, len) DP_##n, DP_##n##_END_ = DP_##n + (len) - 1,
 enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
 /* The open-loop input table (laws.h fx_sched), added to the law's u: ip[IP_SCHED_N] = m rows
  * (0: none), ip[IP_SCHED_INTERP] = FX_SCHED_HOLD | FX_SCHED_LINEAR; the rows follow the fixed
  * slots, dp[DP_N .. DP_N + m) the times, then dp[DP_N + m ..] the m x NU values.  The table is
  * read in place: dp must stay valid while the run (or the law set up by fx_drv_law_setup) is
- * in use. */
+ * in use.
+ * The servo replay (family FAM_SERVO, internal: runtime/optimize/replay.py): ip[IP_SERVO_N] = ms
+ * rows of the optimum's gimbal rates after the input table, dp[DP_N + m (1 + NU) ..] the ms
+ * times, then the ms x ng rates (ng gimballed devices, linear between rows); the gains
+ * dp[DP_KDELTA + j] by device, the motor torque limit dp[DP_TMAX] (<= 0 or not finite: none). */
 #define CL_STRIDE 15     /* kind, a_s0[3], a_g[3], I_sw, I_tw, I_sg, I_gg, I_tg, omega_swr, h_swr, delta0 */
 #define AUX_BASE 27      /* l_r[3] hc_dot[3] S[3] U[9] alpha k_sm k2 F dF l_p[3] rc, then dd_des[n] dd[n] */
 
 #define FAM_NONE (-1)
 #define FAM_TORQUE 3     /* constant required torque l_r through the CMG steering (Sec. 5.4.1) */
+#define FAM_SERVO 4      /* internal: the input table + the gimbal-rate servo of seed eq. 244 (servo_add) */
 
 #define DRV_EABORT (-100)
 #define DRV_ESETUP (-101)
@@ -159,6 +164,18 @@ typedef struct {
     /* the prepared parameters of p (FX_NAME_prepare, once per run): every rhs and velocities
      * evaluation of the run goes through the _prepared functions (p is constant in a run) */
     double pd[NPD > 0 ? NPD : 1];
+    /* the servo replay (FAM_SERVO, servo_add): the optimum's gimbal rates (nu = ng, linear), the
+     * gains by gimbal, the torque limit, the F (non-gimbal) velocity slots, Phi and the Cholesky
+     * factor of its F block (fixed NV^2 buffers), and the run's counters */
+    fx_sched servo;
+    int ng, nf;
+    int sv_dev[FX_NMAX];            /* the device of the g-th gimbal */
+    int sv_F[NV];
+    double sv_K[FX_NMAX];
+    double sv_tmax;                 /* > 0: the clip */
+    double sv_p[NP > 0 ? NP : 1];   /* the raw parameters (FX_NAME_phi takes p) */
+    double sv_P[NV * NV], sv_L[NV * NV], sv_b[NV];
+    double sv_stages, sv_steps, sv_first, sv_tlast, sv_peak, sv_peak_dem, sv_evals;
 } drv_ctx;
 
 /* the rhs work buffer handed to the integrator: the model's work and a back pointer */
@@ -580,6 +597,42 @@ static void cst_setup(drv_ctx *c)
     c->cst = 1;
 }
 
+/* The servo replay's set-up (FAM_SERVO): the gimbals (the g-th gimballed device has velocity
+ * slot ip[IP_V_DDOT] + g and input ip[IP_U_GG] + g), the other velocity slots F, the gains, the
+ * limit, the rate table after the input table, a copy of p; the fast path off (servo_add reads
+ * Phi and the exact velocities at every stage). */
+static int servo_setup(drv_ctx *c, const double *p, const int *ip, const double *dp)
+{
+    const int vg = ip[IP_V_DDOT];
+    int j, k, g = 0;
+    for (j = 0; j < c->cl.n; ++j)
+        if (c->cl.kind[j] == FX_KIND_CMG || c->cl.kind[j] == FX_KIND_GMW) {
+            c->sv_dev[g] = j;
+            c->sv_K[g] = dp[DP_KDELTA + j];
+            if (!isfinite(c->sv_K[g]))
+                return FX_EARG;
+            ++g;
+        }
+    c->ng = g;
+    if (g == 0 || vg < 0 || vg + g > NV || ip[IP_U_GG] < 0 || ip[IP_U_GG] + g > NU || ip[IP_SERVO_N] < 1)
+        return FX_EARG;
+    for (k = 0, c->nf = 0; k < NV; ++k)
+        if (k < vg || k >= vg + g)
+            c->sv_F[c->nf++] = k;
+    c->sv_tmax = (isfinite(dp[DP_TMAX]) && dp[DP_TMAX] > 0.0) ? dp[DP_TMAX] : 0.0;
+    c->servo.m = ip[IP_SERVO_N];
+    c->servo.nu = g;
+    c->servo.interp = FX_SCHED_LINEAR;
+    c->servo.t = dp + DP_N + (long)c->sched.m * (1 + NU);
+    c->servo.u = c->servo.t + c->servo.m;
+    for (k = 0; k < NP; ++k)
+        c->sv_p[k] = p[k];
+    c->fast = 0;
+    c->sv_stages = c->sv_steps = c->sv_peak = c->sv_peak_dem = c->sv_evals = 0.0;
+    c->sv_first = c->sv_tlast = NAN;
+    return FX_OK;
+}
+
 static int setup(drv_ctx *c, const double *p, const double *I_body, const double *clf, const int *ip,
                  const double *dp)
 {
@@ -715,10 +768,16 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
         break;
     case FAM_TORQUE:
     case FAM_NONE:
+    case FAM_SERVO:
         c->loop.params = 0;
         break;
     default:
         return FX_EARG;
+    }
+    if (c->family == FAM_SERVO) {
+        int rc = servo_setup(c, p, ip, dp);
+        if (rc)
+            return rc;
     }
     c->loop.family = (c->family >= 0 && c->family <= 2) ? c->family : 0;
     if (FX_FN(prepare)(p, c->pd))
@@ -815,7 +874,7 @@ static int torque_law(void *ctx, double t, const double *x, double *u)
 static int law_eval_family(drv_ctx *c, double t, const double *x, double *u)
 {
     int j;
-    if (c->family == FAM_NONE) {
+    if (c->family == FAM_NONE || c->family == FAM_SERVO) {
         for (j = 0; j < NU; ++j)
             u[j] = 0.0;
         /* in the fast path the velocities are the reconstruction from rhs(x, 0) (which has
@@ -829,6 +888,93 @@ static int law_eval_family(drv_ctx *c, double t, const double *x, double *u)
     return fx_loop_law_cached(&c->loop, &c->lcache, t, x, u);
 }
 
+/* The gimbal-rate servo of seed eq. 244 added to u (= the feed-forward table at t): at the state
+ * x (c->vbar = velocities(x), fill_state), with e = K_delta (delta_dot_opt(t) - delta_dot),
+ *   g_g += S e,   S = Phi_GG - Phi_GF Phi_FF^-1 Phi_FG,
+ * the Schur complement of Phi's F block (the gimbal inertia the motor sees), applied as
+ * Phi_GG e - Phi_GF z with Phi_FF z = Phi_FG e solved by a Cholesky factorisation of Phi_FF in the
+ * context's fixed buffer (Phi is never inverted); then the motor clip at sv_tmax, counted. */
+static int servo_add(drv_ctx *c, double t, const double *x, double *u)
+{
+    const int ng = c->ng, nf = c->nf, vg = c->loop.v_ddot, ug = c->loop.u_gg;
+    const double *P = c->sv_P;
+    double *L = c->sv_L, *b = c->sv_b;
+    double w[FX_NMAX], e[FX_NMAX], dem = 0.0;
+    int g, h, a, k, rc;
+    for (g = 0; g < ng; ++g)
+        w[g] = 0.0;
+    rc = fx_sched_add(&c->servo, t, 1, w);
+    if (rc)
+        return rc;
+    if (FX_FN(phi)(x, c->sv_p, c->sv_P, c->vwork))
+        return FX_EMODEL;
+    for (g = 0; g < ng; ++g) {
+        e[g] = c->sv_K[g] * (w[g] - c->vbar[vg + g]);
+        c->loop.out.delta_dot_des[c->sv_dev[g]] = w[g];
+    }
+    for (a = 0; a < nf; ++a) {                  /* b = Phi_FG e */
+        double s = 0.0;
+        for (g = 0; g < ng; ++g)
+            s += P[c->sv_F[a] * NV + vg + g] * e[g];
+        b[a] = s;
+    }
+    for (a = 0; a < nf; ++a)                    /* Phi_FF = L L^T (row-major, lower) */
+        for (h = 0; h <= a; ++h) {
+            double s = P[c->sv_F[a] * NV + c->sv_F[h]];
+            for (k = 0; k < h; ++k)
+                s -= L[a * nf + k] * L[h * nf + k];
+            if (a == h) {
+                if (!(s > 0.0))
+                    return FX_EMODEL;
+                L[a * nf + a] = sqrt(s);
+            } else {
+                L[a * nf + h] = s / L[h * nf + h];
+            }
+        }
+    for (a = 0; a < nf; ++a) {                  /* L y = b */
+        double s = b[a];
+        for (k = 0; k < a; ++k)
+            s -= L[a * nf + k] * b[k];
+        b[a] = s / L[a * nf + a];
+    }
+    for (a = nf - 1; a >= 0; --a) {             /* L^T z = y */
+        double s = b[a];
+        for (k = a + 1; k < nf; ++k)
+            s -= L[k * nf + a] * b[k];
+        b[a] = s / L[a * nf + a];
+    }
+    c->sv_evals += 1.0;
+    for (g = 0; g < ng; ++g) {
+        double s = 0.0;
+        for (h = 0; h < ng; ++h)
+            s += P[(vg + g) * NV + vg + h] * e[h];
+        for (a = 0; a < nf; ++a)
+            s -= P[(vg + g) * NV + c->sv_F[a]] * b[a];
+        if (fabs(s) > c->sv_peak)
+            c->sv_peak = fabs(s);
+        u[ug + g] += s;
+        if (fabs(u[ug + g]) > dem)
+            dem = fabs(u[ug + g]);
+    }
+    if (!isfinite(dem))
+        return FX_ENONFINITE;
+    if (dem > c->sv_peak_dem)
+        c->sv_peak_dem = dem;
+    if (c->sv_tmax > 0.0 && dem > c->sv_tmax) {  /* the motor saturates: clipped, counted */
+        const double lim = c->sv_tmax;
+        c->sv_stages += 1.0;
+        if (!(c->sv_tlast == c->t_step)) {
+            c->sv_steps += 1.0;
+            c->sv_tlast = c->t_step;
+        }
+        if (isnan(c->sv_first))
+            c->sv_first = c->t_step;
+        for (g = 0; g < ng; ++g)
+            u[ug + g] = u[ug + g] > lim ? lim : (u[ug + g] < -lim ? -lim : u[ug + g]);
+    }
+    return FX_OK;
+}
+
 /* u = the law's inputs + the open-loop input table at t: at a breakpoint of a held table the
  * value after it at the step's start (t == t_step) and the value before it inside the step */
 static int law_eval(drv_ctx *c, double t, const double *x, double *u)
@@ -836,6 +982,8 @@ static int law_eval(drv_ctx *c, double t, const double *x, double *u)
     int rc = law_eval_family(c, t, x, u);
     if (rc == FX_OK && c->sched.m > 0)
         rc = fx_sched_add(&c->sched, t, t > c->t_step ? -1 : 1, u);
+    if (rc == FX_OK && c->family == FAM_SERVO)
+        rc = servo_add(c, t, x, u);
     return rc;
 }
 
@@ -1097,7 +1245,9 @@ static void add_stats(double *acc, const fx_int_stats *s)
  * progress(t, steps) is called every progress_every steps (RK4) or output times (DP5); a
  * non-zero return aborts (DRV_EABORT).  stats = [nsteps, naccept, nreject, nrhs, nlaw,
  * t_reached, rc_rhs, rc_law, rows_done, setup_rc, fast_path, stop_row] (12 doubles; stop_row = 1:
- * a run that stopped early left the state it reached in row rows_done of T, X).  work: nwork >=
+ * a run that stopped early left the state it reached in row rows_done of T, X); with the servo
+ * family (FAM_SERVO) 18 doubles: then also [clipped_stages, clipped_steps, first_clip_t (NaN:
+ * none), peak |g_servo|, peak |g_g| demanded before the clip, servo evaluations].  work: nwork >=
  * fx_drv_work_size(1) doubles (else DRV_EALLOC).
  */
 int fx_drv_run(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
@@ -1313,6 +1463,14 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         }
     }
     stats[8] = (double)rows;
+    if (c->family == FAM_SERVO) {     /* the servo replay's counters (stats has 18 doubles then) */
+        stats[12] = c->sv_stages;
+        stats[13] = c->sv_steps;
+        stats[14] = c->sv_first;
+        stats[15] = c->sv_peak;
+        stats[16] = c->sv_peak_dem;
+        stats[17] = c->sv_evals;
+    }
     /* a run that stopped early: the state it reached (RK4: the start of the failing step; DP5:
      * the last accepted step), at t = stats[5], in the row after the last sample if there is
      * one (stats[11] = 1; outputs, energies and aux of that row are not written) */

@@ -171,9 +171,64 @@ class _Bound:
             raise simmod.SimulationError(f"{self.m.name}_{name} returned {rc} in the servo replay")
 
 
+def _servo_tables(red, sol, dt_target):
+    """(dt, n, step times, feed-forward torques held over each step (midpoints), every RK4 stage
+    time, the optimum's gimbal rates there (2n+1 rows))."""
+    dt, k = replay_step(sol.T, sol.N, dt_target)
+    n = sol.N * k
+    tk = np.arange(n) * dt
+    U = torque_table(red, sol, tk + 0.5 * dt)
+    th = np.arange(2 * n + 1) * (0.5 * dt)
+    W_opt = sol.state_at(np.minimum(th, sol.T))[:, red.nz:]
+    return dt, n, tk, U, th, W_opt
+
+
 def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
                  K_delta: float = K_DELTA, torque_max: float | None = None) -> tuple[simmod.SimResult, dict]:
-    """The optimum replayed in the full model through the gimbal-rate servo of seed eq. 244
+    """The optimum replayed in the full model through the gimbal-rate servo of seed eq. 244, IN
+    THE C RUNTIME: runtime/csrc/driver.c's internal servo family (servo_add) at every RK4 stage,
+    the feed-forward torque table of the open replay (held over each step) plus
+    S(x) K_delta (delta_dot_opt(t) - delta_dot(x)), S the Schur complement of Phi's F block
+    (a Cholesky factorisation in a fixed buffer), delta_dot_opt a second table of the optimum's
+    gimbal rates at every stage time (2n+1 rows, linear), the clip at ``torque_max`` counted in
+    the driver.  Same returns and ``stats['servo']`` as :func:`_replay_servo_py` (the Python
+    reference, kept for tests/test_servo_c.py, which compares the two).  ``rs.u``: the torques
+    applied at the step starts (servo and clip included)."""
+    m = red.model
+    if not red.nw:
+        raise ValueError("replay_servo: the cluster has no gimballed devices")
+    dt, n, tk, U, th, W_opt = _servo_tables(red, sol, dt_target)
+    gg = np.asarray(red.gg_inputs, int)
+    vn = m.velocity_names
+    G = [vn.index(f"delta_dot_{d.index}") for d in red.g_dev]
+    if G != list(range(G[0], G[0] + len(G))) or list(gg) != list(range(gg[0], gg[0] + len(gg))):
+        raise ValueError(f"{m.name}: the driver's servo expects contiguous gimbal rates and torques in device order")
+    sched = InputSchedule(tk, U, "hold", "optimize (collocation trajectory, step midpoints)", tuple(m.inputs))
+    K = float(K_delta)
+    lim = None if torque_max is None else float(torque_max)
+    r = simmod.simulate(m, "none", {}, man.x0, float(n * dt), dt=dt, t_out=dt, inputs=sched,
+                        max_steps=max(simmod.DEFAULT_MAX_STEPS, n + 1), progress_every=n,
+                        _servo=(th, W_opt, K, lim))
+    sc = r.stats.pop("servo_c")
+    peak_ff = float(np.abs(U[:, gg]).max())
+    peak_servo = sc["peak_servo_torque_Nm"]
+    r.stats["servo"] = {"mode": "servo", "K_delta_1_s": K, "peak_servo_torque_Nm": peak_servo,
+                        "peak_feedforward_torque_Nm": peak_ff,
+                        "servo_correction": peak_servo / peak_ff if peak_ff > 0 else float("inf")}
+    r.stats["steps"], r.stats["dt"] = n, dt
+    if lim is not None:
+        r.stats["servo"].update(gimbal_torque_limit_Nm=lim, torque_clipped=bool(sc["clipped_stages"]),
+                                clipped_stages=sc["clipped_stages"], clipped_steps=sc["clipped_steps"],
+                                first_clip_t_s=sc["first_clip_t_s"],
+                                peak_demanded_torque_Nm=sc["peak_demanded_torque_Nm"],
+                                peak_clip_excess_Nm=max(0.0, sc["peak_demanded_torque_Nm"] - lim))
+    return r, predicted(red, sol, r.t)
+
+
+def _replay_servo_py(red, sol, man, dt_target: float = DT_TARGET,
+                     K_delta: float = K_DELTA, torque_max: float | None = None) -> tuple[simmod.SimResult, dict]:
+    """The Python reference of :func:`replay_servo` (a test compares the two, tests/test_servo_c.py):
+    the optimum replayed in the full model through the gimbal-rate servo of seed eq. 244
     (module docstring): RK4 at the step of :func:`replay_step`, the feed-forward torques of the
     open replay plus S(x) K_delta (delta_dot_opt(t) - delta_dot) at every stage.  Returns the
     SimResult (its ``u``: the torques applied at the step starts; ``stats['servo']``: the
@@ -188,12 +243,7 @@ def replay_servo(red, sol, man, dt_target: float = DT_TARGET,
     m = red.model
     if not red.nw:
         raise ValueError("replay_servo: the cluster has no gimballed devices")
-    dt, k = replay_step(sol.T, sol.N, dt_target)
-    n = sol.N * k
-    tk = np.arange(n) * dt
-    U = torque_table(red, sol, tk + 0.5 * dt)                  # feed-forward, held over each step
-    th = np.arange(2 * n + 1) * (0.5 * dt)                     # every RK4 stage time
-    W_opt = sol.state_at(np.minimum(th, sol.T))[:, red.nz:]    # the optimum's gimbal rates
+    dt, n, tk, U, th, W_opt = _servo_tables(red, sol, dt_target)   # feed-forward held; rates at every stage
     gg = np.asarray(red.gg_inputs, int)
     vn = m.velocity_names
     G = [vn.index(f"delta_dot_{d.index}") for d in red.g_dev]
