@@ -589,7 +589,7 @@ def pack_law(model: LoadedModel, law: str, law_params: Mapping | None, x0: np.nd
     flexmex.runtime.inputs.InputSchedule) is appended to dp after the fixed slots (driver.c).
     ``servo`` (internal, runtime/optimize/replay.py): (times, gimbal rates (rows x gimbals), K_delta,
     torque limit or None) -- law 'none' with the input table as feed-forward becomes the driver's
-    servo family (FAM_SERVO, seed eq. 244), its rate table appended after the input table."""
+    servo family (driver.c FX_FAM_SERVO, seed eq. 244), its rate table appended after the input table."""
     if law not in LAWS:
         raise UsageError(f"unknown law {law!r} (one of {', '.join(LAWS)})")
     p = model.params if p is None else np.asarray(p, float)

@@ -4,8 +4,12 @@ a pyramid4 optimum (10 deg about x in 60 s, minimum effort, 12 intervals; dt = 0
 steps): the same full-model trajectory to rounding and the same clip counters."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -87,3 +91,101 @@ def test_servo_c_matches_python_reference_servo_acting(opt):
     assert sc["peak_servo_torque_Nm"] == pytest.approx(sq["peak_servo_torque_Nm"], rel=1e-10)
     assert sc["peak_servo_torque_Nm"] > 1e-6
     _agree(m, rc, rq)
+
+
+HARNESS = r"""
+#include <stdio.h>
+#include <stdlib.h>
+int fx_drv_run(const double *p, const double *I_body, const double *clf, const int *ip, const double *dp,
+               int method, double t0, double dt, long nsteps, long every, const double *dp5o,
+               const double *tout, long nt, const double *x0,
+               double *T, double *X, double *U, double *Y, double *TV, double *AUX, int naux,
+               int (*progress)(double, long), long progress_every, double *stats, double *dwork, long ndwork);
+long fx_drv_work_size(int run);
+void fx_info(int *dims);
+static double *rd(long n)
+{
+    double *a = malloc((size_t)(n > 0 ? n : 1) * sizeof(double));
+    long i;
+    for (i = 0; i < n; ++i)
+        if (scanf("%lf", &a[i]) != 1)
+            exit(3);
+    return a;
+}
+int main(void)
+{
+    long np, ncl, nip, ndp, nsteps, i, nw;
+    int dims[6], naux, *ip, rc;
+    double dt, *p, *Ib, *cl, *dpv, *x0, *ipd, *T, *X, *U, *Y, *TV, *AUX, st[18], dp5o[6] = {0}, tout[1] = {0}, *w;
+    if (scanf("%ld %ld %ld %ld %ld %lf %d", &np, &ncl, &nip, &ndp, &nsteps, &dt, &naux) != 7)
+        return 3;
+    fx_info(dims);
+    p = rd(np); Ib = rd(9); cl = rd(ncl); ipd = rd(nip); dpv = rd(ndp); x0 = rd(dims[0]);
+    ip = malloc((size_t)nip * sizeof(int));
+    for (i = 0; i < nip; ++i)
+        ip[i] = (int)ipd[i];
+    T = calloc(2, sizeof(double)); X = calloc(2 * (size_t)(dims[0] + 1), sizeof(double));
+    U = calloc(2 * (size_t)dims[1], sizeof(double)); Y = calloc(2 * (size_t)dims[4], sizeof(double));
+    TV = calloc(4, sizeof(double)); AUX = calloc(2 * (size_t)naux, sizeof(double));
+    nw = fx_drv_work_size(1);
+    w = calloc((size_t)nw, sizeof(double));
+    rc = fx_drv_run(p, Ib, cl, ip, dpv, 0, 0.0, dt, nsteps, nsteps, dp5o, tout, 0, x0, T, X, U, Y, TV, AUX, naux,
+                    0, nsteps, st, w, nw);
+    printf("%d\n", rc);
+    for (i = 0; i < 18; ++i)
+        printf("%.17g ", st[i]);
+    printf("\n");
+    for (i = 0; i < dims[0] + 1; ++i)
+        printf("%.17g ", X[dims[0] + 1 + i]);
+    printf("\n");
+    free(p); free(Ib); free(cl); free(ipd); free(dpv); free(x0); free(ip); free(T); free(X); free(U); free(Y);
+    free(TV); free(AUX); free(w);
+    return 0;
+}
+"""
+
+
+@pytest.mark.skipif(__import__("shutil").which("gcc") is None, reason="gcc not found")
+def test_servo_c_under_sanitizers(opt, tmp_path):
+    """The servo family's driver path (driver.c servo_setup / servo_add, Cholesky in the fixed
+    buffers) built with -fsanitize=address,undefined (and -Werror) into a small C main fed the
+    packed arrays of the clip-binding case: clean, and the same final state and counters as the
+    library (ctypes) run."""
+    import os
+    import subprocess
+
+    from flexmex.runtime import inputs as inmod
+    from flexmex.runtime import model as mm
+    from flexmex.runtime import sim as simmod
+    from flexmex.runtime.inputs import InputSchedule
+    from flexmex.runtime.optimize import replay as rp
+
+    m, red, sol, man, _ = opt
+    dt, n, tk, U, th, W = rp._servo_tables(red, sol, rp.DT_TARGET)
+    sched = inmod.for_run(InputSchedule(tk, U, "hold", "test", tuple(m.inputs)), "rk4", dt, 0.0, n * dt, "stage")
+    pk = simmod.pack_law(m, "none", {}, man.x0, inputs=sched, servo=(th, W, rp.K_DELTA, 4e-3))
+    naux = simmod.AUX_BASE + 2 * len(m.devices)
+    head = f"{m.params.size} {pk.cl.size} {pk.ip.size} {pk.dp.size} {n} {dt!r} {naux}"
+    body = [np.asarray(a, float).reshape(-1) for a in (m.params, pk.I_body, pk.cl, pk.ip, pk.dp, man.x0)]
+    text = head + "\n" + "\n".join(" ".join(repr(float(v)) for v in a) for a in body) + "\n"
+    (tmp_path / "harness.c").write_text(HARNESS)
+    gdir = REPO / "generated" / m.name
+    srcs = [str(gdir / f"{m.name}.c")] + [str(mm.CSRC / f) for f in mm.RUNTIME_SOURCES]
+    cmd = ["gcc", "-std=c99", "-O1", "-g", "-fno-omit-frame-pointer", "-fsanitize=address,undefined",
+           "-fno-sanitize-recover=all", "-Wall", "-Wextra", "-Wpedantic", "-Werror", *mm._defines(m.name),
+           f"-I{gdir}", f"-I{mm.CSRC}", "-o", "h", "harness.c", *srcs, "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0 and not r.stderr.strip(), r.stderr
+    env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0", UBSAN_OPTIONS="print_stacktrace=1")
+    r = subprocess.run([str(tmp_path / "h")], input=text, capture_output=True, text=True, cwd=tmp_path, env=env,
+                       timeout=300)
+    assert r.returncode == 0 and not r.stderr.strip(), r.stderr[-3000:]
+    rc_line, st_line, x_line = r.stdout.splitlines()
+    st = np.array(st_line.split(), float)
+    xf = np.array(x_line.split(), float)
+    assert int(rc_line) == 0
+    rc, _ = rp.replay_servo(red, sol, man, torque_max=4e-3)
+    sc = rc.stats["servo"]
+    print("ASan run: stats", st[12:], "final |dx|", np.abs(xf[:m.nx] - rc.x[-1]).max())
+    assert (int(st[12]), int(st[13]), float(st[14])) == (sc["clipped_stages"], sc["clipped_steps"], sc["first_clip_t_s"])
+    assert np.abs(xf[:m.nx] - rc.x[-1]).max() <= 1e-12 * np.abs(rc.x[-1]).max()

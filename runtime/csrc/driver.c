@@ -72,7 +72,7 @@ enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
  * slots, dp[DP_N .. DP_N + m) the times, then dp[DP_N + m ..] the m x NU values.  The table is
  * read in place: dp must stay valid while the run (or the law set up by fx_drv_law_setup) is
  * in use.
- * The servo replay (family FAM_SERVO, internal: runtime/optimize/replay.py): ip[IP_SERVO_N] = ms
+ * The servo replay (family FX_FAM_SERVO, internal: runtime/optimize/replay.py): ip[IP_SERVO_N] = ms
  * rows of the optimum's gimbal rates after the input table, dp[DP_N + m (1 + NU) ..] the ms
  * times, then the ms x ng rates (ng gimballed devices, linear between rows); the gains
  * dp[DP_KDELTA + j] by device, the motor torque limit dp[DP_TMAX] (<= 0 or not finite: none). */
@@ -81,7 +81,7 @@ enum { FX_DP_SLOTS(FX_DP_ENUM) DP_N };
 
 #define FAM_NONE (-1)
 #define FAM_TORQUE 3     /* constant required torque l_r through the CMG steering (Sec. 5.4.1) */
-#define FAM_SERVO 4      /* internal: the input table + the gimbal-rate servo of seed eq. 244 (servo_add) */
+#define FX_FAM_SERVO 4      /* internal: the input table + the gimbal-rate servo of seed eq. 244 (servo_add) */
 
 #define DRV_EABORT (-100)
 #define DRV_ESETUP (-101)
@@ -164,7 +164,7 @@ typedef struct {
     /* the prepared parameters of p (FX_NAME_prepare, once per run): every rhs and velocities
      * evaluation of the run goes through the _prepared functions (p is constant in a run) */
     double pd[NPD > 0 ? NPD : 1];
-    /* the servo replay (FAM_SERVO, servo_add): the optimum's gimbal rates (nu = ng, linear), the
+    /* the servo replay (FX_FAM_SERVO, servo_add): the optimum's gimbal rates (nu = ng, linear), the
      * gains by gimbal, the torque limit, the F (non-gimbal) velocity slots, Phi and the Cholesky
      * factor of its F block (fixed NV^2 buffers), and the run's counters */
     fx_sched servo;
@@ -597,7 +597,7 @@ static void cst_setup(drv_ctx *c)
     c->cst = 1;
 }
 
-/* The servo replay's set-up (FAM_SERVO): the gimbals (the g-th gimballed device has velocity
+/* The servo replay's set-up (FX_FAM_SERVO): the gimbals (the g-th gimballed device has velocity
  * slot ip[IP_V_DDOT] + g and input ip[IP_U_GG] + g), the other velocity slots F, the gains, the
  * limit, the rate table after the input table, a copy of p; the fast path off (servo_add reads
  * Phi and the exact velocities at every stage). */
@@ -768,13 +768,13 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
         break;
     case FAM_TORQUE:
     case FAM_NONE:
-    case FAM_SERVO:
+    case FX_FAM_SERVO:
         c->loop.params = 0;
         break;
     default:
         return FX_EARG;
     }
-    if (c->family == FAM_SERVO) {
+    if (c->family == FX_FAM_SERVO) {
         int rc = servo_setup(c, p, ip, dp);
         if (rc)
             return rc;
@@ -874,7 +874,7 @@ static int torque_law(void *ctx, double t, const double *x, double *u)
 static int law_eval_family(drv_ctx *c, double t, const double *x, double *u)
 {
     int j;
-    if (c->family == FAM_NONE || c->family == FAM_SERVO) {
+    if (c->family == FAM_NONE || c->family == FX_FAM_SERVO) {
         for (j = 0; j < NU; ++j)
             u[j] = 0.0;
         /* in the fast path the velocities are the reconstruction from rhs(x, 0) (which has
@@ -982,7 +982,7 @@ static int law_eval(drv_ctx *c, double t, const double *x, double *u)
     int rc = law_eval_family(c, t, x, u);
     if (rc == FX_OK && c->sched.m > 0)
         rc = fx_sched_add(&c->sched, t, t > c->t_step ? -1 : 1, u);
-    if (rc == FX_OK && c->family == FAM_SERVO)
+    if (rc == FX_OK && c->family == FX_FAM_SERVO)
         rc = servo_add(c, t, x, u);
     return rc;
 }
@@ -1246,7 +1246,7 @@ static void add_stats(double *acc, const fx_int_stats *s)
  * non-zero return aborts (DRV_EABORT).  stats = [nsteps, naccept, nreject, nrhs, nlaw,
  * t_reached, rc_rhs, rc_law, rows_done, setup_rc, fast_path, stop_row] (12 doubles; stop_row = 1:
  * a run that stopped early left the state it reached in row rows_done of T, X); with the servo
- * family (FAM_SERVO) 18 doubles: then also [clipped_stages, clipped_steps, first_clip_t (NaN:
+ * family (FX_FAM_SERVO) 18 doubles: then also [clipped_stages, clipped_steps, first_clip_t (NaN:
  * none), peak |g_servo|, peak |g_g| demanded before the clip, servo evaluations].  work: nwork >=
  * fx_drv_work_size(1) doubles (else DRV_EALLOC).
  */
@@ -1463,7 +1463,7 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         }
     }
     stats[8] = (double)rows;
-    if (c->family == FAM_SERVO) {     /* the servo replay's counters (stats has 18 doubles then) */
+    if (c->family == FX_FAM_SERVO) {     /* the servo replay's counters (stats has 18 doubles then) */
         stats[12] = c->sv_stages;
         stats[13] = c->sv_steps;
         stats[14] = c->sv_first;
