@@ -16,7 +16,8 @@ The servo replay (``--replay servo``, the default for gimballed clusters; seed e
 Real CMGs are driven through a gimbal-rate loop, and the open-loop replay of g_g(t) can diverge
 on CMG clusters (the full model linearized along a gimbal-torque-limited pyramid4 optimum has
 eigenvalues to +0.63 1/s).  :func:`replay_servo` integrates the full model by RK4 at the same
-fixed step dt (a small Python loop on the compiled ``rhs``, ``phi``, ``velocities``) with, at
+fixed step dt in the C runtime (runtime/csrc/driver.c, the internal servo family: servo_add;
+:func:`_replay_servo_py` is the Python reference loop a test compares it with) with, at
 EVERY RK4 stage (t, x), the motor torques
 
     g_g = g_ff + g_servo,   g_servo = S(x) K_delta (delta_dot_opt(t) - delta_dot(x)),
