@@ -1,0 +1,98 @@
+"""Suite-wide test setup: how the tests are spread over pytest-xdist workers.
+
+``bash scripts/test.sh`` (the README's test command) runs ``pytest -n auto --dist loadgroup``.
+The hooks below make that parallel run do the work of a serial one, no more:
+
+* ``-n auto`` is one worker per CPU this process may run on (``os.sched_getaffinity``; a
+  container or ``taskset`` limit, not the machine's core count);
+* every test carries an ``xdist_group``: by default its module, so a module's module-scoped
+  fixtures (a derivation, a compiled driver, the full check) are built once, on one worker.
+  A few heavy modules are split further along the parameter of their expensive module-scoped
+  fixture (:data:`SPLIT_BY_PARAM`: each model's compiled driver is its own group) or per test
+  (:data:`SOLO`: tests with no module-scoped fixture of their own), so that their parts can run
+  side by side;
+* the groups are queued heaviest first (:data:`WEIGHT`, seconds measured with ``--durations``
+  on a serial run), so no long group starts last and leaves the other worker idle.
+
+Nothing here changes what a test runs or asserts, and no result depends on the worker count:
+``-n 1`` or ``-n 0`` (serial) run the same tests in the same order.  Session-scoped fixtures
+run once per worker (tests/test_laws.py's compiled laws library: a few seconds each).
+"""
+from __future__ import annotations
+
+import os
+
+import pytest
+
+#: module -> the module-scoped fixture whose parameters split it into groups
+SPLIT_BY_PARAM = {
+    "test_emit_c": "built",          # one generated + compiled driver per (model, modes)
+    "test_capi": "model",            # one compiled driver per small model (hubble: its own fixture)
+}
+#: module -> tests that form a group each (they use no module-scoped fixture of the module)
+SOLO = {
+    "test_laws": {"test_generated_model_if_present"},
+    "test_emit_c": {"test_generation_is_deterministic", "test_hostile_description_and_path",
+                    "test_structured_solve_with_coupled_blocks", "test_other_model_shapes"},
+    "test_capi": {"test_sanitizers_clean_new_functions", "test_user_program_cmake_route",
+                  "test_user_program_pkg_config_route", "test_embed_example"},
+}
+#: group (module, module[param] or module::test[id]; a prefix matches) -> seconds, from a
+#: serial run's --durations; unknown groups weigh nothing and keep the collection order
+WEIGHT: dict[str, float] = {}
+
+
+def pytest_xdist_auto_num_workers(config):
+    """``-n auto``: the CPUs this process may run on, not the machine's (a 2-core CI box, a
+    taskset or cgroup limit)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def _group(item) -> str:
+    mod = item.module.__name__.rpartition(".")[2] if item.module else item.path.stem
+    fn = getattr(item, "originalname", item.name)
+    if fn in SOLO.get(mod, ()):
+        return f"{mod}::{item.name}"
+    fixture = SPLIT_BY_PARAM.get(mod)
+    spec = getattr(item, "callspec", None)
+    if fixture and spec is not None and fixture in spec.params:
+        return f"{mod}[{_param_id(spec, fixture)}]"
+    return mod
+
+
+def _param_id(spec, fixture) -> str:
+    """The id of ``fixture``'s parameter in a callspec (its part of the test id)."""
+    try:
+        idx = spec.indices[fixture]
+    except (AttributeError, KeyError):
+        return str(spec.params[fixture])
+    return f"{fixture}{idx}"
+
+
+def pytest_configure(config):
+    # the marker is xdist's; registered here too so that `-p no:xdist` runs stay warning-free
+    config.addinivalue_line("markers", "xdist_group(name): the tests of one group run on one worker")
+
+
+def _weight(group: str) -> float:
+    best = 0.0
+    for key, w in WEIGHT.items():
+        if group == key or group.startswith(key):
+            best = max(best, w)
+    return best
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(session, config, items):
+    groups = [_group(it) for it in items]
+    for it, g in zip(items, groups):
+        it.add_marker(pytest.mark.xdist_group(g))
+    # heaviest group first; a group's tests keep their order, groups of equal weight too
+    first = {}
+    for i, g in enumerate(groups):
+        first.setdefault(g, i)
+    order = sorted(range(len(items)), key=lambda i: (-_weight(groups[i]), first[groups[i]], i))
+    items[:] = [items[i] for i in order]
