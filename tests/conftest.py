@@ -11,8 +11,8 @@ The hooks below make that parallel run do the work of a serial one, no more:
   fixture (:data:`SPLIT_BY_PARAM`: each model's compiled driver is its own group) or per test
   (:data:`SOLO`: tests with no module-scoped fixture of their own), so that their parts can run
   side by side;
-* the groups are queued heaviest first (:data:`WEIGHT`, seconds measured with ``--durations``
-  on a serial run), so no long group starts last and leaves the other worker idle.
+* the groups are queued heaviest first (:data:`WEIGHT`, seconds measured with ``--durations``),
+  so no long group starts last and leaves the other worker idle.
 
 Nothing here changes what a test runs or asserts, and no result depends on the worker count:
 ``-n 1`` or ``-n 0`` (serial) run the same tests in the same order.  Session-scoped fixtures
@@ -37,9 +37,56 @@ SOLO = {
     "test_capi": {"test_sanitizers_clean_new_functions", "test_user_program_cmake_route",
                   "test_user_program_pkg_config_route", "test_embed_example"},
 }
-#: group (module, module[param] or module::test[id]; a prefix matches) -> seconds, from a
-#: serial run's --durations; unknown groups weigh nothing and keep the collection order
-WEIGHT: dict[str, float] = {}
+#: group (module, module[param] or module::test[id]) -> its seconds in a measured run (the sum of
+#: its tests' --durations, 2 workers at load average 7, so about 4x the idle machine's; only the
+#: order matters); groups not listed weigh nothing and keep the collection order after these
+WEIGHT: dict[str, float] = {
+    "test_emit_c[built3]": 366,
+    "test_emit_c[built4]": 300,
+    "test_check_full": 293,
+    "test_generated": 225,
+    "test_wheel": 218,
+    "test_emit_casadi": 212,
+    "test_physics": 201,
+    "test_sweep": 160,
+    "test_hostile_inputs": 151,
+    "test_fmu": 143,
+    "test_native_isa": 143,
+    "test_appendage_features": 141,
+    "test_laws": 135,
+    "test_emit_c[built1]": 128,
+    "test_optimize_servo": 117,
+    "test_emit_c[built0]": 103,
+    "test_capi": 102,
+    "test_capi::test_sanitizers_clean_new_functions": 95,
+    "test_optimize_checks": 95,
+    "test_capi[model1]": 79,
+    "test_simulate_cli": 78,
+    "test_emit_c::test_hostile_description_and_path": 78,
+    "test_laws::test_generated_model_if_present[smallsat_cmg]": 75,
+    "test_emit_c[built2]": 67,
+    "test_optimize": 65,
+    "test_optimize_solver": 65,
+    "test_capi[model0]": 65,
+    "test_emit_speed": 64,
+    "test_laws::test_generated_model_if_present[smallsat_mw]": 59,
+    "test_param_rules": 55,
+    "test_trust_numbers": 54,
+    "test_check_ch34": 52,
+    "test_emit_c::test_generation_is_deterministic": 49,
+    "test_check_ch5": 39,
+    "test_cvodes": 39,
+    "test_scenarios": 38,
+    "test_capi::test_embed_example[hubble]": 36,
+    "test_reproduce_render": 35,
+    "test_mechanics_crosscheck": 34,
+    "test_laws::test_generated_model_if_present[pyramid4]": 32,
+    "test_cli": 30,
+    "test_independence": 30,
+    "test_capi::test_embed_example[smallsat_mw]": 28,
+    "test_emit_c::test_other_model_shapes[mixed]": 24,
+    "test_runtime": 23,
+}
 
 
 def pytest_xdist_auto_num_workers(config):
@@ -78,11 +125,7 @@ def pytest_configure(config):
 
 
 def _weight(group: str) -> float:
-    best = 0.0
-    for key, w in WEIGHT.items():
-        if group == key or group.startswith(key):
-            best = max(best, w)
-    return best
+    return WEIGHT.get(group, 0.0)
 
 
 @pytest.hookimpl(tryfirst=True)
