@@ -37,12 +37,12 @@ SOLO = {
     "test_capi": {"test_sanitizers_clean_new_functions", "test_user_program_cmake_route",
                   "test_user_program_pkg_config_route", "test_embed_example"},
 }
-#: group (module, module[param] or module::test[id]) -> its seconds in a measured run (the sum of
+#: group (module, module(param) or module::test(id)) -> its seconds in a measured run (the sum of
 #: its tests' --durations, 2 workers at load average 7, so about 4x the idle machine's; only the
 #: order matters); groups not listed weigh nothing and keep the collection order after these
 WEIGHT: dict[str, float] = {
-    "test_emit_c[built3]": 366,
-    "test_emit_c[built4]": 300,
+    "test_emit_c(built3)": 366,
+    "test_emit_c(built4)": 300,
     "test_check_full": 293,
     "test_generated": 225,
     "test_wheel": 218,
@@ -54,22 +54,22 @@ WEIGHT: dict[str, float] = {
     "test_native_isa": 143,
     "test_appendage_features": 141,
     "test_laws": 135,
-    "test_emit_c[built1]": 128,
+    "test_emit_c(built1)": 128,
     "test_optimize_servo": 117,
-    "test_emit_c[built0]": 103,
+    "test_emit_c(built0)": 103,
     "test_capi": 102,
     "test_capi::test_sanitizers_clean_new_functions": 95,
     "test_optimize_checks": 95,
-    "test_capi[model1]": 79,
+    "test_capi(model1)": 79,
     "test_simulate_cli": 78,
     "test_emit_c::test_hostile_description_and_path": 78,
-    "test_laws::test_generated_model_if_present[smallsat_cmg]": 75,
-    "test_emit_c[built2]": 67,
+    "test_laws::test_generated_model_if_present(smallsat_cmg)": 75,
+    "test_emit_c(built2)": 67,
     "test_optimize": 65,
     "test_optimize_solver": 65,
-    "test_capi[model0]": 65,
+    "test_capi(model0)": 65,
     "test_emit_speed": 64,
-    "test_laws::test_generated_model_if_present[smallsat_mw]": 59,
+    "test_laws::test_generated_model_if_present(smallsat_mw)": 59,
     "test_param_rules": 55,
     "test_trust_numbers": 54,
     "test_check_ch34": 52,
@@ -77,14 +77,14 @@ WEIGHT: dict[str, float] = {
     "test_check_ch5": 39,
     "test_cvodes": 39,
     "test_scenarios": 38,
-    "test_capi::test_embed_example[hubble]": 36,
+    "test_capi::test_embed_example(hubble)": 36,
     "test_reproduce_render": 35,
     "test_mechanics_crosscheck": 34,
-    "test_laws::test_generated_model_if_present[pyramid4]": 32,
+    "test_laws::test_generated_model_if_present(pyramid4)": 32,
     "test_cli": 30,
     "test_independence": 30,
-    "test_capi::test_embed_example[smallsat_mw]": 28,
-    "test_emit_c::test_other_model_shapes[mixed]": 24,
+    "test_capi::test_embed_example(smallsat_mw)": 28,
+    "test_emit_c::test_other_model_shapes(mixed)": 24,
     "test_runtime": 23,
 }
 
@@ -102,12 +102,19 @@ def _group(item) -> str:
     mod = item.module.__name__.rpartition(".")[2] if item.module else item.path.stem
     fn = getattr(item, "originalname", item.name)
     if fn in SOLO.get(mod, ()):
-        return f"{mod}::{item.name}"
+        return _safe(f"{mod}::{item.name}")
     fixture = SPLIT_BY_PARAM.get(mod)
     spec = getattr(item, "callspec", None)
     if fixture and spec is not None and fixture in spec.params:
-        return f"{mod}[{_param_id(spec, fixture)}]"
+        return _safe(f"{mod}({_param_id(spec, fixture)})")
     return mod
+
+
+def _safe(name: str) -> str:
+    """A group name xdist keeps: its loadgroup scheduler reads the group off ``<nodeid>@<group>``
+    only when no ']' follows the '@' (else every test is a group of its own, and a module's
+    fixtures get built on every worker), so brackets become parentheses and '@' goes."""
+    return name.replace("[", "(").replace("]", ")").replace("@", "-")
 
 
 def _param_id(spec, fixture) -> str:
