@@ -171,7 +171,7 @@ def cmd_optimize(args) -> int:
                        sigma_min=args.sigma_min, hessian=args.hessian, max_iter=args.max_iter, out=args.out,
                        seed_k0=args.seed_k0, replay_dt=args.replay_dt, compare=not args.no_compare,
                        free_modes=args.free_modes, overrides=_set_items(args.set), replay=args.replay,
-                       servo_gain=args.servo_gain)
+                       servo_gain=args.servo_gain, final_rate=args.final_rate)
     except OptimizeFailed as e:
         print(f"flexmex: error: {_one_line(e)}", file=sys.stderr)
         return e.code
@@ -360,7 +360,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_simulate, interp=None)
 
     p = sub.add_parser("optimize", help="an optimal reorientation, verified by replay in the full model",
-                       description="Solve an optimal rest-to-rest reorientation (CasADi Opti + IPOPT, direct "
+                       description="Solve an optimal rest-to-rest (or, with --final-rate, rest-to-spin) reorientation "
+                                   "(CasADi Opti + IPOPT, direct "
                                    "collocation on the generated model), replay it in the full model (C runtime) and "
                                    "compare it with the seed's laws. Exit 0 verified, 2 bad input, 4 solver failed, "
                                    "5 not verified by the replay.")
@@ -373,6 +374,10 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--time-max", type=float, metavar="T", help="free final time up to T s (with --minimize time)")
     p.add_argument("--minimize", default=None, metavar="TERM:W,...",
                    help="objective: strain, residual, effort, time with weights (default effort, with the modes at rest at T)")
+    p.add_argument("--final-rate", default=None, metavar="WX,WY,WZ",
+                   help="rest to spin: end at the target attitude with body angular velocity omega(T) = "
+                        "(wx, wy, wz) rad/s, body frame (default 0,0,0: rest to rest; fixed --time only; the "
+                        "seed's laws are not flown for a spin target)")
     p.add_argument("--free-modes", action="store_true",
                    help="do not require the appendage modes at rest at T (nu = mu = 0); minimize 'residual' instead")
     p.add_argument("--intervals", type=int, default=150, help="collocation intervals (default 150)")

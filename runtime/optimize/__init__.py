@@ -65,8 +65,11 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
              gimbal_rate_max=None, gimbal_torque_max=None, wheel_speed_max=None, wheel_torque_max=None,
              sigma_min=None, hessian="exact", max_iter=500, out="reports/optimize", seed_k0=None,
              replay_dt=0.01, compare=True, progress=None, free_modes=False, overrides=None, replay=None,
-             servo_gain=None) -> dict:
+             servo_gain=None, final_rate=None) -> dict:
     """Solve, replay, compare and write ``out/<spacecraft>_optimize/``; returns the summary.
+    ``final_rate`` (``--final-rate wx,wy,wz``, rad/s, body frame at T; None or zeros: rest to rest):
+    rest to spin, the spacecraft ends at the target attitude with omega(T) = w_f (see
+    :func:`parse_final_rate`).
     ``overrides`` (``--set``): model parameters and the rest state the maneuver starts from,
     ``delta0_I`` / ``omega_swr0_I`` (as for ``simulate``, checked by the same rules); the start is
     at rest, at q = (1, 0, 0, 0).  ``replay``: 'servo' (the default for gimballed clusters: through
@@ -103,6 +106,11 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         if v is not None and not (math.isfinite(float(v)) and float(v) > 0):
             raise UsageError(f"optimize: {nm} {v}: must be a positive number")
     weights = obj.parse_objective(minimize)
+    w_f = parse_final_rate(final_rate)
+    spin = bool(np.any(w_f != 0.0))
+    if spin and time_max is not None:
+        raise UsageError("optimize: --final-rate with --time-max (free final time): not supported; a rest-to-spin "
+                         "maneuver needs a fixed --time T")
     if "time" in weights and time_max is None:
         raise UsageError("optimize: --minimize time needs a free final time: give --time-max T instead of --time")
     if slew is not None:
@@ -112,6 +120,8 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     else:
         qf = pb.parse_quat(to)
         label = f"to q = {np.round(qf, 6).tolist()}"
+    if spin:
+        label += f", to spin at {w_f.tolist()} rad/s"
     model = load(spacecraft)
     check_model_size(model)
     if sigma_min is not None and not (model.devices and all(d.kind == "cmg" for d in model.devices)):
@@ -145,7 +155,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         seed_params = {"k0": default_k0(model, T)}
     try:
         sol = solve(red, man, weights, lim, N=intervals, d=degree, hessian=hessian, max_iter=max_iter,
-                    seed_params=seed_params, modes_at_rest=not free_modes)
+                    seed_params=seed_params, modes_at_rest=not free_modes, omega_f=tuple(w_f))
     except SolverFailed as e:
         raise OptimizeFailed(str(e), EXIT_SOLVER_FAILED) from None
     if replay == "servo":
@@ -158,8 +168,9 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     else:
         r, pred = rp.replay(red, sol, man, replay_dt)
         servo_rec = {"mode": "open"}
-    seed = report.fly_seed(model, man, sol.T, seed_params) if compare else {}
-    verdict = rp.check(red, r, pred, man, energy_ref=report.best_seed_energy(seed))
+    # the seed's Lyapunov law (eqs. 232-243) is rest to rest: it is not flown against a spin target
+    seed = report.fly_seed(model, man, sol.T, seed_params) if compare and not spin else {}
+    verdict = rp.check(red, r, pred, man, energy_ref=report.best_seed_energy(seed), omega_f=tuple(w_f))
     verdict.update(servo_rec)
     warnings = []
     if servo_rec.get("torque_clipped"):
@@ -168,7 +179,7 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
                         f"{servo_rec['first_clip_t_s']:g} s; peak demand {servo_rec['peak_demanded_torque_Nm']:.4g} N m)")
     claim_output_dir(d)
     record = {"spacecraft": model.name, "maneuver": label, "q0": q0.tolist(), "q_f": qf.tolist(),
-              "T_s": sol.T, "free_time": man.free_time, "objective": weights, "set": dict(overrides or {}),
+              "T_s": sol.T, "final_rate_rad_s": w_f.tolist(), "free_time": man.free_time, "objective": weights, "set": dict(overrides or {}),
               "limits": {k: v for k, v in vars(lim).items()},
               "method": {"transcription": "direct collocation (Legendre)", "intervals": sol.N, "degree": sol.d,
                          "controls": "gimbal accelerations (held), wheel torques (held)",
@@ -179,6 +190,13 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
               "modes_at_rest_at_T": (not free_modes) and model.n_appendages > 0,
               "warm_start": sol.warm_start, "seed_law_params": seed_params, "replay": verdict,
               "verified": verdict["verified"], "warnings": warnings, "out": str(d)}
+    if spin and compare:
+        record.setdefault("notes", []).append(
+            "comparison with the seed's laws skipped: its Lyapunov law (eqs. 232-243) and Lyapunov + SPW "
+            "(eq. 325) are rest-to-rest laws and do not fly a rest-to-spin maneuver")
+    if spin:
+        record["warm_start_note"] = ("the warm start is the rest-to-rest Lyapunov maneuver to the target "
+                                     "attitude; the final body rate w_f is reached by the NLP")
     report.write(d, model, man, sol, r, pred, verdict, seed, record)
     if not verdict["verified"]:
         why = []
@@ -198,6 +216,30 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
         raise OptimizeFailed(f"{model.name}: the optimum was NOT verified by the {replay} replay in the full model: "
                              f"{'; '.join(why + warnings)} (try more --intervals); results in {d}", EXIT_NOT_VERIFIED, d)
     return record
+
+
+def parse_final_rate(text) -> np.ndarray:
+    """``--final-rate wx,wy,wz``: the body angular velocity omega(T) the maneuver ends with, rad/s,
+    body frame at T (three finite numbers; None: 0 0 0, rest to rest).  Rest to spin: the
+    spacecraft starts at rest, so its total angular momentum stays zero (no external torque,
+    seed eq. 209 with the h-rows conserved) and the cluster ends holding H_c = -J w_f (J the
+    locked inertia); the gimbal rates are 0 at T (a stationary spin held by the cluster)."""
+    if text is None:
+        return np.zeros(3)
+    if isinstance(text, str):
+        parts = [t for t in text.replace(" ", ",").split(",") if t != ""]
+    else:
+        parts = list(text)
+    if len(parts) != 3:
+        raise UsageError(f"optimize: --final-rate {text!r}: give three numbers wx,wy,wz (rad/s, body frame), "
+                         f"got {len(parts)}")
+    try:
+        w = np.array([float(v) for v in parts], float)
+    except ValueError:
+        raise UsageError(f"optimize: --final-rate {text!r}: not a number (three numbers wx,wy,wz, rad/s)") from None
+    if not np.all(np.isfinite(w)):
+        raise UsageError(f"optimize: --final-rate {text!r}: the rates must be finite numbers (rad/s)")
+    return w
 
 
 def default_k0(model, T: float) -> float:

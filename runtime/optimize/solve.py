@@ -239,7 +239,8 @@ def solve(red: Reduced, man: Maneuver, weights: dict, limits: Limits, N: int = 4
     opti.subject_to(qerr_vec == 0)
     vN = red.fn["vbar"](sN)
     iom = [m.velocity_index(f"omega_{a}") for a in "xyz"]
-    om_sc = max(2.0 * math.acos(min(1.0, abs(float(np.dot(man.q0, man.qf))))) / man.T, 1e-4)
+    om_sc = max(2.0 * math.acos(min(1.0, abs(float(np.dot(man.q0, man.qf))))) / man.T,
+                float(np.abs(np.asarray(omega_f, float)).max()), 1e-4)   # rest to spin: the target rate's size
     opti.subject_to((ca.vertcat(*[vN[i] for i in iom]) - ca.DM(omega_f)) / om_sc == 0)
     if red.nw:
         opti.subject_to(grid.Xs[red.nz:, N] == 0)
