@@ -1,4 +1,5 @@
-"""Optimal reorientations on the generated model (``flexmex optimize``, issue 11).
+"""Optimal reorientations on the generated model (``flexmex optimize``, issue 11): rest to rest,
+or rest to spin (``--final-rate``: the target attitude with omega(T) = w_f, :func:`parse_final_rate`).
 
 Modules: :mod:`.problem` (maneuver, reduced model with the gimbal dynamics eliminated exactly,
 scaling), :mod:`.transcription` (direct collocation), :mod:`.objectives` (terms and
@@ -179,7 +180,8 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
                         f"{servo_rec['first_clip_t_s']:g} s; peak demand {servo_rec['peak_demanded_torque_Nm']:.4g} N m)")
     claim_output_dir(d)
     record = {"spacecraft": model.name, "maneuver": label, "q0": q0.tolist(), "q_f": qf.tolist(),
-              "T_s": sol.T, "final_rate_rad_s": w_f.tolist(), "free_time": man.free_time, "objective": weights, "set": dict(overrides or {}),
+              "T_s": sol.T, "final_rate_rad_s": w_f.tolist(),
+              "free_time": man.free_time, "objective": weights, "set": dict(overrides or {}),
               "limits": {k: v for k, v in vars(lim).items()},
               "method": {"transcription": "direct collocation (Legendre)", "intervals": sol.N, "degree": sol.d,
                          "controls": "gimbal accelerations (held), wheel torques (held)",
@@ -193,7 +195,8 @@ def optimize(spacecraft, slew=None, to=None, time=None, time_max=None, minimize=
     if spin and compare:
         record.setdefault("notes", []).append(
             "comparison with the seed's laws skipped: its Lyapunov law (eqs. 232-243) and Lyapunov + SPW "
-            "(eq. 325) are rest-to-rest laws and do not fly a rest-to-spin maneuver")
+            "(eq. 325) are rest-to-rest laws and do not fly a rest-to-spin maneuver; the replay's absolute "
+            "residual-energy bound is then relative to its own peak strain energy (as with --no-compare)")
     if spin:
         record["warm_start_note"] = ("the warm start is the rest-to-rest Lyapunov maneuver to the target "
                                      "attitude; the final body rate w_f is reached by the NLP")
