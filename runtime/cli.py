@@ -377,7 +377,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--final-rate", default=None, metavar="WX,WY,WZ",
                    help="rest to spin: end at the target attitude with body angular velocity omega(T) = "
                         "(wx, wy, wz) rad/s, body frame (default 0,0,0: rest to rest; fixed --time only; the "
-                        "seed's laws are not flown for a spin target)")
+                        "seed's laws are not flown for a spin target; a leading minus needs '=': --final-rate=-0.01,0,0)")
     p.add_argument("--free-modes", action="store_true",
                    help="do not require the appendage modes at rest at T (nu = mu = 0); minimize 'residual' instead")
     p.add_argument("--intervals", type=int, default=150, help="collocation intervals (default 150)")
