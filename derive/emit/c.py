@@ -524,29 +524,17 @@ def _cse_back(repl, reduced, back, se_func, symbols):
     return out, [to_sp(e) for e in reduced]
 
 
-def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict, split: int | None = None,
-              split_args: list[str] = ()) -> Code:
-    """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``).
-    With ``split``, ``Code.parts`` as :func:`print_program` makes them (:func:`split_program`)."""
+def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code:
+    """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``)."""
     exprs = _numbers_as_floats_all([sp.sympify(e) for e in exprs])
     repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
     code = Code()
-    tmps = {sym for sym, _ in repl}
-    defs, reads = [], []
     for sym, val in repl:
         code.lines.append(f"const double {sym} = {printer.doprint(val)};")
         code.ops += count_ops(val)
-        defs.append(str(sym))
-        if split is not None:
-            reads.append([str(r) for r in val.free_symbols if r in tmps])
     for tgt, val in zip(targets, reduced):
         code.lines.append(f"{tgt} = {printer.doprint(val)};")
         code.ops += count_ops(val)
-        defs.append(None)
-        if split is not None:
-            reads.append([str(r) for r in val.free_symbols if r in tmps])
-    if split is not None and len(code.lines) > split:
-        code.parts, code.nkeep = split_program([[ln] for ln in code.lines], defs, reads, list(split_args), split)
     used = set()
     for e in exprs:
         used |= {arg_of[s] for s in e.free_symbols if s in arg_of}
