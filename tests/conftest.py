@@ -17,6 +17,9 @@ The hooks below make that parallel run do the work of a serial one, no more:
 Nothing here changes what a test runs or asserts, and no result depends on the worker count:
 ``-n 1`` or ``-n 0`` (serial) run the same tests in the same order.  Session-scoped fixtures
 run once per worker (tests/test_laws.py's compiled laws library: a few seconds each).
+
+One fixture is shared by several modules: :func:`pyramid4_x10`, the optimum that the servo
+replay tests (tests/test_optimize_servo.py, tests/test_servo_c.py) replay.
 """
 from __future__ import annotations
 
@@ -146,3 +149,24 @@ def pytest_collection_modifyitems(session, config, items):
         first.setdefault(g, i)
     order = sorted(range(len(items)), key=lambda i: (-_weight(groups[i]), first[groups[i]], i))
     items[:] = [items[i] for i in order]
+
+
+@pytest.fixture(scope="session")
+def pyramid4_x10():
+    """pyramid4 from delta = 0, 10 deg about x in 60 s at minimum effort, unconstrained, 12
+    collocation intervals: ``(model, reduced model, maneuver, solution)``, solved once per worker."""
+    import numpy as np
+
+    from flexmex.runtime.model import load
+    from flexmex.runtime.optimize import problem as pb
+    from flexmex.runtime.optimize.solve import solve
+
+    m = load("pyramid4")
+    red = pb.build_reduced(m)
+    q0 = np.array([1.0, 0.0, 0.0, 0.0])
+    x0 = m.initial_state(q=q0, delta=np.zeros(4))
+    man = pb.Maneuver(q0, pb.axis_angle_quat([1, 0, 0], 10.0), 60.0, False, x0,
+                      pb.reduce_state(red, x0, np.zeros(4)), "x:10")
+    sol = solve(red, man, {"effort": 1.0}, pb.Limits(), N=12, d=3, hessian="exact",
+                seed_params={"k0": 0.35 * (200 / 60.0) ** 2})
+    return m, red, man, sol

@@ -66,24 +66,16 @@ def test_servo_verifies_what_open_replay_does_not(tmp_path, monkeypatch, capsys)
     assert len(cache) == 1
 
 
-def test_servo_replay_agrees_with_open_replay_when_both_verify():
+def test_servo_replay_agrees_with_open_replay_when_both_verify(pyr10):
     """10 deg about x in 60 s, unconstrained: both replays verify, the servo's correction is tiny
     (observed 9e-6 of the feed-forward) and the two full-model trajectories agree: max |x_servo -
     x_open| over every state and sample <= 2e-6 (observed 1.6e-8), the final attitude errors both
     ~1e-8 deg, the applied torques within 3e-6 N m (observed 2.4e-8; peak 5.5e-3)."""
-    from flexmex.runtime.model import load
     from flexmex.runtime.optimize import problem as pb
     from flexmex.runtime.optimize import replay as rp
-    from flexmex.runtime.optimize.solve import solve
 
-    m = load("pyramid4")
-    red = pb.build_reduced(m)
-    q0 = np.array([1.0, 0.0, 0.0, 0.0])
-    x0 = m.initial_state(q=q0, delta=np.zeros(4))
-    man = pb.Maneuver(q0, pb.axis_angle_quat([1, 0, 0], 10.0), 60.0, False, x0,
-                      pb.reduce_state(red, x0, np.zeros(4)), "x:10")
-    sol = solve(red, man, {"effort": 1.0}, pb.Limits(), N=12, d=3, hessian="exact",
-                seed_params={"k0": 0.35 * (200 / 60.0) ** 2})
+    m, red, man, sol = pyr10
+    q0, x0 = man.q0, man.x0
     ro, po = rp.replay(red, sol, man)
     rs, ps = rp.replay_servo(red, sol, man)
     vo, vs = rp.check(red, ro, po, man), rp.check(red, rs, ps, man)
@@ -126,21 +118,10 @@ def test_replay_options_bad_input(extra, msg, tmp_path, capsys):
 
 
 @pytest.fixture(scope="module")
-def pyr10():
-    """pyramid4, 10 deg about x in 60 s at minimum effort, unconstrained, 12 intervals (solved once)."""
-    from flexmex.runtime.model import load
-    from flexmex.runtime.optimize import problem as pb
-    from flexmex.runtime.optimize.solve import solve
-
-    m = load("pyramid4")
-    red = pb.build_reduced(m)
-    q0 = np.array([1.0, 0.0, 0.0, 0.0])
-    x0 = m.initial_state(q=q0, delta=np.zeros(4))
-    man = pb.Maneuver(q0, pb.axis_angle_quat([1, 0, 0], 10.0), 60.0, False, x0,
-                      pb.reduce_state(red, x0, np.zeros(4)), "x:10")
-    sol = solve(red, man, {"effort": 1.0}, pb.Limits(), N=12, d=3, hessian="exact",
-                seed_params={"k0": 0.35 * (200 / 60.0) ** 2})
-    return m, red, man, sol
+def pyr10(pyramid4_x10):
+    """pyramid4, 10 deg about x in 60 s at minimum effort, unconstrained, 12 intervals
+    (tests/conftest.py's pyramid4_x10, solved once)."""
+    return pyramid4_x10
 
 
 def test_servo_replay_clips_gimbal_torque_and_reports_it(pyr10):

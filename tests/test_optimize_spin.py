@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from test_optimize import RIGID
+from test_optimize import rigid_dir  # noqa: F401  (the generated rigid1 model, a fixture)
 
 W_F = 0.02          # rad/s about z at T
 DEG = 30.0
@@ -20,17 +20,12 @@ T = 20.0
 
 
 @pytest.fixture(scope="module")
-def spun(tmp_path_factory):
+def spun(rigid_dir, tmp_path_factory):
     """One run of the command, as a user would: rigid1 30 deg about z in 20 s, ending at 0.02 rad/s about z."""
-    from flexmex.derive.emit.pipeline import generate
     from flexmex.runtime.cli import main
 
-    root = tmp_path_factory.mktemp("spin")
-    cfg = root / "rigid1.toml"
-    cfg.write_text(RIGID)
-    generate([cfg], out_dir=root / "gen")
-    out = root / "out"
-    rc = main(["optimize", str(root / "gen" / "rigid1"), "--slew", f"z:{DEG:g}", "--time", f"{T:g}",
+    out = tmp_path_factory.mktemp("spin") / "out"
+    rc = main(["optimize", str(rigid_dir), "--slew", f"z:{DEG:g}", "--time", f"{T:g}",
                "--final-rate", f"0,0,{W_F:g}", "--minimize", "effort", "--intervals", "12",
                "--out", str(out), "--quiet"])
     d = out / "rigid1_optimize"

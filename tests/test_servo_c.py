@@ -13,19 +13,11 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
-def opt():
-    from flexmex.runtime.model import load
+def opt(pyramid4_x10):
+    """tests/conftest.py's pyramid4_x10 (10 deg about x in 60 s, minimum effort, 12 intervals)."""
     from flexmex.runtime.optimize import problem as pb
-    from flexmex.runtime.optimize.solve import solve
 
-    m = load("pyramid4")
-    red = pb.build_reduced(m)
-    q0 = np.array([1.0, 0.0, 0.0, 0.0])
-    x0 = m.initial_state(q=q0, delta=np.zeros(4))
-    man = pb.Maneuver(q0, pb.axis_angle_quat([1, 0, 0], 10.0), 60.0, False, x0,
-                      pb.reduce_state(red, x0, np.zeros(4)), "x:10")
-    sol = solve(red, man, {"effort": 1.0}, pb.Limits(), N=12, d=3, hessian="exact",
-                seed_params={"k0": 0.35 * (200 / 60.0) ** 2})
+    m, red, man, sol = pyramid4_x10
     return m, red, sol, man, pb
 
 
