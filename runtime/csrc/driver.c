@@ -1037,20 +1037,29 @@ static void write_aux(drv_ctx *c, int rc, double *aux, int naux)
 
 /* The law sees the attitude normalised (|q| = 1: RK4 lets |q| drift by O(dt^4) per step, and
  * e.g. eq. 325's k2 = k2~(1 - q_f.q) must not turn negative); velocities do not depend on q. */
-static const double *law_x(drv_ctx *c, const double *x)
+/* xl's quaternion (at xq) = x's, divided by its norm unless that is 0 (shared by law_x and law_x_fast) */
+static void law_x_q_unit(double *xl, const double *x, int xq)
 {
-    int i, xq = c->loop.x_q;
+    int i;
     double n2 = 0.0;
-    if (xq < 0)
-        return x;
-    copy_x(c->xl, x);
-    for (i = 0; i < 4; ++i)
+    for (i = 0; i < 4; ++i) {
+        xl[xq + i] = x[xq + i];
         n2 += x[xq + i] * x[xq + i];
+    }
     if (n2 > 0.0) {
         double s = 1.0 / sqrt(n2);
         for (i = 0; i < 4; ++i)
-            c->xl[xq + i] *= s;
+            xl[xq + i] *= s;
     }
+}
+
+static const double *law_x(drv_ctx *c, const double *x)
+{
+    int xq = c->loop.x_q;
+    if (xq < 0)
+        return x;
+    copy_x(c->xl, x);
+    law_x_q_unit(c->xl, x, xq);
     return c->xl;
 }
 
@@ -1059,20 +1068,11 @@ static const double *law_x(drv_ctx *c, const double *x)
 static const double *law_x_fast(drv_ctx *c, const double *x)
 {
     int i, xq = c->loop.x_q;
-    double n2 = 0.0;
     if (xq < 0)
         return x;
     for (i = 0; i < c->lx_n; ++i)
         c->xl[c->lx_idx[i]] = x[c->lx_idx[i]];
-    for (i = 0; i < 4; ++i) {
-        c->xl[xq + i] = x[xq + i];
-        n2 += x[xq + i] * x[xq + i];
-    }
-    if (n2 > 0.0) {
-        double s = 1.0 / sqrt(n2);
-        for (i = 0; i < 4; ++i)
-            c->xl[xq + i] *= s;
-    }
+    law_x_q_unit(c->xl, x, xq);
     return c->xl;
 }
 
