@@ -192,25 +192,35 @@ def test_interrupted_campaign_resumes_to_the_same_rows(base, capsys, tmp_path, m
 
 @needs_generated
 def test_real_dask_scheduler_and_worker_processes(base, capsys, tmp_path):
-    """`dask scheduler` and `dask worker` started as separate processes on localhost (a free
-    port), the study run through --scheduler: the same rows as on the embedded cluster."""
+    """`dask scheduler` and `dask worker` started as separate processes on localhost, the study
+    run through --scheduler: the same rows as on the embedded cluster.  The scheduler binds a port
+    the OS picks (``--port 0``) and writes its address into a scheduler file, which the worker and
+    this test read: no port is chosen here and released before the scheduler binds it (a race
+    with any other process on the machine)."""
     s, one = base
     dask_exe = Path(sys.executable).parent / "dask"
     if not dask_exe.is_file():
         pytest.skip("no dask command beside the interpreter")
-    with socket.socket() as sk:
-        sk.bind(("127.0.0.1", 0))
-        port = sk.getsockname()[1]
-    addr = f"tcp://127.0.0.1:{port}"
+    sched_file = tmp_path / "scheduler.json"
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO), os.environ.get("PYTHONPATH", "")])}
     procs = []
     try:
-        procs.append(subprocess.Popen([str(dask_exe), "scheduler", "--host", "127.0.0.1", "--port", str(port),
-                                       "--no-dashboard"], env=env, stdout=subprocess.DEVNULL,
-                                      stderr=subprocess.DEVNULL))
-        procs.append(subprocess.Popen([str(dask_exe), "worker", addr, "--nworkers", "1", "--nthreads", "1",
-                                       "--no-dashboard"], env=env, cwd=tmp_path, stdout=subprocess.DEVNULL,
-                                      stderr=subprocess.DEVNULL))
+        procs.append(subprocess.Popen([str(dask_exe), "scheduler", "--host", "127.0.0.1", "--port", "0",
+                                       "--scheduler-file", str(sched_file), "--no-dashboard"], env=env,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        deadline = time.monotonic() + 120
+        addr = None
+        while addr is None:
+            assert procs[0].poll() is None, f"dask scheduler exited with {procs[0].returncode}"
+            assert time.monotonic() < deadline, "dask scheduler wrote no scheduler file in 120 s"
+            try:
+                addr = json.loads(sched_file.read_text())["address"]
+            except (OSError, ValueError, KeyError):
+                time.sleep(0.1)
+        assert addr.startswith("tcp://127.0.0.1:"), addr
+        procs.append(subprocess.Popen([str(dask_exe), "worker", "--scheduler-file", str(sched_file),
+                                       "--nworkers", "1", "--nthreads", "1", "--no-dashboard"], env=env,
+                                      cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         rc, so, err = sweep(capsys, s, "--scheduler", addr, "--out", tmp_path / "remote", "--quiet")
         assert rc == 0, err
         same_rows(table(one), table(tmp_path / "remote"))
