@@ -30,6 +30,9 @@
                            given to SymForce (benchmarks/_symforce_gen.py, CppConfig), its
                            Eigen C++ compiled by c++ with the same flags (-std=c++14 for
                            -std=c99), pd from flexmex's prepare;
+* rhs_prepared (baseline) -- with ``--baseline DIR``: the same call of an earlier
+                           generated ``<name>.c`` (another commit's generated/<name>), built and
+                           timed in the same rounds: an A/B of the generator;
 * CasADi in-process     -- the SX Function called from Python (its VM + call overhead);
 * NumPy                 -- flexmex.derive.numeric.NumericModel.rhs (lambdify + numpy.linalg.solve).
 
@@ -135,6 +138,7 @@ CASADI_SETUP = """    casadi_int sz_arg, sz_res, sz_iw, sz_w;
 """
 
 HOISTED = "CasADi SX C (own, p hoisted)"
+BASELINE = "rhs_prepared (baseline)"
 HOISTED_SETUP = """    {
         casadi_int a1, r1, i1, w1;
         const casadi_real *parg[1]; casadi_real *pres[1]; casadi_int *piw; casadi_real *pw;
@@ -364,6 +368,10 @@ def main(argv=None):
     ap.add_argument("--symforce-python", default=None,
                     help="python of a virtualenv with symforce: add the SymForce C++ (pd in) row")
     ap.add_argument("--eigen", default="/usr/include/eigen3", help="Eigen's include directory (SymForce row)")
+    ap.add_argument("--baseline", default=None, metavar="DIR",
+                    help="a directory with an earlier <name>.c and <name>.h of the same model (e.g. generated/<name> "
+                         "of another commit): adds the row 'rhs_prepared (baseline)', timed in the same "
+                         "interleaved rounds (an A/B of the generator)")
     ap.add_argument("--keep", action="store_true", help="keep the build directory")
     args = ap.parse_args(argv)
     flag_sets = args.flags or DEFAULT_FLAGS
@@ -402,6 +410,13 @@ def main(argv=None):
                                          result=f"    rc |= {name}_rhs_prepared(x, U, pd, xdot, work);"),
              [fm_src]),
         ]
+        if args.baseline:
+            (build / "base").mkdir()
+            for k in (f"{name}.c", f"{name}.h"):
+                shutil.copyfile(Path(args.baseline) / k, build / "base" / k)
+            variants.append((BASELINE, _harness(f'#include "base/{name}.h"', pd_setup,
+                                                f"            rc |= {name}_rhs_prepared(x, U, pd, xdot, work);",
+                                                x, u, p), [f"base/{name}.c"]))
         rhs_sx = casadi_emit.build(model).functions["rhs"]
         ca_fns = [("CasADi SX C", rhs_sx, "P")]
         if not args.no_mx:
@@ -436,6 +451,8 @@ def main(argv=None):
         prep = _machine.c_flops(c_text[fm_src], f"{name}_prepare_")
         flops = {"flexmex rhs": prep["flops"] + core["flops"], "flexmex rhs_prepared": core["flops"],
                  "flexmex prepare": prep["flops"]}
+        if args.baseline:
+            flops[BASELINE] = _machine.c_flops((build / "base" / fm_src).read_text(), f"{name}_rhs_core_")["flops"]
         ca_ops = {}
         for label, fn, _ in ca_fns:
             ca_ops[label] = _machine.c_flops(c_text[f"ca_{fn.name()}.c"], "casadi_f0")
@@ -449,7 +466,7 @@ def main(argv=None):
         def obj(src, fi, flags):
             key = (src, flags)
             if key not in objects:
-                o = f"{Path(src).stem}_{fi}.o"
+                o = f"{Path(src).parent.name}{Path(src).stem}_{fi}.o"
                 t = time.perf_counter()
                 subprocess.run([args.cc, *BASE_FLAGS, *flags.split(), "-c", src, "-o", o], cwd=build, check=True)
                 objects[key] = (o, time.perf_counter() - t)

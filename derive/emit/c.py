@@ -1150,6 +1150,23 @@ def split_program(lines_of: list[list[str]], defs: list, reads: list[list], args
     return parts, len(keep)
 
 
+# The output check as one sum (n additions) instead of sum o_k*0.0 (2n - 1 flops).
+SUM_CHECK = True
+
+
+def _output_check(cond: str, outs: list[str]) -> str:
+    """``if (cond) {s = o0 + o1 + ...; if (!(s - s == 0.0)) return 3;}``: s - s is 0 for a
+    finite s and NaN when any output is NaN or +-Inf (their sum is then NaN or +-Inf).  A sum
+    of finite outputs that overflows also gives code 3, which the callers treat as a
+    non-finite result of finite inputs: recomputed without the check and written (the same
+    outputs, one evaluation more), so the check is exact in effect, at n additions instead
+    of the n multiplications and n - 1 additions of ``o0*0.0 + o1*0.0 + ... == 0.0``."""
+    if not SUM_CHECK:
+        zero = _balanced([f"{o}*0.0" for o in outs], "+")
+        return f"if ({cond} && !({zero} == 0.0)) return 3;"
+    return f"if ({cond}) {{ const double osum = {_balanced(list(outs), '+')}; if (!(osum - osum == 0.0)) return 3; }}"
+
+
 def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 2;",
                   output_check: str | None = None, defer_outputs: bool = True,
                   split: int | None = None, split_args: list[str] = ()) -> Code:
@@ -1159,8 +1176,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     With ``defer_outputs`` the outputs are computed into locals ``o<k>`` where the schedule
     puts them and stored at the end, after every check (nothing is written on failure).
     With ``output_check`` (a C condition, e.g. ``chk``) they are also checked, when the
-    condition holds, to be finite before any is stored: ``if (chk && !(o0*0.0 + o1*0.0 + ...
-    == 0.0)) return 3;`` (x*0.0 is 0 for finite x, NaN for NaN and +-Inf; exact, branch-free).
+    condition holds, to be finite before any is stored (:func:`_output_check`: code 3).
 
     With ``split`` (a number of statements) and more statements
     than that, ``Code.parts`` also holds the program cut into functions of ``split_args`` and
@@ -1206,8 +1222,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     if stores:
         start = len(code.lines)
         if output_check is not None:
-            zero = _balanced([f"{o}*0.0" for _, o in stores], "+")
-            code.lines.append(f"if ({output_check} && !({zero} == 0.0)) return 3;")
+            code.lines.append(_output_check(output_check, [o for _, o in stores]))
         code.lines += [f"{lhs} = {o};" for lhs, o in stores]
         if splitting:                   # the stores: the last part's last statement
             lines_of.append(code.lines[start:])
@@ -1240,6 +1255,55 @@ class Prepared:
     solve: SolveValues
 
 
+# Share the linear parts of Phi's entries that are equal up to sign (see share_linear_parts).
+SHARE_LINEAR = True
+
+
+def share_linear_parts(A: dict, H: Hoister) -> dict:
+    """The entries of Phi whose linear parts in the state symbols (sum_m c_m(p) m over
+    degree-1 monomials, three or more) are equal up to sign get that linear form once, as one
+    state value f of ``H``, and each entry the term +-f in its place.
+
+    What it finds: the omega-v block of Phi is the (skew) first moment of the flexible body,
+    Phi_wv = K(p) + [m(q)x] with m(q) = m0 + sum_k Phi_k q_k (Phi = d^2 T / d vbar^2, seed
+    eqs. 71, 184, 209, with the appendage kinematics of seed eq. 118): on hubble each off-diagonal entry carries the same 12-term linear
+    form in the modal coordinates as its mirror with the opposite sign, and the solve's Schur
+    updates (parameter-only on this block) would otherwise keep the six copies apart.  Three
+    forms are then computed instead of six (hubble: 6 x 23 flops -> 3 x 23 + 6).  The values
+    are the same sums, regrouped: results agree to rounding."""
+    groups: dict = {}
+    for key, P in A.items():
+        ms = tuple(sorted((m for m in P if m.is_Symbol), key=sp.default_sort_key))
+        if len(ms) >= 3:
+            groups.setdefault(ms, []).append(key)
+    out = dict(A)
+    for ms, keys in groups.items():
+        if len(keys) < 2:
+            continue
+        coefs = {k: [H.coef(A[k][m]) for m in ms] for k in keys}
+        used = set()
+        for i, k in enumerate(keys):
+            if k in used or any(c == 0 for c in coefs[k]):
+                continue
+            matches = [(k, 1)]
+            for k2 in keys[i + 1:]:
+                if k2 in used:
+                    continue
+                if coefs[k2] == coefs[k]:
+                    matches.append((k2, 1))
+                elif all(sp.Add(a, b) == 0 for a, b in zip(coefs[k], coefs[k2])):
+                    matches.append((k2, -1))
+            if len(matches) < 2:
+                continue
+            (f, _), = H.value({m: list(A[k][m]) for m in ms}).items()
+            for k2, sign in matches:
+                used.add(k2)
+                P = {m: ts for m, ts in out[k2].items() if m not in ms}
+                P[f] = [sp.S.One if sign > 0 else sp.S.NegativeOne]
+                out[k2] = P
+    return out
+
+
 def _state_programs(model, st: Structure, H: Hoister):
     """Stage-1 polynomials, the symbolic solve and xdot in ``H``'s normal form: (the solve's
     statements, xdot's expressions, the solve's values)."""
@@ -1248,6 +1312,8 @@ def _state_programs(model, st: Structure, H: Hoister):
     for (a, b) in sorted(st.slot, key=st.slot.get):
         if (a, b) in st.phi_nonzero:
             A[(a, b)] = H.norm(_numbers_as_floats(sp.sympify(model.Phi[st.order[a], st.order[b]])))
+    if SHARE_LINEAR and H.params:
+        A = share_linear_parts(A, H)
     bpoly = [H.norm(_numbers_as_floats(sp.sympify(model.pbar[i] - model.p0[i]))) for i in range(st.nv)]
     sv = solve_values(st, A, bpoly, H, vs)
     xstmts = [Stmt(s, e, piv) for s, e, piv in H.xdefs]
