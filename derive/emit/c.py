@@ -1879,6 +1879,18 @@ def _partial(e, s, memo: dict | None = None):
     return sp.diff(e, s)          # pragma: no cover - not produced by the emitter
 
 
+# In the derivative program, a temporary that is only the negation of a symbol (t = -s: a
+# partial such as -pd[k], -t) is not kept: its readers take -s.
+INLINE_NEGATIONS = True
+
+
+def _is_negated_symbol(e) -> bool:
+    """``e`` is -s for a symbol s: in a reader's sum the sign becomes a subtraction
+    (a + b*(-s) prints as a - b*s, bit-identical), so the negation and the temporary that would
+    hold it (live across the program: a register or a spill) both go."""
+    return e.is_Mul and len(e.args) == 2 and e.args[0] == -1 and e.args[1].is_Symbol
+
+
 def _value_number(stmts: list[Stmt]) -> list[Stmt]:
     """Statements whose expression repeats an earlier one's (after renaming) reuse its value
     (cheap global value numbering; the derivative program has many equal partials)."""
@@ -1896,7 +1908,7 @@ def _value_number(stmts: list[Stmt]) -> list[Stmt]:
         if hit is not None:
             subs[nd.lhs] = hit
             continue
-        if e.is_Symbol or e.is_Number:
+        if e.is_Symbol or e.is_Number or (INLINE_NEGATIONS and _is_negated_symbol(e)):
             subs[nd.lhs] = e
             continue
         seen[e] = nd.lhs

@@ -1,0 +1,122 @@
+"""Shared linear parts of Phi and the one-sum output check (derive/emit/c.py:
+share_linear_parts, _output_check; issue 13 goal 2).
+
+smallsat_mw's omega-v block of Phi carries the appendage's modal first moment: its
+off-diagonal entries are the same linear form in the modal coordinates up to sign, which
+share_linear_parts computes once.  The generator is run with both passes on and with both off
+(the C compiled and called through ctypes, pd from each build's own prepare): rhs_prepared
+agrees between the two and with the NumPy reference at random states and parameters, and the
+shared program has fewer operations (with the passes off the two builds are one program and
+the count assertion fails).  The output check: finite inputs whose outputs overflow, or whose
+outputs are finite but sum past DBL_MAX, give the same code and the same (bit-identical)
+xdot from both builds."""
+from __future__ import annotations
+
+import ctypes
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from flexmex.derive.emit import c as cemit
+from flexmex.derive.model import derive
+from flexmex.derive.spec import load_spacecraft
+
+ROOT = Path(__file__).resolve().parents[1]
+GCC = shutil.which("gcc") or shutil.which("cc")
+pytestmark = pytest.mark.skipif(GCC is None, reason="no C compiler")
+D = ctypes.POINTER(ctypes.c_double)
+
+
+def _arr(v):
+    a = np.ascontiguousarray(v, dtype=float)
+    return a, a.ctypes.data_as(D)
+
+
+@pytest.fixture(scope="module")
+def builds(tmp_path_factory):
+    sc = load_spacecraft(ROOT / "configs" / "smallsat_mw.toml")
+    model = derive(sc)
+    name = model.name
+    out = {}
+    for on in (False, True):
+        saved = cemit.SHARE_LINEAR, cemit.SUM_CHECK
+        cemit.SHARE_LINEAR = cemit.SUM_CHECK = on
+        try:
+            ctx = cemit.build(model, "configs/smallsat_mw.toml", sc.sha256)
+            files = cemit.render(ctx)
+        finally:
+            cemit.SHARE_LINEAR, cemit.SUM_CHECK = saved
+        d = tmp_path_factory.mktemp(f"share_{on}")
+        for k, v in files.items():
+            (d / k).write_bytes(v)
+        subprocess.run([GCC, "-std=c99", "-O1", "-shared", "-fPIC", "-o", "lib.so", f"{name}.c", "-lm"],
+                       cwd=d, check=True, capture_output=True)
+        lib = ctypes.CDLL(str(d / "lib.so"))
+        hdr = files[f"{name}.h"].decode()
+        nwork = int(re.search(rf"#define {name.upper()}_NWORK (\d+)", hdr).group(1))
+        out[on] = (lib, ctx, files[f"{name}.c"].decode(), nwork)
+    return model, out
+
+
+def _rhs(lib, name, npd, nwork, x, u, p):
+    pd, pdp = _arr(np.zeros(max(npd, 1)))
+    _, pp = _arr(p)
+    assert getattr(lib, f"{name}_prepare")(pp, pdp) == 0
+    xd, xdp = _arr(np.zeros(len(x)))
+    _, xp = _arr(x)
+    _, up = _arr(u)
+    _, wp = _arr(np.zeros(max(nwork, 1)))
+    rc = getattr(lib, f"{name}_rhs_prepared")(xp, up, pdp, xdp, wp)
+    return rc, xd
+
+
+def test_shared_linear_parts_same_rhs_fewer_operations(builds):
+    model, out = builds
+    name = model.name
+    (lib0, ctx0, src0, nw0), (lib1, ctx1, src1, nw1) = out[False], out[True]
+    # the omega-v forms: hubble 2049 -> 1898 flops with both passes; smallsat_mw 944 -> 863
+    assert ctx1["ops"]["rhs_prepared"] <= ctx0["ops"]["rhs_prepared"] - 20, \
+        (ctx1["ops"]["rhs_prepared"], ctx0["ops"]["rhs_prepared"])
+    assert "osum - osum == 0.0" in src1 and "osum" not in src0
+    num = model.numeric()
+    rng = np.random.default_rng(7)
+    p_def = num.default_params()
+    nmod = sum(len(a.nu) for a in model.appendages)
+    assert nmod > 0
+    for _ in range(8):
+        p = p_def * (1 + 0.02 * rng.standard_normal(p_def.size))
+        x = num.state_from(p=p, q=rng.standard_normal(4), omega=0.05 * rng.standard_normal(3),
+                           v=0.1 * rng.standard_normal(3), nu=0.05 * rng.standard_normal(nmod),
+                           mu=0.1 * rng.standard_normal(nmod))
+        u = rng.standard_normal(num.nu)
+        ref = num.rhs(x, u, p)
+        scale = np.maximum(np.abs(ref), 1e-3 * np.max(np.abs(ref)))
+        got = {}
+        for on, (lib, ctx, _, nw) in out.items():
+            rc, xd = _rhs(lib, name, ctx["npd"], nw, x, u, p)
+            assert rc == 0
+            assert np.all(np.abs(xd - ref) <= 1e-11 * scale), (on, np.max(np.abs(xd - ref) / scale))
+            got[on] = xd
+        assert np.all(np.abs(got[True] - got[False]) <= 1e-12 * scale)
+
+
+def test_output_check_overflow_same_code_and_values(builds):
+    """u at the edge of the double range: outputs that overflow (written, code 0) and outputs
+    that are finite but whose sum overflows (the one-sum check fires, the callers recompute
+    without it: the same values, code 0)."""
+    model, out = builds
+    name = model.name
+    num = model.numeric()
+    p = num.default_params()
+    x = num.state_from(p=p, q=np.array([1.0, 0.0, 0.0, 0.0]))
+    for u in (np.full(num.nu, 1.7e308), np.concatenate([[1.0e308, 1.0e308], np.zeros(num.nu - 2)])):
+        res = {on: _rhs(lib, name, ctx["npd"], nw, x, u, p) for on, (lib, ctx, _, nw) in out.items()}
+        assert res[True][0] == res[False][0] == 0
+        assert np.array_equal(res[True][1], res[False][1], equal_nan=True)
+    # the second case really is a finite result whose sum overflows
+    with np.errstate(over="ignore"):
+        assert np.all(np.isfinite(res[True][1])) and not np.isfinite(np.sum(res[True][1]))
