@@ -80,8 +80,8 @@
  *   boomsat_energy               5837
  *   boomsat_power                4380
  *   boomsat_outputs              6459
- *   boomsat_rhs_jac_prepared     23276  (forward mode through the solve)
- *   boomsat_outputs_jac          19167  (prepare + forward mode)
+ *   boomsat_rhs_jac_prepared     27362  (forward mode through the solve)
+ *   boomsat_outputs_jac          22646  (prepare + forward mode)
  */
 #ifndef BOOMSAT_H
 #define BOOMSAT_H

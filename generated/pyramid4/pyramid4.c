@@ -587,7 +587,7 @@ static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u
     const double o15 = (1.0/2.0)*(t81*x[14] + t79*x[16] - t80*x[17]);
     const double o16 = (1.0/2.0)*(t81*x[17] + t80*x[14] - t79*x[15]);
     const double o17 = (1.0/2.0)*(t80*x[15] + t79*x[14] - t81*x[16]);
-    if (chk && !((((((o0*0.0 + o1*0.0) + (o2*0.0 + o3*0.0)) + ((o4*0.0 + o5*0.0) + (o6*0.0 + o7*0.0))) + (((o8*0.0 + o9*0.0) + (o10*0.0 + o11*0.0)) + ((o12*0.0 + o13*0.0) + (o14*0.0 + o15*0.0)))) + (o16*0.0 + o17*0.0)) == 0.0)) return 3;
+    if (chk) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + (o16 + o17)); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -690,7 +690,7 @@ static int pyramid4_vbar_core_(const double *restrict x, const double *restrict 
     const double o8 = t63;
     const double t64 = pd[83]*x[9] - ((pd[49]*t57 + pd[63]*t56) + pd[77]*t55);
     const double o9 = t64;
-    if (chk && !(((((o0*0.0 + o1*0.0) + (o2*0.0 + o3*0.0)) + ((o4*0.0 + o5*0.0) + (o6*0.0 + o7*0.0))) + (o8*0.0 + o9*0.0)) == 0.0)) return 3;
+    if (chk) { const double osum = ((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (o8 + o9)); if (!(osum - osum == 0.0)) return 3; }
     vbar[0] = o0;
     vbar[1] = o1;
     vbar[2] = o2;

@@ -78,8 +78,8 @@
  *   pyramid4_energy               1009
  *   pyramid4_power                705
  *   pyramid4_outputs              1435
- *   pyramid4_rhs_jac_prepared     2712  (forward mode through the solve)
- *   pyramid4_outputs_jac          3350  (prepare + forward mode)
+ *   pyramid4_rhs_jac_prepared     3020  (forward mode through the solve)
+ *   pyramid4_outputs_jac          3599  (prepare + forward mode)
  */
 #ifndef PYRAMID4_H
 #define PYRAMID4_H

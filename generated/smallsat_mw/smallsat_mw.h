@@ -71,17 +71,17 @@
  * smallsat_mw_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_mw_prepare              2168
- *   smallsat_mw_rhs_prepared         896
- *   smallsat_mw_velocities_prepared  514
+ *   smallsat_mw_prepare              2150
+ *   smallsat_mw_rhs_prepared         863
+ *   smallsat_mw_velocities_prepared  481
  *   smallsat_mw_rhs                  2441  (from p: nothing hoisted)
  *   smallsat_mw_phi                  1414
- *   smallsat_mw_velocities           2682  (prepare + velocities_prepared)
- *   smallsat_mw_energy               3649
- *   smallsat_mw_power                2699
- *   smallsat_mw_outputs              4164
- *   smallsat_mw_rhs_jac_prepared     7081  (forward mode through the solve)
- *   smallsat_mw_outputs_jac          9363  (prepare + forward mode)
+ *   smallsat_mw_velocities           2631  (prepare + velocities_prepared)
+ *   smallsat_mw_energy               3598
+ *   smallsat_mw_power                2648
+ *   smallsat_mw_outputs              4113
+ *   smallsat_mw_rhs_jac_prepared     8496  (forward mode through the solve)
+ *   smallsat_mw_outputs_jac          10773  (prepare + forward mode)
  */
 #ifndef SMALLSAT_MW_H
 #define SMALLSAT_MW_H
@@ -91,8 +91,8 @@
 #define SMALLSAT_MW_NP 82       /* parameters p */
 #define SMALLSAT_MW_NV 15       /* velocities vbar */
 #define SMALLSAT_MW_NY 28       /* outputs y */
-#define SMALLSAT_MW_NPD 309     /* prepared parameters pd (smallsat_mw_prepare), the ABI hash in the last two */
-#define SMALLSAT_MW_NWORK 349 /* doubles of scratch memory every function needs */
+#define SMALLSAT_MW_NPD 291     /* prepared parameters pd (smallsat_mw_prepare), the ABI hash in the last two */
+#define SMALLSAT_MW_NWORK 331 /* doubles of scratch memory every function needs */
 #define SMALLSAT_MW_NWORK_JAC SMALLSAT_MW_NWORK   /* ... the Jacobian functions included */
 
 #define SMALLSAT_MW_OK 0
@@ -108,9 +108,9 @@
  * halves, pd[SMALLSAT_MW_NPD-2] = HI, pd[SMALLSAT_MW_NPD-1] = LO) and every _prepared function checks it */
 #define SMALLSAT_MW_FLEXMEX_VERSION "0.1.0"
 #define SMALLSAT_MW_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define SMALLSAT_MW_ABI_HASH 0x5DBB89D67236CBE8ULL
-#define SMALLSAT_MW_ABI_HASH_HI 1572571606UL
-#define SMALLSAT_MW_ABI_HASH_LO 1916193768UL
+#define SMALLSAT_MW_ABI_HASH 0x78E1ADE909C4658FULL
+#define SMALLSAT_MW_ABI_HASH_HI 2028056041UL
+#define SMALLSAT_MW_ABI_HASH_LO 163865999UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
