@@ -9,7 +9,9 @@ agrees between the two and with the NumPy reference at random states and paramet
 shared program has fewer operations (with the passes off the two builds are one program and
 the count assertion fails).  The output check: finite inputs whose outputs overflow, or whose
 outputs are finite but sum past DBL_MAX, give the same code and the same (bit-identical)
-xdot from both builds."""
+xdot from both builds.  The deferred input check (DEFER_INPUT_CHECK: x and u scanned only
+when the program fails): every entry of x and u set to NaN, +Inf or -Inf in turn gives code 1
+and leaves xdot untouched, in both builds."""
 from __future__ import annotations
 
 import ctypes
@@ -43,13 +45,13 @@ def builds(tmp_path_factory):
     name = model.name
     out = {}
     for on in (False, True):
-        saved = cemit.SHARE_LINEAR, cemit.SUM_CHECK
-        cemit.SHARE_LINEAR = cemit.SUM_CHECK = on
+        saved = cemit.SHARE_LINEAR, cemit.SUM_CHECK, cemit.DEFER_INPUT_CHECK
+        cemit.SHARE_LINEAR = cemit.SUM_CHECK = cemit.DEFER_INPUT_CHECK = on
         try:
             ctx = cemit.build(model, "configs/smallsat_mw.toml", sc.sha256)
             files = cemit.render(ctx)
         finally:
-            cemit.SHARE_LINEAR, cemit.SUM_CHECK = saved
+            cemit.SHARE_LINEAR, cemit.SUM_CHECK, cemit.DEFER_INPUT_CHECK = saved
         d = tmp_path_factory.mktemp(f"share_{on}")
         for k, v in files.items():
             (d / k).write_bytes(v)
@@ -120,3 +122,36 @@ def test_output_check_overflow_same_code_and_values(builds):
     # the second case really is a finite result whose sum overflows
     with np.errstate(over="ignore"):
         assert np.all(np.isfinite(res[True][1])) and not np.isfinite(np.sum(res[True][1]))
+
+
+def test_deferred_input_check_codes(builds):
+    model, out = builds
+    name = model.name
+    num = model.numeric()
+    p = num.default_params()
+    x0 = num.state_from(p=p, q=np.array([1.0, 0.0, 0.0, 0.0]), omega=(0.01, -0.02, 0.03))
+    u0 = 0.1 * np.ones(num.nu)
+    _, ctx1, src1, _ = out[True]
+    _, ctx0, src0, _ = out[False]
+    assert ctx1["xu_deferred"] and not ctx0["xu_deferred"]
+    body = src1[src1.index(f"int {name}_rhs_prepared("):]
+    body = body[: body.index("\n}\n")]
+    # no unconditional scan up front (the one before the program only when a pd pivot fails)
+    assert body.index(f"if (!{name}_finite_(x,") > body.index(f"{name}_rhs_core_(")
+    assert f"if (!{name}_finite_(x," in src0[src0.index(f"int {name}_rhs_prepared("):][:400]
+    for on, (lib, ctx, _, nw) in out.items():
+        pd, pdp = _arr(np.zeros(max(ctx["npd"], 1)))
+        _, pp = _arr(p)
+        assert getattr(lib, f"{name}_prepare")(pp, pdp) == 0
+        _, wp = _arr(np.zeros(max(nw, 1)))
+        f = getattr(lib, f"{name}_rhs_prepared")
+        for vec in ("x", "u"):
+            for i in range(num.nx if vec == "x" else num.nu):
+                for bad in (np.nan, np.inf, -np.inf):
+                    x, u = x0.copy(), u0.copy()
+                    (x if vec == "x" else u)[i] = bad
+                    xd, xdp = _arr(np.full(num.nx, 7.0))
+                    _, xp = _arr(x)
+                    _, up = _arr(u)
+                    assert f(xp, up, pdp, xdp, wp) == 1, (on, vec, i, bad)
+                    assert np.all(xd == 7.0), (on, vec, i, bad)

@@ -1100,6 +1100,26 @@ def propagates_nonfinite(order: list[Stmt]) -> bool:
     return True
 
 
+# rhs_prepared scans x and u only when its program fails (see defer_input_check).
+DEFER_INPUT_CHECK = True
+
+
+def defer_input_check(order: list[Stmt], inputs: list) -> bool:
+    """True if ``<name>_rhs_prepared`` need not scan x and u before it computes: every input
+    symbol is read by the planned program (whose statements all feed an output or a pivot,
+    :func:`_schedule`) and every operation carries NaN and +-Inf along
+    (:func:`propagates_nonfinite`).  A non-finite x or u entry then makes an output non-finite
+    (code 3 of the output check) or fails a pivot check (code 2), nothing is written, and the
+    function scans x, u and pd only then, to return 1 -- the same codes and outputs as the scan
+    up front, whose 2 (nx + nu) flops and loop leave the per-call path."""
+    if not DEFER_INPUT_CHECK:
+        return False
+    read = set()
+    for nd in order:
+        read |= nd.expr.free_symbols
+    return set(inputs) <= read and propagates_nonfinite(order)
+
+
 def _balanced(terms: list[str], op: str) -> str:
     """``terms`` joined by ``op`` as a balanced tree (short dependency chains)."""
     while len(terms) > 1:
@@ -1464,6 +1484,7 @@ def _build(model, source_path, sha256) -> dict:
         assert code.uses <= allowed, (code.uses, allowed)
     npd = len(sp_.pd)
     pd_scan = not (propagates_nonfinite(sp_.rhs) and propagates_nonfinite(sp_.velocities))
+    xu_deferred = defer_input_check(sp_.rhs, [v.symbol for v in states] + [v.symbol for v in inputs])
     nslot = len(st.slot)
     ops = {
         "prepare": prepare.ops,
@@ -1487,7 +1508,7 @@ def _build(model, source_path, sha256) -> dict:
         "description": comment_text(getattr(sc, "description", "")),
         "pc_description": comment_text(getattr(sc, "description", ""), limit=200, quote=False).replace("$", "_"),
         "nx": nx, "nu": nu_, "np": np_, "nv": nv, "ny": len(out_exprs),
-        "nslot": nslot, "npd": npd, "pd_scan": pd_scan, "pd_groups": sp_.groups,
+        "nslot": nslot, "npd": npd, "pd_scan": pd_scan, "xu_deferred": xu_deferred, "pd_groups": sp_.groups,
         "pd_pivots": sp_.pivots,
         "nwork": max(nslot, npd) + nv,
         "states": _vars_table(states), "inputs": _vars_table(inputs), "params": _vars_table(params),
