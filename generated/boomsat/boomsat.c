@@ -4688,11 +4688,14 @@ int boomsat_rhs_prepared(const double *restrict x, const double *restrict u, con
     int rc;
     (void)work;
     if (!boomsat_abi_ok_(pd)) return BOOMSAT_ERR_ABI;
-    if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU)) return 1;
     rc = boomsat_check_pd_(pd, BOOMSAT_PD_NONE_, BOOMSAT_NPD);
+    /* x and u are scanned only if the program fails: each entry is read and every operation
+     * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
+    if (rc == 2 && (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU))) return 1;
     if (rc) return rc;
     rc = boomsat_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;
+    if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU)) return 1;
     if (!boomsat_finite_(pd, BOOMSAT_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as boomsat_rhs does */
     return rc == 3 ? boomsat_rhs_core_(x, u, pd, xdot, 0) : rc;

@@ -5721,11 +5721,14 @@ int hubble_rhs_prepared(const double *restrict x, const double *restrict u, cons
     int rc;
     (void)work;
     if (!hubble_abi_ok_(pd)) return HUBBLE_ERR_ABI;
-    if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU)) return 1;
     rc = hubble_check_pd_(pd, HUBBLE_PD_NONE_, HUBBLE_NPD);
+    /* x and u are scanned only if the program fails: each entry is read and every operation
+     * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
+    if (rc == 2 && (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU))) return 1;
     if (rc) return rc;
     rc = hubble_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;
+    if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU)) return 1;
     if (!hubble_finite_(pd, HUBBLE_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as hubble_rhs does */
     return rc == 3 ? hubble_rhs_core_(x, u, pd, xdot, 0) : rc;

@@ -1173,11 +1173,14 @@ int pyramid4_rhs_prepared(const double *restrict x, const double *restrict u, co
     int rc;
     (void)work;
     if (!pyramid4_abi_ok_(pd)) return PYRAMID4_ERR_ABI;
-    if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(u, PYRAMID4_NU)) return 1;
     rc = pyramid4_check_pd_(pd, PYRAMID4_PD_NONE_, PYRAMID4_NPD);
+    /* x and u are scanned only if the program fails: each entry is read and every operation
+     * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
+    if (rc == 2 && (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(u, PYRAMID4_NU))) return 1;
     if (rc) return rc;
     rc = pyramid4_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;
+    if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(u, PYRAMID4_NU)) return 1;
     if (!pyramid4_finite_(pd, PYRAMID4_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as pyramid4_rhs does */
     return rc == 3 ? pyramid4_rhs_core_(x, u, pd, xdot, 0) : rc;

@@ -3197,11 +3197,14 @@ int smallsat_cmg_rhs_prepared(const double *restrict x, const double *restrict u
     int rc;
     (void)work;
     if (!smallsat_cmg_abi_ok_(pd)) return SMALLSAT_CMG_ERR_ABI;
-    if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(u, SMALLSAT_CMG_NU)) return 1;
     rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_NONE_, SMALLSAT_CMG_NPD);
+    /* x and u are scanned only if the program fails: each entry is read and every operation
+     * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
+    if (rc == 2 && (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(u, SMALLSAT_CMG_NU))) return 1;
     if (rc) return rc;
     rc = smallsat_cmg_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;
+    if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(u, SMALLSAT_CMG_NU)) return 1;
     if (!smallsat_cmg_finite_(pd, SMALLSAT_CMG_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as smallsat_cmg_rhs does */
     return rc == 3 ? smallsat_cmg_rhs_core_(x, u, pd, xdot, 0) : rc;

@@ -113,13 +113,21 @@ const int smallsat_cmg_jy_rowind[SMALLSAT_CMG_JY_NNZ > 0 ? SMALLSAT_CMG_JY_NNZ :
     4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 23, 26, 27
 };
 
-/* 1 if every a[i] is finite (as smallsat_cmg.c) */
+/* 1 if every a[i] is finite (as smallsat_cmg.c): a[i]*0.0 is 0 for finite a[i], NaN for NaN and
+ * +-Inf; four partial sums, so that the scan of pd on every call is not one chain of dependent
+ * additions (npd of them: 3 cycles each) */
 static int smallsat_cmg_jfinite_(const double *restrict a, int n)
 {
-    double s = 0.0;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     int i;
-    for (i = 0; i < n; ++i) s += a[i] * 0.0;
-    return s == 0.0;
+    for (i = 0; i + 4 <= n; i += 4) {
+        s0 += a[i] * 0.0;
+        s1 += a[i + 1] * 0.0;
+        s2 += a[i + 2] * 0.0;
+        s3 += a[i + 3] * 0.0;
+    }
+    for (; i < n; ++i) s0 += a[i] * 0.0;
+    return (s0 + s1) + (s2 + s3) == 0.0;
 }
 
 /* Jx, Ju from (x, u, pd): the rhs program differentiated in forward mode (derive.emit.c

@@ -3075,11 +3075,14 @@ int smallsat_mw_rhs_prepared(const double *restrict x, const double *restrict u,
     int rc;
     (void)work;
     if (!smallsat_mw_abi_ok_(pd)) return SMALLSAT_MW_ERR_ABI;
-    if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU)) return 1;
     rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_NPD);
+    /* x and u are scanned only if the program fails: each entry is read and every operation
+     * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
+    if (rc == 2 && (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU))) return 1;
     if (rc) return rc;
     rc = smallsat_mw_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;
+    if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU)) return 1;
     if (!smallsat_mw_finite_(pd, SMALLSAT_MW_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as smallsat_mw_rhs does */
     return rc == 3 ? smallsat_mw_rhs_core_(x, u, pd, xdot, 0) : rc;
