@@ -1286,11 +1286,12 @@ def share_linear_parts(A: dict, H: Hoister) -> dict:
 
     What it finds: the omega-v block of Phi is the (skew) first moment of the flexible body,
     Phi_wv = K(p) + [m(q)x] with m(q) = m0 + sum_k Phi_k q_k (Phi = d^2 T / d vbar^2, seed
-    eqs. 71, 184, 209, with the appendage kinematics of seed eq. 118): on hubble each off-diagonal entry carries the same 12-term linear
-    form in the modal coordinates as its mirror with the opposite sign, and the solve's Schur
-    updates (parameter-only on this block) would otherwise keep the six copies apart.  Three
-    forms are then computed instead of six (hubble: 6 x 23 flops -> 3 x 23 + 6).  The values
-    are the same sums, regrouped: results agree to rounding."""
+    eqs. 71, 184, 209, with the appendage kinematics of seed eq. 118): on hubble each
+    off-diagonal entry carries the same 12-term linear form in the modal coordinates as its
+    mirror with the opposite sign, and the solve's Schur updates (parameter-only on this
+    block) would otherwise keep the six copies apart.  Three forms are then computed instead
+    of six (hubble: 6 x 23 flops -> 3 x 23 + 6).  The values are the same sums, regrouped:
+    results agree to rounding."""
     groups: dict = {}
     for key, P in A.items():
         ms = tuple(sorted((m for m in P if m.is_Symbol), key=sp.default_sort_key))
