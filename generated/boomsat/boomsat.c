@@ -2837,7 +2837,7 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
     const double o33 = (1.0/2.0)*(t169*x[32] + t167*x[34] - t168*x[35]);
     const double o34 = (1.0/2.0)*(t169*x[35] + t168*x[32] - t167*x[33]);
     const double o35 = (1.0/2.0)*(t168*x[33] + t167*x[32] - t169*x[34]);
-    if (chk && !(((((((o0*0.0 + o1*0.0) + (o2*0.0 + o3*0.0)) + ((o4*0.0 + o5*0.0) + (o6*0.0 + o7*0.0))) + (((o8*0.0 + o9*0.0) + (o10*0.0 + o11*0.0)) + ((o12*0.0 + o13*0.0) + (o14*0.0 + o15*0.0)))) + ((((o16*0.0 + o17*0.0) + (o18*0.0 + o19*0.0)) + ((o20*0.0 + o21*0.0) + (o22*0.0 + o23*0.0))) + (((o24*0.0 + o25*0.0) + (o26*0.0 + o27*0.0)) + ((o28*0.0 + o29*0.0) + (o30*0.0 + o31*0.0))))) + ((o32*0.0 + o33*0.0) + (o34*0.0 + o35*0.0))) == 0.0)) return 3;
+    if (chk) { const double osum = ((((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o22 + o23))) + (((o24 + o25) + (o26 + o27)) + ((o28 + o29) + (o30 + o31))))) + ((o32 + o33) + (o34 + o35))); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -3070,7 +3070,7 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
     const double t167 = pd[371]*x[20] - (((pd[303]*t166 + pd[312]*t154) + (pd[322]*t153 + pd[333]*t152)) + ((pd[346]*t151 + pd[357]*t150) + pd[368]*t149));
     const double o17 = t167;
     const double o18 = t166;
-    if (chk && !((((((o0*0.0 + o1*0.0) + (o2*0.0 + o3*0.0)) + ((o4*0.0 + o5*0.0) + (o6*0.0 + o7*0.0))) + (((o8*0.0 + o9*0.0) + (o10*0.0 + o11*0.0)) + ((o12*0.0 + o13*0.0) + (o14*0.0 + o15*0.0)))) + ((o16*0.0 + o17*0.0) + o18*0.0)) == 0.0)) return 3;
+    if (chk) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((o16 + o17) + o18)); if (!(osum - osum == 0.0)) return 3; }
     vbar[0] = o0;
     vbar[1] = o1;
     vbar[2] = o2;
@@ -4688,11 +4688,14 @@ int boomsat_rhs_prepared(const double *restrict x, const double *restrict u, con
     int rc;
     (void)work;
     if (!boomsat_abi_ok_(pd)) return BOOMSAT_ERR_ABI;
-    if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU)) return 1;
     rc = boomsat_check_pd_(pd, BOOMSAT_PD_NONE_, BOOMSAT_NPD);
+    /* x and u are scanned only if the program fails: each entry is read and every operation
+     * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
+    if (rc == 2 && (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU))) return 1;
     if (rc) return rc;
     rc = boomsat_rhs_core_(x, u, pd, xdot, 1);
     if (rc == 0) return 0;
+    if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU)) return 1;
     if (!boomsat_finite_(pd, BOOMSAT_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as boomsat_rhs does */
     return rc == 3 ? boomsat_rhs_core_(x, u, pd, xdot, 0) : rc;
