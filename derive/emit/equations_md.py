@@ -75,14 +75,60 @@ def _dot(t: str) -> str:
     return f"\\dot{{{head}}}{sep}{rest}"
 
 
-def _ops(expr) -> int:
-    """sympy's count_ops of ``expr`` (computed without rebuilding it: flexmex.derive.emit.c.count_ops)."""
-    return count_ops(sp.sympify(expr))
+def _ops(expr, memo: dict | None = None) -> int:
+    """sympy's count_ops of ``expr`` (computed without rebuilding it: flexmex.derive.emit.c.count_ops);
+    ``memo`` shared between calls counts the subexpressions the model's expressions share once."""
+    return count_ops(sp.sympify(expr), memo)
 
 
-def _entry(tex: _Tex, expr) -> dict:
-    n = _ops(expr)
+def _entry(tex: _Tex, expr, memo: dict | None = None) -> dict:
+    n = _ops(expr, memo)
     return {"ops": n, "tex": tex(expr) if n <= MAX_OPS else None}
+
+
+_NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)
+
+
+def _at_zero(expr, syms) -> sp.Expr:
+    """``expr.xreplace({s: 0 for s in syms})``, the same expression, computed over the DAG:
+    each distinct subexpression once (sympy's xreplace walks the tree, shared subtrees again),
+    and a product that gains a factor 0 is 0 without being rebuilt -- what ``Mul`` returns
+    after asking every other factor ``is_finite`` (an assumption query on each whole sum), as
+    long as no atom below it is infinite or NaN (then the factor cannot be infinite: the
+    symbols are real, and an infinity that the substitution could create, 1/0, is an atom
+    ``zoo`` of the rebuilt factor).  Otherwise through ``func(*args)`` as xreplace does."""
+    zero = sp.S.Zero
+    memo: dict = {s: zero for s in syms}
+    safe: dict = {}                      # subexpression -> no non-finite atom below it
+
+    def finite(e) -> bool:
+        r = safe.get(e)
+        if r is None:
+            if e.args:
+                r = all(finite(a) for a in e.args)
+            else:
+                r = e not in _NONFINITE and e.is_finite is not False
+            safe[e] = r
+        return r
+
+    def walk(e):
+        r = memo.get(e)
+        if r is not None:
+            return r
+        if not e.args:
+            r = e
+        else:
+            args = [walk(a) for a in e.args]
+            if all(a is b for a, b in zip(args, e.args)):
+                r = e
+            elif e.is_Mul and any(a is zero for a in args) and all(finite(a) for a in args):
+                r = zero
+            else:
+                r = e.func(*args)
+        memo[e] = r
+        return r
+
+    return walk(sp.sympify(expr))
 
 
 def context(model, source: str, sha256: str) -> dict:
@@ -92,7 +138,6 @@ def context(model, source: str, sha256: str) -> dict:
     vel = model.velocities
     nv = len(vel)
     vbar = list(model.vbar)
-    zero_v = {s: 0 for s in vbar}
 
     def var_rows(vars_, with_default=False):
         return [{"index": i, "name": v.name, "tex": tex.sym(v), "unit": v.unit, "meaning": v.meaning,
@@ -100,13 +145,14 @@ def context(model, source: str, sha256: str) -> dict:
                 for i, v in enumerate(vars_)]
 
     # ---- energy ---------------------------------------------------------------------------
-    T0 = model.T.xreplace(zero_v)
+    cm: dict = {}            # count_ops memo shared by every count below
+    T0 = _at_zero(model.T, vbar)
     energy = {
-        "T_ops": _ops(model.T),
-        "T0": _entry(tex, T0),
-        "V": [{"name": a.name, "index": a.index, **_entry(tex, Va)}
+        "T_ops": _ops(model.T, cm),
+        "T0": _entry(tex, T0, cm),
+        "V": [{"name": a.name, "index": a.index, **_entry(tex, Va, cm)}
               for a, Va in zip(model.appendages, model.V_appendages)],
-        "E_ops": _ops(model.E),
+        "E_ops": _ops(model.E, cm),
         # the compact generalized forces below omit dT0/dq: say so only when it is true
         "T0_const": not any(T0.has(c) for c in [d.delta for d in model.devices if d.gimballed]
                             + [s for a in model.appendages for s in a.nu]),
@@ -125,8 +171,8 @@ def context(model, source: str, sha256: str) -> dict:
         for j in range(i, nv):
             if pattern[i][j]:
                 entries.append({"i": i, "j": j, "row": tex.sym(vel[i]), "col": tex.sym(vel[j]),
-                                **_entry(tex, model.Phi[i, j])})
-    p0 = [{"i": i, "row": tex.sym(vel[i]), **_entry(tex, model.p0[i])}
+                                **_entry(tex, model.Phi[i, j], cm)})
+    p0 = [{"i": i, "row": tex.sym(vel[i]), **_entry(tex, model.p0[i], cm)}
           for i in range(nv) if model.p0[i] != 0]
     blocks = [{"indices": b, "names": [vel[k].name for k in b]} for b in st["blocks"]]
     phi = {"pattern": pat_lines, "entries": entries, "p0": p0, "blocks": blocks,
@@ -144,7 +190,7 @@ def context(model, source: str, sha256: str) -> dict:
     for d, Q in zip(gim, model.Q_delta):
         dp0 = [vel[i].name for i in range(nv) if model.p0[i].has(d.delta)]
         forces.append({"kind": "delta", "name": f"Q_delta_{d.index}", "q": tex_name(d.delta.name),
-                       "ops": _ops(Q), "phi_entries": depends(d.delta), "p0_entries": dp0,
+                       "ops": _ops(Q, cm), "phi_entries": depends(d.delta), "p0_entries": dp0,
                        "minus_dV": None})
     k = 0
     for a in model.appendages:
@@ -152,7 +198,7 @@ def context(model, source: str, sha256: str) -> dict:
         for s in a.nu:
             Q = model.Q_nu[k]
             k += 1
-            forces.append({"kind": "nu", "name": f"Q_{s.name}", "q": tex_name(s.name), "ops": _ops(Q),
+            forces.append({"kind": "nu", "name": f"Q_{s.name}", "q": tex_name(s.name), "ops": _ops(Q, cm),
                            "phi_entries": depends(s), "p0_entries": [v.name for i, v in enumerate(vel)
                                                                    if model.p0[i].has(s)],
                            "minus_dV": tex(-Va.diff(s))})
@@ -180,12 +226,12 @@ def context(model, source: str, sha256: str) -> dict:
             else:
                 if expr == model.Q_nu[idx]:
                     compact = f"Q_{{{tex_name(obj.name.replace('h_nu', 'nu'))}}}"
-        n = _ops(expr)
+        n = _ops(expr, cm)
         rows.append({"name": var.name, "lhs": lhs, "compact": compact, "ops": n,
                      "tex": tex(expr) if (compact is None and n <= MAX_OPS) else None})
 
     outputs = [{"index": i, "name": o[0], "tex": tex_name(o[0]), "unit": o[2], "meaning": o[3],
-                **_entry(tex, o[1])} for i, o in enumerate(model.outputs)]
+                **_entry(tex, o[1], cm)} for i, o in enumerate(model.outputs)]
 
     return {
         "name": model.name,
@@ -205,7 +251,7 @@ def context(model, source: str, sha256: str) -> dict:
         "phi": phi,
         "forces": forces,
         "rows": rows,
-        "power": _entry(tex, model.power),
+        "power": _entry(tex, model.power, cm),
         "outputs": outputs,
         "has_cmg": any(d.kind == "cmg" for d in model.devices),
         "features": _features(model),
