@@ -328,6 +328,28 @@ def _count1(a, neg: bool, memo: dict) -> int:
     return n + sum(_count(t, False, memo) for t in a.args)
 
 
+def free_symbols(e, memo: dict) -> set:
+    """``e.free_symbols`` over the expression's DAG: ``memo`` (subexpression -> its set, shared
+    between calls) walks each distinct subexpression once, where sympy's property walks the
+    whole tree on every call.  Classes that define their own ``free_symbols`` (Derivative,
+    Lambda, ...) are asked for it.  The sets in ``memo`` are shared: do not modify them."""
+    r = memo.get(e)
+    if r is None:
+        if e.is_Symbol:
+            r = {e}
+        elif not e.args:
+            r = e.free_symbols
+        elif type(e).free_symbols is _BASIC_FREE:
+            r = set().union(*[free_symbols(a, memo) for a in e.args])
+        else:
+            r = e.free_symbols
+        memo[e] = r
+    return r
+
+
+_BASIC_FREE = sp.Basic.free_symbols
+
+
 def _fmul(*factors):
     """``sympy.Mul(*factors)``, built directly when sympy's flattening has nothing to do:
     commutative factors, at most one number (not 0 or 1, and not beside a single sum, which
@@ -536,8 +558,9 @@ def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code
         code.lines.append(f"{tgt} = {printer.doprint(val)};")
         code.ops += count_ops(val)
     used = set()
+    fmemo: dict = {}
     for e in exprs:
-        used |= {arg_of[s] for s in e.free_symbols if s in arg_of}
+        used |= {arg_of[s] for s in free_symbols(e, fmemo) if s in arg_of}
     code.uses = used
     return code
 
@@ -581,9 +604,10 @@ def rigid_order(model, nz, blocks) -> list[int]:
     for blk in blocks:
         if any(nz[i][k] for i in vidx for k in blk):
             group += blk
+    fmemo: dict = {}
     for a in group:
         for b in group:
-            if nz[a][b] and not (sp.sympify(model.Phi[a, b]).free_symbols <= psyms):
+            if nz[a][b] and not (free_symbols(sp.sympify(model.Phi[a, b]), fmemo) <= psyms):
                 return list(range(N_RIGID))
     return vidx + [0, 1, 2]
 
@@ -1333,9 +1357,11 @@ def _build(model, source_path, sha256) -> dict:
             arg_of[s] = arr
     printer = _Printer(names)
 
+    fmemo: dict = {}            # free symbols per subexpression, shared by the checks
+
     def check_args(exprs, allowed, what):
         for e in exprs:
-            bad = sorted(str(s) for s in sp.sympify(e).free_symbols if arg_of.get(s) not in allowed)
+            bad = sorted(str(s) for s in free_symbols(sp.sympify(e), fmemo) if arg_of.get(s) not in allowed)
             if bad:
                 raise ValueError(f"{what} depends on {bad}, outside of {sorted(allowed)}")
 

@@ -17,7 +17,7 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
-from .c import count_ops
+from .c import count_ops, free_symbols
 
 MAX_OPS = 120
 TEMPLATE = "equations.md.j2"
@@ -180,7 +180,9 @@ def context(model, source: str, sha256: str) -> dict:
            "ops": sum(e["ops"] for e in entries)}
 
     # ---- generalized forces --------------------------------------------------------------------
-    phi_syms = {(i, j): model.Phi[i, j].free_symbols for i in range(nv) for j in range(i, nv) if pattern[i][j]}
+    fmemo: dict = {}
+    phi_syms = {(i, j): free_symbols(model.Phi[i, j], fmemo) for i in range(nv) for j in range(i, nv)
+                if pattern[i][j]}
 
     def depends(c):          # c a Symbol: has(c) is membership in the free symbols
         return [f"({i},{j})" for (i, j), fs in phi_syms.items() if c in fs]

@@ -90,10 +90,13 @@ def input_structure(model) -> list[dict]:
     power = sp.sympify(model.power)
     # the driver computes power = sum u_i vbar_k: only if nothing of it is free of u
     power_is_conjugate_sum = sp.expand(power.subs({u.symbol: 0 for u in model.inputs})) == 0
+    from .c import free_symbols
+
+    fmemo: dict = {}            # free symbols per subexpression, shared by the inputs
     out = []
     for u in model.inputs:
         # xdot.diff(u) entry by entry (what sympy's Matrix.diff ends in), 0 where u is absent
-        col = model.xdot.applyfunc(lambda e, s=u.symbol: e.diff(s) if s in e.free_symbols else sp.S.Zero)
+        col = model.xdot.applyfunc(lambda e, s=u.symbol: e.diff(s) if s in free_symbols(e, fmemo) else sp.S.Zero)
         nz = [k for k in range(col.rows) if col[k] != 0]
         adds = nz[0] if (len(nz) == 1 and sp.simplify(col[nz[0]] - 1) == 0) else None
         dP = power.diff(u.symbol)
