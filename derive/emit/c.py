@@ -160,6 +160,23 @@ class _Printer(C99CodePrinter):
         name = self._names.get(expr)
         return name if name is not None else super()._print_Symbol(expr)
 
+    def doprint(self, expr, assign_to=None):
+        """``CodePrinter.doprint(expr)``, the same text, without its per-statement
+        ``expr.replace(re, ...)`` (a rebuild walk that only unwraps ``re(UnevaluatedExpr)``):
+        taken when no ``re`` node is in ``expr`` and printing leaves nothing to declare or
+        flag (no number constants, nothing unsupported); anything else through sympy's own."""
+        if assign_to is not None or not isinstance(expr, sp.Basic) or _has_re(expr):
+            return super().doprint(expr, assign_to)
+        self._not_supported = set()
+        self._number_symbols = set()
+        text = self._print(expr)
+        clean = not self._not_supported and not self._number_symbols
+        self._not_supported = set()
+        self._number_symbols = set()
+        if not clean or not self._settings["human"]:
+            return super().doprint(expr, assign_to)
+        return "\n".join(self._format_code(text.splitlines()))
+
     def _print_Add(self, expr, order=None):
         if not BALANCED_SUMS:
             return super()._print_Add(expr, order=order)
@@ -175,6 +192,20 @@ class _Printer(C99CodePrinter):
                 dest = pos
             dest.append(f"({t})" if precedence(term) < prec or term.is_Add else t)
         return _signed_sum(pos, neg)
+
+
+def _has_re(expr) -> bool:
+    """True if ``re`` (sympy's real part) occurs in ``expr`` (walked over its DAG)."""
+    seen, stack = set(), [expr]
+    while stack:
+        a = stack.pop()
+        if isinstance(a, sp.re):
+            return True
+        for b in a.args:
+            if b not in seen and b.args:
+                seen.add(b)
+                stack.append(b)
+    return False
 
 
 @dataclass
