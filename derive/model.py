@@ -291,6 +291,13 @@ def _jacobian(f: sp.Matrix, xs: list) -> sp.Matrix:
     return sp.Matrix(rows) if rows else sp.zeros(0, len(xs))
 
 
+def _sum0(terms: list) -> sp.Expr:
+    """``0 + t_1 + t_2 + ...`` (Python's left fold from sympy's 0) as one ``sp.Add``: the same
+    expression -- Add flattens nested sums and collects like terms in argument order, so the
+    coefficients are summed in the same order -- without rebuilding every partial sum."""
+    return sp.Add(sp.Integer(0), *terms)
+
+
 def _tip_value(i: int) -> sp.Integer:
     """psi_i(l) of the assumed mode i (seed eq. 326): 2 (-1)^(i+1) exactly (flexmex.derive.modes.phi_tip,
     computed there from the shape to double precision)."""
@@ -456,10 +463,12 @@ def derive(sc) -> Model:
     zero_v = {s: 0 for s in vel_syms}
     config = [d.delta for d in gim] + [s for a in apps for s in a.nu]
 
-    Phi = sp.zeros(nv, nv)
-    p0 = sp.zeros(nv, 1)
-    T = sp.Integer(0)
-    dT_dconfig = {c: sp.Integer(0) for c in config}
+    # the sums over the bodies are collected as term lists and built once (sp.Add of all the
+    # terms: the same sum as adding body by body, whose every step re-flattens the partial sum)
+    Phi_t: dict = {}
+    p0_t: dict = {}
+    T_t: list = []
+    dT_t: dict = {c: [] for c in config}
     for body in bodies:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
@@ -472,12 +481,12 @@ def derive(sc) -> Model:
         Phi_a = _matmul(YtH, Ya)
         p0_a = _matmul(YtH, ell0)
         for ii, i in enumerate(active):
-            p0[i] += p0_a[ii]
+            p0_t.setdefault(i, []).append(p0_a[ii])
             for kk, k in enumerate(active):
-                Phi[i, k] += Phi_a[ii, kk]
+                Phi_t.setdefault((i, k), []).append(Phi_a[ii, kk])
         # T_b = 1/2 ell^T H ell exactly (quadratic form), so dT_b/dell = H ell.
         H_ell = _matmul(H, ell_of)
-        T += _matmul(ell_of.T, H_ell)[0] / 2
+        T_t.append(_matmul(ell_of.T, H_ell)[0] / 2)
         H_syms, ell_syms = H.free_symbols, ell_of.free_symbols
         for c in config:
             # a coordinate the body's H (ell) does not contain has dH (dl) = 0: no diff needed
@@ -490,7 +499,15 @@ def derive(sc) -> Model:
                 term += _matmul(_matmul(ell_of.T, dH), ell_of)[0] / 2
             if dl is not None and dl != sp.zeros(*dl.shape):
                 term += _matmul(H_ell.T, dl)[0]
-            dT_dconfig[c] += term
+            dT_t[c].append(term)
+    Phi = sp.zeros(nv, nv)
+    p0 = sp.zeros(nv, 1)
+    for (i, k), ts in Phi_t.items():
+        Phi[i, k] = _sum0(ts)
+    for i, ts in p0_t.items():
+        p0[i] = _sum0(ts)
+    T = _sum0(T_t)
+    dT_dconfig = {c: _sum0(ts) for c, ts in dT_t.items()}
 
     h_ga = sp.Matrix([_sym(f"h_ga_{d.index}") for d in gim])
     h_swa = sp.Matrix([_sym(f"h_swa_{d.index}") for d in spin])
