@@ -274,20 +274,106 @@ def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
     return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
 
 
-def _mdiff(A: sp.Matrix, c: sp.Symbol) -> sp.Matrix:
+_NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)
+_BASIC_FREE = sp.Basic.free_symbols
+
+
+class _Diff:
+    """``e.diff(c)`` for the derivation's expressions, the same expressions sympy's ``diff``
+    returns, over the DAG: each (subexpression, variable) once, with the free symbols of every
+    subexpression memoized.  Sympy's ``Derivative`` walks the whole subtree for its free
+    symbols (twice) and for leftover ``Derivative`` nodes at every level of the recursion.
+
+    The rules are sympy's own, applied with sympy's constructors in sympy's order: 0 if ``c``
+    is not a free symbol, 1 for ``c`` itself; a sum ``Add(*[d(a)])`` (``Add._eval_derivative``);
+    a product by the general Leibniz rule with ``multinomial_coefficients_iterator(m, 1)``
+    (``Mul._eval_derivative_n_times``); a power ``e * (d(k) log(b) + d(b) k / b)``
+    (``Pow._eval_derivative``).  A product that gets a factor 0 is 0 without ``Mul``'s
+    ``is_finite`` query of every other factor when no atom below them is infinite or NaN (the
+    symbols are real, so the query cannot answer False).  Anything else (functions, ...)
+    goes through ``e.diff(c)`` itself."""
+
+    def __init__(self):
+        self.fs: dict = {}
+        self.safe: dict = {}
+        self.memo: dict = {}
+
+    def free(self, e) -> set:
+        r = self.fs.get(e)
+        if r is None:
+            if e.is_Symbol:
+                r = {e}
+            elif not e.args:
+                r = e.free_symbols
+            elif type(e).free_symbols is _BASIC_FREE:
+                r = set().union(*[self.free(a) for a in e.args])
+            else:
+                r = e.free_symbols
+            self.fs[e] = r
+        return r
+
+    def finite(self, e) -> bool:
+        r = self.safe.get(e)
+        if r is None:
+            if e.args:
+                r = all(self.finite(a) for a in e.args)
+            else:
+                r = e not in _NONFINITE and e.is_finite is not False
+            self.safe[e] = r
+        return r
+
+    def __call__(self, e, c):
+        if c not in self.free(e):
+            return sp.S.Zero
+        key = (e, c)
+        r = self.memo.get(key)
+        if r is None:
+            r = self.memo[key] = self._d(e, c)
+        return r
+
+    def _d(self, e, c):
+        if e == c:
+            return sp.S.One
+        if not isinstance(c, sp.Symbol):
+            return e.diff(c)
+        if e.is_Add:
+            return sp.Add(*[self(a, c) for a in e.args])
+        if e.is_Mul:
+            from sympy.ntheory.multinomial import multinomial_coefficients_iterator
+
+            args = e.args
+            terms = []
+            for kvals, k in multinomial_coefficients_iterator(len(args), 1):
+                if k != 1:
+                    return e.diff(c)                # pragma: no cover (n = 1: every coefficient is 1)
+                fs = [self(a, c) if kv else a for kv, a in zip(kvals, args)]
+                if any(f is sp.S.Zero for f in fs) and all(self.finite(f) for f in fs):
+                    continue                        # Mul(..., 0, ...) is 0
+                terms.append(sp.Mul(*fs))
+            return sp.Add(*terms)
+        if e.is_Pow:
+            from sympy.functions.elementary.exponential import log
+
+            b, k = e.args
+            return e * (self(k, c) * log(b) + self(b, c) * k / b)
+        return e.diff(c)
+
+    def matrix(self, A: sp.Matrix, c) -> sp.Matrix:
+        return A.applyfunc(lambda e: self(e, c))
+
+
+def _mdiff(A: sp.Matrix, c: sp.Symbol, D: _Diff | None = None) -> sp.Matrix:
     """``A.diff(c)``, the same entries (sympy's ``Matrix.diff`` ends in ``applyfunc(lambda e:
-    e.diff(c))`` after its array-derivative dispatch), without that dispatch; an entry that does
-    not contain ``c`` is 0 without a call."""
-    return A.applyfunc(lambda e: e.diff(c) if c in e.free_symbols else sp.S.Zero)
+    e.diff(c))`` after its array-derivative dispatch), without that dispatch, by :class:`_Diff`
+    (``D``: shared memos); an entry that does not contain ``c`` is 0."""
+    return (D or _Diff()).matrix(A, c)
 
 
-def _jacobian(f: sp.Matrix, xs: list) -> sp.Matrix:
+def _jacobian(f: sp.Matrix, xs: list, D: _Diff | None = None) -> sp.Matrix:
     """``f.jacobian(xs)`` of a column ``f``, the same entries (sympy's is ``f[j].diff(xs[i])``
-    entry by entry); an entry whose expression does not contain the variable is 0 without a call."""
-    rows = []
-    for e in f:
-        fs = e.free_symbols
-        rows.append([e.diff(x) if x in fs else sp.S.Zero for x in xs])
+    entry by entry), by :class:`_Diff`; an entry whose expression does not contain the variable is 0."""
+    D = D or _Diff()
+    rows = [[D(e, x) for x in xs] for e in f]
     return sp.Matrix(rows) if rows else sp.zeros(0, len(xs))
 
 
@@ -465,6 +551,7 @@ def derive(sc) -> Model:
 
     # the sums over the bodies are collected as term lists and built once (sp.Add of all the
     # terms: the same sum as adding body by body, whose every step re-flattens the partial sum)
+    D = _Diff()                  # derivatives (and free symbols) memoized over the bodies
     Phi_t: dict = {}
     p0_t: dict = {}
     T_t: list = []
@@ -473,7 +560,7 @@ def derive(sc) -> Model:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
         H = _quadratic_form_matrix(body.T, body.local).xreplace(aux)
-        Y = _jacobian(ell_of, vel_syms)               # ell = Y vbar + ell_0 (linear in vbar)
+        Y = _jacobian(ell_of, vel_syms, D)            # ell = Y vbar + ell_0 (linear in vbar)
         ell0 = ell_of.xreplace(zero_v)
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
         Ya = Y[:, active]
@@ -490,8 +577,8 @@ def derive(sc) -> Model:
         H_syms, ell_syms = H.free_symbols, ell_of.free_symbols
         for c in config:
             # a coordinate the body's H (ell) does not contain has dH (dl) = 0: no diff needed
-            dH = _mdiff(H, c) if c in H_syms else None         # explicit dependence (modal amplitudes)
-            dl = _mdiff(ell_of, c) if c in ell_syms else None  # through the local velocities (gimbal angles)
+            dH = _mdiff(H, c, D) if c in H_syms else None         # explicit dependence (modal amplitudes)
+            dl = _mdiff(ell_of, c, D) if c in ell_syms else None  # through the local velocities (gimbal angles)
             if dH is None and dl is None:
                 continue
             term = sp.Integer(0)
@@ -522,7 +609,7 @@ def derive(sc) -> Model:
     g_g = sp.Matrix([_sym(f"g_g_{d.index}") for d in gim])
     g_w = sp.Matrix([_sym(f"g_w_{d.index}") for d in spin])
     Q_delta = sp.Matrix([dT_dconfig[d.delta] for d in gim])
-    Q_nu = sp.Matrix([dT_dconfig[s] - V.diff(s) for a in apps for s in a.nu])
+    Q_nu = sp.Matrix([dT_dconfig[s] - D(V, s) for a in apps for s in a.nu])
 
     h_dot = -omega.cross(h) - v.cross(pm) + g_e
     p_dot = -omega.cross(pm) + f_e
