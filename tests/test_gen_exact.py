@@ -1,0 +1,104 @@
+"""The generation shortcuts return exactly what sympy returns (same expression tree, same text):
+the memoized derivative of the derivation (flexmex.derive.model._Diff), the sums over the bodies
+(_sum0), T at vbar = 0 in equations.md (_at_zero), the free symbols over the DAG
+(flexmex.derive.emit.c.free_symbols) and the C printer's doprint without sympy's replace walk."""
+from __future__ import annotations
+
+from functools import reduce
+from pathlib import Path
+
+import pytest
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+from flexmex.derive import model as dmodel
+from flexmex.derive.emit import c as cemit
+from flexmex.derive.emit import equations_md
+from flexmex.derive.model import derive
+from flexmex.derive.spec import load_spacecraft
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def cmg():
+    return derive(load_spacecraft(REPO / "configs" / "smallsat_cmg.toml"))
+
+
+def _synthetic():
+    x, y, z = sp.symbols("x y z", real=True)
+    w = sp.Symbol("w")
+    f = sp.Float("0.12345678901234567", 17)
+    return (x, y, z, w), [
+        f * x ** 2 * y + sp.Rational(1, 3) * x * sp.sin(y) - 2 * x * z ** 3,
+        (x + y) ** -2 * z + sp.cos(x * y) / (1 + x ** 2),
+        x * y * z * (x - y) * f + x ** sp.Rational(3, 2) * w,
+        f * x * (f * y + z) * (2.5 * x + 1) - f * y,
+        sp.Integer(7) + w * x,
+    ]
+
+
+def test_diff_is_sympys(cmg):
+    """_Diff(e, c) is e.diff(c), node for node (srepr), on smallsat_cmg's Phi entries and xdot in
+    a gimbal angle and two modal amplitudes, on its T in two velocities, and on expressions with powers,
+    rationals, floats and functions."""
+    D = dmodel._Diff()
+    config = [d.delta for d in cmg.devices if d.gimballed][:1] + [s for a in cmg.appendages for s in a.nu][:2]
+    assert len(config) == 3
+    exprs = [e for e in cmg.Phi if e != 0] + list(cmg.xdot)
+    n = 0
+    for c in config:
+        for e in exprs:
+            if c in e.free_symbols:
+                assert sp.srepr(D(e, c)) == sp.srepr(e.diff(c)), (e, c)
+                n += 1
+    assert n > 20
+    for s in list(cmg.vbar)[:2]:
+        assert sp.srepr(D(cmg.T, s)) == sp.srepr(cmg.T.diff(s))
+    syms, es = _synthetic()
+    for e in es:
+        for s in syms:
+            assert sp.srepr(D(e, s)) == sp.srepr(e.diff(s)), (e, s)
+    assert D(es[0], sp.Symbol("unused")) is sp.S.Zero
+
+
+def test_sum0_is_the_left_fold():
+    x, y, z = sp.symbols("x y z", real=True)
+    f = [sp.Float(v, 17) for v in ("0.1", "0.2", "0.30000000000000004", "-0.6")]
+    terms = [f[0] * x * y + z, f[1] * x * y - f[3] * z, x + f[2] * x * y, f[3] * x * y + 3, -x - 3]
+    fold = reduce(lambda a, b: a + b, terms, sp.Integer(0))
+    assert sp.srepr(dmodel._sum0(terms)) == sp.srepr(fold)
+    assert dmodel._sum0([]) == 0
+
+
+def test_at_zero_is_xreplace(cmg):
+    vbar = list(cmg.vbar)
+    zero = {s: 0 for s in vbar}
+    assert sp.srepr(equations_md._at_zero(cmg.T, vbar)) == sp.srepr(cmg.T.xreplace(zero))
+    # an infinity made by the substitution: 0 * zoo is nan, as xreplace gives it
+    v, w, x = sp.symbols("v w x", real=True)
+    for e in (v / w + x, x * v / w + x ** 2, x / v + v * x, sp.cos(v) * x + v * w * x):
+        assert sp.srepr(equations_md._at_zero(e, [v, w])) == sp.srepr(e.xreplace({v: 0, w: 0})), e
+
+
+def test_free_symbols_over_the_dag(cmg):
+    memo: dict = {}
+    for e in list(cmg.xdot) + [e for e in cmg.Phi if e != 0] + [cmg.T, sp.Integer(3), sp.Float(1.5)]:
+        assert cemit.free_symbols(e, memo) == e.free_symbols
+    x = sp.Symbol("x")
+    d = sp.Derivative(sp.Function("f")(x), x) * x      # a class with its own free_symbols
+    assert cemit.free_symbols(d, memo) == d.free_symbols
+
+
+def test_printer_doprint_is_sympys(cmg):
+    """_Printer.doprint gives C99CodePrinter.doprint's text, with and without its fallbacks (an
+    re() node, a number constant to declare)."""
+    names = {v.symbol: f"x[{i}]" for i, v in enumerate(cmg.states)}
+    names.update({v.symbol: f"p[{i}]" for i, v in enumerate(cmg.params)})
+    pr = cemit._Printer(names)
+    syms, es = _synthetic()
+    es = es + [e for e in cmg.xdot if cemit.count_ops(e) < 200] + [sp.pi * syms[1] + 1]
+    for e in es:
+        assert pr.doprint(e) == C99CodePrinter.doprint(pr, e), e
+    zc = sp.Symbol("zc")                               # complex: re() stays, sympy's own path
+    assert cemit._has_re(sp.cos(sp.re(zc) * syms[0]) + 1) and not cemit._has_re(es[0])
