@@ -45,6 +45,7 @@ expressions.
 from __future__ import annotations
 
 import re
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -264,8 +265,27 @@ def count_ops(expr, memo: dict | None = None) -> int:
     (subexpression, sign) so shared subtrees are counted without being walked again: the same
     rules (``-x`` one NEG, ``a - b`` one SUB, ``a/b`` one DIV, ``x**-1`` one DIV, ``x**k`` one
     POW plus the operations of k, a call one operation), read off the arguments.  Statistics
-    only; tests/test_emit_c.py checks it against sympy's on every emitted statement."""
-    return _count(expr, False, {} if memo is None else memo)
+    only; tests/test_emit_c.py checks it against sympy's on every emitted statement.
+
+    Without ``memo``, inside :func:`shared_count_memo` the counts share that block's memo."""
+    if memo is None:
+        memo = _COUNT_MEMO[-1] if _COUNT_MEMO else {}
+    return _count(expr, False, memo)
+
+
+_COUNT_MEMO: list = []          # the memos of the open shared_count_memo blocks (innermost last)
+
+
+@contextmanager
+def shared_count_memo():
+    """A block in which :func:`count_ops` calls without a memo share one: the subexpressions
+    that many counted expressions have in common (the model's Phi, xdot, forces) are counted
+    once.  The counts are the same (a count depends on the subexpression only)."""
+    _COUNT_MEMO.append({})
+    try:
+        yield
+    finally:
+        _COUNT_MEMO.pop()
 
 
 def _count(a, neg: bool, memo: dict) -> int:

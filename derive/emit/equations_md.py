@@ -17,7 +17,7 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
-from .c import count_ops, free_symbols
+from .c import count_ops, free_symbols, shared_count_memo
 
 MAX_OPS = 120
 TEMPLATE = "equations.md.j2"
@@ -75,14 +75,13 @@ def _dot(t: str) -> str:
     return f"\\dot{{{head}}}{sep}{rest}"
 
 
-def _ops(expr, memo: dict | None = None) -> int:
-    """sympy's count_ops of ``expr`` (computed without rebuilding it: flexmex.derive.emit.c.count_ops);
-    ``memo`` shared between calls counts the subexpressions the model's expressions share once."""
-    return count_ops(sp.sympify(expr), memo)
+def _ops(expr) -> int:
+    """sympy's count_ops of ``expr`` (computed without rebuilding it: flexmex.derive.emit.c.count_ops)."""
+    return count_ops(sp.sympify(expr))
 
 
-def _entry(tex: _Tex, expr, memo: dict | None = None) -> dict:
-    n = _ops(expr, memo)
+def _entry(tex: _Tex, expr) -> dict:
+    n = _ops(expr)
     return {"ops": n, "tex": tex(expr) if n <= MAX_OPS else None}
 
 
@@ -132,7 +131,14 @@ def _at_zero(expr, syms) -> sp.Expr:
 
 
 def context(model, source: str, sha256: str) -> dict:
-    """The template's data (plain dicts/lists/strings)."""
+    """The template's data (plain dicts/lists/strings); the operation counts share one memo
+    (:func:`flexmex.derive.emit.c.shared_count_memo`: the expressions' common subexpressions
+    counted once)."""
+    with shared_count_memo():
+        return _context(model, source, sha256)
+
+
+def _context(model, source: str, sha256: str) -> dict:
     tex = _Tex(model)
     sc = model.spacecraft
     vel = model.velocities
@@ -145,14 +151,13 @@ def context(model, source: str, sha256: str) -> dict:
                 for i, v in enumerate(vars_)]
 
     # ---- energy ---------------------------------------------------------------------------
-    cm: dict = {}            # count_ops memo shared by every count below
     T0 = _at_zero(model.T, vbar)
     energy = {
-        "T_ops": _ops(model.T, cm),
-        "T0": _entry(tex, T0, cm),
-        "V": [{"name": a.name, "index": a.index, **_entry(tex, Va, cm)}
+        "T_ops": _ops(model.T),
+        "T0": _entry(tex, T0),
+        "V": [{"name": a.name, "index": a.index, **_entry(tex, Va)}
               for a, Va in zip(model.appendages, model.V_appendages)],
-        "E_ops": _ops(model.E, cm),
+        "E_ops": _ops(model.E),
         # the compact generalized forces below omit dT0/dq: say so only when it is true
         "T0_const": not any(T0.has(c) for c in [d.delta for d in model.devices if d.gimballed]
                             + [s for a in model.appendages for s in a.nu]),
@@ -171,8 +176,8 @@ def context(model, source: str, sha256: str) -> dict:
         for j in range(i, nv):
             if pattern[i][j]:
                 entries.append({"i": i, "j": j, "row": tex.sym(vel[i]), "col": tex.sym(vel[j]),
-                                **_entry(tex, model.Phi[i, j], cm)})
-    p0 = [{"i": i, "row": tex.sym(vel[i]), **_entry(tex, model.p0[i], cm)}
+                                **_entry(tex, model.Phi[i, j])})
+    p0 = [{"i": i, "row": tex.sym(vel[i]), **_entry(tex, model.p0[i])}
           for i in range(nv) if model.p0[i] != 0]
     blocks = [{"indices": b, "names": [vel[k].name for k in b]} for b in st["blocks"]]
     phi = {"pattern": pat_lines, "entries": entries, "p0": p0, "blocks": blocks,
@@ -192,7 +197,7 @@ def context(model, source: str, sha256: str) -> dict:
     for d, Q in zip(gim, model.Q_delta):
         dp0 = [vel[i].name for i in range(nv) if model.p0[i].has(d.delta)]
         forces.append({"kind": "delta", "name": f"Q_delta_{d.index}", "q": tex_name(d.delta.name),
-                       "ops": _ops(Q, cm), "phi_entries": depends(d.delta), "p0_entries": dp0,
+                       "ops": _ops(Q), "phi_entries": depends(d.delta), "p0_entries": dp0,
                        "minus_dV": None})
     k = 0
     for a in model.appendages:
@@ -200,7 +205,7 @@ def context(model, source: str, sha256: str) -> dict:
         for s in a.nu:
             Q = model.Q_nu[k]
             k += 1
-            forces.append({"kind": "nu", "name": f"Q_{s.name}", "q": tex_name(s.name), "ops": _ops(Q, cm),
+            forces.append({"kind": "nu", "name": f"Q_{s.name}", "q": tex_name(s.name), "ops": _ops(Q),
                            "phi_entries": depends(s), "p0_entries": [v.name for i, v in enumerate(vel)
                                                                    if model.p0[i].has(s)],
                            "minus_dV": tex(-Va.diff(s))})
@@ -228,12 +233,12 @@ def context(model, source: str, sha256: str) -> dict:
             else:
                 if expr == model.Q_nu[idx]:
                     compact = f"Q_{{{tex_name(obj.name.replace('h_nu', 'nu'))}}}"
-        n = _ops(expr, cm)
+        n = _ops(expr)
         rows.append({"name": var.name, "lhs": lhs, "compact": compact, "ops": n,
                      "tex": tex(expr) if (compact is None and n <= MAX_OPS) else None})
 
     outputs = [{"index": i, "name": o[0], "tex": tex_name(o[0]), "unit": o[2], "meaning": o[3],
-                **_entry(tex, o[1], cm)} for i, o in enumerate(model.outputs)]
+                **_entry(tex, o[1])} for i, o in enumerate(model.outputs)]
 
     return {
         "name": model.name,
@@ -253,7 +258,7 @@ def context(model, source: str, sha256: str) -> dict:
         "phi": phi,
         "forces": forces,
         "rows": rows,
-        "power": _entry(tex, model.power, cm),
+        "power": _entry(tex, model.power),
         "outputs": outputs,
         "has_cmg": any(d.kind == "cmg" for d in model.devices),
         "features": _features(model),
