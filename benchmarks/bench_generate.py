@@ -82,11 +82,20 @@ def generate(root: Path, config: Path, out: Path, compile_c: bool) -> tuple[floa
 
 
 def side_by_side(roots: list[tuple[str, Path]], config: Path, repeats: int, tmp: Path, compile_c: bool):
+    """Medians per checkout; a baseline that refuses the config (exit 2: e.g. a field added
+    after it) gets nan, and the row says so."""
     times = {k: ([], []) for k, _ in roots}
     nx = 0
     for _ in range(repeats):
         for key, root in roots:
-            tg, tc, nx = generate(root, config, tmp / key, compile_c)
+            try:
+                tg, tc, nx_k = generate(root, config, tmp / key, compile_c)
+            except subprocess.CalledProcessError as e:
+                if key == "this" or e.returncode != 2:
+                    raise
+                tg = tc = math.nan
+            else:
+                nx = nx_k
             times[key][0].append(tg)
             times[key][1].append(tc)
     return {k: (statistics.median(g), statistics.median(c)) for k, (g, c) in times.items()}, nx
@@ -111,7 +120,9 @@ def main() -> None:
             for name in args.references:
                 med, nx = side_by_side(roots, REPO / "configs" / f"{name}.toml", args.repeats, tmp, False)
                 row = f"| {name} | {nx} | {med['this'][0]:.2f} |"
-                if args.baseline:
+                if args.baseline and math.isnan(med["baseline"][0]):
+                    row += " n/a (the baseline refuses this config) | n/a |"
+                elif args.baseline:
                     row += f" {med['baseline'][0]:.2f} | {med['baseline'][0] / med['this'][0]:.2f}x |"
                 print(row, flush=True)
         print(f"\n## 4 CMGs + n appendages x 2 modes: generate and gcc -O2 -c, CPU seconds "
