@@ -278,6 +278,25 @@ _NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.N
 _BASIC_FREE = sp.Basic.free_symbols
 
 
+def free_symbols(e, memo: dict) -> set:
+    """``e.free_symbols`` over the expression's DAG: ``memo`` (subexpression -> its set, shared
+    between calls) walks each distinct subexpression once, where sympy's property walks the
+    whole tree on every call.  Classes that define their own ``free_symbols`` (Derivative,
+    Lambda, ...) are asked for it.  The sets in ``memo`` are shared: do not modify them."""
+    r = memo.get(e)
+    if r is None:
+        if e.is_Symbol:
+            r = {e}
+        elif not e.args:
+            r = e.free_symbols
+        elif type(e).free_symbols is _BASIC_FREE:
+            r = set().union(*[free_symbols(a, memo) for a in e.args])
+        else:
+            r = e.free_symbols
+        memo[e] = r
+    return r
+
+
 class _Diff:
     """``e.diff(c)`` for the derivation's expressions, the same expressions sympy's ``diff``
     returns, over the DAG: each (subexpression, variable) once, with the free symbols of every
@@ -299,18 +318,7 @@ class _Diff:
         self.memo: dict = {}
 
     def free(self, e) -> set:
-        r = self.fs.get(e)
-        if r is None:
-            if e.is_Symbol:
-                r = {e}
-            elif not e.args:
-                r = e.free_symbols
-            elif type(e).free_symbols is _BASIC_FREE:
-                r = set().union(*[self.free(a) for a in e.args])
-            else:
-                r = e.free_symbols
-            self.fs[e] = r
-        return r
+        return free_symbols(e, self.fs)
 
     def finite(self, e) -> bool:
         r = self.safe.get(e)

@@ -1,7 +1,7 @@
 """The generation shortcuts return exactly what sympy returns (same expression tree, same text):
 the memoized derivative of the derivation (flexmex.derive.model._Diff), the sums over the bodies
 (_sum0), T at vbar = 0 in equations.md (_at_zero), the free symbols over the DAG
-(flexmex.derive.emit.c.free_symbols) and the C printer's doprint without sympy's replace walk."""
+(flexmex.derive.model.free_symbols) and the C printer's doprint without sympy's replace walk."""
 from __future__ import annotations
 
 from functools import reduce
@@ -84,10 +84,10 @@ def test_at_zero_is_xreplace(cmg):
 def test_free_symbols_over_the_dag(cmg):
     memo: dict = {}
     for e in list(cmg.xdot) + [e for e in cmg.Phi if e != 0] + [cmg.T, sp.Integer(3), sp.Float(1.5)]:
-        assert cemit.free_symbols(e, memo) == e.free_symbols
+        assert dmodel.free_symbols(e, memo) == e.free_symbols
     x = sp.Symbol("x")
     d = sp.Derivative(sp.Function("f")(x), x) * x      # a class with its own free_symbols
-    assert cemit.free_symbols(d, memo) == d.free_symbols
+    assert dmodel.free_symbols(d, memo) == d.free_symbols
 
 
 def test_printer_doprint_is_sympys(cmg):

@@ -56,6 +56,7 @@ from sympy.core.mul import _mulsort
 from sympy.printing.c import C99CodePrinter
 
 from . import conventions
+from ..model import free_symbols
 from .manifest import generator_version
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
@@ -377,28 +378,6 @@ def _count1(a, neg: bool, memo: dict) -> int:
     elif a.is_Function:
         n += 1
     return n + sum(_count(t, False, memo) for t in a.args)
-
-
-def free_symbols(e, memo: dict) -> set:
-    """``e.free_symbols`` over the expression's DAG: ``memo`` (subexpression -> its set, shared
-    between calls) walks each distinct subexpression once, where sympy's property walks the
-    whole tree on every call.  Classes that define their own ``free_symbols`` (Derivative,
-    Lambda, ...) are asked for it.  The sets in ``memo`` are shared: do not modify them."""
-    r = memo.get(e)
-    if r is None:
-        if e.is_Symbol:
-            r = {e}
-        elif not e.args:
-            r = e.free_symbols
-        elif type(e).free_symbols is _BASIC_FREE:
-            r = set().union(*[free_symbols(a, memo) for a in e.args])
-        else:
-            r = e.free_symbols
-        memo[e] = r
-    return r
-
-
-_BASIC_FREE = sp.Basic.free_symbols
 
 
 def _fmul(*factors):

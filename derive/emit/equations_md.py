@@ -17,7 +17,8 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
-from .c import count_ops, free_symbols, shared_count_memo
+from ..model import free_symbols
+from .c import count_ops, shared_count_memo
 
 MAX_OPS = 120
 TEMPLATE = "equations.md.j2"

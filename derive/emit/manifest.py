@@ -90,7 +90,7 @@ def input_structure(model) -> list[dict]:
     power = sp.sympify(model.power)
     # the driver computes power = sum u_i vbar_k: only if nothing of it is free of u
     power_is_conjugate_sum = sp.expand(power.subs({u.symbol: 0 for u in model.inputs})) == 0
-    from .c import free_symbols
+    from ..model import free_symbols
 
     fmemo: dict = {}            # free symbols per subexpression, shared by the inputs
     out = []
