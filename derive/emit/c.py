@@ -45,6 +45,7 @@ expressions.
 from __future__ import annotations
 
 import re
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -55,6 +56,7 @@ from sympy.core.mul import _mulsort
 from sympy.printing.c import C99CodePrinter
 
 from . import conventions
+from ..model import free_symbols
 from .manifest import generator_version
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
@@ -160,6 +162,23 @@ class _Printer(C99CodePrinter):
         name = self._names.get(expr)
         return name if name is not None else super()._print_Symbol(expr)
 
+    def doprint(self, expr, assign_to=None):
+        """``CodePrinter.doprint(expr)``, the same text, without its per-statement
+        ``expr.replace(re, ...)`` (a rebuild walk that only unwraps ``re(UnevaluatedExpr)``):
+        taken when no ``re`` node is in ``expr`` and printing leaves nothing to declare or
+        flag (no number constants, nothing unsupported); anything else through sympy's own."""
+        if assign_to is not None or not isinstance(expr, sp.Basic) or _has_re(expr):
+            return super().doprint(expr, assign_to)
+        self._not_supported = set()
+        self._number_symbols = set()
+        text = self._print(expr)
+        clean = not self._not_supported and not self._number_symbols
+        self._not_supported = set()
+        self._number_symbols = set()
+        if not clean or not self._settings["human"]:
+            return super().doprint(expr, assign_to)
+        return "\n".join(self._format_code(text.splitlines()))
+
     def _print_Add(self, expr, order=None):
         if not BALANCED_SUMS:
             return super()._print_Add(expr, order=order)
@@ -175,6 +194,20 @@ class _Printer(C99CodePrinter):
                 dest = pos
             dest.append(f"({t})" if precedence(term) < prec or term.is_Add else t)
         return _signed_sum(pos, neg)
+
+
+def _has_re(expr) -> bool:
+    """True if ``re`` (sympy's real part) occurs in ``expr`` (walked over its DAG)."""
+    seen, stack = set(), [expr]
+    while stack:
+        a = stack.pop()
+        if isinstance(a, sp.re):
+            return True
+        for b in a.args:
+            if b not in seen and b.args:
+                seen.add(b)
+                stack.append(b)
+    return False
 
 
 @dataclass
@@ -233,8 +266,27 @@ def count_ops(expr, memo: dict | None = None) -> int:
     (subexpression, sign) so shared subtrees are counted without being walked again: the same
     rules (``-x`` one NEG, ``a - b`` one SUB, ``a/b`` one DIV, ``x**-1`` one DIV, ``x**k`` one
     POW plus the operations of k, a call one operation), read off the arguments.  Statistics
-    only; tests/test_emit_c.py checks it against sympy's on every emitted statement."""
-    return _count(expr, False, {} if memo is None else memo)
+    only; tests/test_emit_c.py checks it against sympy's on every emitted statement.
+
+    Without ``memo``, inside :func:`shared_count_memo` the counts share that block's memo."""
+    if memo is None:
+        memo = _COUNT_MEMO[-1] if _COUNT_MEMO else {}
+    return _count(expr, False, memo)
+
+
+_COUNT_MEMO: list = []          # the memos of the open shared_count_memo blocks (innermost last)
+
+
+@contextmanager
+def shared_count_memo():
+    """A block in which :func:`count_ops` calls without a memo share one: the subexpressions
+    that many counted expressions have in common (the model's Phi, xdot, forces) are counted
+    once.  The counts are the same (a count depends on the subexpression only)."""
+    _COUNT_MEMO.append({})
+    try:
+        yield
+    finally:
+        _COUNT_MEMO.pop()
 
 
 def _count(a, neg: bool, memo: dict) -> int:
@@ -536,8 +588,9 @@ def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code
         code.lines.append(f"{tgt} = {printer.doprint(val)};")
         code.ops += count_ops(val)
     used = set()
+    fmemo: dict = {}
     for e in exprs:
-        used |= {arg_of[s] for s in e.free_symbols if s in arg_of}
+        used |= {arg_of[s] for s in free_symbols(e, fmemo) if s in arg_of}
     code.uses = used
     return code
 
@@ -581,9 +634,10 @@ def rigid_order(model, nz, blocks) -> list[int]:
     for blk in blocks:
         if any(nz[i][k] for i in vidx for k in blk):
             group += blk
+    fmemo: dict = {}
     for a in group:
         for b in group:
-            if nz[a][b] and not (sp.sympify(model.Phi[a, b]).free_symbols <= psyms):
+            if nz[a][b] and not (free_symbols(sp.sympify(model.Phi[a, b]), fmemo) <= psyms):
                 return list(range(N_RIGID))
     return vidx + [0, 1, 2]
 
@@ -1420,9 +1474,11 @@ def _build(model, source_path, sha256) -> dict:
             arg_of[s] = arr
     printer = _Printer(names)
 
+    fmemo: dict = {}            # free symbols per subexpression, shared by the checks
+
     def check_args(exprs, allowed, what):
         for e in exprs:
-            bad = sorted(str(s) for s in sp.sympify(e).free_symbols if arg_of.get(s) not in allowed)
+            bad = sorted(str(s) for s in free_symbols(sp.sympify(e), fmemo) if arg_of.get(s) not in allowed)
             if bad:
                 raise ValueError(f"{what} depends on {bad}, outside of {sorted(allowed)}")
 

@@ -17,7 +17,8 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
-from .c import count_ops
+from ..model import free_symbols
+from .c import count_ops, shared_count_memo
 
 MAX_OPS = 120
 TEMPLATE = "equations.md.j2"
@@ -85,14 +86,65 @@ def _entry(tex: _Tex, expr) -> dict:
     return {"ops": n, "tex": tex(expr) if n <= MAX_OPS else None}
 
 
+_NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)
+
+
+def _at_zero(expr, syms) -> sp.Expr:
+    """``expr.xreplace({s: 0 for s in syms})``, the same expression, computed over the DAG:
+    each distinct subexpression once (sympy's xreplace walks the tree, shared subtrees again),
+    and a product that gains a factor 0 is 0 without being rebuilt -- what ``Mul`` returns
+    after asking every other factor ``is_finite`` (an assumption query on each whole sum), as
+    long as no atom below it is infinite or NaN (then the factor cannot be infinite: the
+    symbols are real, and an infinity that the substitution could create, 1/0, is an atom
+    ``zoo`` of the rebuilt factor).  Otherwise through ``func(*args)`` as xreplace does."""
+    zero = sp.S.Zero
+    memo: dict = {s: zero for s in syms}
+    safe: dict = {}                      # subexpression -> no non-finite atom below it
+
+    def finite(e) -> bool:
+        r = safe.get(e)
+        if r is None:
+            if e.args:
+                r = all(finite(a) for a in e.args)
+            else:
+                r = e not in _NONFINITE and e.is_finite is not False
+            safe[e] = r
+        return r
+
+    def walk(e):
+        r = memo.get(e)
+        if r is not None:
+            return r
+        if not e.args:
+            r = e
+        else:
+            args = [walk(a) for a in e.args]
+            if all(a is b for a, b in zip(args, e.args)):
+                r = e
+            elif e.is_Mul and any(a is zero for a in args) and all(finite(a) for a in args):
+                r = zero
+            else:
+                r = e.func(*args)
+        memo[e] = r
+        return r
+
+    return walk(sp.sympify(expr))
+
+
 def context(model, source: str, sha256: str) -> dict:
-    """The template's data (plain dicts/lists/strings)."""
+    """The template's data (plain dicts/lists/strings); the operation counts share one memo
+    (:func:`flexmex.derive.emit.c.shared_count_memo`: the expressions' common subexpressions
+    counted once)."""
+    with shared_count_memo():
+        return _context(model, source, sha256)
+
+
+def _context(model, source: str, sha256: str) -> dict:
     tex = _Tex(model)
     sc = model.spacecraft
     vel = model.velocities
     nv = len(vel)
     vbar = list(model.vbar)
-    zero_v = {s: 0 for s in vbar}
 
     def var_rows(vars_, with_default=False):
         return [{"index": i, "name": v.name, "tex": tex.sym(v), "unit": v.unit, "meaning": v.meaning,
@@ -100,7 +152,7 @@ def context(model, source: str, sha256: str) -> dict:
                 for i, v in enumerate(vars_)]
 
     # ---- energy ---------------------------------------------------------------------------
-    T0 = model.T.xreplace(zero_v)
+    T0 = _at_zero(model.T, vbar)
     energy = {
         "T_ops": _ops(model.T),
         "T0": _entry(tex, T0),
@@ -134,7 +186,9 @@ def context(model, source: str, sha256: str) -> dict:
            "ops": sum(e["ops"] for e in entries)}
 
     # ---- generalized forces --------------------------------------------------------------------
-    phi_syms = {(i, j): model.Phi[i, j].free_symbols for i in range(nv) for j in range(i, nv) if pattern[i][j]}
+    fmemo: dict = {}
+    phi_syms = {(i, j): free_symbols(model.Phi[i, j], fmemo) for i in range(nv) for j in range(i, nv)
+                if pattern[i][j]}
 
     def depends(c):          # c a Symbol: has(c) is membership in the free symbols
         return [f"({i},{j})" for (i, j), fs in phi_syms.items() if c in fs]
