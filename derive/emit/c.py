@@ -1433,6 +1433,7 @@ def _build(model, source_path, sha256) -> dict:
         "phi_code": phi_code, "phi_copy": phi_copy, "stage3": stage3,
         "prepare": prepare, "rhs_core": rhs_core, "vel_core": vel_core, "rhs_direct": direct,
         "ops": ops,
+        "rhs_trig": rhs_trig(sp_.rhs, xs),
         "n_pivots": nv, "n_p_pivots": n_ppiv, "n_x_pivots": nv - n_ppiv,
         "structure": st,
         "block_labels": [comment_text(s, quote=False) for s in st.block_labels],
@@ -1445,6 +1446,27 @@ def _build(model, source_path, sha256) -> dict:
     ops["rhs_jac_prepared"] = ctx["rhs_jac"].ops
     ops["outputs_jac"] = prepare.ops + ctx["outputs_jac"].ops
     return ctx
+
+
+def rhs_trig(order: list[Stmt], xs: list, tmp: str = "t") -> list[dict]:
+    """The gimbal-angle trigonometry of the rhs core (issue 13, goal 4): every state x_i of
+    which the program computes both ``cos(x_i)`` and ``sin(x_i)`` as locals, ascending in i,
+    as ``{"state": i, "cos": local, "sin": local}`` (the locals as :func:`print_program`
+    names them).  ``<name>_rhs_prepared_trig`` hands these values out, so that a caller
+    needing a_s(delta) (seed eqs. 25-26) for omega_swr (seed eq. 10) reuses the rhs's own
+    cos delta, sin delta (the same libm calls on the same arguments: bit-identical)."""
+    index = {s: i for i, s in enumerate(xs)}
+    found: dict = {}
+    k = 0
+    for nd in order:
+        if isinstance(nd.lhs, str):
+            continue
+        e = nd.expr
+        if isinstance(e, (sp.cos, sp.sin)) and e.args[0] in index:
+            found.setdefault(index[e.args[0]], {})["cos" if isinstance(e, sp.cos) else "sin"] = f"{tmp}{k}"
+        k += 1
+    return [{"state": i, "cos": d["cos"], "sin": d["sin"]} for i, d in sorted(found.items())
+            if "cos" in d and "sin" in d]
 
 
 def c_lines(code: Code, args) -> list[str]:

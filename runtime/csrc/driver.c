@@ -105,6 +105,8 @@ typedef struct {
     int idx;                        /* FX_PW_XDOT: the xdot index; FX_PW_OMEGA: the omega component;
                                        FX_PW_SWR: the x index of delta (-1: a locked gimbal) */
     int hs;                         /* FX_PW_SWR: the x index of h_swa */
+    int tr;                         /* FX_PW_SWR: cos, sin delta are cs[2 tr], cs[2 tr + 1] of the
+                                       rhs (NAME_rhs_prepared_trig); -1: computed here */
     double I_sw;                    /* FX_PW_SWR: the rotor's spin inertia */
     const double *as0, *at0;        /* FX_PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
 } fx_pw;
@@ -154,6 +156,8 @@ typedef struct {
     int npw;                        /* power terms u_i vbar_k, in input order */
     fx_pw pw[NU > 0 ? NU : 1];
     int pw_w;                       /* 1: some term needs omega */
+    int cst_trig;                   /* 1: each stage calls NAME_rhs_prepared_trig ((ucst, pd) checked
+                                       once by NAME_rhs_trig_check), else NAME_rhs_prepared */
     fx_loop loop;
     fx_loop_cache lcache;           /* the law's run constants (zeroed with the context) */
     double vbar[NV];
@@ -477,6 +481,13 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
 #define FX_PW_XDOT 0
 #define FX_PW_OMEGA 1
 #define FX_PW_SWR 2
+/* 1: the model has NAME_rhs_trig_check / NAME_rhs_prepared_trig (its header defines NAME_RHS_TRIG;
+ * an undefined name is 0 in #if) */
+#if FX_DIM(RHS_TRIG)
+#define DRV_TRIG 1
+#else
+#define DRV_TRIG 0
+#endif
 
 /* x' = rhs(x, u), W' = power(x, u) with u = ucst (the constant-input path, cst_setup): one
  * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0, the
@@ -492,8 +503,15 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     const int npw = c->npw;
     double P = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
     int rc, k;
+#if DRV_TRIG
+    double cs[2 * FX_DIM(RHS_NTRIG) + 1];
+    (void)p;
+    rc = c->cst_trig ? FX_FN(rhs_prepared_trig)(x, u, c->pd, xdot, cs)
+                     : FX_FN(rhs_prepared)(x, u, c->pd, xdot, dw->mwork);
+#else
     (void)p;
     rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, dw->mwork);
+#endif
     if (rc)
         return rc;
     if (c->pw_w) {
@@ -515,10 +533,20 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
         } else {
             double as_w;
             if (t->idx >= 0) {
-                const double d = x[t->idx], cs = cos(d), sn = sin(d);
-                as_w = (cs * t->as0[0] - sn * t->at0[0]) * w0;
-                as_w += (cs * t->as0[1] - sn * t->at0[1]) * w1;
-                as_w += (cs * t->as0[2] - sn * t->at0[2]) * w2;
+                double cd, sd;
+#if DRV_TRIG
+                if (t->tr >= 0) {         /* the rhs's own cos, sin of x[t->idx]: the same values */
+                    cd = cs[2 * t->tr];
+                    sd = cs[2 * t->tr + 1];
+                } else
+#endif
+                {
+                    cd = cos(x[t->idx]);
+                    sd = sin(x[t->idx]);
+                }
+                as_w = (cd * t->as0[0] - sd * t->at0[0]) * w0;
+                as_w += (cd * t->as0[1] - sd * t->at0[1]) * w1;
+                as_w += (cd * t->as0[2] - sd * t->at0[2]) * w2;
             } else {
                 as_w = t->as0[0] * w0;
                 as_w += t->as0[1] * w1;
@@ -538,7 +566,7 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
 static void cst_setup(drv_ctx *c)
 {
     int i, k, j, s, g;
-    c->cst = 0;
+    c->cst = c->cst_trig = 0;
     c->npw = c->pw_w = 0;
     if (!c->fast || c->family != FAM_NONE || c->sched.m != 1 || !c->power_conj)
         return;
@@ -553,6 +581,7 @@ static void cst_setup(drv_ctx *c)
         kk = c->pmap[i];
         src = c->vsrc[kk];
         c->pw[n].u = i;
+        c->pw[n].tr = -1;
         if (src >= 0) {
             c->pw[n].kind = FX_PW_XDOT;
             c->pw[n].idx = src;
@@ -576,6 +605,15 @@ static void cst_setup(drv_ctx *c)
                         c->pw[n].idx = gim ? c->loop.x_delta + g : -1;
                         c->pw[n].hs = c->loop.x_hswa + s;
                         c->pw[n].I_sw = c->cl.I_sw[j];
+                        c->pw[n].tr = -1;
+#if DRV_TRIG
+                        {
+                            int r;
+                            for (r = 0; gim && r < FX_DIM(RHS_NTRIG); ++r)
+                                if (FX_FN(rhs_trig_state)[r] == c->pw[n].idx)
+                                    c->pw[n].tr = r;
+                        }
+#endif
                         c->pw[n].as0 = gim ? c->cl.a_s0[j] : c->as_lock[j];
                         c->pw[n].at0 = c->cl.a_t0[j];
                         found = 1;
@@ -595,6 +633,14 @@ static void cst_setup(drv_ctx *c)
     if (c->pw_w && c->loop.x_q < 0)
         return;
     c->cst = 1;
+    c->cst_trig = 0;
+#if DRV_TRIG
+    /* what rhs_prepared checks of (u, pd) on every call, once: u and pd are the run's constants */
+    c->cst_trig = FX_FN(rhs_trig_check)(c->ucst, c->pd) == 0;
+    if (!c->cst_trig)
+        for (k = 0; k < c->npw; ++k)
+            c->pw[k].tr = -1;
+#endif
 }
 
 /* The servo replay's set-up (FX_FAM_SERVO): the gimbals (the g-th gimballed device has velocity
