@@ -1433,7 +1433,7 @@ def _build(model, source_path, sha256) -> dict:
         "phi_code": phi_code, "phi_copy": phi_copy, "stage3": stage3,
         "prepare": prepare, "rhs_core": rhs_core, "vel_core": vel_core, "rhs_direct": direct,
         "ops": ops,
-        "rhs_trig": rhs_trig(sp_.rhs, xs),
+        "rhs_vbar": rhs_vbar(sp_.rhs, vs),
         "n_pivots": nv, "n_p_pivots": n_ppiv, "n_x_pivots": nv - n_ppiv,
         "structure": st,
         "block_labels": [comment_text(s, quote=False) for s in st.block_labels],
@@ -1448,25 +1448,24 @@ def _build(model, source_path, sha256) -> dict:
     return ctx
 
 
-def rhs_trig(order: list[Stmt], xs: list, tmp: str = "t") -> list[dict]:
-    """The gimbal-angle trigonometry of the rhs core (issue 13, goal 4): every state x_i of
-    which the program computes both ``cos(x_i)`` and ``sin(x_i)`` as locals, ascending in i,
-    as ``{"state": i, "cos": local, "sin": local}`` (the locals as :func:`print_program`
-    names them).  ``<name>_rhs_prepared_trig`` hands these values out, so that a caller
-    needing a_s(delta) (seed eqs. 25-26) for omega_swr (seed eq. 10) reuses the rhs's own
-    cos delta, sin delta (the same libm calls on the same arguments: bit-identical)."""
-    index = {s: i for i, s in enumerate(xs)}
-    found: dict = {}
+def rhs_vbar(order: list[Stmt], vs: list, tmp: str = "t") -> list[dict]:
+    """The velocities the rhs core computes on its way to xdot (issue 13, goal 4): every
+    velocity vbar_k (the back substitution's values, :func:`solve_values`) that the program
+    holds as a local, ascending in k, as ``{"k": k, "local": name}`` (the local as
+    :func:`print_program` names it).  ``<name>_rhs_prepared_vbar`` hands these values out, so
+    that the power sum_i u_i vbar_k (seed eqs. 105-108) needs no second solve: omega_swr (seed
+    eq. 10) comes with the rhs's own a_s(delta).  They agree with ``<name>_velocities_prepared``
+    to rounding (the two programs are CSE'd separately)."""
+    index = {s: k for k, s in enumerate(vs)}
+    found = {}
     k = 0
     for nd in order:
         if isinstance(nd.lhs, str):
             continue
-        e = nd.expr
-        if isinstance(e, (sp.cos, sp.sin)) and e.args[0] in index:
-            found.setdefault(index[e.args[0]], {})["cos" if isinstance(e, sp.cos) else "sin"] = f"{tmp}{k}"
+        if nd.lhs in index:
+            found[index[nd.lhs]] = f"{tmp}{k}"
         k += 1
-    return [{"state": i, "cos": d["cos"], "sin": d["sin"]} for i, d in sorted(found.items())
-            if "cos" in d and "sin" in d]
+    return [{"k": i, "local": found[i]} for i in sorted(found)]
 
 
 def c_lines(code: Code, args) -> list[str]:

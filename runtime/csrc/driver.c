@@ -101,12 +101,11 @@ typedef struct {
 /* one term u_i vbar_k of the power in the constant-input path (aug_rhs_const) */
 typedef struct {
     int u;                          /* the input i */
-    int kind;                       /* FX_PW_XDOT, FX_PW_OMEGA, FX_PW_SWR */
+    int kind;                       /* FX_PW_XDOT, FX_PW_OMEGA, FX_PW_SWR, FX_PW_VBAR */
     int idx;                        /* FX_PW_XDOT: the xdot index; FX_PW_OMEGA: the omega component;
-                                       FX_PW_SWR: the x index of delta (-1: a locked gimbal) */
+                                       FX_PW_SWR: the x index of delta (-1: a locked gimbal);
+                                       FX_PW_VBAR: the velocity slot the rhs hands out */
     int hs;                         /* FX_PW_SWR: the x index of h_swa */
-    int tr;                         /* FX_PW_SWR: cos, sin delta are cs[2 tr], cs[2 tr + 1] of the
-                                       rhs (NAME_rhs_prepared_trig); -1: computed here */
     double I_sw;                    /* FX_PW_SWR: the rotor's spin inertia */
     const double *as0, *at0;        /* FX_PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
 } fx_pw;
@@ -156,8 +155,11 @@ typedef struct {
     int npw;                        /* power terms u_i vbar_k, in input order */
     fx_pw pw[NU > 0 ? NU : 1];
     int pw_w;                       /* 1: some term needs omega */
-    int cst_trig;                   /* 1: each stage calls NAME_rhs_prepared_trig ((ucst, pd) checked
-                                       once by NAME_rhs_trig_check), else NAME_rhs_prepared */
+    int cst_vbar;                   /* 1: each stage calls NAME_rhs_prepared_vbar ((ucst, pd) checked
+                                       once by NAME_rhs_vbar_check), else NAME_rhs_prepared */
+    int pw_vbar;                    /* 1: every term is FX_PW_VBAR: P = sum_k pw_uv[k] vb[pw_k[k]] */
+    double pw_uv[NU > 0 ? NU : 1];  /* ... the input values (ucst), in input order */
+    int pw_k[NU > 0 ? NU : 1];      /* ... and the velocity slots */
     fx_loop loop;
     fx_loop_cache lcache;           /* the law's run constants (zeroed with the context) */
     double vbar[NV];
@@ -481,21 +483,24 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
 #define FX_PW_XDOT 0
 #define FX_PW_OMEGA 1
 #define FX_PW_SWR 2
-/* 1: the model has NAME_rhs_trig_check / NAME_rhs_prepared_trig (its header defines NAME_RHS_TRIG;
- * an undefined name is 0 in #if) */
-#if FX_DIM(RHS_TRIG)
-#define DRV_TRIG 1
+#define FX_PW_VBAR 3
+/* 1: the model has NAME_rhs_vbar_check / NAME_rhs_prepared_vbar (its header defines NAME_RHS_VBAR;
+ * an undefined name is 0 in #if: a model generated before them takes NAME_rhs_prepared) */
+#if FX_DIM(RHS_VBAR)
+#define DRV_VBAR 1
 #else
-#define DRV_TRIG 0
+#define DRV_VBAR 0
 #endif
 
 /* x' = rhs(x, u), W' = power(x, u) with u = ucst (the constant-input path, cst_setup): one
- * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0, the
- * velocities read off this xdot exactly as vbar_from_xdot reads them off rhs(x, 0) (the
- * kinematic rows do not depend on u, verified by fast_path_ok): delta_dot = d delta/dt,
- * omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw - a_s(delta) . omega
- * (seed eq. 10), computed only when an input does work on them.  The same terms in the same
- * order as aug_rhs's fast path (seed eqs. 105-108: dE/dt = power). */
+ * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0 (seed eqs.
+ * 105-108: dE/dt = power), in input order.  The velocities: those the rhs computes on its way
+ * to xdot, handed out by NAME_rhs_prepared_vbar (FX_PW_VBAR: the same solve as xdot's, equal
+ * to velocities()' to rounding; per stage only x is checked, (u, pd) were checked once by
+ * NAME_rhs_vbar_check); else read off this xdot exactly as vbar_from_xdot reads them off
+ * rhs(x, 0) (the kinematic rows do not depend on u, verified by fast_path_ok): delta_dot =
+ * d delta/dt, omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw -
+ * a_s(delta) . omega (seed eq. 10), computed only when an input does work on them. */
 static int aug_rhs_const(const double *x, const double *u, const double *p, double *xdot, double *work)
 {
     drv_work *dw = (drv_work *)work;
@@ -503,10 +508,10 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     const int npw = c->npw;
     double P = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
     int rc, k;
-#if DRV_TRIG
-    double cs[2 * FX_DIM(RHS_NTRIG) + 1];
+#if DRV_VBAR
+    double vb[NV];
     (void)p;
-    rc = c->cst_trig ? FX_FN(rhs_prepared_trig)(x, u, c->pd, xdot, cs)
+    rc = c->cst_vbar ? FX_FN(rhs_prepared_vbar)(x, u, c->pd, xdot, vb)
                      : FX_FN(rhs_prepared)(x, u, c->pd, xdot, dw->mwork);
 #else
     (void)p;
@@ -514,6 +519,14 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
 #endif
     if (rc)
         return rc;
+#if DRV_VBAR
+    if (c->pw_vbar) {                 /* the same products and sums as the loop below */
+        for (k = 0; k < npw; ++k)
+            P += c->pw_uv[k] * vb[c->pw_k[k]];
+        xdot[NX] = P;
+        return 0;
+    }
+#endif
     if (c->pw_w) {
         const int xq = c->loop.x_q;
         const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
@@ -526,6 +539,12 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     for (k = 0; k < npw; ++k) {
         const fx_pw *t = &c->pw[k];
         double v;
+#if DRV_VBAR
+        if (t->kind == FX_PW_VBAR) {
+            P += u[t->u] * vb[t->idx];
+            continue;
+        }
+#endif
         if (t->kind == FX_PW_XDOT) {
             v = xdot[t->idx];
         } else if (t->kind == FX_PW_OMEGA) {
@@ -533,20 +552,10 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
         } else {
             double as_w;
             if (t->idx >= 0) {
-                double cd, sd;
-#if DRV_TRIG
-                if (t->tr >= 0) {         /* the rhs's own cos, sin of x[t->idx]: the same values */
-                    cd = cs[2 * t->tr];
-                    sd = cs[2 * t->tr + 1];
-                } else
-#endif
-                {
-                    cd = cos(x[t->idx]);
-                    sd = sin(x[t->idx]);
-                }
-                as_w = (cd * t->as0[0] - sd * t->at0[0]) * w0;
-                as_w += (cd * t->as0[1] - sd * t->at0[1]) * w1;
-                as_w += (cd * t->as0[2] - sd * t->at0[2]) * w2;
+                const double d = x[t->idx], cs = cos(d), sn = sin(d);
+                as_w = (cs * t->as0[0] - sn * t->at0[0]) * w0;
+                as_w += (cs * t->as0[1] - sn * t->at0[1]) * w1;
+                as_w += (cs * t->as0[2] - sn * t->at0[2]) * w2;
             } else {
                 as_w = t->as0[0] * w0;
                 as_w += t->as0[1] * w1;
@@ -565,11 +574,19 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
  * work on a velocity that can be read off xdot; else c->cst stays 0 (the law-callback path). */
 static void cst_setup(drv_ctx *c)
 {
-    int i, k, j, s, g;
-    c->cst = c->cst_trig = 0;
+    int i, k, j, s, g, vbar_in[NV];
+    c->cst = c->cst_vbar = c->pw_vbar = 0;
     c->npw = c->pw_w = 0;
     if (!c->fast || c->family != FAM_NONE || c->sched.m != 1 || !c->power_conj)
         return;
+    for (k = 0; k < NV; ++k)
+        vbar_in[k] = 0;
+#if DRV_VBAR
+    /* (u, pd) as rhs_prepared checks them on every call, once: both are the run's constants */
+    c->cst_vbar = FX_FN(rhs_vbar_check)(c->sched.u, c->pd) == 0;
+    for (k = 0; c->cst_vbar && k < FX_DIM(RHS_NVBAR); ++k)
+        vbar_in[FX_FN(rhs_vbar_slot)[k]] = 1;
+#endif
     for (i = 0; i < NU; ++i) {
         double ui = c->sched.u[i];
         int kk, src, n = c->npw;
@@ -581,8 +598,11 @@ static void cst_setup(drv_ctx *c)
         kk = c->pmap[i];
         src = c->vsrc[kk];
         c->pw[n].u = i;
-        c->pw[n].tr = -1;
-        if (src >= 0) {
+        if (vbar_in[kk] && src != -1) {   /* the rhs hands this velocity out (v, which xdot does
+                                             not give, keeps the law-callback path as before) */
+            c->pw[n].kind = FX_PW_VBAR;
+            c->pw[n].idx = kk;
+        } else if (src >= 0) {
             c->pw[n].kind = FX_PW_XDOT;
             c->pw[n].idx = src;
         } else if (src == VSRC_OMEGA) {
@@ -605,15 +625,6 @@ static void cst_setup(drv_ctx *c)
                         c->pw[n].idx = gim ? c->loop.x_delta + g : -1;
                         c->pw[n].hs = c->loop.x_hswa + s;
                         c->pw[n].I_sw = c->cl.I_sw[j];
-                        c->pw[n].tr = -1;
-#if DRV_TRIG
-                        {
-                            int r;
-                            for (r = 0; gim && r < FX_DIM(RHS_NTRIG); ++r)
-                                if (FX_FN(rhs_trig_state)[r] == c->pw[n].idx)
-                                    c->pw[n].tr = r;
-                        }
-#endif
                         c->pw[n].as0 = gim ? c->cl.a_s0[j] : c->as_lock[j];
                         c->pw[n].at0 = c->cl.a_t0[j];
                         found = 1;
@@ -633,14 +644,13 @@ static void cst_setup(drv_ctx *c)
     if (c->pw_w && c->loop.x_q < 0)
         return;
     c->cst = 1;
-    c->cst_trig = 0;
-#if DRV_TRIG
-    /* what rhs_prepared checks of (u, pd) on every call, once: u and pd are the run's constants */
-    c->cst_trig = FX_FN(rhs_trig_check)(c->ucst, c->pd) == 0;
-    if (!c->cst_trig)
-        for (k = 0; k < c->npw; ++k)
-            c->pw[k].tr = -1;
-#endif
+    c->pw_vbar = c->cst_vbar;
+    for (k = 0; k < c->npw; ++k) {
+        c->pw_uv[k] = c->ucst[c->pw[k].u];
+        c->pw_k[k] = c->pw[k].idx;
+        if (c->pw[k].kind != FX_PW_VBAR)
+            c->pw_vbar = 0;
+    }
 }
 
 /* The servo replay's set-up (FX_FAM_SERVO): the gimbals (the g-th gimballed device has velocity

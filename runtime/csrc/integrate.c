@@ -12,13 +12,21 @@
 
 /* ------------------------------------------------------------------ helpers */
 
-static int finite_n(const double *a, int n)
+/* 1 if every a[i] is finite: a*0.0 is 0 for finite a, NaN for NaN and +-Inf (branch-free, four
+ * independent sums that the compiler can keep in one vector register) */
+static int finite_n(const double *restrict a, int n)
 {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     int i;
-    for (i = 0; i < n; ++i)
-        if (!isfinite(a[i]))
-            return 0;
-    return 1;
+    for (i = 0; i + 4 <= n; i += 4) {
+        s0 += a[i] * 0.0;
+        s1 += a[i + 1] * 0.0;
+        s2 += a[i + 2] * 0.0;
+        s3 += a[i + 3] * 0.0;
+    }
+    for (; i < n; ++i)
+        s0 += a[i] * 0.0;
+    return (s0 + s1) + (s2 + s3) == 0.0;
 }
 
 static void copy_n(double *dst, const double *src, int n)
@@ -108,6 +116,39 @@ static void stats_init(fx_int_stats *st)
 
 /* ------------------------------------------------------------------ RK4 */
 
+/* xt = x + a k, element by element (a = dt/2 or dt: the same products and sums as
+ * x[i] + 0.5 * dt * k[i]), four at a time so that the compiler's straight-line vectorizer
+ * turns each group into one vector operation (the same IEEE operations per element) */
+static void rk4_stage_x(double *restrict xt, const double *restrict x, double a, const double *restrict k, int n)
+{
+    int i;
+    for (i = 0; i + 4 <= n; i += 4) {
+        xt[i] = x[i] + a * k[i];
+        xt[i + 1] = x[i + 1] + a * k[i + 1];
+        xt[i + 2] = x[i + 2] + a * k[i + 2];
+        xt[i + 3] = x[i + 3] + a * k[i + 3];
+    }
+    for (; i < n; ++i)
+        xt[i] = x[i] + a * k[i];
+}
+
+/* x += h6 (k1 + 2 k2 + 2 k3 + k4), h6 = dt / 6, in that order of operations, four at a time */
+#define RK4_X(i) x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+static void rk4_step_x(double *restrict x, double h6, const double *restrict k1, const double *restrict k2,
+                       const double *restrict k3, const double *restrict k4, int n)
+{
+    int i;
+    for (i = 0; i + 4 <= n; i += 4) {
+        RK4_X(i);
+        RK4_X(i + 1);
+        RK4_X(i + 2);
+        RK4_X(i + 3);
+    }
+    for (; i < n; ++i)
+        RK4_X(i);
+}
+#undef RK4_X
+
 size_t fx_rk4_work_size(int nx, int nu)
 {
     return (size_t)(5 * (nx > 0 ? nx : 0) + (nu > 0 ? nu : 0));
@@ -121,7 +162,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
     fx_int_stats *st = stats ? stats : &local;
     double *k1, *k2, *k3, *k4, *xt, *u;
     long n, row = 0;
-    int nx, nu, i, rc, rc1, law, fused;
+    int nx, nu, rc, rc1, law, fused;
     stats_init(st);
     st->t = t0;
     if (!sys_ok(sys) || !x || nsteps < 0 || !isfinite(t0) || !isfinite(dt)
@@ -139,7 +180,8 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
     u = xt + nx;             /* nu doubles */
     if (!finite_n(x, nx))
         return FX_INT_ENONFINITE;
-    /* with no law u is the constant input, set at each step's start and the same at every stage */
+    /* with no law u is the constant input, set once (the rhs does not write it) and the same at
+     * every step and stage */
     law = sys->law != 0;
     fused = law && sys->law_deriv != 0;
     for (n = 0; n <= nsteps; ++n) {
@@ -155,7 +197,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
             rc1 = eval_lr(sys, t, x, u, k1, st);
             if (rc1 == FX_INT_ELAW)
                 return rc1;             /* (an rhs failure returns below, the row stored as without law_deriv) */
-        } else if (n < nsteps || (store && uout)) {
+        } else if (law ? (n < nsteps || (store && uout)) : n == 0) {
             rc = eval_u(sys, t, x, u, st);
             if (rc)
                 return rc;
@@ -175,8 +217,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
         rc = fused ? rc1 : eval_f(sys, x, u, k1, st);
         if (rc)
             return rc;
-        for (i = 0; i < nx; ++i)
-            xt[i] = x[i] + 0.5 * dt * k1[i];
+        rk4_stage_x(xt, x, 0.5 * dt, k1, nx);
         /* stage 2 */
         if (hold == FX_HOLD_STAGE && fused)
             rc = eval_lr(sys, t + 0.5 * dt, xt, u, k2, st);
@@ -186,8 +227,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
             rc = eval_f(sys, xt, u, k2, st);
         if (rc)
             return rc;
-        for (i = 0; i < nx; ++i)
-            xt[i] = x[i] + 0.5 * dt * k2[i];
+        rk4_stage_x(xt, x, 0.5 * dt, k2, nx);
         /* stage 3 */
         if (hold == FX_HOLD_STAGE && fused)
             rc = eval_lr(sys, t + 0.5 * dt, xt, u, k3, st);
@@ -197,8 +237,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
             rc = eval_f(sys, xt, u, k3, st);
         if (rc)
             return rc;
-        for (i = 0; i < nx; ++i)
-            xt[i] = x[i] + dt * k3[i];
+        rk4_stage_x(xt, x, dt, k3, nx);
         /* stage 4 */
         if (hold == FX_HOLD_STAGE && fused)
             rc = eval_lr(sys, t + dt, xt, u, k4, st);
@@ -208,8 +247,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
             rc = eval_f(sys, xt, u, k4, st);
         if (rc)
             return rc;
-        for (i = 0; i < nx; ++i)
-            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        rk4_step_x(x, dt / 6.0, k1, k2, k3, k4, nx);
         st->nsteps++;
         st->naccept++;
         st->t = t + dt;
