@@ -2533,8 +2533,9 @@ static int boomsat_check_pd_(const double *restrict pd, int from, int to)
 
 /* xdot from (x, u, pd): Phi's state-dependent entries, the factorization, the substitutions
  * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (only if chk) an element of
- * xdot is non-finite; xdot is written only on 0 */
-static int boomsat_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk)
+ * xdot is non-finite; xdot is written only on 0, and then, if vb is not NULL, the velocities
+ * the body computes, vb[boomsat_rhs_vbar_slot[j]] */
+static int boomsat_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     const double t0 = cos(x[9]);
     const double t1 = sin(x[9]);
@@ -2874,6 +2875,27 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
     xdot[33] = o33;
     xdot[34] = o34;
     xdot[35] = o35;
+    if (vb) {
+        vb[0] = t169;
+        vb[1] = t168;
+        vb[2] = t167;
+        vb[3] = t172;
+        vb[4] = t171;
+        vb[5] = t170;
+        vb[6] = t179;
+        vb[7] = t180;
+        vb[8] = t181;
+        vb[9] = t195;
+        vb[10] = t194;
+        vb[11] = t188;
+        vb[12] = t187;
+        vb[13] = t247;
+        vb[14] = t251;
+        vb[15] = t227;
+        vb[16] = t239;
+        vb[17] = t261;
+        vb[18] = t260;
+    }
     return 0;
 }
 
@@ -4691,11 +4713,65 @@ int boomsat_rhs_prepared(const double *restrict x, const double *restrict u, con
     if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU)) return 1;
     rc = boomsat_check_pd_(pd, BOOMSAT_PD_NONE_, BOOMSAT_NPD);
     if (rc) return rc;
-    rc = boomsat_rhs_core_(x, u, pd, xdot, 1);
+    rc = boomsat_rhs_core_(x, u, pd, xdot, 1, 0);
     if (rc == 0) return 0;
     if (!boomsat_finite_(pd, BOOMSAT_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as boomsat_rhs does */
-    return rc == 3 ? boomsat_rhs_core_(x, u, pd, xdot, 0) : rc;
+    return rc == 3 ? boomsat_rhs_core_(x, u, pd, xdot, 0, 0) : rc;
+}
+
+/* the velocities the rhs core computes (boomsat_rhs_prepared_vbar), then -1 */
+const int boomsat_rhs_vbar_slot[BOOMSAT_RHS_NVBAR + 1] = {
+    0,
+    1,
+    2,
+    3,
+    4,
+    5,
+    6,
+    7,
+    8,
+    9,
+    10,
+    11,
+    12,
+    13,
+    14,
+    15,
+    16,
+    17,
+    18,
+    -1
+};
+
+/* what boomsat_rhs_prepared checks of (u, pd) on every call, checked once: 0 if
+ * boomsat_rhs_prepared_vbar(x, u, pd) returns what boomsat_rhs_prepared(x, u, pd) returns
+ * (code and xdot) at every x, else the code boomsat_rhs_prepared returns at a finite x
+ * (BOOMSAT_ERR_ABI, 1 u or an entry of pd non-finite, 2 a parameter-only pivot not > 0) */
+int boomsat_rhs_vbar_check(const double *restrict u, const double *restrict pd)
+{
+    if (!boomsat_abi_ok_(pd)) return BOOMSAT_ERR_ABI;
+    if (!boomsat_finite_(u, BOOMSAT_NU) || !boomsat_finite_(pd, BOOMSAT_NPD)) return 1;
+    return boomsat_check_pd_(pd, BOOMSAT_NPD, BOOMSAT_NPD);
+}
+
+/* boomsat_rhs_prepared for (u, pd) that boomsat_rhs_vbar_check accepted: per call only x is
+ * checked (1 if not finite); the same code and xdot, and on 0 the velocities the rhs computes,
+ * vbar[boomsat_rhs_vbar_slot[j]], j < BOOMSAT_RHS_NVBAR (the other entries not written) */
+int boomsat_rhs_prepared_vbar(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, double *restrict vbar)
+{
+    /* boomsat_finite_(x, BOOMSAT_NX) written out with its constant length (unrolled, vector) */
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i;
+    for (i = 0; i + 4 <= BOOMSAT_NX; i += 4) {
+        s0 += x[i] * 0.0;
+        s1 += x[i + 1] * 0.0;
+        s2 += x[i + 2] * 0.0;
+        s3 += x[i + 3] * 0.0;
+    }
+    for (; i < BOOMSAT_NX; ++i) s0 += x[i] * 0.0;
+    if (!((s0 + s1) + (s2 + s3) == 0.0)) return 1;
+    return boomsat_rhs_core_(x, u, pd, xdot, 0, vbar);
 }
 
 int boomsat_velocities_prepared(const double *restrict x, const double *restrict pd, double *restrict vbar, double *restrict work)

@@ -322,6 +322,16 @@ extern "C" {
 int boomsat_prepare(const double *p, double *pd);
 /* xdot = f(x, u, p), from pd = boomsat_prepare(p) */
 int boomsat_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* the rhs for a caller that checked (u, pd) once (issue 13): boomsat_rhs_vbar_check(u, pd) = 0
+ * (else the code boomsat_rhs_prepared would return), then boomsat_rhs_prepared_vbar gives
+ * boomsat_rhs_prepared's code and xdot checking only x, and the velocities the rhs computes on
+ * the way, vbar[boomsat_rhs_vbar_slot[j]], j < BOOMSAT_RHS_NVBAR (equal to
+ * boomsat_velocities_prepared's to rounding) */
+#define BOOMSAT_RHS_VBAR 1   /* these entries exist (runtime/csrc/driver.c tests it with #if) */
+#define BOOMSAT_RHS_NVBAR 19
+extern const int boomsat_rhs_vbar_slot[BOOMSAT_RHS_NVBAR + 1];   /* then -1 */
+int boomsat_rhs_vbar_check(const double *u, const double *pd);
+int boomsat_rhs_prepared_vbar(const double *x, const double *u, const double *pd, double *xdot, double *vbar);
 /* vbar solving Phi vbar = pbar - p0, from pd = boomsat_prepare(p) */
 int boomsat_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */

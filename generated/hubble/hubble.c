@@ -3616,8 +3616,9 @@ static int hubble_check_pd_(const double *restrict pd, int from, int to)
 
 /* xdot from (x, u, pd): Phi's state-dependent entries, the factorization, the substitutions
  * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (only if chk) an element of
- * xdot is non-finite; xdot is written only on 0 */
-static int hubble_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk)
+ * xdot is non-finite; xdot is written only on 0, and then, if vb is not NULL, the velocities
+ * the body computes, vb[hubble_rhs_vbar_slot[j]] */
+static int hubble_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     const double t0 = cos(x[10]);
     const double t1 = sin(x[10]);
@@ -3877,6 +3878,30 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
     xdot[39] = o39;
     xdot[40] = o40;
     xdot[41] = o41;
+    if (vb) {
+        vb[0] = t106;
+        vb[1] = t105;
+        vb[2] = t104;
+        vb[3] = t109;
+        vb[4] = t108;
+        vb[5] = t107;
+        vb[6] = t118;
+        vb[7] = t119;
+        vb[8] = t120;
+        vb[9] = t121;
+        vb[10] = t158;
+        vb[11] = t159;
+        vb[12] = t160;
+        vb[13] = t161;
+        vb[14] = t162;
+        vb[15] = t163;
+        vb[16] = t164;
+        vb[17] = t165;
+        vb[18] = t166;
+        vb[19] = t167;
+        vb[20] = t168;
+        vb[21] = t169;
+    }
     return 0;
 }
 
@@ -5803,11 +5828,68 @@ int hubble_rhs_prepared(const double *restrict x, const double *restrict u, cons
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU)) return 1;
     rc = hubble_check_pd_(pd, HUBBLE_PD_NONE_, HUBBLE_NPD);
     if (rc) return rc;
-    rc = hubble_rhs_core_(x, u, pd, xdot, 1);
+    rc = hubble_rhs_core_(x, u, pd, xdot, 1, 0);
     if (rc == 0) return 0;
     if (!hubble_finite_(pd, HUBBLE_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as hubble_rhs does */
-    return rc == 3 ? hubble_rhs_core_(x, u, pd, xdot, 0) : rc;
+    return rc == 3 ? hubble_rhs_core_(x, u, pd, xdot, 0, 0) : rc;
+}
+
+/* the velocities the rhs core computes (hubble_rhs_prepared_vbar), then -1 */
+const int hubble_rhs_vbar_slot[HUBBLE_RHS_NVBAR + 1] = {
+    0,
+    1,
+    2,
+    3,
+    4,
+    5,
+    6,
+    7,
+    8,
+    9,
+    10,
+    11,
+    12,
+    13,
+    14,
+    15,
+    16,
+    17,
+    18,
+    19,
+    20,
+    21,
+    -1
+};
+
+/* what hubble_rhs_prepared checks of (u, pd) on every call, checked once: 0 if
+ * hubble_rhs_prepared_vbar(x, u, pd) returns what hubble_rhs_prepared(x, u, pd) returns
+ * (code and xdot) at every x, else the code hubble_rhs_prepared returns at a finite x
+ * (HUBBLE_ERR_ABI, 1 u or an entry of pd non-finite, 2 a parameter-only pivot not > 0) */
+int hubble_rhs_vbar_check(const double *restrict u, const double *restrict pd)
+{
+    if (!hubble_abi_ok_(pd)) return HUBBLE_ERR_ABI;
+    if (!hubble_finite_(u, HUBBLE_NU) || !hubble_finite_(pd, HUBBLE_NPD)) return 1;
+    return hubble_check_pd_(pd, HUBBLE_NPD, HUBBLE_NPD);
+}
+
+/* hubble_rhs_prepared for (u, pd) that hubble_rhs_vbar_check accepted: per call only x is
+ * checked (1 if not finite); the same code and xdot, and on 0 the velocities the rhs computes,
+ * vbar[hubble_rhs_vbar_slot[j]], j < HUBBLE_RHS_NVBAR (the other entries not written) */
+int hubble_rhs_prepared_vbar(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, double *restrict vbar)
+{
+    /* hubble_finite_(x, HUBBLE_NX) written out with its constant length (unrolled, vector) */
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i;
+    for (i = 0; i + 4 <= HUBBLE_NX; i += 4) {
+        s0 += x[i] * 0.0;
+        s1 += x[i + 1] * 0.0;
+        s2 += x[i + 2] * 0.0;
+        s3 += x[i + 3] * 0.0;
+    }
+    for (; i < HUBBLE_NX; ++i) s0 += x[i] * 0.0;
+    if (!((s0 + s1) + (s2 + s3) == 0.0)) return 1;
+    return hubble_rhs_core_(x, u, pd, xdot, 0, vbar);
 }
 
 int hubble_velocities_prepared(const double *restrict x, const double *restrict pd, double *restrict vbar, double *restrict work)

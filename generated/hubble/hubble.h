@@ -378,6 +378,16 @@ extern "C" {
 int hubble_prepare(const double *p, double *pd);
 /* xdot = f(x, u, p), from pd = hubble_prepare(p) */
 int hubble_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* the rhs for a caller that checked (u, pd) once (issue 13): hubble_rhs_vbar_check(u, pd) = 0
+ * (else the code hubble_rhs_prepared would return), then hubble_rhs_prepared_vbar gives
+ * hubble_rhs_prepared's code and xdot checking only x, and the velocities the rhs computes on
+ * the way, vbar[hubble_rhs_vbar_slot[j]], j < HUBBLE_RHS_NVBAR (equal to
+ * hubble_velocities_prepared's to rounding) */
+#define HUBBLE_RHS_VBAR 1   /* these entries exist (runtime/csrc/driver.c tests it with #if) */
+#define HUBBLE_RHS_NVBAR 22
+extern const int hubble_rhs_vbar_slot[HUBBLE_RHS_NVBAR + 1];   /* then -1 */
+int hubble_rhs_vbar_check(const double *u, const double *pd);
+int hubble_rhs_prepared_vbar(const double *x, const double *u, const double *pd, double *xdot, double *vbar);
 /* vbar solving Phi vbar = pbar - p0, from pd = hubble_prepare(p) */
 int hubble_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */

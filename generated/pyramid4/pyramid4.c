@@ -466,8 +466,9 @@ static int pyramid4_check_pd_(const double *restrict pd, int from, int to)
 
 /* xdot from (x, u, pd): Phi's state-dependent entries, the factorization, the substitutions
  * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (only if chk) an element of
- * xdot is non-finite; xdot is written only on 0 */
-static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk)
+ * xdot is non-finite; xdot is written only on 0, and then, if vb is not NULL, the velocities
+ * the body computes, vb[pyramid4_rhs_vbar_slot[j]] */
+static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     const double t0 = cos(x[10]);
     const double t1 = sin(x[10]);
@@ -606,6 +607,18 @@ static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u
     xdot[15] = o15;
     xdot[16] = o16;
     xdot[17] = o17;
+    if (vb) {
+        vb[0] = t81;
+        vb[1] = t80;
+        vb[2] = t79;
+        vb[3] = t84;
+        vb[4] = t83;
+        vb[5] = t82;
+        vb[6] = t93;
+        vb[7] = t94;
+        vb[8] = t95;
+        vb[9] = t96;
+    }
     return 0;
 }
 
@@ -1176,11 +1189,56 @@ int pyramid4_rhs_prepared(const double *restrict x, const double *restrict u, co
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(u, PYRAMID4_NU)) return 1;
     rc = pyramid4_check_pd_(pd, PYRAMID4_PD_NONE_, PYRAMID4_NPD);
     if (rc) return rc;
-    rc = pyramid4_rhs_core_(x, u, pd, xdot, 1);
+    rc = pyramid4_rhs_core_(x, u, pd, xdot, 1, 0);
     if (rc == 0) return 0;
     if (!pyramid4_finite_(pd, PYRAMID4_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as pyramid4_rhs does */
-    return rc == 3 ? pyramid4_rhs_core_(x, u, pd, xdot, 0) : rc;
+    return rc == 3 ? pyramid4_rhs_core_(x, u, pd, xdot, 0, 0) : rc;
+}
+
+/* the velocities the rhs core computes (pyramid4_rhs_prepared_vbar), then -1 */
+const int pyramid4_rhs_vbar_slot[PYRAMID4_RHS_NVBAR + 1] = {
+    0,
+    1,
+    2,
+    3,
+    4,
+    5,
+    6,
+    7,
+    8,
+    9,
+    -1
+};
+
+/* what pyramid4_rhs_prepared checks of (u, pd) on every call, checked once: 0 if
+ * pyramid4_rhs_prepared_vbar(x, u, pd) returns what pyramid4_rhs_prepared(x, u, pd) returns
+ * (code and xdot) at every x, else the code pyramid4_rhs_prepared returns at a finite x
+ * (PYRAMID4_ERR_ABI, 1 u or an entry of pd non-finite, 2 a parameter-only pivot not > 0) */
+int pyramid4_rhs_vbar_check(const double *restrict u, const double *restrict pd)
+{
+    if (!pyramid4_abi_ok_(pd)) return PYRAMID4_ERR_ABI;
+    if (!pyramid4_finite_(u, PYRAMID4_NU) || !pyramid4_finite_(pd, PYRAMID4_NPD)) return 1;
+    return pyramid4_check_pd_(pd, PYRAMID4_NPD, PYRAMID4_NPD);
+}
+
+/* pyramid4_rhs_prepared for (u, pd) that pyramid4_rhs_vbar_check accepted: per call only x is
+ * checked (1 if not finite); the same code and xdot, and on 0 the velocities the rhs computes,
+ * vbar[pyramid4_rhs_vbar_slot[j]], j < PYRAMID4_RHS_NVBAR (the other entries not written) */
+int pyramid4_rhs_prepared_vbar(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, double *restrict vbar)
+{
+    /* pyramid4_finite_(x, PYRAMID4_NX) written out with its constant length (unrolled, vector) */
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i;
+    for (i = 0; i + 4 <= PYRAMID4_NX; i += 4) {
+        s0 += x[i] * 0.0;
+        s1 += x[i + 1] * 0.0;
+        s2 += x[i + 2] * 0.0;
+        s3 += x[i + 3] * 0.0;
+    }
+    for (; i < PYRAMID4_NX; ++i) s0 += x[i] * 0.0;
+    if (!((s0 + s1) + (s2 + s3) == 0.0)) return 1;
+    return pyramid4_rhs_core_(x, u, pd, xdot, 0, vbar);
 }
 
 int pyramid4_velocities_prepared(const double *restrict x, const double *restrict pd, double *restrict vbar, double *restrict work)

@@ -240,6 +240,16 @@ extern "C" {
 int pyramid4_prepare(const double *p, double *pd);
 /* xdot = f(x, u, p), from pd = pyramid4_prepare(p) */
 int pyramid4_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* the rhs for a caller that checked (u, pd) once (issue 13): pyramid4_rhs_vbar_check(u, pd) = 0
+ * (else the code pyramid4_rhs_prepared would return), then pyramid4_rhs_prepared_vbar gives
+ * pyramid4_rhs_prepared's code and xdot checking only x, and the velocities the rhs computes on
+ * the way, vbar[pyramid4_rhs_vbar_slot[j]], j < PYRAMID4_RHS_NVBAR (equal to
+ * pyramid4_velocities_prepared's to rounding) */
+#define PYRAMID4_RHS_VBAR 1   /* these entries exist (runtime/csrc/driver.c tests it with #if) */
+#define PYRAMID4_RHS_NVBAR 10
+extern const int pyramid4_rhs_vbar_slot[PYRAMID4_RHS_NVBAR + 1];   /* then -1 */
+int pyramid4_rhs_vbar_check(const double *u, const double *pd);
+int pyramid4_rhs_prepared_vbar(const double *x, const double *u, const double *pd, double *xdot, double *vbar);
 /* vbar solving Phi vbar = pbar - p0, from pd = pyramid4_prepare(p) */
 int pyramid4_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */

@@ -1858,8 +1858,9 @@ static int smallsat_cmg_check_pd_(const double *restrict pd, int from, int to)
 
 /* xdot from (x, u, pd): Phi's state-dependent entries, the factorization, the substitutions
  * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (only if chk) an element of
- * xdot is non-finite; xdot is written only on 0 */
-static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk)
+ * xdot is non-finite; xdot is written only on 0, and then, if vb is not NULL, the velocities
+ * the body computes, vb[smallsat_cmg_rhs_vbar_slot[j]] */
+static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     const double t0 = cos(x[9]);
     const double t1 = sin(x[9]);
@@ -2045,6 +2046,23 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
     xdot[25] = o25;
     xdot[26] = o26;
     xdot[27] = o27;
+    if (vb) {
+        vb[0] = t87;
+        vb[1] = t86;
+        vb[2] = t85;
+        vb[3] = t90;
+        vb[4] = t89;
+        vb[5] = t88;
+        vb[6] = t97;
+        vb[7] = t98;
+        vb[8] = t99;
+        vb[9] = t118;
+        vb[10] = t119;
+        vb[11] = t120;
+        vb[12] = t121;
+        vb[13] = t122;
+        vb[14] = t123;
+    }
     return 0;
 }
 
@@ -3214,11 +3232,61 @@ int smallsat_cmg_rhs_prepared(const double *restrict x, const double *restrict u
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(u, SMALLSAT_CMG_NU)) return 1;
     rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_NONE_, SMALLSAT_CMG_NPD);
     if (rc) return rc;
-    rc = smallsat_cmg_rhs_core_(x, u, pd, xdot, 1);
+    rc = smallsat_cmg_rhs_core_(x, u, pd, xdot, 1, 0);
     if (rc == 0) return 0;
     if (!smallsat_cmg_finite_(pd, SMALLSAT_CMG_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as smallsat_cmg_rhs does */
-    return rc == 3 ? smallsat_cmg_rhs_core_(x, u, pd, xdot, 0) : rc;
+    return rc == 3 ? smallsat_cmg_rhs_core_(x, u, pd, xdot, 0, 0) : rc;
+}
+
+/* the velocities the rhs core computes (smallsat_cmg_rhs_prepared_vbar), then -1 */
+const int smallsat_cmg_rhs_vbar_slot[SMALLSAT_CMG_RHS_NVBAR + 1] = {
+    0,
+    1,
+    2,
+    3,
+    4,
+    5,
+    6,
+    7,
+    8,
+    9,
+    10,
+    11,
+    12,
+    13,
+    14,
+    -1
+};
+
+/* what smallsat_cmg_rhs_prepared checks of (u, pd) on every call, checked once: 0 if
+ * smallsat_cmg_rhs_prepared_vbar(x, u, pd) returns what smallsat_cmg_rhs_prepared(x, u, pd) returns
+ * (code and xdot) at every x, else the code smallsat_cmg_rhs_prepared returns at a finite x
+ * (SMALLSAT_CMG_ERR_ABI, 1 u or an entry of pd non-finite, 2 a parameter-only pivot not > 0) */
+int smallsat_cmg_rhs_vbar_check(const double *restrict u, const double *restrict pd)
+{
+    if (!smallsat_cmg_abi_ok_(pd)) return SMALLSAT_CMG_ERR_ABI;
+    if (!smallsat_cmg_finite_(u, SMALLSAT_CMG_NU) || !smallsat_cmg_finite_(pd, SMALLSAT_CMG_NPD)) return 1;
+    return smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_NPD, SMALLSAT_CMG_NPD);
+}
+
+/* smallsat_cmg_rhs_prepared for (u, pd) that smallsat_cmg_rhs_vbar_check accepted: per call only x is
+ * checked (1 if not finite); the same code and xdot, and on 0 the velocities the rhs computes,
+ * vbar[smallsat_cmg_rhs_vbar_slot[j]], j < SMALLSAT_CMG_RHS_NVBAR (the other entries not written) */
+int smallsat_cmg_rhs_prepared_vbar(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, double *restrict vbar)
+{
+    /* smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) written out with its constant length (unrolled, vector) */
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i;
+    for (i = 0; i + 4 <= SMALLSAT_CMG_NX; i += 4) {
+        s0 += x[i] * 0.0;
+        s1 += x[i + 1] * 0.0;
+        s2 += x[i + 2] * 0.0;
+        s3 += x[i + 3] * 0.0;
+    }
+    for (; i < SMALLSAT_CMG_NX; ++i) s0 += x[i] * 0.0;
+    if (!((s0 + s1) + (s2 + s3) == 0.0)) return 1;
+    return smallsat_cmg_rhs_core_(x, u, pd, xdot, 0, vbar);
 }
 
 int smallsat_cmg_velocities_prepared(const double *restrict x, const double *restrict pd, double *restrict vbar, double *restrict work)

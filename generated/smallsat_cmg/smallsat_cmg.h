@@ -291,6 +291,16 @@ extern "C" {
 int smallsat_cmg_prepare(const double *p, double *pd);
 /* xdot = f(x, u, p), from pd = smallsat_cmg_prepare(p) */
 int smallsat_cmg_rhs_prepared(const double *x, const double *u, const double *pd, double *xdot, double *work);
+/* the rhs for a caller that checked (u, pd) once (issue 13): smallsat_cmg_rhs_vbar_check(u, pd) = 0
+ * (else the code smallsat_cmg_rhs_prepared would return), then smallsat_cmg_rhs_prepared_vbar gives
+ * smallsat_cmg_rhs_prepared's code and xdot checking only x, and the velocities the rhs computes on
+ * the way, vbar[smallsat_cmg_rhs_vbar_slot[j]], j < SMALLSAT_CMG_RHS_NVBAR (equal to
+ * smallsat_cmg_velocities_prepared's to rounding) */
+#define SMALLSAT_CMG_RHS_VBAR 1   /* these entries exist (runtime/csrc/driver.c tests it with #if) */
+#define SMALLSAT_CMG_RHS_NVBAR 15
+extern const int smallsat_cmg_rhs_vbar_slot[SMALLSAT_CMG_RHS_NVBAR + 1];   /* then -1 */
+int smallsat_cmg_rhs_vbar_check(const double *u, const double *pd);
+int smallsat_cmg_rhs_prepared_vbar(const double *x, const double *u, const double *pd, double *xdot, double *vbar);
 /* vbar solving Phi vbar = pbar - p0, from pd = smallsat_cmg_prepare(p) */
 int smallsat_cmg_velocities_prepared(const double *x, const double *pd, double *vbar, double *work);
 /* xdot = f(x, u, p) */

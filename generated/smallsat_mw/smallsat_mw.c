@@ -1969,8 +1969,9 @@ static int smallsat_mw_check_pd_(const double *restrict pd, int from, int to)
 
 /* xdot from (x, u, pd): Phi's state-dependent entries, the factorization, the substitutions
  * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (only if chk) an element of
- * xdot is non-finite; xdot is written only on 0 */
-static int smallsat_mw_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk)
+ * xdot is non-finite; xdot is written only on 0, and then, if vb is not NULL, the velocities
+ * the body computes, vb[smallsat_mw_rhs_vbar_slot[j]] */
+static int smallsat_mw_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     const double t0 = (x[15]*x[15]) + (x[16]*x[16]);
     const double t1 = (x[17]*x[17]) + (x[18]*x[18]);
@@ -2093,6 +2094,20 @@ static int smallsat_mw_rhs_core_(const double *restrict x, const double *restric
     xdot[22] = o22;
     xdot[23] = o23;
     xdot[24] = o24;
+    if (vb) {
+        vb[0] = t39;
+        vb[1] = t38;
+        vb[2] = t37;
+        vb[3] = t42;
+        vb[4] = t41;
+        vb[5] = t40;
+        vb[9] = t61;
+        vb[10] = t62;
+        vb[11] = t63;
+        vb[12] = t64;
+        vb[13] = t65;
+        vb[14] = t66;
+    }
     return 0;
 }
 
@@ -3188,11 +3203,58 @@ int smallsat_mw_rhs_prepared(const double *restrict x, const double *restrict u,
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU)) return 1;
     rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_NPD);
     if (rc) return rc;
-    rc = smallsat_mw_rhs_core_(x, u, pd, xdot, 1);
+    rc = smallsat_mw_rhs_core_(x, u, pd, xdot, 1, 0);
     if (rc == 0) return 0;
     if (!smallsat_mw_finite_(pd, SMALLSAT_MW_NPD)) return 1;
     /* finite inputs, non-finite result (overflow): written, as smallsat_mw_rhs does */
-    return rc == 3 ? smallsat_mw_rhs_core_(x, u, pd, xdot, 0) : rc;
+    return rc == 3 ? smallsat_mw_rhs_core_(x, u, pd, xdot, 0, 0) : rc;
+}
+
+/* the velocities the rhs core computes (smallsat_mw_rhs_prepared_vbar), then -1 */
+const int smallsat_mw_rhs_vbar_slot[SMALLSAT_MW_RHS_NVBAR + 1] = {
+    0,
+    1,
+    2,
+    3,
+    4,
+    5,
+    9,
+    10,
+    11,
+    12,
+    13,
+    14,
+    -1
+};
+
+/* what smallsat_mw_rhs_prepared checks of (u, pd) on every call, checked once: 0 if
+ * smallsat_mw_rhs_prepared_vbar(x, u, pd) returns what smallsat_mw_rhs_prepared(x, u, pd) returns
+ * (code and xdot) at every x, else the code smallsat_mw_rhs_prepared returns at a finite x
+ * (SMALLSAT_MW_ERR_ABI, 1 u or an entry of pd non-finite, 2 a parameter-only pivot not > 0) */
+int smallsat_mw_rhs_vbar_check(const double *restrict u, const double *restrict pd)
+{
+    if (!smallsat_mw_abi_ok_(pd)) return SMALLSAT_MW_ERR_ABI;
+    if (!smallsat_mw_finite_(u, SMALLSAT_MW_NU) || !smallsat_mw_finite_(pd, SMALLSAT_MW_NPD)) return 1;
+    return smallsat_mw_check_pd_(pd, SMALLSAT_MW_NPD, SMALLSAT_MW_NPD);
+}
+
+/* smallsat_mw_rhs_prepared for (u, pd) that smallsat_mw_rhs_vbar_check accepted: per call only x is
+ * checked (1 if not finite); the same code and xdot, and on 0 the velocities the rhs computes,
+ * vbar[smallsat_mw_rhs_vbar_slot[j]], j < SMALLSAT_MW_RHS_NVBAR (the other entries not written) */
+int smallsat_mw_rhs_prepared_vbar(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, double *restrict vbar)
+{
+    /* smallsat_mw_finite_(x, SMALLSAT_MW_NX) written out with its constant length (unrolled, vector) */
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i;
+    for (i = 0; i + 4 <= SMALLSAT_MW_NX; i += 4) {
+        s0 += x[i] * 0.0;
+        s1 += x[i + 1] * 0.0;
+        s2 += x[i + 2] * 0.0;
+        s3 += x[i + 3] * 0.0;
+    }
+    for (; i < SMALLSAT_MW_NX; ++i) s0 += x[i] * 0.0;
+    if (!((s0 + s1) + (s2 + s3) == 0.0)) return 1;
+    return smallsat_mw_rhs_core_(x, u, pd, xdot, 0, vbar);
 }
 
 int smallsat_mw_velocities_prepared(const double *restrict x, const double *restrict pd, double *restrict vbar, double *restrict work)
