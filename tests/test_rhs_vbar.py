@@ -178,3 +178,46 @@ def test_a_failing_constant_input_run_reports_as_before(name, key, value, code, 
                              f"(rhs code {code}: {what})")
     st = ei.value.result.stats
     assert (st["rc"], st["rhs_calls"], st["law_calls"], st["steps"], st["fast_path"]) == (-5, calls, 0, 0, True)
+
+
+@pytest.mark.skipif(__import__("shutil").which("gcc") is None, reason="gcc not found")
+def test_constant_input_path_under_sanitizers(tmp_path):
+    """The constant-input path (driver.c cst_setup / aug_rhs_const with NAME_rhs_prepared_vbar,
+    integrate.c's RK4 updates) built with -fsanitize=address,undefined (and -Werror) into
+    test_servo_c's C main: clean, and the final state and counters of the library run."""
+    import os
+    import subprocess
+
+    from test_servo_c import HARNESS
+
+    m = rmodel.load("smallsat_cmg")
+    x0 = m.initial_state(q=runs.Q0_EQ336, omega=[0.01, -0.005, 0.002])
+    n, dt = 200, 0.01
+    sched = inmod.for_run(inmod.build(m.name, m.input_names, {"g_g_1": 0.02, "g_g_3": -0.01, "g_e_x": 0.004}),
+                          "rk4", dt, 0.0, n * dt, "stage")
+    ref = sim.simulate(m, "none", None, x0, n * dt, dt=dt, t_out=n * dt, inputs=sched)
+    assert ref.stats["law_calls"] == 0 and ref.stats["fast_path"]
+    pk = sim.pack_law(m, "none", {}, x0, inputs=sched)
+    naux = sim.AUX_BASE + 2 * len(m.devices)
+    head = f"{m.params.size} {pk.cl.size} {pk.ip.size} {pk.dp.size} {n} {dt!r} {naux}"
+    body = [np.asarray(a, float).reshape(-1) for a in (m.params, pk.I_body, pk.cl, pk.ip, pk.dp, x0)]
+    text = head + "\n" + "\n".join(" ".join(repr(float(v)) for v in a) for a in body) + "\n"
+    (tmp_path / "harness.c").write_text(HARNESS)
+    gdir = m.dir
+    srcs = [str(gdir / f"{m.name}.c")] + [str(rmodel.CSRC / f) for f in rmodel.RUNTIME_SOURCES]
+    cmd = ["gcc", "-std=c99", "-O1", "-g", "-fno-omit-frame-pointer", "-fsanitize=address,undefined",
+           "-fno-sanitize-recover=all", "-Wall", "-Wextra", "-Wpedantic", "-Werror", *rmodel._defines(m.name),
+           f"-I{gdir}", f"-I{rmodel.CSRC}", "-o", "h", "harness.c", *srcs, "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0 and not r.stderr.strip(), r.stderr
+    env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0", UBSAN_OPTIONS="print_stacktrace=1")
+    r = subprocess.run([str(tmp_path / "h")], input=text, capture_output=True, text=True, cwd=tmp_path, env=env,
+                       timeout=300)
+    assert r.returncode == 0 and not r.stderr.strip(), r.stderr[-3000:]
+    rc_line, st_line, x_line = r.stdout.splitlines()
+    st = np.array(st_line.split(), float)
+    xf = np.array(x_line.split(), float)
+    assert int(rc_line) == 0
+    assert (int(st[0]), int(st[3]), int(st[4]), int(st[10])) == (n, 4 * n, 0, 1)   # steps, rhs, law, fast
+    np.testing.assert_array_equal(xf[:m.nx], ref.x[-1])
+    assert xf[m.nx] == pytest.approx(ref.W[-1], rel=1e-15, abs=0.0)
