@@ -157,7 +157,7 @@ typedef struct {
     int pw_w;                       /* 1: some term needs omega */
     int cst_vbar;                   /* 1: each stage calls NAME_rhs_prepared_vbar ((ucst, pd) checked
                                        once by NAME_rhs_vbar_check), else NAME_rhs_prepared */
-    int pw_vbar;                    /* 1: every term is FX_PW_VBAR: P = sum_k pw_uv[k] vb[pw_k[k]] */
+    int pw_vbar;                    /* 1: every term is FX_PW_VBAR (aug_rhs_const_vbar): P = sum_k pw_uv[k] vb[pw_k[k]] */
     double pw_uv[NU > 0 ? NU : 1];  /* ... the input values (ucst), in input order */
     int pw_k[NU > 0 ? NU : 1];      /* ... and the velocity slots */
     fx_loop loop;
@@ -519,14 +519,6 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
 #endif
     if (rc)
         return rc;
-#if DRV_VBAR
-    if (c->pw_vbar) {                 /* the same products and sums as the loop below */
-        for (k = 0; k < npw; ++k)
-            P += c->pw_uv[k] * vb[c->pw_k[k]];
-        xdot[NX] = P;
-        return 0;
-    }
-#endif
     if (c->pw_w) {
         const int xq = c->loop.x_q;
         const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
@@ -568,6 +560,32 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     xdot[NX] = P;
     return 0;
 }
+
+#if DRV_VBAR
+/* aug_rhs_const when every power term is a velocity the rhs hands out (c->pw_vbar): the same
+ * calls, products and sums, without the general loop's dispatch */
+static int aug_rhs_const_vbar(const double *x, const double *u, const double *p, double *xdot, double *work)
+{
+    const drv_ctx *c = ((drv_work *)work)->c;
+    const int npw = c->npw;
+    double vb[NV], P = 0.0;
+    int k, rc;
+    (void)p;
+    rc = FX_FN(rhs_prepared_vbar)(x, u, c->pd, xdot, vb);
+    if (rc)
+        return rc;
+    for (k = 0; k + 4 <= npw; k += 4) {      /* in order: ((P + t0) + t1) + ... */
+        P += c->pw_uv[k] * vb[c->pw_k[k]];
+        P += c->pw_uv[k + 1] * vb[c->pw_k[k + 1]];
+        P += c->pw_uv[k + 2] * vb[c->pw_k[k + 2]];
+        P += c->pw_uv[k + 3] * vb[c->pw_k[k + 3]];
+    }
+    for (; k < npw; ++k)
+        P += c->pw_uv[k] * vb[c->pw_k[k]];
+    xdot[NX] = P;
+    return 0;
+}
+#endif
 
 /* The constant-input path (aug_rhs_const) for a run with no law and a one-row input table, if the
  * fast path's facts hold (c->fast, checked by fast_path_ok) and every input that is not 0 does
@@ -1364,6 +1382,10 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         sys.law_deriv = (c->fast && sys.law) ? drv_law_deriv : 0;
         if (c->cst) {                 /* constant inputs, no law: u held by the integrator */
             sys.rhs = aug_rhs_const;
+#if DRV_VBAR
+            if (c->pw_vbar)
+                sys.rhs = aug_rhs_const_vbar;
+#endif
             sys.law = 0;
             sys.law_deriv = 0;
             sys.u_const = c->ucst;
