@@ -13,7 +13,9 @@
  * velocity), outputs and energy at the samples take the raw p.  Per stage: the fast path (one
  * rhs per stage, fast_path_ok) with RK4 evaluates law and rhs in one call (drv_law_deriv,
  * fx_system.law_deriv); a run with no law and constant inputs holds u in the integrator and
- * calls aug_rhs_const (cst_setup); otherwise the law callback drv_law_cb and aug_rhs.
+ * calls aug_rhs_const or aug_rhs_const_vbar (cst_setup: the model's rhs_prepared_vbar, when it
+ * has one, gives xdot and the power's velocities in one call); otherwise the law callback
+ * drv_law_cb and aug_rhs.
  *
  * The law and its parameters arrive as flat arrays whose slots are the X-macro lists below;
  * the Python side (runtime/sim.py) mirrors them and checks them by name with fx_drv_slots()
