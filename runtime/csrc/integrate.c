@@ -132,20 +132,23 @@ static void rk4_stage_x(double *restrict xt, const double *restrict x, double a,
         xt[i] = x[i] + a * k[i];
 }
 
-/* x += h6 (k1 + 2 k2 + 2 k3 + k4), h6 = dt / 6, in that order of operations, four at a time */
-#define RK4_X(i) x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-static void rk4_step_x(double *restrict x, double h6, const double *restrict k1, const double *restrict k2,
-                       const double *restrict k3, const double *restrict k4, int n)
+/* x += h6 (k1 + 2 k2 + 2 k3 + k4), h6 = dt / 6, in that order of operations, four at a time;
+ * returns finite_n of the new x (the same test, in the same pass) */
+#define RK4_X(i, s) x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]), s += x[i] * 0.0
+static int rk4_step_x(double *restrict x, double h6, const double *restrict k1, const double *restrict k2,
+                      const double *restrict k3, const double *restrict k4, int n)
 {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     int i;
     for (i = 0; i + 4 <= n; i += 4) {
-        RK4_X(i);
-        RK4_X(i + 1);
-        RK4_X(i + 2);
-        RK4_X(i + 3);
+        RK4_X(i, s0);
+        RK4_X(i + 1, s1);
+        RK4_X(i + 2, s2);
+        RK4_X(i + 3, s3);
     }
     for (; i < n; ++i)
-        RK4_X(i);
+        RK4_X(i, s0);
+    return (s0 + s1) + (s2 + s3) == 0.0;
 }
 #undef RK4_X
 
@@ -162,7 +165,7 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
     fx_int_stats *st = stats ? stats : &local;
     double *k1, *k2, *k3, *k4, *xt, *u;
     long n, row = 0;
-    int nx, nu, rc, rc1, law, fused;
+    int nx, nu, rc, rc1, law, fused, fin;
     stats_init(st);
     st->t = t0;
     if (!sys_ok(sys) || !x || nsteps < 0 || !isfinite(t0) || !isfinite(dt)
@@ -247,11 +250,11 @@ int fx_rk4(const fx_system *sys, int hold, double t0, double dt, long nsteps, do
             rc = eval_f(sys, xt, u, k4, st);
         if (rc)
             return rc;
-        rk4_step_x(x, dt / 6.0, k1, k2, k3, k4, nx);
+        fin = rk4_step_x(x, dt / 6.0, k1, k2, k3, k4, nx);
         st->nsteps++;
         st->naccept++;
         st->t = t + dt;
-        if (!finite_n(x, nx))
+        if (!fin)
             return FX_INT_ENONFINITE;
     }
     st->t = t0 + (double)nsteps * dt;
