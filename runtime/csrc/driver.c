@@ -13,7 +13,9 @@
  * velocity), outputs and energy at the samples take the raw p.  Per stage: the fast path (one
  * rhs per stage, fast_path_ok) with RK4 evaluates law and rhs in one call (drv_law_deriv,
  * fx_system.law_deriv); a run with no law and constant inputs holds u in the integrator and
- * calls aug_rhs_const (cst_setup); otherwise the law callback drv_law_cb and aug_rhs.
+ * calls aug_rhs_const or aug_rhs_const_vbar (cst_setup: the model's rhs_prepared_vbar, when it
+ * has one, gives xdot and the power's velocities in one call); otherwise the law callback
+ * drv_law_cb and aug_rhs.
  *
  * The law and its parameters arrive as flat arrays whose slots are the X-macro lists below;
  * the Python side (runtime/sim.py) mirrors them and checks them by name with fx_drv_slots()
@@ -101,9 +103,10 @@ typedef struct {
 /* one term u_i vbar_k of the power in the constant-input path (aug_rhs_const) */
 typedef struct {
     int u;                          /* the input i */
-    int kind;                       /* FX_PW_XDOT, FX_PW_OMEGA, FX_PW_SWR */
+    int kind;                       /* FX_PW_XDOT, FX_PW_OMEGA, FX_PW_SWR, FX_PW_VBAR */
     int idx;                        /* FX_PW_XDOT: the xdot index; FX_PW_OMEGA: the omega component;
-                                       FX_PW_SWR: the x index of delta (-1: a locked gimbal) */
+                                       FX_PW_SWR: the x index of delta (-1: a locked gimbal);
+                                       FX_PW_VBAR: the velocity slot the rhs hands out */
     int hs;                         /* FX_PW_SWR: the x index of h_swa */
     double I_sw;                    /* FX_PW_SWR: the rotor's spin inertia */
     const double *as0, *at0;        /* FX_PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
@@ -154,6 +157,11 @@ typedef struct {
     int npw;                        /* power terms u_i vbar_k, in input order */
     fx_pw pw[NU > 0 ? NU : 1];
     int pw_w;                       /* 1: some term needs omega */
+    int cst_vbar;                   /* 1: each stage calls NAME_rhs_prepared_vbar ((ucst, pd) checked
+                                       once by NAME_rhs_vbar_check), else NAME_rhs_prepared */
+    int pw_vbar;                    /* 1: every term is FX_PW_VBAR (aug_rhs_const_vbar): P = sum_k pw_uv[k] vb[pw_k[k]] */
+    double pw_uv[NU > 0 ? NU : 1];  /* ... the input values (ucst), in input order */
+    int pw_k[NU > 0 ? NU : 1];      /* ... and the velocity slots */
     fx_loop loop;
     fx_loop_cache lcache;           /* the law's run constants (zeroed with the context) */
     double vbar[NV];
@@ -477,14 +485,24 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
 #define FX_PW_XDOT 0
 #define FX_PW_OMEGA 1
 #define FX_PW_SWR 2
+#define FX_PW_VBAR 3
+/* 1: the model has NAME_rhs_vbar_check / NAME_rhs_prepared_vbar (its header defines NAME_RHS_VBAR;
+ * an undefined name is 0 in #if: a model generated before them takes NAME_rhs_prepared) */
+#if FX_DIM(RHS_VBAR)
+#define DRV_VBAR 1
+#else
+#define DRV_VBAR 0
+#endif
 
 /* x' = rhs(x, u), W' = power(x, u) with u = ucst (the constant-input path, cst_setup): one
- * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0, the
- * velocities read off this xdot exactly as vbar_from_xdot reads them off rhs(x, 0) (the
- * kinematic rows do not depend on u, verified by fast_path_ok): delta_dot = d delta/dt,
- * omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw - a_s(delta) . omega
- * (seed eq. 10), computed only when an input does work on them.  The same terms in the same
- * order as aug_rhs's fast path (seed eqs. 105-108: dE/dt = power). */
+ * rhs(x, u) per stage and the power sum_i u_i vbar_k over the inputs that are not 0 (seed eqs.
+ * 105-108: dE/dt = power), in input order.  The velocities: those the rhs computes on its way
+ * to xdot, handed out by NAME_rhs_prepared_vbar (FX_PW_VBAR: the same solve as xdot's, equal
+ * to velocities()' to rounding; per stage only x is checked, (u, pd) were checked once by
+ * NAME_rhs_vbar_check); else read off this xdot exactly as vbar_from_xdot reads them off
+ * rhs(x, 0) (the kinematic rows do not depend on u, verified by fast_path_ok): delta_dot =
+ * d delta/dt, omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw -
+ * a_s(delta) . omega (seed eq. 10), computed only when an input does work on them. */
 static int aug_rhs_const(const double *x, const double *u, const double *p, double *xdot, double *work)
 {
     drv_work *dw = (drv_work *)work;
@@ -492,8 +510,15 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     const int npw = c->npw;
     double P = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
     int rc, k;
+#if DRV_VBAR
+    double vb[NV];
+    (void)p;
+    rc = c->cst_vbar ? FX_FN(rhs_prepared_vbar)(x, u, c->pd, xdot, vb)
+                     : FX_FN(rhs_prepared)(x, u, c->pd, xdot, dw->mwork);
+#else
     (void)p;
     rc = FX_FN(rhs_prepared)(x, u, c->pd, xdot, dw->mwork);
+#endif
     if (rc)
         return rc;
     if (c->pw_w) {
@@ -508,6 +533,12 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     for (k = 0; k < npw; ++k) {
         const fx_pw *t = &c->pw[k];
         double v;
+#if DRV_VBAR
+        if (t->kind == FX_PW_VBAR) {
+            P += u[t->u] * vb[t->idx];
+            continue;
+        }
+#endif
         if (t->kind == FX_PW_XDOT) {
             v = xdot[t->idx];
         } else if (t->kind == FX_PW_OMEGA) {
@@ -532,16 +563,50 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     return 0;
 }
 
+#if DRV_VBAR
+/* aug_rhs_const when every power term is a velocity the rhs hands out (c->pw_vbar): the same
+ * calls, products and sums, without the general loop's dispatch */
+static int aug_rhs_const_vbar(const double *x, const double *u, const double *p, double *xdot, double *work)
+{
+    const drv_ctx *c = ((drv_work *)work)->c;
+    const int npw = c->npw;
+    double vb[NV], P = 0.0;
+    int k, rc;
+    (void)p;
+    rc = FX_FN(rhs_prepared_vbar)(x, u, c->pd, xdot, vb);
+    if (rc)
+        return rc;
+    for (k = 0; k + 4 <= npw; k += 4) {      /* in order: ((P + t0) + t1) + ... */
+        P += c->pw_uv[k] * vb[c->pw_k[k]];
+        P += c->pw_uv[k + 1] * vb[c->pw_k[k + 1]];
+        P += c->pw_uv[k + 2] * vb[c->pw_k[k + 2]];
+        P += c->pw_uv[k + 3] * vb[c->pw_k[k + 3]];
+    }
+    for (; k < npw; ++k)
+        P += c->pw_uv[k] * vb[c->pw_k[k]];
+    xdot[NX] = P;
+    return 0;
+}
+#endif
+
 /* The constant-input path (aug_rhs_const) for a run with no law and a one-row input table, if the
  * fast path's facts hold (c->fast, checked by fast_path_ok) and every input that is not 0 does
  * work on a velocity that can be read off xdot; else c->cst stays 0 (the law-callback path). */
 static void cst_setup(drv_ctx *c)
 {
-    int i, k, j, s, g;
-    c->cst = 0;
+    int i, k, j, s, g, vbar_in[NV];
+    c->cst = c->cst_vbar = c->pw_vbar = 0;
     c->npw = c->pw_w = 0;
     if (!c->fast || c->family != FAM_NONE || c->sched.m != 1 || !c->power_conj)
         return;
+    for (k = 0; k < NV; ++k)
+        vbar_in[k] = 0;
+#if DRV_VBAR
+    /* (u, pd) as rhs_prepared checks them on every call, once: both are the run's constants */
+    c->cst_vbar = FX_FN(rhs_vbar_check)(c->sched.u, c->pd) == 0;
+    for (k = 0; c->cst_vbar && k < FX_DIM(RHS_NVBAR); ++k)
+        vbar_in[FX_FN(rhs_vbar_slot)[k]] = 1;
+#endif
     for (i = 0; i < NU; ++i) {
         double ui = c->sched.u[i];
         int kk, src, n = c->npw;
@@ -553,7 +618,11 @@ static void cst_setup(drv_ctx *c)
         kk = c->pmap[i];
         src = c->vsrc[kk];
         c->pw[n].u = i;
-        if (src >= 0) {
+        if (vbar_in[kk] && src != -1) {   /* the rhs hands this velocity out (v, which xdot does
+                                             not give, keeps the law-callback path as before) */
+            c->pw[n].kind = FX_PW_VBAR;
+            c->pw[n].idx = kk;
+        } else if (src >= 0) {
             c->pw[n].kind = FX_PW_XDOT;
             c->pw[n].idx = src;
         } else if (src == VSRC_OMEGA) {
@@ -595,6 +664,13 @@ static void cst_setup(drv_ctx *c)
     if (c->pw_w && c->loop.x_q < 0)
         return;
     c->cst = 1;
+    c->pw_vbar = c->cst_vbar;
+    for (k = 0; k < c->npw; ++k) {
+        c->pw_uv[k] = c->ucst[c->pw[k].u];
+        c->pw_k[k] = c->pw[k].idx;
+        if (c->pw[k].kind != FX_PW_VBAR)
+            c->pw_vbar = 0;
+    }
 }
 
 /* The servo replay's set-up (FX_FAM_SERVO): the gimbals (the g-th gimballed device has velocity
@@ -1308,6 +1384,10 @@ int fx_drv_run(const double *p, const double *I_body, const double *clf, const i
         sys.law_deriv = (c->fast && sys.law) ? drv_law_deriv : 0;
         if (c->cst) {                 /* constant inputs, no law: u held by the integrator */
             sys.rhs = aug_rhs_const;
+#if DRV_VBAR
+            if (c->pw_vbar)
+                sys.rhs = aug_rhs_const_vbar;
+#endif
             sys.law = 0;
             sys.law_deriv = 0;
             sys.u_const = c->ucst;
