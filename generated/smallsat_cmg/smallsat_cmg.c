@@ -2030,21 +2030,21 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
     xdot[26] = o26;
     xdot[27] = o27;
     if (vb) {
-        vb[0] = t87;
-        vb[1] = t86;
-        vb[2] = t85;
-        vb[3] = t90;
-        vb[4] = t89;
-        vb[5] = t88;
-        vb[6] = t97;
-        vb[7] = t98;
-        vb[8] = t99;
-        vb[9] = t118;
-        vb[10] = t119;
-        vb[11] = t120;
-        vb[12] = t121;
-        vb[13] = t122;
-        vb[14] = t123;
+        vb[0] = t90;
+        vb[1] = t89;
+        vb[2] = t88;
+        vb[3] = t93;
+        vb[4] = t92;
+        vb[5] = t91;
+        vb[6] = t100;
+        vb[7] = t101;
+        vb[8] = t102;
+        vb[9] = t121;
+        vb[10] = t122;
+        vb[11] = t123;
+        vb[12] = t124;
+        vb[13] = t125;
+        vb[14] = t126;
     }
     return 0;
 }

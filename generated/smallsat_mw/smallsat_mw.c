@@ -1982,18 +1982,18 @@ static int smallsat_mw_rhs_core_(const double *restrict x, const double *restric
     xdot[23] = o23;
     xdot[24] = o24;
     if (vb) {
-        vb[0] = t39;
-        vb[1] = t38;
-        vb[2] = t37;
-        vb[3] = t42;
-        vb[4] = t41;
-        vb[5] = t40;
-        vb[9] = t61;
-        vb[10] = t62;
-        vb[11] = t63;
-        vb[12] = t64;
-        vb[13] = t65;
-        vb[14] = t66;
+        vb[0] = t42;
+        vb[1] = t41;
+        vb[2] = t40;
+        vb[3] = t45;
+        vb[4] = t44;
+        vb[5] = t43;
+        vb[9] = t64;
+        vb[10] = t65;
+        vb[11] = t66;
+        vb[12] = t67;
+        vb[13] = t68;
+        vb[14] = t69;
     }
     return 0;
 }
