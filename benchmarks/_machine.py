@@ -75,6 +75,23 @@ def c_flops(c_text: str, fname: str) -> dict:
     return out
 
 
+
+def program_flops(c_text: str, fname: str) -> dict:
+    """c_flops of ``fname`` plus those of the static parts it is cut into, ``fname`` + ``k_``
+    for k = 0, 1, ... (the emitter splits a long ``<name>_prepare_`` into 400-statement functions
+    that the outer one calls); the same keys as c_flops."""
+    parts = [fname] + [f"{fname}{k}_" for k in range(10_000)
+                       if re.search(rf"\b{re.escape(fname)}{k}_\(", c_text)]
+    out = {"add": 0, "mul": 0, "div": 0, "calls": {}}
+    for f in parts:
+        d = c_flops(c_text, f)
+        for key in ("add", "mul", "div"):
+            out[key] += d[key]
+        for name, n in d["calls"].items():
+            out["calls"][name] = out["calls"].get(name, 0) + n
+    out["flops"] = out["add"] + out["mul"] + out["div"]
+    return out
+
 _PROBE = r"""
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>

@@ -246,7 +246,7 @@ def main(argv=None):
     flops = {"flexmex rhs_jac_prepared": _machine.c_flops(jsrc_text, f"{name}_rhs_jac_core_")["flops"],
              "CasADi C jacobian": _machine.c_flops((build / f"{name}_cjac.c").read_text(), "casadi_f0")["flops"],
              "flexmex rhs_prepared": _machine.c_flops(rsrc_text, f"{name}_rhs_core_")["flops"]}
-    flops["flexmex rhs_jac"] = flops["flexmex rhs_jac_prepared"] + _machine.c_flops(rsrc_text, f"{name}_prepare_")["flops"]
+    flops["flexmex rhs_jac"] = flops["flexmex rhs_jac_prepared"] + _machine.program_flops(rsrc_text, f"{name}_prepare_")["flops"]
     if args.baseline:
         flops[BASELINE] = _machine.c_flops((bdir / f"{name}_jac.c").read_text(), f"{name}_rhs_jac_core_")["flops"]
     if pd_in is not None:

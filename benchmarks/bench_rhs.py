@@ -448,7 +448,7 @@ def main(argv=None):
             sf_row = _symforce_variant(model, ctx, build, args, name, NAME, x, u, p)
         c_text = {k: (build / k).read_text() for k in [fm_src] + [f"ca_{fn.name()}.c" for _, fn, _ in ca_fns]}
         core = _machine.c_flops(c_text[fm_src], f"{name}_rhs_core_")
-        prep = _machine.c_flops(c_text[fm_src], f"{name}_prepare_")
+        prep = _machine.program_flops(c_text[fm_src], f"{name}_prepare_")
         flops = {"flexmex rhs": prep["flops"] + core["flops"], "flexmex rhs_prepared": core["flops"],
                  "flexmex prepare": prep["flops"]}
         if args.baseline:
