@@ -11,8 +11,9 @@ import ctypes as C
 
 import numpy as np
 
-from test_laws import (CMWP, COLP, PD, D2R, R, I_hub, c_cluster, c_lyap, lib, make_loop,  # noqa: F401
-                       mw_pyramid4, plant_params, ptr, pyramid, rand_lyap, rand_q, ref, smallsat_mw)
+from test_laws import (CCMGP, CMWP, COLP, PD, D2R, R, I_hub, assert_out_equal, c_cluster, c_lyap,  # noqa: F401
+                       c_steer, lib, make_loop, mw_pyramid4, out_arrays, plant_params, ptr, pyramid,
+                       rand_lyap, rand_q, rand_steer, ref, rel, smallsat_mw)
 
 
 def _bind(lib):
@@ -22,19 +23,25 @@ def _bind(lib):
     g.restype, g.argtypes = C.c_int, [C.c_void_p, C.c_void_p, C.c_double, PD, PD]
     h = lib.fx_loop_law
     h.restype, h.argtypes = C.c_int, [C.c_void_p, C.c_double, PD, PD]
+    f = lib.fx_svd3n_gram
+    f.restype, f.argtypes = C.c_int, [PD, C.c_int, PD, PD, PD, PD, PD]
 
 
-def _svd_from(lib, D, U0):
+def _svd_from(lib, D, U0, fn="fx_svd3n_from"):
     N = D.shape[1]
     U, S, Vt, Bt = np.zeros(9), np.zeros(3), np.zeros(3 * N), np.zeros(3 * N)
     u0 = None if U0 is None else ptr(np.ascontiguousarray(U0, float).ravel().copy())
-    assert lib.fx_svd3n_from(ptr(np.ascontiguousarray(D)), N, u0, ptr(U), ptr(S), ptr(Vt), ptr(Bt)) == 0
+    assert getattr(lib, fn)(ptr(np.ascontiguousarray(D)), N, u0, ptr(U), ptr(S), ptr(Vt), ptr(Bt)) == 0
     return U.reshape(3, 3), S, Vt.reshape(N, 3), Bt.reshape(N, 3)
 
 
-def _check(lib, D, U0):
+def _svd_gram(lib, D, U0):
+    return _svd_from(lib, D, U0, "fx_svd3n_gram")
+
+
+def _check(lib, D, U0, svd=_svd_from):
     N = D.shape[1]
-    U, S, Vt, Bt = _svd_from(lib, D, U0)
+    U, S, Vt, Bt = svd(lib, D, U0)
     Uc, Sc, Vc, Bc = _svd_from(lib, D, None)
     sn = np.linalg.svd(D, compute_uv=False)
     s1 = sn[0]
@@ -197,3 +204,130 @@ def test_sda_at_near_double_and_near_zero_singular_values_matches_numpy(lib):
             w = np.array([1 / S[0] ** 2, 1 / S[1] ** 2, 1 / (S[2] ** 2 + alpha)])
             out = Bt @ (w * (U.T @ l_r))                        # the SDA sum of invert_core
             assert np.max(np.abs(out - ref_dd)) <= 1e-12 * scale, (k, np.max(np.abs(out - ref_dd)) / scale)
+
+
+def test_svd3n_gram_against_numpy_and_the_one_sided_svd(lib, pyramid):
+    """fx_svd3n_gram (the closed loop's SVD of D: the eigenvectors of D D^T by 3x3 Jacobi from a
+    start, then one one-sided sweep on U^T D) gives what fx_svd3n / fx_svd3n_from give, on the
+    same matrices and starts as test_svd3n_from_against_numpy_and_the_cold_start: S = numpy's
+    to 4e-15 S_11, U orthogonal, D = U S V^T and Bt = D^T U to 1e-14, the SDA projector = the
+    one-sided SVD's to 1e-11; unusable starts are its identity start, bit for bit."""
+    _bind(lib)
+    rng = np.random.default_rng(71)
+    for k in range(240):
+        N = int(rng.integers(1, 9))
+        D = rng.normal(size=(3, N))
+        if k % 3 == 1 and N >= 3:                                           # near rank 2
+            U, s, Vt = np.linalg.svd(D)
+            s[2] *= 10 ** rng.uniform(-12, -4)
+            D = U @ np.diag(s) @ Vt[:3]
+        if k % 7 == 2 and N >= 2:                                           # exact rank 1
+            D = np.outer(rng.normal(size=3), rng.normal(size=N))
+        Un = np.linalg.svd(D)[0]
+        starts = [None,
+                  np.linalg.qr(rng.normal(size=(3, 3)))[0],                # any orthogonal basis
+                  Un + 1e-3 * rng.normal(size=(3, 3)),                      # a nearby D's U, not orthogonal
+                  Un[:, ::-1] * np.array([1.0, -1.0, 1.0]),                # permuted, a sign flipped
+                  np.zeros((3, 3)),                                         # unusable: the identity
+                  np.outer(np.ones(3), [1.0, 1.0, 1.0])]                    # dependent columns: the identity
+        for U0 in starts:
+            _check(lib, D, U0, _svd_gram)
+    D = rng.normal(size=(3, 4))
+    a = _svd_gram(lib, D, None)
+    for U0 in (np.zeros((3, 3)), np.outer(np.ones(3), [1.0, 1.0, 1.0]), np.full((3, 3), np.nan)):
+        assert all(np.array_equal(x, y) for x, y in zip(a, _svd_gram(lib, D, U0)))
+    sc, cl = pyramid                              # eq. 272 near the Table 2 singular angles
+    d0 = np.array([13.455, -13.455, -54.343, 54.343]) * D2R
+    for eps in (0.0, 1e-6, 1e-4, 1e-2, 0.3):
+        d = d0 + eps * rng.normal(size=4)
+        _, D = R.cmg_BD(cl, d, np.zeros(3), R.D_APPROX)
+        _, Dp = R.cmg_BD(cl, d + 1e-3 * rng.normal(size=4), np.zeros(3), R.D_APPROX)
+        _check(lib, D, _svd_gram(lib, Dp, None)[0], _svd_gram)
+
+
+def test_sda_from_gram_start_at_near_double_and_near_zero_singular_values_matches_numpy(lib):
+    """The cases of test_sda_at_near_double_and_near_zero_singular_values_matches_numpy (same
+    seed: sigma_11 - sigma_22 within 1e-12..1e-8 relative, sigma_33 1e-13..1e-9 sigma_11, 3/4/5
+    devices) through fx_svd3n_gram, from the identity and from a nearby D's U: the SDA output
+    D^T U W U^T l_r equals the numpy reference to 1e-12 of its largest entry (observed 2.6e-15;
+    without the one-sided sweep after the Gram start 6e-14) and S numpy's to 4e-15 sigma_11."""
+    _bind(lib)
+    rng = np.random.default_rng(74)
+    for k in range(90):
+        N = (4, 3, 5)[k % 3]
+        Uq = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+        Vq = np.linalg.qr(rng.normal(size=(N, N)))[0][:3]
+        s1 = 10 ** rng.uniform(-1, 1)
+        s = np.array([s1, s1 * (1 - 10 ** rng.uniform(-12, -8)), s1 * 10 ** rng.uniform(-13, -9)])
+        D = np.ascontiguousarray(Uq @ np.diag(s) @ Vq)
+        alpha = (0.1, 0.3, 1.0)[(k // 3) % 3] * s1 ** 2
+        l_r = rng.normal(size=3)
+        ref_dd = R.cmg_invert(D, R.INV_SDA, alpha, l_r)
+        scale = np.max(np.abs(ref_dd))
+        sn = np.linalg.svd(D, compute_uv=False)
+        Dp = D + 1e-4 * s1 * rng.normal(size=D.shape)                      # the previous call's D
+        for U0 in (None, _svd_gram(lib, Dp, None)[0]):
+            U, S, _, Bt = _svd_gram(lib, D, U0)
+            assert np.max(np.abs(S - sn)) <= 4e-15 * sn[0], (k, S, sn)
+            w = np.array([1 / S[0] ** 2, 1 / S[1] ** 2, 1 / (S[2] ** 2 + alpha)])
+            out = Bt @ (w * (U.T @ l_r))                        # the SDA sum of invert_core
+            assert np.max(np.abs(out - ref_dd)) <= 1e-12 * scale, (k, np.max(np.abs(out - ref_dd)) / scale)
+
+
+def test_loop_law_cached_cmg_gram_svd_equals_uncached(lib, pyramid):
+    """CMG Lyapunov steering through fx_loop_law_cached (the closed loop's run constants: the SVD
+    of D by fx_svd3n_gram from the previous call's U, J of eq. 219 from the run's constant part)
+    along slowly moving gimbal angles that pass the Table 2 singular set (S_33 -> 0): every law
+    output equals the uncached loop's (fx_svd3n from the identity, eq. 219 summed per call) to
+    1e-12 (relative, max-norm), S numpy's singular values of D to 1e-12, and away from the
+    singularity (S_33 > 1e-2 S_11) the numpy law to 1e-12 -- SDA and SR (the damped inverses:
+    PINV at a singular D amplifies any rounding by S_11^2 / S_33^2) with alpha of eq. 282, D of
+    eqs. 242 and 272, diagnostics on and off."""
+    _bind(lib)
+    rng = np.random.default_rng(75)
+    sc, cl = pyramid
+    n = cl.n
+    Ib = I_hub(sc)
+    ccl = c_cluster(lib, cl)
+    p = plant_params(cl, Ib, sc.hub.mass)
+    nbytes = lib.fx_laws_sizeof(9)
+    d0 = np.array([13.455, -13.455, -54.343, 54.343]) * D2R
+    keys = ("l_r", "g_g", "delta_dot_des", "delta_ddot", "omega_dot", "alpha", "S")
+    near = 0
+    for case in range(8):
+        inverse = (R.INV_SDA, R.INV_SDA, R.INV_SR, R.INV_SR)[case % 4]
+        steer = rand_steer(rng, n, inverse=inverse, alpha_mode=R.ALPHA_SIGMA, d_mode=case // 4, omdot=0, spc=0)
+        lyap = rand_lyap(rng, smooth=0.0)
+        cp = CCMGP(lyap=c_lyap(lyap), steer=c_steer(steer))
+        cp.steer.skip_diag = case % 2
+        loops = [make_loop(lib, ccl, 1, cp, "cmgrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_delta=6 + n,
+                           x_q=6 + 2 * n, v_omega=0, v_ddot=6, u_gg=6) for _ in range(2)]
+        K = (C.c_char * nbytes)()
+        x = np.concatenate([rng.normal(size=6) * 0.005, rng.normal(size=n) * 0.01, d0, rand_q(rng)])
+        rate = rng.normal(size=n)
+        for k in range(40):                   # the gimbal angles cross the singular set d0 at k = 19.5
+            x[6 + n:6 + 2 * n] = d0 + rate * (k - 19.5) * (1e-5 if 16 <= k < 24 else 1e-3)
+            u1, u2 = np.zeros(6 + n), np.zeros(6 + n)
+            t = 1.0 + 0.005 * k
+            r1 = lib.fx_loop_law(ref(loops[0]), t, ptr(x), ptr(u1))
+            r2 = lib.fx_loop_law_cached(ref(loops[1]), C.cast(K, C.c_void_p), t, ptr(x), ptr(u2))
+            assert r1 == r2, (case, k, r1, r2)
+            if r1:
+                continue
+            o1, o2 = out_arrays(loops[0].out, n), out_arrays(loops[1].out, n)
+            for key in keys:
+                assert rel(o1[key], o2[key]) <= 1e-12, (case, k, key, o1[key], o2[key])
+            assert rel(u1, u2) <= 1e-12 and np.linalg.norm(u2[6:]) > 0
+            st = loops[1].st
+            rst = R.LawState(t=st.t, omega=np.array(st.omega[:]), q=np.array(st.q[:]), h_c=np.array(st.h_c[:]),
+                             J=np.array(st.J[:]).reshape(3, 3), delta=np.array(st.delta[:n]),
+                             delta_dot=np.array(st.delta_dot[:n]), h_w=np.array(st.h_w[:n]),
+                             omega_dot=np.array(st.omega_dot[:]))
+            w = rst.omega + lyap.omega_f
+            sn = np.linalg.svd(R.cmg_BD(cl, rst.delta, w, steer.d_mode)[1], compute_uv=False)
+            assert rel(o2["S"], sn) <= 1e-12
+            near += sn[2] < 1e-4 * sn[0]
+            if sn[2] > 1e-2 * sn[0]:
+                assert_out_equal(o2, R.law_cmg(cl, R.CMGParams(lyap=lyap, steer=steer), rst), keys=keys,
+                                 alpha0=steer.alpha0)
+    assert near >= 30, near                    # the sequences did pass close to the singular set

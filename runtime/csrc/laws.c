@@ -302,31 +302,27 @@ int fx_cluster_finalize(fx_cluster *cl)
     return FX_OK;
 }
 
-/* eqs. 25-26 / 29-30 for one device */
-static void axes_j(const fx_cluster *cl, int j, double delta, double *as, double *at)
-{
-    double c = cos(delta), s = sin(delta);
-    int i;
-    for (i = 0; i < 3; ++i) {
-        as[i] = cl->a_s0[j][i] * c - cl->a_t0[j][i] * s;
-        at[i] = cl->a_t0[j][i] * c + cl->a_s0[j][i] * s;
-    }
-}
-
+/* eqs. 25-26 / 29-30: a_s = a_s0 cos(delta) - a_t0 sin(delta), a_t = a_t0 cos(delta) + a_s0 sin(delta),
+ * written straight into the 3 x n matrices */
 void fx_axes(const fx_cluster *cl, const double *delta, double *A_s, double *A_t, double *A_g)
 {
     int j, i, n = cl->n;
     for (j = 0; j < n; ++j) {
-        double as[3], at[3];
-        axes_j(cl, j, delta[j], as, at);
-        for (i = 0; i < 3; ++i) {
-            if (A_s)
-                A_s[i * n + j] = as[i];
-            if (A_t)
-                A_t[i * n + j] = at[i];
-            if (A_g)
-                A_g[i * n + j] = cl->a_g[j][i];
+        const double c = cos(delta[j]), s = sin(delta[j]);
+        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
+        if (A_s) {
+            A_s[j] = s0[0] * c - t0[0] * s;
+            A_s[n + j] = s0[1] * c - t0[1] * s;
+            A_s[2 * n + j] = s0[2] * c - t0[2] * s;
         }
+        if (A_t) {
+            A_t[j] = t0[0] * c + s0[0] * s;
+            A_t[n + j] = t0[1] * c + s0[1] * s;
+            A_t[2 * n + j] = t0[2] * c + s0[2] * s;
+        }
+        if (A_g)
+            for (i = 0; i < 3; ++i)
+                A_g[i * n + j] = cl->a_g[j][i];
     }
 }
 
@@ -373,45 +369,54 @@ static int state_complete_ax(const fx_cluster *cl, const double I_body[9], fx_la
                              const fx_axes_cache *ax)
 {
     fx_axes_cache axl;
+    double J[9], h_c[3];            /* summed in registers, stored at the end */
     int j, i, n;
     if (!cluster_ok(cl) || !st || !I_body)
         return FX_EARG;
     n = cl->n;
     ax = axes_get(cl, st->delta, ax, &axl);
     for (i = 0; i < 9; ++i)
-        st->J[i] = I_body[i];
-    zero_n(st->h_c, 3);
+        J[i] = I_body[i];
+    zero_n(h_c, 3);
     for (j = 0; j < cl->n; ++j) {
         double as[3], at[3];
         const double *ag = cl->a_g[j];
         double Is = I_s_of(cl, j), It = I_t_of(cl, j), Ig = I_g_of(cl, j);
         col3(ax->A_s, n, j, as);
         col3(ax->A_t, n, j, at);
-        add_outer(st->J, It, at, at);
+        add_outer(J, It, at, at);
         switch (cl->kind[j]) {
         case FX_KIND_MW:       /* eq. 216, h_c = A_s h_swa (eq. 217) */
-            add_outer(st->J, cl->I_sg[j], as, as);
-            add_outer(st->J, Ig, ag, ag);
+            add_outer(J, cl->I_sg[j], as, as);
+            add_outer(J, Ig, ag, ag);
             for (i = 0; i < 3; ++i)
-                st->h_c[i] += as[i] * st->h_w[j];
+                h_c[i] += as[i] * st->h_w[j];
             break;
         case FX_KIND_CMG:      /* eq. 219, h_c = A_s h_swr + A_g I_g delta_dot (eq. 90) */
-            add_outer(st->J, Is, as, as);
-            add_outer(st->J, Ig, ag, ag);
+            add_outer(J, Is, as, as);
+            add_outer(J, Ig, ag, ag);
             for (i = 0; i < 3; ++i)
-                st->h_c[i] += as[i] * cl->h_swr[j] + ag[i] * Ig * st->delta_dot[j];
+                h_c[i] += as[i] * cl->h_swr[j] + ag[i] * Ig * st->delta_dot[j];
             break;
         case FX_KIND_GMW: {    /* eq. 211, h_c = A_s h_swa + A_g h_ga (eq. 212) */
             double hga = Ig * (dot3(ag, st->omega) + st->delta_dot[j]);
-            add_outer(st->J, cl->I_sg[j], as, as);
+            add_outer(J, cl->I_sg[j], as, as);
             for (i = 0; i < 3; ++i)
-                st->h_c[i] += as[i] * st->h_w[j] + ag[i] * hga;
+                h_c[i] += as[i] * st->h_w[j] + ag[i] * hga;
             break;
         }
         default:
+            for (i = 0; i < 9; ++i)
+                st->J[i] = J[i];
+            for (i = 0; i < 3; ++i)
+                st->h_c[i] = h_c[i];
             return FX_EKIND;
         }
     }
+    for (i = 0; i < 9; ++i)
+        st->J[i] = J[i];
+    for (i = 0; i < 3; ++i)
+        st->h_c[i] = h_c[i];
     return FX_OK;
 }
 
@@ -585,6 +590,8 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
 #else
 #define FX_SVD_INLINE static inline
 #endif
+FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
+                               double *Bt);
 FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
                              double *V_t, double *Bt)
 {
@@ -635,6 +642,15 @@ FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], d
         if (!rotated)
             break;
     }
+    return svd3n_finish(R, N, U, S, V_t, Bt);
+}
+
+/* The end of the one-sided Jacobi SVDs: S_k = |row k of R|, sorted descending (the rows of R
+ * and the columns of U permuted alike), S_k = 0 for k >= N, Bt = R^T, V_t = R^T / S. */
+FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
+                               double *Bt)
+{
+    int i, j, k;
     for (k = 0; k < 3; ++k) {
         double s2 = 0.0;
         for (j = 0; j < N; ++j)
@@ -690,6 +706,181 @@ int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], doubl
     if (N == 3)
         return svd3n_core(D, 3, U0, U, S, V_t, Bt);
     return svd3n_core(D, N, U0, U, S, V_t, Bt);
+}
+
+/* ------------------------------------------------------------------ SVD started from the Gram matrix */
+
+/* Q = an orthonormal basis from the first two columns of U0: u1 = c1/|c1|, u2 = c2 - (u1.c2) u1
+ * normalised, u3 = u1 x u2 (U0's third column and handedness are not kept: the SVD does not
+ * depend on them).  0 (Q not written) if |c1| or |u2| before normalisation is < 0.5 or not
+ * finite. */
+FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
+{
+    double a[3], b[3], c[3], na, nb, d;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        a[i] = U0[3 * i];
+        b[i] = U0[3 * i + 1];
+    }
+    na = dot3(a, a);
+    if (!(na >= 0.25))
+        return 0;
+    na = 1.0 / sqrt(na);
+    for (i = 0; i < 3; ++i)
+        a[i] *= na;
+    d = dot3(a, b);
+    for (i = 0; i < 3; ++i)
+        b[i] -= d * a[i];
+    nb = dot3(b, b);
+    if (!(nb >= 0.25))
+        return 0;
+    nb = 1.0 / sqrt(nb);
+    for (i = 0; i < 3; ++i)
+        b[i] *= nb;
+    cross3(a, b, c);
+    for (i = 0; i < 3; ++i) {
+        Q[3 * i] = a[i];
+        Q[3 * i + 1] = b[i];
+        Q[3 * i + 2] = c[i];
+    }
+    return 1;
+}
+
+/* One Jacobi rotation of the symmetric 3x3 (a_pp, a_qq, a_pq; a_po, a_qo with the third index o)
+ * annihilating a_pq, accumulated into the columns p, q of Q (the rotation of fx_eig3_sym), if
+ * |a_pq| > 1e-16 (|a_pp| + |a_qq|), i.e. above the rounding of M itself.  Returns 1 if rotated. */
+FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, double *aqo, double Q[9],
+                           const int p, const int q)
+{
+    const double g = *apq;
+    double t, c, s, x, y;
+    int k;
+    if (!(fabs(g) > 1e-16 * (fabs(*app) + fabs(*aqq))))
+        return 0;
+    t = jacobi_t(*app, *aqq, g);
+    c = 1.0 / sqrt(1.0 + t * t);
+    s = c * t;
+    *app -= t * g;
+    *aqq += t * g;
+    *apq = 0.0;
+    x = *apo;
+    y = *aqo;
+    *apo = c * x - s * y;
+    *aqo = s * x + c * y;
+    for (k = 0; k < 3; ++k) {
+        x = Q[3 * k + p];
+        y = Q[3 * k + q];
+        Q[3 * k + p] = c * x - s * y;
+        Q[3 * k + q] = s * x + c * y;
+    }
+    return 1;
+}
+
+/* The one-sided Jacobi rotation of svd3n_core for the rows p, q of R (and the columns of U),
+ * with its test.  Returns 1 if rotated. */
+FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], const int p, const int q)
+{
+    double a = 0.0, b = 0.0, g = 0.0, t, c, s;
+    int j, k;
+    for (j = 0; j < N; ++j) {
+        a += Rp[j] * Rp[j];
+        b += Rq[j] * Rq[j];
+        g += Rp[j] * Rq[j];
+    }
+    if (g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b))
+        return 0;
+    t = jacobi_t(a, b, g);
+    c = 1.0 / sqrt(1.0 + t * t);
+    s = c * t;
+    for (j = 0; j < N; ++j) {
+        double rp = Rp[j], rq = Rq[j];
+        Rp[j] = c * rp - s * rq;
+        Rq[j] = s * rp + c * rq;
+    }
+    for (k = 0; k < 3; ++k) {
+        double up = U[3 * k + p], uq = U[3 * k + q];
+        U[3 * k + p] = c * up - s * uq;
+        U[3 * k + q] = s * up + c * uq;
+    }
+    return 1;
+}
+
+/* fx_svd3n_gram's body (N >= 1; inlined per cluster size as svd3n_core).  The eigenvectors
+ * of M = D D^T by cyclic Jacobi on the symmetric 3x3 (from U0), then R = U^T D and ONE sweep
+ * of svd3n_core's one-sided rotations and test on the rows of R: a U from M alone is accurate
+ * only to about eps |M| / gap, and the rows of U^T D recomputed from it carry that error into
+ * the directions of the small singular values (which SDA divides by ~S_33^2 + alpha); the
+ * sweep rotates it out, as svd3n_core's last sweeps do. */
+FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
+                                  double *V_t, double *Bt)
+{
+    double m00 = 0.0, m01 = 0.0, m02 = 0.0, m11 = 0.0, m12 = 0.0, m22 = 0.0, R[3][FX_NMAX];
+    double a00, a01, a02, a11, a12, a22;
+    const double *d0 = D, *d1 = D + N, *d2 = D + 2 * N;
+    int i, j, sweep;
+    for (j = 0; j < N; ++j) {                                   /* M = D D^T */
+        m00 += d0[j] * d0[j];
+        m01 += d0[j] * d1[j];
+        m02 += d0[j] * d2[j];
+        m11 += d1[j] * d1[j];
+        m12 += d1[j] * d2[j];
+        m22 += d2[j] * d2[j];
+    }
+    if (U0 && orth3_cross(U0, U)) {                             /* a = U^T M U */
+        double t0[3], t1[3], t2[3];                             /* M u_k */
+        for (i = 0; i < 3; ++i) {
+            const double u0 = U[i], u1 = U[3 + i], u2 = U[6 + i];
+            const double v0 = m00 * u0 + m01 * u1 + m02 * u2;
+            const double v1 = m01 * u0 + m11 * u1 + m12 * u2;
+            const double v2 = m02 * u0 + m12 * u1 + m22 * u2;
+            t0[i] = v0;
+            t1[i] = v1;
+            t2[i] = v2;
+        }
+        a00 = U[0] * t0[0] + U[3] * t1[0] + U[6] * t2[0];
+        a11 = U[1] * t0[1] + U[4] * t1[1] + U[7] * t2[1];
+        a22 = U[2] * t0[2] + U[5] * t1[2] + U[8] * t2[2];
+        a01 = U[0] * t0[1] + U[3] * t1[1] + U[6] * t2[1];
+        a02 = U[0] * t0[2] + U[3] * t1[2] + U[6] * t2[2];
+        a12 = U[1] * t0[2] + U[4] * t1[2] + U[7] * t2[2];
+    } else {
+        for (i = 0; i < 9; ++i)
+            U[i] = (i % 4 == 0) ? 1.0 : 0.0;
+        a00 = m00;
+        a01 = m01;
+        a02 = m02;
+        a11 = m11;
+        a12 = m12;
+        a22 = m22;
+    }
+    for (sweep = 0; sweep < 40; ++sweep) {
+        int rot = sym3_rot(&a00, &a11, &a01, &a02, &a12, U, 0, 1);
+        rot |= sym3_rot(&a00, &a22, &a02, &a01, &a12, U, 0, 2);
+        rot |= sym3_rot(&a11, &a22, &a12, &a01, &a02, U, 1, 2);
+        if (!rot)
+            break;
+    }
+    for (i = 0; i < 3; ++i) {                                   /* R = U^T D */
+        const double u0 = U[i], u1 = U[3 + i], u2 = U[6 + i];
+        for (j = 0; j < N; ++j)
+            R[i][j] = u0 * d0[j] + u1 * d1[j] + u2 * d2[j];
+    }
+    row_rot(R[0], R[1], N, U, 0, 1);                            /* one sweep of svd3n_core's */
+    row_rot(R[0], R[2], N, U, 0, 2);
+    row_rot(R[1], R[2], N, U, 1, 2);
+    return svd3n_finish(R, N, U, S, V_t, Bt);
+}
+
+int fx_svd3n_gram(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
+                  double *Bt)
+{
+    if (N < 1 || N > FX_NMAX || !D)
+        return FX_EARG;
+    if (N == 4)
+        return svd3n_gram_core(D, 4, U0, U, S, V_t, Bt);
+    if (N == 3)
+        return svd3n_gram_core(D, 3, U0, U, S, V_t, Bt);
+    return svd3n_gram_core(D, N, U0, U, S, V_t, Bt);
 }
 
 /* ------------------------------------------------------------------ Lyapunov law */
@@ -919,20 +1110,23 @@ static int cmg_BD_ax(const fx_cluster *cl, const double *delta, const fx_axes_ca
         return FX_EARG;
     n = cl->n;
     ax = axes_get(cl, delta, ax, &axl);
+    if (B)
+        for (j = 0; j < n; ++j)
+            for (i = 0; i < 3; ++i)
+                B[i * n + j] = cl->a_g[j][i] * I_g_of(cl, j);            /* eq. 238 */
     for (j = 0; j < n; ++j) {
-        double as[3], at[3], Ig = I_g_of(cl, j);
-        double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
-        double atw, asw;
+        const double h = cl->h_swr[j];
+        double as[3], at[3];
         col3(ax->A_s, n, j, as);
         col3(ax->A_t, n, j, at);
-        atw = dot3(at, w);
-        asw = dot3(as, w);
-        for (i = 0; i < 3; ++i) {
-            if (B)
-                B[i * n + j] = cl->a_g[j][i] * Ig;                        /* eq. 238 */
-            D[i * n + j] = -at[i] * cl->h_swr[j];                        /* eq. 242, 1st term / eq. 272 */
-            if (d_mode == FX_D_FULL)                                     /* eq. 242, 2nd term */
-                D[i * n + j] += f * (as[i] * atw + at[i] * asw);
+        if (d_mode == FX_D_FULL) {                                       /* eq. 242 */
+            const double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
+            const double atw = dot3(at, w), asw = dot3(as, w);
+            for (i = 0; i < 3; ++i)
+                D[i * n + j] = -at[i] * h + f * (as[i] * atw + at[i] * asw);
+        } else {                                                         /* eq. 272 */
+            for (i = 0; i < 3; ++i)
+                D[i * n + j] = -at[i] * h;
         }
     }
     return FX_OK;
@@ -1256,10 +1450,14 @@ static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const f
     need_svd = !sp->skip_diag || sda || sp->alpha_mode == FX_ALPHA_SIGMA;
     need_gram = sp->alpha_mode == FX_ALPHA_DET || sp->inverse == FX_INV_PINV || sp->inverse == FX_INV_SR;
     if (need_svd) {
-        const double *U0 = (K && K->have_U && !K->cold) ? K->U_prev : 0;
+        /* the closed loop (K, not cold): from the eigenvectors of D D^T started at the previous
+         * call's U (fx_svd3n_gram); otherwise the one-sided SVD from the identity */
+        const int warm = K && !K->cold;
+        const double *U0 = (warm && K->have_U) ? K->U_prev : 0;
         if (K)
             K->have_U = 0;
-        rc = fx_svd3n_from(D, n, U0, out->U, out->S, 0, sda ? Bt : 0);
+        rc = warm ? fx_svd3n_gram(D, n, U0, out->U, out->S, 0, sda ? Bt : 0)
+                  : fx_svd3n_from(D, n, 0, out->U, out->S, 0, sda ? Bt : 0);
         if (rc)
             return fail(out, rc);
         if (K && finite_n(out->U, 9)) {
@@ -1572,6 +1770,67 @@ static void loop_cache_mw(const fx_loop *L, const fx_axes_cache *ax, const fx_la
     K->have_mw = 1;
 }
 
+/* The all-CMG run constants of fx_loop_cache (eq. 219 split by the gimbal angle): with
+ * a_s = a_s0 c - a_t0 s, a_t = a_t0 c + a_s0 s and c^2 + s^2 = 1,
+ *   I_t a_t a_t^T + I_s a_s a_s^T = I_s (a_s0 a_s0^T + a_t0 a_t0^T) + (I_t - I_s) a_t a_t^T,
+ * so J = Jc + sum_j (I_t - I_s)_j a_tj a_tj^T with the constant
+ *   Jc = I_body + sum_j [I_s (a_s0 a_s0^T + a_t0 a_t0^T) + I_g a_g a_g^T].
+ * 0 (nothing cached) unless every device is a CMG. */
+static int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
+{
+    const fx_cluster *cl = L->cl;
+    int i, j;
+    if (!all_kind(cl, FX_KIND_CMG))
+        return 0;
+    for (i = 0; i < 9; ++i)
+        K->Jc[i] = L->I_body[i];
+    for (j = 0; j < cl->n; ++j) {
+        const double Is = I_s_of(cl, j);
+        add_outer(K->Jc, Is, cl->a_s0[j], cl->a_s0[j]);
+        add_outer(K->Jc, Is, cl->a_t0[j], cl->a_t0[j]);
+        add_outer(K->Jc, I_g_of(cl, j), cl->a_g[j], cl->a_g[j]);
+        K->dI[j] = I_t_of(cl, j) - Is;
+    }
+    K->have_cmg = 1;
+    return 1;
+}
+
+/* state_complete_ax for an all-CMG cluster from the run constants of loop_cache_cmg: J of
+ * eq. 219 as Jc + sum_j (I_t - I_s) a_t a_t^T (symmetric, 6 entries per device; equal to
+ * state_complete_ax's J to rounding), h_c of eq. 90 summed exactly as state_complete_ax does. */
+static void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
+                               const fx_axes_cache *ax)
+{
+    const int n = cl->n;
+    double j00 = K->Jc[0], j01 = K->Jc[1], j02 = K->Jc[2], j11 = K->Jc[4], j12 = K->Jc[5], j22 = K->Jc[8];
+    double h0 = 0.0, h1 = 0.0, h2 = 0.0;
+    int j;
+    for (j = 0; j < n; ++j) {
+        const double at0 = ax->A_t[j], at1 = ax->A_t[n + j], at2 = ax->A_t[2 * n + j];
+        const double w0 = K->dI[j] * at0, w1 = K->dI[j] * at1, w2 = K->dI[j] * at2;
+        const double *ag = cl->a_g[j];
+        const double Ig = I_g_of(cl, j), hs = cl->h_swr[j], dd = st->delta_dot[j];
+        j00 += w0 * at0;
+        j01 += w0 * at1;
+        j02 += w0 * at2;
+        j11 += w1 * at1;
+        j12 += w1 * at2;
+        j22 += w2 * at2;
+        h0 += ax->A_s[j] * hs + ag[0] * Ig * dd;
+        h1 += ax->A_s[n + j] * hs + ag[1] * Ig * dd;
+        h2 += ax->A_s[2 * n + j] * hs + ag[2] * Ig * dd;
+    }
+    st->J[0] = j00;
+    st->J[1] = st->J[3] = j01;
+    st->J[2] = st->J[6] = j02;
+    st->J[4] = j11;
+    st->J[5] = st->J[7] = j12;
+    st->J[8] = j22;
+    st->h_c[0] = h0;
+    st->h_c[1] = h1;
+    st->h_c[2] = h2;
+}
+
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
 {
     return fx_loop_law_cached(ctx, 0, t, x, u);
@@ -1660,6 +1919,10 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
                 && finite_n(st->h_c, 3) && finite_n(st->h_w, cl->n) && finite_n(st->omega_dot, 3);
         if (K->lu_dist >= 0 && K->lu_dist == loop_dist(L))
             lu = &K->lu;
+        rc = FX_OK;
+    } else if (K && !K->cold && (K->have_cmg || loop_cache_cmg(L, K))) {
+        fx_axes(cl, st->delta, axl.A_s, axl.A_t, 0);         /* all CMG: J from the run's Jc */
+        state_complete_cmg(cl, K, st, &axl);
         rc = FX_OK;
     } else {
         fx_axes(cl, st->delta, axl.A_s, axl.A_t, 0);

@@ -108,6 +108,15 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
 int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
                   double *Bt);
 
+/* fx_svd3n_from's outputs by a cheaper route, for the closed loop (fx_loop_cache): the
+ * eigenvectors of the symmetric 3x3 M = D D^T by cyclic Jacobi started from U0 (NULL or
+ * unusable: the identity; only U0's first two columns are used, re-orthonormalised), then
+ * R = U^T D and one sweep of fx_svd3n's one-sided rotations on R's rows (which removes the
+ * error ~eps |M| / gap that a U from M alone leaves in the small singular directions).
+ * S from R's rows as in fx_svd3n; S, Bt and the subspaces agree with fx_svd3n to rounding. */
+int fx_svd3n_gram(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
+                  double *Bt);
+
 /* ---------------------------------------------------------------- Lyapunov law (5.2, 5.6, eq. 337) */
 #define FX_K1_GIVEN 0               /* K1 = params.K1 (3x3, positive definite) */
 #define FX_K1_CRITICAL 1            /* K1 = diag(sqrt(2 J_ii k0)) (eq. 233), J_ii of the state */
@@ -366,7 +375,10 @@ typedef struct {
     int lyap_ok;                    /* 1: the Lyapunov parameters passed their finiteness checks */
     int st_const_ok;                /* 1 (all MW): st's J, delta, delta_dot are the run's finite
                                      * constants (then only the rest is filled and checked per call) */
-    double U_prev[9];               /* fx_svd3n_from starts there: D moves little per call */
+    int have_cmg;                   /* 1 (all CMG, not cold): Jc, dI below hold the run's J constants */
+    double U_prev[9];               /* fx_svd3n_gram starts there: D moves little per call */
+    double Jc[9];                   /* all CMG: J of eq. 219 = Jc + sum_j dI_j a_tj a_tj^T */
+    double dI[FX_NMAX];             /* all CMG: I_t - I_s per device */
     fx_axes_cache ax;
     double J[9];
     fx_lu3 lu;
