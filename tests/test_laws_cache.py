@@ -331,3 +331,62 @@ def test_loop_law_cached_cmg_gram_svd_equals_uncached(lib, pyramid):
                 assert_out_equal(o2, R.law_cmg(cl, R.CMGParams(lyap=lyap, steer=steer), rst), keys=keys,
                                  alpha0=steer.alpha0)
     assert near >= 30, near                    # the sequences did pass close to the singular set
+
+
+class CLoopCacheHead(C.Structure):
+    """The leading int flags of fx_loop_cache (laws.h), to set `general` in a zeroed buffer."""
+    _fields_ = [(k, C.c_int) for k in ("have_mw", "lu_dist", "out_clean", "have_U", "cold", "lyap_ok",
+                                       "st_const_ok", "have_cmg", "general")]
+
+
+def test_loop_law_cached_cmg_fast_path_is_bit_identical_to_the_general_chain(lib, pyramid):
+    """The warm closed loop's CMG/SDA fast path (law_cmg_fast: the chain law_cmg_ax -> cmg_steer_ax
+    -> ... -> cmg_finish written out) gives the same bytes as that chain (fx_loop_cache.general
+    set): u, the law outputs and the law state, call after call across the Table 2 singular set,
+    for D of eqs. 242 / 272, alpha const / eq. 250 / eq. 282, omega_dot neglected / given; and
+    where a call fails (a non-finite omega, time or gimbal angle) the same error code and bytes."""
+    _bind(lib)
+    rng = np.random.default_rng(76)
+    sc, cl = pyramid
+    n = cl.n
+    Ib = I_hub(sc)
+    ccl = c_cluster(lib, cl)
+    p = plant_params(cl, Ib, sc.hub.mass)
+    nbytes = lib.fx_laws_sizeof(9)
+    assert nbytes >= C.sizeof(CLoopCacheHead)
+    d0 = np.array([13.455, -13.455, -54.343, 54.343]) * D2R
+    bad = 0
+    for case in range(12):
+        steer = rand_steer(rng, n, inverse=R.INV_SDA, alpha_mode=case % 3, d_mode=(case // 3) % 2,
+                           omdot=(0, 1)[case // 6], spc=0)
+        cp = CCMGP(lyap=c_lyap(rand_lyap(rng, smooth=0.0)), steer=c_steer(steer))
+        cp.steer.skip_diag = 1
+        loops = [make_loop(lib, ccl, 1, cp, "cmgrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_delta=6 + n,
+                           x_q=6 + 2 * n, v_omega=0, v_ddot=6, u_gg=6) for _ in range(2)]
+        Ks = [(C.c_char * nbytes)() for _ in range(2)]
+        CLoopCacheHead.from_buffer(Ks[1]).general = 1
+        x = np.concatenate([rng.normal(size=6) * 0.005, rng.normal(size=n) * 0.01, d0, rand_q(rng)])
+        rate = rng.normal(size=n)
+        for k in range(30):
+            xk = x.copy()
+            xk[6 + n:6 + 2 * n] = d0 + rate * (k - 14.5) * (1e-5 if 12 <= k < 18 else 1e-3)
+            t = 1.0 + 0.005 * k
+            if k in (20, 25):
+                xk[[0, 6 + n + 1][k == 25]] = np.nan
+            if k == 22:
+                t = np.inf
+            us = [np.zeros(6 + n), np.zeros(6 + n)]
+            rcs = [lib.fx_loop_law_cached(ref(L), C.cast(K, C.c_void_p), t, ptr(xk), ptr(u))
+                   for L, K, u in zip(loops, Ks, us)]
+            assert rcs[0] == rcs[1], (case, k, rcs)
+            bad += rcs[0] != 0
+            assert us[0].tobytes() == us[1].tobytes(), (case, k)
+            assert bytes(loops[0].out) == bytes(loops[1].out), (case, k)
+            assert bytes(loops[0].st) == bytes(loops[1].st), (case, k)
+            if rcs[0] == 0:
+                assert np.linalg.norm(us[0][6:]) > 0
+            else:                               # the backward-difference omega_dot carries a NaN omega on
+                assert k >= 20, (case, k, rcs)
+            if k in (20, 22, 25):
+                assert rcs[0] != 0
+    assert bad >= 36, bad

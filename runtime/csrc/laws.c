@@ -237,12 +237,21 @@ static int all_kind(const fx_cluster *cl, int kind)
     return 1;
 }
 
+/* every entry of the law state finite: one sum of the entries times 0 (as finite_n) */
 static int state_finite(const fx_cluster *cl, const fx_law_state *st)
 {
-    int n = cl->n;
-    return isfinite(st->t) && finite_n(st->omega, 3) && finite_n(st->q, 4) && finite_n(st->h_c, 3)
-        && finite_n(st->J, 9) && finite_n(st->delta, n) && finite_n(st->delta_dot, n)
-        && finite_n(st->h_w, n) && finite_n(st->omega_dot, 3);
+    const int n = cl->n;
+    double z = st->t * 0.0;
+    int i;
+    for (i = 0; i < 3; ++i)
+        z += st->omega[i] * 0.0 + st->h_c[i] * 0.0 + st->omega_dot[i] * 0.0;
+    for (i = 0; i < 4; ++i)
+        z += st->q[i] * 0.0;
+    for (i = 0; i < 9; ++i)
+        z += st->J[i] * 0.0;
+    for (i = 0; i < n; ++i)
+        z += st->delta[i] * 0.0 + st->delta_dot[i] * 0.0 + st->h_w[i] * 0.0;
+    return z == 0.0;
 }
 
 /* zero the outputs; the per-device arrays up to index nz (FX_NMAX: all; the closed loop passes
@@ -1831,6 +1840,110 @@ static void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_
     st->h_c[2] = h2;
 }
 
+/* The closed loop's CMG Lyapunov law with SDA (eqs. 243, 262-263), eq. 311 off and omega_dot
+ * neglected or given, in a warm run (K not cold, the all-CMG run constants cached, the Lyapunov
+ * and steering parameters passed their checks at an earlier call): the chain law_cmg_ax ->
+ * cmg_steer_ax -> cmg_BD_ax -> fx_svd3n_gram -> alpha_core -> invert_core -> cmg_finish written
+ * out for this case, the same arithmetic in the same order (bit-identical outputs, tested)
+ * without the argument checks and dispatch of every call.  Returns FX_OK, or non-zero when
+ * anything is not in order (a non-finite state or intermediate, a singular S_22, a law error):
+ * the caller then evaluates the general law, which reports it. */
+static int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
+                        fx_law_out *out)
+{
+    const fx_cluster *cl = L->cl;
+    const fx_cmg_params *pp = (const fx_cmg_params *)L->params;
+    const fx_steer_params *sp = &pp->steer;
+    const int n = cl->n;
+    const double *A_s = ax->A_s, *A_t = ax->A_t;
+    double l_r[3], w[3], D[3 * FX_NMAX], Bt[3 * FX_NMAX], wgt[3], k_sm, k2, alpha;
+    const double *U0 = K->have_U ? K->U_prev : 0;
+    int i, j, k;
+    if (!state_finite(cl, st) || lyap_core(cl, &pp->lyap, st, ax, 0, 1, l_r, &k_sm, &k2) != FX_OK)
+        return -1;
+    for (i = 0; i < 3; ++i)
+        w[i] = st->omega[i] + pp->lyap.omega_f[i];
+    for (j = 0; j < n; ++j) {                                           /* cmg_BD_ax */
+        const double h = cl->h_swr[j];
+        const double as0 = A_s[j], as1 = A_s[n + j], as2 = A_s[2 * n + j];
+        const double at0 = A_t[j], at1 = A_t[n + j], at2 = A_t[2 * n + j];
+        if (sp->d_mode == FX_D_FULL) {                                  /* eq. 242 */
+            const double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
+            const double atw = at0 * w[0] + at1 * w[1] + at2 * w[2];
+            const double asw = as0 * w[0] + as1 * w[1] + as2 * w[2];
+            D[j] = -at0 * h + f * (as0 * atw + at0 * asw);
+            D[n + j] = -at1 * h + f * (as1 * atw + at1 * asw);
+            D[2 * n + j] = -at2 * h + f * (as2 * atw + at2 * asw);
+        } else {                                                        /* eq. 272 */
+            D[j] = -at0 * h;
+            D[n + j] = -at1 * h;
+            D[2 * n + j] = -at2 * h;
+        }
+    }
+    K->have_U = 0;                                                      /* cmg_steer_ax's SVD */
+    fx_svd3n_gram(D, n, U0, out->U, out->S, 0, Bt);
+    if (finite_n(out->U, 9)) {
+        memcpy_d(K->U_prev, out->U, 9);
+        K->have_U = 1;
+    }
+    alpha = alpha_core(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S, 0);
+    if (!isfinite(alpha) || !finite_n(D, 3 * n) || alpha < 0.0)
+        return -1;
+    if (!(out->S[1] > 0.0) || !(out->S[1] * out->S[1] > 1e-300))       /* invert_core's SDA */
+        return -1;
+    wgt[0] = 1.0 / (out->S[0] * out->S[0]);
+    wgt[1] = 1.0 / (out->S[1] * out->S[1]);
+    if (!(out->S[2] * out->S[2] + alpha > 0.0))
+        return -1;
+    wgt[2] = 1.0 / (out->S[2] * out->S[2] + alpha);
+    zero_n(out->delta_dot_des, n);
+    for (k = 0; k < 3; ++k) {
+        const double c = wgt[k] * (out->U[k] * l_r[0] + out->U[3 + k] * l_r[1] + out->U[6 + k] * l_r[2]);
+        for (j = 0; j < n; ++j)
+            out->delta_dot_des[j] += Bt[3 * j + k] * c;
+    }
+    if (sp->omdot_mode == FX_OMDOT_NEGLECT)                             /* cmg_finish */
+        zero_n(out->omega_dot, 3);
+    else
+        for (i = 0; i < 3; ++i)
+            out->omega_dot[i] = st->omega_dot[i];
+    for (j = 0; j < n; ++j) {
+        const double Ig = I_g_of(cl, j), *ag = cl->a_g[j], *om = st->omega, *od = out->omega_dot;
+        const double asw = A_s[j] * om[0] + A_s[n + j] * om[1] + A_s[2 * n + j] * om[2];
+        const double atw = A_t[j] * om[0] + A_t[n + j] * om[1] + A_t[2 * n + j] * om[2];
+        out->delta_ddot[j] = sp->K_delta[j] * (out->delta_dot_des[j] - st->delta_dot[j]);   /* eq. 244 */
+        out->g_g[j] = Ig * out->delta_ddot[j] + Ig * (ag[0] * od[0] + ag[1] * od[1] + ag[2] * od[2])
+                    - ((I_t_of(cl, j) - I_s_of(cl, j)) * asw - cl->h_swr[j]) * atw;          /* eq. 245 */
+    }
+    if (!finite_n(out->delta_dot_des, n) || !finite_n(out->g_g, n) || !finite_n(out->delta_ddot, n))
+        return -1;
+    zero_n(out->hc_dot, 3);
+    zero_n(out->g_w, n);
+    for (i = 0; i < 3; ++i)
+        out->l_r[i] = l_r[i];
+    out->alpha = alpha;
+    out->F = 0.0;
+    out->dF = 0.0;
+    out->k_sm = k_sm;
+    out->k2 = k2;
+    return FX_OK;
+}
+
+/* law_cmg_fast applies: CMG family, SDA, eq. 311 off, omega_dot neglected or given, D of eq.
+ * 242 or 272, the all-CMG run constants cached in a warm run whose parameters passed their
+ * checks (K->lyap_ok), and K->general not set */
+static int cmg_fast_ok(const fx_loop *L, const fx_loop_cache *K)
+{
+    const fx_steer_params *sp;
+    if (!K || K->cold || K->general || !K->have_cmg || !K->lyap_ok || !K->out_clean || L->family != FX_FAM_CMG
+        || !L->params)
+        return 0;
+    sp = &((const fx_cmg_params *)L->params)->steer;
+    return sp->inverse == FX_INV_SDA && sp->spc == FX_SPC_OFF
+           && (sp->omdot_mode == FX_OMDOT_NEGLECT || sp->omdot_mode == FX_OMDOT_GIVEN)
+           && (sp->d_mode == FX_D_FULL || sp->d_mode == FX_D_APPROX);
+}
+
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
 {
     return fx_loop_law_cached(ctx, 0, t, x, u);
@@ -1938,7 +2051,10 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
             rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, K && K->lyap_ok, st_ok, &L->out);
             break;
         case FX_FAM_CMG:
-            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, K && K->lyap_ok, &L->out, K);
+            if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, ax, &L->out) == FX_OK)
+                rc = FX_OK;
+            else
+                rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, K && K->lyap_ok, &L->out, K);
             break;
         case FX_FAM_OPENLOOP:
             rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, st_ok, &L->out, K);

@@ -376,6 +376,8 @@ typedef struct {
     int st_const_ok;                /* 1 (all MW): st's J, delta, delta_dot are the run's finite
                                      * constants (then only the rest is filled and checked per call) */
     int have_cmg;                   /* 1 (all CMG, not cold): Jc, dI below hold the run's J constants */
+    int general;                    /* 1: never the CMG/SDA fast path (the general chain of calls;
+                                     * the two give the same bytes, tests compare them) */
     double U_prev[9];               /* fx_svd3n_gram starts there: D moves little per call */
     double Jc[9];                   /* all CMG: J of eq. 219 = Jc + sum_j dI_j a_tj a_tj^T */
     double dI[FX_NMAX];             /* all CMG: I_t - I_s per device */
