@@ -11,9 +11,10 @@ import ctypes as C
 
 import numpy as np
 
-from test_laws import (CCMGP, CMWP, COLP, PD, D2R, R, I_hub, assert_out_equal, c_cluster, c_lyap,  # noqa: F401
-                       c_steer, lib, make_loop, mw_pyramid4, out_arrays, plant_params, ptr, pyramid,
-                       rand_lyap, rand_q, rand_steer, ref, rel, smallsat_mw)
+from test_laws import (CCMGP, CMWP, COLP, CSRC, PD, D2R, R, COut, I_hub, _compile,  # noqa: F401
+                       assert_out_equal, c_cluster, c_lyap, c_state, c_steer, lib, make_loop, mw_pyramid4,
+                       out_arrays, plant_params, ptr, pyramid, rand_lyap, rand_q, rand_state, rand_steer, ref,
+                       rel, smallsat_mw)
 
 
 def _bind(lib):
@@ -390,3 +391,48 @@ def test_loop_law_cached_cmg_fast_path_is_bit_identical_to_the_general_chain(lib
             if k in (20, 22, 25):
                 assert rcs[0] != 0
     assert bad >= 36, bad
+
+
+def test_laws_native_build_is_bit_identical_to_portable(tmp_path, pyramid):
+    """laws.c built for the host as runtime/model.py builds the cached library (-march=native
+    -ffp-contract=off) gives the portable build's bits: the SVDs (fx_svd3n_from, fx_svd3n_gram
+    from the identity, from any basis and from a nearby D's U, where the rotations are tiny) and
+    the CMG law with every inverse.  (GCC 12 fuses a vectorised (c x - s y, s x + c y) pair into
+    an FMADDSUB under -march=native even with -ffp-contract=off; the rotations of sym3_rot and
+    row_rot are written c x + (-s) y so that it cannot.)"""
+    import subprocess
+    r = subprocess.run(["gcc", "-march=native", "-ffp-contract=off", "-E", "-x", "c", "-", "-o", "/dev/null"],
+                       input="", capture_output=True, text=True)
+    if r.returncode != 0:
+        import pytest
+        pytest.skip("the compiler cannot build for -march=native")
+    libs = []
+    for tag, extra in (("port", ("-ffp-contract=off",)), ("nat", ("-march=native", "-ffp-contract=off"))):
+        so = _compile(tmp_path, [CSRC / "laws.c"], tmp_path / f"liblaws_{tag}.so", extra=extra)
+        L = C.CDLL(str(so))
+        _bind(L)
+        L.fx_law_cmg.restype, L.fx_law_cmg.argtypes = C.c_int, [C.c_void_p] * 4
+        L.fx_cluster_finalize.restype, L.fx_cluster_finalize.argtypes = C.c_int, [C.c_void_p]
+        libs.append(L)
+    rng = np.random.default_rng(77)
+    for k in range(200):
+        N = (4, 3, 5, 6)[k % 4]
+        D = rng.normal(size=(3, N))
+        Un = np.linalg.svd(D)[0]
+        for U0 in (None, np.linalg.qr(rng.normal(size=(3, 3)))[0], Un + 1e-9 * rng.normal(size=(3, 3))):
+            for fn in ("fx_svd3n_from", "fx_svd3n_gram"):
+                a, b = (_svd_from(L, D, U0, fn) for L in libs)
+                assert all(x.tobytes() == y.tobytes() for x, y in zip(a, b)), (k, fn)
+    sc, cl = pyramid
+    cls = [c_cluster(L, cl) for L in libs]
+    for k in range(60):
+        st = rand_state(rng, cl, I_hub(sc), w=0.1)
+        cp = R.CMGParams(lyap=rand_lyap(rng, smooth=0.0),
+                         steer=rand_steer(rng, cl.n, inverse=(R.INV_PINV, R.INV_SR, R.INV_SDA)[k % 3]))
+        outs = []
+        for L, ccl in zip(libs, cls):
+            o = COut()
+            rc = L.fx_law_cmg(ref(ccl), ref(CCMGP(lyap=c_lyap(cp.lyap), steer=c_steer(cp.steer))),
+                              ref(c_state(st, cl.n)), ref(o))
+            outs.append((rc, bytes(o)))
+        assert outs[0] == outs[1], k

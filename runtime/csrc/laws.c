@@ -27,6 +27,13 @@
 
 #define FX_TOL_GEOM 1e-9
 
+/* forced inlining of the small helpers and of the SVD bodies (compiled once per cluster size) */
+#if defined(__GNUC__)
+#define FX_SVD_INLINE static inline __attribute__((always_inline))
+#else
+#define FX_SVD_INLINE static inline
+#endif
+
 /* ------------------------------------------------------------------ small helpers */
 
 /* 1 if a[0..n-1] are all finite: a[i] * 0 is (+-)0 for a finite a[i] and NaN for an
@@ -54,12 +61,12 @@ static void zero_n(double *a, int n)
         a[i] = 0.0;
 }
 
-static double dot3(const double *a, const double *b)
+FX_SVD_INLINE double dot3(const double *a, const double *b)
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static void cross3(const double *a, const double *b, double *c)
+FX_SVD_INLINE void cross3(const double *a, const double *b, double *c)
 {
     double c0 = a[1] * b[2] - a[2] * b[1];
     double c1 = a[2] * b[0] - a[0] * b[2];
@@ -69,7 +76,7 @@ static void cross3(const double *a, const double *b, double *c)
     c[2] = c2;
 }
 
-static void matvec3(const double *M, const double *x, double *y)
+FX_SVD_INLINE void matvec3(const double *M, const double *x, double *y)
 {
     double y0 = M[0] * x[0] + M[1] * x[1] + M[2] * x[2];
     double y1 = M[3] * x[0] + M[4] * x[1] + M[5] * x[2];
@@ -485,7 +492,9 @@ static double jacobi_t(double a, double b, double g)
 {
     double zeta = (b - a) / (2.0 * g);
     double az = fabs(zeta);
-    double t = (az > 1e150) ? 0.5 / az : 1.0 / (az + sqrt(1.0 + zeta * zeta));
+    /* az > 2^27: 1 + zeta^2 rounds to zeta^2, whose sqrt is az exactly, so 0.5 / az is the
+     * same number as 1 / (az + sqrt(1 + zeta^2)) (and cannot overflow) */
+    double t = (az > 1.5e8) ? 0.5 / az : 1.0 / (az + sqrt(1.0 + zeta * zeta));
     return zeta >= 0.0 ? t : -t;
 }
 
@@ -594,11 +603,6 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
 /* The body of fx_svd3n_from for N >= 1 (checked by the caller).  Inlined there once with N a
  * constant for the common cluster sizes (3 and 4 devices: the loops over N unrolled) and once
  * with N variable: the same operations in the same order, so the same bits for every N. */
-#if defined(__GNUC__)
-#define FX_SVD_INLINE static inline __attribute__((always_inline))
-#else
-#define FX_SVD_INLINE static inline
-#endif
 FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
                                double *Bt);
 FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
@@ -695,13 +699,14 @@ FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], d
         for (j = 0; j < N; ++j)
             R[k][j] = 0.0;
     }
-    for (j = 0; j < N; ++j)
-        for (k = 0; k < 3; ++k) {
-            if (Bt)
+    if (Bt)
+        for (j = 0; j < N; ++j)
+            for (k = 0; k < 3; ++k)
                 Bt[3 * j + k] = R[k][j];
-            if (V_t)
+    if (V_t)
+        for (j = 0; j < N; ++j)
+            for (k = 0; k < 3; ++k)
                 V_t[3 * j + k] = (S[k] > 0.0) ? R[k][j] / S[k] : 0.0;
-        }
     return FX_OK;
 }
 
@@ -762,24 +767,33 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
                            const int p, const int q)
 {
     const double g = *apq;
-    double t, c, s, x, y;
+    double t, c, s, ns, x, y;
     int k;
     if (!(fabs(g) > 1e-16 * (fabs(*app) + fabs(*aqq))))
         return 0;
     t = jacobi_t(*app, *aqq, g);
-    c = 1.0 / sqrt(1.0 + t * t);
-    s = c * t;
+    if (fabs(t) < 7.4e-9) {         /* < 2^-27: 1 + t^2 rounds to 1, so c = 1, s = t exactly */
+        c = 1.0;
+        s = t;
+    } else {
+        c = 1.0 / sqrt(1.0 + t * t);
+        s = c * t;
+    }
+    /* c x - s y written c x + (-s) y (the same number): GCC 12 fuses the vectorised pair
+     * (c x - s y, s x + c y) into an FMADDSUB under -march=native even with -ffp-contract=off,
+     * which would make the native build differ from the portable one */
+    ns = -s;
     *app -= t * g;
     *aqq += t * g;
     *apq = 0.0;
     x = *apo;
     y = *aqo;
-    *apo = c * x - s * y;
+    *apo = c * x + ns * y;
     *aqo = s * x + c * y;
     for (k = 0; k < 3; ++k) {
         x = Q[3 * k + p];
         y = Q[3 * k + q];
-        Q[3 * k + p] = c * x - s * y;
+        Q[3 * k + p] = c * x + ns * y;
         Q[3 * k + q] = s * x + c * y;
     }
     return 1;
@@ -789,7 +803,7 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
  * with its test.  Returns 1 if rotated. */
 FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], const int p, const int q)
 {
-    double a = 0.0, b = 0.0, g = 0.0, t, c, s;
+    double a = 0.0, b = 0.0, g = 0.0, t, c, s, ns;
     int j, k;
     for (j = 0; j < N; ++j) {
         a += Rp[j] * Rp[j];
@@ -799,16 +813,22 @@ FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], cons
     if (g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b))
         return 0;
     t = jacobi_t(a, b, g);
-    c = 1.0 / sqrt(1.0 + t * t);
-    s = c * t;
+    if (fabs(t) < 7.4e-9) {         /* as in sym3_rot */
+        c = 1.0;
+        s = t;
+    } else {
+        c = 1.0 / sqrt(1.0 + t * t);
+        s = c * t;
+    }
+    ns = -s;                        /* c x + (-s) y: see sym3_rot */
     for (j = 0; j < N; ++j) {
         double rp = Rp[j], rq = Rq[j];
-        Rp[j] = c * rp - s * rq;
+        Rp[j] = c * rp + ns * rq;
         Rq[j] = s * rp + c * rq;
     }
     for (k = 0; k < 3; ++k) {
         double up = U[3 * k + p], uq = U[3 * k + q];
-        U[3 * k + p] = c * up - s * uq;
+        U[3 * k + p] = c * up + ns * uq;
         U[3 * k + q] = s * up + c * uq;
     }
     return 1;
@@ -913,7 +933,8 @@ static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_la
                      const fx_axes_cache *ax, int with_Jdot, int p_checked, double *v, double *k_sm_out,
                      double *k2_out)
 {
-    double e2[3], K1[9], Jw[3], h[3], gq[3], tmp[3], Jwfd[3];
+    double e2[3], K1c[9], Jw[3], h[3], gq[3], tmp[3], Jwfd[3];
+    const double *K1 = K1c;
     double k_sm, k2 = 0.0;
     int i;
     /* p_checked: pp passed these checks at an earlier call of the run (fx_loop_cache.lyap_ok;
@@ -925,15 +946,14 @@ static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_la
     for (i = 0; i < 3; ++i)
         e2[i] = st->omega[i] - pp->omega_f[i];                          /* eq. 223 */
     if (pp->k1_mode == FX_K1_GIVEN) {
-        for (i = 0; i < 9; ++i)
-            K1[i] = pp->K1[i];
+        K1 = pp->K1;
     } else if (pp->k1_mode == FX_K1_CRITICAL) {                        /* eq. 233 */
-        zero_n(K1, 9);
+        zero_n(K1c, 9);
         for (i = 0; i < 3; ++i) {
             double a = 2.0 * st->J[4 * i] * pp->k0;
             if (a < 0.0)
                 return FX_EARG;
-            K1[4 * i] = sqrt(a);
+            K1c[4 * i] = sqrt(a);
         }
     } else {
         return FX_EARG;
@@ -1859,7 +1879,14 @@ static int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *
     double l_r[3], w[3], D[3 * FX_NMAX], Bt[3 * FX_NMAX], wgt[3], k_sm, k2, alpha;
     const double *U0 = K->have_U ? K->U_prev : 0;
     int i, j, k;
-    if (!state_finite(cl, st) || lyap_core(cl, &pp->lyap, st, ax, 0, 1, l_r, &k_sm, &k2) != FX_OK)
+    double z = st->t * 0.0;
+    for (i = 0; i < 3; ++i)         /* the state's per-call entries (J, h_c follow from them) */
+        z += st->omega[i] * 0.0 + st->omega_dot[i] * 0.0;
+    for (i = 0; i < 4; ++i)
+        z += st->q[i] * 0.0;
+    for (j = 0; j < n; ++j)
+        z += st->delta[j] * 0.0 + st->delta_dot[j] * 0.0;
+    if (!(z == 0.0) || lyap_core(cl, &pp->lyap, st, ax, 0, 1, l_r, &k_sm, &k2) != FX_OK)
         return -1;
     for (i = 0; i < 3; ++i)
         w[i] = st->omega[i] + pp->lyap.omega_f[i];
@@ -1887,7 +1914,7 @@ static int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *
         K->have_U = 1;
     }
     alpha = alpha_core(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S, 0);
-    if (!isfinite(alpha) || !finite_n(D, 3 * n) || alpha < 0.0)
+    if (!isfinite(alpha) || alpha < 0.0)
         return -1;
     if (!(out->S[1] > 0.0) || !(out->S[1] * out->S[1] > 1e-300))       /* invert_core's SDA */
         return -1;
@@ -1896,12 +1923,10 @@ static int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *
     if (!(out->S[2] * out->S[2] + alpha > 0.0))
         return -1;
     wgt[2] = 1.0 / (out->S[2] * out->S[2] + alpha);
-    zero_n(out->delta_dot_des, n);
-    for (k = 0; k < 3; ++k) {
-        const double c = wgt[k] * (out->U[k] * l_r[0] + out->U[3 + k] * l_r[1] + out->U[6 + k] * l_r[2]);
-        for (j = 0; j < n; ++j)
-            out->delta_dot_des[j] += Bt[3 * j + k] * c;
-    }
+    for (k = 0; k < 3; ++k)
+        wgt[k] *= out->U[k] * l_r[0] + out->U[3 + k] * l_r[1] + out->U[6 + k] * l_r[2];
+    for (j = 0; j < n; ++j)         /* from 0 + (as invert_core's zeroed sum; -0 stays +0) */
+        out->delta_dot_des[j] = ((0.0 + Bt[3 * j] * wgt[0]) + Bt[3 * j + 1] * wgt[1]) + Bt[3 * j + 2] * wgt[2];
     if (sp->omdot_mode == FX_OMDOT_NEGLECT)                             /* cmg_finish */
         zero_n(out->omega_dot, 3);
     else
@@ -1915,7 +1940,11 @@ static int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *
         out->g_g[j] = Ig * out->delta_ddot[j] + Ig * (ag[0] * od[0] + ag[1] * od[1] + ag[2] * od[2])
                     - ((I_t_of(cl, j) - I_s_of(cl, j)) * asw - cl->h_swr[j]) * atw;          /* eq. 245 */
     }
-    if (!finite_n(out->delta_dot_des, n) || !finite_n(out->g_g, n) || !finite_n(out->delta_ddot, n))
+    z = 0.0;                        /* D, delta_dot_des, g_g, delta_ddot finite */
+    for (j = 0; j < n; ++j)
+        z += D[j] * 0.0 + D[n + j] * 0.0 + D[2 * n + j] * 0.0 + out->delta_dot_des[j] * 0.0
+             + out->g_g[j] * 0.0 + out->delta_ddot[j] * 0.0;
+    if (!(z == 0.0))
         return -1;
     zero_n(out->hc_dot, 3);
     zero_n(out->g_w, n);
@@ -1957,7 +1986,7 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     fx_axes_cache axl;             /* the axes at st->delta: once for state completion and law */
     const fx_axes_cache *ax = &axl;
     const fx_lu3 *lu = 0;
-    int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1, st_ok = 0, wheels;
+    int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1, st_ok = 0, wheels, cmgs;
     if (!L || !L->cl || !cluster_ok(L->cl) || !L->velocities || !u || L->nu < 0)
         return FX_EARG;
     cl = L->cl;
@@ -1980,7 +2009,14 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     if (wheels)
         for (j = 0; j < cl->n; ++j)
             st->h_w[j] = x[L->x_hswa + j];
-    for (j = 0; !wheels && j < cl->n; ++j) {
+    cmgs = K && K->have_cmg && !K->cold;    /* all CMG (cached): device j is the j-th gimbal */
+    if (cmgs)
+        for (j = 0; j < cl->n; ++j) {
+            st->delta[j] = x[L->x_delta + j];
+            st->delta_dot[j] = L->vbar[L->v_ddot + j];
+            st->h_w[j] = 0.0;
+        }
+    for (j = 0; !wheels && !cmgs && j < cl->n; ++j) {
         int gimballed = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
         int spin = (cl->kind[j] == FX_KIND_MW || cl->kind[j] == FX_KIND_GMW);
         if (gimballed) {
@@ -2080,6 +2116,12 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         if (L->u_gw >= 0)
             for (j = 0; j < cl->n; ++j)
                 u[L->u_gw + j] = L->out.g_w[j];
+        return FX_OK;
+    }
+    if (cmgs) {
+        if (L->u_gg >= 0)
+            for (j = 0; j < cl->n; ++j)
+                u[L->u_gg + j] = L->out.g_g[j];
         return FX_OK;
     }
     g = s = 0;
