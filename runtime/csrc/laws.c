@@ -27,11 +27,14 @@
 
 #define FX_TOL_GEOM 1e-9
 
-/* forced inlining of the small helpers and of the SVD bodies (compiled once per cluster size) */
+/* forced inlining of the small helpers and of the SVD bodies (compiled once per cluster size);
+ * the closed loop's CMG paths kept out of fx_loop_law_cached (its frame stays that of the wheels) */
 #if defined(__GNUC__)
 #define FX_SVD_INLINE static inline __attribute__((always_inline))
+#define FX_NOINLINE static __attribute__((noinline))
 #else
 #define FX_SVD_INLINE static inline
+#define FX_NOINLINE static
 #endif
 
 /* ------------------------------------------------------------------ small helpers */
@@ -171,30 +174,34 @@ static void lu3_factor(const double *M, fx_lu3 *lu)
 
 static int lu3_solve(const fx_lu3 *lu, const double *b, double *x)
 {
-    double y[3];
-    int i, j, k;
+    /* solve3's loops written out (the same operations in the same order) */
+    double y0 = b[0], y1 = b[1], y2 = b[2], t, x0, x1, x2;
     if (lu->rc)
         return lu->rc;
-    y[0] = b[0];
-    y[1] = b[1];
-    y[2] = b[2];
-    for (k = 0; k < 3; ++k) {
-        int piv = lu->piv[k];
-        if (piv != k) {
-            double t = y[k];
-            y[k] = y[piv];
-            y[piv] = t;
-        }
-        for (i = k + 1; i < 3; ++i)
-            y[i] -= lu->f[i][k] * y[k];
+    if (lu->piv[0] == 1) {
+        t = y0;
+        y0 = y1;
+        y1 = t;
+    } else if (lu->piv[0] == 2) {
+        t = y0;
+        y0 = y2;
+        y2 = t;
     }
-    for (i = 2; i >= 0; --i) {
-        double s = y[i];
-        for (j = i + 1; j < 3; ++j)
-            s -= lu->a[i][j] * x[j];
-        x[i] = s / lu->a[i][i];
+    y1 -= lu->f[1][0] * y0;
+    y2 -= lu->f[2][0] * y0;
+    if (lu->piv[1] == 2) {
+        t = y1;
+        y1 = y2;
+        y2 = t;
     }
-    return finite_n(x, 3) ? FX_OK : FX_ESINGULAR;
+    y2 -= lu->f[2][1] * y1;
+    x2 = y2 / lu->a[2][2];
+    x1 = (y1 - lu->a[1][2] * x2) / lu->a[1][1];
+    x0 = ((y0 - lu->a[0][1] * x1) - lu->a[0][2] * x2) / lu->a[0][0];
+    x[0] = x0;
+    x[1] = x1;
+    x[2] = x2;
+    return (x0 * 0.0 + x1 * 0.0 + x2 * 0.0 == 0.0) ? FX_OK : FX_ESINGULAR;
 }
 
 static double det3(const double *M)
@@ -316,6 +323,23 @@ int fx_cluster_finalize(fx_cluster *cl)
             cl->omega_swr[j] = cl->h_swr[j] / cl->I_sw[j];
     }
     return FX_OK;
+}
+
+/* eqs. 25-26 / 29-30 into both 3 x n matrices (fx_axes with A_s, A_t given, A_g not) */
+FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_s, double *A_t)
+{
+    const int n = cl->n;
+    int j;
+    for (j = 0; j < n; ++j) {
+        const double c = cos(delta[j]), s = sin(delta[j]);
+        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
+        A_s[j] = s0[0] * c - t0[0] * s;
+        A_s[n + j] = s0[1] * c - t0[1] * s;
+        A_s[2 * n + j] = s0[2] * c - t0[2] * s;
+        A_t[j] = t0[0] * c + s0[0] * s;
+        A_t[n + j] = t0[1] * c + s0[1] * s;
+        A_t[2 * n + j] = t0[2] * c + s0[2] * s;
+    }
 }
 
 /* eqs. 25-26 / 29-30: a_s = a_s0 cos(delta) - a_t0 sin(delta), a_t = a_t0 cos(delta) + a_s0 sin(delta),
@@ -700,9 +724,11 @@ FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], d
             R[k][j] = 0.0;
     }
     if (Bt)
-        for (j = 0; j < N; ++j)
-            for (k = 0; k < 3; ++k)
-                Bt[3 * j + k] = R[k][j];
+        for (j = 0; j < N; ++j) {
+            Bt[3 * j] = R[0][j];
+            Bt[3 * j + 1] = R[1][j];
+            Bt[3 * j + 2] = R[2][j];
+        }
     if (V_t)
         for (j = 0; j < N; ++j)
             for (k = 0; k < 3; ++k)
@@ -1805,7 +1831,7 @@ static void loop_cache_mw(const fx_loop *L, const fx_axes_cache *ax, const fx_la
  * so J = Jc + sum_j (I_t - I_s)_j a_tj a_tj^T with the constant
  *   Jc = I_body + sum_j [I_s (a_s0 a_s0^T + a_t0 a_t0^T) + I_g a_g a_g^T].
  * 0 (nothing cached) unless every device is a CMG. */
-static int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
+FX_NOINLINE int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
 {
     const fx_cluster *cl = L->cl;
     int i, j;
@@ -1827,8 +1853,8 @@ static int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
 /* state_complete_ax for an all-CMG cluster from the run constants of loop_cache_cmg: J of
  * eq. 219 as Jc + sum_j (I_t - I_s) a_t a_t^T (symmetric, 6 entries per device; equal to
  * state_complete_ax's J to rounding), h_c of eq. 90 summed exactly as state_complete_ax does. */
-static void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
-                               const fx_axes_cache *ax)
+FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
+                                    const fx_axes_cache *ax)
 {
     const int n = cl->n;
     double j00 = K->Jc[0], j01 = K->Jc[1], j02 = K->Jc[2], j11 = K->Jc[4], j12 = K->Jc[5], j22 = K->Jc[8];
@@ -1868,8 +1894,8 @@ static void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_
  * without the argument checks and dispatch of every call.  Returns FX_OK, or non-zero when
  * anything is not in order (a non-finite state or intermediate, a singular S_22, a law error):
  * the caller then evaluates the general law, which reports it. */
-static int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
-                        fx_law_out *out)
+FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
+                             fx_law_out *out)
 {
     const fx_cluster *cl = L->cl;
     const fx_cmg_params *pp = (const fx_cmg_params *)L->params;
@@ -1907,12 +1933,11 @@ static int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *
             D[2 * n + j] = -at2 * h;
         }
     }
-    K->have_U = 0;                                                      /* cmg_steer_ax's SVD */
+    /* cmg_steer_ax's SVD; a non-finite U is kept too: the next call's orth3_cross rejects it
+     * and starts from the identity, as cmg_steer_ax's have_U = 0 does */
     fx_svd3n_gram(D, n, U0, out->U, out->S, 0, Bt);
-    if (finite_n(out->U, 9)) {
-        memcpy_d(K->U_prev, out->U, 9);
-        K->have_U = 1;
-    }
+    memcpy_d(K->U_prev, out->U, 9);
+    K->have_U = 1;
     alpha = alpha_core(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S, 0);
     if (!isfinite(alpha) || alpha < 0.0)
         return -1;
@@ -1973,6 +1998,80 @@ static int cmg_fast_ok(const fx_loop *L, const fx_loop_cache *K)
            && (sp->d_mode == FX_D_FULL || sp->d_mode == FX_D_APPROX);
 }
 
+/* fx_loop_law_cached for an all-CMG cluster once its run constants are cached (K->have_cmg,
+ * not cold; called after fx_loop_law_cached's argument checks): the same steps in the same
+ * order -- the state from x and velocities(), the backward-difference omega_dot, the axes, J
+ * from Jc, the law (law_cmg_fast where it applies), the gimbal torques into u -- with device
+ * j the j-th gimbal (no per-device kind dispatch), kept out of fx_loop_law_cached so that the
+ * wheels' path there stays as it was. */
+FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u)
+{
+    const fx_cluster *cl = L->cl;
+    fx_law_state *st = &L->st;
+    fx_axes_cache axl;
+    const int n = cl->n;
+    int rc, j, i, nz = K->out_clean ? n : FX_NMAX, called = 1;
+    zero_n(u, L->nu);
+    L->ncalls++;
+    rc = L->velocities(x, L->p, L->vbar, L->vwork);
+    if (rc) {
+        L->rc = FX_EMODEL;
+        return FX_EMODEL;
+    }
+    st->t = t;
+    for (i = 0; i < 3; ++i)
+        st->omega[i] = L->vbar[L->v_omega + i];
+    for (i = 0; i < 4; ++i)
+        st->q[i] = (L->x_q >= 0) ? x[L->x_q + i] : (i == 0 ? 1.0 : 0.0);
+    for (j = 0; j < n; ++j) {
+        st->delta[j] = x[L->x_delta + j];
+        st->delta_dot[j] = L->vbar[L->v_ddot + j];
+        st->h_w[j] = 0.0;
+    }
+    if (L->have_prev && t > L->t_prev) {                                /* backward difference */
+        for (i = 0; i < 3; ++i)
+            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / (t - L->t_prev);
+    } else if (!L->have_prev) {
+        zero_n(st->omega_dot, 3);
+    }
+    if (!L->have_prev || t != L->t_prev) {
+        L->t_prev = t;
+        for (i = 0; i < 3; ++i)
+            L->omega_prev[i] = st->omega[i];
+        L->have_prev = 1;
+    }
+    axes_st(cl, st->delta, axl.A_s, axl.A_t);
+    state_complete_cmg(cl, K, st, &axl);
+    switch (L->family) {
+    case FX_FAM_MW:
+        rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, &axl, 0, nz, K->lyap_ok, 0, &L->out);
+        break;
+    case FX_FAM_CMG:
+        if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, &axl, &L->out) == FX_OK)
+            rc = FX_OK;
+        else
+            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, &axl, nz, K->lyap_ok, &L->out, K);
+        break;
+    case FX_FAM_OPENLOOP:
+        rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, &axl, 0, nz, 0, &L->out, K);
+        break;
+    default:
+        rc = FX_EARG;
+        called = 0;
+    }
+    L->rc = rc;
+    if (called)
+        K->out_clean = 1;
+    if (rc == FX_OK && (L->family == FX_FAM_MW || L->family == FX_FAM_CMG))
+        K->lyap_ok = 1;
+    if (rc)
+        return rc;
+    if (L->u_gg >= 0)
+        for (j = 0; j < n; ++j)
+            u[L->u_gg + j] = L->out.g_g[j];
+    return FX_OK;
+}
+
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
 {
     return fx_loop_law_cached(ctx, 0, t, x, u);
@@ -1986,9 +2085,11 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     fx_axes_cache axl;             /* the axes at st->delta: once for state completion and law */
     const fx_axes_cache *ax = &axl;
     const fx_lu3 *lu = 0;
-    int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1, st_ok = 0, wheels, cmgs;
+    int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1, st_ok = 0, wheels;
     if (!L || !L->cl || !cluster_ok(L->cl) || !L->velocities || !u || L->nu < 0)
         return FX_EARG;
+    if (K && K->have_cmg && !K->cold)
+        return loop_law_cmg(L, K, t, x, u);
     cl = L->cl;
     st = &L->st;
     zero_n(u, L->nu);
@@ -2009,14 +2110,7 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     if (wheels)
         for (j = 0; j < cl->n; ++j)
             st->h_w[j] = x[L->x_hswa + j];
-    cmgs = K && K->have_cmg && !K->cold;    /* all CMG (cached): device j is the j-th gimbal */
-    if (cmgs)
-        for (j = 0; j < cl->n; ++j) {
-            st->delta[j] = x[L->x_delta + j];
-            st->delta_dot[j] = L->vbar[L->v_ddot + j];
-            st->h_w[j] = 0.0;
-        }
-    for (j = 0; !wheels && !cmgs && j < cl->n; ++j) {
+    for (j = 0; !wheels && j < cl->n; ++j) {
         int gimballed = (cl->kind[j] == FX_KIND_CMG || cl->kind[j] == FX_KIND_GMW);
         int spin = (cl->kind[j] == FX_KIND_MW || cl->kind[j] == FX_KIND_GMW);
         if (gimballed) {
@@ -2070,7 +2164,7 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
             lu = &K->lu;
         rc = FX_OK;
     } else if (K && !K->cold && (K->have_cmg || loop_cache_cmg(L, K))) {
-        fx_axes(cl, st->delta, axl.A_s, axl.A_t, 0);         /* all CMG: J from the run's Jc */
+        axes_st(cl, st->delta, axl.A_s, axl.A_t);            /* all CMG: J from the run's Jc */
         state_complete_cmg(cl, K, st, &axl);
         rc = FX_OK;
     } else {
@@ -2087,10 +2181,7 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
             rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, ax, lu, nz, K && K->lyap_ok, st_ok, &L->out);
             break;
         case FX_FAM_CMG:
-            if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, ax, &L->out) == FX_OK)
-                rc = FX_OK;
-            else
-                rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, K && K->lyap_ok, &L->out, K);
+            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, ax, nz, K && K->lyap_ok, &L->out, K);
             break;
         case FX_FAM_OPENLOOP:
             rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, ax, lu, nz, st_ok, &L->out, K);
@@ -2116,12 +2207,6 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         if (L->u_gw >= 0)
             for (j = 0; j < cl->n; ++j)
                 u[L->u_gw + j] = L->out.g_w[j];
-        return FX_OK;
-    }
-    if (cmgs) {
-        if (L->u_gg >= 0)
-            for (j = 0; j < cl->n; ++j)
-                u[L->u_gg + j] = L->out.g_g[j];
         return FX_OK;
     }
     g = s = 0;

@@ -365,7 +365,8 @@ typedef struct {
  * finiteness checks (lyap_core) are made until a call succeeds, then skipped.  Wheels only:
  * once st's J, delta0 and delta_dot = 0 are in the loop's st and finite (st_const_ok), later
  * calls leave them there and check only st's other entries (so do not write to the loop's st
- * between calls). */
+ * between calls).  All CMG (not cold): J's constant part (have_cmg) and the previous call's U
+ * of D (have_U) likewise. */
 typedef struct {
     int have_mw;                    /* 1: ax, J, lu below hold the all-MW constants */
     int lu_dist;                    /* the FX_DIST_* lu was factored for */
@@ -387,8 +388,12 @@ typedef struct {
 } fx_loop_cache;
 
 /* fx_loop_law with the caller-owned run constants K (NULL: as fx_loop_law).  Same results;
- * bit-identical except that the CMG steering's SVD of D starts from the previous call's U
- * (fx_svd3n_from), which agrees with the cold start to rounding. */
+ * bit-identical for wheels; with gimbals (K not cold) they agree to rounding: the CMG steering's
+ * SVD of D comes from fx_svd3n_gram started at the previous call's U, an all-CMG cluster's J of
+ * eq. 219 from the run's constant part (Jc, dI), and a CMG Lyapunov/SDA law with eq. 311 off and
+ * omega_dot neglected or given runs as one written-out chain (the same bytes as the general
+ * chain of calls with these inputs; any error is reported by the general chain).  K->cold = 1
+ * (the driver's output samples): none of this, the single evaluation of fx_loop_law. */
 int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, double *u);
 
 /* Zero-initialise the struct, then set the fields above "written by fx_loop_law".
