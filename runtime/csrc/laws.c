@@ -1845,7 +1845,9 @@ FX_NOINLINE int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
         add_outer(K->Jc, Is, cl->a_t0[j], cl->a_t0[j]);
         add_outer(K->Jc, I_g_of(cl, j), cl->a_g[j], cl->a_g[j]);
         K->dI[j] = I_t_of(cl, j) - Is;
+        K->Ig[j] = I_g_of(cl, j);
     }
+    K->hh = hswr_sq_sum(cl);
     K->have_cmg = 1;
     return 1;
 }
@@ -1864,7 +1866,7 @@ FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K
         const double at0 = ax->A_t[j], at1 = ax->A_t[n + j], at2 = ax->A_t[2 * n + j];
         const double w0 = K->dI[j] * at0, w1 = K->dI[j] * at1, w2 = K->dI[j] * at2;
         const double *ag = cl->a_g[j];
-        const double Ig = I_g_of(cl, j), hs = cl->h_swr[j], dd = st->delta_dot[j];
+        const double Ig = K->Ig[j], hs = cl->h_swr[j], dd = st->delta_dot[j];
         j00 += w0 * at0;
         j01 += w0 * at1;
         j02 += w0 * at2;
@@ -1921,7 +1923,7 @@ FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_st
         const double as0 = A_s[j], as1 = A_s[n + j], as2 = A_s[2 * n + j];
         const double at0 = A_t[j], at1 = A_t[n + j], at2 = A_t[2 * n + j];
         if (sp->d_mode == FX_D_FULL) {                                  /* eq. 242 */
-            const double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
+            const double f = 0.5 * K->dI[j];
             const double atw = at0 * w[0] + at1 * w[1] + at2 * w[2];
             const double asw = as0 * w[0] + as1 * w[1] + as2 * w[2];
             D[j] = -at0 * h + f * (as0 * atw + at0 * asw);
@@ -1938,7 +1940,10 @@ FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_st
     fx_svd3n_gram(D, n, U0, out->U, out->S, 0, Bt);
     memcpy_d(K->U_prev, out->U, 9);
     K->have_U = 1;
-    alpha = alpha_core(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S, 0);
+    if (sp->alpha_mode == FX_ALPHA_SIGMA && K->hh > 0.0)                /* alpha_core's eq. 282 */
+        alpha = sp->alpha0 * exp(-sp->k_sigma * (3.0 * out->S[2] * out->S[2] / K->hh));
+    else
+        alpha = alpha_core(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S, 0);
     if (!isfinite(alpha) || alpha < 0.0)
         return -1;
     if (!(out->S[1] > 0.0) || !(out->S[1] * out->S[1] > 1e-300))       /* invert_core's SDA */
@@ -1958,12 +1963,12 @@ FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_st
         for (i = 0; i < 3; ++i)
             out->omega_dot[i] = st->omega_dot[i];
     for (j = 0; j < n; ++j) {
-        const double Ig = I_g_of(cl, j), *ag = cl->a_g[j], *om = st->omega, *od = out->omega_dot;
+        const double Ig = K->Ig[j], *ag = cl->a_g[j], *om = st->omega, *od = out->omega_dot;
         const double asw = A_s[j] * om[0] + A_s[n + j] * om[1] + A_s[2 * n + j] * om[2];
         const double atw = A_t[j] * om[0] + A_t[n + j] * om[1] + A_t[2 * n + j] * om[2];
         out->delta_ddot[j] = sp->K_delta[j] * (out->delta_dot_des[j] - st->delta_dot[j]);   /* eq. 244 */
         out->g_g[j] = Ig * out->delta_ddot[j] + Ig * (ag[0] * od[0] + ag[1] * od[1] + ag[2] * od[2])
-                    - ((I_t_of(cl, j) - I_s_of(cl, j)) * asw - cl->h_swr[j]) * atw;          /* eq. 245 */
+                    - (K->dI[j] * asw - cl->h_swr[j]) * atw;                                /* eq. 245 */
     }
     z = 0.0;                        /* D, delta_dot_des, g_g, delta_ddot finite */
     for (j = 0; j < n; ++j)

@@ -382,6 +382,8 @@ typedef struct {
     double U_prev[9];               /* fx_svd3n_gram starts there: D moves little per call */
     double Jc[9];                   /* all CMG: J of eq. 219 = Jc + sum_j dI_j a_tj a_tj^T */
     double dI[FX_NMAX];             /* all CMG: I_t - I_s per device */
+    double Ig[FX_NMAX];             /* all CMG: I_g per device */
+    double hh;                      /* all CMG: h_swr^T h_swr (eq. 280) */
     fx_axes_cache ax;
     double J[9];
     fx_lu3 lu;
