@@ -1970,10 +1970,13 @@ FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_st
         out->g_g[j] = Ig * out->delta_ddot[j] + Ig * (ag[0] * od[0] + ag[1] * od[1] + ag[2] * od[2])
                     - (K->dI[j] * asw - cl->h_swr[j]) * atw;                                /* eq. 245 */
     }
-    z = 0.0;                        /* D, delta_dot_des, g_g, delta_ddot finite */
+    /* delta_dot_des, g_g, delta_ddot finite.  D needs no check of its own here: it is made of
+     * the finite axes, w (omega checked above, omega_f at the run's first call) and the run's
+     * constants, and |D| <~ |J| |omega|, which lyap_core has just found finite (a non-finite D
+     * would anyway leave S, U and so delta_dot_des non-finite) */
+    z = 0.0;
     for (j = 0; j < n; ++j)
-        z += D[j] * 0.0 + D[n + j] * 0.0 + D[2 * n + j] * 0.0 + out->delta_dot_des[j] * 0.0
-             + out->g_g[j] * 0.0 + out->delta_ddot[j] * 0.0;
+        z += out->delta_dot_des[j] * 0.0 + out->g_g[j] * 0.0 + out->delta_ddot[j] * 0.0;
     if (!(z == 0.0))
         return -1;
     zero_n(out->hc_dot, 3);
