@@ -27,6 +27,16 @@
 
 #define FX_TOL_GEOM 1e-9
 
+/* forced inlining of the small helpers and of the SVD bodies (compiled once per cluster size);
+ * the closed loop's CMG paths kept out of fx_loop_law_cached (its frame stays that of the wheels) */
+#if defined(__GNUC__)
+#define FX_SVD_INLINE static inline __attribute__((always_inline))
+#define FX_NOINLINE static __attribute__((noinline))
+#else
+#define FX_SVD_INLINE static inline
+#define FX_NOINLINE static
+#endif
+
 /* ------------------------------------------------------------------ small helpers */
 
 /* 1 if a[0..n-1] are all finite: a[i] * 0 is (+-)0 for a finite a[i] and NaN for an
@@ -54,12 +64,12 @@ static void zero_n(double *a, int n)
         a[i] = 0.0;
 }
 
-static double dot3(const double *a, const double *b)
+FX_SVD_INLINE double dot3(const double *a, const double *b)
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static void cross3(const double *a, const double *b, double *c)
+FX_SVD_INLINE void cross3(const double *a, const double *b, double *c)
 {
     double c0 = a[1] * b[2] - a[2] * b[1];
     double c1 = a[2] * b[0] - a[0] * b[2];
@@ -69,7 +79,7 @@ static void cross3(const double *a, const double *b, double *c)
     c[2] = c2;
 }
 
-static void matvec3(const double *M, const double *x, double *y)
+FX_SVD_INLINE void matvec3(const double *M, const double *x, double *y)
 {
     double y0 = M[0] * x[0] + M[1] * x[1] + M[2] * x[2];
     double y1 = M[3] * x[0] + M[4] * x[1] + M[5] * x[2];
@@ -164,30 +174,34 @@ static void lu3_factor(const double *M, fx_lu3 *lu)
 
 static int lu3_solve(const fx_lu3 *lu, const double *b, double *x)
 {
-    double y[3];
-    int i, j, k;
+    /* solve3's loops written out (the same operations in the same order) */
+    double y0 = b[0], y1 = b[1], y2 = b[2], t, x0, x1, x2;
     if (lu->rc)
         return lu->rc;
-    y[0] = b[0];
-    y[1] = b[1];
-    y[2] = b[2];
-    for (k = 0; k < 3; ++k) {
-        int piv = lu->piv[k];
-        if (piv != k) {
-            double t = y[k];
-            y[k] = y[piv];
-            y[piv] = t;
-        }
-        for (i = k + 1; i < 3; ++i)
-            y[i] -= lu->f[i][k] * y[k];
+    if (lu->piv[0] == 1) {
+        t = y0;
+        y0 = y1;
+        y1 = t;
+    } else if (lu->piv[0] == 2) {
+        t = y0;
+        y0 = y2;
+        y2 = t;
     }
-    for (i = 2; i >= 0; --i) {
-        double s = y[i];
-        for (j = i + 1; j < 3; ++j)
-            s -= lu->a[i][j] * x[j];
-        x[i] = s / lu->a[i][i];
+    y1 -= lu->f[1][0] * y0;
+    y2 -= lu->f[2][0] * y0;
+    if (lu->piv[1] == 2) {
+        t = y1;
+        y1 = y2;
+        y2 = t;
     }
-    return finite_n(x, 3) ? FX_OK : FX_ESINGULAR;
+    y2 -= lu->f[2][1] * y1;
+    x2 = y2 / lu->a[2][2];
+    x1 = (y1 - lu->a[1][2] * x2) / lu->a[1][1];
+    x0 = ((y0 - lu->a[0][1] * x1) - lu->a[0][2] * x2) / lu->a[0][0];
+    x[0] = x0;
+    x[1] = x1;
+    x[2] = x2;
+    return (x0 * 0.0 + x1 * 0.0 + x2 * 0.0 == 0.0) ? FX_OK : FX_ESINGULAR;
 }
 
 static double det3(const double *M)
@@ -237,12 +251,21 @@ static int all_kind(const fx_cluster *cl, int kind)
     return 1;
 }
 
+/* every entry of the law state finite: one sum of the entries times 0 (as finite_n) */
 static int state_finite(const fx_cluster *cl, const fx_law_state *st)
 {
-    int n = cl->n;
-    return isfinite(st->t) && finite_n(st->omega, 3) && finite_n(st->q, 4) && finite_n(st->h_c, 3)
-        && finite_n(st->J, 9) && finite_n(st->delta, n) && finite_n(st->delta_dot, n)
-        && finite_n(st->h_w, n) && finite_n(st->omega_dot, 3);
+    const int n = cl->n;
+    double z = st->t * 0.0;
+    int i;
+    for (i = 0; i < 3; ++i)
+        z += st->omega[i] * 0.0 + st->h_c[i] * 0.0 + st->omega_dot[i] * 0.0;
+    for (i = 0; i < 4; ++i)
+        z += st->q[i] * 0.0;
+    for (i = 0; i < 9; ++i)
+        z += st->J[i] * 0.0;
+    for (i = 0; i < n; ++i)
+        z += st->delta[i] * 0.0 + st->delta_dot[i] * 0.0 + st->h_w[i] * 0.0;
+    return z == 0.0;
 }
 
 /* zero the outputs; the per-device arrays up to index nz (FX_NMAX: all; the closed loop passes
@@ -302,31 +325,44 @@ int fx_cluster_finalize(fx_cluster *cl)
     return FX_OK;
 }
 
-/* eqs. 25-26 / 29-30 for one device */
-static void axes_j(const fx_cluster *cl, int j, double delta, double *as, double *at)
+/* eqs. 25-26 / 29-30 into both 3 x n matrices (fx_axes with A_s, A_t given, A_g not) */
+FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_s, double *A_t)
 {
-    double c = cos(delta), s = sin(delta);
-    int i;
-    for (i = 0; i < 3; ++i) {
-        as[i] = cl->a_s0[j][i] * c - cl->a_t0[j][i] * s;
-        at[i] = cl->a_t0[j][i] * c + cl->a_s0[j][i] * s;
+    const int n = cl->n;
+    int j;
+    for (j = 0; j < n; ++j) {
+        const double c = cos(delta[j]), s = sin(delta[j]);
+        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
+        A_s[j] = s0[0] * c - t0[0] * s;
+        A_s[n + j] = s0[1] * c - t0[1] * s;
+        A_s[2 * n + j] = s0[2] * c - t0[2] * s;
+        A_t[j] = t0[0] * c + s0[0] * s;
+        A_t[n + j] = t0[1] * c + s0[1] * s;
+        A_t[2 * n + j] = t0[2] * c + s0[2] * s;
     }
 }
 
+/* eqs. 25-26 / 29-30: a_s = a_s0 cos(delta) - a_t0 sin(delta), a_t = a_t0 cos(delta) + a_s0 sin(delta),
+ * written straight into the 3 x n matrices */
 void fx_axes(const fx_cluster *cl, const double *delta, double *A_s, double *A_t, double *A_g)
 {
     int j, i, n = cl->n;
     for (j = 0; j < n; ++j) {
-        double as[3], at[3];
-        axes_j(cl, j, delta[j], as, at);
-        for (i = 0; i < 3; ++i) {
-            if (A_s)
-                A_s[i * n + j] = as[i];
-            if (A_t)
-                A_t[i * n + j] = at[i];
-            if (A_g)
-                A_g[i * n + j] = cl->a_g[j][i];
+        const double c = cos(delta[j]), s = sin(delta[j]);
+        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
+        if (A_s) {
+            A_s[j] = s0[0] * c - t0[0] * s;
+            A_s[n + j] = s0[1] * c - t0[1] * s;
+            A_s[2 * n + j] = s0[2] * c - t0[2] * s;
         }
+        if (A_t) {
+            A_t[j] = t0[0] * c + s0[0] * s;
+            A_t[n + j] = t0[1] * c + s0[1] * s;
+            A_t[2 * n + j] = t0[2] * c + s0[2] * s;
+        }
+        if (A_g)
+            for (i = 0; i < 3; ++i)
+                A_g[i * n + j] = cl->a_g[j][i];
     }
 }
 
@@ -373,45 +409,54 @@ static int state_complete_ax(const fx_cluster *cl, const double I_body[9], fx_la
                              const fx_axes_cache *ax)
 {
     fx_axes_cache axl;
+    double J[9], h_c[3];            /* summed in registers, stored at the end */
     int j, i, n;
     if (!cluster_ok(cl) || !st || !I_body)
         return FX_EARG;
     n = cl->n;
     ax = axes_get(cl, st->delta, ax, &axl);
     for (i = 0; i < 9; ++i)
-        st->J[i] = I_body[i];
-    zero_n(st->h_c, 3);
+        J[i] = I_body[i];
+    zero_n(h_c, 3);
     for (j = 0; j < cl->n; ++j) {
         double as[3], at[3];
         const double *ag = cl->a_g[j];
         double Is = I_s_of(cl, j), It = I_t_of(cl, j), Ig = I_g_of(cl, j);
         col3(ax->A_s, n, j, as);
         col3(ax->A_t, n, j, at);
-        add_outer(st->J, It, at, at);
+        add_outer(J, It, at, at);
         switch (cl->kind[j]) {
         case FX_KIND_MW:       /* eq. 216, h_c = A_s h_swa (eq. 217) */
-            add_outer(st->J, cl->I_sg[j], as, as);
-            add_outer(st->J, Ig, ag, ag);
+            add_outer(J, cl->I_sg[j], as, as);
+            add_outer(J, Ig, ag, ag);
             for (i = 0; i < 3; ++i)
-                st->h_c[i] += as[i] * st->h_w[j];
+                h_c[i] += as[i] * st->h_w[j];
             break;
         case FX_KIND_CMG:      /* eq. 219, h_c = A_s h_swr + A_g I_g delta_dot (eq. 90) */
-            add_outer(st->J, Is, as, as);
-            add_outer(st->J, Ig, ag, ag);
+            add_outer(J, Is, as, as);
+            add_outer(J, Ig, ag, ag);
             for (i = 0; i < 3; ++i)
-                st->h_c[i] += as[i] * cl->h_swr[j] + ag[i] * Ig * st->delta_dot[j];
+                h_c[i] += as[i] * cl->h_swr[j] + ag[i] * Ig * st->delta_dot[j];
             break;
         case FX_KIND_GMW: {    /* eq. 211, h_c = A_s h_swa + A_g h_ga (eq. 212) */
             double hga = Ig * (dot3(ag, st->omega) + st->delta_dot[j]);
-            add_outer(st->J, cl->I_sg[j], as, as);
+            add_outer(J, cl->I_sg[j], as, as);
             for (i = 0; i < 3; ++i)
-                st->h_c[i] += as[i] * st->h_w[j] + ag[i] * hga;
+                h_c[i] += as[i] * st->h_w[j] + ag[i] * hga;
             break;
         }
         default:
+            for (i = 0; i < 9; ++i)
+                st->J[i] = J[i];
+            for (i = 0; i < 3; ++i)
+                st->h_c[i] = h_c[i];
             return FX_EKIND;
         }
     }
+    for (i = 0; i < 9; ++i)
+        st->J[i] = J[i];
+    for (i = 0; i < 3; ++i)
+        st->h_c[i] = h_c[i];
     return FX_OK;
 }
 
@@ -471,7 +516,9 @@ static double jacobi_t(double a, double b, double g)
 {
     double zeta = (b - a) / (2.0 * g);
     double az = fabs(zeta);
-    double t = (az > 1e150) ? 0.5 / az : 1.0 / (az + sqrt(1.0 + zeta * zeta));
+    /* az > 2^27: 1 + zeta^2 rounds to zeta^2, whose sqrt is az exactly, so 0.5 / az is the
+     * same number as 1 / (az + sqrt(1 + zeta^2)) (and cannot overflow) */
+    double t = (az > 1.5e8) ? 0.5 / az : 1.0 / (az + sqrt(1.0 + zeta * zeta));
     return zeta >= 0.0 ? t : -t;
 }
 
@@ -580,11 +627,8 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
 /* The body of fx_svd3n_from for N >= 1 (checked by the caller).  Inlined there once with N a
  * constant for the common cluster sizes (3 and 4 devices: the loops over N unrolled) and once
  * with N variable: the same operations in the same order, so the same bits for every N. */
-#if defined(__GNUC__)
-#define FX_SVD_INLINE static inline __attribute__((always_inline))
-#else
-#define FX_SVD_INLINE static inline
-#endif
+FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
+                               double *Bt);
 FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
                              double *V_t, double *Bt)
 {
@@ -635,6 +679,15 @@ FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], d
         if (!rotated)
             break;
     }
+    return svd3n_finish(R, N, U, S, V_t, Bt);
+}
+
+/* The end of the one-sided Jacobi SVDs: S_k = |row k of R|, sorted descending (the rows of R
+ * and the columns of U permuted alike), S_k = 0 for k >= N, Bt = R^T, V_t = R^T / S. */
+FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
+                               double *Bt)
+{
+    int i, j, k;
     for (k = 0; k < 3; ++k) {
         double s2 = 0.0;
         for (j = 0; j < N; ++j)
@@ -670,13 +723,16 @@ FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], d
         for (j = 0; j < N; ++j)
             R[k][j] = 0.0;
     }
-    for (j = 0; j < N; ++j)
-        for (k = 0; k < 3; ++k) {
-            if (Bt)
-                Bt[3 * j + k] = R[k][j];
-            if (V_t)
-                V_t[3 * j + k] = (S[k] > 0.0) ? R[k][j] / S[k] : 0.0;
+    if (Bt)
+        for (j = 0; j < N; ++j) {
+            Bt[3 * j] = R[0][j];
+            Bt[3 * j + 1] = R[1][j];
+            Bt[3 * j + 2] = R[2][j];
         }
+    if (V_t)
+        for (j = 0; j < N; ++j)
+            for (k = 0; k < 3; ++k)
+                V_t[3 * j + k] = (S[k] > 0.0) ? R[k][j] / S[k] : 0.0;
     return FX_OK;
 }
 
@@ -690,6 +746,196 @@ int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], doubl
     if (N == 3)
         return svd3n_core(D, 3, U0, U, S, V_t, Bt);
     return svd3n_core(D, N, U0, U, S, V_t, Bt);
+}
+
+/* ------------------------------------------------------------------ SVD started from the Gram matrix */
+
+/* Q = an orthonormal basis from the first two columns of U0: u1 = c1/|c1|, u2 = c2 - (u1.c2) u1
+ * normalised, u3 = u1 x u2 (U0's third column and handedness are not kept: the SVD does not
+ * depend on them).  0 (Q not written) if |c1| or |u2| before normalisation is < 0.5 or not
+ * finite. */
+FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
+{
+    double a[3], b[3], c[3], na, nb, d;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        a[i] = U0[3 * i];
+        b[i] = U0[3 * i + 1];
+    }
+    na = dot3(a, a);
+    if (!(na >= 0.25))
+        return 0;
+    na = 1.0 / sqrt(na);
+    for (i = 0; i < 3; ++i)
+        a[i] *= na;
+    d = dot3(a, b);
+    for (i = 0; i < 3; ++i)
+        b[i] -= d * a[i];
+    nb = dot3(b, b);
+    if (!(nb >= 0.25))
+        return 0;
+    nb = 1.0 / sqrt(nb);
+    for (i = 0; i < 3; ++i)
+        b[i] *= nb;
+    cross3(a, b, c);
+    for (i = 0; i < 3; ++i) {
+        Q[3 * i] = a[i];
+        Q[3 * i + 1] = b[i];
+        Q[3 * i + 2] = c[i];
+    }
+    return 1;
+}
+
+/* One Jacobi rotation of the symmetric 3x3 (a_pp, a_qq, a_pq; a_po, a_qo with the third index o)
+ * annihilating a_pq, accumulated into the columns p, q of Q (the rotation of fx_eig3_sym), if
+ * |a_pq| > 1e-16 (|a_pp| + |a_qq|), i.e. above the rounding of M itself.  Returns 1 if rotated. */
+FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, double *aqo, double Q[9],
+                           const int p, const int q)
+{
+    const double g = *apq;
+    double t, c, s, ns, x, y;
+    int k;
+    if (!(fabs(g) > 1e-16 * (fabs(*app) + fabs(*aqq))))
+        return 0;
+    t = jacobi_t(*app, *aqq, g);
+    if (fabs(t) < 7.4e-9) {         /* < 2^-27: 1 + t^2 rounds to 1, so c = 1, s = t exactly */
+        c = 1.0;
+        s = t;
+    } else {
+        c = 1.0 / sqrt(1.0 + t * t);
+        s = c * t;
+    }
+    /* c x - s y written c x + (-s) y (the same number): GCC 12 fuses the vectorised pair
+     * (c x - s y, s x + c y) into an FMADDSUB under -march=native even with -ffp-contract=off,
+     * which would make the native build differ from the portable one */
+    ns = -s;
+    *app -= t * g;
+    *aqq += t * g;
+    *apq = 0.0;
+    x = *apo;
+    y = *aqo;
+    *apo = c * x + ns * y;
+    *aqo = s * x + c * y;
+    for (k = 0; k < 3; ++k) {
+        x = Q[3 * k + p];
+        y = Q[3 * k + q];
+        Q[3 * k + p] = c * x + ns * y;
+        Q[3 * k + q] = s * x + c * y;
+    }
+    return 1;
+}
+
+/* The one-sided Jacobi rotation of svd3n_core for the rows p, q of R (and the columns of U),
+ * with its test.  Returns 1 if rotated. */
+FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], const int p, const int q)
+{
+    double a = 0.0, b = 0.0, g = 0.0, t, c, s, ns;
+    int j, k;
+    for (j = 0; j < N; ++j) {
+        a += Rp[j] * Rp[j];
+        b += Rq[j] * Rq[j];
+        g += Rp[j] * Rq[j];
+    }
+    if (g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b))
+        return 0;
+    t = jacobi_t(a, b, g);
+    if (fabs(t) < 7.4e-9) {         /* as in sym3_rot */
+        c = 1.0;
+        s = t;
+    } else {
+        c = 1.0 / sqrt(1.0 + t * t);
+        s = c * t;
+    }
+    ns = -s;                        /* c x + (-s) y: see sym3_rot */
+    for (j = 0; j < N; ++j) {
+        double rp = Rp[j], rq = Rq[j];
+        Rp[j] = c * rp + ns * rq;
+        Rq[j] = s * rp + c * rq;
+    }
+    for (k = 0; k < 3; ++k) {
+        double up = U[3 * k + p], uq = U[3 * k + q];
+        U[3 * k + p] = c * up + ns * uq;
+        U[3 * k + q] = s * up + c * uq;
+    }
+    return 1;
+}
+
+/* fx_svd3n_gram's body (N >= 1; inlined per cluster size as svd3n_core).  The eigenvectors
+ * of M = D D^T by cyclic Jacobi on the symmetric 3x3 (from U0), then R = U^T D and ONE sweep
+ * of svd3n_core's one-sided rotations and test on the rows of R: a U from M alone is accurate
+ * only to about eps |M| / gap, and the rows of U^T D recomputed from it carry that error into
+ * the directions of the small singular values (which SDA divides by ~S_33^2 + alpha); the
+ * sweep rotates it out, as svd3n_core's last sweeps do. */
+FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
+                                  double *V_t, double *Bt)
+{
+    double m00 = 0.0, m01 = 0.0, m02 = 0.0, m11 = 0.0, m12 = 0.0, m22 = 0.0, R[3][FX_NMAX];
+    double a00, a01, a02, a11, a12, a22;
+    const double *d0 = D, *d1 = D + N, *d2 = D + 2 * N;
+    int i, j, sweep;
+    for (j = 0; j < N; ++j) {                                   /* M = D D^T */
+        m00 += d0[j] * d0[j];
+        m01 += d0[j] * d1[j];
+        m02 += d0[j] * d2[j];
+        m11 += d1[j] * d1[j];
+        m12 += d1[j] * d2[j];
+        m22 += d2[j] * d2[j];
+    }
+    if (U0 && orth3_cross(U0, U)) {                             /* a = U^T M U */
+        double t0[3], t1[3], t2[3];                             /* M u_k */
+        for (i = 0; i < 3; ++i) {
+            const double u0 = U[i], u1 = U[3 + i], u2 = U[6 + i];
+            const double v0 = m00 * u0 + m01 * u1 + m02 * u2;
+            const double v1 = m01 * u0 + m11 * u1 + m12 * u2;
+            const double v2 = m02 * u0 + m12 * u1 + m22 * u2;
+            t0[i] = v0;
+            t1[i] = v1;
+            t2[i] = v2;
+        }
+        a00 = U[0] * t0[0] + U[3] * t1[0] + U[6] * t2[0];
+        a11 = U[1] * t0[1] + U[4] * t1[1] + U[7] * t2[1];
+        a22 = U[2] * t0[2] + U[5] * t1[2] + U[8] * t2[2];
+        a01 = U[0] * t0[1] + U[3] * t1[1] + U[6] * t2[1];
+        a02 = U[0] * t0[2] + U[3] * t1[2] + U[6] * t2[2];
+        a12 = U[1] * t0[2] + U[4] * t1[2] + U[7] * t2[2];
+    } else {
+        for (i = 0; i < 9; ++i)
+            U[i] = (i % 4 == 0) ? 1.0 : 0.0;
+        a00 = m00;
+        a01 = m01;
+        a02 = m02;
+        a11 = m11;
+        a12 = m12;
+        a22 = m22;
+    }
+    for (sweep = 0; sweep < 40; ++sweep) {
+        int rot = sym3_rot(&a00, &a11, &a01, &a02, &a12, U, 0, 1);
+        rot |= sym3_rot(&a00, &a22, &a02, &a01, &a12, U, 0, 2);
+        rot |= sym3_rot(&a11, &a22, &a12, &a01, &a02, U, 1, 2);
+        if (!rot)
+            break;
+    }
+    for (i = 0; i < 3; ++i) {                                   /* R = U^T D */
+        const double u0 = U[i], u1 = U[3 + i], u2 = U[6 + i];
+        for (j = 0; j < N; ++j)
+            R[i][j] = u0 * d0[j] + u1 * d1[j] + u2 * d2[j];
+    }
+    row_rot(R[0], R[1], N, U, 0, 1);                            /* one sweep of svd3n_core's */
+    row_rot(R[0], R[2], N, U, 0, 2);
+    row_rot(R[1], R[2], N, U, 1, 2);
+    return svd3n_finish(R, N, U, S, V_t, Bt);
+}
+
+int fx_svd3n_gram(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
+                  double *Bt)
+{
+    if (N < 1 || N > FX_NMAX || !D)
+        return FX_EARG;
+    if (N == 4)
+        return svd3n_gram_core(D, 4, U0, U, S, V_t, Bt);
+    if (N == 3)
+        return svd3n_gram_core(D, 3, U0, U, S, V_t, Bt);
+    return svd3n_gram_core(D, N, U0, U, S, V_t, Bt);
 }
 
 /* ------------------------------------------------------------------ Lyapunov law */
@@ -713,7 +959,8 @@ static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_la
                      const fx_axes_cache *ax, int with_Jdot, int p_checked, double *v, double *k_sm_out,
                      double *k2_out)
 {
-    double e2[3], K1[9], Jw[3], h[3], gq[3], tmp[3], Jwfd[3];
+    double e2[3], K1c[9], Jw[3], h[3], gq[3], tmp[3], Jwfd[3];
+    const double *K1 = K1c;
     double k_sm, k2 = 0.0;
     int i;
     /* p_checked: pp passed these checks at an earlier call of the run (fx_loop_cache.lyap_ok;
@@ -725,15 +972,14 @@ static int lyap_core(const fx_cluster *cl, const fx_lyap_params *pp, const fx_la
     for (i = 0; i < 3; ++i)
         e2[i] = st->omega[i] - pp->omega_f[i];                          /* eq. 223 */
     if (pp->k1_mode == FX_K1_GIVEN) {
-        for (i = 0; i < 9; ++i)
-            K1[i] = pp->K1[i];
+        K1 = pp->K1;
     } else if (pp->k1_mode == FX_K1_CRITICAL) {                        /* eq. 233 */
-        zero_n(K1, 9);
+        zero_n(K1c, 9);
         for (i = 0; i < 3; ++i) {
             double a = 2.0 * st->J[4 * i] * pp->k0;
             if (a < 0.0)
                 return FX_EARG;
-            K1[4 * i] = sqrt(a);
+            K1c[4 * i] = sqrt(a);
         }
     } else {
         return FX_EARG;
@@ -919,20 +1165,23 @@ static int cmg_BD_ax(const fx_cluster *cl, const double *delta, const fx_axes_ca
         return FX_EARG;
     n = cl->n;
     ax = axes_get(cl, delta, ax, &axl);
+    if (B)
+        for (j = 0; j < n; ++j)
+            for (i = 0; i < 3; ++i)
+                B[i * n + j] = cl->a_g[j][i] * I_g_of(cl, j);            /* eq. 238 */
     for (j = 0; j < n; ++j) {
-        double as[3], at[3], Ig = I_g_of(cl, j);
-        double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
-        double atw, asw;
+        const double h = cl->h_swr[j];
+        double as[3], at[3];
         col3(ax->A_s, n, j, as);
         col3(ax->A_t, n, j, at);
-        atw = dot3(at, w);
-        asw = dot3(as, w);
-        for (i = 0; i < 3; ++i) {
-            if (B)
-                B[i * n + j] = cl->a_g[j][i] * Ig;                        /* eq. 238 */
-            D[i * n + j] = -at[i] * cl->h_swr[j];                        /* eq. 242, 1st term / eq. 272 */
-            if (d_mode == FX_D_FULL)                                     /* eq. 242, 2nd term */
-                D[i * n + j] += f * (as[i] * atw + at[i] * asw);
+        if (d_mode == FX_D_FULL) {                                       /* eq. 242 */
+            const double f = 0.5 * (I_t_of(cl, j) - I_s_of(cl, j));
+            const double atw = dot3(at, w), asw = dot3(as, w);
+            for (i = 0; i < 3; ++i)
+                D[i * n + j] = -at[i] * h + f * (as[i] * atw + at[i] * asw);
+        } else {                                                         /* eq. 272 */
+            for (i = 0; i < 3; ++i)
+                D[i * n + j] = -at[i] * h;
         }
     }
     return FX_OK;
@@ -1256,10 +1505,14 @@ static int cmg_steer_ax(const fx_cluster *cl, const fx_steer_params *sp, const f
     need_svd = !sp->skip_diag || sda || sp->alpha_mode == FX_ALPHA_SIGMA;
     need_gram = sp->alpha_mode == FX_ALPHA_DET || sp->inverse == FX_INV_PINV || sp->inverse == FX_INV_SR;
     if (need_svd) {
-        const double *U0 = (K && K->have_U && !K->cold) ? K->U_prev : 0;
+        /* the closed loop (K, not cold): from the eigenvectors of D D^T started at the previous
+         * call's U (fx_svd3n_gram); otherwise the one-sided SVD from the identity */
+        const int warm = K && !K->cold;
+        const double *U0 = (warm && K->have_U) ? K->U_prev : 0;
         if (K)
             K->have_U = 0;
-        rc = fx_svd3n_from(D, n, U0, out->U, out->S, 0, sda ? Bt : 0);
+        rc = warm ? fx_svd3n_gram(D, n, U0, out->U, out->S, 0, sda ? Bt : 0)
+                  : fx_svd3n_from(D, n, 0, out->U, out->S, 0, sda ? Bt : 0);
         if (rc)
             return fail(out, rc);
         if (K && finite_n(out->U, 9)) {
@@ -1572,6 +1825,261 @@ static void loop_cache_mw(const fx_loop *L, const fx_axes_cache *ax, const fx_la
     K->have_mw = 1;
 }
 
+/* The all-CMG run constants of fx_loop_cache (eq. 219 split by the gimbal angle): with
+ * a_s = a_s0 c - a_t0 s, a_t = a_t0 c + a_s0 s and c^2 + s^2 = 1,
+ *   I_t a_t a_t^T + I_s a_s a_s^T = I_s (a_s0 a_s0^T + a_t0 a_t0^T) + (I_t - I_s) a_t a_t^T,
+ * so J = Jc + sum_j (I_t - I_s)_j a_tj a_tj^T with the constant
+ *   Jc = I_body + sum_j [I_s (a_s0 a_s0^T + a_t0 a_t0^T) + I_g a_g a_g^T].
+ * 0 (nothing cached) unless every device is a CMG. */
+FX_NOINLINE int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
+{
+    const fx_cluster *cl = L->cl;
+    int i, j;
+    if (!all_kind(cl, FX_KIND_CMG))
+        return 0;
+    for (i = 0; i < 9; ++i)
+        K->Jc[i] = L->I_body[i];
+    for (j = 0; j < cl->n; ++j) {
+        const double Is = I_s_of(cl, j);
+        add_outer(K->Jc, Is, cl->a_s0[j], cl->a_s0[j]);
+        add_outer(K->Jc, Is, cl->a_t0[j], cl->a_t0[j]);
+        add_outer(K->Jc, I_g_of(cl, j), cl->a_g[j], cl->a_g[j]);
+        K->dI[j] = I_t_of(cl, j) - Is;
+        K->Ig[j] = I_g_of(cl, j);
+    }
+    K->hh = hswr_sq_sum(cl);
+    K->have_cmg = 1;
+    return 1;
+}
+
+/* state_complete_ax for an all-CMG cluster from the run constants of loop_cache_cmg: J of
+ * eq. 219 as Jc + sum_j (I_t - I_s) a_t a_t^T (symmetric, 6 entries per device; equal to
+ * state_complete_ax's J to rounding), h_c of eq. 90 summed exactly as state_complete_ax does. */
+FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
+                                    const fx_axes_cache *ax)
+{
+    const int n = cl->n;
+    double j00 = K->Jc[0], j01 = K->Jc[1], j02 = K->Jc[2], j11 = K->Jc[4], j12 = K->Jc[5], j22 = K->Jc[8];
+    double h0 = 0.0, h1 = 0.0, h2 = 0.0;
+    int j;
+    for (j = 0; j < n; ++j) {
+        const double at0 = ax->A_t[j], at1 = ax->A_t[n + j], at2 = ax->A_t[2 * n + j];
+        const double w0 = K->dI[j] * at0, w1 = K->dI[j] * at1, w2 = K->dI[j] * at2;
+        const double *ag = cl->a_g[j];
+        const double Ig = K->Ig[j], hs = cl->h_swr[j], dd = st->delta_dot[j];
+        j00 += w0 * at0;
+        j01 += w0 * at1;
+        j02 += w0 * at2;
+        j11 += w1 * at1;
+        j12 += w1 * at2;
+        j22 += w2 * at2;
+        h0 += ax->A_s[j] * hs + ag[0] * Ig * dd;
+        h1 += ax->A_s[n + j] * hs + ag[1] * Ig * dd;
+        h2 += ax->A_s[2 * n + j] * hs + ag[2] * Ig * dd;
+    }
+    st->J[0] = j00;
+    st->J[1] = st->J[3] = j01;
+    st->J[2] = st->J[6] = j02;
+    st->J[4] = j11;
+    st->J[5] = st->J[7] = j12;
+    st->J[8] = j22;
+    st->h_c[0] = h0;
+    st->h_c[1] = h1;
+    st->h_c[2] = h2;
+}
+
+/* The closed loop's CMG Lyapunov law with SDA (eqs. 243, 262-263), eq. 311 off and omega_dot
+ * neglected or given, in a warm run (K not cold, the all-CMG run constants cached, the Lyapunov
+ * and steering parameters passed their checks at an earlier call): the chain law_cmg_ax ->
+ * cmg_steer_ax -> cmg_BD_ax -> fx_svd3n_gram -> alpha_core -> invert_core -> cmg_finish written
+ * out for this case, the same arithmetic in the same order (bit-identical outputs, tested)
+ * without the argument checks and dispatch of every call.  Returns FX_OK, or non-zero when
+ * anything is not in order (a non-finite state or intermediate, a singular S_22, a law error):
+ * the caller then evaluates the general law, which reports it. */
+FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
+                             fx_law_out *out)
+{
+    const fx_cluster *cl = L->cl;
+    const fx_cmg_params *pp = (const fx_cmg_params *)L->params;
+    const fx_steer_params *sp = &pp->steer;
+    const int n = cl->n;
+    const double *A_s = ax->A_s, *A_t = ax->A_t;
+    double l_r[3], w[3], D[3 * FX_NMAX], Bt[3 * FX_NMAX], wgt[3], k_sm, k2, alpha;
+    const double *U0 = K->have_U ? K->U_prev : 0;
+    int i, j, k;
+    double z = st->t * 0.0;
+    for (i = 0; i < 3; ++i)         /* the state's per-call entries (J, h_c follow from them) */
+        z += st->omega[i] * 0.0 + st->omega_dot[i] * 0.0;
+    for (i = 0; i < 4; ++i)
+        z += st->q[i] * 0.0;
+    for (j = 0; j < n; ++j)
+        z += st->delta[j] * 0.0 + st->delta_dot[j] * 0.0;
+    if (!(z == 0.0) || lyap_core(cl, &pp->lyap, st, ax, 0, 1, l_r, &k_sm, &k2) != FX_OK)
+        return -1;
+    for (i = 0; i < 3; ++i)
+        w[i] = st->omega[i] + pp->lyap.omega_f[i];
+    for (j = 0; j < n; ++j) {                                           /* cmg_BD_ax */
+        const double h = cl->h_swr[j];
+        const double as0 = A_s[j], as1 = A_s[n + j], as2 = A_s[2 * n + j];
+        const double at0 = A_t[j], at1 = A_t[n + j], at2 = A_t[2 * n + j];
+        if (sp->d_mode == FX_D_FULL) {                                  /* eq. 242 */
+            const double f = 0.5 * K->dI[j];
+            const double atw = at0 * w[0] + at1 * w[1] + at2 * w[2];
+            const double asw = as0 * w[0] + as1 * w[1] + as2 * w[2];
+            D[j] = -at0 * h + f * (as0 * atw + at0 * asw);
+            D[n + j] = -at1 * h + f * (as1 * atw + at1 * asw);
+            D[2 * n + j] = -at2 * h + f * (as2 * atw + at2 * asw);
+        } else {                                                        /* eq. 272 */
+            D[j] = -at0 * h;
+            D[n + j] = -at1 * h;
+            D[2 * n + j] = -at2 * h;
+        }
+    }
+    /* cmg_steer_ax's SVD; a non-finite U is kept too: the next call's orth3_cross rejects it
+     * and starts from the identity, as cmg_steer_ax's have_U = 0 does */
+    fx_svd3n_gram(D, n, U0, out->U, out->S, 0, Bt);
+    memcpy_d(K->U_prev, out->U, 9);
+    K->have_U = 1;
+    if (sp->alpha_mode == FX_ALPHA_SIGMA && K->hh > 0.0)                /* alpha_core's eq. 282 */
+        alpha = sp->alpha0 * exp(-sp->k_sigma * (3.0 * out->S[2] * out->S[2] / K->hh));
+    else
+        alpha = alpha_core(cl, sp->alpha_mode, sp->alpha0, sp->k_sigma, D, n, out->S, 0);
+    if (!isfinite(alpha) || alpha < 0.0)
+        return -1;
+    if (!(out->S[1] > 0.0) || !(out->S[1] * out->S[1] > 1e-300))       /* invert_core's SDA */
+        return -1;
+    wgt[0] = 1.0 / (out->S[0] * out->S[0]);
+    wgt[1] = 1.0 / (out->S[1] * out->S[1]);
+    if (!(out->S[2] * out->S[2] + alpha > 0.0))
+        return -1;
+    wgt[2] = 1.0 / (out->S[2] * out->S[2] + alpha);
+    for (k = 0; k < 3; ++k)
+        wgt[k] *= out->U[k] * l_r[0] + out->U[3 + k] * l_r[1] + out->U[6 + k] * l_r[2];
+    for (j = 0; j < n; ++j)         /* from 0 + (as invert_core's zeroed sum; -0 stays +0) */
+        out->delta_dot_des[j] = ((0.0 + Bt[3 * j] * wgt[0]) + Bt[3 * j + 1] * wgt[1]) + Bt[3 * j + 2] * wgt[2];
+    if (sp->omdot_mode == FX_OMDOT_NEGLECT)                             /* cmg_finish */
+        zero_n(out->omega_dot, 3);
+    else
+        for (i = 0; i < 3; ++i)
+            out->omega_dot[i] = st->omega_dot[i];
+    for (j = 0; j < n; ++j) {
+        const double Ig = K->Ig[j], *ag = cl->a_g[j], *om = st->omega, *od = out->omega_dot;
+        const double asw = A_s[j] * om[0] + A_s[n + j] * om[1] + A_s[2 * n + j] * om[2];
+        const double atw = A_t[j] * om[0] + A_t[n + j] * om[1] + A_t[2 * n + j] * om[2];
+        out->delta_ddot[j] = sp->K_delta[j] * (out->delta_dot_des[j] - st->delta_dot[j]);   /* eq. 244 */
+        out->g_g[j] = Ig * out->delta_ddot[j] + Ig * (ag[0] * od[0] + ag[1] * od[1] + ag[2] * od[2])
+                    - (K->dI[j] * asw - cl->h_swr[j]) * atw;                                /* eq. 245 */
+    }
+    /* delta_dot_des, g_g, delta_ddot finite.  D needs no check of its own here: it is made of
+     * the finite axes, w (omega checked above, omega_f at the run's first call) and the run's
+     * constants, and |D| <~ |J| |omega|, which lyap_core has just found finite (a non-finite D
+     * would anyway leave S, U and so delta_dot_des non-finite) */
+    z = 0.0;
+    for (j = 0; j < n; ++j)
+        z += out->delta_dot_des[j] * 0.0 + out->g_g[j] * 0.0 + out->delta_ddot[j] * 0.0;
+    if (!(z == 0.0))
+        return -1;
+    zero_n(out->hc_dot, 3);
+    zero_n(out->g_w, n);
+    for (i = 0; i < 3; ++i)
+        out->l_r[i] = l_r[i];
+    out->alpha = alpha;
+    out->F = 0.0;
+    out->dF = 0.0;
+    out->k_sm = k_sm;
+    out->k2 = k2;
+    return FX_OK;
+}
+
+/* law_cmg_fast applies: CMG family, SDA, eq. 311 off, omega_dot neglected or given, D of eq.
+ * 242 or 272, the all-CMG run constants cached in a warm run whose parameters passed their
+ * checks (K->lyap_ok), and K->general not set */
+static int cmg_fast_ok(const fx_loop *L, const fx_loop_cache *K)
+{
+    const fx_steer_params *sp;
+    if (!K || K->cold || K->general || !K->have_cmg || !K->lyap_ok || !K->out_clean || L->family != FX_FAM_CMG
+        || !L->params)
+        return 0;
+    sp = &((const fx_cmg_params *)L->params)->steer;
+    return sp->inverse == FX_INV_SDA && sp->spc == FX_SPC_OFF
+           && (sp->omdot_mode == FX_OMDOT_NEGLECT || sp->omdot_mode == FX_OMDOT_GIVEN)
+           && (sp->d_mode == FX_D_FULL || sp->d_mode == FX_D_APPROX);
+}
+
+/* fx_loop_law_cached for an all-CMG cluster once its run constants are cached (K->have_cmg,
+ * not cold; called after fx_loop_law_cached's argument checks): the same steps in the same
+ * order -- the state from x and velocities(), the backward-difference omega_dot, the axes, J
+ * from Jc, the law (law_cmg_fast where it applies), the gimbal torques into u -- with device
+ * j the j-th gimbal (no per-device kind dispatch), kept out of fx_loop_law_cached so that the
+ * wheels' path there stays as it was. */
+FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u)
+{
+    const fx_cluster *cl = L->cl;
+    fx_law_state *st = &L->st;
+    fx_axes_cache axl;
+    const int n = cl->n;
+    int rc, j, i, nz = K->out_clean ? n : FX_NMAX, called = 1;
+    zero_n(u, L->nu);
+    L->ncalls++;
+    rc = L->velocities(x, L->p, L->vbar, L->vwork);
+    if (rc) {
+        L->rc = FX_EMODEL;
+        return FX_EMODEL;
+    }
+    st->t = t;
+    for (i = 0; i < 3; ++i)
+        st->omega[i] = L->vbar[L->v_omega + i];
+    for (i = 0; i < 4; ++i)
+        st->q[i] = (L->x_q >= 0) ? x[L->x_q + i] : (i == 0 ? 1.0 : 0.0);
+    for (j = 0; j < n; ++j) {
+        st->delta[j] = x[L->x_delta + j];
+        st->delta_dot[j] = L->vbar[L->v_ddot + j];
+        st->h_w[j] = 0.0;
+    }
+    if (L->have_prev && t > L->t_prev) {                                /* backward difference */
+        for (i = 0; i < 3; ++i)
+            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / (t - L->t_prev);
+    } else if (!L->have_prev) {
+        zero_n(st->omega_dot, 3);
+    }
+    if (!L->have_prev || t != L->t_prev) {
+        L->t_prev = t;
+        for (i = 0; i < 3; ++i)
+            L->omega_prev[i] = st->omega[i];
+        L->have_prev = 1;
+    }
+    axes_st(cl, st->delta, axl.A_s, axl.A_t);
+    state_complete_cmg(cl, K, st, &axl);
+    switch (L->family) {
+    case FX_FAM_MW:
+        rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, &axl, 0, nz, K->lyap_ok, 0, &L->out);
+        break;
+    case FX_FAM_CMG:
+        if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, &axl, &L->out) == FX_OK)
+            rc = FX_OK;
+        else
+            rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, &axl, nz, K->lyap_ok, &L->out, K);
+        break;
+    case FX_FAM_OPENLOOP:
+        rc = law_openloop_ax(cl, (const fx_ol_params *)L->params, st, &axl, 0, nz, 0, &L->out, K);
+        break;
+    default:
+        rc = FX_EARG;
+        called = 0;
+    }
+    L->rc = rc;
+    if (called)
+        K->out_clean = 1;
+    if (rc == FX_OK && (L->family == FX_FAM_MW || L->family == FX_FAM_CMG))
+        K->lyap_ok = 1;
+    if (rc)
+        return rc;
+    if (L->u_gg >= 0)
+        for (j = 0; j < n; ++j)
+            u[L->u_gg + j] = L->out.g_g[j];
+    return FX_OK;
+}
+
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
 {
     return fx_loop_law_cached(ctx, 0, t, x, u);
@@ -1588,6 +2096,8 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
     int rc, j, i, g = 0, s = 0, nz = FX_NMAX, called = 1, st_ok = 0, wheels;
     if (!L || !L->cl || !cluster_ok(L->cl) || !L->velocities || !u || L->nu < 0)
         return FX_EARG;
+    if (K && K->have_cmg && !K->cold)
+        return loop_law_cmg(L, K, t, x, u);
     cl = L->cl;
     st = &L->st;
     zero_n(u, L->nu);
@@ -1660,6 +2170,10 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
                 && finite_n(st->h_c, 3) && finite_n(st->h_w, cl->n) && finite_n(st->omega_dot, 3);
         if (K->lu_dist >= 0 && K->lu_dist == loop_dist(L))
             lu = &K->lu;
+        rc = FX_OK;
+    } else if (K && !K->cold && (K->have_cmg || loop_cache_cmg(L, K))) {
+        axes_st(cl, st->delta, axl.A_s, axl.A_t);            /* all CMG: J from the run's Jc */
+        state_complete_cmg(cl, K, st, &axl);
         rc = FX_OK;
     } else {
         fx_axes(cl, st->delta, axl.A_s, axl.A_t, 0);

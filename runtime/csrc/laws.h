@@ -108,6 +108,15 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
 int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
                   double *Bt);
 
+/* fx_svd3n_from's outputs by a cheaper route, for the closed loop (fx_loop_cache): the
+ * eigenvectors of the symmetric 3x3 M = D D^T by cyclic Jacobi started from U0 (NULL or
+ * unusable: the identity; only U0's first two columns are used, re-orthonormalised), then
+ * R = U^T D and one sweep of fx_svd3n's one-sided rotations on R's rows (which removes the
+ * error ~eps |M| / gap that a U from M alone leaves in the small singular directions).
+ * S from R's rows as in fx_svd3n; S, Bt and the subspaces agree with fx_svd3n to rounding. */
+int fx_svd3n_gram(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
+                  double *Bt);
+
 /* ---------------------------------------------------------------- Lyapunov law (5.2, 5.6, eq. 337) */
 #define FX_K1_GIVEN 0               /* K1 = params.K1 (3x3, positive definite) */
 #define FX_K1_CRITICAL 1            /* K1 = diag(sqrt(2 J_ii k0)) (eq. 233), J_ii of the state */
@@ -356,7 +365,8 @@ typedef struct {
  * finiteness checks (lyap_core) are made until a call succeeds, then skipped.  Wheels only:
  * once st's J, delta0 and delta_dot = 0 are in the loop's st and finite (st_const_ok), later
  * calls leave them there and check only st's other entries (so do not write to the loop's st
- * between calls). */
+ * between calls).  All CMG (not cold): J's constant part (have_cmg) and the previous call's U
+ * of D (have_U) likewise. */
 typedef struct {
     int have_mw;                    /* 1: ax, J, lu below hold the all-MW constants */
     int lu_dist;                    /* the FX_DIST_* lu was factored for */
@@ -366,15 +376,26 @@ typedef struct {
     int lyap_ok;                    /* 1: the Lyapunov parameters passed their finiteness checks */
     int st_const_ok;                /* 1 (all MW): st's J, delta, delta_dot are the run's finite
                                      * constants (then only the rest is filled and checked per call) */
-    double U_prev[9];               /* fx_svd3n_from starts there: D moves little per call */
+    int have_cmg;                   /* 1 (all CMG, not cold): Jc, dI below hold the run's J constants */
+    int general;                    /* 1: never the CMG/SDA fast path (the general chain of calls;
+                                     * the two give the same bytes, tests compare them) */
+    double U_prev[9];               /* fx_svd3n_gram starts there: D moves little per call */
+    double Jc[9];                   /* all CMG: J of eq. 219 = Jc + sum_j dI_j a_tj a_tj^T */
+    double dI[FX_NMAX];             /* all CMG: I_t - I_s per device */
+    double Ig[FX_NMAX];             /* all CMG: I_g per device */
+    double hh;                      /* all CMG: h_swr^T h_swr (eq. 280) */
     fx_axes_cache ax;
     double J[9];
     fx_lu3 lu;
 } fx_loop_cache;
 
 /* fx_loop_law with the caller-owned run constants K (NULL: as fx_loop_law).  Same results;
- * bit-identical except that the CMG steering's SVD of D starts from the previous call's U
- * (fx_svd3n_from), which agrees with the cold start to rounding. */
+ * bit-identical for wheels; with gimbals (K not cold) they agree to rounding: the CMG steering's
+ * SVD of D comes from fx_svd3n_gram started at the previous call's U, an all-CMG cluster's J of
+ * eq. 219 from the run's constant part (Jc, dI), and a CMG Lyapunov/SDA law with eq. 311 off and
+ * omega_dot neglected or given runs as one written-out chain (the same bytes as the general
+ * chain of calls with these inputs; any error is reported by the general chain).  K->cold = 1
+ * (the driver's output samples): none of this, the single evaluation of fx_loop_law. */
 int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, double *u);
 
 /* Zero-initialise the struct, then set the fields above "written by fx_loop_law".
