@@ -150,3 +150,59 @@ def test_the_cache_key_names_the_cpu(monkeypatch):
         assert flags == rmodel.NATIVE_FLAGS
         seen.add(what)
     assert len(seen) == 2
+
+
+def test_native_closed_loop_run_is_bit_identical_to_portable(tmp_path, monkeypatch):
+    """The whole cached library -- the model, the driver (driver.c: the fast path's velocities
+    read off rhs(x, 0): omega from q_dot, seed eq. 62, and omega_swr = h_swa / I_sw - a_s . omega,
+    seed eq. 10), the integrator and the laws -- built for the host and portable: a closed-loop
+    smallsat_mw run (momentum wheels, Lyapunov law of seed eqs. 232-235, and the work integral W
+    of seed eqs. 105-108, whose power g_w . omega_swr reads those velocities) gives the same bits
+    in every sample, with RK4 (one law-and-rhs call per stage) and with DP5(4) (the law
+    callback, then the rhs).  (The FMSUBADD that GCC 12 made of driver.c's omega, see
+    test_native_library_has_no_fused_multiply_add, sat in a copy of vbar_from_xdot whose omega
+    does not reach these runs' results: this test did not see it; the next one does.)"""
+    from flexmex.runtime import sim
+    _native_or_skip()
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
+    nat, por = rmodel.load("smallsat_mw"), rmodel.load("smallsat_mw", portable=True)
+    assert nat.library != por.library
+    runs = []
+    for m in (nat, por):
+        x0 = m.initial_state(q=[np.cos(0.15), 0.0, np.sin(0.15) * 0.6, np.sin(0.15) * 0.8],
+                             omega=[0.01, -0.02, 0.005])
+        for kw in (dict(dt=0.01), dict(method="dp54", rtol=1e-9, atol=1e-12)):
+            r = sim.simulate(m, "lyapunov", dict(k0=5.0), x0, 2.0, t_out=0.05, **kw)
+            assert r.stats["fast_path"]
+            runs.append(r)
+    for a, b in ((runs[0], runs[2]), (runs[1], runs[3])):       # RK4, then DP5(4), native vs portable
+        assert np.abs(a.W).max() > 0 and np.ptp(a.u, axis=0).max() > 0     # the law acted, work was done
+        for f in ("t", "x", "u", "y", "TV", "W"):
+            assert _bits(getattr(a, f)) == _bits(getattr(b, f)), f
+
+
+def test_native_library_has_no_fused_multiply_add(tmp_path, monkeypatch):
+    """-ffp-contract=off means no a*b+c rounded once: the host build's machine code has no FMA
+    instruction at all (x86-64: vfmadd/vfmsub/vfnmadd/vfnmsub/vfmaddsub/vfmsubadd).  GCC 12 still
+    made one vfmsubadd231pd of driver.c's omega = 2 G(q)^T q_dot / |q|^2 (a vectorised pair that
+    subtracts in one lane and adds in the other) until its terms were written as sums of signed
+    products; this test fails on that form."""
+    import platform
+    import re
+    import shutil
+    _native_or_skip()
+    if platform.machine() not in ("x86_64", "AMD64"):
+        pytest.skip(f"the FMA mnemonics checked are x86-64's; this is {platform.machine()}")
+    objdump = shutil.which("objdump")
+    if objdump is None:
+        pytest.skip("no objdump to disassemble the library")
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
+    for name in (NAME, "smallsat_mw"):
+        lib = rmodel.load(name).library
+        asm = subprocess.run([objdump, "-d", "--no-show-raw-insn", str(lib)], capture_output=True, text=True,
+                             check=True).stdout
+        assert asm.count("\n") > 1000 and re.search(r"\bv(add|mul)[ps]d\b", asm)     # it disassembled
+        fused = re.findall(r"\bvf(?:n?m(?:add|sub)|maddsub|msubadd)\w*", asm)
+        assert not fused, (name, sorted(set(fused)))

@@ -290,10 +290,14 @@ static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x
         const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
         const double d0 = xd[xq], d1 = xd[xq + 1], d2 = xd[xq + 2], d3 = xd[xq + 3];
         const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
-        /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62 */
-        w[0] = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
-        w[1] = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
-        w[2] = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
+        /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62.  Every term is added with its sign
+         * on the factor ((-a) * b: the same value as a - b * c's), so that no two lanes gcc pairs
+         * subtract in one and add in the other: GCC 12 contracts such a pair into an FMSUBADD
+         * under -march=native even with -ffp-contract=off (tests/test_native_isa.py) */
+        const double m1 = -q1, m2 = -q2, m3 = -q3;
+        w[0] = 2.0 * (m1 * d0 + q0 * d1 + q3 * d2 + m2 * d3) / n2;
+        w[1] = 2.0 * (m2 * d0 + m3 * d1 + q0 * d2 + q1 * d3) / n2;
+        w[2] = 2.0 * (m3 * d0 + q2 * d1 + m1 * d2 + q0 * d3) / n2;
     } else {
         w[0] = w[1] = w[2] = 0.0;
     }
