@@ -172,7 +172,7 @@ C_HEADER_NAMES = frozenset(
 #: (tests/test_hostile_inputs.py recomputes this set from the sources)
 RUNTIME_C_NAMES = frozenset(
     "nx nu np nv ny nwork npd nxa aux_base cl_stride ctx_d dwork_d ywork_d drv_eabort drv_ealloc drv_esetup "
-    "fam_none fam_torque vsrc_omega vsrc_omega_swr aug fake rc".split())
+    "fam_none fam_torque vsrc_omega vsrc_omega_swr aug fake rc drv_vbar rk4_x".split())
 #: prefixes of the runtime's own C symbols and macros (fx_*, FX_*, FLEXMEX_*_H)
 RUNTIME_C_PREFIXES = ("fx", "flexmex")
 #: words Python and most tools read as numbers
