@@ -797,8 +797,19 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
     int k;
     if (!(fabs(g) > 1e-16 * (fabs(*app) + fabs(*aqq))))
         return 0;
-    t = jacobi_t(*app, *aqq, g);
-    if (fabs(t) < 7.4e-9) {         /* < 2^-27: 1 + t^2 rounds to 1, so c = 1, s = t exactly */
+    if (fabs(g) < 4e-3 * fabs(*aqq - *app)) {
+        /* a small rotation (the warm start's usual case): with r = g / (a_qq - a_pp),
+         * t = 2 r / (1 + sqrt(1 + 4 r^2)) = r (1 - r^2 + 2 r^4 - 5 r^6 + ...) (Catalan numbers)
+         * and c = 1 / sqrt(1 + t^2) = 1 - t^2/2 + 3 t^4/8 - 5 t^6/16 + ...; for |r| < 4e-3 the
+         * omitted terms are below 1e-18 relative, so these are jacobi_t's t and c to rounding
+         * (not bits), with one division and no sqrt */
+        const double r = g / (*aqq - *app), r2 = r * r;
+        double t2;
+        t = r * (1.0 - r2 * (1.0 - r2 * (2.0 - 5.0 * r2)));
+        t2 = t * t;
+        c = 1.0 - t2 * (0.5 - t2 * (0.375 - 0.3125 * t2));
+        s = c * t;
+    } else if ((t = jacobi_t(*app, *aqq, g)), fabs(t) < 7.4e-9) {  /* < 2^-27: c = 1, s = t exactly */
         c = 1.0;
         s = t;
     } else {
