@@ -342,6 +342,48 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
     }
 }
 
+/* axes_st in the warm all-CMG loop (K not cold): cos and sin of delta_j from the last libm
+ * evaluation (delta_a, cos delta_a, sin delta_a) kept in K while |e| = |delta_j - delta_a| <=
+ * 1e-2 (the gimbals move little per RK4 stage), by the angle sum with the series of sin e and
+ * cos e - 1 (omitted terms < 3e-24 absolute): libm's cos/sin to rounding (not bits), without
+ * the sincos call; the anchor is always a libm value, so no error accumulates.  Otherwise (and
+ * for a non-finite delta, which makes the anchor non-finite too) libm's cos/sin, kept as the
+ * new anchor. */
+FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const double *delta, double *A_s,
+                                double *A_t)
+{
+    const int n = cl->n;
+    int j;
+    for (j = 0; j < n; ++j) {
+        const double e = delta[j] - K->sc_delta[j];
+        double c, s;
+        if (K->have_sc && fabs(e) <= 1e-2) {
+            const double e2 = e * e;
+            const double se = e * (1.0 - e2 / 6.0 * (1.0 - e2 / 20.0 * (1.0 - e2 / 42.0)));
+            const double cm = -0.5 * e2 * (1.0 - e2 / 12.0 * (1.0 - e2 / 30.0 * (1.0 - e2 / 56.0)));
+            const double ns = -K->sc_s[j];      /* c x + (-s) y: see sym3_rot */
+            c = K->sc_c[j] + (K->sc_c[j] * cm + ns * se);
+            s = K->sc_s[j] + (K->sc_s[j] * cm + K->sc_c[j] * se);
+        } else {
+            c = cos(delta[j]);
+            s = sin(delta[j]);
+            K->sc_delta[j] = delta[j];
+            K->sc_c[j] = c;
+            K->sc_s[j] = s;
+        }
+        {
+            const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
+            A_s[j] = s0[0] * c - t0[0] * s;
+            A_s[n + j] = s0[1] * c - t0[1] * s;
+            A_s[2 * n + j] = s0[2] * c - t0[2] * s;
+            A_t[j] = t0[0] * c + s0[0] * s;
+            A_t[n + j] = t0[1] * c + s0[1] * s;
+            A_t[2 * n + j] = t0[2] * c + s0[2] * s;
+        }
+    }
+    K->have_sc = 1;
+}
+
 /* eqs. 25-26 / 29-30: a_s = a_s0 cos(delta) - a_t0 sin(delta), a_t = a_t0 cos(delta) + a_s0 sin(delta),
  * written straight into the 3 x n matrices */
 void fx_axes(const fx_cluster *cl, const double *delta, double *A_s, double *A_t, double *A_g)
@@ -2059,7 +2101,7 @@ FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const doubl
             L->omega_prev[i] = st->omega[i];
         L->have_prev = 1;
     }
-    axes_st(cl, st->delta, axl.A_s, axl.A_t);
+    axes_st_warm(cl, K, st->delta, axl.A_s, axl.A_t);
     state_complete_cmg(cl, K, st, &axl);
     switch (L->family) {
     case FX_FAM_MW:

@@ -387,6 +387,10 @@ typedef struct {
     fx_axes_cache ax;
     double J[9];
     fx_lu3 lu;
+    int have_sc;                    /* 1 (all CMG, not cold): sc_* hold a libm cos/sin per device */
+    double sc_delta[FX_NMAX];       /* the gimbal angle of that evaluation, and its cos and sin */
+    double sc_c[FX_NMAX];
+    double sc_s[FX_NMAX];
 } fx_loop_cache;
 
 /* fx_loop_law with the caller-owned run constants K (NULL: as fx_loop_law).  Same results;
