@@ -344,8 +344,8 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
 
 /* axes_st in the warm all-CMG loop (K not cold): cos and sin of delta_j from the last libm
  * evaluation (delta_a, cos delta_a, sin delta_a) kept in K while |e| = |delta_j - delta_a| <=
- * 1e-2 (the gimbals move little per RK4 stage), by the angle sum with the series of sin e and
- * cos e - 1 (omitted terms < 3e-24 absolute): libm's cos/sin to rounding (not bits), without
+ * 5e-2 (the gimbals move little per RK4 stage), by the angle sum with the series of sin e and
+ * cos e - 1 (omitted terms < 6e-18 absolute): libm's cos/sin to rounding (not bits), without
  * the sincos call; the anchor is always a libm value, so no error accumulates.  Otherwise (and
  * for a non-finite delta, which makes the anchor non-finite too) libm's cos/sin, kept as the
  * new anchor. */
@@ -357,10 +357,13 @@ FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const do
     for (j = 0; j < n; ++j) {
         const double e = delta[j] - K->sc_delta[j];
         double c, s;
-        if (K->have_sc && fabs(e) <= 1e-2) {
+        if (K->have_sc && fabs(e) <= 5e-2) {
             const double e2 = e * e;
-            const double se = e * (1.0 - e2 / 6.0 * (1.0 - e2 / 20.0 * (1.0 - e2 / 42.0)));
-            const double cm = -0.5 * e2 * (1.0 - e2 / 12.0 * (1.0 - e2 / 30.0 * (1.0 - e2 / 56.0)));
+            /* the coefficients as products by constants (1.0 / 6.0 is folded: no division) */
+            const double se = e * (1.0 - e2 * (1.0 / 6.0) * (1.0 - e2 * (1.0 / 20.0)
+                                                              * (1.0 - e2 * (1.0 / 42.0))));
+            const double cm = -0.5 * e2 * (1.0 - e2 * (1.0 / 12.0) * (1.0 - e2 * (1.0 / 30.0)
+                                                                       * (1.0 - e2 * (1.0 / 56.0))));
             const double ns = -K->sc_s[j];      /* c x + (-s) y: see sym3_rot */
             c = K->sc_c[j] + (K->sc_c[j] * cm + ns * se);
             s = K->sc_s[j] + (K->sc_s[j] * cm + K->sc_c[j] * se);
