@@ -342,6 +342,51 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
     }
 }
 
+/* axes_st in the warm all-CMG loop (K not cold): cos and sin of delta_j from the last libm
+ * evaluation (delta_a, cos delta_a, sin delta_a) kept in K while |e| = |delta_j - delta_a| <=
+ * 5e-2 (the gimbals move little per RK4 stage), by the angle sum with the series of sin e and
+ * cos e - 1 (omitted terms < 6e-18 absolute): libm's cos/sin to rounding (not bits), without
+ * the sincos call; the anchor is always a libm value, so no error accumulates.  Otherwise (and
+ * for a non-finite delta, which makes the anchor non-finite too) libm's cos/sin, kept as the
+ * new anchor. */
+FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const double *delta, double *A_s,
+                                double *A_t)
+{
+    const int n = cl->n;
+    int j;
+    for (j = 0; j < n; ++j) {
+        const double e = delta[j] - K->sc_delta[j];
+        double c, s;
+        if (K->have_sc && fabs(e) <= 5e-2) {
+            const double e2 = e * e;
+            /* the coefficients as products by constants (1.0 / 6.0 is folded: no division) */
+            const double se = e * (1.0 - e2 * (1.0 / 6.0) * (1.0 - e2 * (1.0 / 20.0)
+                                                              * (1.0 - e2 * (1.0 / 42.0))));
+            const double cm = -0.5 * e2 * (1.0 - e2 * (1.0 / 12.0) * (1.0 - e2 * (1.0 / 30.0)
+                                                                       * (1.0 - e2 * (1.0 / 56.0))));
+            const double ns = -K->sc_s[j];      /* c x + (-s) y: see sym3_rot */
+            c = K->sc_c[j] + (K->sc_c[j] * cm + ns * se);
+            s = K->sc_s[j] + (K->sc_s[j] * cm + K->sc_c[j] * se);
+        } else {
+            c = cos(delta[j]);
+            s = sin(delta[j]);
+            K->sc_delta[j] = delta[j];
+            K->sc_c[j] = c;
+            K->sc_s[j] = s;
+        }
+        {
+            const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
+            A_s[j] = s0[0] * c - t0[0] * s;
+            A_s[n + j] = s0[1] * c - t0[1] * s;
+            A_s[2 * n + j] = s0[2] * c - t0[2] * s;
+            A_t[j] = t0[0] * c + s0[0] * s;
+            A_t[n + j] = t0[1] * c + s0[1] * s;
+            A_t[2 * n + j] = t0[2] * c + s0[2] * s;
+        }
+    }
+    K->have_sc = 1;
+}
+
 /* eqs. 25-26 / 29-30: a_s = a_s0 cos(delta) - a_t0 sin(delta), a_t = a_t0 cos(delta) + a_s0 sin(delta),
  * written straight into the 3 x n matrices */
 void fx_axes(const fx_cluster *cl, const double *delta, double *A_s, double *A_t, double *A_g)
@@ -797,8 +842,19 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
     int k;
     if (!(fabs(g) > 1e-16 * (fabs(*app) + fabs(*aqq))))
         return 0;
-    t = jacobi_t(*app, *aqq, g);
-    if (fabs(t) < 7.4e-9) {         /* < 2^-27: 1 + t^2 rounds to 1, so c = 1, s = t exactly */
+    if (fabs(g) < 4e-3 * fabs(*aqq - *app)) {
+        /* a small rotation (the warm start's usual case): with r = g / (a_qq - a_pp),
+         * t = 2 r / (1 + sqrt(1 + 4 r^2)) = r (1 - r^2 + 2 r^4 - 5 r^6 + ...) (Catalan numbers)
+         * and c = 1 / sqrt(1 + t^2) = 1 - t^2/2 + 3 t^4/8 - 5 t^6/16 + ...; for |r| < 4e-3 the
+         * omitted terms are below 1e-18 relative, so these are jacobi_t's t and c to rounding
+         * (not bits), with one division and no sqrt */
+        const double r = g / (*aqq - *app), r2 = r * r;
+        double t2;
+        t = r * (1.0 - r2 * (1.0 - r2 * (2.0 - 5.0 * r2)));
+        t2 = t * t;
+        c = 1.0 - t2 * (0.5 - t2 * (0.375 - 0.3125 * t2));
+        s = c * t;
+    } else if ((t = jacobi_t(*app, *aqq, g)), fabs(t) < 7.4e-9) {  /* < 2^-27: c = 1, s = t exactly */
         c = 1.0;
         s = t;
     } else {
@@ -2048,7 +2104,7 @@ FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const doubl
             L->omega_prev[i] = st->omega[i];
         L->have_prev = 1;
     }
-    axes_st(cl, st->delta, axl.A_s, axl.A_t);
+    axes_st_warm(cl, K, st->delta, axl.A_s, axl.A_t);
     state_complete_cmg(cl, K, st, &axl);
     switch (L->family) {
     case FX_FAM_MW:
