@@ -221,3 +221,42 @@ def test_constant_input_path_under_sanitizers(tmp_path):
     assert (int(st[0]), int(st[3]), int(st[4]), int(st[10])) == (n, 4 * n, 0, 1)   # steps, rhs, law, fast
     np.testing.assert_array_equal(xf[:m.nx], ref.x[-1])
     assert xf[m.nx] == pytest.approx(ref.W[-1], rel=1e-15, abs=0.0)
+
+
+@pytest.mark.parametrize("name", ["smallsat_mw", "smallsat_cmg"])
+def test_rhs_prepared_vbar_deferred_x_check(name):
+    """The deferred x check (templates/model.c.j2, derive/emit/c.py check_cover): where the
+    generator proves it (xu_deferred) NAME_rhs_prepared_vbar scans x only when its program
+    fails, the program's output check (chk 2) summing only outputs whose inputs hold every
+    entry of x.  Every entry of x set to NaN, +Inf and -Inf in turn: code 1 from both entries,
+    neither xdot nor vbar written; u at the edge of the double range (overflow, finite x):
+    the same code and xdot from both."""
+    m = rmodel.load(name)
+    c = _C(m)
+    src = (m.dir / f"{m.name}.c").read_text()
+    body = src[src.index(f"int {m.name}_rhs_prepared_vbar("):]
+    body = body[: body.index("\n}\n")]
+    # no scan up front: the program first, x scanned after it fails
+    assert f"{m.name}_rhs_core_(x, u, pd, xdot, 2, vbar)" in body
+    assert body.index(f"{m.name}_finite_(x,") > body.index(f"{m.name}_rhs_core_(")
+    assert "if (chk == 2) { const double osum" in src
+    rc, pd = c.pd(m.params)
+    assert rc == 0
+    rng = np.random.default_rng(5)
+    u = rng.normal(0.0, 0.01, m.nu)
+    x0 = _states(m, rng, 1)[0]
+    for k in range(m.nx):
+        for bad in (np.nan, np.inf, -np.inf):
+            xb = x0.copy()
+            xb[k] = bad
+            r1, xd1 = c.rhs_prepared(xb, u, pd)
+            r2, xd2, vb = c.rhs_vbar(xb, u, pd)
+            assert r1 == r2 == 1, (k, bad, r1, r2)
+            assert np.all(xd1 == -7.0) and np.all(xd2 == -7.0), (k, bad)
+            assert np.all(np.isnan(vb)), (k, bad)
+    for ub in (np.full(m.nu, 1.7e308), np.concatenate([[1.0e308, 1.0e308], np.zeros(m.nu - 2)])):
+        assert c.check(_ptr(ub), _ptr(pd)) == 0
+        r1, xd1 = c.rhs_prepared(x0, ub, pd)
+        r2, xd2, _ = c.rhs_vbar(x0, ub, pd)
+        assert r1 == r2
+        np.testing.assert_array_equal(xd1, xd2)

@@ -219,6 +219,8 @@ class Code:
     order: list = field(default_factory=list)   # the planned statements (programs only)
     parts: list = field(default_factory=list)   # ``lines`` split into functions (print_program's split)
     nkeep: int = 0                              # values the parts hand on through ``wk``
+    cover: list | None = None                   # the outputs the output check sums (None: all; check_cover)
+    cover_x: list | None = None                 # those print_program's cover_check sums
 
 
 def _numbers_as_floats_all(exprs: list) -> list:
@@ -1241,16 +1243,71 @@ def _output_check(cond: str, outs: list[str]) -> str:
     return f"if ({cond}) {{ const double osum = {_balanced(list(outs), '+')}; if (!(osum - osum == 0.0)) return 3; }}"
 
 
+# The output check sums only outputs whose dependency cones cover every input the program
+# reads, when every operation carries NaN and Inf along (see check_cover).
+COVER_CHECK = True
+
+
+def check_cover(order: list[Stmt], inputs: set | None = None) -> list[int] | None:
+    """The outputs (indices in program order among the statements with a C lvalue) whose
+    output check suffices to catch a non-finite input (of ``inputs``, default every input the
+    program reads; the others known finite), or None (all of them): when every
+    operation carries NaN and +-Inf along (:func:`propagates_nonfinite`, divisions only by
+    checked pivots), a non-finite input (an entry of x, u or pd the program reads) makes
+    every statement that depends on it, directly or through locals, non-finite, or fails a
+    pivot check first (code 2).  So the check of a set of outputs whose dependency cones
+    together hold every input the program reads gives code 3 (or 2) for every non-finite
+    input, as the check of all outputs does; chosen greedily (the output covering most inputs
+    not yet covered, ties by position).  For finite inputs the check has no effect on what is
+    returned: an output that overflowed is written with code 0 either way (the callers
+    recompute without the check on code 3)."""
+    if not COVER_CHECK or not propagates_nonfinite(order):
+        return None
+    local = {nd.lhs for nd in order if not isinstance(nd.lhs, str)}
+    bit: dict = {}
+    cone: dict = {}
+    outs: list[int] = []
+    for nd in order:
+        c = 0
+        for s in nd.expr.free_symbols:
+            if s in local:
+                c |= cone[s]
+            else:
+                c |= 1 << bit.setdefault(s, len(bit))
+        if isinstance(nd.lhs, str):
+            outs.append(c)
+        else:
+            cone[nd.lhs] = c
+    need = (1 << len(bit)) - 1 if inputs is None else sum(1 << b for s, b in bit.items() if s in inputs)
+    have = 0
+    for c in outs:
+        have |= c
+    if have & need != need:                   # an input read only by pivots: check all outputs
+        return None
+    chosen: list[int] = []
+    have = 0
+    while have != need:
+        j = max(range(len(outs)), key=lambda i: (bin(outs[i] & need & ~have).count("1"), -i))
+        chosen.append(j)
+        have |= outs[j] & need
+    return sorted(chosen)
+
+
 def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 2;",
                   output_check: str | None = None, defer_outputs: bool = True,
-                  split: int | None = None, split_args: list[str] = ()) -> Code:
+                  split: int | None = None, split_args: list[str] = (), cover: bool = False,
+                  cover_check: tuple[str, set] | None = None) -> Code:
     """C statements of a planned program: locals ``const double <tmp><k>`` numbered in order,
     ``if (!(d > 0.0) || !isfinite(d)) return 2;`` after each pivot.
 
     With ``defer_outputs`` the outputs are computed into locals ``o<k>`` where the schedule
     puts them and stored at the end, after every check (nothing is written on failure).
     With ``output_check`` (a C condition, e.g. ``chk``) they are also checked, when the
-    condition holds, to be finite before any is stored (:func:`_output_check`: code 3).
+    condition holds, to be finite before any is stored (:func:`_output_check`: code 3); with
+    ``cover`` only those of :func:`check_cover` (``Code.cover``), when it proves that enough.
+    ``cover_check`` = (condition, inputs): a second check, when that condition holds, of the
+    outputs :func:`check_cover` names for those inputs (``Code.cover_x``; the others known
+    finite), code 3 as well.
 
     With ``split`` (a number of statements) and more statements
     than that, ``Code.parts`` also holds the program cut into functions of ``split_args`` and
@@ -1296,7 +1353,16 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     if stores:
         start = len(code.lines)
         if output_check is not None:
-            code.lines.append(_output_check(output_check, [o for _, o in stores]))
+            sel = check_cover(order) if cover else None
+            code.cover = sel
+            chk_outs = [o for _, o in stores] if sel is None else [stores[j][1] for j in sel]
+            code.lines.append(_output_check(output_check, chk_outs))
+            if cover_check is not None:
+                sel = check_cover(order, cover_check[1])
+                code.cover_x = sel
+                chk_outs = [o for _, o in stores] if sel is None else [stores[j][1] for j in sel]
+                if chk_outs:
+                    code.lines.append(_output_check(cover_check[0], chk_outs))
         code.lines += [f"{lhs} = {o};" for lhs, o in stores]
         if splitting:                   # the stores: the last part's last statement
             lines_of.append(code.lines[start:])
@@ -1531,7 +1597,8 @@ def _build(model, source_path, sha256) -> dict:
                             split_args=["p", "pd"])
     direct = print_program(direct_rhs(model, st), {**xnames, **pnames}, "t")
     assert direct.uses <= {"x", "u", "p"}, direct.uses
-    rhs_core = print_program(sp_.rhs, xnames, "t", output_check="chk")
+    rhs_core = print_program(sp_.rhs, xnames, "t", output_check="chk == 1", cover=True,
+                             cover_check=("chk == 2", set(xs)))
     vel_core = print_program(sp_.velocities, xnames, "t", output_check="chk")
     for code, allowed in ((prepare, {"p"}), (rhs_core, {"x", "u", "pd"}), (vel_core, {"x", "pd"})):
         for nd in (sp_.prepare if code is prepare else sp_.rhs if code is rhs_core else sp_.velocities):
