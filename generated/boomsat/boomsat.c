@@ -2532,8 +2532,12 @@ static int boomsat_check_pd_(const double *restrict pd, int from, int to)
 }
 
 /* xdot from (x, u, pd): Phi's state-dependent entries, the factorization, the substitutions
- * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (only if chk) an element of
- * xdot is non-finite; xdot is written only on 0, and then, if vb is not NULL, the velocities
+ * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (chk 1) an element of
+ * xdot[0], xdot[1], xdot[2], xdot[3], xdot[4], xdot[5], xdot[6], xdot[7], xdot[8], xdot[9], xdot[10], xdot[11], xdot[12], xdot[13], xdot[14], xdot[15], xdot[16], xdot[17], xdot[18], xdot[19], xdot[20], xdot[21], xdot[30], xdot[32], xdot[33] is non-finite (these outputs' inputs together are
+ * every input the body reads: a non-finite input makes one non-finite or fails a pivot),
+ * 3 (chk 2, u and pd known finite) xdot[32], xdot[33] is non-finite (their inputs
+ * hold every entry of x);
+ * xdot is written only on 0, and then, if vb is not NULL, the velocities
  * the body computes, vb[boomsat_rhs_vbar_slot[j]] */
 static int boomsat_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
@@ -2838,7 +2842,8 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
     const double o33 = (1.0/2.0)*(t169*x[32] + t167*x[34] - t168*x[35]);
     const double o34 = (1.0/2.0)*(t169*x[35] + t168*x[32] - t167*x[33]);
     const double o35 = (1.0/2.0)*(t168*x[33] + t167*x[32] - t169*x[34]);
-    if (chk) { const double osum = ((((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o22 + o23))) + (((o24 + o25) + (o26 + o27)) + ((o28 + o29) + (o30 + o31))))) + ((o32 + o33) + (o34 + o35))); if (!(osum - osum == 0.0)) return 3; }
+    if (chk == 1) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o30 + o32))) + o33)); if (!(osum - osum == 0.0)) return 3; }
+    if (chk == 2) { const double osum = (o32 + o33); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -4763,18 +4768,14 @@ int boomsat_rhs_vbar_check(const double *restrict u, const double *restrict pd)
  * vbar[boomsat_rhs_vbar_slot[j]], j < BOOMSAT_RHS_NVBAR (the other entries not written) */
 int boomsat_rhs_prepared_vbar(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, double *restrict vbar)
 {
-    /* boomsat_finite_(x, BOOMSAT_NX) written out with its constant length (unrolled, vector) */
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    int i;
-    for (i = 0; i + 4 <= BOOMSAT_NX; i += 4) {
-        s0 += x[i] * 0.0;
-        s1 += x[i + 1] * 0.0;
-        s2 += x[i + 2] * 0.0;
-        s3 += x[i + 3] * 0.0;
-    }
-    for (; i < BOOMSAT_NX; ++i) s0 += x[i] * 0.0;
-    if (!((s0 + s1) + (s2 + s3) == 0.0)) return 1;
-    return boomsat_rhs_core_(x, u, pd, xdot, 0, vbar);
+    /* x is scanned only if the program fails (as in boomsat_rhs_prepared): each entry is read
+     * and every operation carries NaN and Inf along, so a non-finite one fails a check (code 2
+     * or 3, nothing written); u and pd are finite (boomsat_rhs_vbar_check) */
+    int rc = boomsat_rhs_core_(x, u, pd, xdot, 2, vbar);
+    if (rc == 0) return 0;
+    if (!boomsat_finite_(x, BOOMSAT_NX)) return 1;
+    /* finite inputs, non-finite result (overflow): written, as boomsat_rhs_prepared does */
+    return rc == 3 ? boomsat_rhs_core_(x, u, pd, xdot, 0, vbar) : rc;
 }
 
 int boomsat_velocities_prepared(const double *restrict x, const double *restrict pd, double *restrict vbar, double *restrict work)

@@ -3530,8 +3530,12 @@ static int hubble_check_pd_(const double *restrict pd, int from, int to)
 }
 
 /* xdot from (x, u, pd): Phi's state-dependent entries, the factorization, the substitutions
- * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (only if chk) an element of
- * xdot is non-finite; xdot is written only on 0, and then, if vb is not NULL, the velocities
+ * and xdot in one body.  0 ok, 2 a pivot <= 0 or non-finite, 3 (chk 1) an element of
+ * xdot[0], xdot[1], xdot[2], xdot[3], xdot[4], xdot[5], xdot[6], xdot[7], xdot[8], xdot[9], xdot[10], xdot[11], xdot[12], xdot[13], xdot[14], xdot[15], xdot[16], xdot[17], xdot[18], xdot[19], xdot[20], xdot[21], xdot[22], xdot[23], xdot[24], xdot[25], xdot[26], xdot[27], xdot[28], xdot[29], xdot[30], xdot[31], xdot[32], xdot[33], xdot[34], xdot[35], xdot[36], xdot[37], xdot[38], xdot[39] is non-finite (these outputs' inputs together are
+ * every input the body reads: a non-finite input makes one non-finite or fails a pivot),
+ * 3 (chk 2, u and pd known finite) xdot[38], xdot[39] is non-finite (their inputs
+ * hold every entry of x);
+ * xdot is written only on 0, and then, if vb is not NULL, the velocities
  * the body computes, vb[hubble_rhs_vbar_slot[j]] */
 static int hubble_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
@@ -3753,7 +3757,8 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
     const double o39 = (1.0/2.0)*(t109*x[38] + t107*x[40] - t108*x[41]);
     const double o40 = (1.0/2.0)*(t109*x[41] + t108*x[38] - t107*x[39]);
     const double o41 = (1.0/2.0)*(t108*x[39] + t107*x[38] - t109*x[40]);
-    if (chk) { const double osum = ((((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o22 + o23))) + (((o24 + o25) + (o26 + o27)) + ((o28 + o29) + (o30 + o31))))) + ((((o32 + o33) + (o34 + o35)) + ((o36 + o37) + (o38 + o39))) + (o40 + o41))); if (!(osum - osum == 0.0)) return 3; }
+    if (chk == 1) { const double osum = ((((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o22 + o23))) + (((o24 + o25) + (o26 + o27)) + ((o28 + o29) + (o30 + o31))))) + (((o32 + o33) + (o34 + o35)) + ((o36 + o37) + (o38 + o39)))); if (!(osum - osum == 0.0)) return 3; }
+    if (chk == 2) { const double osum = (o38 + o39); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -5802,18 +5807,14 @@ int hubble_rhs_vbar_check(const double *restrict u, const double *restrict pd)
  * vbar[hubble_rhs_vbar_slot[j]], j < HUBBLE_RHS_NVBAR (the other entries not written) */
 int hubble_rhs_prepared_vbar(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, double *restrict vbar)
 {
-    /* hubble_finite_(x, HUBBLE_NX) written out with its constant length (unrolled, vector) */
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    int i;
-    for (i = 0; i + 4 <= HUBBLE_NX; i += 4) {
-        s0 += x[i] * 0.0;
-        s1 += x[i + 1] * 0.0;
-        s2 += x[i + 2] * 0.0;
-        s3 += x[i + 3] * 0.0;
-    }
-    for (; i < HUBBLE_NX; ++i) s0 += x[i] * 0.0;
-    if (!((s0 + s1) + (s2 + s3) == 0.0)) return 1;
-    return hubble_rhs_core_(x, u, pd, xdot, 0, vbar);
+    /* x is scanned only if the program fails (as in hubble_rhs_prepared): each entry is read
+     * and every operation carries NaN and Inf along, so a non-finite one fails a check (code 2
+     * or 3, nothing written); u and pd are finite (hubble_rhs_vbar_check) */
+    int rc = hubble_rhs_core_(x, u, pd, xdot, 2, vbar);
+    if (rc == 0) return 0;
+    if (!hubble_finite_(x, HUBBLE_NX)) return 1;
+    /* finite inputs, non-finite result (overflow): written, as hubble_rhs_prepared does */
+    return rc == 3 ? hubble_rhs_core_(x, u, pd, xdot, 0, vbar) : rc;
 }
 
 int hubble_velocities_prepared(const double *restrict x, const double *restrict pd, double *restrict vbar, double *restrict work)
