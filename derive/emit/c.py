@@ -921,6 +921,52 @@ def _recip(d: dict) -> dict:
     return {m ** -1: [Hoister.coef(ts) ** -1]}
 
 
+# The factorization's entries with each gimballed device's terms as a quadratic form in
+# (cos d, sin d) with merged parameter coefficients (see trig_quadratic).
+TRIG_QUADRATIC = False
+
+
+def trig_quadratic(W: dict, H: "Hoister") -> dict:
+    """``W`` (a polynomial of the factorization, :func:`solve_values`) with every monomial that
+    is, once its state values are written out, a polynomial of degree <= 2 in (cos d, sin d)
+    of one angle d with parameter-only coefficients -- a device's (pd_a cos d - pd_b sin d)^2
+    of Phi_ww (seed eq. 71) and its Schur update L_ik U_jk -- expanded into the monomials
+    cos^2 d, cos d sin d, sin^2 d, cos d, sin d, 1, so that like monomials of the same device
+    merge (their coefficients summed in prepare); sin^2 d is written 1 - cos^2 d, so that a
+    device's quadratic part is two terms, A cos^2 d + B cos d sin d, per entry."""
+    xdef = {a: e for a, e, _ in H.xdefs}
+    back = {ph: c for ph, c in zip(H.placeholders, H.coefs)}
+    out: dict = {}
+    for m, ts in W.items():
+        e = m
+        for _ in range(8):
+            fs = [q for q in e.free_symbols if q in xdef]
+            if not fs:
+                break
+            e = e.xreplace({q: xdef[q] for q in fs})
+        trig = e.atoms(sp.cos, sp.sin)
+        args = {t.args[0] for t in trig}
+        ok = len(args) == 1
+        if ok:
+            (arg,), C, S = args, sp.Dummy("C"), sp.Dummy("S")
+            e2 = e.xreplace({sp.cos(arg): C, sp.sin(arg): S}).xreplace(back)
+            ok = all(H.is_p(q) for q in e2.free_symbols - {C, S})
+        if ok:
+            P = sp.Poly(sp.expand(e2), C, S)
+            ok = P.total_degree() <= 2
+        if ok:                                # sin^2 = 1 - cos^2: two monomials per device
+            P = sp.Poly(sp.expand(P.as_expr().subs(S ** 2, 1 - C ** 2)), C, S)
+        if not ok:
+            out.setdefault(m, []).extend(ts)
+            continue
+        c = H.coef(ts)
+        cs, sn = sp.cos(arg), sp.sin(arg)
+        for (i, j), k in sorted(P.terms()):
+            mono = _fmul(*([cs] * i + [sn] * j)) if i + j else _ONE
+            out.setdefault(mono, []).append(_fmul(c, k))
+    return out
+
+
 @dataclass
 class SolveValues:
     d: list             # pivots, by elimination position (one-term polynomials)
@@ -958,6 +1004,8 @@ def solve_values(st: "Structure", A: dict, b: list, H: Hoister, vel_syms: list) 
             for k in cols[j]:
                 if i == j or i in rows[k]:
                     _sub_into(W, _mul(L[(i, k)], U[(j, k)]))
+            if TRIG_QUADRATIC and H.params:
+                W = trig_quadratic(W, H)
             if i == j:
                 d[j] = H.value(W, pivot=True)
             else:
