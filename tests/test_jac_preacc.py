@@ -105,16 +105,18 @@ def _repeated_sums(prog) -> int:
 def test_sums_with_a_temporary_are_not_recomputed(model):
     """derive/emit/c.py share_sums (after cse, in plan): on smallsat_cmg's rhs_prepared the
     sums t12 + t13 (the rotated gimbal axes) that SymEngine's distribution rebuilds inside the
-    momentum rates reuse their temporaries (9 additions; without the pass the check finds them)."""
+    momentum rates reuse their temporaries (9 additions; without the pass the check finds them).
+    With trig_quadratic the gimbal axes leave Phi's entries and the case does not arise, so the
+    pass is checked on the normal form without it."""
     found = {}
     for on in (False, True):
-        saved = cemit.SHARE_SUMS
-        cemit.SHARE_SUMS = on
+        saved = cemit.SHARE_SUMS, cemit.TRIG_QUADRATIC
+        cemit.SHARE_SUMS, cemit.TRIG_QUADRATIC = on, False
         try:
             with distribute(False):
                 st = cemit.analyse(model)
                 found[on] = _repeated_sums(cemit.prepared_split(model, st).rhs)
         finally:
-            cemit.SHARE_SUMS = saved
+            cemit.SHARE_SUMS, cemit.TRIG_QUADRATIC = saved
     assert found[False] > 0                 # the case the pass is for exists
     assert found[True] == 0, found

@@ -923,7 +923,7 @@ def _recip(d: dict) -> dict:
 
 # The factorization's entries with each gimballed device's terms as a quadratic form in
 # (cos d, sin d) with merged parameter coefficients (see trig_quadratic).
-TRIG_QUADRATIC = False
+TRIG_QUADRATIC = True
 
 
 def trig_quadratic(W: dict, H: "Hoister") -> dict:
