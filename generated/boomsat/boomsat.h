@@ -71,17 +71,17 @@
  * boomsat_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   boomsat_prepare              2910
- *   boomsat_rhs_prepared         2221
- *   boomsat_velocities_prepared  1453
+ *   boomsat_prepare              3437
+ *   boomsat_rhs_prepared         2206
+ *   boomsat_velocities_prepared  1375
  *   boomsat_rhs                  4006  (from p: nothing hoisted)
  *   boomsat_phi                  2088
- *   boomsat_velocities           4363  (prepare + velocities_prepared)
- *   boomsat_energy               5837
- *   boomsat_power                4380
- *   boomsat_outputs              6459
- *   boomsat_rhs_jac_prepared     27362  (forward mode through the solve)
- *   boomsat_outputs_jac          22646  (prepare + forward mode)
+ *   boomsat_velocities           4812  (prepare + velocities_prepared)
+ *   boomsat_energy               6286
+ *   boomsat_power                4829
+ *   boomsat_outputs              6908
+ *   boomsat_rhs_jac_prepared     27359  (forward mode through the solve)
+ *   boomsat_outputs_jac          22983  (prepare + forward mode)
  */
 #ifndef BOOMSAT_H
 #define BOOMSAT_H
@@ -91,8 +91,8 @@
 #define BOOMSAT_NP 95       /* parameters p */
 #define BOOMSAT_NV 19       /* velocities vbar */
 #define BOOMSAT_NY 34       /* outputs y */
-#define BOOMSAT_NPD 561     /* prepared parameters pd (boomsat_prepare), the ABI hash in the last two */
-#define BOOMSAT_NWORK 616 /* doubles of scratch memory every function needs */
+#define BOOMSAT_NPD 594     /* prepared parameters pd (boomsat_prepare), the ABI hash in the last two */
+#define BOOMSAT_NWORK 649 /* doubles of scratch memory every function needs */
 #define BOOMSAT_NWORK_JAC BOOMSAT_NWORK   /* ... the Jacobian functions included */
 
 #define BOOMSAT_OK 0
@@ -108,9 +108,9 @@
  * halves, pd[BOOMSAT_NPD-2] = HI, pd[BOOMSAT_NPD-1] = LO) and every _prepared function checks it */
 #define BOOMSAT_FLEXMEX_VERSION "0.1.0"
 #define BOOMSAT_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define BOOMSAT_ABI_HASH 0xBE4465435D1E9E45ULL
-#define BOOMSAT_ABI_HASH_HI 3192153411UL
-#define BOOMSAT_ABI_HASH_LO 1562287685UL
+#define BOOMSAT_ABI_HASH 0xC68B2A26B3961008ULL
+#define BOOMSAT_ABI_HASH_HI 3331009062UL
+#define BOOMSAT_ABI_HASH_LO 3012956168UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

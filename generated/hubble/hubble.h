@@ -75,17 +75,17 @@
  * hubble_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   hubble_prepare              3746
- *   hubble_rhs_prepared         1910
- *   hubble_velocities_prepared  1061
+ *   hubble_prepare              4451
+ *   hubble_rhs_prepared         1890
+ *   hubble_velocities_prepared  957
  *   hubble_rhs                  4563  (from p: nothing hoisted)
  *   hubble_phi                  2623
- *   hubble_velocities           4807  (prepare + velocities_prepared)
- *   hubble_energy               6557
- *   hubble_power                4826
- *   hubble_outputs              7512
- *   hubble_rhs_jac_prepared     24530  (forward mode through the solve)
- *   hubble_outputs_jac          24767  (prepare + forward mode)
+ *   hubble_velocities           5408  (prepare + velocities_prepared)
+ *   hubble_energy               7158
+ *   hubble_power                5427
+ *   hubble_outputs              8113
+ *   hubble_rhs_jac_prepared     24526  (forward mode through the solve)
+ *   hubble_outputs_jac          25187  (prepare + forward mode)
  */
 #ifndef HUBBLE_H
 #define HUBBLE_H
@@ -95,8 +95,8 @@
 #define HUBBLE_NP 130       /* parameters p */
 #define HUBBLE_NV 22       /* velocities vbar */
 #define HUBBLE_NY 41       /* outputs y */
-#define HUBBLE_NPD 615     /* prepared parameters pd (hubble_prepare), the ABI hash in the last two */
-#define HUBBLE_NWORK 679 /* doubles of scratch memory every function needs */
+#define HUBBLE_NPD 659     /* prepared parameters pd (hubble_prepare), the ABI hash in the last two */
+#define HUBBLE_NWORK 723 /* doubles of scratch memory every function needs */
 #define HUBBLE_NWORK_JAC HUBBLE_NWORK   /* ... the Jacobian functions included */
 
 #define HUBBLE_OK 0
@@ -112,9 +112,9 @@
  * halves, pd[HUBBLE_NPD-2] = HI, pd[HUBBLE_NPD-1] = LO) and every _prepared function checks it */
 #define HUBBLE_FLEXMEX_VERSION "0.1.0"
 #define HUBBLE_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define HUBBLE_ABI_HASH 0x82469732477C38A1ULL
-#define HUBBLE_ABI_HASH_HI 2185664306UL
-#define HUBBLE_ABI_HASH_LO 1199323297UL
+#define HUBBLE_ABI_HASH 0x23DCD99BE05FF1E8ULL
+#define HUBBLE_ABI_HASH_HI 601676187UL
+#define HUBBLE_ABI_HASH_LO 3764384232UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

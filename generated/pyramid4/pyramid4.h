@@ -69,17 +69,17 @@
  * pyramid4_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   pyramid4_prepare              314
- *   pyramid4_rhs_prepared         537
- *   pyramid4_velocities_prepared  372
+ *   pyramid4_prepare              1017
+ *   pyramid4_rhs_prepared         517
+ *   pyramid4_velocities_prepared  268
  *   pyramid4_rhs                  908  (from p: nothing hoisted)
  *   pyramid4_phi                  508
- *   pyramid4_velocities           686  (prepare + velocities_prepared)
- *   pyramid4_energy               1009
- *   pyramid4_power                705
- *   pyramid4_outputs              1435
- *   pyramid4_rhs_jac_prepared     3020  (forward mode through the solve)
- *   pyramid4_outputs_jac          3599  (prepare + forward mode)
+ *   pyramid4_velocities           1285  (prepare + velocities_prepared)
+ *   pyramid4_energy               1608
+ *   pyramid4_power                1304
+ *   pyramid4_outputs              2034
+ *   pyramid4_rhs_jac_prepared     3016  (forward mode through the solve)
+ *   pyramid4_outputs_jac          3995  (prepare + forward mode)
  */
 #ifndef PYRAMID4_H
 #define PYRAMID4_H
@@ -89,8 +89,8 @@
 #define PYRAMID4_NP 58       /* parameters p */
 #define PYRAMID4_NV 10       /* velocities vbar */
 #define PYRAMID4_NY 17       /* outputs y */
-#define PYRAMID4_NPD 101     /* prepared parameters pd (pyramid4_prepare), the ABI hash in the last two */
-#define PYRAMID4_NWORK 129 /* doubles of scratch memory every function needs */
+#define PYRAMID4_NPD 145     /* prepared parameters pd (pyramid4_prepare), the ABI hash in the last two */
+#define PYRAMID4_NWORK 173 /* doubles of scratch memory every function needs */
 #define PYRAMID4_NWORK_JAC PYRAMID4_NWORK   /* ... the Jacobian functions included */
 
 #define PYRAMID4_OK 0
@@ -106,9 +106,9 @@
  * halves, pd[PYRAMID4_NPD-2] = HI, pd[PYRAMID4_NPD-1] = LO) and every _prepared function checks it */
 #define PYRAMID4_FLEXMEX_VERSION "0.1.0"
 #define PYRAMID4_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define PYRAMID4_ABI_HASH 0xECF9D2350D6FF3E2ULL
-#define PYRAMID4_ABI_HASH_HI 3975795253UL
-#define PYRAMID4_ABI_HASH_LO 225440738UL
+#define PYRAMID4_ABI_HASH 0x18121F3E56266658ULL
+#define PYRAMID4_ABI_HASH_HI 403840830UL
+#define PYRAMID4_ABI_HASH_LO 1445357144UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every

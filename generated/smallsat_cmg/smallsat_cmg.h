@@ -71,17 +71,17 @@
  * smallsat_cmg_prepare (with the parameter-only part of the Schur update); 3 are factored per call.
  *
  * Operation counts (sympy count_ops of the emitted, CSE'd statements; +, -, *, /, sqrt, sin, ...):
- *   smallsat_cmg_prepare              1953
- *   smallsat_cmg_rhs_prepared         1160
- *   smallsat_cmg_velocities_prepared  679
+ *   smallsat_cmg_prepare              2485
+ *   smallsat_cmg_rhs_prepared         1145
+ *   smallsat_cmg_velocities_prepared  601
  *   smallsat_cmg_rhs                  2567  (from p: nothing hoisted)
  *   smallsat_cmg_phi                  1438
- *   smallsat_cmg_velocities           2632  (prepare + velocities_prepared)
- *   smallsat_cmg_energy               3607
- *   smallsat_cmg_power                2649
- *   smallsat_cmg_outputs              4194
- *   smallsat_cmg_rhs_jac_prepared     11082  (forward mode through the solve)
- *   smallsat_cmg_outputs_jac          11965  (prepare + forward mode)
+ *   smallsat_cmg_velocities           3086  (prepare + velocities_prepared)
+ *   smallsat_cmg_energy               4061
+ *   smallsat_cmg_power                3103
+ *   smallsat_cmg_outputs              4648
+ *   smallsat_cmg_rhs_jac_prepared     11079  (forward mode through the solve)
+ *   smallsat_cmg_outputs_jac          12289  (prepare + forward mode)
  */
 #ifndef SMALLSAT_CMG_H
 #define SMALLSAT_CMG_H
@@ -91,8 +91,8 @@
 #define SMALLSAT_CMG_NP 82       /* parameters p */
 #define SMALLSAT_CMG_NV 15       /* velocities vbar */
 #define SMALLSAT_CMG_NY 28       /* outputs y */
-#define SMALLSAT_CMG_NPD 342     /* prepared parameters pd (smallsat_cmg_prepare), the ABI hash in the last two */
-#define SMALLSAT_CMG_NWORK 385 /* doubles of scratch memory every function needs */
+#define SMALLSAT_CMG_NPD 375     /* prepared parameters pd (smallsat_cmg_prepare), the ABI hash in the last two */
+#define SMALLSAT_CMG_NWORK 418 /* doubles of scratch memory every function needs */
 #define SMALLSAT_CMG_NWORK_JAC SMALLSAT_CMG_NWORK   /* ... the Jacobian functions included */
 
 #define SMALLSAT_CMG_OK 0
@@ -108,9 +108,9 @@
  * halves, pd[SMALLSAT_CMG_NPD-2] = HI, pd[SMALLSAT_CMG_NPD-1] = LO) and every _prepared function checks it */
 #define SMALLSAT_CMG_FLEXMEX_VERSION "0.1.0"
 #define SMALLSAT_CMG_FLEXMEX_VERSION_NUM 100   /* major*10000 + minor*100 + patch */
-#define SMALLSAT_CMG_ABI_HASH 0xA19787F7358AC1ADULL
-#define SMALLSAT_CMG_ABI_HASH_HI 2711062519UL
-#define SMALLSAT_CMG_ABI_HASH_LO 898285997UL
+#define SMALLSAT_CMG_ABI_HASH 0x640F3ECDCF2F3802ULL
+#define SMALLSAT_CMG_ABI_HASH_HI 1678720717UL
+#define SMALLSAT_CMG_ABI_HASH_LO 3475978242UL
 
 /* Exact Jacobians, compressed-column (CCS) sparse: the nonzeros of column j are values
  * [COLPTR[j], COLPTR[j+1]) with rows ROWIND[k] (ascending); the pattern is structural (every
