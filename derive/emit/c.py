@@ -380,6 +380,35 @@ def _count1(a, neg: bool, memo: dict) -> int:
     return n + sum(_count(t, False, memo) for t in a.args)
 
 
+def _mul_args(factors):
+    """The factors of ``Mul(*factors)`` with each commutative product among them replaced by
+    its arguments, as ``Mul.flatten`` extends its sequence (``a * (-b)`` -> ``-1, a, b``), and
+    two or more rational numbers multiplied into one (exact, so in any order); None when
+    the numbers are not all rational, their product is 0 or 1, or a product is not
+    commutative (then :func:`_fmul` leaves it to sympy)."""
+    flat, nums = [], []
+    for f in factors:
+        if f.is_Mul:
+            if not f.is_commutative:
+                return None
+            for a in f.args:
+                (nums if a.is_Number else flat).append(a)
+        elif f.is_Number:
+            nums.append(f)
+        else:
+            flat.append(f)
+    if len(nums) > 1:
+        if not all(n.is_Rational for n in nums):
+            return None
+        c = sp.S.One
+        for n in nums:
+            c *= n
+        if c == 0 or c == 1:
+            return None
+        nums = [c]
+    return nums + flat
+
+
 def _fmul(*factors):
     """``sympy.Mul(*factors)``, built directly when sympy's flattening has nothing to do:
     commutative factors, at most one number (not 0 or 1, and not beside a single sum, which
@@ -389,10 +418,15 @@ def _fmul(*factors):
     pairwise merging and assumption queries.  Anything else goes through ``sympy.Mul``."""
     if len(factors) == 1:
         return factors[0]
+    flat = factors
+    if any(f.is_Mul for f in factors):
+        flat = _mul_args(factors)
+        if flat is None:
+            return sp.Mul(*factors)
     coeff = None
     rest = []
     bases = set()
-    for f in factors:
+    for f in flat:
         if f.is_Number:
             if coeff is not None or f.is_zero or f == 1 or not f.is_finite:
                 return sp.Mul(*factors)
@@ -1990,16 +2024,48 @@ def _is_negated_symbol(e) -> bool:
     return e.is_Mul and len(e.args) == 2 and e.args[0] == -1 and e.args[1].is_Symbol
 
 
+def _xreplace(e, rule: dict, memo: dict):
+    """``e.xreplace(rule)``, the same expression, over the DAG: each distinct subexpression is
+    rebuilt once (``memo``, valid while ``rule`` does not change for the symbols below it), and
+    products and sums through :func:`_fmul` / :func:`_fadd` (sympy's ``Mul`` / ``Add`` when
+    flattening has something to do), as ``Basic._xreplace`` rebuilds with ``e.func(*args)``."""
+    r = memo.get(e)
+    if r is None:
+        if e in rule:
+            r = rule[e]
+        elif not e.args:
+            r = e
+        else:
+            args = [_xreplace(a, rule, memo) for a in e.args]
+            if all(a is b for a, b in zip(args, e.args)):
+                r = e
+            elif e.is_Mul:
+                r = _fmul(*args)
+            elif e.is_Add:
+                r = _fadd(*args)
+            else:
+                r = e.func(*args)
+        memo[e] = r
+    return r
+
+
 def _value_number(stmts: list[Stmt]) -> list[Stmt]:
     """Statements whose expression repeats an earlier one's (after renaming) reuse its value
     (cheap global value numbering; the derivative program has many equal partials)."""
     subs: dict = {}
     seen: dict = {}
     out = []
+    fmemo: dict = {}
+    xmemo: dict = {}
+    read: set = set()            # symbols read so far (a renaming of one of them clears xmemo)
     for nd in stmts:
         e = nd.expr
-        if subs and not subs.keys().isdisjoint(e.free_symbols):
-            e = e.xreplace(subs)
+        fs = free_symbols(e, fmemo)
+        if subs and not subs.keys().isdisjoint(fs):
+            e = _xreplace(e, subs, xmemo)
+        read |= fs
+        if not isinstance(nd.lhs, str) and nd.lhs in read:
+            xmemo.clear()        # (not in a program that defines before it reads)
         if isinstance(nd.lhs, str) or nd.pivot:
             out.append(Stmt(nd.lhs, e, nd.pivot))
             continue
