@@ -1417,16 +1417,20 @@ def _state_programs(model, st: Structure, H: Hoister):
     """Stage-1 polynomials, the symbolic solve and xdot in ``H``'s normal form: (the solve's
     statements, xdot's expressions, the solve's values)."""
     vs = [v.symbol for v in model.velocities]
+    keys = [(a, b) for (a, b) in sorted(st.slot, key=st.slot.get) if (a, b) in st.phi_nonzero]
+    # the model's expressions as the C sees them (pi etc. as floats), one walk over their DAG
+    es = _numbers_as_floats_all([sp.sympify(model.Phi[st.order[a], st.order[b]]) for a, b in keys]
+                                + [sp.sympify(model.pbar[i] - model.p0[i]) for i in range(st.nv)]
+                                + [sp.sympify(e) for e in model.xdot])
     A = {}
-    for (a, b) in sorted(st.slot, key=st.slot.get):
-        if (a, b) in st.phi_nonzero:
-            A[(a, b)] = H.norm(_numbers_as_floats(sp.sympify(model.Phi[st.order[a], st.order[b]])))
+    for k, e in zip(keys, es):
+        A[k] = H.norm(e)
     if SHARE_LINEAR and H.params:
         A = share_linear_parts(A, H)
-    bpoly = [H.norm(_numbers_as_floats(sp.sympify(model.pbar[i] - model.p0[i]))) for i in range(st.nv)]
+    bpoly = [H.norm(e) for e in es[len(keys):len(keys) + st.nv]]
     sv = solve_values(st, A, bpoly, H, vs)
     xstmts = [Stmt(s, e, piv) for s, e, piv in H.xdefs]
-    xdot = [H.to_expr(H.norm(_numbers_as_floats(sp.sympify(e)))) for e in model.xdot]
+    xdot = [H.to_expr(H.norm(e)) for e in es[len(keys) + st.nv:]]
     return xstmts, xdot, sv
 
 
