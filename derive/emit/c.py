@@ -2028,19 +2028,22 @@ def _is_negated_symbol(e) -> bool:
     return e.is_Mul and len(e.args) == 2 and e.args[0] == -1 and e.args[1].is_Symbol
 
 
-def _xreplace(e, rule: dict, memo: dict):
+def _xreplace(e, rule: dict, memo: dict, leaves: set):
     """``e.xreplace(rule)``, the same expression, over the DAG: each distinct subexpression is
-    rebuilt once (``memo``, valid while ``rule`` does not change for the symbols below it), and
-    products and sums through :func:`_fmul` / :func:`_fadd` (sympy's ``Mul`` / ``Add`` when
-    flattening has something to do), as ``Basic._xreplace`` rebuilds with ``e.func(*args)``."""
+    rebuilt once (``memo``, valid while ``rule`` does not change for the atoms it was built
+    from, which are added to ``leaves``), and products and sums through :func:`_fmul` /
+    :func:`_fadd` (sympy's ``Mul`` / ``Add`` when flattening has something to do), as
+    ``Basic._xreplace`` rebuilds with ``e.func(*args)``."""
     r = memo.get(e)
     if r is None:
         if e in rule:
             r = rule[e]
+            leaves.add(e)
         elif not e.args:
             r = e
+            leaves.add(e)
         else:
-            args = [_xreplace(a, rule, memo) for a in e.args]
+            args = [_xreplace(a, rule, memo, leaves) for a in e.args]
             if all(a is b for a, b in zip(args, e.args)):
                 r = e
             elif e.is_Mul:
@@ -2059,26 +2062,23 @@ def _value_number(stmts: list[Stmt]) -> list[Stmt]:
     subs: dict = {}
     seen: dict = {}
     out = []
-    fmemo: dict = {}
     xmemo: dict = {}
-    read: set = set()            # symbols read so far (a renaming of one of them clears xmemo)
+    leaves: set = set()          # the atoms xmemo's entries were built from
     for nd in stmts:
         e = nd.expr
-        fs = free_symbols(e, fmemo)
-        if subs and not subs.keys().isdisjoint(fs):
-            e = _xreplace(e, subs, xmemo)
-        read |= fs
-        if not isinstance(nd.lhs, str) and nd.lhs in read:
-            xmemo.clear()        # (not in a program that defines before it reads)
+        if subs:
+            e = _xreplace(e, subs, xmemo, leaves)
         if isinstance(nd.lhs, str) or nd.pivot:
             out.append(Stmt(nd.lhs, e, nd.pivot))
             continue
         hit = seen.get(e)
+        if hit is None and (e.is_Symbol or e.is_Number or (INLINE_NEGATIONS and _is_negated_symbol(e))):
+            hit = e
         if hit is not None:
+            if nd.lhs in leaves:         # read before this definition: xmemo may be stale
+                xmemo.clear()
+                leaves.clear()
             subs[nd.lhs] = hit
-            continue
-        if e.is_Symbol or e.is_Number or (INLINE_NEGATIONS and _is_negated_symbol(e)):
-            subs[nd.lhs] = e
             continue
         seen[e] = nd.lhs
         out.append(Stmt(nd.lhs, e, nd.pivot))
