@@ -1,7 +1,8 @@
 """The generation shortcuts return exactly what sympy returns (same expression tree, same text):
 the memoized derivative of the derivation (flexmex.derive.model._Diff), the sums over the bodies
 (_sum0), T at vbar = 0 in equations.md (_at_zero), the free symbols over the DAG
-(flexmex.derive.model.free_symbols) and the C printer's doprint without sympy's replace walk."""
+(flexmex.derive.model.free_symbols), the C printer's doprint without sympy's replace walk, the
+emitter's product through products (_fmul) and the value numbering's renaming (_xreplace)."""
 from __future__ import annotations
 
 from functools import reduce
@@ -102,3 +103,79 @@ def test_printer_doprint_is_sympys(cmg):
         assert pr.doprint(e) == C99CodePrinter.doprint(pr, e), e
     zc = sp.Symbol("zc")                               # complex: re() stays, sympy's own path
     assert cemit._has_re(sp.cos(sp.re(zc) * syms[0]) + 1) and not cemit._has_re(es[0])
+
+
+def test_fmul_through_products_is_sympys():
+    """_fmul with products among its factors (sympy's flatten extends by their arguments;
+    rational coefficients multiplied) is sympy's Mul node for node, with and without
+    distribution, on the shapes where a direct build would go wrong: two or more numbers
+    (rational: multiplied; a float: sympy's), a product 1 or 0, equal bases across the
+    products, a number beside a single sum (sympy's 2-argument rule)."""
+    from sympy.core.parameters import distribute
+
+    x, y, z = sp.symbols("x y z", real=True)
+    s, t = sp.symbols("fmx_t3 fmx_pd1")
+    half, f = sp.Rational(1, 2), sp.Float("0.25", 17)
+    cases = [(x, -y), (-x, -y), (t, -s), (2 * x, 3 * y), (half, 2 * y), (-x, -1), (x, -x),
+             (x ** 2, -x), (f * x, 2 * y), (f * x, -y), (x, y * z), (2, -3 * x * y), (-1, x * y),
+             (3, x * (y + z)), (-2 * x, y + z), (x, -y, -z, half), (x * sp.sin(y), -sp.cos(y)),
+             (sp.sqrt(2) * x, -y), (0, -x), (-x,), (sp.exp(x) * y, -sp.exp(z))]
+    for dist in (True, False):
+        with distribute(dist):
+            for fs in cases:
+                fs = [sp.sympify(a) for a in fs]
+                assert sp.srepr(cemit._fmul(*fs)) == sp.srepr(sp.Mul(*fs)), (dist, fs)
+
+
+def _value_number_xreplace(stmts):
+    """_value_number as it was written with sympy's xreplace (the reference)."""
+    subs: dict = {}
+    seen: dict = {}
+    out = []
+    for nd in stmts:
+        e = nd.expr
+        if subs and not subs.keys().isdisjoint(e.free_symbols):
+            e = e.xreplace(subs)
+        if isinstance(nd.lhs, str) or nd.pivot:
+            out.append(cemit.Stmt(nd.lhs, e, nd.pivot))
+            continue
+        hit = seen.get(e)
+        if hit is not None:
+            subs[nd.lhs] = hit
+            continue
+        if e.is_Symbol or e.is_Number or (cemit.INLINE_NEGATIONS and cemit._is_negated_symbol(e)):
+            subs[nd.lhs] = e
+            continue
+        seen[e] = nd.lhs
+        out.append(cemit.Stmt(nd.lhs, e, nd.pivot))
+    return out
+
+
+def _srepr_program(stmts):
+    return [(str(nd.lhs), sp.srepr(nd.expr), nd.pivot) for nd in stmts]
+
+
+def test_value_number_is_the_xreplace_one(cmg, monkeypatch):
+    """The value numbering's renaming over the DAG (_xreplace, memoized) gives the statements
+    of the xreplace version node for node on smallsat_cmg's two Jacobian programs (their first
+    sixths: sympy's xreplace is the slow part), and on a
+    program that reads a temporary before the statement that renames it (the memo is
+    dropped then: without that, the second read keeps the stale product)."""
+    seen = []
+    vn = cemit._value_number
+    monkeypatch.setattr(cemit, "_value_number", lambda stmts: seen.append(list(stmts)) or vn(stmts))
+    cemit.build(cmg, "configs/smallsat_cmg.toml", "0")
+    assert len(seen) == 2 and all(len(p) > 500 for p in seen)
+    from sympy.core.parameters import distribute
+
+    with distribute(False):              # as build runs it
+        for prog in seen:                # (a prefix of a program is a program: 1/6 of each)
+            prog = prog[:len(prog) // 6]
+            assert _srepr_program(vn(prog)) == _srepr_program(_value_number_xreplace(prog))
+        x, s0, s1 = sp.symbols("x s0 s1")
+        t0, t2 = sp.symbols("fmx_t0 fmx_t2")
+        prog = [cemit.Stmt(t0, s0), cemit.Stmt("y[0]", t2 * x + t0), cemit.Stmt(t2, -s1),
+                cemit.Stmt("y[1]", t2 * x + t0 + 1)]
+        got = vn(prog)
+        assert _srepr_program(got) == _srepr_program(_value_number_xreplace(prog))
+        assert got[-1].expr == -s1 * x + s0 + 1
