@@ -985,6 +985,8 @@ def trig_quadratic(W: dict, H: "Hoister") -> dict:
             (arg,), C, S = args, sp.Dummy("C"), sp.Dummy("S")
             e2 = e.xreplace({sp.cos(arg): C, sp.sin(arg): S}).xreplace(back)
             ok = all(H.is_p(q) for q in e2.free_symbols - {C, S})
+        if ok:                                # a polynomial in (C, S): no C or S under a division
+            ok = e2.is_polynomial(C, S)           # (a state-dependent pivot's reciprocal, 1 device)
         if ok:
             P = sp.Poly(sp.expand(e2), C, S)
             ok = P.total_degree() <= 2
