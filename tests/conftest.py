@@ -170,3 +170,54 @@ def pyramid4_x10():
     sol = solve(red, man, {"effort": 1.0}, pb.Limits(), N=12, d=3, hessian="exact",
                 seed_params={"k0": 0.35 * (200 / 60.0) ** 2})
     return m, red, man, sol
+
+
+@pytest.fixture(scope="session")
+def emitter_variants(tmp_path_factory):
+    """A builder ``build(config, switches, tag)``: the generated C of ``configs/<config>`` emitted
+    twice, with the emitter's module switches ``switches`` (names of booleans of
+    flexmex.derive.emit.c) all off, then all on (restored after each), each rendered, compiled
+    (``-std=c99 -O1``) and loaded.  Returns ``(model, {False: v, True: v})`` with v a dict of
+    ``lib`` (ctypes), ``ctx`` (the emitter's context, its op counts), ``c`` (the C source) and
+    ``nwork``.  Used by the tests of the emitter's optional passes (an A/B of one pass)."""
+    import ctypes
+    import re
+    import shutil
+    import subprocess
+    from pathlib import Path
+
+    from flexmex.derive.emit import c as cemit
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import load_spacecraft
+
+    gcc = shutil.which("gcc") or shutil.which("cc")
+    root = Path(__file__).resolve().parents[1]
+
+    def build(config, switches, tag):
+        if gcc is None:
+            pytest.skip("no C compiler")
+        sc = load_spacecraft(root / "configs" / config)
+        model = derive(sc)
+        name = model.name
+        out = {}
+        for on in (False, True):
+            saved = {s: getattr(cemit, s) for s in switches}
+            for s in switches:
+                setattr(cemit, s, on)
+            try:
+                ctx = cemit.build(model, f"configs/{config}", sc.sha256)
+                files = cemit.render(ctx)
+            finally:
+                for s, v in saved.items():
+                    setattr(cemit, s, v)
+            d = tmp_path_factory.mktemp(f"{tag}_{on}")
+            for k, v in files.items():
+                (d / k).write_bytes(v)
+            subprocess.run([gcc, "-std=c99", "-O1", "-shared", "-fPIC", "-o", "lib.so", f"{name}.c", "-lm"],
+                           cwd=d, check=True, capture_output=True)
+            hdr = files[f"{name}.h"].decode()
+            out[on] = {"lib": ctypes.CDLL(str(d / "lib.so")), "ctx": ctx, "c": files[f"{name}.c"].decode(),
+                       "nwork": int(re.search(rf"#define {name.upper()}_NWORK (\d+)", hdr).group(1))}
+        return model, out
+
+    return build

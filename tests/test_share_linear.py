@@ -15,21 +15,11 @@ and leaves xdot untouched, in both builds."""
 from __future__ import annotations
 
 import ctypes
-import re
-import shutil
-import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from flexmex.derive.emit import c as cemit
-from flexmex.derive.model import derive
-from flexmex.derive.spec import load_spacecraft
 
-ROOT = Path(__file__).resolve().parents[1]
-GCC = shutil.which("gcc") or shutil.which("cc")
-pytestmark = pytest.mark.skipif(GCC is None, reason="no C compiler")
 D = ctypes.POINTER(ctypes.c_double)
 
 
@@ -39,29 +29,9 @@ def _arr(v):
 
 
 @pytest.fixture(scope="module")
-def builds(tmp_path_factory):
-    sc = load_spacecraft(ROOT / "configs" / "smallsat_mw.toml")
-    model = derive(sc)
-    name = model.name
-    out = {}
-    for on in (False, True):
-        saved = cemit.SHARE_LINEAR, cemit.SUM_CHECK, cemit.DEFER_INPUT_CHECK
-        cemit.SHARE_LINEAR = cemit.SUM_CHECK = cemit.DEFER_INPUT_CHECK = on
-        try:
-            ctx = cemit.build(model, "configs/smallsat_mw.toml", sc.sha256)
-            files = cemit.render(ctx)
-        finally:
-            cemit.SHARE_LINEAR, cemit.SUM_CHECK, cemit.DEFER_INPUT_CHECK = saved
-        d = tmp_path_factory.mktemp(f"share_{on}")
-        for k, v in files.items():
-            (d / k).write_bytes(v)
-        subprocess.run([GCC, "-std=c99", "-O1", "-shared", "-fPIC", "-o", "lib.so", f"{name}.c", "-lm"],
-                       cwd=d, check=True, capture_output=True)
-        lib = ctypes.CDLL(str(d / "lib.so"))
-        hdr = files[f"{name}.h"].decode()
-        nwork = int(re.search(rf"#define {name.upper()}_NWORK (\d+)", hdr).group(1))
-        out[on] = (lib, ctx, files[f"{name}.c"].decode(), nwork)
-    return model, out
+def builds(emitter_variants):
+    model, v = emitter_variants("smallsat_mw.toml", ("SHARE_LINEAR", "SUM_CHECK", "DEFER_INPUT_CHECK"), "share")
+    return model, {on: (b["lib"], b["ctx"], b["c"], b["nwork"]) for on, b in v.items()}
 
 
 def _rhs(lib, name, npd, nwork, x, u, p):
@@ -79,7 +49,7 @@ def _rhs(lib, name, npd, nwork, x, u, p):
 def test_shared_linear_parts_same_rhs_fewer_operations(builds):
     model, out = builds
     name = model.name
-    (lib0, ctx0, src0, nw0), (lib1, ctx1, src1, nw1) = out[False], out[True]
+    (_, ctx0, src0, _), (_, ctx1, src1, _) = out[False], out[True]
     # the omega-v forms: hubble 2049 -> 1898 flops with both passes; smallsat_mw 944 -> 863
     assert ctx1["ops"]["rhs_prepared"] <= ctx0["ops"]["rhs_prepared"] - 20, \
         (ctx1["ops"]["rhs_prepared"], ctx0["ops"]["rhs_prepared"])

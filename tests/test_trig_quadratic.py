@@ -12,21 +12,11 @@ the count assertion fails)."""
 from __future__ import annotations
 
 import ctypes
-import re
-import shutil
-import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from flexmex.derive.emit import c as cemit
-from flexmex.derive.model import derive
-from flexmex.derive.spec import load_spacecraft
 
-ROOT = Path(__file__).resolve().parents[1]
-GCC = shutil.which("gcc") or shutil.which("cc")
-pytestmark = pytest.mark.skipif(GCC is None, reason="no C compiler")
 D = ctypes.POINTER(ctypes.c_double)
 
 
@@ -36,35 +26,15 @@ def _arr(v):
 
 
 @pytest.fixture(scope="module")
-def builds(tmp_path_factory):
-    sc = load_spacecraft(ROOT / "configs" / "smallsat_cmg.toml")
-    model = derive(sc)
-    name = model.name
-    out = {}
-    for on in (False, True):
-        saved = cemit.TRIG_QUADRATIC
-        cemit.TRIG_QUADRATIC = on
-        try:
-            ctx = cemit.build(model, "configs/smallsat_cmg.toml", sc.sha256)
-            files = cemit.render(ctx)
-        finally:
-            cemit.TRIG_QUADRATIC = saved
-        d = tmp_path_factory.mktemp(f"trig_{on}")
-        for k, v in files.items():
-            (d / k).write_bytes(v)
-        subprocess.run([GCC, "-std=c99", "-O1", "-shared", "-fPIC", "-o", "lib.so", f"{name}.c", "-lm"],
-                       cwd=d, check=True, capture_output=True)
-        lib = ctypes.CDLL(str(d / "lib.so"))
-        hdr = files[f"{name}.h"].decode()
-        nwork = int(re.search(rf"#define {name.upper()}_NWORK (\d+)", hdr).group(1))
-        out[on] = (lib, ctx, nwork)
-    return model, out
+def builds(emitter_variants):
+    model, v = emitter_variants("smallsat_cmg.toml", ("TRIG_QUADRATIC",), "trig")
+    return model, {on: (b["lib"], b["ctx"], b["nwork"]) for on, b in v.items()}
 
 
 def test_trig_quadratic_same_rhs_fewer_operations(builds):
     model, out = builds
     name = model.name
-    (lib0, ctx0, nw0), (lib1, ctx1, nw1) = out[False], out[True]
+    ctx0, ctx1 = out[False][1], out[True][1]
     # observed: smallsat_cmg 1160 -> 1145, pyramid4 537 -> 517, gmw4 (benchmarks/bench_basilisk.py) 637 -> 569
     assert ctx1["ops"]["rhs_prepared"] <= ctx0["ops"]["rhs_prepared"] - 10, \
         (ctx1["ops"]["rhs_prepared"], ctx0["ops"]["rhs_prepared"])
