@@ -69,7 +69,10 @@ def fe_free_hub_beam(m, Izz, r, rho, length, ei, ne):
         M += T.T @ Me @ T
         K += T.T @ Ke @ T
     w2 = eigh(K, M, eigvals_only=True)
-    assert abs(w2[0]) < 1e-8 * w2[2] and abs(w2[1]) < 1e-8 * w2[2]      # the two rigid motions
+    # the two rigid motions: zero up to eigh's rounding, which scales with the largest eigenvalue
+    # (observed 5e-18 and 1.5e-17 of it with two BLAS builds; against w2[2], the first flexible
+    # one, the same zeros were 0.7 and 20 parts in 1e9, too close to a 1e-8 bound)
+    assert abs(w2[0]) < 1e-13 * w2[-1] and abs(w2[1]) < 1e-13 * w2[-1] < 1e-3 * w2[2]
     return np.sqrt(w2[2:]) / (2 * math.pi)
 
 

@@ -219,8 +219,13 @@ def test_constant_input_path_under_sanitizers(tmp_path):
     xf = np.array(x_line.split(), float)
     assert int(rc_line) == 0
     assert (int(st[0]), int(st[3]), int(st[4]), int(st[10])) == (n, 4 * n, 0, 1)   # steps, rhs, law, fast
-    np.testing.assert_array_equal(xf[:m.nx], ref.x[-1])
-    assert xf[m.nx] == pytest.approx(ref.W[-1], rel=1e-15, abs=0.0)
+    own = [f for f in rmodel._compiler()[1:] if f.startswith(("-march", "-mfma", "-mavx", "-ffp-contract",
+                                                                "-ffast-math", "-Ofast", "-funsafe-math"))]
+    if own:     # a user's CC with its own contraction / ISA flags built the library: equal to rounding
+        assert np.abs(xf[:m.nx] - ref.x[-1]).max() <= 1e-12 * np.abs(ref.x[-1]).max(), own
+    else:       # the same IEEE operations in both builds: the same bits
+        np.testing.assert_array_equal(xf[:m.nx], ref.x[-1])
+    assert xf[m.nx] == pytest.approx(ref.W[-1], rel=1e-12 if own else 1e-15, abs=0.0)
 
 
 @pytest.mark.parametrize("name", ["smallsat_mw", "smallsat_cmg"])
