@@ -47,6 +47,7 @@ from __future__ import annotations
 import re
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from fractions import Fraction
 from pathlib import Path
 
 import jinja2
@@ -960,6 +961,196 @@ def _recip(d: dict) -> dict:
 TRIG_QUADRATIC = True
 
 
+# ---- trig_quadratic's polynomial arithmetic in (cos d, sin d) over the expression DAG
+_TQ_NOT = "not"          # definitely not a quadratic form of one angle (a state symbol, two angles,
+#                          C or S under a division): the monomial stays as it is
+_TQ_SLOW = "slow"        # outside the fast arithmetic (a non-polynomial parameter factor, a float,
+#                          a deep product): decided by the sympy Poly path
+_TQ_CAP = 4              # highest (C, S) degree carried; beyond it the entry goes the sympy way
+
+
+class _TrigPoly:
+    """Exact polynomial arithmetic in (C, S) = (cos d, sin d) of one angle d with coefficients
+    that are polynomials in the parameter symbols, over the expression DAG of the factorization
+    (memoized per node, shared by all entries of :func:`solve_values`).  A value is
+    ``(d or None, {(i, j, pmono): rational}, depth)``: C^i S^j times the parameter monomial
+    ``pmono`` (a sorted tuple of symbol numbers, repeated by power), and the nesting depth of
+    state values (``H.xdefs``) written out.  It gives :func:`trig_quadratic` the coefficients
+    sympy's ``Poly(expand(e), C, S)`` gives -- the same exact polynomial, each coefficient built
+    as the ring's ``as_expr`` builds it (Mul of the rational and the powers, Add of the terms;
+    sympy's canonical form makes the two the same expression)."""
+
+    def __init__(self, H):
+        self.H = H
+        self.memo: dict = {}
+        self.sym_id: dict = {}
+        self.syms: list = []
+        self.nx = 0                      # H.xdefs seen
+        self.xdef: dict = {}
+        self.back: dict = {}
+        self.seen_state: set = set()     # symbols classified as state symbols (not xdefs)
+
+    def sync(self):
+        H = self.H
+        new = H.xdefs[self.nx:]
+        if new:
+            for a, e, _ in new:
+                if a in self.seen_state:      # a symbol that was a state symbol is now a value
+                    self.memo.clear()
+                    self.seen_state.clear()
+                self.xdef[a] = e
+            self.nx = len(H.xdefs)
+        for ph, c in zip(H.placeholders[len(self.back):], H.coefs[len(self.back):]):
+            self.back[ph] = c
+
+    def gen(self, s):
+        k = self.sym_id.get(s)
+        if k is None:
+            k = self.sym_id[s] = len(self.syms)
+            self.syms.append(s)
+        return k
+
+    @staticmethod
+    def number(e):
+        if e.is_Integer:
+            return int(e)
+        if e.is_Rational:
+            return Fraction(int(e.p), int(e.q))
+        return None
+
+    def walk(self, e, pmode=False):
+        key = (e, pmode)
+        r = self.memo.get(key)
+        if r is None:
+            r = self._walk(e, pmode)
+            self.memo[key] = r
+        return r
+
+    def _walk(self, e, pmode):
+        if e.is_Number:
+            v = self.number(e)
+            if v is None:
+                return _TQ_SLOW
+            return (None, {(0, 0, ()): v} if v != 0 else {}, 0)
+        if e.is_Symbol:
+            if not pmode:
+                x = self.xdef.get(e)
+                if x is not None:
+                    r = self.walk(x)
+                    if isinstance(r, str):
+                        return r
+                    return (r[0], r[1], r[2] + 1)
+                c = self.back.get(e)
+                if c is not None:
+                    return self.walk(c, True)
+            if e in self.H.params or e in self.H.ptemps:
+                return (None, {(0, 0, (self.gen(e),)): 1}, 0)
+            if pmode:
+                return _TQ_SLOW
+            self.seen_state.add(e)
+            return _TQ_NOT
+        if e.is_Add or e.is_Mul:
+            parts = [self.walk(a, pmode) for a in e.args]
+            if _TQ_NOT in parts:
+                return _TQ_NOT
+            if _TQ_SLOW in parts:
+                return _TQ_SLOW
+            arg = None
+            for p in parts:
+                if p[0] is not None:
+                    if arg is None:
+                        arg = p[0]
+                    elif p[0] != arg:
+                        return _TQ_NOT
+            depth = max(p[2] for p in parts)
+            if e.is_Add:
+                acc: dict = {}
+                for p in parts:
+                    for k, v in p[1].items():
+                        acc[k] = acc.get(k, 0) + v
+                return (arg, {k: v for k, v in acc.items() if v != 0}, depth)
+            acc = parts[0][1]
+            for p in parts[1:]:
+                acc = self.mul(acc, p[1])
+                if acc is None:
+                    return _TQ_SLOW
+            return (arg, acc, depth)
+        if e.is_Pow:
+            b, k = e.args
+            rb = self.walk(b, pmode)
+            if isinstance(rb, str):
+                return rb
+            if k.is_Integer and k >= 0:
+                acc = {(0, 0, ()): 1}
+                for _ in range(int(k)):
+                    acc = self.mul(acc, rb[1])
+                    if acc is None:
+                        return _TQ_SLOW
+                return (rb[0], acc, rb[2])
+            if any(i or j for i, j, _ in rb[1]):
+                return _TQ_NOT                    # C or S under a division or a root
+            return _TQ_SLOW
+        if isinstance(e, (sp.cos, sp.sin)) and not pmode:
+            a = e.args[0]
+            if a.free_symbols & self.xdef.keys():
+                return _TQ_SLOW
+            return (a, {((1, 0) if isinstance(e, sp.cos) else (0, 1)) + ((),): 1}, 0)
+        return _TQ_SLOW
+
+    @staticmethod
+    def mul(a: dict, b: dict):
+        out: dict = {}
+        for (i1, j1, p1), c1 in a.items():
+            for (i2, j2, p2), c2 in b.items():
+                i, j = i1 + i2, j1 + j2
+                if i + j > _TQ_CAP:
+                    return None
+                k = (i, j, tuple(sorted(p1 + p2)) if p1 and p2 else p1 or p2)
+                out[k] = out.get(k, 0) + c1 * c2
+        return {k: v for k, v in out.items() if v != 0}
+
+    def coefficient(self, terms: dict):
+        """sympy expression of {pmono: rational}, built as PolyRing.as_expr builds it."""
+        res = []
+        for pm, v in terms.items():
+            t = [sp.Rational(v.numerator, v.denominator) if isinstance(v, Fraction) else sp.Integer(v)]
+            k = 0
+            while k < len(pm):
+                n = 1
+                while k + n < len(pm) and pm[k + n] == pm[k]:
+                    n += 1
+                t.append(sp.Pow(self.syms[pm[k]], n))
+                k += n
+            res.append(sp.Mul(*t))
+        return sp.Add(*res)
+
+    def quadratic(self, m):
+        """None (the sympy path decides), False (not a quadratic form: keep m) or
+        (d, [((i, j), coefficient), ...]) sorted as ``sorted(Poly.terms())`` after sin^2 d = 1 - cos^2 d."""
+        r = self.walk(m)
+        if r is _TQ_NOT:
+            return False
+        if r is _TQ_SLOW:
+            return None
+        arg, poly, depth = r
+        if depth > 8 or arg is None:      # values nested deeper than the sympy path writes out;
+            return False                  # no angle at all
+        by: dict = {}
+        for (i, j, pm), v in poly.items():
+            by.setdefault((i, j), {})[pm] = v
+        if any(i + j > 2 for i, j in by):
+            return False
+        s2 = by.pop((0, 2), None)
+        if s2:
+            for ij, sgn in (((0, 0), 1), ((2, 0), -1)):
+                d = by.setdefault(ij, {})
+                for pm, v in s2.items():
+                    d[pm] = d.get(pm, 0) + sgn * v
+                by[ij] = {pm: v for pm, v in d.items() if v != 0}
+        terms = [(ij, self.coefficient(t)) for ij, t in sorted(by.items()) if t]
+        return arg, terms or [((0, 0), sp.S.Zero)]
+
+
 def trig_quadratic(W: dict, H: "Hoister") -> dict:
     """``W`` (a polynomial of the factorization, :func:`solve_values`) with every monomial that
     is, once its state values are written out, a polynomial of degree <= 2 in (cos d, sin d)
@@ -967,40 +1158,60 @@ def trig_quadratic(W: dict, H: "Hoister") -> dict:
     of Phi_ww (seed eq. 71) and its Schur update L_ik U_jk -- expanded into the monomials
     cos^2 d, cos d sin d, sin^2 d, cos d, sin d, 1, so that like monomials of the same device
     merge (their coefficients summed in prepare); sin^2 d is written 1 - cos^2 d, so that a
-    device's quadratic part is two terms, A cos^2 d + B cos d sin d, per entry."""
-    xdef = {a: e for a, e, _ in H.xdefs}
-    back = {ph: c for ph, c in zip(H.placeholders, H.coefs)}
+    device's quadratic part is two terms, A cos^2 d + B cos d sin d, per entry.
+
+    The polynomial in (C, S) comes from :class:`_TrigPoly` (memoized over the DAG); entries it
+    leaves undecided (a non-polynomial parameter factor, ...) go the sympy way
+    (:func:`_trig_quadratic_sympy`: ``Poly(expand(e), C, S)``), which gives the same terms."""
+    tp = getattr(H, "_trigpoly", None)
+    if tp is None:
+        tp = H._trigpoly = _TrigPoly(H)
+    tp.sync()
     out: dict = {}
     for m, ts in W.items():
-        e = m
-        for _ in range(8):
-            fs = [q for q in e.free_symbols if q in xdef]
-            if not fs:
-                break
-            e = e.xreplace({q: xdef[q] for q in fs})
-        trig = e.atoms(sp.cos, sp.sin)
-        args = {t.args[0] for t in trig}
-        ok = len(args) == 1
-        if ok:
-            (arg,), C, S = args, sp.Dummy("C"), sp.Dummy("S")
-            e2 = e.xreplace({sp.cos(arg): C, sp.sin(arg): S}).xreplace(back)
-            ok = all(H.is_p(q) for q in e2.free_symbols - {C, S})
-        if ok:                                # a polynomial in (C, S): no C or S under a division
-            ok = e2.is_polynomial(C, S)           # (a state-dependent pivot's reciprocal, 1 device)
-        if ok:
-            P = sp.Poly(sp.expand(e2), C, S)
-            ok = P.total_degree() <= 2
-        if ok:                                # sin^2 = 1 - cos^2: two monomials per device
-            P = sp.Poly(sp.expand(P.as_expr().subs(S ** 2, 1 - C ** 2)), C, S)
-        if not ok:
+        r = tp.quadratic(m)
+        if _CHECK_FAST and r is not None:
+            assert r == _trig_quadratic_sympy(m, H), (m, r, _trig_quadratic_sympy(m, H))
+        if r is None:
+            r = _trig_quadratic_sympy(m, H)
+        if not r:
             out.setdefault(m, []).extend(ts)
             continue
+        arg, terms = r
         c = H.coef(ts)
         cs, sn = sp.cos(arg), sp.sin(arg)
-        for (i, j), k in sorted(P.terms()):
+        for (i, j), k in terms:
             mono = _fmul(*([cs] * i + [sn] * j)) if i + j else _ONE
             out.setdefault(mono, []).append(_fmul(c, k))
     return out
+
+
+def _trig_quadratic_sympy(m, H: "Hoister"):
+    """:meth:`_TrigPoly.quadratic` of the monomial ``m`` with sympy's Poly (the reference)."""
+    xdef = {a: e for a, e, _ in H.xdefs}
+    back = {ph: c for ph, c in zip(H.placeholders, H.coefs)}
+    e = m
+    for _ in range(8):
+        fs = [q for q in e.free_symbols if q in xdef]
+        if not fs:
+            break
+        e = e.xreplace({q: xdef[q] for q in fs})
+    trig = e.atoms(sp.cos, sp.sin)
+    args = {t.args[0] for t in trig}
+    if len(args) != 1:
+        return False
+    (arg,), C, S = args, sp.Dummy("C"), sp.Dummy("S")
+    e2 = e.xreplace({sp.cos(arg): C, sp.sin(arg): S}).xreplace(back)
+    if not all(H.is_p(q) for q in e2.free_symbols - {C, S}):
+        return False
+    if not e2.is_polynomial(C, S):        # a polynomial in (C, S): no C or S under a division
+        return False                      # (a state-dependent pivot's reciprocal, 1 device)
+    P = sp.Poly(sp.expand(e2), C, S)
+    if P.total_degree() > 2:
+        return False
+    # sin^2 = 1 - cos^2: two monomials per device
+    P = sp.Poly(sp.expand(P.as_expr().subs(S ** 2, 1 - C ** 2)), C, S)
+    return arg, sorted(P.terms())
 
 
 @dataclass
