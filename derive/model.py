@@ -261,6 +261,8 @@ def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
     file's finite numbers).  Exact: no expansion, no reordering beyond sympy's own."""
     if A.shape[1] != B.shape[0]:
         raise sp.ShapeError(f"Matrix size mismatch: {A.shape} * {B.shape}.")
+    from .emit.c import _fmul
+
     o = B.shape[1]
     Brows = [[(j, b) for j, b in enumerate(row) if b != 0] for row in B.tolist()]
     out = []
@@ -269,7 +271,7 @@ def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
         for k, a in enumerate(row):
             if a != 0:
                 for j, b in Brows[k]:
-                    acc[j].append(a * b)
+                    acc[j].append(_fmul(a, b))
         out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
     return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
 

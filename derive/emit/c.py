@@ -869,7 +869,7 @@ class Hoister:
             if not multi:
                 return {(_fmul(*mono) if mono else _ONE): [c]}
             if len(multi) == 1 and not mono:
-                return {m: [c * self.coef(ts)] for m, ts in multi[0].items()}
+                return {m: [_fmul(c, self.coef(ts))] for m, ts in multi[0].items()}
             mono += [self.to_expr(pm) for pm in multi]
             return {_fmul(*mono): [c]}
         if e.is_Pow:
