@@ -253,6 +253,20 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
     return H
 
 
+def _mxreplace(M: sp.Matrix, rule: dict) -> sp.Matrix:
+    """``M.xreplace(rule)``, the same entries, over the DAG of all entries (each distinct
+    subexpression rebuilt once, products and sums without needless flattening:
+    :func:`flexmex.derive.emit.c._xreplace`)."""
+    from .emit.c import _xreplace
+
+    if not rule:
+        return M
+    rule = {k: sp.sympify(v) for k, v in rule.items()}
+    memo: dict = {}
+    leaves: set = set()
+    return sp.Matrix(M.rows, M.cols, [_xreplace(e, rule, memo, leaves) for e in M])
+
+
 def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
     """``A * B`` for the derivation's matrices, the same entries sympy's product gives: each
     entry ``Add(*[A_ik * B_kj])`` over the k where both are nonzero (k ascending), without
@@ -569,9 +583,9 @@ def derive(sc) -> Model:
     for body in bodies:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
-        H = _quadratic_form_matrix(body.T, body.local).xreplace(aux)
+        H = _mxreplace(_quadratic_form_matrix(body.T, body.local), aux)
         Y = _jacobian(ell_of, vel_syms, D)            # ell = Y vbar + ell_0 (linear in vbar)
-        ell0 = ell_of.xreplace(zero_v)
+        ell0 = _mxreplace(ell_of, zero_v)
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
         Ya = Y[:, active]
         YtH = _matmul(Ya.T, H)
