@@ -253,20 +253,6 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
     return H
 
 
-def _mxreplace(M: sp.Matrix, rule: dict) -> sp.Matrix:
-    """``M.xreplace(rule)``, the same entries, over the DAG of all entries (each distinct
-    subexpression rebuilt once, products and sums without needless flattening:
-    :func:`flexmex.derive.emit.c._xreplace`)."""
-    from .emit.c import _xreplace
-
-    if not rule:
-        return M
-    rule = {k: sp.sympify(v) for k, v in rule.items()}
-    memo: dict = {}
-    leaves: set = set()
-    return sp.Matrix(M.rows, M.cols, [_xreplace(e, rule, memo, leaves) for e in M])
-
-
 def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
     """``A * B`` for the derivation's matrices, the same entries sympy's product gives: each
     entry ``Add(*[A_ik * B_kj])`` over the k where both are nonzero (k ascending), without
@@ -275,8 +261,6 @@ def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
     file's finite numbers).  Exact: no expansion, no reordering beyond sympy's own."""
     if A.shape[1] != B.shape[0]:
         raise sp.ShapeError(f"Matrix size mismatch: {A.shape} * {B.shape}.")
-    from .emit.c import _fmul
-
     o = B.shape[1]
     Brows = [[(j, b) for j, b in enumerate(row) if b != 0] for row in B.tolist()]
     out = []
@@ -285,7 +269,7 @@ def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
         for k, a in enumerate(row):
             if a != 0:
                 for j, b in Brows[k]:
-                    acc[j].append(_fmul(a, b))
+                    acc[j].append(a * b)
         out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
     return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
 
@@ -583,9 +567,9 @@ def derive(sc) -> Model:
     for body in bodies:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
-        H = _mxreplace(_quadratic_form_matrix(body.T, body.local), aux)
+        H = _quadratic_form_matrix(body.T, body.local).xreplace(aux)
         Y = _jacobian(ell_of, vel_syms, D)            # ell = Y vbar + ell_0 (linear in vbar)
-        ell0 = _mxreplace(ell_of, zero_v)
+        ell0 = ell_of.xreplace(zero_v)
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
         Ya = Y[:, active]
         YtH = _matmul(Ya.T, H)
