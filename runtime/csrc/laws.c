@@ -795,6 +795,17 @@ int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], doubl
 
 /* ------------------------------------------------------------------ SVD started from the Gram matrix */
 
+/* 1 / sqrt(v) for v >= 0.25; for |v - 1| <= 1e-6 (the previous call's U, orthonormal to
+ * rounding) by the series 1 - d/2 + 3 d^2/8 in d = v - 1 (omitted terms below 4e-19): the
+ * same number to rounding (not bits) without the dependent sqrt and division */
+FX_SVD_INLINE double inv_sqrt_near1(double v)
+{
+    const double d = v - 1.0;
+    if (fabs(d) <= 1e-6)
+        return 1.0 - d * (0.5 - 0.375 * d);
+    return 1.0 / sqrt(v);
+}
+
 /* Q = an orthonormal basis from the first two columns of U0: u1 = c1/|c1|, u2 = c2 - (u1.c2) u1
  * normalised, u3 = u1 x u2 (U0's third column and handedness are not kept: the SVD does not
  * depend on them).  0 (Q not written) if |c1| or |u2| before normalisation is < 0.5 or not
@@ -810,7 +821,7 @@ FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
     na = dot3(a, a);
     if (!(na >= 0.25))
         return 0;
-    na = 1.0 / sqrt(na);
+    na = inv_sqrt_near1(na);
     for (i = 0; i < 3; ++i)
         a[i] *= na;
     d = dot3(a, b);
@@ -819,7 +830,7 @@ FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
     nb = dot3(b, b);
     if (!(nb >= 0.25))
         return 0;
-    nb = 1.0 / sqrt(nb);
+    nb = inv_sqrt_near1(nb);
     for (i = 0; i < 3; ++i)
         b[i] *= nb;
     cross3(a, b, c);
@@ -828,6 +839,34 @@ FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
         Q[3 * i + 1] = b[i];
         Q[3 * i + 2] = c[i];
     }
+    return 1;
+}
+
+/* Q = U0 (1.5 I - 0.5 U0^T U0), one Newton-Schulz (Bjorck) step towards the nearest orthogonal
+ * matrix, when U0 is orthonormal to |U0^T U0 - I| <= 1e-8 entrywise (the previous call's U,
+ * orthonormal to rounding): Q^T Q - I is then ~ 3/4 E^2 <= 1e-16 for E = U0^T U0 - I, i.e.
+ * rounding.  Every entry of Q is an independent short sum, where orth3_cross is one long chain
+ * (two normalisations, a projection and a cross product, each waiting for the one before);
+ * U0's handedness is kept (the SVD does not depend on it).  0 (Q not written) otherwise. */
+FX_SVD_INLINE int orth3_near(const double U0[9], double Q[9])
+{
+    double e[3][3];
+    int i, j, k, ok = 1;
+    for (i = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j) {
+            e[i][j] = (U0[i] * U0[j] + U0[3 + i] * U0[3 + j] + U0[6 + i] * U0[6 + j]) - (i == j ? 1.0 : 0.0);
+            e[j][i] = e[i][j];
+            ok &= fabs(e[i][j]) <= 1e-8;            /* false for NaN */
+        }
+    if (!ok)
+        return 0;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            double v = U0[3 * i + j];
+            for (k = 0; k < 3; ++k)
+                v -= 0.5 * (U0[3 * i + k] * e[k][j]);
+            Q[3 * i + j] = v;
+        }
     return 1;
 }
 
@@ -844,16 +883,17 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
         return 0;
     if (fabs(g) < 4e-3 * fabs(*aqq - *app)) {
         /* a small rotation (the warm start's usual case): with r = g / (a_qq - a_pp),
-         * t = 2 r / (1 + sqrt(1 + 4 r^2)) = r (1 - r^2 + 2 r^4 - 5 r^6 + ...) (Catalan numbers)
-         * and c = 1 / sqrt(1 + t^2) = 1 - t^2/2 + 3 t^4/8 - 5 t^6/16 + ...; for |r| < 4e-3 the
-         * omitted terms are below 1e-18 relative, so these are jacobi_t's t and c to rounding
-         * (not bits), with one division and no sqrt */
-        const double r = g / (*aqq - *app), r2 = r * r;
-        double t2;
-        t = r * (1.0 - r2 * (1.0 - r2 * (2.0 - 5.0 * r2)));
-        t2 = t * t;
-        c = 1.0 - t2 * (0.5 - t2 * (0.375 - 0.3125 * t2));
-        s = c * t;
+         * t = 2 r / (1 + sqrt(1 + 4 r^2)) = r (1 - r^2 + 2 r^4 - 5 r^6 + 14 r^8 ...) (Catalan
+         * numbers) and c = 1 / sqrt(1 + t^2), s = c t: jacobi_t's t, c, s to rounding (not bits),
+         * with one division and no sqrt */
+        /* t, c and s = c t each as its own series in x = r^2 (c = sqrt((1 + 1/sqrt(1 + 4x)) / 2)),
+         * to x^4, evaluated Estrin-wise so that the three chains run side by side after the
+         * division (a shorter dependency chain than t, then c from t^2, then s = c t): omitted
+         * terms below 2e-22 relative for |r| < 4e-3, exact binary coefficients */
+        const double r = g / (*aqq - *app), x = r * r, x2 = x * x, x4 = x2 * x2;
+        t = r * (((1.0 - x) + x2 * (2.0 - 5.0 * x)) + x4 * 14.0);
+        c = ((1.0 - 0.5 * x) + x2 * (1.375 - 4.3125 * x)) + x4 * 14.3984375;
+        s = r * (((1.0 - 1.5 * x) + x2 * (3.875 - 11.6875 * x)) + x4 * 37.9609375);
     } else if ((t = jacobi_t(*app, *aqq, g)), fabs(t) < 7.4e-9) {  /* < 2^-27: c = 1, s = t exactly */
         c = 1.0;
         s = t;
@@ -937,7 +977,7 @@ FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[
         m12 += d1[j] * d2[j];
         m22 += d2[j] * d2[j];
     }
-    if (U0 && orth3_cross(U0, U)) {                             /* a = U^T M U */
+    if (U0 && (orth3_near(U0, U) || orth3_cross(U0, U))) {      /* a = U^T M U */
         double t0[3], t1[3], t2[3];                             /* M u_k */
         for (i = 0; i < 3; ++i) {
             const double u0 = U[i], u1 = U[3 + i], u2 = U[6 + i];
