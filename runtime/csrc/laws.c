@@ -350,9 +350,8 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
  * for a non-finite delta, which makes the anchor non-finite too) libm's cos/sin, kept as the
  * new anchor. */
 FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const double *delta, double *A_s,
-                                double *A_t)
+                                double *A_t, const int n)
 {
-    const int n = cl->n;
     int j;
     for (j = 0; j < n; ++j) {
         const double e = delta[j] - K->sc_delta[j];
@@ -673,7 +672,7 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
  * constant for the common cluster sizes (3 and 4 devices: the loops over N unrolled) and once
  * with N variable: the same operations in the same order, so the same bits for every N. */
 FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
-                               double *Bt);
+                               double *Bt, const double *s2in);
 FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
                              double *V_t, double *Bt)
 {
@@ -724,19 +723,23 @@ FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], d
         if (!rotated)
             break;
     }
-    return svd3n_finish(R, N, U, S, V_t, Bt);
+    return svd3n_finish(R, N, U, S, V_t, Bt, 0);
 }
 
 /* The end of the one-sided Jacobi SVDs: S_k = |row k of R|, sorted descending (the rows of R
- * and the columns of U permuted alike), S_k = 0 for k >= N, Bt = R^T, V_t = R^T / S. */
+ * and the columns of U permuted alike), S_k = 0 for k >= N, Bt = R^T, V_t = R^T / S.  s2: the
+ * squared row norms when the caller has them (summed in this order), else NULL. */
 FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
-                               double *Bt)
+                               double *Bt, const double *s2in)
 {
     int i, j, k;
     for (k = 0; k < 3; ++k) {
         double s2 = 0.0;
-        for (j = 0; j < N; ++j)
-            s2 += R[k][j] * R[k][j];
+        if (s2in)
+            s2 = s2in[k];
+        else
+            for (j = 0; j < N; ++j)
+                s2 += R[k][j] * R[k][j];
         S[k] = sqrt(s2);
     }
     /* sort descending, permuting the rows of R and the columns of U */
@@ -921,6 +924,66 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
     return 1;
 }
 
+/* The test of svd3n_core's one-sided rotation: rows of squared norms a, b and inner product g
+ * are orthogonal to rounding (no rotation) */
+FX_SVD_INLINE int row_quiet(double a, double b, double g)
+{
+    return g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b);
+}
+
+/* A whole sweep of sym3_rot at once when every off-diagonal entry is tiny against its diagonal
+ * gap, |a_pq| <= 1e-9 |a_qq - a_pp| (the warm start's last sweep): each rotation is then
+ * t = a_pq / (a_qq - a_pp), c = 1, s = t to rounding (t^2 / 2 <= 5e-19), and what one rotation
+ * does to the other pairs' entries (a_po -= t a_qo, |t a_qo| <= 1e-18 |a_qq - a_pp|) is 100x
+ * below sym3_rot's own threshold (1e-16 (|a_pp| + |a_qq|)), so the three rotations are computed
+ * side by side from the same entries (three independent divisions instead of a chain of three)
+ * and the sweep leaves a diagonal: no confirming sweep follows (pairs below sym3_rot's
+ * threshold are not rotated, as there).  Returns 1 if done (or nothing to do: converged), 0
+ * (nothing changed) otherwise. */
+FX_SVD_INLINE int sym3_tiny(double *a00, double *a11, double *a22, double *a01, double *a02, double *a12,
+                            double Q[9])
+{
+    const double d01 = *a11 - *a00, d02 = *a22 - *a00, d12 = *a22 - *a11;
+    /* sym3_rot's test per pair; a rotated pair has a_pq != 0, hence a_qq - a_pp != 0 */
+    const int r01 = fabs(*a01) > 1e-16 * (fabs(*a00) + fabs(*a11));
+    const int r02 = fabs(*a02) > 1e-16 * (fabs(*a00) + fabs(*a22));
+    const int r12 = fabs(*a12) > 1e-16 * (fabs(*a11) + fabs(*a22));
+    double t01, t02, t12, x, y;
+    int k;
+    if (!(r01 | r02 | r12))
+        return 1;                   /* converged: sym3_rot would not rotate either */
+    if (!((fabs(*a01) <= 1e-9 * fabs(d01)) & (fabs(*a02) <= 1e-9 * fabs(d02))
+          & (fabs(*a12) <= 1e-9 * fabs(d12))))
+        return 0;
+    t01 = r01 ? *a01 / d01 : 0.0;
+    t02 = r02 ? *a02 / d02 : 0.0;
+    t12 = r12 ? *a12 / d12 : 0.0;
+    *a00 -= t01 * *a01;             /* the diagonal updates in sym3_rot's order */
+    *a11 += t01 * *a01;
+    *a00 -= t02 * *a02;
+    *a22 += t02 * *a02;
+    *a11 -= t12 * *a12;
+    *a22 += t12 * *a12;
+    *a01 = 0.0;
+    *a02 = 0.0;
+    *a12 = 0.0;
+    for (k = 0; k < 3; ++k) {       /* the columns as sym3_rot rotates them, with c = 1, s = t */
+        x = Q[3 * k];
+        y = Q[3 * k + 1];
+        Q[3 * k] = x + (-t01) * y;
+        Q[3 * k + 1] = t01 * x + y;
+        x = Q[3 * k];
+        y = Q[3 * k + 2];
+        Q[3 * k] = x + (-t02) * y;
+        Q[3 * k + 2] = t02 * x + y;
+        x = Q[3 * k + 1];
+        y = Q[3 * k + 2];
+        Q[3 * k + 1] = x + (-t12) * y;
+        Q[3 * k + 2] = t12 * x + y;
+    }
+    return 1;
+}
+
 /* The one-sided Jacobi rotation of svd3n_core for the rows p, q of R (and the columns of U),
  * with its test.  Returns 1 if rotated. */
 FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], const int p, const int q)
@@ -932,7 +995,7 @@ FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], cons
         b += Rq[j] * Rq[j];
         g += Rp[j] * Rq[j];
     }
-    if (g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b))
+    if (row_quiet(a, b, g))
         return 0;
     t = jacobi_t(a, b, g);
     if (fabs(t) < 7.4e-9) {         /* as in sym3_rot */
@@ -1005,7 +1068,10 @@ FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[
         a22 = m22;
     }
     for (sweep = 0; sweep < 40; ++sweep) {
-        int rot = sym3_rot(&a00, &a11, &a01, &a02, &a12, U, 0, 1);
+        int rot;
+        if (sym3_tiny(&a00, &a11, &a22, &a01, &a02, &a12, U))
+            break;
+        rot = sym3_rot(&a00, &a11, &a01, &a02, &a12, U, 0, 1);
         rot |= sym3_rot(&a00, &a22, &a02, &a01, &a12, U, 0, 2);
         rot |= sym3_rot(&a11, &a22, &a12, &a01, &a02, U, 1, 2);
         if (!rot)
@@ -1016,10 +1082,26 @@ FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[
         for (j = 0; j < N; ++j)
             R[i][j] = u0 * d0[j] + u1 * d1[j] + u2 * d2[j];
     }
+    {
+        /* the sweep's three tests side by side from R's row sums (row_rot's sums, in its
+         * order): when none rotates -- the usual case -- the rows are untouched and these are
+         * the sums the sweep and svd3n_finish would form one after the other (the same bits) */
+        double s2[3] = {0.0, 0.0, 0.0}, g01 = 0.0, g02 = 0.0, g12 = 0.0;
+        for (j = 0; j < N; ++j) {
+            s2[0] += R[0][j] * R[0][j];
+            s2[1] += R[1][j] * R[1][j];
+            s2[2] += R[2][j] * R[2][j];
+            g01 += R[0][j] * R[1][j];
+            g02 += R[0][j] * R[2][j];
+            g12 += R[1][j] * R[2][j];
+        }
+        if (row_quiet(s2[0], s2[1], g01) & row_quiet(s2[0], s2[2], g02) & row_quiet(s2[1], s2[2], g12))
+            return svd3n_finish(R, N, U, S, V_t, Bt, s2);
+    }
     row_rot(R[0], R[1], N, U, 0, 1);                            /* one sweep of svd3n_core's */
     row_rot(R[0], R[2], N, U, 0, 2);
     row_rot(R[1], R[2], N, U, 1, 2);
-    return svd3n_finish(R, N, U, S, V_t, Bt);
+    return svd3n_finish(R, N, U, S, V_t, Bt, 0);
 }
 
 int fx_svd3n_gram(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
@@ -1951,10 +2033,9 @@ FX_NOINLINE int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
 /* state_complete_ax for an all-CMG cluster from the run constants of loop_cache_cmg: J of
  * eq. 219 as Jc + sum_j (I_t - I_s) a_t a_t^T (symmetric, 6 entries per device; equal to
  * state_complete_ax's J to rounding), h_c of eq. 90 summed exactly as state_complete_ax does. */
-FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
-                                    const fx_axes_cache *ax)
+FX_SVD_INLINE void state_complete_cmg_n(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
+                                        const fx_axes_cache *ax, const int n)
 {
-    const int n = cl->n;
     double j00 = K->Jc[0], j01 = K->Jc[1], j02 = K->Jc[2], j11 = K->Jc[4], j12 = K->Jc[5], j22 = K->Jc[8];
     double h0 = 0.0, h1 = 0.0, h2 = 0.0;
     int j;
@@ -1984,6 +2065,12 @@ FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K
     st->h_c[2] = h2;
 }
 
+FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
+                                    const fx_axes_cache *ax)
+{
+    state_complete_cmg_n(cl, K, st, ax, cl->n);
+}
+
 /* The closed loop's CMG Lyapunov law with SDA (eqs. 243, 262-263), eq. 311 off and omega_dot
  * neglected or given, in a warm run (K not cold, the all-CMG run constants cached, the Lyapunov
  * and steering parameters passed their checks at an earlier call): the chain law_cmg_ax ->
@@ -1992,24 +2079,30 @@ FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K
  * without the argument checks and dispatch of every call.  Returns FX_OK, or non-zero when
  * anything is not in order (a non-finite state or intermediate, a singular S_22, a law error):
  * the caller then evaluates the general law, which reports it. */
-FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
-                             fx_law_out *out)
+FX_SVD_INLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
+                               fx_law_out *out, const int n)
 {
     const fx_cluster *cl = L->cl;
     const fx_cmg_params *pp = (const fx_cmg_params *)L->params;
     const fx_steer_params *sp = &pp->steer;
-    const int n = cl->n;
     const double *A_s = ax->A_s, *A_t = ax->A_t;
     double l_r[3], w[3], D[3 * FX_NMAX], Bt[3 * FX_NMAX], wgt[3], k_sm, k2, alpha;
     const double *U0 = K->have_U ? K->U_prev : 0;
     int i, j, k;
-    double z = st->t * 0.0;
-    for (i = 0; i < 3; ++i)         /* the state's per-call entries (J, h_c follow from them) */
-        z += st->omega[i] * 0.0 + st->omega_dot[i] * 0.0;
+    /* the state's per-call entries (J, h_c follow from them) finite: x * 0 summed in four
+     * partial sums (short chains; NaN for any non-finite entry in any order) */
+    double z = st->t * 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
+    for (i = 0; i < 3; ++i) {
+        z += st->omega[i] * 0.0;
+        z1 += st->omega_dot[i] * 0.0;
+    }
     for (i = 0; i < 4; ++i)
-        z += st->q[i] * 0.0;
-    for (j = 0; j < n; ++j)
-        z += st->delta[j] * 0.0 + st->delta_dot[j] * 0.0;
+        z2 += st->q[i] * 0.0;
+    for (j = 0; j < n; ++j) {
+        z1 += st->delta[j] * 0.0;
+        z3 += st->delta_dot[j] * 0.0;
+    }
+    z = (z + z1) + (z2 + z3);
     if (!(z == 0.0) || lyap_core(cl, &pp->lyap, st, ax, 0, 1, l_r, &k_sm, &k2) != FX_OK)
         return -1;
     for (i = 0; i < 3; ++i)
@@ -2071,9 +2164,14 @@ FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_st
      * constants, and |D| <~ |J| |omega|, which lyap_core has just found finite (a non-finite D
      * would anyway leave S, U and so delta_dot_des non-finite) */
     z = 0.0;
-    for (j = 0; j < n; ++j)
-        z += out->delta_dot_des[j] * 0.0 + out->g_g[j] * 0.0 + out->delta_ddot[j] * 0.0;
-    if (!(z == 0.0))
+    z1 = 0.0;
+    z2 = 0.0;
+    for (j = 0; j < n; ++j) {       /* as above, three partial sums */
+        z += out->delta_dot_des[j] * 0.0;
+        z1 += out->g_g[j] * 0.0;
+        z2 += out->delta_ddot[j] * 0.0;
+    }
+    if (!((z + z1) + z2 == 0.0))
         return -1;
     zero_n(out->hc_dot, 3);
     zero_n(out->g_w, n);
@@ -2108,12 +2206,11 @@ static int cmg_fast_ok(const fx_loop *L, const fx_loop_cache *K)
  * from Jc, the law (law_cmg_fast where it applies), the gimbal torques into u -- with device
  * j the j-th gimbal (no per-device kind dispatch), kept out of fx_loop_law_cached so that the
  * wheels' path there stays as it was. */
-FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u)
+FX_SVD_INLINE int loop_law_cmg_n(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u, const int n)
 {
     const fx_cluster *cl = L->cl;
     fx_law_state *st = &L->st;
     fx_axes_cache axl;
-    const int n = cl->n;
     int rc, j, i, nz = K->out_clean ? n : FX_NMAX, called = 1;
     zero_n(u, L->nu);
     L->ncalls++;
@@ -2144,14 +2241,14 @@ FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const doubl
             L->omega_prev[i] = st->omega[i];
         L->have_prev = 1;
     }
-    axes_st_warm(cl, K, st->delta, axl.A_s, axl.A_t);
-    state_complete_cmg(cl, K, st, &axl);
+    axes_st_warm(cl, K, st->delta, axl.A_s, axl.A_t, n);
+    state_complete_cmg_n(cl, K, st, &axl, n);
     switch (L->family) {
     case FX_FAM_MW:
         rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, &axl, 0, nz, K->lyap_ok, 0, &L->out);
         break;
     case FX_FAM_CMG:
-        if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, &axl, &L->out) == FX_OK)
+        if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, &axl, &L->out, n) == FX_OK)
             rc = FX_OK;
         else
             rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, &axl, nz, K->lyap_ok, &L->out, K);
@@ -2174,6 +2271,15 @@ FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const doubl
         for (j = 0; j < n; ++j)
             u[L->u_gg + j] = L->out.g_g[j];
     return FX_OK;
+}
+
+/* loop_law_cmg_n compiled once for the common cluster size (4: the pyramids, hubble; loops
+ * unrolled, the same operations in the same order) and once for any n */
+FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u)
+{
+    if (L->cl->n == 4)
+        return loop_law_cmg_n(L, K, t, x, u, 4);
+    return loop_law_cmg_n(L, K, t, x, u, L->cl->n);
 }
 
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
