@@ -1127,7 +1127,11 @@ static void law_x_q_unit(double *xl, const double *x, int xq)
         n2 += x[xq + i] * x[xq + i];
     }
     if (n2 > 0.0) {
-        double s = 1.0 / sqrt(n2);
+        /* 1 / |q|; for | |q|^2 - 1 | <= 1e-6 (RK4's stages keep q near unit length) by the series
+         * 1 - d/2 + 3 d^2/8 in d = |q|^2 - 1 (omitted terms below 4e-19): the same number to
+         * rounding (not bits) without the dependent sqrt and division */
+        const double d = n2 - 1.0;
+        double s = (fabs(d) <= 1e-6) ? 1.0 - d * (0.5 - 0.375 * d) : 1.0 / sqrt(n2);
         for (i = 0; i < 4; ++i)
             xl[xq + i] *= s;
     }

@@ -357,12 +357,11 @@ FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const do
         const double e = delta[j] - K->sc_delta[j];
         double c, s;
         if (K->have_sc && fabs(e) <= 5e-2) {
-            const double e2 = e * e;
-            /* the coefficients as products by constants (1.0 / 6.0 is folded: no division) */
-            const double se = e * (1.0 - e2 * (1.0 / 6.0) * (1.0 - e2 * (1.0 / 20.0)
-                                                              * (1.0 - e2 * (1.0 / 42.0))));
-            const double cm = -0.5 * e2 * (1.0 - e2 * (1.0 / 12.0) * (1.0 - e2 * (1.0 / 30.0)
-                                                                       * (1.0 - e2 * (1.0 / 56.0))));
+            /* the coefficients as products by constants (1.0 / 6.0 is folded: no division),
+             * evaluated Estrin-wise in e^2, e^4, e^6 (shorter dependency chains than Horner's) */
+            const double e2 = e * e, e4 = e2 * e2, e6 = e4 * e2;
+            const double se = e * ((1.0 - e2 * (1.0 / 6.0)) + e4 * ((1.0 / 120.0) - e2 * (1.0 / 5040.0)));
+            const double cm = e2 * (-0.5 + e2 * (1.0 / 24.0)) + e6 * (-(1.0 / 720.0) + e2 * (1.0 / 40320.0));
             const double ns = -K->sc_s[j];      /* c x + (-s) y: see sym3_rot */
             c = K->sc_c[j] + (K->sc_c[j] * cm + ns * se);
             s = K->sc_s[j] + (K->sc_s[j] * cm + K->sc_c[j] * se);
@@ -925,10 +924,15 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
 }
 
 /* The test of svd3n_core's one-sided rotation: rows of squared norms a, b and inner product g
- * are orthogonal to rounding (no rotation) */
+ * are orthogonal to rounding (no rotation), |g| <= 2.2e-16 sqrt(a b) -- squared, g^2 <=
+ * 4.84e-32 a b, without the sqrt's latency where a b is far from under- and overflow (the
+ * same decision up to the rounding of the bound; NaN: not quiet, as before) */
 FX_SVD_INLINE int row_quiet(double a, double b, double g)
 {
-    return g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b);
+    const double ab = a * b;
+    if (ab >= 0x1p-900 && ab <= 0x1p900)
+        return g * g <= 4.84e-32 * ab;
+    return g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(ab);
 }
 
 /* A whole sweep of sym3_rot at once when every off-diagonal entry is tiny against its diagonal
