@@ -852,23 +852,27 @@ FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
  * U0's handedness is kept (the SVD does not depend on it).  0 (Q not written) otherwise. */
 FX_SVD_INLINE int orth3_near(const double U0[9], double Q[9])
 {
-    double e[3][3];
-    int i, j, k, ok = 1;
-    for (i = 0; i < 3; ++i)
-        for (j = i; j < 3; ++j) {
-            e[i][j] = (U0[i] * U0[j] + U0[3 + i] * U0[3 + j] + U0[6 + i] * U0[6 + j]) - (i == j ? 1.0 : 0.0);
-            e[j][i] = e[i][j];
-            ok &= fabs(e[i][j]) <= 1e-8;            /* false for NaN */
-        }
-    if (!ok)
+    /* written out (scalars, no loops over a local matrix: GCC keeps those in memory) */
+    const double u00 = U0[0], u01 = U0[1], u02 = U0[2], u10 = U0[3], u11 = U0[4], u12 = U0[5];
+    const double u20 = U0[6], u21 = U0[7], u22 = U0[8];
+    const double e00 = (u00 * u00 + u10 * u10 + u20 * u20) - 1.0;
+    const double e11 = (u01 * u01 + u11 * u11 + u21 * u21) - 1.0;
+    const double e22 = (u02 * u02 + u12 * u12 + u22 * u22) - 1.0;
+    const double e01 = u00 * u01 + u10 * u11 + u20 * u21;
+    const double e02 = u00 * u02 + u10 * u12 + u20 * u22;
+    const double e12 = u01 * u02 + u11 * u12 + u21 * u22;
+    if (!((fabs(e00) <= 1e-8) & (fabs(e11) <= 1e-8) & (fabs(e22) <= 1e-8) & (fabs(e01) <= 1e-8)
+          & (fabs(e02) <= 1e-8) & (fabs(e12) <= 1e-8)))         /* false for NaN */
         return 0;
-    for (i = 0; i < 3; ++i)
-        for (j = 0; j < 3; ++j) {
-            double v = U0[3 * i + j];
-            for (k = 0; k < 3; ++k)
-                v -= 0.5 * (U0[3 * i + k] * e[k][j]);
-            Q[3 * i + j] = v;
-        }
+    Q[0] = u00 - 0.5 * ((u00 * e00 + u01 * e01) + u02 * e02);
+    Q[1] = u01 - 0.5 * ((u00 * e01 + u01 * e11) + u02 * e12);
+    Q[2] = u02 - 0.5 * ((u00 * e02 + u01 * e12) + u02 * e22);
+    Q[3] = u10 - 0.5 * ((u10 * e00 + u11 * e01) + u12 * e02);
+    Q[4] = u11 - 0.5 * ((u10 * e01 + u11 * e11) + u12 * e12);
+    Q[5] = u12 - 0.5 * ((u10 * e02 + u11 * e12) + u12 * e22);
+    Q[6] = u20 - 0.5 * ((u20 * e00 + u21 * e01) + u22 * e02);
+    Q[7] = u21 - 0.5 * ((u20 * e01 + u21 * e11) + u22 * e12);
+    Q[8] = u22 - 0.5 * ((u20 * e02 + u21 * e12) + u22 * e22);
     return 1;
 }
 
