@@ -342,6 +342,19 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
     }
 }
 
+/* the angle-sum series of axes_st_warm for one device (|e| <= 5e-2 from the anchor c_a, s_a) */
+FX_SVD_INLINE void sc_series(double e, double c_a, double s_a, double *c, double *s)
+{
+    /* the coefficients as products by constants (1.0 / 6.0 is folded: no division),
+     * evaluated Estrin-wise in e^2, e^4, e^6 (shorter dependency chains than Horner's) */
+    const double e2 = e * e, e4 = e2 * e2, e6 = e4 * e2;
+    const double se = e * ((1.0 - e2 * (1.0 / 6.0)) + e4 * ((1.0 / 120.0) - e2 * (1.0 / 5040.0)));
+    const double cm = e2 * (-0.5 + e2 * (1.0 / 24.0)) + e6 * (-(1.0 / 720.0) + e2 * (1.0 / 40320.0));
+    const double ns = -s_a;             /* c x + (-s) y: see sym3_rot */
+    *c = c_a + (c_a * cm + ns * se);
+    *s = s_a + (s_a * cm + c_a * se);
+}
+
 /* axes_st in the warm all-CMG loop (K not cold): cos and sin of delta_j from the last libm
  * evaluation (delta_a, cos delta_a, sin delta_a) kept in K while |e| = |delta_j - delta_a| <=
  * 5e-2 (the gimbals move little per RK4 stage), by the angle sum with the series of sin e and
@@ -352,35 +365,36 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
 FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const double *delta, double *A_s,
                                 double *A_t, const int n)
 {
-    int j;
+    double cj[FX_NMAX], sj[FX_NMAX], ej[FX_NMAX];
+    int j, near = K->have_sc;
     for (j = 0; j < n; ++j) {
-        const double e = delta[j] - K->sc_delta[j];
-        double c, s;
-        if (K->have_sc && fabs(e) <= 5e-2) {
-            /* the coefficients as products by constants (1.0 / 6.0 is folded: no division),
-             * evaluated Estrin-wise in e^2, e^4, e^6 (shorter dependency chains than Horner's) */
-            const double e2 = e * e, e4 = e2 * e2, e6 = e4 * e2;
-            const double se = e * ((1.0 - e2 * (1.0 / 6.0)) + e4 * ((1.0 / 120.0) - e2 * (1.0 / 5040.0)));
-            const double cm = e2 * (-0.5 + e2 * (1.0 / 24.0)) + e6 * (-(1.0 / 720.0) + e2 * (1.0 / 40320.0));
-            const double ns = -K->sc_s[j];      /* c x + (-s) y: see sym3_rot */
-            c = K->sc_c[j] + (K->sc_c[j] * cm + ns * se);
-            s = K->sc_s[j] + (K->sc_s[j] * cm + K->sc_c[j] * se);
-        } else {
-            c = cos(delta[j]);
-            s = sin(delta[j]);
-            K->sc_delta[j] = delta[j];
-            K->sc_c[j] = c;
-            K->sc_s[j] = s;
+        ej[j] = delta[j] - K->sc_delta[j];
+        near &= fabs(ej[j]) <= 5e-2;
+    }
+    if (near) {                         /* every device from its anchor: one branch-free loop */
+        for (j = 0; j < n; ++j)
+            sc_series(ej[j], K->sc_c[j], K->sc_s[j], &cj[j], &sj[j]);
+    } else {                            /* device by device, as below */
+        for (j = 0; j < n; ++j) {
+            if (K->have_sc && fabs(ej[j]) <= 5e-2) {
+                sc_series(ej[j], K->sc_c[j], K->sc_s[j], &cj[j], &sj[j]);
+            } else {
+                cj[j] = cos(delta[j]);
+                sj[j] = sin(delta[j]);
+                K->sc_delta[j] = delta[j];
+                K->sc_c[j] = cj[j];
+                K->sc_s[j] = sj[j];
+            }
         }
-        {
-            const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
-            A_s[j] = s0[0] * c - t0[0] * s;
-            A_s[n + j] = s0[1] * c - t0[1] * s;
-            A_s[2 * n + j] = s0[2] * c - t0[2] * s;
-            A_t[j] = t0[0] * c + s0[0] * s;
-            A_t[n + j] = t0[1] * c + s0[1] * s;
-            A_t[2 * n + j] = t0[2] * c + s0[2] * s;
-        }
+    }
+    for (j = 0; j < n; ++j) {
+        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j], c = cj[j], s = sj[j];
+        A_s[j] = s0[0] * c - t0[0] * s;
+        A_s[n + j] = s0[1] * c - t0[1] * s;
+        A_s[2 * n + j] = s0[2] * c - t0[2] * s;
+        A_t[j] = t0[0] * c + s0[0] * s;
+        A_t[n + j] = t0[1] * c + s0[1] * s;
+        A_t[2 * n + j] = t0[2] * c + s0[2] * s;
     }
     K->have_sc = 1;
 }
@@ -2115,21 +2129,24 @@ FX_SVD_INLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_
         return -1;
     for (i = 0; i < 3; ++i)
         w[i] = st->omega[i] + pp->lyap.omega_f[i];
-    for (j = 0; j < n; ++j) {                                           /* cmg_BD_ax */
-        const double h = cl->h_swr[j];
-        const double as0 = A_s[j], as1 = A_s[n + j], as2 = A_s[2 * n + j];
-        const double at0 = A_t[j], at1 = A_t[n + j], at2 = A_t[2 * n + j];
-        if (sp->d_mode == FX_D_FULL) {                                  /* eq. 242 */
+    if (sp->d_mode == FX_D_FULL) {                                      /* cmg_BD_ax, eq. 242 */
+        for (j = 0; j < n; ++j) {
+            const double h = cl->h_swr[j];
+            const double as0 = A_s[j], as1 = A_s[n + j], as2 = A_s[2 * n + j];
+            const double at0 = A_t[j], at1 = A_t[n + j], at2 = A_t[2 * n + j];
             const double f = 0.5 * K->dI[j];
             const double atw = at0 * w[0] + at1 * w[1] + at2 * w[2];
             const double asw = as0 * w[0] + as1 * w[1] + as2 * w[2];
             D[j] = -at0 * h + f * (as0 * atw + at0 * asw);
             D[n + j] = -at1 * h + f * (as1 * atw + at1 * asw);
             D[2 * n + j] = -at2 * h + f * (as2 * atw + at2 * asw);
-        } else {                                                        /* eq. 272 */
-            D[j] = -at0 * h;
-            D[n + j] = -at1 * h;
-            D[2 * n + j] = -at2 * h;
+        }
+    } else {                                                            /* eq. 272 */
+        for (j = 0; j < n; ++j) {
+            const double h = cl->h_swr[j];
+            D[j] = -A_t[j] * h;
+            D[n + j] = -A_t[n + j] * h;
+            D[2 * n + j] = -A_t[2 * n + j] * h;
         }
     }
     /* cmg_steer_ax's SVD; a non-finite U is kept too: the next call's orth3_cross rejects it
