@@ -907,13 +907,14 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
          * numbers) and c = 1 / sqrt(1 + t^2), s = c t: jacobi_t's t, c, s to rounding (not bits),
          * with one division and no sqrt */
         /* t, c and s = c t each as its own series in x = r^2 (c = sqrt((1 + 1/sqrt(1 + 4x)) / 2)),
-         * to x^4, evaluated Estrin-wise so that the three chains run side by side after the
-         * division (a shorter dependency chain than t, then c from t^2, then s = c t): omitted
-         * terms below 2e-22 relative for |r| < 4e-3, exact binary coefficients */
-        const double r = g / (*aqq - *app), x = r * r, x2 = x * x, x4 = x2 * x2;
-        t = r * (((1.0 - x) + x2 * (2.0 - 5.0 * x)) + x4 * 14.0);
-        c = ((1.0 - 0.5 * x) + x2 * (1.375 - 4.3125 * x)) + x4 * 14.3984375;
-        s = r * (((1.0 - 1.5 * x) + x2 * (3.875 - 11.6875 * x)) + x4 * 37.9609375);
+         * to x^4 (r2, r4, r8 = x, x^2, x^4), evaluated Estrin-wise so that the three chains run
+         * side by side after the division (a shorter dependency chain than t, then c from t^2,
+         * then s = c t): omitted terms below 2e-22 relative for |r| < 4e-3, exact binary
+         * coefficients */
+        const double r = g / (*aqq - *app), r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+        t = r * (((1.0 - r2) + r4 * (2.0 - 5.0 * r2)) + r8 * 14.0);
+        c = ((1.0 - 0.5 * r2) + r4 * (1.375 - 4.3125 * r2)) + r8 * 14.3984375;
+        s = r * (((1.0 - 1.5 * r2) + r4 * (3.875 - 11.6875 * r2)) + r8 * 37.9609375);
     } else if ((t = jacobi_t(*app, *aqq, g)), fabs(t) < 7.4e-9) {  /* < 2^-27: c = 1, s = t exactly */
         c = 1.0;
         s = t;
