@@ -374,7 +374,7 @@ FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const do
     if (near) {                         /* every device from its anchor: one branch-free loop */
         for (j = 0; j < n; ++j)
             sc_series(ej[j], K->sc_c[j], K->sc_s[j], &cj[j], &sj[j]);
-    } else {                            /* device by device, as below */
+    } else {                            /* device by device: the series where near, else libm */
         for (j = 0; j < n; ++j) {
             if (K->have_sc && fabs(ej[j]) <= 5e-2) {
                 sc_series(ej[j], K->sc_c[j], K->sc_s[j], &cj[j], &sj[j]);
