@@ -342,6 +342,19 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
     }
 }
 
+/* the angle-sum series of axes_st_warm for one device (|e| <= 5e-2 from the anchor c_a, s_a) */
+FX_SVD_INLINE void sc_series(double e, double c_a, double s_a, double *c, double *s)
+{
+    /* the coefficients as products by constants (1.0 / 6.0 is folded: no division),
+     * evaluated Estrin-wise in e^2, e^4, e^6 (shorter dependency chains than Horner's) */
+    const double e2 = e * e, e4 = e2 * e2, e6 = e4 * e2;
+    const double se = e * ((1.0 - e2 * (1.0 / 6.0)) + e4 * ((1.0 / 120.0) - e2 * (1.0 / 5040.0)));
+    const double cm = e2 * (-0.5 + e2 * (1.0 / 24.0)) + e6 * (-(1.0 / 720.0) + e2 * (1.0 / 40320.0));
+    const double ns = -s_a;             /* c x + (-s) y: see sym3_rot */
+    *c = c_a + (c_a * cm + ns * se);
+    *s = s_a + (s_a * cm + c_a * se);
+}
+
 /* axes_st in the warm all-CMG loop (K not cold): cos and sin of delta_j from the last libm
  * evaluation (delta_a, cos delta_a, sin delta_a) kept in K while |e| = |delta_j - delta_a| <=
  * 5e-2 (the gimbals move little per RK4 stage), by the angle sum with the series of sin e and
@@ -350,39 +363,38 @@ FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_
  * for a non-finite delta, which makes the anchor non-finite too) libm's cos/sin, kept as the
  * new anchor. */
 FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const double *delta, double *A_s,
-                                double *A_t)
+                                double *A_t, const int n)
 {
-    const int n = cl->n;
-    int j;
+    double cj[FX_NMAX], sj[FX_NMAX], ej[FX_NMAX];
+    int j, near = K->have_sc;
     for (j = 0; j < n; ++j) {
-        const double e = delta[j] - K->sc_delta[j];
-        double c, s;
-        if (K->have_sc && fabs(e) <= 5e-2) {
-            const double e2 = e * e;
-            /* the coefficients as products by constants (1.0 / 6.0 is folded: no division) */
-            const double se = e * (1.0 - e2 * (1.0 / 6.0) * (1.0 - e2 * (1.0 / 20.0)
-                                                              * (1.0 - e2 * (1.0 / 42.0))));
-            const double cm = -0.5 * e2 * (1.0 - e2 * (1.0 / 12.0) * (1.0 - e2 * (1.0 / 30.0)
-                                                                       * (1.0 - e2 * (1.0 / 56.0))));
-            const double ns = -K->sc_s[j];      /* c x + (-s) y: see sym3_rot */
-            c = K->sc_c[j] + (K->sc_c[j] * cm + ns * se);
-            s = K->sc_s[j] + (K->sc_s[j] * cm + K->sc_c[j] * se);
-        } else {
-            c = cos(delta[j]);
-            s = sin(delta[j]);
-            K->sc_delta[j] = delta[j];
-            K->sc_c[j] = c;
-            K->sc_s[j] = s;
+        ej[j] = delta[j] - K->sc_delta[j];
+        near &= fabs(ej[j]) <= 5e-2;
+    }
+    if (near) {                         /* every device from its anchor: one branch-free loop */
+        for (j = 0; j < n; ++j)
+            sc_series(ej[j], K->sc_c[j], K->sc_s[j], &cj[j], &sj[j]);
+    } else {                            /* device by device: the series where near, else libm */
+        for (j = 0; j < n; ++j) {
+            if (K->have_sc && fabs(ej[j]) <= 5e-2) {
+                sc_series(ej[j], K->sc_c[j], K->sc_s[j], &cj[j], &sj[j]);
+            } else {
+                cj[j] = cos(delta[j]);
+                sj[j] = sin(delta[j]);
+                K->sc_delta[j] = delta[j];
+                K->sc_c[j] = cj[j];
+                K->sc_s[j] = sj[j];
+            }
         }
-        {
-            const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
-            A_s[j] = s0[0] * c - t0[0] * s;
-            A_s[n + j] = s0[1] * c - t0[1] * s;
-            A_s[2 * n + j] = s0[2] * c - t0[2] * s;
-            A_t[j] = t0[0] * c + s0[0] * s;
-            A_t[n + j] = t0[1] * c + s0[1] * s;
-            A_t[2 * n + j] = t0[2] * c + s0[2] * s;
-        }
+    }
+    for (j = 0; j < n; ++j) {
+        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j], c = cj[j], s = sj[j];
+        A_s[j] = s0[0] * c - t0[0] * s;
+        A_s[n + j] = s0[1] * c - t0[1] * s;
+        A_s[2 * n + j] = s0[2] * c - t0[2] * s;
+        A_t[j] = t0[0] * c + s0[0] * s;
+        A_t[n + j] = t0[1] * c + s0[1] * s;
+        A_t[2 * n + j] = t0[2] * c + s0[2] * s;
     }
     K->have_sc = 1;
 }
@@ -673,7 +685,7 @@ int fx_svd3n(const double *D, int N, double U[9], double S[3], double *V_t, doub
  * constant for the common cluster sizes (3 and 4 devices: the loops over N unrolled) and once
  * with N variable: the same operations in the same order, so the same bits for every N. */
 FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
-                               double *Bt);
+                               double *Bt, const double *s2in);
 FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], double U[9], double S[3],
                              double *V_t, double *Bt)
 {
@@ -724,19 +736,23 @@ FX_SVD_INLINE int svd3n_core(const double *D, const int N, const double U0[9], d
         if (!rotated)
             break;
     }
-    return svd3n_finish(R, N, U, S, V_t, Bt);
+    return svd3n_finish(R, N, U, S, V_t, Bt, 0);
 }
 
 /* The end of the one-sided Jacobi SVDs: S_k = |row k of R|, sorted descending (the rows of R
- * and the columns of U permuted alike), S_k = 0 for k >= N, Bt = R^T, V_t = R^T / S. */
+ * and the columns of U permuted alike), S_k = 0 for k >= N, Bt = R^T, V_t = R^T / S.  s2: the
+ * squared row norms when the caller has them (summed in this order), else NULL. */
 FX_SVD_INLINE int svd3n_finish(double R[3][FX_NMAX], const int N, double U[9], double S[3], double *V_t,
-                               double *Bt)
+                               double *Bt, const double *s2in)
 {
     int i, j, k;
     for (k = 0; k < 3; ++k) {
         double s2 = 0.0;
-        for (j = 0; j < N; ++j)
-            s2 += R[k][j] * R[k][j];
+        if (s2in)
+            s2 = s2in[k];
+        else
+            for (j = 0; j < N; ++j)
+                s2 += R[k][j] * R[k][j];
         S[k] = sqrt(s2);
     }
     /* sort descending, permuting the rows of R and the columns of U */
@@ -795,6 +811,17 @@ int fx_svd3n_from(const double *D, int N, const double U0[9], double U[9], doubl
 
 /* ------------------------------------------------------------------ SVD started from the Gram matrix */
 
+/* 1 / sqrt(v) for v >= 0.25; for |v - 1| <= 1e-6 (the previous call's U, orthonormal to
+ * rounding) by the series 1 - d/2 + 3 d^2/8 in d = v - 1 (omitted terms below 4e-19): the
+ * same number to rounding (not bits) without the dependent sqrt and division */
+FX_SVD_INLINE double inv_sqrt_near1(double v)
+{
+    const double d = v - 1.0;
+    if (fabs(d) <= 1e-6)
+        return 1.0 - d * (0.5 - 0.375 * d);
+    return 1.0 / sqrt(v);
+}
+
 /* Q = an orthonormal basis from the first two columns of U0: u1 = c1/|c1|, u2 = c2 - (u1.c2) u1
  * normalised, u3 = u1 x u2 (U0's third column and handedness are not kept: the SVD does not
  * depend on them).  0 (Q not written) if |c1| or |u2| before normalisation is < 0.5 or not
@@ -810,7 +837,7 @@ FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
     na = dot3(a, a);
     if (!(na >= 0.25))
         return 0;
-    na = 1.0 / sqrt(na);
+    na = inv_sqrt_near1(na);
     for (i = 0; i < 3; ++i)
         a[i] *= na;
     d = dot3(a, b);
@@ -819,7 +846,7 @@ FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
     nb = dot3(b, b);
     if (!(nb >= 0.25))
         return 0;
-    nb = 1.0 / sqrt(nb);
+    nb = inv_sqrt_near1(nb);
     for (i = 0; i < 3; ++i)
         b[i] *= nb;
     cross3(a, b, c);
@@ -828,6 +855,38 @@ FX_SVD_INLINE int orth3_cross(const double U0[9], double Q[9])
         Q[3 * i + 1] = b[i];
         Q[3 * i + 2] = c[i];
     }
+    return 1;
+}
+
+/* Q = U0 (1.5 I - 0.5 U0^T U0), one Newton-Schulz (Bjorck) step towards the nearest orthogonal
+ * matrix, when U0 is orthonormal to |U0^T U0 - I| <= 1e-8 entrywise (the previous call's U,
+ * orthonormal to rounding): Q^T Q - I is then ~ 3/4 E^2 <= 1e-16 for E = U0^T U0 - I, i.e.
+ * rounding.  Every entry of Q is an independent short sum, where orth3_cross is one long chain
+ * (two normalisations, a projection and a cross product, each waiting for the one before);
+ * U0's handedness is kept (the SVD does not depend on it).  0 (Q not written) otherwise. */
+FX_SVD_INLINE int orth3_near(const double U0[9], double Q[9])
+{
+    /* written out (scalars, no loops over a local matrix: GCC keeps those in memory) */
+    const double u00 = U0[0], u01 = U0[1], u02 = U0[2], u10 = U0[3], u11 = U0[4], u12 = U0[5];
+    const double u20 = U0[6], u21 = U0[7], u22 = U0[8];
+    const double e00 = (u00 * u00 + u10 * u10 + u20 * u20) - 1.0;
+    const double e11 = (u01 * u01 + u11 * u11 + u21 * u21) - 1.0;
+    const double e22 = (u02 * u02 + u12 * u12 + u22 * u22) - 1.0;
+    const double e01 = u00 * u01 + u10 * u11 + u20 * u21;
+    const double e02 = u00 * u02 + u10 * u12 + u20 * u22;
+    const double e12 = u01 * u02 + u11 * u12 + u21 * u22;
+    if (!((fabs(e00) <= 1e-8) & (fabs(e11) <= 1e-8) & (fabs(e22) <= 1e-8) & (fabs(e01) <= 1e-8)
+          & (fabs(e02) <= 1e-8) & (fabs(e12) <= 1e-8)))         /* false for NaN */
+        return 0;
+    Q[0] = u00 - 0.5 * ((u00 * e00 + u01 * e01) + u02 * e02);
+    Q[1] = u01 - 0.5 * ((u00 * e01 + u01 * e11) + u02 * e12);
+    Q[2] = u02 - 0.5 * ((u00 * e02 + u01 * e12) + u02 * e22);
+    Q[3] = u10 - 0.5 * ((u10 * e00 + u11 * e01) + u12 * e02);
+    Q[4] = u11 - 0.5 * ((u10 * e01 + u11 * e11) + u12 * e12);
+    Q[5] = u12 - 0.5 * ((u10 * e02 + u11 * e12) + u12 * e22);
+    Q[6] = u20 - 0.5 * ((u20 * e00 + u21 * e01) + u22 * e02);
+    Q[7] = u21 - 0.5 * ((u20 * e01 + u21 * e11) + u22 * e12);
+    Q[8] = u22 - 0.5 * ((u20 * e02 + u21 * e12) + u22 * e22);
     return 1;
 }
 
@@ -844,16 +903,18 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
         return 0;
     if (fabs(g) < 4e-3 * fabs(*aqq - *app)) {
         /* a small rotation (the warm start's usual case): with r = g / (a_qq - a_pp),
-         * t = 2 r / (1 + sqrt(1 + 4 r^2)) = r (1 - r^2 + 2 r^4 - 5 r^6 + ...) (Catalan numbers)
-         * and c = 1 / sqrt(1 + t^2) = 1 - t^2/2 + 3 t^4/8 - 5 t^6/16 + ...; for |r| < 4e-3 the
-         * omitted terms are below 1e-18 relative, so these are jacobi_t's t and c to rounding
-         * (not bits), with one division and no sqrt */
-        const double r = g / (*aqq - *app), r2 = r * r;
-        double t2;
-        t = r * (1.0 - r2 * (1.0 - r2 * (2.0 - 5.0 * r2)));
-        t2 = t * t;
-        c = 1.0 - t2 * (0.5 - t2 * (0.375 - 0.3125 * t2));
-        s = c * t;
+         * t = 2 r / (1 + sqrt(1 + 4 r^2)) = r (1 - r^2 + 2 r^4 - 5 r^6 + 14 r^8 ...) (Catalan
+         * numbers) and c = 1 / sqrt(1 + t^2), s = c t: jacobi_t's t, c, s to rounding (not bits),
+         * with one division and no sqrt */
+        /* t, c and s = c t each as its own series in x = r^2 (c = sqrt((1 + 1/sqrt(1 + 4x)) / 2)),
+         * to x^4 (r2, r4, r8 = x, x^2, x^4), evaluated Estrin-wise so that the three chains run
+         * side by side after the division (a shorter dependency chain than t, then c from t^2,
+         * then s = c t): omitted terms below 2e-22 relative for |r| < 4e-3, exact binary
+         * coefficients */
+        const double r = g / (*aqq - *app), r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+        t = r * (((1.0 - r2) + r4 * (2.0 - 5.0 * r2)) + r8 * 14.0);
+        c = ((1.0 - 0.5 * r2) + r4 * (1.375 - 4.3125 * r2)) + r8 * 14.3984375;
+        s = r * (((1.0 - 1.5 * r2) + r4 * (3.875 - 11.6875 * r2)) + r8 * 37.9609375);
     } else if ((t = jacobi_t(*app, *aqq, g)), fabs(t) < 7.4e-9) {  /* < 2^-27: c = 1, s = t exactly */
         c = 1.0;
         s = t;
@@ -881,6 +942,71 @@ FX_SVD_INLINE int sym3_rot(double *app, double *aqq, double *apq, double *apo, d
     return 1;
 }
 
+/* The test of svd3n_core's one-sided rotation: rows of squared norms a, b and inner product g
+ * are orthogonal to rounding (no rotation), |g| <= 2.2e-16 sqrt(a b) -- squared, g^2 <=
+ * 4.84e-32 a b, without the sqrt's latency where a b is far from under- and overflow (the
+ * same decision up to the rounding of the bound; NaN: not quiet, as before) */
+FX_SVD_INLINE int row_quiet(double a, double b, double g)
+{
+    const double ab = a * b;
+    if (ab >= 0x1p-900 && ab <= 0x1p900)
+        return g * g <= 4.84e-32 * ab;
+    return g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(ab);
+}
+
+/* A whole sweep of sym3_rot at once when every off-diagonal entry is tiny against its diagonal
+ * gap, |a_pq| <= 1e-9 |a_qq - a_pp| (the warm start's last sweep): each rotation is then
+ * t = a_pq / (a_qq - a_pp), c = 1, s = t to rounding (t^2 / 2 <= 5e-19), and what one rotation
+ * does to the other pairs' entries (a_po -= t a_qo, |t a_qo| <= 1e-18 |a_qq - a_pp|) is 100x
+ * below sym3_rot's own threshold (1e-16 (|a_pp| + |a_qq|)), so the three rotations are computed
+ * side by side from the same entries (three independent divisions instead of a chain of three)
+ * and the sweep leaves a diagonal: no confirming sweep follows (pairs below sym3_rot's
+ * threshold are not rotated, as there).  Returns 1 if done (or nothing to do: converged), 0
+ * (nothing changed) otherwise. */
+FX_SVD_INLINE int sym3_tiny(double *a00, double *a11, double *a22, double *a01, double *a02, double *a12,
+                            double Q[9])
+{
+    const double d01 = *a11 - *a00, d02 = *a22 - *a00, d12 = *a22 - *a11;
+    /* sym3_rot's test per pair; a rotated pair has a_pq != 0, hence a_qq - a_pp != 0 */
+    const int r01 = fabs(*a01) > 1e-16 * (fabs(*a00) + fabs(*a11));
+    const int r02 = fabs(*a02) > 1e-16 * (fabs(*a00) + fabs(*a22));
+    const int r12 = fabs(*a12) > 1e-16 * (fabs(*a11) + fabs(*a22));
+    double t01, t02, t12, x, y;
+    int k;
+    if (!(r01 | r02 | r12))
+        return 1;                   /* converged: sym3_rot would not rotate either */
+    if (!((fabs(*a01) <= 1e-9 * fabs(d01)) & (fabs(*a02) <= 1e-9 * fabs(d02))
+          & (fabs(*a12) <= 1e-9 * fabs(d12))))
+        return 0;
+    t01 = r01 ? *a01 / d01 : 0.0;
+    t02 = r02 ? *a02 / d02 : 0.0;
+    t12 = r12 ? *a12 / d12 : 0.0;
+    *a00 -= t01 * *a01;             /* the diagonal updates in sym3_rot's order */
+    *a11 += t01 * *a01;
+    *a00 -= t02 * *a02;
+    *a22 += t02 * *a02;
+    *a11 -= t12 * *a12;
+    *a22 += t12 * *a12;
+    *a01 = 0.0;
+    *a02 = 0.0;
+    *a12 = 0.0;
+    for (k = 0; k < 3; ++k) {       /* the columns as sym3_rot rotates them, with c = 1, s = t */
+        x = Q[3 * k];
+        y = Q[3 * k + 1];
+        Q[3 * k] = x + (-t01) * y;
+        Q[3 * k + 1] = t01 * x + y;
+        x = Q[3 * k];
+        y = Q[3 * k + 2];
+        Q[3 * k] = x + (-t02) * y;
+        Q[3 * k + 2] = t02 * x + y;
+        x = Q[3 * k + 1];
+        y = Q[3 * k + 2];
+        Q[3 * k + 1] = x + (-t12) * y;
+        Q[3 * k + 2] = t12 * x + y;
+    }
+    return 1;
+}
+
 /* The one-sided Jacobi rotation of svd3n_core for the rows p, q of R (and the columns of U),
  * with its test.  Returns 1 if rotated. */
 FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], const int p, const int q)
@@ -892,7 +1018,7 @@ FX_SVD_INLINE int row_rot(double *Rp, double *Rq, const int N, double U[9], cons
         b += Rq[j] * Rq[j];
         g += Rp[j] * Rq[j];
     }
-    if (g == 0.0 || fabs(g) <= 2.2e-16 * sqrt(a * b))
+    if (row_quiet(a, b, g))
         return 0;
     t = jacobi_t(a, b, g);
     if (fabs(t) < 7.4e-9) {         /* as in sym3_rot */
@@ -937,7 +1063,7 @@ FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[
         m12 += d1[j] * d2[j];
         m22 += d2[j] * d2[j];
     }
-    if (U0 && orth3_cross(U0, U)) {                             /* a = U^T M U */
+    if (U0 && (orth3_near(U0, U) || orth3_cross(U0, U))) {      /* a = U^T M U */
         double t0[3], t1[3], t2[3];                             /* M u_k */
         for (i = 0; i < 3; ++i) {
             const double u0 = U[i], u1 = U[3 + i], u2 = U[6 + i];
@@ -965,7 +1091,10 @@ FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[
         a22 = m22;
     }
     for (sweep = 0; sweep < 40; ++sweep) {
-        int rot = sym3_rot(&a00, &a11, &a01, &a02, &a12, U, 0, 1);
+        int rot;
+        if (sym3_tiny(&a00, &a11, &a22, &a01, &a02, &a12, U))
+            break;
+        rot = sym3_rot(&a00, &a11, &a01, &a02, &a12, U, 0, 1);
         rot |= sym3_rot(&a00, &a22, &a02, &a01, &a12, U, 0, 2);
         rot |= sym3_rot(&a11, &a22, &a12, &a01, &a02, U, 1, 2);
         if (!rot)
@@ -976,10 +1105,26 @@ FX_SVD_INLINE int svd3n_gram_core(const double *D, const int N, const double U0[
         for (j = 0; j < N; ++j)
             R[i][j] = u0 * d0[j] + u1 * d1[j] + u2 * d2[j];
     }
+    {
+        /* the sweep's three tests side by side from R's row sums (row_rot's sums, in its
+         * order): when none rotates -- the usual case -- the rows are untouched and these are
+         * the sums the sweep and svd3n_finish would form one after the other (the same bits) */
+        double s2[3] = {0.0, 0.0, 0.0}, g01 = 0.0, g02 = 0.0, g12 = 0.0;
+        for (j = 0; j < N; ++j) {
+            s2[0] += R[0][j] * R[0][j];
+            s2[1] += R[1][j] * R[1][j];
+            s2[2] += R[2][j] * R[2][j];
+            g01 += R[0][j] * R[1][j];
+            g02 += R[0][j] * R[2][j];
+            g12 += R[1][j] * R[2][j];
+        }
+        if (row_quiet(s2[0], s2[1], g01) & row_quiet(s2[0], s2[2], g02) & row_quiet(s2[1], s2[2], g12))
+            return svd3n_finish(R, N, U, S, V_t, Bt, s2);
+    }
     row_rot(R[0], R[1], N, U, 0, 1);                            /* one sweep of svd3n_core's */
     row_rot(R[0], R[2], N, U, 0, 2);
     row_rot(R[1], R[2], N, U, 1, 2);
-    return svd3n_finish(R, N, U, S, V_t, Bt);
+    return svd3n_finish(R, N, U, S, V_t, Bt, 0);
 }
 
 int fx_svd3n_gram(const double *D, int N, const double U0[9], double U[9], double S[3], double *V_t,
@@ -1911,10 +2056,9 @@ FX_NOINLINE int loop_cache_cmg(const fx_loop *L, fx_loop_cache *K)
 /* state_complete_ax for an all-CMG cluster from the run constants of loop_cache_cmg: J of
  * eq. 219 as Jc + sum_j (I_t - I_s) a_t a_t^T (symmetric, 6 entries per device; equal to
  * state_complete_ax's J to rounding), h_c of eq. 90 summed exactly as state_complete_ax does. */
-FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
-                                    const fx_axes_cache *ax)
+FX_SVD_INLINE void state_complete_cmg_n(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
+                                        const fx_axes_cache *ax, const int n)
 {
-    const int n = cl->n;
     double j00 = K->Jc[0], j01 = K->Jc[1], j02 = K->Jc[2], j11 = K->Jc[4], j12 = K->Jc[5], j22 = K->Jc[8];
     double h0 = 0.0, h1 = 0.0, h2 = 0.0;
     int j;
@@ -1944,6 +2088,12 @@ FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K
     st->h_c[2] = h2;
 }
 
+FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K, fx_law_state *st,
+                                    const fx_axes_cache *ax)
+{
+    state_complete_cmg_n(cl, K, st, ax, cl->n);
+}
+
 /* The closed loop's CMG Lyapunov law with SDA (eqs. 243, 262-263), eq. 311 off and omega_dot
  * neglected or given, in a warm run (K not cold, the all-CMG run constants cached, the Lyapunov
  * and steering parameters passed their checks at an earlier call): the chain law_cmg_ax ->
@@ -1952,43 +2102,52 @@ FX_NOINLINE void state_complete_cmg(const fx_cluster *cl, const fx_loop_cache *K
  * without the argument checks and dispatch of every call.  Returns FX_OK, or non-zero when
  * anything is not in order (a non-finite state or intermediate, a singular S_22, a law error):
  * the caller then evaluates the general law, which reports it. */
-FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
-                             fx_law_out *out)
+FX_SVD_INLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_state *st, const fx_axes_cache *ax,
+                               fx_law_out *out, const int n)
 {
     const fx_cluster *cl = L->cl;
     const fx_cmg_params *pp = (const fx_cmg_params *)L->params;
     const fx_steer_params *sp = &pp->steer;
-    const int n = cl->n;
     const double *A_s = ax->A_s, *A_t = ax->A_t;
     double l_r[3], w[3], D[3 * FX_NMAX], Bt[3 * FX_NMAX], wgt[3], k_sm, k2, alpha;
     const double *U0 = K->have_U ? K->U_prev : 0;
     int i, j, k;
-    double z = st->t * 0.0;
-    for (i = 0; i < 3; ++i)         /* the state's per-call entries (J, h_c follow from them) */
-        z += st->omega[i] * 0.0 + st->omega_dot[i] * 0.0;
+    /* the state's per-call entries (J, h_c follow from them) finite: x * 0 summed in four
+     * partial sums (short chains; NaN for any non-finite entry in any order) */
+    double z = st->t * 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
+    for (i = 0; i < 3; ++i) {
+        z += st->omega[i] * 0.0;
+        z1 += st->omega_dot[i] * 0.0;
+    }
     for (i = 0; i < 4; ++i)
-        z += st->q[i] * 0.0;
-    for (j = 0; j < n; ++j)
-        z += st->delta[j] * 0.0 + st->delta_dot[j] * 0.0;
+        z2 += st->q[i] * 0.0;
+    for (j = 0; j < n; ++j) {
+        z1 += st->delta[j] * 0.0;
+        z3 += st->delta_dot[j] * 0.0;
+    }
+    z = (z + z1) + (z2 + z3);
     if (!(z == 0.0) || lyap_core(cl, &pp->lyap, st, ax, 0, 1, l_r, &k_sm, &k2) != FX_OK)
         return -1;
     for (i = 0; i < 3; ++i)
         w[i] = st->omega[i] + pp->lyap.omega_f[i];
-    for (j = 0; j < n; ++j) {                                           /* cmg_BD_ax */
-        const double h = cl->h_swr[j];
-        const double as0 = A_s[j], as1 = A_s[n + j], as2 = A_s[2 * n + j];
-        const double at0 = A_t[j], at1 = A_t[n + j], at2 = A_t[2 * n + j];
-        if (sp->d_mode == FX_D_FULL) {                                  /* eq. 242 */
+    if (sp->d_mode == FX_D_FULL) {                                      /* cmg_BD_ax, eq. 242 */
+        for (j = 0; j < n; ++j) {
+            const double h = cl->h_swr[j];
+            const double as0 = A_s[j], as1 = A_s[n + j], as2 = A_s[2 * n + j];
+            const double at0 = A_t[j], at1 = A_t[n + j], at2 = A_t[2 * n + j];
             const double f = 0.5 * K->dI[j];
             const double atw = at0 * w[0] + at1 * w[1] + at2 * w[2];
             const double asw = as0 * w[0] + as1 * w[1] + as2 * w[2];
             D[j] = -at0 * h + f * (as0 * atw + at0 * asw);
             D[n + j] = -at1 * h + f * (as1 * atw + at1 * asw);
             D[2 * n + j] = -at2 * h + f * (as2 * atw + at2 * asw);
-        } else {                                                        /* eq. 272 */
-            D[j] = -at0 * h;
-            D[n + j] = -at1 * h;
-            D[2 * n + j] = -at2 * h;
+        }
+    } else {                                                            /* eq. 272 */
+        for (j = 0; j < n; ++j) {
+            const double h = cl->h_swr[j];
+            D[j] = -A_t[j] * h;
+            D[n + j] = -A_t[n + j] * h;
+            D[2 * n + j] = -A_t[2 * n + j] * h;
         }
     }
     /* cmg_steer_ax's SVD; a non-finite U is kept too: the next call's orth3_cross rejects it
@@ -2031,9 +2190,14 @@ FX_NOINLINE int law_cmg_fast(const fx_loop *L, fx_loop_cache *K, const fx_law_st
      * constants, and |D| <~ |J| |omega|, which lyap_core has just found finite (a non-finite D
      * would anyway leave S, U and so delta_dot_des non-finite) */
     z = 0.0;
-    for (j = 0; j < n; ++j)
-        z += out->delta_dot_des[j] * 0.0 + out->g_g[j] * 0.0 + out->delta_ddot[j] * 0.0;
-    if (!(z == 0.0))
+    z1 = 0.0;
+    z2 = 0.0;
+    for (j = 0; j < n; ++j) {       /* as above, three partial sums */
+        z += out->delta_dot_des[j] * 0.0;
+        z1 += out->g_g[j] * 0.0;
+        z2 += out->delta_ddot[j] * 0.0;
+    }
+    if (!((z + z1) + z2 == 0.0))
         return -1;
     zero_n(out->hc_dot, 3);
     zero_n(out->g_w, n);
@@ -2068,12 +2232,11 @@ static int cmg_fast_ok(const fx_loop *L, const fx_loop_cache *K)
  * from Jc, the law (law_cmg_fast where it applies), the gimbal torques into u -- with device
  * j the j-th gimbal (no per-device kind dispatch), kept out of fx_loop_law_cached so that the
  * wheels' path there stays as it was. */
-FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u)
+FX_SVD_INLINE int loop_law_cmg_n(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u, const int n)
 {
     const fx_cluster *cl = L->cl;
     fx_law_state *st = &L->st;
     fx_axes_cache axl;
-    const int n = cl->n;
     int rc, j, i, nz = K->out_clean ? n : FX_NMAX, called = 1;
     zero_n(u, L->nu);
     L->ncalls++;
@@ -2104,14 +2267,14 @@ FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const doubl
             L->omega_prev[i] = st->omega[i];
         L->have_prev = 1;
     }
-    axes_st_warm(cl, K, st->delta, axl.A_s, axl.A_t);
-    state_complete_cmg(cl, K, st, &axl);
+    axes_st_warm(cl, K, st->delta, axl.A_s, axl.A_t, n);
+    state_complete_cmg_n(cl, K, st, &axl, n);
     switch (L->family) {
     case FX_FAM_MW:
         rc = law_mw_ax(cl, (const fx_mw_params *)L->params, st, &axl, 0, nz, K->lyap_ok, 0, &L->out);
         break;
     case FX_FAM_CMG:
-        if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, &axl, &L->out) == FX_OK)
+        if (cmg_fast_ok(L, K) && law_cmg_fast(L, K, st, &axl, &L->out, n) == FX_OK)
             rc = FX_OK;
         else
             rc = law_cmg_ax(cl, (const fx_cmg_params *)L->params, st, &axl, nz, K->lyap_ok, &L->out, K);
@@ -2134,6 +2297,15 @@ FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const doubl
         for (j = 0; j < n; ++j)
             u[L->u_gg + j] = L->out.g_g[j];
     return FX_OK;
+}
+
+/* loop_law_cmg_n compiled once for the common cluster size (4: the pyramids, hubble; loops
+ * unrolled, the same operations in the same order) and once for any n */
+FX_NOINLINE int loop_law_cmg(fx_loop *L, fx_loop_cache *K, double t, const double *x, double *u)
+{
+    if (L->cl->n == 4)
+        return loop_law_cmg_n(L, K, t, x, u, 4);
+    return loop_law_cmg_n(L, K, t, x, u, L->cl->n);
 }
 
 int fx_loop_law(void *ctx, double t, const double *x, double *u)
