@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -474,14 +475,18 @@ def test_structure_of_the_solve(built):
         if not vname.startswith("mu_"):
             assert cols == [0, 1, 2], (vname, cols)
     assert n_dev == len(built.model.devices) + sum(1 for d in built.model.devices if d.kind == "gmw")
-    # one check per pivot: the parameter-only pivots in prepare, the others in both state
-    # programs of the prepared functions, and every pivot in rhs's direct program
+    # one check per pivot: the parameter-only pivots in prepare (right after each), the others
+    # in both state programs of the prepared functions, and every pivot in rhs's direct
+    # program (there deferred: one branch-free test of all of them before the output check)
     c_text = built.files[f"{built.name}.c"].decode()
     checks = [ln for ln in c_text.splitlines() if "> 0.0) || !isfinite(" in ln and ln.endswith("return 2;")]
+    deferred = [ln for ln in c_text.splitlines() if ln.strip().startswith("if (!((") and ln.endswith(")) return 2;")]
+    n_deferred = sum(len(re.findall(r"\((t\d+) > 0\.0\) & \(\1 < HUGE_VAL\)", ln)) for ln in deferred)
     ctx = _CTX[id(built.files)]
     n_p = ctx["n_p_pivots"]
     assert n_p + ctx["n_x_pivots"] == len(names)
-    assert len(checks) == n_p + 2 * ctx["n_x_pivots"] + len(names)
+    assert len(checks) == n_p
+    assert n_deferred == 2 * ctx["n_x_pivots"] + len(names)
     assert len(ctx["pd_pivots"]) == n_p
     # D's pivots (devices and modes) depend on the parameters only: factored by prepare
     assert n_p >= len(names) - 6

@@ -1377,12 +1377,27 @@ def check_cover(order: list[Stmt], inputs: set | None = None) -> list[int] | Non
     return sorted(chosen)
 
 
+# The state programs (rhs core, velocities core, rhs direct) test their pivots once, at the end
+# (print_program's defer_pivots).
+DEFER_PIVOTS = True
+
+
 def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 2;",
                   output_check: str | None = None, defer_outputs: bool = True,
                   split: int | None = None, split_args: list[str] = (), cover: bool = False,
-                  cover_check: tuple[str, set] | None = None) -> Code:
+                  cover_check: tuple[str, set] | None = None, defer_pivots: bool = False) -> Code:
     """C statements of a planned program: locals ``const double <tmp><k>`` numbered in order,
     ``if (!(d > 0.0) || !isfinite(d)) return 2;`` after each pivot.
+
+    With ``defer_pivots`` (and ``defer_outputs``, no ``split``) the pivots are tested once, after
+    the last statement and before the output check and the stores: one branch-free
+    ``if (!((d0 > 0.0) & (d0 < HUGE_VAL) & ...)) return 2;`` (0 < d < +Inf is exactly
+    "d > 0 and finite").  The same codes and outputs: nothing is stored before the tests either
+    way, a failed pivot gives 2 before the output check could give 3, and the statements
+    computed after a failed pivot (from 1/d of a d <= 0, NaN or Inf) have no effect but their
+    value; what goes is the branch after each pivot, which splits the body into basic blocks
+    and makes gcc keep values on the stack across them (hubble ``rhs_core_`` at ``-O2``: 590
+    stack accesses -> 322; benchmarks/bench_checks.py).
 
     With ``defer_outputs`` the outputs are computed into locals ``o<k>`` where the schedule
     puts them and stored at the end, after every check (nothing is written on failure).
@@ -1407,6 +1422,8 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
     code = Code()
     stores = []
     splitting = split is not None and len(order) > split
+    deferring = defer_pivots and defer_outputs and not splitting
+    deferred: list[str] = []
     lines_of, defs, reads = [], [], []
     for nd in order:
         rhs = printer.doprint(nd.expr)
@@ -1423,7 +1440,9 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
         else:
             name = names[nd.lhs]
             code.lines.append(f"const double {name} = {rhs};")
-            if nd.pivot:
+            if nd.pivot and deferring:
+                deferred.append(name)
+            elif nd.pivot:
                 code.lines.append(f"if (!({name} > 0.0) || !isfinite({name})) {fail}")
             defs.append(name)
         fs = nd.expr.free_symbols
@@ -1434,6 +1453,8 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
         if splitting:
             lines_of.append(code.lines[start:])
             reads.append([names[s] for s in fs if s in names and "[" not in names[s]])
+    if deferred:
+        code.lines.append(f"if (!({' & '.join(f'({d} > 0.0) & ({d} < HUGE_VAL)' for d in deferred)})) {fail}")
     if stores:
         start = len(code.lines)
         if output_check is not None:
@@ -1683,11 +1704,11 @@ def _build(model, source_path, sha256) -> dict:
     pnames = {s: f"p[{i}]" for i, s in enumerate(ps)}
     prepare = print_program(sp_.prepare, pnames, "a", defer_outputs=False, split=SPLIT["prepare"],
                             split_args=["p", "pd"])
-    direct = print_program(direct_rhs(model, st), {**xnames, **pnames}, "t")
+    direct = print_program(direct_rhs(model, st), {**xnames, **pnames}, "t", defer_pivots=DEFER_PIVOTS)
     assert direct.uses <= {"x", "u", "p"}, direct.uses
     rhs_core = print_program(sp_.rhs, xnames, "t", output_check="chk == 1", cover=True,
-                             cover_check=("chk == 2", set(xs)))
-    vel_core = print_program(sp_.velocities, xnames, "t", output_check="chk")
+                             cover_check=("chk == 2", set(xs)), defer_pivots=DEFER_PIVOTS)
+    vel_core = print_program(sp_.velocities, xnames, "t", output_check="chk", defer_pivots=DEFER_PIVOTS)
     for code, allowed in ((prepare, {"p"}), (rhs_core, {"x", "u", "pd"}), (vel_core, {"x", "pd"})):
         for nd in (sp_.prepare if code is prepare else sp_.rhs if code is rhs_core else sp_.velocities):
             for s in nd.expr.free_symbols:

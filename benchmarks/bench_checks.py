@@ -1,0 +1,156 @@
+"""What flexmex's checks cost in ``<name>_rhs_prepared`` (benchmarks only: the variants are
+measurement builds, never shipped): the generated ``<name>.c`` with one kind of check
+removed from its text, compiled with the same flags and timed side by side in interleaved
+runs (the harness, the static counts and the instruction counts of bench_order.py).
+
+Variants (each a text edit of the rendered C; the results are the same at valid inputs,
+checked with ``%a`` at 16 random states against the shipped file):
+
+* ``shipped``    -- as generated;
+* ``no-abi``     -- without the ABI word test of pd;
+* ``no-pd``      -- without ``<name>_check_pd_`` (the parameter-only pivots' 1/d > 0 and the
+                    scan of the entries no function reads);
+* ``no-pivots``  -- without the state-dependent pivot tests in ``<name>_rhs_core_``
+                    (``if (!(d > 0.0) || !isfinite(d)) return 2;``);
+* ``no-output``  -- without the output check (the one-sum finite test of xdot);
+* ``none``       -- all four removed: the program alone, as SymForce's C++ has it.
+
+    python benchmarks/bench_checks.py [--config hubble] [--rounds 40] [--flags "-O2"] [--callgrind]
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from bench_order import HARNESS, asm_counts, callgrind          # noqa: E402
+from flexmex.derive.emit import c as cemit                      # noqa: E402
+from flexmex.derive.model import derive                         # noqa: E402
+from flexmex.derive.spec import load_spacecraft                 # noqa: E402
+
+
+def _sub(pattern, repl, src, count=0, flags=0):
+    out, n = re.subn(pattern, repl, src, count=count, flags=flags)
+    if not n:
+        raise SystemExit(f"bench_checks: pattern not found: {pattern}")
+    return out
+
+
+def strip(src: str, name: str, NAME: str, what: set) -> str:
+    if "abi" in what:
+        f0 = src.index(f"int {name}_rhs_prepared(")
+        src = src[:f0] + _sub(rf"\n    if \(!{name}_abi_ok_\(pd\)\) return {NAME}_ERR_ABI;", "", src[f0:], count=1)
+    if "pd" in what:
+        src = _sub(rf"rc = {name}_check_pd_\(pd, {NAME}_PD_NONE_, {NAME}_NPD( - 2)?\);", "rc = 0;", src, count=1)
+    if "pivots" in what:
+        core = src.index(f"static int {name}_rhs_core_(")
+        end = src.index("\n}\n", core)
+        body = re.sub(r"\n    if \(!\(t\d+ > 0\.0\) \|\| !isfinite\(t\d+\)\) return 2;", "", src[core:end])
+        body = re.sub(r"\n    if \(!\(\(t\d+ > 0\.0\) & [^\n]*\)\) return 2;", "", body)   # deferred
+        if body == src[core:end]:
+            raise SystemExit("bench_checks: no pivot test in the rhs core")
+        src = src[:core] + body + src[end:]
+    if "defer" in what:
+        core = src.index(f"static int {name}_rhs_core_(")
+        end = src.index("\n}\n", core)
+        body = src[core:end]
+        piv = re.findall(r"\n    if \(!\((t\d+) > 0\.0\) \|\| !isfinite\(t\d+\)\) return 2;", body)
+        body = re.sub(r"\n    if \(!\(t\d+ > 0\.0\) \|\| !isfinite\(t\d+\)\) return 2;", "", body)
+        test = " & ".join(f"({t} > 0.0) & ({t} < HUGE_VAL)" for t in piv)
+        body = _sub(r"\n    if \(chk == 1\)", f"\n    if (!({test})) return 2;\n    if (chk == 1)", body, count=1)
+        src = src[:core] + body + src[end:]
+    if "pdand" in what:
+        f0 = src.index(f"static int {name}_check_pd_(")
+        end = src.index("\n}\n", f0)
+        body = src[f0:end]
+        ks = re.findall(r"!\(pd\[(\d+)\] > 0\.0\)", body)
+        new = "    if (!(" + " & ".join(f"(pd[{k}] > 0.0)" for k in ks) + "))\n"
+        body = _sub(r"    if \(!\(pd\[\d+\] > 0\.0\)( \|\|\n        !\(pd\[\d+\] > 0\.0\))*\)\n", new, body, count=1)
+        src = src[:f0] + body + src[end:]
+    if "noscan" in what:
+        src = _sub(rf"\n    if \(!{name}_finite_\(pd \+ from, to - from\)\) return 1;", "\n    (void)from; (void)to;", src, count=1)
+    if "output" in what:
+        src = _sub(r"\n    if \(chk == 1\) \{ const double osum = [^\n]*", "", src, count=1)
+    return src
+
+
+VARIANTS = {"shipped": set(), "no-abi": {"abi"}, "no-pd": {"pd"}, "no-pivots": {"pivots"},
+            "no-output": {"output"}, "none": {"abi", "pd", "pivots", "output"},
+            "defer-pivots": {"defer"}, "pd-and": {"pdand"}, "pd-noscan": {"noscan"},
+            "all-three": {"defer", "pdand", "noscan"}, "defer-noscan": {"defer", "noscan"}}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--config", default="hubble")
+    ap.add_argument("--rounds", type=int, default=40)
+    ap.add_argument("--calls", type=int, default=100000, help="calls per timed run")
+    ap.add_argument("--flags", default="-O2")
+    ap.add_argument("--cc", default=shutil.which("gcc") or "cc")
+    ap.add_argument("--callgrind", action="store_true")
+    ap.add_argument("--only", action="append", default=None, help="a subset of the variants")
+    ap.add_argument("--source", default=None, metavar="DIR",
+                    help="take <name>.c/.h from DIR (e.g. generated/<name>) instead of generating them")
+    ap.add_argument("--baseline", default=None, metavar="DIR",
+                    help="also time <name>.c/.h of DIR as the variant 'baseline' (e.g. another commit's generated/<name>)")
+    args = ap.parse_args(argv)
+    sc = load_spacecraft(ROOT / "configs" / f"{args.config}.toml")
+    model = derive(sc) if args.source is None else None
+    name = sc.name if model is None else model.name
+    NAME = name.upper()
+    build = Path(tempfile.mkdtemp(prefix="bench_checks_"))
+    names = (args.only or list(VARIANTS)) + (["baseline"] if args.baseline else [])
+    rows = {}
+    try:
+        if args.source is None:
+            files = cemit.render(cemit.build(model, f"configs/{args.config}.toml", sc.sha256))
+        else:
+            files = {k: (Path(args.source) / k).read_bytes() for k in (f"{name}.c", f"{name}.h")}
+        harness = HARNESS.replace("NAME", name).replace("UP_", f"{NAME}_")
+        for v in names:
+            d = build / v
+            d.mkdir()
+            fv = files if v != "baseline" else {k: (Path(args.baseline) / k).read_bytes() for k in files}
+            for k, b in fv.items():
+                (d / k).write_bytes(b)
+            src = fv[f"{name}.c"].decode()
+            (d / f"{name}.c").write_text(strip(src, name, NAME, VARIANTS.get(v, set())))
+            (d / "main.c").write_text(harness)
+            subprocess.run([args.cc, "-std=c99", *args.flags.split(), "-c", f"{name}.c", "-o", "m.o"], cwd=d,
+                           check=True)
+            subprocess.run([args.cc, "-std=c99", "-O2", "main.c", "m.o", "-lm", "-o", "bench"], cwd=d, check=True)
+            dump = subprocess.run([str(d / "bench"), "1", "dump"], capture_output=True, text=True, check=True).stdout
+            rows[v] = {"dump": dump, "asm": asm_counts(d / "m.o", f"{name}_rhs_core_"), "t": []}
+        ref = rows[names[0]]["dump"]
+        for r in range(args.rounds):
+            for k in range(len(names)):
+                v = names[(k + r) % len(names)]
+                out = subprocess.run([str(build / v / "bench"), str(args.calls)], capture_output=True, text=True,
+                                     check=True).stdout
+                rows[v]["t"].append(float(out.split()[0]))
+        print(f"{name}: {args.cc} -std=c99 {args.flags}; median of {args.rounds} interleaved runs of "
+              f"{args.calls} calls of {name}_rhs_prepared; asm counts of {name}_rhs_core_ (objdump)")
+        print("| variant | median/call | min | vs first | instr/call | insns | (%rsp) | xmm copies | same results |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
+        m0 = statistics.median(rows[names[0]]["t"])
+        for v in names:
+            rw, a = rows[v], rows[v]["asm"]
+            m = statistics.median(rw["t"])
+            cg = callgrind(build / v / "bench") if args.callgrind else "-"
+            print(f"| {v} | {m:.4f} us | {min(rw['t']):.4f} us | {m / m0:.3f} | {cg} | {a['insns']} | {a['rsp']} | "
+                  f"{a['copies']} | {'yes' if rw['dump'] == ref else 'NO'} |")
+    finally:
+        shutil.rmtree(build, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
