@@ -3030,7 +3030,6 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
     const double t55 = (((pd[124] + t51) + (t52 + pd[125]*x[26])) + ((pd[126]*x[27] + pd[127]*x[30]) + (pd[128]*x[31] + pd[129]*x[28]))) + pd[130]*x[29] - ((((t53 + t54) + (pd[131]*t28 + pd[132]*t30)) + ((pd[133]*t32 + pd[134]*t34) + (pd[135]*t36 + pd[136]*t38))) + ((pd[137]*t40 + pd[138]*t42) + (pd[139]*t44 + pd[140]*t50)));
     const double t56 = pd[151]*t55;
     const double t57 = ((((pd[152] + pd[153]*t2) + (pd[154]*t3 + pd[155]*t6)) + ((pd[156]*t7 + pd[157]*t10) + (pd[158]*t11 + pd[159]*((t14*t14) + (t17*t17))))) + (((pd[160]*t18 + pd[161]*x[22]) + (pd[162]*x[23] + pd[163]*x[24])) + ((pd[164]*x[25] + pd[165]*t19) + (pd[166]*t20 + pd[167]*x[26])))) + ((((pd[168]*x[27] + pd[169]*x[28]) + (pd[170]*x[29] + pd[171]*t21)) + ((pd[172]*t22 + pd[173]*t23) + (pd[174]*t24 + pd[175]*x[30]))) + ((pd[176]*x[31] + pd[177]*t25) + pd[178]*t26)) - ((((t27*t28 + t31*t32) + (t33*t34 + t35*t36)) + ((t37*t38 + t39*t40) + (t41*t42 + t43*t44))) + ((t49*t50 + t29*t30) + t55*t56));
-    if (!(t57 > 0.0) || !isfinite(t57)) return 2;
     const double t58 = pd[7]*t12 + pd[8]*t13 - pd[6];
     const double t59 = (pd[3] + pd[4]*t15) + pd[5]*t16;
     const double t60 = pd[12] + pd[14]*x[25] - pd[13]*x[24];
@@ -3063,7 +3062,6 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
     const double t87 = 1.0/t57;
     const double t88 = t86*t87;
     const double t89 = ((((pd[231] + pd[159]*((t58*t58) + (t59*t59))) + (pd[232]*t2 + pd[233]*t3)) + ((pd[234]*t6 + pd[235]*t7) + (pd[236]*t10 + pd[237]*t11))) + (((pd[238]*t18 + pd[239]*x[22]) + (pd[240]*x[23] + pd[241]*x[24])) + ((pd[242]*x[25] + pd[243]*t19) + (pd[244]*t20 + pd[245]*x[26])))) + ((((pd[246]*x[27] + pd[247]*x[28]) + (pd[248]*x[29] + pd[249]*t21)) + ((pd[250]*t22 + pd[251]*t23) + (pd[252]*t24 + pd[253]*x[30]))) + ((pd[254]*x[31] + pd[255]*t25) + pd[256]*t26)) - ((((t60*t61 + t63*t62) + (t64*t65 + t66*t67)) + ((t68*t69 + t70*t71) + (t72*t73 + t74*t75))) + ((t76*t77 + t78*t79) + (t84*t85 + t86*t88)));
-    if (!(t89 > 0.0) || !isfinite(t89)) return 2;
     const double t90 = (pd[6] + pd[7]*t15) + pd[8]*t16;
     const double t91 = pd[1]*t12 + pd[2]*t13 - pd[0];
     const double t92 = pd[15] + pd[17]*x[25] - pd[16]*x[24];
@@ -3094,7 +3092,6 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
     const double t117 = 1.0/t89;
     const double t118 = t116*t117;
     const double t119 = ((((pd[283] + pd[159]*((t90*t90) + (t91*t91))) + (pd[284]*t2 + pd[285]*t3)) + ((pd[286]*t6 + pd[287]*t7) + (pd[288]*t10 + pd[289]*t11))) + (((pd[290]*t18 + pd[291]*x[22]) + (pd[292]*x[23] + pd[293]*x[24])) + ((pd[294]*x[25] + pd[295]*t19) + (pd[296]*t20 + pd[297]*x[26])))) + ((((pd[298]*x[27] + pd[299]*x[28]) + (pd[300]*x[29] + pd[301]*t21)) + ((pd[302]*t22 + pd[303]*t23) + (pd[304]*t24 + pd[305]*x[30]))) + ((pd[306]*x[31] + pd[307]*t25) + pd[308]*t26)) - ((((t95*t94 + t96*t97) + (t92*t93 + t98*t99)) + ((t100*t101 + t102*t103) + (t104*t105 + t106*t107))) + (((t108*t109 + t110*t111) + (t112*t113 + t114*t115)) + t116*t118));
-    if (!(t119 > 0.0) || !isfinite(t119)) return 2;
     const double t120 = 1.0/t119;
     const double t121 = x[21] - pd[315]*x[20];
     const double t122 = x[13] - pd[309]*x[12];
@@ -3255,6 +3252,7 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
     const double o33 = (1.0/2.0)*(t133*x[32] + t131*x[34] - t132*x[35]);
     const double o34 = (1.0/2.0)*(t133*x[35] + t132*x[32] - t131*x[33]);
     const double o35 = (1.0/2.0)*(t132*x[33] + t131*x[32] - t133*x[34]);
+    if (!((t57 > 0.0) & (t57 < HUGE_VAL) & (t89 > 0.0) & (t89 < HUGE_VAL) & (t119 > 0.0) & (t119 < HUGE_VAL))) return 2;
     if (chk == 1) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o30 + o32))) + o33)); if (!(osum - osum == 0.0)) return 3; }
     if (chk == 2) { const double osum = (o32 + o33); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
@@ -3378,7 +3376,6 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
     const double t55 = (((pd[124] + t51) + (t52 + pd[125]*x[26])) + ((pd[126]*x[27] + pd[127]*x[30]) + (pd[128]*x[31] + pd[129]*x[28]))) + pd[130]*x[29] - ((((t53 + t54) + (pd[131]*t28 + pd[132]*t30)) + ((pd[133]*t32 + pd[134]*t34) + (pd[135]*t36 + pd[136]*t38))) + ((pd[137]*t40 + pd[138]*t42) + (pd[139]*t44 + pd[140]*t50)));
     const double t56 = pd[151]*t55;
     const double t57 = ((((pd[152] + pd[153]*t2) + (pd[154]*t3 + pd[155]*t6)) + ((pd[156]*t7 + pd[157]*t10) + (pd[158]*t11 + pd[159]*((t14*t14) + (t17*t17))))) + (((pd[160]*t18 + pd[161]*x[22]) + (pd[162]*x[23] + pd[163]*x[24])) + ((pd[164]*x[25] + pd[165]*t19) + (pd[166]*t20 + pd[167]*x[26])))) + ((((pd[168]*x[27] + pd[169]*x[28]) + (pd[170]*x[29] + pd[171]*t21)) + ((pd[172]*t22 + pd[173]*t23) + (pd[174]*t24 + pd[175]*x[30]))) + ((pd[176]*x[31] + pd[177]*t25) + pd[178]*t26)) - ((((t27*t28 + t31*t32) + (t33*t34 + t35*t36)) + ((t37*t38 + t39*t40) + (t41*t42 + t43*t44))) + ((t49*t50 + t29*t30) + t55*t56));
-    if (!(t57 > 0.0) || !isfinite(t57)) return 2;
     const double t58 = pd[7]*t12 + pd[8]*t13 - pd[6];
     const double t59 = (pd[3] + pd[4]*t15) + pd[5]*t16;
     const double t60 = pd[12] + pd[14]*x[25] - pd[13]*x[24];
@@ -3411,7 +3408,6 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
     const double t87 = 1.0/t57;
     const double t88 = t86*t87;
     const double t89 = ((((pd[231] + pd[159]*((t58*t58) + (t59*t59))) + (pd[232]*t2 + pd[233]*t3)) + ((pd[234]*t6 + pd[235]*t7) + (pd[236]*t10 + pd[237]*t11))) + (((pd[238]*t18 + pd[239]*x[22]) + (pd[240]*x[23] + pd[241]*x[24])) + ((pd[242]*x[25] + pd[243]*t19) + (pd[244]*t20 + pd[245]*x[26])))) + ((((pd[246]*x[27] + pd[247]*x[28]) + (pd[248]*x[29] + pd[249]*t21)) + ((pd[250]*t22 + pd[251]*t23) + (pd[252]*t24 + pd[253]*x[30]))) + ((pd[254]*x[31] + pd[255]*t25) + pd[256]*t26)) - ((((t60*t61 + t63*t62) + (t64*t65 + t66*t67)) + ((t68*t69 + t70*t71) + (t72*t73 + t74*t75))) + ((t76*t77 + t78*t79) + (t84*t85 + t86*t88)));
-    if (!(t89 > 0.0) || !isfinite(t89)) return 2;
     const double t90 = (pd[6] + pd[7]*t15) + pd[8]*t16;
     const double t91 = pd[1]*t12 + pd[2]*t13 - pd[0];
     const double t92 = pd[15] + pd[17]*x[25] - pd[16]*x[24];
@@ -3442,7 +3438,6 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
     const double t117 = 1.0/t89;
     const double t118 = t116*t117;
     const double t119 = ((((pd[283] + pd[159]*((t90*t90) + (t91*t91))) + (pd[284]*t2 + pd[285]*t3)) + ((pd[286]*t6 + pd[287]*t7) + (pd[288]*t10 + pd[289]*t11))) + (((pd[290]*t18 + pd[291]*x[22]) + (pd[292]*x[23] + pd[293]*x[24])) + ((pd[294]*x[25] + pd[295]*t19) + (pd[296]*t20 + pd[297]*x[26])))) + ((((pd[298]*x[27] + pd[299]*x[28]) + (pd[300]*x[29] + pd[301]*t21)) + ((pd[302]*t22 + pd[303]*t23) + (pd[304]*t24 + pd[305]*x[30]))) + ((pd[306]*x[31] + pd[307]*t25) + pd[308]*t26)) - ((((t95*t94 + t96*t97) + (t92*t93 + t98*t99)) + ((t100*t101 + t102*t103) + (t104*t105 + t106*t107))) + (((t108*t109 + t110*t111) + (t112*t113 + t114*t115)) + t116*t118));
-    if (!(t119 > 0.0) || !isfinite(t119)) return 2;
     const double t120 = x[21] - pd[315]*x[20];
     const double t121 = x[13] - pd[309]*x[12];
     const double t122 = x[14] - (pd[310]*x[12] + pd[311]*t121);
@@ -3492,6 +3487,7 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
     const double t149 = pd[383]*x[20] - (((pd[315]*t148 + pd[324]*t136) + (pd[334]*t135 + pd[345]*t134)) + ((pd[358]*t133 + pd[369]*t132) + pd[380]*t131));
     const double o17 = t149;
     const double o18 = t148;
+    if (!((t57 > 0.0) & (t57 < HUGE_VAL) & (t89 > 0.0) & (t89 < HUGE_VAL) & (t119 > 0.0) & (t119 < HUGE_VAL))) return 2;
     if (chk) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((o16 + o17) + o18)); if (!(osum - osum == 0.0)) return 3; }
     vbar[0] = o0;
     vbar[1] = o1;
@@ -3521,11 +3517,8 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
 static int boomsat_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     const double t0 = p[19] + p[17];
-    if (!(t0 > 0.0) || !isfinite(t0)) return 2;
     const double t1 = p[31] + p[29];
-    if (!(t1 > 0.0) || !isfinite(t1)) return 2;
     const double t2 = p[43] + p[41];
-    if (!(t2 > 0.0) || !isfinite(t2)) return 2;
     const double t3 = p[56]*p[55];
     const double t4 = 1.0*t3;
     const double t5 = p[54]*p[49] - p[52]*p[51];
@@ -3558,7 +3551,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t32 = t23*p[60];
     const double t33 = 2.7530109693450697*((t30 + t31) + t32);
     const double t34 = t17 + 2.7530109693450697*((t19*t25 + t21*t29) + t23*t33);
-    if (!(t34 > 0.0) || !isfinite(t34)) return 2;
     const double t35 = 9.5615568204232684*(-((t20 + t22) + t24));
     const double t36 = t19*t35;
     const double t37 = 9.5615568204232684*(-((t26 + t27) + t28));
@@ -3569,7 +3561,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t42 = 1.0/t34;
     const double t43 = t41*t42;
     const double t44 = t17 - (9.5615568204232684*((t36 + t38) + t40) + t41*t43);
-    if (!(t44 > 0.0) || !isfinite(t44)) return 2;
     const double t45 = (p[54]*p[54]);
     const double t46 = t45*p[59];
     const double t47 = (p[53]*p[53]);
@@ -3608,7 +3599,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t80 = 1.0/t44;
     const double t81 = t79*t80;
     const double t82 = t51 - ((2.7530109693450697*((t52*t58 + t54*t62) + t56*t66) + t76*t77) + t79*t81);
-    if (!(t82 > 0.0) || !isfinite(t82)) return 2;
     const double t83 = 9.5615568204232684*((t59 + t60) + t61);
     const double t84 = t54*t83;
     const double t85 = 9.5615568204232684*((t63 + t64) + t65);
@@ -3626,17 +3616,12 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t97 = 1.0/t82;
     const double t98 = t96*t97;
     const double t99 = t51 + 9.5615568204232684*((t84 + t86) + t88) - ((t92*t93 + t94*t95) + t96*t98);
-    if (!(t99 > 0.0) || !isfinite(t99)) return 2;
     const double t100 = p[76]*p[75];
     const double t101 = 1.0*t100;
     const double t102 = t101;
-    if (!(t102 > 0.0) || !isfinite(t102)) return 2;
     const double t103 = t101;
-    if (!(t103 > 0.0) || !isfinite(t103)) return 2;
     const double t104 = t101;
-    if (!(t104 > 0.0) || !isfinite(t104)) return 2;
     const double t105 = t101;
-    if (!(t105 > 0.0) || !isfinite(t105)) return 2;
     const double t106 = p[88]*p[93];
     const double t107 = 0.72376005482796768*t106;
     const double t108 = p[88]*p[89];
@@ -3644,7 +3629,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t110 = p[88]*p[91];
     const double t111 = 0.25803802592697456*t110;
     const double t112 = (t107 + t109) + t111;
-    if (!(t112 > 0.0) || !isfinite(t112)) return 2;
     const double t113 = 0.28355776700855495*t106;
     const double t114 = 0.23914381755326003*t108;
     const double t115 = 0.47729841543818502*t110;
@@ -3652,7 +3636,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t117 = 1.0/t112;
     const double t118 = t116*t117;
     const double t119 = (t113 + t114) + t115 - t116*t118;
-    if (!(t119 > 0.0) || !isfinite(t119)) return 2;
     const double t120 = p[0] + p[59];
     const double t121 = 1.0/p[76];
     const double t122 = t121*p[75];
@@ -3712,7 +3695,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t176 = 1.0/t99;
     const double t177 = t175*t176;
     const double t178 = ((t120 + 1.0*(((t49*t3 + t100*(p[72]*p[72])) + (t122*(t123*t123) + t122*(p[69]*p[69]))) + (t124*t12 + t124*(p[49]*p[49])))) + (t128*(p[85]*p[85]) + t130*(t131*t131))) + t130*(p[82]*p[82]) - ((((t135*t133 + t137*t139) + (t141*t143 + t145*t147)) + ((t154*t155 + t160*t162) + (t166*t167 + t169*t170))) + (t173*t174 + t175*t177));
-    if (!(t178 > 0.0) || !isfinite(t178)) return 2;
     const double t179 = p[74]*p[69] - p[72]*p[71];
     const double t180 = p[87]*p[82] - p[85]*p[84];
     const double t181 = t179*p[75];
@@ -3753,7 +3735,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t216 = 1.0/t178;
     const double t217 = t215*t216;
     const double t218 = ((t120 + 1.0*(((t47*t3 + t100*(p[73]*p[73])) + (t122*(t179*t179) + t122*(p[70]*p[70]))) + (t124*t6 + t124*(p[50]*p[50])))) + (t128*(p[86]*p[86]) + t130*(t180*t180))) + t130*(p[83]*p[83]) - ((((t183*t182 + t184*t185) + (t187*t188 + t189*t190)) + ((t192*t193 + t194*t195) + (t215*t217 + t204*t205))) + ((t206*t207 + t210*t211) + t213*t214));
-    if (!(t218 > 0.0) || !isfinite(t218)) return 2;
     const double t219 = p[72]*p[70] - p[73]*p[69];
     const double t220 = p[85]*p[83] - p[86]*p[82];
     const double t221 = t132*t219;
@@ -3789,7 +3770,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t251 = 1.0/t218;
     const double t252 = t250*t251;
     const double t253 = ((t120 + 1.0*(((t45*t3 + t100*(p[74]*p[74])) + (t122*(t219*t219) + t122*(p[71]*p[71]))) + (t124*t15 + t124*(p[51]*p[51])))) + (t128*(p[87]*p[87]) + t130*(t220*t220))) + t130*(p[84]*p[84]) - ((((t222*t221 + t223*t224) + (t225*t226 + t227*t228)) + ((t230*t231 + t232*t233) + (t246*t247 + t250*t252))) + ((t237*t238 + t239*t240) + (t242*t243 + t244*t245)));
-    if (!(t253 > 0.0) || !isfinite(t253)) return 2;
     const double t254 = (p[66]*p[72] + p[67]*p[73]) + p[68]*p[74];
     const double t255 = (t100*(t254*t254) + t100*(x[28]*x[28])) + t100*(x[29]*x[29]);
     const double t256 = t179*t121;
@@ -4087,7 +4067,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t548 = 1.0/t253;
     const double t549 = t547*t548;
     const double t550 = ((((p[4] + p[60]) + (t197*((t197*t262 + t196*t272) + t276*p[72]) + t196*((t197*t272 + t196*t281) + t282*p[72]))) + ((t153*((t153*t301 + t286*t321) + t329*p[85]) + t286*((t153*t321 + t351*p[82]) + t352*p[85])) + (t359*p[32] + t359*p[29]))) + (((t364*p[42] + t364*p[40]) + (t369*p[18] + t369*p[16])) + ((t370*p[19] + t370*p[17]) + (t374*p[20] + t374*p[17])))) + ((((t376*p[30] + t376*p[28]) + (t377*p[43] + t377*p[41])) + ((t378*p[31] + t378*p[29]) + (t382*p[44] + t382*p[41]))) + (((t70*((t397*t70 + t405*t387) + t408*p[52]) + t387*((t405*t70 + t411*t387) + t414*p[52])) + (p[59]*(t420*t420) + p[59]*(t424*t424))) + ((p[52]*((t408*t70 + t414*t387) + t426*p[52]) + p[72]*((t197*t276 + t196*t282) + t429*p[72])) + p[85]*((t153*t329 + t430*p[82]) + t431*p[85])))) - ((((t433*t435 + t440*t439) + (t443*t444 + t449*t450)) + ((t453*t452 + t458*t459) + (t463*t464 + t470*t471))) + (((t473*t475 + t543*t544) + (t545*t546 + t547*t549)) + ((t521*t522 + t526*t527) + (t534*t535 + t541*t542))));
-    if (!(t550 > 0.0) || !isfinite(t550)) return 2;
     const double t551 = t121*t272;
     const double t552 = t121*t262;
     const double t553 = (t179*t551 + t276*p[73]) + t552*p[70];
@@ -4197,7 +4176,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t657 = 1.0/t550;
     const double t658 = t656*t657;
     const double t659 = ((((p[7] + p[63]) + (t249*t553 + t256*t554)) + ((t191*t556 + t285*t557) + (t558*t386 + t559*t202))) + (((t560*p[73] + t561*p[53]) + (t562*p[86] + t567*p[32])) + ((t567*p[29] + t570*p[42]) + (t570*p[40] + t575*p[20])))) + ((((t575*p[17] + t577*p[30]) + (t577*p[28] + t579*p[18])) + ((t579*p[16] + t580*p[43]) + (t580*p[41] + t581*p[19]))) + (((t581*p[17] + t582*p[31]) + (t582*p[29] + t586*p[44])) + ((t586*p[41] + p[59]*(t587*t587)) + p[59]*(t591*t591)))) - (((((t594*t595 + t597*t596) + (t598*t599 + t601*t602)) + ((t603*t604 + t605*t606) + (t607*t608 + t611*t612))) + (((t638*t639 + t640*t641) + (t644*t645 + t646*t647)) + ((t656*t658 + t628*t629) + (t630*t631 + t634*t635)))) + t636*t637);
-    if (!(t659 > 0.0) || !isfinite(t659)) return 2;
     const double t660 = (t248*t272 + t276*p[74]) + t552*p[71];
     const double t661 = (t248*t281 + t282*p[74]) + t551*p[71];
     const double t662 = (t229*t301 + t329*p[87]) + t555*p[84];
@@ -4301,7 +4279,6 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t760 = 1.0/t659;
     const double t761 = t759*t760;
     const double t762 = ((((p[9] + p[65]) + (t263*t660 + t248*t661)) + ((t229*t662 + t663*t67) + (t664*p[84] + t665*p[74]))) + (((t666*p[87] + t667*p[54]) + (t668*t385 + t671*p[42])) + ((t671*p[40] + t674*p[30]) + (t674*p[28] + t675*p[43])))) + ((((t675*p[41] + t680*p[20]) + (t680*p[17] + t681*p[31])) + ((t681*p[29] + t682*p[19]) + (t682*p[17] + t686*p[32]))) + (((t686*p[29] + t690*p[44]) + (t690*p[41] + t692*p[18])) + ((t692*p[16] + p[59]*(t693*t693)) + p[59]*(t694*t694)))) - (((((t696*t695 + t699*t700) + (t701*t702 + t703*t704)) + ((t705*t706 + t707*t708) + (t709*t710 + t734*t735))) + (((t737*t738 + t740*t741) + (t742*t743 + t754*t755)) + ((t759*t761 + t752*t753) + (t724*t725 + t726*t727)))) + (t730*t731 + t732*t733));
-    if (!(t762 > 0.0) || !isfinite(t762)) return 2;
     const double t763 = 1.0/t762;
     const double t764 = p[40]*p[45];
     const double t765 = p[28]*p[33];
@@ -4462,6 +4439,7 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double o33 = (1.0/2.0)*(t778*x[32] + t776*x[34] - t777*x[35]);
     const double o34 = (1.0/2.0)*(t778*x[35] + t777*x[32] - t776*x[33]);
     const double o35 = (1.0/2.0)*(t777*x[33] + t776*x[32] - t778*x[34]);
+    if (!((t0 > 0.0) & (t0 < HUGE_VAL) & (t1 > 0.0) & (t1 < HUGE_VAL) & (t2 > 0.0) & (t2 < HUGE_VAL) & (t34 > 0.0) & (t34 < HUGE_VAL) & (t44 > 0.0) & (t44 < HUGE_VAL) & (t82 > 0.0) & (t82 < HUGE_VAL) & (t99 > 0.0) & (t99 < HUGE_VAL) & (t102 > 0.0) & (t102 < HUGE_VAL) & (t103 > 0.0) & (t103 < HUGE_VAL) & (t104 > 0.0) & (t104 < HUGE_VAL) & (t105 > 0.0) & (t105 < HUGE_VAL) & (t112 > 0.0) & (t112 < HUGE_VAL) & (t119 > 0.0) & (t119 < HUGE_VAL) & (t178 > 0.0) & (t178 < HUGE_VAL) & (t218 > 0.0) & (t218 < HUGE_VAL) & (t253 > 0.0) & (t253 < HUGE_VAL) & (t550 > 0.0) & (t550 < HUGE_VAL) & (t659 > 0.0) & (t659 < HUGE_VAL) & (t762 > 0.0) & (t762 < HUGE_VAL))) return 2;
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -5110,7 +5088,9 @@ int boomsat_rhs_prepared(const double *restrict x, const double *restrict u, con
     int rc;
     (void)work;
     if (!boomsat_abi_ok_(pd)) return BOOMSAT_ERR_ABI;
-    rc = boomsat_check_pd_(pd, BOOMSAT_PD_NONE_, BOOMSAT_NPD);
+    /* [PD_NONE_, NPD - 2): the entries no function reads (the ABI words after them were just
+     * compared with finite constants) */
+    rc = boomsat_check_pd_(pd, BOOMSAT_PD_NONE_, BOOMSAT_NPD - 2);
     /* x and u are scanned only if the program fails: each entry is read and every operation
      * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
     if (rc == 2 && (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(u, BOOMSAT_NU))) return 1;

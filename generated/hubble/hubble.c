@@ -3803,7 +3803,6 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
     const double t26 = pd[44] - (t25 + pd[45]*t24);
     const double t27 = pd[49]*t26;
     const double t28 = ((((pd[50] + pd[76]*x[37]) + (pd[51]*t2 + pd[52]*t3)) + ((pd[53]*t6 + pd[54]*t7) + (pd[55]*t10 + pd[56]*t11))) + (((pd[57]*t14 + pd[58]*t15) + (pd[59]*t16 + pd[60]*x[26])) + ((pd[61]*x[27] + pd[62]*t17) + (pd[63]*x[28] + pd[64]*x[29])))) + ((((pd[65]*t18 + pd[66]*x[30]) + (pd[67]*x[31] + pd[68]*t19)) + ((pd[69]*x[32] + pd[70]*x[33]) + (pd[71]*t20 + pd[72]*x[34]))) + ((pd[73]*x[35] + pd[74]*t21) + pd[75]*x[36])) - (t24*t23 + t26*t27);
-    if (!(t28 > 0.0) || !isfinite(t28)) return 2;
     const double t29 = pd[36] + t22;
     const double t30 = pd[38]*t29;
     const double t31 = pd[40] - pd[41]*t30;
@@ -3815,7 +3814,6 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
     const double t37 = 1.0/t28;
     const double t38 = t36*t37;
     const double t39 = ((((pd[132] + pd[133]*t2) + (pd[134]*t3 + pd[135]*t6)) + ((pd[136]*t7 + pd[137]*t10) + (pd[138]*t11 + pd[139]*t14))) + (((pd[140]*t15 + pd[141]*t16) + (pd[142]*x[26] + pd[143]*x[27])) + ((pd[144]*t17 + pd[145]*x[28]) + (pd[146]*x[29] + pd[147]*t18)))) + ((((pd[148]*x[30] + pd[149]*x[31]) + (pd[150]*t19 + pd[151]*x[32])) + ((pd[152]*x[33] + pd[153]*t20) + (pd[154]*x[34] + pd[155]*x[35]))) + ((pd[156]*t21 + pd[157]*x[36]) + pd[158]*x[37])) - ((t32*t31 + t34*t35) + (t36*t38 + t29*t30));
-    if (!(t39 > 0.0) || !isfinite(t39)) return 2;
     const double t40 = pd[37] + t25;
     const double t41 = pd[38]*t40;
     const double t42 = pd[42] + t33 - pd[41]*t41;
@@ -3828,7 +3826,6 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
     const double t49 = 1.0/t39;
     const double t50 = t48*t49;
     const double t51 = ((((pd[186] + pd[187]*t2) + (pd[188]*t3 + pd[189]*t6)) + ((pd[190]*t7 + pd[191]*t10) + (pd[192]*t11 + pd[193]*t14))) + (((pd[194]*t15 + pd[195]*t16) + (pd[196]*x[26] + pd[197]*x[27])) + ((pd[198]*t17 + pd[199]*x[28]) + (pd[200]*x[29] + pd[201]*t18)))) + ((((pd[202]*x[30] + pd[203]*x[31]) + (pd[204]*t19 + pd[205]*x[32])) + ((pd[206]*x[33] + pd[207]*t20) + (pd[208]*x[34] + pd[209]*x[35]))) + ((pd[210]*t21 + pd[211]*x[36]) + pd[212]*x[37])) - (((t43*t42 + t44*t45) + (t46*t47 + t48*t50)) + t40*t41);
-    if (!(t51 > 0.0) || !isfinite(t51)) return 2;
     const double t52 = 1.0/t51;
     const double t53 = x[3] - ((((pd[213]*x[14] + pd[214]*x[15]) + (pd[215]*x[16] + pd[216]*x[17])) + ((pd[217]*x[18] + pd[218]*x[19]) + (pd[219]*x[20] + pd[220]*x[21]))) + ((pd[221]*x[22] + pd[222]*x[23]) + (pd[223]*x[24] + pd[224]*x[25])));
     const double t54 = x[4] - ((((pd[225]*x[14] + pd[226]*x[15]) + (pd[227]*x[16] + pd[228]*x[17])) + ((pd[229]*x[18] + pd[230]*x[19]) + (pd[231]*x[20] + pd[232]*x[21]))) + (((pd[233]*x[22] + pd[234]*x[23]) + (pd[235]*x[24] + pd[236]*x[25])) + pd[237]*t53));
@@ -3968,6 +3965,7 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
     const double o39 = (1.0/2.0)*(t61*x[38] + t59*x[40] - t60*x[41]);
     const double o40 = (1.0/2.0)*(t61*x[41] + t60*x[38] - t59*x[39]);
     const double o41 = (1.0/2.0)*(t60*x[39] + t59*x[38] - t61*x[40]);
+    if (!((t28 > 0.0) & (t28 < HUGE_VAL) & (t39 > 0.0) & (t39 < HUGE_VAL) & (t51 > 0.0) & (t51 < HUGE_VAL))) return 2;
     if (chk == 1) { const double osum = ((((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o22 + o23))) + (((o24 + o25) + (o26 + o27)) + ((o28 + o29) + (o30 + o31))))) + (((o32 + o33) + (o34 + o35)) + ((o36 + o37) + (o38 + o39)))); if (!(osum - osum == 0.0)) return 3; }
     if (chk == 2) { const double osum = (o38 + o39); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
@@ -4071,7 +4069,6 @@ static int hubble_vbar_core_(const double *restrict x, const double *restrict pd
     const double t26 = pd[44] - (t25 + pd[45]*t24);
     const double t27 = pd[49]*t26;
     const double t28 = ((((pd[50] + pd[76]*x[37]) + (pd[51]*t2 + pd[52]*t3)) + ((pd[53]*t6 + pd[54]*t7) + (pd[55]*t10 + pd[56]*t11))) + (((pd[57]*t14 + pd[58]*t15) + (pd[59]*t16 + pd[60]*x[26])) + ((pd[61]*x[27] + pd[62]*t17) + (pd[63]*x[28] + pd[64]*x[29])))) + ((((pd[65]*t18 + pd[66]*x[30]) + (pd[67]*x[31] + pd[68]*t19)) + ((pd[69]*x[32] + pd[70]*x[33]) + (pd[71]*t20 + pd[72]*x[34]))) + ((pd[73]*x[35] + pd[74]*t21) + pd[75]*x[36])) - (t24*t23 + t26*t27);
-    if (!(t28 > 0.0) || !isfinite(t28)) return 2;
     const double t29 = pd[36] + t22;
     const double t30 = pd[38]*t29;
     const double t31 = pd[40] - pd[41]*t30;
@@ -4083,7 +4080,6 @@ static int hubble_vbar_core_(const double *restrict x, const double *restrict pd
     const double t37 = 1.0/t28;
     const double t38 = t36*t37;
     const double t39 = ((((pd[132] + pd[133]*t2) + (pd[134]*t3 + pd[135]*t6)) + ((pd[136]*t7 + pd[137]*t10) + (pd[138]*t11 + pd[139]*t14))) + (((pd[140]*t15 + pd[141]*t16) + (pd[142]*x[26] + pd[143]*x[27])) + ((pd[144]*t17 + pd[145]*x[28]) + (pd[146]*x[29] + pd[147]*t18)))) + ((((pd[148]*x[30] + pd[149]*x[31]) + (pd[150]*t19 + pd[151]*x[32])) + ((pd[152]*x[33] + pd[153]*t20) + (pd[154]*x[34] + pd[155]*x[35]))) + ((pd[156]*t21 + pd[157]*x[36]) + pd[158]*x[37])) - ((t32*t31 + t34*t35) + (t36*t38 + t29*t30));
-    if (!(t39 > 0.0) || !isfinite(t39)) return 2;
     const double t40 = pd[37] + t25;
     const double t41 = pd[38]*t40;
     const double t42 = pd[42] + t33 - pd[41]*t41;
@@ -4096,7 +4092,6 @@ static int hubble_vbar_core_(const double *restrict x, const double *restrict pd
     const double t49 = 1.0/t39;
     const double t50 = t48*t49;
     const double t51 = ((((pd[186] + pd[187]*t2) + (pd[188]*t3 + pd[189]*t6)) + ((pd[190]*t7 + pd[191]*t10) + (pd[192]*t11 + pd[193]*t14))) + (((pd[194]*t15 + pd[195]*t16) + (pd[196]*x[26] + pd[197]*x[27])) + ((pd[198]*t17 + pd[199]*x[28]) + (pd[200]*x[29] + pd[201]*t18)))) + ((((pd[202]*x[30] + pd[203]*x[31]) + (pd[204]*t19 + pd[205]*x[32])) + ((pd[206]*x[33] + pd[207]*t20) + (pd[208]*x[34] + pd[209]*x[35]))) + ((pd[210]*t21 + pd[211]*x[36]) + pd[212]*x[37])) - (((t43*t42 + t44*t45) + (t46*t47 + t48*t50)) + t40*t41);
-    if (!(t51 > 0.0) || !isfinite(t51)) return 2;
     const double t52 = x[3] - ((((pd[213]*x[14] + pd[214]*x[15]) + (pd[215]*x[16] + pd[216]*x[17])) + ((pd[217]*x[18] + pd[218]*x[19]) + (pd[219]*x[20] + pd[220]*x[21]))) + ((pd[221]*x[22] + pd[222]*x[23]) + (pd[223]*x[24] + pd[224]*x[25])));
     const double t53 = x[4] - ((((pd[225]*x[14] + pd[226]*x[15]) + (pd[227]*x[16] + pd[228]*x[17])) + ((pd[229]*x[18] + pd[230]*x[19]) + (pd[231]*x[20] + pd[232]*x[21]))) + (((pd[233]*x[22] + pd[234]*x[23]) + (pd[235]*x[24] + pd[236]*x[25])) + pd[237]*t52));
     const double t54 = x[5] - ((((pd[238]*x[14] + pd[239]*x[15]) + (pd[240]*x[16] + pd[241]*x[17])) + ((pd[242]*x[18] + pd[243]*x[19]) + (pd[244]*x[20] + pd[245]*x[21]))) + (((pd[246]*x[22] + pd[247]*x[23]) + (pd[248]*x[24] + pd[249]*x[25])) + (pd[250]*t52 + pd[251]*t53)));
@@ -4148,6 +4143,7 @@ static int hubble_vbar_core_(const double *restrict x, const double *restrict pd
     const double o20 = t79;
     const double t80 = pd[325]*x[25] - (((pd[224]*t64 + pd[236]*t63) + (pd[249]*t62 + pd[275]*t61)) + (pd[300]*t60 + pd[324]*t59));
     const double o21 = t80;
+    if (!((t28 > 0.0) & (t28 < HUGE_VAL) & (t39 > 0.0) & (t39 < HUGE_VAL) & (t51 > 0.0) & (t51 < HUGE_VAL))) return 2;
     if (chk) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + (((o16 + o17) + (o18 + o19)) + (o20 + o21))); if (!(osum - osum == 0.0)) return 3; }
     vbar[0] = o0;
     vbar[1] = o1;
@@ -4180,49 +4176,33 @@ static int hubble_vbar_core_(const double *restrict x, const double *restrict pd
 static int hubble_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     const double t0 = p[19] + p[17];
-    if (!(t0 > 0.0) || !isfinite(t0)) return 2;
     const double t1 = p[31] + p[29];
-    if (!(t1 > 0.0) || !isfinite(t1)) return 2;
     const double t2 = p[43] + p[41];
-    if (!(t2 > 0.0) || !isfinite(t2)) return 2;
     const double t3 = p[55] + p[53];
-    if (!(t3 > 0.0) || !isfinite(t3)) return 2;
     const double t4 = p[68]*p[67];
     const double t5 = 1.0*t4;
     const double t6 = t5;
-    if (!(t6 > 0.0) || !isfinite(t6)) return 2;
     const double t7 = t5;
-    if (!(t7 > 0.0) || !isfinite(t7)) return 2;
     const double t8 = p[80]*p[79];
     const double t9 = 1.0*t8;
     const double t10 = t9;
-    if (!(t10 > 0.0) || !isfinite(t10)) return 2;
     const double t11 = t9;
-    if (!(t11 > 0.0) || !isfinite(t11)) return 2;
     const double t12 = p[92]*p[91];
     const double t13 = 1.0*t12;
     const double t14 = t13;
-    if (!(t14 > 0.0) || !isfinite(t14)) return 2;
     const double t15 = t13;
-    if (!(t15 > 0.0) || !isfinite(t15)) return 2;
     const double t16 = p[104]*p[103];
     const double t17 = 1.0*t16;
     const double t18 = t17;
-    if (!(t18 > 0.0) || !isfinite(t18)) return 2;
     const double t19 = t17;
-    if (!(t19 > 0.0) || !isfinite(t19)) return 2;
     const double t20 = p[116]*p[115];
     const double t21 = 1.0*t20;
     const double t22 = t21;
-    if (!(t22 > 0.0) || !isfinite(t22)) return 2;
     const double t23 = t21;
-    if (!(t23 > 0.0) || !isfinite(t23)) return 2;
     const double t24 = p[128]*p[127];
     const double t25 = 1.0*t24;
     const double t26 = t25;
-    if (!(t26 > 0.0) || !isfinite(t26)) return 2;
     const double t27 = t25;
-    if (!(t27 > 0.0) || !isfinite(t27)) return 2;
     const double t28 = 1.0/p[116];
     const double t29 = t28*p[115];
     const double t30 = p[113]*p[111] - p[114]*p[110];
@@ -4290,7 +4270,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t92 = 1.0/t14;
     const double t93 = t91*t92;
     const double t94 = p[0] + 1.0*(((((t20*(p[112]*p[112]) + t24*(p[124]*p[124])) + (t29*(t30*t30) + t29*(p[109]*p[109]))) + ((t4*(p[64]*p[64]) + t32*(t33*t33)) + (t32*(p[121]*p[121]) + t35*(t36*t36)))) + (((t35*(p[61]*p[61]) + t38*(t39*t39)) + (t38*(p[73]*p[73]) + t41*(t42*t42))) + ((t41*(p[97]*p[97]) + t44*(t45*t45)) + (t44*(p[85]*p[85]) + t8*(p[76]*p[76]))))) + (t12*(p[88]*p[88]) + t16*(p[100]*p[100]))) - ((((t47*t49 + t51*t53) + (t55*t57 + t59*t61)) + ((t63*t65 + t67*t69) + (t71*t73 + t75*t77))) + ((t79*t81 + t83*t85) + (t87*t89 + t91*t93)));
-    if (!(t94 > 0.0) || !isfinite(t94)) return 2;
     const double t95 = p[114]*p[109] - p[112]*p[111];
     const double t96 = p[126]*p[121] - p[124]*p[123];
     const double t97 = p[66]*p[61] - p[64]*p[63];
@@ -4345,7 +4324,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t146 = 1.0/t94;
     const double t147 = t145*t146;
     const double t148 = p[0] + 1.0*(((((t20*(p[113]*p[113]) + t24*(p[125]*p[125])) + (t29*(t95*t95) + t29*(p[110]*p[110]))) + ((t4*(p[65]*p[65]) + t32*(t96*t96)) + (t32*(p[122]*p[122]) + t35*(t97*t97)))) + (((t35*(p[62]*p[62]) + t38*(t98*t98)) + (t38*(p[74]*p[74]) + t41*(t99*t99))) + ((t41*(p[98]*p[98]) + t44*(t100*t100)) + (t44*(p[86]*p[86]) + t8*(p[77]*p[77]))))) + (t12*(p[89]*p[89]) + t16*(p[101]*p[101]))) - ((((t101*t102 + t103*t104) + (t105*t106 + t107*t108)) + ((t109*t110 + t111*t112) + (t113*t114 + t145*t147))) + (((t135*t136 + t137*t138) + (t139*t140 + t141*t142)) + t143*t144));
-    if (!(t148 > 0.0) || !isfinite(t148)) return 2;
     const double t149 = p[112]*p[110] - p[113]*p[109];
     const double t150 = p[124]*p[122] - p[125]*p[121];
     const double t151 = p[64]*p[62] - p[65]*p[61];
@@ -4397,7 +4375,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t197 = 1.0/t148;
     const double t198 = t196*t197;
     const double t199 = p[0] + 1.0*(((((t20*(p[114]*p[114]) + t24*(p[126]*p[126])) + (t29*(t149*t149) + t29*(p[111]*p[111]))) + ((t4*(p[66]*p[66]) + t32*(t150*t150)) + (t32*(p[123]*p[123]) + t35*(t151*t151)))) + (((t35*(p[63]*p[63]) + t38*(t152*t152)) + (t38*(p[75]*p[75]) + t41*(t153*t153))) + ((t41*(p[99]*p[99]) + t44*(t154*t154)) + (t44*(p[87]*p[87]) + t8*(p[78]*p[78]))))) + (t12*(p[90]*p[90]) + t16*(p[102]*p[102]))) - ((((t155*t156 + t157*t158) + (t159*t160 + t161*t162)) + ((t163*t164 + t166*t167) + (t168*t169 + t192*t193))) + (((t196*t198 + t182*t183) + (t184*t185 + t186*t187)) + (t188*t189 + t190*t191)));
-    if (!(t199 > 0.0) || !isfinite(t199)) return 2;
     const double t200 = t30*t28;
     const double t201 = t95*t28;
     const double t202 = (t170*p[108] + t200*p[106]) + t201*p[107];
@@ -4772,7 +4749,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t571 = 1.0/t3;
     const double t572 = t570*t571;
     const double t573 = (((((p[4] + t132*((t132*t210 + t200*t222) + t224*p[112])) + (t115*((t172*t238 + t241*p[124]) + t248*p[121]) + t125*((t125*t259 + t253*t269) + t270*p[64]))) + ((t172*((t115*t238 + t172*t274) + t277*p[124]) + t179*((t179*t287 + t295*p[76]) + t299*t123)) + (t300*((t300*t311 + t320*p[88]) + t325*t305) + t200*((t132*t222 + t200*t329) + t331*p[112])))) + (((t332*((t332*t343 + t350*p[100]) + t357*p[97]) + t253*((t125*t269 + t253*t362) + t364*p[64])) + (t371*p[32] + t371*p[29])) + ((t378*p[56] + t378*p[53]) + (t385*p[20] + t385*p[17])))) + ((((t392*p[44] + t392*p[41]) + (t394*p[54] + t394*p[52])) + ((t396*p[30] + t396*p[28]) + (t397*p[19] + t397*p[17]))) + (((t398*p[55] + t398*p[53]) + (t400*p[42] + t400*p[40])) + ((t401*p[43] + t401*p[41]) + (t402*p[31] + t402*p[29]))))) + ((((t404*p[18] + t404*p[16]) + (t123*((t39*t405 + t407*p[76]) + t410*t123) + t305*((t300*t325 + t412*p[88]) + t418*t305))) + ((t338*((t332*t356 + t419*p[100]) + t425*t338) + p[64]*((t125*t270 + t253*t364) + t426*p[64])) + (p[76]*((t179*t295 + t407*t123) + t427*p[76]) + p[88]*((t300*t320 + t412*t305) + t428*p[88])))) + ((p[100]*((t332*t350 + t419*t338) + t429*p[100]) + p[112]*((t132*t224 + t200*t331) + t430*p[112])) + p[124]*((t33*t431 + t115*t241) + t432*p[124]))) - (((((t433*t435 + t438*t439) + (t443*t444 + t447*t446)) + ((t450*t451 + t454*t455) + (t458*t459 + t462*t464))) + (((t468*t469 + t473*t474) + (t560*t561 + t564*t565)) + ((t566*t568 + t570*t572) + (t537*t538 + t542*t543)))) + ((t548*t549 + t553*t554) + t558*t559));
-    if (!(t573 > 0.0) || !isfinite(t573)) return 2;
     const double t574 = t28*t210;
     const double t575 = (t201*t222 + t224*p[113]) + t574*p[110];
     const double t576 = (t134*t238 + t241*p[125]) + t248*p[122];
@@ -4906,7 +4882,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t704 = 1.0/t573;
     const double t705 = t703*t704;
     const double t706 = (((((p[7] + t211*t575) + (t194*t576 + t117*t577)) + ((t120*t578 + t134*t579) + (t317*t580 + t201*t581))) + (((t563*t582 + t562*t583) + (t584*t281 + t585*p[125])) + ((t587*t337 + t588*p[77]) + (t589*p[89] + t590*p[101])))) + ((((t591*t304 + t592*p[65]) + (t593*p[113] + t598*p[44])) + ((t598*p[41] + t601*p[30]) + (t601*p[28] + t602*p[43]))) + (((t602*p[41] + t606*p[32]) + (t606*p[29] + t611*p[20])) + ((t611*p[17] + t612*p[19]) + (t612*p[17] + t617*p[56]))))) + ((((t617*p[53] + t618*p[55]) + (t618*p[53] + t620*p[18])) + ((t620*p[16] + t622*p[42]) + (t622*p[40] + t624*p[54]))) + ((t624*p[52] + t625*p[31]) + t625*p[29])) - (((((t628*t629 + t631*t630) + (t632*t633 + t634*t635)) + ((t636*t637 + t638*t639) + (t640*t641 + t642*t643))) + (((t646*t647 + t648*t649) + (t652*t653 + t684*t685)) + ((t687*t688 + t689*t690) + (t703*t705 + t701*t702)))) + ((t676*t677 + t678*t679) + (t680*t681 + t682*t683)));
-    if (!(t706 > 0.0) || !isfinite(t706)) return 2;
     const double t707 = t31*((t225*t238 + t231*t274) + t277*p[126]);
     const double t708 = (t231*t238 + t241*p[126]) + t248*p[123];
     const double t709 = (t212*t222 + t170*t329) + t331*p[114];
@@ -5038,7 +5013,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t835 = 1.0/t706;
     const double t836 = t834*t835;
     const double t837 = (((((p[9] + t150*t707) + (t225*t708 + t170*t709)) + ((t174*t710 + t175*t711) + (t316*t712 + t292*t713))) + (((t251*t714 + t280*t715) + (t716*p[78] + t717*p[102])) + ((t718*p[126] + t719*p[90]) + (t720*p[114] + t721*p[66])))) + ((((t722*t303 + t723*t336) + (t725*p[111] + t726*p[43])) + ((t726*p[41] + t727*p[31]) + (t727*p[29] + t730*p[30]))) + (((t730*p[28] + t731*p[55]) + (t731*p[53] + t736*p[20])) + ((t736*p[17] + t738*p[18]) + (t738*p[16] + t739*p[19]))))) + ((((t739*p[17] + t743*p[32]) + (t743*p[29] + t748*p[44])) + ((t748*p[41] + t750*p[42]) + (t750*p[40] + t753*p[54]))) + ((t753*p[52] + t757*p[56]) + t757*p[53])) - (((((t759*t758 + t761*t762) + (t765*t766 + t767*t768)) + ((t769*t770 + t771*t772) + (t773*t774 + t775*t776))) + (((t777*t778 + t779*t780) + (t807*t808 + t810*t811)) + ((t812*t813 + t831*t832) + (t834*t836 + t829*t830)))) + (((t826*t827 + t799*t800) + (t801*t802 + t803*t804)) + t805*t806));
-    if (!(t837 > 0.0) || !isfinite(t837)) return 2;
     const double t838 = 1.0/t837;
     const double t839 = p[40]*p[45];
     const double t840 = p[52]*p[57];
@@ -5213,6 +5187,7 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double o39 = (1.0/2.0)*(t850*x[38] + t848*x[40] - t849*x[41]);
     const double o40 = (1.0/2.0)*(t850*x[41] + t849*x[38] - t848*x[39]);
     const double o41 = (1.0/2.0)*(t849*x[39] + t848*x[38] - t850*x[40]);
+    if (!((t0 > 0.0) & (t0 < HUGE_VAL) & (t1 > 0.0) & (t1 < HUGE_VAL) & (t2 > 0.0) & (t2 < HUGE_VAL) & (t3 > 0.0) & (t3 < HUGE_VAL) & (t6 > 0.0) & (t6 < HUGE_VAL) & (t7 > 0.0) & (t7 < HUGE_VAL) & (t10 > 0.0) & (t10 < HUGE_VAL) & (t11 > 0.0) & (t11 < HUGE_VAL) & (t14 > 0.0) & (t14 < HUGE_VAL) & (t15 > 0.0) & (t15 < HUGE_VAL) & (t18 > 0.0) & (t18 < HUGE_VAL) & (t19 > 0.0) & (t19 < HUGE_VAL) & (t22 > 0.0) & (t22 < HUGE_VAL) & (t23 > 0.0) & (t23 < HUGE_VAL) & (t26 > 0.0) & (t26 < HUGE_VAL) & (t27 > 0.0) & (t27 < HUGE_VAL) & (t94 > 0.0) & (t94 < HUGE_VAL) & (t148 > 0.0) & (t148 < HUGE_VAL) & (t199 > 0.0) & (t199 < HUGE_VAL) & (t573 > 0.0) & (t573 < HUGE_VAL) & (t706 > 0.0) & (t706 < HUGE_VAL) & (t837 > 0.0) & (t837 < HUGE_VAL))) return 2;
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -5938,7 +5913,9 @@ int hubble_rhs_prepared(const double *restrict x, const double *restrict u, cons
     int rc;
     (void)work;
     if (!hubble_abi_ok_(pd)) return HUBBLE_ERR_ABI;
-    rc = hubble_check_pd_(pd, HUBBLE_PD_NONE_, HUBBLE_NPD);
+    /* [PD_NONE_, NPD - 2): the entries no function reads (the ABI words after them were just
+     * compared with finite constants) */
+    rc = hubble_check_pd_(pd, HUBBLE_PD_NONE_, HUBBLE_NPD - 2);
     /* x and u are scanned only if the program fails: each entry is read and every operation
      * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
     if (rc == 2 && (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(u, HUBBLE_NU))) return 1;

@@ -1002,19 +1002,16 @@ static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (((pd[0] + pd[1]*t2) + (pd[2]*t3 + pd[3]*t6)) + ((pd[4]*t7 + pd[5]*t10) + (pd[6]*t11 + pd[7]*t14))) + pd[8]*t15;
-    if (!(t16 > 0.0) || !isfinite(t16)) return 2;
     const double t17 = (((pd[9] + pd[10]*t2) + (pd[11]*t3 + pd[12]*t6)) + ((pd[13]*t7 + pd[14]*t10) + (pd[15]*t11 + pd[16]*t14))) + pd[17]*t15;
     const double t18 = 1.0/t16;
     const double t19 = t17*t18;
     const double t20 = (((pd[27] + pd[28]*t2) + (pd[29]*t3 + pd[30]*t6)) + ((pd[31]*t7 + pd[32]*t10) + (pd[33]*t11 + pd[34]*t14))) + pd[35]*t15 - t17*t19;
-    if (!(t20 > 0.0) || !isfinite(t20)) return 2;
     const double t21 = (((pd[18] + pd[19]*t2) + (pd[20]*t3 + pd[21]*t6)) + ((pd[22]*t7 + pd[23]*t10) + (pd[24]*t11 + pd[25]*t14))) + pd[26]*t15;
     const double t22 = t21*t18;
     const double t23 = (((pd[36] + pd[37]*t2) + (pd[38]*t3 + pd[39]*t6)) + ((pd[40]*t7 + pd[41]*t10) + (pd[42]*t11 + pd[43]*t14))) + pd[44]*t15 - t17*t22;
     const double t24 = 1.0/t20;
     const double t25 = t23*t24;
     const double t26 = (((pd[45] + pd[46]*t2) + (pd[47]*t3 + pd[48]*t6)) + ((pd[49]*t7 + pd[50]*t10) + (pd[51]*t11 + pd[52]*t14))) + pd[53]*t15 - (t21*t22 + t23*t25);
-    if (!(t26 > 0.0) || !isfinite(t26)) return 2;
     const double t27 = 1.0/t26;
     const double t28 = ((x[0] + pd[55]*t1) + (pd[57]*t5 + pd[59]*t9)) + pd[61]*t13 - ((((pd[54]*t0 + pd[56]*t4) + (pd[58]*t8 + pd[60]*t12)) + ((pd[62]*x[6] + pd[63]*x[7]) + (pd[64]*x[8] + pd[65]*x[9]))) + (pd[66]*x[4] + pd[67]*x[5]));
     const double t29 = ((x[1] + pd[69]*t1) + (pd[71]*t5 + pd[73]*t9)) + pd[75]*t13 - ((((pd[76]*x[6] + pd[77]*x[7]) + (pd[78]*x[8] + pd[79]*x[9])) + ((pd[80]*x[3] + pd[81]*x[5]) + (pd[68]*t0 + pd[70]*t4))) + ((pd[72]*t8 + pd[74]*t12) + t28*t19));
@@ -1079,6 +1076,7 @@ static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u
     const double o15 = (1.0/2.0)*(t33*x[14] + t31*x[16] - t32*x[17]);
     const double o16 = (1.0/2.0)*(t33*x[17] + t32*x[14] - t31*x[15]);
     const double o17 = (1.0/2.0)*(t32*x[15] + t31*x[14] - t33*x[16]);
+    if (!((t16 > 0.0) & (t16 < HUGE_VAL) & (t20 > 0.0) & (t20 < HUGE_VAL) & (t26 > 0.0) & (t26 < HUGE_VAL))) return 2;
     if (chk == 1) { const double osum = ((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))); if (!(osum - osum == 0.0)) return 3; }
     if (chk == 2) { const double osum = (o14 + o15); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
@@ -1134,19 +1132,16 @@ static int pyramid4_vbar_core_(const double *restrict x, const double *restrict 
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (((pd[0] + pd[1]*t2) + (pd[2]*t3 + pd[3]*t6)) + ((pd[4]*t7 + pd[5]*t10) + (pd[6]*t11 + pd[7]*t14))) + pd[8]*t15;
-    if (!(t16 > 0.0) || !isfinite(t16)) return 2;
     const double t17 = (((pd[9] + pd[10]*t2) + (pd[11]*t3 + pd[12]*t6)) + ((pd[13]*t7 + pd[14]*t10) + (pd[15]*t11 + pd[16]*t14))) + pd[17]*t15;
     const double t18 = 1.0/t16;
     const double t19 = t17*t18;
     const double t20 = (((pd[27] + pd[28]*t2) + (pd[29]*t3 + pd[30]*t6)) + ((pd[31]*t7 + pd[32]*t10) + (pd[33]*t11 + pd[34]*t14))) + pd[35]*t15 - t17*t19;
-    if (!(t20 > 0.0) || !isfinite(t20)) return 2;
     const double t21 = (((pd[18] + pd[19]*t2) + (pd[20]*t3 + pd[21]*t6)) + ((pd[22]*t7 + pd[23]*t10) + (pd[24]*t11 + pd[25]*t14))) + pd[26]*t15;
     const double t22 = t21*t18;
     const double t23 = (((pd[36] + pd[37]*t2) + (pd[38]*t3 + pd[39]*t6)) + ((pd[40]*t7 + pd[41]*t10) + (pd[42]*t11 + pd[43]*t14))) + pd[44]*t15 - t17*t22;
     const double t24 = 1.0/t20;
     const double t25 = t23*t24;
     const double t26 = (((pd[45] + pd[46]*t2) + (pd[47]*t3 + pd[48]*t6)) + ((pd[49]*t7 + pd[50]*t10) + (pd[51]*t11 + pd[52]*t14))) + pd[53]*t15 - (t21*t22 + t23*t25);
-    if (!(t26 > 0.0) || !isfinite(t26)) return 2;
     const double t27 = ((x[0] + pd[55]*t0) + (pd[57]*t5 + pd[59]*t8)) + pd[61]*t13 - ((((pd[54]*t1 + pd[56]*t4) + (pd[58]*t9 + pd[60]*t12)) + ((pd[62]*x[6] + pd[63]*x[7]) + (pd[64]*x[8] + pd[65]*x[9]))) + (pd[66]*x[4] + pd[67]*x[5]));
     const double t28 = ((x[1] + pd[69]*t0) + (pd[71]*t5 + pd[73]*t8)) + pd[75]*t13 - ((((pd[76]*x[6] + pd[77]*x[7]) + (pd[78]*x[8] + pd[79]*x[9])) + ((pd[80]*x[3] + pd[81]*x[5]) + (pd[68]*t1 + pd[70]*t4))) + ((pd[72]*t9 + pd[74]*t12) + t27*t19));
     const double t29 = 1.0/t26;
@@ -1171,6 +1166,7 @@ static int pyramid4_vbar_core_(const double *restrict x, const double *restrict 
     const double o8 = t39;
     const double t40 = pd[99]*x[9] - ((pd[79]*t32 + pd[93]*t31) + pd[65]*t33);
     const double o9 = t40;
+    if (!((t16 > 0.0) & (t16 < HUGE_VAL) & (t20 > 0.0) & (t20 < HUGE_VAL) & (t26 > 0.0) & (t26 < HUGE_VAL))) return 2;
     if (chk) { const double osum = ((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (o8 + o9)); if (!(osum - osum == 0.0)) return 3; }
     vbar[0] = o0;
     vbar[1] = o1;
@@ -1191,19 +1187,12 @@ static int pyramid4_vbar_core_(const double *restrict x, const double *restrict 
 static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     const double t0 = p[19] + p[17];
-    if (!(t0 > 0.0) || !isfinite(t0)) return 2;
     const double t1 = p[31] + p[29];
-    if (!(t1 > 0.0) || !isfinite(t1)) return 2;
     const double t2 = p[43] + p[41];
-    if (!(t2 > 0.0) || !isfinite(t2)) return 2;
     const double t3 = p[55] + p[53];
-    if (!(t3 > 0.0) || !isfinite(t3)) return 2;
     const double t4 = p[0];
-    if (!(t4 > 0.0) || !isfinite(t4)) return 2;
     const double t5 = p[0];
-    if (!(t5 > 0.0) || !isfinite(t5)) return 2;
     const double t6 = p[0];
-    if (!(t6 > 0.0) || !isfinite(t6)) return 2;
     const double t7 = cos(x[13]);
     const double t8 = p[51]*p[47] - p[50]*p[48];
     const double t9 = sin(x[13]);
@@ -1264,7 +1253,6 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
     const double t64 = 1.0/t6;
     const double t65 = t64*p[2];
     const double t66 = ((((p[4] + t11*p[54]) + (t11*p[52] + t16*p[42])) + ((t16*p[40] + t21*p[30]) + (t21*p[28] + t25*p[44]))) + (((t25*p[41] + t30*p[18]) + (t30*p[16] + t31*p[43])) + ((t31*p[41] + t32*p[55]) + (t32*p[53] + t33*p[31])))) + ((((t33*p[29] + t34*p[19]) + (t34*p[17] + t38*p[32])) + ((t38*p[29] + t42*p[20]) + (t42*p[17] + t46*p[56]))) + t46*p[53]) - (((t48*t50 + t53*t52) + (t55*t57 + t58*t60)) + (t61*t63 + t65*p[2]));
-    if (!(t66 > 0.0) || !isfinite(t66)) return 2;
     const double t67 = p[37]*p[36] - p[39]*p[34];
     const double t68 = t12*p[35] - t14*t67;
     const double t69 = (t68*t68);
@@ -1330,7 +1318,6 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
     const double t129 = 1.0/t66;
     const double t130 = t128*t129;
     const double t131 = ((((p[7] + t69*p[42]) + (t69*p[40] + t72*p[54])) + ((t72*p[52] + t75*p[18]) + (t75*p[16] + t79*p[44]))) + (((t79*p[41] + t82*p[30]) + (t82*p[28] + t83*p[31])) + ((t83*p[29] + t84*p[43]) + (t84*p[41] + t85*p[19])))) + ((((t85*p[17] + t89*p[20]) + (t89*p[17] + t90*p[55])) + ((t90*p[53] + t94*p[32]) + (t94*p[29] + t98*p[56]))) + t98*p[53]) - (((t101*t102 + t105*t106) + (t109*t110 + t113*t114)) + ((t116*p[3] + t117*t118) + t128*t130));
-    if (!(t131 > 0.0) || !isfinite(t131)) return 2;
     const double t132 = p[38]*p[34] - p[37]*p[35];
     const double t133 = t12*p[36] - t14*t132;
     const double t134 = (t133*t133);
@@ -1401,7 +1388,6 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
     const double t199 = 1.0/t131;
     const double t200 = t198*t199;
     const double t201 = ((((p[9] + t134*p[42]) + (t134*p[40] + t137*p[54])) + ((t137*p[52] + t138*p[19]) + (t138*p[17] + t143*p[20]))) + (((t143*p[17] + t145*p[18]) + (t145*p[16] + t148*p[30])) + ((t148*p[28] + t149*p[55]) + (t149*p[53] + t150*p[43])))) + ((((t150*p[41] + t151*p[31]) + (t151*p[29] + t155*p[44])) + ((t155*p[41] + t159*p[56]) + (t159*p[53] + t163*p[32]))) + t163*p[29]) - (((t166*t167 + t169*t170) + (t173*t174 + t176*t177)) + ((t178*t179 + t180*p[1]) + (t190*t191 + t198*t200)));
-    if (!(t201 > 0.0) || !isfinite(t201)) return 2;
     const double t202 = 1.0/t201;
     const double t203 = p[16]*p[21];
     const double t204 = p[28]*p[33];
@@ -1450,6 +1436,7 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
     const double o15 = (1.0/2.0)*(t212*x[14] + t210*x[16] - t211*x[17]);
     const double o16 = (1.0/2.0)*(t212*x[17] + t211*x[14] - t210*x[15]);
     const double o17 = (1.0/2.0)*(t211*x[15] + t210*x[14] - t212*x[16]);
+    if (!((t0 > 0.0) & (t0 < HUGE_VAL) & (t1 > 0.0) & (t1 < HUGE_VAL) & (t2 > 0.0) & (t2 < HUGE_VAL) & (t3 > 0.0) & (t3 < HUGE_VAL) & (t4 > 0.0) & (t4 < HUGE_VAL) & (t5 > 0.0) & (t5 < HUGE_VAL) & (t6 > 0.0) & (t6 < HUGE_VAL) & (t66 > 0.0) & (t66 < HUGE_VAL) & (t131 > 0.0) & (t131 < HUGE_VAL) & (t201 > 0.0) & (t201 < HUGE_VAL))) return 2;
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -1654,7 +1641,9 @@ int pyramid4_rhs_prepared(const double *restrict x, const double *restrict u, co
     int rc;
     (void)work;
     if (!pyramid4_abi_ok_(pd)) return PYRAMID4_ERR_ABI;
-    rc = pyramid4_check_pd_(pd, PYRAMID4_PD_NONE_, PYRAMID4_NPD);
+    /* [PD_NONE_, NPD - 2): the entries no function reads (the ABI words after them were just
+     * compared with finite constants) */
+    rc = pyramid4_check_pd_(pd, PYRAMID4_PD_NONE_, PYRAMID4_NPD - 2);
     /* x and u are scanned only if the program fails: each entry is read and every operation
      * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
     if (rc == 2 && (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(u, PYRAMID4_NU))) return 1;

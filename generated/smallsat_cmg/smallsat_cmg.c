@@ -2146,7 +2146,6 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
     const double t19 = pd[26] - (t18 + pd[27]*t17);
     const double t20 = pd[31]*t19;
     const double t21 = (((pd[32] + pd[33]*t2) + (pd[34]*t3 + pd[35]*t6)) + ((pd[36]*t7 + pd[37]*t10) + (pd[38]*t11 + pd[39]*t12))) + (((pd[40]*x[18] + pd[41]*x[19]) + (pd[42]*t13 + pd[43]*x[20])) + ((pd[44]*x[21] + pd[45]*t14) + (pd[46]*x[22] + pd[47]*x[23]))) - (t17*t16 + t19*t20);
-    if (!(t21 > 0.0) || !isfinite(t21)) return 2;
     const double t22 = pd[18] + t15;
     const double t23 = pd[20]*t22;
     const double t24 = pd[22] - pd[23]*t23;
@@ -2158,7 +2157,6 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
     const double t30 = 1.0/t21;
     const double t31 = t29*t30;
     const double t32 = (((pd[81] + pd[82]*t2) + (pd[83]*t3 + pd[84]*t6)) + ((pd[85]*t7 + pd[86]*t10) + (pd[87]*t11 + pd[88]*t12))) + (((pd[89]*x[18] + pd[90]*x[19]) + (pd[91]*t13 + pd[92]*x[20])) + ((pd[93]*x[21] + pd[94]*t14) + (pd[95]*x[22] + pd[96]*x[23]))) - ((t25*t24 + t27*t28) + (t29*t31 + t22*t23));
-    if (!(t32 > 0.0) || !isfinite(t32)) return 2;
     const double t33 = pd[19] + t18;
     const double t34 = pd[20]*t33;
     const double t35 = pd[24] + t26 - pd[23]*t34;
@@ -2171,7 +2169,6 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
     const double t42 = 1.0/t32;
     const double t43 = t41*t42;
     const double t44 = (((pd[113] + pd[114]*t2) + (pd[115]*t3 + pd[116]*t6)) + ((pd[117]*t7 + pd[118]*t10) + (pd[119]*t11 + pd[120]*t12))) + (((pd[121]*x[18] + pd[122]*x[19]) + (pd[123]*t13 + pd[124]*x[20])) + ((pd[125]*x[21] + pd[126]*t14) + (pd[127]*x[22] + pd[128]*x[23]))) - (((t36*t35 + t37*t38) + (t39*t40 + t41*t43)) + t33*t34);
-    if (!(t44 > 0.0) || !isfinite(t44)) return 2;
     const double t45 = 1.0/t44;
     const double t46 = x[3] - (((pd[129]*x[12] + pd[130]*x[13]) + (pd[131]*x[14] + pd[132]*x[15])) + (pd[133]*x[16] + pd[134]*x[17]));
     const double t47 = x[4] - (((pd[135]*x[12] + pd[136]*x[13]) + (pd[137]*x[14] + pd[138]*x[15])) + ((pd[139]*x[16] + pd[140]*x[17]) + pd[141]*t46));
@@ -2264,6 +2261,7 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
     const double o25 = (1.0/2.0)*(t54*x[24] + t52*x[26] - t53*x[27]);
     const double o26 = (1.0/2.0)*(t54*x[27] + t53*x[24] - t52*x[25]);
     const double o27 = (1.0/2.0)*(t53*x[25] + t52*x[24] - t54*x[26]);
+    if (!((t21 > 0.0) & (t21 < HUGE_VAL) & (t32 > 0.0) & (t32 < HUGE_VAL) & (t44 > 0.0) & (t44 < HUGE_VAL))) return 2;
     if (chk == 1) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + ((((o16 + o17) + (o18 + o19)) + ((o20 + o21) + (o22 + o23))) + (o24 + o25))); if (!(osum - osum == 0.0)) return 3; }
     if (chk == 2) { const double osum = (o24 + o25); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
@@ -2339,7 +2337,6 @@ static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restr
     const double t19 = pd[26] - (t18 + pd[27]*t17);
     const double t20 = pd[31]*t19;
     const double t21 = (((pd[32] + pd[33]*t2) + (pd[34]*t3 + pd[35]*t6)) + ((pd[36]*t7 + pd[37]*t10) + (pd[38]*t11 + pd[39]*t12))) + (((pd[40]*x[18] + pd[41]*x[19]) + (pd[42]*t13 + pd[43]*x[20])) + ((pd[44]*x[21] + pd[45]*t14) + (pd[46]*x[22] + pd[47]*x[23]))) - (t17*t16 + t19*t20);
-    if (!(t21 > 0.0) || !isfinite(t21)) return 2;
     const double t22 = pd[18] + t15;
     const double t23 = pd[20]*t22;
     const double t24 = pd[22] - pd[23]*t23;
@@ -2351,7 +2348,6 @@ static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restr
     const double t30 = 1.0/t21;
     const double t31 = t29*t30;
     const double t32 = (((pd[81] + pd[82]*t2) + (pd[83]*t3 + pd[84]*t6)) + ((pd[85]*t7 + pd[86]*t10) + (pd[87]*t11 + pd[88]*t12))) + (((pd[89]*x[18] + pd[90]*x[19]) + (pd[91]*t13 + pd[92]*x[20])) + ((pd[93]*x[21] + pd[94]*t14) + (pd[95]*x[22] + pd[96]*x[23]))) - ((t25*t24 + t27*t28) + (t29*t31 + t22*t23));
-    if (!(t32 > 0.0) || !isfinite(t32)) return 2;
     const double t33 = pd[19] + t18;
     const double t34 = pd[20]*t33;
     const double t35 = pd[24] + t26 - pd[23]*t34;
@@ -2364,7 +2360,6 @@ static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restr
     const double t42 = 1.0/t32;
     const double t43 = t41*t42;
     const double t44 = (((pd[113] + pd[114]*t2) + (pd[115]*t3 + pd[116]*t6)) + ((pd[117]*t7 + pd[118]*t10) + (pd[119]*t11 + pd[120]*t12))) + (((pd[121]*x[18] + pd[122]*x[19]) + (pd[123]*t13 + pd[124]*x[20])) + ((pd[125]*x[21] + pd[126]*t14) + (pd[127]*x[22] + pd[128]*x[23]))) - (((t36*t35 + t37*t38) + (t39*t40 + t41*t43)) + t33*t34);
-    if (!(t44 > 0.0) || !isfinite(t44)) return 2;
     const double t45 = x[3] - (((pd[129]*x[12] + pd[130]*x[13]) + (pd[131]*x[14] + pd[132]*x[15])) + (pd[133]*x[16] + pd[134]*x[17]));
     const double t46 = x[4] - (((pd[135]*x[12] + pd[136]*x[13]) + (pd[137]*x[14] + pd[138]*x[15])) + ((pd[139]*x[16] + pd[140]*x[17]) + pd[141]*t45));
     const double t47 = x[5] - (((pd[142]*x[12] + pd[143]*x[13]) + (pd[144]*x[14] + pd[145]*x[15])) + ((pd[146]*x[16] + pd[147]*x[17]) + (pd[148]*t45 + pd[149]*t46)));
@@ -2402,6 +2397,7 @@ static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restr
     const double o13 = t65;
     const double t66 = pd[196]*x[17] - (((pd[134]*t57 + pd[140]*t56) + (pd[147]*t55 + pd[164]*t54)) + (pd[180]*t53 + pd[195]*t52));
     const double o14 = t66;
+    if (!((t21 > 0.0) & (t21 < HUGE_VAL) & (t32 > 0.0) & (t32 < HUGE_VAL) & (t44 > 0.0) & (t44 < HUGE_VAL))) return 2;
     if (chk) { const double osum = ((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + o14))); if (!(osum - osum == 0.0)) return 3; }
     vbar[0] = o0;
     vbar[1] = o1;
@@ -2427,29 +2423,20 @@ static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restr
 static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     const double t0 = p[19] + p[17];
-    if (!(t0 > 0.0) || !isfinite(t0)) return 2;
     const double t1 = p[31] + p[29];
-    if (!(t1 > 0.0) || !isfinite(t1)) return 2;
     const double t2 = p[43] + p[41];
-    if (!(t2 > 0.0) || !isfinite(t2)) return 2;
     const double t3 = p[56]*p[55];
     const double t4 = 1.0*t3;
     const double t5 = t4;
-    if (!(t5 > 0.0) || !isfinite(t5)) return 2;
     const double t6 = t4;
-    if (!(t6 > 0.0) || !isfinite(t6)) return 2;
     const double t7 = p[68]*p[67];
     const double t8 = 1.0*t7;
     const double t9 = t8;
-    if (!(t9 > 0.0) || !isfinite(t9)) return 2;
     const double t10 = t8;
-    if (!(t10 > 0.0) || !isfinite(t10)) return 2;
     const double t11 = p[80]*p[79];
     const double t12 = 1.0*t11;
     const double t13 = t12;
-    if (!(t13 > 0.0) || !isfinite(t13)) return 2;
     const double t14 = t12;
-    if (!(t14 > 0.0) || !isfinite(t14)) return 2;
     const double t15 = 1.0/p[80];
     const double t16 = t15*p[79];
     const double t17 = p[77]*p[75] - p[78]*p[74];
@@ -2484,7 +2471,6 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t46 = 1.0/t13;
     const double t47 = t45*t46;
     const double t48 = p[0] + 1.0*((((t3*(p[52]*p[52]) + t7*(p[64]*p[64])) + (t11*(p[76]*p[76]) + t16*(t17*t17))) + ((t16*(p[73]*p[73]) + t19*(t20*t20)) + (t19*(p[61]*p[61]) + t22*(t23*t23)))) + t22*(p[49]*p[49])) - (((t27*t26 + t29*t31) + (t33*t35 + t37*t39)) + (t41*t43 + t45*t47));
-    if (!(t48 > 0.0) || !isfinite(t48)) return 2;
     const double t49 = p[78]*p[73] - p[76]*p[75];
     const double t50 = p[66]*p[61] - p[64]*p[63];
     const double t51 = p[54]*p[49] - p[52]*p[51];
@@ -2516,7 +2502,6 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t77 = 1.0/t48;
     const double t78 = t76*t77;
     const double t79 = p[0] + 1.0*((((t3*(p[53]*p[53]) + t7*(p[65]*p[65])) + (t11*(p[77]*p[77]) + t16*(t49*t49))) + ((t16*(p[74]*p[74]) + t19*(t50*t50)) + (t19*(p[62]*p[62]) + t22*(t51*t51)))) + t22*(p[50]*p[50])) - (((t53*t52 + t76*t78) + (t66*t67 + t68*t69)) + ((t70*t71 + t72*t73) + t74*t75));
-    if (!(t79 > 0.0) || !isfinite(t79)) return 2;
     const double t80 = p[76]*p[74] - p[77]*p[73];
     const double t81 = p[64]*p[62] - p[65]*p[61];
     const double t82 = p[52]*p[50] - p[53]*p[49];
@@ -2545,7 +2530,6 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t105 = 1.0/t79;
     const double t106 = t104*t105;
     const double t107 = p[0] + 1.0*((((t3*(p[54]*p[54]) + t7*(p[66]*p[66])) + (t11*(p[78]*p[78]) + t16*(t80*t80))) + ((t16*(p[75]*p[75]) + t19*(t81*t81)) + (t19*(p[63]*p[63]) + t22*(t82*t82)))) + t22*(p[51]*p[51])) - (((t84*t83 + t100*t101) + (t104*t106 + t90*t91)) + ((t92*t93 + t94*t95) + (t96*t97 + t98*t99)));
-    if (!(t107 > 0.0) || !isfinite(t107)) return 2;
     const double t108 = t20*t18;
     const double t109 = (p[68]*p[68]*p[68]);
     const double t110 = 0.33333333333333331*t109*p[67];
@@ -2749,7 +2733,6 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t308 = 1.0/t2;
     const double t309 = t307*t308;
     const double t310 = ((((p[4] + t108*((t108*t117 + t127*t113) + t128*p[64])) + (t129*((t129*t140 + t152*t136) + t155*p[52]) + t162*p[20])) + ((t162*p[17] + t164*p[18]) + (t164*p[16] + t165*p[31]))) + (((t165*p[29] + t172*p[44]) + (t172*p[41] + t177*p[30])) + ((t177*p[28] + t178*p[43]) + (t178*p[41] + t136*((t129*t152 + t184*t136) + t185*p[52]))))) + ((((t186*p[19] + t186*p[17]) + (t188*p[42] + t188*p[40])) + ((t192*p[32] + t192*p[29]) + (t113*((t108*t127 + t198*t113) + t200*p[64]) + t201*((t215*t88 + t223*t201) + t225*p[76])))) + ((t88*((t229*t88 + t215*t201) + t230*p[76]) + p[52]*((t23*t231 + t185*t136) + t232*p[52])) + (p[64]*((t108*t128 + t200*t113) + t233*p[64]) + p[76]*((t230*t88 + t225*t201) + t234*p[76])))) - ((((t236*t238 + t243*t242) + (t294*t295 + t296*t297)) + ((t302*t301 + t303*t305) + (t307*t309 + t273*t274))) + ((t277*t278 + t282*t283) + (t287*t288 + t292*t293)));
-    if (!(t310 > 0.0) || !isfinite(t310)) return 2;
     const double t311 = (t143*t140 + t152*t135) + t155*p[53];
     const double t312 = (t143*t152 + t184*t135) + t185*p[53];
     const double t313 = (t229*t61 + t215*t58) + t230*p[77];
@@ -2832,7 +2815,6 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t390 = 1.0/t310;
     const double t391 = t389*t390;
     const double t392 = ((((p[7] + t143*t311) + (t135*t312 + t313*t61)) + ((t314*t56 + t315*t54) + (t316*p[65] + t317*t58))) + (((t318*p[53] + t319*p[77]) + (t324*p[44] + t324*p[41])) + ((t329*p[20] + t329*p[17]) + (t332*p[30] + t332*p[28])))) + ((((t334*p[18] + t334*p[16]) + (t335*p[43] + t335*p[41])) + ((t336*p[19] + t336*p[17]) + (t337*p[31] + t337*p[29]))) + ((t339*p[42] + t339*p[40]) + (t343*p[32] + t343*p[29]))) - ((((t346*t347 + t349*t348) + (t369*t370 + t371*t372)) + ((t373*t374 + t389*t391) + (t387*t388 + t384*t385))) + (((t359*t360 + t361*t362) + (t363*t364 + t365*t366)) + t367*t368));
-    if (!(t392 > 0.0) || !isfinite(t392)) return 2;
     const double t393 = (t85*t117 + t127*t87) + t128*p[66];
     const double t394 = (t142*t140 + t152*t134) + t155*p[54];
     const double t395 = (t204*t229 + t215*t208) + t230*p[78];
@@ -2918,7 +2900,6 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t475 = 1.0/t392;
     const double t476 = t474*t475;
     const double t477 = ((((p[9] + t85*t393) + (t142*t394 + t204*t395)) + ((t134*t396 + t397*t208) + (t398*t87 + t399*p[66]))) + (((t400*p[54] + t401*p[78]) + (t406*p[44] + t406*p[41])) + ((t409*p[30] + t409*p[28]) + (t410*p[19] + t410*p[17])))) + ((((t414*p[32] + t414*p[29]) + (t416*p[42] + t416*p[40])) + ((t419*p[18] + t419*p[16]) + (t420*p[43] + t420*p[41]))) + ((t424*p[20] + t424*p[17]) + (t425*p[31] + t425*p[29]))) - ((((t426*t427 + t428*t429) + (t449*t450 + t451*t452)) + ((t453*t454 + t468*t469) + (t474*t476 + t466*t467))) + (((t464*t465 + t439*t440) + (t441*t442 + t443*t444)) + (t445*t446 + t447*t448)));
-    if (!(t477 > 0.0) || !isfinite(t477)) return 2;
     const double t478 = 1.0/t477;
     const double t479 = p[16]*p[21];
     const double t480 = p[40]*p[45];
@@ -3024,6 +3005,7 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double o25 = (1.0/2.0)*(t490*x[24] + t488*x[26] - t489*x[27]);
     const double o26 = (1.0/2.0)*(t490*x[27] + t489*x[24] - t488*x[25]);
     const double o27 = (1.0/2.0)*(t489*x[25] + t488*x[24] - t490*x[26]);
+    if (!((t0 > 0.0) & (t0 < HUGE_VAL) & (t1 > 0.0) & (t1 < HUGE_VAL) & (t2 > 0.0) & (t2 < HUGE_VAL) & (t5 > 0.0) & (t5 < HUGE_VAL) & (t6 > 0.0) & (t6 < HUGE_VAL) & (t9 > 0.0) & (t9 < HUGE_VAL) & (t10 > 0.0) & (t10 < HUGE_VAL) & (t13 > 0.0) & (t13 < HUGE_VAL) & (t14 > 0.0) & (t14 < HUGE_VAL) & (t48 > 0.0) & (t48 < HUGE_VAL) & (t79 > 0.0) & (t79 < HUGE_VAL) & (t107 > 0.0) & (t107 < HUGE_VAL) & (t310 > 0.0) & (t310 < HUGE_VAL) & (t392 > 0.0) & (t392 < HUGE_VAL) & (t477 > 0.0) & (t477 < HUGE_VAL))) return 2;
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -3462,7 +3444,9 @@ int smallsat_cmg_rhs_prepared(const double *restrict x, const double *restrict u
     int rc;
     (void)work;
     if (!smallsat_cmg_abi_ok_(pd)) return SMALLSAT_CMG_ERR_ABI;
-    rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_NONE_, SMALLSAT_CMG_NPD);
+    /* [PD_NONE_, NPD - 2): the entries no function reads (the ABI words after them were just
+     * compared with finite constants) */
+    rc = smallsat_cmg_check_pd_(pd, SMALLSAT_CMG_PD_NONE_, SMALLSAT_CMG_NPD - 2);
     /* x and u are scanned only if the program fails: each entry is read and every operation
      * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
     if (rc == 2 && (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(u, SMALLSAT_CMG_NU))) return 1;

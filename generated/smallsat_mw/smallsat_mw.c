@@ -1871,7 +1871,6 @@ static int smallsat_mw_rhs_core_(const double *restrict x, const double *restric
     const double t7 = pd[26] - (t6 + pd[27]*t5);
     const double t8 = pd[31]*t7;
     const double t9 = (((pd[32] + pd[33]*t0) + (pd[34]*x[15] + pd[35]*x[16])) + ((pd[36]*t1 + pd[37]*x[17]) + (pd[38]*x[18] + pd[39]*t2))) + (pd[40]*x[19] + pd[41]*x[20]) - (t5*t4 + t7*t8);
-    if (!(t9 > 0.0) || !isfinite(t9)) return 2;
     const double t10 = pd[18] + t3;
     const double t11 = pd[20]*t10;
     const double t12 = pd[22] - pd[23]*t11;
@@ -1883,7 +1882,6 @@ static int smallsat_mw_rhs_core_(const double *restrict x, const double *restric
     const double t18 = 1.0/t9;
     const double t19 = t17*t18;
     const double t20 = (((pd[63] + pd[64]*t0) + (pd[65]*x[15] + pd[66]*x[16])) + ((pd[67]*t1 + pd[68]*x[17]) + (pd[69]*x[18] + pd[70]*t2))) + (pd[71]*x[19] + pd[72]*x[20]) - ((t13*t12 + t15*t16) + (t17*t19 + t10*t11));
-    if (!(t20 > 0.0) || !isfinite(t20)) return 2;
     const double t21 = pd[19] + t6;
     const double t22 = pd[20]*t21;
     const double t23 = pd[24] + t14 - pd[23]*t22;
@@ -1896,7 +1894,6 @@ static int smallsat_mw_rhs_core_(const double *restrict x, const double *restric
     const double t30 = 1.0/t20;
     const double t31 = t29*t30;
     const double t32 = (((pd[83] + pd[84]*t0) + (pd[85]*x[15] + pd[86]*x[16])) + ((pd[87]*t1 + pd[88]*x[17]) + (pd[89]*x[18] + pd[90]*t2))) + (pd[91]*x[19] + pd[92]*x[20]) - (((t24*t23 + t25*t26) + (t27*t28 + t29*t31)) + t21*t22);
-    if (!(t32 > 0.0) || !isfinite(t32)) return 2;
     const double t33 = 1.0/t32;
     const double t34 = x[3] - (((pd[93]*x[9] + pd[94]*x[10]) + (pd[95]*x[11] + pd[96]*x[12])) + (pd[97]*x[13] + pd[98]*x[14]));
     const double t35 = x[4] - (((pd[100]*x[10] + pd[101]*x[11]) + (pd[102]*x[12] + pd[103]*x[13])) + ((pd[104]*x[14] + pd[105]*t34) + pd[99]*x[9]));
@@ -1959,6 +1956,7 @@ static int smallsat_mw_rhs_core_(const double *restrict x, const double *restric
     const double o22 = (1.0/2.0)*(t42*x[21] + t40*x[23] - t41*x[24]);
     const double o23 = (1.0/2.0)*(t42*x[24] + t41*x[21] - t40*x[22]);
     const double o24 = (1.0/2.0)*(t41*x[22] + t40*x[21] - t42*x[23]);
+    if (!((t9 > 0.0) & (t9 < HUGE_VAL) & (t20 > 0.0) & (t20 < HUGE_VAL) & (t32 > 0.0) & (t32 < HUGE_VAL))) return 2;
     if (chk == 1) { const double osum = (((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + (o14 + o15)))) + (((o16 + o17) + (o18 + o19)) + ((o20 + o21) + o22))); if (!(osum - osum == 0.0)) return 3; }
     if (chk == 2) { const double osum = (o21 + o22); if (!(osum - osum == 0.0)) return 3; }
     xdot[0] = o0;
@@ -2016,7 +2014,6 @@ static int smallsat_mw_vbar_core_(const double *restrict x, const double *restri
     const double t7 = pd[26] - (t6 + pd[27]*t5);
     const double t8 = pd[31]*t7;
     const double t9 = (((pd[32] + pd[33]*t0) + (pd[34]*x[15] + pd[35]*x[16])) + ((pd[36]*t1 + pd[37]*x[17]) + (pd[38]*x[18] + pd[39]*t2))) + (pd[40]*x[19] + pd[41]*x[20]) - (t5*t4 + t7*t8);
-    if (!(t9 > 0.0) || !isfinite(t9)) return 2;
     const double t10 = pd[18] + t3;
     const double t11 = pd[20]*t10;
     const double t12 = pd[22] - pd[23]*t11;
@@ -2028,7 +2025,6 @@ static int smallsat_mw_vbar_core_(const double *restrict x, const double *restri
     const double t18 = 1.0/t9;
     const double t19 = t17*t18;
     const double t20 = (((pd[63] + pd[64]*t0) + (pd[65]*x[15] + pd[66]*x[16])) + ((pd[67]*t1 + pd[68]*x[17]) + (pd[69]*x[18] + pd[70]*t2))) + (pd[71]*x[19] + pd[72]*x[20]) - ((t13*t12 + t15*t16) + (t17*t19 + t10*t11));
-    if (!(t20 > 0.0) || !isfinite(t20)) return 2;
     const double t21 = pd[19] + t6;
     const double t22 = pd[20]*t21;
     const double t23 = pd[24] + t14 - pd[23]*t22;
@@ -2041,7 +2037,6 @@ static int smallsat_mw_vbar_core_(const double *restrict x, const double *restri
     const double t30 = 1.0/t20;
     const double t31 = t29*t30;
     const double t32 = (((pd[83] + pd[84]*t0) + (pd[85]*x[15] + pd[86]*x[16])) + ((pd[87]*t1 + pd[88]*x[17]) + (pd[89]*x[18] + pd[90]*t2))) + (pd[91]*x[19] + pd[92]*x[20]) - (((t24*t23 + t25*t26) + (t27*t28 + t29*t31)) + t21*t22);
-    if (!(t32 > 0.0) || !isfinite(t32)) return 2;
     const double t33 = x[3] - (((pd[93]*x[9] + pd[94]*x[10]) + (pd[95]*x[11] + pd[96]*x[12])) + (pd[97]*x[13] + pd[98]*x[14]));
     const double t34 = x[4] - (((pd[100]*x[10] + pd[101]*x[11]) + (pd[102]*x[12] + pd[103]*x[13])) + ((pd[104]*x[14] + pd[105]*t33) + pd[99]*x[9]));
     const double t35 = x[5] - (((pd[106]*x[9] + pd[107]*x[10]) + (pd[108]*x[11] + pd[109]*x[12])) + ((pd[110]*x[13] + pd[111]*x[14]) + (pd[112]*t33 + pd[113]*t34)));
@@ -2079,6 +2074,7 @@ static int smallsat_mw_vbar_core_(const double *restrict x, const double *restri
     const double o13 = t53;
     const double t54 = pd[142]*x[14] - (((pd[104]*t44 + pd[111]*t43) + (pd[122]*t42 + pd[132]*t41)) + (pd[141]*t40 + pd[98]*t45));
     const double o14 = t54;
+    if (!((t9 > 0.0) & (t9 < HUGE_VAL) & (t20 > 0.0) & (t20 < HUGE_VAL) & (t32 > 0.0) & (t32 < HUGE_VAL))) return 2;
     if (chk) { const double osum = ((((o0 + o1) + (o2 + o3)) + ((o4 + o5) + (o6 + o7))) + (((o8 + o9) + (o10 + o11)) + ((o12 + o13) + o14))); if (!(osum - osum == 0.0)) return 3; }
     vbar[0] = o0;
     vbar[1] = o1;
@@ -2104,29 +2100,20 @@ static int smallsat_mw_vbar_core_(const double *restrict x, const double *restri
 static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     const double t0 = p[16];
-    if (!(t0 > 0.0) || !isfinite(t0)) return 2;
     const double t1 = p[28];
-    if (!(t1 > 0.0) || !isfinite(t1)) return 2;
     const double t2 = p[40];
-    if (!(t2 > 0.0) || !isfinite(t2)) return 2;
     const double t3 = p[56]*p[55];
     const double t4 = 1.0*t3;
     const double t5 = t4;
-    if (!(t5 > 0.0) || !isfinite(t5)) return 2;
     const double t6 = t4;
-    if (!(t6 > 0.0) || !isfinite(t6)) return 2;
     const double t7 = p[68]*p[67];
     const double t8 = 1.0*t7;
     const double t9 = t8;
-    if (!(t9 > 0.0) || !isfinite(t9)) return 2;
     const double t10 = t8;
-    if (!(t10 > 0.0) || !isfinite(t10)) return 2;
     const double t11 = p[80]*p[79];
     const double t12 = 1.0*t11;
     const double t13 = t12;
-    if (!(t13 > 0.0) || !isfinite(t13)) return 2;
     const double t14 = t12;
-    if (!(t14 > 0.0) || !isfinite(t14)) return 2;
     const double t15 = 1.0/p[68];
     const double t16 = t15*p[67];
     const double t17 = p[65]*p[63] - p[66]*p[62];
@@ -2160,7 +2147,6 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double t45 = 1.0/t13;
     const double t46 = t44*t45;
     const double t47 = p[0] + 1.0*((((t16*(t17*t17) + t16*(p[61]*p[61])) + (t19*(t20*t20) + t19*(p[73]*p[73]))) + ((t22*(t23*t23) + t22*(p[49]*p[49])) + (t3*(p[52]*p[52]) + t7*(p[64]*p[64])))) + t11*(p[76]*p[76])) - (((t27*t26 + t29*t31) + (t33*t35 + t37*t39)) + (t41*t43 + t44*t46));
-    if (!(t47 > 0.0) || !isfinite(t47)) return 2;
     const double t48 = p[66]*p[61] - p[64]*p[63];
     const double t49 = p[78]*p[73] - p[76]*p[75];
     const double t50 = p[54]*p[49] - p[52]*p[51];
@@ -2192,7 +2178,6 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double t76 = 1.0/t47;
     const double t77 = t75*t76;
     const double t78 = p[0] + 1.0*((((t16*(t48*t48) + t16*(p[62]*p[62])) + (t19*(t49*t49) + t19*(p[74]*p[74]))) + ((t22*(t50*t50) + t22*(p[50]*p[50])) + (t3*(p[53]*p[53]) + t7*(p[65]*p[65])))) + t11*(p[77]*p[77])) - (((t53*t52 + t75*t77) + (t64*t65 + t66*t67)) + ((t68*t69 + t70*t71) + t73*t74));
-    if (!(t78 > 0.0) || !isfinite(t78)) return 2;
     const double t79 = p[64]*p[62] - p[65]*p[61];
     const double t80 = p[76]*p[74] - p[77]*p[73];
     const double t81 = p[52]*p[50] - p[53]*p[49];
@@ -2222,7 +2207,6 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double t105 = 1.0/t78;
     const double t106 = t104*t105;
     const double t107 = p[0] + 1.0*((((t16*(t79*t79) + t16*(p[63]*p[63])) + (t19*(t80*t80) + t19*(p[75]*p[75]))) + ((t22*(t81*t81) + t22*(p[51]*p[51])) + (t3*(p[54]*p[54]) + t7*(p[66]*p[66])))) + t11*(p[78]*p[78])) - (((t83*t82 + t101*t102) + (t104*t106 + t91*t92)) + ((t93*t94 + t95*t96) + (t97*t98 + t99*t100)));
-    if (!(t107 > 0.0) || !isfinite(t107)) return 2;
     const double t108 = (p[80]*p[80]*p[80]);
     const double t109 = 0.33333333333333331*t108*p[79];
     const double t110 = (p[70]*p[76] + p[71]*p[77]) + p[72]*p[78];
@@ -2426,7 +2410,6 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double t308 = 1.0/t2;
     const double t309 = t307*t308;
     const double t310 = ((((p[4] + t54*((t54*t116 + t128*t90) + t133*p[76])) + (t56*((t56*t142 + t153*p[49]) + t154*p[52]) + t84*((t84*t165 + t176*t161) + t181*p[64]))) + ((t186*p[44] + t186*p[41]) + (t188*p[42] + t188*p[40]))) + (((t193*p[20] + t193*p[17]) + (t194*p[19] + t194*p[17])) + ((t199*p[32] + t199*p[29]) + (t200*p[43] + t200*p[41])))) + ((((t202*p[18] + t202*p[16]) + (t203*p[31] + t203*p[29])) + ((t205*p[30] + t205*p[28]) + (t60*((t153*t23 + t211*t60) + t213*p[52]) + t161*((t84*t176 + t219*t161) + t220*p[64])))) + ((t90*((t221*t20 + t227*t90) + t228*p[76]) + p[52]*((t56*t154 + t229*p[49]) + t230*p[52])) + (p[64]*((t84*t181 + t220*t161) + t231*p[64]) + p[76]*((t54*t133 + t228*t90) + t232*p[76])))) - ((((t234*t236 + t241*t240) + (t293*t294 + t297*t298)) + ((t302*t301 + t303*t305) + (t307*t309 + t272*t273))) + ((t277*t278 + t282*t283) + (t287*t288 + t291*t292)));
-    if (!(t310 > 0.0) || !isfinite(t310)) return 2;
     const double t311 = (t63*t165 + t176*t160) + t181*p[65];
     const double t312 = (t120*t116 + t128*t58) + t133*p[77];
     const double t313 = (t296*t142 + t153*p[50]) + t154*p[53];
@@ -2506,7 +2489,6 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double t387 = 1.0/t310;
     const double t388 = t386*t387;
     const double t389 = ((((p[7] + t63*t311) + (t120*t312 + t296*t313)) + ((t295*t314 + t315*t58) + (t317*p[77] + t318*p[65]))) + (((t319*t160 + t320*p[53]) + (t323*p[44] + t323*p[41])) + ((t326*p[20] + t326*p[17]) + (t327*p[31] + t327*p[29])))) + ((((t330*p[32] + t330*p[29]) + (t332*p[18] + t332*p[16])) + ((t334*p[30] + t334*p[28]) + (t336*p[42] + t336*p[40]))) + ((t337*p[43] + t337*p[41]) + (t338*p[19] + t338*p[17]))) - ((((t340*t341 + t344*t343) + (t365*t366 + t367*t368)) + ((t369*t370 + t386*t388) + (t384*t385 + t381*t382))) + (((t355*t356 + t357*t358) + (t359*t360 + t361*t362)) + t363*t364));
-    if (!(t389 > 0.0) || !isfinite(t389)) return 2;
     const double t390 = (t89*t142 + t153*p[51]) + t154*p[54];
     const double t391 = (t167*t165 + t176*t159) + t181*p[66];
     const double t392 = (t119*t116 + t133*p[78]) + t221*p[75];
@@ -2586,7 +2568,6 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double t466 = 1.0/t389;
     const double t467 = t465*t466;
     const double t468 = ((((p[9] + t89*t390) + (t167*t391 + t119*t392)) + ((t393*t159 + t394*t112) + (t395*t103 + t396*p[66]))) + (((t397*p[78] + t398*p[54]) + (t401*p[20] + t401*p[17])) + ((t404*p[42] + t404*p[40]) + (t406*p[18] + t406*p[16])))) + ((((t408*p[44] + t408*p[41]) + (t411*p[32] + t411*p[29])) + ((t412*p[19] + t412*p[17]) + (t414*p[30] + t414*p[28]))) + ((t415*p[43] + t415*p[41]) + (t416*p[31] + t416*p[29]))) - ((((t417*t418 + t419*t420) + (t442*t443 + t444*t445)) + ((t446*t447 + t459*t460) + (t465*t467 + t457*t458))) + (((t455*t456 + t432*t433) + (t434*t435 + t436*t437)) + (t438*t439 + t440*t441)));
-    if (!(t468 > 0.0) || !isfinite(t468)) return 2;
     const double t469 = 1.0/t468;
     const double t470 = x[3] - (((t27*x[14] + t31*x[9]) + (t35*x[10] + t39*x[11])) + (t43*x[12] + t46*x[13]));
     const double t471 = x[4] - (((t53*x[14] + t77*t470) + (t65*x[9] + t67*x[10])) + ((t69*x[11] + t71*x[12]) + t74*x[13]));
@@ -2671,6 +2652,7 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double o22 = (1.0/2.0)*(t478*x[21] + t476*x[23] - t477*x[24]);
     const double o23 = (1.0/2.0)*(t478*x[24] + t477*x[21] - t476*x[22]);
     const double o24 = (1.0/2.0)*(t477*x[22] + t476*x[21] - t478*x[23]);
+    if (!((t0 > 0.0) & (t0 < HUGE_VAL) & (t1 > 0.0) & (t1 < HUGE_VAL) & (t2 > 0.0) & (t2 < HUGE_VAL) & (t5 > 0.0) & (t5 < HUGE_VAL) & (t6 > 0.0) & (t6 < HUGE_VAL) & (t9 > 0.0) & (t9 < HUGE_VAL) & (t10 > 0.0) & (t10 < HUGE_VAL) & (t13 > 0.0) & (t13 < HUGE_VAL) & (t14 > 0.0) & (t14 < HUGE_VAL) & (t47 > 0.0) & (t47 < HUGE_VAL) & (t78 > 0.0) & (t78 < HUGE_VAL) & (t107 > 0.0) & (t107 < HUGE_VAL) & (t310 > 0.0) & (t310 < HUGE_VAL) & (t389 > 0.0) & (t389 < HUGE_VAL) & (t468 > 0.0) & (t468 < HUGE_VAL))) return 2;
     xdot[0] = o0;
     xdot[1] = o1;
     xdot[2] = o2;
@@ -3095,7 +3077,9 @@ int smallsat_mw_rhs_prepared(const double *restrict x, const double *restrict u,
     int rc;
     (void)work;
     if (!smallsat_mw_abi_ok_(pd)) return SMALLSAT_MW_ERR_ABI;
-    rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_NPD);
+    /* [PD_NONE_, NPD - 2): the entries no function reads (the ABI words after them were just
+     * compared with finite constants) */
+    rc = smallsat_mw_check_pd_(pd, SMALLSAT_MW_PD_NONE_, SMALLSAT_MW_NPD - 2);
     /* x and u are scanned only if the program fails: each entry is read and every operation
      * carries NaN and Inf along, so a non-finite one fails a check (code 2 or 3, nothing written) */
     if (rc == 2 && (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(u, SMALLSAT_MW_NU))) return 1;
