@@ -13,9 +13,23 @@ checked with ``%a`` at 16 random states against the shipped file):
 * ``no-pivots``  -- without the state-dependent pivot tests in ``<name>_rhs_core_``
                     (``if (!(d > 0.0) || !isfinite(d)) return 2;``);
 * ``no-output``  -- without the output check (the one-sum finite test of xdot);
-* ``none``       -- all four removed: the program alone, as SymForce's C++ has it.
+* ``none``       -- all four removed: the program alone, as SymForce's C++ has it;
+* ``defer-pivots`` -- (a file with the pivot tests in place) the tests moved to one
+                    branch-free test before the output check, as the generator now emits them
+                    (derive/emit/c.py ``DEFER_PIVOTS``); ``cheap-pivots`` the same test in place;
+* ``pd-and``     -- the parameter-only pivots' tests as one ``&`` of the comparisons;
+* ``pd-noscan``  -- without the scan of the pd entries no function reads (hubble: only the ABI
+                    words, which the ABI test has compared with finite constants already);
+* ``all-three``, ``defer-noscan`` -- combinations;
+* ``baseline``   -- with ``--baseline DIR``: DIR's ``<name>.c`` as it is (another commit's
+                    generated/<name>), timed in the same rounds.
 
-    python benchmarks/bench_checks.py [--config hubble] [--rounds 40] [--flags "-O2"] [--callgrind]
+``--entry rhs_prepared_vbar`` times that function instead (after ``<name>_rhs_vbar_check``);
+``--source DIR`` takes the file from DIR instead of generating it; ``--config`` also takes a
+path to a spacecraft file (bench_basilisk.py's gmw4).
+
+    python benchmarks/bench_checks.py [--config hubble] [--source DIR] [--baseline DIR] [--rounds 40]
+                                      [--flags "-O2"] [--callgrind] [--only VARIANT ...]
 """
 from __future__ import annotations
 
@@ -68,6 +82,14 @@ def strip(src: str, name: str, NAME: str, what: set) -> str:
         test = " & ".join(f"({t} > 0.0) & ({t} < HUGE_VAL)" for t in piv)
         body = _sub(r"\n    if \(chk == 1\)", f"\n    if (!({test})) return 2;\n    if (chk == 1)", body, count=1)
         src = src[:core] + body + src[end:]
+    if "cheap" in what:        # the pivot tests in place, branch-free within each: 0 < d < +Inf
+        core = src.index(f"static int {name}_rhs_core_(")
+        end = src.index("\n}\n", core)
+        body = re.sub(r"\n    if \(!\((t\d+) > 0\.0\) \|\| !isfinite\(\1\)\) return 2;",
+                      r"\n    if (!((\1 > 0.0) & (\1 < HUGE_VAL))) return 2;", src[core:end])
+        if body == src[core:end]:
+            raise SystemExit("bench_checks: no pivot test in the rhs core")
+        src = src[:core] + body + src[end:]
     if "pdand" in what:
         f0 = src.index(f"static int {name}_check_pd_(")
         end = src.index("\n}\n", f0)
@@ -86,7 +108,8 @@ def strip(src: str, name: str, NAME: str, what: set) -> str:
 VARIANTS = {"shipped": set(), "no-abi": {"abi"}, "no-pd": {"pd"}, "no-pivots": {"pivots"},
             "no-output": {"output"}, "none": {"abi", "pd", "pivots", "output"},
             "defer-pivots": {"defer"}, "pd-and": {"pdand"}, "pd-noscan": {"noscan"},
-            "all-three": {"defer", "pdand", "noscan"}, "defer-noscan": {"defer", "noscan"}}
+            "all-three": {"defer", "pdand", "noscan"}, "defer-noscan": {"defer", "noscan"},
+            "cheap-pivots": {"cheap"}}
 
 
 def main(argv=None):
@@ -100,10 +123,12 @@ def main(argv=None):
     ap.add_argument("--only", action="append", default=None, help="a subset of the variants")
     ap.add_argument("--source", default=None, metavar="DIR",
                     help="take <name>.c/.h from DIR (e.g. generated/<name>) instead of generating them")
+    ap.add_argument("--entry", default="rhs_prepared", choices=["rhs_prepared", "rhs_prepared_vbar"],
+                    help="the function timed (rhs_prepared_vbar: after rhs_vbar_check, vbar handed out)")
     ap.add_argument("--baseline", default=None, metavar="DIR",
                     help="also time <name>.c/.h of DIR as the variant 'baseline' (e.g. another commit's generated/<name>)")
     args = ap.parse_args(argv)
-    sc = load_spacecraft(ROOT / "configs" / f"{args.config}.toml")
+    sc = load_spacecraft(Path(args.config) if args.config.endswith(".toml") else ROOT / "configs" / f"{args.config}.toml")
     model = derive(sc) if args.source is None else None
     name = sc.name if model is None else model.name
     NAME = name.upper()
@@ -116,6 +141,16 @@ def main(argv=None):
         else:
             files = {k: (Path(args.source) / k).read_bytes() for k in (f"{name}.c", f"{name}.h")}
         harness = HARNESS.replace("NAME", name).replace("UP_", f"{NAME}_")
+        if args.entry == "rhs_prepared_vbar":
+            harness = harness.replace("xdot[UP_NX];".replace("UP_", f"{NAME}_"),
+                                      f"xdot[{NAME}_NX], vb[{NAME}_NV];")
+            harness = harness.replace(f"if ({name}_prepare(p, pd)) return 1;",
+                                      f"if ({name}_prepare(p, pd) || {name}_rhs_vbar_check(u, pd)) return 1;")
+            harness = harness.replace(f"{name}_rhs_prepared(xs[k], u, pd, xdot, work)",
+                                      f"{name}_rhs_prepared_vbar(xs[k], u, pd, xdot, vb)")
+            harness = harness.replace(f"{name}_rhs_prepared(xs[r & 15], u, pd, xdot, work)",
+                                      f"{name}_rhs_prepared_vbar(xs[r & 15], u, pd, xdot, vb)")
+            assert harness.count("_rhs_prepared_vbar(") == 2, harness
         for v in names:
             d = build / v
             d.mkdir()
@@ -138,7 +173,7 @@ def main(argv=None):
                                      check=True).stdout
                 rows[v]["t"].append(float(out.split()[0]))
         print(f"{name}: {args.cc} -std=c99 {args.flags}; median of {args.rounds} interleaved runs of "
-              f"{args.calls} calls of {name}_rhs_prepared; asm counts of {name}_rhs_core_ (objdump)")
+              f"{args.calls} calls of {name}_{args.entry}; asm counts of {name}_rhs_core_ (objdump)")
         print("| variant | median/call | min | vs first | instr/call | insns | (%rsp) | xmm copies | same results |")
         print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
         m0 = statistics.median(rows[names[0]]["t"])
