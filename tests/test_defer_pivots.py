@@ -12,9 +12,10 @@ NaN; smallsat_cmg's rhs then meets a pivot of +Inf whose reciprocal 0 leaves xdo
 prepared function, rhs_prepared_vbar and rhs give the same code and, on 0, bit-identical
 outputs in both builds; on failure neither build writes anything.  It fails if the deferred
 test drops the sign (a negative state-dependent pivot leaves every output finite) or the
-finiteness (an overflowed pivot whose reciprocal is 0 can leave the outputs finite), or if
-the test moved after the output check (a failed pivot would give 3, and the recompute
-without the check would write).
+finiteness (an overflowed pivot whose reciprocal is 0 can leave the outputs finite).  (The
+test placed after the output check instead would give the same codes: a failed pivot with
+non-finite outputs gives 3 first, and the wrappers' recompute without the output check still
+tests the pivots and returns 2.)
 """
 from __future__ import annotations
 
