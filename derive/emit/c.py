@@ -1931,8 +1931,10 @@ class _FastC:
 
 
 def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: str | None = None) -> Code:
-    """:func:`print_program` (outputs deferred until after every check, pivots checked,
-    ``output_check`` for code 3) with the fast printer :class:`_FastC`."""
+    """:func:`print_program` (outputs deferred until after every check, pivots checked --
+    with ``DEFER_PIVOTS`` in one branch-free test before the output check, as
+    ``print_program(defer_pivots=True)`` --, ``output_check`` for code 3) with the fast
+    printer :class:`_FastC`."""
     names = dict(names)
     k = 0
     for nd in order:
@@ -1942,6 +1944,7 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
     pr = _FastC(names)
     code = Code()
     stores = []
+    deferred: list[str] = []
     for nd in order:
         rhs = pr.p(nd.expr)
         for s in nd.expr.free_symbols:
@@ -1955,8 +1958,12 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
         else:
             name = names[nd.lhs]
             code.lines.append(f"const double {name} = {rhs};")
-            if nd.pivot:
+            if nd.pivot and DEFER_PIVOTS:
+                deferred.append(name)
+            elif nd.pivot:
                 code.lines.append(f"if (!({name} > 0.0) || !isfinite({name})) return 2;")
+    if deferred:            # as print_program(defer_pivots=True): one test before the output check
+        code.lines.append(f"if (!({' & '.join(f'({d} > 0.0) & ({d} < HUGE_VAL)' for d in deferred)})) return 2;")
     if stores:
         if output_check is not None:
             zero = _balanced([f"{o}*0.0" for _, o in stores], "+")
