@@ -242,7 +242,6 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
     const double t55 = (((pd[124] + t51) + (t52 + pd[125]*x[26])) + ((pd[126]*x[27] + pd[127]*x[30]) + (pd[128]*x[31] + pd[129]*x[28]))) + pd[130]*x[29] - ((((t53 + t54) + (pd[131]*t28 + pd[132]*t30)) + ((pd[133]*t32 + pd[134]*t34) + (pd[135]*t36 + pd[136]*t38))) + ((pd[137]*t40 + pd[138]*t42) + (pd[139]*t44 + pd[140]*t50)));
     const double t56 = pd[151]*t55;
     const double t57 = ((((pd[152] + pd[153]*t2) + (pd[154]*t3 + pd[155]*t6)) + ((pd[156]*t7 + pd[157]*t10) + (pd[158]*t11 + pd[159]*((t14*t14) + (t17*t17))))) + (((pd[160]*t18 + pd[161]*x[22]) + (pd[162]*x[23] + pd[163]*x[24])) + ((pd[164]*x[25] + pd[165]*t19) + (pd[166]*t20 + pd[167]*x[26])))) + ((((pd[168]*x[27] + pd[169]*x[28]) + (pd[170]*x[29] + pd[171]*t21)) + ((pd[172]*t22 + pd[173]*t23) + (pd[174]*t24 + pd[175]*x[30]))) + ((pd[176]*x[31] + pd[177]*t25) + pd[178]*t26)) - ((((t27*t28 + t31*t32) + (t33*t34 + t35*t36)) + ((t37*t38 + t39*t40) + (t41*t42 + t43*t44))) + ((t49*t50 + t29*t30) + t55*t56));
-    if (!(t57 > 0.0) || !isfinite(t57)) return 2;
     const double t58 = pd[7]*t12 + pd[8]*t13 - pd[6];
     const double t59 = (pd[3] + pd[4]*t15) + pd[5]*t16;
     const double t60 = pd[12] + pd[14]*x[25] - pd[13]*x[24];
@@ -275,7 +274,6 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
     const double t87 = (1.0/t57);
     const double t88 = t86*t87;
     const double t89 = ((((pd[231] + pd[159]*((t58*t58) + (t59*t59))) + (pd[232]*t2 + pd[233]*t3)) + ((pd[234]*t6 + pd[235]*t7) + (pd[236]*t10 + pd[237]*t11))) + (((pd[238]*t18 + pd[239]*x[22]) + (pd[240]*x[23] + pd[241]*x[24])) + ((pd[242]*x[25] + pd[243]*t19) + (pd[244]*t20 + pd[245]*x[26])))) + ((((pd[246]*x[27] + pd[247]*x[28]) + (pd[248]*x[29] + pd[249]*t21)) + ((pd[250]*t22 + pd[251]*t23) + (pd[252]*t24 + pd[253]*x[30]))) + ((pd[254]*x[31] + pd[255]*t25) + pd[256]*t26)) - ((((t60*t61 + t63*t62) + (t64*t65 + t66*t67)) + ((t68*t69 + t70*t71) + (t72*t73 + t74*t75))) + ((t76*t77 + t78*t79) + (t84*t85 + t86*t88)));
-    if (!(t89 > 0.0) || !isfinite(t89)) return 2;
     const double t90 = (pd[6] + pd[7]*t15) + pd[8]*t16;
     const double t91 = pd[1]*t12 + pd[2]*t13 - pd[0];
     const double t92 = pd[15] + pd[17]*x[25] - pd[16]*x[24];
@@ -306,7 +304,6 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
     const double t117 = (1.0/t89);
     const double t118 = t116*t117;
     const double t119 = ((((pd[283] + pd[159]*((t90*t90) + (t91*t91))) + (pd[284]*t2 + pd[285]*t3)) + ((pd[286]*t6 + pd[287]*t7) + (pd[288]*t10 + pd[289]*t11))) + (((pd[290]*t18 + pd[291]*x[22]) + (pd[292]*x[23] + pd[293]*x[24])) + ((pd[294]*x[25] + pd[295]*t19) + (pd[296]*t20 + pd[297]*x[26])))) + ((((pd[298]*x[27] + pd[299]*x[28]) + (pd[300]*x[29] + pd[301]*t21)) + ((pd[302]*t22 + pd[303]*t23) + (pd[304]*t24 + pd[305]*x[30]))) + ((pd[306]*x[31] + pd[307]*t25) + pd[308]*t26)) - ((((t95*t94 + t96*t97) + (t92*t93 + t98*t99)) + ((t100*t101 + t102*t103) + (t104*t105 + t106*t107))) + (((t108*t109 + t110*t111) + (t112*t113 + t114*t115)) + t116*t118));
-    if (!(t119 > 0.0) || !isfinite(t119)) return 2;
     const double t120 = (1.0/t119);
     const double t121 = -t115*t120;
     const double t122 = -t118*t120;
@@ -4214,6 +4211,7 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
     const double o1170 = 1.0;
     const double o1171 = 1.0;
     const double o1172 = 1.0;
+    if (!((t57 > 0.0) & (t57 < HUGE_VAL) & (t89 > 0.0) & (t89 < HUGE_VAL) & (t119 > 0.0) & (t119 < HUGE_VAL))) return 2;
     Jx[0] = o0;
     Jx[1] = o1;
     Jx[2] = o2;
@@ -5463,7 +5461,6 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t67 = (((pd[124] + t63) + (t64 + pd[125]*x[26])) + ((pd[126]*x[27] + pd[127]*x[30]) + (pd[128]*x[31] + pd[129]*x[28]))) + pd[130]*x[29] - ((((t65 + t66) + (pd[131]*t40 + pd[132]*t42)) + ((pd[133]*t44 + pd[134]*t46) + (pd[135]*t48 + pd[136]*t50))) + ((pd[137]*t52 + pd[138]*t54) + (pd[139]*t56 + pd[140]*t62)));
     const double t68 = pd[151]*t67;
     const double t69 = ((((pd[152] + t0*pd[172]) + (t1*pd[173] + t2*pd[174])) + ((pd[153]*t5 + pd[154]*t6) + (pd[155]*t9 + pd[156]*t10))) + (((pd[157]*t13 + pd[158]*t14) + (pd[159]*((t17*t17) + (t20*t20)) + pd[160]*t23)) + ((pd[161]*x[22] + pd[162]*x[23]) + (pd[163]*x[24] + pd[164]*x[25])))) + ((((pd[165]*t26 + pd[166]*t29) + (pd[167]*x[26] + pd[168]*x[27])) + ((pd[169]*x[28] + pd[170]*x[29]) + (pd[171]*t32 + pd[175]*x[30]))) + ((pd[176]*x[31] + pd[177]*t35) + pd[178]*t38)) - ((((t39*t40 + t43*t44) + (t45*t46 + t47*t48)) + ((t49*t50 + t51*t52) + (t53*t54 + t55*t56))) + ((t61*t62 + t41*t42) + t67*t68));
-    if (!(t69 > 0.0) || !isfinite(t69)) return 2;
     const double t70 = pd[7]*t15 + pd[8]*t16 - pd[6];
     const double t71 = (pd[3] + pd[4]*t18) + pd[5]*t19;
     const double t72 = pd[12] + pd[14]*x[25] - pd[13]*x[24];
@@ -5496,7 +5493,6 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t99 = (1.0/t69);
     const double t100 = t98*t99;
     const double t101 = ((((pd[231] + t0*pd[250]) + (t1*pd[251] + t2*pd[252])) + ((pd[159]*((t70*t70) + (t71*t71)) + pd[232]*t5) + (pd[233]*t6 + pd[234]*t9))) + (((pd[235]*t10 + pd[236]*t13) + (pd[237]*t14 + pd[238]*t23)) + ((pd[239]*x[22] + pd[240]*x[23]) + (pd[241]*x[24] + pd[242]*x[25])))) + ((((pd[243]*t26 + pd[244]*t29) + (pd[245]*x[26] + pd[246]*x[27])) + ((pd[247]*x[28] + pd[248]*x[29]) + (pd[249]*t32 + pd[253]*x[30]))) + ((pd[254]*x[31] + pd[255]*t35) + pd[256]*t38)) - ((((t72*t73 + t75*t74) + (t76*t77 + t78*t79)) + ((t80*t81 + t82*t83) + (t84*t85 + t86*t87))) + ((t88*t89 + t90*t91) + (t96*t97 + t98*t100)));
-    if (!(t101 > 0.0) || !isfinite(t101)) return 2;
     const double t102 = (pd[6] + pd[7]*t18) + pd[8]*t19;
     const double t103 = pd[1]*t15 + pd[2]*t16 - pd[0];
     const double t104 = pd[15] + pd[17]*x[25] - pd[16]*x[24];
@@ -5527,7 +5523,6 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t129 = (1.0/t101);
     const double t130 = t128*t129;
     const double t131 = ((((pd[283] + t0*pd[302]) + (t1*pd[303] + t2*pd[304])) + ((pd[159]*((t102*t102) + (t103*t103)) + pd[284]*t5) + (pd[285]*t6 + pd[286]*t9))) + (((pd[287]*t10 + pd[288]*t13) + (pd[289]*t14 + pd[290]*t23)) + ((pd[291]*x[22] + pd[292]*x[23]) + (pd[293]*x[24] + pd[294]*x[25])))) + ((((pd[295]*t26 + pd[296]*t29) + (pd[297]*x[26] + pd[298]*x[27])) + ((pd[299]*x[28] + pd[300]*x[29]) + (pd[301]*t32 + pd[305]*x[30]))) + ((pd[306]*x[31] + pd[307]*t35) + pd[308]*t38)) - ((((t107*t106 + t108*t109) + (t104*t105 + t110*t111)) + ((t112*t113 + t114*t115) + (t116*t117 + t118*t119))) + (((t120*t121 + t122*t123) + (t124*t125 + t126*t127)) + t128*t130));
-    if (!(t131 > 0.0) || !isfinite(t131)) return 2;
     const double t132 = (1.0/t131);
     const double t133 = -t127*t132;
     const double t134 = -t130*t132;
@@ -8263,6 +8258,7 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t2187 = ((t2180 + t2183*t2122) + (t2185*t2125 + t2186*t2127)) + (t2130*t346 + t2131*t542);
     const double t2188 = ((((t2187 + t2158*t513) + (t2159*t522 + t2160*t531)) + ((t2161*t533 + t2162*t535) + (t2163*t537 + t2164*t554))) + (((t2165*t557 + t2166*t560) + (t2167*t567 + t2168*t573)) + ((t2169*t580 + t2170*t586) + (t2171*t590 + t2172*t591)))) + ((t2173*t592 + t2174*t593) + (t2175*t595 + t2176*t596));
     const double o677 = t2188;
+    if (!((t69 > 0.0) & (t69 < HUGE_VAL) & (t101 > 0.0) & (t101 < HUGE_VAL) & (t131 > 0.0) & (t131 < HUGE_VAL))) return 2;
     Jy[0] = o0;
     Jy[1] = o1;
     Jy[2] = o2;

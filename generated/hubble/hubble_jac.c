@@ -256,7 +256,6 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double t26 = pd[44] - (t25 + pd[45]*t24);
     const double t27 = pd[49]*t26;
     const double t28 = ((((pd[50] + pd[76]*x[37]) + (pd[51]*t2 + pd[52]*t3)) + ((pd[53]*t6 + pd[54]*t7) + (pd[55]*t10 + pd[56]*t11))) + (((pd[57]*t14 + pd[58]*t15) + (pd[59]*t16 + pd[60]*x[26])) + ((pd[61]*x[27] + pd[62]*t17) + (pd[63]*x[28] + pd[64]*x[29])))) + ((((pd[65]*t18 + pd[66]*x[30]) + (pd[67]*x[31] + pd[68]*t19)) + ((pd[69]*x[32] + pd[70]*x[33]) + (pd[71]*t20 + pd[72]*x[34]))) + ((pd[73]*x[35] + pd[74]*t21) + pd[75]*x[36])) - (t24*t23 + t26*t27);
-    if (!(t28 > 0.0) || !isfinite(t28)) return 2;
     const double t29 = pd[36] + t22;
     const double t30 = pd[38]*t29;
     const double t31 = pd[40] - pd[41]*t30;
@@ -268,7 +267,6 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double t37 = (1.0/t28);
     const double t38 = t36*t37;
     const double t39 = ((((pd[132] + pd[133]*t2) + (pd[134]*t3 + pd[135]*t6)) + ((pd[136]*t7 + pd[137]*t10) + (pd[138]*t11 + pd[139]*t14))) + (((pd[140]*t15 + pd[141]*t16) + (pd[142]*x[26] + pd[143]*x[27])) + ((pd[144]*t17 + pd[145]*x[28]) + (pd[146]*x[29] + pd[147]*t18)))) + ((((pd[148]*x[30] + pd[149]*x[31]) + (pd[150]*t19 + pd[151]*x[32])) + ((pd[152]*x[33] + pd[153]*t20) + (pd[154]*x[34] + pd[155]*x[35]))) + ((pd[156]*t21 + pd[157]*x[36]) + pd[158]*x[37])) - ((t32*t31 + t34*t35) + (t36*t38 + t29*t30));
-    if (!(t39 > 0.0) || !isfinite(t39)) return 2;
     const double t40 = pd[37] + t25;
     const double t41 = pd[38]*t40;
     const double t42 = pd[42] + t33 - pd[41]*t41;
@@ -281,7 +279,6 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double t49 = (1.0/t39);
     const double t50 = t48*t49;
     const double t51 = ((((pd[186] + pd[187]*t2) + (pd[188]*t3 + pd[189]*t6)) + ((pd[190]*t7 + pd[191]*t10) + (pd[192]*t11 + pd[193]*t14))) + (((pd[194]*t15 + pd[195]*t16) + (pd[196]*x[26] + pd[197]*x[27])) + ((pd[198]*t17 + pd[199]*x[28]) + (pd[200]*x[29] + pd[201]*t18)))) + ((((pd[202]*x[30] + pd[203]*x[31]) + (pd[204]*t19 + pd[205]*x[32])) + ((pd[206]*x[33] + pd[207]*t20) + (pd[208]*x[34] + pd[209]*x[35]))) + ((pd[210]*t21 + pd[211]*x[36]) + pd[212]*x[37])) - (((t43*t42 + t44*t45) + (t46*t47 + t48*t50)) + t40*t41);
-    if (!(t51 > 0.0) || !isfinite(t51)) return 2;
     const double t52 = (1.0/t51);
     const double t53 = -t47*t52;
     const double t54 = -t50*t52;
@@ -4614,6 +4611,7 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double o1615 = 1.0;
     const double o1616 = 1.0;
     const double o1617 = 1.0;
+    if (!((t28 > 0.0) & (t28 < HUGE_VAL) & (t39 > 0.0) & (t39 < HUGE_VAL) & (t51 > 0.0) & (t51 < HUGE_VAL))) return 2;
     Jx[0] = o0;
     Jx[1] = o1;
     Jx[2] = o2;
@@ -6279,7 +6277,6 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t38 = pd[44] - (t37 + pd[45]*t36);
     const double t39 = pd[49]*t38;
     const double t40 = ((((pd[50] + pd[76]*x[37]) + (pd[51]*t2 + pd[52]*t3)) + ((pd[53]*t6 + pd[54]*t7) + (pd[55]*t10 + pd[56]*t11))) + (((pd[57]*t14 + pd[58]*t15) + (pd[59]*t18 + pd[60]*x[26])) + ((pd[61]*x[27] + pd[62]*t21) + (pd[63]*x[28] + pd[64]*x[29])))) + ((((pd[65]*t24 + pd[66]*x[30]) + (pd[67]*x[31] + pd[68]*t27)) + ((pd[69]*x[32] + pd[70]*x[33]) + (pd[71]*t30 + pd[72]*x[34]))) + ((pd[73]*x[35] + pd[74]*t33) + pd[75]*x[36])) - (t36*t35 + t38*t39);
-    if (!(t40 > 0.0) || !isfinite(t40)) return 2;
     const double t41 = pd[36] + t34;
     const double t42 = pd[38]*t41;
     const double t43 = pd[40] - pd[41]*t42;
@@ -6291,7 +6288,6 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t49 = (1.0/t40);
     const double t50 = t48*t49;
     const double t51 = ((((pd[132] + pd[133]*t2) + (pd[134]*t3 + pd[135]*t6)) + ((pd[136]*t7 + pd[137]*t10) + (pd[138]*t11 + pd[139]*t14))) + (((pd[140]*t15 + pd[141]*t18) + (pd[142]*x[26] + pd[143]*x[27])) + ((pd[144]*t21 + pd[145]*x[28]) + (pd[146]*x[29] + pd[147]*t24)))) + ((((pd[148]*x[30] + pd[149]*x[31]) + (pd[150]*t27 + pd[151]*x[32])) + ((pd[152]*x[33] + pd[153]*t30) + (pd[154]*x[34] + pd[155]*x[35]))) + ((pd[156]*t33 + pd[157]*x[36]) + pd[158]*x[37])) - ((t44*t43 + t46*t47) + (t48*t50 + t41*t42));
-    if (!(t51 > 0.0) || !isfinite(t51)) return 2;
     const double t52 = pd[37] + t37;
     const double t53 = pd[38]*t52;
     const double t54 = pd[42] + t45 - pd[41]*t53;
@@ -6304,7 +6300,6 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t61 = (1.0/t51);
     const double t62 = t60*t61;
     const double t63 = ((((pd[186] + pd[187]*t2) + (pd[188]*t3 + pd[189]*t6)) + ((pd[190]*t7 + pd[191]*t10) + (pd[192]*t11 + pd[193]*t14))) + (((pd[194]*t15 + pd[195]*t18) + (pd[196]*x[26] + pd[197]*x[27])) + ((pd[198]*t21 + pd[199]*x[28]) + (pd[200]*x[29] + pd[201]*t24)))) + ((((pd[202]*x[30] + pd[203]*x[31]) + (pd[204]*t27 + pd[205]*x[32])) + ((pd[206]*x[33] + pd[207]*t30) + (pd[208]*x[34] + pd[209]*x[35]))) + ((pd[210]*t33 + pd[211]*x[36]) + pd[212]*x[37])) - (((t55*t54 + t56*t57) + (t58*t59 + t60*t62)) + t52*t53);
-    if (!(t63 > 0.0) || !isfinite(t63)) return 2;
     const double t64 = (1.0/t63);
     const double t65 = -t59*t64;
     const double t66 = -t62*t64;
@@ -9581,6 +9576,7 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t2416 = ((t2411 + t2413*t2358) + (t2414*t2360 + t2415*t2362)) + t2363*t251 - t2364*t251;
     const double t2417 = ((((t2416 + t2393*t703) + (t2394*t409 + t2395*t414)) + ((t2396*t418 + t2397*t424) + (t2398*t428 + t2399*t433))) + (((t2400*t438 + t2401*t444) + (t2402*t449 + t2403*t454)) + ((t2404*t459 + t2405*t463) + (t2406*t468 + t656*t2387)))) + (((t672*t2386 + t688*t2385) + (t718*t2392 + t720*t2391)) + ((t722*t2388 + t724*t2389) + t726*t2390));
     const double o921 = t2417;
+    if (!((t40 > 0.0) & (t40 < HUGE_VAL) & (t51 > 0.0) & (t51 < HUGE_VAL) & (t63 > 0.0) & (t63 < HUGE_VAL))) return 2;
     Jy[0] = o0;
     Jy[1] = o1;
     Jy[2] = o2;

@@ -157,7 +157,6 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
     const double t19 = pd[26] - (t18 + pd[27]*t17);
     const double t20 = pd[31]*t19;
     const double t21 = (((pd[32] + pd[33]*t2) + (pd[34]*t3 + pd[35]*t6)) + ((pd[36]*t7 + pd[37]*t10) + (pd[38]*t11 + pd[39]*t12))) + (((pd[40]*x[18] + pd[41]*x[19]) + (pd[42]*t13 + pd[43]*x[20])) + ((pd[44]*x[21] + pd[45]*t14) + (pd[46]*x[22] + pd[47]*x[23]))) - (t17*t16 + t19*t20);
-    if (!(t21 > 0.0) || !isfinite(t21)) return 2;
     const double t22 = pd[18] + t15;
     const double t23 = pd[20]*t22;
     const double t24 = pd[22] - pd[23]*t23;
@@ -169,7 +168,6 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
     const double t30 = (1.0/t21);
     const double t31 = t29*t30;
     const double t32 = (((pd[81] + pd[82]*t2) + (pd[83]*t3 + pd[84]*t6)) + ((pd[85]*t7 + pd[86]*t10) + (pd[87]*t11 + pd[88]*t12))) + (((pd[89]*x[18] + pd[90]*x[19]) + (pd[91]*t13 + pd[92]*x[20])) + ((pd[93]*x[21] + pd[94]*t14) + (pd[95]*x[22] + pd[96]*x[23]))) - ((t25*t24 + t27*t28) + (t29*t31 + t22*t23));
-    if (!(t32 > 0.0) || !isfinite(t32)) return 2;
     const double t33 = pd[19] + t18;
     const double t34 = pd[20]*t33;
     const double t35 = pd[24] + t26 - pd[23]*t34;
@@ -182,7 +180,6 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
     const double t42 = (1.0/t32);
     const double t43 = t41*t42;
     const double t44 = (((pd[113] + pd[114]*t2) + (pd[115]*t3 + pd[116]*t6)) + ((pd[117]*t7 + pd[118]*t10) + (pd[119]*t11 + pd[120]*t12))) + (((pd[121]*x[18] + pd[122]*x[19]) + (pd[123]*t13 + pd[124]*x[20])) + ((pd[125]*x[21] + pd[126]*t14) + (pd[127]*x[22] + pd[128]*x[23]))) - (((t36*t35 + t37*t38) + (t39*t40 + t41*t43)) + t33*t34);
-    if (!(t44 > 0.0) || !isfinite(t44)) return 2;
     const double t45 = (1.0/t44);
     const double t46 = -t40*t45;
     const double t47 = -t43*t45;
@@ -2271,6 +2268,7 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
     const double o690 = 1.0;
     const double o691 = 1.0;
     const double o692 = 1.0;
+    if (!((t21 > 0.0) & (t21 < HUGE_VAL) & (t32 > 0.0) & (t32 < HUGE_VAL) & (t44 > 0.0) & (t44 < HUGE_VAL))) return 2;
     Jx[0] = o0;
     Jx[1] = o1;
     Jx[2] = o2;
@@ -2998,7 +2996,6 @@ static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double
     const double t25 = pd[26] - (t24 + pd[27]*t23);
     const double t26 = pd[31]*t25;
     const double t27 = (((pd[32] + pd[33]*t2) + (pd[34]*t3 + pd[35]*t6)) + ((pd[36]*t7 + pd[37]*t10) + (pd[38]*t11 + pd[39]*t14))) + (((pd[40]*x[18] + pd[41]*x[19]) + (pd[42]*t17 + pd[43]*x[20])) + ((pd[44]*x[21] + pd[45]*t20) + (pd[46]*x[22] + pd[47]*x[23]))) - (t23*t22 + t25*t26);
-    if (!(t27 > 0.0) || !isfinite(t27)) return 2;
     const double t28 = pd[18] + t21;
     const double t29 = pd[20]*t28;
     const double t30 = pd[22] - pd[23]*t29;
@@ -3010,7 +3007,6 @@ static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double
     const double t36 = (1.0/t27);
     const double t37 = t35*t36;
     const double t38 = (((pd[81] + pd[82]*t2) + (pd[83]*t3 + pd[84]*t6)) + ((pd[85]*t7 + pd[86]*t10) + (pd[87]*t11 + pd[88]*t14))) + (((pd[89]*x[18] + pd[90]*x[19]) + (pd[91]*t17 + pd[92]*x[20])) + ((pd[93]*x[21] + pd[94]*t20) + (pd[95]*x[22] + pd[96]*x[23]))) - ((t31*t30 + t33*t34) + (t35*t37 + t28*t29));
-    if (!(t38 > 0.0) || !isfinite(t38)) return 2;
     const double t39 = pd[19] + t24;
     const double t40 = pd[20]*t39;
     const double t41 = pd[24] + t32 - pd[23]*t40;
@@ -3023,7 +3019,6 @@ static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double
     const double t48 = (1.0/t38);
     const double t49 = t47*t48;
     const double t50 = (((pd[113] + pd[114]*t2) + (pd[115]*t3 + pd[116]*t6)) + ((pd[117]*t7 + pd[118]*t10) + (pd[119]*t11 + pd[120]*t14))) + (((pd[121]*x[18] + pd[122]*x[19]) + (pd[123]*t17 + pd[124]*x[20])) + ((pd[125]*x[21] + pd[126]*t20) + (pd[127]*x[22] + pd[128]*x[23]))) - (((t42*t41 + t43*t44) + (t45*t46 + t47*t49)) + t39*t40);
-    if (!(t50 > 0.0) || !isfinite(t50)) return 2;
     const double t51 = (1.0/t50);
     const double t52 = -t46*t51;
     const double t53 = -t49*t51;
@@ -4744,6 +4739,7 @@ static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double
     const double t1355 = ((t1350 + t1352*t1300) + (t1353*t1302 + t1354*t1304)) + t1305*t140 - t1306*t140;
     const double t1356 = (((t1355 + t346*t1333) + (t357*t1332 + t368*t1331)) + ((t398*t1339 + t408*t1338) + (t418*t1337 + t420*t1345))) + (((t422*t1344 + t424*t1340) + (t426*t1341 + t428*t1342)) + ((t430*t1343 + t432*t1336) + (t434*t1335 + t436*t1334)));
     const double o413 = t1356;
+    if (!((t27 > 0.0) & (t27 < HUGE_VAL) & (t38 > 0.0) & (t38 < HUGE_VAL) & (t50 > 0.0) & (t50 < HUGE_VAL))) return 2;
     Jy[0] = o0;
     Jy[1] = o1;
     Jy[2] = o2;

@@ -128,7 +128,6 @@ static int smallsat_mw_rhs_jac_core_(const double *restrict x, const double *res
     const double t7 = pd[26] - (t6 + pd[27]*t5);
     const double t8 = pd[31]*t7;
     const double t9 = (((pd[32] + pd[33]*t0) + (pd[34]*x[15] + pd[35]*x[16])) + ((pd[36]*t1 + pd[37]*x[17]) + (pd[38]*x[18] + pd[39]*t2))) + (pd[40]*x[19] + pd[41]*x[20]) - (t5*t4 + t7*t8);
-    if (!(t9 > 0.0) || !isfinite(t9)) return 2;
     const double t10 = pd[18] + t3;
     const double t11 = pd[20]*t10;
     const double t12 = pd[22] - pd[23]*t11;
@@ -140,7 +139,6 @@ static int smallsat_mw_rhs_jac_core_(const double *restrict x, const double *res
     const double t18 = (1.0/t9);
     const double t19 = t17*t18;
     const double t20 = (((pd[63] + pd[64]*t0) + (pd[65]*x[15] + pd[66]*x[16])) + ((pd[67]*t1 + pd[68]*x[17]) + (pd[69]*x[18] + pd[70]*t2))) + (pd[71]*x[19] + pd[72]*x[20]) - ((t13*t12 + t15*t16) + (t17*t19 + t10*t11));
-    if (!(t20 > 0.0) || !isfinite(t20)) return 2;
     const double t21 = pd[19] + t6;
     const double t22 = pd[20]*t21;
     const double t23 = pd[24] + t14 - pd[23]*t22;
@@ -153,7 +151,6 @@ static int smallsat_mw_rhs_jac_core_(const double *restrict x, const double *res
     const double t30 = (1.0/t20);
     const double t31 = t29*t30;
     const double t32 = (((pd[83] + pd[84]*t0) + (pd[85]*x[15] + pd[86]*x[16])) + ((pd[87]*t1 + pd[88]*x[17]) + (pd[89]*x[18] + pd[90]*t2))) + (pd[91]*x[19] + pd[92]*x[20]) - (((t24*t23 + t25*t26) + (t27*t28 + t29*t31)) + t21*t22);
-    if (!(t32 > 0.0) || !isfinite(t32)) return 2;
     const double t33 = (1.0/t32);
     const double t34 = -t28*t33;
     const double t35 = -t31*t33;
@@ -1636,6 +1633,7 @@ static int smallsat_mw_rhs_jac_core_(const double *restrict x, const double *res
     const double o480 = 1.0;
     const double o481 = 1.0;
     const double o482 = 1.0;
+    if (!((t9 > 0.0) & (t9 < HUGE_VAL) & (t20 > 0.0) & (t20 < HUGE_VAL) & (t32 > 0.0) & (t32 < HUGE_VAL))) return 2;
     Jx[0] = o0;
     Jx[1] = o1;
     Jx[2] = o2;
@@ -2141,7 +2139,6 @@ static int smallsat_mw_outputs_jac_core_(const double *restrict x, const double 
     const double t13 = pd[26] - (t12 + pd[27]*t11);
     const double t14 = pd[31]*t13;
     const double t15 = (((pd[32] + pd[33]*t2) + (pd[34]*x[15] + pd[35]*x[16])) + ((pd[36]*t5 + pd[37]*x[17]) + (pd[38]*x[18] + pd[39]*t8))) + (pd[40]*x[19] + pd[41]*x[20]) - (t11*t10 + t13*t14);
-    if (!(t15 > 0.0) || !isfinite(t15)) return 2;
     const double t16 = pd[18] + t9;
     const double t17 = pd[20]*t16;
     const double t18 = pd[22] - pd[23]*t17;
@@ -2153,7 +2150,6 @@ static int smallsat_mw_outputs_jac_core_(const double *restrict x, const double 
     const double t24 = (1.0/t15);
     const double t25 = t23*t24;
     const double t26 = (((pd[63] + pd[64]*t2) + (pd[65]*x[15] + pd[66]*x[16])) + ((pd[67]*t5 + pd[68]*x[17]) + (pd[69]*x[18] + pd[70]*t8))) + (pd[71]*x[19] + pd[72]*x[20]) - ((t19*t18 + t21*t22) + (t23*t25 + t16*t17));
-    if (!(t26 > 0.0) || !isfinite(t26)) return 2;
     const double t27 = pd[19] + t12;
     const double t28 = pd[20]*t27;
     const double t29 = pd[24] + t20 - pd[23]*t28;
@@ -2166,7 +2162,6 @@ static int smallsat_mw_outputs_jac_core_(const double *restrict x, const double 
     const double t36 = (1.0/t26);
     const double t37 = t35*t36;
     const double t38 = (((pd[83] + pd[84]*t2) + (pd[85]*x[15] + pd[86]*x[16])) + ((pd[87]*t5 + pd[88]*x[17]) + (pd[89]*x[18] + pd[90]*t8))) + (pd[91]*x[19] + pd[92]*x[20]) - (((t30*t29 + t31*t32) + (t33*t34 + t35*t37)) + t27*t28);
-    if (!(t38 > 0.0) || !isfinite(t38)) return 2;
     const double t39 = (1.0/t38);
     const double t40 = -t34*t39;
     const double t41 = -t37*t39;
@@ -3646,6 +3641,7 @@ static int smallsat_mw_outputs_jac_core_(const double *restrict x, const double 
     const double t1168 = ((t1163 + t1164*t1109) + (t1166*t1112 + t1113*t1167)) + t1115*t122 - t1116*t122;
     const double t1169 = (((t1168 + t344*t1143) + (t355*t1142 + t366*t1141)) + ((t391*t1149 + t399*t1148) + (t407*t1147 + t409*t1153))) + (((t411*t1152 + t413*t1151) + (t415*t1150 + t418*t1155)) + t420*t1154);
     const double o347 = t1169;
+    if (!((t15 > 0.0) & (t15 < HUGE_VAL) & (t26 > 0.0) & (t26 < HUGE_VAL) & (t38 > 0.0) & (t38 < HUGE_VAL))) return 2;
     Jy[0] = o0;
     Jy[1] = o1;
     Jy[2] = o2;
