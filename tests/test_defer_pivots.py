@@ -9,10 +9,12 @@ called through ctypes at valid states, at parameters that make Phi indefinite (a
 state-dependent, and the device / modal ones, parameter-only), and at hostile finite states
 and parameters (each entry in turn made huge, so that pivots and results overflow to Inf or
 NaN; smallsat_cmg's rhs then meets a pivot of +Inf whose reciprocal 0 leaves xdot finite): every
-prepared function, rhs_prepared_vbar and rhs give the same code and, on 0, bit-identical
+prepared function (rhs_jac_prepared included: its program defers its pivot tests the same way,
+print_jac_program), rhs_prepared_vbar and rhs give the same code and, on 0, bit-identical
 outputs in both builds; on failure neither build writes anything.  It fails if the deferred
 test drops the sign (a negative state-dependent pivot leaves every output finite) or the
-finiteness (an overflowed pivot whose reciprocal is 0 can leave the outputs finite).  (The
+finiteness (an overflowed pivot whose reciprocal is 0 can leave the outputs finite), and
+if the Jacobian program's test drops the sign (rhs_jac_prepared 0 instead of 2).  (The
 test placed after the output check instead would give the same codes: a failed pivot with
 non-finite outputs gives 3 first, and the wrappers' recompute without the output check still
 tests the pivots and returns 2.)
@@ -54,20 +56,24 @@ def _lib(model, cfg, sha, d, defer):
         (d / k).write_bytes(b)
     src = files[f"{model.name}.c"].decode()
     assert ("< HUGE_VAL)" in src) == defer
-    subprocess.run([GCC, "-std=c99", "-O2", "-shared", "-fPIC", "-o", "lib.so", f"{model.name}.c", "-lm"],
-                   cwd=d, check=True, capture_output=True)
+    assert ("< HUGE_VAL)" in files[f"{model.name}_jac.c"].decode()) == defer
+    # -O1: the A/B is of the C semantics (codes, bits, what is written), the same flags for both
+    subprocess.run([GCC, "-std=c99", "-O1", "-shared", "-fPIC", "-o", "lib.so", f"{model.name}.c",
+                    f"{model.name}_jac.c", "-lm"], cwd=d, check=True, capture_output=True)
     lib = ctypes.CDLL(str(d / "lib.so"))
     N = model.name.upper()
     hdr = files[f"{model.name}.h"].decode()
-    sizes = {k: int(hdr.split(f"#define {N}_{k} ")[1].split()[0]) for k in ("NPD", "NWORK")}
+    sizes = {k: int(hdr.split(f"#define {N}_{k} ")[1].split()[0]) for k in ("NPD", "NWORK", "JX_NNZ", "JU_NNZ")}
     return lib, sizes
 
 
 class _Build:
     def __init__(self, lib, sizes, name, nx, nu, nv):
         self.lib, self.npd, self.nwork = lib, sizes["NPD"], sizes["NWORK"]
+        self.njx, self.nju = sizes["JX_NNZ"], sizes["JU_NNZ"]
         self.nx, self.nu, self.nv = nx, nu, nv
-        for f in ("prepare", "rhs_prepared", "rhs_prepared_vbar", "rhs_vbar_check", "velocities_prepared", "rhs"):
+        for f in ("prepare", "rhs_prepared", "rhs_prepared_vbar", "rhs_vbar_check", "velocities_prepared", "rhs",
+                  "rhs_jac_prepared"):
             fn = getattr(lib, f"{name}_{f}")
             fn.restype = ctypes.c_int
             setattr(self, f, fn)
@@ -93,6 +99,9 @@ class _Build:
         res("velocities_prepared", self.velocities_prepared(_ptr(x), _ptr(pd), _ptr(vb), _ptr(work)), vb)
         xd = np.full(self.nx, SENTINEL)
         res("rhs", self.rhs(_ptr(x), _ptr(u), _ptr(p), _ptr(xd), _ptr(work)), xd)
+        jx, ju = np.full(self.njx, SENTINEL), np.full(self.nju, SENTINEL)
+        rc = self.rhs_jac_prepared(_ptr(x), _ptr(u), _ptr(pd), _ptr(jx), _ptr(ju), _ptr(work))
+        res("rhs_jac_prepared", rc, np.concatenate([jx, ju]))
         chk = self.rhs_vbar_check(_ptr(u), _ptr(pd))
         out["rhs_vbar_check"] = (chk, None)
         if chk == 0:
