@@ -28,6 +28,7 @@ Phi is never inverted symbolically: the numeric side solves Phi vbar = pbar - p0
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
@@ -35,6 +36,9 @@ import sympy as sp
 from . import energy
 from .kinematics import device_axes, quaternion_rate_matrix
 from .modes import phi_slope_tip, segment_integrals
+
+if TYPE_CHECKING:                      # the annotation of Model.numeric only
+    from .numeric import NumericModel
 
 AXES = ("x", "y", "z")
 
@@ -552,7 +556,6 @@ def derive(sc) -> Model:
     vel_syms = list(omega) + list(v) + [d.delta_dot for d in gim] + [d.omega_swr for d in spin]
     for a in apps:
         vel_syms += list(a.mu)
-    vbar = sp.Matrix(vel_syms)
     nv = len(vel_syms)
     zero_v = {s: 0 for s in vel_syms}
     config = [d.delta for d in gim] + [s for a in apps for s in a.nu]
