@@ -36,8 +36,6 @@ from __future__ import annotations
 import argparse
 import re
 import shutil
-import statistics
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -46,7 +44,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_order import HARNESS, asm_counts, callgrind          # noqa: E402
+from bench_order import HARNESS, compile_variant, print_rows, time_interleaved  # noqa: E402
 from flexmex.derive.emit import c as cemit                      # noqa: E402
 from flexmex.derive.model import derive                         # noqa: E402
 from flexmex.derive.spec import load_spacecraft                 # noqa: E402
@@ -160,29 +158,13 @@ def main(argv=None):
             src = fv[f"{name}.c"].decode()
             (d / f"{name}.c").write_text(strip(src, name, NAME, VARIANTS.get(v, set())))
             (d / "main.c").write_text(harness)
-            subprocess.run([args.cc, "-std=c99", *args.flags.split(), "-c", f"{name}.c", "-o", "m.o"], cwd=d,
-                           check=True)
-            subprocess.run([args.cc, "-std=c99", "-O2", "main.c", "m.o", "-lm", "-o", "bench"], cwd=d, check=True)
-            dump = subprocess.run([str(d / "bench"), "1", "dump"], capture_output=True, text=True, check=True).stdout
-            rows[v] = {"dump": dump, "asm": asm_counts(d / "m.o", f"{name}_rhs_core_"), "t": []}
-        ref = rows[names[0]]["dump"]
-        for r in range(args.rounds):
-            for k in range(len(names)):
-                v = names[(k + r) % len(names)]
-                out = subprocess.run([str(build / v / "bench"), str(args.calls)], capture_output=True, text=True,
-                                     check=True).stdout
-                rows[v]["t"].append(float(out.split()[0]))
+            rows[v] = compile_variant(d, args.cc, args.flags.split(), name)
+        time_interleaved(build, names, rows, args.rounds, args.calls)
         print(f"{name}: {args.cc} -std=c99 {args.flags}; median of {args.rounds} interleaved runs of "
               f"{args.calls} calls of {name}_{args.entry}; asm counts of {name}_rhs_core_ (objdump)")
         print("| variant | median/call | min | vs first | instr/call | insns | (%rsp) | xmm copies | same results |")
         print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
-        m0 = statistics.median(rows[names[0]]["t"])
-        for v in names:
-            rw, a = rows[v], rows[v]["asm"]
-            m = statistics.median(rw["t"])
-            cg = callgrind(build / v / "bench") if args.callgrind else "-"
-            print(f"| {v} | {m:.4f} us | {min(rw['t']):.4f} us | {m / m0:.3f} | {cg} | {a['insns']} | {a['rsp']} | "
-                  f"{a['copies']} | {'yes' if rw['dump'] == ref else 'NO'} |")
+        print_rows(names, rows, build, args.callgrind, ["insns", "rsp", "copies"])
     finally:
         shutil.rmtree(build, ignore_errors=True)
 

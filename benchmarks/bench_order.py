@@ -228,6 +228,40 @@ def callgrind(exe: Path) -> int:
     return (refs(4000) - refs(2000)) // 2000
 
 
+def compile_variant(d: Path, cc: str, flags: list, name: str) -> dict:
+    """Compile ``d``'s ``<name>.c`` with ``flags`` and its ``main.c`` harness at ``-O2``; the
+    harness's ``%a`` dump (for the same-results check) and the static counts of ``rhs_core_``."""
+    subprocess.run([cc, "-std=c99", *flags, "-c", f"{name}.c", "-o", "m.o"], cwd=d, check=True)
+    subprocess.run([cc, "-std=c99", "-O2", "main.c", "m.o", "-lm", "-o", "bench"], cwd=d, check=True)
+    dump = subprocess.run([str(d / "bench"), "1", "dump"], capture_output=True, text=True, check=True).stdout
+    return {"dump": dump, "asm": asm_counts(d / "m.o", f"{name}_rhs_core_"), "t": []}
+
+
+def time_interleaved(build: Path, names: list, rows: dict, rounds: int, calls: int) -> None:
+    """``rounds`` rounds of every variant's harness, the order rotated each round (A B C, B C A,
+    ...); each run's time per call appended to ``rows[v]["t"]``."""
+    for r in range(rounds):
+        for k in range(len(names)):
+            v = names[(k + r) % len(names)]
+            out = subprocess.run([str(build / v / "bench"), str(calls)], capture_output=True, text=True,
+                                 check=True).stdout
+            rows[v]["t"].append(float(out.split()[0]))
+
+
+def print_rows(names: list, rows: dict, build: Path, use_callgrind: bool, cols: list) -> None:
+    """One table row per variant: median and min per call, the ratio to the first, instructions
+    per call (callgrind, or -), the static counts named in ``cols`` and the same-results check."""
+    ref = rows[names[0]]["dump"]
+    m0 = statistics.median(rows[names[0]]["t"])
+    for v in names:
+        rw, a = rows[v], rows[v]["asm"]
+        m = statistics.median(rw["t"])
+        cg = callgrind(build / v / "bench") if use_callgrind else "-"
+        counts = "".join(f" {a[c]} |" for c in cols)
+        print(f"| {v} | {m:.4f} us | {min(rw['t']):.4f} us | {m / m0:.3f} | {cg} |{counts} "
+              f"{'yes' if rw['dump'] == ref else 'NO'} |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--config", default="hubble")
@@ -264,28 +298,13 @@ def main(argv=None):
                 (d / k).write_bytes(b)
             (d / "main.c").write_text(harness)
             flags = args.flags.split() + (["-fno-tree-slp-vectorize"] if v.endswith("-noslp") else [])
-            subprocess.run([args.cc, "-std=c99", *flags, "-c", f"{name}.c", "-o", "m.o"], cwd=d, check=True)
-            subprocess.run([args.cc, "-std=c99", "-O2", "main.c", "m.o", "-lm", "-o", "bench"], cwd=d, check=True)
-            dump = subprocess.run([str(d / "bench"), "1", "dump"], capture_output=True, text=True, check=True).stdout
-            rows[v] = {"dump": dump, "asm": asm_counts(d / "m.o", f"{name}_rhs_core_"), "t": []}
-        ref = rows[names[0]]["dump"]
-        for r in range(args.rounds):
-            for k in range(len(names)):
-                v = names[(k + r) % len(names)]
-                out = subprocess.run([str(build / v / "bench"), str(args.calls)], capture_output=True, text=True,
-                                     check=True).stdout
-                rows[v]["t"].append(float(out.split()[0]))
+            rows[v] = compile_variant(d, args.cc, flags, name)
+        time_interleaved(build, names, rows, args.rounds, args.calls)
         print(f"{name}: {args.cc} -std=c99 {args.flags}; median of {args.rounds} interleaved runs of "
               f"{args.calls} calls of {name}_rhs_prepared; asm counts of {name}_rhs_core_ (objdump)")
         print("| order | median/call | min | vs first | instr/call | insns | (%rsp) | xmm copies | packed | shuffles | bit-identical |")
         print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
-        m0 = statistics.median(rows[names[0]]["t"])
-        for v in names:
-            rw, a = rows[v], rows[v]["asm"]
-            m = statistics.median(rw["t"])
-            cg = callgrind(build / v / "bench") if args.callgrind else "-"
-            print(f"| {v} | {m:.4f} us | {min(rw['t']):.4f} us | {m / m0:.3f} | {cg} | {a['insns']} | {a['rsp']} | "
-                  f"{a['copies']} | {a['packed']} | {a['shuffles']} | {'yes' if rw['dump'] == ref else 'NO'} |")
+        print_rows(names, rows, build, args.callgrind, ["insns", "rsp", "copies", "packed", "shuffles"])
     finally:
         shutil.rmtree(build, ignore_errors=True)
 
