@@ -325,21 +325,25 @@ int fx_cluster_finalize(fx_cluster *cl)
     return FX_OK;
 }
 
+/* device j's columns of A_s and A_t (seed eqs. 25-26 / 29-30) from c = cos delta_j, s = sin delta_j */
+FX_SVD_INLINE void axes_st_col(const fx_cluster *cl, int j, double c, double s, double *A_s, double *A_t, int n)
+{
+    const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
+    A_s[j] = s0[0] * c - t0[0] * s;
+    A_s[n + j] = s0[1] * c - t0[1] * s;
+    A_s[2 * n + j] = s0[2] * c - t0[2] * s;
+    A_t[j] = t0[0] * c + s0[0] * s;
+    A_t[n + j] = t0[1] * c + s0[1] * s;
+    A_t[2 * n + j] = t0[2] * c + s0[2] * s;
+}
+
 /* eqs. 25-26 / 29-30 into both 3 x n matrices (fx_axes with A_s, A_t given, A_g not) */
 FX_SVD_INLINE void axes_st(const fx_cluster *cl, const double *delta, double *A_s, double *A_t)
 {
     const int n = cl->n;
     int j;
-    for (j = 0; j < n; ++j) {
-        const double c = cos(delta[j]), s = sin(delta[j]);
-        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j];
-        A_s[j] = s0[0] * c - t0[0] * s;
-        A_s[n + j] = s0[1] * c - t0[1] * s;
-        A_s[2 * n + j] = s0[2] * c - t0[2] * s;
-        A_t[j] = t0[0] * c + s0[0] * s;
-        A_t[n + j] = t0[1] * c + s0[1] * s;
-        A_t[2 * n + j] = t0[2] * c + s0[2] * s;
-    }
+    for (j = 0; j < n; ++j)
+        axes_st_col(cl, j, cos(delta[j]), sin(delta[j]), A_s, A_t, n);
 }
 
 /* the angle-sum series of axes_st_warm for one device (|e| <= 5e-2 from the anchor c_a, s_a) */
@@ -387,15 +391,8 @@ FX_SVD_INLINE void axes_st_warm(const fx_cluster *cl, fx_loop_cache *K, const do
             }
         }
     }
-    for (j = 0; j < n; ++j) {
-        const double *s0 = cl->a_s0[j], *t0 = cl->a_t0[j], c = cj[j], s = sj[j];
-        A_s[j] = s0[0] * c - t0[0] * s;
-        A_s[n + j] = s0[1] * c - t0[1] * s;
-        A_s[2 * n + j] = s0[2] * c - t0[2] * s;
-        A_t[j] = t0[0] * c + s0[0] * s;
-        A_t[n + j] = t0[1] * c + s0[1] * s;
-        A_t[2 * n + j] = t0[2] * c + s0[2] * s;
-    }
+    for (j = 0; j < n; ++j)
+        axes_st_col(cl, j, cj[j], sj[j], A_s, A_t, n);
     K->have_sc = 1;
 }
 
