@@ -140,11 +140,17 @@ def test_trig_poly_cases():
         w ** 5: None,                           # beyond the degree cap
         w * (w - a * C): (d, [((0, 0), b ** 2), ((1, 1), -a * b), ((2, 0), -b ** 2)]),
     }
+    undecided = {
+        sp.Float(0.5) * w ** 2: (d, [((0, 0), sp.Float(0.5) * b ** 2), ((1, 1), sp.Float(-1.0) * a * b),
+                                     ((2, 0), sp.Float(0.5) * a ** 2 - sp.Float(0.5) * b ** 2)]),
+        sp.sqrt(a) * w: (d, [((0, 1), -sp.sqrt(a) * b), ((1, 0), a ** sp.Rational(3, 2))]),
+        w ** 5: False,
+    }
     for m, want in cases.items():
         got = tp.quadratic(m)
         assert got == want, (m, got, want)
         ref = cemit._trig_quadratic_sympy(m, H)
         if got is not None:
             assert got == ref, (m, got, ref)
-        else:
-            assert ref is not None
+        else:                                   # what sympy decides for the undecided ones
+            assert ref == undecided[m], (m, ref, undecided[m])
