@@ -57,6 +57,12 @@ def _sub(pattern, repl, src, count=0, flags=0):
     return out
 
 
+def _core(src: str, name: str) -> str:
+    """The text of ``<name>_rhs_core_``."""
+    core = src.index(f"static int {name}_rhs_core_(")
+    return src[core:src.index("\n}\n", core)]
+
+
 def strip(src: str, name: str, NAME: str, what: set) -> str:
     if "abi" in what:
         f0 = src.index(f"int {name}_rhs_prepared(")
@@ -77,6 +83,9 @@ def strip(src: str, name: str, NAME: str, what: set) -> str:
         body = src[core:end]
         piv = re.findall(r"\n    if \(!\((t\d+) > 0\.0\) \|\| !isfinite\(t\d+\)\) return 2;", body)
         body = re.sub(r"\n    if \(!\(t\d+ > 0\.0\) \|\| !isfinite\(t\d+\)\) return 2;", "", body)
+        if not piv:
+            raise SystemExit("bench_checks: the rhs core has no inline pivot test to defer (the file already "
+                             "defers them: DEFER_PIVOTS; take --source of an earlier generated/<name>)")
         test = " & ".join(f"({t} > 0.0) & ({t} < HUGE_VAL)" for t in piv)
         body = _sub(r"\n    if \(chk == 1\)", f"\n    if (!({test})) return 2;\n    if (chk == 1)", body, count=1)
         src = src[:core] + body + src[end:]
@@ -138,6 +147,12 @@ def main(argv=None):
             files = cemit.render(cemit.build(model, f"configs/{args.config}.toml", sc.sha256))
         else:
             files = {k: (Path(args.source) / k).read_bytes() for k in (f"{name}.c", f"{name}.h")}
+        if args.only is None and "isfinite" not in _core(files[f"{name}.c"].decode(), name):
+            # a file with its pivot tests deferred already (the generator's default): the variants
+            # that move inline tests do not apply
+            skip = [v for v, w in VARIANTS.items() if w & {"defer", "cheap"}]
+            names = [v for v in names if v not in skip]
+            print(f"bench_checks: the pivot tests are deferred in this file; not timed: {', '.join(skip)}")
         harness = HARNESS.replace("NAME", name).replace("UP_", f"{NAME}_")
         if args.entry == "rhs_prepared_vbar":
             harness = harness.replace("xdot[UP_NX];".replace("UP_", f"{NAME}_"),
