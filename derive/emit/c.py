@@ -978,7 +978,16 @@ class _TrigPoly:
     state values (``H.xdefs``) written out.  It gives :func:`trig_quadratic` the coefficients
     sympy's ``Poly(expand(e), C, S)`` gives -- the same exact polynomial, each coefficient built
     as the ring's ``as_expr`` builds it (Mul of the rational and the powers, Add of the terms;
-    sympy's canonical form makes the two the same expression)."""
+    sympy's canonical form makes the two the same expression).
+
+    One difference in form, never in value: sympy's ``xreplace`` (the reference path) cancels
+    structurally identical terms while it rebuilds an entry -- two distinct state values with
+    equal definitions, ``w0 - w1`` -- which can remove an angle or a state symbol before its
+    verdict; the exact arithmetic here sees the operands first (two angles: not a form; an
+    angle that cancels: a zero form).  The five shipped configs have no such entry (every
+    generated file byte-identical to the reference path's, and FLEXMEX_CHECK_FAST=1 finds no
+    difference); on another spacecraft the two may write such an entry differently, with the
+    same value."""
 
     def __init__(self, H):
         self.H = H

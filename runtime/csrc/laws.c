@@ -954,12 +954,15 @@ FX_SVD_INLINE int row_quiet(double a, double b, double g)
 /* A whole sweep of sym3_rot at once when every off-diagonal entry is tiny against its diagonal
  * gap, |a_pq| <= 1e-9 |a_qq - a_pp| (the warm start's last sweep): each rotation is then
  * t = a_pq / (a_qq - a_pp), c = 1, s = t to rounding (t^2 / 2 <= 5e-19), and what one rotation
- * does to the other pairs' entries (a_po -= t a_qo, |t a_qo| <= 1e-18 |a_qq - a_pp|) is 100x
- * below sym3_rot's own threshold (1e-16 (|a_pp| + |a_qq|)), so the three rotations are computed
- * side by side from the same entries (three independent divisions instead of a chain of three)
- * and the sweep leaves a diagonal: no confirming sweep follows (pairs below sym3_rot's
- * threshold are not rotated, as there).  Returns 1 if done (or nothing to do: converged), 0
- * (nothing changed) otherwise. */
+ * does to the other pairs' entries (a_po -= t a_qo) is at most 1e-18 times the larger of the two
+ * gaps involved, so the three rotations are computed side by side from the same entries (three
+ * independent divisions instead of a chain of three) and no confirming sweep follows (pairs
+ * below sym3_rot's threshold are not rotated, as there).  The sweep leaves a diagonal only to
+ * that size: where one eigenvalue dominates the other two (e.g. 1e-8, 2e-8 and 1), an entry of
+ * 1e-18 can remain above sym3_rot's threshold 1e-16 (|a_pp| + |a_qq|) -- a rotation of U by
+ * about 1e-10 in that plane, far below the Gram method's own error there (eps |M| / gap), and the
+ * one-sided sweep that follows (row_quiet / row_rot) corrects it.  Returns 1 if done (or
+ * nothing to do: converged), 0 (nothing changed) otherwise. */
 FX_SVD_INLINE int sym3_tiny(double *a00, double *a11, double *a22, double *a01, double *a02, double *a12,
                             double Q[9])
 {
