@@ -221,3 +221,64 @@ def emitter_variants(tmp_path_factory):
         return model, out
 
     return build
+
+
+@pytest.fixture(scope="session")
+def jac_program_variants():
+    """A builder ``build(model, switch)``: the model's rhs Jacobian program
+    (rhs_jac_prepared's, ``_jac_program`` over the prepared rhs) planned with the emitter's module
+    switch ``switch`` (a boolean of flexmex.derive.emit.c) off, then on (restored after each),
+    and printed by the emitter's printer.  Returns ``({False: (code, patterns), True: ...}, nx,
+    nu, npd)``.  Used by the tests of the Jacobian's optional passes (an A/B of one pass), with
+    :func:`run_jac_program`."""
+    from sympy.core.parameters import distribute
+
+    from flexmex.derive.emit import c as cemit
+
+    def build(model, switch):
+        with distribute(False):
+            st = cemit.analyse(model)
+            sp_ = cemit.prepared_split(model, st)
+        xs = [v.symbol for v in model.states]
+        us = [v.symbol for v in model.inputs]
+        nx, nu = len(xs), len(us)
+        seeds = {s: j for j, s in enumerate(xs)}
+        seeds.update({s: nx + j for j, s in enumerate(us)})
+        names = {s: f"x[{i}]" for i, s in enumerate(xs)}
+        names.update({s: f"u[{i}]" for i, s in enumerate(us)})
+        names.update({sp_.hoister.placeholders[c]: f"pd[{k}]" for k, c in enumerate(sp_.pd)})
+
+        def row(lhs):
+            return int(lhs[len("xdot["):-1]) if lhs.startswith("xdot[") else None
+
+        out = {}
+        for on in (False, True):
+            saved = getattr(cemit, switch)
+            setattr(cemit, switch, on)
+            try:
+                order, pats = cemit._jac_program(sp_.rhs, seeds, row, [("Jx", nx, 0), ("Ju", nu, nx)])
+            finally:
+                setattr(cemit, switch, saved)
+            out[on] = (cemit.print_jac_program(order, names, "t"), pats)
+        return out, nx, nu, len(sp_.pd)
+
+    return build
+
+
+@pytest.fixture(scope="session")
+def run_jac_program():
+    """``run(code, x, u, pd, nnz)``: a printed Jacobian program run as Python ('const double t =
+    e;' -> t = e; the pivot and finiteness checks skipped) -> (Jx, Ju) as numpy arrays."""
+    import math
+
+    import numpy as np
+
+    def run(code, x, u, pd, nnz):
+        env = {"x": list(x), "u": list(u), "pd": list(pd), "Jx": [0.0] * nnz[0], "Ju": [0.0] * nnz[1],
+               "sin": math.sin, "cos": math.cos, "sqrt": math.sqrt, "isfinite": math.isfinite}
+        src = "\n".join(ln.replace("const double ", "").rstrip(";")
+                        for ln in code.lines if not ln.startswith("if "))
+        exec(compile(src, "<jac>", "exec"), env)
+        return np.array(env["Jx"]), np.array(env["Ju"])
+
+    return run

@@ -10,7 +10,6 @@ preaccumulation off the two are the same program and the test fails).  The gener
 every model is checked against casadi.jacobian in tests/test_capi.py."""
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
@@ -30,45 +29,11 @@ def model():
 
 
 @pytest.fixture(scope="module")
-def programs(model):
-    with distribute(False):
-        st = cemit.analyse(model)
-        sp_ = cemit.prepared_split(model, st)
-    xs = [v.symbol for v in model.states]
-    us = [v.symbol for v in model.inputs]
-    nx, nu = len(xs), len(us)
-    seeds = {s: j for j, s in enumerate(xs)}
-    seeds.update({s: nx + j for j, s in enumerate(us)})
-    names = {s: f"x[{i}]" for i, s in enumerate(xs)}
-    names.update({s: f"u[{i}]" for i, s in enumerate(us)})
-    names.update({sp_.hoister.placeholders[c]: f"pd[{k}]" for k, c in enumerate(sp_.pd)})
-
-    def row(lhs):
-        return int(lhs[len("xdot["):-1]) if lhs.startswith("xdot[") else None
-
-    out = {}
-    for on in (False, True):
-        saved = cemit.PREACC
-        cemit.PREACC = on
-        try:
-            order, pats = cemit._jac_program(sp_.rhs, seeds, row, [("Jx", nx, 0), ("Ju", nu, nx)])
-        finally:
-            cemit.PREACC = saved
-        out[on] = (cemit.print_jac_program(order, names, "t"), pats)
-    return out, nx, nu, len(sp_.pd)
+def programs(model, jac_program_variants):
+    return jac_program_variants(model, "PREACC")
 
 
-def _run(code, x, u, pd, nnz):
-    """The printed statements as Python: 'const double t = e;' -> t = e; checks skipped."""
-    env = {"x": list(x), "u": list(u), "pd": list(pd), "Jx": [0.0] * nnz[0], "Ju": [0.0] * nnz[1],
-           "sin": math.sin, "cos": math.cos, "sqrt": math.sqrt, "isfinite": math.isfinite}
-    src = "\n".join(ln.replace("const double ", "").rstrip(";")
-                    for ln in code.lines if not ln.startswith("if "))
-    exec(compile(src, "<jac>", "exec"), env)
-    return np.array(env["Jx"]), np.array(env["Ju"])
-
-
-def test_preaccumulated_jacobian_equals_forward_mode(programs):
+def test_preaccumulated_jacobian_equals_forward_mode(programs, run_jac_program):
     out, nx, nu, npd = programs
     (plain, pats0), (pre, pats1) = out[False], out[True]
     assert pats0 == pats1                                   # same structural pattern
@@ -79,8 +44,8 @@ def test_preaccumulated_jacobian_equals_forward_mode(programs):
         x = rng.uniform(-1.0, 1.0, nx)
         u = rng.uniform(-1.0, 1.0, nu)
         pd = rng.uniform(0.5, 1.5, npd)
-        a = _run(plain, x, u, pd, nnz)
-        b = _run(pre, x, u, pd, nnz)
+        a = run_jac_program(plain, x, u, pd, nnz)
+        b = run_jac_program(pre, x, u, pd, nnz)
         for A, B in zip(a, b):
             assert np.all(np.isfinite(A))
             scale = max(np.max(np.abs(A)), 1e-300)
