@@ -2013,9 +2013,46 @@ def c_lines(code: Code, args) -> list[str]:
     return [f"(void){a};" for a in args if a not in code.uses] + code.lines
 
 
+class _TemplateCache(jinja2.FileSystemBytecodeCache):
+    """jinja2's bytecode cache on disk, so that a generation does not compile the templates anew
+    (a sixth of a small model's emission).  jinja2 keys an entry by the template's name and path
+    and stores the checksum of its source with it: a changed template (or another jinja2 or
+    Python, by the entry's magic) is compiled again and its entry replaced (written to a
+    temporary file, then renamed).  The cache only saves time: an entry that cannot be read
+    is compiled again, one that cannot be written is skipped."""
+
+    def load_bytecode(self, bucket) -> None:
+        try:
+            super().load_bytecode(bucket)
+        except Exception:                   # a damaged entry: compile, and overwrite it
+            bucket.reset()
+
+    def dump_bytecode(self, bucket) -> None:
+        try:
+            super().dump_bytecode(bucket)
+        except OSError:                     # read-only or full cache directory
+            pass
+
+
+def template_cache() -> jinja2.BytecodeCache | None:
+    """The templates' bytecode cache: ``templates/`` under flexmex's cache directory,
+    ``$FLEXMEX_CACHE`` or ``~/.cache/flexmex`` (the compiled-library cache's directory,
+    runtime.model.cache_dir; the derivation may not import the runtime); None (no cache) if
+    that directory cannot be made."""
+    import os
+    env = os.environ.get("FLEXMEX_CACHE")
+    d = (Path(env) if env else Path.home() / ".cache" / "flexmex") / "templates"
+    try:
+        os.makedirs(d, exist_ok=True)
+    except OSError:
+        return None
+    return _TemplateCache(str(d), "%s.jinja")
+
+
 def _env() -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)), undefined=jinja2.StrictUndefined,
-                             keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True, autoescape=False)
+                             keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True, autoescape=False,
+                             bytecode_cache=template_cache())
     env.globals["c_lines"] = c_lines
     return env
 

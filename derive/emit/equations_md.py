@@ -18,7 +18,7 @@ import sympy as sp
 
 from .manifest import generator_version
 from ..model import free_symbols
-from .c import count_ops, shared_count_memo
+from .c import count_ops, shared_count_memo, template_cache
 
 MAX_OPS = 120
 TEMPLATE = "equations.md.j2"
@@ -290,7 +290,8 @@ def _features(model) -> list[dict]:
 def environment(template_dir: Path | None = None) -> jinja2.Environment:
     return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir or TEMPLATE_DIR)),
                               undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
-                              trim_blocks=True, lstrip_blocks=True, autoescape=False)
+                              trim_blocks=True, lstrip_blocks=True, autoescape=False,
+                              bytecode_cache=template_cache())
 
 
 def render(model, source: str, sha256: str, template_dir: Path | None = None) -> bytes:
