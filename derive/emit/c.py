@@ -55,6 +55,7 @@ import sympy as sp
 from sympy.core.add import _addsort
 from sympy.core.mul import _mulsort
 from sympy.printing.c import C99CodePrinter
+from sympy.printing.precedence import precedence
 
 from . import conventions
 from ..model import free_symbols
@@ -147,6 +148,7 @@ class _Printer(C99CodePrinter):
         # order "none": terms in sympy's canonical argument order (deterministic), not re-sorted
         super().__init__({"precision": 17, "math_macros": {}, "order": "none"})
         self._names = names
+        self._fmemo: dict = {}           # expression -> its text (_fast; the names never change)
 
     def _print_Pow(self, expr):
         # small integer powers as products (pow(x, 3) would be a libm call)
@@ -172,13 +174,126 @@ class _Printer(C99CodePrinter):
             return super().doprint(expr, assign_to)
         self._not_supported = set()
         self._number_symbols = set()
-        text = self._print(expr)
+        text = self._fast(expr)
         clean = not self._not_supported and not self._number_symbols
         self._not_supported = set()
         self._number_symbols = set()
         if not clean or not self._settings["human"]:
+            self._fmemo.clear()          # its entries may hold what sympy's doprint would flag
             return super().doprint(expr, assign_to)
+        if _CHECK_PRINT:
+            assert text == self._print(expr), (expr, text)
         return "\n".join(self._format_code(text.splitlines()))
+
+    # The same text as sympy's dispatch (self._print) -- the printer's term order, parentheses
+    # and numbers --, in linear time over the expression's DAG: sums (_print_Add above),
+    # commutative products (CodePrinter._print_Mul) and powers with a rational exponent
+    # (_print_Pow above, then C89CodePrinter._print_Pow) are printed here, every other node
+    # (symbols, numbers, functions) once per distinct node by sympy's dispatch.  What sympy's
+    # precedence() asks of a product (could_extract_minus_sign: ``-self`` built and compared)
+    # is read off its first argument.  FLEXMEX_CHECK_PRINT=1 compares every statement with
+    # sympy's own printing (development check, as FLEXMEX_CHECK_FAST).
+
+    def _fast(self, e) -> str:
+        r = self._fmemo.get(e)
+        if r is not None:
+            return r
+        if e.is_Add and BALANCED_SUMS:
+            pos, neg = [], []
+            for term in e.args:
+                t = self._fast(term)
+                if t.startswith("-") and not term.is_Add:
+                    dest, t = neg, t[1:]
+                else:
+                    dest = pos
+                dest.append(f"({t})" if term.is_Add or self._prec(term) < _PREC_ADD else t)
+            r = _signed_sum(pos, neg)
+        elif e.is_Mul and e.is_commutative:
+            r = self._fast_mul(e)
+        elif e.is_Pow and e.args[1].is_Rational and not e.args[0].is_Number:
+            r = self._fast_pow(e)
+        else:
+            r = self._print(e)
+        self._fmemo[e] = r
+        return r
+
+    @staticmethod
+    def _prec(e) -> int:
+        """sympy's ``precedence(e)``."""
+        if e.is_Symbol:
+            return _PREC_ATOM
+        if e.is_Add:
+            return _PREC_ADD
+        if e.is_Pow:
+            return _PREC_POW
+        if e.is_Integer:
+            return _PREC_ADD if e.p < 0 else _PREC_ATOM
+        if e.is_Rational:
+            return _PREC_ADD if e.p < 0 else _PREC_MUL
+        if e.is_Float and e.is_finite:
+            return _PREC_ADD if float(e) < 0 else _PREC_ATOM
+        if e.is_Mul and _plain_mul(e):
+            c = e.args[0]
+            return _PREC_ADD if c.is_Number and _num_neg(c) else _PREC_MUL
+        return precedence(e)
+
+    def _paren(self, e, level) -> str:
+        """``parenthesize(e, level)`` (not strict)."""
+        t = self._fast(e)
+        return f"({t})" if self._prec(e) <= level else t
+
+    def _fast_mul(self, e) -> str:
+        """CodePrinter._print_Mul (order "none")."""
+        if not _plain_mul(e):
+            return self._print(e)
+        args = list(e.args)
+        c = args[0]
+        prec, sign = _PREC_MUL, ""
+        if c.is_Number and _num_neg(c):              # as_coeff_Mul, _keep_coeff(-c, rest)
+            prec, sign = _PREC_ADD, "-"
+            if c is _NEG_ONE:
+                args = args[1:]
+            else:
+                args[0] = -c
+        a, b = [], []
+        for item in args:
+            if item.is_Pow and item.exp.is_Rational and item.exp.p < 0:
+                if item.exp is _NEG_ONE:
+                    base = item.base
+                    if base.is_Mul:                  # sympy's pow_paren (#14160): sympy prints it
+                        return self._print(e)
+                    b.append(base)
+                else:
+                    b.append(sp.Pow(item.base, -item.exp, evaluate=False))
+            else:
+                a.append(item)
+        a = a or [sp.S.One]
+        if len(a) == 1 and sign == "-":
+            a_str = [self._paren(a[0], 0.5 * (_PREC_POW + _PREC_MUL))]
+        else:
+            a_str = [self._paren(x, prec) for x in a]
+        b_str = [self._paren(x, prec) for x in b]
+        if not b:
+            return sign + "*".join(a_str)
+        if len(b) == 1:
+            return sign + "*".join(a_str) + "/" + b_str[0]
+        return sign + "*".join(a_str) + "/(%s)" % "*".join(b_str)
+
+    def _fast_pow(self, e) -> str:
+        """_print_Pow above, then C89CodePrinter._print_Pow, for a rational exponent and a
+        base that is not a number (as_base_exp is then the arguments)."""
+        b, k = e.args
+        if k.is_Integer and 2 <= abs(int(k)) <= 3:
+            base = self._fast(b)
+            if not (b.is_Atom or isinstance(b, sp.Function)):
+                base = f"({base})"
+            prod = "*".join([base] * abs(int(k)))
+            return f"({prod})" if k > 0 else f"(1.0/({prod}))"
+        if k is _NEG_ONE:
+            return "1.0/" + self._paren(b, _PREC_POW)
+        if k is sp.S.Half:
+            return f"sqrt({self._fast(b)})"
+        return self._print(e)
 
     def _print_Add(self, expr, order=None):
         if not BALANCED_SUMS:
@@ -195,6 +310,27 @@ class _Printer(C99CodePrinter):
                 dest = pos
             dest.append(f"({t})" if precedence(term) < prec or term.is_Add else t)
         return _signed_sum(pos, neg)
+
+
+_PREC_ADD, _PREC_MUL, _PREC_POW, _PREC_ATOM = 40, 50, 60, 1000     # sympy.printing.precedence.PRECEDENCE
+_NEG_ONE = sp.S.NegativeOne
+_CHECK_PRINT = bool(__import__("os").environ.get("FLEXMEX_CHECK_PRINT"))   # development check
+
+
+def _num_neg(c) -> bool:
+    """A finite sympy number below zero (Integer, Rational, Float)."""
+    if c.is_Rational:
+        return c.p < 0
+    return c.is_Float and float(c) < 0
+
+
+def _plain_mul(e) -> bool:
+    """A commutative product whose number (if any) is finite and which has no factor with a
+    precedence attribute (so that sympy's precedence_Mul reads only its first argument)."""
+    c = e.args[0]
+    if c.is_Number and not (c.is_Rational or (c.is_Float and c.is_finite)):
+        return False
+    return e.is_commutative and not any(hasattr(a, "precedence") for a in e.args)
 
 
 def _has_re(expr) -> bool:
