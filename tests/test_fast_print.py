@@ -48,3 +48,15 @@ def test_number_symbols_still_go_through_sympy():
     pr = c_emit._Printer(NAMES)
     assert pr.doprint(sp.pi * x + y) == sp.printing.c.C99CodePrinter.doprint(c_emit._Printer(NAMES), sp.pi * x + y)
     assert pr.doprint(2 * x) == "2*x[0]"
+
+
+def test_could_neg_is_sympys_could_extract_minus_sign():
+    """c.could_neg (the hoister's sign of a coefficient) gives sympy's could_extract_minus_sign,
+    ties of a sum (as many negative terms as others) included."""
+    a, b = sp.symbols("fmx_pd1 fmx_pd2")
+    es = CASES + [x - y, y - x, -x + 1, 1 - x, x - 1, -x - y + z, -x - y + z + w, a - b, b - a,
+                  -a * b + x, sp.Float(-0.5) * a, sp.Float(0.0) * a + b, -sp.Rational(3, 2) * a * b - 1,
+                  sp.Float(-0.0), sp.Integer(0), -sp.sqrt(2) * x, sp.sqrt(2) - 3, 3 - sp.sqrt(2),
+                  sp.Add(-x, -y, evaluate=False), (x - y) * (y - x)]
+    for e in es:
+        assert c_emit.could_neg(e) == e.could_extract_minus_sign(), e

@@ -119,7 +119,9 @@ def test_fmul_through_products_is_sympys():
     cases = [(x, -y), (-x, -y), (t, -s), (2 * x, 3 * y), (half, 2 * y), (-x, -1), (x, -x),
              (x ** 2, -x), (f * x, 2 * y), (f * x, -y), (x, y * z), (2, -3 * x * y), (-1, x * y),
              (3, x * (y + z)), (-2 * x, y + z), (x, -y, -z, half), (x * sp.sin(y), -sp.cos(y)),
-             (sp.sqrt(2) * x, -y), (0, -x), (-x,), (sp.exp(x) * y, -sp.exp(z))]
+             (sp.sqrt(2) * x, -y), (0, -x), (-x,), (sp.exp(x) * y, -sp.exp(z)),
+             (1, x, y), (x, 1, 1), (1, 1), (1, x), (1, 2, x + y), (1, f, x), (f, 1, 1, x), (1, -1, x * y),
+             (-1, -x * y), (half, 2 * x * y), (-1, -x), (2, half * (x + y)), (1, x, x), (1, f * x, 2 * y)]
     for dist in (True, False):
         with distribute(dist):
             for fs in cases:

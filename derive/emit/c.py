@@ -395,8 +395,39 @@ def _numbers_as_floats(e):
 def _coeff_neg(a) -> bool:
     """sympy's ``_coeff_isneg``: a negative number, or a product with a negative number first."""
     if a.is_Number:
-        return bool(a.is_extended_negative)
-    return bool(a.is_Mul and a.args[0].is_Number and a.args[0].is_extended_negative)
+        return _is_neg_number(a)
+    return bool(a.is_Mul and a.args[0].is_Number and _is_neg_number(a.args[0]))
+
+
+def _is_neg_number(c) -> bool:
+    """``bool(c.is_extended_negative)`` of a sympy number, read off its value for the finite
+    ones (Integer, Rational, Float) instead of through the assumption system."""
+    if c.is_Rational:
+        return c.p < 0
+    if c.is_Float and c.is_finite:
+        return float(c) < 0
+    return bool(c.is_extended_negative)
+
+
+def could_neg(e) -> bool:
+    """``e.could_extract_minus_sign()`` (sympy 1.14's rules: a negative number; a product with a
+    negative number first; a sum with more such terms than others, ties by sympy), without
+    building ``-e`` (which sympy's Mul and Add versions do) for the forms read off directly."""
+    if e.is_Number:
+        return _is_neg_number(e)
+    if e.is_Mul:
+        c = e.args[0]
+        if not c.is_Number:
+            return False
+        if c.is_Rational or (c.is_Float and c.is_finite):
+            return _is_neg_number(c)
+        return e.could_extract_minus_sign()
+    if e.is_Add:
+        neg = sum(1 for a in e.args if could_neg(a))
+        pos = len(e.args) - neg
+        if pos != neg:
+            return neg > pos
+    return e.could_extract_minus_sign()
 
 
 def count_ops(expr, memo: dict | None = None) -> int:
@@ -458,7 +489,7 @@ def _count1(a, neg: bool, memo: dict) -> int:
                 args[0] = -c
             if len(args) == 1:
                 return _count(args[0], False, memo)
-        if args[0].is_Number and args[0].is_extended_negative:
+        if args[0].is_Number and _is_neg_number(args[0]):
             n += 1                               # NEG
             if args[0] == -1:
                 args = args[1:]
@@ -523,7 +554,7 @@ def _mul_args(factors):
     """The factors of ``Mul(*factors)`` with each commutative product among them replaced by
     its arguments, as ``Mul.flatten`` extends its sequence (``a * (-b)`` -> ``-1, a, b``), and
     two or more rational numbers multiplied into one (exact, so in any order); None when
-    the numbers are not all rational, their product is 0 or 1, or a product is not
+    the numbers are not all rational, their product is 0, or a product is not
     commutative (then :func:`_fmul` leaves it to sympy)."""
     flat, nums = [], []
     for f in factors:
@@ -542,9 +573,9 @@ def _mul_args(factors):
         c = sp.S.One
         for n in nums:
             c *= n
-        if c == 0 or c == 1:
+        if c == 0:
             return None
-        nums = [c]
+        nums = [c] if c != 1 else []         # Mul.flatten drops a coefficient 1
     return nums + flat
 
 
@@ -557,6 +588,11 @@ def _fmul(*factors):
     pairwise merging and assumption queries.  Anything else goes through ``sympy.Mul``."""
     if len(factors) == 1:
         return factors[0]
+    given = factors
+    if any(f is _ONE for f in factors):     # Mul(1, a, ...) is Mul(a, ...): flatten drops a factor 1
+        factors = tuple(f for f in factors if f is not _ONE)
+        if len(factors) <= 1:
+            return factors[0] if factors else _ONE
     flat = factors
     if any(f.is_Mul for f in factors):
         flat = _mul_args(factors)
@@ -593,7 +629,7 @@ def _fmul(*factors):
         return rest[0]
     r = sp.Mul._from_args(rest, True)
     if _CHECK_FAST:
-        assert r == sp.Mul(*factors) and r.args == sp.Mul(*factors).args, (factors, r)
+        assert r == sp.Mul(*given) and r.args == sp.Mul(*given).args, (given, r)
     return r
 
 
@@ -1027,7 +1063,7 @@ class Hoister:
         if c.is_Number:
             return (abs(c), -1 if c < 0 else 1)
         sign = 1
-        if c.could_extract_minus_sign():
+        if could_neg(c):
             c, sign = _neg(c), -1
         k = self.coef_index.get(c)
         if k is None:
@@ -2501,6 +2537,16 @@ def _free(e, memo: dict):
     return f
 
 
+_SYMBOL_CMP: dict = {}          # (a, b) -> Basic.compare(a, b) of two Symbols (a pure function of them)
+
+
+def _symbol_compare(a, b) -> int:
+    r = _SYMBOL_CMP.get((a, b))
+    if r is None:
+        r = _SYMBOL_CMP[(a, b)] = sp.Basic.compare(a, b)
+    return r
+
+
 def _mul_atoms(a, b):
     """``a * b`` for a, b Symbols or Numbers: sympy's product, built directly in the cases
     whose canonical form is known (a factor 1; two distinct Symbols, in sympy's argument
@@ -2511,7 +2557,7 @@ def _mul_atoms(a, b):
     if a is _ONE:
         return b
     if a.is_Symbol and b.is_Symbol and a != b:
-        return sp.Mul._from_args((a, b) if sp.Basic.compare(a, b) < 0 else (b, a), True)
+        return sp.Mul._from_args((a, b) if _symbol_compare(a, b) < 0 else (b, a), True)
     return a * b
 
 
