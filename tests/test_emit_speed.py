@@ -103,7 +103,9 @@ def test_fast_product_and_sum_are_sympys():
         assert _same(cemit._fmul(*fs), sp.Mul(*fs)), fs
     terms = [(x, y), (y, x, 1), (x, x), (x, 2 * x), (x * y, -x * y), (x, 0), (1, 2, x), (x, y + z),
              (f, x), (sp.Float(0.0), x), (x * y, t1, -t0 * x, half), (sp.sin(x), sp.cos(x), x ** 2),
-             (x,), (), (2 * x, 3 * y, -2 * x), (sp.Float(1.5) * x, sp.Float(2.5) * x)]
+             (x,), (), (2 * x, 3 * y, -2 * x), (sp.Float(1.5) * x, sp.Float(2.5) * x),
+             (2 * x * y, x * y), (x * y * z, 3 * x * y * z), (2 * x, x * y, -x), (sp.Float(2.0) * x * y, y * x),
+             (x * y, x * z, y * z, 2 * x * y * z), (-x * y, x, y), (sp.sin(x) * y, 2 * sp.sin(x))]
     for ts in terms:
         ts = [sp.sympify(a) for a in ts]
         assert _same(cemit._fadd(*ts), sp.Add(*ts)), ts

@@ -652,8 +652,17 @@ def _fadd(*terms):
             continue
         if t.is_Add or not t.is_commutative:
             return sp.Add(*terms)
-        c, m = t.as_coeff_Mul()
-        if m in seen or not c.is_finite or (c.is_Float and c == 0):
+        # the rest of t.as_coeff_Mul() (a product's arguments after its number, else t),
+        # without building it: a product rest as its argument tuple, compared as sympy's Mul
+        c, m = _ONE, t
+        if t.is_Mul:
+            args = t.args
+            if args[0].is_Number:
+                c = args[0]
+                m = args[1] if len(args) == 2 else args[1:]
+            else:
+                m = args
+        if m in seen or not (c.is_Rational or c.is_finite) or (c.is_Float and c == 0):
             return sp.Add(*terms)
         seen.add(m)
         rest.append(t)
