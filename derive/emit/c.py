@@ -603,7 +603,7 @@ def _fmul(*factors):
     bases = set()
     for f in flat:
         if f.is_Number:
-            if coeff is not None or f.is_zero or f == 1 or not f.is_finite:
+            if coeff is not None or f == 1 or (f.p == 0 if f.is_Rational else (f.is_zero or not f.is_finite)):
                 return sp.Mul(*factors)
             coeff = f
             continue
