@@ -2383,9 +2383,10 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
     code = Code()
     stores = []
     deferred: list[str] = []
+    fmemo: dict = {}
     for nd in order:
         rhs = pr.p(nd.expr)
-        for s in nd.expr.free_symbols:
+        for s in free_symbols(nd.expr, fmemo):
             nm = names.get(s, "")
             if "[" in nm:
                 code.uses.add(nm.split("[")[0])
@@ -2461,8 +2462,9 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
     lin: dict = {}                       # eliminated temporary -> {base: coefficient atom}
     uses: dict = {}                      # temporary -> number of statements reading it
+    umemo: dict = {}
     for nd in order:
-        for s in nd.expr.free_symbols:
+        for s in free_symbols(nd.expr, umemo):
             uses[s] = uses.get(s, 0) + 1
     out: list[Stmt] = []
     rows: dict = {}
@@ -2539,11 +2541,10 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
 
 
 def _free(e, memo: dict):
-    """``e.free_symbols``, memoized in ``memo`` (sympy walks the whole tree on every call)."""
-    f = memo.get(e)
-    if f is None:
-        f = memo[e] = e.free_symbols
-    return f
+    """``e.free_symbols``, memoized in ``memo`` over the DAG (flexmex.derive.model.free_symbols:
+    each distinct subexpression's set built once from its arguments'; sympy walks the whole
+    tree on every call).  The sets are shared: not to be modified."""
+    return free_symbols(e, memo)
 
 
 _SYMBOL_CMP: dict = {}          # (a, b) -> Basic.compare(a, b) of two Symbols (a pure function of them)
