@@ -503,7 +503,7 @@ def _count1(a, neg: bool, memo: dict) -> int:
                     num.append(sp.Integer(f.p))
                 if f.q != 1:
                     den.append(sp.Integer(f.q))
-            elif f.is_Pow and f.args[1].is_extended_negative:
+            elif f.is_Pow and (_is_neg_number(f.args[1]) if f.args[1].is_Number else f.args[1].is_extended_negative):
                 b, e = f.args
                 den.append(b if e == -1 else sp.Pow(b, -e))
             else:
@@ -513,12 +513,12 @@ def _count1(a, neg: bool, memo: dict) -> int:
             n += 1                               # DIV
             if num_int:
                 if den:
-                    n += _count(den[0] if len(den) == 1 else sp.Mul(*den), False, memo)
+                    n += _count(den[0] if len(den) == 1 else _fmul(*den), False, memo)
                 return n
-            d = den[0] if len(den) == 1 else sp.Mul(*den)
+            d = den[0] if len(den) == 1 else _fmul(*den)       # _fmul: sympy's Mul, built directly
             if not d.is_Integer:
                 n += _count(d, False, memo)
-            return n + _count(num[0] if len(num) == 1 else sp.Mul(*num), False, memo)
+            return n + _count(num[0] if len(num) == 1 else _fmul(*num), False, memo)
         if len(args) > 1:
             n += len(args) - 1                   # MUL
             return n + sum(_count(f, False, memo) for f in args)
