@@ -114,6 +114,79 @@ def appendage_frame(r0: sp.Matrix, n: sp.Matrix, length) -> sp.Matrix:
     return sp.Matrix.hstack(e_r, e_n, n)
 
 
+def _beam_T_sympy(W, U, B, rho, length, nu, mu, G) -> sp.Expr:
+    """T of the seed's uniform beam as sympy expands it: sum_kl G_kl c_k . c_l over the Ritz basis
+    (k <= l, off-diagonal pairs twice), times rho l / 2, expanded."""
+    e1, e2 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0])
+    coeffs = [U + W.cross(B), W.cross(length * e1)]
+    coeffs += [nu[i] * W.cross(e2) + mu[i] * e2 for i in range(len(nu))]
+    total = sp.Integer(0)
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            if G[k, l] == 0:
+                continue
+            weight = G[k, l] if k == l else 2 * G[k, l]
+            total += weight * sp.expand((coeffs[k].T * coeffs[l])[0])
+    return sp.expand(rho * length * total / 2)
+
+
+def _poly(*pairs) -> dict:
+    """A polynomial {monomial: int} from (coefficient, symbol positions) pairs; a monomial is a
+    sorted tuple of symbol positions (a power repeats its position); zero coefficients dropped."""
+    d: dict = {}
+    for c, mono in pairs:
+        key = tuple(sorted(mono))
+        d[key] = d.get(key, 0) + c
+    return {k: c for k, c in d.items() if c}
+
+
+def _pdot(a: list, b: list) -> dict:
+    """a . b of two 3-vectors of :func:`_poly` polynomials, expanded."""
+    out: dict = {}
+    for pa, pb in zip(a, b):
+        for ma, ca in pa.items():
+            for mb, cb in pb.items():
+                key = tuple(sorted(ma + mb))
+                out[key] = out.get(key, 0) + ca * cb
+    return {k: c for k, c in out.items() if c}
+
+
+def _beam_T_terms(W, U, B, rho, length, nu, mu, G):
+    """:func:`_beam_T_sympy`'s expression (seed eq. 118 kinematics), built term by term: the dot
+    products c_k . c_l are expanded as integer polynomials, and each of their monomials c m
+    becomes ``Mul(weight c / 2, rho, l, m)`` -- the product sympy's distribution forms (the numbers
+    are exact either way: a Gram weight times an integer and 1/2) -- and T the ``Add`` of all of
+    them, without building and re-expanding the nested sum.  ``None`` if two pairs (k, l) share a
+    monomial (sympy's expand would then add their coefficients: left to it)."""
+    m = len(nu)
+    syms = list(W) + list(U) + list(B) + [length] + list(nu) + list(mu)
+    w1, w2, w3, u1, u2, u3, b1, b2, b3, L = range(10)
+    NU = [10 + i for i in range(m)]
+    MU = [10 + m + i for i in range(m)]
+    # c_0 = U + W x B, c_1 = W x (l e1) = l (0, W3, -W2), c_(2+i) = nu_i W x e2 + mu_i e2
+    coeffs = [[_poly((1, (u1,)), (1, (w2, b3)), (-1, (w3, b2))),
+               _poly((1, (u2,)), (1, (w3, b1)), (-1, (w1, b3))),
+               _poly((1, (u3,)), (1, (w1, b2)), (-1, (w2, b1)))],
+              [{}, _poly((1, (w3, L))), _poly((-1, (w2, L)))]]
+    coeffs += [[_poly((-1, (NU[i], w3))), _poly((1, (MU[i],))), _poly((1, (NU[i], w1)))] for i in range(m)]
+    half = sp.Rational(1, 2)
+    seen: set = set()
+    terms = []
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            if G[k, l] == 0:
+                continue
+            weight = G[k, l] if k == l else 2 * G[k, l]
+            for mono, c in _pdot(coeffs[k], coeffs[l]).items():
+                if mono in seen:
+                    return None
+                seen.add(mono)
+                factors = [syms[j] if mono.count(j) == 1 else sp.Pow(syms[j], mono.count(j))
+                           for j in sorted(set(mono))]
+                terms.append(sp.Mul(weight * c * half, rho, length, *factors))
+    return sp.Add(*terms)
+
+
 def beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix,
               rho, length, nu: sp.Matrix, mu: sp.Matrix) -> Body:
     """1/2 int_0^l rho |v + omega x r(x) + w_dot(x) e_n|^2 dx in the appendage frame."""
@@ -122,18 +195,10 @@ def beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.M
     W = sp.Matrix(sp.symbols(f"W_{index}_1:4", real=True))     # omega in the appendage frame
     U = sp.Matrix(sp.symbols(f"U_{index}_1:4", real=True))     # v in the appendage frame
     B = sp.Matrix(sp.symbols(f"B_{index}_1:4", real=True))     # b in the appendage frame
-    e1, e2 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0])
-    coeffs = [U + W.cross(B), W.cross(length * e1)]
-    coeffs += [nu[i] * W.cross(e2) + mu[i] * e2 for i in range(m)]
     G = gram_matrix(m)
-    total = sp.Integer(0)
-    for k in range(len(coeffs)):
-        for l in range(k, len(coeffs)):
-            if G[k, l] == 0:
-                continue
-            weight = G[k, l] if k == l else 2 * G[k, l]
-            total += weight * sp.expand((coeffs[k].T * coeffs[l])[0])
-    T = sp.expand(rho * length * total / 2)
+    T = _beam_T_terms(W, U, B, rho, length, nu, mu, G)
+    if T is None:                       # pragma: no cover -- two pairs share a monomial: sympy's expand
+        T = _beam_T_sympy(W, U, B, rho, length, nu, mu, G)
     b_local = R.T * b
     local_of = list(R.T * omega) + list(R.T * v) + list(mu)
     return Body(f"appendage_{index}", list(W) + list(U) + list(mu), T, local_of,

@@ -234,6 +234,8 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
         items = []
         for monom, coeff in sp.Poly(T, *local).terms():
             items.append(([i for i, k in enumerate(monom) for _ in range(k)], coeff))
+    elif (items := _monomial_cofactors(monos)) is not None:
+        pass
     else:
         keys = list(monos)
         K, conv = construct_domain([c for k in keys for c in monos[k]])
@@ -255,6 +257,57 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
             H[i, k] += coeff
             H[k, i] += coeff
     return H
+
+
+def _monomial_cofactors(monos: dict):
+    """The (key, coefficient) items of :func:`_quadratic_form_matrix` when every cofactor is a
+    monomial ``number * symbol**k * ...`` (positive integer powers of symbols), else ``None``.
+
+    ``construct_domain`` then picks ZZ, QQ or RealField(prec = the widest Float's) -- the ground
+    domain of the polynomial ring over the cofactors' symbols, or the domain itself when they are
+    numbers -- by the same rule for both; the ring element of a key is the sum of its cofactors,
+    whose symbol monomials are distinct (T's terms are collected), and ``to_sympy`` returns
+    ``Add(*[Mul(number in the domain, *powers)])``.  Built here directly: each number through
+    the domain's ``from_sympy``/``to_sympy`` (so a Rational becomes the Float RR gives, and 1 a
+    ``1.0`` factor), without ``construct_domain``'s expansion and dictionaries of every cofactor."""
+    from sympy.polys.domains import QQ, ZZ, RealField
+
+    split = {}
+    rationals = False
+    precs = []
+    for key, cofs in monos.items():
+        rows = []
+        for c in cofs:
+            num, pws = sp.S.One, []
+            for f in sp.Mul.make_args(c):
+                if f.is_Number:
+                    if num is not sp.S.One:
+                        return None
+                    num = f
+                elif f.is_Symbol or (f.is_Pow and f.base.is_Symbol and f.exp.is_Integer and f.exp > 0):
+                    pws.append(f)
+                else:
+                    return None
+            if num.is_Float:
+                precs.append(num._prec)
+            elif num.is_Rational:
+                rationals = rationals or not num.is_Integer
+            else:
+                return None
+            rows.append((num, pws))
+        split[key] = rows
+    K = RealField(prec=max(precs)) if precs else (QQ if rationals else ZZ)
+    conv: dict = {}
+    items = []
+    for key, rows in split.items():
+        terms = []
+        for num, pws in rows:
+            c = conv.get(num)
+            if c is None:
+                c = conv[num] = K.to_sympy(K.from_sympy(num))
+            terms.append(sp.Mul(c, *pws))
+        items.append((list(key), sp.Add(*terms)))
+    return items
 
 
 def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
