@@ -354,6 +354,74 @@ def free_symbols(e, memo: dict) -> set:
     return r
 
 
+def at_zero(expr, syms, memo: dict | None = None, safe: dict | None = None) -> sp.Expr:
+    """``expr.xreplace({s: 0 for s in syms})``, the same expression, computed over the DAG:
+    each distinct subexpression once (sympy's xreplace walks the tree, shared subtrees again),
+    and a product that gains a factor 0 is 0 without being rebuilt -- what ``Mul`` returns
+    after asking every other factor ``is_finite`` (an assumption query on each whole sum), as
+    long as no atom below it is infinite or NaN (then the factor cannot be infinite: the
+    symbols are real, and an infinity that the substitution could create, 1/0, is an atom
+    ``zoo`` of the rebuilt factor).  Otherwise through ``func(*args)`` as xreplace does.
+    ``memo``/``safe``: share them between calls with the same ``syms``."""
+    zero = sp.S.Zero
+    if memo is None:
+        memo = {}
+    if safe is None:
+        safe = {}                        # subexpression -> no non-finite atom below it
+    for s in syms:
+        memo[s] = zero
+
+    def finite(e) -> bool:
+        r = safe.get(e)
+        if r is None:
+            if e.args:
+                r = all(finite(a) for a in e.args)
+            else:
+                r = e not in _NONFINITE and e.is_finite is not False
+            safe[e] = r
+        return r
+
+    def walk(e):
+        r = memo.get(e)
+        if r is not None:
+            return r
+        if not e.args:
+            r = e
+        else:
+            args = [walk(a) for a in e.args]
+            if all(a is b for a, b in zip(args, e.args)):
+                r = e
+            elif e.is_Mul and any(a is zero for a in args) and all(finite(a) for a in args):
+                r = zero
+            else:
+                r = e.func(*args)
+        memo[e] = r
+        return r
+
+    return walk(sp.sympify(expr))
+
+
+def _xreplace_dag(A: sp.Matrix, rule: dict) -> sp.Matrix:
+    """``A.xreplace(rule)``, the same entries (sympy's ``_xreplace``: a node in ``rule`` is
+    replaced, a node with a changed argument rebuilt by ``func(*args)``), each distinct
+    subexpression of all the entries once."""
+    memo: dict = dict(rule)
+
+    def walk(e):
+        r = memo.get(e)
+        if r is not None:
+            return r
+        if not e.args:
+            r = e
+        else:
+            args = [walk(a) for a in e.args]
+            r = e if all(a is b for a, b in zip(args, e.args)) else e.func(*args)
+        memo[e] = r
+        return r
+
+    return A.applyfunc(walk)
+
+
 class _Diff:
     """``e.diff(c)`` for the derivation's expressions, the same expressions sympy's ``diff``
     returns, over the DAG: each (subexpression, variable) once, with the free symbols of every
@@ -610,12 +678,13 @@ def derive(sc) -> Model:
     for a in apps:
         vel_syms += list(a.mu)
     nv = len(vel_syms)
-    zero_v = {s: 0 for s in vel_syms}
     config = [d.delta for d in gim] + [s for a in apps for s in a.nu]
 
     # the sums over the bodies are collected as term lists and built once (sp.Add of all the
     # terms: the same sum as adding body by body, whose every step re-flattens the partial sum)
     D = _Diff()                  # derivatives (and free symbols) memoized over the bodies
+    z_memo: dict = {}            # at_zero(., vel_syms) over the bodies
+    z_safe: dict = {}
     Phi_t: dict = {}
     p0_t: dict = {}
     T_t: list = []
@@ -623,9 +692,9 @@ def derive(sc) -> Model:
     for body in bodies:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
-        H = _quadratic_form_matrix(body.T, body.local).xreplace(aux)
+        H = _xreplace_dag(_quadratic_form_matrix(body.T, body.local), aux)
         Y = _jacobian(ell_of, vel_syms, D)            # ell = Y vbar + ell_0 (linear in vbar)
-        ell0 = ell_of.xreplace(zero_v)
+        ell0 = ell_of.applyfunc(lambda e: at_zero(e, vel_syms, z_memo, z_safe))
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
         Ya = Y[:, active]
         YtH = _matmul(Ya.T, H)
@@ -683,30 +752,32 @@ def derive(sc) -> Model:
     xdot += [d.delta_dot for d in gim]
     xdot += list(Q_nu)
     xdot += [s for a in apps for s in a.mu]
-    xdot += list(quaternion_rate_matrix(q) * omega / 2)
+    xdot += list(_matmul(quaternion_rate_matrix(q), omega) / 2)
     xdot = sp.Matrix(xdot)
 
-    power = (g_e.T * omega)[0] + (f_e.T * v)[0]
+    power = _matmul(g_e.T, omega)[0] + _matmul(f_e.T, v)[0]
     power += sum((g_g[i] * gim[i].delta_dot for i in range(len(gim))), sp.Integer(0))
     power += sum((g_w[i] * spin[i].omega_swr for i in range(len(spin))), sp.Integer(0))
 
     E = T + V
     for d in devices:
         if d.kind == "cmg":
-            E -= d.omega_swr * d.I_sw * ((d.a_s.T * omega)[0] + d.omega_swr)   # omega_swr * h_swa
+            E -= d.omega_swr * d.I_sw * (_matmul(d.a_s.T, omega)[0] + d.omega_swr)   # omega_swr * h_swa
 
     # ---- cluster momentum and J (seed eqs. 210-220) -----------------------------------------
-    J = sp.Matrix(Phi[:3, :3]).xreplace({s: 0 for a in apps for s in a.nu})
+    nus = [s for a in apps for s in a.nu]
+    j_memo: dict = {}
+    J = sp.Matrix(Phi[:3, :3]).applyfunc(lambda e: at_zero(e, nus, j_memo))
     h_c = sp.zeros(3, 1)
     for d in devices:
-        h_swa_d = d.I_sw * ((d.a_s.T * omega)[0] + d.omega_swr)
-        h_ga_d = d.I_g * ((d.a_g.T * omega)[0] + d.delta_dot)
+        h_swa_d = d.I_sw * (_matmul(d.a_s.T, omega)[0] + d.omega_swr)
+        h_ga_d = d.I_g * (_matmul(d.a_g.T, omega)[0] + d.delta_dot)
         if d.kind == "gmw":      # eqs. 211-212: J = I + A_t I_t A_t^T + A_s I_sg A_s^T
             h_c += d.a_s * h_swa_d + d.a_g * h_ga_d
-            J -= d.a_s * d.a_s.T * d.I_sw + d.a_g * d.a_g.T * d.I_g
+            J -= _matmul(d.a_s, d.a_s.T) * d.I_sw + _matmul(d.a_g, d.a_g.T) * d.I_g
         elif d.kind == "mw":     # eqs. 215-217: gimbal inertia lumped into J
             h_c += d.a_s * h_swa_d
-            J -= d.a_s * d.a_s.T * d.I_sw
+            J -= _matmul(d.a_s, d.a_s.T) * d.I_sw
         else:                    # eqs. 218-220: relative momenta
             h_c += d.a_s * d.I_sw * d.omega_swr + d.a_g * d.I_g * d.delta_dot
 

@@ -17,7 +17,7 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
-from ..model import free_symbols
+from ..model import at_zero, free_symbols
 from .c import count_ops, shared_count_memo
 
 MAX_OPS = 120
@@ -86,49 +86,10 @@ def _entry(tex: _Tex, expr) -> dict:
     return {"ops": n, "tex": tex(expr) if n <= MAX_OPS else None}
 
 
-_NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)
-
-
 def _at_zero(expr, syms) -> sp.Expr:
-    """``expr.xreplace({s: 0 for s in syms})``, the same expression, computed over the DAG:
-    each distinct subexpression once (sympy's xreplace walks the tree, shared subtrees again),
-    and a product that gains a factor 0 is 0 without being rebuilt -- what ``Mul`` returns
-    after asking every other factor ``is_finite`` (an assumption query on each whole sum), as
-    long as no atom below it is infinite or NaN (then the factor cannot be infinite: the
-    symbols are real, and an infinity that the substitution could create, 1/0, is an atom
-    ``zoo`` of the rebuilt factor).  Otherwise through ``func(*args)`` as xreplace does."""
-    zero = sp.S.Zero
-    memo: dict = {s: zero for s in syms}
-    safe: dict = {}                      # subexpression -> no non-finite atom below it
-
-    def finite(e) -> bool:
-        r = safe.get(e)
-        if r is None:
-            if e.args:
-                r = all(finite(a) for a in e.args)
-            else:
-                r = e not in _NONFINITE and e.is_finite is not False
-            safe[e] = r
-        return r
-
-    def walk(e):
-        r = memo.get(e)
-        if r is not None:
-            return r
-        if not e.args:
-            r = e
-        else:
-            args = [walk(a) for a in e.args]
-            if all(a is b for a, b in zip(args, e.args)):
-                r = e
-            elif e.is_Mul and any(a is zero for a in args) and all(finite(a) for a in args):
-                r = zero
-            else:
-                r = e.func(*args)
-        memo[e] = r
-        return r
-
-    return walk(sp.sympify(expr))
+    """``expr.xreplace({s: 0 for s in syms})``, the same expression, over the DAG
+    (:func:`flexmex.derive.model.at_zero`)."""
+    return at_zero(expr, syms)
 
 
 def context(model, source: str, sha256: str) -> dict:
