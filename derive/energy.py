@@ -260,6 +260,74 @@ def _c(x):
     return x if isinstance(x, sp.Basic) else _const(float(x))
 
 
+def _stepped_T_sympy(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n) -> sp.Expr:
+    """T of a stepped / two-plane beam as sympy expands it: l/2 sum_kl (1 or 2) (sum_s rho_s
+    G^s_kl) c_k . c_l over the Ritz basis (k <= l), expanded."""
+    e1, e2, e3 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
+    coeffs = [(("1",), U + W.cross(B)), (("xi",), W.cross(length * e1))]
+    coeffs += [(("phi", i), nu_u[i] * W.cross(e2) + mu_u[i] * e2) for i in range(len(nu_u))]
+    coeffs += [(("phi", j), nu_n[j] * W.cross(e3) + mu_n[j] * e3) for j in range(len(nu_n))]
+    total = sp.Integer(0)
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            dot = sp.expand((coeffs[k][1].T * coeffs[l][1])[0])
+            if dot == 0:
+                continue
+            weight = sp.Add(*[sec.rho * _gram_entry(sec, coeffs[k][0], coeffs[l][0]) for sec in sections])
+            if weight == 0:
+                continue
+            total += (1 if k == l else 2) * weight * dot
+    return sp.expand(length * total / 2)
+
+
+def _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n):
+    """:func:`_stepped_T_sympy`'s expression built term by term, as :func:`_beam_T_terms`: each
+    monomial c m of an expanded dot product c_k . c_l and each section s whose Gram entry g_s is
+    not 0 give ``Mul((1 or 2) g_s c / 2, rho_s, l, m)`` (exact numbers: g_s times an integer and
+    a power of 2), T the ``Add`` of all of them.  ``None`` if two (pair, section) share a
+    monomial and a rho (sympy's expand would add their coefficients: left to it)."""
+    mu_count, mn_count = len(nu_u), len(nu_n)
+    syms = (list(W) + list(U) + list(B) + [length] + list(nu_u) + list(mu_u) + list(nu_n)
+            + list(mu_n))
+    w1, w2, w3, u1, u2, u3, b1, b2, b3, L = range(10)
+    NU = [10 + i for i in range(mu_count)]
+    MU = [10 + mu_count + i for i in range(mu_count)]
+    NN = [10 + 2 * mu_count + j for j in range(mn_count)]
+    MN = [10 + 2 * mu_count + mn_count + j for j in range(mn_count)]
+    # c_0 = U + W x B, c_1 = l (0, W3, -W2), u-plane nu_i W x e2 + mu_i e2 = (-nu_i W3, mu_i, nu_i W1),
+    # n-plane nu_j W x e3 + mu_j e3 = (nu_j W2, -nu_j W1, mu_j)
+    coeffs = [(("1",), [_poly((1, (u1,)), (1, (w2, b3)), (-1, (w3, b2))),
+                        _poly((1, (u2,)), (1, (w3, b1)), (-1, (w1, b3))),
+                        _poly((1, (u3,)), (1, (w1, b2)), (-1, (w2, b1)))]),
+              (("xi",), [{}, _poly((1, (w3, L))), _poly((-1, (w2, L)))])]
+    coeffs += [(("phi", i), [_poly((-1, (NU[i], w3))), _poly((1, (MU[i],))), _poly((1, (NU[i], w1)))])
+               for i in range(mu_count)]
+    coeffs += [(("phi", j), [_poly((1, (NN[j], w2))), _poly((-1, (NN[j], w1))), _poly((1, (MN[j],)))])
+               for j in range(mn_count)]
+    half = sp.Rational(1, 2)
+    seen: set = set()
+    terms = []
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            dot = _pdot(coeffs[k][1], coeffs[l][1])
+            if not dot:
+                continue
+            ws = []
+            for sec in sections:
+                g = _gram_entry(sec, coeffs[k][0], coeffs[l][0])
+                if g != 0:
+                    ws.append((sec.rho, g if k == l else 2 * g))
+            for mono, c in dot.items():
+                factors = [syms[j] if mono.count(j) == 1 else sp.Pow(syms[j], mono.count(j))
+                           for j in sorted(set(mono))]
+                for rho, g in ws:
+                    if (mono, rho) in seen:
+                        return None
+                    seen.add((mono, rho))
+                    terms.append(sp.Mul(g * c * half, rho, length, *factors))
+    return sp.Add(*terms)
+
+
 def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix,
                       length, sections: list[Section], nu_u: sp.Matrix, mu_u: sp.Matrix,
                       nu_n: sp.Matrix, mu_n: sp.Matrix) -> Body:
@@ -272,25 +340,12 @@ def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, 
     c = (v + omega x b, omega x l e_r, nu_u_i omega x e_n + mu_u_i e_n, nu_n_j omega x n + mu_n_j n),
     and int |u|^2 dm = l sum_s rho_s sum_kl G^s_kl c_k . c_l, G^s_kl = int_section f_k f_l dxi.
     """
-    mu_count, mn_count = len(nu_u), len(nu_n)
     W = sp.Matrix(sp.symbols(f"W_{index}_1:4", real=True))
     U = sp.Matrix(sp.symbols(f"U_{index}_1:4", real=True))
     B = sp.Matrix(sp.symbols(f"B_{index}_1:4", real=True))
-    e1, e2, e3 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
-    coeffs = [(("1",), U + W.cross(B)), (("xi",), W.cross(length * e1))]
-    coeffs += [(("phi", i), nu_u[i] * W.cross(e2) + mu_u[i] * e2) for i in range(mu_count)]
-    coeffs += [(("phi", j), nu_n[j] * W.cross(e3) + mu_n[j] * e3) for j in range(mn_count)]
-    total = sp.Integer(0)
-    for k in range(len(coeffs)):
-        for l in range(k, len(coeffs)):
-            dot = sp.expand((coeffs[k][1].T * coeffs[l][1])[0])
-            if dot == 0:
-                continue
-            weight = sp.Add(*[sec.rho * _gram_entry(sec, coeffs[k][0], coeffs[l][0]) for sec in sections])
-            if weight == 0:
-                continue
-            total += (1 if k == l else 2) * weight * dot
-    T = sp.expand(length * total / 2)
+    T = _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
+    if T is None:                       # pragma: no cover -- shared monomials: sympy's expand
+        T = _stepped_T_sympy(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
     R = appendage_frame(r0, n, length)
     b_local = _mm(R.T, b)
     local_of = list(_mm(R.T, omega)) + list(_mm(R.T, v)) + list(mu_u) + list(mu_n)
