@@ -17,7 +17,7 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
-from ..model import at_zero, free_symbols
+from ..model import _Diff, at_zero, free_symbols
 from .c import count_ops, shared_count_memo
 
 MAX_OPS = 120
@@ -59,10 +59,14 @@ class _Tex:
             for v in group:
                 syms[v.symbol] = tex_name(v.name)
         self.names = syms
+        self.memo: dict = {}             # id(expression) -> (expression, its text): V_app recurs
 
     def __call__(self, expr) -> str:
-        s = sp.latex(sp.sympify(expr), symbol_names=self.names)
-        return s.replace("|", "\\vert ")
+        expr = sp.sympify(expr)
+        hit = self.memo.get(id(expr))
+        if hit is None:                  # by identity: the same object prints the same text
+            hit = self.memo[id(expr)] = (expr, sp.latex(expr, symbol_names=self.names).replace("|", "\\vert "))
+        return hit[1]
 
     def sym(self, var) -> str:
         return self.names[var.symbol]
@@ -114,6 +118,8 @@ def _context(model, source: str, sha256: str) -> dict:
 
     # ---- energy ---------------------------------------------------------------------------
     T0 = _at_zero(model.T, vbar)
+    fmemo: dict = {}                     # free symbols over the DAG: has(Symbol) is membership in them
+    D = _Diff()                          # sympy's diff, memoized (flexmex.derive.model._Diff)
     energy = {
         "T_ops": _ops(model.T),
         "T0": _entry(tex, T0),
@@ -121,7 +127,7 @@ def _context(model, source: str, sha256: str) -> dict:
               for a, Va in zip(model.appendages, model.V_appendages)],
         "E_ops": _ops(model.E),
         # the compact generalized forces below omit dT0/dq: say so only when it is true
-        "T0_const": not any(T0.has(c) for c in [d.delta for d in model.devices if d.gimballed]
+        "T0_const": not any(c in free_symbols(T0, fmemo) for c in [d.delta for d in model.devices if d.gimballed]
                             + [s for a in model.appendages for s in a.nu]),
     }
 
@@ -147,7 +153,6 @@ def _context(model, source: str, sha256: str) -> dict:
            "ops": sum(e["ops"] for e in entries)}
 
     # ---- generalized forces --------------------------------------------------------------------
-    fmemo: dict = {}
     phi_syms = {(i, j): free_symbols(model.Phi[i, j], fmemo) for i in range(nv) for j in range(i, nv)
                 if pattern[i][j]}
 
@@ -157,7 +162,7 @@ def _context(model, source: str, sha256: str) -> dict:
     gim = [d for d in model.devices if d.gimballed]
     forces = []
     for d, Q in zip(gim, model.Q_delta):
-        dp0 = [vel[i].name for i in range(nv) if model.p0[i].has(d.delta)]
+        dp0 = [vel[i].name for i in range(nv) if d.delta in free_symbols(model.p0[i], fmemo)]
         forces.append({"kind": "delta", "name": f"Q_delta_{d.index}", "q": tex_name(d.delta.name),
                        "ops": _ops(Q), "phi_entries": depends(d.delta), "p0_entries": dp0,
                        "minus_dV": None})
@@ -169,8 +174,8 @@ def _context(model, source: str, sha256: str) -> dict:
             k += 1
             forces.append({"kind": "nu", "name": f"Q_{s.name}", "q": tex_name(s.name), "ops": _ops(Q),
                            "phi_entries": depends(s), "p0_entries": [v.name for i, v in enumerate(vel)
-                                                                   if model.p0[i].has(s)],
-                           "minus_dV": tex(-Va.diff(s))})
+                                                                   if s in free_symbols(model.p0[i], fmemo)],
+                           "minus_dV": tex(-D(Va, s))})
 
     # ---- first-order equations -----------------------------------------------------------------
     gg = {d.index: s for d, s in zip(gim, [v.symbol for v in model.inputs if v.name.startswith("g_g_")])}
