@@ -179,3 +179,62 @@ def test_value_number_is_the_xreplace_one(cmg, monkeypatch):
         got = vn(prog)
         assert _srepr_program(got) == _srepr_program(_value_number_xreplace(prog))
         assert got[-1].expr == -s1 * x + s0 + 1
+
+
+def test_beam_T_terms_are_sympys_expand():
+    """The beams' T built term by term (flexmex.derive.energy._beam_T_terms, _stepped_T_terms) is
+    sympy's expand of the Ritz sum node for node (srepr: Float precision, Rationals, argument
+    order), for the seed's uniform beam with 0, 1 and 3 modes and for stepped / two-plane beams."""
+    from flexmex.derive import energy
+    from flexmex.derive.modes import segment_integrals
+
+    W, U, B = (sp.Matrix(sp.symbols(f"{n}_1_1:4", real=True)) for n in "WUB")
+    rho, ln = sp.symbols("rho_1 l_1", real=True)
+
+    def amps(pre, a, b):
+        return sp.Matrix(sp.symbols(f"{pre}_1_{a}:{b}", real=True)) if b > a else sp.zeros(0, 1)
+
+    for m in (0, 1, 3):
+        nu, mu = amps("nu", 1, m + 1), amps("mu", 1, m + 1)
+        G = energy.gram_matrix(m)
+        got = energy._beam_T_terms(W, U, B, rho, ln, nu, mu, G)
+        assert got is not None
+        assert sp.srepr(got) == sp.srepr(energy._beam_T_sympy(W, U, B, rho, ln, nu, mu, G)), m
+    n = 0
+    for mu_c, mn_c in ((2, 0), (2, 2), (1, 3)):
+        nu_u, mu_u = amps("nu", 1, mu_c + 1), amps("mu", 1, mu_c + 1)
+        nu_n, mu_n = amps("nu", mu_c + 1, mu_c + mn_c + 1), amps("mu", mu_c + 1, mu_c + mn_c + 1)
+        k = max(mu_c, mn_c)
+        secs = [energy.uniform_section(rho, sp.Symbol("EI"), sp.Symbol("EIn"), k)]
+        stepped = []
+        for s, (a, b) in enumerate(((0.0, 0.4), (0.4, 1.0)), start=1):
+            si = segment_integrals(k, a, b)
+            z = tuple(energy._const(float(t)) for t in (si.z0, si.z1, si.z2))
+            stepped.append(energy.Section(sp.Symbol(f"rho_1_{s}", real=True), None, None, z,
+                                          si.m1, si.m2, si.M3, si.K))
+        for sections in (secs, stepped):
+            args = (W, U, B, ln, sections, nu_u, mu_u, nu_n, mu_n)
+            got = energy._stepped_T_terms(*args)
+            assert got is not None
+            assert sp.srepr(got) == sp.srepr(energy._stepped_T_sympy(*args)), (mu_c, mn_c, len(sections))
+            n += 1
+    assert n == 6
+
+
+def test_dag_substitutions_are_xreplace(cmg):
+    """at_zero over Phi's entries with shared memos (J at nu = 0, ell at vbar = 0) and
+    _xreplace_dag (H's b substitution) give Matrix.xreplace's entries node for node."""
+    nus = [s for a in cmg.appendages for s in a.nu]
+    assert nus
+    memo: dict = {}
+    changed = 0
+    for e in (cmg.Phi[0, 0], cmg.Phi[0, 4], cmg.Phi[1, 2]):
+        ref = e.xreplace({s: 0 for s in nus})
+        assert sp.srepr(dmodel.at_zero(e, nus, memo)) == sp.srepr(ref)
+        changed += ref != e
+    assert changed
+    x, y, z = sp.symbols("x y z", real=True)
+    H = sp.Matrix([[x * y + sp.Float(0.5, 17) * x ** 2, y * (x + z)], [sp.cos(x) * y, 3 * y]])
+    rule = {x: y - z, y: sp.Rational(1, 3) * z + 1}
+    got, ref = dmodel._xreplace_dag(H, rule), H.xreplace(rule)
+    assert [sp.srepr(e) for e in got] == [sp.srepr(e) for e in ref]
