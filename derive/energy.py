@@ -45,12 +45,25 @@ class Body:
     aux: dict = None            # auxiliary symbols in T and their expressions (replaced after differentiation)
 
 
-def _mm(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
-    """``A * B`` with the entries sympy's product gives, without its 0 * entry checks
-    (:func:`flexmex.derive.model._matmul`)."""
-    from .model import _matmul
-
-    return _matmul(A, B)
+def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
+    """``A * B`` for the derivation's matrices, the same entries sympy's product gives: each
+    entry ``Add(*[A_ik * B_kj])`` over the k where both are nonzero (k ascending), without
+    sympy's checks for 0 * oo (``0 * A_ik`` per entry, an assumption query on every
+    expression: the entries here are finite, built from real symbols and the spacecraft
+    file's finite numbers).  Exact: no expansion, no reordering beyond sympy's own."""
+    if A.shape[1] != B.shape[0]:
+        raise sp.ShapeError(f"Matrix size mismatch: {A.shape} * {B.shape}.")
+    o = B.shape[1]
+    Brows = [[(j, b) for j, b in enumerate(row) if b != 0] for row in B.tolist()]
+    out = []
+    for row in A.tolist():
+        acc: list = [[] for _ in range(o)]
+        for k, a in enumerate(row):
+            if a != 0:
+                for j, b in Brows[k]:
+                    acc[j].append(a * b)
+        out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
+    return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
 
 
 def _const(x: float):
@@ -67,7 +80,7 @@ def hub_body(mass, first_moment: sp.Matrix, inertia: sp.Matrix, omega: sp.Matrix
     U = sp.Matrix(sp.symbols("U_hub1:4", real=True))
     r = sp.Matrix(sp.symbols("_r1:4", real=True))
     u = U + W.cross(r)
-    integrand = sp.expand(_mm(u.T, u)[0] / 2)
+    integrand = sp.expand(_matmul(u.T, u)[0] / 2)
     S = sp.Rational(1, 2) * inertia.trace() * sp.eye(3) - inertia
     T = sp.Integer(0)
     for monom, coeff in sp.Poly(integrand, *r).terms():
@@ -90,7 +103,7 @@ def device_bodies(index: int, omega: sp.Matrix, a_s, a_t, a_g, delta_dot, omega_
     Gimbal frame angular velocity omega + delta_dot a_g; rotor omega + delta_dot a_g + omega_swr a_s.
     Inertias about the principal axes: frame (I_sg, I_tg, I_gg), rotor (I_sw, I_tw, I_tw).
     """
-    ws, wt, wg = _mm(a_s.T, omega)[0], _mm(a_t.T, omega)[0], _mm(a_g.T, omega)[0]
+    ws, wt, wg = _matmul(a_s.T, omega)[0], _matmul(a_t.T, omega)[0], _matmul(a_g.T, omega)[0]
     Gs, Gt, Gg = sp.symbols(f"Gs_{index} Gt_{index} Gg_{index}", real=True)
     Rs, Rt, Rg = sp.symbols(f"Rs_{index} Rt_{index} Rg_{index}", real=True)
     frame = Body(f"gimbal_{index}", [Gs, Gt, Gg], (I_sg * Gs**2 + I_tg * Gt**2 + I_gg * Gg**2) / 2,
@@ -207,8 +220,8 @@ def beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.M
     T = _beam_T_terms(W, U, B, rho, length, nu, mu, G)
     if T is None:                       # pragma: no cover -- two pairs share a monomial: sympy's expand
         T = _beam_T_sympy(W, U, B, rho, length, nu, mu, G)
-    b_local = _mm(R.T, b)
-    local_of = list(_mm(R.T, omega)) + list(_mm(R.T, v)) + list(mu)
+    b_local = _matmul(R.T, b)
+    local_of = list(_matmul(R.T, omega)) + list(_matmul(R.T, v)) + list(mu)
     return Body(f"appendage_{index}", list(W) + list(U) + list(mu), T, local_of,
                 {B[i]: b_local[i] for i in range(3)})
 
@@ -218,7 +231,7 @@ def beam_potential(EI, length, nu: sp.Matrix) -> sp.Expr:
     mi = modal_integrals(len(nu))
     m = len(nu)
     Khat = sp.Matrix(m, m, lambda i, j: _const(mi.K[i][j]))
-    return EI / length**3 * _mm(_mm(nu.T, Khat), nu)[0] / 2
+    return EI / length**3 * _matmul(_matmul(nu.T, Khat), nu)[0] / 2
 
 
 # ------------------------------------------------------------------------------------------------
@@ -347,8 +360,8 @@ def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, 
     if T is None:                       # pragma: no cover -- shared monomials: sympy's expand
         T = _stepped_T_sympy(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
     R = appendage_frame(r0, n, length)
-    b_local = _mm(R.T, b)
-    local_of = list(_mm(R.T, omega)) + list(_mm(R.T, v)) + list(mu_u) + list(mu_n)
+    b_local = _matmul(R.T, b)
+    local_of = list(_matmul(R.T, omega)) + list(_matmul(R.T, v)) + list(mu_u) + list(mu_n)
     return Body(f"appendage_{index}", list(W) + list(U) + list(mu_u) + list(mu_n), T, local_of,
                 {B[i]: b_local[i] for i in range(3)})
 
@@ -363,7 +376,7 @@ def stepped_beam_potential(length, sections: list[Section], nu_u: sp.Matrix, nu_
             if m == 0:
                 continue
             K = sp.Matrix(m, m, lambda i, j: _c(sec.K[i][j]))
-            V += EI * _mm(_mm(nu.T, K), nu)[0] / 2
+            V += EI * _matmul(_matmul(nu.T, K), nu)[0] / 2
     return V / length**3
 
 
@@ -388,5 +401,5 @@ def tip_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Ma
     Om = omega + srate_u * n - srate_n * e_n
     P = sp.Matrix(sp.symbols(f"P_tip_{index}_1:4", real=True))
     O = sp.Matrix(sp.symbols(f"O_tip_{index}_1:4", real=True))
-    T = sp.expand(m_tip * _mm(P.T, P)[0] / 2 + _mm(_mm(O.T, J_tip), O)[0] / 2)
+    T = sp.expand(m_tip * _matmul(P.T, P)[0] / 2 + _matmul(_matmul(O.T, J_tip), O)[0] / 2)
     return Body(f"tip_{index}", list(P) + list(O), T, list(v_P) + list(Om))

@@ -34,6 +34,7 @@ import numpy as np
 import sympy as sp
 
 from . import energy
+from .energy import _matmul
 from .kinematics import device_axes, quaternion_rate_matrix
 from .modes import phi_slope_tip, segment_integrals
 
@@ -308,27 +309,6 @@ def _monomial_cofactors(monos: dict):
             terms.append(sp.Mul(c, *pws))
         items.append((list(key), sp.Add(*terms)))
     return items
-
-
-def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
-    """``A * B`` for the derivation's matrices, the same entries sympy's product gives: each
-    entry ``Add(*[A_ik * B_kj])`` over the k where both are nonzero (k ascending), without
-    sympy's checks for 0 * oo (``0 * A_ik`` per entry, an assumption query on every
-    expression: the entries here are finite, built from real symbols and the spacecraft
-    file's finite numbers).  Exact: no expansion, no reordering beyond sympy's own."""
-    if A.shape[1] != B.shape[0]:
-        raise sp.ShapeError(f"Matrix size mismatch: {A.shape} * {B.shape}.")
-    o = B.shape[1]
-    Brows = [[(j, b) for j, b in enumerate(row) if b != 0] for row in B.tolist()]
-    out = []
-    for row in A.tolist():
-        acc: list = [[] for _ in range(o)]
-        for k, a in enumerate(row):
-            if a != 0:
-                for j, b in Brows[k]:
-                    acc[j].append(a * b)
-        out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
-    return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
 
 
 _NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)
