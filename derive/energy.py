@@ -45,6 +45,27 @@ class Body:
     aux: dict = None            # auxiliary symbols in T and their expressions (replaced after differentiation)
 
 
+def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
+    """``A * B`` for the derivation's matrices, the same entries sympy's product gives: each
+    entry ``Add(*[A_ik * B_kj])`` over the k where both are nonzero (k ascending), without
+    sympy's checks for 0 * oo (``0 * A_ik`` per entry, an assumption query on every
+    expression: the entries here are finite, built from real symbols and the spacecraft
+    file's finite numbers).  Exact: no expansion, no reordering beyond sympy's own."""
+    if A.shape[1] != B.shape[0]:
+        raise sp.ShapeError(f"Matrix size mismatch: {A.shape} * {B.shape}.")
+    o = B.shape[1]
+    Brows = [[(j, b) for j, b in enumerate(row) if b != 0] for row in B.tolist()]
+    out = []
+    for row in A.tolist():
+        acc: list = [[] for _ in range(o)]
+        for k, a in enumerate(row):
+            if a != 0:
+                for j, b in Brows[k]:
+                    acc[j].append(a * b)
+        out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
+    return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
+
+
 def _const(x: float):
     if x == 0.0:
         return sp.Integer(0)
@@ -59,7 +80,7 @@ def hub_body(mass, first_moment: sp.Matrix, inertia: sp.Matrix, omega: sp.Matrix
     U = sp.Matrix(sp.symbols("U_hub1:4", real=True))
     r = sp.Matrix(sp.symbols("_r1:4", real=True))
     u = U + W.cross(r)
-    integrand = sp.expand((u.T * u)[0] / 2)
+    integrand = sp.expand(_matmul(u.T, u)[0] / 2)
     S = sp.Rational(1, 2) * inertia.trace() * sp.eye(3) - inertia
     T = sp.Integer(0)
     for monom, coeff in sp.Poly(integrand, *r).terms():
@@ -82,7 +103,7 @@ def device_bodies(index: int, omega: sp.Matrix, a_s, a_t, a_g, delta_dot, omega_
     Gimbal frame angular velocity omega + delta_dot a_g; rotor omega + delta_dot a_g + omega_swr a_s.
     Inertias about the principal axes: frame (I_sg, I_tg, I_gg), rotor (I_sw, I_tw, I_tw).
     """
-    ws, wt, wg = (a_s.T * omega)[0], (a_t.T * omega)[0], (a_g.T * omega)[0]
+    ws, wt, wg = _matmul(a_s.T, omega)[0], _matmul(a_t.T, omega)[0], _matmul(a_g.T, omega)[0]
     Gs, Gt, Gg = sp.symbols(f"Gs_{index} Gt_{index} Gg_{index}", real=True)
     Rs, Rt, Rg = sp.symbols(f"Rs_{index} Rt_{index} Rg_{index}", real=True)
     frame = Body(f"gimbal_{index}", [Gs, Gt, Gg], (I_sg * Gs**2 + I_tg * Gt**2 + I_gg * Gg**2) / 2,
@@ -114,6 +135,79 @@ def appendage_frame(r0: sp.Matrix, n: sp.Matrix, length) -> sp.Matrix:
     return sp.Matrix.hstack(e_r, e_n, n)
 
 
+def _beam_T_sympy(W, U, B, rho, length, nu, mu, G) -> sp.Expr:
+    """T of the seed's uniform beam as sympy expands it: sum_kl G_kl c_k . c_l over the Ritz basis
+    (k <= l, off-diagonal pairs twice), times rho l / 2, expanded."""
+    e1, e2 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0])
+    coeffs = [U + W.cross(B), W.cross(length * e1)]
+    coeffs += [nu[i] * W.cross(e2) + mu[i] * e2 for i in range(len(nu))]
+    total = sp.Integer(0)
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            if G[k, l] == 0:
+                continue
+            weight = G[k, l] if k == l else 2 * G[k, l]
+            total += weight * sp.expand((coeffs[k].T * coeffs[l])[0])
+    return sp.expand(rho * length * total / 2)
+
+
+def _poly(*pairs) -> dict:
+    """A polynomial {monomial: int} from (coefficient, symbol positions) pairs; a monomial is a
+    sorted tuple of symbol positions (a power repeats its position); zero coefficients dropped."""
+    d: dict = {}
+    for c, mono in pairs:
+        key = tuple(sorted(mono))
+        d[key] = d.get(key, 0) + c
+    return {k: c for k, c in d.items() if c}
+
+
+def _pdot(a: list, b: list) -> dict:
+    """a . b of two 3-vectors of :func:`_poly` polynomials, expanded."""
+    out: dict = {}
+    for pa, pb in zip(a, b):
+        for ma, ca in pa.items():
+            for mb, cb in pb.items():
+                key = tuple(sorted(ma + mb))
+                out[key] = out.get(key, 0) + ca * cb
+    return {k: c for k, c in out.items() if c}
+
+
+def _beam_T_terms(W, U, B, rho, length, nu, mu, G):
+    """:func:`_beam_T_sympy`'s expression (seed eq. 118 kinematics), built term by term: the dot
+    products c_k . c_l are expanded as integer polynomials, and each of their monomials c m
+    becomes ``Mul(weight c / 2, rho, l, m)`` -- the product sympy's distribution forms (the numbers
+    are exact either way: a Gram weight times an integer and 1/2) -- and T the ``Add`` of all of
+    them, without building and re-expanding the nested sum.  ``None`` if two pairs (k, l) share a
+    monomial (sympy's expand would then add their coefficients: left to it)."""
+    m = len(nu)
+    syms = list(W) + list(U) + list(B) + [length] + list(nu) + list(mu)
+    w1, w2, w3, u1, u2, u3, b1, b2, b3, L = range(10)
+    NU = [10 + i for i in range(m)]
+    MU = [10 + m + i for i in range(m)]
+    # c_0 = U + W x B, c_1 = W x (l e1) = l (0, W3, -W2), c_(2+i) = nu_i W x e2 + mu_i e2
+    coeffs = [[_poly((1, (u1,)), (1, (w2, b3)), (-1, (w3, b2))),
+               _poly((1, (u2,)), (1, (w3, b1)), (-1, (w1, b3))),
+               _poly((1, (u3,)), (1, (w1, b2)), (-1, (w2, b1)))],
+              [{}, _poly((1, (w3, L))), _poly((-1, (w2, L)))]]
+    coeffs += [[_poly((-1, (NU[i], w3))), _poly((1, (MU[i],))), _poly((1, (NU[i], w1)))] for i in range(m)]
+    half = sp.Rational(1, 2)
+    seen: set = set()
+    terms = []
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            if G[k, l] == 0:
+                continue
+            weight = G[k, l] if k == l else 2 * G[k, l]
+            for mono, c in _pdot(coeffs[k], coeffs[l]).items():
+                if mono in seen:
+                    return None
+                seen.add(mono)
+                factors = [syms[j] if mono.count(j) == 1 else sp.Pow(syms[j], mono.count(j))
+                           for j in sorted(set(mono))]
+                terms.append(sp.Mul(weight * c * half, rho, length, *factors))
+    return sp.Add(*terms)
+
+
 def beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix,
               rho, length, nu: sp.Matrix, mu: sp.Matrix) -> Body:
     """1/2 int_0^l rho |v + omega x r(x) + w_dot(x) e_n|^2 dx in the appendage frame."""
@@ -122,20 +216,12 @@ def beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.M
     W = sp.Matrix(sp.symbols(f"W_{index}_1:4", real=True))     # omega in the appendage frame
     U = sp.Matrix(sp.symbols(f"U_{index}_1:4", real=True))     # v in the appendage frame
     B = sp.Matrix(sp.symbols(f"B_{index}_1:4", real=True))     # b in the appendage frame
-    e1, e2 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0])
-    coeffs = [U + W.cross(B), W.cross(length * e1)]
-    coeffs += [nu[i] * W.cross(e2) + mu[i] * e2 for i in range(m)]
     G = gram_matrix(m)
-    total = sp.Integer(0)
-    for k in range(len(coeffs)):
-        for l in range(k, len(coeffs)):
-            if G[k, l] == 0:
-                continue
-            weight = G[k, l] if k == l else 2 * G[k, l]
-            total += weight * sp.expand((coeffs[k].T * coeffs[l])[0])
-    T = sp.expand(rho * length * total / 2)
-    b_local = R.T * b
-    local_of = list(R.T * omega) + list(R.T * v) + list(mu)
+    T = _beam_T_terms(W, U, B, rho, length, nu, mu, G)
+    if T is None:                       # pragma: no cover -- two pairs share a monomial: sympy's expand
+        T = _beam_T_sympy(W, U, B, rho, length, nu, mu, G)
+    b_local = _matmul(R.T, b)
+    local_of = list(_matmul(R.T, omega)) + list(_matmul(R.T, v)) + list(mu)
     return Body(f"appendage_{index}", list(W) + list(U) + list(mu), T, local_of,
                 {B[i]: b_local[i] for i in range(3)})
 
@@ -145,7 +231,7 @@ def beam_potential(EI, length, nu: sp.Matrix) -> sp.Expr:
     mi = modal_integrals(len(nu))
     m = len(nu)
     Khat = sp.Matrix(m, m, lambda i, j: _const(mi.K[i][j]))
-    return EI / length**3 * (nu.T * Khat * nu)[0] / 2
+    return EI / length**3 * _matmul(_matmul(nu.T, Khat), nu)[0] / 2
 
 
 # ------------------------------------------------------------------------------------------------
@@ -187,6 +273,74 @@ def _c(x):
     return x if isinstance(x, sp.Basic) else _const(float(x))
 
 
+def _stepped_T_sympy(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n) -> sp.Expr:
+    """T of a stepped / two-plane beam as sympy expands it: l/2 sum_kl (1 or 2) (sum_s rho_s
+    G^s_kl) c_k . c_l over the Ritz basis (k <= l), expanded."""
+    e1, e2, e3 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
+    coeffs = [(("1",), U + W.cross(B)), (("xi",), W.cross(length * e1))]
+    coeffs += [(("phi", i), nu_u[i] * W.cross(e2) + mu_u[i] * e2) for i in range(len(nu_u))]
+    coeffs += [(("phi", j), nu_n[j] * W.cross(e3) + mu_n[j] * e3) for j in range(len(nu_n))]
+    total = sp.Integer(0)
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            dot = sp.expand((coeffs[k][1].T * coeffs[l][1])[0])
+            if dot == 0:
+                continue
+            weight = sp.Add(*[sec.rho * _gram_entry(sec, coeffs[k][0], coeffs[l][0]) for sec in sections])
+            if weight == 0:
+                continue
+            total += (1 if k == l else 2) * weight * dot
+    return sp.expand(length * total / 2)
+
+
+def _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n):
+    """:func:`_stepped_T_sympy`'s expression built term by term, as :func:`_beam_T_terms`: each
+    monomial c m of an expanded dot product c_k . c_l and each section s whose Gram entry g_s is
+    not 0 give ``Mul((1 or 2) g_s c / 2, rho_s, l, m)`` (exact numbers: g_s times an integer and
+    a power of 2), T the ``Add`` of all of them.  ``None`` if two (pair, section) share a
+    monomial and a rho (sympy's expand would add their coefficients: left to it)."""
+    mu_count, mn_count = len(nu_u), len(nu_n)
+    syms = (list(W) + list(U) + list(B) + [length] + list(nu_u) + list(mu_u) + list(nu_n)
+            + list(mu_n))
+    w1, w2, w3, u1, u2, u3, b1, b2, b3, L = range(10)
+    NU = [10 + i for i in range(mu_count)]
+    MU = [10 + mu_count + i for i in range(mu_count)]
+    NN = [10 + 2 * mu_count + j for j in range(mn_count)]
+    MN = [10 + 2 * mu_count + mn_count + j for j in range(mn_count)]
+    # c_0 = U + W x B, c_1 = l (0, W3, -W2), u-plane nu_i W x e2 + mu_i e2 = (-nu_i W3, mu_i, nu_i W1),
+    # n-plane nu_j W x e3 + mu_j e3 = (nu_j W2, -nu_j W1, mu_j)
+    coeffs = [(("1",), [_poly((1, (u1,)), (1, (w2, b3)), (-1, (w3, b2))),
+                        _poly((1, (u2,)), (1, (w3, b1)), (-1, (w1, b3))),
+                        _poly((1, (u3,)), (1, (w1, b2)), (-1, (w2, b1)))]),
+              (("xi",), [{}, _poly((1, (w3, L))), _poly((-1, (w2, L)))])]
+    coeffs += [(("phi", i), [_poly((-1, (NU[i], w3))), _poly((1, (MU[i],))), _poly((1, (NU[i], w1)))])
+               for i in range(mu_count)]
+    coeffs += [(("phi", j), [_poly((1, (NN[j], w2))), _poly((-1, (NN[j], w1))), _poly((1, (MN[j],)))])
+               for j in range(mn_count)]
+    half = sp.Rational(1, 2)
+    seen: set = set()
+    terms = []
+    for k in range(len(coeffs)):
+        for l in range(k, len(coeffs)):
+            dot = _pdot(coeffs[k][1], coeffs[l][1])
+            if not dot:
+                continue
+            ws = []
+            for sec in sections:
+                g = _gram_entry(sec, coeffs[k][0], coeffs[l][0])
+                if g != 0:
+                    ws.append((sec.rho, g if k == l else 2 * g))
+            for mono, c in dot.items():
+                factors = [syms[j] if mono.count(j) == 1 else sp.Pow(syms[j], mono.count(j))
+                           for j in sorted(set(mono))]
+                for rho, g in ws:
+                    if (mono, rho) in seen:
+                        return None
+                    seen.add((mono, rho))
+                    terms.append(sp.Mul(g * c * half, rho, length, *factors))
+    return sp.Add(*terms)
+
+
 def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix,
                       length, sections: list[Section], nu_u: sp.Matrix, mu_u: sp.Matrix,
                       nu_n: sp.Matrix, mu_n: sp.Matrix) -> Body:
@@ -199,28 +353,15 @@ def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, 
     c = (v + omega x b, omega x l e_r, nu_u_i omega x e_n + mu_u_i e_n, nu_n_j omega x n + mu_n_j n),
     and int |u|^2 dm = l sum_s rho_s sum_kl G^s_kl c_k . c_l, G^s_kl = int_section f_k f_l dxi.
     """
-    mu_count, mn_count = len(nu_u), len(nu_n)
     W = sp.Matrix(sp.symbols(f"W_{index}_1:4", real=True))
     U = sp.Matrix(sp.symbols(f"U_{index}_1:4", real=True))
     B = sp.Matrix(sp.symbols(f"B_{index}_1:4", real=True))
-    e1, e2, e3 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])
-    coeffs = [(("1",), U + W.cross(B)), (("xi",), W.cross(length * e1))]
-    coeffs += [(("phi", i), nu_u[i] * W.cross(e2) + mu_u[i] * e2) for i in range(mu_count)]
-    coeffs += [(("phi", j), nu_n[j] * W.cross(e3) + mu_n[j] * e3) for j in range(mn_count)]
-    total = sp.Integer(0)
-    for k in range(len(coeffs)):
-        for l in range(k, len(coeffs)):
-            dot = sp.expand((coeffs[k][1].T * coeffs[l][1])[0])
-            if dot == 0:
-                continue
-            weight = sp.Add(*[sec.rho * _gram_entry(sec, coeffs[k][0], coeffs[l][0]) for sec in sections])
-            if weight == 0:
-                continue
-            total += (1 if k == l else 2) * weight * dot
-    T = sp.expand(length * total / 2)
+    T = _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
+    if T is None:                       # pragma: no cover -- shared monomials: sympy's expand
+        T = _stepped_T_sympy(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
     R = appendage_frame(r0, n, length)
-    b_local = R.T * b
-    local_of = list(R.T * omega) + list(R.T * v) + list(mu_u) + list(mu_n)
+    b_local = _matmul(R.T, b)
+    local_of = list(_matmul(R.T, omega)) + list(_matmul(R.T, v)) + list(mu_u) + list(mu_n)
     return Body(f"appendage_{index}", list(W) + list(U) + list(mu_u) + list(mu_n), T, local_of,
                 {B[i]: b_local[i] for i in range(3)})
 
@@ -235,7 +376,7 @@ def stepped_beam_potential(length, sections: list[Section], nu_u: sp.Matrix, nu_
             if m == 0:
                 continue
             K = sp.Matrix(m, m, lambda i, j: _c(sec.K[i][j]))
-            V += EI * (nu.T * K * nu)[0] / 2
+            V += EI * _matmul(_matmul(nu.T, K), nu)[0] / 2
     return V / length**3
 
 
@@ -260,5 +401,5 @@ def tip_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Ma
     Om = omega + srate_u * n - srate_n * e_n
     P = sp.Matrix(sp.symbols(f"P_tip_{index}_1:4", real=True))
     O = sp.Matrix(sp.symbols(f"O_tip_{index}_1:4", real=True))
-    T = sp.expand(m_tip * (P.T * P)[0] / 2 + (O.T * J_tip * O)[0] / 2)
+    T = sp.expand(m_tip * _matmul(P.T, P)[0] / 2 + _matmul(_matmul(O.T, J_tip), O)[0] / 2)
     return Body(f"tip_{index}", list(P) + list(O), T, list(v_P) + list(Om))

@@ -17,7 +17,7 @@ import jinja2
 import sympy as sp
 
 from .manifest import generator_version
-from ..model import free_symbols
+from ..model import _Diff, at_zero, free_symbols
 from .c import count_ops, shared_count_memo, template_cache
 
 MAX_OPS = 120
@@ -59,10 +59,14 @@ class _Tex:
             for v in group:
                 syms[v.symbol] = tex_name(v.name)
         self.names = syms
+        self.memo: dict = {}             # id(expression) -> (expression, its text): V_app recurs
 
     def __call__(self, expr) -> str:
-        s = sp.latex(sp.sympify(expr), symbol_names=self.names)
-        return s.replace("|", "\\vert ")
+        expr = sp.sympify(expr)
+        hit = self.memo.get(id(expr))
+        if hit is None:                  # by identity: the same object prints the same text
+            hit = self.memo[id(expr)] = (expr, sp.latex(expr, symbol_names=self.names).replace("|", "\\vert "))
+        return hit[1]
 
     def sym(self, var) -> str:
         return self.names[var.symbol]
@@ -86,49 +90,10 @@ def _entry(tex: _Tex, expr) -> dict:
     return {"ops": n, "tex": tex(expr) if n <= MAX_OPS else None}
 
 
-_NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)
-
-
 def _at_zero(expr, syms) -> sp.Expr:
-    """``expr.xreplace({s: 0 for s in syms})``, the same expression, computed over the DAG:
-    each distinct subexpression once (sympy's xreplace walks the tree, shared subtrees again),
-    and a product that gains a factor 0 is 0 without being rebuilt -- what ``Mul`` returns
-    after asking every other factor ``is_finite`` (an assumption query on each whole sum), as
-    long as no atom below it is infinite or NaN (then the factor cannot be infinite: the
-    symbols are real, and an infinity that the substitution could create, 1/0, is an atom
-    ``zoo`` of the rebuilt factor).  Otherwise through ``func(*args)`` as xreplace does."""
-    zero = sp.S.Zero
-    memo: dict = {s: zero for s in syms}
-    safe: dict = {}                      # subexpression -> no non-finite atom below it
-
-    def finite(e) -> bool:
-        r = safe.get(e)
-        if r is None:
-            if e.args:
-                r = all(finite(a) for a in e.args)
-            else:
-                r = e not in _NONFINITE and e.is_finite is not False
-            safe[e] = r
-        return r
-
-    def walk(e):
-        r = memo.get(e)
-        if r is not None:
-            return r
-        if not e.args:
-            r = e
-        else:
-            args = [walk(a) for a in e.args]
-            if all(a is b for a, b in zip(args, e.args)):
-                r = e
-            elif e.is_Mul and any(a is zero for a in args) and all(finite(a) for a in args):
-                r = zero
-            else:
-                r = e.func(*args)
-        memo[e] = r
-        return r
-
-    return walk(sp.sympify(expr))
+    """``expr.xreplace({s: 0 for s in syms})``, the same expression, over the DAG
+    (:func:`flexmex.derive.model.at_zero`)."""
+    return at_zero(expr, syms)
 
 
 def context(model, source: str, sha256: str) -> dict:
@@ -153,6 +118,8 @@ def _context(model, source: str, sha256: str) -> dict:
 
     # ---- energy ---------------------------------------------------------------------------
     T0 = _at_zero(model.T, vbar)
+    fmemo: dict = {}                     # free symbols over the DAG: has(Symbol) is membership in them
+    D = _Diff()                          # sympy's diff, memoized (flexmex.derive.model._Diff)
     energy = {
         "T_ops": _ops(model.T),
         "T0": _entry(tex, T0),
@@ -160,7 +127,7 @@ def _context(model, source: str, sha256: str) -> dict:
               for a, Va in zip(model.appendages, model.V_appendages)],
         "E_ops": _ops(model.E),
         # the compact generalized forces below omit dT0/dq: say so only when it is true
-        "T0_const": not any(T0.has(c) for c in [d.delta for d in model.devices if d.gimballed]
+        "T0_const": not any(c in free_symbols(T0, fmemo) for c in [d.delta for d in model.devices if d.gimballed]
                             + [s for a in model.appendages for s in a.nu]),
     }
 
@@ -186,7 +153,6 @@ def _context(model, source: str, sha256: str) -> dict:
            "ops": sum(e["ops"] for e in entries)}
 
     # ---- generalized forces --------------------------------------------------------------------
-    fmemo: dict = {}
     phi_syms = {(i, j): free_symbols(model.Phi[i, j], fmemo) for i in range(nv) for j in range(i, nv)
                 if pattern[i][j]}
 
@@ -196,7 +162,7 @@ def _context(model, source: str, sha256: str) -> dict:
     gim = [d for d in model.devices if d.gimballed]
     forces = []
     for d, Q in zip(gim, model.Q_delta):
-        dp0 = [vel[i].name for i in range(nv) if model.p0[i].has(d.delta)]
+        dp0 = [vel[i].name for i in range(nv) if d.delta in free_symbols(model.p0[i], fmemo)]
         forces.append({"kind": "delta", "name": f"Q_delta_{d.index}", "q": tex_name(d.delta.name),
                        "ops": _ops(Q), "phi_entries": depends(d.delta), "p0_entries": dp0,
                        "minus_dV": None})
@@ -208,8 +174,8 @@ def _context(model, source: str, sha256: str) -> dict:
             k += 1
             forces.append({"kind": "nu", "name": f"Q_{s.name}", "q": tex_name(s.name), "ops": _ops(Q),
                            "phi_entries": depends(s), "p0_entries": [v.name for i, v in enumerate(vel)
-                                                                   if model.p0[i].has(s)],
-                           "minus_dV": tex(-Va.diff(s))})
+                                                                   if s in free_symbols(model.p0[i], fmemo)],
+                           "minus_dV": tex(-D(Va, s))})
 
     # ---- first-order equations -----------------------------------------------------------------
     gg = {d.index: s for d, s in zip(gim, [v.symbol for v in model.inputs if v.name.startswith("g_g_")])}
