@@ -2013,6 +2013,27 @@ def c_lines(code: Code, args) -> list[str]:
     return [f"(void){a};" for a in args if a not in code.uses] + code.lines
 
 
+_TRIG_CALL = re.compile(r"(?<![A-Za-z0-9_])(sin|cos)\(([A-Za-z_][A-Za-z0-9_]*(?:\[[0-9]+\])?)\)")
+
+
+def own_trig(lines: list[str], name: str) -> list[str]:
+    """``lines`` with each ``sin(a)`` / ``cos(a)`` of a variable or array element ``a`` read from
+    ``<name>_sn<k>`` / ``<name>_cs<k>``, set by one ``<name>_sincos_(a, ...)`` (templates/sincos.c.j2,
+    one argument reduction for the pair) just before the first statement that uses ``a``; any
+    other argument keeps libm's function."""
+    seen: dict[str, int] = {}
+    out = []
+    for line in lines:
+        for _, a in _TRIG_CALL.findall(line):
+            if a not in seen:
+                k = seen[a] = len(seen)
+                out += [f"double {name}_sn{k}, {name}_cs{k};", f"{name}_sincos_({a}, &{name}_sn{k}, &{name}_cs{k});"]
+        if seen:
+            line = _TRIG_CALL.sub(lambda m: f"{name}_{'sn' if m[1] == 'sin' else 'cs'}{seen[m[2]]}", line)
+        out.append(line)
+    return out
+
+
 def _env() -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)), undefined=jinja2.StrictUndefined,
                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True, autoescape=False)
@@ -2028,6 +2049,8 @@ def file_names(name: str) -> list[str]:
 def render(ctx: dict) -> dict[str, bytes]:
     env = _env()
     name = ctx["name"]
+    env.globals["c_lines"] = lambda code, args: own_trig(c_lines(code, args), name)
+    env.globals["own_trig"] = lambda lines: own_trig(lines, name)
     out = {}
     for fname, tmpl in ((f"{name}.h", HEADER_TEMPLATE), (f"{name}.c", SOURCE_TEMPLATE),
                         (f"{name}_jac.c", JAC_TEMPLATE), ("CMakeLists.txt", CMAKE_TEMPLATE),

@@ -1,0 +1,159 @@
+"""The generated C's own sin/cos (templates/sincos.c.j2, NAME_sincos_) against mpmath's values.
+
+The template is rendered and compiled exactly as the generated models compile it (C99, -O2,
+warning-free, -ffp-contract=off) with one exported loop around it, and evaluated at about 1.2e5
+points: uniform in [-4 pi, 4 pi], within 1..1000 ulp of multiples of pi/4 up to the reduction's
+bound 2^20 (where the reduced argument cancels most), tiny |x| (1e-300..1e-8, +-0), up to the
+bound and beyond it (libm's sin/cos, bit for bit), NaN and +-Inf.  The error of each result is
+measured against mpmath's value at 160 bits in ulps of the correctly rounded result; the
+maximum must stay <= 1 ulp (observed: see test output, about 0.6).  The same check is run on
+mutants (a wrong coefficient, a wrong quadrant, a reduction without its tail) and must reject
+each: the test can fail.
+"""
+import ctypes
+import math
+import shutil
+import subprocess
+
+import mpmath as mp
+import numpy as np
+import pytest
+
+from flexmex.derive.emit.c import _env
+from flexmex.runtime.model import CFLAGS, LDLIBS
+
+CC = shutil.which("cc") or shutil.which("gcc")
+pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler")
+
+BOUND = 2.0 ** 20
+TINY = 2.0 ** -27
+HARNESS = """
+void fxt_sincos_n(const double *x, double *s, double *c, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        fxt_sincos_(x[i], &s[i], &c[i]);
+}
+"""
+
+
+def _source() -> str:
+    return "#include <math.h>\n\n" + _env().get_template("sincos.c.j2").render(name="fxt")
+
+
+def _build(tmp_path, src: str, tag: str):
+    c = tmp_path / f"sc_{tag}.c"
+    so = tmp_path / f"sc_{tag}.so"
+    c.write_text(src + HARNESS)
+    subprocess.run([CC, *CFLAGS, "-ffp-contract=off", str(c), "-o", str(so), *LDLIBS], check=True,
+                   capture_output=True, text=True)
+    lib = ctypes.CDLL(str(so))
+    dp = ctypes.POINTER(ctypes.c_double)
+    lib.fxt_sincos_n.argtypes = [dp, dp, dp, ctypes.c_int]
+
+    def run(x):
+        x = np.ascontiguousarray(x, dtype=float)
+        s, co = np.empty_like(x), np.empty_like(x)
+        lib.fxt_sincos_n(x.ctypes.data_as(dp), s.ctypes.data_as(dp), co.ctypes.data_as(dp), len(x))
+        return s, co
+    return run
+
+
+def _ulp_err(got: np.ndarray, x: np.ndarray, f) -> np.ndarray:
+    """|got - f(x)| in ulps of the correctly rounded f(x) (mpmath at 160 bits)."""
+    out = np.empty(len(x))
+    with mp.workprec(160):
+        for i, (g, xi) in enumerate(zip(got.tolist(), x.tolist())):
+            ex = f(mp.mpf(xi))
+            r = float(ex)                       # correctly rounded to nearest
+            u = math.ulp(r) if r != 0.0 else math.ulp(0.0)
+            out[i] = float(abs(mp.mpf(g) - ex) / u)
+    return out
+
+
+def _points(rng) -> np.ndarray:
+    pts = [rng.uniform(-4 * np.pi, 4 * np.pi, 60000)]
+    # within 1..1000 ulp of multiples k pi/4, small k and up to the bound
+    ks = np.concatenate([np.arange(1, 65), rng.integers(65, int(BOUND / (np.pi / 4)), 400)])
+    near = []
+    for k in ks.tolist():
+        with mp.workprec(160):
+            x0 = float(k * mp.pi / 4)
+        u = math.ulp(x0)
+        for d in rng.integers(1, 1001, 20).tolist() + [1, 2, 3]:
+            near += [x0 + d * u, x0 - d * u]
+        near.append(x0)
+    near = np.array(near)
+    pts += [near, -near]
+    # wide magnitudes up to the bound
+    pts.append(np.exp(rng.uniform(np.log(1e-8), np.log(BOUND), 8000)) * rng.choice([-1.0, 1.0], 8000))
+    pts.append(np.array([BOUND, -BOUND, np.nextafter(BOUND, 0.0), TINY, -TINY,
+                         np.nextafter(TINY, 0.0), np.pi / 4, -np.pi / 4, np.pi / 2, np.pi, 2 * np.pi]))
+    return np.concatenate(pts)
+
+
+@pytest.fixture(scope="module")
+def own(tmp_path_factory):
+    return _build(tmp_path_factory.mktemp("sincos"), _source(), "own")
+
+
+@pytest.fixture(scope="module")
+def points():
+    return _points(np.random.default_rng(20261218))
+
+
+def _max_err(run, x):
+    s, c = run(x)
+    return float(_ulp_err(s, x, mp.sin).max()), float(_ulp_err(c, x, mp.cos).max())
+
+
+def test_accuracy_within_one_ulp(own, points):
+    es, ec = _max_err(own, points)
+    print(f"\nown sincos over {len(points)} points: max error sin {es:.3f} ulp, cos {ec:.3f} ulp")
+    assert es <= 1.0 and ec <= 1.0, (es, ec)
+
+
+def test_tiny_and_signed_zero(own):
+    x = np.concatenate([np.exp(np.linspace(np.log(1e-300), np.log(1e-8), 2000)), [5e-324, 2.0 ** -1022]])
+    x = np.concatenate([x, -x])
+    s, c = own(x)
+    es, ec = float(_ulp_err(s, x, mp.sin).max()), float(_ulp_err(c, x, mp.cos).max())
+    assert es <= 1.0 and ec <= 1.0, (es, ec)
+    s, c = own(np.array([0.0, -0.0]))
+    assert s.tolist() == [0.0, 0.0] and math.copysign(1.0, s[0]) == 1.0 and math.copysign(1.0, s[1]) == -1.0
+    assert c.tolist() == [1.0, 1.0]
+
+
+def test_beyond_bound_and_nonfinite_is_libm(own):
+    rng = np.random.default_rng(7)
+    big = np.concatenate([[np.nextafter(BOUND, np.inf), 2 * BOUND, 1e10, 1e300, np.finfo(float).max],
+                          np.exp(rng.uniform(np.log(BOUND * 1.0000001), np.log(1e22), 200))])
+    big = np.concatenate([big, -big])
+    s, c = own(big)
+    assert s.tolist() == [math.sin(v) for v in big.tolist()]       # the fallback: libm's bits
+    assert c.tolist() == [math.cos(v) for v in big.tolist()]
+    s, c = own(np.array([np.nan, np.inf, -np.inf]))
+    assert np.isnan(s).all() and np.isnan(c).all()
+
+
+MUTANTS = {
+    # a coefficient off in its 8th hex digit (relative 1e-9 of S4)
+    "coefficient": ("0x1.71de3a54607a5p-19", "0x1.71de3a55607a5p-19"),
+    # the cosine's quadrant sign taken as the sine's
+    "quadrant": ("*cs = ((q + 1u) & 2u) ? -b : b;", "*cs = (q & 2u) ? -b : b;"),
+    # the swap of sin and cos in odd quadrants dropped
+    "swap": ("const double a = (q & 1u) ? c : s;", "const double a = s;"),
+    # Cody-Waite without the third part of pi/2
+    "reduction": ("kd * 0x1.3198a2e037073p-69 - e", "0.0 - e"),
+}
+
+
+@pytest.mark.parametrize("which", sorted(MUTANTS))
+def test_check_rejects_mutant(tmp_path, points, which):
+    old, new = MUTANTS[which]
+    src = _source()
+    assert src.count(old) == 1
+    run = _build(tmp_path, src.replace(old, new), which)
+    sub = points[::6]
+    es, ec = _max_err(run, sub)
+    assert max(es, ec) > 1.0, (which, es, ec)
