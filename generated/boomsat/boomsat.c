@@ -22,6 +22,63 @@
 
 #include "boomsat.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void boomsat_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (BOOMSAT_NPD) or packed Phi (BOOMSAT_NSLOT_), then vbar (BOOMSAT_NV) */
 #define BOOMSAT_NSLOT_ 110
 #define BOOMSAT_NWORK0_ (BOOMSAT_NPD > BOOMSAT_NSLOT_ ? BOOMSAT_NPD : BOOMSAT_NSLOT_)
@@ -2972,16 +3029,22 @@ static int boomsat_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[boomsat_rhs_vbar_slot[j]] */
 static int boomsat_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    const double t0 = cos(x[9]);
-    const double t1 = sin(x[9]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    const double t0 = boomsat_cs0;
+    const double t1 = boomsat_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[10]);
-    const double t5 = sin(x[10]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+    const double t4 = boomsat_cs1;
+    const double t5 = boomsat_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[11]);
-    const double t9 = sin(x[11]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
+    const double t8 = boomsat_cs2;
+    const double t9 = boomsat_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
     const double t12 = x[25] - x[24];
@@ -3318,16 +3381,22 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as boomsat_rhs_core_ */
 static int boomsat_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    const double t0 = sin(x[9]);
-    const double t1 = cos(x[9]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    const double t0 = boomsat_sn0;
+    const double t1 = boomsat_cs0;
     const double t2 = t0*t1;
     const double t3 = (t1*t1);
-    const double t4 = cos(x[10]);
-    const double t5 = sin(x[10]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+    const double t4 = boomsat_cs1;
+    const double t5 = boomsat_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[11]);
-    const double t9 = sin(x[11]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
+    const double t8 = boomsat_cs2;
+    const double t9 = boomsat_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
     const double t12 = x[25] - x[24];
@@ -3870,20 +3939,26 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t351 = t152*((t346 + 0.26666666666666661*(t348 + t294)) + (0.33333333333333343*(t349 + t297) + 0.39999999999999997*(t350 + t299)));
     const double t352 = -(((t292*t317 + t292*t318) + (t292*t319 + t292*t320)) + (t287*t327 + t287*t328));
     const double t353 = p[27]*p[23] - p[26]*p[24];
-    const double t354 = cos(x[10]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[10], &boomsat_sn0, &boomsat_cs0);
+    const double t354 = boomsat_cs0;
     const double t355 = t353*t354;
-    const double t356 = sin(x[10]);
+    const double t356 = boomsat_sn0;
     const double t357 = t356*p[22];
     const double t358 = t355 + t357;
     const double t359 = (t358*t358);
-    const double t360 = cos(x[11]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[11], &boomsat_sn1, &boomsat_cs1);
+    const double t360 = boomsat_cs1;
     const double t361 = p[39]*p[35] - p[38]*p[36];
-    const double t362 = sin(x[11]);
+    const double t362 = boomsat_sn1;
     const double t363 = t360*p[34] - t361*t362;
     const double t364 = (t363*t363);
-    const double t365 = cos(x[9]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
+    const double t365 = boomsat_cs2;
     const double t366 = p[15]*p[11] - p[14]*p[12];
-    const double t367 = sin(x[9]);
+    const double t367 = boomsat_sn2;
     const double t368 = t365*p[10] - t366*t367;
     const double t369 = (t368*t368);
     const double t370 = (p[13]*p[13]);
@@ -4809,13 +4884,17 @@ static void boomsat_phi_blocks_(const double *restrict x, const double *restrict
     const double a324 = a195*a293 + a294*p[87];
     const double a325 = a305*a54 + a306*a90;
     const double a326 = p[15]*p[11] - p[14]*p[12];
-    const double a327 = sin(x[9]);
-    const double a328 = cos(x[9]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    const double a327 = boomsat_sn0;
+    const double a328 = boomsat_cs0;
     const double a329 = a328*p[10] - a326*a327;
     const double a330 = (a329*a329);
     const double a331 = p[27]*p[23] - p[26]*p[24];
-    const double a332 = sin(x[10]);
-    const double a333 = cos(x[10]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+    const double a332 = boomsat_sn1;
+    const double a333 = boomsat_cs1;
     const double a334 = a333*p[22] - a331*a332;
     const double a335 = (a334*a334);
     const double a336 = (p[37]*p[37]);
@@ -4845,8 +4924,10 @@ static void boomsat_phi_blocks_(const double *restrict x, const double *restrict
     const double a360 = (((a180*a359 + a182*a359) + (a184*a359 + a213*a358)) + ((a214*a358 + a215*a358) + (a230*a357 + a231*a357))) + (((a232*a357 + 0.13065529613994337*a355*x[30]) + (0.56514541051426659*a183*a354 + 0.60799151431152354*a356*x[30])) + ((0.50128310747746518*a279*a355 + 0.12941940919342224*a181*a354) + (0.77052450668117178*a279*a356 + 0.87141869237156266*a179*a354))) - (0.73864681045146696*a353*x[30] + 0.40393582393719846*a279*a353);
     const double a361 = a352 + a360;
     const double a362 = p[39]*p[35] - p[38]*p[36];
-    const double a363 = sin(x[11]);
-    const double a364 = cos(x[11]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
+    const double a363 = boomsat_sn2;
+    const double a364 = boomsat_cs2;
     const double a365 = a364*p[34] - a362*a363;
     const double a366 = (a365*a365);
     const double a367 = a331*a333 + a332*p[22];
@@ -5618,14 +5699,18 @@ int boomsat_energy(const double *restrict x, const double *restrict p, double *r
     const double t209 = -(t201 + t208);
     const double t210 = t160 - (((t161 + t162) + (t163 + t164)) + ((t65 + t91) + (t92 + t93)));
     const double t211 = p[13]*p[12] - p[15]*p[10];
-    const double t212 = cos(x[9]);
-    const double t213 = sin(x[9]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    const double t212 = boomsat_cs0;
+    const double t213 = boomsat_sn0;
     const double t214 = p[14]*p[10] - p[13]*p[11];
     const double t215 = p[15]*p[11] - p[14]*p[12];
     const double t216 = (1.0/2.0)*(((vb[0]*(t212*t215 + t213*p[10]) + vb[1]*(t211*t212 + t213*p[11])) + vb[2]*(t212*t214 + t213*p[12]))*((vb[0]*(t212*t215 + t213*p[10]) + vb[1]*(t211*t212 + t213*p[11])) + vb[2]*(t212*t214 + t213*p[12])));
     const double t217 = p[38]*p[34] - p[37]*p[35];
-    const double t218 = cos(x[11]);
-    const double t219 = sin(x[11]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[11], &boomsat_sn1, &boomsat_cs1);
+    const double t218 = boomsat_cs1;
+    const double t219 = boomsat_sn1;
     const double t220 = p[37]*p[36] - p[39]*p[34];
     const double t221 = p[39]*p[35] - p[38]*p[36];
     const double t222 = (1.0/2.0)*(((vb[0]*(t218*t221 + t219*p[34]) + vb[1]*(t218*t220 + t219*p[35])) + vb[2]*(t217*t218 + t219*p[36]))*((vb[0]*(t218*t221 + t219*p[34]) + vb[1]*(t218*t220 + t219*p[35])) + vb[2]*(t217*t218 + t219*p[36])));
@@ -5638,8 +5723,10 @@ int boomsat_energy(const double *restrict x, const double *restrict p, double *r
     const double t229 = t200 + t206;
     const double t230 = t201 + t208;
     const double t231 = p[26]*p[22] - p[25]*p[23];
-    const double t232 = sin(x[10]);
-    const double t233 = cos(x[10]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[10], &boomsat_sn2, &boomsat_cs2);
+    const double t232 = boomsat_sn2;
+    const double t233 = boomsat_cs2;
     const double t234 = p[25]*p[24] - p[27]*p[22];
     const double t235 = p[27]*p[23] - p[26]*p[24];
     const double t236 = (vb[0]*(t233*p[22] - t232*t235) + vb[1]*(t233*p[23] - t232*t234)) + vb[2]*(t233*p[24] - t231*t232);
@@ -5702,18 +5789,24 @@ int boomsat_outputs(const double *restrict x, const double *restrict p, double *
     const double t1 = vb[7]*(p[31] + p[29]);
     const double t2 = vb[6]*(p[19] + p[17]);
     const double t3 = p[39]*p[35] - p[38]*p[36];
-    const double t4 = sin(x[11]);
-    const double t5 = cos(x[11]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[11], &boomsat_sn0, &boomsat_cs0);
+    const double t4 = boomsat_sn0;
+    const double t5 = boomsat_cs0;
     const double t6 = t5*p[34] - t3*t4;
     const double t7 = p[40]*p[45];
     const double t8 = p[27]*p[23] - p[26]*p[24];
-    const double t9 = sin(x[10]);
-    const double t10 = cos(x[10]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+    const double t9 = boomsat_sn1;
+    const double t10 = boomsat_cs1;
     const double t11 = t10*p[22] - t8*t9;
     const double t12 = p[28]*p[33];
     const double t13 = p[15]*p[11] - p[14]*p[12];
-    const double t14 = sin(x[9]);
-    const double t15 = cos(x[9]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
+    const double t14 = boomsat_sn2;
+    const double t15 = boomsat_cs2;
     const double t16 = t15*p[10] - t13*t14;
     const double t17 = p[16]*p[21];
     const double t18 = p[37]*p[36] - p[39]*p[34];
@@ -6152,14 +6245,20 @@ int boomsat_p0(const double *restrict x, const double *restrict p, double *restr
     (void)work;
     if (!boomsat_config_finite_(x) || !boomsat_finite_(p, BOOMSAT_NP)) return 1;
     {
-        const double t0 = sin(x[11]);
-        const double t1 = cos(x[11]);
+        double boomsat_sn0, boomsat_cs0;
+        boomsat_sincos_(x[11], &boomsat_sn0, &boomsat_cs0);
+        const double t0 = boomsat_sn0;
+        const double t1 = boomsat_cs0;
         const double t2 = p[40]*p[45];
-        const double t3 = sin(x[10]);
-        const double t4 = cos(x[10]);
+        double boomsat_sn1, boomsat_cs1;
+        boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+        const double t3 = boomsat_sn1;
+        const double t4 = boomsat_cs1;
         const double t5 = p[28]*p[33];
-        const double t6 = sin(x[9]);
-        const double t7 = cos(x[9]);
+        double boomsat_sn2, boomsat_cs2;
+        boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
+        const double t6 = boomsat_sn2;
+        const double t7 = boomsat_cs2;
         const double t8 = p[16]*p[21];
         p0[0] = (t2*(t1*p[34] - t0*(p[39]*p[35] - p[38]*p[36])) + t5*(t4*p[22] - t3*(p[27]*p[23] - p[26]*p[24]))) + t8*(t7*p[10] - t6*(p[15]*p[11] - p[14]*p[12]));
         p0[1] = (t2*(t1*p[35] - t0*(p[37]*p[36] - p[39]*p[34])) + t5*(t4*p[23] - t3*(p[25]*p[24] - p[27]*p[22]))) + t8*(t7*p[11] - t6*(p[13]*p[12] - p[15]*p[10]));
@@ -6191,14 +6290,20 @@ int boomsat_momenta(const double *restrict x, const double *restrict vbar, const
     boomsat_phi_blocks_(x, p, work);
     if (!boomsat_finite_(L, BOOMSAT_NSLOT_)) return BOOMSAT_ERR_NONFINITE_RESULT;
     {
-        const double t0 = sin(x[11]);
-        const double t1 = cos(x[11]);
+        double boomsat_sn0, boomsat_cs0;
+        boomsat_sincos_(x[11], &boomsat_sn0, &boomsat_cs0);
+        const double t0 = boomsat_sn0;
+        const double t1 = boomsat_cs0;
         const double t2 = p[40]*p[45];
-        const double t3 = sin(x[10]);
-        const double t4 = cos(x[10]);
+        double boomsat_sn1, boomsat_cs1;
+        boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+        const double t3 = boomsat_sn1;
+        const double t4 = boomsat_cs1;
         const double t5 = p[28]*p[33];
-        const double t6 = sin(x[9]);
-        const double t7 = cos(x[9]);
+        double boomsat_sn2, boomsat_cs2;
+        boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
+        const double t6 = boomsat_sn2;
+        const double t7 = boomsat_cs2;
         const double t8 = p[16]*p[21];
         pbar[0] = (t2*(t1*p[34] - t0*(p[39]*p[35] - p[38]*p[36])) + t5*(t4*p[22] - t3*(p[27]*p[23] - p[26]*p[24]))) + t8*(t7*p[10] - t6*(p[15]*p[11] - p[14]*p[12]));
         pbar[1] = (t2*(t1*p[35] - t0*(p[37]*p[36] - p[39]*p[34])) + t5*(t4*p[23] - t3*(p[25]*p[24] - p[27]*p[22]))) + t8*(t7*p[11] - t6*(p[13]*p[12] - p[15]*p[10]));

@@ -19,6 +19,63 @@
 
 #include "boomsat.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void boomsat_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 
 const int boomsat_jx_colptr[BOOMSAT_NX + 1] = {
     0, 36, 72, 108, 144, 180, 216, 252, 288, 324, 360, 396, 432, 468, 504, 540,
@@ -184,16 +241,22 @@ static int boomsat_jfinite_(const double *restrict a, int n)
 static int boomsat_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     (void)u;
-    const double t0 = cos(x[9]);
-    const double t1 = sin(x[9]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    const double t0 = boomsat_cs0;
+    const double t1 = boomsat_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[10]);
-    const double t5 = sin(x[10]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+    const double t4 = boomsat_cs1;
+    const double t5 = boomsat_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[11]);
-    const double t9 = sin(x[11]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
+    const double t8 = boomsat_cs2;
+    const double t9 = boomsat_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
     const double t12 = x[25] - x[24];
@@ -1499,7 +1562,7 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
     const double o322 = t989;
     const double t990 = (t940*t565 + t941*t569) + t942*t561;
     const double o323 = t990;
-    const double t991 = -sin(x[9]);
+    const double t991 = -boomsat_sn0;
     const double t992 = pd[372]*t0 - t991*pd[371];
     const double t993 = (t0*t0) + t991*t1;
     const double t994 = 2.0*t0;
@@ -1651,7 +1714,7 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
     const double o358 = t1105;
     const double t1106 = (t1037*t565 + t1040*t569) + t1044*t561;
     const double o359 = t1106;
-    const double t1107 = -sin(x[10]);
+    const double t1107 = -boomsat_sn1;
     const double t1108 = pd[374]*t4 - t1107*pd[373];
     const double t1109 = (t4*t4) + t1107*t5;
     const double t1110 = 2.0*t4;
@@ -1772,7 +1835,7 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
     const double o394 = t1190;
     const double t1191 = (t1127*t565 + t1128*t569) + t1129*t561;
     const double o395 = t1191;
-    const double t1192 = -sin(x[11]);
+    const double t1192 = -boomsat_sn2;
     const double t1193 = pd[376]*t8 - t1192*pd[375];
     const double t1194 = (t8*t8) + t1192*t9;
     const double t1195 = 2.0*t8;
@@ -5394,16 +5457,22 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t0 = (x[31]*x[31]);
     const double t1 = (x[30]*x[30]);
     const double t2 = x[30]*x[31];
-    const double t3 = cos(x[9]);
-    const double t4 = sin(x[9]);
+    double boomsat_sn0, boomsat_cs0;
+    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    const double t3 = boomsat_cs0;
+    const double t4 = boomsat_sn0;
     const double t5 = t3*t4;
     const double t6 = (t3*t3);
-    const double t7 = cos(x[10]);
-    const double t8 = sin(x[10]);
+    double boomsat_sn1, boomsat_cs1;
+    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
+    const double t7 = boomsat_cs1;
+    const double t8 = boomsat_sn1;
     const double t9 = t7*t8;
     const double t10 = (t7*t7);
-    const double t11 = cos(x[11]);
-    const double t12 = sin(x[11]);
+    double boomsat_sn2, boomsat_cs2;
+    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
+    const double t11 = boomsat_cs2;
+    const double t12 = boomsat_sn2;
     const double t13 = t11*t12;
     const double t14 = (t11*t11);
     const double t15 = x[25] - x[24];
@@ -6366,7 +6435,7 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t793 = ((((t771*t513 + t772*t522) + (t773*t531 + t774*t533)) + ((t775*t535 + t776*t537) + (t777*t554 + t778*t557))) + (((t779*t560 + t780*t567) + (t781*t573 + t782*t580)) + ((t783*t586 + t784*t590) + (t785*t591 + t786*t592)))) + ((t787*t593 + t788*t595) + t789*t596);
     const double o179 = t793;
     const double t794 = t176 - (t98*t180 + t126*t179);
-    const double t795 = -sin(x[9]);
+    const double t795 = -boomsat_sn0;
     const double t796 = (t3*t3) + t795*t4;
     const double t797 = 2.0*t3;
     const double t798 = t795*t797;
@@ -6511,7 +6580,7 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t912 = (t227*t910 + t911*t267) + t911*t270;
     const double t913 = ((((t912 + t843*t513) + (t846*t522 + t847*t531)) + ((t848*t533 + t849*t535) + (t850*t537 + t851*t554))) + (((t852*t557 + t853*t560) + (t854*t567 + t855*t573)) + ((t856*t580 + t857*t586) + (t858*t590 + t859*t591)))) + ((t860*t592 + t861*t593) + (t862*t595 + t863*t596));
     const double o205 = t913;
-    const double t914 = -sin(x[10]);
+    const double t914 = -boomsat_sn1;
     const double t915 = (t7*t7) + t914*t8;
     const double t916 = 2.0*t7;
     const double t917 = t914*t916;
@@ -6625,7 +6694,7 @@ static int boomsat_outputs_jac_core_(const double *restrict x, const double *res
     const double t1000 = (t998*t246 + t999*t259) + t999*t262;
     const double t1001 = ((((t1000 + t934*t513) + (t935*t522 + t936*t531)) + ((t937*t533 + t938*t535) + (t939*t537 + t940*t554))) + (((t941*t557 + t942*t560) + (t943*t567 + t944*t573)) + ((t945*t580 + t946*t586) + (t947*t590 + t948*t591)))) + ((t949*t592 + t950*t593) + (t951*t595 + t952*t596));
     const double o231 = t1001;
-    const double t1002 = -sin(x[11]);
+    const double t1002 = -boomsat_sn2;
     const double t1003 = (t11*t11) + t1002*t12;
     const double t1004 = 2.0*t11;
     const double t1005 = t1002*t1004;

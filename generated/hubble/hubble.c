@@ -22,6 +22,63 @@
 
 #include "hubble.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void hubble_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (HUBBLE_NPD) or packed Phi (HUBBLE_NSLOT_), then vbar (HUBBLE_NV) */
 #define HUBBLE_NSLOT_ 121
 #define HUBBLE_NWORK0_ (HUBBLE_NPD > HUBBLE_NSLOT_ ? HUBBLE_NPD : HUBBLE_NSLOT_)
@@ -3774,20 +3831,28 @@ static int hubble_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[hubble_rhs_vbar_slot[j]] */
 static int hubble_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    const double t0 = sin(x[10]);
-    const double t1 = cos(x[10]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
+    const double t0 = hubble_sn0;
+    const double t1 = hubble_cs0;
     const double t2 = t0*t1;
     const double t3 = (t1*t1);
-    const double t4 = sin(x[11]);
-    const double t5 = cos(x[11]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
+    const double t4 = hubble_sn1;
+    const double t5 = hubble_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    const double t8 = cos(x[12]);
-    const double t9 = sin(x[12]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
+    const double t8 = hubble_cs2;
+    const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
+    const double t12 = hubble_cs3;
+    const double t13 = hubble_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (x[26]*x[26]) + (x[27]*x[27]);
@@ -4040,20 +4105,28 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as hubble_rhs_core_ */
 static int hubble_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    const double t0 = cos(x[10]);
-    const double t1 = sin(x[10]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
+    const double t0 = hubble_cs0;
+    const double t1 = hubble_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = sin(x[11]);
-    const double t5 = cos(x[11]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
+    const double t4 = hubble_sn1;
+    const double t5 = hubble_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    const double t8 = cos(x[12]);
-    const double t9 = sin(x[12]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
+    const double t8 = hubble_cs2;
+    const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
+    const double t12 = hubble_cs3;
+    const double t13 = hubble_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (x[26]*x[26]) + (x[27]*x[27]);
@@ -4541,30 +4614,38 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t363 = t5*t254;
     const double t364 = -(t257*t363 + t257*t260);
     const double t365 = p[27]*p[23] - p[26]*p[24];
-    const double t366 = cos(x[11]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[11], &hubble_sn0, &hubble_cs0);
+    const double t366 = hubble_cs0;
     const double t367 = t365*t366;
-    const double t368 = sin(x[11]);
+    const double t368 = hubble_sn0;
     const double t369 = t368*p[22];
     const double t370 = t367 + t369;
     const double t371 = (t370*t370);
     const double t372 = p[51]*p[47] - p[50]*p[48];
-    const double t373 = cos(x[13]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[13], &hubble_sn1, &hubble_cs1);
+    const double t373 = hubble_cs1;
     const double t374 = t372*t373;
-    const double t375 = sin(x[13]);
+    const double t375 = hubble_sn1;
     const double t376 = t375*p[46];
     const double t377 = t374 + t376;
     const double t378 = (t377*t377);
     const double t379 = p[15]*p[11] - p[14]*p[12];
-    const double t380 = cos(x[10]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[10], &hubble_sn2, &hubble_cs2);
+    const double t380 = hubble_cs2;
     const double t381 = t379*t380;
-    const double t382 = sin(x[10]);
+    const double t382 = hubble_sn2;
     const double t383 = t382*p[10];
     const double t384 = t381 + t383;
     const double t385 = (t384*t384);
     const double t386 = p[39]*p[35] - p[38]*p[36];
-    const double t387 = cos(x[12]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[12], &hubble_sn3, &hubble_cs3);
+    const double t387 = hubble_cs3;
     const double t388 = t386*t387;
-    const double t389 = sin(x[12]);
+    const double t389 = hubble_sn3;
     const double t390 = t389*p[34];
     const double t391 = t388 + t390;
     const double t392 = (t391*t391);
@@ -5606,13 +5687,17 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     const double a367 = a347 + a356;
     const double a368 = (p[25]*p[25]);
     const double a369 = p[27]*p[23] - p[26]*p[24];
-    const double a370 = sin(x[11]);
-    const double a371 = cos(x[11]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[11], &hubble_sn0, &hubble_cs0);
+    const double a370 = hubble_sn0;
+    const double a371 = hubble_cs0;
     const double a372 = a371*p[22] - a369*a370;
     const double a373 = (a372*a372);
     const double a374 = p[15]*p[11] - p[14]*p[12];
-    const double a375 = sin(x[10]);
-    const double a376 = cos(x[10]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[10], &hubble_sn1, &hubble_cs1);
+    const double a375 = hubble_sn1;
+    const double a376 = hubble_cs1;
     const double a377 = a376*p[10] - a374*a375;
     const double a378 = (a377*a377);
     const double a379 = (p[49]*p[49]);
@@ -5623,8 +5708,10 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     const double a384 = a358 + a383;
     const double a385 = -(a210*a88 + a211*a88);
     const double a386 = p[39]*p[35] - p[38]*p[36];
-    const double a387 = sin(x[12]);
-    const double a388 = cos(x[12]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
+    const double a387 = hubble_sn2;
+    const double a388 = hubble_cs2;
     const double a389 = a388*p[34] - a386*a387;
     const double a390 = (a389*a389);
     const double a391 = a369*a371 + a370*p[22];
@@ -5637,8 +5724,10 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     const double a398 = a386*a388 + a387*p[34];
     const double a399 = (a398*a398);
     const double a400 = p[51]*p[47] - p[50]*p[48];
-    const double a401 = cos(x[13]);
-    const double a402 = sin(x[13]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
+    const double a401 = hubble_cs3;
+    const double a402 = hubble_sn3;
     const double a403 = a400*a401 + a402*p[46];
     const double a404 = (a403*a403);
     const double a405 = a401*p[46] - a400*a402;
@@ -6524,8 +6613,10 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t268 = -(t22 + t24);
     const double t269 = (1.0/2.0)*(((vb[9] + p[49]*vb[0]) + (p[50]*vb[1] + p[51]*vb[2]))*((vb[9] + p[49]*vb[0]) + (p[50]*vb[1] + p[51]*vb[2])));
     const double t270 = p[26]*p[22] - p[25]*p[23];
-    const double t271 = cos(x[11]);
-    const double t272 = sin(x[11]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[11], &hubble_sn0, &hubble_cs0);
+    const double t271 = hubble_cs0;
+    const double t272 = hubble_sn0;
     const double t273 = p[25]*p[24] - p[27]*p[22];
     const double t274 = p[27]*p[23] - p[26]*p[24];
     const double t275 = (((vb[0]*(t271*t274 + t272*p[22]) + vb[1]*(t271*t273 + t272*p[23])) + vb[2]*(t270*t271 + t272*p[24]))*((vb[0]*(t271*t274 + t272*p[22]) + vb[1]*(t271*t273 + t272*p[23])) + vb[2]*(t270*t271 + t272*p[24])));
@@ -6537,8 +6628,10 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t281 = t186*t280;
     const double t282 = -((t181 + t187) + t204);
     const double t283 = p[13]*p[12] - p[15]*p[10];
-    const double t284 = sin(x[10]);
-    const double t285 = cos(x[10]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[10], &hubble_sn1, &hubble_cs1);
+    const double t284 = hubble_sn1;
+    const double t285 = hubble_cs1;
     const double t286 = p[14]*p[10] - p[13]*p[11];
     const double t287 = p[15]*p[11] - p[14]*p[12];
     const double t288 = (vb[0]*(t285*p[10] - t284*t287) + vb[1]*(t285*p[11] - t283*t284)) + vb[2]*(t285*p[12] - t284*t286);
@@ -6546,8 +6639,10 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t290 = t90*t91;
     const double t291 = t214 + t78*t94;
     const double t292 = p[38]*p[34] - p[37]*p[35];
-    const double t293 = cos(x[12]);
-    const double t294 = sin(x[12]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
+    const double t293 = hubble_cs2;
+    const double t294 = hubble_sn2;
     const double t295 = p[37]*p[36] - p[39]*p[34];
     const double t296 = p[39]*p[35] - p[38]*p[36];
     const double t297 = (1.0/2.0)*(((vb[0]*(t293*t296 + t294*p[34]) + vb[1]*(t293*t295 + t294*p[35])) + vb[2]*(t292*t293 + t294*p[36]))*((vb[0]*(t293*t296 + t294*p[34]) + vb[1]*(t293*t295 + t294*p[35])) + vb[2]*(t292*t293 + t294*p[36])));
@@ -6561,8 +6656,10 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t305 = t109 + t35*t44;
     const double t306 = -(t71 + t73);
     const double t307 = p[50]*p[46] - p[49]*p[47];
-    const double t308 = cos(x[13]);
-    const double t309 = sin(x[13]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
+    const double t308 = hubble_cs3;
+    const double t309 = hubble_sn3;
     const double t310 = p[49]*p[48] - p[51]*p[46];
     const double t311 = p[51]*p[47] - p[50]*p[48];
     const double t312 = (1.0/2.0)*(((vb[0]*(t308*t311 + t309*p[46]) + vb[1]*(t308*t310 + t309*p[47])) + vb[2]*(t307*t308 + t309*p[48]))*((vb[0]*(t308*t311 + t309*p[46]) + vb[1]*(t308*t310 + t309*p[47])) + vb[2]*(t307*t308 + t309*p[48])));
@@ -6618,25 +6715,33 @@ int hubble_outputs(const double *restrict x, const double *restrict p, double *r
     const double t0 = vb[7]*(p[31] + p[29]);
     const double t1 = vb[6]*(p[19] + p[17]);
     const double t2 = p[51]*p[47] - p[50]*p[48];
-    const double t3 = sin(x[13]);
-    const double t4 = cos(x[13]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[13], &hubble_sn0, &hubble_cs0);
+    const double t3 = hubble_sn0;
+    const double t4 = hubble_cs0;
     const double t5 = t4*p[46] - t2*t3;
     const double t6 = p[52]*p[57];
     const double t7 = p[39]*p[35] - p[38]*p[36];
-    const double t8 = sin(x[12]);
-    const double t9 = cos(x[12]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[12], &hubble_sn1, &hubble_cs1);
+    const double t8 = hubble_sn1;
+    const double t9 = hubble_cs1;
     const double t10 = t9*p[34] - t7*t8;
     const double t11 = p[40]*p[45];
     const double t12 = vb[8]*(p[43] + p[41]);
     const double t13 = p[27]*p[23] - p[26]*p[24];
-    const double t14 = sin(x[11]);
-    const double t15 = cos(x[11]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[11], &hubble_sn2, &hubble_cs2);
+    const double t14 = hubble_sn2;
+    const double t15 = hubble_cs2;
     const double t16 = t15*p[22] - t13*t14;
     const double t17 = p[28]*p[33];
     const double t18 = vb[9]*(p[55] + p[53]);
     const double t19 = p[15]*p[11] - p[14]*p[12];
-    const double t20 = sin(x[10]);
-    const double t21 = cos(x[10]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[10], &hubble_sn3, &hubble_cs3);
+    const double t20 = hubble_sn3;
+    const double t21 = hubble_cs3;
     const double t22 = t21*p[10] - t19*t20;
     const double t23 = p[16]*p[21];
     const double t24 = p[49]*p[48] - p[51]*p[46];
@@ -7229,17 +7334,25 @@ int hubble_p0(const double *restrict x, const double *restrict p, double *restri
     (void)work;
     if (!hubble_config_finite_(x) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     {
-        const double t0 = sin(x[13]);
-        const double t1 = cos(x[13]);
+        double hubble_sn0, hubble_cs0;
+        hubble_sincos_(x[13], &hubble_sn0, &hubble_cs0);
+        const double t0 = hubble_sn0;
+        const double t1 = hubble_cs0;
         const double t2 = p[52]*p[57];
-        const double t3 = sin(x[12]);
-        const double t4 = cos(x[12]);
+        double hubble_sn1, hubble_cs1;
+        hubble_sincos_(x[12], &hubble_sn1, &hubble_cs1);
+        const double t3 = hubble_sn1;
+        const double t4 = hubble_cs1;
         const double t5 = p[40]*p[45];
-        const double t6 = sin(x[11]);
-        const double t7 = cos(x[11]);
+        double hubble_sn2, hubble_cs2;
+        hubble_sincos_(x[11], &hubble_sn2, &hubble_cs2);
+        const double t6 = hubble_sn2;
+        const double t7 = hubble_cs2;
         const double t8 = p[28]*p[33];
-        const double t9 = sin(x[10]);
-        const double t10 = cos(x[10]);
+        double hubble_sn3, hubble_cs3;
+        hubble_sincos_(x[10], &hubble_sn3, &hubble_cs3);
+        const double t9 = hubble_sn3;
+        const double t10 = hubble_cs3;
         const double t11 = p[16]*p[21];
         p0[0] = (t11*(t10*p[10] - t9*(p[15]*p[11] - p[14]*p[12])) + t2*(t1*p[46] - t0*(p[51]*p[47] - p[50]*p[48]))) + (t5*(t4*p[34] - t3*(p[39]*p[35] - p[38]*p[36])) + t8*(t7*p[22] - t6*(p[27]*p[23] - p[26]*p[24])));
         p0[1] = (t11*(t10*p[11] - t9*(p[13]*p[12] - p[15]*p[10])) + t2*(t1*p[47] - t0*(p[49]*p[48] - p[51]*p[46]))) + (t5*(t4*p[35] - t3*(p[37]*p[36] - p[39]*p[34])) + t8*(t7*p[23] - t6*(p[25]*p[24] - p[27]*p[22])));
@@ -7274,17 +7387,25 @@ int hubble_momenta(const double *restrict x, const double *restrict vbar, const 
     hubble_phi_blocks_(x, p, work);
     if (!hubble_finite_(L, HUBBLE_NSLOT_)) return HUBBLE_ERR_NONFINITE_RESULT;
     {
-        const double t0 = sin(x[13]);
-        const double t1 = cos(x[13]);
+        double hubble_sn0, hubble_cs0;
+        hubble_sincos_(x[13], &hubble_sn0, &hubble_cs0);
+        const double t0 = hubble_sn0;
+        const double t1 = hubble_cs0;
         const double t2 = p[52]*p[57];
-        const double t3 = sin(x[12]);
-        const double t4 = cos(x[12]);
+        double hubble_sn1, hubble_cs1;
+        hubble_sincos_(x[12], &hubble_sn1, &hubble_cs1);
+        const double t3 = hubble_sn1;
+        const double t4 = hubble_cs1;
         const double t5 = p[40]*p[45];
-        const double t6 = sin(x[11]);
-        const double t7 = cos(x[11]);
+        double hubble_sn2, hubble_cs2;
+        hubble_sincos_(x[11], &hubble_sn2, &hubble_cs2);
+        const double t6 = hubble_sn2;
+        const double t7 = hubble_cs2;
         const double t8 = p[28]*p[33];
-        const double t9 = sin(x[10]);
-        const double t10 = cos(x[10]);
+        double hubble_sn3, hubble_cs3;
+        hubble_sincos_(x[10], &hubble_sn3, &hubble_cs3);
+        const double t9 = hubble_sn3;
+        const double t10 = hubble_cs3;
         const double t11 = p[16]*p[21];
         pbar[0] = (t11*(t10*p[10] - t9*(p[15]*p[11] - p[14]*p[12])) + t2*(t1*p[46] - t0*(p[51]*p[47] - p[50]*p[48]))) + (t5*(t4*p[34] - t3*(p[39]*p[35] - p[38]*p[36])) + t8*(t7*p[22] - t6*(p[27]*p[23] - p[26]*p[24])));
         pbar[1] = (t11*(t10*p[11] - t9*(p[13]*p[12] - p[15]*p[10])) + t2*(t1*p[47] - t0*(p[49]*p[48] - p[51]*p[46]))) + (t5*(t4*p[35] - t3*(p[37]*p[36] - p[39]*p[34])) + t8*(t7*p[23] - t6*(p[25]*p[24] - p[27]*p[22])));

@@ -19,6 +19,63 @@
 
 #include "hubble.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void hubble_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 
 const int hubble_jx_colptr[HUBBLE_NX + 1] = {
     0, 42, 84, 126, 168, 210, 252, 294, 336, 378, 420, 462, 504, 546, 588, 630,
@@ -227,20 +284,28 @@ static int hubble_jfinite_(const double *restrict a, int n)
 static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     (void)u;
-    const double t0 = cos(x[10]);
-    const double t1 = sin(x[10]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
+    const double t0 = hubble_cs0;
+    const double t1 = hubble_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[11]);
-    const double t5 = sin(x[11]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
+    const double t4 = hubble_cs1;
+    const double t5 = hubble_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[12]);
-    const double t9 = sin(x[12]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
+    const double t8 = hubble_cs2;
+    const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
+    const double t12 = hubble_cs3;
+    const double t13 = hubble_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (x[26]*x[26]) + (x[27]*x[27]);
@@ -1561,7 +1626,7 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double o418 = t912;
     const double t913 = (t458*t868 + t461*t866) + t466*t867;
     const double o419 = t913;
-    const double t914 = -sin(x[10]);
+    const double t914 = -hubble_sn0;
     const double t915 = (t0*t0) + t914*t1;
     const double t916 = 2.0*t0;
     const double t917 = t914*t916;
@@ -1716,7 +1781,7 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double o460 = t1025;
     const double t1026 = (t458*t967 + t461*t960) + t466*t963;
     const double o461 = t1026;
-    const double t1027 = -sin(x[11]);
+    const double t1027 = -hubble_sn1;
     const double t1028 = (t4*t4) + t1027*t5;
     const double t1029 = 2.0*t4;
     const double t1030 = t1027*t1029;
@@ -1840,7 +1905,7 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double o502 = t1107;
     const double t1108 = (t458*t1049 + t461*t1047) + t466*t1048;
     const double o503 = t1108;
-    const double t1109 = -sin(x[12]);
+    const double t1109 = -hubble_sn2;
     const double t1110 = (t8*t8) + t1109*t9;
     const double t1111 = 2.0*t8;
     const double t1112 = t1109*t1111;
@@ -1964,7 +2029,7 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
     const double o544 = t1189;
     const double t1190 = (t458*t1131 + t461*t1129) + t466*t1130;
     const double o545 = t1190;
-    const double t1191 = -sin(x[13]);
+    const double t1191 = -hubble_sn3;
     const double t1192 = (t12*t12) + t1191*t13;
     const double t1193 = 2.0*t12;
     const double t1194 = t1191*t1193;
@@ -6236,20 +6301,28 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
 /* Jy from (x, p, pd): the velocities program and y(x, p, vbar), differentiated in forward mode */
 static int hubble_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
-    const double t0 = cos(x[10]);
-    const double t1 = sin(x[10]);
+    double hubble_sn0, hubble_cs0;
+    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
+    const double t0 = hubble_cs0;
+    const double t1 = hubble_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[11]);
-    const double t5 = sin(x[11]);
+    double hubble_sn1, hubble_cs1;
+    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
+    const double t4 = hubble_cs1;
+    const double t5 = hubble_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[12]);
-    const double t9 = sin(x[12]);
+    double hubble_sn2, hubble_cs2;
+    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
+    const double t8 = hubble_cs2;
+    const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double hubble_sn3, hubble_cs3;
+    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
+    const double t12 = hubble_cs3;
+    const double t13 = hubble_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (x[27]*x[27]);
@@ -7443,7 +7516,7 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t975 = ((((t959*t409 + t960*t414) + (t961*t418 + t962*t424)) + ((t963*t428 + t964*t433) + (t965*t438 + t966*t444))) + (((t967*t449 + t968*t454) + (t969*t459 + t970*t463)) + ((t971*t468 + t656*t952) + (t672*t951 + t688*t950)))) + (((t703*t958 + t718*t957) + (t720*t956 + t722*t953)) + (t724*t954 + t726*t955));
     const double o229 = t975;
     const double t976 = -1.0/(t40*t40);
-    const double t977 = -sin(x[10]);
+    const double t977 = -hubble_sn0;
     const double t978 = (t0*t0) + t977*t1;
     const double t979 = 2.0*t0;
     const double t980 = t977*t979;
@@ -7588,7 +7661,7 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t1091 = (t494*t1089 + t1090*t526) + t1090*t529;
     const double t1092 = ((((t1091 + t1036*t409) + (t1037*t414 + t1038*t418)) + ((t1039*t424 + t1040*t428) + (t1041*t433 + t1042*t438))) + (((t1043*t444 + t1044*t449) + (t1045*t454 + t1046*t459)) + ((t1047*t463 + t1048*t468) + (t656*t1029 + t672*t1028)))) + (((t688*t1025 + t703*t1035) + (t718*t1034 + t720*t1033)) + ((t722*t1030 + t724*t1031) + t726*t1032));
     const double o258 = t1092;
-    const double t1093 = -sin(x[11]);
+    const double t1093 = -hubble_sn1;
     const double t1094 = (t4*t4) + t1093*t5;
     const double t1095 = 2.0*t4;
     const double t1096 = t1093*t1095;
@@ -7706,7 +7779,7 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t1180 = (t478*t1178 + t1179*t534) + t1179*t537;
     const double t1181 = ((((t1180 + t1122*t409) + (t1123*t414 + t1124*t418)) + ((t1125*t424 + t1126*t428) + (t1127*t433 + t1128*t438))) + (((t1129*t444 + t1130*t449) + (t1131*t454 + t1132*t459)) + ((t1133*t463 + t1134*t468) + (t656*t1115 + t672*t1114)))) + (((t688*t1113 + t703*t1121) + (t718*t1120 + t720*t1119)) + ((t722*t1116 + t724*t1117) + t726*t1118));
     const double o287 = t1181;
-    const double t1182 = -sin(x[12]);
+    const double t1182 = -hubble_sn2;
     const double t1183 = (t8*t8) + t1182*t9;
     const double t1184 = 2.0*t8;
     const double t1185 = t1182*t1184;
@@ -7827,7 +7900,7 @@ static int hubble_outputs_jac_core_(const double *restrict x, const double *rest
     const double t1272 = (t502*t1270 + t1271*t652) + t1271*t655;
     const double t1273 = ((((t1272 + t1211*t409) + (t1212*t414 + t1213*t418)) + ((t1214*t424 + t1215*t428) + (t1216*t433 + t1217*t438))) + (((t1218*t444 + t1219*t449) + (t1220*t454 + t1221*t459)) + ((t1222*t463 + t1223*t468) + (t656*t1204 + t672*t1203)))) + (((t688*t1202 + t703*t1210) + (t718*t1209 + t720*t1208)) + ((t722*t1205 + t724*t1206) + t726*t1207));
     const double o316 = t1273;
-    const double t1274 = -sin(x[13]);
+    const double t1274 = -hubble_sn3;
     const double t1275 = (t12*t12) + t1274*t13;
     const double t1276 = 2.0*t12;
     const double t1277 = t1274*t1276;

@@ -22,6 +22,63 @@
 
 #include "pyramid4.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void pyramid4_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (PYRAMID4_NPD) or packed Phi (PYRAMID4_NSLOT_), then vbar (PYRAMID4_NV) */
 #define PYRAMID4_NSLOT_ 31
 #define PYRAMID4_NWORK0_ (PYRAMID4_NPD > PYRAMID4_NSLOT_ ? PYRAMID4_NPD : PYRAMID4_NSLOT_)
@@ -985,20 +1042,28 @@ static int pyramid4_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[pyramid4_rhs_vbar_slot[j]] */
 static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    const double t0 = cos(x[10]);
-    const double t1 = sin(x[10]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[10], &pyramid4_sn0, &pyramid4_cs0);
+    const double t0 = pyramid4_cs0;
+    const double t1 = pyramid4_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[11]);
-    const double t5 = sin(x[11]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
+    const double t4 = pyramid4_cs1;
+    const double t5 = pyramid4_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[12]);
-    const double t9 = sin(x[12]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
+    const double t8 = pyramid4_cs2;
+    const double t9 = pyramid4_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
+    const double t12 = pyramid4_cs3;
+    const double t13 = pyramid4_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (((pd[0] + pd[1]*t2) + (pd[2]*t3 + pd[3]*t6)) + ((pd[4]*t7 + pd[5]*t10) + (pd[6]*t11 + pd[7]*t14))) + pd[8]*t15;
@@ -1115,20 +1180,28 @@ static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as pyramid4_rhs_core_ */
 static int pyramid4_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    const double t0 = sin(x[10]);
-    const double t1 = cos(x[10]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[10], &pyramid4_sn0, &pyramid4_cs0);
+    const double t0 = pyramid4_sn0;
+    const double t1 = pyramid4_cs0;
     const double t2 = t0*t1;
     const double t3 = (t1*t1);
-    const double t4 = cos(x[11]);
-    const double t5 = sin(x[11]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
+    const double t4 = pyramid4_cs1;
+    const double t5 = pyramid4_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = sin(x[12]);
-    const double t9 = cos(x[12]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
+    const double t8 = pyramid4_sn2;
+    const double t9 = pyramid4_cs2;
     const double t10 = t8*t9;
     const double t11 = (t9*t9);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
+    const double t12 = pyramid4_cs3;
+    const double t13 = pyramid4_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (((pd[0] + pd[1]*t2) + (pd[2]*t3 + pd[3]*t6)) + ((pd[4]*t7 + pd[5]*t10) + (pd[6]*t11 + pd[7]*t14))) + pd[8]*t15;
@@ -1193,28 +1266,36 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
     const double t4 = p[0];
     const double t5 = p[0];
     const double t6 = p[0];
-    const double t7 = cos(x[13]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[13], &pyramid4_sn0, &pyramid4_cs0);
+    const double t7 = pyramid4_cs0;
     const double t8 = p[51]*p[47] - p[50]*p[48];
-    const double t9 = sin(x[13]);
+    const double t9 = pyramid4_sn0;
     const double t10 = t7*p[46] - t8*t9;
     const double t11 = (t10*t10);
-    const double t12 = cos(x[12]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[12], &pyramid4_sn1, &pyramid4_cs1);
+    const double t12 = pyramid4_cs1;
     const double t13 = p[39]*p[35] - p[38]*p[36];
-    const double t14 = sin(x[12]);
+    const double t14 = pyramid4_sn1;
     const double t15 = t12*p[34] - t13*t14;
     const double t16 = (t15*t15);
-    const double t17 = cos(x[11]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
+    const double t17 = pyramid4_cs2;
     const double t18 = p[27]*p[23] - p[26]*p[24];
-    const double t19 = sin(x[11]);
+    const double t19 = pyramid4_sn2;
     const double t20 = t17*p[22] - t18*t19;
     const double t21 = (t20*t20);
     const double t22 = t13*t12;
     const double t23 = t14*p[34];
     const double t24 = t22 + t23;
     const double t25 = (t24*t24);
-    const double t26 = cos(x[10]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
+    const double t26 = pyramid4_cs3;
     const double t27 = p[15]*p[11] - p[14]*p[12];
-    const double t28 = sin(x[10]);
+    const double t28 = pyramid4_sn3;
     const double t29 = t26*p[10] - t27*t28;
     const double t30 = (t29*t29);
     const double t31 = (p[37]*p[37]);
@@ -1479,26 +1560,34 @@ static void pyramid4_phi_blocks_(const double *restrict x, const double *restric
     const double a15 = p[55]*p[51];
     const double a16 = (p[49]*p[49]);
     const double a17 = p[39]*p[35] - p[38]*p[36];
-    const double a18 = cos(x[12]);
-    const double a19 = sin(x[12]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[12], &pyramid4_sn0, &pyramid4_cs0);
+    const double a18 = pyramid4_cs0;
+    const double a19 = pyramid4_sn0;
     const double a20 = a17*a18 + a19*p[34];
     const double a21 = (a20*a20);
     const double a22 = (p[37]*p[37]);
     const double a23 = (p[25]*p[25]);
     const double a24 = (p[13]*p[13]);
     const double a25 = p[27]*p[23] - p[26]*p[24];
-    const double a26 = cos(x[11]);
-    const double a27 = sin(x[11]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
+    const double a26 = pyramid4_cs1;
+    const double a27 = pyramid4_sn1;
     const double a28 = a25*a26 + a27*p[22];
     const double a29 = (a28*a28);
     const double a30 = p[51]*p[47] - p[50]*p[48];
-    const double a31 = cos(x[13]);
-    const double a32 = sin(x[13]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[13], &pyramid4_sn2, &pyramid4_cs2);
+    const double a31 = pyramid4_cs2;
+    const double a32 = pyramid4_sn2;
     const double a33 = a30*a31 + a32*p[46];
     const double a34 = (a33*a33);
     const double a35 = p[15]*p[11] - p[14]*p[12];
-    const double a36 = cos(x[10]);
-    const double a37 = sin(x[10]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
+    const double a36 = pyramid4_cs3;
+    const double a37 = pyramid4_sn3;
     const double a38 = a35*a36 + a37*p[10];
     const double a39 = (a38*a38);
     const double a40 = a31*p[46] - a30*a32;
@@ -1802,28 +1891,36 @@ int pyramid4_energy(const double *restrict x, const double *restrict p, double *
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     if (pyramid4_vbar_(x, p, work)) return 2;
     const double t0 = p[38]*p[34] - p[37]*p[35];
-    const double t1 = sin(x[12]);
-    const double t2 = cos(x[12]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[12], &pyramid4_sn0, &pyramid4_cs0);
+    const double t1 = pyramid4_sn0;
+    const double t2 = pyramid4_cs0;
     const double t3 = p[37]*p[36] - p[39]*p[34];
     const double t4 = p[39]*p[35] - p[38]*p[36];
     const double t5 = (vb[0]*(t2*p[34] - t1*t4) + vb[1]*(t2*p[35] - t1*t3)) + vb[2]*(t2*p[36] - t0*t1);
     const double t6 = p[14]*p[10] - p[13]*p[11];
-    const double t7 = cos(x[10]);
-    const double t8 = sin(x[10]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[10], &pyramid4_sn1, &pyramid4_cs1);
+    const double t7 = pyramid4_cs1;
+    const double t8 = pyramid4_sn1;
     const double t9 = p[13]*p[12] - p[15]*p[10];
     const double t10 = p[15]*p[11] - p[14]*p[12];
     const double t11 = (1.0/2.0)*(((vb[0]*(t10*t7 + t8*p[10]) + vb[1]*(t7*t9 + t8*p[11])) + vb[2]*(t6*t7 + t8*p[12]))*((vb[0]*(t10*t7 + t8*p[10]) + vb[1]*(t7*t9 + t8*p[11])) + vb[2]*(t6*t7 + t8*p[12])));
     const double t12 = p[26]*p[22] - p[25]*p[23];
-    const double t13 = sin(x[11]);
-    const double t14 = cos(x[11]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
+    const double t13 = pyramid4_sn2;
+    const double t14 = pyramid4_cs2;
     const double t15 = p[25]*p[24] - p[27]*p[22];
     const double t16 = p[27]*p[23] - p[26]*p[24];
     const double t17 = (vb[0]*(t14*p[22] - t13*t16) + vb[1]*(t14*p[23] - t13*t15)) + vb[2]*(t14*p[24] - t12*t13);
     const double t18 = (1.0/2.0)*(((vb[8] + p[37]*vb[0]) + (p[38]*vb[1] + p[39]*vb[2]))*((vb[8] + p[37]*vb[0]) + (p[38]*vb[1] + p[39]*vb[2])));
     const double t19 = (vb[0]*(t7*p[10] - t10*t8) + vb[1]*(t7*p[11] - t8*t9)) + vb[2]*(t7*p[12] - t6*t8);
     const double t20 = p[50]*p[46] - p[49]*p[47];
-    const double t21 = sin(x[13]);
-    const double t22 = cos(x[13]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
+    const double t21 = pyramid4_sn3;
+    const double t22 = pyramid4_cs3;
     const double t23 = p[49]*p[48] - p[51]*p[46];
     const double t24 = p[51]*p[47] - p[50]*p[48];
     const double t25 = (vb[0]*(t22*p[46] - t21*t24) + vb[1]*(t22*p[47] - t21*t23)) + vb[2]*(t22*p[48] - t20*t21);
@@ -1856,24 +1953,32 @@ int pyramid4_outputs(const double *restrict x, const double *restrict p, double 
     const double t1 = vb[6]*(p[19] + p[17]);
     const double t2 = vb[9]*(p[55] + p[53]);
     const double t3 = p[27]*p[23] - p[26]*p[24];
-    const double t4 = sin(x[11]);
-    const double t5 = cos(x[11]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[11], &pyramid4_sn0, &pyramid4_cs0);
+    const double t4 = pyramid4_sn0;
+    const double t5 = pyramid4_cs0;
     const double t6 = t5*p[22] - t3*t4;
     const double t7 = p[28]*p[33];
     const double t8 = vb[7]*(p[31] + p[29]);
     const double t9 = p[51]*p[47] - p[50]*p[48];
-    const double t10 = sin(x[13]);
-    const double t11 = cos(x[13]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[13], &pyramid4_sn1, &pyramid4_cs1);
+    const double t10 = pyramid4_sn1;
+    const double t11 = pyramid4_cs1;
     const double t12 = t11*p[46] - t10*t9;
     const double t13 = p[52]*p[57];
     const double t14 = p[39]*p[35] - p[38]*p[36];
-    const double t15 = sin(x[12]);
-    const double t16 = cos(x[12]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
+    const double t15 = pyramid4_sn2;
+    const double t16 = pyramid4_cs2;
     const double t17 = t16*p[34] - t14*t15;
     const double t18 = t17*p[40];
     const double t19 = p[15]*p[11] - p[14]*p[12];
-    const double t20 = sin(x[10]);
-    const double t21 = cos(x[10]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
+    const double t20 = pyramid4_sn3;
+    const double t21 = pyramid4_cs3;
     const double t22 = t21*p[10] - t19*t20;
     const double t23 = p[16]*p[21];
     const double t24 = p[37]*p[36] - p[39]*p[34];
@@ -2031,17 +2136,25 @@ int pyramid4_p0(const double *restrict x, const double *restrict p, double *rest
     (void)work;
     if (!pyramid4_config_finite_(x) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     {
-        const double t0 = sin(x[13]);
-        const double t1 = cos(x[13]);
+        double pyramid4_sn0, pyramid4_cs0;
+        pyramid4_sincos_(x[13], &pyramid4_sn0, &pyramid4_cs0);
+        const double t0 = pyramid4_sn0;
+        const double t1 = pyramid4_cs0;
         const double t2 = p[52]*p[57];
-        const double t3 = sin(x[12]);
-        const double t4 = cos(x[12]);
+        double pyramid4_sn1, pyramid4_cs1;
+        pyramid4_sincos_(x[12], &pyramid4_sn1, &pyramid4_cs1);
+        const double t3 = pyramid4_sn1;
+        const double t4 = pyramid4_cs1;
         const double t5 = p[40]*p[45];
-        const double t6 = sin(x[11]);
-        const double t7 = cos(x[11]);
+        double pyramid4_sn2, pyramid4_cs2;
+        pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
+        const double t6 = pyramid4_sn2;
+        const double t7 = pyramid4_cs2;
         const double t8 = p[28]*p[33];
-        const double t9 = sin(x[10]);
-        const double t10 = cos(x[10]);
+        double pyramid4_sn3, pyramid4_cs3;
+        pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
+        const double t9 = pyramid4_sn3;
+        const double t10 = pyramid4_cs3;
         const double t11 = p[16]*p[21];
         p0[0] = (t11*(t10*p[10] - t9*(p[15]*p[11] - p[14]*p[12])) + t2*(t1*p[46] - t0*(p[51]*p[47] - p[50]*p[48]))) + (t5*(t4*p[34] - t3*(p[39]*p[35] - p[38]*p[36])) + t8*(t7*p[22] - t6*(p[27]*p[23] - p[26]*p[24])));
         p0[1] = (t11*(t10*p[11] - t9*(p[13]*p[12] - p[15]*p[10])) + t2*(t1*p[47] - t0*(p[49]*p[48] - p[51]*p[46]))) + (t5*(t4*p[35] - t3*(p[37]*p[36] - p[39]*p[34])) + t8*(t7*p[23] - t6*(p[25]*p[24] - p[27]*p[22])));
@@ -2064,17 +2177,25 @@ int pyramid4_momenta(const double *restrict x, const double *restrict vbar, cons
     pyramid4_phi_blocks_(x, p, work);
     if (!pyramid4_finite_(L, PYRAMID4_NSLOT_)) return PYRAMID4_ERR_NONFINITE_RESULT;
     {
-        const double t0 = sin(x[13]);
-        const double t1 = cos(x[13]);
+        double pyramid4_sn0, pyramid4_cs0;
+        pyramid4_sincos_(x[13], &pyramid4_sn0, &pyramid4_cs0);
+        const double t0 = pyramid4_sn0;
+        const double t1 = pyramid4_cs0;
         const double t2 = p[52]*p[57];
-        const double t3 = sin(x[12]);
-        const double t4 = cos(x[12]);
+        double pyramid4_sn1, pyramid4_cs1;
+        pyramid4_sincos_(x[12], &pyramid4_sn1, &pyramid4_cs1);
+        const double t3 = pyramid4_sn1;
+        const double t4 = pyramid4_cs1;
         const double t5 = p[40]*p[45];
-        const double t6 = sin(x[11]);
-        const double t7 = cos(x[11]);
+        double pyramid4_sn2, pyramid4_cs2;
+        pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
+        const double t6 = pyramid4_sn2;
+        const double t7 = pyramid4_cs2;
         const double t8 = p[28]*p[33];
-        const double t9 = sin(x[10]);
-        const double t10 = cos(x[10]);
+        double pyramid4_sn3, pyramid4_cs3;
+        pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
+        const double t9 = pyramid4_sn3;
+        const double t10 = pyramid4_cs3;
         const double t11 = p[16]*p[21];
         pbar[0] = (t11*(t10*p[10] - t9*(p[15]*p[11] - p[14]*p[12])) + t2*(t1*p[46] - t0*(p[51]*p[47] - p[50]*p[48]))) + (t5*(t4*p[34] - t3*(p[39]*p[35] - p[38]*p[36])) + t8*(t7*p[22] - t6*(p[27]*p[23] - p[26]*p[24])));
         pbar[1] = (t11*(t10*p[11] - t9*(p[13]*p[12] - p[15]*p[10])) + t2*(t1*p[47] - t0*(p[49]*p[48] - p[51]*p[46]))) + (t5*(t4*p[35] - t3*(p[37]*p[36] - p[39]*p[34])) + t8*(t7*p[23] - t6*(p[25]*p[24] - p[27]*p[22])));

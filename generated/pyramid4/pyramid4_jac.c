@@ -19,6 +19,63 @@
 
 #include "pyramid4.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void pyramid4_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 
 const int pyramid4_jx_colptr[PYRAMID4_NX + 1] = {
     0, 18, 36, 54, 72, 90, 108, 126, 144, 162, 180, 198, 216, 234, 252, 255,
@@ -95,20 +152,28 @@ static int pyramid4_jfinite_(const double *restrict a, int n)
 static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     (void)u;
-    const double t0 = cos(x[10]);
-    const double t1 = sin(x[10]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[10], &pyramid4_sn0, &pyramid4_cs0);
+    const double t0 = pyramid4_cs0;
+    const double t1 = pyramid4_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[11]);
-    const double t5 = sin(x[11]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
+    const double t4 = pyramid4_cs1;
+    const double t5 = pyramid4_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[12]);
-    const double t9 = sin(x[12]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
+    const double t8 = pyramid4_cs2;
+    const double t9 = pyramid4_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
+    const double t12 = pyramid4_cs3;
+    const double t13 = pyramid4_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (((pd[0] + pd[1]*t2) + (pd[2]*t3 + pd[3]*t6)) + ((pd[4]*t7 + pd[5]*t10) + (pd[6]*t11 + pd[7]*t14))) + pd[8]*t15;
@@ -643,7 +708,7 @@ static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restri
     const double o178 = t366;
     const double t367 = (t347*t155 + t348*t159) + t349*t151;
     const double o179 = t367;
-    const double t368 = -sin(x[10]);
+    const double t368 = -pyramid4_sn0;
     const double t369 = pd[83]*t0 - t368*pd[82];
     const double t370 = (t0*t0) + t368*t1;
     const double t371 = 2.0*t0;
@@ -743,7 +808,7 @@ static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restri
     const double o196 = t448;
     const double t449 = (t410*t155 + t414*t159) + t417*t151;
     const double o197 = t449;
-    const double t450 = -sin(x[11]);
+    const double t450 = -pyramid4_sn1;
     const double t451 = pd[85]*t4 - t450*pd[84];
     const double t452 = (t4*t4) + t450*t5;
     const double t453 = 2.0*t4;
@@ -819,7 +884,7 @@ static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restri
     const double o214 = t506;
     const double t507 = (t472*t155 + t474*t159) + t475*t151;
     const double o215 = t507;
-    const double t508 = -sin(x[12]);
+    const double t508 = -pyramid4_sn2;
     const double t509 = pd[87]*t8 - t508*pd[86];
     const double t510 = (t8*t8) + t508*t9;
     const double t511 = 2.0*t8;
@@ -895,7 +960,7 @@ static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restri
     const double o232 = t564;
     const double t565 = (t530*t155 + t532*t159) + t533*t151;
     const double o233 = t565;
-    const double t566 = -sin(x[13]);
+    const double t566 = -pyramid4_sn3;
     const double t567 = pd[89]*t12 - t566*pd[88];
     const double t568 = (t12*t12) + t566*t13;
     const double t569 = 2.0*t12;
@@ -1280,20 +1345,28 @@ static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restri
 /* Jy from (x, p, pd): the velocities program and y(x, p, vbar), differentiated in forward mode */
 static int pyramid4_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
-    const double t0 = cos(x[10]);
-    const double t1 = sin(x[10]);
+    double pyramid4_sn0, pyramid4_cs0;
+    pyramid4_sincos_(x[10], &pyramid4_sn0, &pyramid4_cs0);
+    const double t0 = pyramid4_cs0;
+    const double t1 = pyramid4_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[11]);
-    const double t5 = sin(x[11]);
+    double pyramid4_sn1, pyramid4_cs1;
+    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
+    const double t4 = pyramid4_cs1;
+    const double t5 = pyramid4_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[12]);
-    const double t9 = sin(x[12]);
+    double pyramid4_sn2, pyramid4_cs2;
+    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
+    const double t8 = pyramid4_cs2;
+    const double t9 = pyramid4_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    const double t12 = cos(x[13]);
-    const double t13 = sin(x[13]);
+    double pyramid4_sn3, pyramid4_cs3;
+    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
+    const double t12 = pyramid4_cs3;
+    const double t13 = pyramid4_sn3;
     const double t14 = t12*t13;
     const double t15 = (t12*t12);
     const double t16 = (((pd[0] + pd[1]*t2) + (pd[2]*t3 + pd[3]*t6)) + ((pd[4]*t7 + pd[5]*t10) + (pd[6]*t11 + pd[7]*t14))) + pd[8]*t15;
@@ -1673,7 +1746,7 @@ static int pyramid4_outputs_jac_core_(const double *restrict x, const double *re
     const double t281 = ((t271*t139 + t272*t151) + (t273*t161 + t274*t163)) + ((t275*t165 + t276*t167) + t277*t169);
     const double o109 = t281;
     const double t282 = t56 - t17*t60;
-    const double t283 = -sin(x[10]);
+    const double t283 = -pyramid4_sn0;
     const double t284 = (t0*t0) + t283*t1;
     const double t285 = 2.0*t0;
     const double t286 = t283*t285;
@@ -1787,7 +1860,7 @@ static int pyramid4_outputs_jac_core_(const double *restrict x, const double *re
     const double t378 = (t97*t376 + t377*t117) + t377*t120;
     const double t379 = ((t378 + t326*t139) + (t330*t151 + t331*t161)) + ((t332*t163 + t333*t165) + (t334*t167 + t335*t169));
     const double o126 = t379;
-    const double t380 = -sin(x[11]);
+    const double t380 = -pyramid4_sn1;
     const double t381 = t4*pd[57] - t380*pd[56];
     const double t382 = (t4*t4) + t380*t5;
     const double t383 = 2.0*t4;
@@ -1878,7 +1951,7 @@ static int pyramid4_outputs_jac_core_(const double *restrict x, const double *re
     const double t452 = (t89*t450 + t451*t125) + t451*t128;
     const double t453 = ((t452 + t402*t139) + (t404*t151 + t405*t161)) + ((t406*t163 + t407*t165) + (t408*t167 + t409*t169));
     const double o143 = t453;
-    const double t454 = -sin(x[12]);
+    const double t454 = -pyramid4_sn2;
     const double t455 = (t8*t8) + t454*t9;
     const double t456 = 2.0*t8;
     const double t457 = t454*t456;
@@ -1969,7 +2042,7 @@ static int pyramid4_outputs_jac_core_(const double *restrict x, const double *re
     const double t526 = (t81*t524 + t525*t109) + t525*t112;
     const double t527 = ((t526 + t476*t139) + (t478*t151 + t479*t161)) + ((t480*t163 + t481*t165) + (t482*t167 + t483*t169));
     const double o160 = t527;
-    const double t528 = -sin(x[13]);
+    const double t528 = -pyramid4_sn3;
     const double t529 = (t12*t12) + t528*t13;
     const double t530 = 2.0*t12;
     const double t531 = t528*t530;

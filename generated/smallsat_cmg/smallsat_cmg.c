@@ -22,6 +22,63 @@
 
 #include "smallsat_cmg.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void smallsat_cmg_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (SMALLSAT_CMG_NPD) or packed Phi (SMALLSAT_CMG_NSLOT_), then vbar (SMALLSAT_CMG_NV) */
 #define SMALLSAT_CMG_NSLOT_ 75
 #define SMALLSAT_CMG_NWORK0_ (SMALLSAT_CMG_NPD > SMALLSAT_CMG_NSLOT_ ? SMALLSAT_CMG_NPD : SMALLSAT_CMG_NSLOT_)
@@ -2124,16 +2181,22 @@ static int smallsat_cmg_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[smallsat_cmg_rhs_vbar_slot[j]] */
 static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    const double t0 = cos(x[9]);
-    const double t1 = sin(x[9]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double t0 = smallsat_cmg_cs0;
+    const double t1 = smallsat_cmg_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = sin(x[10]);
-    const double t5 = cos(x[10]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double t4 = smallsat_cmg_sn1;
+    const double t5 = smallsat_cmg_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    const double t8 = sin(x[11]);
-    const double t9 = cos(x[11]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double t8 = smallsat_cmg_sn2;
+    const double t9 = smallsat_cmg_cs2;
     const double t10 = t8*t9;
     const double t11 = (t9*t9);
     const double t12 = (x[18]*x[18]) + (x[19]*x[19]);
@@ -2315,16 +2378,22 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as smallsat_cmg_rhs_core_ */
 static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    const double t0 = cos(x[9]);
-    const double t1 = sin(x[9]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double t0 = smallsat_cmg_cs0;
+    const double t1 = smallsat_cmg_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = sin(x[10]);
-    const double t5 = cos(x[10]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double t4 = smallsat_cmg_sn1;
+    const double t5 = smallsat_cmg_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    const double t8 = sin(x[11]);
-    const double t9 = cos(x[11]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double t8 = smallsat_cmg_sn2;
+    const double t9 = smallsat_cmg_cs2;
     const double t10 = t8*t9;
     const double t11 = (t9*t9);
     const double t12 = (x[18]*x[18]) + (x[19]*x[19]);
@@ -2579,9 +2648,11 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t154 = t144*t4;
     const double t155 = -((t153*t132 + t147*t132) + t154*t132);
     const double t156 = p[15]*p[11] - p[14]*p[12];
-    const double t157 = cos(x[9]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double t157 = smallsat_cmg_cs0;
     const double t158 = t156*t157;
-    const double t159 = sin(x[9]);
+    const double t159 = smallsat_cmg_sn0;
     const double t160 = t159*p[10];
     const double t161 = t158 + t160;
     const double t162 = (t161*t161);
@@ -2589,15 +2660,19 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t164 = (t163*t163);
     const double t165 = (p[25]*p[25]);
     const double t166 = p[39]*p[35] - p[38]*p[36];
-    const double t167 = cos(x[11]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double t167 = smallsat_cmg_cs1;
     const double t168 = t166*t167;
-    const double t169 = sin(x[11]);
+    const double t169 = smallsat_cmg_sn1;
     const double t170 = t169*p[34];
     const double t171 = t168 + t170;
     const double t172 = (t171*t171);
-    const double t173 = cos(x[10]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double t173 = smallsat_cmg_cs2;
     const double t174 = p[27]*p[23] - p[26]*p[24];
-    const double t175 = sin(x[10]);
+    const double t175 = smallsat_cmg_sn2;
     const double t176 = t173*p[22] - t174*t175;
     const double t177 = (t176*t176);
     const double t178 = (p[37]*p[37]);
@@ -3232,22 +3307,28 @@ static void smallsat_cmg_phi_blocks_(const double *restrict x, const double *res
     const double a189 = (a60*(a72*a72) + 1.0*a72*a75) + 0.33333333333333331*p[79]*(p[80]*p[80]*p[80]);
     const double a190 = a178 + a189;
     const double a191 = p[27]*p[23] - p[26]*p[24];
-    const double a192 = cos(x[10]);
-    const double a193 = sin(x[10]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double a192 = smallsat_cmg_cs0;
+    const double a193 = smallsat_cmg_sn0;
     const double a194 = a191*a192 + a193*p[22];
     const double a195 = (a194*a194);
     const double a196 = (p[25]*p[25]);
     const double a197 = (p[13]*p[13]);
     const double a198 = p[39]*p[35] - p[38]*p[36];
-    const double a199 = cos(x[11]);
-    const double a200 = sin(x[11]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double a199 = smallsat_cmg_cs1;
+    const double a200 = smallsat_cmg_sn1;
     const double a201 = a198*a199 + a200*p[34];
     const double a202 = (a201*a201);
     const double a203 = a199*p[34] - a198*a200;
     const double a204 = (a203*a203);
     const double a205 = p[15]*p[11] - p[14]*p[12];
-    const double a206 = sin(x[9]);
-    const double a207 = cos(x[9]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double a206 = smallsat_cmg_sn2;
+    const double a207 = smallsat_cmg_cs2;
     const double a208 = a207*p[10] - a205*a206;
     const double a209 = (a208*a208);
     const double a210 = -(((a108*a127 + a124*a48) + (a128*a48 + a50*x[20])) + (a52*x[20] + a57*x[21]));
@@ -3851,8 +3932,10 @@ int smallsat_cmg_energy(const double *restrict x, const double *restrict p, doub
     const double t156 = t117 + t110*t95;
     const double t157 = t142*t50;
     const double t158 = p[13]*p[12] - p[15]*p[10];
-    const double t159 = cos(x[9]);
-    const double t160 = sin(x[9]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double t159 = smallsat_cmg_cs0;
+    const double t160 = smallsat_cmg_sn0;
     const double t161 = p[14]*p[10] - p[13]*p[11];
     const double t162 = p[15]*p[11] - p[14]*p[12];
     const double t163 = (((vb[0]*(t159*t162 + t160*p[10]) + vb[1]*(t158*t159 + t160*p[11])) + vb[2]*(t159*t161 + t160*p[12]))*((vb[0]*(t159*t162 + t160*p[10]) + vb[1]*(t158*t159 + t160*p[11])) + vb[2]*(t159*t161 + t160*p[12])));
@@ -3860,15 +3943,19 @@ int smallsat_cmg_energy(const double *restrict x, const double *restrict p, doub
     const double t165 = -(t114 + t118);
     const double t166 = -(t66 + t77);
     const double t167 = p[38]*p[34] - p[37]*p[35];
-    const double t168 = cos(x[11]);
-    const double t169 = sin(x[11]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double t168 = smallsat_cmg_cs1;
+    const double t169 = smallsat_cmg_sn1;
     const double t170 = p[37]*p[36] - p[39]*p[34];
     const double t171 = p[39]*p[35] - p[38]*p[36];
     const double t172 = (1.0/2.0)*(((vb[0]*(t168*t171 + t169*p[34]) + vb[1]*(t168*t170 + t169*p[35])) + vb[2]*(t167*t168 + t169*p[36]))*((vb[0]*(t168*t171 + t169*p[34]) + vb[1]*(t168*t170 + t169*p[35])) + vb[2]*(t167*t168 + t169*p[36])));
     const double t173 = t132*t91;
     const double t174 = p[26]*p[22] - p[25]*p[23];
-    const double t175 = sin(x[10]);
-    const double t176 = cos(x[10]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double t175 = smallsat_cmg_sn2;
+    const double t176 = smallsat_cmg_cs2;
     const double t177 = p[25]*p[24] - p[27]*p[22];
     const double t178 = p[27]*p[23] - p[26]*p[24];
     const double t179 = (vb[0]*(t176*p[22] - t175*t178) + vb[1]*(t176*p[23] - t175*t177)) + vb[2]*(t176*p[24] - t174*t175);
@@ -3902,19 +3989,25 @@ int smallsat_cmg_outputs(const double *restrict x, const double *restrict p, dou
     const double t0 = vb[8]*(p[43] + p[41]);
     const double t1 = vb[6]*(p[19] + p[17]);
     const double t2 = p[39]*p[35] - p[38]*p[36];
-    const double t3 = sin(x[11]);
-    const double t4 = cos(x[11]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double t3 = smallsat_cmg_sn0;
+    const double t4 = smallsat_cmg_cs0;
     const double t5 = t4*p[34] - t2*t3;
     const double t6 = p[40]*p[45];
     const double t7 = p[27]*p[23] - p[26]*p[24];
-    const double t8 = sin(x[10]);
-    const double t9 = cos(x[10]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double t8 = smallsat_cmg_sn1;
+    const double t9 = smallsat_cmg_cs1;
     const double t10 = t9*p[22] - t7*t8;
     const double t11 = p[28]*p[33];
     const double t12 = vb[7]*(p[31] + p[29]);
     const double t13 = p[15]*p[11] - p[14]*p[12];
-    const double t14 = sin(x[9]);
-    const double t15 = cos(x[9]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double t14 = smallsat_cmg_sn2;
+    const double t15 = smallsat_cmg_cs2;
     const double t16 = t15*p[10] - t13*t14;
     const double t17 = p[16]*p[21];
     const double t18 = p[37]*p[36] - p[39]*p[34];
@@ -4263,14 +4356,20 @@ int smallsat_cmg_p0(const double *restrict x, const double *restrict p, double *
     (void)work;
     if (!smallsat_cmg_config_finite_(x) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     {
-        const double t0 = sin(x[11]);
-        const double t1 = cos(x[11]);
+        double smallsat_cmg_sn0, smallsat_cmg_cs0;
+        smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+        const double t0 = smallsat_cmg_sn0;
+        const double t1 = smallsat_cmg_cs0;
         const double t2 = p[40]*p[45];
-        const double t3 = sin(x[10]);
-        const double t4 = cos(x[10]);
+        double smallsat_cmg_sn1, smallsat_cmg_cs1;
+        smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+        const double t3 = smallsat_cmg_sn1;
+        const double t4 = smallsat_cmg_cs1;
         const double t5 = p[28]*p[33];
-        const double t6 = sin(x[9]);
-        const double t7 = cos(x[9]);
+        double smallsat_cmg_sn2, smallsat_cmg_cs2;
+        smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+        const double t6 = smallsat_cmg_sn2;
+        const double t7 = smallsat_cmg_cs2;
         const double t8 = p[16]*p[21];
         p0[0] = (t2*(t1*p[34] - t0*(p[39]*p[35] - p[38]*p[36])) + t5*(t4*p[22] - t3*(p[27]*p[23] - p[26]*p[24]))) + t8*(t7*p[10] - t6*(p[15]*p[11] - p[14]*p[12]));
         p0[1] = (t2*(t1*p[35] - t0*(p[37]*p[36] - p[39]*p[34])) + t5*(t4*p[23] - t3*(p[25]*p[24] - p[27]*p[22]))) + t8*(t7*p[11] - t6*(p[13]*p[12] - p[15]*p[10]));
@@ -4298,14 +4397,20 @@ int smallsat_cmg_momenta(const double *restrict x, const double *restrict vbar, 
     smallsat_cmg_phi_blocks_(x, p, work);
     if (!smallsat_cmg_finite_(L, SMALLSAT_CMG_NSLOT_)) return SMALLSAT_CMG_ERR_NONFINITE_RESULT;
     {
-        const double t0 = sin(x[11]);
-        const double t1 = cos(x[11]);
+        double smallsat_cmg_sn0, smallsat_cmg_cs0;
+        smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+        const double t0 = smallsat_cmg_sn0;
+        const double t1 = smallsat_cmg_cs0;
         const double t2 = p[40]*p[45];
-        const double t3 = sin(x[10]);
-        const double t4 = cos(x[10]);
+        double smallsat_cmg_sn1, smallsat_cmg_cs1;
+        smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+        const double t3 = smallsat_cmg_sn1;
+        const double t4 = smallsat_cmg_cs1;
         const double t5 = p[28]*p[33];
-        const double t6 = sin(x[9]);
-        const double t7 = cos(x[9]);
+        double smallsat_cmg_sn2, smallsat_cmg_cs2;
+        smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+        const double t6 = smallsat_cmg_sn2;
+        const double t7 = smallsat_cmg_cs2;
         const double t8 = p[16]*p[21];
         pbar[0] = (t2*(t1*p[34] - t0*(p[39]*p[35] - p[38]*p[36])) + t5*(t4*p[22] - t3*(p[27]*p[23] - p[26]*p[24]))) + t8*(t7*p[10] - t6*(p[15]*p[11] - p[14]*p[12]));
         pbar[1] = (t2*(t1*p[35] - t0*(p[37]*p[36] - p[39]*p[34])) + t5*(t4*p[23] - t3*(p[25]*p[24] - p[27]*p[22]))) + t8*(t7*p[11] - t6*(p[13]*p[12] - p[15]*p[10]));

@@ -19,6 +19,63 @@
 
 #include "smallsat_cmg.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void smallsat_cmg_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 
 const int smallsat_cmg_jx_colptr[SMALLSAT_CMG_NX + 1] = {
     0, 28, 56, 84, 112, 140, 168, 196, 224, 252, 280, 308, 336, 364, 392, 420,
@@ -135,16 +192,22 @@ static int smallsat_cmg_jfinite_(const double *restrict a, int n)
 static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     (void)u;
-    const double t0 = cos(x[9]);
-    const double t1 = sin(x[9]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double t0 = smallsat_cmg_cs0;
+    const double t1 = smallsat_cmg_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[10]);
-    const double t5 = sin(x[10]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double t4 = smallsat_cmg_cs1;
+    const double t5 = smallsat_cmg_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[11]);
-    const double t9 = sin(x[11]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double t8 = smallsat_cmg_cs2;
+    const double t9 = smallsat_cmg_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
     const double t12 = (x[18]*x[18]) + (x[19]*x[19]);
@@ -967,7 +1030,7 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
     const double o250 = t578;
     const double t579 = (t286*t548 + t289*t546) + t294*t547;
     const double o251 = t579;
-    const double t580 = -sin(x[9]);
+    const double t580 = -smallsat_cmg_sn0;
     const double t581 = (t0*t0) + t580*t1;
     const double t582 = 2.0*t0;
     const double t583 = t580*t582;
@@ -1094,7 +1157,7 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
     const double o278 = t677;
     const double t678 = (t286*t633 + t289*t626) + t294*t629;
     const double o279 = t678;
-    const double t679 = -sin(x[10]);
+    const double t679 = -smallsat_cmg_sn1;
     const double t680 = (t4*t4) + t679*t5;
     const double t681 = 2.0*t4;
     const double t682 = t679*t681;
@@ -1190,7 +1253,7 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
     const double o306 = t745;
     const double t746 = (t286*t701 + t289*t699) + t294*t700;
     const double o307 = t746;
-    const double t747 = -sin(x[11]);
+    const double t747 = -smallsat_cmg_sn2;
     const double t748 = (t8*t8) + t747*t9;
     const double t749 = 2.0*t8;
     const double t750 = t747*t749;
@@ -2968,16 +3031,22 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
 /* Jy from (x, p, pd): the velocities program and y(x, p, vbar), differentiated in forward mode */
 static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
-    const double t0 = cos(x[9]);
-    const double t1 = sin(x[9]);
+    double smallsat_cmg_sn0, smallsat_cmg_cs0;
+    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    const double t0 = smallsat_cmg_cs0;
+    const double t1 = smallsat_cmg_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    const double t4 = cos(x[10]);
-    const double t5 = sin(x[10]);
+    double smallsat_cmg_sn1, smallsat_cmg_cs1;
+    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
+    const double t4 = smallsat_cmg_cs1;
+    const double t5 = smallsat_cmg_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    const double t8 = cos(x[11]);
-    const double t9 = sin(x[11]);
+    double smallsat_cmg_sn2, smallsat_cmg_cs2;
+    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
+    const double t8 = smallsat_cmg_cs2;
+    const double t9 = smallsat_cmg_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
     const double t12 = (x[19]*x[19]);
@@ -3714,7 +3783,7 @@ static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double
     const double o142 = t600;
     const double t601 = (((t346*t585 + t357*t584) + (t368*t583 + t398*t591)) + ((t408*t590 + t418*t589) + (t420*t597 + t422*t596))) + (((t424*t592 + t426*t593) + (t428*t594 + t430*t595)) + ((t432*t588 + t434*t587) + t436*t586));
     const double o143 = t601;
-    const double t602 = -sin(x[9]);
+    const double t602 = -smallsat_cmg_sn0;
     const double t603 = (t0*t0) + t602*t1;
     const double t604 = 2.0*t0;
     const double t605 = t602*t604;
@@ -3846,7 +3915,7 @@ static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double
     const double t710 = (t104*t708 + t709*t193) + t709*t196;
     const double t711 = (((t710 + t346*t655) + (t357*t654 + t368*t651)) + ((t398*t661 + t408*t660) + (t418*t659 + t420*t667))) + (((t422*t666 + t424*t662) + (t426*t663 + t428*t664)) + ((t430*t665 + t432*t658) + (t434*t657 + t436*t656)));
     const double o165 = t711;
-    const double t712 = -sin(x[10]);
+    const double t712 = -smallsat_cmg_sn1;
     const double t713 = (t4*t4) + t712*t5;
     const double t714 = 2.0*t4;
     const double t715 = t712*t714;
@@ -3947,7 +4016,7 @@ static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double
     const double t789 = (t112*t787 + t788*t342) + t788*t345;
     const double t790 = (((t789 + t346*t734) + (t357*t733 + t368*t732)) + ((t398*t740 + t408*t739) + (t418*t738 + t420*t746))) + (((t422*t745 + t424*t741) + (t426*t742 + t428*t743)) + ((t430*t744 + t432*t737) + (t434*t736 + t436*t735)));
     const double o187 = t790;
-    const double t791 = -sin(x[11]);
+    const double t791 = -smallsat_cmg_sn2;
     const double t792 = (t8*t8) + t791*t9;
     const double t793 = 2.0*t8;
     const double t794 = t791*t793;

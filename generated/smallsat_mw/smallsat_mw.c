@@ -22,6 +22,63 @@
 
 #include "smallsat_mw.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void smallsat_mw_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (SMALLSAT_MW_NPD) or packed Phi (SMALLSAT_MW_NSLOT_), then vbar (SMALLSAT_MW_NV) */
 #define SMALLSAT_MW_NSLOT_ 75
 #define SMALLSAT_MW_NWORK0_ (SMALLSAT_MW_NPD > SMALLSAT_MW_NSLOT_ ? SMALLSAT_MW_NPD : SMALLSAT_MW_NSLOT_)
@@ -1084,9 +1141,11 @@ static int smallsat_mw_prepare_1_(const double *restrict p, double *restrict pd,
     const double a261 = 0.86787179022143857*a258;
     const double a262 = a15*a261;
     pd[271] = a262;
-    const double a263 = cos(p[21]);
+    double smallsat_mw_sn0, smallsat_mw_cs0;
+    smallsat_mw_sincos_(p[21], &smallsat_mw_sn0, &smallsat_mw_cs0);
+    const double a263 = smallsat_mw_cs0;
     wk[158] = a263;
-    const double a264 = sin(p[21]);
+    const double a264 = smallsat_mw_sn0;
     wk[159] = a264;
     const double a265 = p[14]*p[10] - p[13]*p[11];
     wk[160] = a265;
@@ -1119,9 +1178,11 @@ static int smallsat_mw_prepare_1_(const double *restrict p, double *restrict pd,
     const double a278 = a277*a23;
     wk[173] = a278;
     pd[124] = a278;
-    const double a279 = cos(p[33]);
+    double smallsat_mw_sn1, smallsat_mw_cs1;
+    smallsat_mw_sincos_(p[33], &smallsat_mw_sn1, &smallsat_mw_cs1);
+    const double a279 = smallsat_mw_cs1;
     wk[174] = a279;
-    const double a280 = sin(p[33]);
+    const double a280 = smallsat_mw_sn1;
     wk[175] = a280;
     const double a281 = p[26]*p[22] - p[25]*p[23];
     wk[176] = a281;
@@ -1154,9 +1215,11 @@ static int smallsat_mw_prepare_1_(const double *restrict p, double *restrict pd,
     const double a294 = a293*a22;
     wk[189] = a294;
     pd[125] = a294;
-    const double a295 = cos(p[45]);
+    double smallsat_mw_sn2, smallsat_mw_cs2;
+    smallsat_mw_sincos_(p[45], &smallsat_mw_sn2, &smallsat_mw_cs2);
+    const double a295 = smallsat_mw_cs2;
     wk[190] = a295;
-    const double a296 = sin(p[45]);
+    const double a296 = smallsat_mw_sn2;
     wk[191] = a296;
     const double a297 = p[38]*p[34] - p[37]*p[35];
     wk[192] = a297;
@@ -2282,21 +2345,27 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
     const double t180 = 0.78299175603962579*t178;
     const double t181 = -((t177*t157 + t179*x[18]) + t180*x[17]);
     const double t182 = p[39]*p[35] - p[38]*p[36];
-    const double t183 = cos(p[45]);
-    const double t184 = sin(p[45]);
+    double smallsat_mw_sn0, smallsat_mw_cs0;
+    smallsat_mw_sincos_(p[45], &smallsat_mw_sn0, &smallsat_mw_cs0);
+    const double t183 = smallsat_mw_cs0;
+    const double t184 = smallsat_mw_sn0;
     const double t185 = t182*t183 + t184*p[34];
     const double t186 = (t185*t185);
     const double t187 = t183*p[34] - t182*t184;
     const double t188 = (t187*t187);
     const double t189 = p[15]*p[11] - p[14]*p[12];
-    const double t190 = cos(p[21]);
-    const double t191 = sin(p[21]);
+    double smallsat_mw_sn1, smallsat_mw_cs1;
+    smallsat_mw_sincos_(p[21], &smallsat_mw_sn1, &smallsat_mw_cs1);
+    const double t190 = smallsat_mw_cs1;
+    const double t191 = smallsat_mw_sn1;
     const double t192 = t189*t190 + t191*p[10];
     const double t193 = (t192*t192);
     const double t194 = (p[13]*p[13]);
     const double t195 = p[27]*p[23] - p[26]*p[24];
-    const double t196 = cos(p[33]);
-    const double t197 = sin(p[33]);
+    double smallsat_mw_sn2, smallsat_mw_cs2;
+    smallsat_mw_sincos_(p[33], &smallsat_mw_sn2, &smallsat_mw_cs2);
+    const double t196 = smallsat_mw_cs2;
+    const double t197 = smallsat_mw_sn2;
     const double t198 = t195*t196 + t197*p[22];
     const double t199 = (t198*t198);
     const double t200 = (p[37]*p[37]);
@@ -2685,8 +2754,10 @@ static int smallsat_mw_rhs_direct_(const double *restrict x, const double *restr
 static void smallsat_mw_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
     const double a0 = p[15]*p[11] - p[14]*p[12];
-    const double a1 = sin(p[21]);
-    const double a2 = cos(p[21]);
+    double smallsat_mw_sn0, smallsat_mw_cs0;
+    smallsat_mw_sincos_(p[21], &smallsat_mw_sn0, &smallsat_mw_cs0);
+    const double a1 = smallsat_mw_sn0;
+    const double a2 = smallsat_mw_cs0;
     const double a3 = a2*p[10] - a0*a1;
     const double a4 = a3*p[16];
     const double a5 = p[13]*p[12] - p[15]*p[10];
@@ -2695,8 +2766,10 @@ static void smallsat_mw_phi_blocks_(const double *restrict x, const double *rest
     const double a8 = p[14]*p[10] - p[13]*p[11];
     const double a9 = a2*p[12] - a1*a8;
     const double a10 = p[27]*p[23] - p[26]*p[24];
-    const double a11 = sin(p[33]);
-    const double a12 = cos(p[33]);
+    double smallsat_mw_sn1, smallsat_mw_cs1;
+    smallsat_mw_sincos_(p[33], &smallsat_mw_sn1, &smallsat_mw_cs1);
+    const double a11 = smallsat_mw_sn1;
+    const double a12 = smallsat_mw_cs1;
     const double a13 = a12*p[22] - a10*a11;
     const double a14 = a13*p[28];
     const double a15 = p[25]*p[24] - p[27]*p[22];
@@ -2705,8 +2778,10 @@ static void smallsat_mw_phi_blocks_(const double *restrict x, const double *rest
     const double a18 = a12*p[24] - a11*a17;
     const double a19 = a18*p[28];
     const double a20 = p[39]*p[35] - p[38]*p[36];
-    const double a21 = sin(p[45]);
-    const double a22 = cos(p[45]);
+    double smallsat_mw_sn2, smallsat_mw_cs2;
+    smallsat_mw_sincos_(p[45], &smallsat_mw_sn2, &smallsat_mw_cs2);
+    const double a21 = smallsat_mw_sn2;
+    const double a22 = smallsat_mw_cs2;
     const double a23 = a22*p[34] - a20*a21;
     const double a24 = a23*p[40];
     const double a25 = p[37]*p[36] - p[39]*p[34];
@@ -3461,22 +3536,28 @@ int smallsat_mw_energy(const double *restrict x, const double *restrict p, doubl
     const double t136 = 0.56882574370991079*t70;
     const double t137 = t136 + t63*t68;
     const double t138 = p[26]*p[22] - p[25]*p[23];
-    const double t139 = cos(p[33]);
-    const double t140 = sin(p[33]);
+    double smallsat_mw_sn0, smallsat_mw_cs0;
+    smallsat_mw_sincos_(p[33], &smallsat_mw_sn0, &smallsat_mw_cs0);
+    const double t139 = smallsat_mw_cs0;
+    const double t140 = smallsat_mw_sn0;
     const double t141 = p[25]*p[24] - p[27]*p[22];
     const double t142 = p[27]*p[23] - p[26]*p[24];
     const double t143 = (1.0/2.0)*(((vb[0]*(t139*t142 + t140*p[22]) + vb[1]*(t139*t141 + t140*p[23])) + vb[2]*(t138*t139 + t140*p[24]))*((vb[0]*(t139*t142 + t140*p[22]) + vb[1]*(t139*t141 + t140*p[23])) + vb[2]*(t138*t139 + t140*p[24])));
     const double t144 = p[38]*p[34] - p[37]*p[35];
-    const double t145 = sin(p[45]);
-    const double t146 = cos(p[45]);
+    double smallsat_mw_sn1, smallsat_mw_cs1;
+    smallsat_mw_sincos_(p[45], &smallsat_mw_sn1, &smallsat_mw_cs1);
+    const double t145 = smallsat_mw_sn1;
+    const double t146 = smallsat_mw_cs1;
     const double t147 = p[37]*p[36] - p[39]*p[34];
     const double t148 = p[39]*p[35] - p[38]*p[36];
     const double t149 = (vb[0]*(t146*p[34] - t145*t148) + vb[1]*(t146*p[35] - t145*t147)) + vb[2]*(t146*p[36] - t144*t145);
     const double t150 = t73*t80;
     const double t151 = t94 + t96;
     const double t152 = p[14]*p[10] - p[13]*p[11];
-    const double t153 = sin(p[21]);
-    const double t154 = cos(p[21]);
+    double smallsat_mw_sn2, smallsat_mw_cs2;
+    smallsat_mw_sincos_(p[21], &smallsat_mw_sn2, &smallsat_mw_cs2);
+    const double t153 = smallsat_mw_sn2;
+    const double t154 = smallsat_mw_cs2;
     const double t155 = p[13]*p[12] - p[15]*p[10];
     const double t156 = p[15]*p[11] - p[14]*p[12];
     const double t157 = (vb[0]*(t154*p[10] - t153*t156) + vb[1]*(t154*p[11] - t153*t155)) + vb[2]*(t154*p[12] - t152*t153);
@@ -3520,8 +3601,10 @@ int smallsat_mw_outputs(const double *restrict x, const double *restrict p, doub
     if (!smallsat_mw_finite_(x, SMALLSAT_MW_NX) || !smallsat_mw_finite_(p, SMALLSAT_MW_NP)) return 1;
     if (smallsat_mw_vbar_(x, p, work)) return 2;
     const double t0 = p[39]*p[35] - p[38]*p[36];
-    const double t1 = sin(p[45]);
-    const double t2 = cos(p[45]);
+    double smallsat_mw_sn0, smallsat_mw_cs0;
+    smallsat_mw_sincos_(p[45], &smallsat_mw_sn0, &smallsat_mw_cs0);
+    const double t1 = smallsat_mw_sn0;
+    const double t2 = smallsat_mw_cs0;
     const double t3 = t2*p[34] - t0*t1;
     const double t4 = p[38]*p[34] - p[37]*p[35];
     const double t5 = t2*p[36] - t1*t4;
@@ -3531,8 +3614,10 @@ int smallsat_mw_outputs(const double *restrict x, const double *restrict p, doub
     const double t9 = t8 + vb[8];
     const double t10 = t9*p[40];
     const double t11 = p[27]*p[23] - p[26]*p[24];
-    const double t12 = sin(p[33]);
-    const double t13 = cos(p[33]);
+    double smallsat_mw_sn1, smallsat_mw_cs1;
+    smallsat_mw_sincos_(p[33], &smallsat_mw_sn1, &smallsat_mw_cs1);
+    const double t12 = smallsat_mw_sn1;
+    const double t13 = smallsat_mw_cs1;
     const double t14 = t13*p[22] - t11*t12;
     const double t15 = p[26]*p[22] - p[25]*p[23];
     const double t16 = t13*p[24] - t12*t15;
@@ -3542,8 +3627,10 @@ int smallsat_mw_outputs(const double *restrict x, const double *restrict p, doub
     const double t20 = t19 + vb[7];
     const double t21 = t20*p[28];
     const double t22 = p[15]*p[11] - p[14]*p[12];
-    const double t23 = sin(p[21]);
-    const double t24 = cos(p[21]);
+    double smallsat_mw_sn2, smallsat_mw_cs2;
+    smallsat_mw_sincos_(p[21], &smallsat_mw_sn2, &smallsat_mw_cs2);
+    const double t23 = smallsat_mw_sn2;
+    const double t24 = smallsat_mw_cs2;
     const double t25 = t24*p[10] - t22*t23;
     const double t26 = p[14]*p[10] - p[13]*p[11];
     const double t27 = t24*p[12] - t23*t26;

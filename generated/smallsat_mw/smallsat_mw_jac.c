@@ -19,6 +19,63 @@
 
 #include "smallsat_mw.h"
 
+/* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
+ * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
+ * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
+ * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
+ * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
+ * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
+ * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
+ * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
+ * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * same bits with and without -march=native). */
+static inline
+#if defined(__GNUC__)
+__attribute__((always_inline))     /* one copy per angle: the pointers become registers */
+#endif
+void smallsat_mw_sincos_(double x, double *restrict sn, double *restrict cs)
+{
+    const double ax = fabs(x);
+    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
+        if (ax < 0x1p-27) {
+            *sn = x;
+            *cs = 1.0;
+        } else {
+            *sn = sin(x);
+            *cs = cos(x);
+        }
+        return;
+    }
+    {
+        const double kd = (x * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;   /* nearest integer to x 2/pi */
+        const unsigned q = (unsigned)(int)kd;
+        const double r1 = x - kd * 0x1.921fb54400000p+0;                          /* exact */
+        const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;                                           /* t's rounding error */
+        const double w = kd * 0x1.3198a2e037073p-69 - e;
+        const double y = t - w;
+        const double lo = (t - y) - w;
+        const double z = y * y;
+        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
+                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
+                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
+                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
+        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double a = (q & 1u) ? c : s;
+        const double b = (q & 1u) ? s : c;
+        *sn = (q & 2u) ? -a : a;
+        *cs = ((q + 1u) & 2u) ? -b : b;
+    }
+}
 
 const int smallsat_mw_jx_colptr[SMALLSAT_MW_NX + 1] = {
     0, 22, 44, 66, 88, 110, 132, 154, 176, 198, 220, 242, 264, 286, 308, 330,
@@ -2192,9 +2249,11 @@ static int smallsat_mw_outputs_jac_core_(const double *restrict x, const double 
     const double o10 = t55;
     const double t56 = -(((t42*pd[141] + t43*pd[132]) + (t44*pd[122] + t48*pd[111])) + (t49*pd[104] + t50*pd[98]));
     const double o11 = t56;
-    const double t57 = cos(p[45]);
+    double smallsat_mw_sn0, smallsat_mw_cs0;
+    smallsat_mw_sincos_(p[45], &smallsat_mw_sn0, &smallsat_mw_cs0);
+    const double t57 = smallsat_mw_cs0;
     const double t58 = p[38]*p[34] - p[37]*p[35];
-    const double t59 = sin(p[45]);
+    const double t59 = smallsat_mw_sn0;
     const double t60 = t57*p[36] - t58*t59;
     const double t61 = t60 - pd[135];
     const double t62 = t61*p[40];
@@ -2207,8 +2266,10 @@ static int smallsat_mw_outputs_jac_core_(const double *restrict x, const double 
     const double t69 = t68 - pd[116];
     const double t70 = t69*p[40];
     const double t71 = (t42*t62 + t43*t66) + t44*t70;
-    const double t72 = cos(p[33]);
-    const double t73 = sin(p[33]);
+    double smallsat_mw_sn1, smallsat_mw_cs1;
+    smallsat_mw_sincos_(p[33], &smallsat_mw_sn1, &smallsat_mw_cs1);
+    const double t72 = smallsat_mw_cs1;
+    const double t73 = smallsat_mw_sn1;
     const double t74 = p[26]*p[22] - p[25]*p[23];
     const double t75 = t72*p[24] - t73*t74;
     const double t76 = t75 - pd[134];
@@ -2222,8 +2283,10 @@ static int smallsat_mw_outputs_jac_core_(const double *restrict x, const double 
     const double t84 = t83 - pd[115];
     const double t85 = t84*p[28];
     const double t86 = (t42*t77 + t43*t81) + t44*t85;
-    const double t87 = cos(p[21]);
-    const double t88 = sin(p[21]);
+    double smallsat_mw_sn2, smallsat_mw_cs2;
+    smallsat_mw_sincos_(p[21], &smallsat_mw_sn2, &smallsat_mw_cs2);
+    const double t87 = smallsat_mw_cs2;
+    const double t88 = smallsat_mw_sn2;
     const double t89 = p[14]*p[10] - p[13]*p[11];
     const double t90 = t87*p[12] - t88*t89;
     const double t91 = t90 - pd[133];
