@@ -21,17 +21,17 @@
 
 /* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
  * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
- * For 2^-27 <= |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
+ * For |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
  * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
  * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
  * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
- *     sin(y + lo) = y + z (y S(z) - lo/2) + lo,     cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ *     sin(y + lo) = y - (z (y (-S(z)) + lo/2) - lo),   cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
  * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
  * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
  * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
- * values below 1 ulp (tests/test_own_sincos.py measures it).  |x| < 2^-27: sin x = x (keeping
- * the sign of zero), cos x = 1, both the correctly rounded values; |x| > 2^20, infinite or NaN:
- * libm's sin and cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
+ * values below 1 ulp (tests/test_own_sincos.py measures it); sin(-0) = -0 (the sine's
+ * correction is subtracted: it is +0 at x = +-0).  |x| > 2^20, infinite or NaN: libm's sin and
+ * cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
  * same bits with and without -march=native). */
 static inline
 #if defined(__GNUC__)
@@ -40,14 +40,9 @@ __attribute__((always_inline))     /* one copy per angle: the pointers become re
 void pyramid4_sincos_(double x, double *restrict sn, double *restrict cs)
 {
     const double ax = fabs(x);
-    if (!(ax >= 0x1p-27 && ax <= 0x1p20)) {
-        if (ax < 0x1p-27) {
-            *sn = x;
-            *cs = 1.0;
-        } else {
-            *sn = sin(x);
-            *cs = cos(x);
-        }
+    if (!(ax <= 0x1p20)) {
+        *sn = sin(x);
+        *cs = cos(x);
         return;
     }
     {
@@ -61,12 +56,12 @@ void pyramid4_sincos_(double x, double *restrict sn, double *restrict cs)
         const double y = t - w;
         const double lo = (t - y) - w;
         const double z = y * y;
-        const double ps = -0x1.5555555555555p-3 + z * (0x1.1111111111110p-7 + z * (-0x1.a01a01a019937p-13
-                          + z * (0x1.71de3a54607a5p-19 + z * (-0x1.ae64541295cdfp-26 + z * (0x1.61217ee5cca1bp-33
-                          + z * -0x1.ab17bdcbd3414p-41)))));
+        const double ns = 0x1.5555555555555p-3 + z * (-0x1.1111111111110p-7 + z * (0x1.a01a01a019937p-13
+                          + z * (-0x1.71de3a54607a5p-19 + z * (0x1.ae64541295cdfp-26 + z * (-0x1.61217ee5cca1bp-33
+                          + z * 0x1.ab17bdcbd3414p-41)))));                       /* -S(z) */
         const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
                           + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
-        const double s = y + (z * (y * ps - 0.5 * lo) + lo);
+        const double s = y - (z * (y * ns + 0.5 * lo) - lo);     /* -0 at x = -0 */
         const double hz = 0.5 * z;
         const double wc = 1.0 - hz;
         const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
