@@ -6,8 +6,9 @@ points: uniform in [-4 pi, 4 pi], within 1..1000 ulp of multiples of pi/4 up to 
 bound 2^20 (where the reduced argument cancels most), tiny |x| (1e-300..1e-8, +-0), up to the
 bound and beyond it (libm's sin/cos, bit for bit), NaN and +-Inf.  The error of each result is
 measured against mpmath's value at 160 bits in ulps of the correctly rounded result; the
-maximum must stay <= 1 ulp (observed: see test output, about 0.6).  The same check is run on
-mutants (a wrong coefficient, a wrong quadrant, a reduction without its tail) and must reject
+maximum must stay <= 1 ulp (observed: 0.84 ulp for sin, 0.82 for cos; see the test's output).  The same check is run on
+mutants (a wrong coefficient, a wrong quadrant sign, no swap in odd quadrants, a reduction
+without its third part or without the rounding error in its tail) and must reject
 each: the test can fail.
 """
 import ctypes
@@ -143,8 +144,10 @@ MUTANTS = {
     "quadrant": ("*cs = ((q + 1u) & 2u) ? -b : b;", "*cs = (q & 2u) ? -b : b;"),
     # the swap of sin and cos in odd quadrants dropped
     "swap": ("const double a = (q & 1u) ? c : s;", "const double a = s;"),
+    # the first difference's rounding error left out of the tail
+    "tail": ("const double lo = ((t - y) - p3) + e;", "const double lo = ((t - y) - p3) + 0.0 * e;"),
     # Cody-Waite without the third part of pi/2
-    "reduction": ("kd * 0x1.3198a2e037073p-69 - e", "0.0 - e"),
+    "reduction": ("const double p3 = kd * 0x1.3198a2e037073p-69;", "const double p3 = 0.0 * kd;"),
 }
 
 
