@@ -26,9 +26,9 @@
  * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
  * For |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
  * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
- * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding of the second difference is kept in
- * lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
- *     sin(y + lo) = y - (z (y (-S(z)) + lo/2) - lo),   cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
+ * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding errors of the two differences are
+ * kept in lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ *     sin(y + lo) = y - (y z (-S(z)) + (lo z/2 - lo)),   cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
  * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
  * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
  * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
@@ -55,19 +55,23 @@ void pyramid4_sincos_(double x, double *restrict sn, double *restrict cs)
         const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
         const double t = r1 - p2;
         const double e = (r1 - t) - p2;                                           /* t's rounding error */
-        const double w = kd * 0x1.3198a2e037073p-69 - e;
-        const double y = t - w;
-        const double lo = (t - y) - w;
+        const double p3 = kd * 0x1.3198a2e037073p-69;
+        const double y = t - p3;                          /* e is added to the tail, off the kernels' path */
+        const double lo = ((t - y) - p3) + e;
         const double z = y * y;
-        const double ns = 0x1.5555555555555p-3 + z * (-0x1.1111111111110p-7 + z * (0x1.a01a01a019937p-13
-                          + z * (-0x1.71de3a54607a5p-19 + z * (0x1.ae64541295cdfp-26 + z * (-0x1.61217ee5cca1bp-33
-                          + z * 0x1.ab17bdcbd3414p-41)))));                       /* -S(z) */
-        const double pc = 0x1.5555555555555p-5 + z * (-0x1.6c16c16c16967p-10 + z * (0x1.a01a019f4e9b4p-16
-                          + z * (-0x1.27e4fa17bf139p-22 + z * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37))));
-        const double s = y - (z * (y * ns + 0.5 * lo) - lo);     /* -0 at x = -0 */
+        const double z2 = z * z;
+        const double z4 = z2 * z2;
+        /* -S(z) and C(z) Estrin-wise (shorter dependency chains than Horner's: the rhs waits for these) */
+        const double ns = (0x1.5555555555555p-3 + z * -0x1.1111111111110p-7)
+                          + z2 * (0x1.a01a01a019937p-13 + z * -0x1.71de3a54607a5p-19)
+                          + z4 * ((0x1.ae64541295cdfp-26 + z * -0x1.61217ee5cca1bp-33) + z2 * 0x1.ab17bdcbd3414p-41);
+        const double pc = (0x1.5555555555555p-5 + z * -0x1.6c16c16c16967p-10)
+                          + z2 * (0x1.a01a019f4e9b4p-16 + z * -0x1.27e4fa17bf139p-22)
+                          + z4 * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37);
         const double hz = 0.5 * z;
+        const double s = y - ((y * z) * ns + (hz * lo - lo));      /* the bracket is +0 at x = +-0 */
         const double wc = 1.0 - hz;
-        const double c = wc + (((1.0 - wc) - hz) + (z * (z * pc) - y * lo));
+        const double c = wc + (((1.0 - wc) - hz) + (z2 * pc - y * lo));
         const double a = (q & 1u) ? c : s;
         const double b = (q & 1u) ? s : c;
         *sn = (q & 2u) ? -a : a;
