@@ -2,9 +2,11 @@
 
 Computed here, with mpmath at 200 bits, not copied from any library:
 
-* pi/2 split for Cody-Waite reduction: P1 and P2 rounded to 33 significant bits (so that k*P1 and
-  k*P2 are exact for |k| < 2^20), P3 the remainder rounded to a double.  pi/2 - (P1 + P2 + P3) is
-  printed (about 2^-120).
+* pi/2 split for Cody-Waite reduction: P1, P2 and P3 rounded to 33 significant bits (so that k*P1,
+  k*P2 and k*P3 are exact for |k| < 2^20), P4 the remainder rounded to a double (k*P4 goes into
+  the tail only).  pi/2 - (P1 + P2 + P3 + P4) is printed (about 2^-160).  With a 53-bit P3 (session
+  9's first version) the rounding of k*P3 and the omitted k*(pi/2 - P1 - P2 - P3), each about
+  0.5 ulp of y at the continued-fraction hard cases (|y| ~ 2^-51 for k ~ 5e5), gave 1.06 ulp.
 * the kernels on |y| <= pi/4 (z = y^2), as polynomials in z fitted by mpmath.chebyfit (Chebyshev
   interpolation, near-minimax) and rounded to doubles:
       sin y = y + y z S(z),            S(z) ~ (sin y - y) / y^3,           S1..S7
@@ -57,12 +59,14 @@ def main():
     h = mp.pi / 2
     p1 = split(h, 33)
     p2 = split(h - p1, 33)
-    p3 = mp.mpf(float(h - p1 - p2))
+    p3 = split(h - p1 - p2, 33)
+    p4 = mp.mpf(float(h - p1 - p2 - p3))
     print(f"P1 = {float(p1).hex()}  /* {float(p1)!r} */")
     print(f"P2 = {float(p2).hex()}  /* {float(p2)!r} */")
     print(f"P3 = {float(p3).hex()}  /* {float(p3)!r} */")
+    print(f"P4 = {float(p4).hex()}  /* {float(p4)!r} */")
     print(f"2/pi = {float(2 / mp.pi).hex()}")
-    print(f"pi/2 - (P1+P2+P3) = {mp.nstr(h - p1 - p2 - p3, 5)}")
+    print(f"pi/2 - (P1+P2+P3+P4) = {mp.nstr(h - p1 - p2 - p3 - p4, 5)}")
     S = fit(fsin, NS)
     C = fit(fcos, NC)
     for nm, cs in (("S", S), ("C", C)):

@@ -3,10 +3,15 @@
 The template is rendered and compiled exactly as the generated models compile it (C99, -O2,
 warning-free, -ffp-contract=off) with one exported loop around it, and evaluated at about 1.2e5
 points: uniform in [-4 pi, 4 pi], within 1..1000 ulp of multiples of pi/4 up to the reduction's
-bound 2^20 (where the reduced argument cancels most), tiny |x| (1e-300..1e-8, +-0), up to the
-bound and beyond it (libm's sin/cos, bit for bit), NaN and +-Inf.  The error of each result is
+bound 2^20, the reduction's hard cases (the doubles nearest to multiples of pi/2 in each binade,
+from the continued fraction of pi/2: there the reduced argument cancels most, |y| down to about
+2^-51 at k ~ 5e5), tiny |x| (1e-300..1e-8, +-0), up to the bound and beyond it (libm's sin/cos,
+bit for bit), NaN and +-Inf.  The error of each result is
 measured against mpmath's value at 160 bits in ulps of the correctly rounded result; the
-maximum must stay <= 1 ulp (observed: 0.84 ulp for sin, 0.82 for cos; see the test's output).  The same check is run on
+maximum must stay <= 1 ulp (observed: 0.84 ulp for sin, 0.82 for cos; see the test's output).
+The bound is the accuracy claim itself, not a tolerance with a margin: the computation is exact
+IEEE arithmetic (C99, no contraction) against mpmath, so the measured maximum does not move with
+the machine, and a version with a 53-bit P3 (1.06 ulp at x = 0x1.93c05c9ed3cbcp+19) fails it.  The same check is run on
 mutants (a wrong coefficient, a wrong quadrant sign, no swap in odd quadrants, a reduction
 without its third part or without the rounding error in its tail) and must reject
 each: the test can fail.
@@ -72,6 +77,36 @@ def _ulp_err(got: np.ndarray, x: np.ndarray, f) -> np.ndarray:
     return out
 
 
+def _hard_cases() -> np.ndarray:
+    """The doubles x <= 2^20 nearest to multiples k pi/2: in the binade [2^E, 2^(E+1)) x = M 2^(E-52)
+    with M/k close to a = (pi/2) 2^(52-E), i.e. M/k a convergent or semiconvergent of a's continued
+    fraction (or a multiple of one), and the neighbours M +- 1."""
+    out = set()
+    with mp.workprec(400):
+        for E in range(-1, 20):
+            a = mp.pi / 2 * mp.mpf(2) ** (52 - E)
+            kmax = int(mp.mpf(2) ** (E + 1) / (mp.pi / 2)) + 1
+            p0, q0, p1, q1 = 1, 0, int(mp.floor(a)), 1
+            fr = a - mp.floor(a)
+            pairs = [(p1, q1)]
+            while fr != 0 and q1 <= kmax:
+                b = 1 / fr
+                ai = int(mp.floor(b))
+                fr = b - ai
+                pairs += [(p0 + j * p1, q0 + j * q1) for j in range(1, min(ai, 64) + 1)]
+                p0, q0, p1, q1 = p1, q1, ai * p1 + p0, ai * q1 + q0
+                pairs.append((p1, q1))
+            for m, k in pairs:
+                for mult in range(1, 65):
+                    if k * mult > kmax:
+                        break
+                    for dm in (-1, 0, 1):
+                        M = m * mult + dm
+                        if 2 ** 52 <= M < 2 ** 53 and M * 2.0 ** (E - 52) <= BOUND:
+                            out.add(M * 2.0 ** (E - 52))
+    return np.array(sorted(out))
+
+
 def _points(rng) -> np.ndarray:
     pts = [rng.uniform(-4 * np.pi, 4 * np.pi, 60000)]
     # within 1..1000 ulp of multiples k pi/4, small k and up to the bound
@@ -88,6 +123,8 @@ def _points(rng) -> np.ndarray:
     pts += [near, -near]
     # wide magnitudes up to the bound
     pts.append(np.exp(rng.uniform(np.log(1e-8), np.log(BOUND), 8000)) * rng.choice([-1.0, 1.0], 8000))
+    hard = _hard_cases()
+    pts += [hard, -hard]
     pts.append(np.array([BOUND, -BOUND, np.nextafter(BOUND, 0.0), TINY, -TINY,
                          np.nextafter(TINY, 0.0), np.pi / 4, -np.pi / 4, np.pi / 2, np.pi, 2 * np.pi]))
     return np.concatenate(pts)
@@ -145,18 +182,59 @@ MUTANTS = {
     # the swap of sin and cos in odd quadrants dropped
     "swap": ("const double a = (q & 1u) ? c : s;", "const double a = s;"),
     # the first difference's rounding error left out of the tail
-    "tail": ("const double lo = ((t - y) - p3) + e;", "const double lo = ((t - y) - p3) + 0.0 * e;"),
+    "tail": ("const double lo = ((t - y) - p3) + (e - kd * 0x1.b839a252049c1p-104);",
+             "const double lo = ((t - y) - p3) + (0.0 * e - kd * 0x1.b839a252049c1p-104);"),
     # Cody-Waite without the third part of pi/2
-    "reduction": ("const double p3 = kd * 0x1.3198a2e037073p-69;", "const double p3 = 0.0 * kd;"),
+    "reduction": ("const double p3 = kd * 0x1.3198a2e000000p-69;", "const double p3 = 0.0 * kd;"),
+    # the first version: P3 the 53-bit remainder (its product rounded) and no fourth part
+    "p3_53bit": (("const double p3 = kd * 0x1.3198a2e000000p-69;", "const double p3 = kd * 0x1.3198a2e037073p-69;"),
+                 ("const double lo = ((t - y) - p3) + (e - kd * 0x1.b839a252049c1p-104);",
+                  "const double lo = ((t - y) - p3) + e;")),
 }
 
 
 @pytest.mark.parametrize("which", sorted(MUTANTS))
 def test_check_rejects_mutant(tmp_path, points, which):
-    old, new = MUTANTS[which]
+    edits = MUTANTS[which]
     src = _source()
-    assert src.count(old) == 1
-    run = _build(tmp_path, src.replace(old, new), which)
-    sub = points[::6]
+    for old, new in (edits if isinstance(edits[0], tuple) else [edits]):
+        assert src.count(old) == 1
+        src = src.replace(old, new)
+    run = _build(tmp_path, src, which)
+    hard = _hard_cases()
+    sub = np.concatenate([points[::6], hard, -hard])
     es, ec = _max_err(run, sub)
     assert max(es, ec) > 1.0, (which, es, ec)
+
+
+def test_own_trig_pass_on_statement_lines():
+    """derive/emit/c.py own_trig: one NAME_sincos_ per argument, placed before its first use and
+    shared by sin and cos; other arguments and functions (asin, sinh, xsin, sin of an expression)
+    keep libm; comment lines untouched; a call made inside a block is not used after the block
+    closes; an assignment to an argument after its call is refused."""
+    from flexmex.derive.emit.c import own_trig
+    lines = ["const double t0 = 2.0;",
+             "/* sin(x[3]) in a comment */",
+             "const double t1 = sin(x[3]) + asin(t0) + sinh(t0) + xsin(t0) + sin(2*t0);",
+             "const double t2 = cos(x[3])*cos(t0);",
+             "if (t2 > 0.0) {",
+             "    const double t3 = sin(p[1]);",
+             "}",
+             "const double t4 = cos(p[1]) + sin(x[3]);"]
+    out = own_trig(lines, "m")
+    assert out == ["const double t0 = 2.0;",
+                   "/* sin(x[3]) in a comment */",
+                   "double m_sn0, m_cs0;", "m_sincos_(x[3], &m_sn0, &m_cs0);",
+                   "const double t1 = m_sn0 + asin(t0) + sinh(t0) + xsin(t0) + sin(2*t0);",
+                   "double m_sn1, m_cs1;", "m_sincos_(t0, &m_sn1, &m_cs1);",
+                   "const double t2 = m_cs0*m_cs1;",
+                   "if (t2 > 0.0) {",
+                   "double m_sn2, m_cs2;", "m_sincos_(p[1], &m_sn2, &m_cs2);",
+                   "    const double t3 = m_sn2;",
+                   "}",
+                   "double m_sn3, m_cs3;", "m_sincos_(p[1], &m_sn3, &m_cs3);",
+                   "const double t4 = m_cs3 + m_sn0;"], out
+    with pytest.raises(ValueError, match="assigned after"):
+        own_trig(["double t3 = 1.0;", "const double t1 = sin(t3);", "t3 = 2.0;", "const double t2 = sin(t3);"], "m")
+    with pytest.raises(ValueError, match="assigned after"):
+        own_trig(["const double t1 = cos(wk[2]);", "wk[2] += 1.0;"], "m")

@@ -2197,10 +2197,12 @@ def c_lines(code: Code, args) -> list[str]:
 class _TemplateCache(jinja2.FileSystemBytecodeCache):
     """jinja2's bytecode cache on disk, so that a generation does not compile the templates anew
     (a sixth of a small model's emission).  jinja2 keys an entry by the template's name and path
-    and stores the checksum of its source with it: a changed template (or another jinja2 or
-    Python, by the entry's magic) is compiled again and its entry replaced (written to a
-    temporary file, then renamed).  The cache only saves time: an entry that cannot be read
-    is compiled again, one that cannot be written is skipped."""
+    and stores the checksum of its source with it: a changed template is compiled again and its
+    entry replaced (written to a temporary file, then renamed).  What jinja2's key does not hold
+    -- its own version (the entry's magic holds only the bytecode format and Python's version)
+    and the Environment's syntax options (trim_blocks etc.), which change the compiled code --
+    is in the directory's name (:func:`template_cache`).  The cache only saves time: an entry
+    that cannot be read is compiled again, one that cannot be written is skipped."""
 
     def load_bytecode(self, bucket) -> None:
         try:
@@ -2215,17 +2217,28 @@ class _TemplateCache(jinja2.FileSystemBytecodeCache):
             pass
 
 
-def template_cache() -> jinja2.BytecodeCache | None:
-    """The templates' bytecode cache: ``templates/`` under flexmex's cache directory,
-    ``$FLEXMEX_CACHE`` or ``~/.cache/flexmex`` (the compiled-library cache's directory,
-    runtime.model.cache_dir; the derivation may not import the runtime); None (no cache) if
-    that directory cannot be made."""
+_ENV_OPTIONS = ("block_start_string", "block_end_string", "variable_start_string", "variable_end_string",
+                "comment_start_string", "comment_end_string", "line_statement_prefix", "line_comment_prefix",
+                "trim_blocks", "lstrip_blocks", "newline_sequence", "keep_trailing_newline", "autoescape",
+                "optimized")
+
+
+def template_cache(environment: jinja2.Environment) -> jinja2.BytecodeCache | None:
+    """The bytecode cache for ``environment``'s templates: ``templates/<key>/`` under flexmex's
+    cache directory, ``$FLEXMEX_CACHE`` or ``~/.cache/flexmex`` (the compiled-library cache's
+    directory, runtime.model.cache_dir; the derivation may not import the runtime), where the
+    key is a hash of jinja2's version, the environment's syntax options, its extensions and its
+    undefined type; None (no cache) if that directory cannot be made."""
+    import hashlib
     import os
-    env = os.environ.get("FLEXMEX_CACHE")
-    d = (Path(env) if env else Path.home() / ".cache" / "flexmex") / "templates"
+    opts = [jinja2.__version__, *(repr(getattr(environment, o, None)) for o in _ENV_OPTIONS),
+            *sorted(environment.extensions), environment.undefined.__name__]
+    key = hashlib.sha256("\0".join(opts).encode()).hexdigest()[:16]
     try:
+        env = os.environ.get("FLEXMEX_CACHE")
+        d = (Path(env) if env else Path.home() / ".cache" / "flexmex") / "templates" / key
         os.makedirs(d, exist_ok=True)
-    except OSError:
+    except (OSError, RuntimeError):         # RuntimeError: no home directory to be found
         return None
     return _TemplateCache(str(d), "%s.jinja")
 
@@ -2237,24 +2250,39 @@ def own_trig(lines: list[str], name: str) -> list[str]:
     """``lines`` with each ``sin(a)`` / ``cos(a)`` of a variable or array element ``a`` read from
     ``<name>_sn<k>`` / ``<name>_cs<k>``, set by one ``<name>_sincos_(a, ...)`` (templates/sincos.c.j2,
     one argument reduction for the pair) just before the first statement that uses ``a``; any
-    other argument keeps libm's function."""
-    seen: dict[str, int] = {}
+    other argument keeps libm's function.  The statements are single-assignment (const
+    temporaries, read-only x/p/u): an assignment to an argument after its call would make the
+    later uses stale, so it is refused (ValueError: a generator defect, not bad input).  A
+    call made inside a ``{ ... }`` block is used only within that block; after it closes, the
+    next use gets its own call.  Comment lines are left alone."""
+    seen: dict[str, tuple[int, int]] = {}       # argument -> (k, brace depth of its call)
     out = []
+    depth = 0
+    n = 0
     for line in lines:
+        if line.lstrip().startswith(("/*", "//", "*")):
+            out.append(line)
+            continue
+        for a in seen:
+            if re.search(rf"(?<![A-Za-z0-9_]){re.escape(a)}\s*[-+*/]?=(?!=)", line):
+                raise ValueError(f"own_trig: {a} is assigned after its sincos call: {line.strip()}")
         for _, a in _TRIG_CALL.findall(line):
             if a not in seen:
-                k = seen[a] = len(seen)
-                out += [f"double {name}_sn{k}, {name}_cs{k};", f"{name}_sincos_({a}, &{name}_sn{k}, &{name}_cs{k});"]
+                seen[a] = (n, depth)
+                out += [f"double {name}_sn{n}, {name}_cs{n};", f"{name}_sincos_({a}, &{name}_sn{n}, &{name}_cs{n});"]
+                n += 1
         if seen:
-            line = _TRIG_CALL.sub(lambda m: f"{name}_{'sn' if m[1] == 'sin' else 'cs'}{seen[m[2]]}", line)
+            line = _TRIG_CALL.sub(lambda m: f"{name}_{'sn' if m[1] == 'sin' else 'cs'}{seen[m[2]][0]}", line)
         out.append(line)
+        depth += line.count("{") - line.count("}")
+        seen = {a: v for a, v in seen.items() if v[1] <= depth}
     return out
 
 
 def _env() -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)), undefined=jinja2.StrictUndefined,
-                             keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True, autoescape=False,
-                             bytecode_cache=template_cache())
+                             keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True, autoescape=False)
+    env.bytecode_cache = template_cache(env)
     env.globals["c_lines"] = c_lines
     return env
 

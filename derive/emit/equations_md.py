@@ -254,10 +254,11 @@ def _features(model) -> list[dict]:
 
 
 def environment(template_dir: Path | None = None) -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir or TEMPLATE_DIR)),
-                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
-                              trim_blocks=True, lstrip_blocks=True, autoescape=False,
-                              bytecode_cache=template_cache())
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir or TEMPLATE_DIR)),
+                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True,
+                             trim_blocks=True, lstrip_blocks=True, autoescape=False)
+    env.bytecode_cache = template_cache(env)
+    return env
 
 
 def render(model, source: str, sha256: str, template_dir: Path | None = None) -> bytes:
