@@ -22,17 +22,19 @@
 /* sin x and cos x of one argument with one reduction, in place of libm's sin/cos (the model's
  * states are angles: a third of an RK4 stage of a 4-gimbal model was libm's sincos).
  * For |x| <= 2^20: k = nearest integer to x 2/pi, y + lo = x - k pi/2 by Cody-Waite
- * with pi/2 = P1 + P2 + P3 (P1, P2 of 33 significant bits, so that k P1 and k P2 are exact for
- * |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding errors of the two differences are
- * kept in lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
+ * with pi/2 = P1 + P2 + P3 + P4 (P1, P2, P3 of 33 significant bits, so that k P1, k P2 and k P3
+ * are exact for |k| < 2^20; x - k P1 is exact by Sterbenz; the rounding errors of the two
+ * differences and k P4 are kept in lo), then the kernels on |y| <= pi/4 (z = y^2, first-order in lo)
  *     sin(y + lo) = y - (y z (-S(z)) + (lo z/2 - lo)),   cos(y + lo) = 1 - z/2 + z^2 C(z) - y lo
  * (1 - z/2 with its rounding error added back), S of 7 and C of 6 coefficients fitted by
  * scripts/sincos_coeffs.py (which prints these constants; relative truncation error on
  * |y| <= pi/4 below 7e-18), and the quadrant k mod 4.  Error against the correctly rounded
- * values below 1 ulp (tests/test_own_sincos.py measures it); sin(-0) = -0 (the sine's
+ * values below 1 ulp, also at the hard cases of the reduction (x near multiples of pi/2 from the
+ * continued fraction of pi/2; tests/test_own_sincos.py measures it); sin(-0) = -0 (the sine's
  * correction is subtracted: it is +0 at x = +-0).  |x| > 2^20, infinite or NaN: libm's sin and
- * cos.  No contraction assumed or needed (C99, -ffp-contract=off builds give the
- * same bits with and without -march=native). */
+ * cos.  No contraction assumed or needed: gcc in C99 mode (-std=c99) does not contract, so the
+ * builds give the same bits with and without -march=native; a compiler that contracts by
+ * default (clang with FMA) gives other last bits, within the same error bound. */
 static inline
 #if defined(__GNUC__)
 __attribute__((always_inline))     /* one copy per angle: the pointers become registers */
@@ -52,9 +54,9 @@ void hubble_sincos_(double x, double *restrict sn, double *restrict cs)
         const double p2 = kd * 0x1.0b4611a600000p-34;                             /* exact */
         const double t = r1 - p2;
         const double e = (r1 - t) - p2;                                           /* t's rounding error */
-        const double p3 = kd * 0x1.3198a2e037073p-69;
+        const double p3 = kd * 0x1.3198a2e000000p-69;                             /* exact */
         const double y = t - p3;                          /* e is added to the tail, off the kernels' path */
-        const double lo = ((t - y) - p3) + e;
+        const double lo = ((t - y) - p3) + (e - kd * 0x1.b839a252049c1p-104);
         const double z = y * y;
         const double z2 = z * z;
         const double z4 = z2 * z2;
