@@ -52,6 +52,7 @@ from pathlib import Path
 
 import jinja2
 import sympy as sp
+from sympy.core.add import _addsort
 from sympy.core.mul import _mulsort
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import precedence
@@ -578,71 +579,6 @@ def _mul_args(factors):
     return nums + flat
 
 
-_SKEY: dict = {}                # id(e) -> (e, _skey(e)); e kept alive so that the id stays its own
-_CLSKEY: dict = {}
-_KEY_ATOMS = (str, int, bool)   # hashable-content entries compared as Python compares them
-
-
-class _NoKey(Exception):
-    """An expression whose ``Basic.compare`` order :func:`_skey` does not reproduce."""
-
-
-def _clskey(cls):
-    """``_cmp_name``'s order of classes as a key: the index in sympy's ``ordering_of_classes``
-    (unknown: after all), then the class name (decides between two unknown classes)."""
-    k = _CLSKEY.get(cls)
-    if k is None:
-        from sympy.core.basic import ordering_of_classes
-        n = cls.__name__
-        i = ordering_of_classes.index(n) if n in ordering_of_classes else len(ordering_of_classes) + 1
-        k = _CLSKEY[cls] = (i, n)
-    return k
-
-
-def _skey_atom(x):
-    if isinstance(x, _KEY_ATOMS) or type(x).__name__ == "mpz":
-        return x
-    if type(x) is tuple:
-        return tuple(_skey_atom(y) for y in x)
-    raise _NoKey(type(x).__name__)
-
-
-def _skey(e):
-    """A sort key ordering sympy expressions as ``Basic.compare`` does (sympy's argument order of
-    a sum or product, ``_addsort``/``_mulsort``): (class key, length of the hashable content,
-    the content's entries -- expressions by their own key, strings, integers, booleans and
-    tuples of them as they are).  ``compare`` decides on the class name order, then the
-    content's length, then the first differing entry, exactly as Python compares these tuples
-    (the class key: :func:`_clskey`).  Memoized per object over the build; any other content
-    (a frozenset, a Basic inside a tuple) raises :class:`_NoKey`."""
-    r = _SKEY.get(id(e))
-    if r is not None and r[0] is e:
-        return r[1]
-    hc = e._hashable_content()
-    k = (_clskey(type(e)), len(hc),
-         tuple(_skey(x) if isinstance(x, sp.Basic) else _skey_atom(x) for x in hc))
-    if len(_SKEY) > 1_000_000:          # bounded over many builds in one process
-        _SKEY.clear()
-    _SKEY[id(e)] = (e, k)
-    return k
-
-
-def _argsort(args: list) -> None:
-    """``args.sort(key=cmp_to_key(Basic.compare))`` (sympy's ``_addsort``/``_mulsort``), by
-    :func:`_skey` (compared as tuples, without a Python call per comparison); sympy's own sort
-    when a key cannot be made or two keys do not compare."""
-    try:
-        s = sorted(args, key=_skey)
-    except (_NoKey, TypeError):
-        _mulsort(args)
-        return
-    if _CHECK_FAST:
-        t = list(args)
-        _mulsort(t)
-        assert all(a is b for a, b in zip(s, t)), (args, s, t)
-    args[:] = s
-
-
 def _fmul(*factors):
     """``sympy.Mul(*factors)``, built directly when sympy's flattening has nothing to do:
     commutative factors, at most one number (not 0 or 1, and not beside a single sum, which
@@ -686,7 +622,7 @@ def _fmul(*factors):
         return sp.Mul(*factors)
     if not rest:
         return sp.S.One if coeff is None else coeff
-    _argsort(rest)
+    _mulsort(rest)
     if coeff is not None:
         rest.insert(0, coeff)
     elif len(rest) == 1:
@@ -732,7 +668,7 @@ def _fadd(*terms):
         rest.append(t)
     if not rest:
         return sp.Add(*terms)
-    _argsort(rest)
+    _addsort(rest)
     if coeff is not None and not coeff.is_zero:
         rest.insert(0, coeff)
     if len(rest) == 1:
