@@ -2240,6 +2240,19 @@ def own_trig(lines: list[str], name: str) -> list[str]:
     other argument keeps libm's function."""
     seen: dict[str, int] = {}
     out = []
+    # the state angles x[i] of the whole program go through <name>_sincos4_, four at a time
+    # (one vector chain instead of four scalar ones), at its top: x is every program's argument
+    xs = list(dict.fromkeys(a for line in lines for _, a in _TRIG_CALL.findall(line) if a.startswith("x[")))
+    if len(xs) >= 2:
+        n = -(-len(xs) // 4) * 4
+        args = ", ".join(xs + ["0.0"] * (n - len(xs)))
+        out += [f"double {name}_sn[{n}], {name}_cs[{n}];",
+                f"{{ const double {name}_a[{n}] = {{{args}}};",
+                *(f"  {name}_sincos4_({name}_a + {j}, {name}_sn + {j}, {name}_cs + {j});" for j in range(0, n, 4)),
+                "}"]
+        for j, a in enumerate(xs):
+            out += [f"const double {name}_sn{j} = {name}_sn[{j}], {name}_cs{j} = {name}_cs[{j}];"]
+            seen[a] = j
     for line in lines:
         for _, a in _TRIG_CALL.findall(line):
             if a not in seen:
