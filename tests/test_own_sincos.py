@@ -35,6 +35,13 @@ void fxt_sincos_n(const double *x, double *s, double *c, int n)
     for (i = 0; i < n; ++i)
         fxt_sincos_(x[i], &s[i], &c[i]);
 }
+
+void fxt_sincos4_n(const double *x, double *s, double *c, int n)
+{
+    int i;
+    for (i = 0; i + 4 <= n; i += 4)
+        fxt_sincos4_(x + i, s + i, c + i);
+}
 """
 
 
@@ -51,12 +58,14 @@ def _build(tmp_path, src: str, tag: str):
     lib = ctypes.CDLL(str(so))
     dp = ctypes.POINTER(ctypes.c_double)
     lib.fxt_sincos_n.argtypes = [dp, dp, dp, ctypes.c_int]
+    lib.fxt_sincos4_n.argtypes = [dp, dp, dp, ctypes.c_int]
 
-    def run(x):
+    def run(x, fn=lib.fxt_sincos_n):
         x = np.ascontiguousarray(x, dtype=float)
         s, co = np.empty_like(x), np.empty_like(x)
-        lib.fxt_sincos_n(x.ctypes.data_as(dp), s.ctypes.data_as(dp), co.ctypes.data_as(dp), len(x))
+        fn(x.ctypes.data_as(dp), s.ctypes.data_as(dp), co.ctypes.data_as(dp), len(x))
         return s, co
+    run.four = lambda x: run(x, lib.fxt_sincos4_n)     # NAME_sincos4_ on groups of four (len(x) % 4 == 0)
     return run
 
 
@@ -155,8 +164,52 @@ MUTANTS = {
 def test_check_rejects_mutant(tmp_path, points, which):
     old, new = MUTANTS[which]
     src = _source()
-    assert src.count(old) == 1
+    assert src.count(old) >= 1                  # the coefficients and P3 are in NAME_sincos4_ too: all replaced
     run = _build(tmp_path, src.replace(old, new), which)
     sub = points[::6]
     es, ec = _max_err(run, sub)
     assert max(es, ec) > 1.0, (which, es, ec)
+
+
+def _groups(points, rng) -> np.ndarray:
+    """The points in groups of four, then groups with one lane beyond the bound, NaN or Inf (the
+    whole group then goes through NAME_sincos_) and +-0."""
+    x = points[: len(points) // 4 * 4]
+    odd = np.concatenate([[np.nextafter(BOUND, np.inf), -1e10, np.nan, np.inf, -np.inf, 0.0, -0.0, BOUND],
+                          rng.uniform(2.0 * BOUND, 2.0 ** 30, 40) * rng.choice([-1.0, 1.0], 40)])
+    mixed = rng.uniform(-10.0, 10.0, (len(odd), 4))
+    mixed[np.arange(len(odd)), rng.integers(0, 4, len(odd))] = odd
+    return np.concatenate([x, mixed.ravel()])
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    return a.view(np.uint64).tolist() == b.view(np.uint64).tolist()
+
+
+def test_sincos4_same_bits_as_scalar(own, points):
+    """NAME_sincos4_ (the state angles four at a time, vectorised) gives NAME_sincos_'s bits in every lane."""
+    x = _groups(points, np.random.default_rng(11))
+    s1, c1 = own(x)
+    s4, c4 = own.four(x)
+    assert _same_bits(s4, s1) and _same_bits(c4, c1)
+
+
+# mutants of NAME_sincos4_ alone (the last occurrence of the text): the bit comparison must reject each
+MUTANTS4 = {
+    "quadrant4": ("cs[i] = ((q[i] + 1u) & 2u) ? -b : b;", "cs[i] = (q[i] & 2u) ? -b : b;"),
+    "coefficient4": ("0x1.71de3a54607a5p-19", "0x1.71de3a55607a5p-19"),
+    "fallback4": ("out |= !(fabs(x[i]) <= 0x1p20);", "out |= !(fabs(x[i]) <= 0x1p30);"),
+}
+
+
+@pytest.mark.parametrize("which", sorted(MUTANTS4))
+def test_sincos4_check_rejects_mutant(tmp_path, points, which):
+    old, new = MUTANTS4[which]
+    src = _source()
+    i = src.rindex(old)
+    assert i > src.index("_sincos4_(")
+    run = _build(tmp_path, src[:i] + new + src[i + len(old):], which)
+    x = _groups(points, np.random.default_rng(11))
+    s1, c1 = run(x)
+    s4, c4 = run.four(x)
+    assert not (_same_bits(s4, s1) and _same_bits(c4, c1)), which
