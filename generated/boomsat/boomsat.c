@@ -78,6 +78,62 @@ void boomsat_sincos_(double x, double *restrict sn, double *restrict cs)
         *cs = ((q + 1u) & 2u) ? -b : b;
     }
 }
+
+/* four sincos at once (the state angles of one program, padded with 0; derive/emit/c.py
+ * own_trig): the same operations as boomsat_sincos_ lane by lane, so the same bits, written
+ * as loops over four lanes with selects that gcc -O2 turns into vector chains (-march=native:
+ * AVX2) instead of four scalar chains.  If any lane is outside |x| <= 2^20 (or NaN), each lane
+ * goes through boomsat_sincos_.  Not inlined: a call of its own was faster in the RK4 loop
+ * than inlined copies (README, Basilisk section, Session 9 branch step). */
+static
+#if defined(__GNUC__)
+__attribute__((noinline, unused))  /* unused: a model without two state angles has no call */
+#endif
+void boomsat_sincos4_(const double *restrict x, double *restrict sn, double *restrict cs)
+{
+    double y[4], lo[4], s[4], c[4];
+    unsigned q[4];
+    int i, out = 0;
+    for (i = 0; i < 4; ++i)
+        out |= !(fabs(x[i]) <= 0x1p20);
+    if (out) {
+        for (i = 0; i < 4; ++i)
+            boomsat_sincos_(x[i], &sn[i], &cs[i]);
+        return;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double kd = (x[i] * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;
+        const double r1 = x[i] - kd * 0x1.921fb54400000p+0;
+        const double p2 = kd * 0x1.0b4611a600000p-34;
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;
+        const double p3 = kd * 0x1.3198a2e037073p-69;
+        q[i] = (unsigned)(int)kd;
+        y[i] = t - p3;
+        lo[i] = ((t - y[i]) - p3) + e;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double z = y[i] * y[i];
+        const double z2 = z * z;
+        const double z4 = z2 * z2;
+        const double ns = (0x1.5555555555555p-3 + z * -0x1.1111111111110p-7)
+                          + z2 * (0x1.a01a01a019937p-13 + z * -0x1.71de3a54607a5p-19)
+                          + z4 * ((0x1.ae64541295cdfp-26 + z * -0x1.61217ee5cca1bp-33) + z2 * 0x1.ab17bdcbd3414p-41);
+        const double pc = (0x1.5555555555555p-5 + z * -0x1.6c16c16c16967p-10)
+                          + z2 * (0x1.a01a019f4e9b4p-16 + z * -0x1.27e4fa17bf139p-22)
+                          + z4 * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        s[i] = y[i] - ((y[i] * z) * ns + (hz * lo[i] - lo[i]));
+        c[i] = wc + (((1.0 - wc) - hz) + (z2 * pc - y[i] * lo[i]));
+    }
+    for (i = 0; i < 4; ++i) {
+        const double a = (q[i] & 1u) ? c[i] : s[i];
+        const double b = (q[i] & 1u) ? s[i] : c[i];
+        sn[i] = (q[i] & 2u) ? -a : a;
+        cs[i] = ((q[i] + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (BOOMSAT_NPD) or packed Phi (BOOMSAT_NSLOT_), then vbar (BOOMSAT_NV) */
 #define BOOMSAT_NSLOT_ 110
 #define BOOMSAT_NWORK0_ (BOOMSAT_NPD > BOOMSAT_NSLOT_ ? BOOMSAT_NPD : BOOMSAT_NSLOT_)
@@ -3028,20 +3084,21 @@ static int boomsat_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[boomsat_rhs_vbar_slot[j]] */
 static int boomsat_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    double boomsat_sn0, boomsat_cs0;
-    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    double boomsat_sn[4], boomsat_cs[4];
+    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    }
+    const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+    const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+    const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
     const double t0 = boomsat_cs0;
     const double t1 = boomsat_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    double boomsat_sn1, boomsat_cs1;
-    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
     const double t4 = boomsat_cs1;
     const double t5 = boomsat_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    double boomsat_sn2, boomsat_cs2;
-    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
     const double t8 = boomsat_cs2;
     const double t9 = boomsat_sn2;
     const double t10 = t8*t9;
@@ -3380,20 +3437,21 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as boomsat_rhs_core_ */
 static int boomsat_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    double boomsat_sn0, boomsat_cs0;
-    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
+    double boomsat_sn[4], boomsat_cs[4];
+    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    }
+    const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+    const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+    const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
     const double t0 = boomsat_sn0;
     const double t1 = boomsat_cs0;
     const double t2 = t0*t1;
     const double t3 = (t1*t1);
-    double boomsat_sn1, boomsat_cs1;
-    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
     const double t4 = boomsat_cs1;
     const double t5 = boomsat_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    double boomsat_sn2, boomsat_cs2;
-    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
     const double t8 = boomsat_cs2;
     const double t9 = boomsat_sn2;
     const double t10 = t8*t9;
@@ -3584,6 +3642,13 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
  * work is redone on every call this is the cheaper form).  0 ok, 2 a pivot <= 0 or non-finite */
 static int boomsat_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
+    double boomsat_sn[4], boomsat_cs[4];
+    { const double boomsat_a[4] = {x[10], x[11], x[9], 0.0};
+      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    }
+    const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+    const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+    const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
     const double t0 = p[19] + p[17];
     const double t1 = p[31] + p[29];
     const double t2 = p[43] + p[41];
@@ -3938,23 +4003,17 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
     const double t351 = t152*((t346 + 0.26666666666666661*(t348 + t294)) + (0.33333333333333343*(t349 + t297) + 0.39999999999999997*(t350 + t299)));
     const double t352 = -(((t292*t317 + t292*t318) + (t292*t319 + t292*t320)) + (t287*t327 + t287*t328));
     const double t353 = p[27]*p[23] - p[26]*p[24];
-    double boomsat_sn0, boomsat_cs0;
-    boomsat_sincos_(x[10], &boomsat_sn0, &boomsat_cs0);
     const double t354 = boomsat_cs0;
     const double t355 = t353*t354;
     const double t356 = boomsat_sn0;
     const double t357 = t356*p[22];
     const double t358 = t355 + t357;
     const double t359 = (t358*t358);
-    double boomsat_sn1, boomsat_cs1;
-    boomsat_sincos_(x[11], &boomsat_sn1, &boomsat_cs1);
     const double t360 = boomsat_cs1;
     const double t361 = p[39]*p[35] - p[38]*p[36];
     const double t362 = boomsat_sn1;
     const double t363 = t360*p[34] - t361*t362;
     const double t364 = (t363*t363);
-    double boomsat_sn2, boomsat_cs2;
-    boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
     const double t365 = boomsat_cs2;
     const double t366 = p[15]*p[11] - p[14]*p[12];
     const double t367 = boomsat_sn2;
@@ -4556,6 +4615,13 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
 /* Phi's stored entries (packed, elimination order) from (x, p), for boomsat_phi */
 static void boomsat_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
+    double boomsat_sn[4], boomsat_cs[4];
+    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    }
+    const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+    const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+    const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
     const double a0 = p[17]*p[13];
     const double a1 = p[19]*p[13];
     const double a2 = p[17]*p[14];
@@ -4883,15 +4949,11 @@ static void boomsat_phi_blocks_(const double *restrict x, const double *restrict
     const double a324 = a195*a293 + a294*p[87];
     const double a325 = a305*a54 + a306*a90;
     const double a326 = p[15]*p[11] - p[14]*p[12];
-    double boomsat_sn0, boomsat_cs0;
-    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
     const double a327 = boomsat_sn0;
     const double a328 = boomsat_cs0;
     const double a329 = a328*p[10] - a326*a327;
     const double a330 = (a329*a329);
     const double a331 = p[27]*p[23] - p[26]*p[24];
-    double boomsat_sn1, boomsat_cs1;
-    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
     const double a332 = boomsat_sn1;
     const double a333 = boomsat_cs1;
     const double a334 = a333*p[22] - a331*a332;
@@ -4923,8 +4985,6 @@ static void boomsat_phi_blocks_(const double *restrict x, const double *restrict
     const double a360 = (((a180*a359 + a182*a359) + (a184*a359 + a213*a358)) + ((a214*a358 + a215*a358) + (a230*a357 + a231*a357))) + (((a232*a357 + 0.13065529613994337*a355*x[30]) + (0.56514541051426659*a183*a354 + 0.60799151431152354*a356*x[30])) + ((0.50128310747746518*a279*a355 + 0.12941940919342224*a181*a354) + (0.77052450668117178*a279*a356 + 0.87141869237156266*a179*a354))) - (0.73864681045146696*a353*x[30] + 0.40393582393719846*a279*a353);
     const double a361 = a352 + a360;
     const double a362 = p[39]*p[35] - p[38]*p[36];
-    double boomsat_sn2, boomsat_cs2;
-    boomsat_sincos_(x[11], &boomsat_sn2, &boomsat_cs2);
     const double a363 = boomsat_sn2;
     const double a364 = boomsat_cs2;
     const double a365 = a364*p[34] - a362*a363;
@@ -5486,6 +5546,13 @@ int boomsat_energy(const double *restrict x, const double *restrict p, double *r
     const double *vb = work + BOOMSAT_NWORK0_;
     if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(p, BOOMSAT_NP)) return 1;
     if (boomsat_vbar_(x, p, work)) return 2;
+    double boomsat_sn[4], boomsat_cs[4];
+    { const double boomsat_a[4] = {x[9], x[11], x[10], 0.0};
+      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    }
+    const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+    const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+    const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
     const double t0 = p[56]*p[55];
     const double t1 = 0.43393589511071928*t0;
     const double t2 = 0.78299175603962579*t0;
@@ -5698,16 +5765,12 @@ int boomsat_energy(const double *restrict x, const double *restrict p, double *r
     const double t209 = -(t201 + t208);
     const double t210 = t160 - (((t161 + t162) + (t163 + t164)) + ((t65 + t91) + (t92 + t93)));
     const double t211 = p[13]*p[12] - p[15]*p[10];
-    double boomsat_sn0, boomsat_cs0;
-    boomsat_sincos_(x[9], &boomsat_sn0, &boomsat_cs0);
     const double t212 = boomsat_cs0;
     const double t213 = boomsat_sn0;
     const double t214 = p[14]*p[10] - p[13]*p[11];
     const double t215 = p[15]*p[11] - p[14]*p[12];
     const double t216 = (1.0/2.0)*(((vb[0]*(t212*t215 + t213*p[10]) + vb[1]*(t211*t212 + t213*p[11])) + vb[2]*(t212*t214 + t213*p[12]))*((vb[0]*(t212*t215 + t213*p[10]) + vb[1]*(t211*t212 + t213*p[11])) + vb[2]*(t212*t214 + t213*p[12])));
     const double t217 = p[38]*p[34] - p[37]*p[35];
-    double boomsat_sn1, boomsat_cs1;
-    boomsat_sincos_(x[11], &boomsat_sn1, &boomsat_cs1);
     const double t218 = boomsat_cs1;
     const double t219 = boomsat_sn1;
     const double t220 = p[37]*p[36] - p[39]*p[34];
@@ -5722,8 +5785,6 @@ int boomsat_energy(const double *restrict x, const double *restrict p, double *r
     const double t229 = t200 + t206;
     const double t230 = t201 + t208;
     const double t231 = p[26]*p[22] - p[25]*p[23];
-    double boomsat_sn2, boomsat_cs2;
-    boomsat_sincos_(x[10], &boomsat_sn2, &boomsat_cs2);
     const double t232 = boomsat_sn2;
     const double t233 = boomsat_cs2;
     const double t234 = p[25]*p[24] - p[27]*p[22];
@@ -5784,26 +5845,27 @@ int boomsat_outputs(const double *restrict x, const double *restrict p, double *
     const double *vb = work + BOOMSAT_NWORK0_;
     if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(p, BOOMSAT_NP)) return 1;
     if (boomsat_vbar_(x, p, work)) return 2;
+    double boomsat_sn[4], boomsat_cs[4];
+    { const double boomsat_a[4] = {x[11], x[10], x[9], 0.0};
+      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    }
+    const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+    const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+    const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
     const double t0 = vb[8]*(p[43] + p[41]);
     const double t1 = vb[7]*(p[31] + p[29]);
     const double t2 = vb[6]*(p[19] + p[17]);
     const double t3 = p[39]*p[35] - p[38]*p[36];
-    double boomsat_sn0, boomsat_cs0;
-    boomsat_sincos_(x[11], &boomsat_sn0, &boomsat_cs0);
     const double t4 = boomsat_sn0;
     const double t5 = boomsat_cs0;
     const double t6 = t5*p[34] - t3*t4;
     const double t7 = p[40]*p[45];
     const double t8 = p[27]*p[23] - p[26]*p[24];
-    double boomsat_sn1, boomsat_cs1;
-    boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
     const double t9 = boomsat_sn1;
     const double t10 = boomsat_cs1;
     const double t11 = t10*p[22] - t8*t9;
     const double t12 = p[28]*p[33];
     const double t13 = p[15]*p[11] - p[14]*p[12];
-    double boomsat_sn2, boomsat_cs2;
-    boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
     const double t14 = boomsat_sn2;
     const double t15 = boomsat_cs2;
     const double t16 = t15*p[10] - t13*t14;
@@ -6244,18 +6306,19 @@ int boomsat_p0(const double *restrict x, const double *restrict p, double *restr
     (void)work;
     if (!boomsat_config_finite_(x) || !boomsat_finite_(p, BOOMSAT_NP)) return 1;
     {
-        double boomsat_sn0, boomsat_cs0;
-        boomsat_sincos_(x[11], &boomsat_sn0, &boomsat_cs0);
+        double boomsat_sn[4], boomsat_cs[4];
+        { const double boomsat_a[4] = {x[11], x[10], x[9], 0.0};
+          boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+        }
+        const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+        const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+        const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
         const double t0 = boomsat_sn0;
         const double t1 = boomsat_cs0;
         const double t2 = p[40]*p[45];
-        double boomsat_sn1, boomsat_cs1;
-        boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
         const double t3 = boomsat_sn1;
         const double t4 = boomsat_cs1;
         const double t5 = p[28]*p[33];
-        double boomsat_sn2, boomsat_cs2;
-        boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
         const double t6 = boomsat_sn2;
         const double t7 = boomsat_cs2;
         const double t8 = p[16]*p[21];
@@ -6289,18 +6352,19 @@ int boomsat_momenta(const double *restrict x, const double *restrict vbar, const
     boomsat_phi_blocks_(x, p, work);
     if (!boomsat_finite_(L, BOOMSAT_NSLOT_)) return BOOMSAT_ERR_NONFINITE_RESULT;
     {
-        double boomsat_sn0, boomsat_cs0;
-        boomsat_sincos_(x[11], &boomsat_sn0, &boomsat_cs0);
+        double boomsat_sn[4], boomsat_cs[4];
+        { const double boomsat_a[4] = {x[11], x[10], x[9], 0.0};
+          boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+        }
+        const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
+        const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
+        const double boomsat_sn2 = boomsat_sn[2], boomsat_cs2 = boomsat_cs[2];
         const double t0 = boomsat_sn0;
         const double t1 = boomsat_cs0;
         const double t2 = p[40]*p[45];
-        double boomsat_sn1, boomsat_cs1;
-        boomsat_sincos_(x[10], &boomsat_sn1, &boomsat_cs1);
         const double t3 = boomsat_sn1;
         const double t4 = boomsat_cs1;
         const double t5 = p[28]*p[33];
-        double boomsat_sn2, boomsat_cs2;
-        boomsat_sincos_(x[9], &boomsat_sn2, &boomsat_cs2);
         const double t6 = boomsat_sn2;
         const double t7 = boomsat_cs2;
         const double t8 = p[16]*p[21];

@@ -78,6 +78,62 @@ void hubble_sincos_(double x, double *restrict sn, double *restrict cs)
         *cs = ((q + 1u) & 2u) ? -b : b;
     }
 }
+
+/* four sincos at once (the state angles of one program, padded with 0; derive/emit/c.py
+ * own_trig): the same operations as hubble_sincos_ lane by lane, so the same bits, written
+ * as loops over four lanes with selects that gcc -O2 turns into vector chains (-march=native:
+ * AVX2) instead of four scalar chains.  If any lane is outside |x| <= 2^20 (or NaN), each lane
+ * goes through hubble_sincos_.  Not inlined: a call of its own was faster in the RK4 loop
+ * than inlined copies (README, Basilisk section, Session 9 branch step). */
+static
+#if defined(__GNUC__)
+__attribute__((noinline, unused))  /* unused: a model without two state angles has no call */
+#endif
+void hubble_sincos4_(const double *restrict x, double *restrict sn, double *restrict cs)
+{
+    double y[4], lo[4], s[4], c[4];
+    unsigned q[4];
+    int i, out = 0;
+    for (i = 0; i < 4; ++i)
+        out |= !(fabs(x[i]) <= 0x1p20);
+    if (out) {
+        for (i = 0; i < 4; ++i)
+            hubble_sincos_(x[i], &sn[i], &cs[i]);
+        return;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double kd = (x[i] * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;
+        const double r1 = x[i] - kd * 0x1.921fb54400000p+0;
+        const double p2 = kd * 0x1.0b4611a600000p-34;
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;
+        const double p3 = kd * 0x1.3198a2e037073p-69;
+        q[i] = (unsigned)(int)kd;
+        y[i] = t - p3;
+        lo[i] = ((t - y[i]) - p3) + e;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double z = y[i] * y[i];
+        const double z2 = z * z;
+        const double z4 = z2 * z2;
+        const double ns = (0x1.5555555555555p-3 + z * -0x1.1111111111110p-7)
+                          + z2 * (0x1.a01a01a019937p-13 + z * -0x1.71de3a54607a5p-19)
+                          + z4 * ((0x1.ae64541295cdfp-26 + z * -0x1.61217ee5cca1bp-33) + z2 * 0x1.ab17bdcbd3414p-41);
+        const double pc = (0x1.5555555555555p-5 + z * -0x1.6c16c16c16967p-10)
+                          + z2 * (0x1.a01a019f4e9b4p-16 + z * -0x1.27e4fa17bf139p-22)
+                          + z4 * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        s[i] = y[i] - ((y[i] * z) * ns + (hz * lo[i] - lo[i]));
+        c[i] = wc + (((1.0 - wc) - hz) + (z2 * pc - y[i] * lo[i]));
+    }
+    for (i = 0; i < 4; ++i) {
+        const double a = (q[i] & 1u) ? c[i] : s[i];
+        const double b = (q[i] & 1u) ? s[i] : c[i];
+        sn[i] = (q[i] & 2u) ? -a : a;
+        cs[i] = ((q[i] + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (HUBBLE_NPD) or packed Phi (HUBBLE_NSLOT_), then vbar (HUBBLE_NV) */
 #define HUBBLE_NSLOT_ 121
 #define HUBBLE_NWORK0_ (HUBBLE_NPD > HUBBLE_NSLOT_ ? HUBBLE_NPD : HUBBLE_NSLOT_)
@@ -3830,26 +3886,26 @@ static int hubble_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[hubble_rhs_vbar_slot[j]] */
 static int hubble_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     const double t0 = hubble_sn0;
     const double t1 = hubble_cs0;
     const double t2 = t0*t1;
     const double t3 = (t1*t1);
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
     const double t4 = hubble_sn1;
     const double t5 = hubble_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
     const double t8 = hubble_cs2;
     const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
     const double t12 = hubble_cs3;
     const double t13 = hubble_sn3;
     const double t14 = t12*t13;
@@ -4104,26 +4160,26 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as hubble_rhs_core_ */
 static int hubble_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     const double t0 = hubble_cs0;
     const double t1 = hubble_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
     const double t4 = hubble_sn1;
     const double t5 = hubble_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
     const double t8 = hubble_cs2;
     const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
     const double t12 = hubble_cs3;
     const double t13 = hubble_sn3;
     const double t14 = t12*t13;
@@ -4247,6 +4303,14 @@ static int hubble_vbar_core_(const double *restrict x, const double *restrict pd
  * work is redone on every call this is the cheaper form).  0 ok, 2 a pivot <= 0 or non-finite */
 static int hubble_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[11], x[13], x[10], x[12]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     const double t0 = p[19] + p[17];
     const double t1 = p[31] + p[29];
     const double t2 = p[43] + p[41];
@@ -4613,8 +4677,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t363 = t5*t254;
     const double t364 = -(t257*t363 + t257*t260);
     const double t365 = p[27]*p[23] - p[26]*p[24];
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[11], &hubble_sn0, &hubble_cs0);
     const double t366 = hubble_cs0;
     const double t367 = t365*t366;
     const double t368 = hubble_sn0;
@@ -4622,8 +4684,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t370 = t367 + t369;
     const double t371 = (t370*t370);
     const double t372 = p[51]*p[47] - p[50]*p[48];
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[13], &hubble_sn1, &hubble_cs1);
     const double t373 = hubble_cs1;
     const double t374 = t372*t373;
     const double t375 = hubble_sn1;
@@ -4631,8 +4691,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t377 = t374 + t376;
     const double t378 = (t377*t377);
     const double t379 = p[15]*p[11] - p[14]*p[12];
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[10], &hubble_sn2, &hubble_cs2);
     const double t380 = hubble_cs2;
     const double t381 = t379*t380;
     const double t382 = hubble_sn2;
@@ -4640,8 +4698,6 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
     const double t384 = t381 + t383;
     const double t385 = (t384*t384);
     const double t386 = p[39]*p[35] - p[38]*p[36];
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[12], &hubble_sn3, &hubble_cs3);
     const double t387 = hubble_cs3;
     const double t388 = t386*t387;
     const double t389 = hubble_sn3;
@@ -5316,6 +5372,14 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
 /* Phi's stored entries (packed, elimination order) from (x, p), for hubble_phi */
 static void hubble_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[11], x[10], x[12], x[13]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     const double a0 = p[17]*p[14];
     const double a1 = p[19]*p[14];
     const double a2 = p[17]*p[15];
@@ -5686,15 +5750,11 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     const double a367 = a347 + a356;
     const double a368 = (p[25]*p[25]);
     const double a369 = p[27]*p[23] - p[26]*p[24];
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[11], &hubble_sn0, &hubble_cs0);
     const double a370 = hubble_sn0;
     const double a371 = hubble_cs0;
     const double a372 = a371*p[22] - a369*a370;
     const double a373 = (a372*a372);
     const double a374 = p[15]*p[11] - p[14]*p[12];
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[10], &hubble_sn1, &hubble_cs1);
     const double a375 = hubble_sn1;
     const double a376 = hubble_cs1;
     const double a377 = a376*p[10] - a374*a375;
@@ -5707,8 +5767,6 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     const double a384 = a358 + a383;
     const double a385 = -(a210*a88 + a211*a88);
     const double a386 = p[39]*p[35] - p[38]*p[36];
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
     const double a387 = hubble_sn2;
     const double a388 = hubble_cs2;
     const double a389 = a388*p[34] - a386*a387;
@@ -5723,8 +5781,6 @@ static void hubble_phi_blocks_(const double *restrict x, const double *restrict 
     const double a398 = a386*a388 + a387*p[34];
     const double a399 = (a398*a398);
     const double a400 = p[51]*p[47] - p[50]*p[48];
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
     const double a401 = hubble_cs3;
     const double a402 = hubble_sn3;
     const double a403 = a400*a401 + a402*p[46];
@@ -6341,6 +6397,14 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double *vb = work + HUBBLE_NWORK0_;
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     if (hubble_vbar_(x, p, work)) return 2;
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[11], x[10], x[12], x[13]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     const double t0 = p[128]*p[127];
     const double t1 = 0.43393589511071928*t0;
     const double t2 = t1*vb[21];
@@ -6612,8 +6676,6 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t268 = -(t22 + t24);
     const double t269 = (1.0/2.0)*(((vb[9] + p[49]*vb[0]) + (p[50]*vb[1] + p[51]*vb[2]))*((vb[9] + p[49]*vb[0]) + (p[50]*vb[1] + p[51]*vb[2])));
     const double t270 = p[26]*p[22] - p[25]*p[23];
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[11], &hubble_sn0, &hubble_cs0);
     const double t271 = hubble_cs0;
     const double t272 = hubble_sn0;
     const double t273 = p[25]*p[24] - p[27]*p[22];
@@ -6627,8 +6689,6 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t281 = t186*t280;
     const double t282 = -((t181 + t187) + t204);
     const double t283 = p[13]*p[12] - p[15]*p[10];
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[10], &hubble_sn1, &hubble_cs1);
     const double t284 = hubble_sn1;
     const double t285 = hubble_cs1;
     const double t286 = p[14]*p[10] - p[13]*p[11];
@@ -6638,8 +6698,6 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t290 = t90*t91;
     const double t291 = t214 + t78*t94;
     const double t292 = p[38]*p[34] - p[37]*p[35];
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
     const double t293 = hubble_cs2;
     const double t294 = hubble_sn2;
     const double t295 = p[37]*p[36] - p[39]*p[34];
@@ -6655,8 +6713,6 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     const double t305 = t109 + t35*t44;
     const double t306 = -(t71 + t73);
     const double t307 = p[50]*p[46] - p[49]*p[47];
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
     const double t308 = hubble_cs3;
     const double t309 = hubble_sn3;
     const double t310 = p[49]*p[48] - p[51]*p[46];
@@ -6711,34 +6767,34 @@ int hubble_outputs(const double *restrict x, const double *restrict p, double *r
     const double *vb = work + HUBBLE_NWORK0_;
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     if (hubble_vbar_(x, p, work)) return 2;
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[13], x[12], x[11], x[10]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     const double t0 = vb[7]*(p[31] + p[29]);
     const double t1 = vb[6]*(p[19] + p[17]);
     const double t2 = p[51]*p[47] - p[50]*p[48];
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[13], &hubble_sn0, &hubble_cs0);
     const double t3 = hubble_sn0;
     const double t4 = hubble_cs0;
     const double t5 = t4*p[46] - t2*t3;
     const double t6 = p[52]*p[57];
     const double t7 = p[39]*p[35] - p[38]*p[36];
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[12], &hubble_sn1, &hubble_cs1);
     const double t8 = hubble_sn1;
     const double t9 = hubble_cs1;
     const double t10 = t9*p[34] - t7*t8;
     const double t11 = p[40]*p[45];
     const double t12 = vb[8]*(p[43] + p[41]);
     const double t13 = p[27]*p[23] - p[26]*p[24];
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[11], &hubble_sn2, &hubble_cs2);
     const double t14 = hubble_sn2;
     const double t15 = hubble_cs2;
     const double t16 = t15*p[22] - t13*t14;
     const double t17 = p[28]*p[33];
     const double t18 = vb[9]*(p[55] + p[53]);
     const double t19 = p[15]*p[11] - p[14]*p[12];
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[10], &hubble_sn3, &hubble_cs3);
     const double t20 = hubble_sn3;
     const double t21 = hubble_cs3;
     const double t22 = t21*p[10] - t19*t20;
@@ -7333,23 +7389,23 @@ int hubble_p0(const double *restrict x, const double *restrict p, double *restri
     (void)work;
     if (!hubble_config_finite_(x) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     {
-        double hubble_sn0, hubble_cs0;
-        hubble_sincos_(x[13], &hubble_sn0, &hubble_cs0);
+        double hubble_sn[4], hubble_cs[4];
+        { const double hubble_a[4] = {x[13], x[12], x[11], x[10]};
+          hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+        }
+        const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+        const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+        const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+        const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
         const double t0 = hubble_sn0;
         const double t1 = hubble_cs0;
         const double t2 = p[52]*p[57];
-        double hubble_sn1, hubble_cs1;
-        hubble_sincos_(x[12], &hubble_sn1, &hubble_cs1);
         const double t3 = hubble_sn1;
         const double t4 = hubble_cs1;
         const double t5 = p[40]*p[45];
-        double hubble_sn2, hubble_cs2;
-        hubble_sincos_(x[11], &hubble_sn2, &hubble_cs2);
         const double t6 = hubble_sn2;
         const double t7 = hubble_cs2;
         const double t8 = p[28]*p[33];
-        double hubble_sn3, hubble_cs3;
-        hubble_sincos_(x[10], &hubble_sn3, &hubble_cs3);
         const double t9 = hubble_sn3;
         const double t10 = hubble_cs3;
         const double t11 = p[16]*p[21];
@@ -7386,23 +7442,23 @@ int hubble_momenta(const double *restrict x, const double *restrict vbar, const 
     hubble_phi_blocks_(x, p, work);
     if (!hubble_finite_(L, HUBBLE_NSLOT_)) return HUBBLE_ERR_NONFINITE_RESULT;
     {
-        double hubble_sn0, hubble_cs0;
-        hubble_sincos_(x[13], &hubble_sn0, &hubble_cs0);
+        double hubble_sn[4], hubble_cs[4];
+        { const double hubble_a[4] = {x[13], x[12], x[11], x[10]};
+          hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+        }
+        const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+        const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+        const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+        const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
         const double t0 = hubble_sn0;
         const double t1 = hubble_cs0;
         const double t2 = p[52]*p[57];
-        double hubble_sn1, hubble_cs1;
-        hubble_sincos_(x[12], &hubble_sn1, &hubble_cs1);
         const double t3 = hubble_sn1;
         const double t4 = hubble_cs1;
         const double t5 = p[40]*p[45];
-        double hubble_sn2, hubble_cs2;
-        hubble_sincos_(x[11], &hubble_sn2, &hubble_cs2);
         const double t6 = hubble_sn2;
         const double t7 = hubble_cs2;
         const double t8 = p[28]*p[33];
-        double hubble_sn3, hubble_cs3;
-        hubble_sincos_(x[10], &hubble_sn3, &hubble_cs3);
         const double t9 = hubble_sn3;
         const double t10 = hubble_cs3;
         const double t11 = p[16]*p[21];

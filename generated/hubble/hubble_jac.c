@@ -76,6 +76,62 @@ void hubble_sincos_(double x, double *restrict sn, double *restrict cs)
     }
 }
 
+/* four sincos at once (the state angles of one program, padded with 0; derive/emit/c.py
+ * own_trig): the same operations as hubble_sincos_ lane by lane, so the same bits, written
+ * as loops over four lanes with selects that gcc -O2 turns into vector chains (-march=native:
+ * AVX2) instead of four scalar chains.  If any lane is outside |x| <= 2^20 (or NaN), each lane
+ * goes through hubble_sincos_.  Not inlined: a call of its own was faster in the RK4 loop
+ * than inlined copies (README, Basilisk section, Session 9 branch step). */
+static
+#if defined(__GNUC__)
+__attribute__((noinline, unused))  /* unused: a model without two state angles has no call */
+#endif
+void hubble_sincos4_(const double *restrict x, double *restrict sn, double *restrict cs)
+{
+    double y[4], lo[4], s[4], c[4];
+    unsigned q[4];
+    int i, out = 0;
+    for (i = 0; i < 4; ++i)
+        out |= !(fabs(x[i]) <= 0x1p20);
+    if (out) {
+        for (i = 0; i < 4; ++i)
+            hubble_sincos_(x[i], &sn[i], &cs[i]);
+        return;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double kd = (x[i] * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;
+        const double r1 = x[i] - kd * 0x1.921fb54400000p+0;
+        const double p2 = kd * 0x1.0b4611a600000p-34;
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;
+        const double p3 = kd * 0x1.3198a2e037073p-69;
+        q[i] = (unsigned)(int)kd;
+        y[i] = t - p3;
+        lo[i] = ((t - y[i]) - p3) + e;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double z = y[i] * y[i];
+        const double z2 = z * z;
+        const double z4 = z2 * z2;
+        const double ns = (0x1.5555555555555p-3 + z * -0x1.1111111111110p-7)
+                          + z2 * (0x1.a01a01a019937p-13 + z * -0x1.71de3a54607a5p-19)
+                          + z4 * ((0x1.ae64541295cdfp-26 + z * -0x1.61217ee5cca1bp-33) + z2 * 0x1.ab17bdcbd3414p-41);
+        const double pc = (0x1.5555555555555p-5 + z * -0x1.6c16c16c16967p-10)
+                          + z2 * (0x1.a01a019f4e9b4p-16 + z * -0x1.27e4fa17bf139p-22)
+                          + z4 * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        s[i] = y[i] - ((y[i] * z) * ns + (hz * lo[i] - lo[i]));
+        c[i] = wc + (((1.0 - wc) - hz) + (z2 * pc - y[i] * lo[i]));
+    }
+    for (i = 0; i < 4; ++i) {
+        const double a = (q[i] & 1u) ? c[i] : s[i];
+        const double b = (q[i] & 1u) ? s[i] : c[i];
+        sn[i] = (q[i] & 2u) ? -a : a;
+        cs[i] = ((q[i] + 1u) & 2u) ? -b : b;
+    }
+}
+
 const int hubble_jx_colptr[HUBBLE_NX + 1] = {
     0, 42, 84, 126, 168, 210, 252, 294, 336, 378, 420, 462, 504, 546, 588, 630,
     672, 714, 756, 798, 840, 882, 924, 966, 1008, 1050, 1092, 1134, 1176, 1218, 1260, 1302,
@@ -282,27 +338,27 @@ static int hubble_jfinite_(const double *restrict a, int n)
  * forward_jacobian).  0 ok, 2 a pivot <= 0 or non-finite; Jx, Ju written only on 0 */
 static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     (void)u;
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
     const double t0 = hubble_cs0;
     const double t1 = hubble_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
     const double t4 = hubble_cs1;
     const double t5 = hubble_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
     const double t8 = hubble_cs2;
     const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
     const double t12 = hubble_cs3;
     const double t13 = hubble_sn3;
     const double t14 = t12*t13;
@@ -6300,26 +6356,26 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
 /* Jy from (x, p, pd): the velocities program and y(x, p, vbar), differentiated in forward mode */
 static int hubble_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
-    double hubble_sn0, hubble_cs0;
-    hubble_sincos_(x[10], &hubble_sn0, &hubble_cs0);
+    double hubble_sn[4], hubble_cs[4];
+    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    }
+    const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
+    const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
+    const double hubble_sn2 = hubble_sn[2], hubble_cs2 = hubble_cs[2];
+    const double hubble_sn3 = hubble_sn[3], hubble_cs3 = hubble_cs[3];
     const double t0 = hubble_cs0;
     const double t1 = hubble_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    double hubble_sn1, hubble_cs1;
-    hubble_sincos_(x[11], &hubble_sn1, &hubble_cs1);
     const double t4 = hubble_cs1;
     const double t5 = hubble_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    double hubble_sn2, hubble_cs2;
-    hubble_sincos_(x[12], &hubble_sn2, &hubble_cs2);
     const double t8 = hubble_cs2;
     const double t9 = hubble_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    double hubble_sn3, hubble_cs3;
-    hubble_sincos_(x[13], &hubble_sn3, &hubble_cs3);
     const double t12 = hubble_cs3;
     const double t13 = hubble_sn3;
     const double t14 = t12*t13;

@@ -78,6 +78,62 @@ void pyramid4_sincos_(double x, double *restrict sn, double *restrict cs)
         *cs = ((q + 1u) & 2u) ? -b : b;
     }
 }
+
+/* four sincos at once (the state angles of one program, padded with 0; derive/emit/c.py
+ * own_trig): the same operations as pyramid4_sincos_ lane by lane, so the same bits, written
+ * as loops over four lanes with selects that gcc -O2 turns into vector chains (-march=native:
+ * AVX2) instead of four scalar chains.  If any lane is outside |x| <= 2^20 (or NaN), each lane
+ * goes through pyramid4_sincos_.  Not inlined: a call of its own was faster in the RK4 loop
+ * than inlined copies (README, Basilisk section, Session 9 branch step). */
+static
+#if defined(__GNUC__)
+__attribute__((noinline, unused))  /* unused: a model without two state angles has no call */
+#endif
+void pyramid4_sincos4_(const double *restrict x, double *restrict sn, double *restrict cs)
+{
+    double y[4], lo[4], s[4], c[4];
+    unsigned q[4];
+    int i, out = 0;
+    for (i = 0; i < 4; ++i)
+        out |= !(fabs(x[i]) <= 0x1p20);
+    if (out) {
+        for (i = 0; i < 4; ++i)
+            pyramid4_sincos_(x[i], &sn[i], &cs[i]);
+        return;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double kd = (x[i] * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;
+        const double r1 = x[i] - kd * 0x1.921fb54400000p+0;
+        const double p2 = kd * 0x1.0b4611a600000p-34;
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;
+        const double p3 = kd * 0x1.3198a2e037073p-69;
+        q[i] = (unsigned)(int)kd;
+        y[i] = t - p3;
+        lo[i] = ((t - y[i]) - p3) + e;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double z = y[i] * y[i];
+        const double z2 = z * z;
+        const double z4 = z2 * z2;
+        const double ns = (0x1.5555555555555p-3 + z * -0x1.1111111111110p-7)
+                          + z2 * (0x1.a01a01a019937p-13 + z * -0x1.71de3a54607a5p-19)
+                          + z4 * ((0x1.ae64541295cdfp-26 + z * -0x1.61217ee5cca1bp-33) + z2 * 0x1.ab17bdcbd3414p-41);
+        const double pc = (0x1.5555555555555p-5 + z * -0x1.6c16c16c16967p-10)
+                          + z2 * (0x1.a01a019f4e9b4p-16 + z * -0x1.27e4fa17bf139p-22)
+                          + z4 * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        s[i] = y[i] - ((y[i] * z) * ns + (hz * lo[i] - lo[i]));
+        c[i] = wc + (((1.0 - wc) - hz) + (z2 * pc - y[i] * lo[i]));
+    }
+    for (i = 0; i < 4; ++i) {
+        const double a = (q[i] & 1u) ? c[i] : s[i];
+        const double b = (q[i] & 1u) ? s[i] : c[i];
+        sn[i] = (q[i] & 2u) ? -a : a;
+        cs[i] = ((q[i] + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (PYRAMID4_NPD) or packed Phi (PYRAMID4_NSLOT_), then vbar (PYRAMID4_NV) */
 #define PYRAMID4_NSLOT_ 31
 #define PYRAMID4_NWORK0_ (PYRAMID4_NPD > PYRAMID4_NSLOT_ ? PYRAMID4_NPD : PYRAMID4_NSLOT_)
@@ -1041,26 +1097,26 @@ static int pyramid4_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[pyramid4_rhs_vbar_slot[j]] */
 static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    double pyramid4_sn0, pyramid4_cs0;
-    pyramid4_sincos_(x[10], &pyramid4_sn0, &pyramid4_cs0);
+    double pyramid4_sn[4], pyramid4_cs[4];
+    { const double pyramid4_a[4] = {x[10], x[11], x[12], x[13]};
+      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    }
+    const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+    const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+    const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+    const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
     const double t0 = pyramid4_cs0;
     const double t1 = pyramid4_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    double pyramid4_sn1, pyramid4_cs1;
-    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
     const double t4 = pyramid4_cs1;
     const double t5 = pyramid4_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    double pyramid4_sn2, pyramid4_cs2;
-    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
     const double t8 = pyramid4_cs2;
     const double t9 = pyramid4_sn2;
     const double t10 = t8*t9;
     const double t11 = (t8*t8);
-    double pyramid4_sn3, pyramid4_cs3;
-    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
     const double t12 = pyramid4_cs3;
     const double t13 = pyramid4_sn3;
     const double t14 = t12*t13;
@@ -1179,26 +1235,26 @@ static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as pyramid4_rhs_core_ */
 static int pyramid4_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    double pyramid4_sn0, pyramid4_cs0;
-    pyramid4_sincos_(x[10], &pyramid4_sn0, &pyramid4_cs0);
+    double pyramid4_sn[4], pyramid4_cs[4];
+    { const double pyramid4_a[4] = {x[10], x[11], x[12], x[13]};
+      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    }
+    const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+    const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+    const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+    const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
     const double t0 = pyramid4_sn0;
     const double t1 = pyramid4_cs0;
     const double t2 = t0*t1;
     const double t3 = (t1*t1);
-    double pyramid4_sn1, pyramid4_cs1;
-    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
     const double t4 = pyramid4_cs1;
     const double t5 = pyramid4_sn1;
     const double t6 = t4*t5;
     const double t7 = (t4*t4);
-    double pyramid4_sn2, pyramid4_cs2;
-    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
     const double t8 = pyramid4_sn2;
     const double t9 = pyramid4_cs2;
     const double t10 = t8*t9;
     const double t11 = (t9*t9);
-    double pyramid4_sn3, pyramid4_cs3;
-    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
     const double t12 = pyramid4_cs3;
     const double t13 = pyramid4_sn3;
     const double t14 = t12*t13;
@@ -1258,6 +1314,14 @@ static int pyramid4_vbar_core_(const double *restrict x, const double *restrict 
  * work is redone on every call this is the cheaper form).  0 ok, 2 a pivot <= 0 or non-finite */
 static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
+    double pyramid4_sn[4], pyramid4_cs[4];
+    { const double pyramid4_a[4] = {x[13], x[12], x[11], x[10]};
+      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    }
+    const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+    const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+    const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+    const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
     const double t0 = p[19] + p[17];
     const double t1 = p[31] + p[29];
     const double t2 = p[43] + p[41];
@@ -1265,22 +1329,16 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
     const double t4 = p[0];
     const double t5 = p[0];
     const double t6 = p[0];
-    double pyramid4_sn0, pyramid4_cs0;
-    pyramid4_sincos_(x[13], &pyramid4_sn0, &pyramid4_cs0);
     const double t7 = pyramid4_cs0;
     const double t8 = p[51]*p[47] - p[50]*p[48];
     const double t9 = pyramid4_sn0;
     const double t10 = t7*p[46] - t8*t9;
     const double t11 = (t10*t10);
-    double pyramid4_sn1, pyramid4_cs1;
-    pyramid4_sincos_(x[12], &pyramid4_sn1, &pyramid4_cs1);
     const double t12 = pyramid4_cs1;
     const double t13 = p[39]*p[35] - p[38]*p[36];
     const double t14 = pyramid4_sn1;
     const double t15 = t12*p[34] - t13*t14;
     const double t16 = (t15*t15);
-    double pyramid4_sn2, pyramid4_cs2;
-    pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
     const double t17 = pyramid4_cs2;
     const double t18 = p[27]*p[23] - p[26]*p[24];
     const double t19 = pyramid4_sn2;
@@ -1290,8 +1348,6 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
     const double t23 = t14*p[34];
     const double t24 = t22 + t23;
     const double t25 = (t24*t24);
-    double pyramid4_sn3, pyramid4_cs3;
-    pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
     const double t26 = pyramid4_cs3;
     const double t27 = p[15]*p[11] - p[14]*p[12];
     const double t28 = pyramid4_sn3;
@@ -1541,6 +1597,14 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
 /* Phi's stored entries (packed, elimination order) from (x, p), for pyramid4_phi */
 static void pyramid4_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
+    double pyramid4_sn[4], pyramid4_cs[4];
+    { const double pyramid4_a[4] = {x[12], x[11], x[13], x[10]};
+      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    }
+    const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+    const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+    const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+    const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
     const double a0 = p[17]*p[13];
     const double a1 = p[17]*p[14];
     const double a2 = p[19]*p[14];
@@ -1559,8 +1623,6 @@ static void pyramid4_phi_blocks_(const double *restrict x, const double *restric
     const double a15 = p[55]*p[51];
     const double a16 = (p[49]*p[49]);
     const double a17 = p[39]*p[35] - p[38]*p[36];
-    double pyramid4_sn0, pyramid4_cs0;
-    pyramid4_sincos_(x[12], &pyramid4_sn0, &pyramid4_cs0);
     const double a18 = pyramid4_cs0;
     const double a19 = pyramid4_sn0;
     const double a20 = a17*a18 + a19*p[34];
@@ -1569,22 +1631,16 @@ static void pyramid4_phi_blocks_(const double *restrict x, const double *restric
     const double a23 = (p[25]*p[25]);
     const double a24 = (p[13]*p[13]);
     const double a25 = p[27]*p[23] - p[26]*p[24];
-    double pyramid4_sn1, pyramid4_cs1;
-    pyramid4_sincos_(x[11], &pyramid4_sn1, &pyramid4_cs1);
     const double a26 = pyramid4_cs1;
     const double a27 = pyramid4_sn1;
     const double a28 = a25*a26 + a27*p[22];
     const double a29 = (a28*a28);
     const double a30 = p[51]*p[47] - p[50]*p[48];
-    double pyramid4_sn2, pyramid4_cs2;
-    pyramid4_sincos_(x[13], &pyramid4_sn2, &pyramid4_cs2);
     const double a31 = pyramid4_cs2;
     const double a32 = pyramid4_sn2;
     const double a33 = a30*a31 + a32*p[46];
     const double a34 = (a33*a33);
     const double a35 = p[15]*p[11] - p[14]*p[12];
-    double pyramid4_sn3, pyramid4_cs3;
-    pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
     const double a36 = pyramid4_cs3;
     const double a37 = pyramid4_sn3;
     const double a38 = a35*a36 + a37*p[10];
@@ -1889,25 +1945,27 @@ int pyramid4_energy(const double *restrict x, const double *restrict p, double *
     const double *vb = work + PYRAMID4_NWORK0_;
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     if (pyramid4_vbar_(x, p, work)) return 2;
+    double pyramid4_sn[4], pyramid4_cs[4];
+    { const double pyramid4_a[4] = {x[12], x[10], x[11], x[13]};
+      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    }
+    const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+    const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+    const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+    const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
     const double t0 = p[38]*p[34] - p[37]*p[35];
-    double pyramid4_sn0, pyramid4_cs0;
-    pyramid4_sincos_(x[12], &pyramid4_sn0, &pyramid4_cs0);
     const double t1 = pyramid4_sn0;
     const double t2 = pyramid4_cs0;
     const double t3 = p[37]*p[36] - p[39]*p[34];
     const double t4 = p[39]*p[35] - p[38]*p[36];
     const double t5 = (vb[0]*(t2*p[34] - t1*t4) + vb[1]*(t2*p[35] - t1*t3)) + vb[2]*(t2*p[36] - t0*t1);
     const double t6 = p[14]*p[10] - p[13]*p[11];
-    double pyramid4_sn1, pyramid4_cs1;
-    pyramid4_sincos_(x[10], &pyramid4_sn1, &pyramid4_cs1);
     const double t7 = pyramid4_cs1;
     const double t8 = pyramid4_sn1;
     const double t9 = p[13]*p[12] - p[15]*p[10];
     const double t10 = p[15]*p[11] - p[14]*p[12];
     const double t11 = (1.0/2.0)*(((vb[0]*(t10*t7 + t8*p[10]) + vb[1]*(t7*t9 + t8*p[11])) + vb[2]*(t6*t7 + t8*p[12]))*((vb[0]*(t10*t7 + t8*p[10]) + vb[1]*(t7*t9 + t8*p[11])) + vb[2]*(t6*t7 + t8*p[12])));
     const double t12 = p[26]*p[22] - p[25]*p[23];
-    double pyramid4_sn2, pyramid4_cs2;
-    pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
     const double t13 = pyramid4_sn2;
     const double t14 = pyramid4_cs2;
     const double t15 = p[25]*p[24] - p[27]*p[22];
@@ -1916,8 +1974,6 @@ int pyramid4_energy(const double *restrict x, const double *restrict p, double *
     const double t18 = (1.0/2.0)*(((vb[8] + p[37]*vb[0]) + (p[38]*vb[1] + p[39]*vb[2]))*((vb[8] + p[37]*vb[0]) + (p[38]*vb[1] + p[39]*vb[2])));
     const double t19 = (vb[0]*(t7*p[10] - t10*t8) + vb[1]*(t7*p[11] - t8*t9)) + vb[2]*(t7*p[12] - t6*t8);
     const double t20 = p[50]*p[46] - p[49]*p[47];
-    double pyramid4_sn3, pyramid4_cs3;
-    pyramid4_sincos_(x[13], &pyramid4_sn3, &pyramid4_cs3);
     const double t21 = pyramid4_sn3;
     const double t22 = pyramid4_cs3;
     const double t23 = p[49]*p[48] - p[51]*p[46];
@@ -1948,34 +2004,34 @@ int pyramid4_outputs(const double *restrict x, const double *restrict p, double 
     const double *vb = work + PYRAMID4_NWORK0_;
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     if (pyramid4_vbar_(x, p, work)) return 2;
+    double pyramid4_sn[4], pyramid4_cs[4];
+    { const double pyramid4_a[4] = {x[11], x[13], x[12], x[10]};
+      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    }
+    const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+    const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+    const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+    const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
     const double t0 = vb[8]*(p[43] + p[41]);
     const double t1 = vb[6]*(p[19] + p[17]);
     const double t2 = vb[9]*(p[55] + p[53]);
     const double t3 = p[27]*p[23] - p[26]*p[24];
-    double pyramid4_sn0, pyramid4_cs0;
-    pyramid4_sincos_(x[11], &pyramid4_sn0, &pyramid4_cs0);
     const double t4 = pyramid4_sn0;
     const double t5 = pyramid4_cs0;
     const double t6 = t5*p[22] - t3*t4;
     const double t7 = p[28]*p[33];
     const double t8 = vb[7]*(p[31] + p[29]);
     const double t9 = p[51]*p[47] - p[50]*p[48];
-    double pyramid4_sn1, pyramid4_cs1;
-    pyramid4_sincos_(x[13], &pyramid4_sn1, &pyramid4_cs1);
     const double t10 = pyramid4_sn1;
     const double t11 = pyramid4_cs1;
     const double t12 = t11*p[46] - t10*t9;
     const double t13 = p[52]*p[57];
     const double t14 = p[39]*p[35] - p[38]*p[36];
-    double pyramid4_sn2, pyramid4_cs2;
-    pyramid4_sincos_(x[12], &pyramid4_sn2, &pyramid4_cs2);
     const double t15 = pyramid4_sn2;
     const double t16 = pyramid4_cs2;
     const double t17 = t16*p[34] - t14*t15;
     const double t18 = t17*p[40];
     const double t19 = p[15]*p[11] - p[14]*p[12];
-    double pyramid4_sn3, pyramid4_cs3;
-    pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
     const double t20 = pyramid4_sn3;
     const double t21 = pyramid4_cs3;
     const double t22 = t21*p[10] - t19*t20;
@@ -2135,23 +2191,23 @@ int pyramid4_p0(const double *restrict x, const double *restrict p, double *rest
     (void)work;
     if (!pyramid4_config_finite_(x) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     {
-        double pyramid4_sn0, pyramid4_cs0;
-        pyramid4_sincos_(x[13], &pyramid4_sn0, &pyramid4_cs0);
+        double pyramid4_sn[4], pyramid4_cs[4];
+        { const double pyramid4_a[4] = {x[13], x[12], x[11], x[10]};
+          pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+        }
+        const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+        const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+        const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+        const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
         const double t0 = pyramid4_sn0;
         const double t1 = pyramid4_cs0;
         const double t2 = p[52]*p[57];
-        double pyramid4_sn1, pyramid4_cs1;
-        pyramid4_sincos_(x[12], &pyramid4_sn1, &pyramid4_cs1);
         const double t3 = pyramid4_sn1;
         const double t4 = pyramid4_cs1;
         const double t5 = p[40]*p[45];
-        double pyramid4_sn2, pyramid4_cs2;
-        pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
         const double t6 = pyramid4_sn2;
         const double t7 = pyramid4_cs2;
         const double t8 = p[28]*p[33];
-        double pyramid4_sn3, pyramid4_cs3;
-        pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
         const double t9 = pyramid4_sn3;
         const double t10 = pyramid4_cs3;
         const double t11 = p[16]*p[21];
@@ -2176,23 +2232,23 @@ int pyramid4_momenta(const double *restrict x, const double *restrict vbar, cons
     pyramid4_phi_blocks_(x, p, work);
     if (!pyramid4_finite_(L, PYRAMID4_NSLOT_)) return PYRAMID4_ERR_NONFINITE_RESULT;
     {
-        double pyramid4_sn0, pyramid4_cs0;
-        pyramid4_sincos_(x[13], &pyramid4_sn0, &pyramid4_cs0);
+        double pyramid4_sn[4], pyramid4_cs[4];
+        { const double pyramid4_a[4] = {x[13], x[12], x[11], x[10]};
+          pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+        }
+        const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
+        const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
+        const double pyramid4_sn2 = pyramid4_sn[2], pyramid4_cs2 = pyramid4_cs[2];
+        const double pyramid4_sn3 = pyramid4_sn[3], pyramid4_cs3 = pyramid4_cs[3];
         const double t0 = pyramid4_sn0;
         const double t1 = pyramid4_cs0;
         const double t2 = p[52]*p[57];
-        double pyramid4_sn1, pyramid4_cs1;
-        pyramid4_sincos_(x[12], &pyramid4_sn1, &pyramid4_cs1);
         const double t3 = pyramid4_sn1;
         const double t4 = pyramid4_cs1;
         const double t5 = p[40]*p[45];
-        double pyramid4_sn2, pyramid4_cs2;
-        pyramid4_sincos_(x[11], &pyramid4_sn2, &pyramid4_cs2);
         const double t6 = pyramid4_sn2;
         const double t7 = pyramid4_cs2;
         const double t8 = p[28]*p[33];
-        double pyramid4_sn3, pyramid4_cs3;
-        pyramid4_sincos_(x[10], &pyramid4_sn3, &pyramid4_cs3);
         const double t9 = pyramid4_sn3;
         const double t10 = pyramid4_cs3;
         const double t11 = p[16]*p[21];

@@ -78,6 +78,62 @@ void smallsat_cmg_sincos_(double x, double *restrict sn, double *restrict cs)
         *cs = ((q + 1u) & 2u) ? -b : b;
     }
 }
+
+/* four sincos at once (the state angles of one program, padded with 0; derive/emit/c.py
+ * own_trig): the same operations as smallsat_cmg_sincos_ lane by lane, so the same bits, written
+ * as loops over four lanes with selects that gcc -O2 turns into vector chains (-march=native:
+ * AVX2) instead of four scalar chains.  If any lane is outside |x| <= 2^20 (or NaN), each lane
+ * goes through smallsat_cmg_sincos_.  Not inlined: a call of its own was faster in the RK4 loop
+ * than inlined copies (README, Basilisk section, Session 9 branch step). */
+static
+#if defined(__GNUC__)
+__attribute__((noinline, unused))  /* unused: a model without two state angles has no call */
+#endif
+void smallsat_cmg_sincos4_(const double *restrict x, double *restrict sn, double *restrict cs)
+{
+    double y[4], lo[4], s[4], c[4];
+    unsigned q[4];
+    int i, out = 0;
+    for (i = 0; i < 4; ++i)
+        out |= !(fabs(x[i]) <= 0x1p20);
+    if (out) {
+        for (i = 0; i < 4; ++i)
+            smallsat_cmg_sincos_(x[i], &sn[i], &cs[i]);
+        return;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double kd = (x[i] * 0x1.45f306dc9c883p-1 + 0x1.8p52) - 0x1.8p52;
+        const double r1 = x[i] - kd * 0x1.921fb54400000p+0;
+        const double p2 = kd * 0x1.0b4611a600000p-34;
+        const double t = r1 - p2;
+        const double e = (r1 - t) - p2;
+        const double p3 = kd * 0x1.3198a2e037073p-69;
+        q[i] = (unsigned)(int)kd;
+        y[i] = t - p3;
+        lo[i] = ((t - y[i]) - p3) + e;
+    }
+    for (i = 0; i < 4; ++i) {
+        const double z = y[i] * y[i];
+        const double z2 = z * z;
+        const double z4 = z2 * z2;
+        const double ns = (0x1.5555555555555p-3 + z * -0x1.1111111111110p-7)
+                          + z2 * (0x1.a01a01a019937p-13 + z * -0x1.71de3a54607a5p-19)
+                          + z4 * ((0x1.ae64541295cdfp-26 + z * -0x1.61217ee5cca1bp-33) + z2 * 0x1.ab17bdcbd3414p-41);
+        const double pc = (0x1.5555555555555p-5 + z * -0x1.6c16c16c16967p-10)
+                          + z2 * (0x1.a01a019f4e9b4p-16 + z * -0x1.27e4fa17bf139p-22)
+                          + z4 * (0x1.1eeb68cd22f56p-29 + z * -0x1.907d8f29fe831p-37);
+        const double hz = 0.5 * z;
+        const double wc = 1.0 - hz;
+        s[i] = y[i] - ((y[i] * z) * ns + (hz * lo[i] - lo[i]));
+        c[i] = wc + (((1.0 - wc) - hz) + (z2 * pc - y[i] * lo[i]));
+    }
+    for (i = 0; i < 4; ++i) {
+        const double a = (q[i] & 1u) ? c[i] : s[i];
+        const double b = (q[i] & 1u) ? s[i] : c[i];
+        sn[i] = (q[i] & 2u) ? -a : a;
+        cs[i] = ((q[i] + 1u) & 2u) ? -b : b;
+    }
+}
 /* work layout: prepared parameters pd (SMALLSAT_CMG_NPD) or packed Phi (SMALLSAT_CMG_NSLOT_), then vbar (SMALLSAT_CMG_NV) */
 #define SMALLSAT_CMG_NSLOT_ 75
 #define SMALLSAT_CMG_NWORK0_ (SMALLSAT_CMG_NPD > SMALLSAT_CMG_NSLOT_ ? SMALLSAT_CMG_NPD : SMALLSAT_CMG_NSLOT_)
@@ -2180,20 +2236,21 @@ static int smallsat_cmg_check_pd_(const double *restrict pd, int from, int to)
  * the body computes, vb[smallsat_cmg_rhs_vbar_slot[j]] */
 static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
-    double smallsat_cmg_sn0, smallsat_cmg_cs0;
-    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+    { const double smallsat_cmg_a[4] = {x[9], x[10], x[11], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    }
+    const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+    const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+    const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
     const double t0 = smallsat_cmg_cs0;
     const double t1 = smallsat_cmg_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    double smallsat_cmg_sn1, smallsat_cmg_cs1;
-    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
     const double t4 = smallsat_cmg_sn1;
     const double t5 = smallsat_cmg_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    double smallsat_cmg_sn2, smallsat_cmg_cs2;
-    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
     const double t8 = smallsat_cmg_sn2;
     const double t9 = smallsat_cmg_cs2;
     const double t10 = t8*t9;
@@ -2377,20 +2434,21 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
 /* vbar solving Phi vbar = pbar - p0, from (x, pd).  Codes as smallsat_cmg_rhs_core_ */
 static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
-    double smallsat_cmg_sn0, smallsat_cmg_cs0;
-    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+    double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+    { const double smallsat_cmg_a[4] = {x[9], x[10], x[11], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    }
+    const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+    const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+    const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
     const double t0 = smallsat_cmg_cs0;
     const double t1 = smallsat_cmg_sn0;
     const double t2 = t0*t1;
     const double t3 = (t0*t0);
-    double smallsat_cmg_sn1, smallsat_cmg_cs1;
-    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
     const double t4 = smallsat_cmg_sn1;
     const double t5 = smallsat_cmg_cs1;
     const double t6 = t4*t5;
     const double t7 = (t5*t5);
-    double smallsat_cmg_sn2, smallsat_cmg_cs2;
-    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
     const double t8 = smallsat_cmg_sn2;
     const double t9 = smallsat_cmg_cs2;
     const double t10 = t8*t9;
@@ -2490,6 +2548,13 @@ static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restr
  * work is redone on every call this is the cheaper form).  0 ok, 2 a pivot <= 0 or non-finite */
 static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
+    double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+    { const double smallsat_cmg_a[4] = {x[9], x[11], x[10], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    }
+    const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+    const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+    const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
     const double t0 = p[19] + p[17];
     const double t1 = p[31] + p[29];
     const double t2 = p[43] + p[41];
@@ -2647,8 +2712,6 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t154 = t144*t4;
     const double t155 = -((t153*t132 + t147*t132) + t154*t132);
     const double t156 = p[15]*p[11] - p[14]*p[12];
-    double smallsat_cmg_sn0, smallsat_cmg_cs0;
-    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
     const double t157 = smallsat_cmg_cs0;
     const double t158 = t156*t157;
     const double t159 = smallsat_cmg_sn0;
@@ -2659,16 +2722,12 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
     const double t164 = (t163*t163);
     const double t165 = (p[25]*p[25]);
     const double t166 = p[39]*p[35] - p[38]*p[36];
-    double smallsat_cmg_sn1, smallsat_cmg_cs1;
-    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
     const double t167 = smallsat_cmg_cs1;
     const double t168 = t166*t167;
     const double t169 = smallsat_cmg_sn1;
     const double t170 = t169*p[34];
     const double t171 = t168 + t170;
     const double t172 = (t171*t171);
-    double smallsat_cmg_sn2, smallsat_cmg_cs2;
-    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
     const double t173 = smallsat_cmg_cs2;
     const double t174 = p[27]*p[23] - p[26]*p[24];
     const double t175 = smallsat_cmg_sn2;
@@ -3114,6 +3173,13 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
 /* Phi's stored entries (packed, elimination order) from (x, p), for smallsat_cmg_phi */
 static void smallsat_cmg_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
+    double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+    { const double smallsat_cmg_a[4] = {x[10], x[11], x[9], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    }
+    const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+    const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+    const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
     const double a0 = p[17]*p[13];
     const double a1 = p[19]*p[13];
     const double a2 = p[19]*p[14];
@@ -3306,8 +3372,6 @@ static void smallsat_cmg_phi_blocks_(const double *restrict x, const double *res
     const double a189 = (a60*(a72*a72) + 1.0*a72*a75) + 0.33333333333333331*p[79]*(p[80]*p[80]*p[80]);
     const double a190 = a178 + a189;
     const double a191 = p[27]*p[23] - p[26]*p[24];
-    double smallsat_cmg_sn0, smallsat_cmg_cs0;
-    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
     const double a192 = smallsat_cmg_cs0;
     const double a193 = smallsat_cmg_sn0;
     const double a194 = a191*a192 + a193*p[22];
@@ -3315,8 +3379,6 @@ static void smallsat_cmg_phi_blocks_(const double *restrict x, const double *res
     const double a196 = (p[25]*p[25]);
     const double a197 = (p[13]*p[13]);
     const double a198 = p[39]*p[35] - p[38]*p[36];
-    double smallsat_cmg_sn1, smallsat_cmg_cs1;
-    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
     const double a199 = smallsat_cmg_cs1;
     const double a200 = smallsat_cmg_sn1;
     const double a201 = a198*a199 + a200*p[34];
@@ -3324,8 +3386,6 @@ static void smallsat_cmg_phi_blocks_(const double *restrict x, const double *res
     const double a203 = a199*p[34] - a198*a200;
     const double a204 = (a203*a203);
     const double a205 = p[15]*p[11] - p[14]*p[12];
-    double smallsat_cmg_sn2, smallsat_cmg_cs2;
-    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
     const double a206 = smallsat_cmg_sn2;
     const double a207 = smallsat_cmg_cs2;
     const double a208 = a207*p[10] - a205*a206;
@@ -3772,6 +3832,13 @@ int smallsat_cmg_energy(const double *restrict x, const double *restrict p, doub
     const double *vb = work + SMALLSAT_CMG_NWORK0_;
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     if (smallsat_cmg_vbar_(x, p, work)) return 2;
+    double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+    { const double smallsat_cmg_a[4] = {x[9], x[11], x[10], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    }
+    const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+    const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+    const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
     const double t0 = (p[58]*p[64] + p[59]*p[65]) + p[60]*p[66];
     const double t1 = 1.0/p[68];
     const double t2 = t1*p[63];
@@ -3931,8 +3998,6 @@ int smallsat_cmg_energy(const double *restrict x, const double *restrict p, doub
     const double t156 = t117 + t110*t95;
     const double t157 = t142*t50;
     const double t158 = p[13]*p[12] - p[15]*p[10];
-    double smallsat_cmg_sn0, smallsat_cmg_cs0;
-    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
     const double t159 = smallsat_cmg_cs0;
     const double t160 = smallsat_cmg_sn0;
     const double t161 = p[14]*p[10] - p[13]*p[11];
@@ -3942,8 +4007,6 @@ int smallsat_cmg_energy(const double *restrict x, const double *restrict p, doub
     const double t165 = -(t114 + t118);
     const double t166 = -(t66 + t77);
     const double t167 = p[38]*p[34] - p[37]*p[35];
-    double smallsat_cmg_sn1, smallsat_cmg_cs1;
-    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
     const double t168 = smallsat_cmg_cs1;
     const double t169 = smallsat_cmg_sn1;
     const double t170 = p[37]*p[36] - p[39]*p[34];
@@ -3951,8 +4014,6 @@ int smallsat_cmg_energy(const double *restrict x, const double *restrict p, doub
     const double t172 = (1.0/2.0)*(((vb[0]*(t168*t171 + t169*p[34]) + vb[1]*(t168*t170 + t169*p[35])) + vb[2]*(t167*t168 + t169*p[36]))*((vb[0]*(t168*t171 + t169*p[34]) + vb[1]*(t168*t170 + t169*p[35])) + vb[2]*(t167*t168 + t169*p[36])));
     const double t173 = t132*t91;
     const double t174 = p[26]*p[22] - p[25]*p[23];
-    double smallsat_cmg_sn2, smallsat_cmg_cs2;
-    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
     const double t175 = smallsat_cmg_sn2;
     const double t176 = smallsat_cmg_cs2;
     const double t177 = p[25]*p[24] - p[27]*p[22];
@@ -3985,26 +4046,27 @@ int smallsat_cmg_outputs(const double *restrict x, const double *restrict p, dou
     const double *vb = work + SMALLSAT_CMG_NWORK0_;
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     if (smallsat_cmg_vbar_(x, p, work)) return 2;
+    double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+    { const double smallsat_cmg_a[4] = {x[11], x[10], x[9], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    }
+    const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+    const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+    const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
     const double t0 = vb[8]*(p[43] + p[41]);
     const double t1 = vb[6]*(p[19] + p[17]);
     const double t2 = p[39]*p[35] - p[38]*p[36];
-    double smallsat_cmg_sn0, smallsat_cmg_cs0;
-    smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
     const double t3 = smallsat_cmg_sn0;
     const double t4 = smallsat_cmg_cs0;
     const double t5 = t4*p[34] - t2*t3;
     const double t6 = p[40]*p[45];
     const double t7 = p[27]*p[23] - p[26]*p[24];
-    double smallsat_cmg_sn1, smallsat_cmg_cs1;
-    smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
     const double t8 = smallsat_cmg_sn1;
     const double t9 = smallsat_cmg_cs1;
     const double t10 = t9*p[22] - t7*t8;
     const double t11 = p[28]*p[33];
     const double t12 = vb[7]*(p[31] + p[29]);
     const double t13 = p[15]*p[11] - p[14]*p[12];
-    double smallsat_cmg_sn2, smallsat_cmg_cs2;
-    smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
     const double t14 = smallsat_cmg_sn2;
     const double t15 = smallsat_cmg_cs2;
     const double t16 = t15*p[10] - t13*t14;
@@ -4355,18 +4417,19 @@ int smallsat_cmg_p0(const double *restrict x, const double *restrict p, double *
     (void)work;
     if (!smallsat_cmg_config_finite_(x) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     {
-        double smallsat_cmg_sn0, smallsat_cmg_cs0;
-        smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+        double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+        { const double smallsat_cmg_a[4] = {x[11], x[10], x[9], 0.0};
+          smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+        }
+        const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+        const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+        const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
         const double t0 = smallsat_cmg_sn0;
         const double t1 = smallsat_cmg_cs0;
         const double t2 = p[40]*p[45];
-        double smallsat_cmg_sn1, smallsat_cmg_cs1;
-        smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
         const double t3 = smallsat_cmg_sn1;
         const double t4 = smallsat_cmg_cs1;
         const double t5 = p[28]*p[33];
-        double smallsat_cmg_sn2, smallsat_cmg_cs2;
-        smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
         const double t6 = smallsat_cmg_sn2;
         const double t7 = smallsat_cmg_cs2;
         const double t8 = p[16]*p[21];
@@ -4396,18 +4459,19 @@ int smallsat_cmg_momenta(const double *restrict x, const double *restrict vbar, 
     smallsat_cmg_phi_blocks_(x, p, work);
     if (!smallsat_cmg_finite_(L, SMALLSAT_CMG_NSLOT_)) return SMALLSAT_CMG_ERR_NONFINITE_RESULT;
     {
-        double smallsat_cmg_sn0, smallsat_cmg_cs0;
-        smallsat_cmg_sincos_(x[11], &smallsat_cmg_sn0, &smallsat_cmg_cs0);
+        double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
+        { const double smallsat_cmg_a[4] = {x[11], x[10], x[9], 0.0};
+          smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+        }
+        const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
+        const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
+        const double smallsat_cmg_sn2 = smallsat_cmg_sn[2], smallsat_cmg_cs2 = smallsat_cmg_cs[2];
         const double t0 = smallsat_cmg_sn0;
         const double t1 = smallsat_cmg_cs0;
         const double t2 = p[40]*p[45];
-        double smallsat_cmg_sn1, smallsat_cmg_cs1;
-        smallsat_cmg_sincos_(x[10], &smallsat_cmg_sn1, &smallsat_cmg_cs1);
         const double t3 = smallsat_cmg_sn1;
         const double t4 = smallsat_cmg_cs1;
         const double t5 = p[28]*p[33];
-        double smallsat_cmg_sn2, smallsat_cmg_cs2;
-        smallsat_cmg_sincos_(x[9], &smallsat_cmg_sn2, &smallsat_cmg_cs2);
         const double t6 = smallsat_cmg_sn2;
         const double t7 = smallsat_cmg_cs2;
         const double t8 = p[16]*p[21];
