@@ -2237,7 +2237,8 @@ def own_trig(lines: list[str], name: str) -> list[str]:
     """``lines`` with each ``sin(a)`` / ``cos(a)`` of a variable or array element ``a`` read from
     ``<name>_sn<k>`` / ``<name>_cs<k>``, set by one ``<name>_sincos_(a, ...)`` (templates/sincos.c.j2,
     one argument reduction for the pair) just before the first statement that uses ``a``; any
-    other argument keeps libm's function."""
+    other argument keeps libm's function.  The state angles ``x[i]`` (two or more in a program)
+    are instead set at its top by ``<name>_sincos4_``, four at a time (same bits, one vector chain)."""
     seen: dict[str, int] = {}
     out = []
     # the state angles x[i] of the whole program go through <name>_sincos4_, four at a time
