@@ -2250,17 +2250,36 @@ def own_trig(lines: list[str], name: str) -> list[str]:
     """``lines`` with each ``sin(a)`` / ``cos(a)`` of a variable or array element ``a`` read from
     ``<name>_sn<k>`` / ``<name>_cs<k>``, set by one ``<name>_sincos_(a, ...)`` (templates/sincos.c.j2,
     one argument reduction for the pair) just before the first statement that uses ``a``; any
-    other argument keeps libm's function.  The statements are single-assignment (const
-    temporaries, read-only x/p/u): an assignment to an argument after its call would make the
-    later uses stale, so it is refused (ValueError: a generator defect, not bad input).  A
-    call made inside a ``{ ... }`` block is used only within that block; after it closes, the
-    next use gets its own call.  Comment lines are left alone."""
+    other argument keeps libm's function.  The state angles ``x[i]`` (two or more in a program)
+    are instead set at its top by ``<name>_sincos4_``, four at a time (same bits, one vector chain).
+    The statements are single-assignment (const temporaries, read-only x/p/u): an assignment to
+    an argument after its call would make the later uses stale, so it is refused (ValueError: a
+    generator defect, not bad input).  A call made inside a ``{ ... }`` block is used only
+    within that block; after it closes, the next use gets its own call.  Comment lines are left
+    alone."""
     seen: dict[str, tuple[int, int]] = {}       # argument -> (k, brace depth of its call)
     out = []
     depth = 0
-    n = 0
+
+    def _comment(line: str) -> bool:
+        return line.lstrip().startswith(("/*", "//", "*"))
+    # the state angles x[i] of the whole program go through <name>_sincos4_, four at a time
+    # (one vector chain instead of four scalar ones), at its top: x is every program's argument
+    xs = list(dict.fromkeys(a for line in lines if not _comment(line)
+                            for _, a in _TRIG_CALL.findall(line) if a.startswith("x[")))
+    if len(xs) >= 2:
+        m = -(-len(xs) // 4) * 4
+        args = ", ".join(xs + ["0.0"] * (m - len(xs)))
+        out += [f"double {name}_sn[{m}], {name}_cs[{m}];",
+                f"{{ const double {name}_a[{m}] = {{{args}}};",
+                *(f"  {name}_sincos4_({name}_a + {j}, {name}_sn + {j}, {name}_cs + {j});" for j in range(0, m, 4)),
+                "}"]
+        for j, a in enumerate(xs):
+            out += [f"const double {name}_sn{j} = {name}_sn[{j}], {name}_cs{j} = {name}_cs[{j}];"]
+            seen[a] = (j, 0)
+    n = len(seen)
     for line in lines:
-        if line.lstrip().startswith(("/*", "//", "*")):
+        if _comment(line):
             out.append(line)
             continue
         for a in seen:
