@@ -109,10 +109,10 @@ void pyramid4_sincos4_(const double *restrict x, double *restrict sn, double *re
         const double p2 = kd * 0x1.0b4611a600000p-34;
         const double t = r1 - p2;
         const double e = (r1 - t) - p2;
-        const double p3 = kd * 0x1.3198a2e037073p-69;
+        const double p3 = kd * 0x1.3198a2e000000p-69;
         q[i] = (unsigned)(int)kd;
         y[i] = t - p3;
-        lo[i] = ((t - y[i]) - p3) + e;
+        lo[i] = ((t - y[i]) - p3) + (e - kd * 0x1.b839a252049c1p-104);
     }
     for (i = 0; i < 4; ++i) {
         const double z = y[i] * y[i];
