@@ -2271,8 +2271,8 @@ def own_trig(lines: list[str], name: str) -> list[str]:
         m = -(-len(xs) // 4) * 4
         args = ", ".join(xs + ["0.0"] * (m - len(xs)))
         out += [f"double {name}_sn[{m}], {name}_cs[{m}];",
-                f"{{ const double {name}_a[{m}] = {{{args}}};",
-                *(f"  {name}_sincos4_({name}_a + {j}, {name}_sn + {j}, {name}_cs + {j});" for j in range(0, m, 4)),
+                f"{{ const double {name}_angles[{m}] = {{{args}}};",
+                *(f"  {name}_sincos4_({name}_angles + {j}, {name}_sn + {j}, {name}_cs + {j});" for j in range(0, m, 4)),
                 "}"]
         for j, a in enumerate(xs):
             out += [f"const double {name}_sn{j} = {name}_sn[{j}], {name}_cs{j} = {name}_cs[{j}];"]
