@@ -3087,8 +3087,8 @@ static int boomsat_check_pd_(const double *restrict pd, int from, int to)
 static int boomsat_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -3440,8 +3440,8 @@ static int boomsat_rhs_core_(const double *restrict x, const double *restrict u,
 static int boomsat_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -3645,8 +3645,8 @@ static int boomsat_vbar_core_(const double *restrict x, const double *restrict p
 static int boomsat_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[10], x[11], x[9], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[10], x[11], x[9], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -4618,8 +4618,8 @@ static int boomsat_rhs_direct_(const double *restrict x, const double *restrict 
 static void boomsat_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -5549,8 +5549,8 @@ int boomsat_energy(const double *restrict x, const double *restrict p, double *r
     if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(p, BOOMSAT_NP)) return 1;
     if (boomsat_vbar_(x, p, work)) return 2;
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[9], x[11], x[10], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[9], x[11], x[10], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -5848,8 +5848,8 @@ int boomsat_outputs(const double *restrict x, const double *restrict p, double *
     if (!boomsat_finite_(x, BOOMSAT_NX) || !boomsat_finite_(p, BOOMSAT_NP)) return 1;
     if (boomsat_vbar_(x, p, work)) return 2;
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[11], x[10], x[9], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[11], x[10], x[9], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -6309,8 +6309,8 @@ int boomsat_p0(const double *restrict x, const double *restrict p, double *restr
     if (!boomsat_config_finite_(x) || !boomsat_finite_(p, BOOMSAT_NP)) return 1;
     {
         double boomsat_sn[4], boomsat_cs[4];
-        { const double boomsat_a[4] = {x[11], x[10], x[9], 0.0};
-          boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+        { const double boomsat_angles[4] = {x[11], x[10], x[9], 0.0};
+          boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
         }
         const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
         const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -6355,8 +6355,8 @@ int boomsat_momenta(const double *restrict x, const double *restrict vbar, const
     if (!boomsat_finite_(L, BOOMSAT_NSLOT_)) return BOOMSAT_ERR_NONFINITE_RESULT;
     {
         double boomsat_sn[4], boomsat_cs[4];
-        { const double boomsat_a[4] = {x[11], x[10], x[9], 0.0};
-          boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+        { const double boomsat_angles[4] = {x[11], x[10], x[9], 0.0};
+          boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
         }
         const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
         const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];

@@ -298,8 +298,8 @@ static int boomsat_jfinite_(const double *restrict a, int n)
 static int boomsat_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];
@@ -5513,8 +5513,8 @@ static int boomsat_rhs_jac_core_(const double *restrict x, const double *restric
 static int boomsat_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
     double boomsat_sn[4], boomsat_cs[4];
-    { const double boomsat_a[4] = {x[9], x[10], x[11], 0.0};
-      boomsat_sincos4_(boomsat_a + 0, boomsat_sn + 0, boomsat_cs + 0);
+    { const double boomsat_angles[4] = {x[9], x[10], x[11], 0.0};
+      boomsat_sincos4_(boomsat_angles + 0, boomsat_sn + 0, boomsat_cs + 0);
     }
     const double boomsat_sn0 = boomsat_sn[0], boomsat_cs0 = boomsat_cs[0];
     const double boomsat_sn1 = boomsat_sn[1], boomsat_cs1 = boomsat_cs[1];

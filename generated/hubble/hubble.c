@@ -3889,8 +3889,8 @@ static int hubble_check_pd_(const double *restrict pd, int from, int to)
 static int hubble_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -4163,8 +4163,8 @@ static int hubble_rhs_core_(const double *restrict x, const double *restrict u, 
 static int hubble_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -4306,8 +4306,8 @@ static int hubble_vbar_core_(const double *restrict x, const double *restrict pd
 static int hubble_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[11], x[13], x[10], x[12]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[11], x[13], x[10], x[12]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -5375,8 +5375,8 @@ static int hubble_rhs_direct_(const double *restrict x, const double *restrict u
 static void hubble_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[11], x[10], x[12], x[13]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[11], x[10], x[12], x[13]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -6400,8 +6400,8 @@ int hubble_energy(const double *restrict x, const double *restrict p, double *re
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     if (hubble_vbar_(x, p, work)) return 2;
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[11], x[10], x[12], x[13]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[11], x[10], x[12], x[13]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -6770,8 +6770,8 @@ int hubble_outputs(const double *restrict x, const double *restrict p, double *r
     if (!hubble_finite_(x, HUBBLE_NX) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     if (hubble_vbar_(x, p, work)) return 2;
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[13], x[12], x[11], x[10]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[13], x[12], x[11], x[10]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -7392,8 +7392,8 @@ int hubble_p0(const double *restrict x, const double *restrict p, double *restri
     if (!hubble_config_finite_(x) || !hubble_finite_(p, HUBBLE_NP)) return 1;
     {
         double hubble_sn[4], hubble_cs[4];
-        { const double hubble_a[4] = {x[13], x[12], x[11], x[10]};
-          hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+        { const double hubble_angles[4] = {x[13], x[12], x[11], x[10]};
+          hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
         }
         const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
         const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -7445,8 +7445,8 @@ int hubble_momenta(const double *restrict x, const double *restrict vbar, const 
     if (!hubble_finite_(L, HUBBLE_NSLOT_)) return HUBBLE_ERR_NONFINITE_RESULT;
     {
         double hubble_sn[4], hubble_cs[4];
-        { const double hubble_a[4] = {x[13], x[12], x[11], x[10]};
-          hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+        { const double hubble_angles[4] = {x[13], x[12], x[11], x[10]};
+          hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
         }
         const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
         const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];

@@ -341,8 +341,8 @@ static int hubble_jfinite_(const double *restrict a, int n)
 static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];
@@ -6359,8 +6359,8 @@ static int hubble_rhs_jac_core_(const double *restrict x, const double *restrict
 static int hubble_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
     double hubble_sn[4], hubble_cs[4];
-    { const double hubble_a[4] = {x[10], x[11], x[12], x[13]};
-      hubble_sincos4_(hubble_a + 0, hubble_sn + 0, hubble_cs + 0);
+    { const double hubble_angles[4] = {x[10], x[11], x[12], x[13]};
+      hubble_sincos4_(hubble_angles + 0, hubble_sn + 0, hubble_cs + 0);
     }
     const double hubble_sn0 = hubble_sn[0], hubble_cs0 = hubble_cs[0];
     const double hubble_sn1 = hubble_sn[1], hubble_cs1 = hubble_cs[1];

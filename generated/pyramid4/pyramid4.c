@@ -1100,8 +1100,8 @@ static int pyramid4_check_pd_(const double *restrict pd, int from, int to)
 static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[10], x[11], x[12], x[13]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[10], x[11], x[12], x[13]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -1238,8 +1238,8 @@ static int pyramid4_rhs_core_(const double *restrict x, const double *restrict u
 static int pyramid4_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[10], x[11], x[12], x[13]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[10], x[11], x[12], x[13]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -1317,8 +1317,8 @@ static int pyramid4_vbar_core_(const double *restrict x, const double *restrict 
 static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[13], x[12], x[11], x[10]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[13], x[12], x[11], x[10]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -1600,8 +1600,8 @@ static int pyramid4_rhs_direct_(const double *restrict x, const double *restrict
 static void pyramid4_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[12], x[11], x[13], x[10]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[12], x[11], x[13], x[10]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -1948,8 +1948,8 @@ int pyramid4_energy(const double *restrict x, const double *restrict p, double *
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     if (pyramid4_vbar_(x, p, work)) return 2;
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[12], x[10], x[11], x[13]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[12], x[10], x[11], x[13]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -2007,8 +2007,8 @@ int pyramid4_outputs(const double *restrict x, const double *restrict p, double 
     if (!pyramid4_finite_(x, PYRAMID4_NX) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     if (pyramid4_vbar_(x, p, work)) return 2;
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[11], x[13], x[12], x[10]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[11], x[13], x[12], x[10]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -2194,8 +2194,8 @@ int pyramid4_p0(const double *restrict x, const double *restrict p, double *rest
     if (!pyramid4_config_finite_(x) || !pyramid4_finite_(p, PYRAMID4_NP)) return 1;
     {
         double pyramid4_sn[4], pyramid4_cs[4];
-        { const double pyramid4_a[4] = {x[13], x[12], x[11], x[10]};
-          pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+        { const double pyramid4_angles[4] = {x[13], x[12], x[11], x[10]};
+          pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
         }
         const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
         const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -2235,8 +2235,8 @@ int pyramid4_momenta(const double *restrict x, const double *restrict vbar, cons
     if (!pyramid4_finite_(L, PYRAMID4_NSLOT_)) return PYRAMID4_ERR_NONFINITE_RESULT;
     {
         double pyramid4_sn[4], pyramid4_cs[4];
-        { const double pyramid4_a[4] = {x[13], x[12], x[11], x[10]};
-          pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+        { const double pyramid4_angles[4] = {x[13], x[12], x[11], x[10]};
+          pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
         }
         const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
         const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];

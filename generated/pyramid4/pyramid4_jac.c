@@ -209,8 +209,8 @@ static int pyramid4_jfinite_(const double *restrict a, int n)
 static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[10], x[11], x[12], x[13]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[10], x[11], x[12], x[13]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];
@@ -1403,8 +1403,8 @@ static int pyramid4_rhs_jac_core_(const double *restrict x, const double *restri
 static int pyramid4_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
     double pyramid4_sn[4], pyramid4_cs[4];
-    { const double pyramid4_a[4] = {x[10], x[11], x[12], x[13]};
-      pyramid4_sincos4_(pyramid4_a + 0, pyramid4_sn + 0, pyramid4_cs + 0);
+    { const double pyramid4_angles[4] = {x[10], x[11], x[12], x[13]};
+      pyramid4_sincos4_(pyramid4_angles + 0, pyramid4_sn + 0, pyramid4_cs + 0);
     }
     const double pyramid4_sn0 = pyramid4_sn[0], pyramid4_cs0 = pyramid4_cs[0];
     const double pyramid4_sn1 = pyramid4_sn[1], pyramid4_cs1 = pyramid4_cs[1];

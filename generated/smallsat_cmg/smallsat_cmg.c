@@ -2239,8 +2239,8 @@ static int smallsat_cmg_check_pd_(const double *restrict pd, int from, int to)
 static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict xdot, int chk, double *restrict vb)
 {
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[9], x[10], x[11], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[9], x[10], x[11], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -2437,8 +2437,8 @@ static int smallsat_cmg_rhs_core_(const double *restrict x, const double *restri
 static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restrict pd, double *restrict vbar, int chk)
 {
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[9], x[10], x[11], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[9], x[10], x[11], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -2551,8 +2551,8 @@ static int smallsat_cmg_vbar_core_(const double *restrict x, const double *restr
 static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *restrict u, const double *restrict p, double *restrict xdot)
 {
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[9], x[11], x[10], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[9], x[11], x[10], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -3176,8 +3176,8 @@ static int smallsat_cmg_rhs_direct_(const double *restrict x, const double *rest
 static void smallsat_cmg_phi_blocks_(const double *restrict x, const double *restrict p, double *restrict L)
 {
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[10], x[11], x[9], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[10], x[11], x[9], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -3835,8 +3835,8 @@ int smallsat_cmg_energy(const double *restrict x, const double *restrict p, doub
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     if (smallsat_cmg_vbar_(x, p, work)) return 2;
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[9], x[11], x[10], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[9], x[11], x[10], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -4049,8 +4049,8 @@ int smallsat_cmg_outputs(const double *restrict x, const double *restrict p, dou
     if (!smallsat_cmg_finite_(x, SMALLSAT_CMG_NX) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     if (smallsat_cmg_vbar_(x, p, work)) return 2;
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[11], x[10], x[9], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[11], x[10], x[9], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -4420,8 +4420,8 @@ int smallsat_cmg_p0(const double *restrict x, const double *restrict p, double *
     if (!smallsat_cmg_config_finite_(x) || !smallsat_cmg_finite_(p, SMALLSAT_CMG_NP)) return 1;
     {
         double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-        { const double smallsat_cmg_a[4] = {x[11], x[10], x[9], 0.0};
-          smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+        { const double smallsat_cmg_angles[4] = {x[11], x[10], x[9], 0.0};
+          smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
         }
         const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
         const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -4462,8 +4462,8 @@ int smallsat_cmg_momenta(const double *restrict x, const double *restrict vbar, 
     if (!smallsat_cmg_finite_(L, SMALLSAT_CMG_NSLOT_)) return SMALLSAT_CMG_ERR_NONFINITE_RESULT;
     {
         double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-        { const double smallsat_cmg_a[4] = {x[11], x[10], x[9], 0.0};
-          smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+        { const double smallsat_cmg_angles[4] = {x[11], x[10], x[9], 0.0};
+          smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
         }
         const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
         const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];

@@ -249,8 +249,8 @@ static int smallsat_cmg_jfinite_(const double *restrict a, int n)
 static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *restrict u, const double *restrict pd, double *restrict Jx, double *restrict Ju)
 {
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[9], x[10], x[11], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[9], x[10], x[11], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
@@ -3090,8 +3090,8 @@ static int smallsat_cmg_rhs_jac_core_(const double *restrict x, const double *re
 static int smallsat_cmg_outputs_jac_core_(const double *restrict x, const double *restrict p, const double *restrict pd, double *restrict Jy)
 {
     double smallsat_cmg_sn[4], smallsat_cmg_cs[4];
-    { const double smallsat_cmg_a[4] = {x[9], x[10], x[11], 0.0};
-      smallsat_cmg_sincos4_(smallsat_cmg_a + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
+    { const double smallsat_cmg_angles[4] = {x[9], x[10], x[11], 0.0};
+      smallsat_cmg_sincos4_(smallsat_cmg_angles + 0, smallsat_cmg_sn + 0, smallsat_cmg_cs + 0);
     }
     const double smallsat_cmg_sn0 = smallsat_cmg_sn[0], smallsat_cmg_cs0 = smallsat_cmg_cs[0];
     const double smallsat_cmg_sn1 = smallsat_cmg_sn[1], smallsat_cmg_cs1 = smallsat_cmg_cs[1];
