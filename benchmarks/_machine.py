@@ -24,7 +24,8 @@ from pathlib import Path
 
 CALLS = ("sqrt", "sin", "cos", "tan", "exp", "log", "atan2", "asin", "acos", "atan", "pow", "fabs")
 
-_TOKEN = re.compile(r"\s*(?:(\d+\.\d*(?:[eE][-+]?\d+)?|\d+(?:[eE][-+]?\d+)?)|([A-Za-z_]\w*)|(\S))")
+_TOKEN = re.compile(r"\s*(?:(0[xX][0-9a-fA-F]*\.?[0-9a-fA-F]*[pP][-+]?\d+|\d+\.\d*(?:[eE][-+]?\d+)?"
+                    r"|\d+(?:[eE][-+]?\d+)?)|([A-Za-z_]\w*)|(\S))")      # hex floats (0x1.8p52) too
 
 
 def function_body(c_text: str, fname: str) -> str:
@@ -91,6 +92,24 @@ def program_flops(c_text: str, fname: str) -> dict:
             out["calls"][name] = out["calls"].get(name, 0) + n
     out["flops"] = out["add"] + out["mul"] + out["div"]
     return out
+
+def own_trig_flops(c_text: str, name: str) -> int:
+    """Floating-point operations per angle of the model's own sin/cos (``<name>_sincos_``,
+    templates/sincos.c.j2) on its path for |x| <= 2^20: the Cody-Waite reduction, both kernels
+    and their tails, counted as :func:`c_flops` counts (``<name>_sincos4_`` does the same
+    operations lane by lane).  Not counted: the range test, the libm fallback beyond 2^20 and
+    the quadrant selects (integer tests and sign flips)."""
+    body = function_body(c_text, f"{name}_sincos_")
+    body = "\n".join(line for line in body.splitlines() if "?" not in line)
+    return c_flops(f"void fx_trig_(void)\n{{\n{body}\n}}\n", "fx_trig_")["flops"]
+
+
+def trig_angles(c_text: str, fname: str) -> int:
+    """How many angles one call of ``fname`` puts through the model's own sin/cos: 4 per
+    ``<name>_sincos4_`` call (padding lanes are computed too), 1 per ``<name>_sincos_`` call."""
+    body = re.sub(r"/\*.*?\*/|//[^\n]*", " ", function_body(c_text, fname), flags=re.S)
+    return 4 * len(re.findall(r"\b\w+_sincos4_\(", body)) + len(re.findall(r"\b\w+_sincos_\(", body))
+
 
 _PROBE = r"""
 #define _POSIX_C_SOURCE 199309L

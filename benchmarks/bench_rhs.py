@@ -50,6 +50,8 @@ different lengths).  All results are checked against NumPy.
 Each C row also gets its flop count (``+ - * /`` of the generated function bodies as written,
 benchmarks/_machine.py: flexmex's ``<name>_rhs_core_`` / ``<name>_prepare_``, CasADi's
 ``casadi_f0``; sin/cos calls apart) and its time as a multiple of the two-multiply-pipe bound,
+and flexmex's rows also "+trig": the same with the arithmetic of the model's own sin/cos
+(templates/sincos.c.j2, no libm call) added per angle the call computes,
 flops / 2 per cycle at the clock measured in the same run (a chain of dependent adds); the
 load average is printed before and after.  A second ratio column, "r(hoisted)", is
 CasADi SX C (own, p hoisted) / row: the goal-2 comparison for the prepared rows.
@@ -453,6 +455,15 @@ def main(argv=None):
                  "flexmex prepare": prep["flops"]}
         if args.baseline:
             flops[BASELINE] = _machine.c_flops((build / "base" / fm_src).read_text(), f"{name}_rhs_core_")["flops"]
+        # the arithmetic of the model's own sin/cos, which the generated C now carries instead of
+        # libm calls: per call, the angles of rhs_core_ times the flops of one (prepare has none)
+        trig = _machine.trig_angles(c_text[fm_src], f"{name}_rhs_core_") * _machine.own_trig_flops(c_text[fm_src], name)
+        flops_trig = {k: flops[k] + trig for k in ("flexmex rhs", "flexmex rhs_prepared")}
+        if args.baseline:
+            bt = (build / "base" / fm_src).read_text()
+            if f"{name}_sincos_(" in bt:            # a baseline from before the own sin/cos has libm calls
+                flops_trig[BASELINE] = flops[BASELINE] + (_machine.trig_angles(bt, f"{name}_rhs_core_")
+                                                          * _machine.own_trig_flops(bt, name))
         ca_ops = {}
         for label, fn, _ in ca_fns:
             ca_ops[label] = _machine.c_flops(c_text[f"ca_{fn.name()}.c"], "casadi_f0")
@@ -542,13 +553,17 @@ def main(argv=None):
               f"{ca_ops['CasADi SX C (pd in)']['flops']} ({ca_ops['CasADi SX C (pd in)']['mul']} mul; "
               f"calls {ca_ops['CasADi SX C (pd in)']['calls']}); {HOISTED}: {ca_ops[HOISTED]['flops']} flops "
               f"({ca_ops[HOISTED]['mul']} mul), npd {hoist_npd}; bound = flops / 2 per cycle")
+        print(f"+trig: flexmex's rows with the arithmetic of the model's own sin/cos added "
+              f"({_machine.trig_angles(c_text[fm_src], f'{name}_rhs_core_')} angles per rhs_core_ call x "
+              f"{_machine.own_trig_flops(c_text[fm_src], name)} flops, benchmarks/_machine.py own_trig_flops); "
+              f"CasADi's rows call libm's sin/cos (apart, as in 'flops')")
         for flags in flag_sets:
             base = statistics.median(times[("CasADi SX C", flags)])
             hbase = statistics.median(times[(HOISTED, flags)])
             print(f"\nflags {flags}")
             hdr = (f"| {'implementation':28s} | {'median/eval':>12s} | {'ratio':>6s} | {'r(hoisted)':>10s} | "
                    f"{'compile':>8s} | "
-                   f"{'flops':>6s} | {'x bound':>7s} |")
+                   f"{'flops':>6s} | {'x bound':>7s} | {'+trig':>6s} | {'x bound':>7s} |")
             if instr and flags == flag_sets[0]:
                 hdr += f" {'instr/call':>10s} |"
             print(hdr)
@@ -558,6 +573,11 @@ def main(argv=None):
                 xb = f"{med / _machine.bound_s(flops[label], hz):7.2f}" if flops[label] else f"{'-':>7s}"
                 line = (f"| {label:28s} | {med * 1e6:9.3f} us | {base / med:6.2f} | {hbase / med:10.2f} | "
                         f"{compile_s[(label, flags)]:6.2f} s | {flops[label]:6d} | {xb} |")
+                if label in flops_trig and trig:
+                    line += (f" {flops_trig[label]:6d} | "
+                             f"{med / _machine.bound_s(flops_trig[label], hz):7.2f} |")
+                else:
+                    line += f" {'-':>6s} | {'-':>7s} |"
                 if instr and flags == flag_sets[0]:
                     line += f" {instr[label]:10.0f} |"
                 print(line)
