@@ -2496,7 +2496,8 @@ def _eliminate(nb: int, nu: int) -> bool:
     return nb * nu <= nb + nu + PREACC_SLACK
 
 
-def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d", preacc: bool | None = None):
+def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d", preacc: bool | None = None,
+                     value_number: bool = False):
     """Forward-mode differentiation of a planned straight-line program (:func:`plan`).
 
     ``seeds`` maps the independent symbols to column indices; ``out_row(lhs)`` maps an output
@@ -2526,7 +2527,17 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     mode, every temporary with columns.
 
     Returns (statements: the original values the derivatives need plus the derivative
-    statements, in order; rows: row -> {column: symbol or number})."""
+    statements, in order; rows: row -> {column: symbol or number}).
+
+    ``value_number``: the statements come out as :func:`_value_number` would leave them
+    (``_value_number(statements + outputs)``, the outputs read ``rows``), numbered as they
+    are made instead of in a second pass: each statement is renamed by the substitutions
+    found so far (:func:`_xreplace`, the same memo) only when one of the atoms it is built from
+    has been substituted -- the derivative statements are built from atoms in hand, and a
+    statement of ``order`` is renamed only if its free symbols meet the substitutions -- and
+    ``rows`` is renamed likewise.  Every decision of the differentiation (zero partials,
+    temporaries, preaccumulation) is still taken on the expressions before renaming, as with
+    the pass after it, so the program is the same statement for statement."""
     if preacc is None:
         preacc = PREACC
     deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
@@ -2546,22 +2557,62 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     def name():
         return sp.Symbol(f"{dtmp}{next(counter)}")
 
-    def temp(expr):
+    vn = value_number
+    subs: dict = {}                      # value numbering (as _value_number): symbol -> its value
+    seen: dict = {}                      # renamed expression -> the temporary holding it
+    xmemo: dict = {}
+    leaves: set = set()
+
+    def emit(lhs, e, pivot=False):
+        # _value_number's step for one statement whose expression e is already renamed
+        if isinstance(lhs, str) or pivot:
+            out.append(Stmt(lhs, e, pivot))
+            return
+        hit = seen.get(e)
+        if hit is None and (e.is_Symbol or e.is_Number or (INLINE_NEGATIONS and _is_negated_symbol(e))):
+            hit = e
+        if hit is not None:
+            if lhs in leaves:            # read before this definition: xmemo may be stale
+                xmemo.clear()
+                leaves.clear()
+            subs[lhs] = hit
+            return
+        seen[e] = lhs
+        out.append(Stmt(lhs, e, pivot))
+
+    def renamed(e, *atoms):
+        # _xreplace(e, subs) when e is built from ``atoms`` (and numbers): e itself if none
+        # of them is substituted
+        for a in atoms:
+            if a in subs:
+                return _xreplace(e, subs, xmemo, leaves)
+        return e
+
+    def temp(expr, rexpr=None):
         # a temporary for expr; one already made for an equal expression is reused (the
         # number is still consumed, so the names -- and sympy's argument orders -- are those
-        # the value numbering of :func:`_jac_program` would leave)
+        # the value numbering of :func:`_jac_program` would leave).  rexpr: expr renamed
+        # (value_number)
         t = name()
         hit = made.get(expr)
         if hit is not None:
             return hit
         made[expr] = t
-        out.append(Stmt(t, expr))
+        if vn:
+            emit(t, rexpr)
+        else:
+            out.append(Stmt(t, expr))
         return t
 
     for nd in order:
         e = nd.expr
+        # value numbering: does e read a substituted symbol (then its partials may too)?
+        ren_e = vn and bool(subs) and not subs.keys().isdisjoint(_free(e, fsyms))
         if not isinstance(nd.lhs, str):
-            out.append(Stmt(nd.lhs, e, nd.pivot))
+            if vn:
+                emit(nd.lhs, _xreplace(e, subs, xmemo, leaves) if ren_e else e, nd.pivot)
+            else:
+                out.append(Stmt(nd.lhs, e, nd.pivot))
         fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=sp.default_sort_key)
         parts = []                       # (base, local partial atom)
         for s in fs:
@@ -2569,29 +2620,47 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
-                g = temp(g)
+                g = temp(g, _xreplace(g, subs, xmemo, leaves) if ren_e else g) if vn else temp(g)
             if s in lin:
-                parts += [(b, _mul_atoms(g, cb)) for b, cb in lin[s].items()]
+                if vn:
+                    parts += [(b, m, renamed(m, g, cb)) for b, cb in lin[s].items() for m in (_mul_atoms(g, cb),)]
+                else:
+                    parts += [(b, _mul_atoms(g, cb), None) for b, cb in lin[s].items()]
             else:
-                parts.append((s, g))
+                parts.append((s, g, renamed(g, g) if vn else None))
         bases: dict = {}
-        for b, g in parts:
-            bases.setdefault(b, []).append(g)
+        for b, g, rg in parts:
+            bases.setdefault(b, []).append((g, rg))
         co: dict = {}                    # base -> d value / d base (one atom per base)
         for b in bases:
-            v = bases[b][0] if len(bases[b]) == 1 else _fadd(*bases[b])
+            gs = bases[b]
+            if len(gs) == 1:
+                v, rv = gs[0]
+            else:
+                v = _fadd(*[g for g, _ in gs])
+                if vn:
+                    rv = v if all(g is rg for g, rg in gs) else _xreplace(v, subs, xmemo, leaves)
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
-                v = temp(v)
+                v = temp(v, rv) if vn else temp(v)
             co[b] = v
         if co and not isinstance(nd.lhs, str) and preacc and _eliminate(len(co), uses.get(nd.lhs, 0)):
             lin[nd.lhs] = co
             continue
         acc: dict = {}
-        for b, g in co.items():
-            for c, ds in deriv[b].items():
-                acc.setdefault(c, []).append(_mul_atoms(g, ds))
+        if vn:
+            racc: dict = {}              # column -> some term renamed
+            for b, g in co.items():
+                for c, ds in deriv[b].items():
+                    m = _mul_atoms(g, ds)
+                    acc.setdefault(c, []).append(m)
+                    if (g in subs or ds in subs) and c not in racc:
+                        racc[c] = True
+        else:
+            for b, g in co.items():
+                for c, ds in deriv[b].items():
+                    acc.setdefault(c, []).append(_mul_atoms(g, ds))
         dd: dict = {}
         for c in sorted(acc):
             terms = acc[c]
@@ -2599,7 +2668,10 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
-                v = temp(v)
+                if vn:
+                    v = temp(v, _xreplace(v, subs, xmemo, leaves) if c in racc else v)
+                else:
+                    v = temp(v)
             dd[c] = v
         if isinstance(nd.lhs, str):
             r = out_row(nd.lhs)
@@ -2607,6 +2679,8 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 rows[r] = dd
         elif dd:
             deriv[nd.lhs] = dd
+    if vn:
+        rows = {r: {c: subs.get(v, v) if v.is_Symbol else v for c, v in dd.items()} for r, dd in rows.items()}
     return out, rows
 
 
@@ -2767,14 +2841,21 @@ def _jac_program(base: list[Stmt], seeds: dict, out_row, blocks):
     demand-driven schedule of :func:`plan` (which drops what no nonzero
     and no pivot check needs).  No second sympy CSE: the derivative statements are small
     already and a value-numbering pass merges the repeated ones.  Returns (planned statements, patterns per block)."""
-    stmts, rows = forward_jacobian(base, seeds, out_row)
+    stmts, rows = forward_jacobian(base, seeds, out_row, value_number=FUSED_VALUE_NUMBER)
     pats = []
     outs = []
     for arr, ncols, col0 in blocks:
         colptr, rowind, entries = ccs(rows, ncols, col0)
         pats.append((colptr, rowind))
         outs += [Stmt(f"{arr}[{k}]", rows[r][c]) for k, (r, c) in enumerate(entries)]
+    if FUSED_VALUE_NUMBER:           # numbered in forward_jacobian as the statements were made
+        return _schedule(stmts + outs, outputs_last=False), pats
     return _schedule(_value_number(stmts + outs), outputs_last=False), pats
+
+
+# value numbering of the Jacobian programs inside forward_jacobian (off: the _value_number pass
+# after it; the same program)
+FUSED_VALUE_NUMBER = True
 
 
 def macro_ident(name: str) -> str:
