@@ -2351,6 +2351,15 @@ class _FastC:
         self.names = names
         self.slow = _Printer(names)
         self.ops = 0
+        self.printed: set = set()       # the names printed (print_jac_program's array uses)
+
+    def _slow(self, e) -> str:
+        # through sympy's printer: the names of e's symbols as printed
+        for s in e.free_symbols:
+            n = self.names.get(s)
+            if n is not None:
+                self.printed.add(n)
+        return self.slow.doprint(e)
 
     def num(self, e) -> str:
         if e.is_Integer:
@@ -2360,7 +2369,7 @@ class _FastC:
         if e.is_Float:
             r = repr(float(e))
             return r if ("." in r or "e" in r or "n" in r) else r + ".0"
-        return self.slow.doprint(e)
+        return self._slow(e)
 
     def atom(self, e) -> str:
         """e printed so that it can be a factor of a product."""
@@ -2372,7 +2381,10 @@ class _FastC:
     def p(self, e) -> str:
         if e.is_Symbol:
             n = self.names.get(e)
-            return n if n is not None else self.slow.doprint(e)
+            if n is None:
+                return self.slow.doprint(e)
+            self.printed.add(n)
+            return n
         if e.is_Number:
             return self.num(e)
         if e.is_Add and BALANCED_SUMS:
@@ -2430,12 +2442,12 @@ class _FastC:
                 self.ops += 1
                 return f"(1.0/{self.atom(b)})"
             self.ops += 1
-            return self.slow.doprint(e)
+            return self._slow(e)
         if isinstance(e, (sp.sin, sp.cos)):
             self.ops += 1
             return f"{type(e).__name__}({self.p(e.args[0])})"
         self.ops += int(sp.count_ops(e))
-        return self.slow.doprint(e)
+        return self._slow(e)
 
 
 def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: str | None = None) -> Code:
@@ -2453,13 +2465,8 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
     code = Code()
     stores = []
     deferred: list[str] = []
-    fmemo: dict = {}
     for nd in order:
         rhs = pr.p(nd.expr)
-        for s in free_symbols(nd.expr, fmemo):
-            nm = names.get(s, "")
-            if "[" in nm:
-                code.uses.add(nm.split("[")[0])
         if isinstance(nd.lhs, str):
             o = f"o{len(stores)}"
             code.lines.append(f"const double {o} = {rhs};")
@@ -2478,6 +2485,9 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
             zero = _balanced([f"{o}*0.0" for _, o in stores], "+")
             code.lines.append(f"if ({output_check} && !({zero} == 0.0)) return 3;")
         code.lines += [f"{lhs} = {o};" for lhs, o in stores]
+    # the arrays read: from the names the printer wrote (every symbol of every statement is
+    # printed), not a second walk over the statements' free symbols
+    code.uses.update(nm.split("[")[0] for nm in pr.printed if "[" in nm)
     code.ops = pr.ops
     code.order = order
     return code
@@ -2613,7 +2623,7 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 emit(nd.lhs, _xreplace(e, subs, xmemo, leaves) if ren_e else e, nd.pivot)
             else:
                 out.append(Stmt(nd.lhs, e, nd.pivot))
-        fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=sp.default_sort_key)
+        fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=_symbol_sort_key)
         parts = []                       # (base, local partial atom)
         for s in fs:
             g = _partial(e, s, fsyms)
@@ -2689,6 +2699,17 @@ def _free(e, memo: dict):
     each distinct subexpression's set built once from its arguments'; sympy walks the whole
     tree on every call).  The sets are shared: not to be modified."""
     return free_symbols(e, memo)
+
+
+_SORT_KEY: dict = {}            # Symbol -> sympy.default_sort_key(Symbol) (a pure function of it)
+
+
+def _symbol_sort_key(s):
+    """``sympy.default_sort_key(s)``, memoized per symbol."""
+    k = _SORT_KEY.get(s)
+    if k is None:
+        k = _SORT_KEY[s] = sp.default_sort_key(s)
+    return k
 
 
 _SYMBOL_CMP: dict = {}          # (a, b) -> Basic.compare(a, b) of two Symbols (a pure function of them)
