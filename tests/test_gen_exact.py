@@ -166,6 +166,7 @@ def test_value_number_is_the_xreplace_one(cmg, monkeypatch):
     seen = []
     vn = cemit._value_number
     monkeypatch.setattr(cemit, "_value_number", lambda stmts: seen.append(list(stmts)) or vn(stmts))
+    monkeypatch.setattr(cemit, "FUSED_VALUE_NUMBER", False)     # the pass after forward_jacobian
     cemit.build(cmg, "configs/smallsat_cmg.toml", "0")
     assert len(seen) == 2 and all(len(p) > 500 for p in seen)
     from sympy.core.parameters import distribute
@@ -181,6 +182,34 @@ def test_value_number_is_the_xreplace_one(cmg, monkeypatch):
         got = vn(prog)
         assert _srepr_program(got) == _srepr_program(_value_number_xreplace(prog))
         assert got[-1].expr == -s1 * x + s0 + 1
+
+
+def test_fused_value_numbering_is_the_pass_after(cmg, monkeypatch):
+    """forward_jacobian(value_number=True) (derive/emit/c.py, FUSED_VALUE_NUMBER: the value
+    numbering done as the derivative statements are made, renaming only those built from a
+    substituted atom) gives the program of forward_jacobian followed by the _value_number pass,
+    statement for statement (srepr: names, argument orders, Floats) and with the same nonzero
+    patterns, on smallsat_cmg's two Jacobian programs (rhs: Jx, Ju; outputs: Jy) -- and the
+    renaming matters there (the pass drops statements and renames more than 50 of those it keeps)."""
+    calls = []
+    jp = cemit._jac_program
+    monkeypatch.setattr(cemit, "_jac_program", lambda *a: calls.append(a) or jp(*a))
+    cemit.build(cmg, "configs/smallsat_cmg.toml", "0")
+    assert len(calls) == 2
+    from sympy.core.parameters import distribute
+
+    with distribute(False):              # as build runs it
+        for base, seeds, out_row, blocks in calls:
+            got = {}
+            for fused in (False, True):
+                monkeypatch.setattr(cemit, "FUSED_VALUE_NUMBER", fused)
+                order, pats = jp(base, seeds, out_row, blocks)
+                got[fused] = (_srepr_program(order), pats)
+            assert got[True] == got[False]
+            stmts, rows = cemit.forward_jacobian(base, seeds, out_row)
+            kept = {nd.lhs: nd.expr for nd in cemit._value_number(stmts)}
+            renamed = sum(1 for nd in stmts if nd.lhs in kept and kept[nd.lhs] != nd.expr)
+            assert renamed > 50 and len(kept) < len(stmts), (renamed, len(kept), len(stmts))
 
 
 def test_beam_T_terms_are_sympys_expand():
