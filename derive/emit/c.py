@@ -2564,10 +2564,8 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
 
     made: dict = {}                      # derivative expression -> its temporary (created once)
 
-    def name():
-        return sp.Symbol(f"{dtmp}{next(counter)}")
-
     vn = value_number
+    rderiv: dict = {s: dd for s, dd in deriv.items()}     # deriv renamed (value_number)
     subs: dict = {}                      # value numbering (as _value_number): symbol -> its value
     seen: dict = {}                      # renamed expression -> the temporary holding it
     xmemo: dict = {}
@@ -2603,11 +2601,11 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
         # number is still consumed, so the names -- and sympy's argument orders -- are those
         # the value numbering of :func:`_jac_program` would leave).  rexpr: expr renamed
         # (value_number)
-        t = name()
+        k = next(counter)                # (the Symbol only when a statement is made)
         hit = made.get(expr)
         if hit is not None:
             return hit
-        made[expr] = t
+        t = made[expr] = sp.Symbol(f"{dtmp}{k}")
         if vn:
             emit(t, rexpr)
         else:
@@ -2660,13 +2658,24 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
             continue
         acc: dict = {}
         if vn:
-            racc: dict = {}              # column -> some term renamed
+            racc: dict = {}              # column -> its terms renamed (once one of them is)
             for b, g in co.items():
+                rg = subs.get(g, g) if g.is_Symbol else g
+                rdb = rderiv[b]
                 for c, ds in deriv[b].items():
                     m = _mul_atoms(g, ds)
-                    acc.setdefault(c, []).append(m)
-                    if (g in subs or ds in subs) and c not in racc:
-                        racc[c] = True
+                    a = acc.get(c)
+                    if a is None:
+                        a = acc[c] = []
+                    rds = rdb[c]
+                    if rg is not g or rds is not ds:
+                        r = racc.get(c)
+                        if r is None:
+                            r = racc[c] = list(a)
+                        r.append(_mul_renamed(rg, rds))
+                    elif c in racc:
+                        racc[c].append(m)
+                    a.append(m)
         else:
             for b, g in co.items():
                 for c, ds in deriv[b].items():
@@ -2678,8 +2687,8 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
-                if vn:
-                    v = temp(v, _xreplace(v, subs, xmemo, leaves) if c in racc else v)
+                if vn:               # renamed: the sum of the renamed terms (sympy's canonical sum)
+                    v = temp(v, _fadd(*racc[c]) if c in racc else v)
                 else:
                     v = temp(v)
             dd[c] = v
@@ -2689,6 +2698,8 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 rows[r] = dd
         elif dd:
             deriv[nd.lhs] = dd
+            if vn:
+                rderiv[nd.lhs] = {c: subs.get(v, v) if v.is_Symbol else v for c, v in dd.items()}
     if vn:
         rows = {r: {c: subs.get(v, v) if v.is_Symbol else v for c, v in dd.items()} for r, dd in rows.items()}
     return out, rows
@@ -2734,6 +2745,29 @@ def _mul_atoms(a, b):
     if a.is_Symbol and b.is_Symbol and a != b:
         return sp.Mul._from_args((a, b) if _symbol_compare(a, b) < 0 else (b, a), True)
     return a * b
+
+
+def _mul_renamed(a, b):
+    """``_xreplace(_mul_atoms(g, ds), subs)`` given g, ds renamed to a, b (each a Symbol, a
+    Number or a negated Symbol: what the value numbering substitutes): sympy's product
+    ``a * b``, built directly for two distinct symbols with their signs (``-1`` first, then
+    the symbols in sympy's argument order), else :func:`_fmul`."""
+    if b is _ONE:
+        return a
+    if a is _ONE:
+        return b
+    x, y, neg = a, b, False
+    if x.is_Mul and _is_negated_symbol(x):
+        neg, x = True, x.args[1]
+    if y.is_Mul and _is_negated_symbol(y):
+        neg, y = not neg, y.args[1]
+    if x.is_Symbol and y.is_Symbol and x != y:
+        xy = (x, y) if _symbol_compare(x, y) < 0 else (y, x)
+        r = sp.Mul._from_args((sp.S.NegativeOne,) + xy if neg else xy, True)
+        if _CHECK_FAST:
+            assert r == sp.Mul(a, b) and r.args == sp.Mul(a, b).args, (a, b, r)
+        return r
+    return _fmul(a, b)
 
 
 def _partial(e, s, memo: dict | None = None):
