@@ -2371,10 +2371,20 @@ class _FastC:
             return r if ("." in r or "e" in r or "n" in r) else r + ".0"
         return self._slow(e)
 
+    @staticmethod
+    def neg(c) -> bool:
+        """``c.is_extended_negative`` of a sympy number, without the assumption system for
+        Rationals and Floats."""
+        if c.is_Rational:
+            return c.p < 0
+        if c.is_Float:
+            return float(c) < 0
+        return bool(c.is_extended_negative)
+
     def atom(self, e) -> str:
         """e printed so that it can be a factor of a product."""
         t = self.p(e)
-        if e.is_Add or (e.is_Number and e.is_extended_negative) or t.startswith("-"):
+        if e.is_Add or (e.is_Number and self.neg(e)) or t.startswith("-"):
             return f"({t})"
         return t
 
@@ -2416,15 +2426,15 @@ class _FastC:
         if e.is_Mul:
             args = list(e.args)
             neg = False
-            if args[0].is_Number and args[0].is_extended_negative:
+            if args[0].is_Number and self.neg(args[0]):
                 neg = True
                 args[0] = -args[0]
                 if args[0] == 1:
                     args = args[1:]
             num, den = [], []
             for a in args:
-                if a.is_Pow and a.exp.is_Number and a.exp.is_extended_negative:
-                    den.append(a.base ** (-a.exp))
+                if a.is_Pow and a.exp.is_Number and self.neg(a.exp):
+                    den.append(a.base if a.exp is _NEG_ONE else a.base ** (-a.exp))   # b**1 is b
                 else:
                     num.append(a)
             self.ops += max(len(num) - 1, 0) + len(den) + (1 if neg else 0)
