@@ -2552,12 +2552,15 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     ``value_number``: the statements come out as :func:`_value_number` would leave them
     (``_value_number(statements + outputs)``, the outputs read ``rows``), numbered as they
     are made instead of in a second pass: each statement is renamed by the substitutions
-    found so far (:func:`_xreplace`, the same memo) only when one of the atoms it is built from
-    has been substituted -- the derivative statements are built from atoms in hand, and a
-    statement of ``order`` is renamed only if its free symbols meet the substitutions -- and
+    found so far only when one of the atoms it is built from has been substituted -- the
+    derivative statements are built from atoms in hand; a statement of ``order`` (and its
+    partials) is renamed by :func:`_xreplace` (the same memo) only if its free symbols meet
+    the substitutions; a column sum with a renamed term is sympy's sum of its renamed terms
+    (:func:`_mul_renamed`: the same canonical expressions as the pass's rebuild) -- and
     ``rows`` is renamed likewise.  Every decision of the differentiation (zero partials,
-    temporaries, preaccumulation) is still taken on the expressions before renaming, as with
-    the pass after it, so the program is the same statement for statement."""
+    temporaries, ``made`` reuse, preaccumulation) is still taken on the expressions before
+    renaming, as with the pass after it, so the program is the same statement for statement
+    (tests/test_gen_exact.py: test_fused_value_numbering_is_the_pass_after)."""
     if preacc is None:
         preacc = PREACC
     deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
