@@ -2351,6 +2351,15 @@ class _FastC:
         self.names = names
         self.slow = _Printer(names)
         self.ops = 0
+        self.printed: set = set()       # the names printed (print_jac_program's array uses)
+
+    def _slow(self, e) -> str:
+        # through sympy's printer: the names of e's symbols as printed
+        for s in e.free_symbols:
+            n = self.names.get(s)
+            if n is not None:
+                self.printed.add(n)
+        return self.slow.doprint(e)
 
     def num(self, e) -> str:
         if e.is_Integer:
@@ -2360,19 +2369,32 @@ class _FastC:
         if e.is_Float:
             r = repr(float(e))
             return r if ("." in r or "e" in r or "n" in r) else r + ".0"
-        return self.slow.doprint(e)
+        return self._slow(e)
+
+    @staticmethod
+    def neg(c) -> bool:
+        """``c.is_extended_negative`` of a sympy number, without the assumption system for
+        Rationals and Floats."""
+        if c.is_Rational:
+            return c.p < 0
+        if c.is_Float:
+            return float(c) < 0
+        return bool(c.is_extended_negative)
 
     def atom(self, e) -> str:
         """e printed so that it can be a factor of a product."""
         t = self.p(e)
-        if e.is_Add or (e.is_Number and e.is_extended_negative) or t.startswith("-"):
+        if e.is_Add or (e.is_Number and self.neg(e)) or t.startswith("-"):
             return f"({t})"
         return t
 
     def p(self, e) -> str:
         if e.is_Symbol:
             n = self.names.get(e)
-            return n if n is not None else self.slow.doprint(e)
+            if n is None:
+                return self.slow.doprint(e)
+            self.printed.add(n)
+            return n
         if e.is_Number:
             return self.num(e)
         if e.is_Add and BALANCED_SUMS:
@@ -2404,15 +2426,15 @@ class _FastC:
         if e.is_Mul:
             args = list(e.args)
             neg = False
-            if args[0].is_Number and args[0].is_extended_negative:
+            if args[0].is_Number and self.neg(args[0]):
                 neg = True
                 args[0] = -args[0]
                 if args[0] == 1:
                     args = args[1:]
             num, den = [], []
             for a in args:
-                if a.is_Pow and a.exp.is_Number and a.exp.is_extended_negative:
-                    den.append(a.base ** (-a.exp))
+                if a.is_Pow and a.exp.is_Number and self.neg(a.exp):
+                    den.append(a.base if a.exp is _NEG_ONE else a.base ** (-a.exp))   # b**1 is b
                 else:
                     num.append(a)
             self.ops += max(len(num) - 1, 0) + len(den) + (1 if neg else 0)
@@ -2430,12 +2452,12 @@ class _FastC:
                 self.ops += 1
                 return f"(1.0/{self.atom(b)})"
             self.ops += 1
-            return self.slow.doprint(e)
+            return self._slow(e)
         if isinstance(e, (sp.sin, sp.cos)):
             self.ops += 1
             return f"{type(e).__name__}({self.p(e.args[0])})"
         self.ops += int(sp.count_ops(e))
-        return self.slow.doprint(e)
+        return self._slow(e)
 
 
 def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: str | None = None) -> Code:
@@ -2453,13 +2475,8 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
     code = Code()
     stores = []
     deferred: list[str] = []
-    fmemo: dict = {}
     for nd in order:
         rhs = pr.p(nd.expr)
-        for s in free_symbols(nd.expr, fmemo):
-            nm = names.get(s, "")
-            if "[" in nm:
-                code.uses.add(nm.split("[")[0])
         if isinstance(nd.lhs, str):
             o = f"o{len(stores)}"
             code.lines.append(f"const double {o} = {rhs};")
@@ -2478,6 +2495,9 @@ def print_jac_program(order: list[Stmt], names: dict, tmp: str, output_check: st
             zero = _balanced([f"{o}*0.0" for _, o in stores], "+")
             code.lines.append(f"if ({output_check} && !({zero} == 0.0)) return 3;")
         code.lines += [f"{lhs} = {o};" for lhs, o in stores]
+    # the arrays read: from the names the printer wrote (every symbol of every statement is
+    # printed), not a second walk over the statements' free symbols
+    code.uses.update(nm.split("[")[0] for nm in pr.printed if "[" in nm)
     code.ops = pr.ops
     code.order = order
     return code
@@ -2496,7 +2516,8 @@ def _eliminate(nb: int, nu: int) -> bool:
     return nb * nu <= nb + nu + PREACC_SLACK
 
 
-def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d", preacc: bool | None = None):
+def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d", preacc: bool | None = None,
+                     value_number: bool = False):
     """Forward-mode differentiation of a planned straight-line program (:func:`plan`).
 
     ``seeds`` maps the independent symbols to column indices; ``out_row(lhs)`` maps an output
@@ -2526,7 +2547,20 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     mode, every temporary with columns.
 
     Returns (statements: the original values the derivatives need plus the derivative
-    statements, in order; rows: row -> {column: symbol or number})."""
+    statements, in order; rows: row -> {column: symbol or number}).
+
+    ``value_number``: the statements come out as :func:`_value_number` would leave them
+    (``_value_number(statements + outputs)``, the outputs read ``rows``), numbered as they
+    are made instead of in a second pass: each statement is renamed by the substitutions
+    found so far only when one of the atoms it is built from has been substituted -- the
+    derivative statements are built from atoms in hand; a statement of ``order`` (and its
+    partials) is renamed by :func:`_xreplace` (the same memo) only if its free symbols meet
+    the substitutions; a column sum with a renamed term is sympy's sum of its renamed terms
+    (:func:`_mul_renamed`: the same canonical expressions as the pass's rebuild) -- and
+    ``rows`` is renamed likewise.  Every decision of the differentiation (zero partials,
+    temporaries, ``made`` reuse, preaccumulation) is still taken on the expressions before
+    renaming, as with the pass after it, so the program is the same statement for statement
+    (tests/test_gen_exact.py: test_fused_value_numbering_is_the_pass_after)."""
     if preacc is None:
         preacc = PREACC
     deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
@@ -2543,55 +2577,122 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
 
     made: dict = {}                      # derivative expression -> its temporary (created once)
 
-    def name():
-        return sp.Symbol(f"{dtmp}{next(counter)}")
+    vn = value_number
+    rderiv: dict = {s: dd for s, dd in deriv.items()}     # deriv renamed (value_number)
+    subs: dict = {}                      # value numbering (as _value_number): symbol -> its value
+    seen: dict = {}                      # renamed expression -> the temporary holding it
+    xmemo: dict = {}
+    leaves: set = set()
 
-    def temp(expr):
+    def emit(lhs, e, pivot=False):
+        # _value_number's step for one statement whose expression e is already renamed
+        if isinstance(lhs, str) or pivot:
+            out.append(Stmt(lhs, e, pivot))
+            return
+        hit = seen.get(e)
+        if hit is None and (e.is_Symbol or e.is_Number or (INLINE_NEGATIONS and _is_negated_symbol(e))):
+            hit = e
+        if hit is not None:
+            if lhs in leaves:            # read before this definition: xmemo may be stale
+                xmemo.clear()
+                leaves.clear()
+            subs[lhs] = hit
+            return
+        seen[e] = lhs
+        out.append(Stmt(lhs, e, pivot))
+
+    def renamed(e, *atoms):
+        # _xreplace(e, subs) when e is built from ``atoms`` (and numbers): e itself if none
+        # of them is substituted
+        for a in atoms:
+            if a in subs:
+                return _xreplace(e, subs, xmemo, leaves)
+        return e
+
+    def temp(expr, rexpr=None):
         # a temporary for expr; one already made for an equal expression is reused (the
         # number is still consumed, so the names -- and sympy's argument orders -- are those
-        # the value numbering of :func:`_jac_program` would leave)
-        t = name()
+        # the value numbering of :func:`_jac_program` would leave).  rexpr: expr renamed
+        # (value_number)
+        k = next(counter)                # (the Symbol only when a statement is made)
         hit = made.get(expr)
         if hit is not None:
             return hit
-        made[expr] = t
-        out.append(Stmt(t, expr))
+        t = made[expr] = sp.Symbol(f"{dtmp}{k}")
+        if vn:
+            emit(t, rexpr)
+        else:
+            out.append(Stmt(t, expr))
         return t
 
     for nd in order:
         e = nd.expr
+        # value numbering: does e read a substituted symbol (then its partials may too)?
+        ren_e = vn and bool(subs) and not subs.keys().isdisjoint(_free(e, fsyms))
         if not isinstance(nd.lhs, str):
-            out.append(Stmt(nd.lhs, e, nd.pivot))
-        fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=sp.default_sort_key)
+            if vn:
+                emit(nd.lhs, _xreplace(e, subs, xmemo, leaves) if ren_e else e, nd.pivot)
+            else:
+                out.append(Stmt(nd.lhs, e, nd.pivot))
+        fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=_symbol_sort_key)
         parts = []                       # (base, local partial atom)
         for s in fs:
             g = _partial(e, s, fsyms)
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
-                g = temp(g)
+                g = temp(g, _xreplace(g, subs, xmemo, leaves) if ren_e else g) if vn else temp(g)
             if s in lin:
-                parts += [(b, _mul_atoms(g, cb)) for b, cb in lin[s].items()]
+                if vn:
+                    parts += [(b, m, renamed(m, g, cb)) for b, cb in lin[s].items() for m in (_mul_atoms(g, cb),)]
+                else:
+                    parts += [(b, _mul_atoms(g, cb), None) for b, cb in lin[s].items()]
             else:
-                parts.append((s, g))
+                parts.append((s, g, renamed(g, g) if vn else None))
         bases: dict = {}
-        for b, g in parts:
-            bases.setdefault(b, []).append(g)
+        for b, g, rg in parts:
+            bases.setdefault(b, []).append((g, rg))
         co: dict = {}                    # base -> d value / d base (one atom per base)
         for b in bases:
-            v = bases[b][0] if len(bases[b]) == 1 else _fadd(*bases[b])
+            gs = bases[b]
+            if len(gs) == 1:
+                v, rv = gs[0]
+            else:
+                v = _fadd(*[g for g, _ in gs])
+                if vn:
+                    rv = v if all(g is rg for g, rg in gs) else _xreplace(v, subs, xmemo, leaves)
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
-                v = temp(v)
+                v = temp(v, rv) if vn else temp(v)
             co[b] = v
         if co and not isinstance(nd.lhs, str) and preacc and _eliminate(len(co), uses.get(nd.lhs, 0)):
             lin[nd.lhs] = co
             continue
         acc: dict = {}
-        for b, g in co.items():
-            for c, ds in deriv[b].items():
-                acc.setdefault(c, []).append(_mul_atoms(g, ds))
+        if vn:
+            racc: dict = {}              # column -> its terms renamed (once one of them is)
+            for b, g in co.items():
+                rg = subs.get(g, g) if g.is_Symbol else g
+                rdb = rderiv[b]
+                for c, ds in deriv[b].items():
+                    m = _mul_atoms(g, ds)
+                    a = acc.get(c)
+                    if a is None:
+                        a = acc[c] = []
+                    rds = rdb[c]
+                    if rg is not g or rds is not ds:
+                        r = racc.get(c)
+                        if r is None:
+                            r = racc[c] = list(a)
+                        r.append(_mul_renamed(rg, rds))
+                    elif c in racc:
+                        racc[c].append(m)
+                    a.append(m)
+        else:
+            for b, g in co.items():
+                for c, ds in deriv[b].items():
+                    acc.setdefault(c, []).append(_mul_atoms(g, ds))
         dd: dict = {}
         for c in sorted(acc):
             terms = acc[c]
@@ -2599,7 +2700,10 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
             if v == 0:
                 continue
             if not (v.is_Symbol or v.is_Number):
-                v = temp(v)
+                if vn:               # renamed: the sum of the renamed terms (sympy's canonical sum)
+                    v = temp(v, _fadd(*racc[c]) if c in racc else v)
+                else:
+                    v = temp(v)
             dd[c] = v
         if isinstance(nd.lhs, str):
             r = out_row(nd.lhs)
@@ -2607,6 +2711,10 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 rows[r] = dd
         elif dd:
             deriv[nd.lhs] = dd
+            if vn:
+                rderiv[nd.lhs] = {c: subs.get(v, v) if v.is_Symbol else v for c, v in dd.items()}
+    if vn:
+        rows = {r: {c: subs.get(v, v) if v.is_Symbol else v for c, v in dd.items()} for r, dd in rows.items()}
     return out, rows
 
 
@@ -2615,6 +2723,17 @@ def _free(e, memo: dict):
     each distinct subexpression's set built once from its arguments'; sympy walks the whole
     tree on every call).  The sets are shared: not to be modified."""
     return free_symbols(e, memo)
+
+
+_SORT_KEY: dict = {}            # Symbol -> sympy.default_sort_key(Symbol) (a pure function of it)
+
+
+def _symbol_sort_key(s):
+    """``sympy.default_sort_key(s)``, memoized per symbol."""
+    k = _SORT_KEY.get(s)
+    if k is None:
+        k = _SORT_KEY[s] = sp.default_sort_key(s)
+    return k
 
 
 _SYMBOL_CMP: dict = {}          # (a, b) -> Basic.compare(a, b) of two Symbols (a pure function of them)
@@ -2639,6 +2758,29 @@ def _mul_atoms(a, b):
     if a.is_Symbol and b.is_Symbol and a != b:
         return sp.Mul._from_args((a, b) if _symbol_compare(a, b) < 0 else (b, a), True)
     return a * b
+
+
+def _mul_renamed(a, b):
+    """``_xreplace(_mul_atoms(g, ds), subs)`` given g, ds renamed to a, b (each a Symbol, a
+    Number or a negated Symbol: what the value numbering substitutes): sympy's product
+    ``a * b``, built directly for two distinct symbols with their signs (``-1`` first, then
+    the symbols in sympy's argument order), else :func:`_fmul`."""
+    if b is _ONE:
+        return a
+    if a is _ONE:
+        return b
+    x, y, neg = a, b, False
+    if x.is_Mul and _is_negated_symbol(x):
+        neg, x = True, x.args[1]
+    if y.is_Mul and _is_negated_symbol(y):
+        neg, y = not neg, y.args[1]
+    if x.is_Symbol and y.is_Symbol and x != y:
+        xy = (x, y) if _symbol_compare(x, y) < 0 else (y, x)
+        r = sp.Mul._from_args((sp.S.NegativeOne,) + xy if neg else xy, True)
+        if _CHECK_FAST:
+            assert r == sp.Mul(a, b) and r.args == sp.Mul(a, b).args, (a, b, r)
+        return r
+    return _fmul(a, b)
 
 
 def _partial(e, s, memo: dict | None = None):
@@ -2767,14 +2909,21 @@ def _jac_program(base: list[Stmt], seeds: dict, out_row, blocks):
     demand-driven schedule of :func:`plan` (which drops what no nonzero
     and no pivot check needs).  No second sympy CSE: the derivative statements are small
     already and a value-numbering pass merges the repeated ones.  Returns (planned statements, patterns per block)."""
-    stmts, rows = forward_jacobian(base, seeds, out_row)
+    stmts, rows = forward_jacobian(base, seeds, out_row, value_number=FUSED_VALUE_NUMBER)
     pats = []
     outs = []
     for arr, ncols, col0 in blocks:
         colptr, rowind, entries = ccs(rows, ncols, col0)
         pats.append((colptr, rowind))
         outs += [Stmt(f"{arr}[{k}]", rows[r][c]) for k, (r, c) in enumerate(entries)]
+    if FUSED_VALUE_NUMBER:           # numbered in forward_jacobian as the statements were made
+        return _schedule(stmts + outs, outputs_last=False), pats
     return _schedule(_value_number(stmts + outs), outputs_last=False), pats
+
+
+# value numbering of the Jacobian programs inside forward_jacobian (off: the _value_number pass
+# after it; the same program)
+FUSED_VALUE_NUMBER = True
 
 
 def macro_ident(name: str) -> str:
