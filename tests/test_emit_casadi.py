@@ -285,3 +285,43 @@ def test_compact_generalized_forces(name):
             ref = Qn[k]
         scale = max(abs(ref), abs(quad), abs(lin), 1e-12)
         assert abs(compact - ref) <= 1e-6 * scale, (cname, compact, ref)
+
+
+def test_direct_ops_are_casadis_operators():
+    """The converter's ``SX.binary``/``SX.unary`` calls build the same nodes as CasADi's
+    operators: a program mixing every operation (constants, 0/1 operands that CasADi
+    simplifies, repeated bases, powers) serializes to the same bytes both ways, and the
+    converter's unary table is the operator table's."""
+    a, b, c = (ca.SX.sym(n) for n in "abc")
+    one, zero, two = ca.SX(1.0), ca.SX(0.0), ca.SX(2.5)
+
+    def program(add, sub, mul, div, sqrt, cpow, un):
+        t = add(mul(a, b), div(c, a))
+        t = sub(t, mul(one, sub(b, zero)))
+        t = add(t, div(one, sqrt(add(mul(a, a), two))))
+        t = mul(t, cpow(c, ca.SX(3.0)))
+        t = add(t, div(one, cpow(b, ca.SX(-1.5))))
+        for f in (sp.sin, sp.cos, sp.tan, sp.exp, sp.log, sp.atan, sp.sinh, sp.cosh, sp.tanh, sp.Abs):
+            t = add(t, un(f, mul(t, two)))
+        return ca.Function("f", [a, b, c], [t, sub(t, t), div(t, one)])
+
+    ops = program(lambda x, y: x + y, lambda x, y: x - y, lambda x, y: x * y, lambda x, y: x / y,
+                  ca.sqrt, lambda x, y: ca.constpow(x, float(y)), lambda f, x: ce._UNARY[f](x))
+    direct = program(ce._add, ce._sub, ce._mul, ce._div, ce._sqrt,
+                     lambda x, y: ce._binary(ca.OP_CONSTPOW, x, y),
+                     lambda f, x: ce._unary(ce._UNARY_OP[f], x))
+    assert direct.serialize() == ops.serialize()
+    assert set(ce._UNARY_OP) == set(ce._UNARY)
+    x = ca.SX.sym("x")
+    for f, op in ce._UNARY_OP.items():
+        assert str(ce._unary(op, x)) == str(ce._UNARY[f](x)), f
+    s = ce.SXConverter({sp.Symbol("x"): x})
+    X, Y = sp.Symbol("x"), sp.Symbol("y")
+    y = ca.SX.sym("y")
+    s.memo[Y] = y
+    for e, ref in ((X ** -2, 1.0 / (x * x)), (1 / sp.sqrt(X), 1.0 / ca.sqrt(x)),
+                   (X ** 3, ca.constpow(x, 3.0)), (X ** -5, 1.0 / ca.constpow(x, 5.0)),
+                   (X ** sp.Rational(3, 2), ca.constpow(x, 1.5)), (X * Y / (X + Y), (x * y) / (x + y)),
+                   (sp.cos(X) * Y ** -1, ca.cos(x) / y)):
+        assert str(e.args) and ca.Function("g", [x, y], [s(e)]).serialize() == \
+            ca.Function("g", [x, y], [ref]).serialize(), e

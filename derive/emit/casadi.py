@@ -74,6 +74,42 @@ _UNARY = {
     sp.tanh: ca.tanh, sp.Abs: ca.fabs,
 }
 
+# The scalar SX operations, called as ``SX.binary(op, x, y)`` / ``SX.unary(op, x)``: the same
+# CasADi node constructors (SXElem::binary/unary, with their simplifications) that ``x * y``,
+# ``ca.sqrt(x)`` ... reach, without the overload resolution of ``casadi.times`` & co., which
+# tries the DM typemaps first and asks each operand for its ``shape`` (~18 us per operation
+# against ~2.3 us; hubble's build makes ~9000 of them).  The graph, and so the serialized
+# bytes, are the same (tests/test_emit_casadi.py ``test_direct_ops_are_casadis_operators``).
+_binary = ca.SX.binary
+_unary = ca.SX.unary
+_ADD, _SUB, _MUL, _DIV = ca.OP_ADD, ca.OP_SUB, ca.OP_MUL, ca.OP_DIV
+_ONE = ca.SX(1.0)
+_UNARY_OP = {
+    sp.sin: ca.OP_SIN, sp.cos: ca.OP_COS, sp.tan: ca.OP_TAN, sp.exp: ca.OP_EXP, sp.log: ca.OP_LOG,
+    sp.asin: ca.OP_ASIN, sp.acos: ca.OP_ACOS, sp.atan: ca.OP_ATAN, sp.sinh: ca.OP_SINH,
+    sp.cosh: ca.OP_COSH, sp.tanh: ca.OP_TANH, sp.Abs: ca.OP_FABS,
+}
+
+
+def _add(a, b):
+    return _binary(_ADD, a, b)
+
+
+def _sub(a, b):
+    return _binary(_SUB, a, b)
+
+
+def _mul(a, b):
+    return _binary(_MUL, a, b)
+
+
+def _div(a, b):
+    return _binary(_DIV, a, b)
+
+
+def _sqrt(a):
+    return _unary(ca.OP_SQRT, a)
+
 
 def _pow(base: ca.SX, e: sp.Expr) -> ca.SX:
     if e.is_Integer:
@@ -83,17 +119,17 @@ def _pow(base: ca.SX, e: sp.Expr) -> ca.SX:
         if n == 1:
             return base
         if n == -1:
-            return 1.0 / base
+            return _div(_ONE, base)
         mag = abs(n)
-        pw = base * base if mag == 2 else ca.constpow(base, float(mag))
-        return pw if n > 0 else 1.0 / pw
+        pw = _mul(base, base) if mag == 2 else _binary(ca.OP_CONSTPOW, base, ca.SX(float(mag)))
+        return pw if n > 0 else _div(_ONE, pw)
     if e.is_Rational and e.q == 2:
         if e.p == 1:
-            return ca.sqrt(base)
+            return _sqrt(base)
         if e.p == -1:
-            return 1.0 / ca.sqrt(base)
+            return _div(_ONE, _sqrt(base))
     if e.is_Number:
-        return ca.constpow(base, float(e))
+        return _binary(ca.OP_CONSTPOW, base, ca.SX(float(e)))
     raise ConversionError(f"non-constant exponent {e}")
 
 
@@ -139,24 +175,24 @@ class SXConverter:
         if node.is_Add:
             acc = None
             for a in node.args:
-                acc = memo[a] if acc is None else acc + memo[a]
+                acc = memo[a] if acc is None else _add(acc, memo[a])
             return acc
         if node.is_Mul:
             num, den = None, None
             for a in node.args:
                 if a.is_Pow and a.exp.is_Integer and int(a.exp) < 0:
                     f = memo[a.base] if int(a.exp) == -1 else _pow(memo[a.base], -a.exp)
-                    den = f if den is None else den * f
+                    den = f if den is None else _mul(den, f)
                 else:
-                    num = memo[a] if num is None else num * memo[a]
+                    num = memo[a] if num is None else _mul(num, memo[a])
             if num is None:
                 num = ca.SX(1.0)
-            return num if den is None else num / den
+            return num if den is None else _div(num, den)
         if node.is_Pow:
             return _pow(memo[node.base], node.exp)
-        fn = _UNARY.get(node.func)
-        if fn is not None and len(node.args) == 1:
-            return fn(memo[node.args[0]])
+        op = _UNARY_OP.get(node.func)
+        if op is not None and len(node.args) == 1:
+            return _unary(op, memo[node.args[0]])
         raise ConversionError(f"unsupported operation {node.func.__name__}")
 
     def matrix(self, M) -> list[list]:
@@ -203,13 +239,13 @@ def _cholesky(A: list[list]) -> list[list]:
     for j in range(n):
         s = A[j][j]
         for k in range(j):
-            s = s - L[j][k] * L[j][k]
-        L[j][j] = ca.sqrt(s)
+            s = _sub(s, _mul(L[j][k], L[j][k]))
+        L[j][j] = _sqrt(s)
         for i in range(j + 1, n):
             s = A[i][j]
             for k in range(j):
-                s = s - L[i][k] * L[j][k]
-            L[i][j] = s / L[j][j]
+                s = _sub(s, _mul(L[i][k], L[j][k]))
+            L[i][j] = _div(s, L[j][j])
     return L
 
 
@@ -219,14 +255,14 @@ def _chol_solve(L: list[list], b: list) -> list:
     for i in range(n):
         s = b[i]
         for k in range(i):
-            s = s - L[i][k] * y[k]
-        y[i] = s / L[i][i]
+            s = _sub(s, _mul(L[i][k], y[k]))
+        y[i] = _div(s, L[i][i])
     x = [None] * n
     for i in reversed(range(n)):
         s = y[i]
         for k in range(i + 1, n):
-            s = s - L[k][i] * x[k]
-        x[i] = s / L[i][i]
+            s = _sub(s, _mul(L[k][i], x[k]))
+        x[i] = _div(s, L[i][i])
     return x
 
 
@@ -254,10 +290,10 @@ def structured_solve(Phi: list[list], pattern: list[list[bool]], rigid: list[int
         rb = [b[k] for k in blk]
         if len(blk) == 1:
             d = Phi[blk[0]][blk[0]]
-            z0[blk[0]] = rb[0] / d
+            z0[blk[0]] = _div(rb[0], d)
             for r, col in zip(rigid, rhs_cols):
                 if col is not None:
-                    Y[(blk[0], r)] = col[0] / d
+                    Y[(blk[0], r)] = _div(col[0], d)
             continue
         Db = [[ent(i, j) if ent(i, j) is not None else zero for j in blk] for i in blk]
         L = _cholesky(Db)
@@ -279,14 +315,14 @@ def structured_solve(Phi: list[list], pattern: list[list[bool]], rigid: list[int
         s = b[i]
         for k in nonrigid:
             if pattern[i][k]:
-                s = s - Phi[i][k] * z0[k]
+                s = _sub(s, _mul(Phi[i][k], z0[k]))
         a.append(s)
         for jj in range(ii + 1):
             j = rigid[jj]
             s = Phi[i][j] if pattern[i][j] else zero
             for k in nonrigid:
                 if pattern[i][k] and (k, j) in Y:
-                    s = s - Phi[i][k] * Y[(k, j)]
+                    s = _sub(s, _mul(Phi[i][k], Y[(k, j)]))
             S[ii][jj] = s
     for ii in range(nr):
         for jj in range(ii + 1, nr):
@@ -299,7 +335,7 @@ def structured_solve(Phi: list[list], pattern: list[list[bool]], rigid: list[int
         s = z0[k]
         for jj, j in enumerate(rigid):
             if (k, j) in Y:
-                s = s - Y[(k, j)] * w[jj]
+                s = _sub(s, _mul(Y[(k, j)], w[jj]))
         out[k] = s
     return out
 
@@ -332,7 +368,7 @@ def build(model) -> CasadiModel:
     Phi = [[cfg(model.Phi[i, j]) if pattern[i][j] else None for j in range(nv)] for i in range(nv)]
     p0 = [cfg(e) for e in model.p0]
     pbar = [cfg(e) for e in model.pbar]
-    rhs_b = [pbar[i] - p0[i] for i in range(nv)]
+    rhs_b = [_sub(pbar[i], p0[i]) for i in range(nv)]
     vbar = structured_solve(Phi, pattern, struct["rigid"], struct["blocks"], rhs_b)
 
     full = SXConverter({**base, **{v.symbol: vb for v, vb in zip(model.velocities, vbar)}})
