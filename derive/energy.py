@@ -24,9 +24,11 @@ velocity:
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.core.mul import _mulsort
 
 from .modes import modal_integrals
 
@@ -45,6 +47,55 @@ class Body:
     aux: dict = None            # auxiliary symbols in T and their expressions (replaced after differentiation)
 
 
+_CHECK_PRODUCTS = bool(os.environ.get("FLEXMEX_CHECK_FAST"))   # development check (as in emit/c.py)
+
+
+def _product(a, b):
+    """``a * b`` (``sympy.Mul(a, b)``), built directly when ``Mul.flatten`` has nothing to do:
+    the factors of both (a product's arguments, else the expression itself) commutative, at
+    most one number among them (not 0 or 1, finite), not that number beside a single sum
+    (which sympy distributes; neither a nor b a number), every base distinct (no powers to merge), no numeric base and
+    no exp.  Then sympy's result is the number (if any) followed by the other factors in its
+    argument order (``_mulsort``, as ``Mul.flatten`` ends) -- the same expression, without
+    the flattening's pairwise merging and assumption queries.  Anything else (and a factor 1)
+    goes through sympy.  ~3.5x faster on the derivation's products (hubble: 2296 in the
+    assembly of Phi, p0 and T, every one of them taking the direct path or sympy's with the
+    same result: tests/test_gen_exact.py ``test_product_is_sympys``)."""
+    if a.is_Number or b.is_Number:
+        return a * b
+    fa = a.args if a.is_Mul else (a,)
+    fb = b.args if b.is_Mul else (b,)
+    coeff = None
+    rest = []
+    bases = set()
+    for f in fa + fb:
+        if f.is_Number:
+            if coeff is not None or f == 1 or (f.p == 0 if f.is_Rational else (f.is_zero or not f.is_finite)):
+                return a * b
+            coeff = f
+            continue
+        if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp) or f is sp.S.ImaginaryUnit:
+            return a * b
+        base = f
+        if f.is_Pow:
+            base = f.args[0]
+            if base.is_Number or base.is_Mul or isinstance(base, sp.exp) or base is sp.S.Exp1:
+                return a * b
+        if base in bases:
+            return a * b
+        bases.add(base)
+        rest.append(f)
+    # a and b are not numbers, so rest holds two or more factors: no number beside a single sum
+    _mulsort(rest)
+    if coeff is not None:
+        rest.insert(0, coeff)
+    r = sp.Mul._from_args(rest, True)
+    if _CHECK_PRODUCTS:
+        ref = a * b
+        assert r == ref and r.args == ref.args, (a, b, r)
+    return r
+
+
 def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
     """``A * B`` for the derivation's matrices, the same entries sympy's product gives: each
     entry ``Add(*[A_ik * B_kj])`` over the k where both are nonzero (k ascending), without
@@ -61,7 +112,7 @@ def _matmul(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
         for k, a in enumerate(row):
             if a != 0:
                 for j, b in Brows[k]:
-                    acc[j].append(a * b)
+                    acc[j].append(_product(a, b))
         out.append([sp.Add(*t) if t else sp.S.Zero for t in acc])
     return sp.Matrix(out) if out else sp.zeros(A.shape[0], o)
 

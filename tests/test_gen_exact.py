@@ -2,7 +2,8 @@
 the memoized derivative of the derivation (flexmex.derive.model._Diff), the sums over the bodies
 (_sum0), T at vbar = 0 in equations.md (_at_zero), the free symbols over the DAG
 (flexmex.derive.model.free_symbols), the C printer's doprint without sympy's replace walk, the
-emitter's product through products (_fmul) and the value numbering's renaming (_xreplace)."""
+emitter's product through products (_fmul), the derivation's product of two factors
+(flexmex.derive.energy._product) and the value numbering's renaming (_xreplace)."""
 from __future__ import annotations
 
 from functools import reduce
@@ -127,6 +128,50 @@ def test_fmul_through_products_is_sympys():
             for fs in cases:
                 fs = [sp.sympify(a) for a in fs]
                 assert sp.srepr(cemit._fmul(*fs)) == sp.srepr(sp.Mul(*fs)), (dist, fs)
+
+
+def _tree(e):
+    """The expression as stored, node for node: class and arguments in their stored order (srepr
+    prints a product's factors sorted, so it would not see a different order)."""
+    if not e.args:
+        return sp.srepr(e)
+    return (type(e).__name__,) + tuple(_tree(a) for a in e.args)
+
+
+def test_product_is_sympys(monkeypatch):
+    """The derivation's two-factor product (flexmex.derive.energy._product, used by _matmul) is
+    sympy's ``a * b`` node for node: on the shapes where a direct build would go wrong (a
+    number, two numbers, a number beside a single sum, a float 1.0, equal bases across the
+    factors, numeric bases, exp, I) with and without distribution, and on every product
+    smallsat_cmg's derivation makes (recorded)."""
+    from sympy.core.parameters import distribute
+
+    from flexmex.derive import energy
+
+    x, y, z = sp.symbols("x y z", real=True)
+    w = sp.Symbol("w")
+    half, f, one_f = sp.Rational(1, 2), sp.Float("0.25", 17), sp.Float("1.0", 17)
+    cases = [(x, y), (x * y, z), (2 * x, y), (2 * x, y + z), (x, 2 * (y + z)), (2 * x, 3 * y), (f * x, y * z),
+             (f * x, 2 * y), (one_f * x, y), (x * y, x), (x ** 2, x * y), (x * y, (x + y) ** -1),
+             (x + y, (x + y) ** -2 * z), (sp.sqrt(2) * x, y), (x, sp.sqrt(3) * y), (sp.exp(x), y * sp.exp(z)),
+             (sp.I * x, y), (sp.I * x, sp.I * y), (2, x + y), (x + y, half), (-x, y + z), (-x, -y), (-1 * x * y, z),
+             (sp.sin(x) * y, sp.cos(x) * z), (sp.sin(x) * y, sp.sin(x) * z), (x, w), (w * x, w), (x + y, x + y),
+             (x + y, y + z), (-(x + y), z), (0 * x + y, z), (x ** half, x ** -half * y), (f * (x + y), z),
+             (x * y * z, w * (x + y)), (sp.S.One, x), (x, sp.S.One), (sp.S.Zero, x), (sp.sqrt(2) * x, sp.sqrt(3) * y),
+             (2 ** x * y, 2 ** z), (sp.E * x, sp.exp(y) * z)]
+    for dist in (True, False):
+        with distribute(dist):
+            for a, b in cases:
+                a, b = sp.sympify(a), sp.sympify(b)
+                assert _tree(energy._product(a, b)) == _tree(a * b), (dist, a, b)
+                assert _tree(energy._product(b, a)) == _tree(b * a), (dist, b, a)
+    seen = []
+    real = energy._product
+    monkeypatch.setattr(energy, "_product", lambda a, b: seen.append((a, b)) or real(a, b))
+    derive(load_spacecraft(REPO / "configs" / "smallsat_cmg.toml"))
+    assert len(seen) > 500
+    for a, b in seen:
+        assert _tree(real(a, b)) == _tree(a * b), (a, b)
 
 
 def _value_number_xreplace(stmts):
