@@ -47,6 +47,7 @@ class Body:
     aux: dict = None            # auxiliary symbols in T and their expressions (replaced after differentiation)
 
 
+_ONE = sp.S.One
 _CHECK_PRODUCTS = bool(os.environ.get("FLEXMEX_CHECK_FAST"))   # development check (as in emit/c.py)
 
 
@@ -57,10 +58,14 @@ def _product(a, b):
     (which sympy distributes; neither a nor b a number), every base distinct (no powers to merge), no numeric base and
     no exp.  Then sympy's result is the number (if any) followed by the other factors in its
     argument order (``_mulsort``, as ``Mul.flatten`` ends) -- the same expression, without
-    the flattening's pairwise merging and assumption queries.  Anything else (and a factor 1)
-    goes through sympy.  ~3.5x faster on the derivation's products (hubble: 2296 in the
+    the flattening's pairwise merging and assumption queries.  A factor 1 returns the other
+    factor, as sympy does; anything else goes through sympy.  ~3.5x faster on the derivation's products (hubble: 2296 in the
     assembly of Phi, p0 and T, every one of them taking the direct path or sympy's with the
     same result: tests/test_gen_exact.py ``test_product_is_sympys``)."""
+    if b is _ONE:                       # Mul(a, 1) is a, the same object (AssocOp drops the identity)
+        return a
+    if a is _ONE:
+        return b
     if a.is_Number or b.is_Number:
         return a * b
     fa = a.args if a.is_Mul else (a,)
