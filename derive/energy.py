@@ -52,16 +52,20 @@ _CHECK_PRODUCTS = bool(os.environ.get("FLEXMEX_CHECK_FAST"))   # development che
 
 
 def _product(a, b):
-    """``a * b`` (``sympy.Mul(a, b)``), built directly when ``Mul.flatten`` has nothing to do:
+    """``a * b`` (``sympy.Mul(a, b)``), built directly where ``Mul.flatten``'s work is plain:
     the factors of both (a product's arguments, else the expression itself) commutative, at
-    most one number among them (not 0 or 1, finite), not that number beside a single sum
-    (which sympy distributes; neither a nor b a number), every base distinct (no powers to merge), no numeric base and
-    no exp.  Then sympy's result is the number (if any) followed by the other factors in its
-    argument order (``_mulsort``, as ``Mul.flatten`` ends) -- the same expression, without
-    the flattening's pairwise merging and assumption queries.  A factor 1 returns the other
-    factor, as sympy does; anything else goes through sympy.  ~3.5x faster on the derivation's products (hubble: 2296 in the
-    assembly of Phi, p0 and T, every one of them taking the direct path or sympy's with the
-    same result: tests/test_gen_exact.py ``test_product_is_sympys``)."""
+    most one number among them (not 0 or 1, finite), no numeric base and no exp.  A base
+    that occurs on both sides with integer exponents is merged as ``Mul.flatten`` merges it
+    (``_gather``: the exponents added; 0 drops the factor, 1 leaves the base, else
+    ``Pow(base, e)``, kept only if sympy's Pow leaves it a power of that base); any other
+    repeated base goes to sympy.  Then sympy's result is the number (if any) followed by the
+    other factors in its argument order (``_mulsort``, as ``Mul.flatten`` ends), unless what
+    is left is a number beside a single sum (sympy distributes it) or one factor -- those
+    go to sympy too, as does everything else.  A factor 1 returns the other factor, as sympy
+    does.  The same expression, without the flattening's pairwise merging and assumption
+    queries (hubble's assembly of Phi, p0, T: 2296 products, the direct ones ~3.5x faster;
+    tests/test_gen_exact.py ``test_product_is_sympys``, and ``FLEXMEX_CHECK_FAST=1`` checks
+    every product against sympy's)."""
     if b is _ONE:                       # Mul(a, 1) is a, the same object (AssocOp drops the identity)
         return a
     if a is _ONE:
@@ -72,7 +76,8 @@ def _product(a, b):
     fb = b.args if b.is_Mul else (b,)
     coeff = None
     rest = []
-    bases = set()
+    where = {}                          # base -> its position in rest
+    dropped = False
     for f in fa + fb:
         if f.is_Number:
             if coeff is not None or f == 1 or (f.p == 0 if f.is_Rational else (f.is_zero or not f.is_finite)):
@@ -81,16 +86,37 @@ def _product(a, b):
             continue
         if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp) or f is sp.S.ImaginaryUnit:
             return a * b
-        base = f
+        base, e = f, _ONE
         if f.is_Pow:
-            base = f.args[0]
+            base, e = f.args
             if base.is_Number or base.is_Mul or isinstance(base, sp.exp) or base is sp.S.Exp1:
                 return a * b
-        if base in bases:
+        k = where.get(base)
+        if k is None:
+            where[base] = len(rest)
+            rest.append(f)
+            continue
+        g = rest[k]                     # the same base twice (once from a, once from b)
+        if g is None:
             return a * b
-        bases.add(base)
-        rest.append(f)
-    # a and b are not numbers, so rest holds two or more factors: no number beside a single sum
+        e0 = g.args[1] if g.is_Pow else _ONE
+        if not (e.is_Integer and e0.is_Integer):
+            return a * b
+        n = e + e0
+        if n == 0:
+            rest[k] = None
+            dropped = True
+        elif n == 1:
+            rest[k] = base
+        else:
+            p = sp.Pow(base, n)
+            if not (p.is_Pow and p.args[0] == base and p.args[1] == n):
+                return a * b
+            rest[k] = p
+    if dropped:
+        rest = [f for f in rest if f is not None]
+    if len(rest) < 2 and (coeff is None or not rest or rest[0].is_Add):
+        return a * b                    # one factor, none, or a number beside a single sum
     _mulsort(rest)
     if coeff is not None:
         rest.insert(0, coeff)

@@ -158,7 +158,13 @@ def test_product_is_sympys(monkeypatch):
              (sp.sin(x) * y, sp.cos(x) * z), (sp.sin(x) * y, sp.sin(x) * z), (x, w), (w * x, w), (x + y, x + y),
              (x + y, y + z), (-(x + y), z), (0 * x + y, z), (x ** half, x ** -half * y), (f * (x + y), z),
              (x * y * z, w * (x + y)), (sp.S.One, x), (x, sp.S.One), (sp.S.Zero, x), (sp.sqrt(2) * x, sp.sqrt(3) * y),
-             (2 ** x * y, 2 ** z), (sp.E * x, sp.exp(y) * z)]
+             (2 ** x * y, 2 ** z), (sp.E * x, sp.exp(y) * z),
+             # a base on both sides: exponents added (0, 1, 2, -1), what is left a number beside a sum or one factor
+             (x / w, w * y), (f * x / w, w * y), (x * w, w * y), (x / w ** 2, w * y), (x ** 2 * y, x ** -2 * z),
+             (2 / w, w * (x + y)), (f / w * x, w), (x / w, w), (x / w, w * (y + z)), (f * (x + y) / w, w * z),
+             ((x + y) ** -1 * z, (x + y) * w), ((x + y) * z, (x + y) * w), ((one_f * x + 2.0 * y) * z, (one_f * x + 2.0 * y) * w),
+             (sp.cos(x) ** 2 * y, sp.cos(x) ** -1 * z), (x ** half * y, x * z), (x ** w * y, x * z),
+             (sp.Abs(x) * y, sp.Abs(x) * z), (x * sp.Abs(x), sp.Abs(x) * z)]
     for dist in (True, False):
         with distribute(dist):
             for a, b in cases:
