@@ -51,6 +51,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import jinja2
+import mpmath.libmp as _mlib
 import sympy as sp
 from sympy.core.add import _addsort
 from sympy.core.mul import _mulsort
@@ -603,7 +604,12 @@ def _fmul(*factors):
     bases = set()
     for f in flat:
         if f.is_Number:
-            if coeff is not None or f == 1 or (f.p == 0 if f.is_Rational else (f.is_zero or not f.is_finite)):
+            if coeff is not None:
+                return sp.Mul(*factors)
+            if f.is_Float:
+                if not f._mpf_[1]:      # 0.0 or +-inf (f.is_zero / not f.is_finite, read off the value)
+                    return sp.Mul(*factors)
+            elif f == 1 or (f.p == 0 if f.is_Rational else (f.is_zero or not f.is_finite)):
                 return sp.Mul(*factors)
             coeff = f
             continue
@@ -633,6 +639,16 @@ def _fmul(*factors):
     return r
 
 
+_FZERO = _mlib.fzero
+_FINF = (_mlib.finf, _mlib.fninf)
+
+
+def _float_finite(f) -> bool:
+    """``f.is_finite`` of a sympy Float, read off its value (sympy's ``_eval_is_finite``)
+    without the assumption system's deductions (a first query on a new Float costs ~0.1 ms)."""
+    return f._mpf_ not in _FINF
+
+
 def _fadd(*terms):
     """``sympy.Add(*terms)``, built directly when sympy's flattening has nothing to do:
     commutative terms, no sum among them, at most one number (finite), and no two terms
@@ -646,7 +662,7 @@ def _fadd(*terms):
     seen = set()
     for t in terms:
         if t.is_Number:
-            if coeff is not None or not t.is_finite:
+            if coeff is not None or not (_float_finite(t) if t.is_Float else t.is_finite):
                 return sp.Add(*terms)
             coeff = t
             continue
@@ -662,14 +678,15 @@ def _fadd(*terms):
                 m = args[1] if len(args) == 2 else args[1:]
             else:
                 m = args
-        if m in seen or not (c.is_Rational or c.is_finite) or (c.is_Float and c == 0):
+        if m in seen or not (c.is_Rational or (_float_finite(c) if c.is_Float else c.is_finite)) \
+                or (c.is_Float and c == 0):
             return sp.Add(*terms)
         seen.add(m)
         rest.append(t)
     if not rest:
         return sp.Add(*terms)
     _addsort(rest)
-    if coeff is not None and not coeff.is_zero:
+    if coeff is not None and not (coeff._mpf_ == _FZERO if coeff.is_Float else coeff.is_zero):
         rest.insert(0, coeff)
     if len(rest) == 1:
         return rest[0]
@@ -701,6 +718,7 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
 
     fwd: dict = {}
     back: dict = {}                  # symengine symbol name -> sympy atom
+    orig: dict = {}                  # symengine node -> the (first) sympy node it came from
     se_func = {name: getattr(se, name) for name in _SE_FUNCS}
 
     def to_se(e):
@@ -728,13 +746,15 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
         else:
             raise ValueError(f"cse: unsupported {e.func.__name__} in {e}")
         fwd[e] = r
+        if e.args:
+            orig.setdefault(r, e)
         return r
 
     sexprs = [to_se(sp.sympify(e)) for e in exprs]
     repl, reduced = se.cse(sexprs)
     from sympy.core.parameters import distribute
     with distribute(False):
-        return _cse_back(repl, reduced, back, se_func, symbols)
+        return _cse_back(repl, reduced, back, se_func, symbols, orig)
 
 
 def _tidy_sum(terms: list):
@@ -758,28 +778,73 @@ def _tidy_sum(terms: list):
     return _fadd(*out)
 
 
-def _cse_back(repl, reduced, back, se_func, symbols):
+def _tidy_sum_keeps(terms: list) -> bool:
+    """True if :func:`_tidy_sum` leaves ``terms`` as they are (its result is then
+    ``_fadd(*terms)``): no product with an all-negative sum factor, and no number common to
+    all terms up to sign to take out (the tests of :func:`_tidy_sum`, in the same form)."""
+    for t in terms:
+        if t.is_Mul:
+            if sum(1 for f in t.args if f.is_Add and all(_coeff_neg(a) for a in f.args)) == 1:
+                return False
+    coefs = [t.as_coeff_Mul()[0] for t in terms]
+    c = abs(coefs[0])
+    return not (c != 1 and c != 0 and all(abs(k) == c and (k.is_Float == c.is_Float) for k in coefs))
+
+
+def _same_args(args: list, o, kind) -> bool:
+    """True if the sympy node ``o`` is a ``kind`` (Add or Mul) whose arguments are ``args`` in
+    some order, each once: then ``kind(*args)`` is ``o`` itself (sympy's canonical form is
+    unique), and the sorted rebuild can be skipped."""
+    if type(o) is not kind or len(o.args) != len(args):
+        return False
+    a = set(args)
+    return len(a) == len(args) and a == set(o.args)
+
+
+def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
+    """SymEngine's ``cse`` result back to sympy (see :func:`cse`): each SymEngine node once.
+    Where a node's converted arguments are exactly those of the sympy node ``orig`` records
+    for it (a subexpression the CSE left as it was, with no Float below it: Floats return
+    through ``RealDouble`` with other digits), that sympy node is returned instead of an equal
+    rebuild -- the same expression without the argument sort of ``_fadd``/``_fmul``."""
     rev: dict = {}
+    orig = orig or {}
 
     def to_sp(e):
         r = rev.get(e)
         if r is not None:
             return r
         t = type(e).__name__
+        o = None
         if e.is_Symbol:
             r = back[e.name]
         elif e.is_Number:
             r = sp.sympify(e._sympy_())
         elif t == "Add":
-            r = _tidy_sum([to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            if o is not None and _same_args(args, o, sp.Add) and _tidy_sum_keeps(args):
+                r = o
+            else:
+                r = _tidy_sum(args)
         elif t == "Mul":
-            r = _fmul(*[to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            r = o if o is not None and _same_args(args, o, sp.Mul) else _fmul(*args)
         elif t == "Pow":
-            r = sp.Pow(*[to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            r = o if o is not None and o.is_Pow and o.args == tuple(args) else sp.Pow(*args)
         elif t in se_func:
-            r = getattr(sp, t)(*[to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            r = o if o is not None and o.func.__name__ == t and o.args == tuple(args) else getattr(sp, t)(*args)
         else:
             raise ValueError(f"cse: unsupported {t} from SymEngine")  # pragma: no cover
+        if _CHECK_FAST and o is not None and r is o:
+            slow = {"Add": lambda: _tidy_sum(args), "Mul": lambda: _fmul(*args),
+                    "Pow": lambda: sp.Pow(*args)}.get(t, lambda: getattr(sp, t)(*args))()
+            assert sp.srepr(slow) == sp.srepr(r), (slow, r)
         rev[e] = r
         return r
 
