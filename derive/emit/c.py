@@ -44,6 +44,7 @@ expressions.
 """
 from __future__ import annotations
 
+import gc
 import re
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -554,29 +555,40 @@ def _count1(a, neg: bool, memo: dict) -> int:
 def _mul_args(factors):
     """The factors of ``Mul(*factors)`` with each commutative product among them replaced by
     its arguments, as ``Mul.flatten`` extends its sequence (``a * (-b)`` -> ``-1, a, b``), and
-    two or more rational numbers multiplied into one (exact, so in any order); None when
-    the numbers are not all rational, their product is 0, or a product is not
-    commutative (then :func:`_fmul` leaves it to sympy)."""
-    flat, nums = [], []
+    two or more numbers multiplied into one: rationals exact (so in any order), Floats in
+    ``Mul.flatten``'s order (the numbers among ``factors`` first, then those of each product
+    among them, ``coeff *= o`` from 1: the same roundings and precision); None when their
+    product is 0 or not a rational or Float, or a product is not commutative (then
+    :func:`_fmul` leaves it to sympy)."""
+    flat, nums, inner = [], [], []
     for f in factors:
         if f.is_Mul:
             if not f.is_commutative:
                 return None
             for a in f.args:
-                (nums if a.is_Number else flat).append(a)
+                (inner if a.is_Number else flat).append(a)
         elif f.is_Number:
             nums.append(f)
         else:
             flat.append(f)
+    nums += inner                      # flatten appends a product's arguments after the rest
     if len(nums) > 1:
-        if not all(n.is_Rational for n in nums):
+        if all(n.is_Rational for n in nums):
+            c = sp.S.One
+            for n in nums:
+                c *= n
+            if c == 0:
+                return None
+            nums = [c] if c != 1 else []         # Mul.flatten drops a coefficient 1
+        elif all(n.is_Rational or n.is_Float for n in nums):
+            c = sp.S.One
+            for n in nums:
+                c *= n
+            if not c.is_Float or not c._mpf_[1]:  # 0.0 (Mul.flatten returns it alone)
+                return None
+            nums = [c]                           # a Float 1.0 stays (it is not S.One)
+        else:
             return None
-        c = sp.S.One
-        for n in nums:
-            c *= n
-        if c == 0:
-            return None
-        nums = [c] if c != 1 else []         # Mul.flatten drops a coefficient 1
     return nums + flat
 
 
@@ -2089,11 +2101,27 @@ def prepared_split(model, st: Structure) -> Prepared:
     return Prepared(prepare, rhs, vel, pd, [pos[index[s]] for s in keys], [len(g) for g in groups], H, sv)
 
 
+@contextmanager
+def _gc_paused():
+    """Python's cyclic garbage collector off for the block (restored after it, as it was).
+    The C build allocates some 10^6 short-lived sympy objects, which reference counting frees
+    (they form no cycles); the collector's generation-2 passes over everything alive (sympy's
+    caches, the model) found nothing to collect and cost 0.2-0.4 s of hubble's ~2.6 s build
+    (in process).  Nothing the build returns depends on it."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
 def build(model, source_path, sha256) -> dict:
     """Everything the templates need (also used by tests and benchmarks)."""
     from sympy.core.parameters import distribute
 
-    with distribute(False):
+    with distribute(False), _gc_paused():
         return _build(model, source_path, sha256)
 
 
