@@ -613,7 +613,9 @@ def _fmul(*factors):
             return sp.Mul(*factors)
     coeff = None
     rest = []
-    bases = set()
+    bases: dict = {}                # base -> its index in rest
+    ek: list = []                   # rest's integer exponents of symbol bases (else None)
+    merged = None                   # indices of rest whose powers were combined
     for f in flat:
         if f.is_Number:
             if coeff is not None:
@@ -628,14 +630,37 @@ def _fmul(*factors):
         if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp):
             return sp.Mul(*factors)
         b = f
+        k = 1 if f.is_Symbol else None
         if f.is_Pow:
             b = f.args[0]
             if b.is_Number or b.is_Mul or isinstance(b, sp.exp) or b is sp.S.Exp1:
                 return sp.Mul(*factors)
-        if b in bases:
-            return sp.Mul(*factors)
-        bases.add(b)
+            if b.is_Symbol and f.args[1].is_Integer:
+                k = int(f.args[1])
+        j = bases.get(b)
+        if j is not None:
+            # a repeated symbol with integer exponents (x/l * l): Mul.flatten adds the
+            # exponents (x**0 dropped, x**1 the symbol, else Pow(x, k)); anything else to sympy
+            if k is None or ek[j] is None:
+                return sp.Mul(*factors)
+            ek[j] += k
+            merged = merged or set()
+            merged.add(j)
+            continue
+        bases[b] = len(rest)
         rest.append(f)
+        ek.append(k)
+    if merged:
+        new = []
+        for j, f in enumerate(rest):
+            if j in merged:
+                b = f.args[0] if f.is_Pow else f
+                k = ek[j]
+                if k == 0:
+                    continue
+                f = b if k == 1 else sp.Pow(b, sp.Integer(k))
+            new.append(f)
+        rest = new
     if coeff is not None and len(rest) == 1 and rest[0].is_Add:
         return sp.Mul(*factors)
     if not rest:
@@ -1108,6 +1133,9 @@ class Hoister:
                     acc.setdefault(m, []).extend(ts)
             return acc
         if e.is_Mul:
+            r = self._norm_monomial(e)
+            if r is not None:
+                return r
             coef, mono, multi = [], [], []
             for a in e.args:
                 if self.is_p(a):
@@ -1142,6 +1170,43 @@ class Hoister:
         if isinstance(e, sp.Function) and len(e.args) == 1:
             return {e.func(self.to_expr(self.norm(e.args[0]))): [_ONE]}
         raise ValueError(f"unsupported operation {e.func.__name__} in a state expression")
+
+    def _norm_monomial(self, e):
+        """:meth:`_norm` of a product of numbers, symbols and integer powers of symbols (the
+        common case), read off its arguments: the parameter factors (in their order) times the
+        state factors (in theirs).  Sympy's order of a product's arguments is a total order,
+        so each part is already sorted and is the product :func:`_fmul` would build (a
+        canonical product has distinct bases and at most one number, which comes first) --
+        without a normal form per argument and the sorts.  None if an argument is anything
+        else (then the general rule)."""
+        isp = self.is_p
+        ps, xs = [], []
+        for a in e.args:
+            if a.is_Symbol or a.is_Number:
+                (ps if isp(a) else xs).append(a)
+            elif a.is_Pow and a.args[0].is_Symbol and a.args[1].is_Integer:
+                (ps if isp(a) else xs).append(a)
+            else:
+                return None
+        if not xs or not e.is_commutative:
+            return None
+        c = (ps[0] if len(ps) == 1 else sp.Mul._from_args(ps, True)) if ps else _ONE
+        m = xs[0] if len(xs) == 1 else sp.Mul._from_args(xs, True)
+        r = {m: [c]}
+        if _CHECK_FAST:
+            coef, mono = [], []
+            for a in e.args:
+                if isp(a):
+                    coef.append(a)
+                    continue
+                (mm, ts), = self.norm(a).items()
+                coef.append(self.coef(ts))
+                if mm != _ONE:
+                    mono.append(mm)
+            slow = {(_fmul(*mono) if mono else _ONE): [_fmul(*coef) if coef else _ONE]}
+            assert [(sp.srepr(k), sp.srepr(v[0])) for k, v in slow.items()] == \
+                [(sp.srepr(m), sp.srepr(c))], (e, slow, r)
+        return r
 
     # ---- placeholders
     def placeholder(self, c):
