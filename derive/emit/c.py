@@ -368,13 +368,14 @@ def _numbers_as_floats_all(exprs: list) -> list:
     seen, stack = set(), list(exprs)
     while stack:
         a = stack.pop()
+        if not a.args:                # a leaf: tested, not remembered (no hash per leaf)
+            if a.is_NumberSymbol:
+                return [_numbers_as_floats(e) for e in exprs]
+            continue
         if a in seen:
             continue
         seen.add(a)
-        if a.is_NumberSymbol:
-            return [_numbers_as_floats(e) for e in exprs]
-        if a.args:
-            stack.extend(a.args)
+        stack.extend(a.args)
     return list(exprs)
 
 
@@ -676,6 +677,31 @@ def _fmul(*factors):
     return r
 
 
+def _finite_leaf(a) -> bool:
+    """True if ``a.is_infinite`` is known not to be True without asking: a finite number, or a
+    symbol whose (construction-time, fully deduced) assumptions do not say infinite."""
+    if a.is_Number:
+        return a.is_Rational or a.is_Float
+    return a.is_Symbol and a._assumptions.get("infinite") is not True
+
+
+def _fpow(b, k):
+    """``sympy.Pow(b, k)``; built unevaluated when sympy's evaluation has nothing to do: a sum
+    ``b`` of symbols (not a number) to an integer power other than 0 and 1.  Then
+    ``Pow.__new__`` only asks ``Add._eval_power``, which returns None unless ``b`` has two
+    terms one of which is infinite (its first test, ``any(t.is_infinite ...)``: a first
+    assumption query on each new term, ~1 ms for a sum of two new temporaries) -- so a sum
+    with two terms is built directly only if neither can be infinite (:func:`_finite_leaf`)."""
+    if (b.is_Add and k.is_Integer and k.p not in (0, 1) and not b.is_number
+            and (len(b.args) != 2 or all(_finite_leaf(a) for a in b.args))):
+        r = sp.Pow(b, k, evaluate=False)
+        if _CHECK_FAST:
+            ref = sp.Pow(b, k)
+            assert ref == r and ref.args == r.args and type(ref) is type(r), (b, k, ref, r)
+        return r
+    return sp.Pow(b, k)
+
+
 _FZERO = _mlib.fzero
 _FINF = (_mlib.finf, _mlib.fninf)
 
@@ -871,7 +897,7 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
         elif t == "Pow":
             args = [to_sp(a) for a in e.args]
             o = orig.get(e)
-            r = o if o is not None and o.is_Pow and o.args == tuple(args) else sp.Pow(*args)
+            r = o if o is not None and o.is_Pow and o.args == tuple(args) else _fpow(*args)
         elif t in se_func:
             args = [to_sp(a) for a in e.args]
             o = orig.get(e)
@@ -1098,9 +1124,11 @@ class Hoister:
 
     # ---- classification
     def is_p(self, e) -> bool:
+        if e.is_Number:               # before the memo: a Float's hash is recomputed on every lookup
+            return True
         r = self._isp.get(e)
         if r is None:
-            if e.is_Number or e.is_NumberSymbol:
+            if e.is_NumberSymbol:
                 r = True
             elif e.is_Symbol:
                 r = e in self.params or e in self.ptemps
@@ -1166,7 +1194,7 @@ class Hoister:
             if len(pb) == 1 and k.is_Integer:
                 (m, ts), = pb.items()
                 return {m ** k: [self.coef(ts) ** k]}
-            return {sp.Pow(self.to_expr(pb), k): [_ONE]}
+            return {_fpow(self.to_expr(pb), k): [_ONE]}
         if isinstance(e, sp.Function) and len(e.args) == 1:
             return {e.func(self.to_expr(self.norm(e.args[0]))): [_ONE]}
         raise ValueError(f"unsupported operation {e.func.__name__} in a state expression")
