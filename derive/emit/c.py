@@ -1124,7 +1124,7 @@ class Hoister:
 
     # ---- classification
     def is_p(self, e) -> bool:
-        if e.is_Number:               # before the memo: a Float's hash is recomputed on every lookup
+        if e.is_Number:               # before the memo: Float.__hash__ converts the value each time
             return True
         r = self._isp.get(e)
         if r is None:
@@ -2197,10 +2197,10 @@ def prepared_split(model, st: Structure) -> Prepared:
 @contextmanager
 def _gc_paused():
     """Python's cyclic garbage collector off for the block (restored after it, as it was).
-    The C build allocates some 10^6 short-lived sympy objects, which reference counting frees
-    (they form no cycles); the collector's generation-2 passes over everything alive (sympy's
-    caches, the model) found nothing to collect and cost 0.2-0.4 s of hubble's ~2.6 s build
-    (in process).  Nothing the build returns depends on it."""
+    The C build's many short-lived sympy objects are freed by reference counting; the
+    collector's generation-2 passes over everything alive (sympy's caches, the model) find little
+    and cost ~0.2 s of hubble's ~2.4 s build (in process).  Nothing the build returns depends on
+    it; cyclic garbage waits until the build ends."""
     was = gc.isenabled()
     gc.disable()
     try:
