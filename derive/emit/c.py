@@ -907,7 +907,7 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
         if _CHECK_FAST and o is not None and r is o:
             slow = {"Add": lambda: _tidy_sum(args), "Mul": lambda: _fmul(*args),
                     "Pow": lambda: sp.Pow(*args)}.get(t, lambda: getattr(sp, t)(*args))()
-            assert sp.srepr(slow) == sp.srepr(r), (slow, r)
+            assert slow == r and sp.srepr(slow) == sp.srepr(r), (slow, r)   # argument order and digits
         rev[e] = r
         return r
 
@@ -1232,8 +1232,8 @@ class Hoister:
                 if mm != _ONE:
                     mono.append(mm)
             slow = {(_fmul(*mono) if mono else _ONE): [_fmul(*coef) if coef else _ONE]}
-            assert [(sp.srepr(k), sp.srepr(v[0])) for k, v in slow.items()] == \
-                [(sp.srepr(m), sp.srepr(c))], (e, slow, r)
+            assert list(slow) == [m] and slow[m] == [c] and \
+                [(sp.srepr(k), sp.srepr(v[0])) for k, v in slow.items()] == [(sp.srepr(m), sp.srepr(c))], (e, slow, r)
         return r
 
     # ---- placeholders
