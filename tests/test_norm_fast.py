@@ -156,3 +156,26 @@ def test_cse_matches_without_reuse_on_a_model():
         finally:
             c._cse_back = orig_back
     assert tree([list(p) for p in fast[0]] + list(fast[1])) == tree([list(p) for p in slow[0]] + list(slow[1]))
+
+
+def test_factor_expr_memo_is_to_expr():
+    """Hoister's memo of a sum factor's to_expr (_factor_expr) against to_expr on every call:
+    the same normal forms, placeholders and coefficients, for smallsat_cmg's Phi entries, pbar -
+    p0 and xdot, with the parameters hoisted and without (direct_rhs's hoister)."""
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import load_spacecraft
+    from flexmex.derive.emit.pipeline import CONFIG_DIR
+
+    m = derive(load_spacecraft(CONFIG_DIR / "smallsat_cmg.toml"))
+    nv = len(m.velocities)
+    exprs = [m.Phi[i, j] for i in range(nv) for j in range(i, nv) if m.Phi[i, j] != 0]
+    exprs += [m.pbar[i] - m.p0[i] for i in range(nv)] + list(m.xdot)
+    with distribute(False):
+        for params in ([v.symbol for v in m.params], []):
+            fast, slow = c.Hoister(params), c.Hoister(params)
+            slow._factor_expr = slow.to_expr
+            got = [fast.to_expr(fast.norm(e)) for e in exprs]
+            want = [slow.to_expr(slow.norm(e)) for e in exprs]
+            assert tree(got) == tree(want)
+            assert tree(fast.coefs) == tree(slow.coefs) and fast.placeholders == slow.placeholders
+            assert len(fast._texpr) > 0

@@ -1115,6 +1115,7 @@ class Hoister:
         self.params = frozenset(params)
         self._memo: dict = {}
         self._isp: dict = {}
+        self._texpr: dict = {}           # id of a memoized normal form -> (it, its to_expr)
         self.coef_index: dict = {}       # coefficient expression -> placeholder index
         self.coefs: list = []            # placeholder index -> coefficient expression
         self.placeholders: list = []     # placeholder index -> symbol
@@ -1184,7 +1185,7 @@ class Hoister:
                 return {(_fmul(*mono) if mono else _ONE): [c]}
             if len(multi) == 1 and not mono:
                 return {m: [_fmul(c, self.coef(ts))] for m, ts in multi[0].items()}
-            mono += [self.to_expr(pm) for pm in multi]
+            mono += [self._factor_expr(pm) for pm in multi]
             return {_fmul(*mono): [c]}
         if e.is_Pow:
             b, k = e.args
@@ -1198,6 +1199,20 @@ class Hoister:
         if isinstance(e, sp.Function) and len(e.args) == 1:
             return {e.func(self.to_expr(self.norm(e.args[0]))): [_ONE]}
         raise ValueError(f"unsupported operation {e.func.__name__} in a state expression")
+
+    def _factor_expr(self, pm: dict):
+        """:meth:`to_expr` of ``pm``, a normal form from :meth:`norm`'s memo (a sum factor of a
+        product), once per normal form: the same sum is a factor of many products (hubble's
+        direct program: 1550 such calls, 1180 of them repeats).  A repeat would find every
+        coefficient's placeholder already made and build the same expression, so the memo
+        changes nothing but the time.  Keyed by identity: the memo holds ``pm`` for the
+        hoister's lifetime (checked by ``is``)."""
+        hit = self._texpr.get(id(pm))
+        if hit is not None and hit[0] is pm:
+            return hit[1]
+        r = self.to_expr(pm)
+        self._texpr[id(pm)] = (pm, r)
+        return r
 
     def _norm_monomial(self, e):
         """:meth:`_norm` of a product of numbers, symbols and integer powers of symbols (the
