@@ -44,6 +44,7 @@ expressions.
 """
 from __future__ import annotations
 
+import gc
 import re
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -51,6 +52,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import jinja2
+import mpmath.libmp as _mlib
 import sympy as sp
 from sympy.core.add import _addsort
 from sympy.core.mul import _mulsort
@@ -366,13 +368,14 @@ def _numbers_as_floats_all(exprs: list) -> list:
     seen, stack = set(), list(exprs)
     while stack:
         a = stack.pop()
+        if not a.args:                # a leaf: tested, not remembered (no hash per leaf)
+            if a.is_NumberSymbol:
+                return [_numbers_as_floats(e) for e in exprs]
+            continue
         if a in seen:
             continue
         seen.add(a)
-        if a.is_NumberSymbol:
-            return [_numbers_as_floats(e) for e in exprs]
-        if a.args:
-            stack.extend(a.args)
+        stack.extend(a.args)
     return list(exprs)
 
 
@@ -553,29 +556,40 @@ def _count1(a, neg: bool, memo: dict) -> int:
 def _mul_args(factors):
     """The factors of ``Mul(*factors)`` with each commutative product among them replaced by
     its arguments, as ``Mul.flatten`` extends its sequence (``a * (-b)`` -> ``-1, a, b``), and
-    two or more rational numbers multiplied into one (exact, so in any order); None when
-    the numbers are not all rational, their product is 0, or a product is not
-    commutative (then :func:`_fmul` leaves it to sympy)."""
-    flat, nums = [], []
+    two or more numbers multiplied into one: rationals exact (so in any order), Floats in
+    ``Mul.flatten``'s order (the numbers among ``factors`` first, then those of each product
+    among them, ``coeff *= o`` from 1: the same roundings and precision); None when their
+    product is 0 or not a rational or Float, or a product is not commutative (then
+    :func:`_fmul` leaves it to sympy)."""
+    flat, nums, inner = [], [], []
     for f in factors:
         if f.is_Mul:
             if not f.is_commutative:
                 return None
             for a in f.args:
-                (nums if a.is_Number else flat).append(a)
+                (inner if a.is_Number else flat).append(a)
         elif f.is_Number:
             nums.append(f)
         else:
             flat.append(f)
+    nums += inner                      # flatten appends a product's arguments after the rest
     if len(nums) > 1:
-        if not all(n.is_Rational for n in nums):
+        if all(n.is_Rational for n in nums):
+            c = sp.S.One
+            for n in nums:
+                c *= n
+            if c == 0:
+                return None
+            nums = [c] if c != 1 else []         # Mul.flatten drops a coefficient 1
+        elif all(n.is_Rational or n.is_Float for n in nums):
+            c = sp.S.One
+            for n in nums:
+                c *= n
+            if not c.is_Float or not c._mpf_[1]:  # 0.0 (Mul.flatten returns it alone)
+                return None
+            nums = [c]                           # a Float 1.0 stays (it is not S.One)
+        else:
             return None
-        c = sp.S.One
-        for n in nums:
-            c *= n
-        if c == 0:
-            return None
-        nums = [c] if c != 1 else []         # Mul.flatten drops a coefficient 1
     return nums + flat
 
 
@@ -600,24 +614,54 @@ def _fmul(*factors):
             return sp.Mul(*factors)
     coeff = None
     rest = []
-    bases = set()
+    bases: dict = {}                # base -> its index in rest
+    ek: list = []                   # rest's integer exponents of symbol bases (else None)
+    merged = None                   # indices of rest whose powers were combined
     for f in flat:
         if f.is_Number:
-            if coeff is not None or f == 1 or (f.p == 0 if f.is_Rational else (f.is_zero or not f.is_finite)):
+            if coeff is not None:
+                return sp.Mul(*factors)
+            if f.is_Float:
+                if not f._mpf_[1]:      # 0.0 or +-inf (f.is_zero / not f.is_finite, read off the value)
+                    return sp.Mul(*factors)
+            elif f == 1 or (f.p == 0 if f.is_Rational else (f.is_zero or not f.is_finite)):
                 return sp.Mul(*factors)
             coeff = f
             continue
         if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp):
             return sp.Mul(*factors)
         b = f
+        k = 1 if f.is_Symbol else None
         if f.is_Pow:
             b = f.args[0]
             if b.is_Number or b.is_Mul or isinstance(b, sp.exp) or b is sp.S.Exp1:
                 return sp.Mul(*factors)
-        if b in bases:
-            return sp.Mul(*factors)
-        bases.add(b)
+            if b.is_Symbol and f.args[1].is_Integer:
+                k = int(f.args[1])
+        j = bases.get(b)
+        if j is not None:
+            # a repeated symbol with integer exponents (x/l * l): Mul.flatten adds the
+            # exponents (x**0 dropped, x**1 the symbol, else Pow(x, k)); anything else to sympy
+            if k is None or ek[j] is None:
+                return sp.Mul(*factors)
+            ek[j] += k
+            merged = merged or set()
+            merged.add(j)
+            continue
+        bases[b] = len(rest)
         rest.append(f)
+        ek.append(k)
+    if merged:
+        new = []
+        for j, f in enumerate(rest):
+            if j in merged:
+                b = f.args[0] if f.is_Pow else f
+                k = ek[j]
+                if k == 0:
+                    continue
+                f = b if k == 1 else sp.Pow(b, sp.Integer(k))
+            new.append(f)
+        rest = new
     if coeff is not None and len(rest) == 1 and rest[0].is_Add:
         return sp.Mul(*factors)
     if not rest:
@@ -633,6 +677,41 @@ def _fmul(*factors):
     return r
 
 
+def _finite_leaf(a) -> bool:
+    """True if ``a.is_infinite`` is known not to be True without asking: a finite number, or a
+    symbol whose (construction-time, fully deduced) assumptions do not say infinite."""
+    if a.is_Number:
+        return a.is_Rational or a.is_Float
+    return a.is_Symbol and a._assumptions.get("infinite") is not True
+
+
+def _fpow(b, k):
+    """``sympy.Pow(b, k)``; built unevaluated when sympy's evaluation has nothing to do: a sum
+    ``b`` of symbols (not a number) to an integer power other than 0 and 1.  Then
+    ``Pow.__new__`` only asks ``Add._eval_power``, which returns None unless ``b`` has two
+    terms one of which is infinite (its first test, ``any(t.is_infinite ...)``: a first
+    assumption query on each new term, ~1 ms for a sum of two new temporaries) -- so a sum
+    with two terms is built directly only if neither can be infinite (:func:`_finite_leaf`)."""
+    if (b.is_Add and k.is_Integer and k.p not in (0, 1) and not b.is_number
+            and (len(b.args) != 2 or all(_finite_leaf(a) for a in b.args))):
+        r = sp.Pow(b, k, evaluate=False)
+        if _CHECK_FAST:
+            ref = sp.Pow(b, k)
+            assert ref == r and ref.args == r.args and type(ref) is type(r), (b, k, ref, r)
+        return r
+    return sp.Pow(b, k)
+
+
+_FZERO = _mlib.fzero
+_FINF = (_mlib.finf, _mlib.fninf)
+
+
+def _float_finite(f) -> bool:
+    """``f.is_finite`` of a sympy Float, read off its value (sympy's ``_eval_is_finite``)
+    without the assumption system's deductions (a first query on a new Float costs ~0.1 ms)."""
+    return f._mpf_ not in _FINF
+
+
 def _fadd(*terms):
     """``sympy.Add(*terms)``, built directly when sympy's flattening has nothing to do:
     commutative terms, no sum among them, at most one number (finite), and no two terms
@@ -646,7 +725,7 @@ def _fadd(*terms):
     seen = set()
     for t in terms:
         if t.is_Number:
-            if coeff is not None or not t.is_finite:
+            if coeff is not None or not (_float_finite(t) if t.is_Float else t.is_finite):
                 return sp.Add(*terms)
             coeff = t
             continue
@@ -662,14 +741,15 @@ def _fadd(*terms):
                 m = args[1] if len(args) == 2 else args[1:]
             else:
                 m = args
-        if m in seen or not (c.is_Rational or c.is_finite) or (c.is_Float and c == 0):
+        if m in seen or not (c.is_Rational or (_float_finite(c) if c.is_Float else c.is_finite)) \
+                or (c.is_Float and c == 0):
             return sp.Add(*terms)
         seen.add(m)
         rest.append(t)
     if not rest:
         return sp.Add(*terms)
     _addsort(rest)
-    if coeff is not None and not coeff.is_zero:
+    if coeff is not None and not (coeff._mpf_ == _FZERO if coeff.is_Float else coeff.is_zero):
         rest.insert(0, coeff)
     if len(rest) == 1:
         return rest[0]
@@ -701,6 +781,7 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
 
     fwd: dict = {}
     back: dict = {}                  # symengine symbol name -> sympy atom
+    orig: dict = {}                  # symengine node -> the (first) sympy node it came from
     se_func = {name: getattr(se, name) for name in _SE_FUNCS}
 
     def to_se(e):
@@ -728,13 +809,15 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
         else:
             raise ValueError(f"cse: unsupported {e.func.__name__} in {e}")
         fwd[e] = r
+        if e.args:
+            orig.setdefault(r, e)
         return r
 
     sexprs = [to_se(sp.sympify(e)) for e in exprs]
     repl, reduced = se.cse(sexprs)
     from sympy.core.parameters import distribute
     with distribute(False):
-        return _cse_back(repl, reduced, back, se_func, symbols)
+        return _cse_back(repl, reduced, back, se_func, symbols, orig)
 
 
 def _tidy_sum(terms: list):
@@ -758,28 +841,73 @@ def _tidy_sum(terms: list):
     return _fadd(*out)
 
 
-def _cse_back(repl, reduced, back, se_func, symbols):
+def _tidy_sum_keeps(terms: list) -> bool:
+    """True if :func:`_tidy_sum` leaves ``terms`` as they are (its result is then
+    ``_fadd(*terms)``): no product with an all-negative sum factor, and no number common to
+    all terms up to sign to take out (the tests of :func:`_tidy_sum`, in the same form)."""
+    for t in terms:
+        if t.is_Mul:
+            if sum(1 for f in t.args if f.is_Add and all(_coeff_neg(a) for a in f.args)) == 1:
+                return False
+    coefs = [t.as_coeff_Mul()[0] for t in terms]
+    c = abs(coefs[0])
+    return not (c != 1 and c != 0 and all(abs(k) == c and (k.is_Float == c.is_Float) for k in coefs))
+
+
+def _same_args(args: list, o, kind) -> bool:
+    """True if the sympy node ``o`` is a ``kind`` (Add or Mul) whose arguments are ``args`` in
+    some order, each once: then ``kind(*args)`` is ``o`` itself (sympy's canonical form is
+    unique), and the sorted rebuild can be skipped."""
+    if type(o) is not kind or len(o.args) != len(args):
+        return False
+    a = set(args)
+    return len(a) == len(args) and a == set(o.args)
+
+
+def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
+    """SymEngine's ``cse`` result back to sympy (see :func:`cse`): each SymEngine node once.
+    Where a node's converted arguments are exactly those of the sympy node ``orig`` records
+    for it (a subexpression the CSE left as it was, with no Float below it: Floats return
+    through ``RealDouble`` with other digits), that sympy node is returned instead of an equal
+    rebuild -- the same expression without the argument sort of ``_fadd``/``_fmul``."""
     rev: dict = {}
+    orig = orig or {}
 
     def to_sp(e):
         r = rev.get(e)
         if r is not None:
             return r
         t = type(e).__name__
+        o = None
         if e.is_Symbol:
             r = back[e.name]
         elif e.is_Number:
             r = sp.sympify(e._sympy_())
         elif t == "Add":
-            r = _tidy_sum([to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            if o is not None and _same_args(args, o, sp.Add) and _tidy_sum_keeps(args):
+                r = o
+            else:
+                r = _tidy_sum(args)
         elif t == "Mul":
-            r = _fmul(*[to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            r = o if o is not None and _same_args(args, o, sp.Mul) else _fmul(*args)
         elif t == "Pow":
-            r = sp.Pow(*[to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            r = o if o is not None and o.is_Pow and o.args == tuple(args) else _fpow(*args)
         elif t in se_func:
-            r = getattr(sp, t)(*[to_sp(a) for a in e.args])
+            args = [to_sp(a) for a in e.args]
+            o = orig.get(e)
+            r = o if o is not None and o.func.__name__ == t and o.args == tuple(args) else getattr(sp, t)(*args)
         else:
             raise ValueError(f"cse: unsupported {t} from SymEngine")  # pragma: no cover
+        if _CHECK_FAST and o is not None and r is o:
+            slow = {"Add": lambda: _tidy_sum(args), "Mul": lambda: _fmul(*args),
+                    "Pow": lambda: sp.Pow(*args)}.get(t, lambda: getattr(sp, t)(*args))()
+            assert slow == r and sp.srepr(slow) == sp.srepr(r), (slow, r)   # argument order and digits
         rev[e] = r
         return r
 
@@ -987,6 +1115,7 @@ class Hoister:
         self.params = frozenset(params)
         self._memo: dict = {}
         self._isp: dict = {}
+        self._texpr: dict = {}           # id of a memoized normal form -> (it, its to_expr)
         self.coef_index: dict = {}       # coefficient expression -> placeholder index
         self.coefs: list = []            # placeholder index -> coefficient expression
         self.placeholders: list = []     # placeholder index -> symbol
@@ -996,9 +1125,11 @@ class Hoister:
 
     # ---- classification
     def is_p(self, e) -> bool:
+        if e.is_Number:               # before the memo: Float.__hash__ converts the value each time
+            return True
         r = self._isp.get(e)
         if r is None:
-            if e.is_Number or e.is_NumberSymbol:
+            if e.is_NumberSymbol:
                 r = True
             elif e.is_Symbol:
                 r = e in self.params or e in self.ptemps
@@ -1031,6 +1162,9 @@ class Hoister:
                     acc.setdefault(m, []).extend(ts)
             return acc
         if e.is_Mul:
+            r = self._norm_monomial(e)
+            if r is not None:
+                return r
             coef, mono, multi = [], [], []
             for a in e.args:
                 if self.is_p(a):
@@ -1051,7 +1185,7 @@ class Hoister:
                 return {(_fmul(*mono) if mono else _ONE): [c]}
             if len(multi) == 1 and not mono:
                 return {m: [_fmul(c, self.coef(ts))] for m, ts in multi[0].items()}
-            mono += [self.to_expr(pm) for pm in multi]
+            mono += [self._factor_expr(pm) for pm in multi]
             return {_fmul(*mono): [c]}
         if e.is_Pow:
             b, k = e.args
@@ -1061,10 +1195,61 @@ class Hoister:
             if len(pb) == 1 and k.is_Integer:
                 (m, ts), = pb.items()
                 return {m ** k: [self.coef(ts) ** k]}
-            return {sp.Pow(self.to_expr(pb), k): [_ONE]}
+            return {_fpow(self.to_expr(pb), k): [_ONE]}
         if isinstance(e, sp.Function) and len(e.args) == 1:
             return {e.func(self.to_expr(self.norm(e.args[0]))): [_ONE]}
         raise ValueError(f"unsupported operation {e.func.__name__} in a state expression")
+
+    def _factor_expr(self, pm: dict):
+        """:meth:`to_expr` of ``pm``, a normal form from :meth:`norm`'s memo (a sum factor of a
+        product), once per normal form: the same sum is a factor of many products (hubble's
+        direct program: 1550 such calls, 1180 of them repeats).  A repeat would find every
+        coefficient's placeholder already made and build the same expression, so the memo
+        changes nothing but the time.  Keyed by identity: the memo holds ``pm`` for the
+        hoister's lifetime (checked by ``is``)."""
+        hit = self._texpr.get(id(pm))
+        if hit is not None and hit[0] is pm:
+            return hit[1]
+        r = self.to_expr(pm)
+        self._texpr[id(pm)] = (pm, r)
+        return r
+
+    def _norm_monomial(self, e):
+        """:meth:`_norm` of a product of numbers, symbols and integer powers of symbols (the
+        common case), read off its arguments: the parameter factors (in their order) times the
+        state factors (in theirs).  Sympy's order of a product's arguments is a total order,
+        so each part is already sorted and is the product :func:`_fmul` would build (a
+        canonical product has distinct bases and at most one number, which comes first) --
+        without a normal form per argument and the sorts.  None if an argument is anything
+        else (then the general rule)."""
+        isp = self.is_p
+        ps, xs = [], []
+        for a in e.args:
+            if a.is_Symbol or a.is_Number:
+                (ps if isp(a) else xs).append(a)
+            elif a.is_Pow and a.args[0].is_Symbol and a.args[1].is_Integer:
+                (ps if isp(a) else xs).append(a)
+            else:
+                return None
+        if not xs or not e.is_commutative:
+            return None
+        c = (ps[0] if len(ps) == 1 else sp.Mul._from_args(ps, True)) if ps else _ONE
+        m = xs[0] if len(xs) == 1 else sp.Mul._from_args(xs, True)
+        r = {m: [c]}
+        if _CHECK_FAST:
+            coef, mono = [], []
+            for a in e.args:
+                if isp(a):
+                    coef.append(a)
+                    continue
+                (mm, ts), = self.norm(a).items()
+                coef.append(self.coef(ts))
+                if mm != _ONE:
+                    mono.append(mm)
+            slow = {(_fmul(*mono) if mono else _ONE): [_fmul(*coef) if coef else _ONE]}
+            assert list(slow) == [m] and slow[m] == [c] and \
+                [(sp.srepr(k), sp.srepr(v[0])) for k, v in slow.items()] == [(sp.srepr(m), sp.srepr(c))], (e, slow, r)
+        return r
 
     # ---- placeholders
     def placeholder(self, c):
@@ -2024,11 +2209,27 @@ def prepared_split(model, st: Structure) -> Prepared:
     return Prepared(prepare, rhs, vel, pd, [pos[index[s]] for s in keys], [len(g) for g in groups], H, sv)
 
 
+@contextmanager
+def _gc_paused():
+    """Python's cyclic garbage collector off for the block (restored after it, as it was).
+    The C build's many short-lived sympy objects are freed by reference counting; the
+    collector's generation-2 passes over everything alive (sympy's caches, the model) find little
+    and cost ~0.2 s of hubble's ~2.4 s build (in process).  Nothing the build returns depends on
+    it; cyclic garbage waits until the build ends."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
 def build(model, source_path, sha256) -> dict:
     """Everything the templates need (also used by tests and benchmarks)."""
     from sympy.core.parameters import distribute
 
-    with distribute(False):
+    with distribute(False), _gc_paused():
         return _build(model, source_path, sha256)
 
 
