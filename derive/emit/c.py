@@ -2210,7 +2210,7 @@ def prepared_split(model, st: Structure) -> Prepared:
 
 
 @contextmanager
-def _gc_paused():
+def gc_paused():
     """Python's cyclic garbage collector off for the block (restored after it, as it was).
     The C build's many short-lived sympy objects are freed by reference counting; the
     collector's generation-2 passes over everything alive (sympy's caches, the model) find little
@@ -2229,7 +2229,7 @@ def build(model, source_path, sha256) -> dict:
     """Everything the templates need (also used by tests and benchmarks)."""
     from sympy.core.parameters import distribute
 
-    with distribute(False), _gc_paused():
+    with distribute(False), gc_paused():
         return _build(model, source_path, sha256)
 
 

@@ -97,9 +97,12 @@ def render_config(path, modes: int | None = None, allow_large: bool = False) -> 
     from ..model import derive
     from ..spec import load_spacecraft
 
-    sc = load_spacecraft(path, modes_override=modes, allow_large=allow_large)
-    model = derive(sc)
-    return sc.name, render(model, source_path(path), sc.sha256)
+    # the collector paused for the derivation and every emitter, as for the C build
+    # (c_emit.gc_paused): reference counting frees their objects; the collector finds little
+    with c_emit.gc_paused():
+        sc = load_spacecraft(path, modes_override=modes, allow_large=allow_large)
+        model = derive(sc)
+        return sc.name, render(model, source_path(path), sc.sha256)
 
 
 # ----------------------------------------------------------------------------- writing
