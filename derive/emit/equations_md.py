@@ -1,6 +1,7 @@
 """``equations.md``: the generated equations in readable form (Markdown + LaTeX).
 
-Everything comes from the :class:`flexmex.derive.model.Model` and is printed with ``sympy.latex``.
+Everything comes from the :class:`flexmex.derive.model.Model` and is printed with ``sympy.latex``'s
+printer (one instance remembering its subexpressions' text, :class:`_MemoLatex`).
 Expressions above ``MAX_OPS`` sympy operations are summarised by their operation count
 instead of printed (the Hubble Phi's rigid block alone has ~4000 operations per entry),
 which keeps the file to a few hundred kilobytes.  The generalized forces are written
@@ -15,6 +16,7 @@ from pathlib import Path
 
 import jinja2
 import sympy as sp
+from sympy.printing.latex import LatexPrinter
 
 from .manifest import generator_version
 from ..model import _Diff, at_zero, free_symbols
@@ -52,6 +54,36 @@ def tex_name(name: str) -> str:
     return h + ("_{" + ",".join(sub(s) for s in subs) + "}" if subs else "")
 
 
+_CHECK_PRINT = bool(__import__("os").environ.get("FLEXMEX_CHECK_PRINT"))   # development check
+
+
+class _MemoLatex(LatexPrinter):
+    """sympy's LaTeX printer, one instance for the whole file, remembering the text of every
+    subexpression it prints (by structural equality: equal expressions print equal text, and
+    sympy's LaTeX printer keeps no state between its calls of ``_print`` that the text could
+    depend on).  The model's expressions are DAGs whose subexpressions recur within and
+    across the printed entries (sin/cos of the gimbal angles, products of the inertia
+    parameters, V_app in Q_nu), so each is printed once.  A call with options (a function
+    raised to a power, ``_print(f, exp=...)``) is printed as sympy prints it, unremembered.
+    ``FLEXMEX_CHECK_PRINT=1`` compares every printed expression with ``sympy.latex``."""
+
+    def __init__(self, settings):
+        super().__init__(settings)
+        self.memo: dict = {}
+
+    def _print(self, expr, **kwargs) -> str:
+        if kwargs:
+            return super()._print(expr, **kwargs)
+        memo = self.memo
+        try:
+            return memo[expr]
+        except KeyError:
+            text = memo[expr] = super()._print(expr)
+            return text
+        except TypeError:            # unhashable (not a sympy expression): not remembered
+            return super()._print(expr)
+
+
 class _Tex:
     def __init__(self, model):
         syms = {}
@@ -60,12 +92,17 @@ class _Tex:
                 syms[v.symbol] = tex_name(v.name)
         self.names = syms
         self.memo: dict = {}             # id(expression) -> (expression, its text): V_app recurs
+        self.printer = _MemoLatex({"symbol_names": syms})
 
     def __call__(self, expr) -> str:
         expr = sp.sympify(expr)
         hit = self.memo.get(id(expr))
         if hit is None:                  # by identity: the same object prints the same text
-            hit = self.memo[id(expr)] = (expr, sp.latex(expr, symbol_names=self.names).replace("|", "\\vert "))
+            text = self.printer.doprint(expr)
+            if _CHECK_PRINT:
+                ref = sp.latex(expr, symbol_names=self.names)
+                assert text == ref, f"equations.md printer: {text!r} != sympy's {ref!r} for {expr!r}"
+            hit = self.memo[id(expr)] = (expr, text.replace("|", "\\vert "))
         return hit[1]
 
     def sym(self, var) -> str:
