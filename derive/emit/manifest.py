@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import json
 import re
-from importlib import metadata
+import os
+import re
+import sys
 
 from .. import integrity
 from . import conventions
@@ -58,11 +60,69 @@ def generator_version() -> str:
 def dependency_versions() -> dict[str, str]:
     out = {}
     for name in DEPENDENCIES:
-        try:
-            out[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:   # pragma: no cover
-            out[name] = "missing"
+        v = dist_version(name)
+        if v is None:                           # not the plain case: importlib.metadata decides
+            from importlib import metadata
+            try:
+                v = metadata.version(name)
+            except metadata.PackageNotFoundError:   # pragma: no cover
+                v = "missing"
+        out[name] = v
     return out
+
+
+def _normalize(name: str) -> str:
+    """importlib.metadata's name normalization (``Prepared.normalize``: PEP 503, dashes as underscores)."""
+    return re.sub(r"[-_.]+", "-", name).lower().replace("-", "_")
+
+
+def dist_version(name: str) -> str | None:
+    """``importlib.metadata.version(name)`` in its plain case, without importing
+    importlib.metadata (its email/zipfile/csv imports are ~30 ms of every ``generate``):
+    the first directory of ``sys.path`` holding a ``*.dist-info``/``*.egg-info`` of that
+    (normalized) name -- importlib.metadata's ``MetadataPathFinder`` search -- holds exactly
+    one, a ``.dist-info`` whose non-empty METADATA has one unfolded ``Version:`` header.
+    Anything else (another finder of distributions on ``sys.meta_path``, a zip or .egg on
+    the path, two candidates, an egg-info, a folded or missing header): None, and the caller
+    asks importlib.metadata."""
+    from importlib.machinery import PathFinder
+
+    if any(f is not PathFinder and hasattr(f, "find_distributions") for f in sys.meta_path):
+        return None
+    want = _normalize(name)
+    for root in sys.path:
+        try:
+            children = os.listdir(root or ".")
+        except OSError:
+            if os.path.exists(root):            # a zip file (importlib reads its members)
+                return None
+            continue
+        if os.path.basename(root).lower().endswith(".egg"):
+            return None
+        hits = [c for c in children if c.lower().endswith((".dist-info", ".egg-info"))
+                and _normalize(c.lower().rpartition(".")[0].partition("-")[0]) == want]
+        if not hits:
+            continue
+        if len(hits) != 1 or not hits[0].lower().endswith(".dist-info"):
+            return None
+        try:
+            with open(os.path.join(root or ".", hits[0], "METADATA"), encoding="utf-8") as f:
+                text = f.read()
+        except (OSError, UnicodeDecodeError):
+            return None
+        found = None
+        lines = text.splitlines()
+        for i, line in enumerate(lines):
+            if not line.strip():
+                break                            # end of the header
+            if line[:8].lower() == "version:":
+                value = line[8:].strip()
+                folded = i + 1 < len(lines) and lines[i + 1][:1] in (" ", "\t")
+                if found is not None or folded or not value or line[8:].rstrip() != line[8:]:
+                    return None
+                found = value
+        return found
+    return None
 
 
 def _vars(vars_, with_default=False) -> list[dict]:
