@@ -185,7 +185,15 @@ class _Printer(C99CodePrinter):
             return super().doprint(expr, assign_to)
         if _CHECK_PRINT:
             assert text == self._print(expr), (expr, text)
-        return "\n".join(self._format_code(text.splitlines()))
+        lines = text.splitlines()
+        if len(lines) == 1:
+            # one line: sympy's indent_code leaves it at level 0 (a closing token would take
+            # the level below 0: no indent either), only stripped of leading blanks
+            out = lines[0].lstrip(" \t")
+            if _CHECK_PRINT:
+                assert out == "\n".join(self._format_code(lines)), (expr, text)
+            return out
+        return "\n".join(self._format_code(lines))
 
     # The same text as sympy's dispatch (self._print) -- the printer's term order, parentheses
     # and numbers --, in linear time over the expression's DAG: sums (_print_Add above),
@@ -922,9 +930,12 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
     return out, [to_sp(e) for e in reduced]
 
 
-def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code:
-    """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``)."""
-    exprs = _numbers_as_floats_all([sp.sympify(e) for e in exprs])
+def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict, fmemo: dict | None = None) -> Code:
+    """CSE ``exprs`` and assign them to the C lvalues ``targets`` (temporaries ``const double``).
+    ``fmemo``: a memo of :func:`free_symbols` that may already hold ``exprs`` (the arrays read
+    are those of the expressions as given: turning numbers into floats adds no symbol)."""
+    given = [sp.sympify(e) for e in exprs]
+    exprs = _numbers_as_floats_all(given)
     repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
     code = Code()
     for sym, val in repl:
@@ -934,11 +945,30 @@ def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict) -> Code
         code.lines.append(f"{tgt} = {printer.doprint(val)};")
         code.ops += count_ops(val)
     used = set()
-    fmemo: dict = {}
-    for e in exprs:
+    if fmemo is None:
+        fmemo = {}
+    for e in given:
         used |= {arg_of[s] for s in free_symbols(e, fmemo) if s in arg_of}
     code.uses = used
     return code
+
+
+def _retarget(code: Code, targets) -> Code:
+    """``code`` (from :func:`_cse_code`) with its outputs assigned to ``targets`` instead:
+    the same lines as :func:`_cse_code` of the same expressions would give (its temporaries
+    and texts depend only on the expressions and the printer's names; its last
+    ``len(targets)`` lines are ``<target> = <text>;``), without a second CSE and printing."""
+    n = len(targets)
+    out = Code()
+    head, tail = code.lines[:len(code.lines) - n], code.lines[len(code.lines) - n:]
+    out.lines = list(head)
+    for tgt, line in zip(targets, tail):
+        old, sep, text = line.partition(" = ")
+        assert sep and not old.startswith("const "), line
+        out.lines.append(f"{tgt} = {text}")
+    out.ops = code.ops
+    out.uses = set(code.uses)
+    return out
 
 
 # --------------------------------------------------------------------------------------- structure
@@ -2269,7 +2299,7 @@ def _build(model, source_path, sha256) -> dict:
         targets.append(f"L[{s}]")
     check_args(exprs, {"x", "p"}, "Phi")
     check_args([model.pbar[i] - model.p0[i] for i in range(nv)], {"x", "p"}, "pbar - p0")
-    phi_code = _cse_code(exprs, targets, printer, "a", arg_of)
+    phi_code = _cse_code(exprs, targets, printer, "a", arg_of, fmemo)
 
     phi_copy = []
     for (a, b), s in slot_items:
@@ -2293,7 +2323,7 @@ def _build(model, source_path, sha256) -> dict:
             raise ValueError(f"{fname}: {len(ex)} expressions for {len(tg)} outputs")
         check_args(ex, allowed, fname)
         if fname != "rhs":
-            stage3[fname] = _cse_code(ex, tg, printer, "t", arg_of)
+            stage3[fname] = _cse_code(ex, tg, printer, "t", arg_of, fmemo)
 
     # the prepared split: pd = prepare(p); rhs and velocities from (x, u, pd)
     sp_ = prepared_split(model, st)
@@ -3218,7 +3248,7 @@ def capi(model, st: Structure, sp_: Prepared, prepare: Code, xnames: dict, pname
             terms[j].append(f"L[{k}]*vbar[{i}]")
     pbar_sums = [_balanced(t, "+") if t else "0.0" for t in terms]
     p0code = _cse_code(list(model.p0), [f"p0[{i}]" for i in range(nv)], _Printer(mnames), "t", marg)
-    p0_into_pbar = _cse_code(list(model.p0), [f"pbar[{i}]" for i in range(nv)], _Printer(mnames), "t", marg)
+    p0_into_pbar = _retarget(p0code, [f"pbar[{i}]" for i in range(nv)])
     mom_state = [model.index(s.name) for s in model.pbar]
 
     macros = index_macros(NAME, [("X", [v.name for v in model.states]), ("U", [v.name for v in model.inputs]),
