@@ -2797,14 +2797,13 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     deriv: dict = {s: {c: _ONE} for s, c in seeds.items()}
     lin: dict = {}                       # eliminated temporary -> {base: coefficient atom}
     uses: dict = {}                      # temporary -> number of statements reading it
-    umemo: dict = {}
-    for nd in order:
-        for s in free_symbols(nd.expr, umemo):
+    fsyms: dict = {}                     # free symbols per subexpression (sympy recomputes them)
+    for nd in order:                     # (the same memo as the differentiation's: one walk)
+        for s in _free(nd.expr, fsyms):
             uses[s] = uses.get(s, 0) + 1
     out: list[Stmt] = []
     rows: dict = {}
     counter = iter(range(10 ** 9))
-    fsyms: dict = {}                     # free symbols per subexpression (sympy recomputes them)
 
     made: dict = {}                      # derivative expression -> its temporary (created once)
 
