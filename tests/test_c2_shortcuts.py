@@ -54,3 +54,24 @@ def test_cse_code_uses_from_a_shared_memo(cmg):
     assert own.lines == shared.lines and own.ops == shared.ops
     power = c._cse_code([cmg.power], ["P[0]"], c._Printer(names), "t", arg_of, memo)
     assert "u" in power.uses          # power reads the inputs (T and V do not)
+
+
+def test_could_neg_ties_are_sympys():
+    """A sum with as many negative terms as others: could_neg's answer with distribute off (as in
+    build: False without sympy's two sort keys) and on (sympy's own tie rule) is sympy's."""
+    from sympy.core.parameters import distribute
+
+    x, y, z = sp.symbols("x y z")
+    ties = [x - y, y - x, x - 1, 1 - x, sp.Float(2.5) - x, x - sp.Float(2.5), x * y - 2 * x,
+            2 * x - x * y, x - y + z * y - 3 * z, -x + y - sp.Rational(1, 3) * z + 4 * x * z,
+            sp.sin(x) - sp.cos(y), sp.cos(y) - sp.sin(x)]
+    seen = set()
+    for on in (False, True):
+        with distribute(on):
+            for e in ties:
+                assert e.is_Add and 2 * sum(c.could_neg(a) for a in e.args) == len(e.args), e
+                ref = e.could_extract_minus_sign()
+                assert c.could_neg(e) is ref, (on, e)
+                seen.add((on, ref))
+    assert (True, True) in seen and (True, False) in seen     # sympy's rule decides both ways
+    assert seen >= {(False, False)}

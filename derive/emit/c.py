@@ -56,6 +56,7 @@ import mpmath.libmp as _mlib
 import sympy as sp
 from sympy.core.add import _addsort
 from sympy.core.mul import _mulsort
+from sympy.core.parameters import global_parameters as _global_parameters
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import precedence
 
@@ -422,8 +423,9 @@ def _is_neg_number(c) -> bool:
 
 def could_neg(e) -> bool:
     """``e.could_extract_minus_sign()`` (sympy 1.14's rules: a negative number; a product with a
-    negative number first; a sum with more such terms than others, ties by sympy), without
-    building ``-e`` (which sympy's Mul and Add versions do) for the forms read off directly."""
+    negative number first; a sum with more such terms than others, ties by sympy -- False
+    with sympy's ``distribute`` off, as in :func:`build`), without building ``-e`` (which
+    sympy's Mul and Add versions do) for the forms read off directly."""
     if e.is_Number:
         return _is_neg_number(e)
     if e.is_Mul:
@@ -438,6 +440,14 @@ def could_neg(e) -> bool:
         pos = len(e.args) - neg
         if pos != neg:
             return neg > pos
+        if not _global_parameters.distribute:
+            # the tie: sympy compares e.sort_key() with (-e).sort_key(); with distribute off
+            # (as in build) -e is Mul(-1, e), whose key is e's but for its coefficient -1 in
+            # place of 1 (Expr.sort_key: (class, args, exp, coeff) of e.as_coeff_Mul()), and
+            # 1 < -1 is false -- so False, without the two keys (~0.5 ms per sum)
+            if _CHECK_FAST:
+                assert e.could_extract_minus_sign() is False, e
+            return False
     return e.could_extract_minus_sign()
 
 
