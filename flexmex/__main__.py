@@ -1,4 +1,4 @@
 """``python -m flexmex`` is the ``flexmex`` command."""
-from flexmex.runtime.cli import main
+from flexmex.runtime.cli import run
 
-raise SystemExit(main())
+run()

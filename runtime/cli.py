@@ -42,6 +42,7 @@ marker (runtime/fileio.py); otherwise exit 2, and nothing is touched.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -95,6 +96,20 @@ def cmd_check(args) -> int:
 
 
 def cmd_generate(args) -> int:
+    import gc
+
+    # the cyclic collector off from the imports on (as derive.emit.c.gc_paused is over each
+    # render): its passes over sympy's import-time objects and caches find little to free
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        return _generate(args)
+    finally:
+        if was:
+            gc.enable()
+
+
+def _generate(args) -> int:
     from flexmex.derive.emit import pipeline
     from flexmex.derive.outdirs import default_generated_dir
 
@@ -491,5 +506,37 @@ def _one_line(e: BaseException) -> str:
     return " ".join(str(e).split())
 
 
+# the commands after which the process ends without tearing the interpreter down (see run)
+FAST_EXIT = frozenset({"generate"})
+
+
+def run() -> None:
+    """The ``flexmex`` program (the console script, ``python -m flexmex`` and ``python -m
+    flexmex.runtime.cli``): :func:`main` on ``sys.argv``, then exit with its status.
+
+    After ``generate`` the process ends with ``os._exit`` once the atexit handlers have run and
+    stdout and stderr are flushed: the interpreter's teardown would free the derivation's sympy
+    objects and caches one by one, ~0.35 s CPU of hubble's ~4 s generate (README, Generation,
+    Session 10), with nothing left to do for them.  mypy ends the same way by default (its
+    ``--fast-exit``).  Every output file is written, fsynced and renamed before main returns.
+    ``FLEXMEX_FULL_EXIT=1`` keeps the full teardown (e.g. for a leak checker).  :func:`main`
+    called in a process of one's own (tests, embedding) never exits."""
+    argv = sys.argv[1:]
+    rc = main(argv)
+    if argv[:1] and argv[0] in FAST_EXIT and os.environ.get("FLEXMEX_FULL_EXIT") != "1":
+        import atexit
+
+        run_exitfuncs = getattr(atexit, "_run_exitfuncs", None)
+        if run_exitfuncs is not None:
+            run_exitfuncs()                  # logging.shutdown, weakref.finalize (tempfile), ...
+            try:
+                sys.stdout.flush()
+                sys.stderr.flush()
+            except (OSError, ValueError):    # a closed or broken pipe: as the normal exit reports it
+                rc = rc or 120
+            os._exit(rc)
+    sys.exit(rc)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()
