@@ -519,11 +519,15 @@ def run() -> None:
     objects and caches one by one, ~0.35 s CPU of hubble's ~4 s generate (README, Generation,
     Session 10), with nothing left to do for them.  mypy ends the same way by default (its
     ``--fast-exit``).  Every output file is written, fsynced and renamed before main returns.
-    ``FLEXMEX_FULL_EXIT=1`` keeps the full teardown (e.g. for a leak checker).  :func:`main`
+    ``FLEXMEX_FULL_EXIT=1`` keeps the full teardown (e.g. for a leak checker), as a profiler or
+    tracer does (``python -m cProfile -o F -m flexmex ...`` writes F after run returns).  :func:`main`
     called in a process of one's own (tests, embedding) never exits."""
     argv = sys.argv[1:]
     rc = main(argv)
-    if argv[:1] and argv[0] in FAST_EXIT and os.environ.get("FLEXMEX_FULL_EXIT") != "1":
+    # under a profiler or a tracer (python -m cProfile -o F, coverage) the full exit: they write
+    # their results after main returns
+    traced = sys.getprofile() is not None or sys.gettrace() is not None
+    if argv[:1] and argv[0] in FAST_EXIT and os.environ.get("FLEXMEX_FULL_EXIT") != "1" and not traced:
         import atexit
 
         run_exitfuncs = getattr(atexit, "_run_exitfuncs", None)

@@ -65,3 +65,16 @@ def test_full_exit_keeps_the_teardown(tmp_path):
     assert proc.returncode == 2
     assert flag.read_text() == "atexit ran"
     assert "teardown ran" in proc.stderr
+
+
+def test_a_profiler_gets_its_output(tmp_path):
+    """python -m cProfile -o F writes F after the command returns: the fast exit must not
+    skip that."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text("name = 3\n")
+    prof = tmp_path / "prof.out"
+    proc = subprocess.run([sys.executable, "-m", "cProfile", "-o", str(prof), "-m", "flexmex", "generate",
+                           str(bad), "--out", str(tmp_path / "o")], cwd=ROOT, capture_output=True, text=True,
+                          timeout=600)
+    assert "flexmex: error: " in proc.stderr           # (cProfile itself swallows the exit status)
+    assert prof.is_file() and prof.stat().st_size > 0
