@@ -2524,7 +2524,7 @@ def own_trig(lines: list[str], name: str) -> list[str]:
             out.append(line)
             continue
         for a in seen:
-            if re.search(rf"(?<![A-Za-z0-9_]){re.escape(a)}\s*[-+*/]?=(?!=)", line):
+            if a in line and re.search(rf"(?<![A-Za-z0-9_]){re.escape(a)}\s*[-+*/]?=(?!=)", line):
                 raise ValueError(f"own_trig: {a} is assigned after its sincos call: {line.strip()}")
         for _, a in _TRIG_CALL.findall(line):
             if a not in seen:
