@@ -554,7 +554,8 @@ def main(argv=None):
               f"calls {ca_ops['CasADi SX C (pd in)']['calls']}); {HOISTED}: {ca_ops[HOISTED]['flops']} flops "
               f"({ca_ops[HOISTED]['mul']} mul), npd {hoist_npd}; bound = flops / 2 per cycle")
         print(f"+trig: flexmex's rows with the arithmetic of the model's own sin/cos added "
-              f"({_machine.trig_angles(c_text[fm_src], f'{name}_rhs_core_')} angles per rhs_core_ call x "
+              f"({_machine.trig_angles(c_text[fm_src], f'{name}_rhs_core_')} lanes (the state angles, padded to a "
+              f"multiple of 4) per rhs_core_ call x "
               f"{_machine.own_trig_flops(c_text[fm_src], name)} flops, benchmarks/_machine.py own_trig_flops); "
               f"CasADi's rows call libm's sin/cos (apart, as in 'flops')")
         for flags in flag_sets:

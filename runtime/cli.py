@@ -534,10 +534,11 @@ def run() -> None:
         if run_exitfuncs is not None:
             run_exitfuncs()                  # logging.shutdown, weakref.finalize (tempfile), ...
             try:
-                sys.stdout.flush()
-                sys.stderr.flush()
-            except (OSError, ValueError):    # a closed or broken pipe: as the normal exit reports it
-                rc = rc or 120
+                for stream in (sys.stdout, sys.stderr):
+                    if stream is not None:   # None: started with the stream closed (>&-), pythonw
+                        stream.flush()
+            except (OSError, ValueError):    # a broken pipe, a closed file: exit 120 as Python's
+                rc = rc or 120               # own exit does (which also prints that it ignored it)
             os._exit(rc)
     sys.exit(rc)
 

@@ -78,3 +78,14 @@ def test_a_profiler_gets_its_output(tmp_path):
                           timeout=600)
     assert "flexmex: error: " in proc.stderr           # (cProfile itself swallows the exit status)
     assert prof.is_file() and prof.stat().st_size > 0
+
+
+def test_closed_stdout_and_stderr(tmp_path):
+    """Started with stdout or stderr closed (the shell's ``>&-``: sys.stdout or sys.stderr is
+    None), generate writes its model and ends with status 0, as the full exit does."""
+    for fd in (1, 2):
+        out = tmp_path / f"o{fd}"
+        proc = subprocess.run(f"'{sys.executable}' -m flexmex generate configs/smallsat_mw.toml --out '{out}' {fd}>&-",
+                              shell=True, cwd=ROOT, capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0, (fd, proc.stdout, proc.stderr)
+        assert (out / "smallsat_mw" / "manifest.json").is_file()

@@ -205,7 +205,9 @@ def _value_number_xreplace(stmts):
 
 
 def _srepr_program(stmts):
-    return [(str(nd.lhs), sp.srepr(nd.expr), nd.pivot) for nd in stmts]
+    # srepr for the Floats' precision and the names, _tree for the stored argument order (which
+    # srepr does not show: it prints a product's factors sorted)
+    return [(str(nd.lhs), sp.srepr(nd.expr), _tree(nd.expr), nd.pivot) for nd in stmts]
 
 
 def test_value_number_is_the_xreplace_one(cmg, monkeypatch):
@@ -239,7 +241,7 @@ def test_fused_value_numbering_is_the_pass_after(cmg, monkeypatch):
     """forward_jacobian(value_number=True) (derive/emit/c.py, FUSED_VALUE_NUMBER: the value
     numbering done as the derivative statements are made, renaming only those built from a
     substituted atom) gives the program of forward_jacobian followed by the _value_number pass,
-    statement for statement (srepr: names, argument orders, Floats) and with the same nonzero
+    statement for statement (srepr: names, Floats; _tree: stored argument orders) and with the same nonzero
     patterns, on smallsat_cmg's two Jacobian programs (rhs: Jx, Ju; outputs: Jy) -- and the
     renaming matters there (the pass drops statements and renames more than 50 of those it keeps)."""
     calls = []

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import ctypes
 import errno
+import gc
 import os
 import re
 import shutil
@@ -207,7 +208,10 @@ def _load_all(config_paths, modes, allow_large=False, out_dir=None):
         preflight(spacecraft_names(paths, modes, allow_large), out_dir)
     rendered: list[tuple[str, dict[str, bytes]]] = []
     seen: dict[str, Path] = {}
-    for p in paths:
+    for k, p in enumerate(paths):
+        if k and not gc.isenabled():
+            gc.collect()       # the previous spacecraft's cyclic garbage (closures over memos), which
+            #                    a generate with the collector off (cli) would otherwise keep to the end
         name, files = render_config(p, modes, allow_large=True) if allow_large else render_config(p, modes)
         if name in seen:
             raise GenerateError(f"{p}: spacecraft name {name!r} already used by {seen[name]}")
