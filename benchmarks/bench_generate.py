@@ -14,6 +14,13 @@ exponent is the least-squares slope of log(time) against log(number of states).
     python benchmarks/bench_generate.py --series-only --repeats 1       # this tree only
 
 ``--baseline`` is a checkout of an earlier commit, e.g. ``git archive b3b86ac | tar -x -C /tmp/base``.
+
+Bytecode: by default the children inherit the environment as it is.  Where it sets
+``PYTHONDONTWRITEBYTECODE`` (some sandboxes and CI images do), every run compiles the checkout's own
+modules again, a fixed cost both sides pay that a user's installation does not (pip and Python's
+first import write the ``__pycache__``).  ``--bytecode`` measures as on such an installation: both
+checkouts' ``derive``/``runtime``/``flexmex`` are compiled once (``compileall``) before timing and
+the children run without ``PYTHONDONTWRITEBYTECODE``.  The header line says which was measured.
 """
 from __future__ import annotations
 
@@ -30,6 +37,8 @@ import tempfile
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
+BYTECODE = False       # --bytecode: the children read the checkouts' compiled bytecode (see the docstring)
+PACKAGES = ("flexmex", "derive", "runtime")
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_derive import synthetic  # noqa: E402
 
@@ -64,6 +73,8 @@ def generate(root: Path, config: Path, out: Path, compile_c: bool) -> tuple[floa
     if out.exists():
         shutil.rmtree(out)
     env = dict(os.environ, PYTHONPATH=str(root))
+    if BYTECODE:
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
     c0 = _cpu()
     # a checkout from before the one import name (no flexmex/ folder, e.g. b3b86ac) has its CLI at
     # runtime.cli; "-m flexmex.runtime.cli" there would run the installed flexmex, not the checkout
@@ -108,8 +119,20 @@ def main() -> None:
     ap.add_argument("--series-only", action="store_true")
     ap.add_argument("--references", nargs="*", default=["smallsat_mw", "smallsat_cmg", "hubble"])
     ap.add_argument("--series", type=int, nargs="*", default=[1, 2, 3, 6, 9, 12])
+    ap.add_argument("--bytecode", action="store_true",
+                    help="compile both checkouts once and let the children read their bytecode")
     args = ap.parse_args()
     roots = [("this", REPO)] + ([("baseline", args.baseline.resolve())] if args.baseline else [])
+    global BYTECODE
+    BYTECODE = args.bytecode
+    if BYTECODE:
+        for _, root in roots:
+            dirs = [str(root / d) for d in PACKAGES if (root / d).is_dir()]
+            subprocess.run([sys.executable, "-m", "compileall", "-q", *dirs], check=True, capture_output=True)
+    how = ("compiled once before timing (--bytecode)" if BYTECODE else
+           "as the environment has it" + (": PYTHONDONTWRITEBYTECODE is set, every run compiles the checkout's "
+                                          "modules" if os.environ.get("PYTHONDONTWRITEBYTECODE") else ""))
+    print(f"bytecode of the checkouts: {how}; load {os.getloadavg()[0]:.1f} (1 min) on {os.cpu_count()} cores\n")
     tmp = Path(tempfile.mkdtemp(prefix="bench_generate-"))
     try:
         if not args.series_only:
