@@ -33,18 +33,36 @@ from sympy.core.mul import _mulsort
 from .modes import modal_integrals
 
 
-@dataclass
 class Body:
     """A body's kinetic energy in its local velocity symbols.
 
     ``T`` is a quadratic form in ``local``; ``local_of`` expresses each local symbol through the
-    system velocities, parameters and configuration (linear in the velocities).
+    system velocities, parameters and configuration (linear in the velocities); ``aux``: the
+    auxiliary symbols in T and their expressions (replaced after differentiation).
+
+    ``rows`` (or None): T's terms split as the derivation takes them apart to read off H
+    (:func:`flexmex.derive.model.quadratic_form_rows`: per monomial of ``local``, each term's
+    number and other factors), for the bodies that build T from such terms.  The derivation
+    reads H from them, so that T need not be built: it is then given as ``make_T``, a function
+    of no arguments called when ``T`` is first asked for (tests, ``FLEXMEX_CHECK_FAST=1``).
     """
-    name: str
-    local: list[sp.Symbol]
-    T: sp.Expr
-    local_of: list[sp.Expr]
-    aux: dict = None            # auxiliary symbols in T and their expressions (replaced after differentiation)
+    __slots__ = ("name", "local", "local_of", "aux", "rows", "_T", "_make_T")
+
+    def __init__(self, name: str, local: list, T, local_of: list, aux: dict | None = None,
+                 rows: dict | None = None, make_T=None):
+        self.name, self.local, self.local_of, self.aux, self.rows = name, local, local_of, aux, rows
+        self._T, self._make_T = T, make_T
+
+    @property
+    def T(self) -> sp.Expr:
+        if self._T is None and self._make_T is not None:
+            self._T, self._make_T = self._make_T(), None
+        return self._T
+
+
+def _symbols_distinct(*exprs) -> bool:
+    """Every argument a Symbol, no two the same (the bodies' ``rows`` are written for that)."""
+    return all(isinstance(e, sp.Symbol) for e in exprs) and len(set(exprs)) == len(exprs)
 
 
 _ONE = sp.S.One
@@ -156,10 +174,8 @@ def _const(x: float):
     return sp.Float(repr(x), 17)
 
 
-def hub_body(mass, first_moment: sp.Matrix, inertia: sp.Matrix, omega: sp.Matrix, v: sp.Matrix) -> Body:
-    """Rigid hub: 1/2 int |v + omega x r|^2 dm by the moment expansion."""
-    W = sp.Matrix(sp.symbols("W_hub1:4", real=True))
-    U = sp.Matrix(sp.symbols("U_hub1:4", real=True))
+def _hub_T(mass, first_moment: sp.Matrix, inertia: sp.Matrix, W: sp.Matrix, U: sp.Matrix) -> sp.Expr:
+    """The hub's T, expanded: 1/2 int |U + W x r|^2 dm by the moment expansion."""
     r = sp.Matrix(sp.symbols("_r1:4", real=True))
     u = U + W.cross(r)
     integrand = sp.expand(_matmul(u.T, u)[0] / 2)
@@ -175,7 +191,44 @@ def hub_body(mass, first_moment: sp.Matrix, inertia: sp.Matrix, omega: sp.Matrix
             idx = [i for i, k in enumerate(monom) for _ in range(k)]
             moment = S[idx[0], idx[1]]
         T += coeff * moment
-    return Body("hub", list(W) + list(U), sp.expand(T), list(omega) + list(v))
+    return sp.expand(T)
+
+
+def _hub_rows(mass, first_moment: sp.Matrix, inertia: sp.Matrix):
+    """The terms of :func:`_hub_T` by monomial of (W, U) (:class:`Body` ``rows``), when the mass,
+    the first moments and a symmetric inertia's entries are distinct symbols (as the derivation
+    gives them), else None: T = m |U|^2 / 2 + U . (W x c) + W^T I W / 2 expanded, i.e. m/2 U_i^2,
+    +-c_k W_a U_b, I_ii/2 W_i^2 and I_ij W_i W_j (i < j)."""
+    c = list(first_moment)
+    if not (len(c) == 3 and inertia.shape == (3, 3)
+            and all(inertia[i, j] is inertia[j, i] for i in range(3) for j in range(i))):
+        return None
+    ients = [inertia[i, j] for i in range(3) for j in range(i, 3)]
+    if not _symbols_distinct(mass, *c, *ients):
+        return None
+    half, one, m1 = sp.Rational(1, 2), sp.S.One, sp.S.NegativeOne
+    rows: dict = {}
+    for i in range(3):
+        rows[(3 + i, 3 + i)] = [(half, [mass])]
+    for a, b, k in ((1, 0, 2), (2, 1, 0), (0, 2, 1)):        # U_b (W_a c_k - ...): W x c
+        rows[(a, 3 + b)] = [(one, [c[k]])]                   # U1 W2 c3, U2 W3 c1, U3 W1 c2
+        rows[(b, 3 + a)] = [(m1, [c[k]])]                    # -U2 W1 c3, -U3 W2 c1, -U1 W3 c2
+    for i in range(3):
+        rows[(i, i)] = [(half, [inertia[i, i]])]
+        for j in range(i + 1, 3):
+            rows[(i, j)] = [(one, [inertia[i, j]])]
+    return rows
+
+
+def hub_body(mass, first_moment: sp.Matrix, inertia: sp.Matrix, omega: sp.Matrix, v: sp.Matrix) -> Body:
+    """Rigid hub: 1/2 int |v + omega x r|^2 dm by the moment expansion."""
+    W = sp.Matrix(sp.symbols("W_hub1:4", real=True))
+    U = sp.Matrix(sp.symbols("U_hub1:4", real=True))
+    rows = _hub_rows(mass, first_moment, inertia)
+    if rows is None:
+        return Body("hub", list(W) + list(U), _hub_T(mass, first_moment, inertia, W, U), list(omega) + list(v))
+    return Body("hub", list(W) + list(U), None, list(omega) + list(v), rows=rows,
+                make_T=lambda: _hub_T(mass, first_moment, inertia, W, U))
 
 
 def device_bodies(index: int, omega: sp.Matrix, a_s, a_t, a_g, delta_dot, omega_swr,
@@ -188,6 +241,15 @@ def device_bodies(index: int, omega: sp.Matrix, a_s, a_t, a_g, delta_dot, omega_
     ws, wt, wg = _matmul(a_s.T, omega)[0], _matmul(a_t.T, omega)[0], _matmul(a_g.T, omega)[0]
     Gs, Gt, Gg = sp.symbols(f"Gs_{index} Gt_{index} Gg_{index}", real=True)
     Rs, Rt, Rg = sp.symbols(f"Rs_{index} Rt_{index} Rg_{index}", real=True)
+    half = sp.Rational(1, 2)
+    if _symbols_distinct(I_sg, I_tg, I_gg) and _symbols_distinct(I_sw, I_tw):   # rows: I/2 per square
+        frame = Body(f"gimbal_{index}", [Gs, Gt, Gg], None, [ws, wt, wg + delta_dot],
+                     rows={(k, k): [(half, [I])] for k, I in enumerate((I_sg, I_tg, I_gg))},
+                     make_T=lambda: (I_sg * Gs**2 + I_tg * Gt**2 + I_gg * Gg**2) / 2)
+        rotor = Body(f"rotor_{index}", [Rs, Rt, Rg], None, [ws + omega_swr, wt, wg + delta_dot],
+                     rows={(k, k): [(half, [I])] for k, I in enumerate((I_sw, I_tw, I_tw))},
+                     make_T=lambda: (I_sw * Rs**2 + I_tw * Rt**2 + I_tw * Rg**2) / 2)
+        return [frame, rotor]
     frame = Body(f"gimbal_{index}", [Gs, Gt, Gg], (I_sg * Gs**2 + I_tg * Gt**2 + I_gg * Gg**2) / 2,
                  [ws, wt, wg + delta_dot])
     rotor = Body(f"rotor_{index}", [Rs, Rt, Rg], (I_sw * Rs**2 + I_tw * Rt**2 + I_tw * Rg**2) / 2,
@@ -261,6 +323,14 @@ def _beam_T_terms(W, U, B, rho, length, nu, mu, G):
     are exact either way: a Gram weight times an integer and 1/2) -- and T the ``Add`` of all of
     them, without building and re-expanding the nested sum.  ``None`` if two pairs (k, l) share a
     monomial (sympy's expand would then add their coefficients: left to it)."""
+    got = _beam_T_items(W, U, B, rho, length, nu, mu, G)
+    return None if got is None else _T_of_items(*got, length)
+
+
+def _beam_T_items(W, U, B, rho, length, nu, mu, G):
+    """The terms of :func:`_beam_T_terms` as ``(number, rho, monomial)`` (a monomial a sorted
+    tuple of positions in ``syms``), with ``syms`` and the positions of the local velocities
+    (W, U, mu) in ``syms``; ``None`` if two pairs share a monomial."""
     m = len(nu)
     syms = list(W) + list(U) + list(B) + [length] + list(nu) + list(mu)
     w1, w2, w3, u1, u2, u3, b1, b2, b3, L = range(10)
@@ -274,7 +344,7 @@ def _beam_T_terms(W, U, B, rho, length, nu, mu, G):
     coeffs += [[_poly((-1, (NU[i], w3))), _poly((1, (MU[i],))), _poly((1, (NU[i], w1)))] for i in range(m)]
     half = sp.Rational(1, 2)
     seen: set = set()
-    terms = []
+    items = []
     for k in range(len(coeffs)):
         for l in range(k, len(coeffs)):
             if G[k, l] == 0:
@@ -284,10 +354,35 @@ def _beam_T_terms(W, U, B, rho, length, nu, mu, G):
                 if mono in seen:
                     return None
                 seen.add(mono)
-                factors = [syms[j] if mono.count(j) == 1 else sp.Pow(syms[j], mono.count(j))
-                           for j in sorted(set(mono))]
-                terms.append(sp.Mul(weight * c * half, rho, length, *factors))
-    return sp.Add(*terms)
+                items.append((weight * c * half, rho, mono))
+    return items, syms, [w1, w2, w3, u1, u2, u3] + MU
+
+
+def _factors(syms: list, mono: tuple, skip=()) -> list:
+    """The symbols of a monomial (sorted positions), a repeated one as its power; ``skip``: positions left out."""
+    return [syms[j] if mono.count(j) == 1 else sp.Pow(syms[j], mono.count(j))
+            for j in sorted(set(mono)) if j not in skip]
+
+
+def _T_of_items(items, syms, local_pos, length) -> sp.Expr:
+    """T = Add of ``Mul(number, rho, l, *monomial)`` over the items (the beams' T)."""
+    return sp.Add(*[sp.Mul(num, rho, length, *_factors(syms, mono)) for num, rho, mono in items])
+
+
+def _rows_of_items(items, syms, local_pos, length) -> dict:
+    """:class:`Body` ``rows`` of the T of :func:`_T_of_items`: the term ``Mul(number, rho, l,
+    *monomial)`` stores its number (none if 1: ``S.One``), rho, l times the monomial's l
+    (``l**2`` when the monomial holds l, as ``Mul`` merges them), the monomial's other
+    symbols; the local velocities among them make the key."""
+    L = syms.index(length)
+    where = {p: k for k, p in enumerate(local_pos)}
+    rows: dict = {}
+    for num, rho, mono in items:
+        key = tuple(sorted(where[j] for j in mono if j in where))
+        nl = mono.count(L)
+        pws = [rho, length if nl == 0 else sp.Pow(length, nl + 1)] + _factors(syms, mono, skip=(L, *where))
+        rows.setdefault(key, []).append((num, pws))
+    return rows
 
 
 def beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix,
@@ -299,13 +394,14 @@ def beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.M
     U = sp.Matrix(sp.symbols(f"U_{index}_1:4", real=True))     # v in the appendage frame
     B = sp.Matrix(sp.symbols(f"B_{index}_1:4", real=True))     # b in the appendage frame
     G = gram_matrix(m)
-    T = _beam_T_terms(W, U, B, rho, length, nu, mu, G)
-    if T is None:                       # pragma: no cover -- two pairs share a monomial: sympy's expand
-        T = _beam_T_sympy(W, U, B, rho, length, nu, mu, G)
+    got = _beam_T_items(W, U, B, rho, length, nu, mu, G)
     b_local = _matmul(R.T, b)
     local_of = list(_matmul(R.T, omega)) + list(_matmul(R.T, v)) + list(mu)
-    return Body(f"appendage_{index}", list(W) + list(U) + list(mu), T, local_of,
-                {B[i]: b_local[i] for i in range(3)})
+    local, aux = list(W) + list(U) + list(mu), {B[i]: b_local[i] for i in range(3)}
+    if got is None:                     # pragma: no cover -- two pairs share a monomial: sympy's expand
+        return Body(f"appendage_{index}", local, _beam_T_sympy(W, U, B, rho, length, nu, mu, G), local_of, aux)
+    return Body(f"appendage_{index}", local, None, local_of, aux, rows=_rows_of_items(*got, length),
+                make_T=lambda: _T_of_items(*got, length))
 
 
 def beam_potential(EI, length, nu: sp.Matrix) -> sp.Expr:
@@ -381,6 +477,12 @@ def _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n):
     not 0 give ``Mul((1 or 2) g_s c / 2, rho_s, l, m)`` (exact numbers: g_s times an integer and
     a power of 2), T the ``Add`` of all of them.  ``None`` if two (pair, section) share a
     monomial and a rho (sympy's expand would add their coefficients: left to it)."""
+    got = _stepped_T_items(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
+    return None if got is None else _T_of_items(*got, length)
+
+
+def _stepped_T_items(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n):
+    """The terms of :func:`_stepped_T_terms` as :func:`_beam_T_items` gives them."""
     mu_count, mn_count = len(nu_u), len(nu_n)
     syms = (list(W) + list(U) + list(B) + [length] + list(nu_u) + list(mu_u) + list(nu_n)
             + list(mu_n))
@@ -401,7 +503,7 @@ def _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n):
                for j in range(mn_count)]
     half = sp.Rational(1, 2)
     seen: set = set()
-    terms = []
+    items = []
     for k in range(len(coeffs)):
         for l in range(k, len(coeffs)):
             dot = _pdot(coeffs[k][1], coeffs[l][1])
@@ -413,14 +515,12 @@ def _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n):
                 if g != 0:
                     ws.append((sec.rho, g if k == l else 2 * g))
             for mono, c in dot.items():
-                factors = [syms[j] if mono.count(j) == 1 else sp.Pow(syms[j], mono.count(j))
-                           for j in sorted(set(mono))]
                 for rho, g in ws:
                     if (mono, rho) in seen:
                         return None
                     seen.add((mono, rho))
-                    terms.append(sp.Mul(g * c * half, rho, length, *factors))
-    return sp.Add(*terms)
+                    items.append((g * c * half, rho, mono))
+    return items, syms, [w1, w2, w3, u1, u2, u3] + MU + MN
 
 
 def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, r0: sp.Matrix, n: sp.Matrix,
@@ -438,14 +538,16 @@ def stepped_beam_body(index: int, omega: sp.Matrix, v: sp.Matrix, b: sp.Matrix, 
     W = sp.Matrix(sp.symbols(f"W_{index}_1:4", real=True))
     U = sp.Matrix(sp.symbols(f"U_{index}_1:4", real=True))
     B = sp.Matrix(sp.symbols(f"B_{index}_1:4", real=True))
-    T = _stepped_T_terms(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
-    if T is None:                       # pragma: no cover -- shared monomials: sympy's expand
-        T = _stepped_T_sympy(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
+    got = _stepped_T_items(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
     R = appendage_frame(r0, n, length)
     b_local = _matmul(R.T, b)
     local_of = list(_matmul(R.T, omega)) + list(_matmul(R.T, v)) + list(mu_u) + list(mu_n)
-    return Body(f"appendage_{index}", list(W) + list(U) + list(mu_u) + list(mu_n), T, local_of,
-                {B[i]: b_local[i] for i in range(3)})
+    local, aux = list(W) + list(U) + list(mu_u) + list(mu_n), {B[i]: b_local[i] for i in range(3)}
+    if got is None:                     # pragma: no cover -- shared monomials: sympy's expand
+        T = _stepped_T_sympy(W, U, B, length, sections, nu_u, mu_u, nu_n, mu_n)
+        return Body(f"appendage_{index}", local, T, local_of, aux)
+    return Body(f"appendage_{index}", local, None, local_of, aux, rows=_rows_of_items(*got, length),
+                make_T=lambda: _T_of_items(*got, length))
 
 
 def stepped_beam_potential(length, sections: list[Section], nu_u: sp.Matrix, nu_n: sp.Matrix) -> sp.Expr:

@@ -27,6 +27,7 @@ Phi is never inverted symbolically: the numeric side solves Phi vbar = pbar - p0
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -195,6 +196,14 @@ class Model:
         return NumericModel(self)
 
 
+_CHECK_FAST = bool(os.environ.get("FLEXMEX_CHECK_FAST"))   # development check (as in emit/c.py)
+
+
+def _stored(e):
+    """The expression as stored, node for node (class and arguments in their stored order)."""
+    return sp.srepr(e) if not e.args else (type(e).__name__,) + tuple(_stored(a) for a in e.args)
+
+
 def _sym(name: str) -> sp.Symbol:
     return sp.Symbol(name, real=True)
 
@@ -247,6 +256,11 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
             for _ in monos[key]:
                 tot += next(it)
             items.append((list(key), K.to_sympy(tot)))
+    return _assemble_H(n, items)
+
+
+def _assemble_H(n: int, items) -> sp.Matrix:
+    """H from the (local positions, coefficient) items of the quadratic form's monomials."""
     H = sp.zeros(n, n)
     for idx, coeff in items:
         if len(idx) != 2:
@@ -260,6 +274,21 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
     return H
 
 
+def quadratic_form_rows(n: int, rows: dict) -> sp.Matrix:
+    """:func:`_quadratic_form_matrix` of the T whose terms ``rows`` lists, without building T:
+    ``rows`` maps each monomial of the local velocities (a sorted tuple of their positions) to
+    the list of its terms' ``(number, [other factors])`` -- each term of T being ``number *
+    factors * monomial``, its number and factors as ``Mul`` stores them (a number 1 as
+    ``S.One``), the factors symbols or positive integer powers of symbols, the monomials of T
+    distinct.  These are what :func:`_quadratic_form_matrix` splits T's terms into (its
+    ``_monomial_cofactors`` case), and the same coefficient domain and sums follow
+    (:func:`_cofactor_items`).  The bodies of :mod:`flexmex.derive.energy` that know their terms
+    give them so (``Body.rows``): T's terms are built and taken apart again otherwise.
+    ``FLEXMEX_CHECK_FAST=1`` compares with the H read off T (derive), as
+    tests/test_gen_exact.py ``test_body_rows_are_T`` does."""
+    return _assemble_H(n, _cofactor_items(rows))
+
+
 def _monomial_cofactors(monos: dict):
     """The (key, coefficient) items of :func:`_quadratic_form_matrix` when every cofactor is a
     monomial ``number * symbol**k * ...`` (positive integer powers of symbols), else ``None``.
@@ -271,11 +300,7 @@ def _monomial_cofactors(monos: dict):
     ``Add(*[Mul(number in the domain, *powers)])``.  Built here directly: each number through
     the domain's ``from_sympy``/``to_sympy`` (so a Rational becomes the Float RR gives, and 1 a
     ``1.0`` factor), without ``construct_domain``'s expansion and dictionaries of every cofactor."""
-    from sympy.polys.domains import QQ, ZZ, RealField
-
     split = {}
-    rationals = False
-    precs = []
     for key, cofs in monos.items():
         rows = []
         for c in cofs:
@@ -289,14 +314,26 @@ def _monomial_cofactors(monos: dict):
                     pws.append(f)
                 else:
                     return None
-            if num.is_Float:
-                precs.append(num._prec)
-            elif num.is_Rational:
-                rationals = rationals or not num.is_Integer
-            else:
+            if not (num.is_Float or num.is_Rational):
                 return None
             rows.append((num, pws))
         split[key] = rows
+    return _cofactor_items(split)
+
+
+def _cofactor_items(split: dict) -> list:
+    """The items of :func:`_monomial_cofactors` from its split cofactors: key -> [(number,
+    [symbol powers])], each number a Float or a Rational."""
+    from sympy.polys.domains import QQ, ZZ, RealField
+
+    rationals = False
+    precs = []
+    for rows in split.values():
+        for num, _ in rows:
+            if num.is_Float:
+                precs.append(num._prec)
+            else:
+                rationals = rationals or not num.is_Integer
     K = RealField(prec=max(precs)) if precs else (QQ if rationals else ZZ)
     conv: dict = {}
     items = []
@@ -672,7 +709,14 @@ def derive(sc) -> Model:
     for body in bodies:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
-        H = _xreplace_dag(_quadratic_form_matrix(body.T, body.local), aux)
+        if body.rows is None:
+            H = _quadratic_form_matrix(body.T, body.local)
+        else:                           # H from T's terms, T not built (energy.Body)
+            H = quadratic_form_rows(len(body.local), body.rows)
+            if _CHECK_FAST:
+                ref = _quadratic_form_matrix(body.T, body.local)
+                assert [_stored(e) for e in H] == [_stored(e) for e in ref], body.name
+        H = _xreplace_dag(H, aux)
         Y = _jacobian(ell_of, vel_syms, D)            # ell = Y vbar + ell_0 (linear in vbar)
         ell0 = ell_of.applyfunc(lambda e: at_zero(e, vel_syms, z_memo, z_safe))
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]

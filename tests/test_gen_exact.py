@@ -322,3 +322,54 @@ def test_dag_substitutions_are_xreplace(cmg):
     rule = {x: y - z, y: sp.Rational(1, 3) * z + 1}
     got, ref = dmodel._xreplace_dag(H, rule), H.xreplace(rule)
     assert [sp.srepr(e) for e in got] == [sp.srepr(e) for e in ref]
+
+
+def test_body_rows_are_T():
+    """The bodies' ``rows`` (flexmex.derive.energy.Body: T's terms split by monomial of the local
+    velocities) give, through flexmex.derive.model.quadratic_form_rows, the H that
+    _quadratic_form_matrix reads off the body's T, node for node: the hub, a device's gimbal
+    frame and rotor, the seed's uniform beam with 0, 1 and 3 modes (Floats from the modal
+    integrals), stepped and two-plane beams; and a hub whose inertia is not symmetric has no
+    rows (T is read as before)."""
+    from flexmex.derive import energy
+    from flexmex.derive.model import _quadratic_form_matrix, quadratic_form_rows
+    from flexmex.derive.modes import segment_integrals
+
+    vec = lambda n: sp.Matrix(sp.symbols(f"{n}_x {n}_y {n}_z", real=True))  # noqa: E731
+    w, v = vec("omega"), vec("v")
+    m = sp.Symbol("m", real=True)
+    Iv = {(i, j): sp.Symbol(f"I_{i}{j}", real=True) for i in range(3) for j in range(i, 3)}
+    I_sym = sp.Matrix(3, 3, lambda i, j: Iv[(min(i, j), max(i, j))])
+    bodies = [energy.hub_body(m, vec("c"), I_sym, w, v)]
+    I = sp.symbols("I_sw I_tw I_sg I_gg I_tg", real=True)
+    a_s, a_t, a_g = vec("a_s"), vec("a_t"), vec("a_g")
+    bodies += energy.device_bodies(1, w, a_s, a_t, a_g, sp.Symbol("dd", real=True), sp.Symbol("ws", real=True), *I)
+    rho, ln = sp.symbols("rho_1 l_1", real=True)
+    amps = lambda pre, a, b: sp.Matrix(sp.symbols(f"{pre}_1_{a}:{b}", real=True)) if b > a else sp.zeros(0, 1)  # noqa: E731
+    for k in (0, 1, 3):
+        bodies.append(energy.beam_body(1, w, v, vec("b"), vec("r"), vec("n"), rho, ln,
+                                       amps("nu", 1, k + 1), amps("mu", 1, k + 1)))
+    for mu_c, mn_c in ((2, 0), (2, 2), (1, 3)):
+        k = max(mu_c, mn_c)
+        secs = [energy.uniform_section(rho, sp.Symbol("EI"), sp.Symbol("EIn"), k)]
+        stepped = []
+        for s, (a, b) in enumerate(((0.0, 0.4), (0.4, 1.0)), start=1):
+            si = segment_integrals(k, a, b)
+            z = tuple(energy._const(float(t)) for t in (si.z0, si.z1, si.z2))
+            stepped.append(energy.Section(sp.Symbol(f"rho_1_{s}", real=True), None, None, z,
+                                          si.m1, si.m2, si.M3, si.K))
+        for sections in (secs, stepped):
+            bodies.append(energy.stepped_beam_body(
+                1, w, v, vec("b"), vec("r"), vec("n"), ln, sections, amps("nu", 1, mu_c + 1),
+                amps("mu", 1, mu_c + 1), amps("nu", mu_c + 1, mu_c + mn_c + 1),
+                amps("mu", mu_c + 1, mu_c + mn_c + 1)))
+    floats = 0
+    for bd in bodies:
+        assert bd.rows is not None, bd.name
+        got = quadratic_form_rows(len(bd.local), bd.rows)
+        ref = _quadratic_form_matrix(bd.T, bd.local)
+        assert [_tree(e) for e in got] == [_tree(e) for e in ref], bd.name
+        floats += any(e.atoms(sp.Float) for e in got)
+    assert floats >= 8                              # the beams' Float domain was met
+    skew = energy.hub_body(m, vec("c"), sp.Matrix(3, 3, sp.symbols("J1:10", real=True)), w, v)
+    assert skew.rows is None and skew.T.is_Add
