@@ -149,6 +149,7 @@ class Model:
     h_c: sp.Matrix                # cluster momentum (seed eqs. 212, 217, 218-220 by kind)
     J: sp.Matrix                  # inertia-like matrix of h = J omega + h_c (eqs. 211, 216, 219)
     outputs: list[tuple[str, sp.Expr, str, str]] = field(default_factory=list)
+    T0: sp.Expr | None = None     # T at vbar = 0 (T = 1/2 vbar^T Phi vbar + p0^T vbar + T0)
 
     # --- vectors of symbols -------------------------------------------------------
     @property
@@ -751,6 +752,9 @@ def derive(sc) -> Model:
     for i, ts in p0_t.items():
         p0[i] = _sum0(ts)
     T = _sum0(T_t)
+    # T at rest, T.xreplace({vbar: 0}) over the DAG with the memos of the bodies' ell at vbar = 0
+    # (T's velocity-dependent parts are products of those ell): equations.md prints it
+    T0 = at_zero(T, vel_syms, z_memo, z_safe)
     dT_dconfig = {c: _sum0(ts) for c, ts in dT_t.items()}
 
     h_ga = sp.Matrix([_sym(f"h_ga_{d.index}") for d in gim])
@@ -864,4 +868,5 @@ def derive(sc) -> Model:
              for a in apps if a.modes_n]
     outs += [("E", E, "J", "balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)")]
     model.outputs = outs
+    model.T0 = T0
     return model

@@ -77,6 +77,8 @@ def test_at_zero_is_xreplace(cmg):
     vbar = list(cmg.vbar)
     zero = {s: 0 for s in vbar}
     assert sp.srepr(equations_md._at_zero(cmg.T, vbar)) == sp.srepr(cmg.T.xreplace(zero))
+    # derive's T0 (at_zero with the memos of the bodies' ell, which equations.md prints) too
+    assert cmg.T0 != 0 and _tree(cmg.T0) == _tree(cmg.T.xreplace(zero))
     # an infinity made by the substitution: 0 * zoo is nan, as xreplace gives it
     v, w, x = sp.symbols("v w x", real=True)
     for e in (v / w + x, x * v / w + x ** 2, x / v + v * x, sp.cos(v) * x + v * w * x):

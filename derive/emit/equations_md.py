@@ -154,7 +154,7 @@ def _context(model, source: str, sha256: str) -> dict:
                 for i, v in enumerate(vars_)]
 
     # ---- energy ---------------------------------------------------------------------------
-    T0 = _at_zero(model.T, vbar)
+    T0 = model.T0 if model.T0 is not None else _at_zero(model.T, vbar)      # derive's (its memos)
     fmemo: dict = {}                     # free symbols over the DAG: has(Symbol) is membership in them
     D = _Diff()                          # sympy's diff, memoized (flexmex.derive.model._Diff)
     energy = {
