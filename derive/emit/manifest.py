@@ -150,16 +150,16 @@ def input_structure(model) -> list[dict]:
     power = sp.sympify(model.power)
     # the driver computes power = sum u_i vbar_k: only if nothing of it is free of u
     power_is_conjugate_sum = sp.expand(power.subs({u.symbol: 0 for u in model.inputs})) == 0
-    from ..model import free_symbols
+    from ..model import _Diff
 
-    fmemo: dict = {}            # free symbols per subexpression, shared by the inputs
+    D = _Diff()                 # sympy's diff over the DAG, free symbols and derivatives shared by the inputs
     out = []
     for u in model.inputs:
         # xdot.diff(u) entry by entry (what sympy's Matrix.diff ends in), 0 where u is absent
-        col = model.xdot.applyfunc(lambda e, s=u.symbol: e.diff(s) if s in free_symbols(e, fmemo) else sp.S.Zero)
-        nz = [k for k in range(col.rows) if col[k] != 0]
+        col = [D(e, u.symbol) for e in model.xdot]
+        nz = [k for k in range(len(col)) if col[k] != 0]
         adds = nz[0] if (len(nz) == 1 and sp.simplify(col[nz[0]] - 1) == 0) else None
-        dP = power.diff(u.symbol)
+        dP = D(power, u.symbol)
         conj = vel.get(dP) if (power_is_conjugate_sum and dP in vel) else None
         out.append({"adds_to_state": adds, "power_conjugate": conj})
     return out
