@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
+from sympy.core.mul import _mulsort
 
 from . import energy
 from .energy import _matmul
@@ -344,9 +345,46 @@ def _cofactor_items(split: dict) -> list:
             c = conv.get(num)
             if c is None:
                 c = conv[num] = K.to_sympy(K.from_sympy(num))
-            terms.append(sp.Mul(c, *pws))
+            terms.append(_monomial(c, pws))
         items.append((list(key), sp.Add(*terms)))
     return items
+
+
+def _monomial(c, pws: list):
+    """``sp.Mul(c, *pws)`` for a number ``c`` and symbols or powers of symbols ``pws``, built
+    directly when ``Mul.flatten``'s work is plain: ``c`` a finite nonzero number, the factors
+    commutative symbols or integer powers (> 1) of them with distinct bases.  Flatten then
+    keeps every factor (no two merge, none is a number) and returns ``c`` (if not 1) followed
+    by the factors in ``_mulsort`` order; anything else goes to sympy.  ``FLEXMEX_CHECK_FAST=1``
+    compares each with sympy's (tests/test_gen_exact.py ``test_monomial_is_sympys``)."""
+    if c.is_Rational:
+        plain = c.p != 0
+    else:
+        plain = c.is_Float and c._mpf_[1] != 0           # mantissa 0: 0.0, inf or nan
+    if plain:
+        bases = set()
+        for f in pws:
+            b = f
+            if f.is_Pow:
+                b, e = f.args
+                if not (e.is_Integer and e > 1):
+                    plain = False
+                    break
+            if not (b.is_Symbol and b.is_commutative) or b in bases:
+                plain = False
+                break
+            bases.add(b)
+    if not plain or not pws:
+        return sp.Mul(c, *pws)
+    rest = list(pws)
+    _mulsort(rest)
+    if c is not sp.S.One:
+        rest.insert(0, c)
+    r = rest[0] if len(rest) == 1 else sp.Mul._from_args(rest, True)
+    if _CHECK_FAST:
+        ref = sp.Mul(c, *pws)
+        assert _stored(r) == _stored(ref), (c, pws, r, ref)
+    return r
 
 
 _NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)

@@ -375,3 +375,34 @@ def test_body_rows_are_T():
     assert floats >= 8                              # the beams' Float domain was met
     skew = energy.hub_body(m, vec("c"), sp.Matrix(3, 3, sp.symbols("J1:10", real=True)), w, v)
     assert skew.rows is None and skew.T.is_Add
+
+
+def test_monomial_is_sympys():
+    """flexmex.derive.model._monomial(c, pws) (the bodies' H coefficients) is ``sp.Mul(c, *pws)``
+    node for node: numbers 1, -1, Rationals, Floats at two precisions, 1.0, 0, 0.0, oo, nan
+    times symbols with various assumptions and names, integer powers, and the shapes left to
+    sympy (a repeated base, x**-1, sqrt(x), a power of a sum, a noncommutative symbol)."""
+    import random
+
+    from flexmex.derive.model import _monomial
+
+    rng = random.Random(1997)
+    syms = [sp.Symbol(n, real=True) for n in ("rho_1", "l_1", "B_1_2", "nu_1_1", "nu_1_2", "I_xx", "c_z")]
+    syms += [sp.Symbol("m", positive=True), sp.Symbol("a"), sp.Symbol("Z", real=True)]
+    nums = [sp.S.One, sp.S.NegativeOne, sp.Rational(1, 2), sp.Rational(-3, 4), sp.Integer(2),
+            sp.Float("0.12345678901234567", 17), sp.Float("-2.5", 30), sp.Float(1.0), sp.Float(-1.0)]
+    odd = [sp.S.Zero, sp.Float(0.0), sp.oo, sp.nan, sp.Float("inf")]
+    x, y = syms[0], syms[1]
+    left = [[x, x ** 2], [x ** -1, y], [sp.sqrt(x), y], [(x + y) ** 2, y], [sp.Symbol("A", commutative=False), x]]
+    n = 0
+    for _ in range(400):
+        k = rng.randint(1, 5)
+        pws = [s if rng.random() < 0.6 else s ** rng.randint(2, 4) for s in rng.sample(syms, k)]
+        for c in (rng.choice(nums), rng.choice(nums + odd)):
+            assert _tree(_monomial(c, pws)) == _tree(sp.Mul(c, *pws)), (c, pws)
+            n += 1
+    for pws in left:
+        for c in nums + odd:
+            got, ref = _monomial(c, list(pws)), sp.Mul(c, *pws)
+            assert (_tree(got), got.is_commutative) == (_tree(ref), ref.is_commutative), (c, pws)
+    assert n == 800
