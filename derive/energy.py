@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 from sympy.core.mul import _mulsort
+from sympy.core.parameters import global_parameters as _global_parameters
 
 from .modes import modal_integrals
 
@@ -142,6 +143,61 @@ def _product(a, b):
     if _CHECK_PRODUCTS:
         ref = a * b
         assert r == ref and r.args == ref.args, (a, b, r)
+    return r
+
+
+def _mul_n(args):
+    """``sympy.Mul(*args)``, built directly where ``Mul.flatten``'s work is plain, as
+    :func:`_product` for two factors: the factors of every argument (a commutative product's
+    arguments, else the argument) commutative, at most one number among all of them (finite,
+    not 0 or 1), no two with the same base, every power an integer power (not 0) of a symbol,
+    a sum or a function (no numeric base, no exp, no power of a product or a power), and more
+    than one factor beside the number.  Then flatten keeps every factor as it is and returns
+    the number (if any) followed by the factors in ``_mulsort`` order.  Anything else goes to
+    sympy.  Used where the derivation rebuilds a product with changed arguments (at vbar = 0,
+    the b substitution of H, the derivatives' product rule); ``FLEXMEX_CHECK_FAST=1`` checks
+    each against sympy's (tests/test_gen_exact.py ``test_mul_n_is_sympys``)."""
+    coeff = None
+    rest = []
+    bases = set()
+    if not _global_parameters.evaluate:
+        return sp.Mul(*args)
+    for a in args:
+        for f in (a.args if a.is_Mul else (a,)):
+            if f.is_Number:
+                if coeff is not None:
+                    return sp.Mul(*args)
+                if f.is_Rational:
+                    if f.p == 0 or f is _ONE:
+                        return sp.Mul(*args)
+                elif not (f.is_Float and f._mpf_[1]):     # mantissa 0: 0.0, inf, nan; oo, zoo
+                    return sp.Mul(*args)
+                coeff = f
+                continue
+            if f.is_Mul or not f.is_commutative or f.is_Order or isinstance(f, sp.exp) \
+                    or f is sp.S.ImaginaryUnit or f is sp.S.ComplexInfinity:
+                return sp.Mul(*args)
+            b = f
+            if f.is_Pow:
+                b, e = f.args
+                if not (e.is_Integer and e.p != 0) or b.is_Number or b.is_Mul or b.is_Pow \
+                        or isinstance(b, sp.exp) or b is sp.S.Exp1 or not (b.is_Symbol or b.is_Add or b.is_Function):
+                    return sp.Mul(*args)
+            elif not (f.is_Symbol or f.is_Add or f.is_Function):
+                return sp.Mul(*args)
+            if b in bases:
+                return sp.Mul(*args)
+            bases.add(b)
+            rest.append(f)
+    if len(rest) < 2:
+        return sp.Mul(*args)             # one factor or none (a number beside a single sum: distributed)
+    _mulsort(rest)
+    if coeff is not None:
+        rest.insert(0, coeff)
+    r = sp.Mul._from_args(rest, True)
+    if _CHECK_PRODUCTS:
+        ref = sp.Mul(*args)
+        assert r == ref and r.args == ref.args, (args, r, ref)
     return r
 
 

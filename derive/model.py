@@ -36,7 +36,7 @@ import sympy as sp
 from sympy.core.mul import _mulsort
 
 from . import energy
-from .energy import _matmul
+from .energy import _matmul, _mul_n
 from .kinematics import device_axes, quaternion_rate_matrix
 from .modes import phi_slope_tip, segment_integrals
 
@@ -450,7 +450,7 @@ def at_zero(expr, syms, memo: dict | None = None, safe: dict | None = None) -> s
             elif e.is_Mul and any(a is zero for a in args) and all(finite(a) for a in args):
                 r = zero
             else:
-                r = e.func(*args)
+                r = _mul_n(args) if e.is_Mul else e.func(*args)
         memo[e] = r
         return r
 
@@ -471,7 +471,7 @@ def _xreplace_dag(A: sp.Matrix, rule: dict) -> sp.Matrix:
             r = e
         else:
             args = [walk(a) for a in e.args]
-            r = e if all(a is b for a, b in zip(args, e.args)) else e.func(*args)
+            r = e if all(a is b for a, b in zip(args, e.args)) else (_mul_n(args) if e.is_Mul else e.func(*args))
         memo[e] = r
         return r
 
@@ -538,7 +538,7 @@ class _Diff:
                 fs = [self(a, c) if kv else a for kv, a in zip(kvals, args)]
                 if any(f is sp.S.Zero for f in fs) and all(self.finite(f) for f in fs):
                     continue                        # Mul(..., 0, ...) is 0
-                terms.append(sp.Mul(*fs))
+                terms.append(_mul_n(fs))
             return sp.Add(*terms)
         if e.is_Pow:
             from sympy.functions.elementary.exponential import log

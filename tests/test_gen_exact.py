@@ -406,3 +406,46 @@ def test_monomial_is_sympys():
             got, ref = _monomial(c, list(pws)), sp.Mul(c, *pws)
             assert (_tree(got), got.is_commutative) == (_tree(ref), ref.is_commutative), (c, pws)
     assert n == 800
+
+
+def test_mul_n_is_sympys(monkeypatch):
+    """flexmex.derive.energy._mul_n(args) (the derivation's rebuilt products: at vbar = 0, H's b
+    substitution, the product rule) is ``sp.Mul(*args)`` node for node: on every call of a
+    smallsat_cmg derivation and on the shapes where a direct build would go wrong (numbers 0,
+    0.0, 1, 1.0, oo, nan, zoo and two numbers, a number beside a single sum, products among
+    the arguments, a base twice, rational and zero exponents, numeric bases, exp, I, a
+    noncommutative symbol, powers of sums and functions, evaluate=False)."""
+    from sympy.core.parameters import evaluate
+
+    from flexmex.derive import energy
+
+    real = energy._mul_n
+    calls = []
+
+    def rec(args):
+        calls.append(tuple(args))
+        return real(args)
+
+    monkeypatch.setattr(dmodel, "_mul_n", rec)
+    derive(load_spacecraft(REPO / "configs" / "smallsat_cmg.toml"))
+    monkeypatch.undo()
+    assert len(calls) > 300
+    x, y, z = sp.symbols("x y z", real=True)
+    A = sp.Symbol("A", commutative=False)
+    f = sp.Float("0.12345678901234567", 17)
+    s = x + 2 * y
+    odd = [(sp.S.Zero, x, y), (sp.Float(0.0), x, y), (sp.S.One, x, y), (sp.Float(1.0), x, y), (sp.oo, x, y),
+           (sp.nan, x, y), (sp.zoo, x, y), (sp.Float("inf"), x, y), (2, f, x, y), (2, s), (f, s), (s, x),
+           (2, x * y), (3, 2 * x * y), (x * y, z), (f * x, y), (x, x ** 2, y), (x, y * x), (x ** sp.Rational(1, 2), y),
+           (x ** 0.5, y), (sp.Pow(x, 0, evaluate=False), y), (sp.Pow(2, x), y), (sp.exp(x), y), (sp.I, x, y), (A, x),
+           (s ** 2, x), (s ** -1, f, y), ((f * x + 2.5 * y) ** -1, z), (sp.sin(x) ** 2, sp.sin(x)), (sp.sin(x) ** 2, y, 3),
+           (sp.cos(x), sp.sin(x), sp.Rational(-1, 2)), ((x * y) ** 2, z), (sp.Pow(x ** 2, 3, evaluate=False), y), (x,)]
+    cases = [tuple(sp.sympify(a) for a in c) for c in odd] + calls
+    direct = 0
+    for args in cases:
+        got, ref = real(list(args)), sp.Mul(*args)
+        assert (_tree(got), got.is_commutative) == (_tree(ref), ref.is_commutative), args
+        direct += got is not ref
+    assert direct > 200                      # built here, not by sympy (whose results are cached)
+    with evaluate(False):
+        assert _tree(real([x, 2, y])) == _tree(sp.Mul(x, 2, y))
