@@ -27,14 +27,16 @@ Phi is never inverted symbolically: the numeric side solves Phi vbar = pbar - p0
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
+from sympy.core.mul import _mulsort
 
 from . import energy
-from .energy import _matmul
+from .energy import _matmul, _mul_n
 from .kinematics import device_axes, quaternion_rate_matrix
 from .modes import phi_slope_tip, segment_integrals
 
@@ -148,6 +150,7 @@ class Model:
     h_c: sp.Matrix                # cluster momentum (seed eqs. 212, 217, 218-220 by kind)
     J: sp.Matrix                  # inertia-like matrix of h = J omega + h_c (eqs. 211, 216, 219)
     outputs: list[tuple[str, sp.Expr, str, str]] = field(default_factory=list)
+    T0: sp.Expr | None = None     # T at vbar = 0 (T = 1/2 vbar^T Phi vbar + p0^T vbar + T0)
 
     # --- vectors of symbols -------------------------------------------------------
     @property
@@ -193,6 +196,14 @@ class Model:
         from .numeric import NumericModel
 
         return NumericModel(self)
+
+
+_CHECK_FAST = bool(os.environ.get("FLEXMEX_CHECK_FAST"))   # development check (as in emit/c.py)
+
+
+def _stored(e):
+    """The expression as stored, node for node (class and arguments in their stored order)."""
+    return sp.srepr(e) if not e.args else (type(e).__name__,) + tuple(_stored(a) for a in e.args)
 
 
 def _sym(name: str) -> sp.Symbol:
@@ -247,6 +258,11 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
             for _ in monos[key]:
                 tot += next(it)
             items.append((list(key), K.to_sympy(tot)))
+    return _assemble_H(n, items)
+
+
+def _assemble_H(n: int, items) -> sp.Matrix:
+    """H from the (local positions, coefficient) items of the quadratic form's monomials."""
     H = sp.zeros(n, n)
     for idx, coeff in items:
         if len(idx) != 2:
@@ -260,6 +276,21 @@ def _quadratic_form_matrix(T: sp.Expr, local: list[sp.Symbol]) -> sp.Matrix:
     return H
 
 
+def quadratic_form_rows(n: int, rows: dict) -> sp.Matrix:
+    """:func:`_quadratic_form_matrix` of the T whose terms ``rows`` lists, without building T:
+    ``rows`` maps each monomial of the local velocities (a sorted tuple of their positions) to
+    the list of its terms' ``(number, [other factors])`` -- each term of T being ``number *
+    factors * monomial``, its number and factors as ``Mul`` stores them (a number 1 as
+    ``S.One``), the factors symbols or positive integer powers of symbols, the monomials of T
+    distinct.  These are what :func:`_quadratic_form_matrix` splits T's terms into (its
+    ``_monomial_cofactors`` case), and the same coefficient domain and sums follow
+    (:func:`_cofactor_items`).  The bodies of :mod:`flexmex.derive.energy` that know their terms
+    give them so (``Body.rows``): T's terms are built and taken apart again otherwise.
+    ``FLEXMEX_CHECK_FAST=1`` compares with the H read off T (derive), as
+    tests/test_gen_exact.py ``test_body_rows_are_T`` does."""
+    return _assemble_H(n, _cofactor_items(rows))
+
+
 def _monomial_cofactors(monos: dict):
     """The (key, coefficient) items of :func:`_quadratic_form_matrix` when every cofactor is a
     monomial ``number * symbol**k * ...`` (positive integer powers of symbols), else ``None``.
@@ -271,11 +302,7 @@ def _monomial_cofactors(monos: dict):
     ``Add(*[Mul(number in the domain, *powers)])``.  Built here directly: each number through
     the domain's ``from_sympy``/``to_sympy`` (so a Rational becomes the Float RR gives, and 1 a
     ``1.0`` factor), without ``construct_domain``'s expansion and dictionaries of every cofactor."""
-    from sympy.polys.domains import QQ, ZZ, RealField
-
     split = {}
-    rationals = False
-    precs = []
     for key, cofs in monos.items():
         rows = []
         for c in cofs:
@@ -289,14 +316,26 @@ def _monomial_cofactors(monos: dict):
                     pws.append(f)
                 else:
                     return None
-            if num.is_Float:
-                precs.append(num._prec)
-            elif num.is_Rational:
-                rationals = rationals or not num.is_Integer
-            else:
+            if not (num.is_Float or num.is_Rational):
                 return None
             rows.append((num, pws))
         split[key] = rows
+    return _cofactor_items(split)
+
+
+def _cofactor_items(split: dict) -> list:
+    """The items of :func:`_monomial_cofactors` from its split cofactors: key -> [(number,
+    [symbol powers])], each number a Float or a Rational."""
+    from sympy.polys.domains import QQ, ZZ, RealField
+
+    rationals = False
+    precs = []
+    for rows in split.values():
+        for num, _ in rows:
+            if num.is_Float:
+                precs.append(num._prec)
+            else:
+                rationals = rationals or not num.is_Integer
     K = RealField(prec=max(precs)) if precs else (QQ if rationals else ZZ)
     conv: dict = {}
     items = []
@@ -306,9 +345,46 @@ def _monomial_cofactors(monos: dict):
             c = conv.get(num)
             if c is None:
                 c = conv[num] = K.to_sympy(K.from_sympy(num))
-            terms.append(sp.Mul(c, *pws))
+            terms.append(_monomial(c, pws))
         items.append((list(key), sp.Add(*terms)))
     return items
+
+
+def _monomial(c, pws: list):
+    """``sp.Mul(c, *pws)`` for a number ``c`` and symbols or powers of symbols ``pws``, built
+    directly when ``Mul.flatten``'s work is plain: ``c`` a finite nonzero number, the factors
+    commutative symbols or integer powers (> 1) of them with distinct bases.  Flatten then
+    keeps every factor (no two merge, none is a number) and returns ``c`` (if not 1) followed
+    by the factors in ``_mulsort`` order; anything else goes to sympy.  ``FLEXMEX_CHECK_FAST=1``
+    compares each with sympy's (tests/test_gen_exact.py ``test_monomial_is_sympys``)."""
+    if c.is_Rational:
+        plain = c.p != 0
+    else:
+        plain = c.is_Float and c._mpf_[1] != 0           # mantissa 0: 0.0, inf or nan
+    if plain:
+        bases = set()
+        for f in pws:
+            b = f
+            if f.is_Pow:
+                b, e = f.args
+                if not (e.is_Integer and e > 1):
+                    plain = False
+                    break
+            if not (b.is_Symbol and b.is_commutative) or b in bases:
+                plain = False
+                break
+            bases.add(b)
+    if not plain or not pws:
+        return sp.Mul(c, *pws)
+    rest = list(pws)
+    _mulsort(rest)
+    if c is not sp.S.One:
+        rest.insert(0, c)
+    r = rest[0] if len(rest) == 1 else sp.Mul._from_args(rest, True)
+    if _CHECK_FAST:
+        ref = sp.Mul(c, *pws)
+        assert _stored(r) == _stored(ref), (c, pws, r, ref)
+    return r
 
 
 _NONFINITE = (sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity, sp.S.NaN)
@@ -374,7 +450,7 @@ def at_zero(expr, syms, memo: dict | None = None, safe: dict | None = None) -> s
             elif e.is_Mul and any(a is zero for a in args) and all(finite(a) for a in args):
                 r = zero
             else:
-                r = e.func(*args)
+                r = _mul_n(args) if e.is_Mul else e.func(*args)
         memo[e] = r
         return r
 
@@ -395,7 +471,7 @@ def _xreplace_dag(A: sp.Matrix, rule: dict) -> sp.Matrix:
             r = e
         else:
             args = [walk(a) for a in e.args]
-            r = e if all(a is b for a, b in zip(args, e.args)) else e.func(*args)
+            r = e if all(a is b for a, b in zip(args, e.args)) else (_mul_n(args) if e.is_Mul else e.func(*args))
         memo[e] = r
         return r
 
@@ -462,7 +538,7 @@ class _Diff:
                 fs = [self(a, c) if kv else a for kv, a in zip(kvals, args)]
                 if any(f is sp.S.Zero for f in fs) and all(self.finite(f) for f in fs):
                     continue                        # Mul(..., 0, ...) is 0
-                terms.append(sp.Mul(*fs))
+                terms.append(_mul_n(fs))
             return sp.Add(*terms)
         if e.is_Pow:
             from sympy.functions.elementary.exponential import log
@@ -672,7 +748,14 @@ def derive(sc) -> Model:
     for body in bodies:
         ell_of = sp.Matrix(body.local_of)
         aux = body.aux or {}
-        H = _xreplace_dag(_quadratic_form_matrix(body.T, body.local), aux)
+        if body.rows is None:
+            H = _quadratic_form_matrix(body.T, body.local)
+        else:                           # H from T's terms, T not built (energy.Body)
+            H = quadratic_form_rows(len(body.local), body.rows)
+            if _CHECK_FAST:
+                ref = _quadratic_form_matrix(body.T, body.local)
+                assert [_stored(e) for e in H] == [_stored(e) for e in ref], body.name
+        H = _xreplace_dag(H, aux)
         Y = _jacobian(ell_of, vel_syms, D)            # ell = Y vbar + ell_0 (linear in vbar)
         ell0 = ell_of.applyfunc(lambda e: at_zero(e, vel_syms, z_memo, z_safe))
         active = [k for k in range(nv) if any(Y[i, k] != 0 for i in range(Y.rows))]
@@ -707,6 +790,9 @@ def derive(sc) -> Model:
     for i, ts in p0_t.items():
         p0[i] = _sum0(ts)
     T = _sum0(T_t)
+    # T at rest, T.xreplace({vbar: 0}) over the DAG with the memos of the bodies' ell at vbar = 0
+    # (T's velocity-dependent parts are products of those ell): equations.md prints it
+    T0 = at_zero(T, vel_syms, z_memo, z_safe)
     dT_dconfig = {c: _sum0(ts) for c, ts in dT_t.items()}
 
     h_ga = sp.Matrix([_sym(f"h_ga_{d.index}") for d in gim])
@@ -820,4 +906,5 @@ def derive(sc) -> Model:
              for a in apps if a.modes_n]
     outs += [("E", E, "J", "balanced energy T + V - sum_cmg omega_swr h_swa (dE/dt = power)")]
     model.outputs = outs
+    model.T0 = T0
     return model

@@ -77,6 +77,8 @@ def test_at_zero_is_xreplace(cmg):
     vbar = list(cmg.vbar)
     zero = {s: 0 for s in vbar}
     assert sp.srepr(equations_md._at_zero(cmg.T, vbar)) == sp.srepr(cmg.T.xreplace(zero))
+    # derive's T0 (at_zero with the memos of the bodies' ell, which equations.md prints) too
+    assert cmg.T0 != 0 and _tree(cmg.T0) == _tree(cmg.T.xreplace(zero))
     # an infinity made by the substitution: 0 * zoo is nan, as xreplace gives it
     v, w, x = sp.symbols("v w x", real=True)
     for e in (v / w + x, x * v / w + x ** 2, x / v + v * x, sp.cos(v) * x + v * w * x):
@@ -322,3 +324,128 @@ def test_dag_substitutions_are_xreplace(cmg):
     rule = {x: y - z, y: sp.Rational(1, 3) * z + 1}
     got, ref = dmodel._xreplace_dag(H, rule), H.xreplace(rule)
     assert [sp.srepr(e) for e in got] == [sp.srepr(e) for e in ref]
+
+
+def test_body_rows_are_T():
+    """The bodies' ``rows`` (flexmex.derive.energy.Body: T's terms split by monomial of the local
+    velocities) give, through flexmex.derive.model.quadratic_form_rows, the H that
+    _quadratic_form_matrix reads off the body's T, node for node: the hub, a device's gimbal
+    frame and rotor, the seed's uniform beam with 0, 1 and 3 modes (Floats from the modal
+    integrals), stepped and two-plane beams; and a hub whose inertia is not symmetric has no
+    rows (T is read as before)."""
+    from flexmex.derive import energy
+    from flexmex.derive.model import _quadratic_form_matrix, quadratic_form_rows
+    from flexmex.derive.modes import segment_integrals
+
+    vec = lambda n: sp.Matrix(sp.symbols(f"{n}_x {n}_y {n}_z", real=True))  # noqa: E731
+    w, v = vec("omega"), vec("v")
+    m = sp.Symbol("m", real=True)
+    Iv = {(i, j): sp.Symbol(f"I_{i}{j}", real=True) for i in range(3) for j in range(i, 3)}
+    I_sym = sp.Matrix(3, 3, lambda i, j: Iv[(min(i, j), max(i, j))])
+    bodies = [energy.hub_body(m, vec("c"), I_sym, w, v)]
+    I = sp.symbols("I_sw I_tw I_sg I_gg I_tg", real=True)
+    a_s, a_t, a_g = vec("a_s"), vec("a_t"), vec("a_g")
+    bodies += energy.device_bodies(1, w, a_s, a_t, a_g, sp.Symbol("dd", real=True), sp.Symbol("ws", real=True), *I)
+    rho, ln = sp.symbols("rho_1 l_1", real=True)
+    amps = lambda pre, a, b: sp.Matrix(sp.symbols(f"{pre}_1_{a}:{b}", real=True)) if b > a else sp.zeros(0, 1)  # noqa: E731
+    for k in (0, 1, 3):
+        bodies.append(energy.beam_body(1, w, v, vec("b"), vec("r"), vec("n"), rho, ln,
+                                       amps("nu", 1, k + 1), amps("mu", 1, k + 1)))
+    for mu_c, mn_c in ((2, 0), (2, 2), (1, 3)):
+        k = max(mu_c, mn_c)
+        secs = [energy.uniform_section(rho, sp.Symbol("EI"), sp.Symbol("EIn"), k)]
+        stepped = []
+        for s, (a, b) in enumerate(((0.0, 0.4), (0.4, 1.0)), start=1):
+            si = segment_integrals(k, a, b)
+            z = tuple(energy._const(float(t)) for t in (si.z0, si.z1, si.z2))
+            stepped.append(energy.Section(sp.Symbol(f"rho_1_{s}", real=True), None, None, z,
+                                          si.m1, si.m2, si.M3, si.K))
+        for sections in (secs, stepped):
+            bodies.append(energy.stepped_beam_body(
+                1, w, v, vec("b"), vec("r"), vec("n"), ln, sections, amps("nu", 1, mu_c + 1),
+                amps("mu", 1, mu_c + 1), amps("nu", mu_c + 1, mu_c + mn_c + 1),
+                amps("mu", mu_c + 1, mu_c + mn_c + 1)))
+    floats = 0
+    for bd in bodies:
+        assert bd.rows is not None, bd.name
+        got = quadratic_form_rows(len(bd.local), bd.rows)
+        ref = _quadratic_form_matrix(bd.T, bd.local)
+        assert [_tree(e) for e in got] == [_tree(e) for e in ref], bd.name
+        floats += any(e.atoms(sp.Float) for e in got)
+    assert floats >= 8                              # the beams' Float domain was met
+    skew = energy.hub_body(m, vec("c"), sp.Matrix(3, 3, sp.symbols("J1:10", real=True)), w, v)
+    assert skew.rows is None and skew.T.is_Add
+
+
+def test_monomial_is_sympys():
+    """flexmex.derive.model._monomial(c, pws) (the bodies' H coefficients) is ``sp.Mul(c, *pws)``
+    node for node: numbers 1, -1, Rationals, Floats at two precisions, 1.0, 0, 0.0, oo, nan
+    times symbols with various assumptions and names, integer powers, and the shapes left to
+    sympy (a repeated base, x**-1, sqrt(x), a power of a sum, a noncommutative symbol)."""
+    import random
+
+    from flexmex.derive.model import _monomial
+
+    rng = random.Random(1997)
+    syms = [sp.Symbol(n, real=True) for n in ("rho_1", "l_1", "B_1_2", "nu_1_1", "nu_1_2", "I_xx", "c_z")]
+    syms += [sp.Symbol("m", positive=True), sp.Symbol("a"), sp.Symbol("Z", real=True)]
+    nums = [sp.S.One, sp.S.NegativeOne, sp.Rational(1, 2), sp.Rational(-3, 4), sp.Integer(2),
+            sp.Float("0.12345678901234567", 17), sp.Float("-2.5", 30), sp.Float(1.0), sp.Float(-1.0)]
+    odd = [sp.S.Zero, sp.Float(0.0), sp.oo, sp.nan, sp.Float("inf")]
+    x, y = syms[0], syms[1]
+    left = [[x, x ** 2], [x ** -1, y], [sp.sqrt(x), y], [(x + y) ** 2, y], [sp.Symbol("A", commutative=False), x]]
+    n = 0
+    for _ in range(400):
+        k = rng.randint(1, 5)
+        pws = [s if rng.random() < 0.6 else s ** rng.randint(2, 4) for s in rng.sample(syms, k)]
+        for c in (rng.choice(nums), rng.choice(nums + odd)):
+            assert _tree(_monomial(c, pws)) == _tree(sp.Mul(c, *pws)), (c, pws)
+            n += 1
+    for pws in left:
+        for c in nums + odd:
+            got, ref = _monomial(c, list(pws)), sp.Mul(c, *pws)
+            assert (_tree(got), got.is_commutative) == (_tree(ref), ref.is_commutative), (c, pws)
+    assert n == 800
+
+
+def test_mul_n_is_sympys(monkeypatch):
+    """flexmex.derive.energy._mul_n(args) (the derivation's rebuilt products: at vbar = 0, H's b
+    substitution, the product rule) is ``sp.Mul(*args)`` node for node: on every call of a
+    smallsat_cmg derivation and on the shapes where a direct build would go wrong (numbers 0,
+    0.0, 1, 1.0, oo, nan, zoo and two numbers, a number beside a single sum, products among
+    the arguments, a base twice, rational and zero exponents, numeric bases, exp, I, a
+    noncommutative symbol, powers of sums and functions, evaluate=False)."""
+    from sympy.core.parameters import evaluate
+
+    from flexmex.derive import energy
+
+    real = energy._mul_n
+    calls = []
+
+    def rec(args):
+        calls.append(tuple(args))
+        return real(args)
+
+    monkeypatch.setattr(dmodel, "_mul_n", rec)
+    derive(load_spacecraft(REPO / "configs" / "smallsat_cmg.toml"))
+    monkeypatch.undo()
+    assert len(calls) > 300
+    x, y, z = sp.symbols("x y z", real=True)
+    A = sp.Symbol("A", commutative=False)
+    f = sp.Float("0.12345678901234567", 17)
+    s = x + 2 * y
+    odd = [(sp.S.Zero, x, y), (sp.Float(0.0), x, y), (sp.S.One, x, y), (sp.Float(1.0), x, y), (sp.oo, x, y),
+           (sp.nan, x, y), (sp.zoo, x, y), (sp.Float("inf"), x, y), (2, f, x, y), (2, s), (f, s), (s, x),
+           (2, x * y), (3, 2 * x * y), (x * y, z), (f * x, y), (x, x ** 2, y), (x, y * x), (x ** sp.Rational(1, 2), y),
+           (x ** 0.5, y), (sp.Pow(x, 0, evaluate=False), y), (sp.Pow(2, x), y), (sp.exp(x), y), (sp.I, x, y), (A, x),
+           (s ** 2, x), (s ** -1, f, y), ((f * x + 2.5 * y) ** -1, z), (sp.sin(x) ** 2, sp.sin(x)), (sp.sin(x) ** 2, y, 3),
+           (sp.cos(x), sp.sin(x), sp.Rational(-1, 2)), ((x * y) ** 2, z), (sp.Pow(x ** 2, 3, evaluate=False), y), (x,)]
+    cases = [tuple(sp.sympify(a) for a in c) for c in odd] + calls
+    direct = 0
+    for args in cases:
+        got, ref = real(list(args)), sp.Mul(*args)
+        assert (_tree(got), got.is_commutative) == (_tree(ref), ref.is_commutative), args
+        direct += got is not ref
+    assert direct > 200                      # built here, not by sympy (whose results are cached)
+    with evaluate(False):
+        assert _tree(real([x, 2, y])) == _tree(sp.Mul(x, 2, y))
