@@ -2582,6 +2582,11 @@ ABI_SLOTS = 2                    # pd[NPD-2], pd[NPD-1]: the ABI hash, as two 32
 ERR_ABI = 4                      # <NAME>_ERR_ABI: pd written by another model or version
 
 
+# _FastC prints a product of two named symbols (with or without -1) directly (off: the general
+# branch; the same text and operation count)
+FAST_PRODUCTS = True
+
+
 class _FastC:
     """A small C99 printer for the derivative programs (Symbol, numbers, +, *, numeric powers,
     sin, cos; anything else through :class:`_Printer`), linear time, with an operation count
@@ -2621,6 +2626,34 @@ class _FastC:
         if c.is_Float:
             return float(c) < 0
         return bool(c.is_extended_negative)
+
+    def _product(self, args):
+        """The text of the product ``Mul(*args)`` for the two forms that make up most of a
+        Jacobian program (a derivative column's terms ``g*ds`` and ``-g*ds``): two named
+        symbols, with or without a leading -1; None for anything else (then :meth:`p`'s general
+        branch).  The same text and count as that branch: ``n0*n1`` (1 operation), ``-n0*n1``
+        (2)."""
+        n = len(args)
+        if n == 2:
+            neg = False
+        elif n == 3 and args[0] is _NEG_ONE:
+            neg, args = True, args[1:]
+        else:
+            return None
+        a, b = args
+        if not (a.is_Symbol and b.is_Symbol):
+            return None
+        names = self.names
+        n0, n1 = names.get(a), names.get(b)
+        if n0 is None or n1 is None or n0[:1] == "-" or n1[:1] == "-":
+            return None
+        self.printed.add(n0)
+        self.printed.add(n1)
+        if neg:
+            self.ops += 2
+            return f"-{n0}*{n1}"
+        self.ops += 1
+        return f"{n0}*{n1}"
 
     def atom(self, e) -> str:
         """e printed so that it can be a factor of a product."""
@@ -2665,6 +2698,10 @@ class _FastC:
                     out += f" + {t}"
             return out
         if e.is_Mul:
+            if FAST_PRODUCTS:
+                t = self._product(e.args)
+                if t is not None:
+                    return t
             args = list(e.args)
             neg = False
             if args[0].is_Number and self.neg(args[0]):
