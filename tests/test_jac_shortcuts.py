@@ -1,12 +1,17 @@
 """Session 11's shortcuts of the Jacobian programs (flexmex.derive.emit.c, capi's Jacobian part)
-give what the general code gives: the printer's direct products (``FAST_PRODUCTS``)."""
+give what the general code gives: the printer's direct products (``FAST_PRODUCTS``), the
+column sums decided from their factor pairs (``DIRECT_SUM_KEYS``)."""
 from __future__ import annotations
 
 import random
+from pathlib import Path
 
+import pytest
 import sympy as sp
 
 from flexmex.derive.emit import c as cemit
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _print_both(exprs, names):
@@ -66,3 +71,94 @@ def test_fast_products_print_what_the_general_branch_prints():
     # the check can fail: a wrong sign or count in the direct form shows
     a, b = xs[1], xs[2]
     assert _print_both([-a * b, a * b], names)[True][0] == ["-x[1]*x[2]", "x[1]*x[2]"]
+
+
+def test_direct_sum_keys_are_sympys_equality():
+    """forward_jacobian's made keys (``_made_key``, ``_pairs_key``: DIRECT_SUM_KEYS): on random
+    column sums ``sum g*ds`` of symbols, 1 and numbers, a key read off the pairs is the key of
+    the sum sympy builds, that sum has one term per pair, and two sums have equal keys exactly
+    when sympy's sums are equal (the made lookup is sympy's ==)."""
+    rnd = random.Random(1311)
+    s = sp.symbols("s0:5")
+    one = sp.S.One
+    atoms = list(s) * 3 + [one, one, sp.Integer(2), sp.S.NegativeOne, sp.Float(0.5)]
+    sums, direct = [], 0
+    for _ in range(1500):
+        pl = [(rnd.choice(atoms), rnd.choice(atoms), None, None) for _ in range(rnd.choice([2, 2, 3, 4]))]
+        ref = cemit._fadd(*[cemit._mul_atoms(g, ds) for g, ds, _, _ in pl])
+        key = cemit._pairs_key(pl)
+        if key is not None:
+            direct += 1
+            assert ref.is_Add and len(ref.args) == len(pl), (pl, ref)
+            assert cemit._made_key(ref) == key, (pl, ref)
+        sums.append((ref, key if key is not None else (cemit._made_key(ref) if ref.is_Add else ref)))
+    assert direct > 200
+    sums += [(sp.Add(s[0] * s[1], s[2]), None), (sp.Add(s[0] * s[1], 2 * s[2]), None),
+             (sp.Add(s[0] ** 2, s[1]), None), (sp.Add(s[0], s[1], 1), None)]
+    sums[-4:] = [(e, cemit._made_key(e)) for e, _ in sums[-4:]]
+    by_value: dict = {}                    # sympy's == (as made's dict lookup was) -> keys
+    by_key: dict = {}                      # key -> sympy values
+    for e, k in sums:
+        by_value.setdefault(e, set()).add(k)
+        by_key.setdefault(k, set()).add(e)
+    assert all(len(ks) == 1 for ks in by_value.values())
+    assert all(len(es) == 1 for es in by_key.values())
+    n_eq = sum(1 for e, _ in sums) - len(by_value)
+    assert n_eq > 50                                       # equal sums met again
+
+
+def test_direct_sum_keys_give_the_same_program(cmg_programs_direct):
+    """Both of smallsat_cmg's Jacobian programs with the direct keys (DIRECT_SUM_KEYS) are the
+    programs built with every column sum built: the same statements (srepr) and patterns; and
+    the direct keys are used there (most renamed column sums)."""
+    got, used = cmg_programs_direct
+    assert got[True] == got[False]
+    assert used > 500, used
+
+
+def _tree(e):
+    # the expression as stored: class and arguments in their stored order, leaves by srepr
+    if not e.args:
+        return sp.srepr(e)
+    return (type(e).__name__,) + tuple(_tree(a) for a in e.args)
+
+
+@pytest.fixture(scope="module")
+def cmg_programs_direct():
+    """smallsat_cmg's two Jacobian programs (the _jac_program calls of cemit.build) with
+    DIRECT_SUM_KEYS off and on: ({False: programs, True: programs}, pair keys used)."""
+    from sympy.core.parameters import distribute
+
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import load_spacecraft
+
+    model = derive(load_spacecraft(ROOT / "configs" / "smallsat_cmg.toml"))
+    calls = []
+    jp = cemit._jac_program
+    cemit._jac_program = lambda *a: calls.append(a) or jp(*a)
+    try:
+        cemit.build(model, "configs/smallsat_cmg.toml", "0")
+    finally:
+        cemit._jac_program = jp
+    assert len(calls) == 2
+    used = [0]
+    pk = cemit._pairs_key
+
+    def counting(pl):
+        k = pk(pl)
+        used[0] += k is not None
+        return k
+
+    got = {}
+    saved = cemit.DIRECT_SUM_KEYS
+    cemit._pairs_key = counting
+    try:
+        with distribute(False):              # as build runs it
+            for on in (False, True):
+                cemit.DIRECT_SUM_KEYS = on
+                got[on] = [([(str(nd.lhs), sp.srepr(nd.expr), _tree(nd.expr), nd.pivot) for nd in order], pats)
+                           for order, pats in (jp(*a) for a in calls)]
+    finally:
+        cemit.DIRECT_SUM_KEYS = saved
+        cemit._pairs_key = pk
+    return got, used[0]

@@ -2886,16 +2886,19 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 return _xreplace(e, subs, xmemo, leaves)
         return e
 
-    def temp(expr, rexpr=None):
+    def temp(expr, rexpr=None, key=None):
         # a temporary for expr; one already made for an equal expression is reused (the
         # number is still consumed, so the names -- and sympy's argument orders -- are those
         # the value numbering of :func:`_jac_program` would leave).  rexpr: expr renamed
-        # (value_number)
+        # (value_number).  key: made's key of expr (value_number: :func:`_made_key`; given
+        # for a column sum that is not built, expr None)
         k = next(counter)                # (the Symbol only when a statement is made)
-        hit = made.get(expr)
+        if key is None:
+            key = _made_key(expr) if vn and expr.is_Add else expr
+        hit = made.get(key)
         if hit is not None:
             return hit
-        t = made[expr] = sp.Symbol(f"{dtmp}{k}")
+        t = made[key] = sp.Symbol(f"{dtmp}{k}")
         if vn:
             emit(t, rexpr)
         else:
@@ -2947,41 +2950,59 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
             lin[nd.lhs] = co
             continue
         acc: dict = {}
+        dd: dict = {}
         if vn:
-            racc: dict = {}              # column -> its terms renamed (once one of them is)
+            # column -> its terms (g, ds, g renamed, ds renamed); the columns with a renamed term
+            rcols: set = set()
             for b, g in co.items():
                 rg = subs.get(g, g) if g.is_Symbol else g
                 rdb = rderiv[b]
                 for c, ds in deriv[b].items():
-                    m = _mul_atoms(g, ds)
                     a = acc.get(c)
                     if a is None:
                         a = acc[c] = []
                     rds = rdb[c]
                     if rg is not g or rds is not ds:
-                        r = racc.get(c)
-                        if r is None:
-                            r = racc[c] = list(a)
-                        r.append(_mul_renamed(rg, rds))
-                    elif c in racc:
-                        racc[c].append(m)
-                    a.append(m)
+                        rcols.add(c)
+                    a.append((g, ds, rg, rds))
+            for c in sorted(acc):
+                pl = acc[c]
+                if c in rcols:
+                    # renamed: the sum of the renamed terms (sympy's canonical sum) is the
+                    # statement; the sum before renaming only decides (0, an atom, made)
+                    rterms = [_mul_atoms(g, ds) if rg is g and rds is ds else _mul_renamed(rg, rds)
+                              for g, ds, rg, rds in pl]
+                    key = _pairs_key(pl) if DIRECT_SUM_KEYS and len(pl) > 1 else None
+                    if key is not None:  # an Add of those monomials: not 0, not an atom
+                        if _CHECK_FAST:
+                            ref = _fadd(*[_mul_atoms(g, ds) for g, ds, _, _ in pl])
+                            assert ref.is_Add and _made_key(ref) == key, (pl, ref)
+                        dd[c] = temp(None, _fadd(*rterms), key)
+                        continue
+                    v = _fadd(*[_mul_atoms(g, ds) for g, ds, _, _ in pl])
+                    if v == 0:
+                        continue
+                    if not (v.is_Symbol or v.is_Number):
+                        v = temp(v, _fadd(*rterms))
+                else:
+                    v = _fadd(*[_mul_atoms(g, ds) for g, ds, _, _ in pl])
+                    if v == 0:
+                        continue
+                    if not (v.is_Symbol or v.is_Number):
+                        v = temp(v, v)
+                dd[c] = v
         else:
             for b, g in co.items():
                 for c, ds in deriv[b].items():
                     acc.setdefault(c, []).append(_mul_atoms(g, ds))
-        dd: dict = {}
-        for c in sorted(acc):
-            terms = acc[c]
-            v = _fadd(*terms)
-            if v == 0:
-                continue
-            if not (v.is_Symbol or v.is_Number):
-                if vn:               # renamed: the sum of the renamed terms (sympy's canonical sum)
-                    v = temp(v, _fadd(*racc[c]) if c in racc else v)
-                else:
+            for c in sorted(acc):
+                terms = acc[c]
+                v = _fadd(*terms)
+                if v == 0:
+                    continue
+                if not (v.is_Symbol or v.is_Number):
                     v = temp(v)
-            dd[c] = v
+                dd[c] = v
         if isinstance(nd.lhs, str):
             r = out_row(nd.lhs)
             if r is not None:
@@ -2993,6 +3014,62 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     if vn:
         rows = {r: {c: subs.get(v, v) if v.is_Symbol else v for c, v in dd.items()} for r, dd in rows.items()}
     return out, rows
+
+
+# forward_jacobian (value_number) decides a renamed column sum of products of two distinct
+# symbols (or of one symbol) from its terms, without building the sum before renaming (off:
+# built, as before; the same program)
+DIRECT_SUM_KEYS = True
+
+
+def _made_key(e):
+    """forward_jacobian's ``made`` key of the sum ``e`` (value_number): when e is a commutative
+    sum whose terms are all symbols and products of two distinct symbols (no number), the
+    frozenset of its terms' identities (a symbol itself, a product the frozenset of its two
+    symbols) -- two such sums are equal exactly when these sets are, since a canonical sum's
+    terms are distinct and in sympy's order, and a product of two distinct symbols is
+    determined by the pair; anything else is its own key.  So a column sum that is never
+    built (:func:`_pairs_key`) meets an equal expression made otherwise."""
+    if not e.is_commutative:
+        return e
+    ids = []
+    for a in e.args:
+        if a.is_Symbol:
+            ids.append(a)
+        elif a.is_Mul:
+            args = a.args
+            if len(args) != 2 or not (args[0].is_Symbol and args[1].is_Symbol):
+                return e
+            ids.append(frozenset(args))
+        else:
+            return e
+    return frozenset(ids)
+
+
+def _pairs_key(pl):
+    """:func:`_made_key` of ``_fadd(*[_mul_atoms(g, ds) for g, ds, ...])`` read off the factor
+    pairs, when that sum is a sum of that many distinct terms each a commutative symbol or a
+    product of two distinct commutative symbols (``_mul_atoms`` with a factor 1, or of two
+    distinct symbols); None otherwise (then the sum is built)."""
+    ids = []
+    for g, ds, _, _ in pl:
+        if ds is _ONE:
+            if not (g.is_Symbol and g.is_commutative):
+                return None
+            ids.append(g)
+        elif g is _ONE:
+            if not (ds.is_Symbol and ds.is_commutative):
+                return None
+            ids.append(ds)
+        else:
+            if not (g.is_Symbol and ds.is_Symbol and g.is_commutative and ds.is_commutative):
+                return None
+            f = frozenset((g, ds))
+            if len(f) != 2:
+                return None
+            ids.append(f)
+    key = frozenset(ids)
+    return key if len(key) == len(ids) else None
 
 
 def _free(e, memo: dict):
