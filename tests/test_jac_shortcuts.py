@@ -107,10 +107,11 @@ def test_direct_sum_keys_are_sympys_equality():
     assert n_eq > 50                                       # equal sums met again
 
 
-def test_direct_sum_keys_give_the_same_program(cmg_programs_direct):
-    """Both of smallsat_cmg's Jacobian programs with the direct keys (DIRECT_SUM_KEYS) are the
-    programs built with every column sum built: the same statements (srepr) and patterns; and
-    the direct keys are used there (most renamed column sums)."""
+def test_direct_sum_keys_and_gradient_give_the_same_program(cmg_programs_direct):
+    """Both of smallsat_cmg's Jacobian programs with the direct keys (DIRECT_SUM_KEYS) and the
+    one-walk partials (GRADIENT) are the programs built with every column sum built and each
+    partial by its own walk: the same statements (srepr, stored argument orders) and patterns;
+    and the direct keys are used there (most renamed column sums)."""
     got, used = cmg_programs_direct
     assert got[True] == got[False]
     assert used > 500, used
@@ -126,7 +127,8 @@ def _tree(e):
 @pytest.fixture(scope="module")
 def cmg_programs_direct():
     """smallsat_cmg's two Jacobian programs (the _jac_program calls of cemit.build) with
-    DIRECT_SUM_KEYS off and on: ({False: programs, True: programs}, pair keys used)."""
+    DIRECT_SUM_KEYS and GRADIENT off and on: ({False: programs, True: programs}, pair keys
+    used)."""
     from sympy.core.parameters import distribute
 
     from flexmex.derive.model import derive
@@ -150,15 +152,56 @@ def cmg_programs_direct():
         return k
 
     got = {}
-    saved = cemit.DIRECT_SUM_KEYS
+    saved = cemit.DIRECT_SUM_KEYS, cemit.GRADIENT
     cemit._pairs_key = counting
     try:
         with distribute(False):              # as build runs it
             for on in (False, True):
-                cemit.DIRECT_SUM_KEYS = on
+                cemit.DIRECT_SUM_KEYS = cemit.GRADIENT = on
                 got[on] = [([(str(nd.lhs), sp.srepr(nd.expr), _tree(nd.expr), nd.pivot) for nd in order], pats)
                            for order, pats in (jp(*a) for a in calls)]
     finally:
-        cemit.DIRECT_SUM_KEYS = saved
+        cemit.DIRECT_SUM_KEYS, cemit.GRADIENT = saved
         cemit._pairs_key = pk
     return got, used[0]
+
+
+def test_gradient_is_the_partials():
+    """_gradient (GRADIENT: every partial of a statement from one walk) gives _partial's
+    expression for each symbol, node for node (srepr and stored argument order), on random
+    expressions of the planned programs' operations (sums, products with numbers, numeric
+    powers, sin, cos, shared subexpressions) and a wanted set that leaves some symbols out."""
+    rnd = random.Random(2026)
+    xs = sp.symbols("q0:7", real=True)
+    nums = [sp.S.NegativeOne, sp.Integer(2), sp.Rational(1, 3), sp.Float(-0.25), sp.Float(1.5)]
+
+    def expr(depth):
+        r = rnd.random()
+        if depth == 0 or r < 0.3:
+            return rnd.choice(xs) if rnd.random() < 0.85 else rnd.choice(nums)
+        if r < 0.55:
+            return sp.Add(*[expr(depth - 1) for _ in range(rnd.choice([2, 3]))])
+        if r < 0.8:
+            return sp.Mul(*[expr(depth - 1) for _ in range(rnd.choice([2, 3]))])
+        if r < 0.9:
+            return expr(depth - 1) ** rnd.choice([-1, 2, 3, -2, sp.Rational(1, 2)])
+        return rnd.choice([sp.sin, sp.cos])(expr(depth - 1))
+
+    n, checked = 0, 0
+    while n < 250:
+        e = expr(4)
+        shared = expr(2)
+        e = e * shared + shared if rnd.random() < 0.3 else e
+        fs = sorted(e.free_symbols, key=sp.default_sort_key)
+        if not fs:
+            continue
+        n += 1
+        want = set(fs[::2]) | {fs[-1]}
+        memo: dict = {}
+        got = cemit._gradient(e, want, memo, {})
+        assert set(got) == want
+        for s in want:
+            ref = cemit._partial(e, s, memo)
+            assert sp.srepr(got[s]) == sp.srepr(ref) and _tree(got[s]) == _tree(ref), (e, s)
+            checked += 1
+    assert checked > 400

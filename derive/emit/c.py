@@ -2916,8 +2916,9 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 out.append(Stmt(nd.lhs, e, nd.pivot))
         fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=_symbol_sort_key)
         parts = []                       # (base, local partial atom)
+        grad = _gradient(e, set(fs), fsyms, {}) if GRADIENT and fs else None
         for s in fs:
-            g = _partial(e, s, fsyms)
+            g = grad[s] if grad is not None else _partial(e, s, fsyms)
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
@@ -3174,6 +3175,73 @@ def _partial(e, s, memo: dict | None = None):
     if isinstance(e, sp.cos):
         return -sp.sin(e.args[0]) * _partial(e.args[0], s, memo)
     return sp.diff(e, s)          # pragma: no cover - not produced by the emitter
+
+
+# forward_jacobian takes a statement's partials from one walk of its expression (_gradient)
+# instead of one walk per symbol (_partial); the same expressions
+GRADIENT = True
+
+
+def _gradient(e, want: set, memo: dict, gmemo: dict) -> dict:
+    """``{s: _partial(e, s, memo)}`` for every s of ``want`` that e contains, from one walk of e
+    (each distinct subexpression once, ``gmemo``; ``memo``: free symbols, :func:`_free`) instead
+    of one walk per symbol: the same expressions, built from the same pieces in the same order
+    -- a sum's terms and a product's product-rule terms in argument order, a product's factor
+    of derivative 1 dropped as :func:`_partial` drops it, ``k*b**(k-1)`` of a power, the cosine
+    (minus sine) of sin (cos) made once per node instead of once per symbol."""
+    r = gmemo.get(e)
+    if r is not None:
+        return r
+    if e.is_Symbol:
+        r = {e: _ONE} if e in want else {}
+    elif not e.args or want.isdisjoint(_free(e, memo)):
+        r = {}
+    elif e.is_Add:
+        terms: dict = {}
+        for a in e.args:
+            for s, da in _gradient(a, want, memo, gmemo).items():
+                t = terms.get(s)
+                if t is None:
+                    terms[s] = [da]
+                else:
+                    t.append(da)
+        r = {s: _fadd(*t) for s, t in terms.items()}
+    elif e.is_Mul:
+        args = e.args
+        terms = {}
+        for i, a in enumerate(args):
+            ga = _gradient(a, want, memo, gmemo)
+            if not ga:
+                continue
+            rest = args[:i] + args[i + 1:]
+            if len(rest) == 1:
+                direct = rest[0]
+            elif (len(rest) > 1 and not any(q.is_Number for q in rest[1:])
+                  and not (rest[0].is_Number and (len(rest) == 2 and rest[1].is_Add or rest[0] is _ONE))):
+                direct = sp.Mul._from_args(rest, e.is_commutative)
+            else:
+                direct = None
+            for s, da in ga.items():
+                term = direct if (da is _ONE and direct is not None) else _fmul(da, *rest)
+                t = terms.get(s)
+                if t is None:
+                    terms[s] = [term]
+                else:
+                    t.append(term)
+        r = {s: _fadd(*t) for s, t in terms.items()}
+    elif e.is_Pow and e.exp.is_Number:
+        b, k = e.args
+        gb = _gradient(b, want, memo, gmemo)
+        kb = k * b ** (k - 1)
+        r = {s: kb * d for s, d in gb.items()}
+    elif isinstance(e, (sp.sin, sp.cos)):
+        ga = _gradient(e.args[0], want, memo, gmemo)
+        f = sp.cos(e.args[0]) if isinstance(e, sp.sin) else -sp.sin(e.args[0])
+        r = {s: f * d for s, d in ga.items()}
+    else:                         # pragma: no cover - not produced by the emitter
+        r = {s: sp.diff(e, s) for s in _free(e, memo) if s in want}
+    gmemo[e] = r
+    return r
 
 
 # In the derivative program, a temporary that is only the negation of a symbol (t = -s: a
