@@ -205,3 +205,16 @@ def test_gradient_is_the_partials():
             assert sp.srepr(got[s]) == sp.srepr(ref) and _tree(got[s]) == _tree(ref), (e, s)
             checked += 1
     assert checked > 400
+
+
+def test_symbol_keys_order_as_basic_compare():
+    """_symbol_compare by per-symbol keys (SYMBOL_KEYS) answers Basic.compare on pairs of
+    Symbols with names that share prefixes and differ in length or case, and with different
+    assumption sets (which change the content's length); Dummy still by compare."""
+    names = ["a", "b", "a0", "a1", "a10", "a2", "B", "fmx_d1", "fmx_d10", "fmx_d9", "x[1]", "pd_3", "pd_30"]
+    kinds = [{}, {"real": True}, {"positive": True}, {"commutative": False}, {"integer": True}]
+    syms = [sp.Symbol(n, **kw) for n in names for kw in kinds] + [sp.Dummy("a"), sp.Dummy("a")]
+    cemit._SYMBOL_CMP.clear()
+    for a in syms:
+        for b in syms:
+            assert cemit._symbol_compare(a, b) == sp.Basic.compare(a, b), (a, b)

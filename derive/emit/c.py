@@ -3080,6 +3080,10 @@ def _free(e, memo: dict):
     return free_symbols(e, memo)
 
 
+# _symbol_compare of two Symbols by per-symbol keys (_symbol_key; off: Basic.compare memoized
+# per pair); the same answers
+SYMBOL_KEYS = True
+
 _SORT_KEY: dict = {}            # Symbol -> sympy.default_sort_key(Symbol) (a pure function of it)
 
 
@@ -3092,9 +3096,26 @@ def _symbol_sort_key(s):
 
 
 _SYMBOL_CMP: dict = {}          # (a, b) -> Basic.compare(a, b) of two Symbols (a pure function of them)
+_SYMBOL_KEY: dict = {}          # Symbol -> (len, content) of its _hashable_content (a pure function of it)
+_SYMBOL = sp.Symbol
+
+
+def _symbol_key(s):
+    """A key whose order is ``Basic.compare``'s between two objects of class Symbol: the same
+    class, so compare decides on the length of ``_hashable_content()`` (the name and the
+    assumption items), then its items one by one -- a string and (name, value) tuples, compared
+    as Python compares them, which is what a tuple does; memoized per symbol."""
+    k = _SYMBOL_KEY.get(s)
+    if k is None:
+        hc = s._hashable_content()
+        k = _SYMBOL_KEY[s] = (len(hc), hc)
+    return k
 
 
 def _symbol_compare(a, b) -> int:
+    if SYMBOL_KEYS and type(a) is _SYMBOL and type(b) is _SYMBOL:
+        ka, kb = _symbol_key(a), _symbol_key(b)
+        return (ka > kb) - (ka < kb)
     r = _SYMBOL_CMP.get((a, b))
     if r is None:
         r = _SYMBOL_CMP[(a, b)] = sp.Basic.compare(a, b)
