@@ -2582,6 +2582,11 @@ ABI_SLOTS = 2                    # pd[NPD-2], pd[NPD-1]: the ABI hash, as two 32
 ERR_ABI = 4                      # <NAME>_ERR_ABI: pd written by another model or version
 
 
+# _FastC prints a product of two named symbols (with or without -1) directly (off: the general
+# branch; the same text and operation count)
+FAST_PRODUCTS = True
+
+
 class _FastC:
     """A small C99 printer for the derivative programs (Symbol, numbers, +, *, numeric powers,
     sin, cos; anything else through :class:`_Printer`), linear time, with an operation count
@@ -2621,6 +2626,34 @@ class _FastC:
         if c.is_Float:
             return float(c) < 0
         return bool(c.is_extended_negative)
+
+    def _product(self, args):
+        """The text of the product ``Mul(*args)`` for the two forms that make up most of a
+        Jacobian program (a derivative column's terms ``g*ds`` and ``-g*ds``): two named
+        symbols, with or without a leading -1; None for anything else (then :meth:`p`'s general
+        branch).  The same text and count as that branch: ``n0*n1`` (1 operation), ``-n0*n1``
+        (2)."""
+        n = len(args)
+        if n == 2:
+            neg = False
+        elif n == 3 and args[0] is _NEG_ONE:
+            neg, args = True, args[1:]
+        else:
+            return None
+        a, b = args
+        if not (a.is_Symbol and b.is_Symbol):
+            return None
+        names = self.names
+        n0, n1 = names.get(a), names.get(b)
+        if n0 is None or n1 is None or n0[:1] == "-" or n1[:1] == "-":
+            return None
+        self.printed.add(n0)
+        self.printed.add(n1)
+        if neg:
+            self.ops += 2
+            return f"-{n0}*{n1}"
+        self.ops += 1
+        return f"{n0}*{n1}"
 
     def atom(self, e) -> str:
         """e printed so that it can be a factor of a product."""
@@ -2665,6 +2698,10 @@ class _FastC:
                     out += f" + {t}"
             return out
         if e.is_Mul:
+            if FAST_PRODUCTS:
+                t = self._product(e.args)
+                if t is not None:
+                    return t
             args = list(e.args)
             neg = False
             if args[0].is_Number and self.neg(args[0]):
@@ -2849,16 +2886,19 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 return _xreplace(e, subs, xmemo, leaves)
         return e
 
-    def temp(expr, rexpr=None):
+    def temp(expr, rexpr=None, key=None):
         # a temporary for expr; one already made for an equal expression is reused (the
         # number is still consumed, so the names -- and sympy's argument orders -- are those
         # the value numbering of :func:`_jac_program` would leave).  rexpr: expr renamed
-        # (value_number)
+        # (value_number).  key: made's key of expr (value_number: :func:`_made_key`; given
+        # for a column sum that is not built, expr None)
         k = next(counter)                # (the Symbol only when a statement is made)
-        hit = made.get(expr)
+        if key is None:
+            key = _made_key(expr) if vn and expr.is_Add else expr
+        hit = made.get(key)
         if hit is not None:
             return hit
-        t = made[expr] = sp.Symbol(f"{dtmp}{k}")
+        t = made[key] = sp.Symbol(f"{dtmp}{k}")
         if vn:
             emit(t, rexpr)
         else:
@@ -2876,8 +2916,9 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
                 out.append(Stmt(nd.lhs, e, nd.pivot))
         fs = sorted((s for s in _free(e, fsyms) if s in deriv or s in lin), key=_symbol_sort_key)
         parts = []                       # (base, local partial atom)
+        grad = _gradient(e, set(fs), fsyms, {}) if GRADIENT and fs else None
         for s in fs:
-            g = _partial(e, s, fsyms)
+            g = grad[s] if grad is not None else _partial(e, s, fsyms)
             if g == 0:
                 continue
             if not (g.is_Symbol or g.is_Number):
@@ -2910,41 +2951,59 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
             lin[nd.lhs] = co
             continue
         acc: dict = {}
+        dd: dict = {}
         if vn:
-            racc: dict = {}              # column -> its terms renamed (once one of them is)
+            # column -> its terms (g, ds, g renamed, ds renamed); the columns with a renamed term
+            rcols: set = set()
             for b, g in co.items():
                 rg = subs.get(g, g) if g.is_Symbol else g
                 rdb = rderiv[b]
                 for c, ds in deriv[b].items():
-                    m = _mul_atoms(g, ds)
                     a = acc.get(c)
                     if a is None:
                         a = acc[c] = []
                     rds = rdb[c]
                     if rg is not g or rds is not ds:
-                        r = racc.get(c)
-                        if r is None:
-                            r = racc[c] = list(a)
-                        r.append(_mul_renamed(rg, rds))
-                    elif c in racc:
-                        racc[c].append(m)
-                    a.append(m)
+                        rcols.add(c)
+                    a.append((g, ds, rg, rds))
+            for c in sorted(acc):
+                pl = acc[c]
+                if c in rcols:
+                    # renamed: the sum of the renamed terms (sympy's canonical sum) is the
+                    # statement; the sum before renaming only decides (0, an atom, made)
+                    rterms = [_mul_atoms(g, ds) if rg is g and rds is ds else _mul_renamed(rg, rds)
+                              for g, ds, rg, rds in pl]
+                    key = _pairs_key(pl) if DIRECT_SUM_KEYS and len(pl) > 1 else None
+                    if key is not None:  # an Add of those monomials: not 0, not an atom
+                        if _CHECK_FAST:
+                            ref = _fadd(*[_mul_atoms(g, ds) for g, ds, _, _ in pl])
+                            assert ref.is_Add and _made_key(ref) == key, (pl, ref)
+                        dd[c] = temp(None, _fadd(*rterms), key)
+                        continue
+                    v = _fadd(*[_mul_atoms(g, ds) for g, ds, _, _ in pl])
+                    if v == 0:
+                        continue
+                    if not (v.is_Symbol or v.is_Number):
+                        v = temp(v, _fadd(*rterms))
+                else:
+                    v = _fadd(*[_mul_atoms(g, ds) for g, ds, _, _ in pl])
+                    if v == 0:
+                        continue
+                    if not (v.is_Symbol or v.is_Number):
+                        v = temp(v, v)
+                dd[c] = v
         else:
             for b, g in co.items():
                 for c, ds in deriv[b].items():
                     acc.setdefault(c, []).append(_mul_atoms(g, ds))
-        dd: dict = {}
-        for c in sorted(acc):
-            terms = acc[c]
-            v = _fadd(*terms)
-            if v == 0:
-                continue
-            if not (v.is_Symbol or v.is_Number):
-                if vn:               # renamed: the sum of the renamed terms (sympy's canonical sum)
-                    v = temp(v, _fadd(*racc[c]) if c in racc else v)
-                else:
+            for c in sorted(acc):
+                terms = acc[c]
+                v = _fadd(*terms)
+                if v == 0:
+                    continue
+                if not (v.is_Symbol or v.is_Number):
                     v = temp(v)
-            dd[c] = v
+                dd[c] = v
         if isinstance(nd.lhs, str):
             r = out_row(nd.lhs)
             if r is not None:
@@ -2958,12 +3017,72 @@ def forward_jacobian(order: list[Stmt], seeds: dict, out_row, dtmp: str = "fmx_d
     return out, rows
 
 
+# forward_jacobian (value_number) decides a renamed column sum of products of two distinct
+# symbols (or of one symbol) from its terms, without building the sum before renaming (off:
+# built, as before; the same program)
+DIRECT_SUM_KEYS = True
+
+
+def _made_key(e):
+    """forward_jacobian's ``made`` key of the sum ``e`` (value_number): when e is a commutative
+    sum whose terms are all symbols and products of two distinct symbols (no number), the
+    frozenset of its terms' identities (a symbol itself, a product the frozenset of its two
+    symbols) -- two such sums are equal exactly when these sets are, since a canonical sum's
+    terms are distinct and in sympy's order, and a product of two distinct symbols is
+    determined by the pair; anything else is its own key.  So a column sum that is never
+    built (:func:`_pairs_key`) meets an equal expression made otherwise."""
+    if not e.is_commutative:
+        return e
+    ids = []
+    for a in e.args:
+        if a.is_Symbol:
+            ids.append(a)
+        elif a.is_Mul:
+            args = a.args
+            if len(args) != 2 or not (args[0].is_Symbol and args[1].is_Symbol):
+                return e
+            ids.append(frozenset(args))
+        else:
+            return e
+    return frozenset(ids)
+
+
+def _pairs_key(pl):
+    """:func:`_made_key` of ``_fadd(*[_mul_atoms(g, ds) for g, ds, ...])`` read off the factor
+    pairs, when that sum is a sum of that many distinct terms each a commutative symbol or a
+    product of two distinct commutative symbols (``_mul_atoms`` with a factor 1, or of two
+    distinct symbols); None otherwise (then the sum is built)."""
+    ids = []
+    for g, ds, _, _ in pl:
+        if ds is _ONE:
+            if not (g.is_Symbol and g.is_commutative):
+                return None
+            ids.append(g)
+        elif g is _ONE:
+            if not (ds.is_Symbol and ds.is_commutative):
+                return None
+            ids.append(ds)
+        else:
+            if not (g.is_Symbol and ds.is_Symbol and g.is_commutative and ds.is_commutative):
+                return None
+            f = frozenset((g, ds))
+            if len(f) != 2:
+                return None
+            ids.append(f)
+    key = frozenset(ids)
+    return key if len(key) == len(ids) else None
+
+
 def _free(e, memo: dict):
     """``e.free_symbols``, memoized in ``memo`` over the DAG (flexmex.derive.model.free_symbols:
     each distinct subexpression's set built once from its arguments'; sympy walks the whole
     tree on every call).  The sets are shared: not to be modified."""
     return free_symbols(e, memo)
 
+
+# _symbol_compare of two Symbols by per-symbol keys (_symbol_key; off: Basic.compare memoized
+# per pair); the same answers
+SYMBOL_KEYS = True
 
 _SORT_KEY: dict = {}            # Symbol -> sympy.default_sort_key(Symbol) (a pure function of it)
 
@@ -2977,9 +3096,26 @@ def _symbol_sort_key(s):
 
 
 _SYMBOL_CMP: dict = {}          # (a, b) -> Basic.compare(a, b) of two Symbols (a pure function of them)
+_SYMBOL_KEY: dict = {}          # Symbol -> (len, content) of its _hashable_content (a pure function of it)
+_SYMBOL = sp.Symbol
+
+
+def _symbol_key(s):
+    """A key whose order is ``Basic.compare``'s between two objects of class Symbol: the same
+    class, so compare decides on the length of ``_hashable_content()`` (the name and the
+    assumption items), then its items one by one -- a string and (name, value) tuples, compared
+    as Python compares them, which is what a tuple does; memoized per symbol."""
+    k = _SYMBOL_KEY.get(s)
+    if k is None:
+        hc = s._hashable_content()
+        k = _SYMBOL_KEY[s] = (len(hc), hc)
+    return k
 
 
 def _symbol_compare(a, b) -> int:
+    if SYMBOL_KEYS and type(a) is _SYMBOL and type(b) is _SYMBOL:
+        ka, kb = _symbol_key(a), _symbol_key(b)
+        return (ka > kb) - (ka < kb)
     r = _SYMBOL_CMP.get((a, b))
     if r is None:
         r = _SYMBOL_CMP[(a, b)] = sp.Basic.compare(a, b)
@@ -3060,6 +3196,73 @@ def _partial(e, s, memo: dict | None = None):
     if isinstance(e, sp.cos):
         return -sp.sin(e.args[0]) * _partial(e.args[0], s, memo)
     return sp.diff(e, s)          # pragma: no cover - not produced by the emitter
+
+
+# forward_jacobian takes a statement's partials from one walk of its expression (_gradient)
+# instead of one walk per symbol (_partial); the same expressions
+GRADIENT = True
+
+
+def _gradient(e, want: set, memo: dict, gmemo: dict) -> dict:
+    """``{s: _partial(e, s, memo)}`` for every s of ``want`` that e contains, from one walk of e
+    (each distinct subexpression once, ``gmemo``; ``memo``: free symbols, :func:`_free`) instead
+    of one walk per symbol: the same expressions, built from the same pieces in the same order
+    -- a sum's terms and a product's product-rule terms in argument order, a product's factor
+    of derivative 1 dropped as :func:`_partial` drops it, ``k*b**(k-1)`` of a power, the cosine
+    (minus sine) of sin (cos) made once per node instead of once per symbol."""
+    r = gmemo.get(e)
+    if r is not None:
+        return r
+    if e.is_Symbol:
+        r = {e: _ONE} if e in want else {}
+    elif not e.args or want.isdisjoint(_free(e, memo)):
+        r = {}
+    elif e.is_Add:
+        terms: dict = {}
+        for a in e.args:
+            for s, da in _gradient(a, want, memo, gmemo).items():
+                t = terms.get(s)
+                if t is None:
+                    terms[s] = [da]
+                else:
+                    t.append(da)
+        r = {s: _fadd(*t) for s, t in terms.items()}
+    elif e.is_Mul:
+        args = e.args
+        terms = {}
+        for i, a in enumerate(args):
+            ga = _gradient(a, want, memo, gmemo)
+            if not ga:
+                continue
+            rest = args[:i] + args[i + 1:]
+            if len(rest) == 1:
+                direct = rest[0]
+            elif (len(rest) > 1 and not any(q.is_Number for q in rest[1:])
+                  and not (rest[0].is_Number and (len(rest) == 2 and rest[1].is_Add or rest[0] is _ONE))):
+                direct = sp.Mul._from_args(rest, e.is_commutative)
+            else:
+                direct = None
+            for s, da in ga.items():
+                term = direct if (da is _ONE and direct is not None) else _fmul(da, *rest)
+                t = terms.get(s)
+                if t is None:
+                    terms[s] = [term]
+                else:
+                    t.append(term)
+        r = {s: _fadd(*t) for s, t in terms.items()}
+    elif e.is_Pow and e.exp.is_Number:
+        b, k = e.args
+        gb = _gradient(b, want, memo, gmemo)
+        kb = k * b ** (k - 1)
+        r = {s: kb * d for s, d in gb.items()}
+    elif isinstance(e, (sp.sin, sp.cos)):
+        ga = _gradient(e.args[0], want, memo, gmemo)
+        f = sp.cos(e.args[0]) if isinstance(e, sp.sin) else -sp.sin(e.args[0])
+        r = {s: f * d for s, d in ga.items()}
+    else:                         # pragma: no cover - not produced by the emitter
+        r = {s: sp.diff(e, s) for s in _free(e, memo) if s in want}
+    gmemo[e] = r
+    return r
 
 
 # In the derivative program, a temporary that is only the negation of a symbol (t = -s: a
