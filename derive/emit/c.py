@@ -882,6 +882,57 @@ def _same_args(args: list, o, kind) -> bool:
     return len(a) == len(args) and a == set(o.args)
 
 
+_SYMBOL = sp.Symbol
+
+
+def _mul_symbols(args: list, keys: dict):
+    """``_fmul(*args)`` when ``args`` are two or more distinct symbols of class ``Symbol``
+    (commutative), after at most one number that :func:`_fmul` keeps as the coefficient (a
+    Rational other than 0 and 1, a finite nonzero Float); None for anything else.  Most of the
+    products SymEngine's ``cse`` hands back are of this form (hubble: ~6300 of ~9400 rebuilt
+    products are two symbols).  The factors in sympy's argument order without ``Basic.compare``:
+    for two ``Symbol`` objects it compares the lengths of their hashable contents (the name,
+    then the assumptions as (key, value) pairs) and then the contents item by item, which is
+    the order of the tuple ``(len(hc), hc)`` -- memoized per symbol in ``keys``."""
+    coeff = None
+    syms = []
+    for a in args:
+        if type(a) is _SYMBOL:
+            syms.append(a)
+        elif a.is_Number and coeff is None and (
+                (a.is_Rational and a.p != 0 and not (a.p == 1 and a.q == 1))
+                or (a.is_Float and a._mpf_[1])):
+            coeff = a
+        else:
+            return None
+    if len(syms) < (1 if coeff is not None else 2):
+        return None
+    ks = []
+    for a in syms:
+        if not a.is_commutative:
+            return None
+        k = keys.get(a)
+        if k is None:
+            hc = a._hashable_content()
+            k = keys[a] = (len(hc), hc)
+        ks.append(k)
+    if len(syms) == 2:
+        if ks[0] == ks[1]:
+            return None                  # a repeated factor: a power (to _fmul)
+        if ks[1] < ks[0]:
+            syms.reverse()
+    elif len(syms) > 2:
+        order = sorted(range(len(syms)), key=ks.__getitem__)
+        if any(ks[order[i]] == ks[order[i + 1]] for i in range(len(order) - 1)):
+            return None
+        syms = [syms[i] for i in order]
+    r = sp.Mul._from_args([coeff] + syms if coeff is not None else syms, True)
+    if _CHECK_FAST:
+        ref = _fmul(*args)
+        assert ref == r and ref.args == r.args, (args, r, ref)
+    return r
+
+
 def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
     """SymEngine's ``cse`` result back to sympy (see :func:`cse`): each SymEngine node once.
     Where a node's converted arguments are exactly those of the sympy node ``orig`` records
@@ -890,6 +941,7 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
     rebuild -- the same expression without the argument sort of ``_fadd``/``_fmul``."""
     rev: dict = {}
     orig = orig or {}
+    skeys: dict = {}                 # symbol -> its sort key (_mul_symbols)
 
     def to_sp(e):
         r = rev.get(e)
@@ -911,7 +963,12 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
         elif t == "Mul":
             args = [to_sp(a) for a in e.args]
             o = orig.get(e)
-            r = o if o is not None and _same_args(args, o, sp.Mul) else _fmul(*args)
+            if o is not None and _same_args(args, o, sp.Mul):
+                r = o
+            else:
+                r = _mul_symbols(args, skeys)
+                if r is None:
+                    r = _fmul(*args)
         elif t == "Pow":
             args = [to_sp(a) for a in e.args]
             o = orig.get(e)
@@ -1704,6 +1761,14 @@ class Stmt:
     lhs: object          # a sympy Symbol (local) or a C lvalue string (an output)
     expr: object
     pivot: bool = False
+    # the symbols of expr, each once (set by _schedule, which walks expr anyway; None: not known)
+    syms: tuple | None = field(default=None, compare=False, repr=False)
+
+
+def stmt_symbols(nd: Stmt):
+    """The symbols ``nd.expr`` reads: ``nd.syms`` when :func:`_schedule` recorded them (the
+    same set as ``nd.expr.free_symbols``, without another walk), else sympy's property."""
+    return nd.syms if nd.syms is not None else nd.expr.free_symbols
 
 
 def _nearest_roots(roots: list[int], deps: list[list[int]]) -> list[int]:
@@ -1748,10 +1813,11 @@ def _nearest_roots(roots: list[int], deps: list[list[int]]) -> list[int]:
     return out
 
 
-def _preorder_deps(e, defined: dict) -> list:
+def _preorder_deps(e, defined: dict, syms: list | None = None) -> list:
     """``defined[s]`` for the symbols s of ``e`` that are in ``defined``, in the order
     ``sympy.preorder_traversal`` first meets them (each once); an explicit stack instead of
-    sympy's generator."""
+    sympy's generator.  ``syms``, if given, receives every symbol of ``e`` (each once: the
+    set ``e.free_symbols``, for the expressions the emitter plans, which bind nothing)."""
     out, seen, stack = [], set(), [e]
     while stack:
         a = stack.pop()
@@ -1765,6 +1831,8 @@ def _preorder_deps(e, defined: dict) -> list:
             args = a.args
             if args:
                 stack.extend(reversed(args))
+    if syms is not None:
+        syms.extend(seen)
     return out
 
 
@@ -1775,7 +1843,13 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
     With ``outputs_last`` the outputs (C lvalues) come after everything else, in order; with
     ``nearest`` the roots are taken in the order of :func:`_nearest_roots`."""
     defined = {nd.lhs: i for i, nd in enumerate(nodes) if not isinstance(nd.lhs, str)}
-    deps = [_preorder_deps(nd.expr, defined) for nd in nodes]
+    deps = []
+    for nd in nodes:
+        syms: list = []
+        deps.append(_preorder_deps(nd.expr, defined, syms))
+        nd.syms = frozenset(syms)
+        if _CHECK_FAST:
+            assert nd.syms == nd.expr.free_symbols, nd
     is_out = [isinstance(nd.lhs, str) for nd in nodes]
     roots = [i for i, nd in enumerate(nodes) if is_out[i] or nd.pivot]
     if nearest:
@@ -1882,7 +1956,7 @@ def defer_input_check(order: list[Stmt], inputs: list) -> bool:
         return False
     read = set()
     for nd in order:
-        read |= nd.expr.free_symbols
+        read |= stmt_symbols(nd)
     return set(inputs) <= read and propagates_nonfinite(order)
 
 
@@ -1979,7 +2053,7 @@ def check_cover(order: list[Stmt], inputs: set | None = None) -> list[int] | Non
     outs: list[int] = []
     for nd in order:
         c = 0
-        for s in nd.expr.free_symbols:
+        for s in stmt_symbols(nd):
             if s in local:
                 c |= cone[s]
             else:
@@ -2071,7 +2145,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
             elif nd.pivot:
                 code.lines.append(f"if (!({name} > 0.0) || !isfinite({name})) {fail}")
             defs.append(name)
-        fs = nd.expr.free_symbols
+        fs = stmt_symbols(nd)
         for s in fs:
             nm = names.get(s, "")
             if "[" in nm:
@@ -2237,7 +2311,7 @@ def prepared_split(model, st: Structure) -> Prepared:
     for prog in (rhs, vel):
         r = set()
         for nd in prog:
-            r |= {index[s] for s in nd.expr.free_symbols if s in index}
+            r |= {index[s] for s in stmt_symbols(nd) if s in index}
         reads.append(r)
     both = reads[0] & reads[1]
     neither = {index[s] for s in keys} - reads[0] - reads[1]    # (a 1/d read by none: scanned by both)
@@ -2353,7 +2427,7 @@ def _build(model, source_path, sha256) -> dict:
     vel_core = print_program(sp_.velocities, xnames, "t", output_check="chk", defer_pivots=DEFER_PIVOTS)
     for code, allowed in ((prepare, {"p"}), (rhs_core, {"x", "u", "pd"}), (vel_core, {"x", "pd"})):
         for nd in (sp_.prepare if code is prepare else sp_.rhs if code is rhs_core else sp_.velocities):
-            for s in nd.expr.free_symbols:
+            for s in stmt_symbols(nd):
                 if s in placeholder_set and s not in pd_of:
                     raise RuntimeError(f"placeholder {s} read but not in pd")   # pragma: no cover
         assert code.uses <= allowed, (code.uses, allowed)
