@@ -703,15 +703,31 @@ def _finite_leaf(a) -> bool:
     return a.is_Symbol and a._assumptions.get("infinite") is not True
 
 
+_SIN_COS = (sp.sin, sp.cos)
+
+
+def _never_infinite(a) -> bool:
+    """True if ``a.is_infinite`` cannot be True, known without asking: a finite leaf
+    (:func:`_finite_leaf`), sin or cos of anything (sympy's ``_eval_is_finite`` answers True or
+    None, never False), or a product or sum of such (``Mul._eval_is_infinite`` and
+    ``Add._eval_is_infinite`` are True only when an argument's is_infinite is True)."""
+    if _finite_leaf(a):
+        return True
+    t = type(a)
+    if t is sp.Mul or t is sp.Add:
+        return all(_never_infinite(f) for f in a.args)
+    return t in _SIN_COS
+
+
 def _fpow(b, k):
     """``sympy.Pow(b, k)``; built unevaluated when sympy's evaluation has nothing to do: a sum
     ``b`` of symbols (not a number) to an integer power other than 0 and 1.  Then
     ``Pow.__new__`` only asks ``Add._eval_power``, which returns None unless ``b`` has two
     terms one of which is infinite (its first test, ``any(t.is_infinite ...)``: a first
     assumption query on each new term, ~1 ms for a sum of two new temporaries) -- so a sum
-    with two terms is built directly only if neither can be infinite (:func:`_finite_leaf`)."""
+    with two terms is built directly only if neither can be infinite (:func:`_never_infinite`)."""
     if (b.is_Add and k.is_Integer and k.p not in (0, 1) and not b.is_number
-            and (len(b.args) != 2 or all(_finite_leaf(a) for a in b.args))):
+            and (len(b.args) != 2 or all(_never_infinite(a) for a in b.args))):
         r = sp.Pow(b, k, evaluate=False)
         if _CHECK_FAST:
             ref = sp.Pow(b, k)
@@ -1582,8 +1598,9 @@ class _TrigPoly:
         return {k: v for k, v in out.items() if v != 0}
 
     def coefficient(self, terms: dict):
-        """sympy expression of {pmono: rational}, built as PolyRing.as_expr builds it."""
-        res = []
+        """sympy expression of {pmono: rational}, built as PolyRing.as_expr builds it (sympy's
+        Mul and Add of the same arguments, through :func:`_fmul` and :func:`_fadd`)."""
+        res, facs = [], []
         for pm, v in terms.items():
             t = [sp.Rational(v.numerator, v.denominator) if isinstance(v, Fraction) else sp.Integer(v)]
             k = 0
@@ -1593,8 +1610,13 @@ class _TrigPoly:
                     n += 1
                 t.append(sp.Pow(self.syms[pm[k]], n))
                 k += n
-            res.append(sp.Mul(*t))
-        return sp.Add(*res)
+            res.append(_fmul(*t))
+            facs.append(t)
+        r = _fadd(*res)
+        if _CHECK_FAST:
+            ref = sp.Add(*[sp.Mul(*t) for t in facs])
+            assert r == ref and sp.srepr(r) == sp.srepr(ref), (r, ref)
+        return r
 
     def quadratic(self, m):
         """None (the sympy path decides), False (not a quadratic form: keep m) or
