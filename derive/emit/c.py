@@ -709,13 +709,17 @@ _SIN_COS = (sp.sin, sp.cos)
 def _never_infinite(a) -> bool:
     """True if ``a.is_infinite`` cannot be True, known without asking: a finite leaf
     (:func:`_finite_leaf`), sin or cos of anything (sympy's ``_eval_is_finite`` answers True or
-    None, never False), or a product or sum of such (``Mul._eval_is_infinite`` and
+    None, never False), a positive integer power of such (``Pow._eval_is_finite``: True or None
+    for a nonnegative exponent), or a product or sum of such (``Mul._eval_is_infinite`` and
     ``Add._eval_is_infinite`` are True only when an argument's is_infinite is True)."""
     if _finite_leaf(a):
         return True
     t = type(a)
     if t is sp.Mul or t is sp.Add:
         return all(_never_infinite(f) for f in a.args)
+    if t is sp.Pow:
+        k = a.args[1]
+        return k.is_Integer and k.p > 0 and _never_infinite(a.args[0])
     return t in _SIN_COS
 
 

@@ -1,0 +1,176 @@
+"""Session 11 (branch s11prog, derive/emit/c.py): shortcuts in the state programs' CSE round trip
+and planning give what sympy gives -- products of plain symbols rebuilt without ``_fmul``
+(c._mul_symbols), each planned statement's symbols recorded by the scheduler's walk
+(Stmt.syms, c.stmt_symbols) instead of sympy's ``free_symbols``, a two-term sum's power built
+unevaluated when no term can be infinite (c._never_infinite in c._fpow), and _TrigPoly's
+coefficients through _fmul/_fadd."""
+from __future__ import annotations
+
+import random
+
+import pytest
+import sympy as sp
+from sympy.core.parameters import distribute
+
+from flexmex.derive.emit import c
+
+
+def _symbols():
+    """Symbols whose names and assumptions order differently: equal-length and prefix names,
+    digits past 9, assumption tuples of different lengths (the length is compared first)."""
+    out = list(sp.symbols("x0:12")) + list(sp.symbols("fmx_t0:12")) + list(sp.symbols("a b ab ba"))
+    out += [sp.Symbol("delta_1", real=True), sp.Symbol("delta_2", real=True),
+            sp.Symbol("m", positive=True), sp.Symbol("x3", real=True), sp.Symbol("b", nonnegative=True)]
+    return out
+
+
+def test_mul_symbols_is_sympys_product():
+    """On random lists of distinct symbols (with and without a leading or trailing number) the
+    direct product equals sympy's Mul -- the same arguments in the same order -- and defers
+    (None) whatever it does not build: a repeated symbol, a 0 or 1 factor, a non-symbol."""
+    rnd = random.Random(11)
+    syms = _symbols()
+    numbers = [sp.Integer(-1), sp.Integer(2), sp.Rational(-1, 2), sp.Float(0.5), sp.Float(-2.25),
+               sp.Float(1.0)]
+    built = 0
+    keys: dict = {}
+    for _ in range(600):
+        k = rnd.randint(1, 4)
+        args = rnd.sample(syms, k)
+        if rnd.random() < 0.5:
+            args.insert(rnd.randint(0, len(args)), rnd.choice(numbers))
+        with distribute(False):
+            r = c._mul_symbols(list(args), keys)
+            ref = sp.Mul(*args)
+        if r is None:
+            assert len(args) == 1 and type(args[0]) is sp.Symbol, args    # a lone symbol: _fmul's
+            continue
+        built += 1
+        assert r == ref and r.args == ref.args, (args, r, ref)
+    assert built > 500
+    x, y = sp.symbols("x y")
+    for args in ([x, x], [x, y, x], [sp.S.Zero, x, y], [sp.S.One, x], [x, y ** 2], [x, sp.sin(y)],
+                 [sp.Integer(2), sp.Integer(3), x], [sp.Dummy("d"), x], [sp.Symbol("nc", commutative=False), x],
+                 [x]):
+        assert c._mul_symbols(list(args), {}) is None, args
+
+
+def test_mul_symbols_order_key_ties_break_like_compare():
+    """The key (len(hc), hc) orders two Symbols as Basic.compare does, including symbols with
+    the same name and different assumptions (compared by the length of the content first)."""
+    syms = _symbols()
+    keys: dict = {}
+    for a in syms:
+        for b in syms:
+            if a == b:
+                continue
+            r = c._mul_symbols([a, b], keys)
+            want = (a, b) if a.compare(b) < 0 else (b, a)
+            assert r.args == want, (a, b, r.args)
+
+
+@pytest.fixture(scope="module")
+def cmg():
+    from flexmex.derive.emit.pipeline import CONFIG_DIR
+    from flexmex.derive.model import derive
+    from flexmex.derive.spec import load_spacecraft
+
+    return derive(load_spacecraft(CONFIG_DIR / "smallsat_cmg.toml"))
+
+
+def test_planned_symbols_are_free_symbols(cmg):
+    """Every statement of the four planned state programs of smallsat_cmg carries its symbols,
+    and they are sympy's free_symbols of its expression; a Stmt not from the scheduler falls back
+    to sympy's property."""
+    st = c.analyse(cmg)
+    with distribute(False):
+        sp_ = c.prepared_split(cmg, st)
+        direct = c.direct_rhs(cmg, st)
+    n = 0
+    for prog in (sp_.prepare, sp_.rhs, sp_.velocities, direct):
+        for nd in prog:
+            assert nd.syms is not None
+            assert set(nd.syms) == nd.expr.free_symbols, nd
+            assert c.stmt_symbols(nd) == nd.expr.free_symbols
+            n += 1
+    assert n > 500
+    x, y = sp.symbols("x y")
+    loose = c.Stmt("y[0]", x * y + 1)
+    assert loose.syms is None and c.stmt_symbols(loose) == {x, y}
+    assert c.Stmt(x, y) == c.Stmt(x, y, syms=frozenset({y}))     # syms is not part of equality
+
+
+def test_fpow_of_two_terms_is_sympys_power():
+    """_fpow of random two-term sums whose terms are products and sums of symbols, numbers,
+    sin and cos (the forms _never_infinite accepts) equals sympy's Pow, type and arguments; a
+    term that may be infinite (a power with a negative exponent, exp, an infinite symbol) goes
+    to sympy, which may evaluate it."""
+    rnd = random.Random(5)
+    x, y, z = sp.symbols("x y z")
+    d = sp.Symbol("d", real=True)
+    leaves = [x, y, z, d, sp.Integer(3), sp.Float(0.25), sp.Rational(-2, 3)]
+
+    def term(depth=0):
+        r = rnd.random()
+        if depth > 1 or r < 0.3:
+            return rnd.choice([x, y, z, d])
+        if r < 0.5:
+            return rnd.choice([sp.sin, sp.cos])(rnd.choice([x, d, x + y]))
+        if r < 0.7:
+            return sp.Mul(rnd.choice(leaves), term(depth + 1), term(depth + 1))
+        if r < 0.8:
+            return sp.Pow(term(depth + 1), rnd.choice([2, 3]))
+        return sp.Add(term(depth + 1), term(depth + 1))
+
+    done = 0
+    with distribute(False):
+        for _ in range(300):
+            b = sp.Add(term(), term())
+            if not (b.is_Add and len(b.args) == 2) or b.is_number:
+                continue
+            assert all(c._never_infinite(a) for a in b.args), b
+            for k in (sp.Integer(2), sp.Integer(3), sp.Integer(-1), sp.Integer(-2)):
+                r = c._fpow(b, k)
+                ref = sp.Pow(b, k)
+                assert type(r) is type(ref) and r == ref and r.args == ref.args, (b, k)
+            done += 1
+    assert done > 150
+    inf = sp.Symbol("w", infinite=True)
+    for t in (x ** -1, sp.exp(x), inf, sp.oo * x, sp.zoo, (x + y) ** -2, x ** sp.Rational(1, 2)):
+        assert not c._never_infinite(t), t
+    assert not c._never_infinite(sp.Mul(2, x ** -1, evaluate=False))
+    assert c._fpow(inf + x, sp.Integer(2)) == sp.Pow(inf + x, 2)
+    # a sum sympy evaluates: real + I*infinite squared is zoo (Add._eval_power's first test)
+    w = sp.Symbol("w", extended_real=True, infinite=True)
+    with distribute(False):
+        b = d + sp.I * w
+        assert sp.Pow(b, 2) is sp.zoo
+        assert c._fpow(b, sp.Integer(2)) is sp.zoo
+
+
+def test_trigpoly_coefficient_is_sympys():
+    """_TrigPoly.coefficient (through _fmul/_fadd) equals sympy's Add of Mul of the rationals and
+    powers (PolyRing.as_expr's form) on random parameter polynomials."""
+    rnd = random.Random(3)
+    params = list(sp.symbols("p0:6"))
+    H = c.Hoister(params)
+    tp = c._TrigPoly(H)
+    for p in params:
+        tp.gen(p)
+    from fractions import Fraction
+
+    with distribute(False):
+        for _ in range(300):
+            terms = {}
+            for _ in range(rnd.randint(1, 4)):
+                pm = tuple(sorted(rnd.randrange(len(params)) for _ in range(rnd.randint(0, 3))))
+                terms[pm] = rnd.choice([1, -1, 2, -3, Fraction(1, 2), Fraction(-5, 3)])
+            got = tp.coefficient(terms)
+            ref = []
+            for pm, v in terms.items():
+                t = [sp.Rational(v.numerator, v.denominator) if isinstance(v, Fraction) else sp.Integer(v)]
+                for s in sorted(set(pm)):
+                    t.append(sp.Pow(tp.syms[s], pm.count(s)))
+                ref.append(sp.Mul(*t))
+            ref = sp.Add(*ref)
+            assert got == ref and sp.srepr(got) == sp.srepr(ref), (terms, got, ref)
