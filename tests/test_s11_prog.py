@@ -174,3 +174,31 @@ def test_trigpoly_coefficient_is_sympys():
                 ref.append(sp.Mul(*t))
             ref = sp.Add(*ref)
             assert got == ref and sp.srepr(got) == sp.srepr(ref), (terms, got, ref)
+
+
+def test_cse_floats_is_cse_of_floats():
+    """_cse_floats (plan and _cse_code: no walk for number symbols before the CSE) gives what
+    cse of _numbers_as_floats_all gives -- with pi and E in the expressions (caught in cse's
+    translation, converted, run again with the temporaries numbered from the start) and
+    without -- under both distribute settings; other unsupported nodes still raise ValueError."""
+    x, y, z = sp.symbols("x y z")
+    with_pi = [sp.pi * x * y + sp.cos(x * y) * z, sp.E * (x * y + 2) + sp.pi / 2, x * y * sp.sin(z)]
+    plain = [x * y + sp.cos(x * y) * z, 2 * (x * y + 3) + z, x * y * sp.sin(z)]
+    for exprs in (with_pi, plain):
+        for dist in (None, True, False):
+            def gen():
+                return (sp.Symbol(f"fmx_q{i}") for i in range(1000))
+
+            with distribute(False):
+                conv = c._numbers_as_floats_all([sp.sympify(e) for e in exprs])
+                if dist is None:
+                    ref = c.cse(conv, gen())
+                else:
+                    with distribute(dist):
+                        ref = c.cse(conv, gen())
+                got = c._cse_floats([sp.sympify(e) for e in exprs], gen(), dist=dist)
+            assert sp.srepr(got) == sp.srepr(ref), (exprs, dist)
+            assert got[0] and got[0][0][0] == sp.Symbol("fmx_q0")
+            assert not any(a.is_NumberSymbol for e in got[1] for a in sp.preorder_traversal(e))
+    with pytest.raises(ValueError, match="unsupported"):
+        c._cse_floats([sp.pi * sp.Abs(x)], (sp.Symbol(f"fmx_q{i}") for i in range(9)))

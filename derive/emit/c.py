@@ -844,6 +844,8 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
             r = se.Pow(to_se(e.args[0]), to_se(e.args[1]))
         elif isinstance(e, sp.Function) and e.func.__name__ in se_func:
             r = se_func[e.func.__name__](*[to_se(a) for a in e.args])
+        elif e.is_NumberSymbol:
+            raise _NumberSymbolMet(f"cse: unsupported {e.func.__name__} in {e}")
         else:
             raise ValueError(f"cse: unsupported {e.func.__name__} in {e}")
         fwd[e] = r
@@ -856,6 +858,34 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
     from sympy.core.parameters import distribute
     with distribute(False):
         return _cse_back(repl, reduced, back, se_func, symbols, orig)
+
+
+class _NumberSymbolMet(ValueError):
+    """:func:`cse` met a number symbol (pi, E, ...), which SymEngine's side does not take."""
+
+
+def _cse_floats(exprs: list, symbols, dist: bool | None = None) -> tuple[list, list]:
+    """``cse(_numbers_as_floats_all(exprs), symbols)`` (the CSE run under sympy's
+    ``distribute(dist)`` when ``dist`` is given, the numbers turned into floats under the
+    caller's setting), without the walk over every expression that looks for number symbols
+    first: :func:`cse`'s own translation meets every leaf and stops at the first number symbol
+    (before it takes a temporary from ``symbols``); only then are the numbers turned into floats
+    and the CSE run again.  Without a number symbol, ``_numbers_as_floats_all`` returns the
+    expressions as they are, so the result is the same either way."""
+    from sympy.core.parameters import distribute
+
+    try:
+        if dist is None:
+            return cse(exprs, symbols)
+        with distribute(dist):
+            return cse(exprs, symbols)
+    except _NumberSymbolMet:
+        pass
+    exprs = _numbers_as_floats_all(exprs)
+    if dist is None:
+        return cse(exprs, symbols)
+    with distribute(dist):
+        return cse(exprs, symbols)
 
 
 def _tidy_sum(terms: list):
@@ -1022,8 +1052,7 @@ def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict, fmemo: 
     ``fmemo``: a memo of :func:`free_symbols` that may already hold ``exprs`` (the arrays read
     are those of the expressions as given: turning numbers into floats adds no symbol)."""
     given = [sp.sympify(e) for e in exprs]
-    exprs = _numbers_as_floats_all(given)
-    repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
+    repl, reduced = _cse_floats(given, sp.numbered_symbols(tmp))
     code = Code()
     for sym, val in repl:
         code.lines.append(f"const double {sym} = {printer.doprint(val)};")
@@ -1924,14 +1953,12 @@ def share_sums(repl: list, reduced: list) -> tuple[list, list]:
 
 def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool = False) -> list[Stmt]:
     """Joint CSE of every statement's expression, then :func:`_schedule`."""
-    exprs = _numbers_as_floats_all([sp.sympify(s.expr) for s in stmts])
+    exprs = [sp.sympify(s.expr) for s in stmts]
     gen = (sp.Symbol(f"fmx_{tmp}{i}") for i in range(10 ** 9))
-    from sympy.core.parameters import distribute
-
     # sympy's own distribution on: cse's rebuilt -(a + b) becomes -a - b; optimizations="basic"
-    # measured worse (more instructions) on the shipped models
-    with distribute(True):
-        repl, reduced = cse(exprs, gen)
+    # measured worse (more instructions) on the shipped models (number symbols as floats first:
+    # _cse_floats)
+    repl, reduced = _cse_floats(exprs, gen, dist=True)
     if SHARE_SUMS:
         repl, reduced = share_sums(repl, reduced)
     nodes = [Stmt(s, v) for s, v in repl] + [Stmt(st_.lhs, e, st_.pivot) for st_, e in zip(stmts, reduced)]
