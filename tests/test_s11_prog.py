@@ -202,3 +202,47 @@ def test_cse_floats_is_cse_of_floats():
             assert not any(a.is_NumberSymbol for e in got[1] for a in sp.preorder_traversal(e))
     with pytest.raises(ValueError, match="unsupported"):
         c._cse_floats([sp.pi * sp.Abs(x)], (sp.Symbol(f"fmx_q{i}") for i in range(9)))
+
+
+def _share_sums_xreplace_all(repl, reduced):
+    """share_sums as it was: every later expression through xreplace."""
+    sums, out = {}, []
+    for s, v in repl:
+        if sums and v not in sums:
+            v = v.xreplace(sums)
+        out.append((s, v))
+        if v.is_Add:
+            sums.setdefault(v, s)
+    if not sums:
+        return out, reduced
+    return out, [e if e in sums else e.xreplace(sums) for e in reduced]
+
+
+def test_share_sums_skips_only_what_xreplace_leaves():
+    """share_sums (xreplace only where _has_sum_of finds a sum to share) gives what xreplace of
+    every expression gives, on random programs in which some definitions reappear as terms or
+    factors (replaced) and most do not."""
+    rnd = random.Random(7)
+    xs = sp.symbols("x0:8")
+    ts = sp.symbols("t0:40")
+    replaced = 0
+    with distribute(False):
+        for _ in range(60):
+            repl, defs = [], []
+            for k in range(rnd.randint(3, 12)):
+                pool = list(xs) + [t for t, _ in repl]
+                a, b, c_ = rnd.sample(pool, 3)
+                v = rnd.choice([a + b, a * b + c_, a * (b + c_), sp.sin(a) * b, a - b * c_, a * b + b * c_])
+                if defs and rnd.random() < 0.3:
+                    v = v * rnd.choice(defs) + rnd.choice(xs)        # an earlier sum, written out
+                repl.append((ts[k], v))
+                if v.is_Add:
+                    defs.append(v)
+            reduced = [rnd.choice(defs) * xs[0] if defs and rnd.random() < 0.5 else xs[1] * ts[0]
+                       for _ in range(3)]
+            got = c.share_sums(list(repl), list(reduced))
+            ref = _share_sums_xreplace_all(list(repl), list(reduced))
+            assert sp.srepr(got) == sp.srepr(ref)
+            replaced += sum(1 for (_, v), (_, w) in zip(repl, got[0]) if v != w)
+            replaced += sum(1 for e, f in zip(reduced, got[1]) if e != f)
+    assert replaced > 20                       # the sharing happens, and matches

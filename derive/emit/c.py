@@ -1940,15 +1940,30 @@ def share_sums(repl: list, reduced: list) -> tuple[list, list]:
     sums: dict = {}
     out = []
     for s, v in repl:
-        if sums and v not in sums:
+        if sums and v not in sums and _has_sum_of(v, sums):
             v = v.xreplace(sums)
         out.append((s, v))
         if v.is_Add:
             sums.setdefault(v, s)
     if not sums:
         return out, reduced
-    red = [e if e in sums else e.xreplace(sums) for e in reduced]
+    red = [e if e in sums or not _has_sum_of(e, sums) else e.xreplace(sums) for e in reduced]
     return out, red
+
+
+def _has_sum_of(e, sums: dict) -> bool:
+    """True if a sum below ``e`` (or ``e``) is a key of ``sums``: else ``e.xreplace(sums)``
+    (whose keys are all sums) is ``e`` itself, and :func:`share_sums` skips it -- a walk that
+    looks up the sums only, without xreplace's rebuild bookkeeping at every node."""
+    stack = [e]
+    while stack:
+        a = stack.pop()
+        args = a.args
+        if args:
+            if a.is_Add and a in sums:
+                return True
+            stack.extend(args)
+    return False
 
 
 def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool = False) -> list[Stmt]:
