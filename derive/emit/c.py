@@ -703,15 +703,35 @@ def _finite_leaf(a) -> bool:
     return a.is_Symbol and a._assumptions.get("infinite") is not True
 
 
+_SIN_COS = (sp.sin, sp.cos)
+
+
+def _never_infinite(a) -> bool:
+    """True if ``a.is_infinite`` cannot be True, known without asking: a finite leaf
+    (:func:`_finite_leaf`), sin or cos of anything (sympy's ``_eval_is_finite`` answers True or
+    None, never False), a positive integer power of such (``Pow._eval_is_finite``: True or None
+    for a nonnegative exponent), or a product or sum of such (``Mul._eval_is_infinite`` and
+    ``Add._eval_is_infinite`` are True only when an argument's is_infinite is True)."""
+    if _finite_leaf(a):
+        return True
+    t = type(a)
+    if t is sp.Mul or t is sp.Add:
+        return all(_never_infinite(f) for f in a.args)
+    if t is sp.Pow:
+        k = a.args[1]
+        return k.is_Integer and k.p > 0 and _never_infinite(a.args[0])
+    return t in _SIN_COS
+
+
 def _fpow(b, k):
     """``sympy.Pow(b, k)``; built unevaluated when sympy's evaluation has nothing to do: a sum
     ``b`` of symbols (not a number) to an integer power other than 0 and 1.  Then
     ``Pow.__new__`` only asks ``Add._eval_power``, which returns None unless ``b`` has two
     terms one of which is infinite (its first test, ``any(t.is_infinite ...)``: a first
     assumption query on each new term, ~1 ms for a sum of two new temporaries) -- so a sum
-    with two terms is built directly only if neither can be infinite (:func:`_finite_leaf`)."""
+    with two terms is built directly only if neither can be infinite (:func:`_never_infinite`)."""
     if (b.is_Add and k.is_Integer and k.p not in (0, 1) and not b.is_number
-            and (len(b.args) != 2 or all(_finite_leaf(a) for a in b.args))):
+            and (len(b.args) != 2 or all(_never_infinite(a) for a in b.args))):
         r = sp.Pow(b, k, evaluate=False)
         if _CHECK_FAST:
             ref = sp.Pow(b, k)
@@ -824,6 +844,8 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
             r = se.Pow(to_se(e.args[0]), to_se(e.args[1]))
         elif isinstance(e, sp.Function) and e.func.__name__ in se_func:
             r = se_func[e.func.__name__](*[to_se(a) for a in e.args])
+        elif e.is_NumberSymbol:
+            raise _NumberSymbolMet(f"cse: unsupported {e.func.__name__} in {e}")
         else:
             raise ValueError(f"cse: unsupported {e.func.__name__} in {e}")
         fwd[e] = r
@@ -836,6 +858,34 @@ def cse(exprs: list, symbols) -> tuple[list, list]:
     from sympy.core.parameters import distribute
     with distribute(False):
         return _cse_back(repl, reduced, back, se_func, symbols, orig)
+
+
+class _NumberSymbolMet(ValueError):
+    """:func:`cse` met a number symbol (pi, E, ...), which SymEngine's side does not take."""
+
+
+def _cse_floats(exprs: list, symbols, dist: bool | None = None) -> tuple[list, list]:
+    """``cse(_numbers_as_floats_all(exprs), symbols)`` (the CSE run under sympy's
+    ``distribute(dist)`` when ``dist`` is given, the numbers turned into floats under the
+    caller's setting), without the walk over every expression that looks for number symbols
+    first: :func:`cse`'s own translation meets every leaf and stops at the first number symbol
+    (before it takes a temporary from ``symbols``); only then are the numbers turned into floats
+    and the CSE run again.  Without a number symbol, ``_numbers_as_floats_all`` returns the
+    expressions as they are, so the result is the same either way."""
+    from sympy.core.parameters import distribute
+
+    try:
+        if dist is None:
+            return cse(exprs, symbols)
+        with distribute(dist):
+            return cse(exprs, symbols)
+    except _NumberSymbolMet:
+        pass
+    exprs = _numbers_as_floats_all(exprs)
+    if dist is None:
+        return cse(exprs, symbols)
+    with distribute(dist):
+        return cse(exprs, symbols)
 
 
 def _tidy_sum(terms: list):
@@ -882,6 +932,57 @@ def _same_args(args: list, o, kind) -> bool:
     return len(a) == len(args) and a == set(o.args)
 
 
+_SYMBOL = sp.Symbol
+
+
+def _mul_symbols(args: list, keys: dict):
+    """``_fmul(*args)`` when ``args`` are two or more distinct symbols of class ``Symbol``
+    (commutative), after at most one number that :func:`_fmul` keeps as the coefficient (a
+    Rational other than 0 and 1, a finite nonzero Float); None for anything else.  Most of the
+    products SymEngine's ``cse`` hands back are of this form (hubble: ~6300 of ~9400 rebuilt
+    products are two symbols).  The factors in sympy's argument order without ``Basic.compare``:
+    for two ``Symbol`` objects it compares the lengths of their hashable contents (the name,
+    then the assumptions as (key, value) pairs) and then the contents item by item, which is
+    the order of the tuple ``(len(hc), hc)`` -- memoized per symbol in ``keys``."""
+    coeff = None
+    syms = []
+    for a in args:
+        if type(a) is _SYMBOL:
+            syms.append(a)
+        elif a.is_Number and coeff is None and (
+                (a.is_Rational and a.p != 0 and not (a.p == 1 and a.q == 1))
+                or (a.is_Float and a._mpf_[1])):
+            coeff = a
+        else:
+            return None
+    if len(syms) < (1 if coeff is not None else 2):
+        return None
+    ks = []
+    for a in syms:
+        if not a.is_commutative:
+            return None
+        k = keys.get(a)
+        if k is None:
+            hc = a._hashable_content()
+            k = keys[a] = (len(hc), hc)
+        ks.append(k)
+    if len(syms) == 2:
+        if ks[0] == ks[1]:
+            return None                  # a repeated factor: a power (to _fmul)
+        if ks[1] < ks[0]:
+            syms.reverse()
+    elif len(syms) > 2:
+        order = sorted(range(len(syms)), key=ks.__getitem__)
+        if any(ks[order[i]] == ks[order[i + 1]] for i in range(len(order) - 1)):
+            return None
+        syms = [syms[i] for i in order]
+    r = sp.Mul._from_args([coeff] + syms if coeff is not None else syms, True)
+    if _CHECK_FAST:
+        ref = _fmul(*args)
+        assert ref == r and ref.args == r.args, (args, r, ref)
+    return r
+
+
 def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
     """SymEngine's ``cse`` result back to sympy (see :func:`cse`): each SymEngine node once.
     Where a node's converted arguments are exactly those of the sympy node ``orig`` records
@@ -890,6 +991,7 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
     rebuild -- the same expression without the argument sort of ``_fadd``/``_fmul``."""
     rev: dict = {}
     orig = orig or {}
+    skeys: dict = {}                 # symbol -> its sort key (_mul_symbols)
 
     def to_sp(e):
         r = rev.get(e)
@@ -911,7 +1013,12 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
         elif t == "Mul":
             args = [to_sp(a) for a in e.args]
             o = orig.get(e)
-            r = o if o is not None and _same_args(args, o, sp.Mul) else _fmul(*args)
+            if o is not None and _same_args(args, o, sp.Mul):
+                r = o
+            else:
+                r = _mul_symbols(args, skeys)
+                if r is None:
+                    r = _fmul(*args)
         elif t == "Pow":
             args = [to_sp(a) for a in e.args]
             o = orig.get(e)
@@ -945,8 +1052,7 @@ def _cse_code(exprs, targets, printer: _Printer, tmp: str, arg_of: dict, fmemo: 
     ``fmemo``: a memo of :func:`free_symbols` that may already hold ``exprs`` (the arrays read
     are those of the expressions as given: turning numbers into floats adds no symbol)."""
     given = [sp.sympify(e) for e in exprs]
-    exprs = _numbers_as_floats_all(given)
-    repl, reduced = cse(exprs, sp.numbered_symbols(tmp))
+    repl, reduced = _cse_floats(given, sp.numbered_symbols(tmp))
     code = Code()
     for sym, val in repl:
         code.lines.append(f"const double {sym} = {printer.doprint(val)};")
@@ -1525,8 +1631,9 @@ class _TrigPoly:
         return {k: v for k, v in out.items() if v != 0}
 
     def coefficient(self, terms: dict):
-        """sympy expression of {pmono: rational}, built as PolyRing.as_expr builds it."""
-        res = []
+        """sympy expression of {pmono: rational}, built as PolyRing.as_expr builds it (sympy's
+        Mul and Add of the same arguments, through :func:`_fmul` and :func:`_fadd`)."""
+        res, facs = [], []
         for pm, v in terms.items():
             t = [sp.Rational(v.numerator, v.denominator) if isinstance(v, Fraction) else sp.Integer(v)]
             k = 0
@@ -1536,8 +1643,13 @@ class _TrigPoly:
                     n += 1
                 t.append(sp.Pow(self.syms[pm[k]], n))
                 k += n
-            res.append(sp.Mul(*t))
-        return sp.Add(*res)
+            res.append(_fmul(*t))
+            facs.append(t)
+        r = _fadd(*res)
+        if _CHECK_FAST:
+            ref = sp.Add(*[sp.Mul(*t) for t in facs])
+            assert r == ref and sp.srepr(r) == sp.srepr(ref), (r, ref)
+        return r
 
     def quadratic(self, m):
         """None (the sympy path decides), False (not a quadratic form: keep m) or
@@ -1704,6 +1816,14 @@ class Stmt:
     lhs: object          # a sympy Symbol (local) or a C lvalue string (an output)
     expr: object
     pivot: bool = False
+    # the symbols of expr, each once (set by _schedule, which walks expr anyway; None: not known)
+    syms: tuple | None = field(default=None, compare=False, repr=False)
+
+
+def stmt_symbols(nd: Stmt):
+    """The symbols ``nd.expr`` reads: ``nd.syms`` when :func:`_schedule` recorded them (the
+    same set as ``nd.expr.free_symbols``, without another walk), else sympy's property."""
+    return nd.syms if nd.syms is not None else nd.expr.free_symbols
 
 
 def _nearest_roots(roots: list[int], deps: list[list[int]]) -> list[int]:
@@ -1748,10 +1868,11 @@ def _nearest_roots(roots: list[int], deps: list[list[int]]) -> list[int]:
     return out
 
 
-def _preorder_deps(e, defined: dict) -> list:
+def _preorder_deps(e, defined: dict, syms: list | None = None) -> list:
     """``defined[s]`` for the symbols s of ``e`` that are in ``defined``, in the order
     ``sympy.preorder_traversal`` first meets them (each once); an explicit stack instead of
-    sympy's generator."""
+    sympy's generator.  ``syms``, if given, receives every symbol of ``e`` (each once: the
+    set ``e.free_symbols``, for the expressions the emitter plans, which bind nothing)."""
     out, seen, stack = [], set(), [e]
     while stack:
         a = stack.pop()
@@ -1765,6 +1886,8 @@ def _preorder_deps(e, defined: dict) -> list:
             args = a.args
             if args:
                 stack.extend(reversed(args))
+    if syms is not None:
+        syms.extend(seen)
     return out
 
 
@@ -1775,7 +1898,13 @@ def _schedule(nodes: list[Stmt], outputs_last: bool, nearest: bool = False) -> l
     With ``outputs_last`` the outputs (C lvalues) come after everything else, in order; with
     ``nearest`` the roots are taken in the order of :func:`_nearest_roots`."""
     defined = {nd.lhs: i for i, nd in enumerate(nodes) if not isinstance(nd.lhs, str)}
-    deps = [_preorder_deps(nd.expr, defined) for nd in nodes]
+    deps = []
+    for nd in nodes:
+        syms: list = []
+        deps.append(_preorder_deps(nd.expr, defined, syms))
+        nd.syms = frozenset(syms)
+        if _CHECK_FAST:
+            assert nd.syms == nd.expr.free_symbols, nd
     is_out = [isinstance(nd.lhs, str) for nd in nodes]
     roots = [i for i, nd in enumerate(nodes) if is_out[i] or nd.pivot]
     if nearest:
@@ -1811,27 +1940,40 @@ def share_sums(repl: list, reduced: list) -> tuple[list, list]:
     sums: dict = {}
     out = []
     for s, v in repl:
-        if sums and v not in sums:
+        if sums and v not in sums and _has_sum_of(v, sums):
             v = v.xreplace(sums)
         out.append((s, v))
         if v.is_Add:
             sums.setdefault(v, s)
     if not sums:
         return out, reduced
-    red = [e if e in sums else e.xreplace(sums) for e in reduced]
+    red = [e if e in sums or not _has_sum_of(e, sums) else e.xreplace(sums) for e in reduced]
     return out, red
+
+
+def _has_sum_of(e, sums: dict) -> bool:
+    """True if a sum below ``e`` (or ``e``) is a key of ``sums``: else ``e.xreplace(sums)``
+    (whose keys are all sums) is ``e`` itself, and :func:`share_sums` skips it -- a walk that
+    looks up the sums only, without xreplace's rebuild bookkeeping at every node."""
+    stack = [e]
+    while stack:
+        a = stack.pop()
+        args = a.args
+        if args:
+            if a.is_Add and a in sums:
+                return True
+            stack.extend(args)
+    return False
 
 
 def plan(stmts: list[Stmt], tmp: str, outputs_last: bool = True, nearest: bool = False) -> list[Stmt]:
     """Joint CSE of every statement's expression, then :func:`_schedule`."""
-    exprs = _numbers_as_floats_all([sp.sympify(s.expr) for s in stmts])
+    exprs = [sp.sympify(s.expr) for s in stmts]
     gen = (sp.Symbol(f"fmx_{tmp}{i}") for i in range(10 ** 9))
-    from sympy.core.parameters import distribute
-
     # sympy's own distribution on: cse's rebuilt -(a + b) becomes -a - b; optimizations="basic"
-    # measured worse (more instructions) on the shipped models
-    with distribute(True):
-        repl, reduced = cse(exprs, gen)
+    # measured worse (more instructions) on the shipped models (number symbols as floats first:
+    # _cse_floats)
+    repl, reduced = _cse_floats(exprs, gen, dist=True)
     if SHARE_SUMS:
         repl, reduced = share_sums(repl, reduced)
     nodes = [Stmt(s, v) for s, v in repl] + [Stmt(st_.lhs, e, st_.pivot) for st_, e in zip(stmts, reduced)]
@@ -1882,7 +2024,7 @@ def defer_input_check(order: list[Stmt], inputs: list) -> bool:
         return False
     read = set()
     for nd in order:
-        read |= nd.expr.free_symbols
+        read |= stmt_symbols(nd)
     return set(inputs) <= read and propagates_nonfinite(order)
 
 
@@ -1979,7 +2121,7 @@ def check_cover(order: list[Stmt], inputs: set | None = None) -> list[int] | Non
     outs: list[int] = []
     for nd in order:
         c = 0
-        for s in nd.expr.free_symbols:
+        for s in stmt_symbols(nd):
             if s in local:
                 c |= cone[s]
             else:
@@ -2071,7 +2213,7 @@ def print_program(order: list[Stmt], names: dict, tmp: str, fail: str = "return 
             elif nd.pivot:
                 code.lines.append(f"if (!({name} > 0.0) || !isfinite({name})) {fail}")
             defs.append(name)
-        fs = nd.expr.free_symbols
+        fs = stmt_symbols(nd)
         for s in fs:
             nm = names.get(s, "")
             if "[" in nm:
@@ -2237,7 +2379,7 @@ def prepared_split(model, st: Structure) -> Prepared:
     for prog in (rhs, vel):
         r = set()
         for nd in prog:
-            r |= {index[s] for s in nd.expr.free_symbols if s in index}
+            r |= {index[s] for s in stmt_symbols(nd) if s in index}
         reads.append(r)
     both = reads[0] & reads[1]
     neither = {index[s] for s in keys} - reads[0] - reads[1]    # (a 1/d read by none: scanned by both)
@@ -2353,7 +2495,7 @@ def _build(model, source_path, sha256) -> dict:
     vel_core = print_program(sp_.velocities, xnames, "t", output_check="chk", defer_pivots=DEFER_PIVOTS)
     for code, allowed in ((prepare, {"p"}), (rhs_core, {"x", "u", "pd"}), (vel_core, {"x", "pd"})):
         for nd in (sp_.prepare if code is prepare else sp_.rhs if code is rhs_core else sp_.velocities):
-            for s in nd.expr.free_symbols:
+            for s in stmt_symbols(nd):
                 if s in placeholder_set and s not in pd_of:
                     raise RuntimeError(f"placeholder {s} read but not in pd")   # pragma: no cover
         assert code.uses <= allowed, (code.uses, allowed)
