@@ -6,6 +6,7 @@ unevaluated when no term can be infinite (c._never_infinite in c._fpow), and _Tr
 coefficients through _fmul/_fadd."""
 from __future__ import annotations
 
+import dataclasses
 import random
 
 import pytest
@@ -94,10 +95,14 @@ def test_planned_symbols_are_free_symbols(cmg):
             assert c.stmt_symbols(nd) == nd.expr.free_symbols
             n += 1
     assert n > 500
-    x, y = sp.symbols("x y")
+    x, y, z, w = sp.symbols("x y z w")
     loose = c.Stmt("y[0]", x * y + 1)
     assert loose.syms is None and c.stmt_symbols(loose) == {x, y}
-    assert c.Stmt(x, y) == c.Stmt(x, y, syms=frozenset({y}))     # syms is not part of equality
+    recorded = c.Stmt(x, y)
+    recorded.syms = frozenset({y})
+    assert c.Stmt(x, y) == recorded                                 # syms is not part of equality
+    # a statement remade with another expression does not carry the old record along
+    assert c.stmt_symbols(dataclasses.replace(recorded, expr=z * w)) == {z, w}
 
 
 def test_fpow_of_two_terms_is_sympys_power():

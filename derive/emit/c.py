@@ -1816,8 +1816,9 @@ class Stmt:
     lhs: object          # a sympy Symbol (local) or a C lvalue string (an output)
     expr: object
     pivot: bool = False
-    # the symbols of expr, each once (set by _schedule, which walks expr anyway; None: not known)
-    syms: tuple | None = field(default=None, compare=False, repr=False)
+    # the symbols of expr, each once (set by _schedule, which walks expr anyway; None: not known).
+    # Not an init field: a Stmt made anew or by dataclasses.replace (another expr) starts unknown
+    syms: frozenset | None = field(default=None, init=False, compare=False, repr=False)
 
 
 def stmt_symbols(nd: Stmt):
