@@ -20,7 +20,10 @@ Bytecode: by default the children inherit the environment as it is.  Where it se
 modules again, a fixed cost both sides pay that a user's installation does not (pip and Python's
 first import write the ``__pycache__``).  ``--bytecode`` measures as on such an installation: both
 checkouts' ``derive``/``runtime``/``flexmex`` are compiled once (``compileall``) before timing and
-the children run without ``PYTHONDONTWRITEBYTECODE``.  The header line says which was measured.
+the children run without ``PYTHONDONTWRITEBYTECODE``.  Without it, where the environment sets
+``PYTHONDONTWRITEBYTECODE``, the checkouts' ``__pycache__`` folders (a build product; a
+``--bytecode`` run leaves them) are removed first, since Python still reads a valid one: so the
+header line says what was measured.
 """
 from __future__ import annotations
 
@@ -125,10 +128,15 @@ def main() -> None:
     roots = [("this", REPO)] + ([("baseline", args.baseline.resolve())] if args.baseline else [])
     global BYTECODE
     BYTECODE = args.bytecode
-    if BYTECODE:
-        for _, root in roots:
-            dirs = [str(root / d) for d in PACKAGES if (root / d).is_dir()]
-            subprocess.run([sys.executable, "-m", "compileall", "-q", *dirs], check=True, capture_output=True)
+    for _, root in roots:
+        dirs = [root / d for d in PACKAGES if (root / d).is_dir()]
+        if BYTECODE:
+            subprocess.run([sys.executable, "-m", "compileall", "-q", *map(str, dirs)], check=True,
+                           capture_output=True)
+        elif os.environ.get("PYTHONDONTWRITEBYTECODE"):
+            for d in dirs:
+                for cache in sorted(d.rglob("__pycache__")):
+                    shutil.rmtree(cache)
     how = ("compiled once before timing (--bytecode)" if BYTECODE else
            "as the environment has it" + (": PYTHONDONTWRITEBYTECODE is set, every run compiles the checkout's "
                                           "modules" if os.environ.get("PYTHONDONTWRITEBYTECODE") else ""))
