@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 from sympy.core.mul import _mulsort
+from sympy.functions.elementary.exponential import ExpBase
 from sympy.core.parameters import global_parameters as _global_parameters
 
 from .modes import modal_integrals
@@ -103,12 +104,12 @@ def _product(a, b):
                 return a * b
             coeff = f
             continue
-        if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp) or f is sp.S.ImaginaryUnit:
+        if f.is_Mul or not f.is_commutative or isinstance(f, ExpBase) or f is sp.S.ImaginaryUnit:
             return a * b
         base, e = f, _ONE
         if f.is_Pow:
             base, e = f.args
-            if base.is_Number or base.is_Mul or isinstance(base, sp.exp) or base is sp.S.Exp1:
+            if base.is_Number or base.is_Mul or isinstance(base, ExpBase) or base is sp.S.Exp1:
                 return a * b
         k = where.get(base)
         if k is None:
@@ -174,14 +175,14 @@ def _mul_n(args):
                     return sp.Mul(*args)
                 coeff = f
                 continue
-            if f.is_Mul or not f.is_commutative or f.is_Order or isinstance(f, sp.exp) \
+            if f.is_Mul or not f.is_commutative or f.is_Order or isinstance(f, ExpBase) \
                     or f is sp.S.ImaginaryUnit or f is sp.S.ComplexInfinity:
                 return sp.Mul(*args)
             b = f
             if f.is_Pow:
                 b, e = f.args
                 if not (e.is_Integer and e.p != 0) or b.is_Number or b.is_Mul or b.is_Pow \
-                        or isinstance(b, sp.exp) or b is sp.S.Exp1 or not (b.is_Symbol or b.is_Add or b.is_Function):
+                        or isinstance(b, ExpBase) or b is sp.S.Exp1 or not (b.is_Symbol or b.is_Add or b.is_Function):
                     return sp.Mul(*args)
             elif not (f.is_Symbol or f.is_Add or f.is_Function):
                 return sp.Mul(*args)

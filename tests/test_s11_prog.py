@@ -34,14 +34,13 @@ def test_mul_symbols_is_sympys_product():
     numbers = [sp.Integer(-1), sp.Integer(2), sp.Rational(-1, 2), sp.Float(0.5), sp.Float(-2.25),
                sp.Float(1.0)]
     built = 0
-    keys: dict = {}
     for _ in range(600):
         k = rnd.randint(1, 4)
         args = rnd.sample(syms, k)
         if rnd.random() < 0.5:
             args.insert(rnd.randint(0, len(args)), rnd.choice(numbers))
         with distribute(False):
-            r = c._mul_symbols(list(args), keys)
+            r = c._mul_symbols(list(args))
             ref = sp.Mul(*args)
         if r is None:
             assert len(args) == 1 and type(args[0]) is sp.Symbol, args    # a lone symbol: _fmul's
@@ -53,19 +52,18 @@ def test_mul_symbols_is_sympys_product():
     for args in ([x, x], [x, y, x], [sp.S.Zero, x, y], [sp.S.One, x], [x, y ** 2], [x, sp.sin(y)],
                  [sp.Integer(2), sp.Integer(3), x], [sp.Dummy("d"), x], [sp.Symbol("nc", commutative=False), x],
                  [x]):
-        assert c._mul_symbols(list(args), {}) is None, args
+        assert c._mul_symbols(list(args)) is None, args
 
 
 def test_mul_symbols_order_key_ties_break_like_compare():
     """The key (len(hc), hc) orders two Symbols as Basic.compare does, including symbols with
     the same name and different assumptions (compared by the length of the content first)."""
     syms = _symbols()
-    keys: dict = {}
     for a in syms:
         for b in syms:
             if a == b:
                 continue
-            r = c._mul_symbols([a, b], keys)
+            r = c._mul_symbols([a, b])
             want = (a, b) if a.compare(b) < 0 else (b, a)
             assert r.args == want, (a, b, r.args)
 
@@ -251,3 +249,20 @@ def test_share_sums_skips_only_what_xreplace_leaves():
             replaced += sum(1 for (_, v), (_, w) in zip(repl, got[0]) if v != w)
             replaced += sum(1 for e, f in zip(reduced, got[1]) if e != f)
     assert replaced > 20                       # the sharing happens, and matches
+
+
+def test_exponential_products_go_to_sympy():
+    """Products whose factors sympy's Mul merges through their exponent (exp and its sibling
+    exp_polar, both ExpBase) are not built directly by the shortcuts: _fmul, energy._product and
+    energy._mul_n give sympy's Mul, argument for argument (exp_polar(x)*exp_polar(2x) is
+    exp_polar(3x); found by review, a shortcut had kept both factors)."""
+    from flexmex.derive import energy
+    x, y, z = sp.symbols("x y z")
+    for f in (sp.exp, sp.exp_polar):
+        a, b = f(x), f(2 * x)
+        want = sp.Mul(a, b, z)
+        assert c._fmul(a, b, z) == want and c._fmul(a, b, z).args == want.args
+        assert energy._mul_n([a, b, z]).args == want.args
+        two = sp.Mul(a, b * z)
+        assert energy._product(a, b * z).args == two.args
+        assert energy._product(y * a, b).args == sp.Mul(y * a, b).args

@@ -56,6 +56,7 @@ import mpmath.libmp as _mlib
 import sympy as sp
 from sympy.core.add import _addsort
 from sympy.core.mul import _mulsort
+from sympy.functions.elementary.exponential import ExpBase
 from sympy.core.parameters import global_parameters as _global_parameters
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import precedence
@@ -646,13 +647,13 @@ def _fmul(*factors):
                 return sp.Mul(*factors)
             coeff = f
             continue
-        if f.is_Mul or not f.is_commutative or isinstance(f, sp.exp):
+        if f.is_Mul or not f.is_commutative or isinstance(f, ExpBase):
             return sp.Mul(*factors)
         b = f
         k = 1 if f.is_Symbol else None
         if f.is_Pow:
             b = f.args[0]
-            if b.is_Number or b.is_Mul or isinstance(b, sp.exp) or b is sp.S.Exp1:
+            if b.is_Number or b.is_Mul or isinstance(b, ExpBase) or b is sp.S.Exp1:
                 return sp.Mul(*factors)
             if b.is_Symbol and f.args[1].is_Integer:
                 k = int(f.args[1])
@@ -935,7 +936,7 @@ def _same_args(args: list, o, kind) -> bool:
 _SYMBOL = sp.Symbol
 
 
-def _mul_symbols(args: list, keys: dict):
+def _mul_symbols(args: list):
     """``_fmul(*args)`` when ``args`` are two or more distinct symbols of class ``Symbol``
     (commutative), after at most one number that :func:`_fmul` keeps as the coefficient (a
     Rational other than 0 and 1, a finite nonzero Float); None for anything else.  Most of the
@@ -943,7 +944,7 @@ def _mul_symbols(args: list, keys: dict):
     products are two symbols).  The factors in sympy's argument order without ``Basic.compare``:
     for two ``Symbol`` objects it compares the lengths of their hashable contents (the name,
     then the assumptions as (key, value) pairs) and then the contents item by item, which is
-    the order of the tuple ``(len(hc), hc)`` -- memoized per symbol in ``keys``."""
+    the order of the tuple ``(len(hc), hc)`` -- :func:`_symbol_key`, memoized per symbol."""
     coeff = None
     syms = []
     for a in args:
@@ -961,11 +962,7 @@ def _mul_symbols(args: list, keys: dict):
     for a in syms:
         if not a.is_commutative:
             return None
-        k = keys.get(a)
-        if k is None:
-            hc = a._hashable_content()
-            k = keys[a] = (len(hc), hc)
-        ks.append(k)
+        ks.append(_symbol_key(a))
     if len(syms) == 2:
         if ks[0] == ks[1]:
             return None                  # a repeated factor: a power (to _fmul)
@@ -991,7 +988,6 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
     rebuild -- the same expression without the argument sort of ``_fadd``/``_fmul``."""
     rev: dict = {}
     orig = orig or {}
-    skeys: dict = {}                 # symbol -> its sort key (_mul_symbols)
 
     def to_sp(e):
         r = rev.get(e)
@@ -1016,7 +1012,7 @@ def _cse_back(repl, reduced, back, se_func, symbols, orig=None):
             if o is not None and _same_args(args, o, sp.Mul):
                 r = o
             else:
-                r = _mul_symbols(args, skeys)
+                r = _mul_symbols(args)
                 if r is None:
                     r = _fmul(*args)
         elif t == "Pow":
@@ -3240,7 +3236,6 @@ def _symbol_sort_key(s):
 
 _SYMBOL_CMP: dict = {}          # (a, b) -> Basic.compare(a, b) of two Symbols (a pure function of them)
 _SYMBOL_KEY: dict = {}          # Symbol -> (len, content) of its _hashable_content (a pure function of it)
-_SYMBOL = sp.Symbol
 
 
 def _symbol_key(s):
