@@ -291,13 +291,7 @@ def test_beam_T_terms_are_sympys_expand():
         nu_u, mu_u = amps("nu", 1, mu_c + 1), amps("mu", 1, mu_c + 1)
         nu_n, mu_n = amps("nu", mu_c + 1, mu_c + mn_c + 1), amps("mu", mu_c + 1, mu_c + mn_c + 1)
         k = max(mu_c, mn_c)
-        secs = [energy.uniform_section(rho, sp.Symbol("EI"), sp.Symbol("EIn"), k)]
-        stepped = []
-        for s, (a, b) in enumerate(((0.0, 0.4), (0.4, 1.0)), start=1):
-            si = segment_integrals(k, a, b)
-            z = tuple(energy._const(float(t)) for t in (si.z0, si.z1, si.z2))
-            stepped.append(energy.Section(sp.Symbol(f"rho_1_{s}", real=True), None, None, z,
-                                          si.m1, si.m2, si.M3, si.K))
+        secs, stepped = _beam_sections(rho, k)
         for sections in (secs, stepped):
             args = (W, U, B, ln, sections, nu_u, mu_u, nu_n, mu_n)
             got = energy._stepped_T_terms(*args)
@@ -305,6 +299,21 @@ def test_beam_T_terms_are_sympys_expand():
             assert sp.srepr(got) == sp.srepr(energy._stepped_T_sympy(*args)), (mu_c, mn_c, len(sections))
             n += 1
     assert n == 6
+
+
+def _beam_sections(rho, k):
+    """A uniform beam's one section and a stepped beam's two (on [0, 0.4] and [0.4, 1]), k modes."""
+    from flexmex.derive import energy
+    from flexmex.derive.modes import segment_integrals
+
+    secs = [energy.uniform_section(rho, sp.Symbol("EI"), sp.Symbol("EIn"), k)]
+    stepped = []
+    for s, (a, b) in enumerate(((0.0, 0.4), (0.4, 1.0)), start=1):
+        si = segment_integrals(k, a, b)
+        z = tuple(energy._const(float(t)) for t in (si.z0, si.z1, si.z2))
+        stepped.append(energy.Section(sp.Symbol(f"rho_1_{s}", real=True), None, None, z,
+                                      si.m1, si.m2, si.M3, si.K))
+    return secs, stepped
 
 
 def test_dag_substitutions_are_xreplace(cmg):
@@ -353,13 +362,7 @@ def test_body_rows_are_T():
                                        amps("nu", 1, k + 1), amps("mu", 1, k + 1)))
     for mu_c, mn_c in ((2, 0), (2, 2), (1, 3)):
         k = max(mu_c, mn_c)
-        secs = [energy.uniform_section(rho, sp.Symbol("EI"), sp.Symbol("EIn"), k)]
-        stepped = []
-        for s, (a, b) in enumerate(((0.0, 0.4), (0.4, 1.0)), start=1):
-            si = segment_integrals(k, a, b)
-            z = tuple(energy._const(float(t)) for t in (si.z0, si.z1, si.z2))
-            stepped.append(energy.Section(sp.Symbol(f"rho_1_{s}", real=True), None, None, z,
-                                          si.m1, si.m2, si.M3, si.K))
+        secs, stepped = _beam_sections(rho, k)
         for sections in (secs, stepped):
             bodies.append(energy.stepped_beam_body(
                 1, w, v, vec("b"), vec("r"), vec("n"), ln, sections, amps("nu", 1, mu_c + 1),

@@ -3359,11 +3359,7 @@ def _gradient(e, want: set, memo: dict, gmemo: dict) -> dict:
         terms: dict = {}
         for a in e.args:
             for s, da in _gradient(a, want, memo, gmemo).items():
-                t = terms.get(s)
-                if t is None:
-                    terms[s] = [da]
-                else:
-                    t.append(da)
+                terms.setdefault(s, []).append(da)
         r = {s: _fadd(*t) for s, t in terms.items()}
     elif e.is_Mul:
         args = e.args
@@ -3382,11 +3378,7 @@ def _gradient(e, want: set, memo: dict, gmemo: dict) -> dict:
                 direct = None
             for s, da in ga.items():
                 term = direct if (da is _ONE and direct is not None) else _fmul(da, *rest)
-                t = terms.get(s)
-                if t is None:
-                    terms[s] = [term]
-                else:
-                    t.append(term)
+                terms.setdefault(s, []).append(term)
         r = {s: _fadd(*t) for s, t in terms.items()}
     elif e.is_Pow and e.exp.is_Number:
         b, k = e.args
