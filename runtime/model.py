@@ -6,7 +6,9 @@ library cached by the content hash of every C source, the compiler flags and the
 ``$FLEXMEX_CACHE`` or ``~/.cache/flexmex``, and binds it with :mod:`ctypes`.  The library is
 built for the host's instruction set (``-march=native -ffp-contract=off``, no fast-math: results
 bit-identical to the portable build) unless ``$FLEXMEX_PORTABLE`` or ``portable=True`` asks for
-the portable one, or the compiler cannot (:func:`isa_build`).  Nothing here
+the portable one, or the compiler cannot (:func:`isa_build`); and a host build is used only once it
+has computed the portable build's bits on a probe (:func:`checked_library`: a compiler can build
+it wrong).  Nothing here
 imports sympy: a simulation only touches numpy, ctypes and the compiled code.
 
 The returned :class:`LoadedModel` exposes the manifest's names, an editable parameter vector
@@ -27,6 +29,7 @@ import os
 import shlex
 import shutil
 import subprocess
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -271,47 +274,175 @@ def verify(gen_dir: Path, manifest: Mapping | None = None) -> None:
         raise UsageError(bad[0] + more)
 
 
-def build_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
-                  portable: bool | None = None) -> tuple[Path, bool]:
-    """Compile (or reuse) the shared library of a verified model directory (:func:`verify`;
-    ``manifest``: its parsed manifest.json, read here when None); returns (path, compiled_now).
-    Built for the host's instruction set unless ``portable`` (or ``$FLEXMEX_PORTABLE``) says
-    otherwise (:func:`isa_build`); the cache key holds the compiler, every flag and the CPU."""
-    verify(gen_dir, manifest)
+def _library_job(gen_dir: Path, name: str, isa: tuple[tuple[str, ...], str]) -> tuple[Path, list[str]]:
+    """(cached library path, compile command) of one build of a model directory: the cache key
+    holds the compiler, every flag (the instruction-set flags ``isa[0]`` too), the host's
+    description for a host build (``isa[1]``) and every C source."""
     c_files, h_files = _sources(gen_dir, name)
     cc = _compiler()
     key = " ".join(cc)
     if key not in _CC_ID:
         _CC_ID[key] = _compiler_id(cc)
-    isa_flags, isa_what = isa_build(cc, portable)
+    isa_flags, isa_what = isa
     cc = cc[:1] + list(isa_flags) + cc[1:]
     flags = list(CFLAGS) + _defines(name) + [f"-I{gen_dir}", f"-I{CSRC}"]
     h = hashlib.sha256()
-    native = isa_flags == NATIVE_FLAGS
+    native = isa_flags != PORTABLE_FLAGS
     h.update(f"flexmex-lib-v2\0{_CC_ID[key]}\0{' '.join(cc)}\0{isa_what if native else ''}\0".encode())
     h.update(" ".join(CFLAGS + tuple(_defines(name)) + LDLIBS).encode())
     for p in c_files + h_files:
         h.update(b"\0" + p.name.encode() + b"\0")
         h.update(p.read_bytes())
     digest = h.hexdigest()[:20]
-    cdir = cache_dir()
-    lib = cdir / f"{name}-{'n' if native else 'p'}{digest}.so"
-    if lib.is_file():
-        return lib, False
-    fd, tmp = tempfile.mkstemp(dir=cdir, prefix=f".{name}-{digest}.", suffix=".so.tmp")
-    os.close(fd)
-    cmd = cc + flags + [str(p) for p in c_files] + ["-o", tmp] + list(LDLIBS)
+    lib = cache_dir() / f"{name}-{_ISA_TAG.get(tuple(isa_flags), 'n')}{digest}.so"
+    return lib, cc + flags + [str(p) for p in c_files] + ["-o"]
+
+
+def _build_libraries(gen_dir: Path, name: str, isas) -> list[tuple[Path, bool]]:
+    """Compile (or reuse) one library per instruction-set build in ``isas`` (a list of
+    (flags, description)), the missing ones at the same time (one compiler process each);
+    returns [(path, compiled_now)] in that order.  Each goes to a temporary file first and is
+    renamed into the cache, so readers see the old or the complete file."""
+    jobs = [_library_job(gen_dir, name, isa) for isa in isas]
+    running = []
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        if proc.returncode != 0:
-            first = next((ln for ln in proc.stderr.splitlines() if "error" in ln), proc.stderr.strip()[:200])
-            raise UsageError(f"{gen_dir}: compiling {name} with {cmd[0]} failed: {first.strip()} "
-                             f"(is the compiler (CC) a C99 compiler?)")
-        os.replace(tmp, lib)                 # atomic: readers see the old or the complete file
+        for lib, cmd in jobs:
+            if lib.is_file() or any(lib == r[0] for r in running):
+                continue
+            fd, tmp = tempfile.mkstemp(dir=lib.parent, prefix=f".{lib.stem}.", suffix=".so.tmp")
+            os.close(fd)
+            full = cmd + [tmp] + list(LDLIBS)
+            running.append((lib, tmp, full, subprocess.Popen(full, stdout=subprocess.DEVNULL,
+                                                             stderr=subprocess.PIPE, text=True)))
+        failed = None
+        for lib, tmp, full, proc in running:
+            err = proc.communicate()[1]
+            if proc.returncode != 0 and failed is None:
+                first = next((ln for ln in err.splitlines() if "error" in ln), err.strip()[:200])
+                failed = UsageError(f"{gen_dir}: compiling {name} with {full[0]} failed: {first.strip()} "
+                                    f"(is the compiler (CC) a C99 compiler?)")
+            elif proc.returncode == 0:
+                os.replace(tmp, lib)
+        if failed is not None:
+            raise failed
     finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return lib, True
+        for _, tmp, _, proc in running:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+    built = {r[0] for r in running}
+    return [(lib, lib in built) for lib, _ in jobs]
+
+
+def build_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
+                  portable: bool | None = None,
+                  isa: tuple[tuple[str, ...], str] | None = None) -> tuple[Path, bool]:
+    """Compile (or reuse) the shared library of a verified model directory (:func:`verify`;
+    ``manifest``: its parsed manifest.json, read here when None); returns (path, compiled_now).
+    Built for the host's instruction set unless ``portable`` (or ``$FLEXMEX_PORTABLE``) says
+    otherwise (:func:`isa_build`), or with the (flags, description) ``isa``; the cache key holds
+    the compiler, every flag and the CPU.  This builds only: :func:`checked_library` is what
+    :func:`load` uses (a host build is used only when it agrees with the portable one)."""
+    verify(gen_dir, manifest)
+    return _build_libraries(gen_dir, name, [isa or isa_build(None, portable)])[0]
+
+
+# --------------------------------------------------------------------------- the host build's check
+#
+# The host build is the portable build's program with wider instructions: it must give the same
+# bits (no contraction, no fast-math).  A compiler can still get it wrong: GCC 12.2 (Debian
+# 12.2.0-14) with -march=native on an AVX-512 Intel host (-march=rocketlake, icelake-server,
+# skylake-avx512, cascadelake, tigerlake: any of their -mtune with AVX enabled) vectorises the
+# copy loop of <name>_default_params into 256-bit stores and builds the constant {1, 1, 0, 0} as
+# a broadcast of 1.0 (a_g_1 of tests/test_optimize.py's rigid1 became (1, 1, 1)); -mtune=generic
+# or the portable build give the right values.  So a host build is used only after it has given
+# the portable build's results bit for bit on a probe (:func:`_disagreement`), and the verdict is
+# cached beside the library.  A rejected host build is retried with -mtune=generic
+# (NATIVE_RETRY_FLAGS); if that disagrees too, the portable build is used.
+
+#: the second host build tried when the first disagrees with the portable build
+NATIVE_RETRY_FLAGS = ("-march=native", "-mtune=generic", "-ffp-contract=off")
+#: the letter after the model's name in a cached library's file name
+_ISA_TAG = {NATIVE_FLAGS: "n", NATIVE_RETRY_FLAGS: "g", PORTABLE_FLAGS: "p"}
+_VERDICT_SUFFIX = ".agrees.json"
+
+
+def _verdict_path(lib: Path) -> Path:
+    return lib.with_name(lib.stem + _VERDICT_SUFFIX)
+
+
+def _read_verdict(lib: Path) -> str | None:
+    """'' (agrees), the reason it disagrees, or None (no verdict yet, or the library is gone)."""
+    try:
+        v = json.loads(_verdict_path(lib).read_text())
+        return "" if v["agrees"] else str(v["why"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def _write_verdict(lib: Path, why: str, reference: Path) -> None:
+    path = _verdict_path(lib)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    with os.fdopen(fd, "w") as fh:
+        json.dump({"agrees": not why, "why": why, "reference": reference.name}, fh)
+    os.replace(tmp, path)
+
+
+def _disagreement(gen_dir: Path, host: Path, reference: Path) -> str:
+    """'' when the host build ``host`` computes the portable build ``reference``'s bits on the
+    probe (:mod:`flexmex.runtime.hostcheck`), else the first difference, named.  The probe runs
+    in a child interpreter: a host build that crashes takes only the child down (and is
+    rejected), and the two libraries, which define the same symbols, are never loaded into the
+    caller's process."""
+    cmd = [sys.executable, "-m", "flexmex.runtime.hostcheck", str(gen_dir), str(host), str(reference)]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    except (OSError, subprocess.SubprocessError) as e:
+        return f"the probe could not run ({e})"
+    if proc.returncode != 0:
+        last = (proc.stderr.strip().splitlines() or [""])[-1]
+        return f"the probe of the host build failed (exit status {proc.returncode}: {last})"
+    try:
+        return str(json.loads(proc.stdout)["why"])
+    except (ValueError, KeyError, TypeError):
+        return f"the probe printed no verdict ({proc.stdout.strip()[:200]!r})"
+
+
+def checked_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
+                    portable: bool | None = None) -> tuple[Path, bool, str]:
+    """(library, compiled_now, description) of the build :func:`load` uses.
+
+    The portable build when it is asked for (``portable``, ``$FLEXMEX_PORTABLE``) or the compiler
+    cannot build for the host (:func:`isa_build`).  Otherwise the host build (NATIVE_FLAGS), once
+    it has computed the portable build's bits on the probe (:mod:`flexmex.runtime.hostcheck`;
+    both are compiled at the same time the first time, and the verdict is cached beside the
+    library); if it does not, the host build
+    with generic tuning (NATIVE_RETRY_FLAGS), checked alike; if that does not either, the portable
+    build, whose description then says what differed."""
+    verify(gen_dir, manifest)
+    flags, what = isa_build(None, portable)
+    if flags != NATIVE_FLAGS:
+        lib, now = _build_libraries(gen_dir, name, [(flags, what)])[0]
+        return lib, now, what
+    ref_isa = (PORTABLE_FLAGS, "portable (the reference of the host build's check)")
+    whys = []
+    for cand, desc in ((NATIVE_FLAGS, what),
+                       (NATIVE_RETRY_FLAGS, what.replace("native (", "native, -mtune=generic (", 1))):
+        lib = _library_job(gen_dir, name, (cand, what))[0]
+        why = _read_verdict(lib)
+        now = False
+        if why is None or (why == "" and not lib.is_file()):
+            (lib, now), (ref, _) = _build_libraries(gen_dir, name, [(cand, what), ref_isa])
+            why = _disagreement(gen_dir, lib, ref)
+            _write_verdict(lib, why, ref)
+        if not why:
+            return lib, now, desc
+        whys.append(why)            # (the rejected library stays: another process may be reading it)
+    lib, now = _build_libraries(gen_dir, name, [ref_isa])[0]
+    return lib, now, (f"portable (the host build disagreed with it: {whys[0]}; "
+                      f"with -mtune=generic: {whys[1]})")
 
 
 # --------------------------------------------------------------------------- the model
@@ -349,7 +480,8 @@ def _momentum_name(vname: str) -> str:
 class LoadedModel:
     """A compiled spacecraft model (see module docstring)."""
 
-    def __init__(self, gen_dir: Path, portable: bool | None = None):
+    def __init__(self, gen_dir: Path, portable: bool | None = None,
+                 _library: tuple[Path, str] | None = None):
         self.dir = Path(gen_dir)
         man_path = self.dir / "manifest.json"
         try:
@@ -367,9 +499,13 @@ class LoadedModel:
         self.velocity_names = _names(m.get("velocities"))
         self.output_names = _names(m.get("outputs"))
         self.state_names, self.input_names = self.states, self.inputs
-        self.library, self.compiled_now = build_library(self.dir, self.name, m, portable)   # verifies first
-        #: 'native (-march=..., host ...)' or 'portable (why)': the instruction set of the library
-        self.isa = isa_build(None, portable)[1]
+        if _library is None:       # verifies first; a host build only when it agrees with the portable one
+            self.library, self.compiled_now, isa = checked_library(self.dir, self.name, m, portable)
+        else:                      # the host build's check (checked_library) binds a given library
+            (self.library, isa), self.compiled_now = _library, False
+        #: 'native (-march=..., host ...)', 'native, -mtune=generic (...)' or 'portable (why)': the
+        #: instruction set of the library
+        self.isa = isa
         self._lib = ctypes.CDLL(str(self.library))
         self._bind()
         if self.states and len(self.states) != self.nx:
@@ -386,10 +522,29 @@ class LoadedModel:
         self.n_appendages, self.modes = self._appendage_info()
         self.default_params = np.zeros(self.np)
         self._default_params_fn(self.default_params.ctypes.data_as(_DP))
+        if _library is None:
+            self._check_defaults()
         self.params = self.default_params.copy()
         self._work = np.zeros(max(self.nwork, 1))
         self._spec_defaults = None
         self._casadi = None
+
+    def _check_defaults(self) -> None:
+        """The library's ``<name>_default_params`` against the manifest's defaults (the spacecraft
+        file's numbers, written at generation), bit for bit: a library that a compiler built wrong
+        (see the host build's check above) is refused, never flown with other parameters."""
+        entries = self.manifest.get("parameters")
+        if not isinstance(entries, list):
+            return
+        for i, e in enumerate(entries):
+            if not isinstance(e, Mapping) or not isinstance(e.get("default"), (int, float)):
+                continue
+            want, got = float(e["default"]), float(self.default_params[i])
+            if np.float64(want).tobytes() != np.float64(got).tobytes():
+                raise ModelError(f"{self.library}: {self.name}_default_params gives {self.param_names[i]} = "
+                                 f"{got!r}, but {self.dir / 'manifest.json'} (the spacecraft file) says {want!r}: "
+                                 f"the compiler built this library wrong ({self.isa}); "
+                                 f"{PORTABLE_ENV}=1 or another CC may build it right")
 
     # ---- binding ---------------------------------------------------------------------
     def _bind(self):

@@ -1,0 +1,193 @@
+"""The host build is used only when it computes the portable build's bits (runtime/model.py,
+``checked_library``).
+
+Found on an AVX-512 Intel host (session 12): GCC 12.2 with ``-march=native`` (rocketlake) built
+``<name>_default_params`` of tests/test_optimize.py's rigid1 wrong -- a vectorised copy of the
+defaults stored the constant {1, 1, 0, 0} as four 1.0, so a_g_1 = (1, 1, 1) and the law set-up
+refused the cluster (11 tests failed from a clean clone).  These tests check that such a build is
+never flown: a library whose defaults are not the spacecraft file's is refused, a host build that
+differs from the portable build anywhere on the probe is replaced (first by the host build with
+generic tuning, then by the portable build), the verdict is cached, and the probe names what
+differs.
+"""
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from flexmex.runtime import hostcheck
+from flexmex.runtime import model as rmodel
+from flexmex.runtime.errors import UsageError
+
+REPO = Path(__file__).resolve().parent.parent
+NAME = "pyramid4"
+
+
+def _host_or_skip():
+    flags, what = rmodel.isa_build(portable=False)
+    if flags != rmodel.NATIVE_FLAGS:
+        pytest.skip(f"no host build here: {what}")
+    return what
+
+
+def _copy(tmp_path) -> Path:
+    d = tmp_path / NAME
+    shutil.copytree(REPO / "generated" / NAME, d)
+    return d
+
+
+def _compile(src_dir: Path, out: Path) -> Path:
+    """The cached library's portable compile command, on the sources of ``src_dir``."""
+    cmd = rmodel._library_job(src_dir, NAME, (rmodel.PORTABLE_FLAGS, ""))[1]
+    proc = subprocess.run(cmd + [str(out)] + list(rmodel.LDLIBS), capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return out
+
+
+def _edit_c(d: Path, old: str, new: str, nth: int = 0) -> None:
+    """Replace the nth occurrence of ``old`` in the copied <name>.c."""
+    c = d / f"{NAME}.c"
+    parts = c.read_text().split(old)
+    assert len(parts) > nth + 1, old
+    c.write_text(old.join(parts[:nth + 1]) + new + old.join(parts[nth + 1:]))
+
+
+def test_the_rigid1_cluster_loads_with_the_spacecraft_files_axes(tmp_path, monkeypatch):
+    """The case that failed: every build load() picks gives rigid1 the file's unit axes (and
+    the parameter defaults bit for bit), and a short Lyapunov run is set up and flies."""
+    from flexmex.derive.emit.pipeline import generate
+    from flexmex.runtime import sim
+    from test_optimize import RIGID
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
+    (tmp_path / "rigid1.toml").write_text(RIGID)
+    generate([tmp_path / "rigid1.toml"], out_dir=tmp_path / "gen")
+    for portable in (False, True):
+        m = rmodel.load(tmp_path / "gen" / "rigid1", portable=portable)
+        want = np.array([e["default"] for e in m.manifest["parameters"]], dtype=float)
+        assert m.default_params.tobytes() == want.tobytes()
+        for k in (1, 2, 3):
+            a = m.vector_param(f"a_g_{k}")
+            assert abs(float(a @ a) - 1.0) < 1e-15 and np.count_nonzero(a) == 1
+        x0 = m.initial_state(omega=[0.01, -0.02, 0.005])
+        r = sim.simulate(m, "lyapunov", dict(k0=5.0), x0, 1.0, dt=0.01, t_out=0.1)
+        assert np.ptp(r.u, axis=0).max() > 0
+
+
+def test_a_library_with_other_defaults_is_refused(tmp_path, monkeypatch):
+    """The manifest says one default, the compiled library gives another: load() raises a
+    ModelError naming the library, the parameter and both values (here the manifest is edited;
+    the generated C, which the manifest's hashes verify, is not)."""
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv(rmodel.PORTABLE_ENV, "1")
+    d = _copy(tmp_path)
+    man = json.loads((d / "manifest.json").read_text())
+    entry = next(e for e in man["parameters"] if e["name"] == "I_yy")
+    entry["default"] = entry["default"] * (1 + 2 ** -52)        # one ulp: bit for bit, not to rounding
+    (d / "manifest.json").write_text(json.dumps(man))
+    with pytest.raises(rmodel.ModelError) as ei:
+        rmodel.load(d)
+    msg = str(ei.value)
+    assert "I_yy" in msg and "default_params" in msg and "manifest.json" in msg and repr(entry["default"]) in msg
+    entry["default"] = entry["default"] / (1 + 2 ** -52)
+    (d / "manifest.json").write_text(json.dumps(man))
+    assert rmodel.load(d).default_params.tobytes() == np.array(
+        [e["default"] for e in man["parameters"]]).tobytes()
+
+
+@pytest.mark.parametrize("old,new,nth,where", [
+    # a default: the probe's first entry
+    ("p[0] = 100.0;", "p[0] = 2.0 * 100.0;", 0, "default_params: m is 200.0 "),
+    # the prepared rhs program (<name>_rhs_core_, behind <name>_rhs_prepared: the driver's): the runs
+    ("xdot[0] = o0;", "xdot[0] = 2.0 * o0;", 0, "RK4 run, no law: entry "),
+    # the direct rhs program (<name>_rhs_direct_, behind <name>_rhs): the first probe state
+    ("xdot[0] = o0;", "xdot[0] = 2.0 * o0;", 1, "rhs at state 0: entry 0 "),
+])
+def test_the_probe_names_what_differs(tmp_path, old, new, nth, where):
+    """_disagreement finds a changed default, a changed prepared rhs and a changed direct rhs
+    and says where; the unchanged build agrees with a second compile of the same sources."""
+    d = _copy(tmp_path)
+    ref = _compile(d, tmp_path / "ref.so")
+    same = _compile(d, tmp_path / "same.so")
+    assert rmodel._disagreement(d, same, ref) == ""
+    _edit_c(d, old, new, nth)
+    bad = _compile(d, tmp_path / "bad.so")
+    why = rmodel._disagreement(REPO / "generated" / NAME, bad, ref)
+    assert why.startswith(where), why
+    assert "in the host build" in why and "in the portable build" in why
+
+
+def test_a_crashing_host_build_is_rejected_not_fatal(tmp_path):
+    """A host build that crashes (here: its direct rhs reads address 0) takes only the probe's
+    child interpreter down; the verdict names the signal, and the caller goes on."""
+    d = _copy(tmp_path)
+    ref = _compile(d, tmp_path / "ref.so")
+    _edit_c(d, "xdot[0] = o0;", "xdot[0] = o0 + *(volatile const double *)(x - x);", 1)
+    bad = _compile(d, tmp_path / "bad.so")
+    why = rmodel._disagreement(REPO / "generated" / NAME, bad, ref)
+    assert why.startswith("the probe of the host build failed (exit status -11"), why
+
+
+def test_probe_covers_every_part_of_the_library():
+    """The probe calls the model functions at 4 states and runs the driver and integrators
+    (RK4 and DP5(4) open loop, RK4 under the Lyapunov law): 4 x 6 + 3 entries after the defaults,
+    all of them numbers on a valid model (no error recorded), the runs moving the state."""
+    m = rmodel.load(NAME, portable=True)
+    out = hostcheck.probe(m)
+    labels = [k for k, _ in out]
+    assert labels[0] == "default_params" and len(out) == 1 + 4 * 6 + 3
+    assert labels[-3:] == ["RK4 run, no law", "DP5(4) run, no law", "RK4 run, Lyapunov law"]
+    assert all(isinstance(v, bytes) for _, v in out), [v for _, v in out if not isinstance(v, bytes)]
+    runs = [np.frombuffer(v) for _, v in out[-3:]]
+    assert all(np.all(np.isfinite(r)) for r in runs) and runs[0].tobytes() != runs[2].tobytes()
+
+
+def test_a_disagreeing_host_build_is_replaced_and_the_verdict_cached(tmp_path, monkeypatch):
+    """checked_library with a host build that 'disagrees' (the probe replaced by one that says
+    so): the host build with -mtune=generic is used, the two verdicts are written beside the
+    libraries, and a second load reads them without probing again; when the generic build
+    disagrees too, the portable build is used and its description says why."""
+    _host_or_skip()
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
+    calls = []
+
+    def first_disagrees(gen_dir, host, reference):
+        calls.append(host.name)
+        return "rhs at state 0: entry 3 differs (test)" if "-n" in host.name else ""
+    monkeypatch.setattr(rmodel, "_disagreement", first_disagrees)
+    m = rmodel.load(NAME)
+    assert m.library.name.startswith(f"{NAME}-g") and m.isa.startswith("native, -mtune=generic (")
+    assert [c[len(NAME) + 1] for c in calls] == ["n", "g"]
+    verdicts = sorted((tmp_path / "cache").glob("*.agrees.json"))
+    assert [json.loads(v.read_text())["agrees"] for v in verdicts] == [True, False]     # g, then n
+    assert all(json.loads(v.read_text())["reference"].startswith(f"{NAME}-p") for v in verdicts)
+
+    def no_probe(*a):
+        raise AssertionError("probed again")
+    monkeypatch.setattr(rmodel, "_disagreement", no_probe)
+    again = rmodel.load(NAME)
+    assert again.library == m.library and not again.compiled_now
+
+    for v in verdicts:
+        v.unlink()
+    monkeypatch.setattr(rmodel, "_disagreement", lambda g, h, r: f"{h.name[len(NAME) + 1]} differs (test)")
+    p = rmodel.load(NAME)
+    assert p.library.name.startswith(f"{NAME}-p")
+    assert p.isa == "portable (the host build disagreed with it: n differs (test); with -mtune=generic: g differs (test))"
+
+
+def test_a_failing_compile_leaves_nothing_behind(tmp_path, monkeypatch):
+    """Two builds compiled at once, one of them failing: a UsageError naming the compiler, and
+    no temporary file left in the cache."""
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    d = _copy(tmp_path)
+    _edit_c(d, "xdot[0] = ", "xdot[0] = not_a_name + ")
+    with pytest.raises(UsageError, match="compiling pyramid4 with .* failed"):
+        rmodel._build_libraries(d, NAME, [(rmodel.PORTABLE_FLAGS, ""), (rmodel.NATIVE_RETRY_FLAGS, "x")])
+    assert list((tmp_path / "cache").iterdir()) == []
