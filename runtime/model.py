@@ -397,8 +397,12 @@ def _disagreement(gen_dir: Path, host: Path, reference: Path) -> str:
     rejected), and the two libraries, which define the same symbols, are never loaded into the
     caller's process."""
     cmd = [sys.executable, "-m", "flexmex.runtime.hostcheck", str(gen_dir), str(host), str(reference)]
+    # the child imports the same flexmex as this process (a checkout on sys.path, not on PYTHONPATH)
+    top = str(Path(sys.modules["flexmex"].__file__).resolve().parent.parent)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([top] + [p for p in os.environ.get("PYTHONPATH", "").split(
+        os.pathsep) if p]))
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
     except (OSError, subprocess.SubprocessError) as e:
         return f"the probe could not run ({e})"
     if proc.returncode != 0:

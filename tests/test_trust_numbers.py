@@ -93,7 +93,7 @@ def _corrupt(kind: str, d: Path, name: str) -> Path:
     if kind == "edited .c":
         f = d / f"{name}.c"
         data = f.read_bytes()
-        i = data.index(b"static const double")           # change one digit of a default parameter
+        i = data.index(b"_default_params(double *restrict p)\n{")   # one digit of a default parameter
         j = data.index(b"0.05", i)
         f.write_bytes(data[:j] + b"0.06" + data[j + 4:])
     elif kind == "truncated .casadi":
