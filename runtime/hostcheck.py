@@ -5,7 +5,12 @@
 prints ``{"why": ""}`` when the host build HOST_LIB of the model in GEN_DIR computes the portable
 build PORTABLE_LIB's bits on :func:`probe`, else ``{"why": "<the first difference>"}``.  A child
 of its own: a host build that crashes takes only this process down (the caller rejects it), and
-the two libraries, which define the same symbols, never share the caller's process.
+the check loads no second copy of the model into the caller's process.
+
+What the probe covers: the generated model's functions that the runtime binds, the driver and the
+integrators (RK4, DP5(4)) and one control law (Lyapunov, seed eqs. 232-235, where there are
+devices).  The other laws of runtime/csrc/laws.c (direct, SPM, torque, the CMG steering: SR, SDA,
+their SVD) are not run by it; tests/test_native_isa.py compares a closed-loop run of both builds.
 """
 from __future__ import annotations
 
@@ -26,8 +31,9 @@ def probe(m: LoadedModel) -> list[tuple[str, bytes | str]]:
     """What a library computes, as bytes, for the host build's check: the parameter defaults,
     the model functions (rhs, phi, velocities, energy, power, outputs) at 4 states drawn from a
     fixed seed (unit quaternion), and short runs through the driver and integrators (RK4 and
-    DP5(4) open loop, RK4 under the Lyapunov law where the cluster has one): every C source of the
-    library takes part.  An error is recorded as its message (both builds must fail alike)."""
+    DP5(4) open loop, RK4 under the Lyapunov law where the cluster has devices): each of the
+    library's C files takes part (not every law: see the module docstring).  An error is
+    recorded as its message (both builds must fail alike)."""
     out: list[tuple[str, bytes | str]] = [("default_params", m.default_params.tobytes())]
     rng = np.random.default_rng(SEED)
     qi = m.states.index("q_0") if "q_0" in m.states else None

@@ -312,8 +312,12 @@ def _build_libraries(gen_dir: Path, name: str, isas) -> list[tuple[Path, bool]]:
             fd, tmp = tempfile.mkstemp(dir=lib.parent, prefix=f".{lib.stem}.", suffix=".so.tmp")
             os.close(fd)
             full = cmd + [tmp] + list(LDLIBS)
-            running.append((lib, tmp, full, subprocess.Popen(full, stdout=subprocess.DEVNULL,
-                                                             stderr=subprocess.PIPE, text=True)))
+            try:
+                proc = subprocess.Popen(full, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            except OSError as e:
+                os.unlink(tmp)
+                raise UsageError(f"{gen_dir}: cannot run the compiler {full[0]!r} ({e}); set CC") from None
+            running.append((lib, tmp, full, proc))
         failed = None
         for lib, tmp, full, proc in running:
             err = proc.communicate()[1]
@@ -367,6 +371,10 @@ NATIVE_RETRY_FLAGS = ("-march=native", "-mtune=generic", "-ffp-contract=off")
 #: the letter after the model's name in a cached library's file name
 _ISA_TAG = {NATIVE_FLAGS: "n", NATIVE_RETRY_FLAGS: "g", PORTABLE_FLAGS: "p"}
 _VERDICT_SUFFIX = ".agrees.json"
+#: what the probe compares (runtime/hostcheck.py); a verdict of another version is not trusted
+PROBE_VERSION = 1
+#: a probe that has not finished after this long says nothing (it takes ~0.2 s for hubble)
+PROBE_TIMEOUT_S = 300
 
 
 def _verdict_path(lib: Path) -> Path:
@@ -374,44 +382,66 @@ def _verdict_path(lib: Path) -> Path:
 
 
 def _read_verdict(lib: Path) -> str | None:
-    """'' (agrees), the reason it disagrees, or None (no verdict yet, or the library is gone)."""
+    """'' (agrees), the reason it disagrees, or None (no verdict yet, or one of another probe)."""
     try:
         v = json.loads(_verdict_path(lib).read_text())
+        if v.get("probe") != PROBE_VERSION:
+            return None
         return "" if v["agrees"] else str(v["why"])
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
 
 
 def _write_verdict(lib: Path, why: str, reference: Path) -> None:
+    """The verdict beside the library (temporary file, then rename); a cache that cannot be
+    written to (read-only, full) only means the probe runs again next time."""
     path = _verdict_path(lib)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    with os.fdopen(fd, "w") as fh:
-        json.dump({"agrees": not why, "why": why, "reference": reference.name}, fh)
-    os.replace(tmp, path)
-
-
-def _disagreement(gen_dir: Path, host: Path, reference: Path) -> str:
-    """'' when the host build ``host`` computes the portable build ``reference``'s bits on the
-    probe (:mod:`flexmex.runtime.hostcheck`), else the first difference, named.  The probe runs
-    in a child interpreter: a host build that crashes takes only the child down (and is
-    rejected), and the two libraries, which define the same symbols, are never loaded into the
-    caller's process."""
-    cmd = [sys.executable, "-m", "flexmex.runtime.hostcheck", str(gen_dir), str(host), str(reference)]
-    # the child imports the same flexmex as this process (a checkout on sys.path, not on PYTHONPATH)
-    top = str(Path(sys.modules["flexmex"].__file__).resolve().parent.parent)
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([top] + [p for p in os.environ.get("PYTHONPATH", "").split(
-        os.pathsep) if p]))
+    tmp = None
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        with os.fdopen(fd, "w") as fh:
+            json.dump({"agrees": not why, "why": why, "probe": PROBE_VERSION, "reference": reference.name}, fh)
+        os.replace(tmp, path)
+        tmp = None
+    except OSError:
+        pass
+    finally:
+        if tmp is not None and os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _disagreement(gen_dir: Path, host: Path, reference: Path) -> tuple[str, bool]:
+    """('', True) when the host build ``host`` computes the portable build ``reference``'s bits on
+    the probe (:mod:`flexmex.runtime.hostcheck`); else (the first difference, named, and whether
+    that is a verdict on the library, to be cached).  The probe runs in a child interpreter, so a
+    host build that crashes takes only the child down: death by a signal is a verdict (rejected);
+    a child that cannot start, cannot import flexmex, times out or prints no verdict says nothing
+    about the library (not cached: the next load probes again)."""
+    # -P: the child does not put its working directory first on sys.path; from a checkout (the
+    # package's parts beside it, flexmex/__init__.py) the checkout goes on PYTHONPATH
+    cmd = [sys.executable, "-P", "-m", "flexmex.runtime.hostcheck", str(gen_dir), str(host), str(reference)]
+    env = dict(os.environ)
+    pkg = sys.modules.get("flexmex")
+    if pkg is not None and len(getattr(pkg, "__path__", ())) > 1:
+        top = str(Path(pkg.__file__).resolve().parent.parent)
+        env["PYTHONPATH"] = os.pathsep.join([top] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=PROBE_TIMEOUT_S, env=env)
+    except subprocess.TimeoutExpired:
+        return f"the probe did not finish in {PROBE_TIMEOUT_S} s", False
     except (OSError, subprocess.SubprocessError) as e:
-        return f"the probe could not run ({e})"
-    if proc.returncode != 0:
-        last = (proc.stderr.strip().splitlines() or [""])[-1]
-        return f"the probe of the host build failed (exit status {proc.returncode}: {last})"
+        return f"the probe could not run ({e})", False
+    if proc.returncode < 0:
+        return f"the host build crashed the probe (signal {-proc.returncode})", True
+    last = (proc.stdout.strip().splitlines() or [""])[-1]
     try:
-        return str(json.loads(proc.stdout)["why"])
+        why = json.loads(last)["why"] if proc.returncode == 0 else None
     except (ValueError, KeyError, TypeError):
-        return f"the probe printed no verdict ({proc.stdout.strip()[:200]!r})"
+        why = None
+    if not isinstance(why, str):
+        err = (proc.stderr.strip().splitlines() or [""])[-1]
+        return f"the probe gave no verdict (exit status {proc.returncode}: {err or last[:200]})", False
+    return why, True
 
 
 def checked_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
@@ -431,22 +461,29 @@ def checked_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
         lib, now = _build_libraries(gen_dir, name, [(flags, what)])[0]
         return lib, now, what
     ref_isa = (PORTABLE_FLAGS, "portable (the reference of the host build's check)")
-    whys = []
+    whys, compiled = [], False
     for cand, desc in ((NATIVE_FLAGS, what),
                        (NATIVE_RETRY_FLAGS, what.replace("native (", "native, -mtune=generic (", 1))):
         lib = _library_job(gen_dir, name, (cand, what))[0]
         why = _read_verdict(lib)
-        now = False
         if why is None or (why == "" and not lib.is_file()):
-            (lib, now), (ref, _) = _build_libraries(gen_dir, name, [(cand, what), ref_isa])
-            why = _disagreement(gen_dir, lib, ref)
-            _write_verdict(lib, why, ref)
+            try:
+                (lib, now), (ref, now_ref) = _build_libraries(gen_dir, name, [(cand, what), ref_isa])
+            except UsageError as e:     # the host build did not compile: the portable one must
+                ref, now_ref = _build_libraries(gen_dir, name, [ref_isa])[0]
+                compiled = compiled or now_ref
+                whys.append(f"it did not compile ({e})")
+                continue
+            compiled = compiled or now or now_ref
+            why, cacheable = _disagreement(gen_dir, lib, ref)
+            if cacheable:
+                _write_verdict(lib, why, ref)
         if not why:
-            return lib, now, desc
+            return lib, compiled, desc
         whys.append(why)            # (the rejected library stays: another process may be reading it)
     lib, now = _build_libraries(gen_dir, name, [ref_isa])[0]
-    return lib, now, (f"portable (the host build disagreed with it: {whys[0]}; "
-                      f"with -mtune=generic: {whys[1]})")
+    return lib, compiled or now, (f"portable (the host build disagreed with it: {whys[0]}; "
+                                  f"with -mtune=generic: {whys[1]})")
 
 
 # --------------------------------------------------------------------------- the model
@@ -547,8 +584,9 @@ class LoadedModel:
             if np.float64(want).tobytes() != np.float64(got).tobytes():
                 raise ModelError(f"{self.library}: {self.name}_default_params gives {self.param_names[i]} = "
                                  f"{got!r}, but {self.dir / 'manifest.json'} (the spacecraft file) says {want!r}: "
-                                 f"the compiler built this library wrong ({self.isa}); "
-                                 f"{PORTABLE_ENV}=1 or another CC may build it right")
+                                 f"the library and the manifest disagree -- the compiler built the library "
+                                 f"wrong ({self.isa}; {PORTABLE_ENV}=1 or another CC may build it right), or "
+                                 f"manifest.json was edited (run 'flexmex generate')")
 
     # ---- binding ---------------------------------------------------------------------
     def _bind(self):

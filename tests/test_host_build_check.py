@@ -42,7 +42,8 @@ def _copy(tmp_path) -> Path:
 
 
 def _compile(src_dir: Path, out: Path) -> Path:
-    """The cached library's portable compile command, on the sources of ``src_dir``."""
+    """The cached library's portable compile command, on the sources of ``src_dir``, into ``out``
+    (the callers point FLEXMEX_CACHE, which the job names, at their own folder)."""
     cmd = rmodel._library_job(src_dir, NAME, (rmodel.PORTABLE_FLAGS, ""))[1]
     proc = subprocess.run(cmd + [str(out)] + list(rmodel.LDLIBS), capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
@@ -88,13 +89,14 @@ def test_a_library_with_other_defaults_is_refused(tmp_path, monkeypatch):
     d = _copy(tmp_path)
     man = json.loads((d / "manifest.json").read_text())
     entry = next(e for e in man["parameters"] if e["name"] == "I_yy")
-    entry["default"] = entry["default"] * (1 + 2 ** -52)        # one ulp: bit for bit, not to rounding
+    original = entry["default"]
+    entry["default"] = float(np.nextafter(original, np.inf))       # one ulp: bit for bit, not to rounding
     (d / "manifest.json").write_text(json.dumps(man))
     with pytest.raises(rmodel.ModelError) as ei:
         rmodel.load(d)
     msg = str(ei.value)
     assert "I_yy" in msg and "default_params" in msg and "manifest.json" in msg and repr(entry["default"]) in msg
-    entry["default"] = entry["default"] / (1 + 2 ** -52)
+    entry["default"] = original
     (d / "manifest.json").write_text(json.dumps(man))
     assert rmodel.load(d).default_params.tobytes() == np.array(
         [e["default"] for e in man["parameters"]]).tobytes()
@@ -108,29 +110,31 @@ def test_a_library_with_other_defaults_is_refused(tmp_path, monkeypatch):
     # the direct rhs program (<name>_rhs_direct_, behind <name>_rhs): the first probe state
     ("xdot[0] = o0;", "xdot[0] = 2.0 * o0;", 1, "rhs at state 0: entry 0 "),
 ])
-def test_the_probe_names_what_differs(tmp_path, old, new, nth, where):
+def test_the_probe_names_what_differs(tmp_path, monkeypatch, old, new, nth, where):
     """_disagreement finds a changed default, a changed prepared rhs and a changed direct rhs
     and says where; the unchanged build agrees with a second compile of the same sources."""
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
     d = _copy(tmp_path)
     ref = _compile(d, tmp_path / "ref.so")
     same = _compile(d, tmp_path / "same.so")
-    assert rmodel._disagreement(d, same, ref) == ""
+    assert rmodel._disagreement(d, same, ref) == ("", True)
     _edit_c(d, old, new, nth)
     bad = _compile(d, tmp_path / "bad.so")
-    why = rmodel._disagreement(REPO / "generated" / NAME, bad, ref)
-    assert why.startswith(where), why
+    why, cacheable = rmodel._disagreement(REPO / "generated" / NAME, bad, ref)
+    assert why.startswith(where) and cacheable, why
     assert "in the host build" in why and "in the portable build" in why
 
 
-def test_a_crashing_host_build_is_rejected_not_fatal(tmp_path):
+def test_a_crashing_host_build_is_rejected_not_fatal(tmp_path, monkeypatch):
     """A host build that crashes (here: its direct rhs reads address 0) takes only the probe's
     child interpreter down; the verdict names the signal, and the caller goes on."""
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
     d = _copy(tmp_path)
     ref = _compile(d, tmp_path / "ref.so")
     _edit_c(d, "xdot[0] = o0;", "xdot[0] = o0 + *(volatile const double *)(x - x);", 1)
     bad = _compile(d, tmp_path / "bad.so")
-    why = rmodel._disagreement(REPO / "generated" / NAME, bad, ref)
-    assert why.startswith("the probe of the host build failed (exit status -11"), why
+    assert rmodel._disagreement(REPO / "generated" / NAME, bad, ref) == (
+        "the host build crashed the probe (signal 11)", True)
 
 
 def test_probe_covers_every_part_of_the_library():
@@ -159,7 +163,7 @@ def test_a_disagreeing_host_build_is_replaced_and_the_verdict_cached(tmp_path, m
 
     def first_disagrees(gen_dir, host, reference):
         calls.append(host.name)
-        return "rhs at state 0: entry 3 differs (test)" if "-n" in host.name else ""
+        return ("rhs at state 0: entry 3 differs (test)" if "-n" in host.name else ""), True
     monkeypatch.setattr(rmodel, "_disagreement", first_disagrees)
     m = rmodel.load(NAME)
     assert m.library.name.startswith(f"{NAME}-g") and m.isa.startswith("native, -mtune=generic (")
@@ -176,18 +180,87 @@ def test_a_disagreeing_host_build_is_replaced_and_the_verdict_cached(tmp_path, m
 
     for v in verdicts:
         v.unlink()
-    monkeypatch.setattr(rmodel, "_disagreement", lambda g, h, r: f"{h.name[len(NAME) + 1]} differs (test)")
+    monkeypatch.setattr(rmodel, "_disagreement", lambda g, h, r: (f"{h.name[len(NAME) + 1]} differs (test)", True))
     p = rmodel.load(NAME)
     assert p.library.name.startswith(f"{NAME}-p")
     assert p.isa == "portable (the host build disagreed with it: n differs (test); with -mtune=generic: g differs (test))"
 
 
 def test_a_failing_compile_leaves_nothing_behind(tmp_path, monkeypatch):
-    """Two builds compiled at once, one of them failing: a UsageError naming the compiler, and
-    no temporary file left in the cache."""
+    """Two builds compiled at once, one of them failing (a flag the compiler rejects): a
+    UsageError naming the compiler; the other build is in the cache, no temporary file is."""
     monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
-    d = _copy(tmp_path)
-    _edit_c(d, "xdot[0] = ", "xdot[0] = not_a_name + ")
+    d = REPO / "generated" / NAME
     with pytest.raises(UsageError, match="compiling pyramid4 with .* failed"):
-        rmodel._build_libraries(d, NAME, [(rmodel.PORTABLE_FLAGS, ""), (rmodel.NATIVE_RETRY_FLAGS, "x")])
-    assert list((tmp_path / "cache").iterdir()) == []
+        rmodel._build_libraries(d, NAME, [(rmodel.PORTABLE_FLAGS, ""), (("-fno-such-flag-here",), "x")])
+    left = sorted(p.name for p in (tmp_path / "cache").iterdir())
+    assert len(left) == 1 and left[0].startswith(f"{NAME}-p") and left[0].endswith(".so"), left
+
+
+def test_a_probe_that_cannot_run_is_not_cached(tmp_path, monkeypatch):
+    """A child interpreter that cannot start says nothing about the library: load() uses the
+    portable build for now and writes no verdict, so the next load (with a working interpreter)
+    probes again and takes the host build."""
+    _host_or_skip()
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
+    real = rmodel.sys.executable
+    monkeypatch.setattr(rmodel.sys, "executable", str(tmp_path / "no-such-python"))
+    m = rmodel.load(NAME)
+    assert m.library.name.startswith(f"{NAME}-p") and "the probe could not run" in m.isa
+    assert list((tmp_path / "cache").glob("*.agrees.json")) == []
+    monkeypatch.setattr(rmodel.sys, "executable", real)
+    again = rmodel.load(NAME)
+    assert again.library.name.startswith(f"{NAME}-n")
+    assert [json.loads(v.read_text())["agrees"] for v in (tmp_path / "cache").glob("*.agrees.json")] == [True]
+
+
+def test_a_verdict_of_another_probe_is_not_trusted(tmp_path, monkeypatch):
+    """A cached verdict written by another version of the probe is ignored: the library is probed
+    again (here the probe is replaced by one that rejects) and the new verdict replaces it."""
+    _host_or_skip()
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
+    m = rmodel.load(NAME)
+    v = rmodel._verdict_path(m.library)
+    old = json.loads(v.read_text())
+    assert old["agrees"] and old["probe"] == rmodel.PROBE_VERSION
+    v.write_text(json.dumps(dict(old, probe=rmodel.PROBE_VERSION - 1)))
+    monkeypatch.setattr(rmodel, "_disagreement", lambda g, h, r: ("test: rejected", True))
+    p = rmodel.load(NAME)
+    assert not p.library.name.startswith(f"{NAME}-n")
+    assert json.loads(v.read_text()) == dict(old, agrees=False, why="test: rejected")
+
+
+def test_the_old_defaults_loop_is_caught_where_the_compiler_breaks_it(tmp_path, monkeypatch):
+    """rigid1 with <name>_default_params written as before session 12 (a loop over a constant
+    array, the form GCC 12.2 -march=native broke on an AVX-512 Intel host) and the manifest's
+    hash updated: whatever the host, the library load() uses gives the spacecraft file's defaults
+    bit for bit (on that host the host build is rejected, and its verdict names default_params)."""
+    import hashlib
+    from flexmex.derive.emit.pipeline import generate
+    from test_optimize import RIGID
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
+    (tmp_path / "rigid1.toml").write_text(RIGID)
+    generate([tmp_path / "rigid1.toml"], out_dir=tmp_path / "gen")
+    d = tmp_path / "gen" / "rigid1"
+    c = d / "rigid1.c"
+    text = c.read_text()
+    a = text.index("void rigid1_default_params(double *restrict p)\n{\n")
+    b = text.index("}\n", a) + 2
+    vals = [ln.split("=", 1)[1].split(";", 1)[0].strip() for ln in text[a:b].splitlines() if "p[" in ln]
+    old_form = ("static const double rigid1_defaults_[RIGID1_NP] = {\n    " + ",\n    ".join(vals) + "\n};\n\n"
+                "void rigid1_default_params(double *restrict p)\n{\n    int i;\n"
+                "    for (i = 0; i < RIGID1_NP; ++i) p[i] = rigid1_defaults_[i];\n}\n")
+    c.write_text(text[:a] + old_form + text[b:])
+    man = json.loads((d / "manifest.json").read_text())
+    data = c.read_bytes()
+    man["files"]["rigid1.c"] = {"bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()}
+    (d / "manifest.json").write_text(json.dumps(man))
+    m = rmodel.load(d)
+    want = np.array([e["default"] for e in man["parameters"]], dtype=float)
+    assert len(vals) == m.np and m.default_params.tobytes() == want.tobytes()
+    for v in (tmp_path / "cache").glob("rigid1-n*.agrees.json"):
+        verdict = json.loads(v.read_text())
+        assert verdict["agrees"] or verdict["why"].startswith("default_params: a_g_1_y is 1.0"), verdict

@@ -75,12 +75,11 @@ def test_native_library_is_bit_identical_to_portable(tmp_path, monkeypatch):
     monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
     nat = rmodel.load(NAME)                       # the default: the host's instruction set
     por = rmodel.load(NAME, portable=True)
-    # the host build, or (where it disagreed with the portable one: tests/test_host_build_check.py)
-    # the host build with generic tuning
-    assert nat.isa in (what, what.replace("native (", "native, -mtune=generic (", 1))
-    assert nat.isa.startswith(("native (-march=", "native, -mtune=generic (-march="))
+    # the host build itself: it passed the runtime's probe (tests/test_host_build_check.py); a
+    # fallback to -mtune=generic or portable here would be a compiler finding to look into
+    assert nat.isa == what and nat.isa.startswith("native (-march="), nat.isa
     assert por.isa.startswith("portable (forced")
-    assert nat.library != por.library and nat.library.name.startswith((f"{NAME}-n", f"{NAME}-g"))
+    assert nat.library != por.library and nat.library.name.startswith(f"{NAME}-n")
     assert por.library.name.startswith(f"{NAME}-p")
     # the portable switch of the environment gives the portable library, from the cache
     monkeypatch.setenv(rmodel.PORTABLE_ENV, "1")
