@@ -8,9 +8,12 @@ of its own: a host build that crashes takes only this process down (the caller r
 the check loads no second copy of the model into the caller's process.
 
 What the probe covers: the generated model's functions that the runtime binds, the driver and the
-integrators (RK4, DP5(4)) and one control law (Lyapunov, seed eqs. 232-235, where there are
-devices).  The other laws of runtime/csrc/laws.c (direct, SPM, torque, the CMG steering: SR, SDA,
-their SVD) are not run by it; tests/test_native_isa.py compares a closed-loop run of both builds.
+integrators (RK4, DP5(4)), and where there are devices every law of runtime/csrc/laws.c for 20 steps:
+Lyapunov (seed eqs. 232-235; on gimballed devices with the CMG steering of eq. 243, its default
+SDA inverse, eq. 262, and the SR inverse, eq. 249), direct (eq. 332 / 338), SPM (eqs. 333-335) and,
+on gimballed devices, the torque law (Sec. 5.4.1).  Not every option of every law (e.g. the
+exact and pseudoinverse steering, the eq. 311 correction, the eq. 315/325 weighting): those
+paths are compared by tests/test_native_isa.py only where it runs them.
 """
 from __future__ import annotations
 
@@ -31,8 +34,8 @@ def probe(m: LoadedModel) -> list[tuple[str, bytes | str]]:
     """What a library computes, as bytes, for the host build's check: the parameter defaults,
     the model functions (rhs, phi, velocities, energy, power, outputs) at 4 states drawn from a
     fixed seed (unit quaternion), and short runs through the driver and integrators (RK4 and
-    DP5(4) open loop, RK4 under the Lyapunov law where the cluster has devices): each of the
-    library's C files takes part (not every law: see the module docstring).  An error is
+    DP5(4) open loop, RK4 under each law where the cluster has devices): each of the library's C
+    files takes part (not every option of every law: see the module docstring).  An error is
     recorded as its message (both builds must fail alike)."""
     out: list[tuple[str, bytes | str]] = [("default_params", m.default_params.tobytes())]
     rng = np.random.default_rng(SEED)
@@ -68,6 +71,11 @@ def probe(m: LoadedModel) -> list[tuple[str, bytes | str]]:
     rec("DP5(4) run, no law", lambda: run("none", None, method="dp54", rtol=1e-8, atol=1e-10))
     if m.devices:
         rec("RK4 run, Lyapunov law", lambda: run("lyapunov", dict(k0=5.0), dt=0.01))
+        rec("RK4 run, direct law", lambda: run("direct", dict(t_man=0.2), dt=0.01))
+        rec("RK4 run, SPM law", lambda: run("spm", dict(t_man=0.2), dt=0.01))
+        if all(d.gimballed for d in m.devices):      # the CMG steering's other inverse, and the torque law
+            rec("RK4 run, Lyapunov law, SR inverse", lambda: run("lyapunov", dict(k0=5.0, inverse="sr"), dt=0.01))
+            rec("RK4 run, torque law", lambda: run("torque", dict(l_r=[0.01, -0.02, 0.005]), dt=0.01))
     return out
 
 

@@ -372,7 +372,7 @@ NATIVE_RETRY_FLAGS = ("-march=native", "-mtune=generic", "-ffp-contract=off")
 _ISA_TAG = {NATIVE_FLAGS: "n", NATIVE_RETRY_FLAGS: "g", PORTABLE_FLAGS: "p"}
 _VERDICT_SUFFIX = ".agrees.json"
 #: what the probe compares (runtime/hostcheck.py); a verdict of another version is not trusted
-PROBE_VERSION = 1
+PROBE_VERSION = 2
 #: a probe that has not finished after this long says nothing (it takes ~0.2 s for hubble)
 PROBE_TIMEOUT_S = 300
 

@@ -137,18 +137,25 @@ def test_a_crashing_host_build_is_rejected_not_fatal(tmp_path, monkeypatch):
         "the host build crashed the probe (signal 11)", True)
 
 
-def test_probe_covers_every_part_of_the_library():
+RUNS = ["RK4 run, no law", "DP5(4) run, no law", "RK4 run, Lyapunov law", "RK4 run, direct law",
+        "RK4 run, SPM law", "RK4 run, Lyapunov law, SR inverse", "RK4 run, torque law"]
+
+
+@pytest.mark.parametrize("name,n_runs", [("pyramid4", 7), ("smallsat_mw", 5), ("smallsat_cmg", 7)])
+def test_probe_covers_every_part_of_the_library(name, n_runs):
     """The probe calls the model functions at 4 states and runs the driver and integrators
-    (RK4 and DP5(4) open loop, RK4 under the Lyapunov law): 4 x 6 + 3 entries after the defaults,
-    all of them numbers on a valid model (no error recorded), the runs moving the state."""
-    m = rmodel.load(NAME, portable=True)
+    open loop and under each law the cluster flies (gimballed: also the SR inverse and the
+    torque law): 4 x 6 entries and the runs after the defaults, all of them numbers on a valid
+    model (no error recorded), every law run different from the open-loop one (the law acted)."""
+    m = rmodel.load(name, portable=True)
     out = hostcheck.probe(m)
     labels = [k for k, _ in out]
-    assert labels[0] == "default_params" and len(out) == 1 + 4 * 6 + 3
-    assert labels[-3:] == ["RK4 run, no law", "DP5(4) run, no law", "RK4 run, Lyapunov law"]
+    assert labels[0] == "default_params" and len(out) == 1 + 4 * 6 + n_runs
+    assert labels[-n_runs:] == RUNS[:n_runs]
     assert all(isinstance(v, bytes) for _, v in out), [v for _, v in out if not isinstance(v, bytes)]
-    runs = [np.frombuffer(v) for _, v in out[-3:]]
-    assert all(np.all(np.isfinite(r)) for r in runs) and runs[0].tobytes() != runs[2].tobytes()
+    runs = [np.frombuffer(v) for _, v in out[-n_runs:]]
+    assert all(np.all(np.isfinite(r)) for r in runs)
+    assert len({r.tobytes() for r in runs[1:]} | {runs[0].tobytes()}) == n_runs
 
 
 def test_a_disagreeing_host_build_is_replaced_and_the_verdict_cached(tmp_path, monkeypatch):

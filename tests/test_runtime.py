@@ -52,7 +52,7 @@ def _att_err_deg(q, qf=(1.0, 0, 0, 0)):
 
 def test_loader_compiles_once_and_caches(tmp_path, monkeypatch):
     """Two first builds racing on a fresh cache both succeed (temp name + rename, race-safe
-    mkdir); afterwards load() finds the library by content hash and does not recompile."""
+    mkdir); afterwards load() finds the library by content hash and does not recompile it."""
     cache = tmp_path / "new" / "cache"
     monkeypatch.setenv("FLEXMEX_CACHE", str(cache))
     d = rmodel.find("pyramid4")
@@ -73,9 +73,12 @@ def test_loader_compiles_once_and_caches(tmp_path, monkeypatch):
     lib = out[0][0]
     assert lib.is_file() and lib.parent == cache
     assert sorted(p.suffix for p in cache.iterdir()) == [".so"]          # no temp files left
+    # the first load of a host build also compiles the portable build its check compares with
+    # (runtime/model.py checked_library: compiled_now counts it); after that nothing is compiled
     a = rmodel.load("pyramid4")
+    assert a.compiled_now == a.isa.startswith("native")
     b = rmodel.load(REPO / "generated" / "pyramid4")
-    assert not a.compiled_now and not b.compiled_now and a.library == b.library == lib
+    assert not b.compiled_now and a.library == b.library == lib
     # the key covers the sources: another header byte -> another library
     assert lib.name.startswith("pyramid4-")
     b.set_param("m", 101.0)                                              # own parameters per loader
