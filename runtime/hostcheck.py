@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from . import sim
+from .errors import UsageError
 from .model import LoadedModel
 
 SEED = 20261218
@@ -107,7 +108,16 @@ def main(argv: list[str] | None = None) -> int:
         print("usage: python -m flexmex.runtime.hostcheck GEN_DIR HOST_LIB PORTABLE_LIB", file=sys.stderr)
         return 2
     gen_dir, host, ref = (Path(a) for a in args)
-    print(json.dumps({"why": disagreement(gen_dir, host, ref)}))
+    for what, p in (("HOST_LIB", host), ("PORTABLE_LIB", ref)):
+        if not p.is_file():
+            print(f"hostcheck: error: {what} {p}: no such library", file=sys.stderr)
+            return 2
+    try:
+        why = disagreement(gen_dir, host, ref)
+    except (UsageError, OSError) as e:          # a model directory that is not one, an unloadable file
+        print(f"hostcheck: error: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
+    print(json.dumps({"why": why}))
     return 0
 
 

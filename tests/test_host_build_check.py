@@ -271,3 +271,23 @@ def test_the_old_defaults_loop_is_caught_where_the_compiler_breaks_it(tmp_path, 
     for v in (tmp_path / "cache").glob("rigid1-n*.agrees.json"):
         verdict = json.loads(v.read_text())
         assert verdict["agrees"] or verdict["why"].startswith("default_params: a_g_1_y is 1.0"), verdict
+
+
+@pytest.mark.parametrize("args,says", [
+    ([], "usage: python -m flexmex.runtime.hostcheck"),
+    (["{gen}", "{tmp}/none.so", "{tmp}/none.so"], "hostcheck: error: HOST_LIB"),
+    (["{tmp}/no_model", "{tmp}/text.so", "{tmp}/text.so"], "cannot read manifest"),
+    (["{gen}", "{tmp}/text.so", "{tmp}/text.so"], "hostcheck: error:"),
+])
+def test_the_probe_program_refuses_bad_input(tmp_path, args, says):
+    """python -m flexmex.runtime.hostcheck with missing arguments, a missing library, a folder
+    that is no model, or a file that is no library: one line on stderr, exit status 2, nothing on
+    stdout (so the caller never reads it as a verdict)."""
+    import sys
+    (tmp_path / "text.so").write_text("not a library\n")
+    argv = [a.format(gen=REPO / "generated" / NAME, tmp=tmp_path) for a in args]
+    proc = subprocess.run([sys.executable, "-P", "-m", "flexmex.runtime.hostcheck", *argv],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and proc.stdout == "", (proc.returncode, proc.stdout, proc.stderr)
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and says in lines[0], proc.stderr
