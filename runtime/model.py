@@ -479,11 +479,22 @@ def checked_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
             if cacheable:
                 _write_verdict(lib, why, ref)
         if not why:
+            if whys:
+                _warn_fallback(name, whys[0], desc)
             return lib, compiled, desc
         whys.append(why)            # (the rejected library stays: another process may be reading it)
     lib, now = _build_libraries(gen_dir, name, [ref_isa])[0]
-    return lib, compiled or now, (f"portable (the host build disagreed with it: {whys[0]}; "
-                                  f"with -mtune=generic: {whys[1]})")
+    desc = f"portable (the host build disagreed with it: {whys[0]}; with -mtune=generic: {whys[1]})"
+    _warn_fallback(name, whys[0], "portable")
+    return lib, compiled or now, desc
+
+
+def _warn_fallback(name: str, why: str, used: str) -> None:
+    """Say (once per process and model, Python's default warning filter) that the host build was
+    not used: the results are right, the compiler was not (or the probe could not run)."""
+    import warnings
+    warnings.warn(f"{name}: the host build (-march=native) was not used: {why}; using the {used} build "
+                  f"(LoadedModel.isa; README 'Runtime and control laws')", RuntimeWarning, stacklevel=4)
 
 
 # --------------------------------------------------------------------------- the model

@@ -172,7 +172,9 @@ def test_a_disagreeing_host_build_is_replaced_and_the_verdict_cached(tmp_path, m
         calls.append(host.name)
         return ("rhs at state 0: entry 3 differs (test)" if "-n" in host.name else ""), True
     monkeypatch.setattr(rmodel, "_disagreement", first_disagrees)
-    m = rmodel.load(NAME)
+    with pytest.warns(RuntimeWarning, match=r"pyramid4: the host build \(-march=native\) was not used: rhs at "
+                                            r"state 0: entry 3 differs \(test\); using the native, -mtune=generic"):
+        m = rmodel.load(NAME)
     assert m.library.name.startswith(f"{NAME}-g") and m.isa.startswith("native, -mtune=generic (")
     assert [c[len(NAME) + 1] for c in calls] == ["n", "g"]
     verdicts = sorted((tmp_path / "cache").glob("*.agrees.json"))
@@ -182,13 +184,15 @@ def test_a_disagreeing_host_build_is_replaced_and_the_verdict_cached(tmp_path, m
     def no_probe(*a):
         raise AssertionError("probed again")
     monkeypatch.setattr(rmodel, "_disagreement", no_probe)
-    again = rmodel.load(NAME)
+    with pytest.warns(RuntimeWarning, match="was not used: rhs at state 0"):      # from the cached verdict
+        again = rmodel.load(NAME)
     assert again.library == m.library and not again.compiled_now
 
     for v in verdicts:
         v.unlink()
     monkeypatch.setattr(rmodel, "_disagreement", lambda g, h, r: (f"{h.name[len(NAME) + 1]} differs (test)", True))
-    p = rmodel.load(NAME)
+    with pytest.warns(RuntimeWarning, match="was not used: n differs .test.; using the portable build"):
+        p = rmodel.load(NAME)
     assert p.library.name.startswith(f"{NAME}-p")
     assert p.isa == "portable (the host build disagreed with it: n differs (test); with -mtune=generic: g differs (test))"
 
@@ -213,7 +217,8 @@ def test_a_probe_that_cannot_run_is_not_cached(tmp_path, monkeypatch):
     monkeypatch.delenv(rmodel.PORTABLE_ENV, raising=False)
     real = rmodel.sys.executable
     monkeypatch.setattr(rmodel.sys, "executable", str(tmp_path / "no-such-python"))
-    m = rmodel.load(NAME)
+    with pytest.warns(RuntimeWarning, match="was not used: the probe could not run"):
+        m = rmodel.load(NAME)
     assert m.library.name.startswith(f"{NAME}-p") and "the probe could not run" in m.isa
     assert list((tmp_path / "cache").glob("*.agrees.json")) == []
     monkeypatch.setattr(rmodel.sys, "executable", real)
@@ -234,7 +239,8 @@ def test_a_verdict_of_another_probe_is_not_trusted(tmp_path, monkeypatch):
     assert old["agrees"] and old["probe"] == rmodel.PROBE_VERSION
     v.write_text(json.dumps(dict(old, probe=rmodel.PROBE_VERSION - 1)))
     monkeypatch.setattr(rmodel, "_disagreement", lambda g, h, r: ("test: rejected", True))
-    p = rmodel.load(NAME)
+    with pytest.warns(RuntimeWarning, match="was not used: test: rejected"):
+        p = rmodel.load(NAME)
     assert not p.library.name.startswith(f"{NAME}-n")
     assert json.loads(v.read_text()) == dict(old, agrees=False, why="test: rejected")
 
@@ -265,12 +271,17 @@ def test_the_old_defaults_loop_is_caught_where_the_compiler_breaks_it(tmp_path, 
     data = c.read_bytes()
     man["files"]["rigid1.c"] = {"bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()}
     (d / "manifest.json").write_text(json.dumps(man))
-    m = rmodel.load(d)
+    import warnings
+    with warnings.catch_warnings(record=True) as said:
+        warnings.simplefilter("always")
+        m = rmodel.load(d)
     want = np.array([e["default"] for e in man["parameters"]], dtype=float)
     assert len(vals) == m.np and m.default_params.tobytes() == want.tobytes()
     for v in (tmp_path / "cache").glob("rigid1-n*.agrees.json"):
         verdict = json.loads(v.read_text())
         assert verdict["agrees"] or verdict["why"].startswith("default_params: a_g_1_y is 1.0"), verdict
+        # the user is told when the host build was not used, and why
+        assert verdict["agrees"] == (not said) and all("a_g_1_y" in str(w.message) for w in said), said
 
 
 @pytest.mark.parametrize("args,says", [
