@@ -272,10 +272,18 @@ def test_the_old_defaults_loop_is_caught_where_the_compiler_breaks_it(tmp_path, 
     man["files"]["rigid1.c"] = {"bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()}
     (d / "manifest.json").write_text(json.dumps(man))
     import warnings
+    want = np.array([e["default"] for e in man["parameters"]], dtype=float)
+    own = [f for f in rmodel._compiler()[1:] if f.startswith(("-march", "-mtune", "-mavx", "-mcpu"))]
     with warnings.catch_warnings(record=True) as said:
         warnings.simplefilter("always")
-        m = rmodel.load(d)
-    want = np.array([e["default"] for e in man["parameters"]], dtype=float)
+        try:
+            m = rmodel.load(d)
+        except rmodel.ModelError as e:
+            # a CC that carries its own instruction-set flags puts them on every build (they come
+            # last and win), the portable reference too: then no build is right, and load refuses
+            # the library with the parameter named, never flies it (README "Where the suite was run")
+            assert own and "a_g_1_y = 1.0" in str(e) and "manifest.json" in str(e), (own, str(e))
+            return
     assert len(vals) == m.np and m.default_params.tobytes() == want.tobytes()
     for v in (tmp_path / "cache").glob("rigid1-n*.agrees.json"):
         verdict = json.loads(v.read_text())
