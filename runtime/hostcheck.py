@@ -11,9 +11,9 @@ What the probe covers: the generated model's functions that the runtime binds, t
 integrators (RK4, DP5(4)), and where there are devices every law of runtime/csrc/laws.c for 20 steps:
 Lyapunov (seed eqs. 232-235; on gimballed devices with the CMG steering of eq. 243, its default
 SDA inverse, eq. 262, and the SR inverse, eq. 249), direct (eq. 332 / 338), SPM (eqs. 333-335) and,
-on gimballed devices, the torque law (Sec. 5.4.1).  Not every option of every law (e.g. the
-exact and pseudoinverse steering, the eq. 311 correction, the eq. 315/325 weighting): those
-paths are compared by tests/test_native_isa.py only where it runs them.
+on gimballed devices, the torque law (Sec. 5.4.1).  Not every option of every law: the exact and
+pseudoinverse steering, the eq. 311 correction and the eq. 315/325 weighting are not run (the
+suite's tests/test_native_isa.py compares a Lyapunov run of smallsat_mw on the developers' host).
 """
 from __future__ import annotations
 
