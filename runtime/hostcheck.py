@@ -26,7 +26,7 @@ import numpy as np
 
 from . import sim
 from .errors import UsageError
-from .model import LoadedModel
+from .model import PROBE_VERSION, LoadedModel
 
 SEED = 20261218
 
@@ -114,10 +114,12 @@ def main(argv: list[str] | None = None) -> int:
             return 2
     try:
         why = disagreement(gen_dir, host, ref)
-    except (UsageError, OSError) as e:          # a model directory that is not one, an unloadable file
-        print(f"hostcheck: error: {' '.join(str(e).split())}", file=sys.stderr)
+    except (UsageError, OSError, AttributeError, RuntimeError, KeyError, ValueError, TypeError) as e:
+        # a model directory that is not one, a file that is no library or not this model's
+        # (a missing symbol, other dimensions), a manifest of another shape
+        print(f"hostcheck: error: {type(e).__name__}: {' '.join(str(e).split())}", file=sys.stderr)
         return 2
-    print(json.dumps({"why": why}))
+    print(json.dumps({"why": why, "probe": PROBE_VERSION}))
     return 0
 
 

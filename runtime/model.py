@@ -28,6 +28,7 @@ import math
 import os
 import shlex
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -375,6 +376,10 @@ _VERDICT_SUFFIX = ".agrees.json"
 PROBE_VERSION = 2
 #: a probe that has not finished after this long says nothing (it takes ~0.2 s for hubble)
 PROBE_TIMEOUT_S = 300
+#: the signals by which a library kills the probe's child itself (a verdict); any other signal
+#: came from outside (the OOM killer, a scheduler) and says nothing about the library
+_CRASH_SIGNALS = frozenset(int(getattr(signal, n)) for n in ("SIGSEGV", "SIGBUS", "SIGILL", "SIGFPE", "SIGABRT",
+                                                             "SIGSYS") if hasattr(signal, n))
 
 
 def _verdict_path(lib: Path) -> Path:
@@ -431,12 +436,15 @@ def _disagreement(gen_dir: Path, host: Path, reference: Path) -> tuple[str, bool
         return f"the probe did not finish in {PROBE_TIMEOUT_S} s", False
     except (OSError, subprocess.SubprocessError) as e:
         return f"the probe could not run ({e})", False
-    if proc.returncode < 0:
+    if -proc.returncode in _CRASH_SIGNALS:
         return f"the host build crashed the probe (signal {-proc.returncode})", True
+    if proc.returncode < 0:                     # killed from outside (SIGKILL of the OOM killer, ...)
+        return f"the probe was killed (signal {-proc.returncode})", False
     last = (proc.stdout.strip().splitlines() or [""])[-1]
     try:
-        why = json.loads(last)["why"] if proc.returncode == 0 else None
-    except (ValueError, KeyError, TypeError):
+        v = json.loads(last) if proc.returncode == 0 else {}
+        why = v["why"] if v.get("probe") == PROBE_VERSION else None    # the child ran this probe
+    except (ValueError, KeyError, TypeError, AttributeError):
         why = None
     if not isinstance(why, str):
         err = (proc.stderr.strip().splitlines() or [""])[-1]
@@ -478,6 +486,10 @@ def checked_library(gen_dir: Path, name: str, manifest: Mapping | None = None,
             why, cacheable = _disagreement(gen_dir, lib, ref)
             if cacheable:
                 _write_verdict(lib, why, ref)
+            else:                       # no verdict: no host build is used unchecked (the next load probes again)
+                lib, now = _build_libraries(gen_dir, name, [ref_isa])[0]
+                _warn_fallback(name, why, "portable")
+                return lib, compiled or now, f"portable (the host build was not checked: {why})"
         if not why:
             if whys:
                 _warn_fallback(name, whys[0], desc)

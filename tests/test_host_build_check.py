@@ -137,6 +137,19 @@ def test_a_crashing_host_build_is_rejected_not_fatal(tmp_path, monkeypatch):
         "the host build crashed the probe (signal 11)", True)
 
 
+def test_a_probe_killed_from_outside_is_no_verdict(tmp_path, monkeypatch):
+    """A child killed by a signal a library does not raise itself (here SIGKILL, as the OOM killer
+    sends) says nothing about the library: no verdict to cache."""
+    monkeypatch.setenv("FLEXMEX_CACHE", str(tmp_path / "cache"))
+    d = _copy(tmp_path)
+    ref = _compile(d, tmp_path / "ref.so")
+    c = d / f"{NAME}.c"
+    c.write_text("#include <signal.h>\n" + c.read_text())
+    _edit_c(d, "xdot[0] = o0;", "xdot[0] = o0 + (double)raise(9);", 1)
+    bad = _compile(d, tmp_path / "bad.so")
+    assert rmodel._disagreement(REPO / "generated" / NAME, bad, ref) == ("the probe was killed (signal 9)", False)
+
+
 RUNS = ["RK4 run, no law", "DP5(4) run, no law", "RK4 run, Lyapunov law", "RK4 run, direct law",
         "RK4 run, SPM law", "RK4 run, Lyapunov law, SR inverse", "RK4 run, torque law"]
 
@@ -274,7 +287,7 @@ def test_the_old_defaults_loop_is_caught_where_the_compiler_breaks_it(tmp_path, 
     import warnings
     want = np.array([e["default"] for e in man["parameters"]], dtype=float)
     own = [f for f in rmodel._compiler()[1:] if f.startswith(("-march", "-mtune", "-mavx", "-mcpu"))]
-    with warnings.catch_warnings(record=True) as said:
+    with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
             m = rmodel.load(d)
@@ -284,6 +297,8 @@ def test_the_old_defaults_loop_is_caught_where_the_compiler_breaks_it(tmp_path, 
             # the library with the parameter named, never flies it (README "Where the suite was run")
             assert own and "a_g_1_y = 1.0" in str(e) and "manifest.json" in str(e), (own, str(e))
             return
+    said = [w for w in caught if issubclass(w.category, RuntimeWarning)
+            and "host build (-march=native) was not used" in str(w.message)]
     assert len(vals) == m.np and m.default_params.tobytes() == want.tobytes()
     for v in (tmp_path / "cache").glob("rigid1-n*.agrees.json"):
         verdict = json.loads(v.read_text())
@@ -297,6 +312,7 @@ def test_the_old_defaults_loop_is_caught_where_the_compiler_breaks_it(tmp_path, 
     (["{gen}", "{tmp}/none.so", "{tmp}/none.so"], "hostcheck: error: HOST_LIB"),
     (["{tmp}/no_model", "{tmp}/text.so", "{tmp}/text.so"], "cannot read manifest"),
     (["{gen}", "{tmp}/text.so", "{tmp}/text.so"], "hostcheck: error:"),
+    (["{gen}", "{tmp}/other.so", "{tmp}/other.so"], "hostcheck: error: AttributeError"),   # no model's library
 ])
 def test_the_probe_program_refuses_bad_input(tmp_path, args, says):
     """python -m flexmex.runtime.hostcheck with missing arguments, a missing library, a folder
@@ -304,6 +320,9 @@ def test_the_probe_program_refuses_bad_input(tmp_path, args, says):
     stdout (so the caller never reads it as a verdict)."""
     import sys
     (tmp_path / "text.so").write_text("not a library\n")
+    (tmp_path / "other.c").write_text("int other(void) { return 0; }\n")
+    cc = rmodel._compiler()
+    subprocess.run(cc + ["-shared", "-fPIC", str(tmp_path / "other.c"), "-o", str(tmp_path / "other.so")], check=True)
     argv = [a.format(gen=REPO / "generated" / NAME, tmp=tmp_path) for a in args]
     proc = subprocess.run([sys.executable, "-P", "-m", "flexmex.runtime.hostcheck", *argv],
                           capture_output=True, text=True, timeout=120)
