@@ -44,7 +44,7 @@ from flexmex.derive.rules import TOL_REL, TOL_UNIT  # noqa: F401  (re-exported: 
 
 from .errors import UsageError
 from .fileio import is_model_dir
-from flexmex.derive.outdirs import default_generated_dir, is_checkout  # a leaf: the standard library only
+from flexmex.derive.outdirs import DATA_ROOT, default_generated_dir, is_checkout  # a leaf: the standard library only
 
 REPO = Path(__file__).resolve().parent.parent
 CSRC = Path(__file__).resolve().parent / "csrc"
@@ -422,14 +422,12 @@ def _disagreement(gen_dir: Path, host: Path, reference: Path) -> tuple[str, bool
     host build that crashes takes only the child down: death by a signal is a verdict (rejected);
     a child that cannot start, cannot import flexmex, times out or prints no verdict says nothing
     about the library (not cached: the next load probes again)."""
-    # -P: the child does not put its working directory first on sys.path; from a checkout (the
-    # package's parts beside it, flexmex/__init__.py) the checkout goes on PYTHONPATH
+    # -P: the child does not put its working directory first on sys.path; from a checkout
+    # (derive.outdirs.is_checkout) its root, which holds flexmex/, goes on PYTHONPATH
     cmd = [sys.executable, "-P", "-m", "flexmex.runtime.hostcheck", str(gen_dir), str(host), str(reference)]
     env = dict(os.environ)
-    pkg = sys.modules.get("flexmex")
-    if pkg is not None and len(getattr(pkg, "__path__", ())) > 1:
-        top = str(Path(pkg.__file__).resolve().parent.parent)
-        env["PYTHONPATH"] = os.pathsep.join([top] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
+    if is_checkout():
+        env["PYTHONPATH"] = os.pathsep.join([str(DATA_ROOT)] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=PROBE_TIMEOUT_S, env=env)
     except subprocess.TimeoutExpired:
