@@ -147,6 +147,7 @@ typedef struct {
     double xd0[NX];                 /* rhs(vx, 0) */
     int xd_valid;
     double as_lock[FX_NMAX][3];     /* a_s of the locked (MW) gimbals, set up once */
+    double rI_sw[FX_NMAX];          /* 1 / I_sw per device, set up once (vbar_from_xdot multiplies) */
     int swr_slot[FX_NMAX];          /* velocity slot of omega_swr of the s-th free-spin device */
     /* constant inputs and no law (fx_drv_run: FAM_NONE, a one-row input table, the fast path's
      * facts verified): u = ucst throughout, the integrator holds it (fx_system.u_const), each
@@ -295,9 +296,10 @@ static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x
          * subtract in one and add in the other: GCC 12 contracts such a pair into an FMSUBADD
          * under -march=native even with -ffp-contract=off (tests/test_native_isa.py) */
         const double m1 = -q1, m2 = -q2, m3 = -q3;
-        w[0] = 2.0 * (m1 * d0 + q0 * d1 + q3 * d2 + m2 * d3) / n2;
-        w[1] = 2.0 * (m2 * d0 + m3 * d1 + q0 * d2 + q1 * d3) / n2;
-        w[2] = 2.0 * (m3 * d0 + q2 * d1 + m1 * d2 + q0 * d3) / n2;
+        const double s2 = 2.0 / n2;   /* one division for the three (a stage's law waits for it) */
+        w[0] = s2 * (m1 * d0 + q0 * d1 + q3 * d2 + m2 * d3);
+        w[1] = s2 * (m2 * d0 + m3 * d1 + q0 * d2 + q1 * d3);
+        w[2] = s2 * (m3 * d0 + q2 * d1 + m1 * d2 + q0 * d3);
     } else {
         w[0] = w[1] = w[2] = 0.0;
     }
@@ -320,7 +322,7 @@ static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x
             for (m = 0; m < 3; ++m)
                 as_w += c->as_lock[j][m] * w[m];
         }
-        vb[L->vs_k[k]] = x[L->vs_hs[k]] / c->cl.I_sw[j] - as_w;
+        vb[L->vs_k[k]] = x[L->vs_hs[k]] * c->rI_sw[j] - as_w;
     }
 }
 
@@ -777,9 +779,11 @@ static int setup(drv_ctx *c, const double *p, const double *I_body, const double
         int rc = fx_cluster_finalize(&c->cl);
         if (rc)
             return rc;
-        for (j = 0; j < n; ++j)
+        for (j = 0; j < n; ++j) {
             for (i = 0; i < 3; ++i)
                 c->as_lock[j][i] = cos(c->cl.delta0[j]) * c->cl.a_s0[j][i] - sin(c->cl.delta0[j]) * c->cl.a_t0[j][i];
+            c->rI_sw[j] = 1.0 / c->cl.I_sw[j];
+        }
     } else if (c->family != FAM_NONE) {
         return FX_EKIND;
     }

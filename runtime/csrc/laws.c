@@ -89,8 +89,8 @@ FX_SVD_INLINE void matvec3(const double *M, const double *x, double *y)
     y[2] = y2;
 }
 
-/* Solve M x = b (3x3) by Gaussian elimination with partial pivoting (as LAPACK getrf/getrs).
- * Returns FX_ESINGULAR if a pivot is zero or below 1e-300 or the solution is non-finite. */
+/* Solve M x = b (3x3) by Gaussian elimination with partial pivoting (as LAPACK getrf/getrs;
+ * the back substitution multiplies by the pivots' reciprocals, as lu3_solve does).  Returns FX_ESINGULAR if a pivot is zero or below 1e-300 or the solution is non-finite. */
 static int solve3(const double *M, const double *b, double *x)
 {
     double a[3][4];
@@ -126,7 +126,7 @@ static int solve3(const double *M, const double *b, double *x)
         double s = a[i][3];
         for (j = i + 1; j < 3; ++j)
             s -= a[i][j] * x[j];
-        x[i] = s / a[i][i];
+        x[i] = s * (1.0 / a[i][i]);   /* by the pivot's reciprocal, as lu3_solve (which has it stored) */
     }
     return finite_n(x, 3) ? FX_OK : FX_ESINGULAR;
 }
@@ -170,6 +170,8 @@ static void lu3_factor(const double *M, fx_lu3 *lu)
                 a[i][j] -= f * a[k][j];
         }
     }
+    for (k = 0; k < 3; ++k)
+        lu->r[k] = 1.0 / a[k][k];   /* the back substitution multiplies: no division per solve */
 }
 
 static int lu3_solve(const fx_lu3 *lu, const double *b, double *x)
@@ -195,9 +197,9 @@ static int lu3_solve(const fx_lu3 *lu, const double *b, double *x)
         y2 = t;
     }
     y2 -= lu->f[2][1] * y1;
-    x2 = y2 / lu->a[2][2];
-    x1 = (y1 - lu->a[1][2] * x2) / lu->a[1][1];
-    x0 = ((y0 - lu->a[0][1] * x1) - lu->a[0][2] * x2) / lu->a[0][0];
+    x2 = y2 * lu->r[2];
+    x1 = (y1 - lu->a[1][2] * x2) * lu->r[1];
+    x0 = ((y0 - lu->a[0][1] * x1) - lu->a[0][2] * x2) * lu->r[0];
     x[0] = x0;
     x[1] = x1;
     x[2] = x2;
@@ -1851,8 +1853,9 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
         cross3(st->h_c, pp->h_final, e);
         ne = sqrt(dot3(e, e));
         if (ne > 0.0 && r != 0.0) {
+            const double rne = 1.0 / ne;
             for (i = 0; i < 3; ++i)
-                e[i] /= ne;
+                e[i] *= rne;
             cross3(e, st->h_c, hcd);
             for (i = 0; i < 3; ++i)
                 hcd[i] *= r * pp->theta_spm / pp->t_man;
@@ -2256,8 +2259,9 @@ FX_SVD_INLINE int loop_law_cmg_n(fx_loop *L, fx_loop_cache *K, double t, const d
         st->h_w[j] = 0.0;
     }
     if (L->have_prev && t > L->t_prev) {                                /* backward difference */
+        const double rdt = 1.0 / (t - L->t_prev);       /* one division (off the next stage's path) */
         for (i = 0; i < 3; ++i)
-            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / (t - L->t_prev);
+            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
     } else if (!L->have_prev) {
         zero_n(st->omega_dot, 3);
     }
@@ -2361,8 +2365,9 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         s += spin;
     }
     if (L->have_prev && t > L->t_prev) {                                /* backward difference */
+        const double rdt = 1.0 / (t - L->t_prev);       /* one division (off the next stage's path) */
         for (i = 0; i < 3; ++i)
-            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / (t - L->t_prev);
+            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
     } else if (!L->have_prev) {
         zero_n(st->omega_dot, 3);
     }
