@@ -436,3 +436,60 @@ def test_laws_native_build_is_bit_identical_to_portable(tmp_path, pyramid):
                               ref(c_state(st, cl.n)), ref(o))
             outs.append((rc, bytes(o)))
         assert outs[0] == outs[1], k
+
+
+def test_loop_backward_difference_omega_dot_at_short_and_tiny_steps(lib, smallsat_mw, pyramid):
+    """The closed loop's backward-difference omega_dot (FX_OMDOT_GIVEN's lagged estimate) is
+    (omega - omega_prev) times 1/dt, one division per call: equal to the quotient to one
+    rounding at ordinary steps, and at a step so short that 1/dt overflows (dt < 2^-1024) the
+    quotient itself -- 0 for an unchanged omega, not NaN, and the law still succeeds -- through
+    the wheels' and the CMG path, cached and uncached alike."""
+    _bind(lib)
+    rng = np.random.default_rng(79)
+    nbytes = lib.fx_laws_sizeof(9)
+    for which in ("mw", "cmg"):
+        if which == "mw":
+            sc, cl = smallsat_mw
+            n = cl.n
+            Ib = I_hub(sc)
+            p = plant_params(cl, Ib)
+            mk = lambda: make_loop(lib, c_cluster(lib, cl), 0, CMWP(lyap=c_lyap(rand_lyap(np.random.default_rng(5))),  # noqa: E731
+                                                                     dist=R.DIST_EXACT),
+                                   "mwrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_hswa=6, x_q=6 + n, v_omega=0, u_gw=6)
+            x_of = lambda w: np.concatenate([w, np.zeros(3), np.full(n, 7.0), [1.0, 0.0, 0.0, 0.0]])  # noqa: E731
+        else:
+            sc, cl = pyramid
+            n = cl.n
+            Ib = I_hub(sc)
+            p = plant_params(cl, Ib, sc.hub.mass)
+            steer = rand_steer(np.random.default_rng(6), n, inverse=R.INV_SDA, alpha_mode=0, d_mode=0, omdot=1, spc=0)
+            mk = lambda: make_loop(lib, c_cluster(lib, cl), 1, CCMGP(lyap=c_lyap(rand_lyap(np.random.default_rng(7), smooth=0.0)),  # noqa: E731
+                                                                      steer=c_steer(steer)),
+                                   "cmgrig_vel", p, nv=6 + n, nu=6 + n, I_body=Ib, x_delta=6 + n, x_q=6 + 2 * n,
+                                   v_omega=0, v_ddot=6, u_gg=6)
+            d0 = np.array([13.455, -13.455, -54.343, 54.343]) * D2R
+            x_of = lambda w: np.concatenate([w, np.zeros(3), np.zeros(n), d0, [1.0, 0.0, 0.0, 0.0]])  # noqa: E731
+        for cached in (False, True):
+            L = mk()
+            K = (C.c_char * nbytes)()
+            call = ((lambda t, x, u: lib.fx_loop_law_cached(ref(L), C.cast(K, C.c_void_p), t, ptr(x), ptr(u)))
+                    if cached else (lambda t, x, u: lib.fx_loop_law(ref(L), t, ptr(x), ptr(u))))
+            w0 = rng.normal(size=3) * 1e-3
+            x0 = x_of(w0)
+            u = np.zeros(6 + n)
+            assert call(1.0, x0, u) == 0
+            om0 = np.array(L.st.omega[:])
+            # an ordinary step: the quotient to one rounding
+            dt = 0.0025
+            x1 = x_of(w0 + rng.normal(size=3) * 1e-4)
+            assert call(1.0 + dt, x1, u) == 0, (which, cached, L.rc)
+            om1 = np.array(L.st.omega[:])
+            ref_od = (om1 - om0) / ((1.0 + dt) - 1.0)
+            assert np.allclose(np.array(L.st.omega_dot[:]), ref_od, rtol=5e-16, atol=0.0), (which, cached)
+            assert np.any(ref_od != 0.0)
+            # steps too short for 1/dt: an unchanged omega gives omega_dot = 0 and the law runs
+            for t in (0.0, 5e-324, 1e-310):         # t_prev = 0, then dt = 5e-324 and ~1e-310
+                rc = call(t, x1, u)
+                assert rc == 0, (which, cached, t, rc)
+                if t != 0.0:
+                    assert np.all(np.array(L.st.omega_dot[:]) == 0.0), (which, cached, t, L.st.omega_dot[:])

@@ -108,7 +108,7 @@ typedef struct {
                                        FX_PW_SWR: the x index of delta (-1: a locked gimbal);
                                        FX_PW_VBAR: the velocity slot the rhs hands out */
     int hs;                         /* FX_PW_SWR: the x index of h_swa */
-    double I_sw;                    /* FX_PW_SWR: the rotor's spin inertia */
+    double rI_sw;                   /* FX_PW_SWR: 1 / the rotor's spin inertia (drv_ctx.rI_sw) */
     const double *as0, *at0;        /* FX_PW_SWR: a_s0, a_t0 (gimballed) or a_s at delta0 (locked), in the context */
 } fx_pw;
 
@@ -508,7 +508,8 @@ static int aug_rhs(const double *x, const double *u, const double *p, double *xd
  * NAME_rhs_vbar_check); else read off this xdot exactly as vbar_from_xdot reads them off
  * rhs(x, 0) (the kinematic rows do not depend on u, verified by fast_path_ok): delta_dot =
  * d delta/dt, omega = 2 G(q)^T q_dot / |q|^2 (seed eq. 62), omega_swr = h_swa / I_sw -
- * a_s(delta) . omega (seed eq. 10), computed only when an input does work on them. */
+ * a_s(delta) . omega (seed eq. 10; h_swa times 1/I_sw, set up once, as there), computed only
+ * when an input does work on them. */
 static int aug_rhs_const(const double *x, const double *u, const double *p, double *xdot, double *work)
 {
     drv_work *dw = (drv_work *)work;
@@ -532,9 +533,10 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
         const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
         const double d0 = xdot[xq], d1 = xdot[xq + 1], d2 = xdot[xq + 2], d3 = xdot[xq + 3];
         const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
-        w0 = 2.0 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3) / n2;
-        w1 = 2.0 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3) / n2;
-        w2 = 2.0 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3) / n2;
+        const double s2 = 2.0 / n2;   /* as vbar_from_xdot: one division, the same products */
+        w0 = s2 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3);
+        w1 = s2 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3);
+        w2 = s2 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3);
     }
     for (k = 0; k < npw; ++k) {
         const fx_pw *t = &c->pw[k];
@@ -561,7 +563,7 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
                 as_w += t->as0[1] * w1;
                 as_w += t->as0[2] * w2;
             }
-            v = x[t->hs] / t->I_sw - as_w;
+            v = x[t->hs] * t->rI_sw - as_w;
         }
         P += u[t->u] * v;
     }
@@ -650,7 +652,7 @@ static void cst_setup(drv_ctx *c)
                         c->pw[n].kind = FX_PW_SWR;
                         c->pw[n].idx = gim ? c->loop.x_delta + g : -1;
                         c->pw[n].hs = c->loop.x_hswa + s;
-                        c->pw[n].I_sw = c->cl.I_sw[j];
+                        c->pw[n].rI_sw = c->rI_sw[j];
                         c->pw[n].as0 = gim ? c->cl.a_s0[j] : c->as_lock[j];
                         c->pw[n].at0 = c->cl.a_t0[j];
                         found = 1;

@@ -89,8 +89,8 @@ FX_SVD_INLINE void matvec3(const double *M, const double *x, double *y)
     y[2] = y2;
 }
 
-/* Solve M x = b (3x3) by Gaussian elimination with partial pivoting (as LAPACK getrf/getrs;
- * the back substitution multiplies by the pivots' reciprocals, as lu3_solve does).  Returns FX_ESINGULAR if a pivot is zero or below 1e-300 or the solution is non-finite. */
+/* Solve M x = b (3x3) by Gaussian elimination with partial pivoting (LAPACK getrf's pivot
+ * choice; the back substitution multiplies by the pivots' reciprocals, as lu3_solve does).  Returns FX_ESINGULAR if a pivot is zero or below 1e-300 or the solution is non-finite. */
 static int solve3(const double *M, const double *b, double *x)
 {
     double a[3][4];
@@ -2259,9 +2259,15 @@ FX_SVD_INLINE int loop_law_cmg_n(fx_loop *L, fx_loop_cache *K, double t, const d
         st->h_w[j] = 0.0;
     }
     if (L->have_prev && t > L->t_prev) {                                /* backward difference */
-        const double rdt = 1.0 / (t - L->t_prev);       /* one division (off the next stage's path) */
-        for (i = 0; i < 3; ++i)
-            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
+        /* one division (off the next stage's path); a step so short that 1/dt overflows
+         * (dt < 2^-1024) divides, as dt's reciprocal would turn a zero difference into NaN */
+        const double dt = t - L->t_prev, rdt = 1.0 / dt;
+        if (rdt < HUGE_VAL)
+            for (i = 0; i < 3; ++i)
+                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
+        else
+            for (i = 0; i < 3; ++i)
+                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / dt;
     } else if (!L->have_prev) {
         zero_n(st->omega_dot, 3);
     }
@@ -2365,9 +2371,15 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         s += spin;
     }
     if (L->have_prev && t > L->t_prev) {                                /* backward difference */
-        const double rdt = 1.0 / (t - L->t_prev);       /* one division (off the next stage's path) */
-        for (i = 0; i < 3; ++i)
-            st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
+        /* one division (off the next stage's path); a step so short that 1/dt overflows
+         * (dt < 2^-1024) divides, as dt's reciprocal would turn a zero difference into NaN */
+        const double dt = t - L->t_prev, rdt = 1.0 / dt;
+        if (rdt < HUGE_VAL)
+            for (i = 0; i < 3; ++i)
+                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
+        else
+            for (i = 0; i < 3; ++i)
+                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / dt;
     } else if (!L->have_prev) {
         zero_n(st->omega_dot, 3);
     }

@@ -353,7 +353,7 @@ typedef struct {
 typedef struct {
     double a[3][3];                 /* the eliminated (upper-triangular) matrix */
     double f[3][3];                 /* multipliers f[i][k], i > k */
-    double r[3];                    /* 1 / a[k][k], the reciprocals of the pivots */
+    double r[3];                    /* 1 / a[k][k], the reciprocals of the pivots (set when rc = FX_OK) */
     int piv[3];
     int rc;                         /* FX_OK or FX_ESINGULAR (then solving returns it) */
 } fx_lu3;
