@@ -2229,6 +2229,33 @@ static int cmg_fast_ok(const fx_loop *L, const fx_loop_cache *K)
            && (sp->d_mode == FX_D_FULL || sp->d_mode == FX_D_APPROX);
 }
 
+/* The closed loop's omega_dot for FX_OMDOT_GIVEN: the backward difference of omega between the
+ * last two law calls at distinct times (a lagged estimate; the first call: 0), and the time and
+ * omega of this call kept for the next.  One division per call (off the next stage's path); a
+ * step so short that 1/dt overflows (dt < 2^-1024) divides, as dt's reciprocal would turn a
+ * zero difference into NaN. */
+FX_SVD_INLINE void loop_omega_dot(fx_loop *L, fx_law_state *st, double t)
+{
+    int i;
+    if (L->have_prev && t > L->t_prev) {
+        const double dt = t - L->t_prev, rdt = 1.0 / dt;
+        if (rdt < HUGE_VAL)
+            for (i = 0; i < 3; ++i)
+                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
+        else
+            for (i = 0; i < 3; ++i)
+                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / dt;
+    } else if (!L->have_prev) {
+        zero_n(st->omega_dot, 3);
+    }
+    if (!L->have_prev || t != L->t_prev) {
+        L->t_prev = t;
+        for (i = 0; i < 3; ++i)
+            L->omega_prev[i] = st->omega[i];
+        L->have_prev = 1;
+    }
+}
+
 /* fx_loop_law_cached for an all-CMG cluster once its run constants are cached (K->have_cmg,
  * not cold; called after fx_loop_law_cached's argument checks): the same steps in the same
  * order -- the state from x and velocities(), the backward-difference omega_dot, the axes, J
@@ -2258,25 +2285,7 @@ FX_SVD_INLINE int loop_law_cmg_n(fx_loop *L, fx_loop_cache *K, double t, const d
         st->delta_dot[j] = L->vbar[L->v_ddot + j];
         st->h_w[j] = 0.0;
     }
-    if (L->have_prev && t > L->t_prev) {                                /* backward difference */
-        /* one division (off the next stage's path); a step so short that 1/dt overflows
-         * (dt < 2^-1024) divides, as dt's reciprocal would turn a zero difference into NaN */
-        const double dt = t - L->t_prev, rdt = 1.0 / dt;
-        if (rdt < HUGE_VAL)
-            for (i = 0; i < 3; ++i)
-                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
-        else
-            for (i = 0; i < 3; ++i)
-                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / dt;
-    } else if (!L->have_prev) {
-        zero_n(st->omega_dot, 3);
-    }
-    if (!L->have_prev || t != L->t_prev) {
-        L->t_prev = t;
-        for (i = 0; i < 3; ++i)
-            L->omega_prev[i] = st->omega[i];
-        L->have_prev = 1;
-    }
+    loop_omega_dot(L, st, t);
     axes_st_warm(cl, K, st->delta, axl.A_s, axl.A_t, n);
     state_complete_cmg_n(cl, K, st, &axl, n);
     switch (L->family) {
@@ -2370,25 +2379,7 @@ int fx_loop_law_cached(void *ctx, fx_loop_cache *K, double t, const double *x, d
         g += gimballed;
         s += spin;
     }
-    if (L->have_prev && t > L->t_prev) {                                /* backward difference */
-        /* one division (off the next stage's path); a step so short that 1/dt overflows
-         * (dt < 2^-1024) divides, as dt's reciprocal would turn a zero difference into NaN */
-        const double dt = t - L->t_prev, rdt = 1.0 / dt;
-        if (rdt < HUGE_VAL)
-            for (i = 0; i < 3; ++i)
-                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) * rdt;
-        else
-            for (i = 0; i < 3; ++i)
-                st->omega_dot[i] = (st->omega[i] - L->omega_prev[i]) / dt;
-    } else if (!L->have_prev) {
-        zero_n(st->omega_dot, 3);
-    }
-    if (!L->have_prev || t != L->t_prev) {
-        L->t_prev = t;
-        for (i = 0; i < 3; ++i)
-            L->omega_prev[i] = st->omega[i];
-        L->have_prev = 1;
-    }
+    loop_omega_dot(L, st, t);
     if (K && K->have_mw) {
         /* all MW: delta = delta0 in every call, so the axes and J are the run's constants;
          * h_c = A_s h_swa (eq. 217) summed as state_complete_ax does */
