@@ -6,6 +6,9 @@
     python benchmarks/bench_sim.py --laws --against /path/to/base/checkout --repeats 7
         # closed-loop per-step medians (hubble Lyapunov/SDA, smallsat_mw SPM), this tree
         # against another checkout, runs interleaved in fresh processes
+    python benchmarks/bench_sim.py --laws --against DIR --cc "gcc" --cc "gcc -falign-functions=64"
+        # the same once per compiler command (CC of the children: the libraries are built, and
+        # host-checked, with it): how much code placement alone moves a ratio
 
 Measures (medians over the repeats, printed as Markdown tables):
 
@@ -110,7 +113,7 @@ print(json.dumps(res))
 """
 
 
-def bench_laws_ab(repeats: int, against: Path | None) -> None:
+def bench_laws_ab(repeats: int, against: Path | None, cc: str | None = None) -> None:
     """Per-step medians of LAW_CASES; with ``against``, that checkout's too, each repeat one
     fresh process per tree, alternating (A B A B ...), and the ratio base / this.  Printed twice:
     the wall time of the compiled run (stats wall_s) and the process CPU time of the whole
@@ -123,6 +126,8 @@ def bench_laws_ab(repeats: int, against: Path | None) -> None:
     for _ in range(repeats):
         for key, tree in trees:
             env = dict(os.environ, PYTHONPATH=str(tree))
+            if cc is not None:
+                env["CC"] = cc
             out = subprocess.run([sys.executable, "-c", _LAW_CHILD % str(tree)],
                                  env=env, cwd=str(tree), capture_output=True, text=True, check=True)
             for k, v in json.loads(out.stdout.strip().splitlines()[-1]).items():
@@ -130,6 +135,8 @@ def bench_laws_ab(repeats: int, against: Path | None) -> None:
     print(f"## Closed loop per step (RK4 dt = 0.01 s), median of {repeats} interleaved runs\n")
     if against:
         print(f"base: {against}\n")
+    if cc is not None:
+        print(f"CC: {cc}\n")
     for what, pre in (("wall", ""), ("CPU", "cpu ")):
         if against:
             print(f"| scenario | base ({what} us/step) | this ({what} us/step) | speed-up |")
@@ -167,9 +174,13 @@ def main(argv=None) -> int:
                     help="only the closed-loop per-step medians (hubble Lyapunov/SDA, smallsat_mw SPM)")
     ap.add_argument("--against", type=Path, default=None,
                     help="with --laws: another checkout (e.g. the base commit) measured interleaved")
+    ap.add_argument("--cc", action="append", default=None, metavar="COMMAND",
+                    help="with --laws: the children's CC (repeatable: the whole A/B once per command; "
+                         "e.g. alignment flags, to see what code placement alone does)")
     a = ap.parse_args(argv)
     if a.laws:
-        bench_laws_ab(a.repeats, a.against)
+        for cc in a.cc or [None]:      # (each child loads, i.e. builds, its models before timing)
+            bench_laws_ab(a.repeats, a.against, cc)
         return 0
 
     t0 = time.perf_counter()
