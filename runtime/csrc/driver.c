@@ -296,7 +296,7 @@ static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x
          * subtract in one and add in the other: GCC 12 contracts such a pair into an FMSUBADD
          * under -march=native even with -ffp-contract=off (tests/test_native_isa.py) */
         const double m1 = -q1, m2 = -q2, m3 = -q3;
-        const double s2 = 2.0 / n2;   /* one division for the three (a stage's law waits for it) */
+        const double s2 = 2.0 / n2;   /* one division for the three */
         w[0] = s2 * (m1 * d0 + q0 * d1 + q3 * d2 + m2 * d3);
         w[1] = s2 * (m2 * d0 + m3 * d1 + q0 * d2 + q1 * d3);
         w[2] = s2 * (m3 * d0 + q2 * d1 + m1 * d2 + q0 * d3);

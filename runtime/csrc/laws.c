@@ -90,7 +90,8 @@ FX_SVD_INLINE void matvec3(const double *M, const double *x, double *y)
 }
 
 /* Solve M x = b (3x3) by Gaussian elimination with partial pivoting (LAPACK getrf's pivot
- * choice; the back substitution multiplies by the pivots' reciprocals, as lu3_solve does).  Returns FX_ESINGULAR if a pivot is zero or below 1e-300 or the solution is non-finite. */
+ * choice; the back substitution multiplies by the pivots' reciprocals, as lu3_solve does).
+ * Returns FX_ESINGULAR if a pivot is zero or below 1e-300 or the solution is non-finite. */
 static int solve3(const double *M, const double *b, double *x)
 {
     double a[3][4];
@@ -2231,9 +2232,9 @@ static int cmg_fast_ok(const fx_loop *L, const fx_loop_cache *K)
 
 /* The closed loop's omega_dot for FX_OMDOT_GIVEN: the backward difference of omega between the
  * last two law calls at distinct times (a lagged estimate; the first call: 0), and the time and
- * omega of this call kept for the next.  One division per call (off the next stage's path); a
- * step so short that 1/dt overflows (dt < 2^-1024) divides, as dt's reciprocal would turn a
- * zero difference into NaN. */
+ * omega of this call kept for the next.  One division per call, not three; a step so short
+ * that 1/dt overflows (dt < 2^-1024) divides, as dt's reciprocal would turn a zero difference
+ * into NaN. */
 FX_SVD_INLINE void loop_omega_dot(fx_loop *L, fx_law_state *st, double t)
 {
     int i;
