@@ -129,7 +129,12 @@ def bench_laws_ab(repeats: int, against: Path | None, cc: str | None = None) -> 
             if cc is not None:
                 env["CC"] = cc
             out = subprocess.run([sys.executable, "-c", _LAW_CHILD % str(tree)],
-                                 env=env, cwd=str(tree), capture_output=True, text=True, check=True)
+                                 env=env, cwd=str(tree), capture_output=True, text=True)
+            if out.returncode:          # e.g. a --cc that cannot build the libraries: one line, exit 2
+                last = (out.stderr.strip().splitlines() or ["(no message)"])[-1]
+                print(f"bench_sim: error: {key} tree {tree}{f' with CC={cc!r}' if cc is not None else ''} "
+                      f"failed: {' '.join(last.split())}", file=sys.stderr)
+                raise SystemExit(2)
             for k, v in json.loads(out.stdout.strip().splitlines()[-1]).items():
                 got[key].setdefault(k, []).append(v)
     print(f"## Closed loop per step (RK4 dt = 0.01 s), median of {repeats} interleaved runs\n")
