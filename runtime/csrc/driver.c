@@ -280,6 +280,22 @@ void fx_drv_layout(int *v)
     v[5] = NXA;
 }
 
+/* omega = 2 G(q)^T q_dot / |q|^2 (G of seed eq. 62), one division for the three, as both
+ * readers of the kinematic rows use it (vbar_from_xdot, aug_rhs_const).  Every term is added with
+ * its sign on the factor ((-a) * b: the same value as a - b * c's), so that no two lanes gcc
+ * pairs subtract in one and add in the other: GCC 12 contracts such a pair into an FMSUBADD
+ * under -march=native even with -ffp-contract=off (tests/test_native_isa.py). */
+static inline void omega_from_qdot(const double *q, const double *qd, double w[3])
+{
+    const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
+    const double d0 = qd[0], d1 = qd[1], d2 = qd[2], d3 = qd[3];
+    const double m1 = -q1, m2 = -q2, m3 = -q3;
+    const double s2 = 2.0 / (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+    w[0] = s2 * (m1 * d0 + q0 * d1 + q3 * d2 + m2 * d3);
+    w[1] = s2 * (m2 * d0 + m3 * d1 + q0 * d2 + q1 * d3);
+    w[2] = s2 * (m3 * d0 + q2 * d1 + m1 * d2 + q0 * d3);
+}
+
 /* vbar from xdot0 = rhs(x, 0) (see vsrc, sorted out by vbar_lists); entries that cannot be
  * recovered are set to 0 */
 static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x, const double *xd, double *vb)
@@ -288,18 +304,7 @@ static void vbar_from_xdot(const drv_ctx *c, const drv_vlist *L, const double *x
     double w[3];
     int k;
     if (xq >= 0) {
-        const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
-        const double d0 = xd[xq], d1 = xd[xq + 1], d2 = xd[xq + 2], d3 = xd[xq + 3];
-        const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
-        /* omega = 2 G(q)^T q_dot / |q|^2, G of seed eq. 62.  Every term is added with its sign
-         * on the factor ((-a) * b: the same value as a - b * c's), so that no two lanes gcc pairs
-         * subtract in one and add in the other: GCC 12 contracts such a pair into an FMSUBADD
-         * under -march=native even with -ffp-contract=off (tests/test_native_isa.py) */
-        const double m1 = -q1, m2 = -q2, m3 = -q3;
-        const double s2 = 2.0 / n2;   /* one division for the three */
-        w[0] = s2 * (m1 * d0 + q0 * d1 + q3 * d2 + m2 * d3);
-        w[1] = s2 * (m2 * d0 + m3 * d1 + q0 * d2 + q1 * d3);
-        w[2] = s2 * (m3 * d0 + q2 * d1 + m1 * d2 + q0 * d3);
+        omega_from_qdot(x + xq, xd + xq, w);
     } else {
         w[0] = w[1] = w[2] = 0.0;
     }
@@ -515,7 +520,7 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
     drv_work *dw = (drv_work *)work;
     const drv_ctx *c = dw->c;
     const int npw = c->npw;
-    double P = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0;
+    double P = 0.0, w[3] = {0.0, 0.0, 0.0};
     int rc, k;
 #if DRV_VBAR
     double vb[NV];
@@ -528,16 +533,8 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
 #endif
     if (rc)
         return rc;
-    if (c->pw_w) {
-        const int xq = c->loop.x_q;
-        const double q0 = x[xq], q1 = x[xq + 1], q2 = x[xq + 2], q3 = x[xq + 3];
-        const double d0 = xdot[xq], d1 = xdot[xq + 1], d2 = xdot[xq + 2], d3 = xdot[xq + 3];
-        const double n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
-        const double s2 = 2.0 / n2;   /* as vbar_from_xdot: one division, the same products */
-        w0 = s2 * (-q1 * d0 + q0 * d1 + q3 * d2 - q2 * d3);
-        w1 = s2 * (-q2 * d0 - q3 * d1 + q0 * d2 + q1 * d3);
-        w2 = s2 * (-q3 * d0 + q2 * d1 - q1 * d2 + q0 * d3);
-    }
+    if (c->pw_w)
+        omega_from_qdot(x + c->loop.x_q, xdot + c->loop.x_q, w);
     for (k = 0; k < npw; ++k) {
         const fx_pw *t = &c->pw[k];
         double v;
@@ -550,18 +547,18 @@ static int aug_rhs_const(const double *x, const double *u, const double *p, doub
         if (t->kind == FX_PW_XDOT) {
             v = xdot[t->idx];
         } else if (t->kind == FX_PW_OMEGA) {
-            v = t->idx == 0 ? w0 : (t->idx == 1 ? w1 : w2);
+            v = w[t->idx];
         } else {
             double as_w;
             if (t->idx >= 0) {
                 const double d = x[t->idx], cs = cos(d), sn = sin(d);
-                as_w = (cs * t->as0[0] - sn * t->at0[0]) * w0;
-                as_w += (cs * t->as0[1] - sn * t->at0[1]) * w1;
-                as_w += (cs * t->as0[2] - sn * t->at0[2]) * w2;
+                as_w = (cs * t->as0[0] - sn * t->at0[0]) * w[0];
+                as_w += (cs * t->as0[1] - sn * t->at0[1]) * w[1];
+                as_w += (cs * t->as0[2] - sn * t->at0[2]) * w[2];
             } else {
-                as_w = t->as0[0] * w0;
-                as_w += t->as0[1] * w1;
-                as_w += t->as0[2] * w2;
+                as_w = t->as0[0] * w[0];
+                as_w += t->as0[1] * w[1];
+                as_w += t->as0[2] * w[2];
             }
             v = x[t->hs] * t->rI_sw - as_w;
         }
