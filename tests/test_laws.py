@@ -1078,6 +1078,36 @@ def test_openloop_laws_eqs_332_338(lib, kind, pyramid, smallsat_mw, smallsat_cmg
                     < 1e-12 * np.linalg.norm(st.h_c)
 
 
+def test_openloop_spm_where_the_unnormalised_direction_overflows(lib, pyramid, smallsat_mw):
+    """Eq. 334 for a wheel cluster solves for the unnormalised e x h_c and scales after the
+    solve; where e x h_c overflows (|h_c| = 1e160, |h_final| = 1e-7: |e|^2 ~ 1e306 is still
+    finite, |e x h_c| ~ 1e313 is not) it normalises e first, and the law still agrees with the
+    numpy reference (which normalises first) and keeps |h_c| (eq. 335).  Both wheel
+    distributions (eq. 217 exact, eq. 235 minimum norm)."""
+    rng = np.random.default_rng(77)
+    for sc, cl in (smallsat_mw, (smallsat_mw[0], mw_pyramid4())):
+        ccl = c_cluster(lib, cl)
+        n = cl.n
+        for i in range(10):
+            st = rand_state(rng, cl, I_hub(sc))
+            st.t = float(rng.uniform(1.0, 99.0))
+            hc = rng.normal(size=3)
+            st.h_c = hc / np.linalg.norm(hc) * 1e160
+            hf = rng.normal(size=3) * 1e-7
+            e = np.cross(st.h_c, hf)
+            with np.errstate(over="ignore", invalid="ignore"):      # the overflow this test is about
+                assert np.isfinite(e @ e) and not np.all(np.isfinite(np.cross(e, st.h_c)))
+            op = R.OLParams(kind=R.OL_SPM, t_start=0.0, t_man=100.0, t_r=float(rng.choice([0.0, 20.0])),
+                            h_0=st.h_c.copy(), h_final=hf, theta_spm=R.theta_spm(st.h_c / 1e160, hf * 1e7),   # (scale-free)
+                            dist=R.DIST_EXACT if n == 3 else R.DIST_MINNORM)
+            o = COut()
+            assert lib.fx_law_openloop(ref(ccl), ref(c_ol(op)), ref(c_state(st, n)), ref(o)) == 0
+            orf = R.law_openloop(cl, op, st)
+            assert orf.k_sm > 0 and np.all(np.isfinite(orf.g_w[:n])) and np.linalg.norm(orf.g_w[:n] / 1e160) > 1e-10
+            assert_out_equal(out_arrays(o, n), orf, keys=("hc_dot", "l_r", "g_w", "k_sm"))
+            assert abs(np.linalg.norm(np.array(o.hc_dot) / 1e160) - op.theta_spm / 100 * orf.k_sm) < 1e-12
+
+
 def test_openloop_direct_mw_reaches_h_final(lib, smallsat_mw):
     """Integrating h_c_dot of eq. 332 (smoothed or not) over t_man lands on h_final (eq. 331)."""
     from scipy.integrate import quad

@@ -1848,18 +1848,31 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
         rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w, lu);
         return rc ? fail(out, rc) : FX_OK;
     case FX_OL_SPM: {                                                   /* eqs. 334-335 */
-        double e[3], ne, hcd[3];
+        double e[3], ne, hcd[3], w[3], k = 1.0;
+        int scaled = 0;
         if (!finite_n(pp->h_final, 3) || !isfinite(pp->theta_spm))
             return FX_ENONFINITE;
         cross3(st->h_c, pp->h_final, e);
         ne = sqrt(dot3(e, e));
         if (ne > 0.0 && r != 0.0) {
-            const double rne = 1.0 / ne;
+            /* h_c_dot = k (e x h_c), k = r theta / (t_man |e|): the wheels' distribution is
+             * linear, so a wheel cluster solves for the unnormalised e x h_c and scales the
+             * result by k after it -- the square root and the division then run beside the
+             * solve instead of before it.  Where e x h_c overflows (|h| ~ 1e100), e is
+             * normalised first. */
+            cross3(e, st->h_c, w);
+            k = r * pp->theta_spm / pp->t_man * (1.0 / ne);
+            if (finite_n(w, 3)) {
+                scaled = 1;
+            } else {
+                const double rne = 1.0 / ne;
+                for (i = 0; i < 3; ++i)
+                    e[i] *= rne;
+                cross3(e, st->h_c, w);
+                k = r * pp->theta_spm / pp->t_man;
+            }
             for (i = 0; i < 3; ++i)
-                e[i] *= rne;
-            cross3(e, st->h_c, hcd);
-            for (i = 0; i < 3; ++i)
-                hcd[i] *= r * pp->theta_spm / pp->t_man;
+                hcd[i] = w[i] * k;
         } else {
             /* h_c parallel to h_final: e_spm undefined.  Arrived (same sense): no rate.
              * Antiparallel while the maneuver runs: the plane of eq. 334 is undefined. */
@@ -1870,7 +1883,13 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
         for (i = 0; i < 3; ++i)
             out->hc_dot[i] = hcd[i];
         if (all_kind(cl, FX_KIND_MW)) {
-            rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, hcd, out->g_w, lu);
+            if (scaled) {
+                rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, w, out->g_w, lu);
+                for (j = 0; j < n; ++j)
+                    out->g_w[j] *= k;
+            } else {
+                rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, hcd, out->g_w, lu);
+            }
             for (i = 0; i < 3; ++i)
                 out->l_r[i] = hcd[i];
             return rc ? fail(out, rc) : FX_OK;
