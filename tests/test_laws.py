@@ -1078,34 +1078,66 @@ def test_openloop_laws_eqs_332_338(lib, kind, pyramid, smallsat_mw, smallsat_cmg
                     < 1e-12 * np.linalg.norm(st.h_c)
 
 
-def test_openloop_spm_where_the_unnormalised_direction_overflows(lib, pyramid, smallsat_mw):
-    """Eq. 334 for a wheel cluster solves for the unnormalised e x h_c and scales after the
-    solve; where e x h_c overflows (|h_c| = 1e160, |h_final| = 1e-7: |e|^2 ~ 1e306 is still
-    finite, |e x h_c| ~ 1e313 is not) it normalises e first, and the law still agrees with the
-    numpy reference (which normalises first) and keeps |h_c| (eq. 335).  Both wheel
-    distributions (eq. 217 exact, eq. 235 minimum norm)."""
-    rng = np.random.default_rng(77)
-    for sc, cl in (smallsat_mw, (smallsat_mw[0], mw_pyramid4())):
+def _unit(v):
+    return v / np.linalg.norm(v)
+
+
+def _skewed_mw3(cl: R.Cluster) -> R.Cluster:
+    """A 3-wheel cluster with a nearly dependent third axis (cond(A_s) ~ 1e4)."""
+    a_s = np.array([_unit(np.array(v)) for v in ([1.0, 0, 0], [0, 1.0, 0], [1.0, 1.0, 1e-4])])
+    a_g = np.array([_unit(np.cross(a, [0.3, -0.5, 0.8])) for a in a_s])
+    return replace(cl, a_s0=a_s, a_g=a_g, delta0=np.zeros(3))
+
+
+# eq. 334 at the ends of the double range: (|h_c|, |h_final|, theta or None (from the vectors),
+# t_man, the C law's code).  O: e x h_c overflows (|e|^2 ~ 1e306 does not); K: k = r theta /
+# (t_man |e|) overflows, h_c_dot ~ 1e160 does not; T: h_c_dot itself overflows (code 1, as the
+# wheels' distribution rejects a non-finite demand); S: e x h_c is finite but the skewed
+# cluster's solve for it overflows; U: e x h_c underflows (|h_c|^2 |h_final| ~ 1e-320); k: k is
+# subnormal (~1e-318: theta / t_man = 1e-218 over |e| ~ 1e100), h_c_dot ~ 1e-118 is not
+SPM_EDGES = {"O": (1e160, 1e-7, None, 100.0, 0), "K": (1.0, 1e-150, 1.0, 1e-160, 0),
+             "k": (1e100, 1.0, 1e-216, 100.0, 0),
+             "T": (1e306, 1e-306, 1.0, 1e-3, 1), "S": (1.2e154, 1.0, None, 100.0, 0),
+             "U": (1e-170, 1e20, 1.0, 100.0, 0)}
+
+
+@pytest.mark.parametrize("edge", sorted(SPM_EDGES))
+def test_openloop_spm_at_the_ends_of_the_double_range(lib, smallsat_mw, edge):
+    """Eq. 334 for a wheel cluster solves for the unnormalised e x h_c and scales the wheel
+    torques by k after the solve; where that would overflow, underflow or fail (SPM_EDGES) it
+    normalises e first, as the numpy reference does.  The law then agrees with the reference to
+    1e-12 and keeps |h_c| (eq. 335), or, where the true h_c_dot overflows, returns code 1 with
+    zeroed outputs.  Both wheel distributions (eq. 217 exact, eq. 235 minimum norm), and the
+    skewed cluster for S.  Each guard in laws.c is needed (checked, one at a time): without the
+    solve's code S fails, without k >= SPM_TINY k, without |e x h_c|_1 >= SPM_TINY U (digits
+    lost), without the finite check K and T (infinite outputs with code 0)."""
+    hc_mag, hf_mag, theta, t_man, code = SPM_EDGES[edge]
+    rng = np.random.default_rng(77 + ord(edge))
+    sc, cl3 = smallsat_mw
+    clusters = [_skewed_mw3(cl3)] if edge == "S" else [cl3, mw_pyramid4()]
+    for cl in clusters:
         ccl = c_cluster(lib, cl)
         n = cl.n
-        for i in range(10):
+        for i in range(6):
             st = rand_state(rng, cl, I_hub(sc))
-            st.t = float(rng.uniform(1.0, 99.0))
-            hc = rng.normal(size=3)
-            st.h_c = hc / np.linalg.norm(hc) * 1e160
-            hf = rng.normal(size=3) * 1e-7
-            e = np.cross(st.h_c, hf)
-            with np.errstate(over="ignore", invalid="ignore"):      # the overflow this test is about
-                assert np.isfinite(e @ e) and not np.all(np.isfinite(np.cross(e, st.h_c)))
-            op = R.OLParams(kind=R.OL_SPM, t_start=0.0, t_man=100.0, t_r=float(rng.choice([0.0, 20.0])),
-                            h_0=st.h_c.copy(), h_final=hf, theta_spm=R.theta_spm(st.h_c / 1e160, hf * 1e7),   # (scale-free)
-                            dist=R.DIST_EXACT if n == 3 else R.DIST_MINNORM)
+            st.t = float(rng.uniform(0.01, 0.99)) * t_man
+            st.h_c = _unit(rng.normal(size=3)) * hc_mag
+            hf = _unit(rng.normal(size=3)) * hf_mag
+            th = R.theta_spm(st.h_c / hc_mag, hf / hf_mag) if theta is None else theta   # (scale-free)
+            op = R.OLParams(kind=R.OL_SPM, t_start=0.0, t_man=t_man, t_r=0.0, h_0=st.h_c.copy(), h_final=hf,
+                            theta_spm=th, dist=R.DIST_EXACT if n == 3 else R.DIST_MINNORM)
             o = COut()
-            assert lib.fx_law_openloop(ref(ccl), ref(c_ol(op)), ref(c_state(st, n)), ref(o)) == 0
+            rc = lib.fx_law_openloop(ref(ccl), ref(c_ol(op)), ref(c_state(st, n)), ref(o))
+            assert rc == code, (edge, i, rc)
+            oc = out_arrays(o, n)
+            if code:
+                assert not np.any(oc["hc_dot"]) and not np.any(oc["g_w"][:n]) and not np.any(oc["l_r"])
+                continue
             orf = R.law_openloop(cl, op, st)
-            assert orf.k_sm > 0 and np.all(np.isfinite(orf.g_w[:n])) and np.linalg.norm(orf.g_w[:n] / 1e160) > 1e-10
-            assert_out_equal(out_arrays(o, n), orf, keys=("hc_dot", "l_r", "g_w", "k_sm"))
-            assert abs(np.linalg.norm(np.array(o.hc_dot) / 1e160) - op.theta_spm / 100 * orf.k_sm) < 1e-12
+            assert orf.k_sm == 1.0 and np.all(np.isfinite(orf.g_w[:n])) and np.any(orf.g_w[:n])
+            assert_out_equal(oc, orf, keys=("hc_dot", "l_r", "g_w", "k_sm"))
+            s = np.max(np.abs(oc["hc_dot"]))                     # |h_c_dot| = |h_c| theta / t_man
+            assert abs(np.linalg.norm(oc["hc_dot"] / s) * s / hc_mag - th / t_man) < 1e-12 * th / t_man
 
 
 def test_openloop_direct_mw_reaches_h_final(lib, smallsat_mw):

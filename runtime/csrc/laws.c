@@ -1797,6 +1797,12 @@ void fx_h_final(const double q0[4], const double qf[4], const double h0[3], doub
     matvec3(Cf, hi, hf);                                                /* eq. 331 */
 }
 
+/* eq. 334's scaled wheel path (law_openloop_ax) is taken only where k and |e x h_c|_1 are
+ * at least this (~2^-830), 58 decades above the subnormals: the solve's values are then
+ * normal too (A_s has unit columns, so they are at least |e x h_c| / N), and a product with k
+ * can fall among the subnormals only where h_c_dot itself does */
+#define SPM_TINY 1e-250
+
 double fx_theta_spm(const double h0[3], const double hf[3])
 {
     double c = dot3(h0, hf) / (sqrt(dot3(h0, h0)) * sqrt(dot3(hf, hf)));
@@ -1848,31 +1854,45 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
         rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, out->hc_dot, out->g_w, lu);
         return rc ? fail(out, rc) : FX_OK;
     case FX_OL_SPM: {                                                   /* eqs. 334-335 */
-        double e[3], ne, hcd[3], w[3], k = 1.0;
-        int scaled = 0;
+        double e[3], ne, hcd[3];
         if (!finite_n(pp->h_final, 3) || !isfinite(pp->theta_spm))
             return FX_ENONFINITE;
         cross3(st->h_c, pp->h_final, e);
         ne = sqrt(dot3(e, e));
-        if (ne > 0.0 && r != 0.0) {
-            /* h_c_dot = k (e x h_c), k = r theta / (t_man |e|): the wheels' distribution is
-             * linear, so a wheel cluster solves for the unnormalised e x h_c and scales the
-             * result by k after it -- the square root and the division then run beside the
-             * solve instead of before it.  Where e x h_c overflows (|h| ~ 1e100), e is
-             * normalised first. */
+        if (ne > 0.0 && r != 0.0 && all_kind(cl, FX_KIND_MW)) {
+            /* h_c_dot = k (e x h_c), k = r theta / (t_man |e|): the wheels' distribution
+             * (eq. 217 or 235) is linear, so a wheel cluster solves for the unnormalised
+             * e x h_c and scales the wheel torques by k after the solve -- the square root
+             * and the division then run beside the solve instead of before it.  Taken only
+             * where that is as accurate as normalising first: the solve succeeds, k and
+             * e x h_c are far from underflow (SPM_TINY) and every scaled value is finite.
+             * Anywhere else (magnitudes near the ends of the double range, e.g. |h_c| ~ 1e160
+             * with |h_final| ~ 1e-7, where e x h_c overflows) the normalised path below runs
+             * as if this had not been tried (mw_distribute_ax zeroes g_w first), and gives
+             * the bits it gave before.  A CMG cluster always takes that path. */
+            double w[3], k;
             cross3(e, st->h_c, w);
             k = r * pp->theta_spm / pp->t_man * (1.0 / ne);
-            if (finite_n(w, 3)) {
-                scaled = 1;
-            } else {
-                const double rne = 1.0 / ne;
+            rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, w, out->g_w, lu);
+            if (rc == FX_OK && fabs(k) >= SPM_TINY && fabs(w[0]) + fabs(w[1]) + fabs(w[2]) >= SPM_TINY) {
                 for (i = 0; i < 3; ++i)
-                    e[i] *= rne;
-                cross3(e, st->h_c, w);
-                k = r * pp->theta_spm / pp->t_man;
+                    hcd[i] = w[i] * k;
+                for (j = 0; j < n; ++j)
+                    out->g_w[j] *= k;
+                if (finite_n(hcd, 3) && finite_n(out->g_w, n)) {
+                    for (i = 0; i < 3; ++i)
+                        out->hc_dot[i] = out->l_r[i] = hcd[i];
+                    return FX_OK;
+                }
             }
+        }
+        if (ne > 0.0 && r != 0.0) {
+            const double rne = 1.0 / ne;
             for (i = 0; i < 3; ++i)
-                hcd[i] = w[i] * k;
+                e[i] *= rne;
+            cross3(e, st->h_c, hcd);
+            for (i = 0; i < 3; ++i)
+                hcd[i] *= r * pp->theta_spm / pp->t_man;
         } else {
             /* h_c parallel to h_final: e_spm undefined.  Arrived (same sense): no rate.
              * Antiparallel while the maneuver runs: the plane of eq. 334 is undefined. */
@@ -1883,13 +1903,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
         for (i = 0; i < 3; ++i)
             out->hc_dot[i] = hcd[i];
         if (all_kind(cl, FX_KIND_MW)) {
-            if (scaled) {
-                rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, w, out->g_w, lu);
-                for (j = 0; j < n; ++j)
-                    out->g_w[j] *= k;
-            } else {
-                rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, hcd, out->g_w, lu);
-            }
+            rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, hcd, out->g_w, lu);
             for (i = 0; i < 3; ++i)
                 out->l_r[i] = hcd[i];
             return rc ? fail(out, rc) : FX_OK;
