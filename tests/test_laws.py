@@ -1109,7 +1109,7 @@ def test_openloop_spm_at_the_ends_of_the_double_range(lib, smallsat_mw, edge):
     1e-12 and keeps |h_c| (eq. 335), or, where the true h_c_dot overflows, returns code 1 with
     zeroed outputs.  Both wheel distributions (eq. 217 exact, eq. 235 minimum norm), and the
     skewed cluster for S.  Each guard in laws.c is needed (checked, one at a time): without the
-    solve's code S fails, without k >= SPM_TINY k, without |e x h_c|_1 >= SPM_TINY U (digits
+    solve's code S fails, without k >= FX_SPM_TINY k, without |e x h_c|_1 >= FX_SPM_TINY U (digits
     lost), without the finite check K and T (infinite outputs with code 0)."""
     hc_mag, hf_mag, theta, t_man, code = SPM_EDGES[edge]
     rng = np.random.default_rng(77 + ord(edge))

@@ -1801,7 +1801,7 @@ void fx_h_final(const double q0[4], const double qf[4], const double h0[3], doub
  * at least this (~2^-830), 58 decades above the subnormals: the solve's values are then
  * normal too (A_s has unit columns, so they are at least |e x h_c| / N), and a product with k
  * can fall among the subnormals only where h_c_dot itself does */
-#define SPM_TINY 1e-250
+#define FX_SPM_TINY 1e-250
 
 double fx_theta_spm(const double h0[3], const double hf[3])
 {
@@ -1865,7 +1865,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
              * e x h_c and scales the wheel torques by k after the solve -- the square root
              * and the division then run beside the solve instead of before it.  Taken only
              * where that is as accurate as normalising first: the solve succeeds, k and
-             * e x h_c are far from underflow (SPM_TINY) and every scaled value is finite.
+             * e x h_c are far from underflow (FX_SPM_TINY) and every scaled value is finite.
              * Anywhere else (magnitudes near the ends of the double range, e.g. |h_c| ~ 1e160
              * with |h_final| ~ 1e-7, where e x h_c overflows) the normalised path below runs
              * as if this had not been tried (mw_distribute_ax zeroes g_w first), and gives
@@ -1874,7 +1874,7 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
             cross3(e, st->h_c, w);
             k = r * pp->theta_spm / pp->t_man * (1.0 / ne);
             rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, w, out->g_w, lu);
-            if (rc == FX_OK && fabs(k) >= SPM_TINY && fabs(w[0]) + fabs(w[1]) + fabs(w[2]) >= SPM_TINY) {
+            if (rc == FX_OK && fabs(k) >= FX_SPM_TINY && fabs(w[0]) + fabs(w[1]) + fabs(w[2]) >= FX_SPM_TINY) {
                 for (i = 0; i < 3; ++i)
                     hcd[i] = w[i] * k;
                 for (j = 0; j < n; ++j)
