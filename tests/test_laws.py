@@ -1090,15 +1090,32 @@ def _skewed_mw3(cl: R.Cluster) -> R.Cluster:
 
 
 # eq. 334 at the ends of the double range: (|h_c|, |h_final|, theta or None (from the vectors),
-# t_man, the C law's code).  O: e x h_c overflows (|e|^2 ~ 1e306 does not); K: k = r theta /
-# (t_man |e|) overflows, h_c_dot ~ 1e160 does not; T: h_c_dot itself overflows (code 1, as the
-# wheels' distribution rejects a non-finite demand); S: e x h_c is finite but the skewed
-# cluster's solve for it overflows; U: e x h_c underflows (|h_c|^2 |h_final| ~ 1e-320); k: k is
-# subnormal (~1e-318: theta / t_man = 1e-218 over |e| ~ 1e100), h_c_dot ~ 1e-118 is not
-SPM_EDGES = {"O": (1e160, 1e-7, None, 100.0, 0), "K": (1.0, 1e-150, 1.0, 1e-160, 0),
-             "k": (1e100, 1.0, 1e-216, 100.0, 0),
-             "T": (1e306, 1e-306, 1.0, 1e-3, 1), "S": (1.2e154, 1.0, None, 100.0, 0),
-             "U": (1e-170, 1e20, 1.0, 100.0, 0)}
+# t_man, the C law's code), each regime's premise asserted in the test (_spm_premise)
+SPM_EDGES = {
+    "wxh_overflows": (1e160, 1e-7, None, 100.0, 0),      # e x h_c overflows, |e|^2 ~ 1e306 does not
+    "k_overflows": (1.0, 1e-150, 1.0, 1e-160, 0),        # k = r theta / (t_man |e|) overflows, h_c_dot ~ 1e160 not
+    "k_subnormal": (1e100, 1.0, 1e-216, 100.0, 0),       # k ~ 1e-318, h_c_dot ~ 1e-118 is normal
+    "hcdot_overflows": (1e306, 1e-306, 1.0, 1e-3, 1),    # h_c_dot itself overflows: code 1 (a non-finite demand)
+    "solve_overflows": (1.2e154, 1.0, None, 100.0, 0),   # e x h_c finite, the skewed cluster's solve for it not
+    "wxh_underflows": (1e-170, 1e20, 1.0, 100.0, 0),     # e x h_c subnormal (|h_c|^2 |h_final| ~ 1e-320)
+}
+
+
+def _spm_premise(edge, cl, h_c, hf, theta, t_man):
+    """That regime ``edge`` of SPM_EDGES holds for these vectors (numpy, r = 1)."""
+    tiny = np.finfo(float).tiny
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        e = np.cross(h_c, hf)
+        w = np.cross(e, h_c)
+        k = theta / t_man / np.sqrt(e @ e)
+        hcd = np.linalg.norm(h_c / np.max(np.abs(h_c))) * np.max(np.abs(h_c)) * theta / t_man
+        fin_w = bool(np.all(np.isfinite(w)))
+        return {"wxh_overflows": lambda: np.isfinite(e @ e) and not fin_w,
+                "k_overflows": lambda: k == np.inf and np.isfinite(hcd),
+                "k_subnormal": lambda: 0 < k < tiny and hcd > tiny,
+                "hcdot_overflows": lambda: fin_w and hcd == np.inf,
+                "solve_overflows": lambda: fin_w and not np.all(np.isfinite(np.linalg.solve(cl.a_s0.T, w))),
+                "wxh_underflows": lambda: 0 < np.max(np.abs(w)) < tiny}[edge]()
 
 
 @pytest.mark.parametrize("edge", sorted(SPM_EDGES))
@@ -1107,14 +1124,15 @@ def test_openloop_spm_at_the_ends_of_the_double_range(lib, smallsat_mw, edge):
     torques by k after the solve; where that would overflow, underflow or fail (SPM_EDGES) it
     normalises e first, as the numpy reference does.  The law then agrees with the reference to
     1e-12 and keeps |h_c| (eq. 335), or, where the true h_c_dot overflows, returns code 1 with
-    zeroed outputs.  Both wheel distributions (eq. 217 exact, eq. 235 minimum norm), and the
-    skewed cluster for S.  Each guard in laws.c is needed (checked, one at a time): without the
-    solve's code S fails, without k >= FX_SPM_TINY k, without |e x h_c|_1 >= FX_SPM_TINY U (digits
-    lost), without the finite check K and T (infinite outputs with code 0)."""
+    zeroed outputs.  Both wheel distributions (eq. 217 exact, eq. 235 minimum norm), and a
+    skewed cluster for solve_overflows.  Each guard in laws.c is needed (checked, one at a
+    time): without the solve's code solve_overflows fails, without k >= FX_SPM_TINY
+    k_subnormal, without |e x h_c|_1 >= FX_SPM_TINY wxh_underflows (digits lost), without the
+    finite check k_overflows and hcdot_overflows (infinite outputs with code 0)."""
     hc_mag, hf_mag, theta, t_man, code = SPM_EDGES[edge]
-    rng = np.random.default_rng(77 + ord(edge))
+    rng = np.random.default_rng(77 + sorted(SPM_EDGES).index(edge))
     sc, cl3 = smallsat_mw
-    clusters = [_skewed_mw3(cl3)] if edge == "S" else [cl3, mw_pyramid4()]
+    clusters = [_skewed_mw3(cl3)] if edge == "solve_overflows" else [cl3, mw_pyramid4()]
     for cl in clusters:
         ccl = c_cluster(lib, cl)
         n = cl.n
@@ -1124,6 +1142,8 @@ def test_openloop_spm_at_the_ends_of_the_double_range(lib, smallsat_mw, edge):
             st.h_c = _unit(rng.normal(size=3)) * hc_mag
             hf = _unit(rng.normal(size=3)) * hf_mag
             th = R.theta_spm(st.h_c / hc_mag, hf / hf_mag) if theta is None else theta   # (scale-free)
+            if cl.n == 3 or edge != "solve_overflows":          # (its premise solves with a_s0^T)
+                assert _spm_premise(edge, cl, st.h_c, hf, th, t_man), (edge, i)
             op = R.OLParams(kind=R.OL_SPM, t_start=0.0, t_man=t_man, t_r=0.0, h_0=st.h_c.copy(), h_final=hf,
                             theta_spm=th, dist=R.DIST_EXACT if n == 3 else R.DIST_MINNORM)
             o = COut()

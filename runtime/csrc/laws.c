@@ -1798,9 +1798,9 @@ void fx_h_final(const double q0[4], const double qf[4], const double h0[3], doub
 }
 
 /* eq. 334's scaled wheel path (law_openloop_ax) is taken only where k and |e x h_c|_1 are
- * at least this (~2^-830), 58 decades above the subnormals: the solve's values are then
- * normal too (A_s has unit columns, so they are at least |e x h_c| / N), and a product with k
- * can fall among the subnormals only where h_c_dot itself does */
+ * at least this (~2^-830), 58 decades above the subnormals: the largest of the solve's values
+ * is then normal too (A_s has unit columns, so it is at least |e x h_c|_2 / N), and a product
+ * with k can fall among the subnormals only where that output (h_c_dot or g_w) itself does */
 #define FX_SPM_TINY 1e-250
 
 double fx_theta_spm(const double h0[3], const double hf[3])
@@ -1869,7 +1869,11 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
              * Anywhere else (magnitudes near the ends of the double range, e.g. |h_c| ~ 1e160
              * with |h_final| ~ 1e-7, where e x h_c overflows) the normalised path below runs
              * as if this had not been tried (mw_distribute_ax zeroes g_w first), and gives
-             * the bits it gave before.  A CMG cluster always takes that path. */
+             * the bits it gave before.  A CMG cluster always takes that path.  The one
+             * difference in codes goes the other way: where |h_c_dot| is within a few ulps of
+             * DBL_MAX, or ~1e299 and more with an ill-conditioned minimum-norm cluster, the
+             * normalised demand's solve overflows (code 1 or 3) and this one may not: it then
+             * returns the finite result (code 0). */
             double w[3], k;
             cross3(e, st->h_c, w);
             k = r * pp->theta_spm / pp->t_man * (1.0 / ne);
