@@ -1859,44 +1859,44 @@ static int law_openloop_ax(const fx_cluster *cl, const fx_ol_params *pp, const f
             return FX_ENONFINITE;
         cross3(st->h_c, pp->h_final, e);
         ne = sqrt(dot3(e, e));
-        if (ne > 0.0 && r != 0.0 && all_kind(cl, FX_KIND_MW)) {
-            /* h_c_dot = k (e x h_c), k = r theta / (t_man |e|): the wheels' distribution
-             * (eq. 217 or 235) is linear, so a wheel cluster solves for the unnormalised
-             * e x h_c and scales the wheel torques by k after the solve -- the square root
-             * and the division then run beside the solve instead of before it.  Taken only
-             * where that is as accurate as normalising first: the solve succeeds, k and
-             * e x h_c are far from underflow (FX_SPM_TINY) and every scaled value is finite.
-             * Anywhere else (magnitudes near the ends of the double range, e.g. |h_c| ~ 1e160
-             * with |h_final| ~ 1e-7, where e x h_c overflows) the normalised path below runs
-             * as if this had not been tried (mw_distribute_ax zeroes g_w first), and gives
-             * the bits it gave before.  A CMG cluster always takes that path.  The one
-             * difference in codes goes the other way: where |h_c_dot| is within a few ulps of
-             * DBL_MAX, or ~1e299 and more with an ill-conditioned minimum-norm cluster, the
-             * normalised demand's solve overflows (code 1 or 3) and this one may not: it then
-             * returns the finite result (code 0). */
-            double w[3], k;
-            cross3(e, st->h_c, w);
-            k = r * pp->theta_spm / pp->t_man * (1.0 / ne);
-            rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, w, out->g_w, lu);
-            if (rc == FX_OK && fabs(k) >= FX_SPM_TINY && fabs(w[0]) + fabs(w[1]) + fabs(w[2]) >= FX_SPM_TINY) {
-                for (i = 0; i < 3; ++i)
-                    hcd[i] = w[i] * k;
-                for (j = 0; j < n; ++j)
-                    out->g_w[j] *= k;
-                if (finite_n(hcd, 3) && finite_n(out->g_w, n)) {
+        if (ne > 0.0 && r != 0.0) {
+            const double sc = r * pp->theta_spm / pp->t_man, rne = 1.0 / ne;
+            if (all_kind(cl, FX_KIND_MW)) {
+                /* h_c_dot = k (e x h_c), k = r theta / (t_man |e|): the wheels' distribution
+                 * (eq. 217 or 235) is linear, so a wheel cluster solves for the unnormalised
+                 * e x h_c and scales the wheel torques by k after the solve -- the square root
+                 * and the division then run beside the solve instead of before it.  Taken only
+                 * where that is as accurate as normalising first: the solve succeeds, k and
+                 * e x h_c are far from underflow (FX_SPM_TINY) and every scaled value is finite.
+                 * Anywhere else (magnitudes near the ends of the double range, e.g. |h_c| ~ 1e160
+                 * with |h_final| ~ 1e-7, where e x h_c overflows) the normalised path below runs
+                 * as if this had not been tried (mw_distribute_ax zeroes g_w first), and gives
+                 * the bits it gave before.  A CMG cluster always takes that path.  The one
+                 * difference in codes goes the other way: where |h_c_dot| is within a few ulps of
+                 * DBL_MAX, or ~1e299 and more with an ill-conditioned minimum-norm cluster, the
+                 * normalised demand's solve overflows (code 1 or 3) and this one may not: it then
+                 * returns the finite result (code 0). */
+                double w[3];
+                const double k = sc * rne;
+                cross3(e, st->h_c, w);
+                rc = mw_distribute_ax(cl, st->delta, ax, pp->dist, w, out->g_w, lu);
+                if (rc == FX_OK && fabs(k) >= FX_SPM_TINY && fabs(w[0]) + fabs(w[1]) + fabs(w[2]) >= FX_SPM_TINY) {
                     for (i = 0; i < 3; ++i)
-                        out->hc_dot[i] = out->l_r[i] = hcd[i];
-                    return FX_OK;
+                        hcd[i] = w[i] * k;
+                    for (j = 0; j < n; ++j)
+                        out->g_w[j] *= k;
+                    if (finite_n(hcd, 3) && finite_n(out->g_w, n)) {
+                        for (i = 0; i < 3; ++i)
+                            out->hc_dot[i] = out->l_r[i] = hcd[i];
+                        return FX_OK;
+                    }
                 }
             }
-        }
-        if (ne > 0.0 && r != 0.0) {
-            const double rne = 1.0 / ne;
             for (i = 0; i < 3; ++i)
                 e[i] *= rne;
             cross3(e, st->h_c, hcd);
             for (i = 0; i < 3; ++i)
-                hcd[i] *= r * pp->theta_spm / pp->t_man;
+                hcd[i] *= sc;
         } else {
             /* h_c parallel to h_final: e_spm undefined.  Arrived (same sense): no rate.
              * Antiparallel while the maneuver runs: the plane of eq. 334 is undefined. */
